@@ -1,0 +1,485 @@
+//! The backstepping tracking controller, eqs. (6)-(20) of the paper with the
+//! repairs listed in docs/paper-notes.md section 2.
+//!
+//! The law runs in the transformed coordinates of eq. (10), in which the
+//! sway dynamics is diagonal (eq. 11). Time derivatives of the virtual
+//! controls are analytic: they use the measured state and the nominal,
+//! disturbance-free model `vbar_dot = -alpha u r - beta vbar + gamma r`, with
+//! `beta` and `gamma` held constant inside the derivatives, as the paper's
+//! list of partial derivatives in (19) does.
+
+use core::f64::consts::PI;
+
+use nalgebra::Vector3;
+
+use crate::error::{ControlError, Margin, ParamError};
+use crate::params::Coefficients;
+use crate::reference::PathFrame;
+
+/// Gains of the control law (eqs. 19-20). All must be positive.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Gains {
+    /// `C1`, heading-error gain in `alpha_r` (eq. 20), rad/s. Typical 0.05-1.
+    pub c1: f64,
+    /// `C2`, surge-velocity error gain in `taubar_u` (eq. 19), 1/s.
+    /// Typical 0.1-2.
+    pub c2: f64,
+    /// `C3`, yaw-rate error gain in `taubar_r` (eq. 19), 1/s. Typical 0.5-5.
+    pub c3: f64,
+    /// `K1`, along-track gain in `alpha_u = -K1 x_e + u_d` (eq. 20), 1/s.
+    pub k1: f64,
+    /// `K2`, cross-track gain in `alpha_psi = -asin(K2 z1 / Delta)`
+    /// (eq. 20), 1/m. Must stay below `beta / (alpha u_d - gamma)` (about
+    /// 1.5 at 1 m/s for JUBILEE) or `D_r` changes sign.
+    pub k2: f64,
+}
+
+impl Default for Gains {
+    fn default() -> Self {
+        Self::DEFAULT
+    }
+}
+
+impl Gains {
+    /// The project's default: the paper's gains with K2 = 0.5
+    /// (docs/paper-notes.md section 3).
+    pub const DEFAULT: Self = Self {
+        c1: 0.1,
+        c2: 0.1,
+        c3: 1.5,
+        k1: 2.0,
+        k2: 0.5,
+    };
+
+    /// The gains printed in Section IV: `C1 = 0.1, C2 = 0.1, C3 = 1.5,
+    /// K1 = 2, K2 = 2`. K2 = 2 makes `D_r` cross zero near u_d = 0.76 m/s,
+    /// so the controller stops with [`ControlError::MarginViolated`].
+    pub const AS_PRINTED: Self = Self {
+        c1: 0.1,
+        c2: 0.1,
+        c3: 1.5,
+        k1: 2.0,
+        k2: 2.0,
+    };
+
+    /// Every gain with its name.
+    pub fn named(&self) -> [(&'static str, f64); 5] {
+        [
+            ("C1", self.c1),
+            ("C2", self.c2),
+            ("C3", self.c3),
+            ("K1", self.k1),
+            ("K2", self.k2),
+        ]
+    }
+
+    /// Checks that every gain is finite and positive.
+    pub fn validate(&self) -> Result<(), ParamError> {
+        for (name, value) in self.named() {
+            if !value.is_finite() {
+                return Err(ParamError::new(name, value, "gain must be a finite number"));
+            }
+            if value <= 0.0 {
+                return Err(ParamError::new(name, value, "gain must be positive"));
+            }
+        }
+        Ok(())
+    }
+}
+
+/// Wraps an angle to `(-pi, pi]`, rad.
+pub fn wrap_angle(a: f64) -> f64 {
+    let w = a - 2.0 * PI * libm::floor((a + PI) / (2.0 * PI));
+    if w <= -PI {
+        w + 2.0 * PI
+    } else {
+        w
+    }
+}
+
+/// Numerator and denominator of eq. (6), `delta_dot = num / den`:
+/// `num = -(beta U + U_dot) sin(delta) - (alpha U cos(delta) - gamma) rbar_d`
+/// (m/s², times rad/s), `den = U cos(delta) (1 - alpha) + gamma` (m/s).
+pub fn eq6(alpha: f64, f: &PathFrame, delta: f64, beta: f64, gamma: f64) -> (f64, f64) {
+    let (sd, cd) = libm::sincos(delta);
+    let u = f.speed;
+    (
+        -(beta * u + f.speed_dot) * sd - (alpha * u * cd - gamma) * f.rbar,
+        u * cd * (1.0 - alpha) + gamma,
+    )
+}
+
+/// Path-frame errors of eq. (13) of the transformed point of eq. (10):
+/// `(x_e, y_e, psibar_e)` in m, m, rad (the last wrapped to (-pi, pi]), for
+/// pose `(x, y, psi)` (m, m, rad) and reference frame `f`.
+pub fn path_errors(c: &Coefficients, x: f64, y: f64, psi: f64, f: &PathFrame) -> (f64, f64, f64) {
+    let eps = c.eps();
+    let (sp, cp) = libm::sincos(psi);
+    let (dx, dy) = (x + eps * cp - f.p[0], y + eps * sp - f.p[1]);
+    (
+        cp * dx + sp * dy,
+        -sp * dx + cp * dy,
+        wrap_angle(psi - f.psi_d),
+    )
+}
+
+/// Everything the law computes at one instant: the controls, the margins,
+/// and the intermediate quantities of eqs. (6)-(20).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct ControlTerms {
+    /// Surge force `tau_u` (eq. 12), N.
+    pub tau_u: f64,
+    /// Yaw moment `tau_r` (eq. 12), N m.
+    pub tau_r: f64,
+    /// New surge control `taubar_u` (eq. 19), m/s².
+    pub taubar_u: f64,
+    /// New yaw control `taubar_r` (eq. 19), rad/s².
+    pub taubar_r: f64,
+    /// `d delta / dt` (eq. 6), rad/s.
+    pub delta_dot: f64,
+    /// `d² delta / dt²`, rad/s².
+    pub delta_ddot: f64,
+    /// Margin `D_r = 1 - K2 (alpha u_d - gamma) / (beta Delta²)` (eq. 20).
+    pub d_r: f64,
+    /// Denominator of (6), `u_d cos(delta)(1 - alpha) + gamma`, m/s.
+    pub delta_den: f64,
+    /// Tangential error `x_e` of the transformed point (eq. 13), m.
+    pub x_e: f64,
+    /// Cross-track error `y_e` of the transformed point (eq. 13), m.
+    pub y_e: f64,
+    /// Heading error `psibar_e = psi - psi_d` (eq. 13), rad, in (-pi, pi].
+    pub psibar_e: f64,
+    /// Modified heading error `psi_e = psibar_e + delta` (eq. 16), rad.
+    pub psi_e: f64,
+    /// Sway velocity error `v_e = vbar - v_d` (eq. 16), m/s.
+    pub v_e: f64,
+    /// Desired surge velocity `u_d = U cos(delta)`, m/s.
+    pub u_d: f64,
+    /// Desired transformed sway velocity `v_d = U sin(delta)`, m/s.
+    pub v_d: f64,
+    /// Desired yaw rate `r_d = rbar_d - delta_dot`, rad/s.
+    pub r_d: f64,
+    /// `d r_d / dt`, rad/s².
+    pub r_d_dot: f64,
+    /// Virtual surge control `alpha_u = -K1 x_e + u_d` (eq. 20), m/s.
+    pub alpha_u: f64,
+    /// Surge error `u_e = u - alpha_u` (eq. 20), m/s.
+    pub u_e: f64,
+    /// `z1 = y_e + v_e / beta` (eq. 20), m.
+    pub z1: f64,
+    /// `z2 = psi_e - alpha_psi` (eq. 20), rad.
+    pub z2: f64,
+    /// `alpha_psi = -asin(K2 z1 / Delta)` (eq. 20), rad.
+    pub alpha_psi: f64,
+    /// Virtual yaw control `alpha_r` (eq. 20), rad/s.
+    pub alpha_r: f64,
+    /// `d alpha_r / dt`, rad/s².
+    pub alpha_r_dot: f64,
+    /// Yaw-rate error `r_e = r - r_d - alpha_r` (eq. 20), rad/s.
+    pub r_e: f64,
+    /// `beta` of eq. (9) at the measured sway velocity, 1/s.
+    pub beta: f64,
+    /// `gamma` of eq. (9) at the measured sway velocity and yaw rate, m/s.
+    pub gamma: f64,
+}
+
+/// The controller: model coefficients, gains and the margin thresholds.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Controller {
+    /// Model coefficients the law is designed with (normally the plant's).
+    pub coeffs: Coefficients,
+    /// Gains.
+    pub gains: Gains,
+    /// The law stops when `D_r` falls below this, dimensionless.
+    pub d_r_min: f64,
+    /// The law stops when `|delta_den|` falls below this while the reference
+    /// curves, m/s.
+    pub delta_den_min: f64,
+    /// Whether the second derivatives in (19) include the rates of `beta`
+    /// and `gamma` (exact for the disturbance-free model; default), or hold
+    /// them constant as the paper's list of partial derivatives does.
+    pub exact_rates: bool,
+}
+
+/// Default threshold on `D_r`: below it `alpha_r` is amplified more than
+/// tenfold and the torque demand grows without bound as `D_r -> 0`.
+pub const D_R_MIN: f64 = 0.1;
+
+/// Default threshold on the denominator of eq. (6), m/s.
+pub const DELTA_DEN_MIN: f64 = 1e-3;
+
+impl Controller {
+    /// A controller with the default margin thresholds [`D_R_MIN`] and
+    /// [`DELTA_DEN_MIN`].
+    pub fn new(coeffs: Coefficients, gains: Gains) -> Result<Self, ParamError> {
+        gains.validate()?;
+        Ok(Self {
+            coeffs,
+            gains,
+            d_r_min: D_R_MIN,
+            delta_den_min: DELTA_DEN_MIN,
+            exact_rates: true,
+        })
+    }
+
+    /// Evaluates the law at time `t` (s) for pose `eta = [x, y, psi]`
+    /// (m, m, rad), body velocity `nu = [u, v, r]` (m/s, m/s, rad/s), the
+    /// controller state `delta` (rad) and the reference frame `f` at `t`.
+    ///
+    /// On a straight reference with `delta = 0` the numerator of (6)
+    /// vanishes identically and `delta` stays 0 whatever the denominator;
+    /// this is the case in the paper's acceleration phase, where the
+    /// denominator passes through zero at about 0.02 m/s. Only a vanishing
+    /// denominator on a curved reference is an error.
+    pub fn evaluate(
+        &self,
+        t: f64,
+        eta: &Vector3<f64>,
+        nu: &Vector3<f64>,
+        delta: f64,
+        f: &PathFrame,
+    ) -> Result<ControlTerms, ControlError> {
+        let c = &self.coeffs;
+        let g = &self.gains;
+        let (x, y, psi) = (eta[0], eta[1], eta[2]);
+        let (u, v, r) = (nu[0], nu[1], nu[2]);
+        let alpha = c.alpha();
+        let beta = c.beta(v);
+        let gamma = c.gamma(v, r);
+        let k2 = g.k2;
+
+        // Coordinate transformation (10) and path-frame errors (13).
+        let eps = c.eps();
+        let vbar = v + eps * r;
+        let (x_e, y_e, psibar_e) = path_errors(c, x, y, psi, f);
+
+        // Delta dynamics (6) and desired velocities; v_d then obeys (17).
+        let (num, delta_den) = eq6(alpha, f, delta, beta, gamma);
+        let straight = delta == 0.0 && f.rbar == 0.0 && f.rbar_dot == 0.0;
+        if !straight && (delta_den.is_nan() || libm::fabs(delta_den) < self.delta_den_min) {
+            return Err(ControlError::MarginViolated {
+                margin: Margin::DeltaDenominator,
+                value: delta_den,
+                threshold: self.delta_den_min,
+                t,
+                u_d: f.speed * libm::cos(delta),
+                k2_bound: f64::NAN,
+                k2,
+            });
+        }
+        let delta_dot = if straight { 0.0 } else { num / delta_den };
+        let (sd, cd) = libm::sincos(delta);
+        let big_u = f.speed;
+        let u_d = big_u * cd;
+        let v_d = big_u * sd;
+        let u_d_dot = f.speed_dot * cd - big_u * sd * delta_dot;
+        let v_d_dot = f.speed_dot * sd + big_u * cd * delta_dot;
+        let r_d = f.rbar - delta_dot;
+
+        // Modified heading error (16) and sway error.
+        let psi_e = wrap_angle(psibar_e + delta);
+        let v_e = vbar - v_d;
+        let (spe, cpe) = libm::sincos(psi_e);
+
+        // Error kinematics (15) from the measured state, and the transformed
+        // sway dynamics (11) of the disturbance-free model.
+        let x_e_dot = u - big_u * libm::cos(psibar_e) + r * y_e;
+        let y_e_dot = vbar + big_u * libm::sin(psibar_e) - r * x_e;
+        let vbar_dot = -alpha * u * r - beta * vbar + gamma * r;
+        let v_e_dot = vbar_dot - v_d_dot;
+        let psi_e_dot = r - r_d;
+
+        // Surge backstepping (20).
+        let alpha_u = -g.k1 * x_e + u_d;
+        let u_e = u - alpha_u;
+        let alpha_u_dot = -g.k1 * x_e_dot + u_d_dot;
+
+        // Cross-track and heading backstepping (20).
+        let z1 = y_e + v_e / beta;
+        let w = 1.0 / (1.0 + k2 * k2 * z1 * z1); // 1/Delta²
+        let alpha_psi = -libm::atan(k2 * z1); // = -asin(K2 z1 / Delta)
+        let z2 = wrap_angle(psi_e - alpha_psi);
+        let slope = alpha * u_d - gamma;
+        let d_r = 1.0 - k2 * slope * w / beta;
+        if d_r.is_nan() {
+            return Err(ControlError::NonFinite { quantity: "D_r", t });
+        }
+        if d_r < self.d_r_min {
+            return Err(ControlError::MarginViolated {
+                margin: Margin::DR,
+                value: d_r,
+                threshold: self.d_r_min,
+                t,
+                u_d,
+                k2_bound: beta / (w * slope),
+                k2,
+            });
+        }
+        // alpha_r = A / D_r with A = -C1 z2/sqrt(1 + z2²) - K2/Delta² B.
+        let b = u_d * spe - v_d * (cpe - 1.0);
+        let b_dot =
+            u_d_dot * spe + u_d * cpe * psi_e_dot - v_d_dot * (cpe - 1.0) + v_d * spe * psi_e_dot;
+        let root = libm::sqrt(1.0 + z2 * z2);
+        let a = -g.c1 * z2 / root - k2 * w * b;
+        let alpha_r = a / d_r;
+        let r_e = r - r_d - alpha_r;
+
+        // Second derivatives for (19), as a function of the yaw acceleration
+        // `r_dot` assumed for the rates of beta and gamma (eq. 9 depends on
+        // |v| and |r|). Everything here is affine in `r_dot`.
+        let (sv, sr) = (signum(v), signum(r));
+        let second = |r_dot: f64| -> (f64, f64, f64, f64) {
+            let (beta_dot, gamma_dot) = if self.exact_rates {
+                let v_dot = vbar_dot - eps * r_dot;
+                (
+                    c.dn22 * sv * v_dot / c.m22,
+                    (c.dn22 * c.m23 * sv * v_dot / c.m22 - c.dn23 * sr * r_dot) / c.m22,
+                )
+            } else {
+                (0.0, 0.0)
+            };
+            let delta_ddot = if straight {
+                0.0
+            } else {
+                let (u1, u2) = (f.speed_dot, f.speed_ddot);
+                let num_dot = -(beta_dot * big_u + beta * u1 + u2) * sd
+                    - (beta * big_u + u1) * cd * delta_dot
+                    - alpha * u_d_dot * f.rbar
+                    + gamma_dot * f.rbar
+                    - slope * f.rbar_dot;
+                let den_dot = (1.0 - alpha) * u_d_dot + gamma_dot;
+                (num_dot - delta_dot * den_dot) / delta_den
+            };
+            let r_d_dot = f.rbar_dot - delta_ddot;
+            let z1_dot = y_e_dot + v_e_dot / beta - v_e * beta_dot / (beta * beta);
+            let w_dot = -2.0 * k2 * k2 * z1 * z1_dot * w * w;
+            let alpha_psi_dot = -k2 * w * z1_dot;
+            let z2_dot = psi_e_dot - alpha_psi_dot;
+            let d_r_dot = -k2 / beta * ((alpha * u_d_dot - gamma_dot) * w + slope * w_dot)
+                + k2 * slope * w * beta_dot / (beta * beta);
+            let a_dot = -g.c1 * z2_dot / (root * root * root) - k2 * (w_dot * b + w * b_dot);
+            let alpha_r_dot = (a_dot - alpha_r * d_r_dot) / d_r;
+            let taubar_r = alpha_r_dot - d_r * z2 - g.c3 * r_e + r_d_dot;
+            (taubar_r, delta_ddot, r_d_dot, alpha_r_dot)
+        };
+        // With exact rates, solve r_dot = taubar_r(r_dot) (the plant's yaw
+        // acceleration under (12) equals taubar_r).
+        let (taubar_r, delta_ddot, r_d_dot, alpha_r_dot) = if self.exact_rates {
+            let at0 = second(0.0);
+            let slope_r = second(1.0).0 - at0.0;
+            if slope_r.is_nan() || libm::fabs(1.0 - slope_r) < 1e-3 {
+                return Err(ControlError::NonFinite {
+                    quantity: "yaw acceleration of eq. (19)",
+                    t,
+                });
+            }
+            second(at0.0 / (1.0 - slope_r))
+        } else {
+            second(0.0)
+        };
+
+        // Dynamic backstepping (19).
+        let taubar_u = -g.c2 * u_e + alpha_u_dot + k2 * alpha / beta * w * z2 * r;
+
+        // Primary controls (12).
+        let (tau_u, tau_r) = primary_controls(c, nu, taubar_u, taubar_r);
+
+        let terms = ControlTerms {
+            tau_u,
+            tau_r,
+            taubar_u,
+            taubar_r,
+            delta_dot,
+            delta_ddot,
+            d_r,
+            delta_den,
+            x_e,
+            y_e,
+            psibar_e,
+            psi_e,
+            v_e,
+            u_d,
+            v_d,
+            r_d,
+            r_d_dot,
+            alpha_u,
+            u_e,
+            z1,
+            z2,
+            alpha_psi,
+            alpha_r,
+            alpha_r_dot,
+            r_e,
+            beta,
+            gamma,
+        };
+        if !(tau_u.is_finite() && tau_r.is_finite() && delta_dot.is_finite()) {
+            return Err(ControlError::NonFinite {
+                quantity: "control torque",
+                t,
+            });
+        }
+        Ok(terms)
+    }
+}
+
+fn signum(x: f64) -> f64 {
+    if x > 0.0 {
+        1.0
+    } else if x < 0.0 {
+        -1.0
+    } else {
+        0.0
+    }
+}
+
+/// Primary controls of eq. (12): the surge force and yaw moment that make
+/// the disturbance-free plant follow `u_dot = taubar_u`, `r_dot = taubar_r`
+/// (m/s², rad/s²), for body velocity `nu = [u, v, r]`. Returns
+/// `(tau_u, tau_r)` in N and N m.
+pub fn primary_controls(
+    c: &Coefficients,
+    nu: &Vector3<f64>,
+    taubar_u: f64,
+    taubar_r: f64,
+) -> (f64, f64) {
+    let (u, v, r) = (nu[0], nu[1], nu[2]);
+    let (au, av, ar) = (libm::fabs(u), libm::fabs(v), libm::fabs(r));
+    let m_sum_half = (c.m23 + c.m32) / 2.0;
+    let tau_u = c.m11 * taubar_u - c.m22 * v * r + c.d11 * u + c.dn11 * au * u - m_sum_half * r * r;
+    let tau_r = (c.det_sway_yaw() * taubar_r
+        - ((c.m11 * c.m22 - c.m22 * c.m22) * u * v
+            + (c.m11 * c.m32 - c.m22 * m_sum_half) * u * r
+            + (c.m32 * c.d22 - c.m22 * c.d32) * v
+            - (c.m22 * c.d33 - c.m32 * c.d23) * r
+            + (c.m32 * c.dn22 - c.m22 * c.dn32) * av * v
+            - (c.m22 * c.dn33 - c.m32 * c.dn23) * ar * r))
+        / c.m22;
+    (tau_u, tau_r)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn wrap_angle_range() {
+        assert_eq!(wrap_angle(PI), PI);
+        assert!((wrap_angle(-PI) - PI).abs() < 1e-15);
+        assert!((wrap_angle(3.0 * PI / 2.0) + PI / 2.0).abs() < 1e-15);
+        assert!((wrap_angle(0.3 - 4.0 * PI) - 0.3).abs() < 1e-14);
+    }
+
+    #[test]
+    fn gains_are_validated_by_name() {
+        let mut g = Gains::DEFAULT;
+        g.c3 = 0.0;
+        assert_eq!(g.validate().unwrap_err().name, "C3");
+        g = Gains::DEFAULT;
+        g.k2 = f64::NAN;
+        assert_eq!(g.validate().unwrap_err().name, "K2");
+        g.k2 = -1.0;
+        assert_eq!(g.validate().unwrap_err().name, "K2");
+        assert!(Gains::AS_PRINTED.validate().is_ok());
+    }
+}

@@ -1,0 +1,117 @@
+//! Error types. Every error names the offending quantity and its value.
+
+use core::fmt;
+
+/// A user-supplied number that is not acceptable.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ParamError {
+    /// Name of the parameter, as in the Rust field and the FMU variable.
+    pub name: &'static str,
+    /// The rejected value.
+    pub value: f64,
+    /// Why it was rejected.
+    pub reason: &'static str,
+}
+
+impl ParamError {
+    /// A new error for parameter `name` with value `value`.
+    pub const fn new(name: &'static str, value: f64, reason: &'static str) -> Self {
+        Self {
+            name,
+            value,
+            reason,
+        }
+    }
+}
+
+impl fmt::Display for ParamError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "invalid {} = {}: {}", self.name, self.value, self.reason)
+    }
+}
+
+#[cfg(feature = "std")]
+impl std::error::Error for ParamError {}
+
+/// Which controller margin was violated.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Margin {
+    /// `D_r = 1 - K2 (alpha u_d - gamma) / (beta Delta²)`, the factor by which
+    /// `alpha_r` is divided (eq. 20). The cross-track loop needs `D_r > 0`.
+    DR,
+    /// The denominator of eq. (6), `u_d cos(delta) (1 - alpha) + gamma`, m/s.
+    DeltaDenominator,
+}
+
+/// The controller stopped because the closed loop left the region where the
+/// control law is defined.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum ControlError {
+    /// A margin fell below its threshold.
+    MarginViolated {
+        /// Which margin.
+        margin: Margin,
+        /// Its value at the failing evaluation.
+        value: f64,
+        /// The threshold it fell below.
+        threshold: f64,
+        /// Path parameter (time) of the failing evaluation, s.
+        t: f64,
+        /// Desired surge velocity at the failing evaluation, m/s.
+        u_d: f64,
+        /// For [`Margin::DR`], the largest K2 for which `D_r > 0` at this
+        /// state, `beta Delta² / (alpha u_d - gamma)`; NaN otherwise.
+        k2_bound: f64,
+        /// The K2 in use.
+        k2: f64,
+    },
+    /// A computed quantity was NaN or infinite (the state diverged or an
+    /// input was not finite).
+    NonFinite {
+        /// The quantity.
+        quantity: &'static str,
+        /// Time of the evaluation, s.
+        t: f64,
+    },
+}
+
+impl fmt::Display for ControlError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match *self {
+            ControlError::MarginViolated {
+                margin: Margin::DR,
+                value,
+                threshold,
+                t,
+                u_d,
+                k2_bound,
+                k2,
+            } => write!(
+                f,
+                "controller margin D_r = {value:.4} fell below {threshold} at t = {t:.3} s \
+                 (u_d = {u_d:.3} m/s): with K2 = {k2}, D_r reaches 0 at \
+                 K2 = beta*Delta^2/(alpha*u_d - gamma) = {k2_bound:.4}, a bound that falls \
+                 as the speed rises, and eq. (20) becomes singular; lower K2"
+            ),
+            ControlError::MarginViolated {
+                margin: Margin::DeltaDenominator,
+                value,
+                threshold,
+                t,
+                u_d,
+                ..
+            } => write!(
+                f,
+                "denominator of eq. (6), u_d*cos(delta)*(1 - alpha) + gamma = {value:.3e} m/s, \
+                 fell below {threshold} m/s in magnitude at t = {t:.3} s (u_d = {u_d:.3} m/s) \
+                 on a curved reference: the reference is too slow for this vehicle"
+            ),
+            ControlError::NonFinite { quantity, t } => {
+                write!(f, "{quantity} is not finite at t = {t:.3} s")
+            }
+        }
+    }
+}
+
+#[cfg(feature = "std")]
+impl std::error::Error for ControlError {}

@@ -1,0 +1,47 @@
+//! Fixed-step classical Runge-Kutta integration, allocation-free.
+
+use nalgebra::SVector;
+
+/// One classical fourth-order Runge-Kutta step of size `h` from `(t, x)` for
+/// `x_dot = f(t, x)`. A failing right-hand side stops the step and its error
+/// is returned; `x` is untouched either way.
+pub fn rk4<const N: usize, E>(
+    mut f: impl FnMut(f64, &SVector<f64, N>) -> Result<SVector<f64, N>, E>,
+    t: f64,
+    x: &SVector<f64, N>,
+    h: f64,
+) -> Result<SVector<f64, N>, E> {
+    let half = 0.5 * h;
+    let k1 = f(t, x)?;
+    let k2 = f(t + half, &(x + k1 * half))?;
+    let k3 = f(t + half, &(x + k2 * half))?;
+    let k4 = f(t + h, &(x + k3 * h))?;
+    Ok(x + (k1 + (k2 + k3) * 2.0 + k4) * (h / 6.0))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use nalgebra::Vector2;
+
+    #[test]
+    fn harmonic_oscillator_fourth_order() {
+        // x'' = -x from (1, 0): exact (cos t, -sin t) at t = 1.
+        let err = |n: usize| {
+            let h = 1.0 / n as f64;
+            let mut x = Vector2::new(1.0, 0.0);
+            for i in 0..n {
+                x = rk4(
+                    |_, x: &Vector2<f64>| Ok::<_, ()>(Vector2::new(x[1], -x[0])),
+                    i as f64 * h,
+                    &x,
+                    h,
+                )
+                .unwrap();
+            }
+            (x - Vector2::new(libm::cos(1.0), -libm::sin(1.0))).norm()
+        };
+        let ratio = err(10) / err(20);
+        assert!((ratio - 16.0).abs() < 1.0, "ratio {ratio}");
+    }
+}

@@ -1,0 +1,20 @@
+#![doc = include_str!("../README.md")]
+#![cfg_attr(not(feature = "std"), no_std)]
+
+pub mod condition;
+pub mod controller;
+pub mod error;
+pub mod integrator;
+pub mod params;
+pub mod plant;
+pub mod reference;
+pub mod sim;
+pub mod thruster;
+
+pub use controller::{ControlTerms, Controller, Gains};
+pub use error::{ControlError, Margin, ParamError};
+pub use params::{Coefficients, VehicleParams};
+pub use plant::Plant;
+pub use reference::{PathFrame, PathSample, Reference, Shape, Trajectory};
+pub use sim::{ControlMode, Outputs, Scenario, SimError, Simulation};
+pub use thruster::Thrusters;

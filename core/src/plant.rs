@@ -1,0 +1,172 @@
+//! The vehicle: kinematics (eq. 1) and kinetics (eq. 2) in the horizontal
+//! plane.
+
+use nalgebra::{Matrix3, Vector3};
+
+use crate::error::ParamError;
+use crate::params::{Coefficients, VehicleParams};
+
+/// Rotation from body to earth frame, `J(psi)` of eq. (1).
+pub fn j(psi: f64) -> Matrix3<f64> {
+    let (s, c) = libm::sincos(psi);
+    Matrix3::new(c, -s, 0.0, s, c, 0.0, 0.0, 0.0, 1.0)
+}
+
+/// The 3-DOF plant `M nu_dot = -C(nu) nu - D(nu) nu + tau + tau_dis` (eq. 2).
+///
+/// `nu = [u, v, r]` (m/s, m/s, rad/s) in the body frame; forces in N,
+/// moments in N m.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Plant {
+    c: Coefficients,
+    m_inv: Matrix3<f64>,
+}
+
+impl Plant {
+    /// A plant from validated parameters.
+    pub fn new(params: &VehicleParams) -> Result<Self, ParamError> {
+        Ok(Self::from_coefficients(params.validate()?))
+    }
+
+    /// A plant from coefficients that [`VehicleParams::validate`] accepted
+    /// (or that keep `M` invertible, e.g. with quadratic damping removed).
+    pub fn from_coefficients(c: Coefficients) -> Self {
+        let m_inv = Self::mass_matrix_of(&c)
+            .try_inverse()
+            .unwrap_or_else(Matrix3::zeros);
+        Self { c, m_inv }
+    }
+
+    /// The model coefficients.
+    pub fn coefficients(&self) -> &Coefficients {
+        &self.c
+    }
+
+    fn mass_matrix_of(c: &Coefficients) -> Matrix3<f64> {
+        Matrix3::new(
+            c.m11, 0.0, 0.0, //
+            0.0, c.m22, c.m23, //
+            0.0, c.m32, c.m33,
+        )
+    }
+
+    /// Inertia matrix `M` including added mass (eq. 2), kg, kg m, kg m².
+    pub fn mass_matrix(&self) -> Matrix3<f64> {
+        Self::mass_matrix_of(&self.c)
+    }
+
+    /// Coriolis and centripetal matrix `C(nu)` (eq. 2) with
+    /// `c13 = -m22 v - (m23 + m32) r / 2`, `c23 = m11 u`.
+    pub fn coriolis(&self, nu: &Vector3<f64>) -> Matrix3<f64> {
+        let c = &self.c;
+        let (u, v, r) = (nu[0], nu[1], nu[2]);
+        let c13 = -c.m22 * v - (c.m23 + c.m32) * r / 2.0;
+        let c23 = c.m11 * u;
+        Matrix3::new(
+            0.0, 0.0, c13, //
+            0.0, 0.0, c23, //
+            -c13, -c23, 0.0,
+        )
+    }
+
+    /// Damping matrix `D(nu) = D_L + D_NL(nu)` (eq. 2 with positive
+    /// coefficients, docs/paper-notes.md section 1).
+    pub fn damping(&self, nu: &Vector3<f64>) -> Matrix3<f64> {
+        let c = &self.c;
+        let (au, av, ar) = (libm::fabs(nu[0]), libm::fabs(nu[1]), libm::fabs(nu[2]));
+        Matrix3::new(
+            c.d11 + c.dn11 * au,
+            0.0,
+            0.0,
+            0.0,
+            c.d22 + c.dn22 * av,
+            c.d23 + c.dn23 * ar,
+            0.0,
+            c.d32 + c.dn32 * av,
+            c.d33 + c.dn33 * ar,
+        )
+    }
+
+    /// Body-frame acceleration `nu_dot` from eq. (2) for control
+    /// `tau = [tau_u, 0, tau_r]` and disturbance `tau_dis`.
+    pub fn nu_dot(
+        &self,
+        nu: &Vector3<f64>,
+        tau: &Vector3<f64>,
+        tau_dis: &Vector3<f64>,
+    ) -> Vector3<f64> {
+        let rhs = -self.coriolis(nu) * nu - self.damping(nu) * nu + tau + tau_dis;
+        self.m_inv * rhs
+    }
+
+    /// Earth-frame velocity `eta_dot = J(psi) nu` (eq. 1).
+    pub fn eta_dot(&self, psi: f64, nu: &Vector3<f64>) -> Vector3<f64> {
+        j(psi) * nu
+    }
+
+    /// Kinetic energy of the symmetric part of `M`, `nu^T (M + M^T)/4 nu`, J.
+    ///
+    /// `C(nu)` is skew-symmetric, so without thrust and disturbance this
+    /// energy can change only through damping and the skew part of `M`.
+    pub fn kinetic_energy(&self, nu: &Vector3<f64>) -> f64 {
+        let m = self.mass_matrix();
+        let sym = (m + m.transpose()) * 0.5;
+        0.5 * nu.dot(&(sym * nu))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn plant() -> Plant {
+        Plant::new(&VehicleParams::JUBILEE).unwrap()
+    }
+
+    #[test]
+    fn coriolis_is_skew_symmetric() {
+        let p = plant();
+        let c = p.coriolis(&Vector3::new(1.2, -0.3, 0.4));
+        assert_eq!(c + c.transpose(), Matrix3::zeros());
+    }
+
+    #[test]
+    fn surge_at_rest_responds_to_thrust_over_m11() {
+        let p = plant();
+        let a = p.nu_dot(
+            &Vector3::zeros(),
+            &Vector3::new(10.0, 0.0, 0.0),
+            &Vector3::zeros(),
+        );
+        assert!((a[0] - 10.0 / 40.17).abs() < 1e-15);
+        assert_eq!((a[1], a[2]), (0.0, 0.0));
+    }
+
+    #[test]
+    fn surge_terminal_speed_balances_drag() {
+        // tau_u = d11 u + dn11 u^2 at u = 1 m/s: 2.12 + 7.41 = 9.53 N.
+        let p = plant();
+        let a = p.nu_dot(
+            &Vector3::new(1.0, 0.0, 0.0),
+            &Vector3::new(9.53, 0.0, 0.0),
+            &Vector3::zeros(),
+        );
+        assert!(a.norm() < 1e-14, "{a}");
+    }
+
+    #[test]
+    fn yaw_moment_with_coupled_inertia() {
+        // Pure yaw moment at rest: [m22 m23; m32 m33] [v_dot r_dot] = [0 N].
+        let p = plant();
+        let n = 2.0;
+        let a = p.nu_dot(
+            &Vector3::zeros(),
+            &Vector3::new(0.0, 0.0, n),
+            &Vector3::zeros(),
+        );
+        let c = p.coefficients();
+        let det = c.det_sway_yaw();
+        assert!((a[1] - (-c.m23 * n / det)).abs() < 1e-15);
+        assert!((a[2] - (c.m22 * n / det)).abs() < 1e-15);
+    }
+}

@@ -1,0 +1,389 @@
+//! Reference trajectories `p(s) = (x_d(s), y_d(s))` with the path parameter
+//! equal to time (`s = t`), and the path quantities the controller needs
+//! (eqs. 8 and 14).
+//!
+//! Every paper trajectory starts with an acceleration phase
+//! `x_d = a s² / 2, y_d = 0` for `s < s0` (a = 0.02 m/s², s0 = 50 s, so the
+//! speed reaches 1 m/s at `s0`), then continues with a circle, a sinusoid or
+//! a straight line in `q = s - s0` (docs/paper-notes.md section 4).
+
+use crate::error::ParamError;
+
+/// Position of a planar reference and its first three derivatives with
+/// respect to the path parameter `s` (= time), earth frame.
+#[derive(Clone, Copy, Debug, PartialEq, Default)]
+pub struct PathSample {
+    /// `(x_d, y_d)`, m.
+    pub p: [f64; 2],
+    /// First derivative, m/s.
+    pub d1: [f64; 2],
+    /// Second derivative, m/s².
+    pub d2: [f64; 2],
+    /// Third derivative, m/s³.
+    pub d3: [f64; 2],
+}
+
+/// A planar reference trajectory, smooth enough to give derivatives up to
+/// third order (the law needs `r_d_dot`, which needs the third derivative).
+pub trait Reference {
+    /// Position and derivatives at path parameter `s`, s.
+    fn sample(&self, s: f64) -> PathSample;
+}
+
+/// Path quantities derived from a [`PathSample`]: eqs. (8) and (14).
+#[derive(Clone, Copy, Debug, PartialEq, Default)]
+pub struct PathFrame {
+    /// `(x_d, y_d)`, m.
+    pub p: [f64; 2],
+    /// Path heading `psi_d = atan2(y_d', x_d')` (eq. 14), rad.
+    pub psi_d: f64,
+    /// Reference speed `U = ubar_d = |p'|` (eq. 8), m/s.
+    pub speed: f64,
+    /// `dU/ds`, m/s².
+    pub speed_dot: f64,
+    /// `d²U/ds²`, m/s³.
+    pub speed_ddot: f64,
+    /// Reference yaw rate `rbar_d = (x_d' y_d'' - x_d'' y_d') / U²` (eq. 8),
+    /// rad/s.
+    pub rbar: f64,
+    /// `d rbar_d / ds`, rad/s².
+    pub rbar_dot: f64,
+}
+
+fn cross(a: [f64; 2], b: [f64; 2]) -> f64 {
+    a[0] * b[1] - a[1] * b[0]
+}
+
+fn dot(a: [f64; 2], b: [f64; 2]) -> f64 {
+    a[0] * b[0] + a[1] * b[1]
+}
+
+impl PathFrame {
+    /// Heading, speed, yaw rate and their derivatives from the derivatives
+    /// of the path.
+    ///
+    /// At a point of rest (`p' = 0`, as at the start of every paper
+    /// trajectory) the formulas of (8) are 0/0; their limits along the path
+    /// are used instead: the heading of `p''`, `U' = |p''|`,
+    /// `U'' = p''·p'''/|p''|`, `rbar = (p'' × p''')/|p''|²` and `rbar' = 0`
+    /// (the last would need the fourth derivative; it is exact for the
+    /// straight start of the paper's trajectories).
+    pub fn from_sample(sample: &PathSample) -> Self {
+        let PathSample { p, d1, d2, d3 } = *sample;
+        let u2 = dot(d1, d1);
+        if u2 > 0.0 {
+            let speed = libm::sqrt(u2);
+            let speed_dot = dot(d1, d2) / speed;
+            let speed_ddot = (dot(d2, d2) + dot(d1, d3) - speed_dot * speed_dot) / speed;
+            let rbar = cross(d1, d2) / u2;
+            let rbar_dot = cross(d1, d3) / u2 - 2.0 * rbar * speed_dot / speed;
+            Self {
+                p,
+                psi_d: libm::atan2(d1[1], d1[0]),
+                speed,
+                speed_dot,
+                speed_ddot,
+                rbar,
+                rbar_dot,
+            }
+        } else {
+            let a2 = dot(d2, d2);
+            let a = libm::sqrt(a2);
+            let (speed_ddot, rbar) = if a2 > 0.0 {
+                (dot(d2, d3) / a, cross(d2, d3) / a2)
+            } else {
+                (0.0, 0.0)
+            };
+            Self {
+                p,
+                psi_d: libm::atan2(d2[1], d2[0]),
+                speed: 0.0,
+                speed_dot: a,
+                speed_ddot,
+                rbar,
+                rbar_dot: 0.0,
+            }
+        }
+    }
+}
+
+/// What follows the acceleration phase.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Shape {
+    /// `x_d = R sin(w q) + x0`, `y_d = R cos(w q) - y_offset`, with `x0`
+    /// where the acceleration phase ends. For `w > 0` the path turns towards
+    /// negative y; the speed is `R |w|`.
+    Circle {
+        /// Radius `R`, m.
+        radius: f64,
+        /// Angular rate `w`, rad/s.
+        rate: f64,
+        /// Offset subtracted from `y_d`, m (`R` for a continuous start;
+        /// 2 as printed).
+        y_offset: f64,
+    },
+    /// `x_d = U0 q + x0`, `y_d = A sin(k q)`, with `U0` the speed reached in
+    /// the acceleration phase (the paper's `q + 25` for U0 = 1 m/s).
+    Sinusoid {
+        /// Amplitude `A`, m.
+        amplitude: f64,
+        /// Rate `k` of the phase in `q`, rad/s (the wavenumber in rad/m at
+        /// U0 = 1 m/s).
+        wavenumber: f64,
+    },
+    /// `x_d = U0 q + x0`, `y_d = 0`: continues at the speed reached.
+    Straight,
+}
+
+/// A paper trajectory: the acceleration phase, then a [`Shape`].
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Trajectory {
+    /// Acceleration of the start phase, m/s² (`x_d = a s²/2`; 0.02 in the
+    /// paper, written `0.01 s²`).
+    pub accel: f64,
+    /// Duration of the acceleration phase `s0`, s (50 in the paper).
+    pub accel_time: f64,
+    /// The shape after the acceleration phase.
+    pub shape: Shape,
+}
+
+impl Trajectory {
+    /// Default circle: R = 25 m at 0.04 rad/s, continuous in position and
+    /// speed (1 m/s) at s = 50 s (docs/paper-notes.md section 4).
+    pub const CIRCLE: Self = Self::accelerated(Shape::Circle {
+        radius: 25.0,
+        rate: 0.04,
+        y_offset: 25.0,
+    });
+    /// Circle as printed: `25 sin(0.08 q) + 25`, `25 cos(0.08 q) - 2`; jumps
+    /// 23 m in y_d and from 1 to 2 m/s at s = 50 s.
+    pub const CIRCLE_AS_PRINTED: Self = Self::accelerated(Shape::Circle {
+        radius: 25.0,
+        rate: 0.08,
+        y_offset: 2.0,
+    });
+    /// Default sinusoid: `x_d = q + 25`, `y_d = 10 sin(0.032 q)`.
+    pub const SINUSOID: Self = Self::accelerated(Shape::Sinusoid {
+        amplitude: 10.0,
+        wavenumber: 0.032,
+    });
+    /// Sinusoid as printed: `y_d = 10 sin(0.32 q)`, needing up to 3.35 m/s.
+    pub const SINUSOID_AS_PRINTED: Self = Self::accelerated(Shape::Sinusoid {
+        amplitude: 10.0,
+        wavenumber: 0.32,
+    });
+    /// Straight line at 1 m/s after the acceleration phase.
+    pub const STRAIGHT: Self = Self::accelerated(Shape::Straight);
+
+    const fn accelerated(shape: Shape) -> Self {
+        Self {
+            accel: 0.02,
+            accel_time: 50.0,
+            shape,
+        }
+    }
+
+    /// Checks that the numbers are finite and meaningful.
+    pub fn validate(&self) -> Result<(), ParamError> {
+        let finite = |name, v: f64| {
+            if v.is_finite() {
+                Ok(())
+            } else {
+                Err(ParamError::new(name, v, "must be a finite number"))
+            }
+        };
+        finite("accel", self.accel)?;
+        finite("accel_time", self.accel_time)?;
+        if self.accel <= 0.0 {
+            return Err(ParamError::new("accel", self.accel, "must be positive"));
+        }
+        if self.accel_time <= 0.0 {
+            return Err(ParamError::new(
+                "accel_time",
+                self.accel_time,
+                "must be positive",
+            ));
+        }
+        match self.shape {
+            Shape::Circle {
+                radius,
+                rate,
+                y_offset,
+            } => {
+                finite("radius", radius)?;
+                finite("rate", rate)?;
+                finite("y_offset", y_offset)?;
+                if radius <= 0.0 {
+                    return Err(ParamError::new("radius", radius, "must be positive"));
+                }
+                if rate == 0.0 {
+                    return Err(ParamError::new("rate", rate, "must be non-zero"));
+                }
+            }
+            Shape::Sinusoid {
+                amplitude,
+                wavenumber,
+            } => {
+                finite("amplitude", amplitude)?;
+                finite("wavenumber", wavenumber)?;
+            }
+            Shape::Straight => {}
+        }
+        Ok(())
+    }
+
+    /// Speed at the end of the acceleration phase, m/s.
+    pub fn cruise_speed(&self) -> f64 {
+        self.accel * self.accel_time
+    }
+}
+
+impl Reference for Trajectory {
+    fn sample(&self, s: f64) -> PathSample {
+        let s0 = self.accel_time;
+        if s < s0 {
+            // Acceleration phase: x_d = a s²/2 (the paper's 0.01 s²).
+            let a = self.accel;
+            return PathSample {
+                p: [0.5 * a * s * s, 0.0],
+                d1: [a * s, 0.0],
+                d2: [a, 0.0],
+                d3: [0.0, 0.0],
+            };
+        }
+        let q = s - s0;
+        let x0 = 0.5 * self.accel * s0 * s0;
+        let u0 = self.cruise_speed();
+        match self.shape {
+            Shape::Circle {
+                radius,
+                rate,
+                y_offset,
+            } => {
+                let (sn, cs) = libm::sincos(rate * q);
+                let (rw, rw2, rw3) = (radius * rate, radius * rate * rate, radius * rate.powi(3));
+                PathSample {
+                    p: [radius * sn + x0, radius * cs - y_offset],
+                    d1: [rw * cs, -rw * sn],
+                    d2: [-rw2 * sn, -rw2 * cs],
+                    d3: [-rw3 * cs, rw3 * sn],
+                }
+            }
+            Shape::Sinusoid {
+                amplitude,
+                wavenumber: k,
+            } => {
+                let (sn, cs) = libm::sincos(k * q);
+                PathSample {
+                    p: [u0 * q + x0, amplitude * sn],
+                    d1: [u0, amplitude * k * cs],
+                    d2: [0.0, -amplitude * k * k * sn],
+                    d3: [0.0, -amplitude * k * k * k * cs],
+                }
+            }
+            Shape::Straight => PathSample {
+                p: [u0 * q + x0, 0.0],
+                d1: [u0, 0.0],
+                d2: [0.0, 0.0],
+                d3: [0.0, 0.0],
+            },
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn fd_check(traj: &Trajectory, s: f64) {
+        let h = 1e-5;
+        let a = traj.sample(s - h);
+        let b = traj.sample(s + h);
+        let m = traj.sample(s);
+        for i in 0..2 {
+            let d1 = (b.p[i] - a.p[i]) / (2.0 * h);
+            let d2 = (b.d1[i] - a.d1[i]) / (2.0 * h);
+            let d3 = (b.d2[i] - a.d2[i]) / (2.0 * h);
+            assert!((d1 - m.d1[i]).abs() < 1e-6, "d1 at {s}");
+            assert!((d2 - m.d2[i]).abs() < 1e-6, "d2 at {s}");
+            assert!((d3 - m.d3[i]).abs() < 1e-6, "d3 at {s}");
+        }
+        let fa = PathFrame::from_sample(&a);
+        let fb = PathFrame::from_sample(&b);
+        let fm = PathFrame::from_sample(&m);
+        assert!(((fb.speed - fa.speed) / (2.0 * h) - fm.speed_dot).abs() < 1e-6);
+        assert!(((fb.speed_dot - fa.speed_dot) / (2.0 * h) - fm.speed_ddot).abs() < 1e-6);
+        assert!(((fb.psi_d - fa.psi_d) / (2.0 * h) - fm.rbar).abs() < 1e-6);
+        assert!(((fb.rbar - fa.rbar) / (2.0 * h) - fm.rbar_dot).abs() < 1e-6);
+    }
+
+    #[test]
+    fn derivatives_match_finite_differences() {
+        for traj in [
+            Trajectory::CIRCLE,
+            Trajectory::CIRCLE_AS_PRINTED,
+            Trajectory::SINUSOID,
+            Trajectory::SINUSOID_AS_PRINTED,
+            Trajectory::STRAIGHT,
+        ] {
+            for s in [10.0, 49.0, 60.0, 123.4, 333.3] {
+                fd_check(&traj, s);
+            }
+        }
+    }
+
+    #[test]
+    fn default_readings_are_continuous_at_the_junction() {
+        for traj in [Trajectory::CIRCLE, Trajectory::STRAIGHT] {
+            let before = traj.sample(50.0 - 1e-9);
+            let after = traj.sample(50.0);
+            assert!((before.p[0] - after.p[0]).abs() < 1e-6);
+            assert!((before.p[1] - after.p[1]).abs() < 1e-6);
+            let (sb, sa) = (
+                PathFrame::from_sample(&before).speed,
+                PathFrame::from_sample(&after).speed,
+            );
+            assert!((sb - 1.0).abs() < 1e-6 && (sa - 1.0).abs() < 1e-9);
+        }
+        // Any sine reading starts at an angle: the heading jumps by
+        // atan(A k) = 17.7 deg and the speed by sqrt(1 + (A k)²).
+        let before = Trajectory::SINUSOID.sample(50.0 - 1e-9);
+        let after = Trajectory::SINUSOID.sample(50.0);
+        assert!((before.p[0] - after.p[0]).abs() < 1e-6 && after.p[1] == 0.0);
+        let f = PathFrame::from_sample(&after);
+        assert!((f.psi_d.to_degrees() - 17.74).abs() < 0.01);
+        assert!((f.speed - 1.1024f64.sqrt()).abs() < 1e-12);
+        // The printed circle jumps 23 m in y_d and doubles the speed.
+        let after = Trajectory::CIRCLE_AS_PRINTED.sample(50.0);
+        assert_eq!(after.p[1], 23.0);
+        assert!((PathFrame::from_sample(&after).speed - 2.0).abs() < 1e-12);
+        // The circle has radius 25 m and yaw rate -0.04 rad/s (clockwise).
+        let f = PathFrame::from_sample(&Trajectory::CIRCLE.sample(200.0));
+        assert!((f.rbar + 0.04).abs() < 1e-12);
+        assert!((f.speed - 1.0).abs() < 1e-12);
+    }
+
+    #[test]
+    fn rest_point_uses_limits() {
+        let f = PathFrame::from_sample(&Trajectory::CIRCLE.sample(0.0));
+        assert_eq!(f.speed, 0.0);
+        assert_eq!(f.psi_d, 0.0);
+        assert_eq!(f.speed_dot, 0.02);
+        assert_eq!(f.rbar, 0.0);
+        assert!(f.rbar.is_finite() && f.speed_ddot.is_finite());
+    }
+
+    #[test]
+    fn bad_shapes_are_refused() {
+        let mut t = Trajectory::CIRCLE;
+        t.shape = Shape::Circle {
+            radius: -1.0,
+            rate: 0.04,
+            y_offset: 25.0,
+        };
+        assert_eq!(t.validate().unwrap_err().name, "radius");
+        let mut t = Trajectory::SINUSOID;
+        t.accel = f64::NAN;
+        assert_eq!(t.validate().unwrap_err().name, "accel");
+    }
+}

@@ -1,0 +1,511 @@
+//! Closed-loop simulation: plant + controller + thrusters + reference,
+//! integrated with fixed-step RK4 over the state
+//! `[x, y, psi, u, v, r, delta]`.
+
+use core::fmt;
+
+use nalgebra::{SVector, Vector3};
+
+use crate::controller::{path_errors, ControlTerms, Controller, Gains};
+use crate::error::{ControlError, ParamError};
+use crate::integrator::rk4;
+use crate::params::VehicleParams;
+use crate::plant::Plant;
+use crate::reference::{PathFrame, Reference, Trajectory};
+use crate::thruster::Thrusters;
+
+/// Closed-loop state `[x, y, psi, u, v, r, delta]` (m, m, rad, m/s, m/s,
+/// rad/s, rad).
+pub type State = SVector<f64, 7>;
+
+/// Largest internal step accepted, s.
+pub const MAX_STEP: f64 = 1.0;
+
+/// Who sets the thrust.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum ControlMode {
+    /// The backstepping law of eqs. (6)-(20).
+    #[default]
+    Backstepping,
+    /// `tau_u`, `tau_r` are set from outside ([`Simulation::set_open_loop`]).
+    OpenLoop,
+}
+
+/// Everything that defines a run.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Scenario {
+    /// Vehicle (Table II, SNAME form).
+    pub vehicle: VehicleParams,
+    /// Control gains.
+    pub gains: Gains,
+    /// Reference trajectory.
+    pub trajectory: Trajectory,
+    /// Thrusters.
+    pub thrusters: Thrusters,
+    /// Constant body-frame disturbance `[X, Y, N]` (N, N, N m).
+    pub disturbance: [f64; 3],
+    /// Internal RK4 step, s.
+    pub step: f64,
+    /// Length of the run, s (used by [`Simulation::run`]).
+    pub duration: f64,
+    /// Initial `[x, y, psi, u, v, r]`; `None`: at rest with the transformed
+    /// point of eq. (10) on the reference (`x = -eps`, `y = 0`, `psi = 0`),
+    /// so that all initial errors are zero, as in the paper.
+    pub initial: Option<[f64; 6]>,
+    /// Closed or open loop.
+    pub mode: ControlMode,
+}
+
+impl Default for Scenario {
+    fn default() -> Self {
+        Self::circle()
+    }
+}
+
+/// The paper's disturbance: 5 N surge, 5 N sway, 2 N m yaw.
+pub const PAPER_DISTURBANCE: [f64; 3] = [5.0, 5.0, 2.0];
+
+impl Scenario {
+    /// Default circle (R = 25 m, 1 m/s), default gains, no disturbance,
+    /// 0.01 s step, 500 s.
+    pub fn circle() -> Self {
+        Self {
+            vehicle: VehicleParams::JUBILEE,
+            gains: Gains::DEFAULT,
+            trajectory: Trajectory::CIRCLE,
+            thrusters: Thrusters::JUBILEE,
+            disturbance: [0.0; 3],
+            step: 0.01,
+            duration: 500.0,
+            initial: None,
+            mode: ControlMode::Backstepping,
+        }
+    }
+
+    /// Default sinusoid (A = 10 m, 0.032 rad/s), otherwise as [`Self::circle`].
+    pub fn sinusoid() -> Self {
+        Self {
+            trajectory: Trajectory::SINUSOID,
+            ..Self::circle()
+        }
+    }
+
+    /// The same scenario with the paper's disturbance (5 N, 5 N, 2 N m).
+    pub fn with_paper_disturbance(self) -> Self {
+        Self {
+            disturbance: PAPER_DISTURBANCE,
+            ..self
+        }
+    }
+
+    /// Checks every number of the scenario; the error names the first bad one.
+    pub fn validate(&self) -> Result<(), ParamError> {
+        self.vehicle.validate()?;
+        self.gains.validate()?;
+        self.trajectory.validate()?;
+        self.thrusters.validate()?;
+        for (name, v) in ["tau_dis_u", "tau_dis_v", "tau_dis_r"]
+            .into_iter()
+            .zip(self.disturbance)
+        {
+            finite(name, v)?;
+        }
+        finite("step", self.step)?;
+        if !(self.step > 0.0 && self.step <= MAX_STEP) {
+            return Err(ParamError::new(
+                "step",
+                self.step,
+                "internal step must be in (0, 1] s",
+            ));
+        }
+        finite("duration", self.duration)?;
+        if self.duration <= 0.0 {
+            return Err(ParamError::new(
+                "duration",
+                self.duration,
+                "must be positive",
+            ));
+        }
+        if let Some(init) = self.initial {
+            for (name, v) in ["x0", "y0", "psi0", "u0", "v0", "r0"].into_iter().zip(init) {
+                finite(name, v)?;
+            }
+        }
+        Ok(())
+    }
+}
+
+fn finite(name: &'static str, v: f64) -> Result<(), ParamError> {
+    if v.is_finite() {
+        Ok(())
+    } else {
+        Err(ParamError::new(name, v, "must be a finite number"))
+    }
+}
+
+/// Why a simulation could not go on.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum SimError {
+    /// A parameter or input was refused.
+    Param(ParamError),
+    /// The controller stopped (margin or non-finite value).
+    Control(ControlError),
+    /// The state became NaN or infinite.
+    Diverged {
+        /// Time at which it happened, s.
+        t: f64,
+    },
+}
+
+impl fmt::Display for SimError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            SimError::Param(e) => e.fmt(f),
+            SimError::Control(e) => e.fmt(f),
+            SimError::Diverged { t } => write!(f, "the state diverged at t = {t:.3} s"),
+        }
+    }
+}
+
+#[cfg(feature = "std")]
+impl std::error::Error for SimError {}
+
+impl From<ParamError> for SimError {
+    fn from(e: ParamError) -> Self {
+        SimError::Param(e)
+    }
+}
+
+impl From<ControlError> for SimError {
+    fn from(e: ControlError) -> Self {
+        SimError::Control(e)
+    }
+}
+
+/// Every quantity the paper plots, at one instant.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Outputs {
+    /// Time, s.
+    pub t: f64,
+    /// Earth-frame position `x`, m.
+    pub x: f64,
+    /// Earth-frame position `y`, m.
+    pub y: f64,
+    /// Heading `psi`, rad (continuous, not wrapped).
+    pub psi: f64,
+    /// Surge velocity `u`, m/s.
+    pub u: f64,
+    /// Sway velocity `v`, m/s.
+    pub v: f64,
+    /// Yaw rate `r`, rad/s.
+    pub r: f64,
+    /// Reference `x_d`, m.
+    pub x_d: f64,
+    /// Reference `y_d`, m.
+    pub y_d: f64,
+    /// Path heading `psi_d` (eq. 14), rad.
+    pub psi_d: f64,
+    /// Tangential error `x_e` (eq. 13), m.
+    pub x_e: f64,
+    /// Cross-track error `y_e` (eq. 13), m.
+    pub y_e: f64,
+    /// Modified heading error `psi_e = psi - psi_d + delta` (eq. 16), rad.
+    pub psi_e: f64,
+    /// Heading error `psi - psi_d`, wrapped to (-pi, pi], rad.
+    pub heading_error: f64,
+    /// Position error `sqrt(x_e² + y_e²)` of the transformed point, m.
+    pub pos_error: f64,
+    /// Surge force acting on the plant, N.
+    pub tau_u: f64,
+    /// Yaw moment acting on the plant, N m.
+    pub tau_r: f64,
+    /// Port thruster speed, rpm.
+    pub n_p: f64,
+    /// Starboard thruster speed, rpm.
+    pub n_s: f64,
+    /// Whether a thruster is saturated.
+    pub saturated: bool,
+    /// Controller state `delta` (eq. 6), rad.
+    pub delta: f64,
+    /// Margin `D_r` (eq. 20); NaN in open loop.
+    pub d_r: f64,
+    /// Denominator of eq. (6), m/s; NaN in open loop.
+    pub delta_den: f64,
+}
+
+/// A configured, running simulation.
+#[derive(Clone, Debug)]
+pub struct Simulation {
+    scenario: Scenario,
+    plant: Plant,
+    controller: Controller,
+    x: State,
+    steps: u64,
+    t_offset: f64,
+    open_loop: [f64; 2],
+}
+
+/// Bookkeeping of one right-hand-side evaluation.
+struct Eval {
+    x_dot: State,
+    terms: Option<ControlTerms>,
+    frame: PathFrame,
+    alloc: crate::thruster::Allocation,
+}
+
+impl Simulation {
+    /// A simulation at `t = 0` in the initial state of `scenario`.
+    pub fn new(scenario: Scenario) -> Result<Self, ParamError> {
+        scenario.validate()?;
+        let plant = Plant::new(&scenario.vehicle)?;
+        let controller = Controller::new(*plant.coefficients(), scenario.gains)?;
+        let mut sim = Self {
+            scenario,
+            plant,
+            controller,
+            x: State::zeros(),
+            steps: 0,
+            t_offset: 0.0,
+            open_loop: [0.0; 2],
+        };
+        sim.reset();
+        Ok(sim)
+    }
+
+    /// Back to `t = 0` and the initial state; keeps the scenario.
+    pub fn reset(&mut self) {
+        let init = self.scenario.initial.unwrap_or([
+            -self.plant.coefficients().eps(),
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+        ]);
+        self.x =
+            State::from_column_slice(&[init[0], init[1], init[2], init[3], init[4], init[5], 0.0]);
+        self.steps = 0;
+        self.t_offset = 0.0;
+    }
+
+    /// The scenario.
+    pub fn scenario(&self) -> &Scenario {
+        &self.scenario
+    }
+
+    /// The plant.
+    pub fn plant(&self) -> &Plant {
+        &self.plant
+    }
+
+    /// The controller.
+    pub fn controller(&self) -> &Controller {
+        &self.controller
+    }
+
+    /// Current time, s. Computed as `t_offset + steps * step` so that a long
+    /// run does not accumulate rounding in `t`.
+    pub fn time(&self) -> f64 {
+        self.t_offset + self.steps as f64 * self.scenario.step
+    }
+
+    /// Current state `[x, y, psi, u, v, r, delta]`.
+    pub fn state(&self) -> &State {
+        &self.x
+    }
+
+    /// Replaces time and state (for restoring a saved state). Refuses
+    /// non-finite values.
+    pub fn set_state(&mut self, t: f64, x: State) -> Result<(), ParamError> {
+        finite("t", t)?;
+        for (i, v) in x.iter().enumerate() {
+            if !v.is_finite() {
+                const NAMES: [&str; 7] = ["x", "y", "psi", "u", "v", "r", "delta"];
+                return Err(ParamError::new(NAMES[i], *v, "state must be finite"));
+            }
+        }
+        self.x = x;
+        self.steps = 0;
+        self.t_offset = t;
+        Ok(())
+    }
+
+    /// Changes the gains (takes effect at the next step).
+    pub fn set_gains(&mut self, gains: Gains) -> Result<(), ParamError> {
+        gains.validate()?;
+        self.scenario.gains = gains;
+        self.controller.gains = gains;
+        Ok(())
+    }
+
+    /// Changes the body-frame disturbance `[X, Y, N]` (N, N, N m).
+    pub fn set_disturbance(&mut self, d: [f64; 3]) -> Result<(), ParamError> {
+        for (name, v) in ["tau_dis_u", "tau_dis_v", "tau_dis_r"].into_iter().zip(d) {
+            finite(name, v)?;
+        }
+        self.scenario.disturbance = d;
+        Ok(())
+    }
+
+    /// Changes the thrusters (e.g. saturation on or off).
+    pub fn set_thrusters(&mut self, th: Thrusters) -> Result<(), ParamError> {
+        th.validate()?;
+        self.scenario.thrusters = th;
+        Ok(())
+    }
+
+    /// Sets the open-loop surge force (N) and yaw moment (N m) used in
+    /// [`ControlMode::OpenLoop`].
+    pub fn set_open_loop(&mut self, tau_u: f64, tau_r: f64) -> Result<(), ParamError> {
+        finite("tau_u_in", tau_u)?;
+        finite("tau_r_in", tau_r)?;
+        self.open_loop = [tau_u, tau_r];
+        Ok(())
+    }
+
+    fn eval(&self, t: f64, x: &State) -> Result<Eval, ControlError> {
+        let frame = PathFrame::from_sample(&self.scenario.trajectory.sample(t));
+        let eta = Vector3::new(x[0], x[1], x[2]);
+        let nu = Vector3::new(x[3], x[4], x[5]);
+        let (terms, tau_u, tau_r) = match self.scenario.mode {
+            ControlMode::Backstepping => {
+                let terms = self.controller.evaluate(t, &eta, &nu, x[6], &frame)?;
+                (Some(terms), terms.tau_u, terms.tau_r)
+            }
+            ControlMode::OpenLoop => (None, self.open_loop[0], self.open_loop[1]),
+        };
+        let alloc = self.scenario.thrusters.allocate(tau_u, tau_r);
+        let tau = Vector3::new(alloc.tau_u, 0.0, alloc.tau_r);
+        let dis = Vector3::from(self.scenario.disturbance);
+        let nu_dot = self.plant.nu_dot(&nu, &tau, &dis);
+        let eta_dot = self.plant.eta_dot(x[2], &nu);
+        let delta_dot = terms.map_or(0.0, |k| k.delta_dot);
+        let x_dot = State::from_column_slice(&[
+            eta_dot[0], eta_dot[1], eta_dot[2], nu_dot[0], nu_dot[1], nu_dot[2], delta_dot,
+        ]);
+        Ok(Eval {
+            x_dot,
+            terms,
+            frame,
+            alloc,
+        })
+    }
+
+    /// Closed-loop right-hand side `x_dot = f(t, x)`.
+    pub fn rhs(&self, t: f64, x: &State) -> Result<State, ControlError> {
+        self.eval(t, x).map(|e| e.x_dot)
+    }
+
+    fn rk4_step(&self, t: f64, h: f64) -> Result<State, SimError> {
+        let next = rk4(|t, x| self.rhs(t, x), t, &self.x, h)?;
+        if next.iter().all(|v| v.is_finite()) {
+            Ok(next)
+        } else {
+            Err(SimError::Diverged { t })
+        }
+    }
+
+    /// One internal RK4 step of `scenario.step`. On error the state is
+    /// left as it was.
+    pub fn step(&mut self) -> Result<(), SimError> {
+        let t = self.time();
+        self.x = self.rk4_step(t, self.scenario.step)?;
+        self.steps += 1;
+        Ok(())
+    }
+
+    /// Advances by `dt` (s) in `ceil(dt / step)` equal RK4 substeps of at
+    /// most `scenario.step`. On error the state is that after the last
+    /// successful substep and the error is returned.
+    pub fn advance(&mut self, dt: f64) -> Result<(), SimError> {
+        finite("dt", dt)?;
+        if dt < 0.0 {
+            return Err(ParamError::new("dt", dt, "must not be negative").into());
+        }
+        let h0 = self.scenario.step;
+        let ratio = dt / h0;
+        let nearest = libm::round(ratio);
+        if libm::fabs(ratio - nearest) <= 1e-9 * nearest.max(1.0) {
+            // A whole number of internal steps: keep the exact step grid.
+            for _ in 0..nearest as u64 {
+                self.step()?;
+            }
+            return Ok(());
+        }
+        let n = libm::ceil(ratio).max(1.0) as u64;
+        let h = dt / n as f64;
+        let t_start = self.time();
+        for i in 0..n {
+            let t = t_start + i as f64 * h;
+            self.x = self.rk4_step(t, h)?;
+            self.t_offset = t + h;
+            self.steps = 0;
+        }
+        self.t_offset = t_start + dt;
+        Ok(())
+    }
+
+    /// Runs from the current time to `scenario.duration`, calling `record`
+    /// after every step with the outputs. Stops at the first error.
+    pub fn run(&mut self, mut record: impl FnMut(&Outputs)) -> Result<(), SimError> {
+        let n = libm::round((self.scenario.duration - self.time()) / self.scenario.step);
+        record(&self.outputs()?);
+        for _ in 0..n.max(0.0) as u64 {
+            self.step()?;
+            record(&self.outputs()?);
+        }
+        Ok(())
+    }
+
+    /// The outputs at the current time and state.
+    pub fn outputs(&self) -> Result<Outputs, SimError> {
+        let t = self.time();
+        let x = &self.x;
+        let e = self.eval(t, x)?;
+        let (x_e, y_e, heading_error) =
+            path_errors(self.plant.coefficients(), x[0], x[1], x[2], &e.frame);
+        let (psi_e, d_r, delta_den) = match e.terms {
+            Some(k) => (k.psi_e, k.d_r, k.delta_den),
+            None => (heading_error, f64::NAN, f64::NAN),
+        };
+        Ok(Outputs {
+            t,
+            x: x[0],
+            y: x[1],
+            psi: x[2],
+            u: x[3],
+            v: x[4],
+            r: x[5],
+            x_d: e.frame.p[0],
+            y_d: e.frame.p[1],
+            psi_d: e.frame.psi_d,
+            x_e,
+            y_e,
+            psi_e,
+            heading_error,
+            pos_error: libm::hypot(x_e, y_e),
+            tau_u: e.alloc.tau_u,
+            tau_r: e.alloc.tau_r,
+            n_p: e.alloc.n_p,
+            n_s: e.alloc.n_s,
+            saturated: e.alloc.saturated,
+            delta: x[6],
+            d_r,
+            delta_den,
+        })
+    }
+
+    /// The control terms at the current state (closed loop only).
+    pub fn control_terms(&self) -> Result<ControlTerms, ControlError> {
+        let t = self.time();
+        let x = &self.x;
+        let frame = PathFrame::from_sample(&self.scenario.trajectory.sample(t));
+        self.controller.evaluate(
+            t,
+            &Vector3::new(x[0], x[1], x[2]),
+            &Vector3::new(x[3], x[4], x[5]),
+            x[6],
+            &frame,
+        )
+    }
+}
