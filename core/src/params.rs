@@ -3,7 +3,7 @@
 //!
 //! A user types the hydrodynamic derivatives as a data sheet gives them,
 //! with SNAME signs (negative for dissipative terms, e.g. `X_u = -2.12`).
-//! [`VehicleParams::coefficients`] converts them into the positive damping
+//! [`VehicleParams::validate`] converts them into the positive damping
 //! coefficients `d_ij = -(derivative)` used by the plant and the controller
 //! (docs/paper-notes.md, section 1).
 

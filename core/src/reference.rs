@@ -261,7 +261,11 @@ impl Reference for Trajectory {
                 y_offset,
             } => {
                 let (sn, cs) = libm::sincos(rate * q);
-                let (rw, rw2, rw3) = (radius * rate, radius * rate * rate, radius * rate.powi(3));
+                let (rw, rw2, rw3) = (
+                    radius * rate,
+                    radius * rate * rate,
+                    radius * rate * rate * rate,
+                );
                 PathSample {
                     p: [radius * sn + x0, radius * cs - y_offset],
                     d1: [rw * cs, -rw * sn],

@@ -21,6 +21,13 @@ pub type State = SVector<f64, 7>;
 /// Largest internal step accepted, s.
 pub const MAX_STEP: f64 = 1.0;
 
+/// Smallest internal step accepted, s.
+pub const MIN_STEP: f64 = 1e-6;
+
+/// Most RK4 steps one call of [`Simulation::advance`] or one scenario may
+/// take (10⁸, about a minute of computing); more is refused, not run.
+pub const MAX_STEPS: f64 = 1e8;
+
 /// Who sets the thrust.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
 pub enum ControlMode {
@@ -54,6 +61,10 @@ pub struct Scenario {
     pub initial: Option<[f64; 6]>,
     /// Closed or open loop.
     pub mode: ControlMode,
+    /// Whether the law differentiates `beta` and `gamma` exactly (default)
+    /// or holds them constant as the paper does; see
+    /// [`Controller::exact_rates`].
+    pub exact_rates: bool,
 }
 
 impl Default for Scenario {
@@ -79,6 +90,7 @@ impl Scenario {
             duration: 500.0,
             initial: None,
             mode: ControlMode::Backstepping,
+            exact_rates: true,
         }
     }
 
@@ -111,11 +123,11 @@ impl Scenario {
             finite(name, v)?;
         }
         finite("step", self.step)?;
-        if !(self.step > 0.0 && self.step <= MAX_STEP) {
+        if !(MIN_STEP..=MAX_STEP).contains(&self.step) {
             return Err(ParamError::new(
                 "step",
                 self.step,
-                "internal step must be in (0, 1] s",
+                "internal step must be in [1e-6, 1] s",
             ));
         }
         finite("duration", self.duration)?;
@@ -124,6 +136,13 @@ impl Scenario {
                 "duration",
                 self.duration,
                 "must be positive",
+            ));
+        }
+        if self.duration / self.step > MAX_STEPS {
+            return Err(ParamError::new(
+                "duration",
+                self.duration,
+                "needs more than 1e8 internal steps; raise step or shorten the run",
             ));
         }
         if let Some(init) = self.initial {
@@ -258,7 +277,8 @@ impl Simulation {
     pub fn new(scenario: Scenario) -> Result<Self, ParamError> {
         scenario.validate()?;
         let plant = Plant::new(&scenario.vehicle)?;
-        let controller = Controller::new(*plant.coefficients(), scenario.gains)?;
+        let mut controller = Controller::new(*plant.coefficients(), scenario.gains)?;
+        controller.exact_rates = scenario.exact_rates;
         let mut sim = Self {
             scenario,
             plant,
@@ -424,6 +444,14 @@ impl Simulation {
         }
         let h0 = self.scenario.step;
         let ratio = dt / h0;
+        if ratio > MAX_STEPS {
+            return Err(ParamError::new(
+                "dt",
+                dt,
+                "needs more than 1e8 internal steps in one call; advance in smaller pieces",
+            )
+            .into());
+        }
         let nearest = libm::round(ratio);
         if libm::fabs(ratio - nearest) <= 1e-9 * nearest.max(1.0) {
             // A whole number of internal steps: keep the exact step grid.
