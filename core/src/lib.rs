@@ -16,5 +16,5 @@ pub use error::{ControlError, Margin, ParamError};
 pub use params::{Coefficients, VehicleParams};
 pub use plant::Plant;
 pub use reference::{PathFrame, PathSample, Reference, Shape, Trajectory};
-pub use sim::{ControlMode, Outputs, Scenario, SimError, Simulation};
+pub use sim::{ControlMode, Outputs, Scenario, SimError, Simulation, Snapshot};
 pub use thruster::Thrusters;

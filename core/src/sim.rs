@@ -264,6 +264,18 @@ pub struct Simulation {
     open_loop: [f64; 2],
 }
 
+/// The clock and state of a [`Simulation`]: time is
+/// `t_offset + steps * step`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Snapshot {
+    /// Time at which the current run of equal steps began, s.
+    pub t_offset: f64,
+    /// Steps taken since `t_offset`.
+    pub steps: u64,
+    /// State `[x, y, psi, u, v, r, delta]`.
+    pub x: State,
+}
+
 /// Bookkeeping of one right-hand-side evaluation.
 struct Eval {
     x_dot: State,
@@ -347,6 +359,24 @@ impl Simulation {
         self.x = x;
         self.steps = 0;
         self.t_offset = t;
+        Ok(())
+    }
+
+    /// The integrator's clock and state, for saving and restoring a run bit
+    /// for bit.
+    pub fn snapshot(&self) -> Snapshot {
+        Snapshot {
+            t_offset: self.t_offset,
+            steps: self.steps,
+            x: self.x,
+        }
+    }
+
+    /// Restores what [`Simulation::snapshot`] saved. Refuses non-finite
+    /// values.
+    pub fn restore(&mut self, s: &Snapshot) -> Result<(), ParamError> {
+        self.set_state(s.t_offset, s.x)?;
+        self.steps = s.steps;
         Ok(())
     }
 

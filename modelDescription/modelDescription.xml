@@ -1,0 +1,443 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription
+  fmiVersion="2.0"
+  modelName="AuvTracking"
+  guid="{a3f23dfc-4738-4aed-84d6-0b490266333b}"
+  description="JUBILEE AUV in the horizontal plane with a backstepping trajectory-tracking controller"
+  generationTool="auv-fmu 0.1.0"
+  variableNamingConvention="flat"
+  numberOfEventIndicators="0">
+  <CoSimulation
+    modelIdentifier="AuvTracking"
+    needsExecutionTool="false"
+    canHandleVariableCommunicationStepSize="true"
+    canInterpolateInputs="false"
+    maxOutputDerivativeOrder="0"
+    canRunAsynchronuously="false"
+    canBeInstantiatedOnlyOncePerProcess="false"
+    canNotUseMemoryManagementFunctions="true"
+    canGetAndSetFMUstate="true"
+    canSerializeFMUstate="true"
+    providesDirectionalDerivative="false"/>
+  <UnitDefinitions>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+    </Unit>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+      <DisplayUnit name="deg" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+    </Unit>
+    <Unit name="m/s">
+      <BaseUnit m="1" s="-1"/>
+    </Unit>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
+    </Unit>
+    <Unit name="rad/s">
+      <BaseUnit s="-1" rad="1"/>
+      <DisplayUnit name="deg/s" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="1/s">
+      <BaseUnit s="-1"/>
+    </Unit>
+    <Unit name="1/m">
+      <BaseUnit m="-1"/>
+    </Unit>
+    <Unit name="N">
+      <BaseUnit kg="1" m="1" s="-2"/>
+    </Unit>
+    <Unit name="N.m">
+      <BaseUnit kg="1" m="2" s="-2"/>
+    </Unit>
+    <Unit name="kg">
+      <BaseUnit kg="1"/>
+    </Unit>
+    <Unit name="kg.m">
+      <BaseUnit kg="1" m="1"/>
+    </Unit>
+    <Unit name="kg.m2">
+      <BaseUnit kg="1" m="2"/>
+    </Unit>
+    <Unit name="kg/s">
+      <BaseUnit kg="1" s="-1"/>
+    </Unit>
+    <Unit name="kg/m">
+      <BaseUnit kg="1" m="-1"/>
+    </Unit>
+    <Unit name="kg.m/s">
+      <BaseUnit kg="1" m="1" s="-1"/>
+    </Unit>
+    <Unit name="kg.m2/s">
+      <BaseUnit kg="1" m="2" s="-1"/>
+    </Unit>
+    <Unit name="rpm">
+      <BaseUnit s="-1" rad="1" factor="0.10471975511965977"/>
+    </Unit>
+  </UnitDefinitions>
+  <TypeDefinitions>
+    <SimpleType name="Scenario" description="reference trajectory">
+      <Enumeration>
+        <Item name="circle" value="1" description="acceleration phase, then circle of radius R at rate w (defaults: 25 m, 0.04 rad/s, 1 m/s)"/>
+        <Item name="sinusoid" value="2" description="acceleration phase, then y_d = A sin(k q) (defaults: 10 m, 0.032 rad/s)"/>
+        <Item name="circle_as_printed" value="3" description="the paper's circle as printed: 25 sin(0.08 q) + 25, 25 cos(0.08 q) - 2"/>
+        <Item name="sinusoid_as_printed" value="4" description="the paper's sinusoid as printed: 10 sin(0.32 q)"/>
+        <Item name="straight" value="5" description="acceleration phase, then a straight line at the speed reached"/>
+      </Enumeration>
+    </SimpleType>
+    <SimpleType name="Controller" description="source of the thrust">
+      <Enumeration>
+        <Item name="backstepping" value="1" description="the backstepping tracking law, eqs. (6)-(20)"/>
+        <Item name="open_loop" value="2" description="tau_u = tau_u_in, tau_r = tau_r_in"/>
+      </Enumeration>
+    </SimpleType>
+  </TypeDefinitions>
+  <LogCategories>
+    <Category name="logStatusError" description="errors and fatal errors; always reported, whatever fmi2SetDebugLogging says"/>
+    <Category name="logStatusWarning" description="warnings, such as a thruster reaching max_thrust"/>
+    <Category name="logCalls" description="every FMI function call, with its arguments"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0.0" stopTime="500.0" stepSize="0.01"/>
+  <ModelVariables>
+    <!-- index 1 -->
+    <ScalarVariable name="scenario" valueReference="0" description="reference trajectory" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="Scenario" start="1"/>
+    </ScalarVariable>
+    <!-- index 2 -->
+    <ScalarVariable name="controller" valueReference="1" description="who sets tau_u and tau_r" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="Controller" start="1"/>
+    </ScalarVariable>
+    <!-- index 3 -->
+    <ScalarVariable name="C1" valueReference="2" description="gain C1 on the heading error in alpha_r (eq. 20)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad/s" min="0.0" start="0.1"/>
+    </ScalarVariable>
+    <!-- index 4 -->
+    <ScalarVariable name="C2" valueReference="3" description="gain C2 on the surge error u_e (eq. 19)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1/s" min="0.0" start="0.1"/>
+    </ScalarVariable>
+    <!-- index 5 -->
+    <ScalarVariable name="C3" valueReference="4" description="gain C3 on the yaw-rate error r_e (eq. 19)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1/s" min="0.0" start="1.5"/>
+    </ScalarVariable>
+    <!-- index 6 -->
+    <ScalarVariable name="K1" valueReference="5" description="gain K1 on the along-track error x_e (eq. 20)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1/s" min="0.0" start="2.0"/>
+    </ScalarVariable>
+    <!-- index 7 -->
+    <ScalarVariable name="K2" valueReference="6" description="gain K2 on the cross-track error z1 (eq. 20); the paper prints 2, which makes D_r cross zero near 0.76 m/s" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1/m" min="0.0" start="0.5"/>
+    </ScalarVariable>
+    <!-- index 8 -->
+    <ScalarVariable name="exact_rates" valueReference="7" description="differentiate beta and gamma exactly in (19) (true) or hold them constant as the paper does (false)" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <!-- index 9 -->
+    <ScalarVariable name="m" valueReference="8" description="mass (Table II)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="0.0" start="39.0"/>
+    </ScalarVariable>
+    <!-- index 10 -->
+    <ScalarVariable name="Iz" valueReference="9" description="yaw moment of inertia (Table II)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="0.0" start="3.7"/>
+    </ScalarVariable>
+    <!-- index 11 -->
+    <ScalarVariable name="xg" valueReference="10" description="longitudinal position of the centre of gravity (not in the paper; 0)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 12 -->
+    <ScalarVariable name="X_udot" valueReference="11" description="added mass in surge, SNAME sign (Table II)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" start="-1.17"/>
+    </ScalarVariable>
+    <!-- index 13 -->
+    <ScalarVariable name="Y_vdot" valueReference="12" description="added mass in sway, SNAME sign (Table II)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" start="-34.84"/>
+    </ScalarVariable>
+    <!-- index 14 -->
+    <ScalarVariable name="Y_rdot" valueReference="13" description="added mass, sway force from yaw acceleration (Table II, kg.m/rad)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m" start="1.04"/>
+    </ScalarVariable>
+    <!-- index 15 -->
+    <ScalarVariable name="N_vdot" valueReference="14" description="added inertia, yaw moment from sway acceleration (Table II)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m" start="-1.04"/>
+    </ScalarVariable>
+    <!-- index 16 -->
+    <ScalarVariable name="N_rdot" valueReference="15" description="added inertia in yaw, SNAME sign (Table II, kg.m2/rad)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" start="-2.66"/>
+    </ScalarVariable>
+    <!-- index 17 -->
+    <ScalarVariable name="X_u" valueReference="16" description="surge linear drag, SNAME sign (Table II)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg/s" start="-2.12"/>
+    </ScalarVariable>
+    <!-- index 18 -->
+    <ScalarVariable name="X_uu" valueReference="17" description="surge quadratic drag X_u|u|, SNAME sign (Table II)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg/m" start="-7.41"/>
+    </ScalarVariable>
+    <!-- index 19 -->
+    <ScalarVariable name="Y_v" valueReference="18" description="sway linear drag, SNAME sign (Table II)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg/s" start="-62.45"/>
+    </ScalarVariable>
+    <!-- index 20 -->
+    <ScalarVariable name="Y_r" valueReference="19" description="sway force from yaw rate (Table II)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m/s" start="0.12"/>
+    </ScalarVariable>
+    <!-- index 21 -->
+    <ScalarVariable name="Y_vv" valueReference="20" description="sway quadratic drag Y_v|v|, SNAME sign (Table II)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg/m" start="-112.21"/>
+    </ScalarVariable>
+    <!-- index 22 -->
+    <ScalarVariable name="Y_rr" valueReference="21" description="sway quadratic force Y_r|r| (Table II, kg.m/rad2)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m" start="0.25"/>
+    </ScalarVariable>
+    <!-- index 23 -->
+    <ScalarVariable name="N_v" valueReference="22" description="yaw moment from sway velocity (Table II)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m/s" start="12.0"/>
+    </ScalarVariable>
+    <!-- index 24 -->
+    <ScalarVariable name="N_r" valueReference="23" description="yaw linear drag, SNAME sign (Table II)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2/s" start="-31.25"/>
+    </ScalarVariable>
+    <!-- index 25 -->
+    <ScalarVariable name="N_vv" valueReference="24" description="yaw quadratic moment N_v|v| (Table II)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" start="2.24"/>
+    </ScalarVariable>
+    <!-- index 26 -->
+    <ScalarVariable name="N_rr" valueReference="25" description="yaw quadratic drag N_r|r|, SNAME sign (Table II, kg.m2/rad2)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" start="-59.75"/>
+    </ScalarVariable>
+    <!-- index 27 -->
+    <ScalarVariable name="accel" valueReference="26" description="acceleration of the start phase, x_d = accel s^2 / 2" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s2" min="0.0" start="0.02"/>
+    </ScalarVariable>
+    <!-- index 28 -->
+    <ScalarVariable name="accel_time" valueReference="27" description="length of the acceleration phase" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0.0" start="50.0"/>
+    </ScalarVariable>
+    <!-- index 29 -->
+    <ScalarVariable name="radius" valueReference="28" description="circle radius R (scenario = circle)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.0" start="25.0"/>
+    </ScalarVariable>
+    <!-- index 30 -->
+    <ScalarVariable name="rate" valueReference="29" description="circle angular rate w (scenario = circle); positive turns towards -y" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" start="0.04"/>
+    </ScalarVariable>
+    <!-- index 31 -->
+    <ScalarVariable name="y_offset" valueReference="30" description="offset subtracted from y_d of the circle (scenario = circle); R keeps it continuous" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="25.0"/>
+    </ScalarVariable>
+    <!-- index 32 -->
+    <ScalarVariable name="amplitude" valueReference="31" description="sinusoid amplitude A (scenario = sinusoid)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="10.0"/>
+    </ScalarVariable>
+    <!-- index 33 -->
+    <ScalarVariable name="wavenumber" valueReference="32" description="sinusoid phase rate k in q = s - accel_time (scenario = sinusoid)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" start="0.032"/>
+    </ScalarVariable>
+    <!-- index 34 -->
+    <ScalarVariable name="lever" valueReference="33" description="half the lateral distance between the thrusters (assumed; not in the paper)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.0" start="0.15"/>
+    </ScalarVariable>
+    <!-- index 35 -->
+    <ScalarVariable name="k_thrust" valueReference="34" description="thrust coefficient k of T = k n|n| in N/rpm^2 (default: 2.9 kgf at 1500 rpm)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1.2639682222222222e-5"/>
+    </ScalarVariable>
+    <!-- index 36 -->
+    <ScalarVariable name="max_thrust" valueReference="35" description="largest thrust of one thruster when saturation is on (2.9 kgf)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N" min="0.0" start="28.439284999999998"/>
+    </ScalarVariable>
+    <!-- index 37 -->
+    <ScalarVariable name="saturate" valueReference="36" description="clip each thrust to max_thrust (the paper does not)" causality="parameter" variability="tunable" initial="exact">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <!-- index 38 -->
+    <ScalarVariable name="start_on_reference" valueReference="37" description="start at rest with the transformed point on the reference (x = -m23/m22, y = 0, psi = 0), ignoring x0..r0" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <!-- index 39 -->
+    <ScalarVariable name="x0" valueReference="38" description="initial x (start_on_reference = false)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 40 -->
+    <ScalarVariable name="y0" valueReference="39" description="initial y (start_on_reference = false)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 41 -->
+    <ScalarVariable name="psi0" valueReference="40" description="initial heading (start_on_reference = false)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 42 -->
+    <ScalarVariable name="u0" valueReference="41" description="initial surge velocity (start_on_reference = false)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 43 -->
+    <ScalarVariable name="v0" valueReference="42" description="initial sway velocity (start_on_reference = false)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 44 -->
+    <ScalarVariable name="r0" valueReference="43" description="initial yaw rate (start_on_reference = false)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 45 -->
+    <ScalarVariable name="step" valueReference="44" description="internal RK4 step; each doStep takes ceil(h / step) equal substeps" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0.0" start="0.01"/>
+    </ScalarVariable>
+    <!-- index 46 -->
+    <ScalarVariable name="tau_dis_u" valueReference="45" description="body-frame disturbance force in surge (the paper's case: 5)" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 47 -->
+    <ScalarVariable name="tau_dis_v" valueReference="46" description="body-frame disturbance force in sway (the paper's case: 5)" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 48 -->
+    <ScalarVariable name="tau_dis_r" valueReference="47" description="body-frame disturbance moment in yaw (the paper's case: 2)" causality="input" variability="continuous">
+      <Real unit="N.m" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 49 -->
+    <ScalarVariable name="tau_u_in" valueReference="48" description="surge force commanded when controller = open_loop" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 50 -->
+    <ScalarVariable name="tau_r_in" valueReference="49" description="yaw moment commanded when controller = open_loop" causality="input" variability="continuous">
+      <Real unit="N.m" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 51 -->
+    <ScalarVariable name="x" valueReference="50" description="earth-frame position x (north)" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 52 -->
+    <ScalarVariable name="y" valueReference="51" description="earth-frame position y (east)" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 53 -->
+    <ScalarVariable name="psi" valueReference="52" description="heading, continuous (not wrapped)" causality="output" variability="continuous">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- index 54 -->
+    <ScalarVariable name="u" valueReference="53" description="surge velocity" causality="output" variability="continuous">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 55 -->
+    <ScalarVariable name="v" valueReference="54" description="sway velocity" causality="output" variability="continuous">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 56 -->
+    <ScalarVariable name="r" valueReference="55" description="yaw rate" causality="output" variability="continuous">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- index 57 -->
+    <ScalarVariable name="x_d" valueReference="56" description="reference x_d" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 58 -->
+    <ScalarVariable name="y_d" valueReference="57" description="reference y_d" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 59 -->
+    <ScalarVariable name="psi_d" valueReference="58" description="path heading psi_d (eq. 14)" causality="output" variability="continuous">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- index 60 -->
+    <ScalarVariable name="x_e" valueReference="59" description="tangential error of the transformed point (eq. 13)" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 61 -->
+    <ScalarVariable name="y_e" valueReference="60" description="cross-track error of the transformed point (eq. 13)" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 62 -->
+    <ScalarVariable name="psi_e" valueReference="61" description="modified heading error psi - psi_d + delta (eq. 16)" causality="output" variability="continuous">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- index 63 -->
+    <ScalarVariable name="heading_error" valueReference="62" description="heading error psi - psi_d, wrapped to (-pi, pi]" causality="output" variability="continuous">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- index 64 -->
+    <ScalarVariable name="pos_error" valueReference="63" description="position error sqrt(x_e^2 + y_e^2)" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 65 -->
+    <ScalarVariable name="tau_u" valueReference="64" description="surge force acting on the vehicle" causality="output" variability="continuous">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 66 -->
+    <ScalarVariable name="tau_r" valueReference="65" description="yaw moment acting on the vehicle" causality="output" variability="continuous">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- index 67 -->
+    <ScalarVariable name="n_p" valueReference="66" description="port thruster speed" causality="output" variability="continuous">
+      <Real unit="rpm"/>
+    </ScalarVariable>
+    <!-- index 68 -->
+    <ScalarVariable name="n_s" valueReference="67" description="starboard thruster speed" causality="output" variability="continuous">
+      <Real unit="rpm"/>
+    </ScalarVariable>
+    <!-- index 69 -->
+    <ScalarVariable name="delta" valueReference="68" description="controller state delta (eq. 6)" causality="output" variability="continuous">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- index 70 -->
+    <ScalarVariable name="D_r" valueReference="69" description="controller margin D_r (eq. 20); the step fails below 0.1; NaN in open loop" causality="output" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 71 -->
+    <ScalarVariable name="delta_den" valueReference="70" description="denominator of eq. (6); NaN in open loop" causality="output" variability="continuous">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 72 -->
+    <ScalarVariable name="saturated" valueReference="71" description="a thruster is at max_thrust" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="51" dependencies=""/>
+      <Unknown index="52" dependencies=""/>
+      <Unknown index="53" dependencies=""/>
+      <Unknown index="54" dependencies=""/>
+      <Unknown index="55" dependencies=""/>
+      <Unknown index="56" dependencies=""/>
+      <Unknown index="57" dependencies=""/>
+      <Unknown index="58" dependencies=""/>
+      <Unknown index="59" dependencies=""/>
+      <Unknown index="60" dependencies=""/>
+      <Unknown index="61" dependencies=""/>
+      <Unknown index="62" dependencies=""/>
+      <Unknown index="63" dependencies=""/>
+      <Unknown index="64" dependencies=""/>
+      <Unknown index="65" dependencies="49 50"/>
+      <Unknown index="66" dependencies="49 50"/>
+      <Unknown index="67" dependencies="49 50"/>
+      <Unknown index="68" dependencies="49 50"/>
+      <Unknown index="69" dependencies=""/>
+      <Unknown index="70" dependencies=""/>
+      <Unknown index="71" dependencies=""/>
+      <Unknown index="72" dependencies="49 50"/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="51"/>
+      <Unknown index="52"/>
+      <Unknown index="53"/>
+      <Unknown index="54"/>
+      <Unknown index="55"/>
+      <Unknown index="56"/>
+      <Unknown index="57"/>
+      <Unknown index="58"/>
+      <Unknown index="59"/>
+      <Unknown index="60"/>
+      <Unknown index="61"/>
+      <Unknown index="62"/>
+      <Unknown index="63"/>
+      <Unknown index="64"/>
+      <Unknown index="65"/>
+      <Unknown index="66"/>
+      <Unknown index="67"/>
+      <Unknown index="68"/>
+      <Unknown index="69"/>
+      <Unknown index="70"/>
+      <Unknown index="71"/>
+      <Unknown index="72"/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>
