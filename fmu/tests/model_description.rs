@@ -1,0 +1,35 @@
+//! The committed `modelDescription/modelDescription.xml` is exactly what the
+//! variable table generates, and its DefaultExperiment step equals the
+//! internal solver step's start value.
+
+use auv_fmu::variables::{vr, Start, VARIABLES};
+
+#[test]
+fn committed_model_description_matches_the_variable_table() {
+    let path = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../modelDescription/modelDescription.xml"
+    );
+    let committed = std::fs::read_to_string(path).expect("modelDescription.xml");
+    let generated = auv_fmu::xml::model_description();
+    assert!(
+        committed == generated,
+        "modelDescription/modelDescription.xml is out of date: run \
+         `cargo run -p auv-fmu --bin auv-fmu-files model-description modelDescription/modelDescription.xml`"
+    );
+}
+
+#[test]
+fn default_experiment_step_is_the_solver_step() {
+    let xml = auv_fmu::xml::model_description();
+    let Start::Real(step) = VARIABLES[vr::STEP as usize].start else {
+        panic!("step has no Real start");
+    };
+    assert!(xml.contains(&format!("stepSize=\"{step:?}\"")));
+    assert!(xml.contains("stopTime=\"500.0\""));
+    // Every variable appears once, with its value reference.
+    for v in &VARIABLES {
+        let needle = format!("name=\"{}\" valueReference=\"{}\"", v.name, v.vr);
+        assert_eq!(xml.matches(&needle).count(), 1, "{}", v.name);
+    }
+}
