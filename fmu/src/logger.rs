@@ -5,8 +5,10 @@ use std::ffi::{c_char, c_int, c_void, CString};
 
 use crate::instance::{FmuError, Severity};
 
-/// `fmi2CallbackLogger`: C-variadic; the FMU always passes the message as a
-/// `"%s"` argument so that no text is read as a format.
+/// `fmi2CallbackLogger`: C-variadic, the message being a printf format. The
+/// FMU passes its text as the format with every `%` doubled and no further
+/// argument, so that hosts that format and hosts that print the string as
+/// it is show the same text.
 pub type LoggerFn = unsafe extern "C" fn(
     env: *mut c_void,
     instance_name: *const c_char,
@@ -103,7 +105,8 @@ impl Logger {
             return;
         };
         let clean = |s: &str| CString::new(s.replace('\0', " ")).unwrap_or_default();
-        let (name, cat, msg) = (clean(instance), clean(category), clean(message));
+        let (name, cat) = (clean(instance), clean(category));
+        let msg = clean(&message.replace('%', "%%"));
         // SAFETY: `new` requires the callback and environment to stay valid;
         // every string is NUL-terminated and outlives the call.
         unsafe {
@@ -112,7 +115,6 @@ impl Logger {
                 name.as_ptr(),
                 status,
                 cat.as_ptr(),
-                c"%s".as_ptr(),
                 msg.as_ptr(),
             )
         }

@@ -1,0 +1,57 @@
+//! Writes the core's own simulation of the paper cases as CSV, every
+//! second, for comparison with the FMU:
+//! `cargo run --release -p auv-core --example reference_csv -- OUTDIR`.
+//!
+//! Files: `circle.csv`, `circle_disturbed.csv`, `sinusoid.csv`,
+//! `sinusoid_disturbed.csv`, `open_loop.csv` (tau_u = 9.53 N,
+//! tau_r = 0.5 N m from rest).
+
+use std::io::Write;
+
+use auv_core::{ControlMode, Scenario, Simulation};
+
+const COLUMNS: &str =
+    "time,x,y,psi,u,v,r,x_d,y_d,x_e,y_e,psi_e,heading_error,pos_error,tau_u,tau_r,n_p,n_s,delta,D_r";
+
+fn write(dir: &str, name: &str, mut sim: Simulation) -> std::io::Result<()> {
+    let path = format!("{dir}/{name}.csv");
+    let mut out = std::io::BufWriter::new(std::fs::File::create(&path)?);
+    writeln!(out, "{COLUMNS}")?;
+    let every = (1.0 / sim.scenario().step).round() as u64;
+    let mut n = 0u64;
+    let mut rows = Vec::new();
+    sim.run(|o| {
+        if n % every == 0 {
+            rows.push(format!(
+                "{:?},{:?},{:?},{:?},{:?},{:?},{:?},{:?},{:?},{:?},{:?},{:?},{:?},{:?},{:?},{:?},{:?},{:?},{:?},{:?}",
+                o.t, o.x, o.y, o.psi, o.u, o.v, o.r, o.x_d, o.y_d, o.x_e, o.y_e, o.psi_e,
+                o.heading_error, o.pos_error, o.tau_u, o.tau_r, o.n_p, o.n_s, o.delta, o.d_r
+            ));
+        }
+        n += 1;
+    })
+    .map_err(|e| std::io::Error::other(e.to_string()))?;
+    for row in rows {
+        writeln!(out, "{row}")?;
+    }
+    Ok(())
+}
+
+fn main() -> std::io::Result<()> {
+    let dir = std::env::args().nth(1).unwrap_or_else(|| ".".into());
+    std::fs::create_dir_all(&dir)?;
+    let sim = |s| Simulation::new(s).map_err(|e| std::io::Error::other(e.to_string()));
+    write(&dir, "circle", sim(Scenario::circle())?)?;
+    write(&dir, "circle_disturbed", sim(Scenario::circle().with_paper_disturbance())?)?;
+    write(&dir, "sinusoid", sim(Scenario::sinusoid())?)?;
+    write(&dir, "sinusoid_disturbed", sim(Scenario::sinusoid().with_paper_disturbance())?)?;
+    let mut open = sim(Scenario {
+        mode: ControlMode::OpenLoop,
+        duration: 200.0,
+        ..Scenario::circle()
+    })?;
+    open.set_open_loop(9.53, 0.5)
+        .map_err(|e| std::io::Error::other(e.to_string()))?;
+    write(&dir, "open_loop", open)?;
+    Ok(())
+}

@@ -1,0 +1,98 @@
+"""A low-level FMI 2.0 co-simulation session over FMPy that records what
+the FMU sends to the logger."""
+
+import ctypes
+
+from fmpy import extract, read_model_description
+from fmpy.fmi2 import (
+    FMU2Slave,
+    fmi2CallbackFunctions,
+    fmi2CallbackLoggerTYPE,
+    fmi2CallbackAllocateMemoryTYPE,
+    fmi2CallbackFreeMemoryTYPE,
+)
+from fmpy.logging import addLoggerProxy
+
+_libc = ctypes.CDLL(None)
+_libc.calloc.restype = ctypes.c_void_p
+_libc.calloc.argtypes = [ctypes.c_size_t, ctypes.c_size_t]
+_libc.free.argtypes = [ctypes.c_void_p]
+
+
+class Session:
+    """One instance of the FMU with a recording logger.
+
+    `messages` holds (status, category, text) tuples in arrival order.
+    """
+
+    def __init__(self, fmu_path, unzipdir=None, name="auv", guid=None, logging_on=False, instantiate=True):
+        self.md = read_model_description(fmu_path)
+        self.unzipdir = unzipdir or extract(fmu_path)
+        self.vr = {v.name: v.valueReference for v in self.md.modelVariables}
+        self.messages = []
+
+        def log(env, instance, status, category, message):
+            self.messages.append((status, category.decode(), message.decode()))
+
+        self._log = fmi2CallbackLoggerTYPE(log)
+        self.callbacks = fmi2CallbackFunctions()
+        self.callbacks.logger = self._log
+        self.callbacks.allocateMemory = fmi2CallbackAllocateMemoryTYPE(_libc.calloc)
+        self.callbacks.freeMemory = fmi2CallbackFreeMemoryTYPE(_libc.free)
+        addLoggerProxy(ctypes.byref(self.callbacks))
+        self.fmu = FMU2Slave(
+            guid=guid or self.md.guid,
+            unzipDirectory=self.unzipdir,
+            modelIdentifier=self.md.coSimulation.modelIdentifier,
+            instanceName=name,
+        )
+        self.logging_on = logging_on
+        self.time = 0.0
+        if instantiate:
+            self.instantiate()
+
+    def instantiate(self):
+        self.fmu.instantiate(callbacks=self.callbacks, loggingOn=self.logging_on)
+
+    def start(self, start_values=None, stop=None):
+        """Setup, set start values, initialize."""
+        self.fmu.setupExperiment(startTime=0.0, stopTime=stop)
+        self.fmu.enterInitializationMode()
+        for name, value in (start_values or {}).items():
+            self.set(name, value)
+        self.fmu.exitInitializationMode()
+        self.time = 0.0
+
+    def set(self, name, value):
+        vr = [self.vr[name]]
+        if isinstance(value, bool):
+            self.fmu.setBoolean(vr, [value])
+        elif isinstance(value, int):
+            self.fmu.setInteger(vr, [value])
+        else:
+            self.fmu.setReal(vr, [float(value)])
+
+    def get(self, *names):
+        values = self.fmu.getReal([self.vr[n] for n in names])
+        return values[0] if len(names) == 1 else values
+
+    def step(self, h):
+        self.fmu.doStep(currentCommunicationPoint=self.time, communicationStepSize=h)
+        self.time += h
+
+    def run_to(self, t_end, h):
+        n = round((t_end - self.time) / h)
+        t0 = self.time
+        for i in range(n):
+            self.fmu.doStep(currentCommunicationPoint=t0 + i * h, communicationStepSize=h)
+        self.time = t0 + n * h
+
+    def errors(self):
+        return [m for m in self.messages if m[0] >= 3]
+
+    def close(self):
+        try:
+            self.fmu.terminate()
+        except Exception:
+            pass
+        self.fmu.freeInstance()

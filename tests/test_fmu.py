@@ -1,0 +1,284 @@
+"""The packaged FMU through FMPy: validation, the paper cases against the
+core's own numbers, open loop, communication-step independence, state
+save/restore, instance isolation, reset, logging and bad input."""
+
+import math
+import pathlib
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+from fmpy import simulate_fmu
+from fmpy.fmi1 import FMICallException
+from fmpy.validation import validate_fmu
+
+from fmu_session import Session
+
+CASES = {
+    "circle": {},
+    "circle_disturbed": {"tau_dis_u": 5.0, "tau_dis_v": 5.0, "tau_dis_r": 2.0},
+    "sinusoid": {"scenario": 2},
+    "sinusoid_disturbed": {"scenario": 2, "tau_dis_u": 5.0, "tau_dis_v": 5.0, "tau_dis_r": 2.0},
+}
+COLUMNS = ["x", "y", "psi", "u", "v", "r", "x_e", "y_e", "psi_e", "pos_error", "tau_u", "tau_r", "n_p", "n_s", "delta", "D_r"]
+
+
+def test_validate_fmu_reports_no_problem(fmu_path):
+    assert validate_fmu(fmu_path) == []
+
+
+def test_fmutool_check_passes(fmu_path):
+    out = subprocess.run(
+        [str(pathlib.Path(sys.executable).parent / "fmutool"), "-input", fmu_path, "-check"],
+        capture_output=True,
+        text=True,
+        check=True,
+    )
+    text = out.stdout + out.stderr
+    assert "compliant with FMI-2.0" in text, text
+    assert "No semantic error" in text, text
+
+
+@pytest.mark.parametrize("case", CASES)
+def test_paper_cases_match_the_core(fmu_path, core_reference, case):
+    ref = core_reference[case]
+    res = simulate_fmu(fmu_path, stop_time=500.0, output_interval=1.0, start_values=CASES[case], output=COLUMNS)
+    assert np.allclose(res["time"], ref["time"])
+    for c in COLUMNS:
+        err = np.max(np.abs(res[c] - ref[c]))
+        assert err <= 1e-9 * (1.0 + np.max(np.abs(ref[c]))), f"{c}: {err}"
+    steady = res["time"] >= 300.0
+    pos = np.max(res["pos_error"][steady])
+    if case.endswith("disturbed"):
+        # Bounded, about a metre: the law does not compensate the disturbance.
+        assert 0.5 < pos < 2.0, pos
+    else:
+        assert pos < 1e-6, pos
+
+
+def test_open_loop_matches_the_core_plant(fmu_path, core_reference):
+    ref = core_reference["open_loop"]
+    res = simulate_fmu(
+        fmu_path,
+        stop_time=200.0,
+        output_interval=1.0,
+        start_values={"controller": 2, "tau_u_in": 9.53, "tau_r_in": 0.5},
+        output=["x", "y", "psi", "u", "v", "r", "tau_u", "tau_r"],
+    )
+    for c in ["x", "y", "psi", "u", "v", "r", "tau_u", "tau_r"]:
+        assert np.max(np.abs(res[c] - ref[c])) <= 1e-9 * (1.0 + np.max(np.abs(ref[c]))), c
+    # Constant thrust and moment: a steady turn.
+    assert abs(res["r"][-1] - res["r"][-2]) < 1e-9 and res["r"][-1] > 0.01
+
+
+def test_results_do_not_depend_on_the_communication_step(fmu_path):
+    t_end = 99.9
+    finals = {}
+    for h in [0.01, 0.1, 0.333, 0.9]:
+        s = Session(fmu_path, name=f"h{h}")
+        s.start({"scenario": 2})
+        s.run_to(t_end, h)
+        finals[h] = np.array(s.get("x", "y", "psi", "u", "v", "r", "delta"))
+        s.close()
+    # Multiples of the 0.01 s internal step follow the same grid: identical.
+    assert np.array_equal(finals[0.01], finals[0.1])
+    assert np.array_equal(finals[0.01], finals[0.9])
+    # 0.333 s is cut into 34 equal substeps: same solution within RK4 accuracy.
+    assert np.max(np.abs(finals[0.333] - finals[0.01])) < 1e-7
+
+
+def _trace(s, t_end, h=0.5):
+    rows = []
+    while s.time < t_end - 1e-9:
+        s.step(h)
+        rows.append(s.get("x", "y", "psi", "u", "v", "r", "tau_u", "tau_r", "delta"))
+    return np.array(rows)
+
+
+def test_state_save_restore_and_serialization_replay_exactly(fmu_path):
+    a = Session(fmu_path, name="a")
+    a.start({"scenario": 2, "tau_dis_v": 5.0})
+    a.run_to(100.0, 0.5)
+    state = a.fmu.getFMUState()
+    first = _trace(a, 150.0)
+    a.fmu.setFMUState(state)
+    a.time = 100.0
+    again = _trace(a, 150.0)
+    assert np.array_equal(first, again)
+    # Serialized into a second instance of another process-wide handle.
+    blob = a.fmu.serializeFMUState(state)
+    a.fmu.freeFMUState(state)
+    b = Session(fmu_path, name="b")
+    b.start()
+    restored = b.fmu.deSerializeFMUstate(blob)
+    b.fmu.setFMUState(restored)
+    b.fmu.freeFMUState(restored)
+    b.time = 100.0
+    assert b.get("tau_dis_v") == 5.0
+    assert np.array_equal(first, _trace(b, 150.0))
+    a.close()
+    b.close()
+
+
+def test_two_instances_do_not_interfere(fmu_path):
+    alone = {}
+    for scen in (1, 2):
+        s = Session(fmu_path, name=f"alone{scen}")
+        s.start({"scenario": scen})
+        alone[scen] = _trace(s, 60.0)
+        s.close()
+    a = Session(fmu_path, name="c1")
+    b = Session(fmu_path, name="c2")
+    a.start({"scenario": 1})
+    b.start({"scenario": 2})
+    ra, rb = [], []
+    while a.time < 60.0 - 1e-9:
+        a.step(0.5)
+        b.step(0.5)
+        ra.append(a.get("x", "y", "psi", "u", "v", "r", "tau_u", "tau_r", "delta"))
+        rb.append(b.get("x", "y", "psi", "u", "v", "r", "tau_u", "tau_r", "delta"))
+    assert np.array_equal(np.array(ra), alone[1])
+    assert np.array_equal(np.array(rb), alone[2])
+    a.close()
+    b.close()
+
+
+def test_reset_restores_start_values(fmu_path):
+    s = Session(fmu_path)
+    s.start({"K2": 0.3, "tau_dis_u": 5.0})
+    s.run_to(20.0, 1.0)
+    moved = s.get("x")
+    s.fmu.reset()
+    s.fmu.setupExperiment(startTime=0.0)
+    s.fmu.enterInitializationMode()
+    assert s.get("K2") == 0.5
+    assert s.get("tau_dis_u") == 0.0
+    s.fmu.exitInitializationMode()
+    s.time = 0.0
+    assert s.get("x") == pytest.approx(0.014084507042253521, abs=0.0)
+    s.run_to(20.0, 1.0)
+    fresh = Session(fmu_path, name="fresh")
+    fresh.start()
+    fresh.run_to(20.0, 1.0)
+    assert s.get("x") == fresh.get("x") != moved
+    s.close()
+    fresh.close()
+
+
+def _expect_error(s, call, *words):
+    """`call` fails with fmi2Error and the logger names each word."""
+    before = len(s.messages)
+    with pytest.raises(FMICallException) as info:
+        call()
+    assert info.value.status == 3
+    text = " ".join(m[2] for m in s.messages[before:] if m[0] == 3)
+    for w in words:
+        assert w in text, (w, text)
+    return text
+
+
+def test_nan_and_inf_are_refused_on_every_real_and_state_is_kept(fmu_path):
+    s = Session(fmu_path)
+    s.start()
+    s.run_to(10.0, 1.0)
+    settable = [
+        v.name
+        for v in s.md.modelVariables
+        if v.type == "Real" and (v.causality == "input" or v.variability == "tunable")
+    ]
+    assert {"C1", "K2", "tau_dis_u", "tau_u_in"} <= set(settable)
+    for name in settable:
+        before = s.get(name)
+        for bad in (math.nan, math.inf, -math.inf, 1e308 * 10):
+            _expect_error(s, lambda: s.set(name, bad), name)
+            assert s.get(name) == before
+    s.step(1.0)  # the instance goes on
+    assert s.get("x") > 0
+    s.close()
+
+
+def test_fixed_parameters_are_checked_before_initialization(fmu_path):
+    s = Session(fmu_path)
+    s.fmu.setupExperiment(startTime=0.0)
+    s.fmu.enterInitializationMode()
+    fixed_reals = [v.name for v in s.md.modelVariables if v.type == "Real" and v.variability == "fixed"]
+    for name in fixed_reals:
+        _expect_error(s, lambda: s.set(name, math.nan), name)
+    for name, bad in [("m", -39.0), ("Iz", 0.0), ("Y_v", 10.0), ("Y_vdot", 50.0), ("step", 0.0), ("step", 2.0), ("radius", -1.0)]:
+        _expect_error(s, lambda: s.set(name, bad), name)
+    _expect_error(s, lambda: s.set("scenario", 9), "scenario")
+    _expect_error(s, lambda: s.set("controller", -2147483648), "controller")
+    _expect_error(s, lambda: s.fmu.setReal([9999], [1.0]), "unknown value reference 9999")
+    _expect_error(s, lambda: s.fmu.setReal([s.vr["x"]], [1.0]), "output")
+    s.fmu.exitInitializationMode()
+    # After initialization a fixed parameter cannot change.
+    _expect_error(s, lambda: s.set("m", 40.0), "fixed parameter")
+    s.close()
+
+
+def test_illegal_call_sequences_are_refused(fmu_path):
+    s = Session(fmu_path)
+    _expect_error(s, lambda: s.fmu.doStep(0.0, 1.0), "fmi2DoStep", "Illegal call sequence")
+    _expect_error(s, lambda: s.fmu.getReal([s.vr["x"]]), "Illegal call sequence")
+    _expect_error(s, lambda: s.fmu.exitInitializationMode(), "Illegal call sequence")
+    s.start()
+    _expect_error(s, lambda: s.fmu.setupExperiment(startTime=0.0), "Illegal call sequence")
+    _expect_error(s, lambda: s.fmu.doStep(5.0, 1.0), "does not match")
+    _expect_error(s, lambda: s.fmu.doStep(0.0, 0.0), "communicationStepSize")
+    _expect_error(s, lambda: s.fmu.doStep(0.0, -1.0), "communicationStepSize")
+    _expect_error(s, lambda: s.fmu.doStep(0.0, math.nan), "communicationStepSize")
+    _expect_error(s, lambda: s.fmu.doStep(0.0, 1e9), "internal steps")
+    s.step(1.0)
+    assert s.get("x") > 0.014
+    s.close()
+
+
+def test_stop_time_is_enforced(fmu_path):
+    s = Session(fmu_path)
+    s.start(stop=2.0)
+    s.step(1.0)
+    s.step(1.0)
+    _expect_error(s, lambda: s.fmu.doStep(2.0, 0.5), "stop time")
+    s.close()
+
+
+def test_wrong_guid_is_refused_with_a_message(fmu_path):
+    s = Session(fmu_path, guid="{00000000-0000-0000-0000-000000000000}", instantiate=False)
+    with pytest.raises(Exception, match="Failed to instantiate"):
+        s.instantiate()
+    assert any(m[0] == 3 and "wrong GUID" in m[2] for m in s.messages), s.messages
+
+
+def test_printed_gains_stop_at_the_margin_with_a_message(fmu_path):
+    s = Session(fmu_path)
+    s.start({"K2": 2.0})
+    with pytest.raises(FMICallException) as info:
+        s.run_to(100.0, 0.1)
+    assert info.value.status == 3
+    text = " ".join(m[2] for m in s.errors())
+    assert "D_r" in text and "K2 = 2" in text and "t = 34.0" in text, text
+    # Outputs stay readable at the last good point, finite and small.
+    tau_r, d_r = s.get("tau_r", "D_r")
+    assert math.isfinite(tau_r) and abs(tau_r) < 1.0
+    assert 0.1 <= d_r < 0.11
+    # The state is that of the last good substep, just past t = 34 s.
+    assert 0.01 * 34.0**2 < s.get("x") < 0.01 * 34.1**2
+    s.fmu.freeInstance()
+
+
+def test_debug_logging_categories_are_honoured(fmu_path):
+    s = Session(fmu_path)
+    s.start()
+    s.step(1.0)
+    assert not [m for m in s.messages if m[1] == "logCalls"]
+    s.fmu.setDebugLogging(True, ["logCalls"])
+    s.step(1.0)
+    calls = [m for m in s.messages if m[1] == "logCalls"]
+    assert any("fmi2DoStep(currentCommunicationPoint = 1" in m[2] for m in calls), calls
+    s.fmu.setDebugLogging(False, ["logCalls"])
+    n = len(s.messages)
+    s.step(1.0)
+    assert len(s.messages) == n
+    _expect_error(s, lambda: s.fmu.setDebugLogging(True, ["logNothing"]), "unknown log category")
+    s.close()
