@@ -42,9 +42,17 @@ fn main() -> std::io::Result<()> {
     std::fs::create_dir_all(&dir)?;
     let sim = |s| Simulation::new(s).map_err(|e| std::io::Error::other(e.to_string()));
     write(&dir, "circle", sim(Scenario::circle())?)?;
-    write(&dir, "circle_disturbed", sim(Scenario::circle().with_paper_disturbance())?)?;
+    write(
+        &dir,
+        "circle_disturbed",
+        sim(Scenario::circle().with_paper_disturbance())?,
+    )?;
     write(&dir, "sinusoid", sim(Scenario::sinusoid())?)?;
-    write(&dir, "sinusoid_disturbed", sim(Scenario::sinusoid().with_paper_disturbance())?)?;
+    write(
+        &dir,
+        "sinusoid_disturbed",
+        sim(Scenario::sinusoid().with_paper_disturbance())?,
+    )?;
     let mut open = sim(Scenario {
         mode: ControlMode::OpenLoop,
         duration: 200.0,

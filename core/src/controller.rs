@@ -4,9 +4,10 @@
 //! The law runs in the transformed coordinates of eq. (10), in which the
 //! sway dynamics is diagonal (eq. 11). Time derivatives of the virtual
 //! controls are analytic: they use the measured state and the nominal,
-//! disturbance-free model `vbar_dot = -alpha u r - beta vbar + gamma r`, with
-//! `beta` and `gamma` held constant inside the derivatives, as the paper's
-//! list of partial derivatives in (19) does.
+//! disturbance-free model `vbar_dot = -alpha u r - beta vbar + gamma r`.
+//! By default ([`Controller::exact_rates`]) they include the rates of `beta`
+//! and `gamma`, which vary with `|v|` and `|r|`; the paper's list of partial
+//! derivatives in (19) holds them constant, which is available too.
 
 use core::f64::consts::PI;
 

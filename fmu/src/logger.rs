@@ -109,15 +109,7 @@ impl Logger {
         let msg = clean(&message.replace('%', "%%"));
         // SAFETY: `new` requires the callback and environment to stay valid;
         // every string is NUL-terminated and outlives the call.
-        unsafe {
-            callback(
-                self.env,
-                name.as_ptr(),
-                status,
-                cat.as_ptr(),
-                msg.as_ptr(),
-            )
-        }
+        unsafe { callback(self.env, name.as_ptr(), status, cat.as_ptr(), msg.as_ptr()) }
     }
 
     /// Reports an error (always).
