@@ -12,20 +12,27 @@ DIST := dist
 FMU := $(DIST)/AuvTracking.fmu
 WASM_TARGET := wasm32-unknown-unknown
 
-.PHONY: demo test check fmu venv bench wasm-core rust-test pytest clean
+.PHONY: demo test check fmu venv bench wasm-core rust-test pytest apt-deps clean
+SUDO := $(shell [ "$$(id -u)" -eq 0 ] || echo sudo)
 
 demo: fmu venv
 	cargo run --release -q -p auv-core --example paper_scenarios
 	$(VPY) tests/demo.py $(FMU)
 
-test: check rust-test wasm-core fmu venv pytest
+test: apt-deps check fmu rust-test wasm-core venv pytest
 
-check:
+# Debian packages: libclang-dev for the `fmi` crate (FMU importer) in the tests.
+apt-deps:
+	@dpkg -s libclang-dev >/dev/null 2>&1 || { $(SUDO) apt-get update -qq && \
+	  DEBIAN_FRONTEND=noninteractive $(SUDO) apt-get install -y -qq libclang-dev; }
+
+check: apt-deps
 	cargo fmt --all --check
 	cargo clippy --workspace --all-targets -- -D warnings
 	RUSTDOCFLAGS="-D warnings" cargo doc --workspace --no-deps -q
 
-rust-test:
+# Needs dist/AuvTracking.fmu for fmu/tests/fmi_import.rs.
+rust-test: fmu
 	cargo test --workspace --release
 
 # The core builds for the web without std.
