@@ -64,8 +64,9 @@ $(VENV)/.installed: tests/requirements.txt
 pytest: fmu venv
 	$(VPY) -m pytest -q tests
 
-bench:
+bench: fmu venv
 	cargo bench -p auv-core --bench closed_loop
+	$(VPY) tests/bench_fmu.py $(FMU)
 
 clean:
 	cargo clean

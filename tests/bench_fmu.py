@@ -1,0 +1,61 @@
+"""Benchmark of the FMU through FMPy: fmi2DoStep calls per second and the
+real-time factor of the 500 s circle, beside the core's own rate, so that
+the cost of the FMI layer shows as a ratio.
+
+    .venv/bin/python tests/bench_fmu.py dist/AuvTracking.fmu
+"""
+
+import pathlib
+import subprocess
+import sys
+import time
+
+from fmu_session import Session
+
+ROOT = pathlib.Path(__file__).resolve().parent.parent
+
+
+def core_rate():
+    out = subprocess.run(
+        ["cargo", "run", "-q", "--release", "-p", "auv-core", "--example", "core_rate"],
+        cwd=ROOT, check=True, capture_output=True, text=True,
+    ).stdout
+    fields = dict(kv.split("=") for kv in out.split())
+    return float(fields["steps_per_second"])
+
+
+def fmu_run(fmu, h, outputs, repeat=3):
+    """Best wall time of the 500 s circle with communication step h, reading
+    `outputs` after every step as a master would."""
+    best = float("inf")
+    for k in range(repeat):
+        s = Session(fmu, name=f"bench{k}")
+        s.start()
+        vrs = [s.vr[n] for n in outputs]
+        n = round(500.0 / h)
+        do_step, get_real = s.fmu.doStep, s.fmu.getReal
+        t0 = time.perf_counter()
+        for i in range(n):
+            do_step(i * h, h)
+            if vrs:
+                get_real(vrs)
+        best = min(best, time.perf_counter() - t0)
+        s.close()
+    return best, n
+
+
+def main(fmu):
+    core = core_rate()
+    print(f"core: {core:.3e} RK4 steps/s, real-time factor {core * 0.01:.0f} (circle, h = 0.01 s)")
+    for h, outputs in [(0.01, []), (0.01, ["x", "y", "pos_error", "n_p", "n_s"]), (0.1, ["x", "y", "pos_error", "n_p", "n_s"])]:
+        wall, n = fmu_run(fmu, h, outputs)
+        steps_per_s = 500.0 / 0.01 / wall
+        print(
+            f"FMU via FMPy, h = {h} s, {len(outputs)} outputs read per step: "
+            f"{n / wall:.3e} doStep/s, real-time factor {500.0 / wall:.0f}, "
+            f"core/FMU rate ratio {core / steps_per_s:.2f}"
+        )
+
+
+if __name__ == "__main__":
+    main(sys.argv[1] if len(sys.argv) > 1 else str(ROOT / "dist" / "AuvTracking.fmu"))
