@@ -21,10 +21,13 @@ demo: fmu venv
 
 test: apt-deps check fmu rust-test wasm-core venv pytest
 
-# Debian packages: libclang-dev for the `fmi` crate (FMU importer) in the tests.
+# Debian packages: libclang-dev for the `fmi` crate (FMU importer) in the
+# tests, valgrind for the leak check.
+APT_PACKAGES := libclang-dev valgrind
 apt-deps:
-	@dpkg -s libclang-dev >/dev/null 2>&1 || { $(SUDO) apt-get update -qq && \
-	  DEBIAN_FRONTEND=noninteractive $(SUDO) apt-get install -y -qq libclang-dev; }
+	@missing=$$(for p in $(APT_PACKAGES); do dpkg -s $$p >/dev/null 2>&1 || echo $$p; done); \
+	if [ -n "$$missing" ]; then $(SUDO) apt-get update -qq && \
+	  DEBIAN_FRONTEND=noninteractive $(SUDO) apt-get install -y -qq $$missing; fi
 
 check: apt-deps
 	cargo fmt --all --check
@@ -61,7 +64,7 @@ $(VENV)/.installed: tests/requirements.txt
 	$(VPY) -m pip install -q --disable-pip-version-check -r tests/requirements.txt
 	touch $@
 
-pytest: fmu venv
+pytest: apt-deps fmu venv
 	$(VPY) -m pytest -q tests
 
 bench: fmu venv

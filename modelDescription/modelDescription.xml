@@ -111,23 +111,23 @@
     </ScalarVariable>
     <!-- index 3 -->
     <ScalarVariable name="C1" valueReference="2" description="gain C1 on the heading error in alpha_r (eq. 20)" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="rad/s" min="0.0" start="0.1"/>
+      <Real unit="rad/s" min="0.0" max="1000.0" start="0.1"/>
     </ScalarVariable>
     <!-- index 4 -->
     <ScalarVariable name="C2" valueReference="3" description="gain C2 on the surge error u_e (eq. 19)" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="1/s" min="0.0" start="0.1"/>
+      <Real unit="1/s" min="0.0" max="1000.0" start="0.1"/>
     </ScalarVariable>
     <!-- index 5 -->
     <ScalarVariable name="C3" valueReference="4" description="gain C3 on the yaw-rate error r_e (eq. 19)" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="1/s" min="0.0" start="1.5"/>
+      <Real unit="1/s" min="0.0" max="1000.0" start="1.5"/>
     </ScalarVariable>
     <!-- index 6 -->
     <ScalarVariable name="K1" valueReference="5" description="gain K1 on the along-track error x_e (eq. 20)" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="1/s" min="0.0" start="2.0"/>
+      <Real unit="1/s" min="0.0" max="1000.0" start="2.0"/>
     </ScalarVariable>
     <!-- index 7 -->
     <ScalarVariable name="K2" valueReference="6" description="gain K2 on the cross-track error z1 (eq. 20); the paper prints 2, which makes D_r cross zero near 0.76 m/s" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="1/m" min="0.0" start="0.5"/>
+      <Real unit="1/m" min="0.0" max="1000.0" start="0.5"/>
     </ScalarVariable>
     <!-- index 8 -->
     <ScalarVariable name="exact_rates" valueReference="7" description="differentiate beta and gamma exactly in (19) (true) or hold them constant as the paper does (false)" causality="parameter" variability="fixed" initial="exact">
@@ -135,115 +135,115 @@
     </ScalarVariable>
     <!-- index 9 -->
     <ScalarVariable name="m" valueReference="8" description="mass (Table II)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" min="0.0" start="39.0"/>
+      <Real unit="kg" min="0.0" max="1000000.0" start="39.0"/>
     </ScalarVariable>
     <!-- index 10 -->
     <ScalarVariable name="Iz" valueReference="9" description="yaw moment of inertia (Table II)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" min="0.0" start="3.7"/>
+      <Real unit="kg.m2" min="0.0" max="1000000.0" start="3.7"/>
     </ScalarVariable>
     <!-- index 11 -->
     <ScalarVariable name="xg" valueReference="10" description="longitudinal position of the centre of gravity (not in the paper; 0)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.0"/>
+      <Real unit="m" min="-100.0" max="100.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 12 -->
     <ScalarVariable name="X_udot" valueReference="11" description="added mass in surge, SNAME sign (Table II)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" start="-1.17"/>
+      <Real unit="kg" min="-1000000.0" max="1000000.0" start="-1.17"/>
     </ScalarVariable>
     <!-- index 13 -->
     <ScalarVariable name="Y_vdot" valueReference="12" description="added mass in sway, SNAME sign (Table II)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" start="-34.84"/>
+      <Real unit="kg" min="-1000000.0" max="1000000.0" start="-34.84"/>
     </ScalarVariable>
     <!-- index 14 -->
     <ScalarVariable name="Y_rdot" valueReference="13" description="added mass, sway force from yaw acceleration (Table II, kg.m/rad)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m" start="1.04"/>
+      <Real unit="kg.m" min="-1000000.0" max="1000000.0" start="1.04"/>
     </ScalarVariable>
     <!-- index 15 -->
     <ScalarVariable name="N_vdot" valueReference="14" description="added inertia, yaw moment from sway acceleration (Table II)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m" start="-1.04"/>
+      <Real unit="kg.m" min="-1000000.0" max="1000000.0" start="-1.04"/>
     </ScalarVariable>
     <!-- index 16 -->
     <ScalarVariable name="N_rdot" valueReference="15" description="added inertia in yaw, SNAME sign (Table II, kg.m2/rad)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" start="-2.66"/>
+      <Real unit="kg.m2" min="-1000000.0" max="1000000.0" start="-2.66"/>
     </ScalarVariable>
     <!-- index 17 -->
     <ScalarVariable name="X_u" valueReference="16" description="surge linear drag, SNAME sign (Table II)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg/s" start="-2.12"/>
+      <Real unit="kg/s" min="-1000000.0" max="1000000.0" start="-2.12"/>
     </ScalarVariable>
     <!-- index 18 -->
     <ScalarVariable name="X_uu" valueReference="17" description="surge quadratic drag X_u|u|, SNAME sign (Table II)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg/m" start="-7.41"/>
+      <Real unit="kg/m" min="-1000000.0" max="1000000.0" start="-7.41"/>
     </ScalarVariable>
     <!-- index 19 -->
     <ScalarVariable name="Y_v" valueReference="18" description="sway linear drag, SNAME sign (Table II)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg/s" start="-62.45"/>
+      <Real unit="kg/s" min="-1000000.0" max="1000000.0" start="-62.45"/>
     </ScalarVariable>
     <!-- index 20 -->
     <ScalarVariable name="Y_r" valueReference="19" description="sway force from yaw rate (Table II)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m/s" start="0.12"/>
+      <Real unit="kg.m/s" min="-1000000.0" max="1000000.0" start="0.12"/>
     </ScalarVariable>
     <!-- index 21 -->
     <ScalarVariable name="Y_vv" valueReference="20" description="sway quadratic drag Y_v|v|, SNAME sign (Table II)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg/m" start="-112.21"/>
+      <Real unit="kg/m" min="-1000000.0" max="1000000.0" start="-112.21"/>
     </ScalarVariable>
     <!-- index 22 -->
     <ScalarVariable name="Y_rr" valueReference="21" description="sway quadratic force Y_r|r| (Table II, kg.m/rad2)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m" start="0.25"/>
+      <Real unit="kg.m" min="-1000000.0" max="1000000.0" start="0.25"/>
     </ScalarVariable>
     <!-- index 23 -->
     <ScalarVariable name="N_v" valueReference="22" description="yaw moment from sway velocity (Table II)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m/s" start="12.0"/>
+      <Real unit="kg.m/s" min="-1000000.0" max="1000000.0" start="12.0"/>
     </ScalarVariable>
     <!-- index 24 -->
     <ScalarVariable name="N_r" valueReference="23" description="yaw linear drag, SNAME sign (Table II)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2/s" start="-31.25"/>
+      <Real unit="kg.m2/s" min="-1000000.0" max="1000000.0" start="-31.25"/>
     </ScalarVariable>
     <!-- index 25 -->
     <ScalarVariable name="N_vv" valueReference="24" description="yaw quadratic moment N_v|v| (Table II)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" start="2.24"/>
+      <Real unit="kg" min="-1000000.0" max="1000000.0" start="2.24"/>
     </ScalarVariable>
     <!-- index 26 -->
     <ScalarVariable name="N_rr" valueReference="25" description="yaw quadratic drag N_r|r|, SNAME sign (Table II, kg.m2/rad2)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" start="-59.75"/>
+      <Real unit="kg.m2" min="-1000000.0" max="1000000.0" start="-59.75"/>
     </ScalarVariable>
     <!-- index 27 -->
     <ScalarVariable name="accel" valueReference="26" description="acceleration of the start phase, x_d = accel s^2 / 2" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s2" min="0.0" start="0.02"/>
+      <Real unit="m/s2" min="0.0" max="100.0" start="0.02"/>
     </ScalarVariable>
     <!-- index 28 -->
     <ScalarVariable name="accel_time" valueReference="27" description="length of the acceleration phase" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" min="0.0" start="50.0"/>
+      <Real unit="s" min="0.0" max="1000000.0" start="50.0"/>
     </ScalarVariable>
     <!-- index 29 -->
     <ScalarVariable name="radius" valueReference="28" description="circle radius R (scenario = circle)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0.0" start="25.0"/>
+      <Real unit="m" min="0.0" max="1000000.0" start="25.0"/>
     </ScalarVariable>
     <!-- index 30 -->
     <ScalarVariable name="rate" valueReference="29" description="circle angular rate w (scenario = circle); positive turns towards -y" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s" start="0.04"/>
+      <Real unit="rad/s" min="-100.0" max="100.0" start="0.04"/>
     </ScalarVariable>
     <!-- index 31 -->
     <ScalarVariable name="y_offset" valueReference="30" description="offset subtracted from y_d of the circle (scenario = circle); R keeps it continuous" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="25.0"/>
+      <Real unit="m" min="-1000000.0" max="1000000.0" start="25.0"/>
     </ScalarVariable>
     <!-- index 32 -->
     <ScalarVariable name="amplitude" valueReference="31" description="sinusoid amplitude A (scenario = sinusoid)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="10.0"/>
+      <Real unit="m" min="-1000000.0" max="1000000.0" start="10.0"/>
     </ScalarVariable>
     <!-- index 33 -->
     <ScalarVariable name="wavenumber" valueReference="32" description="sinusoid phase rate k in q = s - accel_time (scenario = sinusoid)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s" start="0.032"/>
+      <Real unit="rad/s" min="-100.0" max="100.0" start="0.032"/>
     </ScalarVariable>
     <!-- index 34 -->
     <ScalarVariable name="lever" valueReference="33" description="half the lateral distance between the thrusters (assumed; not in the paper)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0.0" start="0.15"/>
+      <Real unit="m" min="0.0" max="100.0" start="0.15"/>
     </ScalarVariable>
     <!-- index 35 -->
     <ScalarVariable name="k_thrust" valueReference="34" description="thrust coefficient k of T = k n|n| in N/rpm^2 (default: 2.9 kgf at 1500 rpm)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="1.2639682222222222e-5"/>
+      <Real min="0.0" max="1.0" start="1.2639682222222222e-5"/>
     </ScalarVariable>
     <!-- index 36 -->
     <ScalarVariable name="max_thrust" valueReference="35" description="largest thrust of one thruster when saturation is on (2.9 kgf)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N" min="0.0" start="28.439284999999998"/>
+      <Real unit="N" min="0.0" max="1000000.0" start="28.439284999999998"/>
     </ScalarVariable>
     <!-- index 37 -->
     <ScalarVariable name="saturate" valueReference="36" description="clip each thrust to max_thrust (the paper does not)" causality="parameter" variability="tunable" initial="exact">
@@ -255,51 +255,51 @@
     </ScalarVariable>
     <!-- index 39 -->
     <ScalarVariable name="x0" valueReference="38" description="initial x (start_on_reference = false)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.0"/>
+      <Real unit="m" min="-10000000.0" max="10000000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 40 -->
     <ScalarVariable name="y0" valueReference="39" description="initial y (start_on_reference = false)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.0"/>
+      <Real unit="m" min="-10000000.0" max="10000000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 41 -->
     <ScalarVariable name="psi0" valueReference="40" description="initial heading (start_on_reference = false)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" start="0.0"/>
+      <Real unit="rad" min="-1000.0" max="1000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 42 -->
     <ScalarVariable name="u0" valueReference="41" description="initial surge velocity (start_on_reference = false)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" start="0.0"/>
+      <Real unit="m/s" min="-100.0" max="100.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 43 -->
     <ScalarVariable name="v0" valueReference="42" description="initial sway velocity (start_on_reference = false)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" start="0.0"/>
+      <Real unit="m/s" min="-100.0" max="100.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 44 -->
     <ScalarVariable name="r0" valueReference="43" description="initial yaw rate (start_on_reference = false)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s" start="0.0"/>
+      <Real unit="rad/s" min="-100.0" max="100.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 45 -->
     <ScalarVariable name="step" valueReference="44" description="internal RK4 step; each doStep takes ceil(h / step) equal substeps" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" min="0.0" start="0.01"/>
+      <Real unit="s" min="0.0" max="1.0" start="0.01"/>
     </ScalarVariable>
     <!-- index 46 -->
     <ScalarVariable name="tau_dis_u" valueReference="45" description="body-frame disturbance force in surge (the paper's case: 5)" causality="input" variability="continuous">
-      <Real unit="N" start="0.0"/>
+      <Real unit="N" min="-1000000.0" max="1000000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 47 -->
     <ScalarVariable name="tau_dis_v" valueReference="46" description="body-frame disturbance force in sway (the paper's case: 5)" causality="input" variability="continuous">
-      <Real unit="N" start="0.0"/>
+      <Real unit="N" min="-1000000.0" max="1000000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 48 -->
     <ScalarVariable name="tau_dis_r" valueReference="47" description="body-frame disturbance moment in yaw (the paper's case: 2)" causality="input" variability="continuous">
-      <Real unit="N.m" start="0.0"/>
+      <Real unit="N.m" min="-1000000.0" max="1000000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 49 -->
     <ScalarVariable name="tau_u_in" valueReference="48" description="surge force commanded when controller = open_loop" causality="input" variability="continuous">
-      <Real unit="N" start="0.0"/>
+      <Real unit="N" min="-1000000.0" max="1000000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 50 -->
     <ScalarVariable name="tau_r_in" valueReference="49" description="yaw moment commanded when controller = open_loop" causality="input" variability="continuous">
-      <Real unit="N.m" start="0.0"/>
+      <Real unit="N.m" min="-1000000.0" max="1000000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 51 -->
     <ScalarVariable name="x" valueReference="50" description="earth-frame position x (north)" causality="output" variability="continuous">

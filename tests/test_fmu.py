@@ -190,7 +190,7 @@ def test_nan_and_inf_are_refused_on_every_real_and_state_is_kept(fmu_path):
     assert {"C1", "K2", "tau_dis_u", "tau_u_in"} <= set(settable)
     for name in settable:
         before = s.get(name)
-        for bad in (math.nan, math.inf, -math.inf, 1e308 * 10):
+        for bad in (math.nan, math.inf, -math.inf, 1e300, -1e300):
             _expect_error(s, lambda: s.set(name, bad), name)
             assert s.get(name) == before
     s.step(1.0)  # the instance goes on

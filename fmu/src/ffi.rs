@@ -69,6 +69,19 @@ const STATE_MAGIC: u64 = 0x4155_5646_4d55_5331; // "AUVFMUS1"
 struct Component {
     magic: u64,
     instance: Instance,
+    /// FMU states made by this instance and not yet freed; freed with it.
+    states: Vec<*mut StateBox>,
+}
+
+impl Drop for Component {
+    fn drop(&mut self) {
+        for s in self.states.drain(..) {
+            // SAFETY: every entry came from Box::into_raw in `store_state`
+            // and is removed from the list when freed.
+            let mut b = unsafe { Box::from_raw(s) };
+            b.magic = 0;
+        }
+    }
 }
 
 /// What an `fmi2FMUstate` points to.
@@ -108,22 +121,36 @@ unsafe fn with_instance(
     f: impl FnOnce(&mut Instance) -> Result<Fmi2Status, FmuError>,
 ) -> Fmi2Status {
     // SAFETY: forwarded contract.
+    unsafe { with_component(c, args, |comp| f(&mut comp.instance)) }
+}
+
+/// As [`with_instance`], with access to the whole component (for the FMU
+/// state functions, which keep the list of the instance's states).
+///
+/// # Safety
+/// As for [`component`].
+unsafe fn with_component(
+    c: Fmi2Component,
+    args: fmt::Arguments<'_>,
+    f: impl FnOnce(&mut Component) -> Result<Fmi2Status, FmuError>,
+) -> Fmi2Status {
+    // SAFETY: forwarded contract.
     let Some(comp) = (unsafe { component(c) }) else {
         return FMI2_ERROR;
     };
-    let inst = &mut comp.instance;
     let outcome = catch_unwind(AssertUnwindSafe(|| {
+        let inst = &comp.instance;
         if inst.logger().enabled(Category::Calls) {
             inst.debug(Category::Calls, &args.to_string());
         }
-        f(inst)
+        f(comp)
     }));
-    let status = match outcome {
-        Ok(Ok(status)) => return status,
+    let inst = &mut comp.instance;
+    match outcome {
+        Ok(Ok(status)) => status,
         Ok(Err(e)) => {
-            let status = status_of(&e);
             inst.report(&e);
-            status
+            status_of(&e)
         }
         Err(_) => {
             let e = FmuError {
@@ -133,8 +160,7 @@ unsafe fn with_instance(
             inst.report(&e);
             FMI2_FATAL
         }
-    };
-    status
+    }
 }
 
 /// A slice from a C array, refusing NULL with `n > 0`.
@@ -270,6 +296,7 @@ pub unsafe extern "C" fn fmi2Instantiate(
             Ok(instance) => Some(Box::into_raw(Box::new(Component {
                 magic: COMPONENT_MAGIC,
                 instance,
+                states: Vec::new(),
             })) as Fmi2Component),
             Err(e) => {
                 // SAFETY: as above.
@@ -579,23 +606,30 @@ unsafe fn state_box<'a>(s: Fmi2FmuState, what: &str) -> Result<&'a mut StateBox,
     Ok(b)
 }
 
-/// Stores `state` in `*out`, reusing a state already there.
+/// Stores `state` in `*out`, reusing a state already there; a new state
+/// is recorded as owned by `comp`.
 ///
 /// # Safety
 /// `out` is NULL or writable; `*out` is NULL or a live state of this FMU.
-unsafe fn store_state(out: *mut Fmi2FmuState, state: FmuState, what: &str) -> Result<(), FmuError> {
+unsafe fn store_state(
+    comp: &mut Component,
+    out: *mut Fmi2FmuState,
+    state: FmuState,
+    what: &str,
+) -> Result<(), FmuError> {
     if out.is_null() {
         return Err(FmuError::error(format!("{what}: FMUstate pointer is NULL")));
     }
     // SAFETY: checked non-NULL and writable by contract.
     let current = unsafe { *out };
     if current.is_null() {
-        let b = Box::new(StateBox {
+        let b = Box::into_raw(Box::new(StateBox {
             magic: STATE_MAGIC,
             state,
-        });
+        }));
+        comp.states.push(b);
         // SAFETY: as above.
-        unsafe { *out = Box::into_raw(b) as Fmi2FmuState };
+        unsafe { *out = b as Fmi2FmuState };
     } else {
         // SAFETY: `*out` is a state of this FMU by contract; checked.
         unsafe { state_box(current, what) }?.state = state;
@@ -613,9 +647,9 @@ unsafe fn store_state(out: *mut Fmi2FmuState, state: FmuState, what: &str) -> Re
 pub unsafe extern "C" fn fmi2GetFMUstate(c: Fmi2Component, state: *mut Fmi2FmuState) -> Fmi2Status {
     // SAFETY: by contract.
     unsafe {
-        with_instance(c, format_args!("fmi2GetFMUstate()"), |inst| {
-            let saved = inst.get_fmu_state()?;
-            store_state(state, saved, "fmi2GetFMUstate")?;
+        with_component(c, format_args!("fmi2GetFMUstate()"), |comp| {
+            let saved = comp.instance.get_fmu_state()?;
+            store_state(comp, state, saved, "fmi2GetFMUstate")?;
             Ok(FMI2_OK)
         })
     }
@@ -651,20 +685,24 @@ pub unsafe extern "C" fn fmi2FreeFMUstate(
 ) -> Fmi2Status {
     // SAFETY: by contract.
     unsafe {
-        with_instance(c, format_args!("fmi2FreeFMUstate()"), |_| {
+        with_component(c, format_args!("fmi2FreeFMUstate()"), |comp| {
             // Allowed in every state, so that no saved state leaks.
             if state.is_null() {
-                return Err(FmuError::error(
-                    "fmi2FreeFMUstate: FMUstate pointer is NULL",
-                ));
+                return Err(FmuError::error("fmi2FreeFMUstate: FMUstate pointer is NULL"));
             }
             let s = *state;
             if s.is_null() {
                 return Ok(FMI2_OK);
             }
-            let b = state_box(s, "fmi2FreeFMUstate")?;
+            let Some(i) = comp.states.iter().position(|&p| p as Fmi2FmuState == s) else {
+                return Err(FmuError::error(
+                    "fmi2FreeFMUstate: FMUstate was not made by this instance or was freed already",
+                ));
+            };
+            let b = comp.states.swap_remove(i);
+            let mut b = Box::from_raw(b);
             b.magic = 0;
-            drop(Box::from_raw(s as *mut StateBox));
+            drop(b);
             *state = std::ptr::null_mut();
             Ok(FMI2_OK)
         })
@@ -747,17 +785,17 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
 ) -> Fmi2Status {
     // SAFETY: by contract.
     unsafe {
-        with_instance(
+        with_component(
             c,
             format_args!("fmi2DeSerializeFMUstate(size = {size})"),
-            |inst| {
-                inst.check(Call::FmuState)?;
+            |comp| {
+                comp.instance.check(Call::FmuState)?;
                 if buffer.is_null() {
                     return Err(FmuError::error("fmi2DeSerializeFMUstate: buffer is NULL"));
                 }
                 let bytes = slice(buffer as *const u8, size, "fmi2DeSerializeFMUstate: buffer")?;
                 let loaded = serialize::deserialize(bytes)?;
-                store_state(state, loaded, "fmi2DeSerializeFMUstate")?;
+                store_state(comp, state, loaded, "fmi2DeSerializeFMUstate")?;
                 Ok(FMI2_OK)
             },
         )

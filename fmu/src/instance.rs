@@ -736,6 +736,14 @@ impl Instance {
                     )));
                 }
             }
+            if let Some(max) = var.max {
+                if x > max {
+                    return Err(FmuError::error(format!(
+                        "fmi2SetReal: {} = {x} refused: above its maximum {max}",
+                        var.name
+                    )));
+                }
+            }
             if var.vr == vr::STEP && x < MIN_STEP {
                 return Err(FmuError::error(format!(
                     "fmi2SetReal: step = {x} refused: the internal step must be at least {MIN_STEP} s"

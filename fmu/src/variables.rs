@@ -72,8 +72,10 @@ pub struct Var {
     pub unit: Option<&'static str>,
     /// Start value.
     pub start: Start,
-    /// Lower bound, if any.
+    /// Lower bound, if any (values below are refused).
     pub min: Option<f64>,
+    /// Upper bound, if any (values above are refused).
+    pub max: Option<f64>,
     /// Description.
     pub description: &'static str,
 }
@@ -237,6 +239,7 @@ const fn param(
         unit,
         start: Start::Real(start),
         min: None,
+        max: None,
         description,
     }
 }
@@ -251,8 +254,12 @@ const fn fixed(
     param(name, vr, Some(unit), start, Variability::Fixed, d)
 }
 
-const fn positive(mut v: Var) -> Var {
-    v.min = Some(0.0);
+/// Bounds `[lo, hi]`: generous physical limits, so that a mistyped or
+/// hostile value is refused with a message instead of driving the model
+/// far outside anything it was built for.
+const fn within(mut v: Var, lo: f64, hi: f64) -> Var {
+    v.min = Some(lo);
+    v.max = Some(hi);
     v
 }
 
@@ -266,6 +273,7 @@ const fn input(name: &'static str, vr: u32, unit: &'static str, d: &'static str)
         unit: Some(unit),
         start: Start::Real(0.0),
         min: None,
+        max: None,
         description: d,
     }
 }
@@ -280,6 +288,7 @@ const fn output(name: &'static str, vr: u32, unit: Option<&'static str>, d: &'st
         unit,
         start: Start::None,
         min: None,
+        max: None,
         description: d,
     }
 }
@@ -301,6 +310,7 @@ const fn boolean(
         unit: None,
         start,
         min: None,
+        max: None,
         description: d,
     }
 }
@@ -322,6 +332,7 @@ pub const VARIABLES: [Var; vr::COUNT] = [
         unit: None,
         start: Start::Int(1),
         min: None,
+        max: None,
         description: "reference trajectory",
     },
     Var {
@@ -333,56 +344,57 @@ pub const VARIABLES: [Var; vr::COUNT] = [
         unit: None,
         start: Start::Int(1),
         min: None,
+        max: None,
         description: "who sets tau_u and tau_r",
     },
-    positive(param("C1", vr::C1, Some("rad/s"), G.c1, Tunable, "gain C1 on the heading error in alpha_r (eq. 20)")),
-    positive(param("C2", vr::C2, Some("1/s"), G.c2, Tunable, "gain C2 on the surge error u_e (eq. 19)")),
-    positive(param("C3", vr::C3, Some("1/s"), G.c3, Tunable, "gain C3 on the yaw-rate error r_e (eq. 19)")),
-    positive(param("K1", vr::K1, Some("1/s"), G.k1, Tunable, "gain K1 on the along-track error x_e (eq. 20)")),
-    positive(param("K2", vr::K2, Some("1/m"), G.k2, Tunable, "gain K2 on the cross-track error z1 (eq. 20); the paper prints 2, which makes D_r cross zero near 0.76 m/s")),
+    within(param("C1", vr::C1, Some("rad/s"), G.c1, Tunable, "gain C1 on the heading error in alpha_r (eq. 20)"), 0.0, 1000.0),
+    within(param("C2", vr::C2, Some("1/s"), G.c2, Tunable, "gain C2 on the surge error u_e (eq. 19)"), 0.0, 1000.0),
+    within(param("C3", vr::C3, Some("1/s"), G.c3, Tunable, "gain C3 on the yaw-rate error r_e (eq. 19)"), 0.0, 1000.0),
+    within(param("K1", vr::K1, Some("1/s"), G.k1, Tunable, "gain K1 on the along-track error x_e (eq. 20)"), 0.0, 1000.0),
+    within(param("K2", vr::K2, Some("1/m"), G.k2, Tunable, "gain K2 on the cross-track error z1 (eq. 20); the paper prints 2, which makes D_r cross zero near 0.76 m/s"), 0.0, 1000.0),
     boolean("exact_rates", vr::EXACT_RATES, Causality::Parameter, Fixed, Start::Bool(true), "differentiate beta and gamma exactly in (19) (true) or hold them constant as the paper does (false)"),
-    positive(fixed("m", vr::VEHICLE, "kg", V.m, "mass (Table II)")),
-    positive(fixed("Iz", vr::VEHICLE + 1, "kg.m2", V.iz, "yaw moment of inertia (Table II)")),
-    fixed("xg", vr::VEHICLE + 2, "m", V.xg, "longitudinal position of the centre of gravity (not in the paper; 0)"),
-    fixed("X_udot", vr::VEHICLE + 3, "kg", V.x_udot, "added mass in surge, SNAME sign (Table II)"),
-    fixed("Y_vdot", vr::VEHICLE + 4, "kg", V.y_vdot, "added mass in sway, SNAME sign (Table II)"),
-    fixed("Y_rdot", vr::VEHICLE + 5, "kg.m", V.y_rdot, "added mass, sway force from yaw acceleration (Table II, kg.m/rad)"),
-    fixed("N_vdot", vr::VEHICLE + 6, "kg.m", V.n_vdot, "added inertia, yaw moment from sway acceleration (Table II)"),
-    fixed("N_rdot", vr::VEHICLE + 7, "kg.m2", V.n_rdot, "added inertia in yaw, SNAME sign (Table II, kg.m2/rad)"),
-    fixed("X_u", vr::VEHICLE + 8, "kg/s", V.x_u, "surge linear drag, SNAME sign (Table II)"),
-    fixed("X_uu", vr::VEHICLE + 9, "kg/m", V.x_uu, "surge quadratic drag X_u|u|, SNAME sign (Table II)"),
-    fixed("Y_v", vr::VEHICLE + 10, "kg/s", V.y_v, "sway linear drag, SNAME sign (Table II)"),
-    fixed("Y_r", vr::VEHICLE + 11, "kg.m/s", V.y_r, "sway force from yaw rate (Table II)"),
-    fixed("Y_vv", vr::VEHICLE + 12, "kg/m", V.y_vv, "sway quadratic drag Y_v|v|, SNAME sign (Table II)"),
-    fixed("Y_rr", vr::VEHICLE + 13, "kg.m", V.y_rr, "sway quadratic force Y_r|r| (Table II, kg.m/rad2)"),
-    fixed("N_v", vr::VEHICLE + 14, "kg.m/s", V.n_v, "yaw moment from sway velocity (Table II)"),
-    fixed("N_r", vr::VEHICLE + 15, "kg.m2/s", V.n_r, "yaw linear drag, SNAME sign (Table II)"),
-    fixed("N_vv", vr::VEHICLE + 16, "kg", V.n_vv, "yaw quadratic moment N_v|v| (Table II)"),
-    fixed("N_rr", vr::VEHICLE + 17, "kg.m2", V.n_rr, "yaw quadratic drag N_r|r|, SNAME sign (Table II, kg.m2/rad2)"),
-    positive(fixed("accel", vr::ACCEL, "m/s2", TR.accel, "acceleration of the start phase, x_d = accel s^2 / 2")),
-    positive(fixed("accel_time", vr::ACCEL_TIME, "s", TR.accel_time, "length of the acceleration phase")),
-    positive(fixed("radius", vr::RADIUS, "m", 25.0, "circle radius R (scenario = circle)")),
-    fixed("rate", vr::RATE, "rad/s", 0.04, "circle angular rate w (scenario = circle); positive turns towards -y"),
-    fixed("y_offset", vr::Y_OFFSET, "m", 25.0, "offset subtracted from y_d of the circle (scenario = circle); R keeps it continuous"),
-    fixed("amplitude", vr::AMPLITUDE, "m", 10.0, "sinusoid amplitude A (scenario = sinusoid)"),
-    fixed("wavenumber", vr::WAVENUMBER, "rad/s", 0.032, "sinusoid phase rate k in q = s - accel_time (scenario = sinusoid)"),
-    positive(fixed("lever", vr::LEVER, "m", TH.lever, "half the lateral distance between the thrusters (assumed; not in the paper)")),
-    param("k_thrust", vr::K_THRUST, None, TH.k, Fixed, "thrust coefficient k of T = k n|n| in N/rpm^2 (default: 2.9 kgf at 1500 rpm)"),
-    positive(fixed("max_thrust", vr::MAX_THRUST, "N", TH.max_thrust, "largest thrust of one thruster when saturation is on (2.9 kgf)")),
+    within(fixed("m", vr::VEHICLE, "kg", V.m, "mass (Table II)"), 0.0, 1e6),
+    within(fixed("Iz", vr::VEHICLE + 1, "kg.m2", V.iz, "yaw moment of inertia (Table II)"), 0.0, 1e6),
+    within(fixed("xg", vr::VEHICLE + 2, "m", V.xg, "longitudinal position of the centre of gravity (not in the paper; 0)"), -100.0, 100.0),
+    within(fixed("X_udot", vr::VEHICLE + 3, "kg", V.x_udot, "added mass in surge, SNAME sign (Table II)"), -1e6, 1e6),
+    within(fixed("Y_vdot", vr::VEHICLE + 4, "kg", V.y_vdot, "added mass in sway, SNAME sign (Table II)"), -1e6, 1e6),
+    within(fixed("Y_rdot", vr::VEHICLE + 5, "kg.m", V.y_rdot, "added mass, sway force from yaw acceleration (Table II, kg.m/rad)"), -1e6, 1e6),
+    within(fixed("N_vdot", vr::VEHICLE + 6, "kg.m", V.n_vdot, "added inertia, yaw moment from sway acceleration (Table II)"), -1e6, 1e6),
+    within(fixed("N_rdot", vr::VEHICLE + 7, "kg.m2", V.n_rdot, "added inertia in yaw, SNAME sign (Table II, kg.m2/rad)"), -1e6, 1e6),
+    within(fixed("X_u", vr::VEHICLE + 8, "kg/s", V.x_u, "surge linear drag, SNAME sign (Table II)"), -1e6, 1e6),
+    within(fixed("X_uu", vr::VEHICLE + 9, "kg/m", V.x_uu, "surge quadratic drag X_u|u|, SNAME sign (Table II)"), -1e6, 1e6),
+    within(fixed("Y_v", vr::VEHICLE + 10, "kg/s", V.y_v, "sway linear drag, SNAME sign (Table II)"), -1e6, 1e6),
+    within(fixed("Y_r", vr::VEHICLE + 11, "kg.m/s", V.y_r, "sway force from yaw rate (Table II)"), -1e6, 1e6),
+    within(fixed("Y_vv", vr::VEHICLE + 12, "kg/m", V.y_vv, "sway quadratic drag Y_v|v|, SNAME sign (Table II)"), -1e6, 1e6),
+    within(fixed("Y_rr", vr::VEHICLE + 13, "kg.m", V.y_rr, "sway quadratic force Y_r|r| (Table II, kg.m/rad2)"), -1e6, 1e6),
+    within(fixed("N_v", vr::VEHICLE + 14, "kg.m/s", V.n_v, "yaw moment from sway velocity (Table II)"), -1e6, 1e6),
+    within(fixed("N_r", vr::VEHICLE + 15, "kg.m2/s", V.n_r, "yaw linear drag, SNAME sign (Table II)"), -1e6, 1e6),
+    within(fixed("N_vv", vr::VEHICLE + 16, "kg", V.n_vv, "yaw quadratic moment N_v|v| (Table II)"), -1e6, 1e6),
+    within(fixed("N_rr", vr::VEHICLE + 17, "kg.m2", V.n_rr, "yaw quadratic drag N_r|r|, SNAME sign (Table II, kg.m2/rad2)"), -1e6, 1e6),
+    within(fixed("accel", vr::ACCEL, "m/s2", TR.accel, "acceleration of the start phase, x_d = accel s^2 / 2"), 0.0, 100.0),
+    within(fixed("accel_time", vr::ACCEL_TIME, "s", TR.accel_time, "length of the acceleration phase"), 0.0, 1e6),
+    within(fixed("radius", vr::RADIUS, "m", 25.0, "circle radius R (scenario = circle)"), 0.0, 1e6),
+    within(fixed("rate", vr::RATE, "rad/s", 0.04, "circle angular rate w (scenario = circle); positive turns towards -y"), -100.0, 100.0),
+    within(fixed("y_offset", vr::Y_OFFSET, "m", 25.0, "offset subtracted from y_d of the circle (scenario = circle); R keeps it continuous"), -1e6, 1e6),
+    within(fixed("amplitude", vr::AMPLITUDE, "m", 10.0, "sinusoid amplitude A (scenario = sinusoid)"), -1e6, 1e6),
+    within(fixed("wavenumber", vr::WAVENUMBER, "rad/s", 0.032, "sinusoid phase rate k in q = s - accel_time (scenario = sinusoid)"), -100.0, 100.0),
+    within(fixed("lever", vr::LEVER, "m", TH.lever, "half the lateral distance between the thrusters (assumed; not in the paper)"), 0.0, 100.0),
+    within(param("k_thrust", vr::K_THRUST, None, TH.k, Fixed, "thrust coefficient k of T = k n|n| in N/rpm^2 (default: 2.9 kgf at 1500 rpm)"), 0.0, 1.0),
+    within(fixed("max_thrust", vr::MAX_THRUST, "N", TH.max_thrust, "largest thrust of one thruster when saturation is on (2.9 kgf)"), 0.0, 1e6),
     boolean("saturate", vr::SATURATE, Causality::Parameter, Tunable, Start::Bool(false), "clip each thrust to max_thrust (the paper does not)"),
     boolean("start_on_reference", vr::START_ON_REFERENCE, Causality::Parameter, Fixed, Start::Bool(true), "start at rest with the transformed point on the reference (x = -m23/m22, y = 0, psi = 0), ignoring x0..r0"),
-    fixed("x0", vr::INITIAL, "m", 0.0, "initial x (start_on_reference = false)"),
-    fixed("y0", vr::INITIAL + 1, "m", 0.0, "initial y (start_on_reference = false)"),
-    fixed("psi0", vr::INITIAL + 2, "rad", 0.0, "initial heading (start_on_reference = false)"),
-    fixed("u0", vr::INITIAL + 3, "m/s", 0.0, "initial surge velocity (start_on_reference = false)"),
-    fixed("v0", vr::INITIAL + 4, "m/s", 0.0, "initial sway velocity (start_on_reference = false)"),
-    fixed("r0", vr::INITIAL + 5, "rad/s", 0.0, "initial yaw rate (start_on_reference = false)"),
-    positive(fixed("step", vr::STEP, "s", 0.01, "internal RK4 step; each doStep takes ceil(h / step) equal substeps")),
-    input("tau_dis_u", vr::TAU_DIS, "N", "body-frame disturbance force in surge (the paper's case: 5)"),
-    input("tau_dis_v", vr::TAU_DIS + 1, "N", "body-frame disturbance force in sway (the paper's case: 5)"),
-    input("tau_dis_r", vr::TAU_DIS + 2, "N.m", "body-frame disturbance moment in yaw (the paper's case: 2)"),
-    input("tau_u_in", vr::TAU_U_IN, "N", "surge force commanded when controller = open_loop"),
-    input("tau_r_in", vr::TAU_R_IN, "N.m", "yaw moment commanded when controller = open_loop"),
+    within(fixed("x0", vr::INITIAL, "m", 0.0, "initial x (start_on_reference = false)"), -1e7, 1e7),
+    within(fixed("y0", vr::INITIAL + 1, "m", 0.0, "initial y (start_on_reference = false)"), -1e7, 1e7),
+    within(fixed("psi0", vr::INITIAL + 2, "rad", 0.0, "initial heading (start_on_reference = false)"), -1000.0, 1000.0),
+    within(fixed("u0", vr::INITIAL + 3, "m/s", 0.0, "initial surge velocity (start_on_reference = false)"), -100.0, 100.0),
+    within(fixed("v0", vr::INITIAL + 4, "m/s", 0.0, "initial sway velocity (start_on_reference = false)"), -100.0, 100.0),
+    within(fixed("r0", vr::INITIAL + 5, "rad/s", 0.0, "initial yaw rate (start_on_reference = false)"), -100.0, 100.0),
+    within(fixed("step", vr::STEP, "s", 0.01, "internal RK4 step; each doStep takes ceil(h / step) equal substeps"), 0.0, 1.0),
+    within(input("tau_dis_u", vr::TAU_DIS, "N", "body-frame disturbance force in surge (the paper's case: 5)"), -1e6, 1e6),
+    within(input("tau_dis_v", vr::TAU_DIS + 1, "N", "body-frame disturbance force in sway (the paper's case: 5)"), -1e6, 1e6),
+    within(input("tau_dis_r", vr::TAU_DIS + 2, "N.m", "body-frame disturbance moment in yaw (the paper's case: 2)"), -1e6, 1e6),
+    within(input("tau_u_in", vr::TAU_U_IN, "N", "surge force commanded when controller = open_loop"), -1e6, 1e6),
+    within(input("tau_r_in", vr::TAU_R_IN, "N.m", "yaw moment commanded when controller = open_loop"), -1e6, 1e6),
     output("x", vr::FIRST_OUTPUT, Some("m"), "earth-frame position x (north)"),
     output("y", vr::FIRST_OUTPUT + 1, Some("m"), "earth-frame position y (east)"),
     output("psi", vr::FIRST_OUTPUT + 2, Some("rad"), "heading, continuous (not wrapped)"),
@@ -413,6 +425,7 @@ pub const VARIABLES: [Var; vr::COUNT] = [
         unit: None,
         start: Start::None,
         min: None,
+        max: None,
         description: "a thruster is at max_thrust",
     },
 ];

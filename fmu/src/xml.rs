@@ -161,6 +161,9 @@ pub fn model_description() -> String {
                 if let Some(m) = v.min {
                     let _ = write!(out, " min=\"{}\"", real(m));
                 }
+                if let Some(m) = v.max {
+                    let _ = write!(out, " max=\"{}\"", real(m));
+                }
                 let _ = writeln!(out, "{start}/>");
             }
             Kind::Enumeration(t) => {

@@ -1,0 +1,520 @@
+"""Random FMI 2.0 call sequences against the FMU's shared library.
+
+Each batch of calls runs in a child process, so that a crash (signal) or a
+hang (timeout) is caught and reported with the seed and the calls that led
+to it. Everything is deterministic by seed. Arguments are hostile on
+purpose: NULL pointers, NaN, infinite, huge and subnormal numbers,
+out-of-range value references and enumeration items, calls in the wrong
+state, truncated, extended and corrupted serialized states. Pointers are
+only ever NULL or valid: no host can expect safety from a wild pointer.
+
+    python tests/fuzz_fmi.py --lib dist/fmu/binaries/linux64/AuvTracking.so \\
+        --seed 1 --children 10 --calls 2000
+
+Exit status 0 when every child finished its calls; otherwise the failing
+seed, the kind of failure and the tail of the call trace are printed.
+"""
+
+import argparse
+import ctypes as C
+import json
+import math
+import os
+import random
+import subprocess
+import sys
+import tempfile
+
+GUID = b"{a3f23dfc-4738-4aed-84d6-0b490266333b}"
+N_VARS = 72
+NAN_ALLOWED = {69, 70}  # D_r and delta_den are NaN in open loop
+REALS = [v for v in range(N_VARS) if v not in (0, 1, 7, 36, 37, 71)]
+INTS = [0, 1]
+BOOLS = [7, 36, 37, 71]
+
+LOGGER = C.CFUNCTYPE(None, C.c_void_p, C.c_char_p, C.c_int, C.c_char_p, C.c_char_p)
+
+
+class Callbacks(C.Structure):
+    _fields_ = [
+        ("logger", LOGGER),
+        ("allocateMemory", C.c_void_p),
+        ("freeMemory", C.c_void_p),
+        ("stepFinished", C.c_void_p),
+        ("componentEnvironment", C.c_void_p),
+    ]
+
+
+def bind(lib):
+    """Prototypes of the 34 functions."""
+    P, I, D, S = C.c_void_p, C.c_int, C.c_double, C.c_size_t
+    sig = {
+        "fmi2GetTypesPlatform": (C.c_char_p, []),
+        "fmi2GetVersion": (C.c_char_p, []),
+        "fmi2SetDebugLogging": (I, [P, I, S, P]),
+        "fmi2Instantiate": (P, [C.c_char_p, I, C.c_char_p, C.c_char_p, P, I, I]),
+        "fmi2FreeInstance": (None, [P]),
+        "fmi2SetupExperiment": (I, [P, I, D, D, I, D]),
+        "fmi2EnterInitializationMode": (I, [P]),
+        "fmi2ExitInitializationMode": (I, [P]),
+        "fmi2Terminate": (I, [P]),
+        "fmi2Reset": (I, [P]),
+        "fmi2GetReal": (I, [P, P, S, P]),
+        "fmi2GetInteger": (I, [P, P, S, P]),
+        "fmi2GetBoolean": (I, [P, P, S, P]),
+        "fmi2GetString": (I, [P, P, S, P]),
+        "fmi2SetReal": (I, [P, P, S, P]),
+        "fmi2SetInteger": (I, [P, P, S, P]),
+        "fmi2SetBoolean": (I, [P, P, S, P]),
+        "fmi2SetString": (I, [P, P, S, P]),
+        "fmi2GetFMUstate": (I, [P, P]),
+        "fmi2SetFMUstate": (I, [P, P]),
+        "fmi2FreeFMUstate": (I, [P, P]),
+        "fmi2SerializedFMUstateSize": (I, [P, P, P]),
+        "fmi2SerializeFMUstate": (I, [P, P, P, S]),
+        "fmi2DeSerializeFMUstate": (I, [P, P, S, P]),
+        "fmi2GetDirectionalDerivative": (I, [P, P, S, P, S, P, P]),
+        "fmi2SetRealInputDerivatives": (I, [P, P, S, P, P]),
+        "fmi2GetRealOutputDerivatives": (I, [P, P, S, P, P]),
+        "fmi2DoStep": (I, [P, D, D, I]),
+        "fmi2CancelStep": (I, [P]),
+        "fmi2GetStatus": (I, [P, I, P]),
+        "fmi2GetRealStatus": (I, [P, I, P]),
+        "fmi2GetIntegerStatus": (I, [P, I, P]),
+        "fmi2GetBooleanStatus": (I, [P, I, P]),
+        "fmi2GetStringStatus": (I, [P, I, P]),
+    }
+    fns = {}
+    for name, (res, args) in sig.items():
+        f = getattr(lib, name)
+        f.restype = res
+        f.argtypes = args
+        fns[name] = f
+    return fns
+
+
+class Child:
+    """Runs `calls` random calls with `rng`, writing each to `trace` first."""
+
+    def __init__(self, lib_path, rng, trace):
+        self.f = bind(C.CDLL(lib_path))
+        self.rng = rng
+        self.trace = trace
+        self.messages = 0
+        self.log = LOGGER(self._log)
+        self.cb = Callbacks(self.log, None, None, None, None)
+        self.cb_nolog = Callbacks(LOGGER(), None, None, None, None)
+        self.instances = []  # [pointer, time]
+        self.states = []  # [pointer, owning instance pointer]
+        self.blobs = []
+        self.statuses = {}
+        self.per_fn = {}
+        self.ncalls = 0  # FMI function calls made
+
+    def _log(self, env, name, status, category, message):
+        assert category is not None and message is not None
+        self.messages += 1
+
+    def note(self, text):
+        self.trace.write(text + "\n")
+        self.trace.flush()
+
+    def status(self, name, s):
+        if not (0 <= s <= 4):
+            raise AssertionError(f"{name} returned status {s}")
+        self.ncalls += 1
+        self.statuses[s] = self.statuses.get(s, 0) + 1
+        per = self.per_fn.setdefault(name, [0, 0, 0, 0, 0])
+        per[s] += 1
+        return s
+
+    # --- argument generators -------------------------------------------------
+
+    def real(self):
+        r = self.rng.random()
+        if r < 0.5:
+            return self.rng.choice([0.0, 0.5, 1.0, 2.0, 5.0, -5.0, 0.01, 25.0, 100.0])
+        return self.rng.choice(
+            [math.nan, math.inf, -math.inf, 1e300, -1e300, 5e-324, -5e-324, 1e7, -1.0, 0.0, 1e-9, 1e6]
+        )
+
+    def comp(self):
+        if self.instances and self.rng.random() < 0.9:
+            return self.rng.choice(self.instances)
+        return None
+
+    def vrs(self, pool):
+        n = self.rng.choice([0, 1, 1, 2, 3, 5])
+        out = []
+        for _ in range(n):
+            r = self.rng.random()
+            if r < 0.8:
+                out.append(self.rng.choice(pool))
+            elif r < 0.9:
+                out.append(self.rng.randrange(N_VARS))
+            else:
+                out.append(self.rng.choice([N_VARS, 1000, 2**31, 2**32 - 1]))
+        return out
+
+    def array(self, ctype, values, null_ok=True):
+        if null_ok and values and self.rng.random() < 0.05:
+            return None, "NULL"
+        return (ctype * max(len(values), 1))(*values), repr(values)
+
+    # --- calls ---------------------------------------------------------------
+
+    def call(self):
+        op = self.rng.choices(
+            [
+                self.boot, self.instantiate, self.free, self.setup, self.enter, self.exit, self.terminate,
+                self.reset, self.set_real, self.get_real, self.set_int, self.get_int, self.set_bool,
+                self.get_bool, self.strings, self.do_step, self.get_state, self.set_state,
+                self.free_state, self.serialize, self.deserialize, self.logging, self.unsupported,
+                self.statuses_call, self.version,
+            ],
+            weights=[6, 4, 2, 4, 5, 5, 2, 2, 10, 10, 3, 3, 3, 3, 2, 14, 3, 3, 2, 3, 4, 2, 2, 2, 1],
+        )[0]
+        op()
+
+    def instantiate(self):
+        if len(self.instances) >= 3:
+            return self.free()
+        r = self.rng.random()
+        name = None if r < 0.05 else b"fuzz"
+        guid = None if 0.05 <= r < 0.1 else (b"{wrong}" if 0.1 <= r < 0.15 else GUID)
+        kind = 0 if 0.15 <= r < 0.2 else 1
+        cb = None if 0.2 <= r < 0.25 else (self.cb_nolog if 0.25 <= r < 0.3 else self.cb)
+        res = None if self.rng.random() < 0.5 else b"file:///nonexistent"
+        self.note(f"fmi2Instantiate(name={name}, type={kind}, guid={guid}, resources={res}, callbacks={'NULL' if cb is None else 'set'})")
+        self.ncalls += 1
+        c = self.f["fmi2Instantiate"](name, kind, guid, res, C.byref(cb) if cb is not None else None, 0, self.rng.random() < 0.3)
+        valid = name and guid == GUID and kind == 1 and cb is not None
+        if bool(c) != bool(valid):
+            raise AssertionError(f"fmi2Instantiate returned {c} for valid={valid}")
+        if c:
+            self.instances.append([c, 0.0])
+
+    def boot(self):
+        """The regular start-up sequence, so that deep states are reached."""
+        if not self.instances:
+            return self.instantiate()
+        inst = self.rng.choice(self.instances)
+        self.note(f"boot {inst[0]:#x}: fmi2Reset, fmi2SetupExperiment, fmi2EnterInitializationMode, [set], fmi2ExitInitializationMode")
+        for name in ["fmi2Reset"]:
+            self.status(name, self.f[name](inst[0]))
+        self.status("fmi2SetupExperiment", self.f["fmi2SetupExperiment"](inst[0], 0, 0.0, 0.0, 0, 0.0))
+        self.status("fmi2EnterInitializationMode", self.f["fmi2EnterInitializationMode"](inst[0]))
+        if self.rng.random() < 0.5:
+            vr = (C.c_int * 1)(self.rng.choice([1, 2, 3, 4, 5]))
+            self.status("fmi2SetInteger", self.f["fmi2SetInteger"](inst[0], (C.c_uint * 1)(0), 1, vr))
+        if self.rng.random() < 0.3:
+            self.status("fmi2SetInteger", self.f["fmi2SetInteger"](inst[0], (C.c_uint * 1)(1), 1, (C.c_int * 1)(2)))
+        self.status("fmi2ExitInitializationMode", self.f["fmi2ExitInitializationMode"](inst[0]))
+        inst[1] = 0.0
+
+    def free(self):
+        if not self.instances:
+            self.note("fmi2FreeInstance(NULL)")
+            self.ncalls += 1
+            self.f["fmi2FreeInstance"](None)
+            return
+        inst = self.instances.pop(self.rng.randrange(len(self.instances)))
+        self.note(f"fmi2FreeInstance({inst[0]:#x})")
+        self.ncalls += 1
+        self.f["fmi2FreeInstance"](inst[0])
+        # The instance frees the states it made; using them now would be a
+        # use-after-free by the host, which no FMU can guard against.
+        self.states = [st for st in self.states if st[1] != inst[0]]
+
+    def _simple(self, name):
+        inst = self.comp()
+        self.note(f"{name}({'NULL' if inst is None else hex(inst[0])})")
+        s = self.status(name, self.f[name](inst[0] if inst else None))
+        if inst and name == "fmi2Reset" and s == 0:
+            inst[1] = 0.0
+        return inst, s
+
+    def setup(self):
+        inst = self.comp()
+        start = self.rng.choice([0.0, 0.0, 10.0, math.nan, -1.0, 1e300])
+        stop_def = self.rng.random() < 0.5
+        stop = self.rng.choice([500.0, 1.0, math.nan, -5.0, math.inf])
+        self.note(f"fmi2SetupExperiment({'NULL' if inst is None else hex(inst[0])}, start={start}, stop={stop if stop_def else 'undefined'})")
+        s = self.status("fmi2SetupExperiment", self.f["fmi2SetupExperiment"](inst[0] if inst else None, 0, 0.0, start, stop_def, stop))
+        if inst and s == 0:
+            inst[1] = start
+
+    def enter(self):
+        self._simple("fmi2EnterInitializationMode")
+
+    def exit(self):
+        self._simple("fmi2ExitInitializationMode")
+
+    def terminate(self):
+        self._simple("fmi2Terminate")
+
+    def reset(self):
+        self._simple("fmi2Reset")
+
+    def _set(self, name, pool, ctype, gen):
+        inst = self.comp()
+        vrs = self.vrs(pool)
+        vals = [gen() for _ in vrs]
+        va, vs = self.array(C.c_uint, vrs)
+        xa, xs = self.array(ctype, vals)
+        self.note(f"{name}({'NULL' if inst is None else hex(inst[0])}, vr={vs}, value={xs})")
+        self.status(name, self.f[name](inst[0] if inst else None, va, len(vrs), xa))
+
+    def _get(self, name, pool, ctype, check):
+        inst = self.comp()
+        vrs = self.vrs(pool)
+        va, vs = self.array(C.c_uint, vrs)
+        out, os_ = self.array(ctype, [0] * len(vrs))
+        self.note(f"{name}({'NULL' if inst is None else hex(inst[0])}, vr={vs}, value={'NULL' if out is None else 'buf'})")
+        s = self.status(name, self.f[name](inst[0] if inst else None, va, len(vrs), out))
+        if s == 0 and out is not None:
+            for v, x in zip(vrs, out):
+                check(v, x)
+
+    def set_real(self):
+        self._set("fmi2SetReal", REALS, C.c_double, self.real)
+
+    def get_real(self):
+        def check(v, x):
+            if not math.isfinite(x) and v not in NAN_ALLOWED:
+                raise AssertionError(f"fmi2GetReal: vr {v} = {x}")
+        self._get("fmi2GetReal", REALS, C.c_double, check)
+
+    def set_int(self):
+        self._set("fmi2SetInteger", INTS, C.c_int, lambda: self.rng.choice([1, 2, 3, 5, 0, -1, 6, 2**31 - 1, -(2**31)]))
+
+    def get_int(self):
+        def check(v, x):
+            if not (1 <= x <= 5):
+                raise AssertionError(f"fmi2GetInteger: vr {v} = {x}")
+        self._get("fmi2GetInteger", INTS, C.c_int, check)
+
+    def set_bool(self):
+        self._set("fmi2SetBoolean", BOOLS, C.c_int, lambda: self.rng.choice([0, 1, 1, 0, 2, -1]))
+
+    def get_bool(self):
+        def check(v, x):
+            if x not in (0, 1):
+                raise AssertionError(f"fmi2GetBoolean: vr {v} = {x}")
+        self._get("fmi2GetBoolean", BOOLS, C.c_int, check)
+
+    def strings(self):
+        inst = self.comp()
+        vrs = self.vrs(REALS)
+        va, vs = self.array(C.c_uint, vrs)
+        name = self.rng.choice(["fmi2GetString", "fmi2SetString"])
+        if name == "fmi2GetString":
+            buf = (C.c_char_p * max(len(vrs), 1))()
+        else:
+            buf = (C.c_char_p * max(len(vrs), 1))(*([b"x"] * len(vrs)))
+        self.note(f"{name}({'NULL' if inst is None else hex(inst[0])}, vr={vs})")
+        self.status(name, self.f[name](inst[0] if inst else None, va, len(vrs), buf))
+
+    def do_step(self):
+        inst = self.comp()
+        t = inst[1] if inst and self.rng.random() < 0.85 else self.rng.choice([0.0, 1.0, math.nan, -1.0, 1e300])
+        h = self.rng.choice([0.01, 0.1, 0.5, 1.0, 1.0, 2.5, 0.0, -1.0, math.nan, math.inf, 5e-324, 1e300, 1e7, 100.0])
+        self.note(f"fmi2DoStep({'NULL' if inst is None else hex(inst[0])}, t={t!r}, h={h!r})")
+        s = self.status("fmi2DoStep", self.f["fmi2DoStep"](inst[0] if inst else None, t, h, 0))
+        if inst and s == 0:
+            inst[1] = t + h
+
+    def get_state(self):
+        inst = self.comp()
+        null = self.rng.random() < 0.05
+        reuse = self.states and self.rng.random() < 0.3
+        box = C.c_void_p(self.rng.choice(self.states)[0] if reuse else None)
+        self.note(f"fmi2GetFMUstate({'NULL' if inst is None else hex(inst[0])}, {'NULL' if null else ('reuse' if reuse else 'new')})")
+        s = self.status("fmi2GetFMUstate", self.f["fmi2GetFMUstate"](inst[0] if inst else None, None if null else C.byref(box)))
+        if s == 0 and not reuse and box.value:
+            self.states.append([box.value, inst[0]])
+
+    def set_state(self):
+        inst = self.comp()
+        st = self.rng.choice(self.states)[0] if self.states and self.rng.random() < 0.9 else None
+        self.note(f"fmi2SetFMUstate({'NULL' if inst is None else hex(inst[0])}, {st})")
+        s = self.status("fmi2SetFMUstate", self.f["fmi2SetFMUstate"](inst[0] if inst else None, st))
+        if inst and s == 0:
+            t = C.c_double()
+            if self.f["fmi2GetRealStatus"](inst[0], 2, C.byref(t)) == 0:
+                inst[1] = t.value
+            else:
+                inst[1] = math.nan  # unknown; DoStep with it is refused
+
+    def free_state(self):
+        inst = self.comp()
+        entry = self.rng.choice(self.states) if self.states and self.rng.random() < 0.9 else None
+        st = entry[0] if entry else None
+        box = C.c_void_p(st)
+        self.note(f"fmi2FreeFMUstate({'NULL' if inst is None else hex(inst[0])}, {st})")
+        s = self.status("fmi2FreeFMUstate", self.f["fmi2FreeFMUstate"](inst[0] if inst else None, C.byref(box)))
+        if entry and s == 0:
+            if entry[1] != inst[0]:
+                raise AssertionError("freed a state through an instance that does not own it")
+            self.states.remove(entry)
+
+    def serialize(self):
+        inst = self.comp()
+        st = self.rng.choice(self.states)[0] if self.states and self.rng.random() < 0.9 else None
+        size = C.c_size_t()
+        self.note(f"fmi2SerializedFMUstateSize({'NULL' if inst is None else hex(inst[0])}, {st})")
+        s = self.status("fmi2SerializedFMUstateSize", self.f["fmi2SerializedFMUstateSize"](inst[0] if inst else None, st, C.byref(size)))
+        n = size.value if s == 0 else 64
+        n = self.rng.choice([n, n, n - 1, 0, n + 10])
+        buf = C.create_string_buffer(max(n, 1))
+        null = self.rng.random() < 0.05
+        self.note(f"fmi2SerializeFMUstate({'NULL' if inst is None else hex(inst[0])}, {st}, buffer={'NULL' if null else n})")
+        s = self.status("fmi2SerializeFMUstate", self.f["fmi2SerializeFMUstate"](inst[0] if inst else None, st, None if null else buf, n))
+        if s == 0:
+            self.blobs.append(buf.raw[: size.value])
+            self.blobs = self.blobs[-5:]
+
+    def deserialize(self):
+        inst = self.comp()
+        if self.blobs and self.rng.random() < 0.8:
+            blob = bytearray(self.rng.choice(self.blobs))
+            how = self.rng.choice(["intact", "intact", "truncate", "extend", "flip", "header", "version"])
+            if how == "truncate":
+                blob = blob[: self.rng.randrange(len(blob))]
+            elif how == "extend":
+                blob += bytes(self.rng.randrange(1, 50))
+            elif how == "flip":
+                i = self.rng.randrange(len(blob))
+                blob[i] ^= 1 << self.rng.randrange(8)
+            elif how == "header":
+                blob[0:8] = b"NOTASTAT"
+            elif how == "version":
+                blob[8] ^= 0x7F
+        else:
+            how = "random"
+            blob = bytearray(self.rng.randbytes(self.rng.choice([0, 10, 36, 1000, 1500])))
+        null = self.rng.random() < 0.05
+        buf = None if null else (C.c_char * max(len(blob), 1)).from_buffer_copy(bytes(blob) or b"\0")
+        box = C.c_void_p()
+        self.note(f"fmi2DeSerializeFMUstate({'NULL' if inst is None else hex(inst[0])}, {how}, {len(blob)} bytes{', NULL' if null else ''})")
+        s = self.status("fmi2DeSerializeFMUstate", self.f["fmi2DeSerializeFMUstate"](inst[0] if inst else None, buf, len(blob), C.byref(box)))
+        if s == 0:
+            if how != "intact":
+                raise AssertionError(f"modified state accepted ({how})")
+            self.states.append([box.value, inst[0]])
+
+    def logging(self):
+        inst = self.comp()
+        cats = self.rng.choice([[], [b"logCalls"], [b"logStatusWarning", b"logCalls"], [b"logNothing"], [None]])
+        arr = (C.c_char_p * max(len(cats), 1))(*cats)
+        null = cats and self.rng.random() < 0.1
+        self.note(f"fmi2SetDebugLogging({'NULL' if inst is None else hex(inst[0])}, {cats}{', NULL' if null else ''})")
+        self.status("fmi2SetDebugLogging", self.f["fmi2SetDebugLogging"](inst[0] if inst else None, self.rng.random() < 0.5, len(cats), None if null else arr))
+
+    def unsupported(self):
+        inst = self.comp()
+        c = inst[0] if inst else None
+        vr = (C.c_uint * 2)(60, 61)
+        val = (C.c_double * 2)()
+        order = (C.c_int * 2)(1, 1)
+        name = self.rng.choice(["fmi2GetDirectionalDerivative", "fmi2SetRealInputDerivatives", "fmi2GetRealOutputDerivatives", "fmi2CancelStep"])
+        self.note(f"{name}({'NULL' if c is None else hex(c)})")
+        if name == "fmi2GetDirectionalDerivative":
+            s = self.f[name](c, vr, 2, vr, 2, val, val)
+        elif name == "fmi2CancelStep":
+            s = self.f[name](c)
+        else:
+            s = self.f[name](c, vr, 2, order, val)
+        if self.status(name, s) == 0 and name != "fmi2CancelStep":
+            raise AssertionError(f"{name} claims success")
+
+    def statuses_call(self):
+        inst = self.comp()
+        name = self.rng.choice(["fmi2GetStatus", "fmi2GetRealStatus", "fmi2GetIntegerStatus", "fmi2GetBooleanStatus", "fmi2GetStringStatus"])
+        kind = self.rng.choice([0, 1, 2, 3, -1, 99])
+        out = (C.c_double * 1)() if name == "fmi2GetRealStatus" else (C.c_int * 2)()
+        null = self.rng.random() < 0.1
+        self.note(f"{name}({'NULL' if inst is None else hex(inst[0])}, {kind}{', NULL' if null else ''})")
+        self.status(name, self.f[name](inst[0] if inst else None, kind, None if null else out))
+
+    def version(self):
+        self.note("fmi2GetVersion/fmi2GetTypesPlatform()")
+        self.ncalls += 2
+        assert self.f["fmi2GetVersion"]() == b"2.0"
+        assert self.f["fmi2GetTypesPlatform"]() == b"default"
+
+    def finish(self):
+        for inst in self.instances:
+            self.f["fmi2FreeInstance"](inst[0])
+
+
+def child(args):
+    with open(args.trace, "w") as trace:
+        ch = Child(args.lib, random.Random(args.seed), trace)
+        for _ in range(args.calls):
+            ch.call()
+        ch.finish()
+    print(json.dumps({"calls": ch.ncalls, "statuses": ch.statuses, "messages": ch.messages, "per_fn": ch.per_fn}))
+
+
+def parent(args):
+    total, statuses, failures, messages, per_fn = 0, {}, [], 0, {}
+    with tempfile.TemporaryDirectory() as tmp:
+        for k in range(args.children):
+            seed = args.seed + k
+            trace = os.path.join(tmp, f"trace{seed}.txt")
+            cmd = [sys.executable, __file__, "--child", "--lib", args.lib, "--seed", str(seed), "--calls", str(args.calls), "--trace", trace]
+            try:
+                p = subprocess.run(cmd, capture_output=True, text=True, timeout=args.timeout)
+                kind = None
+                if p.returncode < 0:
+                    kind = f"crash (signal {-p.returncode})"
+                elif p.returncode != 0:
+                    kind = f"invariant violated (exit {p.returncode}): {p.stderr.strip().splitlines()[-1] if p.stderr.strip() else ''}"
+            except subprocess.TimeoutExpired:
+                kind = f"hang (no exit within {args.timeout} s)"
+                p = None
+            if kind:
+                with open(trace) as f:
+                    tail = f.read().splitlines()[-25:]
+                failures.append((seed, kind, tail))
+                continue
+            res = json.loads(p.stdout.strip().splitlines()[-1])
+            total += res["calls"]
+            messages += res["messages"]
+            for s, n in res["statuses"].items():
+                statuses[s] = statuses.get(s, 0) + n
+            for name, counts in res["per_fn"].items():
+                acc = per_fn.setdefault(name, [0] * 5)
+                for i, n in enumerate(counts):
+                    acc[i] += n
+    names = {"0": "OK", "1": "Warning", "2": "Discard", "3": "Error", "4": "Fatal"}
+    print(f"fuzz: {total} FMI calls in {args.children - len(failures)} of {args.children} children, seeds {args.seed}..{args.seed + args.children - 1}")
+    print("statuses: " + ", ".join(f"{names[s]} {n}" for s, n in sorted(statuses.items())) + f"; {messages} log messages")
+    if args.verbose:
+        for name, c in sorted(per_fn.items()):
+            print(f"  {name:<32} OK {c[0]:>6}  Discard {c[2]:>5}  Error {c[3]:>6}  Fatal {c[4]:>3}")
+    for seed, kind, tail in failures:
+        print(f"\nFAILED seed {seed}: {kind}\nlast calls:\n  " + "\n  ".join(tail))
+    return 1 if failures else 0
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--lib", required=True)
+    ap.add_argument("--seed", type=int, default=1)
+    ap.add_argument("--children", type=int, default=10)
+    ap.add_argument("--calls", type=int, default=2000, help="random operations per child (an operation is one or more FMI calls)")
+    ap.add_argument("--timeout", type=float, default=60.0)
+    ap.add_argument("--child", action="store_true")
+    ap.add_argument("--verbose", action="store_true", help="statuses per function")
+    ap.add_argument("--trace")
+    args = ap.parse_args()
+    if args.child:
+        child(args)
+        return 0
+    return parent(args)
+
+
+if __name__ == "__main__":
+    sys.exit(main())

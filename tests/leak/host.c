@@ -1,0 +1,116 @@
+/* A small FMI 2.0 host for the leak check: loads the FMU's shared library
+ * and runs N cycles of instantiate / initialize / step / save-restore /
+ * serialize / reset / free, including refused calls, so that valgrind can
+ * show that nothing is lost and no invalid access happens.
+ *
+ *   gcc -O1 -g -o host host.c -ldl && valgrind ./host path/to/AuvTracking.so 1000
+ */
+#include <dlfcn.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+
+typedef void *C;
+typedef void (*Logger)(void *, const char *, int, const char *, const char *, ...);
+typedef struct {
+    Logger logger;
+    void *(*alloc)(size_t, size_t);
+    void (*free)(void *);
+    void (*step_finished)(void *, int);
+    void *env;
+} Callbacks;
+
+static unsigned long messages;
+static void logger(void *env, const char *name, int status, const char *cat, const char *msg, ...) {
+    (void)env; (void)name; (void)status; (void)cat; (void)msg;
+    messages++;
+}
+
+#define FN(ret, name, ...) typedef ret (*name##_t)(__VA_ARGS__); static name##_t name;
+FN(C, fmi2Instantiate, const char *, int, const char *, const char *, const Callbacks *, int, int)
+FN(void, fmi2FreeInstance, C)
+FN(int, fmi2SetupExperiment, C, int, double, double, int, double)
+FN(int, fmi2EnterInitializationMode, C)
+FN(int, fmi2ExitInitializationMode, C)
+FN(int, fmi2Reset, C)
+FN(int, fmi2Terminate, C)
+FN(int, fmi2SetReal, C, const unsigned *, size_t, const double *)
+FN(int, fmi2GetReal, C, const unsigned *, size_t, double *)
+FN(int, fmi2SetDebugLogging, C, int, size_t, const char *const *)
+FN(int, fmi2DoStep, C, double, double, int)
+FN(int, fmi2GetFMUstate, C, void **)
+FN(int, fmi2SetFMUstate, C, void *)
+FN(int, fmi2FreeFMUstate, C, void **)
+FN(int, fmi2SerializedFMUstateSize, C, void *, size_t *)
+FN(int, fmi2SerializeFMUstate, C, void *, char *, size_t)
+FN(int, fmi2DeSerializeFMUstate, C, const char *, size_t, void **)
+
+#define LOAD(name) do { name = (name##_t)dlsym(lib, #name); if (!name) { fprintf(stderr, "missing %s\n", #name); return 2; } } while (0)
+#define CHECK(expr, want) do { int s_ = (expr); if (s_ != (want)) { fprintf(stderr, "cycle %d: %s returned %d, expected %d\n", k, #expr, s_, want); return 1; } } while (0)
+
+static const char *GUID = "{a3f23dfc-4738-4aed-84d6-0b490266333b}";
+
+int main(int argc, char **argv) {
+    if (argc < 3) { fprintf(stderr, "usage: host LIB CYCLES\n"); return 2; }
+    void *lib = dlopen(argv[1], RTLD_NOW | RTLD_LOCAL);
+    if (!lib) { fprintf(stderr, "%s\n", dlerror()); return 2; }
+    LOAD(fmi2Instantiate); LOAD(fmi2FreeInstance); LOAD(fmi2SetupExperiment);
+    LOAD(fmi2EnterInitializationMode); LOAD(fmi2ExitInitializationMode); LOAD(fmi2Reset);
+    LOAD(fmi2Terminate); LOAD(fmi2SetReal); LOAD(fmi2GetReal); LOAD(fmi2SetDebugLogging);
+    LOAD(fmi2DoStep); LOAD(fmi2GetFMUstate); LOAD(fmi2SetFMUstate); LOAD(fmi2FreeFMUstate);
+    LOAD(fmi2SerializedFMUstateSize); LOAD(fmi2SerializeFMUstate); LOAD(fmi2DeSerializeFMUstate);
+    int cycles = atoi(argv[2]);
+    Callbacks cb = {logger, NULL, NULL, NULL, NULL};
+    const unsigned vr_k2 = 6, vr_dis[3] = {45, 46, 47}, vr_x = 50;
+    const double dis[3] = {5.0, 5.0, 2.0}, nan_value = NAN;
+    const char *cats[] = {"logCalls"};
+    double x0 = 0.0;
+    for (int k = 0; k < cycles; k++) {
+        C c = fmi2Instantiate("leak", 1, GUID, NULL, &cb, 0, k % 2);
+        if (!c) { fprintf(stderr, "cycle %d: instantiate failed\n", k); return 1; }
+        CHECK(fmi2SetDebugLogging(c, k % 3 == 0, 1, cats), 0);
+        CHECK(fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), 0);
+        CHECK(fmi2EnterInitializationMode(c), 0);
+        CHECK(fmi2SetReal(c, vr_dis, 3, dis), 0);
+        CHECK(fmi2SetReal(c, &vr_k2, 1, &nan_value), 3);        /* refused */
+        CHECK(fmi2ExitInitializationMode(c), 0);
+        CHECK(fmi2DoStep(c, 0.0, -1.0, 0), 3);                  /* refused */
+        double t = 0.0;
+        for (int i = 0; i < 3; i++, t += 1.0) CHECK(fmi2DoStep(c, t, 1.0, 0), 0);
+        void *s = NULL, *s2 = NULL;
+        CHECK(fmi2GetFMUstate(c, &s), 0);
+        CHECK(fmi2GetFMUstate(c, &s), 0);                       /* overwrite in place */
+        size_t n = 0;
+        CHECK(fmi2SerializedFMUstateSize(c, s, &n), 0);
+        char *buf = malloc(n);
+        CHECK(fmi2SerializeFMUstate(c, s, buf, n), 0);
+        CHECK(fmi2DeSerializeFMUstate(c, buf, n - 1, &s2), 3);  /* truncated */
+        CHECK(fmi2DeSerializeFMUstate(c, buf, n, &s2), 0);
+        free(buf);
+        CHECK(fmi2DoStep(c, t, 1.0, 0), 0);
+        CHECK(fmi2SetFMUstate(c, s2), 0);
+        double x = 0.0;
+        CHECK(fmi2GetReal(c, &vr_x, 1, &x), 0);
+        if (k == 0) x0 = x;
+        else if (x != x0) { fprintf(stderr, "cycle %d: x = %.17g, first cycle %.17g\n", k, x, x0); return 1; }
+        CHECK(fmi2FreeFMUstate(c, &s), 0);
+        CHECK(fmi2FreeFMUstate(c, &s2), 0);
+        CHECK(fmi2Terminate(c), 0);
+        CHECK(fmi2Reset(c), 0);
+        CHECK(fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), 0);
+        CHECK(fmi2EnterInitializationMode(c), 0);
+        CHECK(fmi2ExitInitializationMode(c), 0);
+        CHECK(fmi2DoStep(c, 0.0, 0.5, 0), 0);
+        /* every third instance is freed with a saved state still alive */
+        if (k % 3 == 1) {
+            void *s3 = NULL;
+            CHECK(fmi2GetFMUstate(c, &s3), 0);
+            CHECK(fmi2FreeFMUstate(c, &s3), 0);
+        }
+        fmi2FreeInstance(c);
+    }
+    dlclose(lib);
+    printf("cycles=%d x_after_restore=%.17g log_messages=%lu\n", cycles, x0, messages);
+    return 0;
+}

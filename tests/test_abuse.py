@@ -1,0 +1,139 @@
+"""The FMU's shared library under stress: every function present,
+instantiation with NULL resource location and NULL memory callbacks,
+8 threads at once, instances freed in any order, the library unloaded and
+reloaded 50 times, and a valgrind leak check over 1000 full cycles."""
+
+import ctypes as C
+import _ctypes
+import pathlib
+import random
+import re
+import shutil
+import subprocess
+import threading
+
+from test_fuzz import FUNCTIONS
+from fuzz_fmi import GUID, LOGGER, Callbacks, bind
+
+HERE = pathlib.Path(__file__).resolve().parent
+LIB = HERE.parent / "dist" / "fmu" / "binaries" / "linux64" / "AuvTracking.so"
+OUT = [50, 51, 52, 53, 54, 55, 64, 65, 68]  # x y psi u v r tau_u tau_r delta
+
+
+def test_all_34_functions_are_exported(fmu_path):
+    lib = C.CDLL(str(LIB))
+    assert len(FUNCTIONS) == 34
+    missing = [n for n in FUNCTIONS if not hasattr(lib, n)]
+    assert not missing
+
+
+def _run(f, cb, scenario, disturbed, steps=100, h=1.0):
+    """One instance from instantiate to free; returns the outputs per step."""
+    c = f["fmi2Instantiate"](b"t", 1, GUID, None, C.byref(cb), 0, 0)
+    assert c
+    assert f["fmi2SetupExperiment"](c, 0, 0.0, 0.0, 0, 0.0) == 0
+    assert f["fmi2EnterInitializationMode"](c) == 0
+    assert f["fmi2SetInteger"](c, (C.c_uint * 1)(0), 1, (C.c_int * 1)(scenario)) == 0
+    if disturbed:
+        assert f["fmi2SetReal"](c, (C.c_uint * 3)(45, 46, 47), 3, (C.c_double * 3)(5.0, 5.0, 2.0)) == 0
+    assert f["fmi2ExitInitializationMode"](c) == 0
+    rows = []
+    out = (C.c_double * len(OUT))()
+    vrs = (C.c_uint * len(OUT))(*OUT)
+    for i in range(steps):
+        assert f["fmi2DoStep"](c, i * h, h, 1) == 0
+        assert f["fmi2GetReal"](c, vrs, len(OUT), out) == 0
+        rows.append(tuple(out))
+    f["fmi2FreeInstance"](c)
+    return rows
+
+
+def test_null_resource_location_and_memory_callbacks(fmu_path):
+    f = bind(C.CDLL(str(LIB)))
+    seen = []
+    log = LOGGER(lambda env, name, status, cat, msg: seen.append(msg))
+    cb = Callbacks(log, None, None, None, None)  # NULL allocateMemory/freeMemory
+    rows = _run(f, cb, 1, False, steps=10)
+    assert rows[-1][0] > 0.014
+    # And no logger at all: still works, errors simply go unreported.
+    silent = Callbacks(LOGGER(), None, None, None, None)
+    assert _run(f, silent, 2, False, steps=10)[-1][0] > 0.014
+
+
+def test_eight_threads_match_one_thread(fmu_path):
+    f = bind(C.CDLL(str(LIB)))
+    cb = Callbacks(LOGGER(lambda *a: None), None, None, None, None)
+    configs = [(1 + k % 2, k % 4 >= 2) for k in range(8)]
+    serial = [_run(f, cb, s, d) for s, d in configs]
+    results = [None] * 8
+
+    def worker(k):
+        results[k] = _run(f, cb, *configs[k])
+
+    threads = [threading.Thread(target=worker, args=(k,)) for k in range(8)]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    assert results == serial
+    # The four configurations really differ.
+    assert len({r[-1] for r in serial}) == 4
+
+
+def test_instances_freed_in_any_order(fmu_path):
+    f = bind(C.CDLL(str(LIB)))
+    cb = Callbacks(LOGGER(lambda *a: None), None, None, None, None)
+    rng = random.Random(3)
+    for _ in range(20):
+        live = [f["fmi2Instantiate"](b"o", 1, GUID, None, C.byref(cb), 0, 0) for _ in range(6)]
+        assert all(live)
+        for c in live[::2]:
+            assert f["fmi2SetupExperiment"](c, 0, 0.0, 0.0, 0, 0.0) == 0
+            assert f["fmi2EnterInitializationMode"](c) == 0
+            assert f["fmi2ExitInitializationMode"](c) == 0
+            assert f["fmi2DoStep"](c, 0.0, 1.0, 1) == 0
+            st = C.c_void_p()
+            assert f["fmi2GetFMUstate"](c, C.byref(st)) == 0  # freed with its instance
+        rng.shuffle(live)
+        for c in live:
+            f["fmi2FreeInstance"](c)
+
+
+def test_library_unloaded_and_reloaded_50_times(fmu_path, tmp_path):
+    # A private copy, so that no other handle in this process keeps it loaded.
+    path = tmp_path / "AuvTracking.so"
+    shutil.copy(LIB, path)
+    first = None
+    unloaded = 0
+    for k in range(50):
+        lib = C.CDLL(str(path))
+        f = bind(lib)
+        cb = Callbacks(LOGGER(lambda *a: None), None, None, None, None)
+        rows = _run(f, cb, 2, True, steps=20)
+        first = first or rows
+        assert rows == first
+        del f
+        _ctypes.dlclose(lib._handle)
+        maps = pathlib.Path("/proc/self/maps").read_text()
+        unloaded += str(path) not in maps
+    # glibc unmaps the library when the last handle closes.
+    assert unloaded == 50
+
+
+def test_valgrind_1000_cycles_lose_nothing(fmu_path, tmp_path):
+    host = tmp_path / "host"
+    subprocess.run(["gcc", "-O1", "-g", "-Wall", "-o", str(host), str(HERE / "leak" / "host.c"), "-ldl", "-lm"], check=True)
+    p = subprocess.run(
+        ["valgrind", "--leak-check=full", "--show-leak-kinds=definite,indirect", "--errors-for-leak-kinds=definite,indirect", "--error-exitcode=2", str(host), str(LIB), "1000"],
+        capture_output=True,
+        text=True,
+    )
+    report = p.stderr
+    print(p.stdout, report)
+    assert p.returncode == 0, report
+    assert "cycles=1000" in p.stdout
+    assert "ERROR SUMMARY: 0 errors" in report, report
+    for kind in ("definitely", "indirectly"):
+        m = re.search(kind + r" lost: ([\d,]+) bytes", report)
+        assert m is None or m.group(1) == "0", report
+    assert "All heap blocks were freed" in report or re.search(r"definitely lost: 0 bytes", report), report

@@ -1,0 +1,63 @@
+"""The random-call fuzz harness (tests/fuzz_fmi.py) on a short budget: at
+least 20,000 FMI calls with fixed seeds, no crash, no hang, no broken
+invariant. Run it for longer with more children or calls by hand."""
+
+import pathlib
+import re
+import subprocess
+import sys
+
+HERE = pathlib.Path(__file__).resolve().parent
+LIB = HERE.parent / "dist" / "fmu" / "binaries" / "linux64" / "AuvTracking.so"
+
+
+def test_random_call_sequences_neither_crash_nor_hang(fmu_path):
+    out = subprocess.run(
+        [sys.executable, str(HERE / "fuzz_fmi.py"), "--lib", str(LIB), "--seed", "1", "--children", "10", "--calls", "2000", "--timeout", "60"],
+        capture_output=True,
+        text=True,
+    )
+    print(out.stdout)
+    assert out.returncode == 0, out.stdout + out.stderr
+    calls = int(re.search(r"fuzz: (\d+) FMI calls in 10 of 10 children", out.stdout).group(1))
+    assert calls >= 20_000
+    # Both successes and refusals occur: the harness reaches deep states.
+    ok = int(re.search(r"OK (\d+)", out.stdout).group(1))
+    err = int(re.search(r"Error (\d+)", out.stdout).group(1))
+    assert ok > 5000 and err > 5000, out.stdout
+
+
+def test_the_harness_detects_a_crash(tmp_path):
+    """A library that dies on its first call is reported as a crash with the
+    seed and the trace: the harness can fail."""
+    src = tmp_path / "crash.c"
+    src.write_text(
+        '#include <signal.h>\n'
+        'const char* fmi2GetVersion(void) { raise(SIGSEGV); return "2.0"; }\n'
+        + "".join(
+            f"int {n}(void) {{ raise(SIGSEGV); return 0; }}\n"
+            for n in FUNCTIONS
+            if n != "fmi2GetVersion"
+        )
+    )
+    lib = tmp_path / "libcrash.so"
+    subprocess.run(["gcc", "-shared", "-fPIC", "-o", str(lib), str(src)], check=True)
+    out = subprocess.run(
+        [sys.executable, str(HERE / "fuzz_fmi.py"), "--lib", str(lib), "--seed", "7", "--children", "1", "--calls", "50"],
+        capture_output=True,
+        text=True,
+    )
+    assert out.returncode == 1
+    assert "FAILED seed 7: crash (signal 11)" in out.stdout, out.stdout
+
+
+FUNCTIONS = [
+    "fmi2GetTypesPlatform", "fmi2GetVersion", "fmi2SetDebugLogging", "fmi2Instantiate", "fmi2FreeInstance",
+    "fmi2SetupExperiment", "fmi2EnterInitializationMode", "fmi2ExitInitializationMode", "fmi2Terminate",
+    "fmi2Reset", "fmi2GetReal", "fmi2GetInteger", "fmi2GetBoolean", "fmi2GetString", "fmi2SetReal",
+    "fmi2SetInteger", "fmi2SetBoolean", "fmi2SetString", "fmi2GetFMUstate", "fmi2SetFMUstate",
+    "fmi2FreeFMUstate", "fmi2SerializedFMUstateSize", "fmi2SerializeFMUstate", "fmi2DeSerializeFMUstate",
+    "fmi2GetDirectionalDerivative", "fmi2SetRealInputDerivatives", "fmi2GetRealOutputDerivatives",
+    "fmi2DoStep", "fmi2CancelStep", "fmi2GetStatus", "fmi2GetRealStatus", "fmi2GetIntegerStatus",
+    "fmi2GetBooleanStatus", "fmi2GetStringStatus",
+]
