@@ -688,7 +688,9 @@ pub unsafe extern "C" fn fmi2FreeFMUstate(
         with_component(c, format_args!("fmi2FreeFMUstate()"), |comp| {
             // Allowed in every state, so that no saved state leaks.
             if state.is_null() {
-                return Err(FmuError::error("fmi2FreeFMUstate: FMUstate pointer is NULL"));
+                return Err(FmuError::error(
+                    "fmi2FreeFMUstate: FMUstate pointer is NULL",
+                ));
             }
             let s = *state;
             if s.is_null() {
