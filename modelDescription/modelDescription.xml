@@ -235,11 +235,11 @@
     </ScalarVariable>
     <!-- index 34 -->
     <ScalarVariable name="lever" valueReference="33" description="half the lateral distance between the thrusters (assumed; not in the paper)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" min="0.0" max="100.0" start="0.15"/>
+      <Real unit="m" min="0.001" max="100.0" start="0.15"/>
     </ScalarVariable>
     <!-- index 35 -->
     <ScalarVariable name="k_thrust" valueReference="34" description="thrust coefficient k of T = k n|n| in N/rpm^2 (default: 2.9 kgf at 1500 rpm)" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0" max="1.0" start="1.2639682222222222e-5"/>
+      <Real min="1e-12" max="1.0" start="1.2639682222222222e-5"/>
     </ScalarVariable>
     <!-- index 36 -->
     <ScalarVariable name="max_thrust" valueReference="35" description="largest thrust of one thruster when saturation is on (2.9 kgf)" causality="parameter" variability="fixed" initial="exact">
@@ -279,7 +279,7 @@
     </ScalarVariable>
     <!-- index 45 -->
     <ScalarVariable name="step" valueReference="44" description="internal RK4 step; each doStep takes ceil(h / step) equal substeps" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" min="0.0" max="1.0" start="0.01"/>
+      <Real unit="s" min="1e-6" max="1.0" start="0.01"/>
     </ScalarVariable>
     <!-- index 46 -->
     <ScalarVariable name="tau_dis_u" valueReference="45" description="body-frame disturbance force in surge (the paper's case: 5)" causality="input" variability="continuous">

@@ -205,7 +205,10 @@ def test_fixed_parameters_are_checked_before_initialization(fmu_path):
     fixed_reals = [v.name for v in s.md.modelVariables if v.type == "Real" and v.variability == "fixed"]
     for name in fixed_reals:
         _expect_error(s, lambda: s.set(name, math.nan), name)
-    for name, bad in [("m", -39.0), ("Iz", 0.0), ("Y_v", 10.0), ("Y_vdot", 50.0), ("step", 0.0), ("step", 2.0), ("radius", -1.0)]:
+    for name, bad in [("m", -39.0), ("Iz", 0.0), ("Y_v", 10.0), ("Y_vdot", 50.0), ("step", 0.0), ("step", 2.0), ("radius", -1.0),
+                      # found by the fuzz harness: a subnormal thrust coefficient or
+                      # lever arm made the thruster speeds infinite
+                      ("k_thrust", 5e-324), ("lever", 5e-324), ("m", 1e300)]:
         _expect_error(s, lambda: s.set(name, bad), name)
     _expect_error(s, lambda: s.set("scenario", 9), "scenario")
     _expect_error(s, lambda: s.set("controller", -2147483648), "controller")

@@ -12,6 +12,12 @@ use crate::error::ParamError;
 /// 2.9 kgf, the rating of each JUBILEE thruster (Table I), in N.
 pub const RATED_THRUST: f64 = 2.9 * 9.806_65;
 
+/// Smallest accepted lever arm [`Thrusters::lever`], m.
+pub const MIN_LEVER: f64 = 1e-3;
+
+/// Smallest accepted thrust coefficient [`Thrusters::k`], N/rpm².
+pub const MIN_K: f64 = 1e-12;
+
 /// Thruster geometry, thrust law and optional saturation.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Thrusters {
@@ -63,18 +69,20 @@ impl Thrusters {
         saturate: false,
     };
 
-    /// Checks that `lever`, `k` and `max_thrust` are finite and positive.
+    /// Checks that `lever`, `k` and `max_thrust` are finite and not below
+    /// [`MIN_LEVER`], [`MIN_K`] and 0: a smaller lever or thrust coefficient
+    /// makes the thrust or the shaft speed overflow to infinity.
     pub fn validate(&self) -> Result<(), ParamError> {
-        for (name, v) in [
-            ("lever", self.lever),
-            ("k", self.k),
-            ("max_thrust", self.max_thrust),
+        for (name, v, min, reason) in [
+            ("lever", self.lever, MIN_LEVER, "must be at least 1e-3 m"),
+            ("k", self.k, MIN_K, "must be at least 1e-12 N/rpm^2"),
+            ("max_thrust", self.max_thrust, 0.0, "must be positive"),
         ] {
             if !v.is_finite() {
                 return Err(ParamError::new(name, v, "must be a finite number"));
             }
-            if v <= 0.0 {
-                return Err(ParamError::new(name, v, "must be positive"));
+            if v <= 0.0 || v < min {
+                return Err(ParamError::new(name, v, reason));
             }
         }
         Ok(())
@@ -162,5 +170,16 @@ mod tests {
             ..Thrusters::JUBILEE
         };
         assert_eq!(th.validate().unwrap_err().name, "k");
+        // Regression: a subnormal k made the shaft speed infinite.
+        let th = Thrusters {
+            k: 5e-324,
+            ..Thrusters::JUBILEE
+        };
+        assert_eq!(th.validate().unwrap_err().name, "k");
+        let th = Thrusters {
+            lever: 5e-324,
+            ..Thrusters::JUBILEE
+        };
+        assert_eq!(th.validate().unwrap_err().name, "lever");
     }
 }

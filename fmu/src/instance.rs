@@ -5,7 +5,6 @@
 
 use std::fmt;
 
-use auv_core::sim::MIN_STEP;
 use auv_core::thruster::Thrusters;
 use auv_core::{
     ControlMode, Gains, ParamError, Scenario, Shape, SimError, Simulation, Snapshot, Trajectory,
@@ -743,11 +742,6 @@ impl Instance {
                         var.name
                     )));
                 }
-            }
-            if var.vr == vr::STEP && x < MIN_STEP {
-                return Err(FmuError::error(format!(
-                    "fmi2SetReal: step = {x} refused: the internal step must be at least {MIN_STEP} s"
-                )));
             }
             values.reals[i] = x;
         }

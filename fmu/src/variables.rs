@@ -378,8 +378,8 @@ pub const VARIABLES: [Var; vr::COUNT] = [
     within(fixed("y_offset", vr::Y_OFFSET, "m", 25.0, "offset subtracted from y_d of the circle (scenario = circle); R keeps it continuous"), -1e6, 1e6),
     within(fixed("amplitude", vr::AMPLITUDE, "m", 10.0, "sinusoid amplitude A (scenario = sinusoid)"), -1e6, 1e6),
     within(fixed("wavenumber", vr::WAVENUMBER, "rad/s", 0.032, "sinusoid phase rate k in q = s - accel_time (scenario = sinusoid)"), -100.0, 100.0),
-    within(fixed("lever", vr::LEVER, "m", TH.lever, "half the lateral distance between the thrusters (assumed; not in the paper)"), 0.0, 100.0),
-    within(param("k_thrust", vr::K_THRUST, None, TH.k, Fixed, "thrust coefficient k of T = k n|n| in N/rpm^2 (default: 2.9 kgf at 1500 rpm)"), 0.0, 1.0),
+    within(fixed("lever", vr::LEVER, "m", TH.lever, "half the lateral distance between the thrusters (assumed; not in the paper)"), 0.001, 100.0),
+    within(param("k_thrust", vr::K_THRUST, None, TH.k, Fixed, "thrust coefficient k of T = k n|n| in N/rpm^2 (default: 2.9 kgf at 1500 rpm)"), 1e-12, 1.0),
     within(fixed("max_thrust", vr::MAX_THRUST, "N", TH.max_thrust, "largest thrust of one thruster when saturation is on (2.9 kgf)"), 0.0, 1e6),
     boolean("saturate", vr::SATURATE, Causality::Parameter, Tunable, Start::Bool(false), "clip each thrust to max_thrust (the paper does not)"),
     boolean("start_on_reference", vr::START_ON_REFERENCE, Causality::Parameter, Fixed, Start::Bool(true), "start at rest with the transformed point on the reference (x = -m23/m22, y = 0, psi = 0), ignoring x0..r0"),
@@ -389,7 +389,7 @@ pub const VARIABLES: [Var; vr::COUNT] = [
     within(fixed("u0", vr::INITIAL + 3, "m/s", 0.0, "initial surge velocity (start_on_reference = false)"), -100.0, 100.0),
     within(fixed("v0", vr::INITIAL + 4, "m/s", 0.0, "initial sway velocity (start_on_reference = false)"), -100.0, 100.0),
     within(fixed("r0", vr::INITIAL + 5, "rad/s", 0.0, "initial yaw rate (start_on_reference = false)"), -100.0, 100.0),
-    within(fixed("step", vr::STEP, "s", 0.01, "internal RK4 step; each doStep takes ceil(h / step) equal substeps"), 0.0, 1.0),
+    within(fixed("step", vr::STEP, "s", 0.01, "internal RK4 step; each doStep takes ceil(h / step) equal substeps"), 1e-6, 1.0),
     within(input("tau_dis_u", vr::TAU_DIS, "N", "body-frame disturbance force in surge (the paper's case: 5)"), -1e6, 1e6),
     within(input("tau_dis_v", vr::TAU_DIS + 1, "N", "body-frame disturbance force in sway (the paper's case: 5)"), -1e6, 1e6),
     within(input("tau_dis_r", vr::TAU_DIS + 2, "N.m", "body-frame disturbance moment in yaw (the paper's case: 2)"), -1e6, 1e6),
@@ -461,6 +461,19 @@ mod tests {
             vr::FIRST_OUTPUT as usize + OUTPUT_NAMES.len(),
             vr::SATURATED as usize
         );
+    }
+
+    #[test]
+    fn bounds_hold_the_start_values_and_the_core_limits() {
+        for v in &VARIABLES {
+            if let (Start::Real(x), Some(lo), Some(hi)) = (v.start, v.min, v.max) {
+                assert!(lo <= x && x <= hi, "{} = {x} outside [{lo}, {hi}]", v.name);
+            }
+        }
+        let min = |vr: u32| VARIABLES[vr as usize].min;
+        assert_eq!(min(vr::STEP), Some(auv_core::sim::MIN_STEP));
+        assert_eq!(min(vr::LEVER), Some(auv_core::thruster::MIN_LEVER));
+        assert_eq!(min(vr::K_THRUST), Some(auv_core::thruster::MIN_K));
     }
 
     #[test]
