@@ -3,9 +3,13 @@
 //!
 //! `delta` is integrated from (6) with `delta(0) = 0` along the reference,
 //! with `beta` and `gamma` of eq. (9) evaluated at the nominal motion
-//! (`v = v_d = U sin(delta)`, `r = rbar_d`).
+//! `v = v_d = U sin(delta)`, `r = rbar_d`. (The exact nominal yaw rate is
+//! `r_d = rbar_d - delta_dot`, but `delta_dot` itself depends on `gamma`;
+//! `rbar_d` keeps the check explicit, and the two agree wherever `delta`
+//! has settled.)
 
 use crate::controller::eq6;
+use crate::error::ParamError;
 use crate::params::Coefficients;
 use crate::reference::{PathFrame, Reference};
 
@@ -102,15 +106,27 @@ impl ConditionReport {
     }
 }
 
+/// Most points [`check_condition1`] evaluates (`horizon / h`).
+pub const MAX_POINTS: f64 = 1e8;
+
 /// Checks Condition 1 for `reference` and model `c` on `[0, horizon]` with
-/// step `h` (s).
+/// step `h` (s). Refuses a horizon or step that is not finite and positive,
+/// or more than [`MAX_POINTS`] points.
 pub fn check_condition1(
     c: &Coefficients,
     reference: &impl Reference,
     horizon: f64,
     h: f64,
     eps: Epsilons,
-) -> ConditionReport {
+) -> Result<ConditionReport, ParamError> {
+    for (name, v) in [("horizon", horizon), ("h", h)] {
+        if !(v.is_finite() && v > 0.0) {
+            return Err(ParamError::new(name, v, "must be finite and positive"));
+        }
+    }
+    if horizon / h > MAX_POINTS {
+        return Err(ParamError::new("h", h, "horizon / h exceeds 1e8 points"));
+    }
     let alpha = c.alpha();
     let mut report = ConditionReport {
         eq3: Inequality::new(),
@@ -130,11 +146,7 @@ pub fn check_condition1(
         let (num, den) = eq6(alpha, &f, delta, c.beta(v), c.gamma(v, f.rbar));
         (libm::fabs(den) > 1e-9).then_some((num / den, f))
     };
-    let n = if h > 0.0 && horizon > 0.0 {
-        libm::ceil(horizon / h) as u64
-    } else {
-        0
-    };
+    let n = libm::ceil(horizon / h) as u64;
     let mut delta = 0.0;
     for i in 0..=n {
         let s = i as f64 * h;
@@ -179,5 +191,5 @@ pub fn check_condition1(
         }
     }
     report.delta_end = delta;
-    report
+    Ok(report)
 }

@@ -299,6 +299,9 @@ impl Controller {
         let z1 = y_e + v_e / beta;
         let w = 1.0 / (1.0 + k2 * k2 * z1 * z1); // 1/Delta²
         let alpha_psi = -libm::atan(k2 * z1); // = -asin(K2 z1 / Delta)
+                                              // Wrapped like the heading errors; where |z2| crosses pi, alpha_r
+                                              // jumps by 2 C1 pi / sqrt(1 + pi²) (the derivatives hold on either
+                                              // side, and such an error is far outside the tracking regime).
         let z2 = wrap_angle(psi_e - alpha_psi);
         let slope = alpha * u_d - gamma;
         let d_r = 1.0 - k2 * slope * w / beta;

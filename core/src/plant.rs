@@ -25,16 +25,21 @@ pub struct Plant {
 impl Plant {
     /// A plant from validated parameters.
     pub fn new(params: &VehicleParams) -> Result<Self, ParamError> {
-        Ok(Self::from_coefficients(params.validate()?))
+        Self::from_coefficients(params.validate()?)
     }
 
-    /// A plant from coefficients that [`VehicleParams::validate`] accepted
-    /// (or that keep `M` invertible, e.g. with quadratic damping removed).
-    pub fn from_coefficients(c: Coefficients) -> Self {
+    /// A plant from coefficients, e.g. those [`VehicleParams::validate`]
+    /// accepted with the quadratic damping removed. Refuses a singular
+    /// inertia matrix.
+    pub fn from_coefficients(c: Coefficients) -> Result<Self, ParamError> {
         let m_inv = Self::mass_matrix_of(&c)
             .try_inverse()
-            .unwrap_or_else(Matrix3::zeros);
-        Self { c, m_inv }
+            .ok_or(ParamError::new(
+                "m22",
+                c.m22,
+                "inertia matrix M is singular",
+            ))?;
+        Ok(Self { c, m_inv })
     }
 
     /// The model coefficients.

@@ -64,10 +64,11 @@ impl PathFrame {
     ///
     /// At a point of rest (`p' = 0`, as at the start of every paper
     /// trajectory) the formulas of (8) are 0/0; their limits along the path
-    /// are used instead: the heading of `p''`, `U' = |p''|`,
-    /// `U'' = p''·p'''/|p''|`, `rbar = (p'' × p''')/|p''|²` and `rbar' = 0`
-    /// (the last would need the fourth derivative; it is exact for the
-    /// straight start of the paper's trajectories).
+    /// are used instead. With `p' ≈ p'' s + p''' s²/2` near the rest point:
+    /// the heading of `p''`, `U' = |p''|`, `U'' = p''·p'''/|p''|`,
+    /// `rbar = (p'' × p''')/(2 |p''|²)`, and `rbar' = 0` (the last would need
+    /// the fourth derivative; it is exact for the straight start of the
+    /// paper's trajectories).
     pub fn from_sample(sample: &PathSample) -> Self {
         let PathSample { p, d1, d2, d3 } = *sample;
         let u2 = dot(d1, d1);
@@ -90,7 +91,7 @@ impl PathFrame {
             let a2 = dot(d2, d2);
             let a = libm::sqrt(a2);
             let (speed_ddot, rbar) = if a2 > 0.0 {
-                (dot(d2, d3) / a, cross(d2, d3) / a2)
+                (dot(d2, d3) / a, cross(d2, d3) / (2.0 * a2))
             } else {
                 (0.0, 0.0)
             };
@@ -375,6 +376,28 @@ mod tests {
         assert_eq!(f.speed_dot, 0.02);
         assert_eq!(f.rbar, 0.0);
         assert!(f.rbar.is_finite() && f.speed_ddot.is_finite());
+    }
+
+    /// A curved start from rest: the rest-point yaw rate is the limit of
+    /// eq. (8) along the path (regression: it was twice the limit).
+    #[test]
+    fn rest_point_yaw_rate_is_the_limit_on_a_curved_start() {
+        struct Curved;
+        impl Reference for Curved {
+            fn sample(&self, s: f64) -> PathSample {
+                PathSample {
+                    p: [0.01 * s * s, 0.001 * s * s * s / 6.0],
+                    d1: [0.02 * s, 0.0005 * s * s],
+                    d2: [0.02, 0.001 * s],
+                    d3: [0.0, 0.001],
+                }
+            }
+        }
+        let at_rest = PathFrame::from_sample(&Curved.sample(0.0));
+        let near = PathFrame::from_sample(&Curved.sample(1e-6));
+        assert!((at_rest.rbar - 0.025).abs() < 1e-12, "{}", at_rest.rbar);
+        assert!((near.rbar - at_rest.rbar).abs() < 1e-6);
+        assert!((near.speed_dot - at_rest.speed_dot).abs() < 1e-6);
     }
 
     #[test]

@@ -197,7 +197,8 @@ fn rk4_is_fourth_order_on_closed_loop() {
 fn condition1_on_the_default_circle() {
     let sim = Simulation::new(Scenario::circle()).unwrap();
     let c = sim.plant().coefficients();
-    let report = check_condition1(c, &Trajectory::CIRCLE, 500.0, 0.01, Epsilons::default());
+    let report =
+        check_condition1(c, &Trajectory::CIRCLE, 500.0, 0.01, Epsilons::default()).unwrap();
     // (3) fails only at the rest point s = 0; (4) fails while the reference
     // is slower than about 0.03 m/s; (5) and (7) hold.
     assert_eq!(report.eq3.first_failure, Some(0.0));
@@ -220,8 +221,18 @@ fn condition1_on_the_default_circle() {
         500.0,
         0.01,
         Epsilons::default(),
-    );
+    )
+    .unwrap();
     assert!(printed.eq7.worst_slack < report.eq7.worst_slack);
+    // A horizon that would never end is refused.
+    let e = check_condition1(
+        c,
+        &Trajectory::CIRCLE,
+        f64::INFINITY,
+        0.01,
+        Epsilons::default(),
+    );
+    assert_eq!(e.unwrap_err().name, "horizon");
 }
 
 #[test]
