@@ -96,6 +96,7 @@
   </TypeDefinitions>
   <LogCategories>
     <Category name="logStatusError" description="errors and fatal errors; always reported, whatever fmi2SetDebugLogging says"/>
+    <Category name="logStatusDiscard" description="why a call returned fmi2Discard; always reported"/>
     <Category name="logStatusWarning" description="warnings, such as a thruster reaching max_thrust"/>
     <Category name="logCalls" description="every FMI function call, with its arguments"/>
   </LogCategories>

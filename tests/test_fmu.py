@@ -203,12 +203,14 @@ def test_fixed_parameters_are_checked_before_initialization(fmu_path):
     s.fmu.setupExperiment(startTime=0.0)
     s.fmu.enterInitializationMode()
     fixed_reals = [v.name for v in s.md.modelVariables if v.type == "Real" and v.variability == "fixed"]
+    # Each value on its own: refused by fmi2SetReal.
     for name in fixed_reals:
-        _expect_error(s, lambda: s.set(name, math.nan), name)
-    for name, bad in [("m", -39.0), ("Iz", 0.0), ("Y_v", 10.0), ("Y_vdot", 50.0), ("step", 0.0), ("step", 2.0), ("radius", -1.0),
+        for bad in (math.nan, math.inf, 1e300, -1e300):
+            _expect_error(s, lambda: s.set(name, bad), name)
+    for name, bad in [("m", -39.0), ("step", 0.0), ("step", 2.0), ("radius", -1.0),
                       # found by the fuzz harness: a subnormal thrust coefficient or
                       # lever arm made the thruster speeds infinite
-                      ("k_thrust", 5e-324), ("lever", 5e-324), ("m", 1e300)]:
+                      ("k_thrust", 5e-324), ("lever", 5e-324)]:
         _expect_error(s, lambda: s.set(name, bad), name)
     _expect_error(s, lambda: s.set("scenario", 9), "scenario")
     _expect_error(s, lambda: s.set("controller", -2147483648), "controller")
@@ -217,6 +219,50 @@ def test_fixed_parameters_are_checked_before_initialization(fmu_path):
     s.fmu.exitInitializationMode()
     # After initialization a fixed parameter cannot change.
     _expect_error(s, lambda: s.set("m", 40.0), "fixed parameter")
+    s.close()
+
+
+@pytest.mark.parametrize(
+    "name, bad, word",
+    [("Iz", 0.0, "Iz"), ("Y_v", 10.0, "Y_v"), ("Y_vdot", 50.0, "Y_vdot"), ("N_rr", 1.0, "N_rr"), ("rate", 0.0, "rate")],
+)
+def test_values_that_do_not_fit_together_are_refused_at_exit(fmu_path, name, bad, word):
+    """How values fit together (M positive definite, damping dissipative, a
+    circle that turns) is checked when initialization ends, so the order of
+    the set calls does not matter."""
+    s = Session(fmu_path)
+    s.fmu.setupExperiment(startTime=0.0)
+    s.fmu.enterInitializationMode()
+    s.set(name, bad)
+    _expect_error(s, lambda: s.fmu.exitInitializationMode(), word)
+    s.fmu.freeInstance()
+
+
+def test_the_order_of_start_values_does_not_matter(fmu_path):
+    s = Session(fmu_path)
+    s.fmu.setupExperiment(startTime=0.0)
+    s.fmu.enterInitializationMode()
+    s.set("rate", 0.0)  # meaningless for a circle, irrelevant for the sinusoid
+    s.set("scenario", 2)
+    s.fmu.exitInitializationMode()
+    s.time = 0.0
+    s.run_to(60.0, 1.0)
+    assert s.get("y_d") != 0.0
+    s.close()
+
+
+def test_start_time_shifts_the_scenario(fmu_path, core_reference):
+    """The path parameter is s = t - startTime: a run from t = 1000 s is the
+    same run, shifted."""
+    s = Session(fmu_path)
+    s.fmu.setupExperiment(startTime=1000.0)
+    s.fmu.enterInitializationMode()
+    s.fmu.exitInitializationMode()
+    s.time = 1000.0
+    s.run_to(1100.0, 1.0)
+    ref = core_reference["circle"]
+    for name in ("x", "y", "pos_error"):
+        assert abs(s.get(name) - ref[name][100]) <= 1e-9 * (1 + abs(ref[name][100])), name
     s.close()
 
 
@@ -253,7 +299,7 @@ def test_wrong_guid_is_refused_with_a_message(fmu_path):
     assert any(m[0] == 3 and "wrong GUID" in m[2] for m in s.messages), s.messages
 
 
-def test_printed_gains_stop_at_the_margin_with_a_message(fmu_path):
+def test_printed_gains_stop_at_the_margin_with_a_message(fmu_path, core_reference):
     s = Session(fmu_path)
     s.start({"K2": 2.0})
     with pytest.raises(FMICallException) as info:
@@ -265,9 +311,12 @@ def test_printed_gains_stop_at_the_margin_with_a_message(fmu_path):
     tau_r, d_r = s.get("tau_r", "D_r")
     assert math.isfinite(tau_r) and abs(tau_r) < 1.0
     assert 0.1 <= d_r < 0.11
-    # The state is that of the last good substep, just past t = 34 s.
-    assert 0.01 * 34.0**2 < s.get("x") < 0.01 * 34.1**2
-    s.fmu.freeInstance()
+    # The failed step was not taken: the outputs are those of the last good
+    # communication point, t = 34.0 s, as in the core.
+    x = s.get("x")
+    s.close()
+    sim_x = [row["x"] for row in core_reference["circle"] if row["time"] == 34.0]
+    assert x == pytest.approx(sim_x[0], rel=1e-12)
 
 
 def test_debug_logging_categories_are_honoured(fmu_path):

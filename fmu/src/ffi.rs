@@ -65,7 +65,10 @@ pub struct CallbackFunctions {
 const COMPONENT_MAGIC: u64 = 0x4155_5646_4d55_4331; // "AUVFMUC1"
 const STATE_MAGIC: u64 = 0x4155_5646_4d55_5331; // "AUVFMUS1"
 
-/// What an `fmi2Component` points to.
+/// What an `fmi2Component` points to. `repr(C)` with the magic first, so
+/// that the check in [`component`] reads the same offset whatever the
+/// pointer turns out to be.
+#[repr(C)]
 struct Component {
     magic: u64,
     instance: Instance,
@@ -85,6 +88,7 @@ impl Drop for Component {
 }
 
 /// What an `fmi2FMUstate` points to.
+#[repr(C)]
 struct StateBox {
     magic: u64,
     state: FmuState,
@@ -590,19 +594,27 @@ pub unsafe extern "C" fn fmi2SetString(
 // FMU state
 // ---------------------------------------------------------------------------
 
-/// The saved state behind `s`, or an error for NULL or a foreign pointer.
-///
-/// # Safety
-/// `s` is NULL or from `fmi2GetFMUstate`/`fmi2DeSerializeFMUstate`.
-unsafe fn state_box<'a>(s: Fmi2FmuState, what: &str) -> Result<&'a mut StateBox, FmuError> {
-    // SAFETY: by contract, non-NULL `s` points to a StateBox.
-    let b = unsafe { (s as *mut StateBox).as_mut() }
-        .ok_or_else(|| FmuError::error(format!("{what}: FMUstate is NULL")))?;
-    if b.magic != STATE_MAGIC {
+/// The saved state behind `s`, which must be one this instance made and
+/// has not freed: any other pointer is refused without being read, so a
+/// stale or foreign pointer cannot be dereferenced.
+fn owned_state<'a>(
+    comp: &'a mut Component,
+    s: Fmi2FmuState,
+    what: &str,
+) -> Result<&'a mut StateBox, FmuError> {
+    if s.is_null() {
+        return Err(FmuError::error(format!("{what}: FMUstate is NULL")));
+    }
+    if !comp.states.iter().any(|&p| p as Fmi2FmuState == s) {
         return Err(FmuError::error(format!(
-            "{what}: FMUstate was not made by this FMU or was freed"
+            "{what}: FMUstate was not made by this instance or was freed \
+             (to move a state between instances, serialize it)"
         )));
     }
+    // SAFETY: `s` is in this instance's list of live states, each from
+    // Box::into_raw and removed when freed.
+    let b = unsafe { &mut *(s as *mut StateBox) };
+    debug_assert_eq!(b.magic, STATE_MAGIC);
     Ok(b)
 }
 
@@ -631,8 +643,7 @@ unsafe fn store_state(
         // SAFETY: as above.
         unsafe { *out = b as Fmi2FmuState };
     } else {
-        // SAFETY: `*out` is a state of this FMU by contract; checked.
-        unsafe { state_box(current, what) }?.state = state;
+        owned_state(comp, current, what)?.state = state;
     }
     Ok(())
 }
@@ -664,10 +675,10 @@ pub unsafe extern "C" fn fmi2GetFMUstate(c: Fmi2Component, state: *mut Fmi2FmuSt
 pub unsafe extern "C" fn fmi2SetFMUstate(c: Fmi2Component, state: Fmi2FmuState) -> Fmi2Status {
     // SAFETY: by contract.
     unsafe {
-        with_instance(c, format_args!("fmi2SetFMUstate()"), |inst| {
-            inst.check(Call::FmuState)?;
-            let b = state_box(state, "fmi2SetFMUstate")?;
-            ok(inst.set_fmu_state(&b.state))
+        with_component(c, format_args!("fmi2SetFMUstate()"), |comp| {
+            comp.instance.check(Call::FmuState)?;
+            let saved = owned_state(comp, state, "fmi2SetFMUstate")?.state.clone();
+            ok(comp.instance.set_fmu_state(&saved))
         })
     }
 }
@@ -724,9 +735,9 @@ pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
 ) -> Fmi2Status {
     // SAFETY: by contract.
     unsafe {
-        with_instance(c, format_args!("fmi2SerializedFMUstateSize()"), |inst| {
-            inst.check(Call::FmuState)?;
-            state_box(state, "fmi2SerializedFMUstateSize")?;
+        with_component(c, format_args!("fmi2SerializedFMUstateSize()"), |comp| {
+            comp.instance.check(Call::FmuState)?;
+            owned_state(comp, state, "fmi2SerializedFMUstateSize")?;
             let size = size.as_mut().ok_or_else(|| {
                 FmuError::error("fmi2SerializedFMUstateSize: size pointer is NULL")
             })?;
@@ -751,12 +762,12 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate(
 ) -> Fmi2Status {
     // SAFETY: by contract.
     unsafe {
-        with_instance(
+        with_component(
             c,
             format_args!("fmi2SerializeFMUstate(size = {size})"),
-            |inst| {
-                inst.check(Call::FmuState)?;
-                let b = state_box(state, "fmi2SerializeFMUstate")?;
+            |comp| {
+                comp.instance.check(Call::FmuState)?;
+                let b = owned_state(comp, state, "fmi2SerializeFMUstate")?;
                 if size < serialize::SIZE {
                     return Err(FmuError::error(format!(
                     "fmi2SerializeFMUstate: buffer of {size} bytes is smaller than the {} needed",
@@ -916,7 +927,10 @@ pub unsafe extern "C" fn fmi2DoStep(
                  communicationStepSize = {communication_step_size}, \
                  noSetFMUStatePriorToCurrentPoint = {no_set_fmu_state_prior})"
             ),
-            |inst| ok(inst.do_step(current_communication_point, communication_step_size)),
+            |inst| {
+                let warned = inst.do_step(current_communication_point, communication_step_size)?;
+                Ok(if warned { FMI2_WARNING } else { FMI2_OK })
+            },
         )
     }
 }
@@ -950,7 +964,7 @@ unsafe fn put<T>(p: *mut T, v: T, what: &str) -> Result<(), FmuError> {
 }
 
 fn discard(inst: &Instance, what: &str, kind: Fmi2StatusKind) -> Result<Fmi2Status, FmuError> {
-    inst.logger().warning(
+    inst.logger().discard(
         inst.name(),
         &format!("{what}: status kind {kind} is not available from this FMU"),
     );

@@ -12,7 +12,10 @@ use auv_core::{
 };
 
 use crate::logger::{Category, Logger};
-use crate::variables::{vr, Causality, Kind, Start, Variability, OUTPUT_NAMES, VARIABLES};
+use crate::variables::{
+    vr, Causality, Kind, Start, Var, Variability, CONTROLLER_ITEMS, OUTPUT_NAMES, SCENARIO_ITEMS,
+    VARIABLES,
+};
 use crate::GUID;
 
 /// Most internal RK4 substeps one `fmi2DoStep` may take. A communication
@@ -220,6 +223,24 @@ impl Values {
         self.reals[vr as usize]
     }
 
+    /// Checks every settable variable on its own: Reals finite and within
+    /// their bounds, enumerations within their items. (How the values fit
+    /// together is checked by [`Values::scenario`].)
+    pub fn check_each(&self) -> Result<(), FmuError> {
+        for var in VARIABLES
+            .iter()
+            .filter(|v| v.causality != Causality::Output)
+        {
+            let i = var.vr as usize;
+            match var.kind {
+                Kind::Real => check_real(var, self.reals[i], "value")?,
+                Kind::Enumeration(_) => check_item(var, self.ints[i], "value")?,
+                Kind::Boolean => {}
+            }
+        }
+        Ok(())
+    }
+
     /// The scenario these values describe, validated.
     pub fn scenario(&self) -> Result<Scenario, FmuError> {
         let r = |k: u32| self.real(k);
@@ -302,13 +323,47 @@ impl Values {
             },
             disturbance: core::array::from_fn(|i| r(vr::TAU_DIS + i as u32)),
             step: r(vr::STEP),
-            duration: 500.0,
+            // Not used by the FMU: the master sets the pace with fmi2DoStep.
+            duration: r(vr::STEP),
             initial,
             mode,
             exact_rates: self.bools[vr::EXACT_RATES as usize],
         };
         scenario.validate().map_err(|e| param_error(&e))?;
         Ok(scenario)
+    }
+}
+
+/// Refuses a Real that is not finite or lies outside the variable's bounds.
+fn check_real(var: &Var, x: f64, setter: &str) -> Result<(), FmuError> {
+    let why = if !x.is_finite() {
+        "must be a finite number".to_owned()
+    } else if var.min.is_some_and(|m| x < m) {
+        format!("below its minimum {}", var.min.unwrap_or_default())
+    } else if var.max.is_some_and(|m| x > m) {
+        format!("above its maximum {}", var.max.unwrap_or_default())
+    } else {
+        return Ok(());
+    };
+    Err(FmuError::error(format!(
+        "{setter}: {} = {x} refused: {why}",
+        var.name
+    )))
+}
+
+/// Refuses an enumeration value that is not one of its items.
+fn check_item(var: &Var, k: i32, setter: &str) -> Result<(), FmuError> {
+    let (name, max) = match var.kind {
+        Kind::Enumeration("Scenario") => ("Scenario", SCENARIO_ITEMS.len() as i32),
+        _ => ("Controller", CONTROLLER_ITEMS.len() as i32),
+    };
+    if (1..=max).contains(&k) {
+        Ok(())
+    } else {
+        Err(FmuError::error(format!(
+            "{setter}: {} = {k} refused: not an item of {name} (1..{max})",
+            var.name
+        )))
     }
 }
 
@@ -363,6 +418,7 @@ pub struct FmuState {
     pub(crate) state: ModelState,
     pub(crate) values: Values,
     pub(crate) time: f64,
+    pub(crate) start_time: f64,
     pub(crate) stop_time: Option<f64>,
     pub(crate) sim: Option<Snapshot>,
 }
@@ -374,7 +430,11 @@ pub struct Instance {
     state: ModelState,
     values: Values,
     sim: Option<Simulation>,
+    /// Communication time, s: `start_time` plus the simulation's own clock,
+    /// which starts at 0 with the scenario (the path parameter is
+    /// `s = t - start_time`).
     time: f64,
+    start_time: f64,
     stop_time: Option<f64>,
     outputs_fresh: bool,
 }
@@ -400,6 +460,7 @@ impl Instance {
             values: Values::start(),
             sim: None,
             time: 0.0,
+            start_time: 0.0,
             stop_time: None,
             outputs_fresh: false,
         })
@@ -476,6 +537,7 @@ impl Instance {
             }
         }
         self.time = start;
+        self.start_time = start;
         self.stop_time = stop;
         Ok(())
     }
@@ -502,11 +564,6 @@ impl Instance {
     fn build(&mut self) -> Result<(), FmuError> {
         let scenario = self.values.scenario()?;
         let mut sim = Simulation::new(scenario).map_err(|e| param_error(&e))?;
-        let start = self.time;
-        if start != 0.0 {
-            let x = *sim.state();
-            sim.set_state(start, x).map_err(|e| param_error(&e))?;
-        }
         sim.set_open_loop(
             self.values.real(vr::TAU_U_IN),
             self.values.real(vr::TAU_R_IN),
@@ -532,6 +589,7 @@ impl Instance {
         self.values = Values::start();
         self.sim = None;
         self.time = 0.0;
+        self.start_time = 0.0;
         self.stop_time = None;
         self.outputs_fresh = false;
         Ok(())
@@ -689,13 +747,16 @@ impl Instance {
         }
     }
 
-    /// Applies a change of values atomically: validates the result and, in
-    /// step mode, pushes inputs and tunable parameters to the simulation.
-    /// On error nothing changes.
+    /// Applies a change of values atomically. Before initialization ends,
+    /// values are checked one by one (done by the setters) and how they fit
+    /// together is checked at `fmi2ExitInitializationMode`, so the order of
+    /// the set calls does not matter; in step mode the change takes effect
+    /// at once, so the whole scenario is checked and inputs and tunable
+    /// parameters go to the simulation. On error nothing changes.
     fn commit(&mut self, values: Values) -> Result<(), FmuError> {
-        let scenario = values.scenario()?;
-        if let Some(sim) = &mut self.sim {
-            if self.state == ModelState::StepComplete {
+        if self.state == ModelState::StepComplete {
+            let scenario = values.scenario()?;
+            if let Some(sim) = &mut self.sim {
                 sim.set_gains(scenario.gains).map_err(|e| param_error(&e))?;
                 sim.set_thrusters(scenario.thrusters)
                     .map_err(|e| param_error(&e))?;
@@ -703,9 +764,9 @@ impl Instance {
                     .map_err(|e| param_error(&e))?;
                 sim.set_open_loop(values.real(vr::TAU_U_IN), values.real(vr::TAU_R_IN))
                     .map_err(|e| param_error(&e))?;
-            } else {
-                self.sim = None;
             }
+        } else {
+            self.sim = None;
         }
         self.values = values;
         self.outputs_fresh = false;
@@ -720,29 +781,7 @@ impl Instance {
         for (&v, &x) in vrs.iter().zip(vals) {
             let i = self.variable(v, Kind::Real, "fmi2SetReal")?;
             self.check_settable(i, "fmi2SetReal")?;
-            let var = &VARIABLES[i];
-            if !x.is_finite() {
-                return Err(FmuError::error(format!(
-                    "fmi2SetReal: {} = {x} refused: must be a finite number",
-                    var.name
-                )));
-            }
-            if let Some(min) = var.min {
-                if x < min {
-                    return Err(FmuError::error(format!(
-                        "fmi2SetReal: {} = {x} refused: below its minimum {min}",
-                        var.name
-                    )));
-                }
-            }
-            if let Some(max) = var.max {
-                if x > max {
-                    return Err(FmuError::error(format!(
-                        "fmi2SetReal: {} = {x} refused: above its maximum {max}",
-                        var.name
-                    )));
-                }
-            }
+            check_real(&VARIABLES[i], x, "fmi2SetReal")?;
             values.reals[i] = x;
         }
         self.commit(values)
@@ -755,16 +794,7 @@ impl Instance {
         for (&v, &k) in vrs.iter().zip(vals) {
             let i = self.variable(v, Kind::Enumeration(""), "fmi2SetInteger")?;
             self.check_settable(i, "fmi2SetInteger")?;
-            let (name, max) = match VARIABLES[i].kind {
-                Kind::Enumeration("Scenario") => ("Scenario", 5),
-                _ => ("Controller", 2),
-            };
-            if !(1..=max).contains(&k) {
-                return Err(FmuError::error(format!(
-                    "fmi2SetInteger: {} = {k} refused: not an item of {name} (1..{max})",
-                    VARIABLES[i].name
-                )));
-            }
+            check_item(&VARIABLES[i], k, "fmi2SetInteger")?;
             values.ints[i] = k;
         }
         self.commit(values)
@@ -786,7 +816,14 @@ impl Instance {
     /// most `step`. Checks that `t` is the current communication point, that
     /// `h` is positive and finite, that the stop time is not passed, and that
     /// no more than [`MAX_SUBSTEPS`] substeps are needed.
-    pub fn do_step(&mut self, t: f64, h: f64) -> Result<(), FmuError> {
+    ///
+    /// Returns whether a warning was logged (a thruster reached its limit),
+    /// for `fmi2Warning`. When the controller stops (a margin is violated)
+    /// or the state diverges, the instance goes back to the communication
+    /// point `t`, where the outputs stay readable, enters `Error`, and the
+    /// message says why; a smaller step would fail at the same time, so this
+    /// is an error, not a discarded step.
+    pub fn do_step(&mut self, t: f64, h: f64) -> Result<bool, FmuError> {
         self.check(Call::DoStep)?;
         let tol = 1e-9 * self.time.abs().max(1.0);
         if !t.is_finite() || (t - self.time).abs() > tol {
@@ -819,31 +856,31 @@ impl Instance {
             severity: Severity::Fatal,
             message: "fmi2DoStep: no simulation (internal error)".into(),
         })?;
+        let before = sim.snapshot();
         let was_saturated = self.values.bools[vr::SATURATED as usize];
         self.outputs_fresh = false;
-        match sim.advance(h) {
-            Ok(()) => {
-                self.time = t + h;
-                self.refresh_outputs()?;
-                let saturated = self.values.bools[vr::SATURATED as usize];
-                if saturated && !was_saturated {
-                    self.logger.warning(
-                        &self.name,
-                        &format!("a thruster reached max_thrust at t = {}", self.time),
-                    );
-                }
-                Ok(())
-            }
-            Err(e) => {
-                self.time = sim.time();
-                self.state = ModelState::Error;
-                let message = match e {
-                    SimError::Control(_) => format!("fmi2DoStep: {e}"),
-                    _ => format!("fmi2DoStep: {e} (step from t = {t} by h = {h})"),
-                };
-                Err(FmuError::error(message))
-            }
+        if let Err(e) = sim.advance(h) {
+            sim.restore(&before).map_err(|e| param_error(&e))?;
+            self.state = ModelState::Error;
+            let message = match e {
+                SimError::Control(_) => format!(
+                    "fmi2DoStep: {e} (scenario time; the step from t = {t} by h = {h} was not taken)"
+                ),
+                _ => format!("fmi2DoStep: {e} (the step from t = {t} by h = {h} was not taken)"),
+            };
+            return Err(FmuError::error(message));
         }
+        self.time = t + h;
+        self.refresh_outputs()?;
+        let saturated = self.values.bools[vr::SATURATED as usize];
+        let warn = saturated && !was_saturated && self.logger.enabled(Category::Warning);
+        if warn {
+            self.logger.warning(
+                &self.name,
+                &format!("a thruster reached max_thrust at t = {}", self.time),
+            );
+        }
+        Ok(warn)
     }
 
     /// `fmi2GetFMUstate`: a copy of everything needed to resume.
@@ -853,6 +890,7 @@ impl Instance {
             state: self.state,
             values: self.values.clone(),
             time: self.time,
+            start_time: self.start_time,
             stop_time: self.stop_time,
             sim: self.sim.as_ref().map(|s| s.snapshot()),
         })
@@ -875,6 +913,7 @@ impl Instance {
         self.state = s.state;
         self.values = s.values.clone();
         self.time = s.time;
+        self.start_time = s.start_time;
         self.stop_time = s.stop_time;
         self.sim = sim;
         self.outputs_fresh = false;

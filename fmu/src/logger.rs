@@ -19,10 +19,14 @@ pub type LoggerFn = unsafe extern "C" fn(
 );
 
 /// The log categories of the model description: (name, description).
-pub const LOG_CATEGORIES: [(&str, &str); 3] = [
+pub const LOG_CATEGORIES: [(&str, &str); 4] = [
     (
         "logStatusError",
         "errors and fatal errors; always reported, whatever fmi2SetDebugLogging says",
+    ),
+    (
+        "logStatusDiscard",
+        "why a call returned fmi2Discard; always reported",
     ),
     (
         "logStatusWarning",
@@ -35,9 +39,9 @@ pub const LOG_CATEGORIES: [(&str, &str); 3] = [
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Category {
     /// `logStatusWarning`.
-    Warning = 1,
+    Warning = 2,
     /// `logCalls`.
-    Calls = 2,
+    Calls = 3,
 }
 
 /// The host's logger and which categories are on.
@@ -58,7 +62,7 @@ impl Logger {
         Self {
             callback,
             env,
-            enabled: [true, debug_on, debug_on],
+            enabled: [true, true, debug_on, debug_on],
         }
     }
 
@@ -67,7 +71,7 @@ impl Logger {
         Self {
             callback: None,
             env: std::ptr::null_mut(),
-            enabled: [true, false, false],
+            enabled: [true, true, false, false],
         }
     }
 
@@ -80,13 +84,13 @@ impl Logger {
     /// categories; otherwise the named ones, refusing unknown names.
     pub fn set_debug_logging(&mut self, on: bool, categories: &[&str]) -> Result<(), FmuError> {
         if categories.is_empty() {
-            self.enabled[1..].iter_mut().for_each(|e| *e = on);
+            self.enabled[2..].iter_mut().for_each(|e| *e = on);
             return Ok(());
         }
         let mut enabled = self.enabled;
         for name in categories {
             match LOG_CATEGORIES.iter().position(|(n, _)| n == name) {
-                Some(0) => {}
+                Some(0 | 1) => {}
                 Some(i) => enabled[i] = on,
                 None => {
                     return Err(FmuError::error(format!(
@@ -121,13 +125,23 @@ impl Logger {
         self.emit(instance, status, LOG_CATEGORIES[0].0, message);
     }
 
+    /// Reports why a call returned `fmi2Discard` (always).
+    pub fn discard(&self, instance: &str, message: &str) {
+        self.emit(
+            instance,
+            crate::ffi::FMI2_DISCARD,
+            LOG_CATEGORIES[1].0,
+            message,
+        );
+    }
+
     /// Reports a warning if `logStatusWarning` is on.
     pub fn warning(&self, instance: &str, message: &str) {
         if self.enabled(Category::Warning) {
             self.emit(
                 instance,
                 crate::ffi::FMI2_WARNING,
-                LOG_CATEGORIES[1].0,
+                LOG_CATEGORIES[Category::Warning as usize].0,
                 message,
             );
         }

@@ -10,13 +10,17 @@
 //! 36      ...   payload (all numbers little-endian)
 //! ```
 //! A state that is truncated, too long, from another model or format
-//! version, or corrupted is refused with a message saying which.
+//! version, or corrupted is refused with a message saying which. A payload
+//! that passes the checksum is still checked field by field, as if its
+//! values were set through the API: the model state must be one
+//! `fmi2GetFMUstate` can save, every value finite and within its bounds,
+//! the clocks consistent, and unused slots zero.
 
 use auv_core::sim::State;
 use auv_core::Snapshot;
 
 use crate::instance::{FmuError, FmuState, ModelState, Values};
-use crate::variables::vr;
+use crate::variables::{vr, Kind, VARIABLES};
 use crate::GUID;
 
 const MAGIC: &[u8; 8] = b"AUVFMUS\0";
@@ -31,7 +35,7 @@ fn fnv1a(bytes: &[u8]) -> u64 {
 }
 
 /// Size of the payload: fixed for this model.
-const PAYLOAD: usize = 1 + 8 + 1 + 8 + vr::COUNT * (8 + 4 + 1) + 1 + 8 + 8 + 7 * 8;
+const PAYLOAD: usize = 1 + 8 + 8 + 1 + 8 + vr::COUNT * (8 + 4 + 1) + 1 + 8 + 8 + 7 * 8;
 
 /// Total size of a serialized state, bytes.
 pub const SIZE: usize = HEADER + PAYLOAD;
@@ -41,6 +45,7 @@ pub fn serialize(s: &FmuState) -> Vec<u8> {
     let mut p = Vec::with_capacity(PAYLOAD);
     p.push(s.state.code());
     p.extend(s.time.to_le_bytes());
+    p.extend(s.start_time.to_le_bytes());
     p.push(u8::from(s.stop_time.is_some()));
     p.extend(s.stop_time.unwrap_or(0.0).to_le_bytes());
     s.values
@@ -140,6 +145,7 @@ pub fn deserialize(bytes: &[u8]) -> Result<FmuState, FmuError> {
     }
     let state = ModelState::from_code(r.u8()).ok_or_else(|| refused("unknown model state"))?;
     let time = r.f64();
+    let start_time = r.f64();
     let has_stop = r.flag("stop time")?;
     let stop = r.f64();
     let mut values = Values {
@@ -159,22 +165,177 @@ pub fn deserialize(bytes: &[u8]) -> Result<FmuState, FmuError> {
     let t_offset = r.f64();
     let steps = r.u64();
     let x = State::from_fn(|_, _| r.f64());
-    if !time.is_finite() || (has_stop && !stop.is_finite()) {
-        return Err(refused("time is not finite"));
-    }
-    // The parameters must describe a valid scenario, as when they were set.
-    values.scenario().map_err(|e| refused(&e.message))?;
     let sim = has_sim.then_some(Snapshot { t_offset, steps, x });
-    if let Some(s) = &sim {
-        if !t_offset.is_finite() || s.x.iter().any(|v| !v.is_finite()) {
-            return Err(refused("simulation state is not finite"));
-        }
-    }
-    Ok(FmuState {
+    let saved = FmuState {
         state,
         values,
         time,
+        start_time,
         stop_time: has_stop.then_some(stop),
         sim,
-    })
+    };
+    check(&saved, has_stop, stop).map_err(|why| refused(&why))?;
+    Ok(saved)
+}
+
+/// Field-by-field checks of a parsed state (see the module documentation).
+fn check(s: &FmuState, has_stop: bool, stop: f64) -> Result<(), String> {
+    use ModelState::*;
+    if s.state == Fatal {
+        return Err("model state Fatal cannot be saved".into());
+    }
+    match (s.state, s.sim.is_some()) {
+        (StepComplete | Terminated, false) => {
+            return Err(format!(
+                "model state {:?} without simulation state",
+                s.state
+            ))
+        }
+        (Instantiated, true) => return Err("model state Instantiated with simulation state".into()),
+        _ => {}
+    }
+    if !(s.time.is_finite() && s.start_time.is_finite()) {
+        return Err("time is not finite".into());
+    }
+    if has_stop {
+        if !(stop.is_finite() && stop >= s.start_time) {
+            return Err(format!(
+                "stop time {stop} before start time {}",
+                s.start_time
+            ));
+        }
+    } else if stop.to_bits() != 0 {
+        return Err("unused stop-time field is not zero".into());
+    }
+    // Every value as if set through the API; unused slots zero.
+    s.values.check_each().map_err(|e| e.message)?;
+    for (i, var) in VARIABLES.iter().enumerate() {
+        let unused_real = !matches!(var.kind, Kind::Real) && s.values.reals[i].to_bits() != 0;
+        let unused_int = !matches!(var.kind, Kind::Enumeration(_)) && s.values.ints[i] != 0;
+        let unused_bool = !matches!(var.kind, Kind::Boolean) && s.values.bools[i];
+        if unused_real || unused_int || unused_bool {
+            return Err(format!("unused slot of {} is not zero", var.name));
+        }
+    }
+    if let Some(snap) = &s.sim {
+        s.values.scenario().map_err(|e| e.message)?;
+        if !snap.t_offset.is_finite() || snap.x.iter().any(|v| !v.is_finite()) {
+            return Err("simulation state is not finite".into());
+        }
+        let step = s.values.reals[vr::STEP as usize];
+        let sim_time = snap.t_offset + snap.steps as f64 * step;
+        let t = s.start_time + sim_time;
+        if t.is_nan() || (t - s.time).abs() > 1e-9 * s.time.abs().max(1.0) {
+            return Err(format!(
+                "communication time {} does not match the simulation clock {t}",
+                s.time
+            ));
+        }
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::instance::Instance;
+    use crate::logger::Logger;
+
+    fn stepped() -> Instance {
+        let mut inst = Instance::new("t", 1, GUID, Logger::none()).unwrap();
+        inst.setup_experiment(0.0, None).unwrap();
+        inst.enter_initialization_mode().unwrap();
+        inst.exit_initialization_mode().unwrap();
+        inst.do_step(0.0, 1.0).unwrap();
+        inst
+    }
+
+    /// Re-seals a modified payload with a valid checksum.
+    fn reseal(mut bytes: Vec<u8>) -> Vec<u8> {
+        let sum = fnv1a(&bytes[HEADER..]);
+        bytes[28..36].copy_from_slice(&sum.to_le_bytes());
+        bytes
+    }
+
+    #[test]
+    fn round_trip_is_exact() {
+        let s = stepped().get_fmu_state().unwrap();
+        let bytes = serialize(&s);
+        assert_eq!(bytes.len(), SIZE);
+        assert_eq!(deserialize(&bytes).unwrap(), s);
+    }
+
+    #[test]
+    fn every_single_bit_flip_is_refused() {
+        let bytes = serialize(&stepped().get_fmu_state().unwrap());
+        for i in 0..bytes.len() {
+            for bit in 0..8 {
+                let mut b = bytes.clone();
+                b[i] ^= 1 << bit;
+                assert!(deserialize(&b).is_err(), "byte {i} bit {bit}");
+            }
+        }
+        assert!(deserialize(&bytes[..bytes.len() - 1]).is_err());
+        assert!(deserialize(&[bytes.clone(), vec![0]].concat()).is_err());
+    }
+
+    #[test]
+    fn sealed_but_invalid_payloads_are_refused() {
+        let s = stepped().get_fmu_state().unwrap();
+        let base = serialize(&s);
+        let real_at = |vr: u32| HEADER + 1 + 8 + 8 + 1 + 8 + 8 * vr as usize;
+        type Mutation = Box<dyn Fn(&mut Vec<u8>)>;
+        let cases: Vec<(&str, Mutation)> = vec![
+            ("Fatal", Box::new(|b| b[HEADER] = ModelState::Fatal.code())),
+            (
+                "NaN input",
+                Box::new(move |b| {
+                    let at = real_at(vr::TAU_U_IN);
+                    b[at..at + 8].copy_from_slice(&f64::NAN.to_le_bytes());
+                }),
+            ),
+            (
+                "gain above its maximum",
+                Box::new(move |b| {
+                    let at = real_at(vr::C1);
+                    b[at..at + 8].copy_from_slice(&1e300f64.to_le_bytes());
+                }),
+            ),
+            (
+                "clock mismatch",
+                Box::new(|b| {
+                    let at = HEADER + 1;
+                    b[at..at + 8].copy_from_slice(&7.0f64.to_le_bytes());
+                }),
+            ),
+            (
+                "unused stop field",
+                Box::new(|b| {
+                    let at = HEADER + 1 + 8 + 8 + 1;
+                    b[at..at + 8].copy_from_slice(&3.0f64.to_le_bytes());
+                }),
+            ),
+            (
+                "unused slot",
+                Box::new(move |b| {
+                    let at = real_at(vr::SCENARIO);
+                    b[at..at + 8].copy_from_slice(&1.0f64.to_le_bytes());
+                }),
+            ),
+        ];
+        for (what, mutate) in cases {
+            let mut b = base.clone();
+            mutate(&mut b);
+            let err = deserialize(&reseal(b)).unwrap_err();
+            assert!(
+                err.message.contains("state refused"),
+                "{what}: {}",
+                err.message
+            );
+        }
+        // StepComplete without a simulation.
+        let mut bare = s.clone();
+        bare.sim = None;
+        assert!(deserialize(&serialize(&bare)).is_err());
+    }
 }
