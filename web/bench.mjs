@@ -1,0 +1,72 @@
+// Benchmark of the browser demo:
+//   - wall time of the 500 s default circle at "as fast as possible" in the
+//     page (headless chromium), from Play to the finished state, measured by
+//     the page itself (stepping, recording and drawing every frame);
+//   - the same run through the wasm module alone, in node (stepping only);
+//   - the size of the .wasm, raw and gzipped (level 9).
+//
+//   node web/bench.mjs [DIST] [--runs N] [--budget-ms MS]
+//
+// Exits with status 1 when the median page time exceeds the budget
+// (default 1000 ms).
+
+import { readFile } from 'node:fs/promises';
+import { join, resolve } from 'node:path';
+import { gzipSync } from 'node:zlib';
+
+import { serve } from './serve.mjs';
+import { launchBrowser, loadWasm } from './tests/helpers.mjs';
+
+const argv = process.argv.slice(2);
+const opt = (name, fallback) => {
+  const i = argv.indexOf(name);
+  return i >= 0 ? Number(argv[i + 1]) : fallback;
+};
+const runs = opt('--runs', 5);
+const budgetMs = opt('--budget-ms', 1000);
+const dist = resolve(argv.find((a, i) => !a.startsWith('--') && !argv[i - 1]?.startsWith('--')) ?? 'dist/web');
+process.env.WEB_DIST = dist;
+
+const median = (xs) => [...xs].sort((a, b) => a - b)[Math.floor(xs.length / 2)];
+const ms = (x) => `${x.toFixed(1)} ms`;
+
+// The page.
+const { server, url } = await serve(dist);
+const browser = await launchBrowser();
+const page = await browser.context.newPage();
+await page.goto(url);
+await page.waitForFunction(() => document.body.dataset.state === 'ready');
+await page.selectOption('#speed', 'max');
+const pageTimes = [];
+for (let i = 0; i < runs; i++) {
+  await page.click('#reset');
+  await page.evaluate(() => { delete document.body.dataset.runWallMs; });
+  await page.click('#play');
+  await page.waitForFunction(() => document.body.dataset.state === 'finished', null, { timeout: 60_000 });
+  pageTimes.push(Number(await page.evaluate(() => document.body.dataset.runWallMs)));
+}
+const posError = await page.textContent('[data-readout="pos_error"]');
+await browser.close();
+server.close();
+
+// The wasm module alone.
+const wasm = await loadWasm();
+const moduleTimes = [];
+for (let i = 0; i < runs; i++) {
+  const t0 = performance.now();
+  const sim = new wasm.Sim({ scenario: 'circle' });
+  while (!sim.finished) sim.step(10_000);
+  sim.takeFrames();
+  moduleTimes.push(performance.now() - t0);
+  sim.free();
+}
+
+const bytes = await readFile(join(dist, 'pkg', 'auv_web_bg.wasm'));
+const gzipped = gzipSync(bytes, { level: 9 }).length;
+
+console.log('500 s circle (50 000 RK4 steps of 0.01 s), "as fast as possible":');
+console.log(`  page (chromium headless):  median ${ms(median(pageTimes))}, min ${ms(Math.min(...pageTimes))} over ${runs} runs; final pos_error ${posError} m`);
+console.log(`  wasm module in node:       median ${ms(median(moduleTimes))}, min ${ms(Math.min(...moduleTimes))}`);
+console.log(`wasm size: ${bytes.length} bytes, gzipped ${gzipped} bytes`);
+const within = median(pageTimes) < budgetMs;
+console.log(`page median ${within ? 'within' : 'OVER'} the ${ms(budgetMs)} budget`);

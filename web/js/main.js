@@ -1,0 +1,372 @@
+// The page: loads the wasm module, wires the controls to a Sim, runs the
+// loop and draws. Every number shown comes from the Sim (the Rust core);
+// this file only schedules, stores and draws.
+
+import { History } from './history.js';
+import { TrackView } from './view.js';
+import { TimePlot } from './plot.js';
+
+// "As fast as possible": step in chunks for this long per animation frame,
+// then draw.
+const MAX_SPEED_BUDGET_MS = 20;
+const MAX_SPEED_CHUNK = 2000; // internal steps, 20 s of simulated time
+// The reference path is sampled every this many seconds for drawing.
+const PATH_DT = 0.2;
+
+const $ = (id) => document.getElementById(id);
+
+function setState(state) {
+  document.body.dataset.state = state;
+}
+
+function showMessage(kind, text) {
+  const box = $('message');
+  box.dataset.kind = kind;
+  $('message-text').textContent = text;
+  box.hidden = false;
+}
+
+function clearMessage(...kinds) {
+  const box = $('message');
+  if (kinds.length === 0 || kinds.includes(box.dataset.kind)) {
+    box.hidden = true;
+    box.dataset.kind = '';
+    $('message-text').textContent = '';
+  }
+}
+
+/** Readout text: the value itself, 6 significant digits, parseable. */
+export function formatValue(name, v) {
+  if (!Number.isFinite(v)) return String(v);
+  if (name === 't') return v.toFixed(2);
+  if (v === 0) return '0';
+  return String(Number(v.toPrecision(6)));
+}
+
+async function loadWasm() {
+  if (typeof WebAssembly !== 'object') {
+    throw new Error('this browser has no WebAssembly support');
+  }
+  const wasm = await import('../pkg/auv_web.js');
+  await wasm.default();
+  return wasm;
+}
+
+class App {
+  constructor(wasm) {
+    this.wasm = wasm;
+    this.fields = wasm.frameFields();
+    this.history = new History(this.fields);
+    this.view = new TrackView($('track'));
+    this.view.onchange = () => this.requestDraw();
+    this.plots = [
+      new TimePlot($('plot-pos'), [
+        { field: 'x_e', label: 'x_e', color: '#1f6fd1' },
+        { field: 'y_e', label: 'y_e', color: '#e8590c' },
+      ]),
+      new TimePlot($('plot-psi'), [{ field: 'psi_e', label: 'ψ_e', color: '#2b8a3e' }]),
+      new TimePlot($('plot-rpm'), [
+        { field: 'n_p', label: 'n_p', color: '#c2255c' },
+        { field: 'n_s', label: 'n_s', color: '#5f3dc4' },
+      ]),
+    ];
+    this.readouts = [...document.querySelectorAll('[data-readout]')];
+    this.running = false;
+    this.raf = 0;
+    this.speed = $('speed').value;
+    this.carry = 0; // simulated seconds owed to real time
+    this.lastWall = 0;
+    this.runStart = null; // wall clock when a run was started from t = 0
+
+    this.fillGains(wasm.defaultGains());
+    const d = wasm.paperDisturbance();
+    ['dist-x', 'dist-y', 'dist-n'].forEach((id, i) => { $(id).value = d[i]; });
+    this.sim = new wasm.Sim({ scenario: $('scenario').value, gains: this.readGains() });
+    this.wire();
+    this.newRun();
+    setState('ready');
+    this.status('Ready.');
+  }
+
+  // ---- controls -----------------------------------------------------------
+
+  wire() {
+    $('play').addEventListener('click', () => (this.running ? this.pause() : this.play()));
+    $('step').addEventListener('click', () => this.singleStep());
+    $('reset').addEventListener('click', () => this.reset());
+    $('speed').addEventListener('change', () => {
+      this.speed = $('speed').value;
+      this.carry = 0;
+      this.runStart = null;
+    });
+    $('scenario').addEventListener('change', () => this.setScenario($('scenario').value));
+    document.querySelectorAll('[data-gain]').forEach((el) => el.addEventListener('change', () => this.applyGains()));
+    $('gains-default').addEventListener('click', () => { this.fillGains(this.wasm.defaultGains()); this.applyGains(); });
+    $('gains-printed').addEventListener('click', () => { this.fillGains(this.wasm.printedGains()); this.applyGains(); });
+    $('dist-on').addEventListener('change', () => this.applyDisturbance());
+    document.querySelectorAll('[data-dist]').forEach((el) => el.addEventListener('change', () => this.applyDisturbance()));
+    $('saturate').addEventListener('change', () => this.guard(() => this.sim.setSaturation($('saturate').checked)));
+    $('download').addEventListener('click', () => this.download());
+    $('fit').addEventListener('click', () => { this.view.fit(); this.requestDraw(); });
+    $('message-close').addEventListener('click', () => clearMessage());
+    for (const id of ['play', 'step', 'reset', 'download']) $(id).disabled = false;
+  }
+
+  fillGains(g) {
+    for (const el of document.querySelectorAll('[data-gain]')) el.value = g[el.dataset.gain];
+  }
+
+  readGains() {
+    const g = {};
+    for (const el of document.querySelectorAll('[data-gain]')) g[el.dataset.gain] = el.valueAsNumber;
+    return g;
+  }
+
+  /** Runs a parameter change; a refused value is reported and marked. */
+  guard(change) {
+    try {
+      change();
+    } catch (e) {
+      this.invalid(e.message);
+      return false;
+    }
+    document.querySelectorAll('[aria-invalid]').forEach((el) => el.removeAttribute('aria-invalid'));
+    clearMessage('input');
+    // A run stopped at the margin may go on with the new values.
+    if (document.body.dataset.state === 'stopped' && !this.sim.errorKind) {
+      clearMessage('margin', 'stopped');
+      setState('paused');
+      this.status(`Paused at t = ${this.sim.time.toFixed(2)} s.`);
+    }
+    this.current = this.sim.current();
+    this.refresh();
+    return true;
+  }
+
+  invalid(message) {
+    showMessage('input', `Invalid input: ${message}. The previous value stays in effect.`);
+    const m = /invalid (\w+) =/.exec(message);
+    const inputs = {
+      C1: 'gain-c1', C2: 'gain-c2', C3: 'gain-c3', K1: 'gain-k1', K2: 'gain-k2',
+      tau_dis_u: 'dist-x', tau_dis_v: 'dist-y', tau_dis_r: 'dist-n',
+    };
+    if (m && inputs[m[1]]) $(inputs[m[1]]).setAttribute('aria-invalid', 'true');
+  }
+
+  applyGains() {
+    this.guard(() => this.sim.setGains(this.readGains()));
+  }
+
+  applyDisturbance() {
+    const on = $('dist-on').checked;
+    const d = on ? ['dist-x', 'dist-y', 'dist-n'].map((id) => $(id).valueAsNumber) : [0, 0, 0];
+    this.guard(() => this.sim.setDisturbance(d[0], d[1], d[2]));
+  }
+
+  setScenario(name) {
+    this.pause();
+    if (this.guard(() => this.sim.setScenario(name))) {
+      clearMessage('margin', 'stopped');
+      this.newRun();
+      setState('ready');
+      this.status('Ready.');
+    }
+  }
+
+  // ---- running --------------------------------------------------------------
+
+  newRun() {
+    this.history.clear();
+    this.view.setPath(this.sim.referencePath(PATH_DT));
+    for (const p of this.plots) p.duration = this.sim.duration;
+    this.runStart = null;
+    this.pull();
+    this.refresh();
+  }
+
+  play() {
+    if (this.sim.finished) {
+      this.status(`Finished at t = ${this.sim.time.toFixed(2)} s; press Reset to run again.`);
+      return;
+    }
+    this.running = true;
+    this.carry = 0;
+    this.lastWall = performance.now();
+    this.runStart = this.sim.time === 0 ? this.lastWall : null;
+    $('play').textContent = 'Pause';
+    setState('running');
+    this.status(`Running (${this.speedLabel()}).`);
+    this.requestDraw();
+  }
+
+  pause() {
+    if (!this.running) return;
+    this.running = false;
+    this.runStart = null;
+    $('play').textContent = 'Play';
+    setState('paused');
+    this.status(`Paused at t = ${this.sim.time.toFixed(2)} s.`);
+  }
+
+  reset() {
+    this.pause();
+    this.sim.reset();
+    clearMessage('margin', 'stopped');
+    this.newRun();
+    setState('ready');
+    this.status('Ready.');
+  }
+
+  singleStep() {
+    this.pause();
+    this.stepSim(() => this.sim.step(this.sim.recordEvery));
+    if (!this.sim.errorKind && document.body.dataset.state !== 'finished') {
+      setState('paused');
+      this.status(`Paused at t = ${this.sim.time.toFixed(2)} s.`);
+    }
+    this.refresh();
+  }
+
+  speedLabel() {
+    return this.speed === 'max' ? 'as fast as possible' : this.speed === '1' ? 'real time' : `×${this.speed}`;
+  }
+
+  /** Calls `advance`, collects the frames and handles a stop or the end. */
+  stepSim(advance) {
+    try {
+      advance();
+    } catch (e) {
+      this.pull();
+      this.stopped(e);
+      return;
+    }
+    this.pull();
+    if (this.sim.finished) this.finished();
+  }
+
+  advance(now) {
+    if (this.speed === 'max') {
+      const t0 = performance.now();
+      do {
+        this.sim.step(MAX_SPEED_CHUNK);
+      } while (!this.sim.finished && performance.now() - t0 < MAX_SPEED_BUDGET_MS);
+      return;
+    }
+    // Real time times the speed; a long pause between frames (a hidden tab)
+    // counts as at most 0.1 s.
+    const wall = Math.min(0.1, Math.max(0, (now - this.lastWall) / 1000));
+    this.lastWall = now;
+    this.carry += Number(this.speed) * wall;
+    const h = this.sim.stepSize;
+    const n = Math.floor(this.carry / h + 1e-9);
+    if (n > 0) {
+      this.carry -= n * h;
+      this.sim.step(n);
+    }
+  }
+
+  pull() {
+    const frames = this.sim.takeFrames();
+    if (frames.length > 0) this.history.append(frames);
+    this.current = this.sim.current();
+  }
+
+  finished() {
+    const wallMs = this.runStart === null ? null : performance.now() - this.runStart;
+    this.running = false;
+    $('play').textContent = 'Play';
+    setState('finished');
+    if (wallMs !== null) document.body.dataset.runWallMs = wallMs.toFixed(1);
+    const wall = wallMs === null ? '' : ` in ${(wallMs / 1000).toFixed(3)} s of wall time`;
+    this.status(`Finished: ${this.sim.duration} s simulated${wall}.`);
+  }
+
+  stopped(e) {
+    this.running = false;
+    this.runStart = null;
+    $('play').textContent = 'Play';
+    const kind = this.sim.errorKind;
+    if (kind === 'margin') {
+      showMessage('margin',
+        `The controller stopped at its margin: ${e.message}. ` +
+        'The printed K2 = 2 is too large for this vehicle (docs/paper-notes.md section 3); ' +
+        'set K2 below the bound (default 0.5) and press Play, or Reset.');
+    } else if (kind) {
+      showMessage('stopped', `The run stopped: ${e.message}. Change a value and press Play, or Reset.`);
+    } else {
+      throw e; // not a refusal of the model: a bug, reported by the page
+    }
+    setState('stopped');
+    this.status(`Stopped at t = ${this.sim.time.toFixed(2)} s.`);
+  }
+
+  tick(now) {
+    this.raf = 0;
+    if (this.running) this.stepSim(() => this.advance(now));
+    this.draw();
+    if (this.running) this.requestDraw();
+  }
+
+  requestDraw() {
+    if (!this.raf) this.raf = requestAnimationFrame((t) => this.tick(t));
+  }
+
+  /** Shows a change at once when paused; the loop shows it when running. */
+  refresh() {
+    if (this.running) this.requestDraw();
+    else this.draw();
+  }
+
+  // ---- output -----------------------------------------------------------------
+
+  draw() {
+    this.view.draw(this.history, this.current);
+    for (const p of this.plots) p.draw(this.history);
+    const index = this.history.index;
+    for (const el of this.readouts) {
+      const name = el.dataset.readout;
+      el.textContent = formatValue(name, this.current[index[name]]);
+    }
+  }
+
+  status(text) {
+    $('status').textContent = text;
+  }
+
+  download() {
+    const blob = new Blob([this.history.toCsv()], { type: 'text/csv' });
+    const a = document.createElement('a');
+    a.href = URL.createObjectURL(blob);
+    a.download = `auv-${$('scenario').value}-t${this.sim.time.toFixed(1)}s.csv`;
+    document.body.append(a);
+    a.click();
+    a.remove();
+    setTimeout(() => URL.revokeObjectURL(a.href), 10_000);
+  }
+}
+
+function reportBug(err) {
+  const text = err instanceof Error ? err.message : String(err);
+  showMessage('bug', `Internal error: ${text}. Please reload the page.`);
+  setState('failed');
+}
+
+window.addEventListener('error', (e) => reportBug(e.error ?? e.message));
+window.addEventListener('unhandledrejection', (e) => reportBug(e.reason));
+
+async function main() {
+  let wasm;
+  try {
+    wasm = await loadWasm();
+  } catch (e) {
+    showMessage('wasm',
+      `WebAssembly failed to load (${e.message}). The simulation runs only as WebAssembly: ` +
+      'use a current browser and open the page through a web server (make serve), not as a file.');
+    setState('failed');
+    $('status').textContent = 'Not running.';
+    return;
+  }
+  window.auvApp = new App(wasm);
+}
+
+main();

@@ -1,0 +1,264 @@
+// The track canvas: reference path, trail, reference point and the vehicle
+// drawn to scale as an oriented hull. Earth frame with x to the right and y
+// up; the heading psi turns from x towards y. Auto-fit until the user pans
+// (drag) or zooms (wheel); "Fit view" returns to auto-fit.
+
+// JUBILEE's hull: a 0.25 m diameter cylinder 1.065 m long (Table I of the
+// paper).
+export const HULL_LENGTH = 1.065; // m
+export const HULL_BEAM = 0.25; // m
+
+// A reference path sampled every 0.2 s moves at most 0.7 m (3.35 m/s, the
+// printed sinusoid) between samples; a longer gap is a jump of the printed
+// trajectories and is left undrawn.
+const PATH_GAP = 2.0; // m
+
+function cssColor(name, fallback) {
+  const v = getComputedStyle(document.documentElement).getPropertyValue(name).trim();
+  return v || fallback;
+}
+
+export class TrackView {
+  /** @param {HTMLCanvasElement} canvas */
+  constructor(canvas) {
+    this.canvas = canvas;
+    this.ctx = canvas.getContext('2d');
+    this.path = new Float64Array(0);
+    this.autoFit = true;
+    // View: world point (cx, cy) at the canvas centre, `scale` px per metre.
+    this.cx = 0;
+    this.cy = 0;
+    this.scale = 10;
+    this.colors = {
+      path: cssColor('--path', '#1f6fd1'),
+      trail: cssColor('--trail', '#e8590c'),
+      hull: cssColor('--hull', '#222'),
+      grid: '#e7eaee',
+      text: '#5b6570',
+    };
+    this.installPanZoom();
+  }
+
+  /** Sets the reference path, flat [x0, y0, x1, y1, ...] in m. */
+  setPath(path) {
+    this.path = path;
+  }
+
+  fit() {
+    this.autoFit = true;
+  }
+
+  installPanZoom() {
+    const c = this.canvas;
+    let drag = null;
+    c.addEventListener('pointerdown', (e) => {
+      drag = { x: e.clientX, y: e.clientY, cx: this.cx, cy: this.cy };
+      c.setPointerCapture(e.pointerId);
+      c.classList.add('dragging');
+    });
+    c.addEventListener('pointermove', (e) => {
+      if (!drag) return;
+      const k = this.cssToPx();
+      const dx = (e.clientX - drag.x) * k;
+      const dy = (e.clientY - drag.y) * k;
+      if (this.autoFit && Math.hypot(dx, dy) < 3) return;
+      this.autoFit = false;
+      this.cx = drag.cx - dx / this.scale;
+      this.cy = drag.cy + dy / this.scale;
+      this.onchange?.();
+    });
+    const end = () => {
+      drag = null;
+      c.classList.remove('dragging');
+    };
+    c.addEventListener('pointerup', end);
+    c.addEventListener('pointercancel', end);
+    c.addEventListener('wheel', (e) => {
+      e.preventDefault();
+      const k = this.cssToPx();
+      const rect = c.getBoundingClientRect();
+      const px = (e.clientX - rect.left) * k;
+      const py = (e.clientY - rect.top) * k;
+      const [wx, wy] = this.toWorld(px, py);
+      const factor = Math.exp(-e.deltaY * 0.0015);
+      this.scale = Math.min(2000, Math.max(0.05, this.scale * factor));
+      // Keep the point under the cursor fixed.
+      this.cx = wx - (px - c.width / 2) / this.scale;
+      this.cy = wy + (py - c.height / 2) / this.scale;
+      this.autoFit = false;
+      this.onchange?.();
+    }, { passive: false });
+  }
+
+  cssToPx() {
+    const rect = this.canvas.getBoundingClientRect();
+    return rect.width > 0 ? this.canvas.width / rect.width : 1;
+  }
+
+  toScreen(x, y) {
+    const c = this.canvas;
+    return [c.width / 2 + (x - this.cx) * this.scale, c.height / 2 - (y - this.cy) * this.scale];
+  }
+
+  toWorld(px, py) {
+    const c = this.canvas;
+    return [this.cx + (px - c.width / 2) / this.scale, this.cy - (py - c.height / 2) / this.scale];
+  }
+
+  fitTo(history) {
+    let [x0, x1, y0, y1] = [Infinity, -Infinity, Infinity, -Infinity];
+    const take = (x, y) => {
+      if (!Number.isFinite(x) || !Number.isFinite(y)) return;
+      x0 = Math.min(x0, x); x1 = Math.max(x1, x);
+      y0 = Math.min(y0, y); y1 = Math.max(y1, y);
+    };
+    for (let i = 0; i < this.path.length; i += 2) take(this.path[i], this.path[i + 1]);
+    if (history.length > 0) {
+      const [ix, iy] = [history.column('x'), history.column('y')];
+      const s = history.stride;
+      for (let i = 0; i < history.length; i++) take(history.data[i * s + ix], history.data[i * s + iy]);
+    }
+    if (!Number.isFinite(x0)) { x0 = -10; x1 = 10; y0 = -10; y1 = 10; }
+    const c = this.canvas;
+    const w = Math.max(x1 - x0, 2);
+    const h = Math.max(y1 - y0, 2);
+    this.scale = 0.9 * Math.min(c.width / w, c.height / h);
+    this.cx = (x0 + x1) / 2;
+    this.cy = (y0 + y1) / 2;
+  }
+
+  /**
+   * Draws everything.
+   * @param {import('./history.js').History} history
+   * @param {Float64Array|null} current the current frame
+   */
+  draw(history, current) {
+    const { ctx, canvas: c } = this;
+    if (this.autoFit) this.fitTo(history);
+    ctx.setTransform(1, 0, 0, 1, 0, 0);
+    ctx.clearRect(0, 0, c.width, c.height);
+    this.drawGrid();
+    this.drawPath();
+    this.drawTrail(history);
+    if (current) this.drawVehicle(history, current);
+    this.drawScaleBar();
+  }
+
+  gridStep() {
+    // A grid line every 1, 2 or 5 x 10^k m, about 80 px apart.
+    const raw = 80 / this.scale;
+    const p = 10 ** Math.floor(Math.log10(raw));
+    return [1, 2, 5, 10].map((m) => m * p).find((s) => s >= raw);
+  }
+
+  drawGrid() {
+    const { ctx, canvas: c } = this;
+    const step = this.gridStep();
+    const [wx0, wy1] = this.toWorld(0, 0);
+    const [wx1, wy0] = this.toWorld(c.width, c.height);
+    ctx.strokeStyle = this.colors.grid;
+    ctx.lineWidth = 1;
+    ctx.fillStyle = this.colors.text;
+    ctx.font = '11px system-ui, sans-serif';
+    ctx.beginPath();
+    for (let x = Math.ceil(wx0 / step) * step; x <= wx1; x += step) {
+      const [px] = this.toScreen(x, 0);
+      ctx.moveTo(px, 0); ctx.lineTo(px, c.height);
+    }
+    for (let y = Math.ceil(wy0 / step) * step; y <= wy1; y += step) {
+      const [, py] = this.toScreen(0, y);
+      ctx.moveTo(0, py); ctx.lineTo(c.width, py);
+    }
+    ctx.stroke();
+    ctx.fillText('x →', c.width - 30, c.height - 8);
+    ctx.fillText('y ↑', 6, 14);
+  }
+
+  drawPath() {
+    const { ctx, path } = this;
+    if (path.length < 4) return;
+    ctx.strokeStyle = this.colors.path;
+    ctx.lineWidth = 2;
+    ctx.setLineDash([]);
+    ctx.beginPath();
+    let [px, py] = [path[0], path[1]];
+    ctx.moveTo(...this.toScreen(px, py));
+    for (let i = 2; i < path.length; i += 2) {
+      const [x, y] = [path[i], path[i + 1]];
+      if (Math.hypot(x - px, y - py) > PATH_GAP) ctx.moveTo(...this.toScreen(x, y));
+      else ctx.lineTo(...this.toScreen(x, y));
+      [px, py] = [x, y];
+    }
+    ctx.stroke();
+  }
+
+  drawTrail(history) {
+    if (history.length < 2) return;
+    const { ctx } = this;
+    const [ix, iy] = [history.column('x'), history.column('y')];
+    const s = history.stride;
+    const d = history.data;
+    ctx.strokeStyle = this.colors.trail;
+    ctx.lineWidth = 1.5;
+    ctx.beginPath();
+    ctx.moveTo(...this.toScreen(d[ix], d[iy]));
+    for (let i = 1; i < history.length; i++) ctx.lineTo(...this.toScreen(d[i * s + ix], d[i * s + iy]));
+    ctx.stroke();
+  }
+
+  drawVehicle(history, f) {
+    const { ctx } = this;
+    const at = (name) => f[history.column(name)];
+    const [x, y, psi] = [at('x'), at('y'), at('psi')];
+    const [xd, yd] = [at('x_d'), at('y_d')];
+    if (![x, y, psi].every(Number.isFinite)) return;
+    // Reference point.
+    ctx.fillStyle = this.colors.path;
+    ctx.beginPath();
+    ctx.arc(...this.toScreen(xd, yd), 3.5, 0, 2 * Math.PI);
+    ctx.fill();
+    // Hull in body coordinates (m): torpedo with a pointed bow at +x.
+    const L = HULL_LENGTH;
+    const B = HULL_BEAM;
+    const [sx, sy] = this.toScreen(x, y);
+    ctx.save();
+    ctx.translate(sx, sy);
+    ctx.rotate(-psi); // screen y points down
+    ctx.scale(this.scale, this.scale);
+    ctx.beginPath();
+    ctx.moveTo(L / 2, 0);
+    ctx.quadraticCurveTo(L / 2 - 0.1 * L, B / 2, L / 4, B / 2);
+    ctx.lineTo(-L / 2 + 0.05 * L, B / 2);
+    ctx.lineTo(-L / 2, B / 4);
+    ctx.lineTo(-L / 2, -B / 4);
+    ctx.lineTo(-L / 2 + 0.05 * L, -B / 2);
+    ctx.lineTo(L / 4, -B / 2);
+    ctx.quadraticCurveTo(L / 2 - 0.1 * L, -B / 2, L / 2, 0);
+    ctx.closePath();
+    ctx.fillStyle = this.colors.hull;
+    ctx.fill();
+    ctx.restore();
+    // When the hull is only a few pixels long, a ring marks where it is.
+    if (L * this.scale < 24) {
+      ctx.strokeStyle = this.colors.hull;
+      ctx.lineWidth = 1;
+      ctx.beginPath();
+      ctx.arc(sx, sy, 12, 0, 2 * Math.PI);
+      ctx.stroke();
+    }
+  }
+
+  drawScaleBar() {
+    const { ctx, canvas: c } = this;
+    const step = this.gridStep();
+    const len = step * this.scale;
+    const y = c.height - 14;
+    ctx.strokeStyle = this.colors.text;
+    ctx.lineWidth = 2;
+    ctx.beginPath();
+    ctx.moveTo(12, y); ctx.lineTo(12 + len, y);
+    ctx.stroke();
+    ctx.fillStyle = this.colors.text;
+    ctx.fillText(`${step} m`, 12 + len + 6, y + 4);
+  }
+}

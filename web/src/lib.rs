@@ -1,0 +1,265 @@
+#![doc = include_str!("../README.md")]
+
+pub mod config;
+pub mod error;
+pub mod runner;
+
+use auv_core::sim::PAPER_DISTURBANCE;
+use auv_core::Gains;
+use wasm_bindgen::prelude::*;
+
+pub use config::{Config, GainsConfig, ScenarioName};
+pub use error::WebError;
+pub use runner::{Frame, Runner, FRAME_FIELDS, FRAME_LEN};
+
+fn js(e: WebError) -> JsError {
+    JsError::new(&e.to_string())
+}
+
+fn serde_error(e: serde_wasm_bindgen::Error) -> JsError {
+    let msg = e.to_string();
+    js(WebError::Config(
+        msg.strip_prefix("Error: ").unwrap_or(&msg).into(),
+    ))
+}
+
+/// Refuses a key of the object `value` that the serialized default of `T`
+/// does not have: serde-wasm-bindgen reads only the fields a struct knows,
+/// so a misspelt name would otherwise be ignored without a word.
+/// An array is refused too (serde-wasm-bindgen would read its missing
+/// fields as defaults).
+fn check_keys<T: Default + serde::Serialize>(value: &JsValue, path: &str) -> Result<(), JsError> {
+    if js_sys::Array::is_array(value) {
+        let what = path.strip_suffix('.').unwrap_or("the configuration");
+        return Err(js(WebError::Config(format!(
+            "{what} must be an object, not an array"
+        ))));
+    }
+    if !value.is_object() {
+        return Ok(()); // the deserializer reports the wrong type
+    }
+    let known = serde_wasm_bindgen::to_value(&T::default()).map_err(serde_error)?;
+    let given: &js_sys::Object = value.unchecked_ref();
+    for key in js_sys::Object::keys(given).iter() {
+        if !js_sys::Reflect::has(&known, &key).unwrap_or(false) {
+            let known: &js_sys::Object = known.unchecked_ref();
+            let expected: Vec<String> = js_sys::Object::keys(known)
+                .iter()
+                .filter_map(|k| k.as_string())
+                .collect();
+            return Err(js(WebError::Config(format!(
+                "unknown field `{path}{}`, expected one of {}",
+                key.as_string().unwrap_or_default(),
+                expected.join(", ")
+            ))));
+        }
+    }
+    Ok(())
+}
+
+fn read_gains(value: JsValue) -> Result<GainsConfig, JsError> {
+    check_keys::<GainsConfig>(&value, "gains.")?;
+    serde_wasm_bindgen::from_value(value).map_err(serde_error)
+}
+
+fn read_config(value: JsValue) -> Result<Config, JsError> {
+    if value.is_undefined() || value.is_null() {
+        return Ok(Config::default());
+    }
+    check_keys::<Config>(&value, "")?;
+    if let Ok(gains) = js_sys::Reflect::get(&value, &JsValue::from_str("gains")) {
+        check_keys::<GainsConfig>(&gains, "gains.")?;
+    }
+    serde_wasm_bindgen::from_value(value).map_err(serde_error)
+}
+
+fn to_js<T: serde::Serialize>(value: &T) -> Result<JsValue, JsError> {
+    serde_wasm_bindgen::to_value(value).map_err(|e| JsError::new(&e.to_string()))
+}
+
+/// A closed-loop run of the core [`auv_core::Simulation`] for the page.
+///
+/// Frames are typed arrays of [`FRAME_LEN`] numbers in the order of
+/// [`frame_fields`] (`frameFields()` in JS); SI units as listed by
+/// [`frame_units`].
+#[wasm_bindgen]
+pub struct Sim {
+    inner: Runner,
+}
+
+#[wasm_bindgen]
+impl Sim {
+    /// A run at `t = 0` from a configuration object (see [`Config`];
+    /// `undefined` gives the default circle). Throws an `Error` naming the
+    /// first bad value.
+    #[wasm_bindgen(constructor)]
+    pub fn new(config: JsValue) -> Result<Sim, JsError> {
+        Ok(Sim {
+            inner: Runner::new(read_config(config)?).map_err(js)?,
+        })
+    }
+
+    /// Replaces the whole configuration and resets. On error the run is
+    /// left as it was.
+    pub fn configure(&mut self, config: JsValue) -> Result<(), JsError> {
+        self.inner.configure(read_config(config)?).map_err(js)
+    }
+
+    /// The configuration in use, as a plain object.
+    #[wasm_bindgen(getter)]
+    pub fn config(&self) -> Result<JsValue, JsError> {
+        to_js(self.inner.config())
+    }
+
+    /// Back to `t = 0`, keeping the configuration and any changed gains,
+    /// disturbance and saturation.
+    pub fn reset(&mut self) {
+        self.inner.reset();
+    }
+
+    /// Takes up to `n` internal steps (stopping at the end of the run) and
+    /// returns how many it took. Throws when the controller stops at its
+    /// margin or the state diverges; the frames up to there stay readable
+    /// with `takeFrames`, and `errorKind` says why.
+    pub fn step(&mut self, n: u32) -> Result<u32, JsError> {
+        self.inner.step(n).map_err(js)
+    }
+
+    /// The frames recorded since the last call, as one `Float64Array` of
+    /// [`FRAME_LEN`] numbers per frame.
+    #[wasm_bindgen(js_name = takeFrames)]
+    pub fn take_frames(&mut self) -> Vec<f64> {
+        self.inner.take_frames()
+    }
+
+    /// The current frame (after a stop: the last one that could be
+    /// computed), as a `Float64Array`.
+    pub fn current(&self) -> Vec<f64> {
+        self.inner.current().to_vec()
+    }
+
+    /// The integrator state `[x, y, psi, u, v, r, delta]` (m, m, rad, m/s,
+    /// m/s, rad/s, rad), as a `Float64Array`.
+    pub fn state(&self) -> Vec<f64> {
+        self.inner.simulation().state().as_slice().to_vec()
+    }
+
+    /// Current time, s.
+    #[wasm_bindgen(getter)]
+    pub fn time(&self) -> f64 {
+        self.inner.time()
+    }
+
+    /// Length of the run, s.
+    #[wasm_bindgen(getter)]
+    pub fn duration(&self) -> f64 {
+        self.inner.simulation().scenario().duration
+    }
+
+    /// Internal RK4 step, s.
+    #[wasm_bindgen(getter, js_name = stepSize)]
+    pub fn step_size(&self) -> f64 {
+        self.inner.simulation().scenario().step
+    }
+
+    /// Internal steps between two recorded frames.
+    #[wasm_bindgen(getter, js_name = recordEvery)]
+    pub fn record_every(&self) -> u32 {
+        self.inner.config().record_every
+    }
+
+    /// Whether the run has reached its duration.
+    #[wasm_bindgen(getter)]
+    pub fn finished(&self) -> bool {
+        self.inner.finished()
+    }
+
+    /// Why the run stopped (`"margin"`, `"deltaDenominator"`,
+    /// `"nonFinite"`, `"diverged"`), or `""` while it can go on.
+    #[wasm_bindgen(getter, js_name = errorKind)]
+    pub fn error_kind(&self) -> String {
+        self.inner.error().map_or("", |e| e.kind()).into()
+    }
+
+    /// The message of the error that stopped the run, or `""`.
+    #[wasm_bindgen(getter, js_name = errorMessage)]
+    pub fn error_message(&self) -> String {
+        self.inner.error().map_or(String::new(), |e| e.to_string())
+    }
+
+    /// Changes the gains from now on, from `{c1, c2, c3, k1, k2}` (missing
+    /// ones take the defaults). Clears a stop at the margin.
+    #[wasm_bindgen(js_name = setGains)]
+    pub fn set_gains(&mut self, gains: JsValue) -> Result<(), JsError> {
+        self.inner.set_gains(read_gains(gains)?).map_err(js)
+    }
+
+    /// Changes the body-frame disturbance from now on: surge force `x` (N),
+    /// sway force `y` (N), yaw moment `n` (N m).
+    #[wasm_bindgen(js_name = setDisturbance)]
+    pub fn set_disturbance(&mut self, x: f64, y: f64, n: f64) -> Result<(), JsError> {
+        self.inner.set_disturbance([x, y, n]).map_err(js)
+    }
+
+    /// Turns the clipping of each thrust to its rating on or off.
+    #[wasm_bindgen(js_name = setSaturation)]
+    pub fn set_saturation(&mut self, on: bool) -> Result<(), JsError> {
+        self.inner.set_saturation(on).map_err(js)
+    }
+
+    /// Switches to the scenario `name` (one of [`scenario_names`]) and
+    /// resets, keeping gains, disturbance and saturation.
+    #[wasm_bindgen(js_name = setScenario)]
+    pub fn set_scenario(&mut self, name: &str) -> Result<(), JsError> {
+        let name = name.parse().map_err(js)?;
+        self.inner.set_scenario(name).map_err(js)
+    }
+
+    /// The reference path `[x_d0, y_d0, x_d1, y_d1, ...]` (m) sampled every
+    /// `dt` seconds over the run, as a `Float64Array`.
+    #[wasm_bindgen(js_name = referencePath)]
+    pub fn reference_path(&self, dt: f64) -> Result<Vec<f64>, JsError> {
+        self.inner.reference_path(dt).map_err(js)
+    }
+}
+
+/// Names of the values of a frame, in order (the paper's symbols).
+#[wasm_bindgen(js_name = frameFields)]
+pub fn frame_fields() -> Vec<String> {
+    FRAME_FIELDS.iter().map(|(n, _)| (*n).into()).collect()
+}
+
+/// Units of the values of a frame, in the order of [`frame_fields`].
+#[wasm_bindgen(js_name = frameUnits)]
+pub fn frame_units() -> Vec<String> {
+    FRAME_FIELDS.iter().map(|(_, u)| (*u).into()).collect()
+}
+
+/// Names accepted as `scenario` and by `setScenario`.
+#[wasm_bindgen(js_name = scenarioNames)]
+pub fn scenario_names() -> Vec<String> {
+    ScenarioName::ALL
+        .iter()
+        .map(|n| n.as_str().into())
+        .collect()
+}
+
+/// The project's default gains `{c1, c2, c3, k1, k2}` (K2 = 0.5).
+#[wasm_bindgen(js_name = defaultGains)]
+pub fn default_gains() -> Result<JsValue, JsError> {
+    to_js(&GainsConfig::from(Gains::DEFAULT))
+}
+
+/// The gains printed in the paper (K2 = 2), with which the controller stops
+/// at its margin `D_r`.
+#[wasm_bindgen(js_name = printedGains)]
+pub fn printed_gains() -> Result<JsValue, JsError> {
+    to_js(&GainsConfig::from(Gains::AS_PRINTED))
+}
+
+/// The paper's disturbance `[X, Y, N]` = (5 N, 5 N, 2 N m), as a
+/// `Float64Array`.
+#[wasm_bindgen(js_name = paperDisturbance)]
+pub fn paper_disturbance() -> Vec<f64> {
+    PAPER_DISTURBANCE.to_vec()
+}

@@ -1,0 +1,432 @@
+//! [`Runner`]: a [`Simulation`] with the bookkeeping the page needs — the
+//! end of the run, recorded frames, the error that stopped it. Plain Rust,
+//! so that it is tested natively; [`crate::Sim`] only converts types.
+
+use auv_core::{Outputs, Reference, SimError, Simulation};
+
+use crate::config::{Config, GainsConfig, ScenarioName};
+use crate::error::WebError;
+
+/// Name and unit of each value of a frame, in order. The names are the
+/// paper's symbols, as in [`Outputs`]; `saturated` is 1 or 0, `D_r` is
+/// dimensionless.
+pub const FRAME_FIELDS: [(&str, &str); 23] = [
+    ("t", "s"),
+    ("x", "m"),
+    ("y", "m"),
+    ("psi", "rad"),
+    ("u", "m/s"),
+    ("v", "m/s"),
+    ("r", "rad/s"),
+    ("x_d", "m"),
+    ("y_d", "m"),
+    ("psi_d", "rad"),
+    ("x_e", "m"),
+    ("y_e", "m"),
+    ("psi_e", "rad"),
+    ("heading_error", "rad"),
+    ("pos_error", "m"),
+    ("tau_u", "N"),
+    ("tau_r", "N m"),
+    ("n_p", "rpm"),
+    ("n_s", "rpm"),
+    ("saturated", "1"),
+    ("delta", "rad"),
+    ("D_r", "1"),
+    ("delta_den", "m/s"),
+];
+
+/// Number of values in one frame.
+pub const FRAME_LEN: usize = FRAME_FIELDS.len();
+
+/// One frame: the [`Outputs`] in the order of [`FRAME_FIELDS`].
+pub type Frame = [f64; FRAME_LEN];
+
+/// The outputs as a frame.
+pub fn frame(o: &Outputs) -> Frame {
+    [
+        o.t,
+        o.x,
+        o.y,
+        o.psi,
+        o.u,
+        o.v,
+        o.r,
+        o.x_d,
+        o.y_d,
+        o.psi_d,
+        o.x_e,
+        o.y_e,
+        o.psi_e,
+        o.heading_error,
+        o.pos_error,
+        o.tau_u,
+        o.tau_r,
+        o.n_p,
+        o.n_s,
+        if o.saturated { 1.0 } else { 0.0 },
+        o.delta,
+        o.d_r,
+        o.delta_den,
+    ]
+}
+
+/// Most points [`Runner::reference_path`] returns.
+pub const MAX_PATH_POINTS: f64 = 1e6;
+
+/// A run as the page drives it.
+#[derive(Clone, Debug)]
+pub struct Runner {
+    config: Config,
+    sim: Simulation,
+    /// Internal steps since the last reset.
+    steps: u64,
+    /// Internal steps in the whole run.
+    total: u64,
+    /// Frames recorded since the last [`Runner::take_frames`], flat.
+    frames: Vec<f64>,
+    /// The outputs at the current state (or the last state where they
+    /// could be computed).
+    current: Frame,
+    /// Why the run stopped; cleared by a reset or a change of parameters.
+    error: Option<SimError>,
+}
+
+impl Runner {
+    /// A run at `t = 0` with the initial frame recorded.
+    pub fn new(config: Config) -> Result<Self, WebError> {
+        let scenario = config.to_scenario()?;
+        let sim = Simulation::new(scenario)?;
+        let total = steps_in(scenario.duration / scenario.step);
+        let mut runner = Self {
+            config,
+            sim,
+            steps: 0,
+            total,
+            frames: Vec::new(),
+            current: [f64::NAN; FRAME_LEN],
+            error: None,
+        };
+        runner.reset();
+        Ok(runner)
+    }
+
+    /// Back to `t = 0`; keeps the configuration, including changed gains,
+    /// disturbance and saturation. Drops unread frames and records the
+    /// initial one.
+    pub fn reset(&mut self) {
+        self.sim.reset();
+        self.steps = 0;
+        self.error = None;
+        self.frames.clear();
+        self.record();
+    }
+
+    /// Replaces the whole configuration and resets.
+    pub fn configure(&mut self, config: Config) -> Result<(), WebError> {
+        *self = Self::new(config)?;
+        Ok(())
+    }
+
+    /// The configuration in use.
+    pub fn config(&self) -> &Config {
+        &self.config
+    }
+
+    /// The simulation.
+    pub fn simulation(&self) -> &Simulation {
+        &self.sim
+    }
+
+    /// Takes up to `n` internal steps, stopping at the end of the run;
+    /// returns how many it took. Records a frame every `record_every` steps,
+    /// at the end of the run and where an error stopped it; the current
+    /// frame is updated either way. If the run has stopped on an error, returns that
+    /// error again without stepping, until a reset or a change of
+    /// parameters.
+    pub fn step(&mut self, n: u32) -> Result<u32, WebError> {
+        if let Some(e) = self.error {
+            return Err(e.into());
+        }
+        let n = u64::from(n).min(self.total - self.steps);
+        let every = u64::from(self.config.record_every);
+        for _ in 0..n {
+            if let Err(e) = self.sim.step() {
+                // Show where it stopped: the outputs at the last good state.
+                self.record();
+                self.error = Some(e);
+                return Err(e.into());
+            }
+            self.steps += 1;
+            if self.steps % every == 0 || self.steps == self.total {
+                self.record();
+                if let Some(e) = self.error {
+                    return Err(e.into());
+                }
+            }
+        }
+        if n > 0 && self.steps % every != 0 && self.steps != self.total {
+            self.refresh();
+            if let Some(e) = self.error {
+                return Err(e.into());
+            }
+        }
+        Ok(n as u32)
+    }
+
+    fn record(&mut self) {
+        match self.sim.outputs() {
+            Ok(o) => {
+                self.current = frame(&o);
+                self.frames.extend_from_slice(&self.current);
+            }
+            Err(e) => self.error = Some(e),
+        }
+    }
+
+    /// Recomputes the current frame (after a change of parameters, or
+    /// between two recorded frames) without recording it.
+    fn refresh(&mut self) {
+        self.error = None;
+        match self.sim.outputs() {
+            Ok(o) => self.current = frame(&o),
+            Err(e) => self.error = Some(e),
+        }
+    }
+
+    /// The frames recorded since the last call, flat, [`FRAME_LEN`] values
+    /// each.
+    pub fn take_frames(&mut self) -> Vec<f64> {
+        core::mem::take(&mut self.frames)
+    }
+
+    /// The outputs at the current time (after a stop: at the last state
+    /// where they could be computed).
+    pub fn current(&self) -> &Frame {
+        &self.current
+    }
+
+    /// Current time, s.
+    pub fn time(&self) -> f64 {
+        self.sim.time()
+    }
+
+    /// Internal steps taken since the reset.
+    pub fn steps(&self) -> u64 {
+        self.steps
+    }
+
+    /// Internal steps of the whole run, `round(duration / step)`.
+    pub fn total_steps(&self) -> u64 {
+        self.total
+    }
+
+    /// Whether the run has reached its duration.
+    pub fn finished(&self) -> bool {
+        self.steps >= self.total
+    }
+
+    /// The error that stopped the run, if any.
+    pub fn error(&self) -> Option<WebError> {
+        self.error.map(WebError::Sim)
+    }
+
+    /// Changes the gains from now on; clears a stop, so that a run halted
+    /// at the margin can go on with a safer gain.
+    pub fn set_gains(&mut self, gains: GainsConfig) -> Result<(), WebError> {
+        self.sim.set_gains(gains.into())?;
+        self.config.gains = gains;
+        self.refresh();
+        Ok(())
+    }
+
+    /// Changes the body-frame disturbance `[X, Y, N]` (N, N, N m) from now on.
+    pub fn set_disturbance(&mut self, d: [f64; 3]) -> Result<(), WebError> {
+        self.sim.set_disturbance(d)?;
+        self.config.disturbance = d;
+        self.refresh();
+        Ok(())
+    }
+
+    /// Turns thruster saturation on or off from now on.
+    pub fn set_saturation(&mut self, on: bool) -> Result<(), WebError> {
+        let th = auv_core::Thrusters {
+            saturate: on,
+            ..self.sim.scenario().thrusters
+        };
+        self.sim.set_thrusters(th)?;
+        self.config.saturate = on;
+        self.refresh();
+        Ok(())
+    }
+
+    /// Switches to another reference trajectory and resets.
+    pub fn set_scenario(&mut self, name: ScenarioName) -> Result<(), WebError> {
+        self.configure(Config {
+            scenario: name,
+            ..self.config
+        })
+    }
+
+    /// The reference position `(x_d, y_d)` (m) every `dt` seconds from 0 to
+    /// the duration, flat `[x0, y0, x1, y1, ...]`.
+    pub fn reference_path(&self, dt: f64) -> Result<Vec<f64>, WebError> {
+        let duration = self.sim.scenario().duration;
+        if !(dt.is_finite() && dt > 0.0 && duration / dt <= MAX_PATH_POINTS) {
+            return Err(auv_core::ParamError::new(
+                "dt",
+                dt,
+                "must be positive and give at most 1e6 points",
+            )
+            .into());
+        }
+        let n = steps_in(duration / dt);
+        let traj = self.sim.scenario().trajectory;
+        let mut out = Vec::with_capacity(2 * (n as usize + 1));
+        for i in 0..=n {
+            let s = (i as f64 * dt).min(duration);
+            out.extend_from_slice(&traj.sample(s).p);
+        }
+        Ok(out)
+    }
+}
+
+/// `round(x)` as a count, for a non-negative `x` known to be at most 1e8
+/// (the core refuses longer runs).
+fn steps_in(x: f64) -> u64 {
+    (x + 0.5) as u64
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use auv_core::{Gains, Scenario};
+
+    fn field(name: &str) -> usize {
+        FRAME_FIELDS.iter().position(|(n, _)| *n == name).unwrap()
+    }
+
+    #[test]
+    fn frames_follow_the_core_step_for_step() {
+        let mut r = Runner::new(Config::default()).unwrap();
+        assert_eq!(r.total_steps(), 50_000);
+        assert_eq!(r.take_frames().len(), FRAME_LEN);
+        assert_eq!(r.step(25).unwrap(), 25);
+        let frames = r.take_frames();
+        // Recorded at steps 10 and 20.
+        assert_eq!(frames.len(), 2 * FRAME_LEN);
+        assert!((frames[field("t") + FRAME_LEN] - 0.2).abs() < 1e-12);
+        // The state and the current frame are those of the core at
+        // t = 0.25 s, between two recorded frames.
+        let mut sim = Simulation::new(Scenario::circle()).unwrap();
+        for _ in 0..25 {
+            sim.step().unwrap();
+        }
+        assert_eq!(r.simulation().state(), sim.state());
+        assert_eq!(r.current(), &frame(&sim.outputs().unwrap()));
+        assert!((r.current()[field("t")] - 0.25).abs() < 1e-12);
+        assert!(r.take_frames().is_empty());
+    }
+
+    #[test]
+    fn run_stops_at_the_duration_and_records_the_last_frame() {
+        let cfg = Config {
+            duration: 1.234,
+            record_every: 50,
+            ..Config::default()
+        };
+        let mut r = Runner::new(cfg).unwrap();
+        assert_eq!(r.total_steps(), 123);
+        assert_eq!(r.step(1000).unwrap(), 123);
+        assert!(r.finished());
+        assert_eq!(r.step(10).unwrap(), 0);
+        // Frames at t = 0, 0.5, 1.0 and the end, 1.23 s.
+        let f = r.take_frames();
+        let times: Vec<f64> = f.chunks(FRAME_LEN).map(|c| c[0]).collect();
+        assert_eq!(times.len(), 4);
+        assert!((times[3] - 1.23).abs() < 1e-12, "{times:?}");
+    }
+
+    #[test]
+    fn circle_converges_through_the_wrapper() {
+        let mut r = Runner::new(Config::default()).unwrap();
+        while !r.finished() {
+            r.step(10_000).unwrap();
+        }
+        let c = r.current();
+        assert_eq!(c[field("t")], 500.0);
+        assert!(c[field("pos_error")] < 1e-9, "{}", c[field("pos_error")]);
+        // Steady circle at 1 m/s: the reference speed, crab angle -1.44 deg.
+        assert!((c[field("u")] - 1.0).abs() < 1e-3);
+        assert!((c[field("heading_error")].to_degrees() + 1.44).abs() < 0.01);
+    }
+
+    #[test]
+    fn printed_gains_stop_at_the_margin_and_stay_stopped() {
+        let cfg = Config {
+            gains: Gains::AS_PRINTED.into(),
+            ..Config::default()
+        };
+        let mut r = Runner::new(cfg).unwrap();
+        let e = r.step(10_000).unwrap_err();
+        assert_eq!(e.kind(), "margin");
+        assert!(e.to_string().contains("D_r"), "{e}");
+        // docs/paper-notes.md section 3: stops at t = 34.0 s.
+        let t = r.time();
+        assert!((t - 34.0).abs() < 0.05, "{t}");
+        assert!((r.current()[field("t")] - t).abs() < 1e-12);
+        assert!(r.current()[field("D_r")] < 0.11);
+        // Sticky until the gains change.
+        assert_eq!(r.step(1).unwrap_err(), e);
+        assert_eq!(r.time(), t);
+        r.set_gains(Gains::DEFAULT.into()).unwrap();
+        assert!(r.error().is_none());
+        assert_eq!(r.step(100).unwrap(), 100);
+    }
+
+    #[test]
+    fn changes_take_effect_and_bad_ones_are_refused_by_name() {
+        let mut r = Runner::new(Config::default()).unwrap();
+        r.step(6000).unwrap();
+        let before = r.current()[field("tau_u")];
+        r.set_disturbance([5.0, 5.0, 2.0]).unwrap();
+        r.step(2000).unwrap();
+        // +5 N of surge disturbance: the law needs less thrust.
+        assert!(r.current()[field("tau_u")] < before - 2.0);
+        let e = r.set_disturbance([0.0, f64::INFINITY, 0.0]).unwrap_err();
+        assert_eq!(
+            e.to_string(),
+            "invalid tau_dis_v = inf: must be a finite number"
+        );
+        assert_eq!(r.config().disturbance, [5.0, 5.0, 2.0]);
+        let e = r
+            .set_gains(GainsConfig {
+                c3: 0.0,
+                ..GainsConfig::default()
+            })
+            .unwrap_err();
+        assert_eq!(e.kind(), "param");
+        assert!(e.to_string().starts_with("invalid C3 = 0"));
+        r.set_saturation(true).unwrap();
+        assert!(r.simulation().scenario().thrusters.saturate);
+        r.set_scenario(ScenarioName::Sinusoid).unwrap();
+        assert_eq!(r.time(), 0.0);
+        assert_eq!(r.config().disturbance, [5.0, 5.0, 2.0]);
+        assert!(r.config().saturate);
+    }
+
+    #[test]
+    fn reference_path_is_the_core_trajectory() {
+        let r = Runner::new(Config::default()).unwrap();
+        let p = r.reference_path(0.5).unwrap();
+        assert_eq!(p.len(), 2 * 1001);
+        // End of the acceleration phase (s = 50): (25, 0).
+        assert_eq!((p[200], p[201]), (25.0, 0.0));
+        // Circle of radius 25 m about (25, -25).
+        for xy in p[202..].chunks(2) {
+            assert!((((xy[0] - 25.0).powi(2) + (xy[1] + 25.0).powi(2)).sqrt() - 25.0).abs() < 1e-9);
+        }
+        assert_eq!(r.reference_path(0.0).unwrap_err().kind(), "param");
+        assert!(r.reference_path(1e-5).is_err());
+    }
+}

@@ -1,0 +1,285 @@
+// The page in Debian's chromium (headless, playwright-core), served on
+// 127.0.0.1 by the test itself. Readouts are compared with the native run
+// of the same configuration (web/examples/native_run.rs).
+
+import { after, before, test } from 'node:test';
+import assert from 'node:assert/strict';
+import { mkdir, readFile } from 'node:fs/promises';
+import { join } from 'node:path';
+
+import { serve } from '../serve.mjs';
+import { DIST, ROOT, launchBrowser, loadWasm, nativeRun } from './helpers.mjs';
+
+const READOUTS = ['t', 'pos_error', 'psi_e', 'tau_u', 'tau_r', 'n_p', 'n_s', 'D_r'];
+const SHOTS = join(ROOT, 'target', 'web-test');
+const RUN_TIMEOUT = 60_000; // ms; a 500 s run takes well under a second
+
+let server;
+let url;
+let browser;
+
+before(async () => {
+  ({ server, url } = await serve(DIST));
+  browser = await launchBrowser();
+  await mkdir(SHOTS, { recursive: true });
+});
+
+after(async () => {
+  await browser?.close();
+  server?.close();
+  server?.closeAllConnections();
+});
+
+/** A fresh page, loaded and ready; console errors are collected. */
+async function openPage() {
+  const page = await browser.context.newPage();
+  const errors = [];
+  page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
+  page.on('pageerror', (e) => errors.push(e.message));
+  await page.goto(url);
+  await page.waitForFunction(() => document.body.dataset.state !== 'loading');
+  assert.equal(await state(page), 'ready', await page.textContent('#message-text'));
+  return { page, errors };
+}
+
+const state = (page) => page.evaluate(() => document.body.dataset.state);
+
+async function readouts(page) {
+  const out = {};
+  for (const name of READOUTS) {
+    const text = await page.textContent(`[data-readout="${name}"]`);
+    out[name] = Number(text);
+    assert.ok(Number.isFinite(out[name]), `readout ${name} = ${JSON.stringify(text)}`);
+  }
+  return out;
+}
+
+async function runToEnd(page, wanted = 'finished') {
+  await page.selectOption('#speed', 'max');
+  await page.click('#play');
+  await page.waitForFunction((s) => document.body.dataset.state === s, wanted, { timeout: RUN_TIMEOUT });
+}
+
+/** Readouts show 6 significant digits: equal to the native value to 1e-5. */
+function assertMatchesNative(shown, native) {
+  for (const name of READOUTS) {
+    const want = native.current[name];
+    const tol = 1e-5 * Math.abs(want) + 1e-9;
+    assert.ok(Math.abs(shown[name] - want) <= tol, `${name}: page ${shown[name]}, native ${want}`);
+  }
+}
+
+async function message(page) {
+  const box = page.locator('#message');
+  if (!(await box.isVisible())) return null;
+  return { kind: await box.getAttribute('data-kind'), text: await page.textContent('#message-text') };
+}
+
+/** Pixel statistics of a PNG, decoded by the browser itself. */
+async function pixelStats(page, png, colors) {
+  return page.evaluate(async ({ b64, colors }) => {
+    const img = new Image();
+    img.src = `data:image/png;base64,${b64}`;
+    await img.decode();
+    const c = new OffscreenCanvas(img.width, img.height);
+    const g = c.getContext('2d');
+    g.drawImage(img, 0, 0);
+    const d = g.getImageData(0, 0, img.width, img.height).data;
+    const out = { width: img.width, height: img.height, nonWhite: 0 };
+    for (const [name] of Object.entries(colors)) out[name] = { count: 0, x0: Infinity, x1: -1, y0: Infinity, y1: -1 };
+    for (let i = 0; i < d.length; i += 4) {
+      const [r, gr, b] = [d[i], d[i + 1], d[i + 2]];
+      if (r + gr + b < 735) out.nonWhite++;
+      for (const [name, [R, G, B]] of Object.entries(colors)) {
+        if (Math.abs(r - R) + Math.abs(gr - G) + Math.abs(b - B) < 60) {
+          const p = i / 4;
+          const [x, y] = [p % img.width, Math.floor(p / img.width)];
+          const s = out[name];
+          s.count++;
+          s.x0 = Math.min(s.x0, x); s.x1 = Math.max(s.x1, x);
+          s.y0 = Math.min(s.y0, y); s.y1 = Math.max(s.y1, y);
+        }
+      }
+    }
+    return out;
+  }, { b64: png.toString('base64'), colors });
+}
+
+const PATH_RGB = [0x1f, 0x6f, 0xd1];
+const TRAIL_RGB = [0xe8, 0x59, 0x0c];
+
+test('the page loads with no console error and shows t = 0', async () => {
+  const { page, errors } = await openPage();
+  const r = await readouts(page);
+  assert.equal(r.t, 0);
+  assert.equal(r.pos_error, 0); // the transformed point starts on the reference
+  assert.equal(await page.locator('#message').isVisible(), false);
+  // The scenario list offers exactly the module's scenarios; the gain fields
+  // start at the core's defaults.
+  const wasm = await loadWasm();
+  const options = await page.$$eval('#scenario option', (os) => os.map((o) => o.value));
+  assert.deepEqual(options, wasm.scenarioNames());
+  for (const [k, v] of Object.entries(wasm.defaultGains())) {
+    assert.equal(Number(await page.inputValue(`#gain-${k}`)), v, k);
+  }
+  assert.deepEqual(errors, []);
+  await page.close();
+});
+
+test('a screenshot shows the reference path drawn on the canvas', async () => {
+  const { page, errors } = await openPage();
+  const png = await page.locator('#track').screenshot({ path: join(SHOTS, 'track-ready.png') });
+  const s = await pixelStats(page, png, { path: PATH_RGB, trail: TRAIL_RGB });
+  // The default circle, R = 25 m, with its 25 m straight start, fitted to
+  // the canvas: the path spans most of it, and nothing has moved yet.
+  assert.ok(s.path.count > 1000, `path pixels ${s.path.count}`);
+  assert.ok(s.path.x1 - s.path.x0 > 0.5 * s.width, `path width ${s.path.x1 - s.path.x0} of ${s.width}`);
+  assert.ok(s.path.y1 - s.path.y0 > 0.7 * s.height, `path height ${s.path.y1 - s.path.y0} of ${s.height}`);
+  assert.ok(s.trail.count < 20, `trail pixels before running: ${s.trail.count}`);
+  assert.ok(s.nonWhite > 0.01 * s.width * s.height, `non-white pixels ${s.nonWhite}`);
+  assert.deepEqual(errors, []);
+  await page.close();
+});
+
+test('circle at maximum speed: position error below 1e-3 m after t >= 300 s, as natively', async () => {
+  const native = nativeRun({});
+  const { page, errors } = await openPage();
+  await runToEnd(page);
+  const r = await readouts(page);
+  assert.ok(r.t >= 300, `t = ${r.t}`);
+  assert.equal(r.t, 500);
+  assert.ok(r.pos_error < 1e-3, `pos_error = ${r.pos_error}`);
+  assertMatchesNative(r, native);
+  const status = await page.textContent('#status');
+  assert.match(status, /^Finished: 500 s simulated in \d+\.\d{3} s of wall time\.$/);
+  // The vehicle has gone round: the trail is drawn over the path.
+  const png = await page.locator('#track').screenshot({ path: join(SHOTS, 'track-circle.png') });
+  const s = await pixelStats(page, png, { trail: TRAIL_RGB });
+  assert.ok(s.trail.x1 - s.trail.x0 > 0.5 * s.width, `trail width ${s.trail.x1 - s.trail.x0}`);
+  // Download: one row per 0.1 s with the frame fields as header.
+  const [download] = await Promise.all([page.waitForEvent('download'), page.click('#download')]);
+  const csv = (await readFile(await download.path(), 'utf8')).trim().split('\n');
+  const header = csv[0].split(',');
+  assert.equal(header.length, 23);
+  assert.deepEqual(header.slice(0, 4), ['t', 'x', 'y', 'psi']);
+  assert.equal(csv.length, 1 + 5001);
+  const last = Object.fromEntries(csv.at(-1).split(',').map((v, i) => [header[i], Number(v)]));
+  assert.equal(last.t, 500);
+  assert.equal(last.pos_error, native.current.pos_error);
+  assert.equal(last.x, native.state[0]);
+  assert.deepEqual(errors, []);
+  await page.close();
+});
+
+test('sinusoid with the disturbance: readouts change as the model predicts', async () => {
+  const plain = nativeRun({ scenario: 'sinusoid' });
+  const native = nativeRun({ scenario: 'sinusoid', disturbance: [5, 5, 2] });
+  const { page, errors } = await openPage();
+  await page.selectOption('#scenario', 'sinusoid');
+  assert.equal(await state(page), 'ready');
+  await page.check('#dist-on');
+  assert.deepEqual(
+    await Promise.all(['#dist-x', '#dist-y', '#dist-n'].map((id) => page.inputValue(id))),
+    ['5', '5', '2'],
+  );
+  await runToEnd(page);
+  const r = await readouts(page);
+  assertMatchesNative(r, native);
+  // docs/paper-notes.md section 5: without integral action the error stays
+  // bounded near 1.1 m instead of converging (without: about 1e-12 m), and
+  // the +5 N surge push lowers the thrust the law asks for by about 5 N.
+  assert.ok(r.pos_error > 0.5 && r.pos_error < 1.2, `pos_error = ${r.pos_error}`);
+  assert.ok(plain.current.pos_error < 1e-9, `undisturbed ${plain.current.pos_error}`);
+  const dTau = plain.current.tau_u - r.tau_u;
+  assert.ok(dTau > 4 && dTau < 6, `tau_u drop ${dTau} N`);
+  assert.ok(Math.abs(r.psi_e) > 0.03, `psi_e = ${r.psi_e}`);
+  assert.deepEqual(errors, []);
+  await page.close();
+});
+
+test('the printed gain set stops at the margin with a message; a lower K2 goes on', async () => {
+  const native = nativeRun({ gains: { k2: 2 } });
+  const { page, errors } = await openPage();
+  await page.click('#gains-printed');
+  assert.equal(await page.inputValue('#gain-k2'), '2');
+  await runToEnd(page, 'stopped');
+  const m = await message(page);
+  assert.equal(m?.kind, 'margin');
+  assert.match(m.text, /controller stopped at its margin: controller margin D_r = 0\.1000 fell below 0\.1 at t = 34\.035 s/);
+  assert.match(m.text, /lower K2/);
+  const r = await readouts(page);
+  assertMatchesNative(r, native);
+  assert.equal(r.t, 34.03);
+  // Pressing Play again does not run past the margin.
+  await page.click('#play');
+  await page.waitForFunction(() => document.body.dataset.state === 'stopped');
+  assert.equal((await readouts(page)).t, 34.03);
+  // The default K2 clears the stop; the run goes on to the end and converges.
+  await page.click('#gains-default');
+  assert.equal(await message(page), null);
+  assert.equal(await state(page), 'paused');
+  await runToEnd(page);
+  const end = await readouts(page);
+  assert.equal(end.t, 500);
+  assert.ok(end.pos_error < 1e-3, `pos_error = ${end.pos_error}`);
+  assert.deepEqual(errors, []);
+  await page.close();
+});
+
+test('an invalid input is named on the page and leaves the run as it was', async () => {
+  const { page, errors } = await openPage();
+  await page.fill('#gain-k2', '-1');
+  await page.dispatchEvent('#gain-k2', 'change');
+  let m = await message(page);
+  assert.equal(m?.kind, 'input');
+  assert.match(m.text, /invalid K2 = -1: gain must be positive/);
+  assert.equal(await page.getAttribute('#gain-k2', 'aria-invalid'), 'true');
+  // Still runs, with the previous K2 = 0.5: one step of 0.1 s.
+  await page.click('#step');
+  assert.equal((await readouts(page)).t, 0.1);
+  await page.fill('#gain-k2', '0.5');
+  await page.dispatchEvent('#gain-k2', 'change');
+  assert.equal(await message(page), null);
+  assert.equal(await page.getAttribute('#gain-k2', 'aria-invalid'), null);
+  // An empty disturbance field is not a number.
+  await page.check('#dist-on');
+  await page.fill('#dist-x', '');
+  await page.dispatchEvent('#dist-x', 'change');
+  m = await message(page);
+  assert.equal(m?.kind, 'input');
+  assert.match(m.text, /invalid tau_dis_u = NaN: must be a finite number/);
+  assert.deepEqual(errors, []);
+  await page.close();
+});
+
+test('single step, reset and the x100 speed advance the clock as set', async () => {
+  const { page, errors } = await openPage();
+  await page.click('#step');
+  await page.click('#step');
+  assert.equal((await readouts(page)).t, 0.2);
+  await page.click('#reset');
+  assert.equal((await readouts(page)).t, 0);
+  await page.selectOption('#speed', '100');
+  await page.click('#play');
+  await page.waitForTimeout(1000);
+  await page.click('#play'); // pause
+  assert.equal(await state(page), 'paused');
+  const t = (await readouts(page)).t;
+  // 100 s of simulated time per second of wall time, less when frames are
+  // late (each frame counts at most 0.1 s of wall time).
+  assert.ok(t > 30 && t < 120, `t = ${t} after 1 s at x100`);
+  assert.deepEqual(errors, []);
+  await page.close();
+});
+
+test('a page whose WebAssembly fails to load says so', async () => {
+  const page = await browser.context.newPage();
+  await page.route('**/*.wasm', (route) => route.abort());
+  await page.goto(url);
+  await page.waitForFunction(() => document.body.dataset.state === 'failed');
+  const m = await message(page);
+  assert.equal(m?.kind, 'wasm');
+  assert.match(m.text, /^WebAssembly failed to load/);
+  assert.equal(await page.isDisabled('#play'), true);
+  await page.close();
+});
