@@ -2,6 +2,8 @@
 the FMU sends to the logger."""
 
 import ctypes
+import itertools
+import weakref
 
 from fmpy import extract, read_model_description
 from fmpy.fmi2 import (
@@ -10,6 +12,7 @@ from fmpy.fmi2 import (
     fmi2CallbackLoggerTYPE,
     fmi2CallbackAllocateMemoryTYPE,
     fmi2CallbackFreeMemoryTYPE,
+    printLogMessage,
 )
 from fmpy.logging import addLoggerProxy
 
@@ -17,6 +20,28 @@ _libc = ctypes.CDLL(None)
 _libc.calloc.restype = ctypes.c_void_p
 _libc.calloc.argtypes = [ctypes.c_size_t, ctypes.c_size_t]
 _libc.free.argtypes = [ctypes.c_void_p]
+
+# FMPy's native logger proxy (addLoggerProxy), which formats the variadic
+# message, keeps a single process-wide target that each call replaces. A
+# callback per session would be freed with its session while the proxy still
+# calls it (a crash at the next message of any instance, simulate_fmu's
+# included), and with two sessions alive every message would reach the newer
+# one. So all sessions share one logger that lives as long as this module
+# and hands each message to the session named by its component environment;
+# other instances' messages go to FMPy's printer, as without sessions.
+_SESSIONS = weakref.WeakValueDictionary()
+_ENVIRONMENTS = itertools.count(1)
+
+
+def _dispatch(env, instance, status, category, message):
+    session = _SESSIONS.get(env)
+    if session is None:
+        printLogMessage(env, instance, status, category, message)
+    else:
+        session.messages.append((status, category.decode(), message.decode()))
+
+
+_LOGGER = fmi2CallbackLoggerTYPE(_dispatch)
 
 
 class Session:
@@ -30,13 +55,11 @@ class Session:
         self.unzipdir = unzipdir or extract(fmu_path)
         self.vr = {v.name: v.valueReference for v in self.md.modelVariables}
         self.messages = []
-
-        def log(env, instance, status, category, message):
-            self.messages.append((status, category.decode(), message.decode()))
-
-        self._log = fmi2CallbackLoggerTYPE(log)
+        self._env = next(_ENVIRONMENTS)
+        _SESSIONS[self._env] = self
         self.callbacks = fmi2CallbackFunctions()
-        self.callbacks.logger = self._log
+        self.callbacks.logger = _LOGGER
+        self.callbacks.componentEnvironment = self._env
         self.callbacks.allocateMemory = fmi2CallbackAllocateMemoryTYPE(_libc.calloc)
         self.callbacks.freeMemory = fmi2CallbackFreeMemoryTYPE(_libc.free)
         addLoggerProxy(ctypes.byref(self.callbacks))
