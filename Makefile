@@ -1,7 +1,9 @@
 # Two commands do everything on a fresh machine:
-#   make demo   the main job: builds the FMU and runs the paper scenarios through it
+#   make demo   the main job: builds the FMU, runs the paper scenarios through it and
+#               writes the reproduction report (dist/report/)
 #   make test   all checks and tests
-# The parts: fmu, venv, bench, check.
+# The parts: fmu, venv, report, bench, check; web (the browser page in
+# dist/web/), web-test, web-bench, serve.
 
 SHELL := /bin/bash
 .SHELLFLAGS := -euo pipefail -c
@@ -12,14 +14,19 @@ DIST := dist
 FMU := $(DIST)/AuvTracking.fmu
 WASM_TARGET := wasm32-unknown-unknown
 
-.PHONY: demo test check fmu venv bench wasm-core rust-test pytest apt-deps clean
+.PHONY: demo test check fmu venv report bench wasm-core rust-test pytest apt-deps clean \
+	web wasm-bindgen-cli web-deps web-test web-bench serve
 SUDO := $(shell [ "$$(id -u)" -eq 0 ] || echo sudo)
 
-demo: fmu venv
+demo: fmu venv report web
 	cargo run --release -q -p auv-core --example paper_scenarios
 	$(VPY) tests/demo.py $(FMU)
+	@if [ "$(SERVE_SECONDS)" -gt 0 ]; then \
+	  echo "Browser demo: serving $(WEB_DIST)/ for $(SERVE_SECONDS) s (make serve: until Ctrl-C)"; \
+	  node web/serve.mjs $(WEB_DIST) --port $(PORT) --seconds $(SERVE_SECONDS); \
+	else echo "Browser demo built in $(WEB_DIST)/; run 'make serve' and open http://127.0.0.1:$(PORT)/"; fi
 
-test: apt-deps check fmu rust-test wasm-core venv pytest
+test: apt-deps check fmu rust-test wasm-core venv pytest web-test
 
 # Debian packages: libclang-dev for the `fmi` crate (FMU importer) in the
 # tests, valgrind for the leak check.
@@ -64,13 +71,73 @@ $(VENV)/.installed: tests/requirements.txt
 	$(VPY) -m pip install -q --disable-pip-version-check -r tests/requirements.txt
 	touch $@
 
+# dist/report/: the analogues of the paper's Figs. 4-9, the printed-gain
+# stop, results.csv and results.md, simulated through the FMU (500 s); the
+# figures are copied to docs/figures/, which docs/reproduction.md embeds.
+REPORT := $(DIST)/report
+report: fmu venv
+	rm -rf $(REPORT)
+	$(VPY) tests/report.py --fmu $(FMU) --out $(REPORT)
+	mkdir -p docs/figures && cp $(REPORT)/*.png docs/figures/
+
 pytest: apt-deps fmu venv
 	$(VPY) -m pytest -q tests
 
-bench: fmu venv
+bench: fmu venv web-bench
 	cargo bench -p auv-core --bench closed_loop
 	$(VPY) tests/bench_fmu.py $(FMU)
 
+# ---- The browser page (web/) -------------------------------------------
+# dist/web/: index.html, style.css, js/ and pkg/ (the wasm-bindgen
+# `--target web` output). The wasm-bindgen CLI is installed at exactly the
+# version Cargo.toml pins with `=`.
+WEB_DIST := $(DIST)/web
+WEB_WASM := target/$(WASM_TARGET)/wasm-release/auv_web.wasm
+WASM_BINDGEN_VERSION := $(shell sed -n 's/^wasm-bindgen = "=\([0-9.]*\)".*/\1/p' Cargo.toml)
+CHROMIUM := /usr/bin/chromium
+PORT ?= 8000
+SERVE_SECONDS ?= 120
+
+web: wasm-bindgen-cli
+	@rustup target list --installed | grep -qx $(WASM_TARGET) || rustup target add $(WASM_TARGET)
+	cargo build -q -p auv-web --profile wasm-release --target $(WASM_TARGET)
+	rm -rf $(WEB_DIST) && mkdir -p $(WEB_DIST)/js
+	wasm-bindgen --target web --no-typescript --out-dir $(WEB_DIST)/pkg $(WEB_WASM)
+	cp web/index.html web/style.css $(WEB_DIST)/
+	cp web/js/*.js $(WEB_DIST)/js/
+	@echo "wrote $(WEB_DIST)/ (wasm $$(stat -c %s $(WEB_DIST)/pkg/auv_web_bg.wasm) bytes; make web-bench reports the gzipped size)"
+
+wasm-bindgen-cli:
+	@test -n "$(WASM_BINDGEN_VERSION)" || { echo "no wasm-bindgen = \"=X.Y.Z\" pin in Cargo.toml"; exit 1; }
+	@wasm-bindgen --version 2>/dev/null | grep -qx "wasm-bindgen $(WASM_BINDGEN_VERSION)" || \
+	  cargo install -q wasm-bindgen-cli --version $(WASM_BINDGEN_VERSION) --locked || \
+	  cargo install -q wasm-bindgen-cli --version $(WASM_BINDGEN_VERSION)
+
+# Debian's chromium and node (>= 20) with npm; playwright-core from
+# web/package-lock.json (it downloads no browser).
+web-deps: web/node_modules/.installed
+	@test -x $(CHROMIUM) || { $(SUDO) apt-get update -qq && \
+	  DEBIAN_FRONTEND=noninteractive $(SUDO) apt-get install -y -qq chromium; }
+web/node_modules/.installed: web/package-lock.json
+	@command -v npm >/dev/null || { $(SUDO) apt-get update -qq && \
+	  DEBIAN_FRONTEND=noninteractive $(SUDO) apt-get install -y -qq nodejs npm; }
+	cd web && npm ci --no-audit --no-fund --loglevel=error
+	touch $@
+
+# The browser test (headless chromium against the page served on
+# 127.0.0.1) and the wasm-against-native test.
+web-test: web web-deps
+	cargo build -q --release -p auv-web --example native_run
+	cd web && node --test --test-concurrency=1 tests/browser.test.mjs tests/wasm_native.test.mjs
+
+# Wall time of the 500 s circle at "as fast as possible" in the page; wasm size.
+web-bench: web web-deps
+	node web/bench.mjs $(WEB_DIST)
+
+# Serves dist/web/ on 127.0.0.1 until Ctrl-C.
+serve: web
+	node web/serve.mjs $(WEB_DIST) --port $(PORT) --seconds 0
+
 clean:
 	cargo clean
-	rm -rf $(DIST) $(VENV)
+	rm -rf $(DIST) $(VENV) web/node_modules
