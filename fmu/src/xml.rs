@@ -225,7 +225,14 @@ pub fn documentation() -> String {
         "<h2>Errors</h2>\n<p>Invalid values (NaN, infinite, non-physical) are refused with <code>fmi2Error</code> ",
         "and a message naming the variable. When the controller margin <code>D_r</code> falls below 0.1 ",
         "(for example with the printed gain K2 = 2), <code>fmi2DoStep</code> returns <code>fmi2Error</code> ",
-        "with a message; outputs stay readable at the last good communication point.</p>\n",
+        "with a message; the step is not taken and the outputs stay readable at the last good ",
+        "communication point.</p>\n",
+        "<h2>Time and initialization</h2>\n<p>The scenario starts at <code>startTime</code> ",
+        "(the path parameter is <code>s = t - startTime</code>). Values are checked one by one when ",
+        "set; how they fit together is checked at <code>fmi2ExitInitializationMode</code>. FMU states ",
+        "belong to the instance that made them and are freed with it; serialize a state to move it ",
+        "to another instance. At most 10<sup>6</sup> internal steps are taken per ",
+        "<code>fmi2DoStep</code>.</p>\n",
     ));
     let _ = writeln!(
         out,
