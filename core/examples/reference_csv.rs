@@ -8,25 +8,24 @@
 
 use std::io::Write;
 
-use auv_core::{ControlMode, Scenario, Simulation};
-
-const COLUMNS: &str =
-    "time,x,y,psi,u,v,r,x_d,y_d,x_e,y_e,psi_e,heading_error,pos_error,tau_u,tau_r,n_p,n_s,delta,D_r";
+use auv_core::{ControlMode, Outputs, Scenario, Simulation};
 
 fn write(dir: &str, name: &str, mut sim: Simulation) -> std::io::Result<()> {
     let path = format!("{dir}/{name}.csv");
     let mut out = std::io::BufWriter::new(std::fs::File::create(&path)?);
-    writeln!(out, "{COLUMNS}")?;
+    // The core's output fields; `t` is called `time`, as in FMPy's results.
+    let header: Vec<&str> = Outputs::FIELDS
+        .iter()
+        .map(|(n, _)| if *n == "t" { "time" } else { *n })
+        .collect();
+    writeln!(out, "{}", header.join(","))?;
     let every = (1.0 / sim.scenario().step).round() as u64;
     let mut n = 0u64;
     let mut rows = Vec::new();
     sim.run(|o| {
         if n % every == 0 {
-            rows.push(format!(
-                "{:?},{:?},{:?},{:?},{:?},{:?},{:?},{:?},{:?},{:?},{:?},{:?},{:?},{:?},{:?},{:?},{:?},{:?},{:?},{:?}",
-                o.t, o.x, o.y, o.psi, o.u, o.v, o.r, o.x_d, o.y_d, o.x_e, o.y_e, o.psi_e,
-                o.heading_error, o.pos_error, o.tau_u, o.tau_r, o.n_p, o.n_s, o.delta, o.d_r
-            ));
+            let row: Vec<String> = o.to_array().iter().map(|v| format!("{v:?}")).collect();
+            rows.push(row.join(","));
         }
         n += 1;
     })

@@ -252,6 +252,66 @@ pub struct Outputs {
     pub delta_den: f64,
 }
 
+impl Outputs {
+    /// Name and unit of each entry of [`Outputs::to_array`], in order. The
+    /// names are those of the FMU's output variables (the paper's symbols);
+    /// `saturated` is 1 or 0 and `D_r` is dimensionless.
+    pub const FIELDS: [(&'static str, &'static str); 23] = [
+        ("t", "s"),
+        ("x", "m"),
+        ("y", "m"),
+        ("psi", "rad"),
+        ("u", "m/s"),
+        ("v", "m/s"),
+        ("r", "rad/s"),
+        ("x_d", "m"),
+        ("y_d", "m"),
+        ("psi_d", "rad"),
+        ("x_e", "m"),
+        ("y_e", "m"),
+        ("psi_e", "rad"),
+        ("heading_error", "rad"),
+        ("pos_error", "m"),
+        ("tau_u", "N"),
+        ("tau_r", "N m"),
+        ("n_p", "rpm"),
+        ("n_s", "rpm"),
+        ("delta", "rad"),
+        ("D_r", "1"),
+        ("delta_den", "m/s"),
+        ("saturated", "1"),
+    ];
+
+    /// Every quantity as a number, in the order of [`Outputs::FIELDS`].
+    pub fn to_array(&self) -> [f64; 23] {
+        [
+            self.t,
+            self.x,
+            self.y,
+            self.psi,
+            self.u,
+            self.v,
+            self.r,
+            self.x_d,
+            self.y_d,
+            self.psi_d,
+            self.x_e,
+            self.y_e,
+            self.psi_e,
+            self.heading_error,
+            self.pos_error,
+            self.tau_u,
+            self.tau_r,
+            self.n_p,
+            self.n_s,
+            self.delta,
+            self.d_r,
+            self.delta_den,
+            if self.saturated { 1.0 } else { 0.0 },
+        ]
+    }
+}
+
 /// A configured, running simulation.
 #[derive(Clone, Debug)]
 pub struct Simulation {

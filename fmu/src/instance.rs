@@ -630,32 +630,12 @@ impl Instance {
         let o = sim
             .outputs()
             .map_err(|e| FmuError::error(format!("outputs at t = {}: {e}", self.time)))?;
-        let values = [
-            o.x,
-            o.y,
-            o.psi,
-            o.u,
-            o.v,
-            o.r,
-            o.x_d,
-            o.y_d,
-            o.psi_d,
-            o.x_e,
-            o.y_e,
-            o.psi_e,
-            o.heading_error,
-            o.pos_error,
-            o.tau_u,
-            o.tau_r,
-            o.n_p,
-            o.n_s,
-            o.delta,
-            o.d_r,
-            o.delta_den,
-        ];
-        debug_assert_eq!(values.len(), OUTPUT_NAMES.len());
+        // The FMU's Real outputs are the core's fields after `t`, up to
+        // `saturated` (checked by a test in `variables`).
+        let all = o.to_array();
+        let values = &all[1..1 + OUTPUT_NAMES.len()];
         let first = vr::FIRST_OUTPUT as usize;
-        self.values.reals[first..first + values.len()].copy_from_slice(&values);
+        self.values.reals[first..first + values.len()].copy_from_slice(values);
         self.values.bools[vr::SATURATED as usize] = o.saturated;
         self.outputs_fresh = true;
         Ok(())

@@ -461,6 +461,10 @@ mod tests {
             vr::FIRST_OUTPUT as usize + OUTPUT_NAMES.len(),
             vr::SATURATED as usize
         );
+        // The Real outputs are the core's output fields after `t`.
+        let core: Vec<&str> = auv_core::Outputs::FIELDS.iter().map(|(n, _)| *n).collect();
+        assert_eq!(&core[1..1 + OUTPUT_NAMES.len()], &OUTPUT_NAMES[..]);
+        assert_eq!(core.last(), Some(&"saturated"));
     }
 
     #[test]

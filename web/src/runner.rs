@@ -7,34 +7,9 @@ use auv_core::{Outputs, Reference, SimError, Simulation};
 use crate::config::{Config, GainsConfig, ScenarioName};
 use crate::error::WebError;
 
-/// Name and unit of each value of a frame, in order. The names are the
-/// paper's symbols, as in [`Outputs`]; `saturated` is 1 or 0, `D_r` is
-/// dimensionless.
-pub const FRAME_FIELDS: [(&str, &str); 23] = [
-    ("t", "s"),
-    ("x", "m"),
-    ("y", "m"),
-    ("psi", "rad"),
-    ("u", "m/s"),
-    ("v", "m/s"),
-    ("r", "rad/s"),
-    ("x_d", "m"),
-    ("y_d", "m"),
-    ("psi_d", "rad"),
-    ("x_e", "m"),
-    ("y_e", "m"),
-    ("psi_e", "rad"),
-    ("heading_error", "rad"),
-    ("pos_error", "m"),
-    ("tau_u", "N"),
-    ("tau_r", "N m"),
-    ("n_p", "rpm"),
-    ("n_s", "rpm"),
-    ("saturated", "1"),
-    ("delta", "rad"),
-    ("D_r", "1"),
-    ("delta_den", "m/s"),
-];
+/// Name and unit of each value of a frame, in order: the core's
+/// [`Outputs::FIELDS`] (`saturated` is 1 or 0, `D_r` is dimensionless).
+pub const FRAME_FIELDS: [(&str, &str); 23] = Outputs::FIELDS;
 
 /// Number of values in one frame.
 pub const FRAME_LEN: usize = FRAME_FIELDS.len();
@@ -44,31 +19,7 @@ pub type Frame = [f64; FRAME_LEN];
 
 /// The outputs as a frame.
 pub fn frame(o: &Outputs) -> Frame {
-    [
-        o.t,
-        o.x,
-        o.y,
-        o.psi,
-        o.u,
-        o.v,
-        o.r,
-        o.x_d,
-        o.y_d,
-        o.psi_d,
-        o.x_e,
-        o.y_e,
-        o.psi_e,
-        o.heading_error,
-        o.pos_error,
-        o.tau_u,
-        o.tau_r,
-        o.n_p,
-        o.n_s,
-        if o.saturated { 1.0 } else { 0.0 },
-        o.delta,
-        o.d_r,
-        o.delta_den,
-    ]
+    o.to_array()
 }
 
 /// Most points [`Runner::reference_path`] returns.
