@@ -89,7 +89,9 @@ async function cli(argv) {
   const { server, url } = await serve(args.dir, args.port);
   if (args.seconds > 0) {
     console.log(`Open ${url} (serving ${args.dir} for ${args.seconds} s; make serve keeps it up until Ctrl-C)`);
-    setTimeout(() => { server.close(); server.closeAllConnections(); }, args.seconds * 1000);
+    // setTimeout holds at most 2^31 - 1 ms (24.8 days).
+    const ms = Math.min(args.seconds * 1000, 2 ** 31 - 1);
+    setTimeout(() => { server.close(); server.closeAllConnections(); }, ms);
   } else {
     console.log(`Open ${url} (serving ${args.dir}; Ctrl-C stops)`);
   }

@@ -82,8 +82,12 @@ class App {
     const d = wasm.paperDisturbance();
     ['dist-x', 'dist-y', 'dist-n'].forEach((id, i) => { $(id).value = d[i]; });
     this.sim = new wasm.Sim({ scenario: $('scenario').value, gains: this.readGains() });
+    // A browser may restore the form on reload or Back: run what it shows.
+    this.applyDisturbance();
+    this.guard(() => this.sim.setSaturation($('saturate').checked));
     this.wire();
     this.newRun();
+    clearMessage('wasm'); // the load-timeout notice, if the module was slow
     setState('ready');
     this.status('Ready.');
   }
@@ -122,16 +126,20 @@ class App {
     return g;
   }
 
-  /** Runs a parameter change; a refused value is reported and marked. */
-  guard(change) {
+  /**
+   * Runs a parameter change; a refused value is reported and marked. On
+   * success only the marks of `fields` (the inputs the change read) are
+   * cleared, and the message once no field is marked.
+   */
+  guard(change, fields = []) {
     try {
       change();
     } catch (e) {
       this.invalid(e.message);
       return false;
     }
-    document.querySelectorAll('[aria-invalid]').forEach((el) => el.removeAttribute('aria-invalid'));
-    clearMessage('input');
+    for (const id of fields) $(id).removeAttribute('aria-invalid');
+    if (!document.querySelector('[aria-invalid]')) clearMessage('input');
     // A run stopped at the margin may go on with the new values.
     if (document.body.dataset.state === 'stopped' && !this.sim.errorKind) {
       clearMessage('margin', 'stopped');
@@ -154,13 +162,15 @@ class App {
   }
 
   applyGains() {
-    this.guard(() => this.sim.setGains(this.readGains()));
+    const ids = [...document.querySelectorAll('[data-gain]')].map((el) => el.id);
+    this.guard(() => this.sim.setGains(this.readGains()), ids);
   }
 
   applyDisturbance() {
+    const ids = ['dist-x', 'dist-y', 'dist-n'];
     const on = $('dist-on').checked;
-    const d = on ? ['dist-x', 'dist-y', 'dist-n'].map((id) => $(id).valueAsNumber) : [0, 0, 0];
-    this.guard(() => this.sim.setDisturbance(d[0], d[1], d[2]));
+    const d = on ? ids.map((id) => $(id).valueAsNumber) : [0, 0, 0];
+    this.guard(() => this.sim.setDisturbance(d[0], d[1], d[2]), on ? ids : []);
   }
 
   setScenario(name) {
@@ -287,10 +297,13 @@ class App {
     $('play').textContent = 'Play';
     const kind = this.sim.errorKind;
     if (kind === 'margin') {
-      showMessage('margin',
-        `The controller stopped at its margin: ${e.message}. ` +
-        'The printed K2 = 2 is too large for this vehicle (docs/paper-notes.md section 3); ' +
-        'set K2 below the bound (default 0.5) and press Play, or Reset.');
+      const k2 = $('gain-k2').valueAsNumber;
+      const bound = /K2 = beta\*Delta\^2\/\(alpha\*u_d - gamma\) = ([0-9.eE+-]+)/.exec(e.message);
+      const advice = bound
+        ? `K2 = ${k2} is too large at this speed: D_r vanishes at K2 = ${Number(bound[1]).toFixed(3)} ` +
+          '(docs/paper-notes.md section 3). Set K2 well below that and press Play, or Reset.'
+        : 'Change a value and press Play, or Reset.';
+      showMessage('margin', `The controller stopped at its margin: ${e.message}. ${advice}`);
     } else if (kind) {
       showMessage('stopped', `The run stopped: ${e.message}. Change a value and press Play, or Reset.`);
     } else {

@@ -260,14 +260,16 @@ test('single step, reset and the x100 speed advance the clock as set', async () 
   await page.click('#reset');
   assert.equal((await readouts(page)).t, 0);
   await page.selectOption('#speed', '100');
+  const wall0 = Date.now();
   await page.click('#play');
   await page.waitForTimeout(1000);
   await page.click('#play'); // pause
+  const wall = (Date.now() - wall0) / 1000;
   assert.equal(await state(page), 'paused');
   const t = (await readouts(page)).t;
-  // 100 s of simulated time per second of wall time, less when frames are
-  // late (each frame counts at most 0.1 s of wall time).
-  assert.ok(t > 30 && t < 120, `t = ${t} after 1 s at x100`);
+  // 100 s of simulated time per second of wall time; less when frames are
+  // late (each frame counts at most 0.1 s of wall time), never more.
+  assert.ok(t > 50 * wall && t <= 100 * wall + 0.1, `t = ${t} after ${wall} s at x100`);
   assert.deepEqual(errors, []);
   await page.close();
 });
