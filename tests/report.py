@@ -349,8 +349,8 @@ def draw_paths(ax, a, b):
     ax.plot(b.d["x"], b.d["y"], **DIST)
     ax.plot(*broken(a.d["x_d"], a.d["y_d"]), **REF)
     ax.plot(a.d["x"][0], a.d["y"][0], "ko", ms=5, label="start")
-    ax.set_xlabel("x (north) [m]")
-    ax.set_ylabel("y (east) [m]")
+    ax.set_xlabel("x [m]")
+    ax.set_ylabel("y [m]")
     ax.grid(True, lw=0.4)
 
 
@@ -586,8 +586,8 @@ def fig_printed_trajectories(out, runs, reference, stop_time):
         if not run.completed:
             ax.plot(run.d["x"][-1], run.d["y"][-1], "x", color=style["color"], ms=10, mew=2)
     ax.set_aspect("equal", adjustable="datalim")
-    ax.set_xlabel("x (north) [m]")
-    ax.set_ylabel("y (east) [m]")
+    ax.set_xlabel("x [m]")
+    ax.set_ylabel("y [m]")
     ax.set_title("sinusoid as printed: the vehicle stops at x (default gains)")
     ax.legend(loc="lower left", fontsize=8)
     ax.grid(True, lw=0.4)
