@@ -41,6 +41,9 @@ pub struct Runner {
     current: Frame,
     /// Why the run stopped; cleared by a reset or a change of parameters.
     error: Option<SimError>,
+    /// `steps` at the last recorded frame, so that no state is recorded
+    /// twice.
+    recorded_at: Option<u64>,
 }
 
 impl Runner {
@@ -57,6 +60,7 @@ impl Runner {
             frames: Vec::new(),
             current: [f64::NAN; FRAME_LEN],
             error: None,
+            recorded_at: None,
         };
         runner.reset();
         Ok(runner)
@@ -69,6 +73,7 @@ impl Runner {
         self.sim.reset();
         self.steps = 0;
         self.error = None;
+        self.recorded_at = None;
         self.frames.clear();
         self.record();
     }
@@ -103,8 +108,11 @@ impl Runner {
         let every = u64::from(self.config.record_every);
         for _ in 0..n {
             if let Err(e) = self.sim.step() {
-                // Show where it stopped: the outputs at the last good state.
-                self.record();
+                // Show where it stopped: the outputs at the last good state,
+                // recorded unless they already were.
+                if self.recorded_at != Some(self.steps) {
+                    self.record();
+                }
                 self.error = Some(e);
                 return Err(e.into());
             }
@@ -130,6 +138,7 @@ impl Runner {
             Ok(o) => {
                 self.current = frame(&o);
                 self.frames.extend_from_slice(&self.current);
+                self.recorded_at = Some(self.steps);
             }
             Err(e) => self.error = Some(e),
         }
@@ -333,6 +342,34 @@ mod tests {
         r.set_gains(Gains::DEFAULT.into()).unwrap();
         assert!(r.error().is_none());
         assert_eq!(r.step(100).unwrap(), 100);
+    }
+
+    /// Regression: a stop right after a recorded frame, and each retry at
+    /// the same gains, recorded the last good state again.
+    #[test]
+    fn a_stop_records_no_state_twice() {
+        for k2 in [2.0, 2.013] {
+            let gains = Gains {
+                k2,
+                ..Gains::AS_PRINTED
+            };
+            let mut r = Runner::new(Config {
+                gains: gains.into(),
+                ..Config::default()
+            })
+            .unwrap();
+            assert!(r.step(10_000).is_err());
+            for _ in 0..3 {
+                r.set_gains(gains.into()).unwrap();
+                assert!(r.step(10).is_err());
+            }
+            let times: Vec<f64> = r.take_frames().chunks(FRAME_LEN).map(|c| c[0]).collect();
+            assert!(
+                times.windows(2).all(|w| w[0] < w[1]),
+                "K2 = {k2}: {:?}",
+                &times[times.len() - 3..]
+            );
+        }
     }
 
     #[test]
