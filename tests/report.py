@@ -408,20 +408,36 @@ def fig_paths_sinusoid(out, a, b, stop_time, fname, title):
 
 
 def fig_errors(out, a, b, stop_time, fname, title):
-    fig, axes = plt.subplots(3, 1, figsize=(11, 8.2), sharex=True)
+    """Errors over the run (left) and, enlarged, the undisturbed transient
+    after the path starts to curve (right), which the disturbed run's scale
+    hides."""
+    fig, axes = plt.subplots(3, 2, figsize=(13, 8.2), gridspec_kw=dict(width_ratios=[1.6, 1]))
     series = [("x_e", "x_e [m]", 1.0), ("y_e", "y_e [m]", 1.0), ("psi_e", "psi_e [deg]", 180 / math.pi)]
-    for ax, (key, ylabel, scale) in zip(axes, series):
+    t0 = a.params["accel_time"]
+    zoom = (max(0.0, t0 - 5.0), min(stop_time, t0 + 100.0))
+    inside = (a.t >= zoom[0]) & (a.t <= zoom[1])
+    for row, (key, ylabel, scale) in enumerate(series):
+        ax = axes[row, 0]
         steady_span(ax, stop_time)
         ax.plot(a.t, a.d[key] * scale, **NO_DIST)
         ax.plot(b.t, b.d[key] * scale, **DIST)
         ax.axhline(0, color="0.4", lw=0.6)
         mark_curve_start(ax, a)
         ax.set_ylabel(ylabel)
+        ax.set_xlim(0, stop_time)
         ax.grid(True, lw=0.4)
-    axes[0].set_title("tangential (x_e), cross-track (y_e) and heading (psi_e, eq. 16) errors of the transformed point")
-    axes[0].legend(loc="upper right", fontsize=8.5)
-    axes[-1].set_xlabel("time [s]  (dotted: the path starts to curve; shaded: steady window)")
-    axes[-1].set_xlim(0, stop_time)
+        zx = axes[row, 1]
+        zx.plot(a.t[inside], a.d[key][inside] * scale, **NO_DIST)
+        zx.axhline(0, color="0.4", lw=0.6)
+        mark_curve_start(zx, a)
+        zx.set_xlim(*zoom)
+        zx.grid(True, lw=0.4)
+    axes[0, 0].set_title("tangential (x_e), cross-track (y_e) and heading (psi_e, eq. 16) errors of the transformed point",
+                         fontsize=10)
+    axes[0, 1].set_title(f"without disturbance, enlarged: {zoom[0]:g}-{zoom[1]:g} s", fontsize=10)
+    axes[0, 0].legend(loc="upper right", fontsize=8.5)
+    axes[-1, 0].set_xlabel("time [s]  (dotted: the path starts to curve; shaded: steady window)")
+    axes[-1, 1].set_xlabel("time [s]")
     fig.suptitle(title)
     fig.tight_layout()
     save(fig, out, fname)
