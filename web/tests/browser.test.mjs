@@ -285,3 +285,59 @@ test('a page whose WebAssembly fails to load says so', async () => {
   assert.equal(await page.isDisabled('#play'), true);
   await page.close();
 });
+
+test('the hull is drawn to scale along the heading, bow forward', async () => {
+  const { page, errors } = await openPage();
+  // Draw the vehicle alone on a fresh canvas at known poses, then find the
+  // hull's pixels: their principal axis is the heading, their extent the
+  // hull length, and the pointed bow has fewer pixels near its end than the
+  // blunt stern (the world frame has y up, the screen y down).
+  const results = await page.evaluate(async () => {
+    const { TrackView, HULL_LENGTH } = await import('./js/view.js');
+    const canvas = document.createElement('canvas');
+    canvas.width = 400;
+    canvas.height = 400;
+    const view = new TrackView(canvas);
+    view.autoFit = false;
+    view.scale = 150; // px per m
+    view.colors.hull = '#000000';
+    const names = ['x', 'y', 'psi', 'x_d', 'y_d'];
+    const history = { column: (n) => names.indexOf(n) };
+    const out = [];
+    for (const psi of [0.3, 2.0, -2.6]) {
+      const ctx = canvas.getContext('2d');
+      ctx.clearRect(0, 0, 400, 400);
+      view.cx = 1.0;
+      view.cy = -2.0;
+      view.drawVehicle(history, [1.0, -2.0, psi, 1e6, 1e6]);
+      const px = ctx.getImageData(0, 0, 400, 400).data;
+      const pts = [];
+      for (let i = 0; i < 400 * 400; i++) {
+        if (px[4 * i + 3] > 128) pts.push([(i % 400) - 200, 200 - Math.floor(i / 400)]);
+      }
+      // Principal axis from second moments about the drawn origin's centroid.
+      const n = pts.length;
+      const mx = pts.reduce((s, p) => s + p[0], 0) / n;
+      const my = pts.reduce((s, p) => s + p[1], 0) / n;
+      let sxx = 0, syy = 0, sxy = 0;
+      for (const [x, y] of pts) { sxx += (x - mx) ** 2; syy += (y - my) ** 2; sxy += (x - mx) * (y - my); }
+      const axis = 0.5 * Math.atan2(2 * sxy, sxx - syy);
+      // Extent along the heading, and pixels in the last 10 % at each end.
+      const half = (HULL_LENGTH / 2) * view.scale;
+      const along = pts.map(([x, y]) => x * Math.cos(psi) + y * Math.sin(psi));
+      const length = Math.max(...along) - Math.min(...along);
+      const bow = along.filter((a) => a > 0.8 * half).length;
+      const stern = along.filter((a) => a < -0.8 * half).length;
+      out.push({ psi, axis, length, expected: 2 * half, bow, stern, n });
+    }
+    return out;
+  });
+  for (const r of results) {
+    const d = Math.abs(((r.axis - r.psi) % Math.PI + 1.5 * Math.PI) % Math.PI - 0.5 * Math.PI);
+    assert.ok(d < 0.02, `axis ${r.axis} for psi ${r.psi}`);
+    assert.ok(Math.abs(r.length - r.expected) < 4, `length ${r.length} px, expected ${r.expected}`);
+    assert.ok(r.stern > 1.5 * r.bow, `bow ${r.bow} px, stern ${r.stern} px at psi ${r.psi}`);
+  }
+  assert.deepEqual(errors, []);
+  await page.close();
+});
