@@ -167,19 +167,29 @@ unsafe fn with_component(
     }
 }
 
+/// Whether a C array of `n` elements at a pointer that `is_null` may be
+/// viewed as a slice: refuses NULL with `n > 0` and lengths no slice can
+/// have. `Ok(false)`: the array is empty.
+fn check_array<T>(is_null: bool, n: usize, what: &str) -> Result<bool, FmuError> {
+    if n == 0 {
+        return Ok(false);
+    }
+    if is_null {
+        return Err(FmuError::error(format!("{what} is NULL with n = {n}")));
+    }
+    if n > isize::MAX as usize / std::mem::size_of::<T>().max(1) {
+        return Err(FmuError::error(format!("{what}: n = {n} is too large")));
+    }
+    Ok(true)
+}
+
 /// A slice from a C array, refusing NULL with `n > 0`.
 ///
 /// # Safety
 /// A non-NULL `p` must point to `n` valid elements.
 unsafe fn slice<'a, T>(p: *const T, n: usize, what: &str) -> Result<&'a [T], FmuError> {
-    if n == 0 {
+    if !check_array::<T>(p.is_null(), n, what)? {
         return Ok(&[]);
-    }
-    if p.is_null() {
-        return Err(FmuError::error(format!("{what} is NULL with n = {n}")));
-    }
-    if n > isize::MAX as usize / std::mem::size_of::<T>().max(1) {
-        return Err(FmuError::error(format!("{what}: n = {n} is too large")));
     }
     // SAFETY: checked non-NULL; the caller guarantees n elements.
     Ok(unsafe { std::slice::from_raw_parts(p, n) })
@@ -190,14 +200,8 @@ unsafe fn slice<'a, T>(p: *const T, n: usize, what: &str) -> Result<&'a [T], Fmu
 /// # Safety
 /// A non-NULL `p` must point to `n` valid, writable elements.
 unsafe fn slice_mut<'a, T>(p: *mut T, n: usize, what: &str) -> Result<&'a mut [T], FmuError> {
-    if n == 0 {
+    if !check_array::<T>(p.is_null(), n, what)? {
         return Ok(&mut []);
-    }
-    if p.is_null() {
-        return Err(FmuError::error(format!("{what} is NULL with n = {n}")));
-    }
-    if n > isize::MAX as usize / std::mem::size_of::<T>().max(1) {
-        return Err(FmuError::error(format!("{what}: n = {n} is too large")));
     }
     // SAFETY: checked non-NULL; the caller guarantees n writable elements.
     Ok(unsafe { std::slice::from_raw_parts_mut(p, n) })

@@ -244,9 +244,7 @@ impl Values {
     /// The scenario these values describe, validated.
     pub fn scenario(&self) -> Result<Scenario, FmuError> {
         let r = |k: u32| self.real(k);
-        let named = VehicleParams::JUBILEE.named();
         let p: [f64; 18] = core::array::from_fn(|i| r(vr::VEHICLE + i as u32));
-        debug_assert_eq!(named.len(), p.len());
         let vehicle = VehicleParams {
             m: p[0],
             iz: p[1],
@@ -369,7 +367,7 @@ fn check_item(var: &Var, k: i32, setter: &str) -> Result<(), FmuError> {
 
 /// Maps a core parameter name to the FMU variable name.
 fn fmu_name(core_name: &str) -> &str {
-    const MAP: [(&str, &str); 27] = [
+    const MAP: [(&str, &str); 24] = [
         ("iz", "Iz"),
         ("x_udot", "X_udot"),
         ("y_vdot", "Y_vdot"),
@@ -393,9 +391,6 @@ fn fmu_name(core_name: &str) -> &str {
         ("u", "u0"),
         ("v", "v0"),
         ("r", "r0"),
-        ("tau_u_in", "tau_u_in"),
-        ("tau_r_in", "tau_r_in"),
-        ("delta", "delta"),
         ("t", "time"),
     ];
     MAP.iter()
