@@ -7,6 +7,9 @@ use std::hint::black_box;
 use std::time::Instant;
 
 use auv_core::{Scenario, Simulation};
+
+/// Length of the benchmarked run, s.
+const DURATION: f64 = 500.0;
 use criterion::{criterion_group, Criterion, Throughput};
 
 fn one_step(c: &mut Criterion) {
@@ -25,13 +28,13 @@ fn one_step(c: &mut Criterion) {
         )
     });
     let scenario = Scenario::circle();
-    let steps = (scenario.duration / scenario.step).round() as u64;
+    let steps = (DURATION / scenario.step).round() as u64;
     group.throughput(Throughput::Elements(steps));
     group.sample_size(10);
     group.bench_function("circle_500s", |b| {
         b.iter(|| {
             let mut sim = Simulation::new(black_box(scenario)).expect("valid scenario");
-            sim.run(|o| {
+            sim.run_until(DURATION, |o| {
                 black_box(o);
             })
             .expect("run");
@@ -49,20 +52,20 @@ fn real_time_factor() {
         .map(|_| {
             let start = Instant::now();
             let mut sim = Simulation::new(scenario).expect("valid scenario");
-            sim.run(|o| {
+            sim.run_until(DURATION, |o| {
                 black_box(o);
             })
             .expect("run");
             start.elapsed().as_secs_f64()
         })
         .fold(f64::INFINITY, f64::min);
-    let steps = scenario.duration / scenario.step;
+    let steps = DURATION / scenario.step;
     println!(
         "circle 500 s at h = {} s: {:.3} ms wall, {:.3e} steps/s, real-time factor {:.0}",
         scenario.step,
         best * 1e3,
         steps / best,
-        scenario.duration / best
+        DURATION / best
     );
 }
 

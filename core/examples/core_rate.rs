@@ -9,23 +9,26 @@ use std::time::Instant;
 
 use auv_core::{Scenario, Simulation};
 
+/// Length of the timed run, s.
+const DURATION: f64 = 500.0;
+
 fn main() {
     let scenario = Scenario::circle();
     let best = (0..5)
         .map(|_| {
             let start = Instant::now();
             let mut sim = Simulation::new(scenario).expect("valid scenario");
-            sim.run(|o| {
+            sim.run_until(DURATION, |o| {
                 black_box(o);
             })
             .expect("run");
             start.elapsed().as_secs_f64()
         })
         .fold(f64::INFINITY, f64::min);
-    let steps = scenario.duration / scenario.step;
+    let steps = DURATION / scenario.step;
     println!(
         "steps_per_second={:.6e} real_time_factor={:.6e}",
         steps / best,
-        scenario.duration / best
+        DURATION / best
     );
 }

@@ -27,7 +27,7 @@ fn main() {
         let mut sim = Simulation::new(scenario).expect("valid scenario");
         let (mut pos, mut head, mut tu, mut tr, mut n, mut dr) =
             (0.0f64, 0.0f64, 0.0f64, 0.0f64, 0.0f64, f64::INFINITY);
-        let result = sim.run(|o| {
+        let result = sim.run_until(500.0, |o| {
             if o.t >= 300.0 {
                 pos = pos.max(o.pos_error);
                 head = head.max(o.heading_error.abs().to_degrees());
@@ -49,7 +49,7 @@ fn main() {
         ..Scenario::circle()
     };
     let mut sim = Simulation::new(printed).expect("valid scenario");
-    match sim.run(|_| {}) {
+    match sim.run_until(500.0, |_| {}) {
         Ok(()) => println!("printed gains (K2 = 2): ran to the end"),
         Err(e) => println!("printed gains (K2 = 2): {e}"),
     }

@@ -10,7 +10,7 @@ use std::io::Write;
 
 use auv_core::{ControlMode, Outputs, Scenario, Simulation};
 
-fn write(dir: &str, name: &str, mut sim: Simulation) -> std::io::Result<()> {
+fn write(dir: &str, name: &str, mut sim: Simulation, duration: f64) -> std::io::Result<()> {
     let path = format!("{dir}/{name}.csv");
     let mut out = std::io::BufWriter::new(std::fs::File::create(&path)?);
     // The core's output fields; `t` is called `time`, as in FMPy's results.
@@ -22,7 +22,7 @@ fn write(dir: &str, name: &str, mut sim: Simulation) -> std::io::Result<()> {
     let every = (1.0 / sim.scenario().step).round() as u64;
     let mut n = 0u64;
     let mut rows = Vec::new();
-    sim.run(|o| {
+    sim.run_until(duration, |o| {
         if n % every == 0 {
             let row: Vec<String> = o.to_array().iter().map(|v| format!("{v:?}")).collect();
             rows.push(row.join(","));
@@ -40,25 +40,26 @@ fn main() -> std::io::Result<()> {
     let dir = std::env::args().nth(1).unwrap_or_else(|| ".".into());
     std::fs::create_dir_all(&dir)?;
     let sim = |s| Simulation::new(s).map_err(|e| std::io::Error::other(e.to_string()));
-    write(&dir, "circle", sim(Scenario::circle())?)?;
+    write(&dir, "circle", sim(Scenario::circle())?, 500.0)?;
     write(
         &dir,
         "circle_disturbed",
         sim(Scenario::circle().with_paper_disturbance())?,
+        500.0,
     )?;
-    write(&dir, "sinusoid", sim(Scenario::sinusoid())?)?;
+    write(&dir, "sinusoid", sim(Scenario::sinusoid())?, 500.0)?;
     write(
         &dir,
         "sinusoid_disturbed",
         sim(Scenario::sinusoid().with_paper_disturbance())?,
+        500.0,
     )?;
     let mut open = sim(Scenario {
         mode: ControlMode::OpenLoop,
-        duration: 200.0,
         ..Scenario::circle()
     })?;
     open.set_open_loop(9.53, 0.5)
         .map_err(|e| std::io::Error::other(e.to_string()))?;
-    write(&dir, "open_loop", open)?;
+    write(&dir, "open_loop", open, 200.0)?;
     Ok(())
 }

@@ -1,11 +1,38 @@
-//! Error types. Every error names the offending quantity and its value.
+//! Error types, and the description of a named parameter. Every error names
+//! the offending quantity by its public name (the one the FMU variable and
+//! the web page use) and carries its value and the limits it broke as
+//! fields, so that a wrapper can show them without parsing text.
 
 use core::fmt;
+
+/// A named number of the model, as both wrappers present it.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct ParamSpec {
+    /// Public name: the FMU variable's name and the key of the page's
+    /// configuration object.
+    pub name: &'static str,
+    /// Unit, in the dotted notation of FMI unit names (`kg.m2`, `N.m`), or
+    /// `""` for a pure number.
+    pub unit: &'static str,
+    /// What it is, for documentation and tool tips.
+    pub description: &'static str,
+}
+
+impl ParamSpec {
+    /// A parameter called `name`, in `unit`, described by `description`.
+    pub const fn new(name: &'static str, unit: &'static str, description: &'static str) -> Self {
+        Self {
+            name,
+            unit,
+            description,
+        }
+    }
+}
 
 /// A user-supplied number that is not acceptable.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct ParamError {
-    /// Name of the parameter, as in the Rust field and the FMU variable.
+    /// Public name of the parameter (as in [`ParamSpec::name`]).
     pub name: &'static str,
     /// The rejected value.
     pub value: f64,

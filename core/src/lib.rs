@@ -12,9 +12,9 @@ pub mod sim;
 pub mod thruster;
 
 pub use controller::{ControlTerms, Controller, Gains};
-pub use error::{ControlError, Margin, ParamError};
+pub use error::{ControlError, Margin, ParamError, ParamSpec};
 pub use params::{Coefficients, VehicleParams};
 pub use plant::Plant;
-pub use reference::{PathFrame, PathSample, Reference, Shape, Trajectory};
+pub use reference::{PathFrame, PathSample, Preset, Reference, Shape, Trajectory, PRESETS};
 pub use sim::{ControlMode, Outputs, Scenario, SimError, Simulation, Snapshot};
 pub use thruster::Thrusters;

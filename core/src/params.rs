@@ -7,7 +7,7 @@
 //! coefficients `d_ij = -(derivative)` used by the plant and the controller
 //! (docs/paper-notes.md, section 1).
 
-use crate::error::ParamError;
+use crate::error::{ParamError, ParamSpec};
 
 /// Rigid-body and hydrodynamic parameters of the vehicle, SNAME notation
 /// (body frame: x forward, y starboard, z down; yaw positive to starboard).
@@ -165,28 +165,128 @@ impl VehicleParams {
         n_rr: -59.75,
     };
 
-    /// Every parameter with its name, in declaration order.
-    pub fn named(&self) -> [(&'static str, f64); 18] {
+    /// Every parameter: its public name (the FMU variable's), unit and
+    /// meaning, in declaration order. The one list the wrappers use.
+    pub const FIELDS: [ParamSpec; 18] = [
+        ParamSpec::new("m", "kg", "mass (Table II)"),
+        ParamSpec::new("Iz", "kg.m2", "yaw moment of inertia (Table II)"),
+        ParamSpec::new(
+            "xg",
+            "m",
+            "longitudinal position of the centre of gravity (not in the paper; 0)",
+        ),
+        ParamSpec::new("X_udot", "kg", "added mass in surge, SNAME sign (Table II)"),
+        ParamSpec::new("Y_vdot", "kg", "added mass in sway, SNAME sign (Table II)"),
+        ParamSpec::new(
+            "Y_rdot",
+            "kg.m",
+            "added mass, sway force from yaw acceleration (Table II, kg.m/rad)",
+        ),
+        ParamSpec::new(
+            "N_vdot",
+            "kg.m",
+            "added inertia, yaw moment from sway acceleration (Table II)",
+        ),
+        ParamSpec::new(
+            "N_rdot",
+            "kg.m2",
+            "added inertia in yaw, SNAME sign (Table II, kg.m2/rad)",
+        ),
+        ParamSpec::new("X_u", "kg/s", "surge linear drag, SNAME sign (Table II)"),
+        ParamSpec::new(
+            "X_uu",
+            "kg/m",
+            "surge quadratic drag X_u|u|, SNAME sign (Table II)",
+        ),
+        ParamSpec::new("Y_v", "kg/s", "sway linear drag, SNAME sign (Table II)"),
+        ParamSpec::new("Y_r", "kg.m/s", "sway force from yaw rate (Table II)"),
+        ParamSpec::new(
+            "Y_vv",
+            "kg/m",
+            "sway quadratic drag Y_v|v|, SNAME sign (Table II)",
+        ),
+        ParamSpec::new(
+            "Y_rr",
+            "kg.m",
+            "sway quadratic force Y_r|r| (Table II, kg.m/rad2)",
+        ),
+        ParamSpec::new("N_v", "kg.m/s", "yaw moment from sway velocity (Table II)"),
+        ParamSpec::new("N_r", "kg.m2/s", "yaw linear drag, SNAME sign (Table II)"),
+        ParamSpec::new("N_vv", "kg", "yaw quadratic moment N_v|v| (Table II)"),
+        ParamSpec::new(
+            "N_rr",
+            "kg.m2",
+            "yaw quadratic drag N_r|r|, SNAME sign (Table II, kg.m2/rad2)",
+        ),
+    ];
+
+    /// The fields in the order of [`VehicleParams::FIELDS`].
+    fn slots(&self) -> [&f64; 18] {
         [
-            ("m", self.m),
-            ("iz", self.iz),
-            ("xg", self.xg),
-            ("x_udot", self.x_udot),
-            ("y_vdot", self.y_vdot),
-            ("y_rdot", self.y_rdot),
-            ("n_vdot", self.n_vdot),
-            ("n_rdot", self.n_rdot),
-            ("x_u", self.x_u),
-            ("x_uu", self.x_uu),
-            ("y_v", self.y_v),
-            ("y_r", self.y_r),
-            ("y_vv", self.y_vv),
-            ("y_rr", self.y_rr),
-            ("n_v", self.n_v),
-            ("n_r", self.n_r),
-            ("n_vv", self.n_vv),
-            ("n_rr", self.n_rr),
+            &self.m,
+            &self.iz,
+            &self.xg,
+            &self.x_udot,
+            &self.y_vdot,
+            &self.y_rdot,
+            &self.n_vdot,
+            &self.n_rdot,
+            &self.x_u,
+            &self.x_uu,
+            &self.y_v,
+            &self.y_r,
+            &self.y_vv,
+            &self.y_rr,
+            &self.n_v,
+            &self.n_r,
+            &self.n_vv,
+            &self.n_rr,
         ]
+    }
+
+    fn slots_mut(&mut self) -> [&mut f64; 18] {
+        [
+            &mut self.m,
+            &mut self.iz,
+            &mut self.xg,
+            &mut self.x_udot,
+            &mut self.y_vdot,
+            &mut self.y_rdot,
+            &mut self.n_vdot,
+            &mut self.n_rdot,
+            &mut self.x_u,
+            &mut self.x_uu,
+            &mut self.y_v,
+            &mut self.y_r,
+            &mut self.y_vv,
+            &mut self.y_rr,
+            &mut self.n_v,
+            &mut self.n_r,
+            &mut self.n_vv,
+            &mut self.n_rr,
+        ]
+    }
+
+    /// Every parameter with its public name, in the order of
+    /// [`VehicleParams::FIELDS`].
+    pub fn named(&self) -> [(&'static str, f64); 18] {
+        let slots = self.slots();
+        core::array::from_fn(|i| (Self::FIELDS[i].name, *slots[i]))
+    }
+
+    /// The parameter called `name` (as in [`VehicleParams::FIELDS`]).
+    pub fn get(&self, name: &str) -> Option<f64> {
+        let i = Self::FIELDS.iter().position(|f| f.name == name)?;
+        Some(*self.slots()[i])
+    }
+
+    /// Sets the parameter called `name` (as in [`VehicleParams::FIELDS`]);
+    /// returns `None` for a name that is not one. The value is checked by
+    /// [`VehicleParams::validate`], not here.
+    pub fn set(&mut self, name: &str, value: f64) -> Option<()> {
+        let i = Self::FIELDS.iter().position(|f| f.name == name)?;
+        *self.slots_mut()[i] = value;
+        Some(())
     }
 
     /// Checks that the parameters describe a physical vehicle the controller
@@ -208,27 +308,27 @@ impl VehicleParams {
             return Err(ParamError::new("m", self.m, "mass must be positive"));
         }
         if self.iz <= 0.0 {
-            return Err(ParamError::new("iz", self.iz, "inertia must be positive"));
+            return Err(ParamError::new("Iz", self.iz, "inertia must be positive"));
         }
         let c = self.coefficients_unchecked();
         let positive = [
             (
-                "x_udot",
+                "X_udot",
                 self.x_udot,
                 c.m11,
-                "m11 = m - x_udot must be positive",
+                "m11 = m - X_udot must be positive",
             ),
             (
-                "y_vdot",
+                "Y_vdot",
                 self.y_vdot,
                 c.m22,
-                "m22 = m - y_vdot must be positive",
+                "m22 = m - Y_vdot must be positive",
             ),
             (
-                "n_rdot",
+                "N_rdot",
                 self.n_rdot,
                 c.m33,
-                "m33 = iz - n_rdot must be positive",
+                "m33 = Iz - N_rdot must be positive",
             ),
         ];
         for (name, value, derived, reason) in positive {
@@ -238,44 +338,44 @@ impl VehicleParams {
         }
         if c.det_sway_yaw() <= 0.0 {
             return Err(ParamError::new(
-                "y_rdot",
+                "Y_rdot",
                 self.y_rdot,
                 "sway-yaw inertia m22 m33 - m23 m32 must be positive (M singular or indefinite)",
             ));
         }
         let dissipative = [
             (
-                "x_u",
+                "X_u",
                 self.x_u,
                 self.x_u > 0.0,
                 "surge drag must be <= 0 (SNAME sign)",
             ),
             (
-                "x_uu",
+                "X_uu",
                 self.x_uu,
                 self.x_uu > 0.0,
                 "surge drag must be <= 0 (SNAME sign)",
             ),
             (
-                "y_v",
+                "Y_v",
                 self.y_v,
                 self.y_v >= 0.0,
                 "sway drag must be < 0 (SNAME sign)",
             ),
             (
-                "y_vv",
+                "Y_vv",
                 self.y_vv,
                 self.y_vv > 0.0,
                 "sway drag must be <= 0 (SNAME sign)",
             ),
             (
-                "n_r",
+                "N_r",
                 self.n_r,
                 self.n_r > 0.0,
                 "yaw drag must be <= 0 (SNAME sign)",
             ),
             (
-                "n_rr",
+                "N_rr",
                 self.n_rr,
                 self.n_rr > 0.0,
                 "yaw drag must be <= 0 (SNAME sign)",
@@ -338,17 +438,39 @@ mod tests {
     }
 
     #[test]
+    fn every_field_is_reached_by_its_name() {
+        let p = VehicleParams::JUBILEE;
+        for (i, (name, value)) in p.named().into_iter().enumerate() {
+            assert_eq!(name, VehicleParams::FIELDS[i].name);
+            assert_eq!(p.get(name), Some(value));
+            let mut q = p;
+            q.set(name, 1234.5).unwrap();
+            assert_eq!(q.get(name), Some(1234.5));
+            // Only that field changed.
+            let changed = p
+                .named()
+                .iter()
+                .zip(q.named())
+                .filter(|(a, b)| a.1 != b.1)
+                .count();
+            assert_eq!(changed, 1, "{name}");
+        }
+        assert_eq!(p.get("iz"), None);
+        assert_eq!(VehicleParams::JUBILEE.set("mass", 1.0), None);
+    }
+
+    #[test]
     fn non_physical_values_are_named() {
         type Mutation = fn(&mut VehicleParams);
         let cases: [(Mutation, &str); 8] = [
             (|p| p.m = f64::NAN, "m"),
-            (|p| p.iz = f64::INFINITY, "iz"),
+            (|p| p.iz = f64::INFINITY, "Iz"),
             (|p| p.m = 0.0, "m"),
-            (|p| p.iz = -3.7, "iz"),
-            (|p| p.y_vdot = 50.0, "y_vdot"),
-            (|p| p.y_rdot = -500.0, "y_rdot"),
-            (|p| p.y_v = 0.0, "y_v"),
-            (|p| p.n_rr = 1.0, "n_rr"),
+            (|p| p.iz = -3.7, "Iz"),
+            (|p| p.y_vdot = 50.0, "Y_vdot"),
+            (|p| p.y_rdot = -500.0, "Y_rdot"),
+            (|p| p.y_v = 0.0, "Y_v"),
+            (|p| p.n_rr = 1.0, "N_rr"),
         ];
         for (mutate, name) in cases {
             let mut p = VehicleParams::JUBILEE;

@@ -239,6 +239,72 @@ impl Trajectory {
     }
 }
 
+/// A named reference trajectory. [`PRESETS`] is the one list of them: the
+/// FMU's `scenario` items (numbered from 1 in this order), the page's
+/// scenario menu and the model description all come from it.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Preset {
+    /// Public name (`snake_case`), as the FMU documents it and the page's
+    /// configuration object takes it.
+    pub name: &'static str,
+    /// One line on what the trajectory is.
+    pub description: &'static str,
+    /// The trajectory with its default numbers.
+    pub trajectory: Trajectory,
+    /// Whether the numbers of the shape are parameters a user may set (the
+    /// FMU's `radius`, `rate`, `y_offset`, `amplitude`, `wavenumber`); the
+    /// as-printed presets are fixed, since they exist to show the paper's
+    /// printed numbers.
+    pub adjustable: bool,
+}
+
+/// Every trajectory preset, in the order the FMU numbers them (from 1).
+pub const PRESETS: [Preset; 5] = [
+    Preset {
+        name: "circle",
+        description: "acceleration phase, then circle of radius R at rate w (defaults: 25 m, 0.04 rad/s, 1 m/s)",
+        trajectory: Trajectory::CIRCLE,
+        adjustable: true,
+    },
+    Preset {
+        name: "sinusoid",
+        description: "acceleration phase, then y_d = A sin(k q) (defaults: 10 m, 0.032 rad/s)",
+        trajectory: Trajectory::SINUSOID,
+        adjustable: true,
+    },
+    Preset {
+        name: "circle_as_printed",
+        description: "the paper's circle as printed: 25 sin(0.08 q) + 25, 25 cos(0.08 q) - 2",
+        trajectory: Trajectory::CIRCLE_AS_PRINTED,
+        adjustable: false,
+    },
+    Preset {
+        name: "sinusoid_as_printed",
+        description: "the paper's sinusoid as printed: 10 sin(0.32 q)",
+        trajectory: Trajectory::SINUSOID_AS_PRINTED,
+        adjustable: false,
+    },
+    Preset {
+        name: "straight",
+        description: "acceleration phase, then a straight line at the speed reached",
+        trajectory: Trajectory::STRAIGHT,
+        adjustable: true,
+    },
+];
+
+impl Preset {
+    /// The preset called `name`, if any.
+    pub fn by_name(name: &str) -> Option<&'static Preset> {
+        PRESETS.iter().find(|p| p.name == name)
+    }
+
+    /// The preset numbered `index` (1-based, as the FMU's `scenario`).
+    pub fn by_index(index: i32) -> Option<&'static Preset> {
+        let i = usize::try_from(index).ok()?.checked_sub(1)?;
+        PRESETS.get(i)
+    }
+}
+
 impl Reference for Trajectory {
     fn sample(&self, s: f64) -> PathSample {
         let s0 = self.accel_time;
@@ -324,13 +390,7 @@ mod tests {
 
     #[test]
     fn derivatives_match_finite_differences() {
-        for traj in [
-            Trajectory::CIRCLE,
-            Trajectory::CIRCLE_AS_PRINTED,
-            Trajectory::SINUSOID,
-            Trajectory::SINUSOID_AS_PRINTED,
-            Trajectory::STRAIGHT,
-        ] {
+        for traj in PRESETS.map(|p| p.trajectory) {
             for s in [10.0, 49.0, 60.0, 123.4, 333.3] {
                 fd_check(&traj, s);
             }
@@ -398,6 +458,19 @@ mod tests {
         assert!((at_rest.rbar - 0.025).abs() < 1e-12, "{}", at_rest.rbar);
         assert!((near.rbar - at_rest.rbar).abs() < 1e-6);
         assert!((near.speed_dot - at_rest.speed_dot).abs() < 1e-6);
+    }
+
+    #[test]
+    fn presets_are_found_by_name_and_number() {
+        for (i, p) in PRESETS.iter().enumerate() {
+            assert_eq!(Preset::by_name(p.name), Some(p));
+            assert_eq!(Preset::by_index(i as i32 + 1), Some(p));
+            assert!(p.trajectory.validate().is_ok(), "{}", p.name);
+        }
+        assert_eq!(Preset::by_name("ellipse"), None);
+        assert_eq!(Preset::by_index(0), None);
+        assert_eq!(Preset::by_index(6), None);
+        assert_eq!(Preset::by_index(-1), None);
     }
 
     #[test]

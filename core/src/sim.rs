@@ -38,6 +38,38 @@ pub enum ControlMode {
     OpenLoop,
 }
 
+impl ControlMode {
+    /// Every mode, in the order the FMU numbers them (from 1).
+    pub const ALL: [Self; 2] = [Self::Backstepping, Self::OpenLoop];
+
+    /// Public name (`snake_case`).
+    pub const fn name(self) -> &'static str {
+        match self {
+            Self::Backstepping => "backstepping",
+            Self::OpenLoop => "open_loop",
+        }
+    }
+
+    /// One line on who sets the thrust.
+    pub const fn description(self) -> &'static str {
+        match self {
+            Self::Backstepping => "the backstepping tracking law, eqs. (6)-(20)",
+            Self::OpenLoop => "tau_u = tau_u_in, tau_r = tau_r_in",
+        }
+    }
+
+    /// The mode called `name`, if any.
+    pub fn by_name(name: &str) -> Option<Self> {
+        Self::ALL.into_iter().find(|m| m.name() == name)
+    }
+
+    /// The mode numbered `index` (1-based, as the FMU's `controller`).
+    pub fn by_index(index: i32) -> Option<Self> {
+        let i = usize::try_from(index).ok()?.checked_sub(1)?;
+        Self::ALL.get(i).copied()
+    }
+}
+
 /// Everything that defines a run.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Scenario {
@@ -53,8 +85,6 @@ pub struct Scenario {
     pub disturbance: [f64; 3],
     /// Internal RK4 step, s.
     pub step: f64,
-    /// Length of the run, s (used by [`Simulation::run`]).
-    pub duration: f64,
     /// Initial `[x, y, psi, u, v, r]`; `None`: at rest with the transformed
     /// point of eq. (10) on the reference (`x = -eps`, `y = 0`, `psi = 0`),
     /// so that all initial errors are zero, as in the paper.
@@ -78,7 +108,7 @@ pub const PAPER_DISTURBANCE: [f64; 3] = [5.0, 5.0, 2.0];
 
 impl Scenario {
     /// Default circle (R = 25 m, 1 m/s), default gains, no disturbance,
-    /// 0.01 s step, 500 s.
+    /// 0.01 s step.
     pub fn circle() -> Self {
         Self {
             vehicle: VehicleParams::JUBILEE,
@@ -87,7 +117,6 @@ impl Scenario {
             thrusters: Thrusters::JUBILEE,
             disturbance: [0.0; 3],
             step: 0.01,
-            duration: 500.0,
             initial: None,
             mode: ControlMode::Backstepping,
             exact_rates: true,
@@ -128,21 +157,6 @@ impl Scenario {
                 "step",
                 self.step,
                 "internal step must be in [1e-6, 1] s",
-            ));
-        }
-        finite("duration", self.duration)?;
-        if self.duration <= 0.0 {
-            return Err(ParamError::new(
-                "duration",
-                self.duration,
-                "must be positive",
-            ));
-        }
-        if self.duration / self.step > MAX_STEPS {
-            return Err(ParamError::new(
-                "duration",
-                self.duration,
-                "needs more than 1e8 internal steps; raise step or shorten the run",
             ));
         }
         if let Some(init) = self.initial {
@@ -409,7 +423,7 @@ impl Simulation {
     /// Replaces time and state (for restoring a saved state). Refuses
     /// non-finite values.
     pub fn set_state(&mut self, t: f64, x: State) -> Result<(), ParamError> {
-        finite("t", t)?;
+        finite("time", t)?;
         for (i, v) in x.iter().enumerate() {
             if !v.is_finite() {
                 const NAMES: [&str; 7] = ["x", "y", "psi", "u", "v", "r", "delta"];
@@ -563,10 +577,25 @@ impl Simulation {
         Ok(())
     }
 
-    /// Runs from the current time to `scenario.duration`, calling `record`
-    /// after every step with the outputs. Stops at the first error.
-    pub fn run(&mut self, mut record: impl FnMut(&Outputs)) -> Result<(), SimError> {
-        let n = libm::round((self.scenario.duration - self.time()) / self.scenario.step);
+    /// Runs from the current time to time `t_end` (s), calling `record`
+    /// with the outputs before the first step and after every step. Stops
+    /// at the first error. `t_end` is refused (as `t_end`) when it is not
+    /// finite or needs more than [`MAX_STEPS`] steps.
+    pub fn run_until(
+        &mut self,
+        t_end: f64,
+        mut record: impl FnMut(&Outputs),
+    ) -> Result<(), SimError> {
+        finite("t_end", t_end)?;
+        let n = libm::round((t_end - self.time()) / self.scenario.step);
+        if n > MAX_STEPS {
+            return Err(ParamError::new(
+                "t_end",
+                t_end,
+                "needs more than 1e8 internal steps; raise step or shorten the run",
+            )
+            .into());
+        }
         record(&self.outputs()?);
         for _ in 0..n.max(0.0) as u64 {
             self.step()?;

@@ -7,7 +7,7 @@
 //! the bow to starboard (positive r). Each thruster gives `T = k n |n|` for
 //! shaft speed `n` in rpm.
 
-use crate::error::ParamError;
+use crate::error::{ParamError, ParamSpec};
 
 /// 2.9 kgf, the rating of each JUBILEE thruster (Table I), in N.
 pub const RATED_THRUST: f64 = 2.9 * 9.806_65;
@@ -61,6 +61,26 @@ pub struct Allocation {
 }
 
 impl Thrusters {
+    /// The Real parameters: public name, unit and meaning, in the order
+    /// `lever`, `k`, `max_thrust`.
+    pub const FIELDS: [ParamSpec; 3] = [
+        ParamSpec::new(
+            "lever",
+            "m",
+            "half the lateral distance between the thrusters (assumed; not in the paper)",
+        ),
+        ParamSpec::new(
+            "k_thrust",
+            "N/rpm2",
+            "thrust coefficient k of T = k n|n| (default: 2.9 kgf at 1500 rpm)",
+        ),
+        ParamSpec::new(
+            "max_thrust",
+            "N",
+            "largest thrust of one thruster when saturation is on (2.9 kgf)",
+        ),
+    ];
+
     /// Default thrusters: l = 0.15 m, 28.44 N at 1500 rpm, no saturation.
     pub const JUBILEE: Self = Self {
         lever: 0.15,
@@ -73,10 +93,11 @@ impl Thrusters {
     /// [`MIN_LEVER`], [`MIN_K`] and 0: a smaller lever or thrust coefficient
     /// makes the thrust or the shaft speed overflow to infinity.
     pub fn validate(&self) -> Result<(), ParamError> {
+        let [lever, k, max_thrust] = Self::FIELDS.map(|f| f.name);
         for (name, v, min, reason) in [
-            ("lever", self.lever, MIN_LEVER, "must be at least 1e-3 m"),
-            ("k", self.k, MIN_K, "must be at least 1e-12 N/rpm^2"),
-            ("max_thrust", self.max_thrust, 0.0, "must be positive"),
+            (lever, self.lever, MIN_LEVER, "must be at least 1e-3 m"),
+            (k, self.k, MIN_K, "must be at least 1e-12 N/rpm^2"),
+            (max_thrust, self.max_thrust, 0.0, "must be positive"),
         ] {
             if !v.is_finite() {
                 return Err(ParamError::new(name, v, "must be a finite number"));
@@ -169,13 +190,13 @@ mod tests {
             k: f64::NAN,
             ..Thrusters::JUBILEE
         };
-        assert_eq!(th.validate().unwrap_err().name, "k");
+        assert_eq!(th.validate().unwrap_err().name, "k_thrust");
         // Regression: a subnormal k made the shaft speed infinite.
         let th = Thrusters {
             k: 5e-324,
             ..Thrusters::JUBILEE
         };
-        assert_eq!(th.validate().unwrap_err().name, "k");
+        assert_eq!(th.validate().unwrap_err().name, "k_thrust");
         let th = Thrusters {
             lever: 5e-324,
             ..Thrusters::JUBILEE

@@ -84,7 +84,7 @@ fn analytic_derivatives_match_finite_differences() {
 fn steady_max(scenario: Scenario, from: f64, f: impl Fn(&auv_core::Outputs) -> f64) -> f64 {
     let mut sim = Simulation::new(scenario).unwrap();
     let mut worst = 0.0f64;
-    sim.run(|o| {
+    sim.run_until(500.0, |o| {
         if o.t >= from {
             worst = worst.max(f(o));
         }
@@ -136,7 +136,7 @@ fn printed_gains_stop_at_the_margin() {
     let mut sim = Simulation::new(scenario).unwrap();
     let mut peak_tau_r = 0.0f64;
     let err = sim
-        .run(|o| peak_tau_r = peak_tau_r.max(o.tau_r.abs()))
+        .run_until(500.0, |o| peak_tau_r = peak_tau_r.max(o.tau_r.abs()))
         .unwrap_err();
     let SimError::Control(ControlError::MarginViolated {
         margin: Margin::DR,
@@ -214,16 +214,19 @@ fn condition1_on_the_default_circle() {
     let mut sim = Simulation::new(Scenario::circle()).unwrap();
     run_to(&mut sim, 500.0);
     assert!((report.delta_end - sim.state()[6]).abs() < 1e-4);
-    // The printed sinusoid asks |delta| beyond pi/4 - eps4? Report it either way.
-    let printed = check_condition1(
-        c,
-        &Trajectory::SINUSOID_AS_PRINTED,
-        500.0,
-        0.01,
-        Epsilons::default(),
-    )
-    .unwrap();
+    // The printed sinusoid comes closest to (7), with |delta| up to 0.40 rad
+    // (docs/paper-notes.md section 4): (7) still holds, with less slack than
+    // on the default circle. Measured: 0.39527 rad at s = 54.85 s; the note
+    // gives two digits, so the tolerance is half a unit of the second.
+    let eps = Epsilons::default();
+    let printed = check_condition1(c, &Trajectory::SINUSOID_AS_PRINTED, 500.0, 0.01, eps).unwrap();
     assert!(printed.eq7.worst_slack < report.eq7.worst_slack);
+    assert!(printed.eq7.holds(), "{:?}", printed.eq7);
+    let max_delta = core::f64::consts::FRAC_PI_4 - eps.eps4 - printed.eq7.worst_slack;
+    assert!(
+        (max_delta - 0.40).abs() < 0.005,
+        "|delta| up to {max_delta} rad"
+    );
     // A horizon that would never end is refused.
     let e = check_condition1(
         c,

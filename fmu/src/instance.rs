@@ -321,8 +321,6 @@ impl Values {
             },
             disturbance: core::array::from_fn(|i| r(vr::TAU_DIS + i as u32)),
             step: r(vr::STEP),
-            // Not used by the FMU: the master sets the pace with fmi2DoStep.
-            duration: r(vr::STEP),
             initial,
             mode,
             exact_rates: self.bools[vr::EXACT_RATES as usize],
@@ -365,43 +363,10 @@ fn check_item(var: &Var, k: i32, setter: &str) -> Result<(), FmuError> {
     }
 }
 
-/// Maps a core parameter name to the FMU variable name.
-fn fmu_name(core_name: &str) -> &str {
-    const MAP: [(&str, &str); 24] = [
-        ("iz", "Iz"),
-        ("x_udot", "X_udot"),
-        ("y_vdot", "Y_vdot"),
-        ("y_rdot", "Y_rdot"),
-        ("n_vdot", "N_vdot"),
-        ("n_rdot", "N_rdot"),
-        ("x_u", "X_u"),
-        ("x_uu", "X_uu"),
-        ("y_v", "Y_v"),
-        ("y_r", "Y_r"),
-        ("y_vv", "Y_vv"),
-        ("y_rr", "Y_rr"),
-        ("n_v", "N_v"),
-        ("n_r", "N_r"),
-        ("n_vv", "N_vv"),
-        ("n_rr", "N_rr"),
-        ("k", "k_thrust"),
-        ("x", "x0"),
-        ("y", "y0"),
-        ("psi", "psi0"),
-        ("u", "u0"),
-        ("v", "v0"),
-        ("r", "r0"),
-        ("t", "time"),
-    ];
-    MAP.iter()
-        .find(|(c, _)| *c == core_name)
-        .map_or(core_name, |(_, f)| f)
-}
-
 fn param_error(e: &ParamError) -> FmuError {
     FmuError::error(format!(
         "invalid {} = {}: {}",
-        fmu_name(e.name),
+        e.name,
         e.value,
         e.reason
     ))
