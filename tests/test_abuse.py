@@ -82,21 +82,68 @@ def test_eight_threads_match_one_thread(fmu_path):
 
 def test_instances_freed_in_any_order(fmu_path):
     f = bind(C.CDLL(str(LIB)))
-    cb = Callbacks(LOGGER(lambda *a: None), None, None, None, None)
+    seen = []
+    cb = Callbacks(LOGGER(lambda env, name, status, cat, msg: seen.append((status, msg.decode()))), None, None, None, None)
     rng = random.Random(3)
+    vrs = (C.c_uint * len(OUT))(*OUT)
+
+    def outputs(c):
+        out = (C.c_double * len(OUT))()
+        assert f["fmi2GetReal"](c, vrs, len(OUT), out) == 0
+        return tuple(out)
+
+    def time(c):
+        t = C.c_double()
+        assert f["fmi2GetRealStatus"](c, 2, C.byref(t)) == 0  # fmi2LastSuccessfulTime
+        return t.value
+
     for _ in range(20):
         live = [f["fmi2Instantiate"](b"o", 1, GUID, None, C.byref(cb), 0, 0) for _ in range(6)]
         assert all(live)
+        assert len(set(live)) == 6
+        saved = {}  # instance -> (its state at t = 1, outputs at t = 1, outputs at t = 2)
         for c in live[::2]:
             assert f["fmi2SetupExperiment"](c, 0, 0.0, 0.0, 0, 0.0) == 0
             assert f["fmi2EnterInitializationMode"](c) == 0
             assert f["fmi2ExitInitializationMode"](c) == 0
             assert f["fmi2DoStep"](c, 0.0, 1.0, 1) == 0
+            assert time(c) == 1.0
+            at1 = outputs(c)
             st = C.c_void_p()
             assert f["fmi2GetFMUstate"](c, C.byref(st)) == 0  # freed with its instance
+            assert st.value
+            assert f["fmi2DoStep"](c, 1.0, 1.0, 1) == 0
+            saved[c] = (st.value, at1, outputs(c))
+        # Same start values, same run; the second step moved on.
+        assert len({v[1:] for v in saved.values()}) == 1
+        _, at1, at2 = next(iter(saved.values()))
+        assert at1 != at2 and at1[0] > 0.014
+        assert len({v[0] for v in saved.values()}) == 3
         rng.shuffle(live)
+        freed_states = []
+        refused = 0
+        assert not seen, seen  # set-up and steps logged nothing
         for c in live:
+            if c in saved:
+                st, at1, at2 = saved[c]
+                # Freeing the others and their states left this one as it was...
+                assert time(c) == 2.0 and outputs(c) == at2
+                # ...refuses the states that died with them, changing nothing...
+                for other in freed_states:
+                    n = len(seen)
+                    assert f["fmi2SetFMUstate"](c, other) == 3  # fmi2Error
+                    assert len(seen) == n + 1 and seen[-1][0] == 3, seen[n:]
+                    assert "fmi2SetFMUstate" in seen[-1][1] and "not made by this instance or was freed" in seen[-1][1], seen[-1]
+                    assert time(c) == 2.0 and outputs(c) == at2
+                    refused += 1
+                # ...and restores its own state bit for bit.
+                assert f["fmi2SetFMUstate"](c, st) == 0
+                assert time(c) == 1.0 and outputs(c) == at1
+                freed_states.append(st)
             f["fmi2FreeInstance"](c)
+        # Nothing but the refusals above was reported (0 + 1 + 2 of them).
+        assert refused == 3 and len(seen) == refused, seen
+        del seen[:]
 
 
 def test_library_unloaded_and_reloaded_50_times(fmu_path, tmp_path):
