@@ -20,7 +20,7 @@ SUDO := $(shell [ "$$(id -u)" -eq 0 ] || echo sudo)
 
 demo: fmu venv report web
 	cargo run --release -q -p auv-core --example paper_scenarios
-	$(VPY) tests/demo.py $(FMU)
+	$(VPY) tools/demo.py $(FMU)
 	@if [ "$(SERVE_SECONDS)" -gt 0 ]; then \
 	  echo "Browser demo: serving $(WEB_DIST)/ for $(SERVE_SECONDS) s (make serve: until Ctrl-C)"; \
 	  node web/serve.mjs $(WEB_DIST) --port $(PORT) --seconds $(SERVE_SECONDS); \
@@ -77,7 +77,7 @@ $(VENV)/.installed: tests/requirements.txt
 REPORT := $(DIST)/report
 report: fmu venv
 	rm -rf $(REPORT)
-	$(VPY) tests/report.py --fmu $(FMU) --out $(REPORT)
+	$(VPY) tools/report.py --fmu $(FMU) --out $(REPORT)
 	mkdir -p docs/figures && cp $(REPORT)/*.png docs/figures/
 
 pytest: apt-deps fmu venv
@@ -85,7 +85,7 @@ pytest: apt-deps fmu venv
 
 bench: fmu venv web-bench
 	cargo bench -p auv-core --bench closed_loop
-	$(VPY) tests/bench_fmu.py $(FMU)
+	$(VPY) tools/bench_fmu.py $(FMU)
 
 # ---- The browser page (web/) -------------------------------------------
 # dist/web/: index.html, style.css, js/ and pkg/ (the wasm-bindgen

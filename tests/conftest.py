@@ -1,13 +1,16 @@
-"""Session fixtures: the packaged FMU and the core's own reference runs."""
+"""Session fixtures: the packaged FMU and the core's own reference runs.
+Puts tools/ on the import path, for the fuzz harness's FMI bindings."""
 
 import pathlib
 import subprocess
+import sys
 
 import numpy as np
 import pytest
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 FMU = ROOT / "dist" / "AuvTracking.fmu"
+sys.path.insert(0, str(ROOT / "tools"))
 
 
 @pytest.fixture(scope="session")

@@ -13,7 +13,7 @@ import subprocess
 import threading
 
 from test_fuzz import FUNCTIONS
-from fuzz_fmi import GUID, LOGGER, Callbacks, bind
+from fuzz_fmi import GUID, LOGGER, Callbacks, bind  # tools/fuzz_fmi.py, on the path by conftest.py
 
 HERE = pathlib.Path(__file__).resolve().parent
 LIB = HERE.parent / "dist" / "fmu" / "binaries" / "linux64" / "AuvTracking.so"

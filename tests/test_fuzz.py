@@ -1,4 +1,4 @@
-"""The random-call fuzz harness (tests/fuzz_fmi.py) on a short budget: at
+"""The random-call fuzz harness (tools/fuzz_fmi.py) on a short budget: at
 least 20,000 FMI calls with fixed seeds, no crash, no hang, no broken
 invariant. Run it for longer with more children or calls by hand."""
 
@@ -9,11 +9,12 @@ import sys
 
 HERE = pathlib.Path(__file__).resolve().parent
 LIB = HERE.parent / "dist" / "fmu" / "binaries" / "linux64" / "AuvTracking.so"
+FUZZ = HERE.parent / "tools" / "fuzz_fmi.py"
 
 
 def test_random_call_sequences_neither_crash_nor_hang(fmu_path):
     out = subprocess.run(
-        [sys.executable, str(HERE / "fuzz_fmi.py"), "--lib", str(LIB), "--seed", "1", "--children", "10", "--calls", "2000", "--timeout", "60"],
+        [sys.executable, str(FUZZ), "--lib", str(LIB), "--seed", "1", "--children", "10", "--calls", "2000", "--timeout", "60"],
         capture_output=True,
         text=True,
     )
@@ -43,7 +44,7 @@ def test_the_harness_detects_a_crash(tmp_path):
     lib = tmp_path / "libcrash.so"
     subprocess.run(["gcc", "-shared", "-fPIC", "-o", str(lib), str(src)], check=True)
     out = subprocess.run(
-        [sys.executable, str(HERE / "fuzz_fmi.py"), "--lib", str(lib), "--seed", "7", "--children", "1", "--calls", "50"],
+        [sys.executable, str(FUZZ), "--lib", str(lib), "--seed", "7", "--children", "1", "--calls", "50"],
         capture_output=True,
         text=True,
     )

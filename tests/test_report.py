@@ -1,4 +1,4 @@
-"""The report (tests/report.py) on a short horizon: every figure and table is
+"""The report (tools/report.py) on a short horizon: every figure and table is
 written, and the table's numbers are those of separate FMPy runs of the same
 cases; the table in docs/reproduction.md is that of a full 500 s run."""
 
@@ -62,7 +62,7 @@ REL = 1e-9
 
 def run_report(fmu_path, out, stop):
     return subprocess.run(
-        [sys.executable, str(HERE / "report.py"), "--fmu", fmu_path, "--out", str(out), "--stop-time", str(stop)],
+        [sys.executable, str(ROOT / "tools" / "report.py"), "--fmu", fmu_path, "--out", str(out), "--stop-time", str(stop)],
         check=True,
         capture_output=True,
         text=True,

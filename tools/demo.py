@@ -2,7 +2,7 @@
 through the packaged FMU with FMPy and prints steady errors and peak
 controls; then shows how the printed gain set stops.
 
-    .venv/bin/python tests/demo.py dist/AuvTracking.fmu
+    .venv/bin/python tools/demo.py dist/AuvTracking.fmu
 """
 
 import sys

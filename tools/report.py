@@ -1,7 +1,7 @@
 """Reproduces the paper's Figs. 4-9 and a results table through the packaged
 FMU, and shows where the printed gain and the printed trajectories stop.
 
-    .venv/bin/python tests/report.py --fmu dist/AuvTracking.fmu --out dist/report [--stop-time 500]
+    .venv/bin/python tools/report.py --fmu dist/AuvTracking.fmu --out dist/report [--stop-time 500]
 
 Every case is run through the FMU's FMI 2.0 co-simulation interface
 (`fmi2DoStep` every `--interval` seconds, default 0.01 s, the FMU's internal
@@ -42,9 +42,10 @@ from fmpy import extract  # noqa: E402
 from fmpy.fmi1 import FMICallException  # noqa: E402
 from matplotlib.patches import Rectangle  # noqa: E402
 
-from fmu_session import Session  # noqa: E402
-
 ROOT = pathlib.Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(ROOT / "tests"))  # fmu_session: the FMI session the tests use too
+
+from fmu_session import Session  # noqa: E402
 
 DISTURBANCE = {"tau_dis_u": 5.0, "tau_dis_v": 5.0, "tau_dis_r": 2.0}
 PRINTED_K2 = {"K2": 2.0}

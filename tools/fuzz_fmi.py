@@ -8,7 +8,7 @@ out-of-range value references and enumeration items, calls in the wrong
 state, truncated, extended and corrupted serialized states. Pointers are
 only ever NULL or valid: no host can expect safety from a wild pointer.
 
-    python tests/fuzz_fmi.py --lib dist/fmu/binaries/linux64/AuvTracking.so \\
+    python tools/fuzz_fmi.py --lib dist/fmu/binaries/linux64/AuvTracking.so \\
         --seed 1 --children 10 --calls 2000
 
 Exit status 0 when every child finished its calls; otherwise the failing

@@ -2,7 +2,7 @@
 real-time factor of the 500 s circle, beside the core's own rate, so that
 the cost of the FMI layer shows as a ratio.
 
-    .venv/bin/python tests/bench_fmu.py dist/AuvTracking.fmu
+    .venv/bin/python tools/bench_fmu.py dist/AuvTracking.fmu
 """
 
 import pathlib
@@ -10,9 +10,10 @@ import subprocess
 import sys
 import time
 
-from fmu_session import Session
-
 ROOT = pathlib.Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(ROOT / "tests"))  # fmu_session: the FMI session the tests use too
+
+from fmu_session import Session  # noqa: E402
 
 
 def core_rate():
