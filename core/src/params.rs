@@ -220,27 +220,27 @@ impl VehicleParams {
         ),
     ];
 
-    /// The fields in the order of [`VehicleParams::FIELDS`].
-    fn slots(&self) -> [&f64; 18] {
+    /// The values in the order of [`VehicleParams::FIELDS`].
+    pub const fn to_array(&self) -> [f64; 18] {
         [
-            &self.m,
-            &self.iz,
-            &self.xg,
-            &self.x_udot,
-            &self.y_vdot,
-            &self.y_rdot,
-            &self.n_vdot,
-            &self.n_rdot,
-            &self.x_u,
-            &self.x_uu,
-            &self.y_v,
-            &self.y_r,
-            &self.y_vv,
-            &self.y_rr,
-            &self.n_v,
-            &self.n_r,
-            &self.n_vv,
-            &self.n_rr,
+            self.m,
+            self.iz,
+            self.xg,
+            self.x_udot,
+            self.y_vdot,
+            self.y_rdot,
+            self.n_vdot,
+            self.n_rdot,
+            self.x_u,
+            self.x_uu,
+            self.y_v,
+            self.y_r,
+            self.y_vv,
+            self.y_rr,
+            self.n_v,
+            self.n_r,
+            self.n_vv,
+            self.n_rr,
         ]
     }
 
@@ -270,14 +270,14 @@ impl VehicleParams {
     /// Every parameter with its public name, in the order of
     /// [`VehicleParams::FIELDS`].
     pub fn named(&self) -> [(&'static str, f64); 18] {
-        let slots = self.slots();
-        core::array::from_fn(|i| (Self::FIELDS[i].name, *slots[i]))
+        let values = self.to_array();
+        core::array::from_fn(|i| (Self::FIELDS[i].name, values[i]))
     }
 
     /// The parameter called `name` (as in [`VehicleParams::FIELDS`]).
     pub fn get(&self, name: &str) -> Option<f64> {
         let i = Self::FIELDS.iter().position(|f| f.name == name)?;
-        Some(*self.slots()[i])
+        Some(self.to_array()[i])
     }
 
     /// Sets the parameter called `name` (as in [`VehicleParams::FIELDS`]);
