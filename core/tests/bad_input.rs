@@ -122,6 +122,7 @@ fn setters_refuse_and_keep_the_old_value() {
     let mut sim = Simulation::new(Scenario::circle()).unwrap();
     sim.advance(1.0).unwrap();
     let before = *sim.state();
+    let snap = sim.snapshot();
     assert_eq!(
         sim.set_disturbance([0.0, f64::NAN, 0.0]).unwrap_err().name,
         "tau_dis_v"
@@ -138,6 +139,7 @@ fn setters_refuse_and_keep_the_old_value() {
         ..Thrusters::JUBILEE
     };
     assert_eq!(sim.set_thrusters(th).unwrap_err().name, "lever");
+    assert_eq!(sim.scenario().thrusters, Thrusters::JUBILEE);
     assert_eq!(
         sim.set_open_loop(f64::NAN, 0.0).unwrap_err().name,
         "tau_u_in"
@@ -145,16 +147,22 @@ fn setters_refuse_and_keep_the_old_value() {
     let mut x = before;
     x[4] = f64::INFINITY;
     assert_eq!(sim.set_state(1.0, x).unwrap_err().name, "v");
+    assert_eq!(sim.snapshot(), snap, "refused set_state moved the run");
     for dt in [f64::NAN, f64::INFINITY, -1.0, 1e300] {
         let err = sim.advance(dt).unwrap_err().to_string();
         assert!(err.contains("dt"), "{err}");
+        assert_eq!(sim.snapshot(), snap, "refused advance({dt}) moved the run");
     }
     assert_eq!(*sim.state(), before);
     assert_eq!(sim.time(), 1.0);
-    // Zero and subnormal advances are no-ops or a single tiny step.
+    // Zero and subnormal advances are no-ops or a single tiny step: either
+    // way the clock and the state stay exactly where they were (5e-324 s is
+    // far below the resolution of t = 1 s).
     sim.advance(0.0).unwrap();
+    assert_eq!(sim.snapshot(), snap, "advance(0) moved the run");
     sim.advance(5e-324).unwrap();
-    assert!(sim.state().iter().all(|v| v.is_finite()));
+    assert_eq!(*sim.state(), before);
+    assert_eq!(sim.time(), 1.0);
 }
 
 #[test]
@@ -165,15 +173,45 @@ fn public_functions_do_not_panic_on_non_finite_input() {
             Trajectory::SINUSOID,
             Trajectory::STRAIGHT,
         ] {
-            let _ = PathFrame::from_sample(&traj.sample(s));
+            let f = PathFrame::from_sample(&traj.sample(s));
+            let all = [
+                f.p[0],
+                f.p[1],
+                f.psi_d,
+                f.speed,
+                f.speed_dot,
+                f.speed_ddot,
+                f.rbar,
+                f.rbar_dot,
+            ];
+            if s.is_finite() {
+                // Before the start and far along the path: a defined frame.
+                assert!(all.iter().all(|v| v.is_finite()), "s = {s}: {f:?}");
+            } else {
+                // A non-finite path parameter shows in the position instead
+                // of giving a plausible point.
+                assert!(!f.p.iter().all(|v| v.is_finite()), "s = {s}: {f:?}");
+            }
         }
     }
     let th = Thrusters {
         saturate: true,
         ..Thrusters::JUBILEE
     };
+    // NaN passes through the saturation instead of being clipped into a
+    // plausible thrust...
     let a = th.allocate(f64::NAN, f64::INFINITY);
-    assert!(a.n_p.is_nan() || a.n_p.is_finite());
+    for v in [a.t_p, a.t_s, a.n_p, a.n_s, a.tau_u, a.tau_r] {
+        assert!(v.is_nan(), "{a:?}");
+    }
+    // ...while an infinite yaw demand saturates both thrusters, in opposite
+    // directions.
+    let a = th.allocate(0.0, f64::INFINITY);
+    assert!(a.saturated, "{a:?}");
+    assert_eq!((a.t_p, a.t_s), (th.max_thrust, -th.max_thrust));
+    assert_eq!(a.tau_u, 0.0);
+    assert_eq!(a.tau_r, 2.0 * th.max_thrust * th.lever);
+    assert!((a.n_p - th.rpm(th.max_thrust)).abs() < 1e-9 && a.n_s == -a.n_p);
     assert!(auv_core::controller::wrap_angle(f64::NAN).is_nan());
     // A state far outside the envelope ends in an error, not a panic.
     let mut sim = Simulation::new(Scenario::circle()).unwrap();
