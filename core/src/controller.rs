@@ -239,7 +239,12 @@ pub struct ControlTerms {
 }
 
 /// The controller: model coefficients, gains and the margin thresholds.
-#[derive(Clone, Copy, Debug, PartialEq)]
+///
+/// The constant quantities of the law that depend only on the vehicle
+/// (`alpha`, `eps`, the coefficients of eq. 12) are computed once, by
+/// [`Controller::new`]; if [`Controller::coeffs`] is changed afterwards,
+/// [`Controller::evaluate`] notices and derives them again.
+#[derive(Clone, Copy, Debug)]
 pub struct Controller {
     /// Model coefficients the law is designed with (normally the plant's).
     pub coeffs: Coefficients,
@@ -252,8 +257,21 @@ pub struct Controller {
     pub delta_den_min: f64,
     /// Whether the second derivatives in (19) include the rates of `beta`
     /// and `gamma` (exact for the disturbance-free model; default), or hold
-    /// them constant as the paper's list of partial derivatives does.
+    /// them constant as the paper does.
     pub exact_rates: bool,
+    /// Derived from `coeffs` by [`Controller::new`].
+    vehicle: VehicleConstants,
+}
+
+impl PartialEq for Controller {
+    /// Equal when every public field is (the derived constants follow).
+    fn eq(&self, other: &Self) -> bool {
+        self.coeffs == other.coeffs
+            && self.gains == other.gains
+            && self.d_r_min == other.d_r_min
+            && self.delta_den_min == other.delta_den_min
+            && self.exact_rates == other.exact_rates
+    }
 }
 
 /// Default threshold on `D_r`: below it `alpha_r` is amplified more than
@@ -262,6 +280,165 @@ pub const D_R_MIN: f64 = 0.1;
 
 /// Default threshold on the denominator of eq. (6), m/s.
 pub const DELTA_DEN_MIN: f64 = 1e-3;
+
+/// The quantities of the law that depend on the vehicle only.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct VehicleConstants {
+    /// The coefficients the rest is derived from.
+    coeffs: Coefficients,
+    /// `alpha = m11/m22` (eq. 9).
+    alpha: f64,
+    /// `eps = m23/m22` (eq. 10), m.
+    eps: f64,
+    /// `(m23 + m32)/2` (eq. 12), kg m.
+    m_sum_half: f64,
+    /// `m22 m33 - m23 m32` (eq. 12), kg² m².
+    det: f64,
+    /// `m11 m22 - m22²`, the `u v` coefficient of eq. (12), kg².
+    k_uv: f64,
+    /// `m11 m32 - m22 (m23 + m32)/2`, the `u r` coefficient, kg² m.
+    k_ur: f64,
+    /// `m32 d22 - m22 d32`, the `v` coefficient, kg² m/s.
+    k_v: f64,
+    /// `m22 d33 - m32 d23`, the `r` coefficient, kg² m²/s.
+    k_r: f64,
+    /// `m32 dn22 - m22 dn32`, the `|v| v` coefficient, kg² / 1.
+    k_vv: f64,
+    /// `m22 dn33 - m32 dn23`, the `|r| r` coefficient, kg² m.
+    k_rr: f64,
+}
+
+impl VehicleConstants {
+    fn new(c: &Coefficients) -> Self {
+        let m_sum_half = (c.m23 + c.m32) / 2.0;
+        Self {
+            coeffs: *c,
+            alpha: c.alpha(),
+            eps: c.eps(),
+            m_sum_half,
+            det: c.det_sway_yaw(),
+            k_uv: c.m11 * c.m22 - c.m22 * c.m22,
+            k_ur: c.m11 * c.m32 - c.m22 * m_sum_half,
+            k_v: c.m32 * c.d22 - c.m22 * c.d32,
+            k_r: c.m22 * c.d33 - c.m32 * c.d23,
+            k_vv: c.m32 * c.dn22 - c.m22 * c.dn32,
+            k_rr: c.m22 * c.dn33 - c.m32 * c.dn23,
+        }
+    }
+
+    /// Primary controls of eq. (12), `(tau_u, tau_r)` in N and N m.
+    fn primary_controls(&self, nu: &Vector3<f64>, taubar_u: f64, taubar_r: f64) -> (f64, f64) {
+        let c = &self.coeffs;
+        let (u, v, r) = (nu[0], nu[1], nu[2]);
+        let (au, av, ar) = (libm::fabs(u), libm::fabs(v), libm::fabs(r));
+        let tau_u = c.m11 * taubar_u - c.m22 * v * r + c.d11 * u + c.dn11 * au * u
+            - self.m_sum_half * r * r;
+        let tau_r = (self.det * taubar_r
+            - (self.k_uv * u * v + self.k_ur * u * r + self.k_v * v - self.k_r * r
+                + self.k_vv * av * v
+                - self.k_rr * ar * r))
+            / c.m22;
+        (tau_u, tau_r)
+    }
+}
+
+/// The vehicle in the transformed coordinates (eqs. 9-11) and the
+/// path-frame errors of the transformed point (eq. 13).
+#[derive(Clone, Copy, Debug)]
+struct Transformed {
+    /// `beta` of eq. (9) at the measured `v`, 1/s.
+    beta: f64,
+    /// `gamma` of eq. (9) at the measured `v`, `r`, m/s.
+    gamma: f64,
+    /// `vbar = v + eps r` (eq. 10), m/s.
+    vbar: f64,
+    /// `vbar_dot = -alpha u r - beta vbar + gamma r` (eq. 11), m/s².
+    vbar_dot: f64,
+    /// Path-frame errors `x_e`, `y_e` (m) and `psibar_e` (rad) of eq. (13).
+    x_e: f64,
+    y_e: f64,
+    psibar_e: f64,
+}
+
+/// What eq. (6) makes of the reference: `delta_dot` and the desired
+/// velocities, with which `v_d` obeys eq. (17).
+#[derive(Clone, Copy, Debug)]
+struct Desired {
+    /// Straight reference with `delta = 0`: (6) is 0/0 and `delta` stays 0.
+    straight: bool,
+    /// `sin(delta)`, `cos(delta)`.
+    sd: f64,
+    cd: f64,
+    /// `delta_dot = num/den` (eq. 6), rad/s, and `den` (m/s).
+    delta_dot: f64,
+    delta_den: f64,
+    /// `u_d = U cos(delta)`, `v_d = U sin(delta)` (m/s) and their rates
+    /// (m/s²).
+    u_d: f64,
+    v_d: f64,
+    u_d_dot: f64,
+    v_d_dot: f64,
+    /// `r_d = rbar_d - delta_dot`, rad/s.
+    r_d: f64,
+}
+
+/// The error coordinates of eq. (16) and their rates from eq. (15).
+#[derive(Clone, Copy, Debug)]
+struct Errors {
+    /// `psi_e = psibar_e + delta` (eq. 16), rad, and its sine and cosine.
+    psi_e: f64,
+    spe: f64,
+    cpe: f64,
+    /// `v_e = vbar - v_d` (eq. 16), m/s.
+    v_e: f64,
+    /// `x_e_dot`, `y_e_dot` (eq. 15, measured state), m/s.
+    x_e_dot: f64,
+    y_e_dot: f64,
+    /// `v_e_dot = vbar_dot - v_d_dot` (eqs. 11, 17), m/s².
+    v_e_dot: f64,
+    /// `psi_e_dot = r - r_d`, rad/s.
+    psi_e_dot: f64,
+}
+
+/// The virtual controls of eq. (20) and the terms their derivatives need.
+#[derive(Clone, Copy, Debug)]
+struct Virtual {
+    /// `alpha_u = -K1 x_e + u_d` (m/s), `u_e = u - alpha_u` (m/s),
+    /// `d alpha_u/dt` (m/s²).
+    alpha_u: f64,
+    u_e: f64,
+    alpha_u_dot: f64,
+    /// `z1 = y_e + v_e/beta` (m), `w = 1/Delta²`,
+    /// `alpha_psi = -asin(K2 z1/Delta)` and `z2 = psi_e - alpha_psi` (rad).
+    z1: f64,
+    w: f64,
+    alpha_psi: f64,
+    z2: f64,
+    /// `alpha u_d - gamma` (m/s) and `D_r = 1 - K2 slope w/beta`.
+    slope: f64,
+    d_r: f64,
+    /// `B = u_d sin(psi_e) - v_d (cos(psi_e) - 1)` (m/s) and its rate.
+    b: f64,
+    b_dot: f64,
+    /// `sqrt(1 + z2²)`.
+    root: f64,
+    /// `alpha_r = A/D_r` (rad/s) and `r_e = r - r_d - alpha_r` (rad/s).
+    alpha_r: f64,
+    r_e: f64,
+}
+
+/// The second-derivative terms of eq. (19) at one yaw acceleration.
+#[derive(Clone, Copy, Debug)]
+struct Rates {
+    /// `taubar_r = d alpha_r/dt - D_r z2 - C3 r_e + d r_d/dt`, rad/s².
+    taubar_r: f64,
+    /// `d² delta/dt²`, rad/s².
+    delta_ddot: f64,
+    /// `d r_d/dt`, rad/s².
+    r_d_dot: f64,
+    /// `d alpha_r/dt`, rad/s².
+    alpha_r_dot: f64,
+}
 
 impl Controller {
     /// A controller with the default margin thresholds [`D_R_MIN`] and
@@ -274,6 +451,7 @@ impl Controller {
             d_r_min: D_R_MIN,
             delta_den_min: DELTA_DEN_MIN,
             exact_rates: true,
+            vehicle: VehicleConstants::new(&coeffs),
         })
     }
 
@@ -294,22 +472,96 @@ impl Controller {
         delta: f64,
         f: &PathFrame,
     ) -> Result<ControlTerms, ControlError> {
-        let c = &self.coeffs;
+        let fresh;
+        let k = if self.vehicle.coeffs == self.coeffs {
+            &self.vehicle
+        } else {
+            fresh = VehicleConstants::new(&self.coeffs);
+            &fresh
+        };
+        let tr = self.transform(eta, nu, f);
+        let d = self.desired(t, k, f, delta, &tr)?;
+        let e = errors(nu, f, delta, &tr, &d);
+        let vc = self.virtual_controls(t, k, nu, &tr, &d, &e)?;
+        let rates = self.second_derivatives(t, k, nu, f, &tr, &d, &e, &vc)?;
+
+        // Dynamic backstepping (19) and primary controls (12).
         let g = &self.gains;
-        let (x, y, psi) = (eta[0], eta[1], eta[2]);
+        let (r, beta) = (nu[2], tr.beta);
+        let taubar_u = -g.c2 * vc.u_e + vc.alpha_u_dot + g.k2 * k.alpha / beta * vc.w * vc.z2 * r;
+        let (tau_u, tau_r) = k.primary_controls(nu, taubar_u, rates.taubar_r);
+
+        if !(tau_u.is_finite() && tau_r.is_finite() && d.delta_dot.is_finite()) {
+            return Err(ControlError::NonFinite {
+                quantity: "control torque",
+                t,
+            });
+        }
+        Ok(ControlTerms {
+            tau_u,
+            tau_r,
+            taubar_u,
+            taubar_r: rates.taubar_r,
+            delta_dot: d.delta_dot,
+            delta_ddot: rates.delta_ddot,
+            d_r: vc.d_r,
+            delta_den: d.delta_den,
+            x_e: tr.x_e,
+            y_e: tr.y_e,
+            psibar_e: tr.psibar_e,
+            psi_e: e.psi_e,
+            v_e: e.v_e,
+            u_d: d.u_d,
+            v_d: d.v_d,
+            r_d: d.r_d,
+            r_d_dot: rates.r_d_dot,
+            alpha_u: vc.alpha_u,
+            u_e: vc.u_e,
+            z1: vc.z1,
+            z2: vc.z2,
+            alpha_psi: vc.alpha_psi,
+            alpha_r: vc.alpha_r,
+            alpha_r_dot: rates.alpha_r_dot,
+            r_e: vc.r_e,
+            beta,
+            gamma: tr.gamma,
+        })
+    }
+
+    /// Model terms at the measured velocity (eq. 9), the transformation
+    /// (eq. 10), the transformed sway dynamics (eq. 11) and the path-frame
+    /// errors of the transformed point (eq. 13).
+    fn transform(&self, eta: &Vector3<f64>, nu: &Vector3<f64>, f: &PathFrame) -> Transformed {
+        let c = &self.coeffs;
         let (u, v, r) = (nu[0], nu[1], nu[2]);
         let alpha = c.alpha();
         let beta = c.beta(v);
         let gamma = c.gamma(v, r);
-        let k2 = g.k2;
+        let vbar = v + c.eps() * r;
+        let (x_e, y_e, psibar_e) = path_errors(c, eta[0], eta[1], eta[2], f);
+        Transformed {
+            beta,
+            gamma,
+            vbar,
+            vbar_dot: -alpha * u * r - beta * vbar + gamma * r,
+            x_e,
+            y_e,
+            psibar_e,
+        }
+    }
 
-        // Coordinate transformation (10) and path-frame errors (13).
-        let eps = c.eps();
-        let vbar = v + eps * r;
-        let (x_e, y_e, psibar_e) = path_errors(c, x, y, psi, f);
-
-        // Delta dynamics (6) and desired velocities; v_d then obeys (17).
-        let (num, delta_den) = eq6(alpha, f, delta, beta, gamma);
+    /// The delta dynamics (6) and the desired velocities `u_d`, `v_d`,
+    /// `r_d`; with them `v_d` satisfies (17). Refuses a vanishing
+    /// denominator of (6) on a curved reference.
+    fn desired(
+        &self,
+        t: f64,
+        k: &VehicleConstants,
+        f: &PathFrame,
+        delta: f64,
+        tr: &Transformed,
+    ) -> Result<Desired, ControlError> {
+        let (num, delta_den) = eq6(k.alpha, f, delta, tr.beta, tr.gamma);
         let straight = delta == 0.0 && f.rbar == 0.0 && f.rbar_dot == 0.0;
         if !straight && (delta_den.is_nan() || libm::fabs(delta_den) < self.delta_den_min) {
             return Err(ControlError::MarginViolated {
@@ -319,45 +571,58 @@ impl Controller {
                 t,
                 u_d: f.speed * libm::cos(delta),
                 k2_bound: f64::NAN,
-                k2,
+                k2: self.gains.k2,
             });
         }
         let delta_dot = if straight { 0.0 } else { num / delta_den };
         let (sd, cd) = libm::sincos(delta);
         let big_u = f.speed;
-        let u_d = big_u * cd;
-        let v_d = big_u * sd;
-        let u_d_dot = f.speed_dot * cd - big_u * sd * delta_dot;
-        let v_d_dot = f.speed_dot * sd + big_u * cd * delta_dot;
-        let r_d = f.rbar - delta_dot;
+        Ok(Desired {
+            straight,
+            sd,
+            cd,
+            delta_dot,
+            delta_den,
+            u_d: big_u * cd,
+            v_d: big_u * sd,
+            u_d_dot: f.speed_dot * cd - big_u * sd * delta_dot,
+            v_d_dot: f.speed_dot * sd + big_u * cd * delta_dot,
+            r_d: f.rbar - delta_dot,
+        })
+    }
 
-        // Modified heading error (16) and sway error.
-        let psi_e = wrap_angle(psibar_e + delta);
-        let v_e = vbar - v_d;
-        let (spe, cpe) = libm::sincos(psi_e);
+    /// Virtual controls of eq. (20): surge `alpha_u`, heading `alpha_psi`,
+    /// yaw rate `alpha_r`, with the margin `D_r` (refused below
+    /// [`Controller::d_r_min`]).
+    fn virtual_controls(
+        &self,
+        t: f64,
+        k: &VehicleConstants,
+        nu: &Vector3<f64>,
+        tr: &Transformed,
+        d: &Desired,
+        e: &Errors,
+    ) -> Result<Virtual, ControlError> {
+        let g = &self.gains;
+        let k2 = g.k2;
+        let (u, r) = (nu[0], nu[2]);
+        let beta = tr.beta;
 
-        // Error kinematics (15) from the measured state, and the transformed
-        // sway dynamics (11) of the disturbance-free model.
-        let x_e_dot = u - big_u * libm::cos(psibar_e) + r * y_e;
-        let y_e_dot = vbar + big_u * libm::sin(psibar_e) - r * x_e;
-        let vbar_dot = -alpha * u * r - beta * vbar + gamma * r;
-        let v_e_dot = vbar_dot - v_d_dot;
-        let psi_e_dot = r - r_d;
-
-        // Surge backstepping (20).
-        let alpha_u = -g.k1 * x_e + u_d;
+        // Surge: alpha_u = -K1 x_e + u_d.
+        let alpha_u = -g.k1 * tr.x_e + d.u_d;
         let u_e = u - alpha_u;
-        let alpha_u_dot = -g.k1 * x_e_dot + u_d_dot;
+        let alpha_u_dot = -g.k1 * e.x_e_dot + d.u_d_dot;
 
-        // Cross-track and heading backstepping (20).
-        let z1 = y_e + v_e / beta;
+        // Cross-track and heading.
+        let z1 = tr.y_e + e.v_e / beta;
         let w = 1.0 / (1.0 + k2 * k2 * z1 * z1); // 1/Delta²
         let alpha_psi = -libm::atan(k2 * z1); // = -asin(K2 z1 / Delta)
-                                              // Wrapped like the heading errors; where |z2| crosses pi, alpha_r
-                                              // jumps by 2 C1 pi / sqrt(1 + pi²) (the derivatives hold on either
-                                              // side, and such an error is far outside the tracking regime).
-        let z2 = wrap_angle(psi_e - alpha_psi);
-        let slope = alpha * u_d - gamma;
+
+        // Wrapped like the heading errors; where |z2| crosses pi, alpha_r
+        // jumps by 2 C1 pi / sqrt(1 + pi²) (the derivatives hold on either
+        // side, and such an error is far outside the tracking regime).
+        let z2 = wrap_angle(e.psi_e - alpha_psi);
+        let slope = k.alpha * d.u_d - tr.gamma;
         let d_r = 1.0 - k2 * slope * w / beta;
         if d_r.is_nan() {
             return Err(ControlError::NonFinite { quantity: "D_r", t });
@@ -368,116 +633,150 @@ impl Controller {
                 value: d_r,
                 threshold: self.d_r_min,
                 t,
-                u_d,
+                u_d: d.u_d,
                 k2_bound: beta / (w * slope),
                 k2,
             });
         }
-        // alpha_r = A / D_r with A = -C1 z2/sqrt(1 + z2²) - K2/Delta² B.
-        let b = u_d * spe - v_d * (cpe - 1.0);
-        let b_dot =
-            u_d_dot * spe + u_d * cpe * psi_e_dot - v_d_dot * (cpe - 1.0) + v_d * spe * psi_e_dot;
+
+        // Yaw rate: alpha_r = A/D_r, A = -C1 z2/sqrt(1 + z2²) - K2/Delta² B.
+        let b = d.u_d * e.spe - d.v_d * (e.cpe - 1.0);
+        let b_dot = d.u_d_dot * e.spe + d.u_d * e.cpe * e.psi_e_dot - d.v_d_dot * (e.cpe - 1.0)
+            + d.v_d * e.spe * e.psi_e_dot;
         let root = libm::sqrt(1.0 + z2 * z2);
         let a = -g.c1 * z2 / root - k2 * w * b;
         let alpha_r = a / d_r;
-        let r_e = r - r_d - alpha_r;
-
-        // Second derivatives for (19), as a function of the yaw acceleration
-        // `r_dot` assumed for the rates of beta and gamma (eq. 9 depends on
-        // |v| and |r|). Everything here is affine in `r_dot`.
-        let (sv, sr) = (signum(v), signum(r));
-        let second = |r_dot: f64| -> (f64, f64, f64, f64) {
-            let (beta_dot, gamma_dot) = if self.exact_rates {
-                let v_dot = vbar_dot - eps * r_dot;
-                (
-                    c.dn22 * sv * v_dot / c.m22,
-                    (c.dn22 * c.m23 * sv * v_dot / c.m22 - c.dn23 * sr * r_dot) / c.m22,
-                )
-            } else {
-                (0.0, 0.0)
-            };
-            let delta_ddot = if straight {
-                0.0
-            } else {
-                let (u1, u2) = (f.speed_dot, f.speed_ddot);
-                let num_dot = -(beta_dot * big_u + beta * u1 + u2) * sd
-                    - (beta * big_u + u1) * cd * delta_dot
-                    - alpha * u_d_dot * f.rbar
-                    + gamma_dot * f.rbar
-                    - slope * f.rbar_dot;
-                let den_dot = (1.0 - alpha) * u_d_dot + gamma_dot;
-                (num_dot - delta_dot * den_dot) / delta_den
-            };
-            let r_d_dot = f.rbar_dot - delta_ddot;
-            let z1_dot = y_e_dot + v_e_dot / beta - v_e * beta_dot / (beta * beta);
-            let w_dot = -2.0 * k2 * k2 * z1 * z1_dot * w * w;
-            let alpha_psi_dot = -k2 * w * z1_dot;
-            let z2_dot = psi_e_dot - alpha_psi_dot;
-            let d_r_dot = -k2 / beta * ((alpha * u_d_dot - gamma_dot) * w + slope * w_dot)
-                + k2 * slope * w * beta_dot / (beta * beta);
-            let a_dot = -g.c1 * z2_dot / (root * root * root) - k2 * (w_dot * b + w * b_dot);
-            let alpha_r_dot = (a_dot - alpha_r * d_r_dot) / d_r;
-            let taubar_r = alpha_r_dot - d_r * z2 - g.c3 * r_e + r_d_dot;
-            (taubar_r, delta_ddot, r_d_dot, alpha_r_dot)
-        };
-        // With exact rates, solve r_dot = taubar_r(r_dot) (the plant's yaw
-        // acceleration under (12) equals taubar_r).
-        let (taubar_r, delta_ddot, r_d_dot, alpha_r_dot) = if self.exact_rates {
-            let at0 = second(0.0);
-            let slope_r = second(1.0).0 - at0.0;
-            if slope_r.is_nan() || libm::fabs(1.0 - slope_r) < 1e-3 {
-                return Err(ControlError::NonFinite {
-                    quantity: "yaw acceleration of eq. (19)",
-                    t,
-                });
-            }
-            second(at0.0 / (1.0 - slope_r))
-        } else {
-            second(0.0)
-        };
-
-        // Dynamic backstepping (19).
-        let taubar_u = -g.c2 * u_e + alpha_u_dot + k2 * alpha / beta * w * z2 * r;
-
-        // Primary controls (12).
-        let (tau_u, tau_r) = primary_controls(c, nu, taubar_u, taubar_r);
-
-        let terms = ControlTerms {
-            tau_u,
-            tau_r,
-            taubar_u,
-            taubar_r,
-            delta_dot,
-            delta_ddot,
-            d_r,
-            delta_den,
-            x_e,
-            y_e,
-            psibar_e,
-            psi_e,
-            v_e,
-            u_d,
-            v_d,
-            r_d,
-            r_d_dot,
+        Ok(Virtual {
             alpha_u,
             u_e,
+            alpha_u_dot,
             z1,
-            z2,
+            w,
             alpha_psi,
+            z2,
+            slope,
+            d_r,
+            b,
+            b_dot,
+            root,
             alpha_r,
-            alpha_r_dot,
-            r_e,
-            beta,
-            gamma,
-        };
-        if !(tau_u.is_finite() && tau_r.is_finite() && delta_dot.is_finite()) {
+            r_e: r - d.r_d - alpha_r,
+        })
+    }
+
+    /// The time derivatives that eq. (19) needs: `d² delta/dt²` (from eq.
+    /// 6), `d r_d/dt` and `d alpha_r/dt` (from eq. 20), and `taubar_r`.
+    ///
+    /// With [`Controller::exact_rates`] they include the rates of `beta`
+    /// and `gamma` (eq. 9 depends on `|v|` and `|r|`), which depend on the
+    /// plant's yaw acceleration; under (12) that acceleration is
+    /// `taubar_r` itself, so `r_dot = taubar_r(r_dot)` is solved (it is
+    /// affine in `r_dot`).
+    #[allow(clippy::too_many_arguments)]
+    fn second_derivatives(
+        &self,
+        t: f64,
+        k: &VehicleConstants,
+        nu: &Vector3<f64>,
+        f: &PathFrame,
+        tr: &Transformed,
+        d: &Desired,
+        e: &Errors,
+        vc: &Virtual,
+    ) -> Result<Rates, ControlError> {
+        let at = |r_dot| self.rates_at(r_dot, k, nu, f, tr, d, e, vc);
+        if !self.exact_rates {
+            return Ok(at(0.0));
+        }
+        let at0 = at(0.0);
+        let slope_r = at(1.0).taubar_r - at0.taubar_r;
+        if slope_r.is_nan() || libm::fabs(1.0 - slope_r) < 1e-3 {
             return Err(ControlError::NonFinite {
-                quantity: "control torque",
+                quantity: "yaw acceleration of eq. (19)",
                 t,
             });
         }
-        Ok(terms)
+        Ok(at(at0.taubar_r / (1.0 - slope_r)))
+    }
+
+    /// [`Rates`] for an assumed yaw acceleration `r_dot` (rad/s²).
+    #[allow(clippy::too_many_arguments)]
+    fn rates_at(
+        &self,
+        r_dot: f64,
+        k: &VehicleConstants,
+        nu: &Vector3<f64>,
+        f: &PathFrame,
+        tr: &Transformed,
+        d: &Desired,
+        e: &Errors,
+        vc: &Virtual,
+    ) -> Rates {
+        let c = &self.coeffs;
+        let g = &self.gains;
+        let k2 = g.k2;
+        let alpha = k.alpha;
+        let beta = tr.beta;
+        let (v, r) = (nu[1], nu[2]);
+        let (beta_dot, gamma_dot) = if self.exact_rates {
+            let (sv, sr) = (signum(v), signum(r));
+            let v_dot = tr.vbar_dot - k.eps * r_dot;
+            (
+                c.dn22 * sv * v_dot / c.m22,
+                (c.dn22 * c.m23 * sv * v_dot / c.m22 - c.dn23 * sr * r_dot) / c.m22,
+            )
+        } else {
+            (0.0, 0.0)
+        };
+        let delta_ddot = if d.straight {
+            0.0
+        } else {
+            let big_u = f.speed;
+            let (u1, u2) = (f.speed_dot, f.speed_ddot);
+            let num_dot = -(beta_dot * big_u + beta * u1 + u2) * d.sd
+                - (beta * big_u + u1) * d.cd * d.delta_dot
+                - alpha * d.u_d_dot * f.rbar
+                + gamma_dot * f.rbar
+                - vc.slope * f.rbar_dot;
+            let den_dot = (1.0 - alpha) * d.u_d_dot + gamma_dot;
+            (num_dot - d.delta_dot * den_dot) / d.delta_den
+        };
+        let r_d_dot = f.rbar_dot - delta_ddot;
+        let (z1, w, slope) = (vc.z1, vc.w, vc.slope);
+        let z1_dot = e.y_e_dot + e.v_e_dot / beta - e.v_e * beta_dot / (beta * beta);
+        let w_dot = -2.0 * k2 * k2 * z1 * z1_dot * w * w;
+        let alpha_psi_dot = -k2 * w * z1_dot;
+        let z2_dot = e.psi_e_dot - alpha_psi_dot;
+        let d_r_dot = -k2 / beta * ((alpha * d.u_d_dot - gamma_dot) * w + slope * w_dot)
+            + k2 * slope * w * beta_dot / (beta * beta);
+        let root = vc.root;
+        let a_dot = -g.c1 * z2_dot / (root * root * root) - k2 * (w_dot * vc.b + w * vc.b_dot);
+        let alpha_r_dot = (a_dot - vc.alpha_r * d_r_dot) / vc.d_r;
+        Rates {
+            taubar_r: alpha_r_dot - vc.d_r * vc.z2 - g.c3 * vc.r_e + r_d_dot,
+            delta_ddot,
+            r_d_dot,
+            alpha_r_dot,
+        }
+    }
+}
+
+/// The error coordinates of eq. (16) and, from the measured state, their
+/// rates of eq. (15) and the disturbance-free sway dynamics of eq. (11).
+fn errors(nu: &Vector3<f64>, f: &PathFrame, delta: f64, tr: &Transformed, d: &Desired) -> Errors {
+    let (u, r) = (nu[0], nu[2]);
+    let big_u = f.speed;
+    let psi_e = wrap_angle(tr.psibar_e + delta);
+    let (spe, cpe) = libm::sincos(psi_e);
+    Errors {
+        psi_e,
+        spe,
+        cpe,
+        v_e: tr.vbar - d.v_d,
+        x_e_dot: u - big_u * libm::cos(tr.psibar_e) + r * tr.y_e,
+        y_e_dot: tr.vbar + big_u * libm::sin(tr.psibar_e) - r * tr.x_e,
+        v_e_dot: tr.vbar_dot - d.v_d_dot,
+        psi_e_dot: r - d.r_d,
     }
 }
 
@@ -501,19 +800,7 @@ pub fn primary_controls(
     taubar_u: f64,
     taubar_r: f64,
 ) -> (f64, f64) {
-    let (u, v, r) = (nu[0], nu[1], nu[2]);
-    let (au, av, ar) = (libm::fabs(u), libm::fabs(v), libm::fabs(r));
-    let m_sum_half = (c.m23 + c.m32) / 2.0;
-    let tau_u = c.m11 * taubar_u - c.m22 * v * r + c.d11 * u + c.dn11 * au * u - m_sum_half * r * r;
-    let tau_r = (c.det_sway_yaw() * taubar_r
-        - ((c.m11 * c.m22 - c.m22 * c.m22) * u * v
-            + (c.m11 * c.m32 - c.m22 * m_sum_half) * u * r
-            + (c.m32 * c.d22 - c.m22 * c.d32) * v
-            - (c.m22 * c.d33 - c.m32 * c.d23) * r
-            + (c.m32 * c.dn22 - c.m22 * c.dn32) * av * v
-            - (c.m22 * c.dn33 - c.m32 * c.dn23) * ar * r))
-        / c.m22;
-    (tau_u, tau_r)
+    VehicleConstants::new(c).primary_controls(nu, taubar_u, taubar_r)
 }
 
 #[cfg(test)]
@@ -530,7 +817,8 @@ mod tests {
             assert_eq!(h.get(name), Some(9.0));
         }
         assert_eq!(g.get("k2"), None);
-        assert_eq!(Gains::DEFAULT.set("K3", 1.0), None);
+        let mut h = g;
+        assert_eq!(h.set("K3", 1.0), None);
     }
 
     #[test]
