@@ -669,9 +669,10 @@ impl Controller {
     ///
     /// With [`Controller::exact_rates`] they include the rates of `beta`
     /// and `gamma` (eq. 9 depends on `|v|` and `|r|`), which depend on the
-    /// plant's yaw acceleration; under (12) that acceleration is
-    /// `taubar_r` itself, so `r_dot = taubar_r(r_dot)` is solved (it is
-    /// affine in `r_dot`).
+    /// plant's yaw acceleration `r_dot`; under (12) that acceleration is
+    /// `taubar_r` itself. Every term is affine in `r_dot`, so one pass
+    /// gives each as `at0 + per r_dot` ([`Affine`]) and
+    /// `r_dot = taubar_r(r_dot)` is solved in closed form.
     #[allow(clippy::too_many_arguments)]
     fn second_derivatives(
         &self,
@@ -684,79 +685,161 @@ impl Controller {
         e: &Errors,
         vc: &Virtual,
     ) -> Result<Rates, ControlError> {
-        let at = |r_dot| self.rates_at(r_dot, k, nu, f, tr, d, e, vc);
-        if !self.exact_rates {
-            return Ok(at(0.0));
-        }
-        let at0 = at(0.0);
-        let slope_r = at(1.0).taubar_r - at0.taubar_r;
-        if slope_r.is_nan() || libm::fabs(1.0 - slope_r) < 1e-3 {
-            return Err(ControlError::NonFinite {
-                quantity: "yaw acceleration of eq. (19)",
-                t,
-            });
-        }
-        Ok(at(at0.taubar_r / (1.0 - slope_r)))
-    }
-
-    /// [`Rates`] for an assumed yaw acceleration `r_dot` (rad/s²).
-    #[allow(clippy::too_many_arguments)]
-    fn rates_at(
-        &self,
-        r_dot: f64,
-        k: &VehicleConstants,
-        nu: &Vector3<f64>,
-        f: &PathFrame,
-        tr: &Transformed,
-        d: &Desired,
-        e: &Errors,
-        vc: &Virtual,
-    ) -> Rates {
         let c = &self.coeffs;
         let g = &self.gains;
         let k2 = g.k2;
         let alpha = k.alpha;
         let beta = tr.beta;
         let (v, r) = (nu[1], nu[2]);
+
+        // Rates of beta and gamma (eq. 9), with v_dot = vbar_dot - eps r_dot.
+        let r_dot = Affine::R_DOT;
         let (beta_dot, gamma_dot) = if self.exact_rates {
             let (sv, sr) = (signum(v), signum(r));
-            let v_dot = tr.vbar_dot - k.eps * r_dot;
+            let v_dot = tr.vbar_dot - r_dot * k.eps;
             (
-                c.dn22 * sv * v_dot / c.m22,
-                (c.dn22 * c.m23 * sv * v_dot / c.m22 - c.dn23 * sr * r_dot) / c.m22,
+                v_dot * (c.dn22 * sv / c.m22),
+                (v_dot * (c.dn22 * c.m23 * sv / c.m22) - r_dot * (c.dn23 * sr)) * (1.0 / c.m22),
             )
         } else {
-            (0.0, 0.0)
+            (Affine::ZERO, Affine::ZERO)
         };
+
+        // d²delta/dt², differentiating (6).
         let delta_ddot = if d.straight {
-            0.0
+            Affine::ZERO
         } else {
             let big_u = f.speed;
             let (u1, u2) = (f.speed_dot, f.speed_ddot);
-            let num_dot = -(beta_dot * big_u + beta * u1 + u2) * d.sd
+            let num_dot = beta_dot * (-big_u * d.sd) + gamma_dot * f.rbar
+                - (beta * u1 + u2) * d.sd
                 - (beta * big_u + u1) * d.cd * d.delta_dot
                 - alpha * d.u_d_dot * f.rbar
-                + gamma_dot * f.rbar
                 - vc.slope * f.rbar_dot;
-            let den_dot = (1.0 - alpha) * d.u_d_dot + gamma_dot;
-            (num_dot - d.delta_dot * den_dot) / d.delta_den
+            let den_dot = gamma_dot + (1.0 - alpha) * d.u_d_dot;
+            (num_dot - den_dot * d.delta_dot) * (1.0 / d.delta_den)
         };
         let r_d_dot = f.rbar_dot - delta_ddot;
+
+        // Rates of the virtual controls of (20).
         let (z1, w, slope) = (vc.z1, vc.w, vc.slope);
-        let z1_dot = e.y_e_dot + e.v_e_dot / beta - e.v_e * beta_dot / (beta * beta);
-        let w_dot = -2.0 * k2 * k2 * z1 * z1_dot * w * w;
-        let alpha_psi_dot = -k2 * w * z1_dot;
+        let z1_dot = e.y_e_dot + e.v_e_dot / beta - beta_dot * (e.v_e / (beta * beta));
+        let w_dot = z1_dot * (-2.0 * k2 * k2 * z1 * w * w);
+        let alpha_psi_dot = z1_dot * (-k2 * w);
         let z2_dot = e.psi_e_dot - alpha_psi_dot;
-        let d_r_dot = -k2 / beta * ((alpha * d.u_d_dot - gamma_dot) * w + slope * w_dot)
-            + k2 * slope * w * beta_dot / (beta * beta);
+        let d_r_dot = ((gamma_dot - alpha * d.u_d_dot) * w - w_dot * slope) * (k2 / beta)
+            + beta_dot * (k2 * slope * w / (beta * beta));
         let root = vc.root;
-        let a_dot = -g.c1 * z2_dot / (root * root * root) - k2 * (w_dot * vc.b + w * vc.b_dot);
-        let alpha_r_dot = (a_dot - vc.alpha_r * d_r_dot) / vc.d_r;
-        Rates {
-            taubar_r: alpha_r_dot - vc.d_r * vc.z2 - g.c3 * vc.r_e + r_d_dot,
-            delta_ddot,
-            r_d_dot,
-            alpha_r_dot,
+        let a_dot = z2_dot * (-g.c1 / (root * root * root)) - (w_dot * vc.b + w * vc.b_dot) * k2;
+        let alpha_r_dot = (a_dot - d_r_dot * vc.alpha_r) * (1.0 / vc.d_r);
+        let taubar_r = alpha_r_dot + (r_d_dot - vc.d_r * vc.z2 - g.c3 * vc.r_e);
+
+        // Solve r_dot = taubar_r(r_dot) (nothing to solve with held rates).
+        let r_dot = if self.exact_rates {
+            let gain = 1.0 - taubar_r.per;
+            if gain.is_nan() || libm::fabs(gain) < 1e-3 {
+                return Err(ControlError::NonFinite {
+                    quantity: "yaw acceleration of eq. (19)",
+                    t,
+                });
+            }
+            taubar_r.at0 / gain
+        } else {
+            0.0
+        };
+        Ok(Rates {
+            taubar_r: taubar_r.at(r_dot),
+            delta_ddot: delta_ddot.at(r_dot),
+            r_d_dot: r_d_dot.at(r_dot),
+            alpha_r_dot: alpha_r_dot.at(r_dot),
+        })
+    }
+}
+
+/// A term of eq. (19) as an affine function of the plant's yaw
+/// acceleration `r_dot` (rad/s²): `at0 + per r_dot`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Affine {
+    /// Value at `r_dot = 0`.
+    at0: f64,
+    /// Change per unit of `r_dot`, s².
+    per: f64,
+}
+
+impl Affine {
+    const ZERO: Self = Self { at0: 0.0, per: 0.0 };
+    /// `r_dot` itself.
+    const R_DOT: Self = Self { at0: 0.0, per: 1.0 };
+
+    /// The value at yaw acceleration `r_dot`.
+    fn at(self, r_dot: f64) -> f64 {
+        self.at0 + self.per * r_dot
+    }
+}
+
+impl core::ops::Add for Affine {
+    type Output = Self;
+    fn add(self, o: Self) -> Self {
+        Self {
+            at0: self.at0 + o.at0,
+            per: self.per + o.per,
+        }
+    }
+}
+
+impl core::ops::Sub for Affine {
+    type Output = Self;
+    fn sub(self, o: Self) -> Self {
+        Self {
+            at0: self.at0 - o.at0,
+            per: self.per - o.per,
+        }
+    }
+}
+
+impl core::ops::Add<f64> for Affine {
+    type Output = Self;
+    fn add(self, o: f64) -> Self {
+        Self {
+            at0: self.at0 + o,
+            per: self.per,
+        }
+    }
+}
+
+impl core::ops::Sub<f64> for Affine {
+    type Output = Self;
+    fn sub(self, o: f64) -> Self {
+        Self {
+            at0: self.at0 - o,
+            per: self.per,
+        }
+    }
+}
+
+impl core::ops::Add<Affine> for f64 {
+    type Output = Affine;
+    fn add(self, o: Affine) -> Affine {
+        o + self
+    }
+}
+
+impl core::ops::Sub<Affine> for f64 {
+    type Output = Affine;
+    fn sub(self, o: Affine) -> Affine {
+        Affine {
+            at0: self - o.at0,
+            per: -o.per,
+        }
+    }
+}
+
+impl core::ops::Mul<f64> for Affine {
+    type Output = Self;
+    fn mul(self, o: f64) -> Self {
+        Self {
+            at0: self.at0 * o,
+            per: self.per * o,
         }
     }
 }
