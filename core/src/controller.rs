@@ -144,6 +144,10 @@ impl Gains {
 
 /// Wraps an angle to `(-pi, pi]`, rad.
 pub fn wrap_angle(a: f64) -> f64 {
+    if a > -PI && a <= PI {
+        // Already in range: the usual case for the law's heading errors.
+        return a;
+    }
     let w = a - 2.0 * PI * libm::floor((a + PI) / (2.0 * PI));
     if w <= -PI {
         w + 2.0 * PI
@@ -157,6 +161,11 @@ pub fn wrap_angle(a: f64) -> f64 {
 /// (m/s², times rad/s), `den = U cos(delta) (1 - alpha) + gamma` (m/s).
 pub fn eq6(alpha: f64, f: &PathFrame, delta: f64, beta: f64, gamma: f64) -> (f64, f64) {
     let (sd, cd) = libm::sincos(delta);
+    eq6_trig(alpha, f, sd, cd, beta, gamma)
+}
+
+/// [`eq6`] from `sin(delta)`, `cos(delta)`.
+fn eq6_trig(alpha: f64, f: &PathFrame, sd: f64, cd: f64, beta: f64, gamma: f64) -> (f64, f64) {
     let u = f.speed;
     (
         -(beta * u + f.speed_dot) * sd - (alpha * u * cd - gamma) * f.rbar,
@@ -561,7 +570,8 @@ impl Controller {
         delta: f64,
         tr: &Transformed,
     ) -> Result<Desired, ControlError> {
-        let (num, delta_den) = eq6(k.alpha, f, delta, tr.beta, tr.gamma);
+        let (sd, cd) = libm::sincos(delta);
+        let (num, delta_den) = eq6_trig(k.alpha, f, sd, cd, tr.beta, tr.gamma);
         let straight = delta == 0.0 && f.rbar == 0.0 && f.rbar_dot == 0.0;
         if !straight && (delta_den.is_nan() || libm::fabs(delta_den) < self.delta_den_min) {
             return Err(ControlError::MarginViolated {
@@ -569,13 +579,12 @@ impl Controller {
                 value: delta_den,
                 threshold: self.delta_den_min,
                 t,
-                u_d: f.speed * libm::cos(delta),
+                u_d: f.speed * cd,
                 k2_bound: f64::NAN,
                 k2: self.gains.k2,
             });
         }
         let delta_dot = if straight { 0.0 } else { num / delta_den };
-        let (sd, cd) = libm::sincos(delta);
         let big_u = f.speed;
         Ok(Desired {
             straight,
@@ -851,13 +860,16 @@ fn errors(nu: &Vector3<f64>, f: &PathFrame, delta: f64, tr: &Transformed, d: &De
     let big_u = f.speed;
     let psi_e = wrap_angle(tr.psibar_e + delta);
     let (spe, cpe) = libm::sincos(psi_e);
+    // psibar_e = psi_e - delta: its cosine and sine by the difference formula.
+    let cpb = cpe * d.cd + spe * d.sd;
+    let spb = spe * d.cd - cpe * d.sd;
     Errors {
         psi_e,
         spe,
         cpe,
         v_e: tr.vbar - d.v_d,
-        x_e_dot: u - big_u * libm::cos(tr.psibar_e) + r * tr.y_e,
-        y_e_dot: tr.vbar + big_u * libm::sin(tr.psibar_e) - r * tr.x_e,
+        x_e_dot: u - big_u * cpb + r * tr.y_e,
+        y_e_dot: tr.vbar + big_u * spb - r * tr.x_e,
         v_e_dot: tr.vbar_dot - d.v_d_dot,
         psi_e_dot: r - d.r_d,
     }
