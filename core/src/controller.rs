@@ -299,39 +299,54 @@ struct VehicleConstants {
     alpha: f64,
     /// `eps = m23/m22` (eq. 10), m.
     eps: f64,
+    /// `beta = beta0 + beta_v |v|` (eq. 9): `d22/m22` (1/s), `dn22/m22`
+    /// (1/m).
+    beta0: f64,
+    beta_v: f64,
+    /// `gamma = gamma0 + gamma_v |v| - gamma_r |r|` (eq. 9):
+    /// `d22 m23/m22² - d23/m22` (m/s), `dn22 m23/m22²` (1),
+    /// `dn23/m22` (m).
+    gamma0: f64,
+    gamma_v: f64,
+    gamma_r: f64,
     /// `(m23 + m32)/2` (eq. 12), kg m.
     m_sum_half: f64,
-    /// `m22 m33 - m23 m32` (eq. 12), kg² m².
+    /// The yaw moment of eq. (12) divided through by `m22`:
+    /// `(m22 m33 - m23 m32)/m22` (kg m²) multiplies `taubar_r`, and
+    /// `(m11 m22 - m22²)`, `(m11 m32 - m22 (m23 + m32)/2)`,
+    /// `(m32 d22 - m22 d32)`, `(m22 d33 - m32 d23)`, `(m32 dn22 - m22 dn32)`,
+    /// `(m22 dn33 - m32 dn23)`, each over `m22`, multiply `u v`, `u r`,
+    /// `v`, `r`, `|v| v`, `|r| r`.
     det: f64,
-    /// `m11 m22 - m22²`, the `u v` coefficient of eq. (12), kg².
     k_uv: f64,
-    /// `m11 m32 - m22 (m23 + m32)/2`, the `u r` coefficient, kg² m.
     k_ur: f64,
-    /// `m32 d22 - m22 d32`, the `v` coefficient, kg² m/s.
     k_v: f64,
-    /// `m22 d33 - m32 d23`, the `r` coefficient, kg² m²/s.
     k_r: f64,
-    /// `m32 dn22 - m22 dn32`, the `|v| v` coefficient, kg² / 1.
     k_vv: f64,
-    /// `m22 dn33 - m32 dn23`, the `|r| r` coefficient, kg² m.
     k_rr: f64,
 }
 
 impl VehicleConstants {
     fn new(c: &Coefficients) -> Self {
         let m_sum_half = (c.m23 + c.m32) / 2.0;
+        let m22sq = c.m22 * c.m22;
         Self {
             coeffs: *c,
             alpha: c.alpha(),
             eps: c.eps(),
+            beta0: c.d22 / c.m22,
+            beta_v: c.dn22 / c.m22,
+            gamma0: c.d22 * c.m23 / m22sq - c.d23 / c.m22,
+            gamma_v: c.dn22 * c.m23 / m22sq,
+            gamma_r: c.dn23 / c.m22,
             m_sum_half,
-            det: c.det_sway_yaw(),
-            k_uv: c.m11 * c.m22 - c.m22 * c.m22,
-            k_ur: c.m11 * c.m32 - c.m22 * m_sum_half,
-            k_v: c.m32 * c.d22 - c.m22 * c.d32,
-            k_r: c.m22 * c.d33 - c.m32 * c.d23,
-            k_vv: c.m32 * c.dn22 - c.m22 * c.dn32,
-            k_rr: c.m22 * c.dn33 - c.m32 * c.dn23,
+            det: c.det_sway_yaw() / c.m22,
+            k_uv: (c.m11 * c.m22 - m22sq) / c.m22,
+            k_ur: (c.m11 * c.m32 - c.m22 * m_sum_half) / c.m22,
+            k_v: (c.m32 * c.d22 - c.m22 * c.d32) / c.m22,
+            k_r: (c.m22 * c.d33 - c.m32 * c.d23) / c.m22,
+            k_vv: (c.m32 * c.dn22 - c.m22 * c.dn32) / c.m22,
+            k_rr: (c.m22 * c.dn33 - c.m32 * c.dn23) / c.m22,
         }
     }
 
@@ -342,11 +357,10 @@ impl VehicleConstants {
         let (au, av, ar) = (libm::fabs(u), libm::fabs(v), libm::fabs(r));
         let tau_u = c.m11 * taubar_u - c.m22 * v * r + c.d11 * u + c.dn11 * au * u
             - self.m_sum_half * r * r;
-        let tau_r = (self.det * taubar_r
+        let tau_r = self.det * taubar_r
             - (self.k_uv * u * v + self.k_ur * u * r + self.k_v * v - self.k_r * r
                 + self.k_vv * av * v
-                - self.k_rr * ar * r))
-            / c.m22;
+                - self.k_rr * ar * r);
         (tau_u, tau_r)
     }
 }
@@ -355,8 +369,9 @@ impl VehicleConstants {
 /// path-frame errors of the transformed point (eq. 13).
 #[derive(Clone, Copy, Debug)]
 struct Transformed {
-    /// `beta` of eq. (9) at the measured `v`, 1/s.
+    /// `beta` of eq. (9) at the measured `v` (1/s), and `1/beta` (s).
     beta: f64,
+    inv_beta: f64,
     /// `gamma` of eq. (9) at the measured `v`, `r`, m/s.
     gamma: f64,
     /// `vbar = v + eps r` (eq. 10), m/s.
@@ -378,9 +393,10 @@ struct Desired {
     /// `sin(delta)`, `cos(delta)`.
     sd: f64,
     cd: f64,
-    /// `delta_dot = num/den` (eq. 6), rad/s, and `den` (m/s).
+    /// `delta_dot = num/den` (eq. 6), rad/s, `den` (m/s) and `1/den`.
     delta_dot: f64,
     delta_den: f64,
+    inv_den: f64,
     /// `u_d = U cos(delta)`, `v_d = U sin(delta)` (m/s) and their rates
     /// (m/s²).
     u_d: f64,
@@ -429,8 +445,10 @@ struct Virtual {
     /// `B = u_d sin(psi_e) - v_d (cos(psi_e) - 1)` (m/s) and its rate.
     b: f64,
     b_dot: f64,
-    /// `sqrt(1 + z2²)`.
-    root: f64,
+    /// `1/sqrt(1 + z2²)`.
+    inv_root: f64,
+    /// `1/D_r`.
+    inv_d_r: f64,
     /// `alpha_r = A/D_r` (rad/s) and `r_e = r - r_d - alpha_r` (rad/s).
     alpha_r: f64,
     r_e: f64,
@@ -488,7 +506,7 @@ impl Controller {
             fresh = VehicleConstants::new(&self.coeffs);
             &fresh
         };
-        let tr = self.transform(eta, nu, f);
+        let tr = self.transform(k, eta, nu, f);
         let d = self.desired(t, k, f, delta, &tr)?;
         let e = errors(nu, f, delta, &tr, &d);
         let vc = self.virtual_controls(t, k, nu, &tr, &d, &e)?;
@@ -497,7 +515,8 @@ impl Controller {
         // Dynamic backstepping (19) and primary controls (12).
         let g = &self.gains;
         let (r, beta) = (nu[2], tr.beta);
-        let taubar_u = -g.c2 * vc.u_e + vc.alpha_u_dot + g.k2 * k.alpha / beta * vc.w * vc.z2 * r;
+        let taubar_u =
+            -g.c2 * vc.u_e + vc.alpha_u_dot + g.k2 * k.alpha * tr.inv_beta * vc.w * vc.z2 * r;
         let (tau_u, tau_r) = k.primary_controls(nu, taubar_u, rates.taubar_r);
 
         if !(tau_u.is_finite() && tau_r.is_finite() && d.delta_dot.is_finite()) {
@@ -540,19 +559,25 @@ impl Controller {
     /// Model terms at the measured velocity (eq. 9), the transformation
     /// (eq. 10), the transformed sway dynamics (eq. 11) and the path-frame
     /// errors of the transformed point (eq. 13).
-    fn transform(&self, eta: &Vector3<f64>, nu: &Vector3<f64>, f: &PathFrame) -> Transformed {
-        let c = &self.coeffs;
+    fn transform(
+        &self,
+        k: &VehicleConstants,
+        eta: &Vector3<f64>,
+        nu: &Vector3<f64>,
+        f: &PathFrame,
+    ) -> Transformed {
         let (u, v, r) = (nu[0], nu[1], nu[2]);
-        let alpha = c.alpha();
-        let beta = c.beta(v);
-        let gamma = c.gamma(v, r);
-        let vbar = v + c.eps() * r;
-        let (x_e, y_e, psibar_e) = path_errors(c, eta[0], eta[1], eta[2], f);
+        let (av, ar) = (libm::fabs(v), libm::fabs(r));
+        let beta = k.beta0 + k.beta_v * av;
+        let gamma = k.gamma0 + k.gamma_v * av - k.gamma_r * ar;
+        let vbar = v + k.eps * r;
+        let (x_e, y_e, psibar_e) = path_errors(&self.coeffs, eta[0], eta[1], eta[2], f);
         Transformed {
             beta,
+            inv_beta: 1.0 / beta,
             gamma,
             vbar,
-            vbar_dot: -alpha * u * r - beta * vbar + gamma * r,
+            vbar_dot: -k.alpha * u * r - beta * vbar + gamma * r,
             x_e,
             y_e,
             psibar_e,
@@ -584,7 +609,8 @@ impl Controller {
                 k2: self.gains.k2,
             });
         }
-        let delta_dot = if straight { 0.0 } else { num / delta_den };
+        let inv_den = 1.0 / delta_den;
+        let delta_dot = if straight { 0.0 } else { num * inv_den };
         let big_u = f.speed;
         Ok(Desired {
             straight,
@@ -592,6 +618,7 @@ impl Controller {
             cd,
             delta_dot,
             delta_den,
+            inv_den,
             u_d: big_u * cd,
             v_d: big_u * sd,
             u_d_dot: f.speed_dot * cd - big_u * sd * delta_dot,
@@ -623,7 +650,7 @@ impl Controller {
         let alpha_u_dot = -g.k1 * e.x_e_dot + d.u_d_dot;
 
         // Cross-track and heading.
-        let z1 = tr.y_e + e.v_e / beta;
+        let z1 = tr.y_e + e.v_e * tr.inv_beta;
         let w = 1.0 / (1.0 + k2 * k2 * z1 * z1); // 1/Delta²
         let alpha_psi = -libm::atan(k2 * z1); // = -asin(K2 z1 / Delta)
 
@@ -632,7 +659,7 @@ impl Controller {
         // side, and such an error is far outside the tracking regime).
         let z2 = wrap_angle(e.psi_e - alpha_psi);
         let slope = k.alpha * d.u_d - tr.gamma;
-        let d_r = 1.0 - k2 * slope * w / beta;
+        let d_r = 1.0 - k2 * slope * w * tr.inv_beta;
         if d_r.is_nan() {
             return Err(ControlError::NonFinite { quantity: "D_r", t });
         }
@@ -652,9 +679,10 @@ impl Controller {
         let b = d.u_d * e.spe - d.v_d * (e.cpe - 1.0);
         let b_dot = d.u_d_dot * e.spe + d.u_d * e.cpe * e.psi_e_dot - d.v_d_dot * (e.cpe - 1.0)
             + d.v_d * e.spe * e.psi_e_dot;
-        let root = libm::sqrt(1.0 + z2 * z2);
-        let a = -g.c1 * z2 / root - k2 * w * b;
-        let alpha_r = a / d_r;
+        let inv_root = 1.0 / libm::sqrt(1.0 + z2 * z2);
+        let a = -g.c1 * z2 * inv_root - k2 * w * b;
+        let inv_d_r = 1.0 / d_r;
+        let alpha_r = a * inv_d_r;
         Ok(Virtual {
             alpha_u,
             u_e,
@@ -667,7 +695,8 @@ impl Controller {
             d_r,
             b,
             b_dot,
-            root,
+            inv_root,
+            inv_d_r,
             alpha_r,
             r_e: r - d.r_d - alpha_r,
         })
@@ -694,11 +723,10 @@ impl Controller {
         e: &Errors,
         vc: &Virtual,
     ) -> Result<Rates, ControlError> {
-        let c = &self.coeffs;
         let g = &self.gains;
         let k2 = g.k2;
         let alpha = k.alpha;
-        let beta = tr.beta;
+        let (beta, ib) = (tr.beta, tr.inv_beta);
         let (v, r) = (nu[1], nu[2]);
 
         // Rates of beta and gamma (eq. 9), with v_dot = vbar_dot - eps r_dot.
@@ -707,8 +735,8 @@ impl Controller {
             let (sv, sr) = (signum(v), signum(r));
             let v_dot = tr.vbar_dot - r_dot * k.eps;
             (
-                v_dot * (c.dn22 * sv / c.m22),
-                (v_dot * (c.dn22 * c.m23 * sv / c.m22) - r_dot * (c.dn23 * sr)) * (1.0 / c.m22),
+                v_dot * (k.beta_v * sv),
+                v_dot * (k.gamma_v * sv) - r_dot * (k.gamma_r * sr),
             )
         } else {
             (Affine::ZERO, Affine::ZERO)
@@ -726,21 +754,21 @@ impl Controller {
                 - alpha * d.u_d_dot * f.rbar
                 - vc.slope * f.rbar_dot;
             let den_dot = gamma_dot + (1.0 - alpha) * d.u_d_dot;
-            (num_dot - den_dot * d.delta_dot) * (1.0 / d.delta_den)
+            (num_dot - den_dot * d.delta_dot) * d.inv_den
         };
         let r_d_dot = f.rbar_dot - delta_ddot;
 
         // Rates of the virtual controls of (20).
         let (z1, w, slope) = (vc.z1, vc.w, vc.slope);
-        let z1_dot = e.y_e_dot + e.v_e_dot / beta - beta_dot * (e.v_e / (beta * beta));
+        let z1_dot = e.y_e_dot + e.v_e_dot * ib - beta_dot * (e.v_e * ib * ib);
         let w_dot = z1_dot * (-2.0 * k2 * k2 * z1 * w * w);
         let alpha_psi_dot = z1_dot * (-k2 * w);
         let z2_dot = e.psi_e_dot - alpha_psi_dot;
-        let d_r_dot = ((gamma_dot - alpha * d.u_d_dot) * w - w_dot * slope) * (k2 / beta)
-            + beta_dot * (k2 * slope * w / (beta * beta));
-        let root = vc.root;
-        let a_dot = z2_dot * (-g.c1 / (root * root * root)) - (w_dot * vc.b + w * vc.b_dot) * k2;
-        let alpha_r_dot = (a_dot - d_r_dot * vc.alpha_r) * (1.0 / vc.d_r);
+        let d_r_dot = ((gamma_dot - alpha * d.u_d_dot) * w - w_dot * slope) * (k2 * ib)
+            + beta_dot * (k2 * slope * w * ib * ib);
+        let ir = vc.inv_root;
+        let a_dot = z2_dot * (-g.c1 * ir * ir * ir) - (w_dot * vc.b + w * vc.b_dot) * k2;
+        let alpha_r_dot = (a_dot - d_r_dot * vc.alpha_r) * vc.inv_d_r;
         let taubar_r = alpha_r_dot + (r_d_dot - vc.d_r * vc.z2 - g.c3 * vc.r_e);
 
         // Solve r_dot = taubar_r(r_dot) (nothing to solve with held rates).
