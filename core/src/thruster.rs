@@ -72,7 +72,7 @@ impl Thrusters {
         ParamSpec::new(
             "k_thrust",
             "N/rpm2",
-            "thrust coefficient k of T = k n|n| (default: 2.9 kgf at 1500 rpm)",
+            "thrust coefficient k of T = k n|n| in N/rpm^2 (default: 2.9 kgf at 1500 rpm)",
         ),
         ParamSpec::new(
             "max_thrust",

@@ -2,7 +2,8 @@
 //! variable table generates, and its DefaultExperiment step equals the
 //! internal solver step's start value.
 
-use auv_fmu::variables::{vr, Start, VARIABLES};
+use auv_fmu::fmi2::Value;
+use auv_fmu::model::variables::{vr, VARIABLES};
 
 #[test]
 fn committed_model_description_matches_the_variable_table() {
@@ -11,7 +12,7 @@ fn committed_model_description_matches_the_variable_table() {
         "/../modelDescription/modelDescription.xml"
     );
     let committed = std::fs::read_to_string(path).expect("modelDescription.xml");
-    let generated = auv_fmu::xml::model_description();
+    let generated = auv_fmu::model::xml::model_description();
     assert!(
         committed == generated,
         "modelDescription/modelDescription.xml is out of date: run \
@@ -21,8 +22,8 @@ fn committed_model_description_matches_the_variable_table() {
 
 #[test]
 fn default_experiment_step_is_the_solver_step() {
-    let xml = auv_fmu::xml::model_description();
-    let Start::Real(step) = VARIABLES[vr::STEP as usize].start else {
+    let xml = auv_fmu::model::xml::model_description();
+    let Some(Value::Real(step)) = VARIABLES[vr::STEP as usize].start else {
         panic!("step has no Real start");
     };
     assert!(xml.contains(&format!("stepSize=\"{step:?}\"")));

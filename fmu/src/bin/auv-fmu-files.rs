@@ -13,8 +13,8 @@ fn main() -> ExitCode {
         }
     };
     let text = match what {
-        "model-description" => auv_fmu::xml::model_description(),
-        "documentation" => auv_fmu::xml::documentation(),
+        "model-description" => auv_fmu::model::xml::model_description(),
+        "documentation" => auv_fmu::model::xml::documentation(),
         _ => {
             eprintln!("unknown file {what:?}: model-description or documentation");
             return ExitCode::from(2);

@@ -1,22 +1,10 @@
 //! Messages to the host through `fmi2CallbackLogger`, filtered by the log
-//! categories declared in `modelDescription.xml`.
+//! categories declared in the model description.
 
-use std::ffi::{c_char, c_int, c_void, CString};
+use std::ffi::{c_void, CString};
 
-use crate::instance::{FmuError, Severity};
-
-/// `fmi2CallbackLogger`: C-variadic, the message being a printf format. The
-/// FMU passes its text as the format with every `%` doubled and no further
-/// argument, so that hosts that format and hosts that print the string as
-/// it is show the same text.
-pub type LoggerFn = unsafe extern "C" fn(
-    env: *mut c_void,
-    instance_name: *const c_char,
-    status: c_int,
-    category: *const c_char,
-    message: *const c_char,
-    ...
-);
+use super::error::FmuError;
+use super::types::{LoggerFn, Status};
 
 /// The log categories of the model description: (name, description).
 pub const LOG_CATEGORIES: [(&str, &str); 4] = [
@@ -35,14 +23,21 @@ pub const LOG_CATEGORIES: [(&str, &str); 4] = [
     ("logCalls", "every FMI function call, with its arguments"),
 ];
 
-/// A debug category that `fmi2SetDebugLogging` switches.
+/// A category of [`LOG_CATEGORIES`] (its index).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Category {
-    /// `logStatusWarning`.
+    /// `logStatusError`: always on.
+    Error = 0,
+    /// `logStatusDiscard`: always on.
+    Discard = 1,
+    /// `logStatusWarning`: switched by `fmi2SetDebugLogging`.
     Warning = 2,
-    /// `logCalls`.
+    /// `logCalls`: switched by `fmi2SetDebugLogging`.
     Calls = 3,
 }
+
+/// The first category that `fmi2SetDebugLogging` switches.
+const FIRST_DEBUG: usize = Category::Warning as usize;
 
 /// The host's logger and which categories are on.
 pub struct Logger {
@@ -52,7 +47,8 @@ pub struct Logger {
 }
 
 impl Logger {
-    /// A logger calling `callback` with `env`.
+    /// A logger calling `callback` with `env`; the debug categories are on
+    /// when `debug_on`.
     ///
     /// # Safety
     /// `callback`, if any, must be callable with `env` for as long as the
@@ -81,19 +77,20 @@ impl Logger {
     }
 
     /// `fmi2SetDebugLogging`: with no categories, switches all debug
-    /// categories; otherwise the named ones, refusing unknown names.
+    /// categories; otherwise the named ones, refusing unknown names (and
+    /// then changing none).
     pub fn set_debug_logging(&mut self, on: bool, categories: &[&str]) -> Result<(), FmuError> {
         if categories.is_empty() {
-            self.enabled[2..].iter_mut().for_each(|e| *e = on);
+            self.enabled[FIRST_DEBUG..].iter_mut().for_each(|e| *e = on);
             return Ok(());
         }
         let mut enabled = self.enabled;
         for name in categories {
             match LOG_CATEGORIES.iter().position(|(n, _)| n == name) {
-                Some(0 | 1) => {}
-                Some(i) => enabled[i] = on,
+                Some(i) if i >= FIRST_DEBUG => enabled[i] = on,
+                Some(_) => {} // the status categories are always on
                 None => {
-                    return Err(FmuError::error(format!(
+                    return Err(FmuError::refused(format!(
                         "fmi2SetDebugLogging: unknown log category {name:?}; declared: {}",
                         LOG_CATEGORIES.map(|(n, _)| n).join(", ")
                     )))
@@ -104,62 +101,32 @@ impl Logger {
         Ok(())
     }
 
-    fn emit(&self, instance: &str, status: c_int, category: &str, message: &str) {
+    /// Sends `message` in `category` with `status`, if the category is on.
+    pub fn log(&self, instance: &str, category: Category, status: Status, message: &str) {
+        if !self.enabled(category) {
+            return;
+        }
         let Some(callback) = self.callback else {
             return;
         };
         let clean = |s: &str| CString::new(s.replace('\0', " ")).unwrap_or_default();
-        let (name, cat) = (clean(instance), clean(category));
+        let (name, cat) = (clean(instance), clean(LOG_CATEGORIES[category as usize].0));
         let msg = clean(&message.replace('%', "%%"));
         // SAFETY: `new` requires the callback and environment to stay valid;
         // every string is NUL-terminated and outlives the call.
-        unsafe { callback(self.env, name.as_ptr(), status, cat.as_ptr(), msg.as_ptr()) }
-    }
-
-    /// Reports an error (always).
-    pub fn error(&self, instance: &str, severity: Severity, message: &str) {
-        let status = match severity {
-            Severity::Error => crate::ffi::FMI2_ERROR,
-            Severity::Fatal => crate::ffi::FMI2_FATAL,
-        };
-        self.emit(instance, status, LOG_CATEGORIES[0].0, message);
-    }
-
-    /// Reports why a call returned `fmi2Discard` (always).
-    pub fn discard(&self, instance: &str, message: &str) {
-        self.emit(
-            instance,
-            crate::ffi::FMI2_DISCARD,
-            LOG_CATEGORIES[1].0,
-            message,
-        );
-    }
-
-    /// Reports a warning if `logStatusWarning` is on.
-    pub fn warning(&self, instance: &str, message: &str) {
-        if self.enabled(Category::Warning) {
-            self.emit(
-                instance,
-                crate::ffi::FMI2_WARNING,
-                LOG_CATEGORIES[Category::Warning as usize].0,
-                message,
-            );
+        unsafe {
+            callback(
+                self.env,
+                name.as_ptr(),
+                status.code(),
+                cat.as_ptr(),
+                msg.as_ptr(),
+            )
         }
     }
 
-    /// Reports a debug message in `category` if it is on.
-    pub fn debug(&self, instance: &str, category: Category, message: &str) {
-        if self.enabled(category) {
-            let status = match category {
-                Category::Warning => crate::ffi::FMI2_WARNING,
-                Category::Calls => crate::ffi::FMI2_OK,
-            };
-            self.emit(
-                instance,
-                status,
-                LOG_CATEGORIES[category as usize].0,
-                message,
-            );
-        }
+    /// Reports a failed call (always).
+    pub fn error(&self, instance: &str, e: &FmuError) {
+        self.log(instance, Category::Error, e.status(), &e.message);
     }
 }

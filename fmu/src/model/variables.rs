@@ -1,58 +1,42 @@
-//! The table of model variables: one row per FMI variable, with its value
-//! reference, type, causality, variability, unit, start value and
-//! description. `modelDescription.xml` and `documentation/index.html` are
-//! generated from this table (see [`crate::xml`]), and a test fails when the
-//! committed `modelDescription/modelDescription.xml` drifts from it.
+//! The table of the AUV model's variables: one row per FMI variable, with
+//! its value reference, type, causality, variability, unit, start value,
+//! bounds and description. The names, units and descriptions of the vehicle
+//! parameters, gains, thrusters, presets and controllers come from the core
+//! (`auv_core`'s `FIELDS`, `PRESETS`, `ControlMode`), so that adding one is
+//! one change there. `modelDescription.xml` and `documentation/index.html`
+//! are generated from this table (see [`super::xml`]), and a test fails
+//! when the committed `modelDescription/modelDescription.xml` drifts.
 
 use auv_core::thruster::Thrusters;
-use auv_core::{Gains, Trajectory, VehicleParams};
+use auv_core::{Gains, Shape, Trajectory, VehicleParams};
 
-/// Base type of a variable.
+pub use super::enums::{
+    EnumType, Item, CONTROLLER_ITEMS, CONTROLLER_TYPE, SCENARIO_ITEMS, SCENARIO_TYPE,
+};
+pub use super::units::{Unit, UNITS};
+
+use crate::fmi2::{Access, Causality, ScalarType, Value, Variability};
+
+/// Declared type of a variable.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Kind {
     /// fmi2Real.
     Real,
-    /// fmi2Integer holding an item of the named enumeration type.
-    Enumeration(&'static str),
+    /// fmi2Integer holding an item of an enumeration type.
+    Enumeration(&'static EnumType),
     /// fmi2Boolean.
     Boolean,
 }
 
-/// FMI causality.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Causality {
-    /// Set before initialization (fixed) or between steps (tunable).
-    Parameter,
-    /// Set by the master between steps.
-    Input,
-    /// Computed by the FMU.
-    Output,
-}
-
-/// FMI variability.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Variability {
-    /// Constant after initialization.
-    Fixed,
-    /// May change between steps.
-    Tunable,
-    /// Continuous-time.
-    Continuous,
-    /// Changes only at communication points.
-    Discrete,
-}
-
-/// Start value.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub enum Start {
-    /// A Real start value.
-    Real(f64),
-    /// An enumeration item.
-    Int(i32),
-    /// A Boolean start value.
-    Bool(bool),
-    /// Outputs have none (initial = "calculated").
-    None,
+impl Kind {
+    /// The `fmi2Get*`/`fmi2Set*` type that reaches the variable.
+    pub const fn scalar_type(self) -> ScalarType {
+        match self {
+            Kind::Real => ScalarType::Real,
+            Kind::Enumeration(_) => ScalarType::Integer,
+            Kind::Boolean => ScalarType::Boolean,
+        }
+    }
 }
 
 /// One model variable.
@@ -62,7 +46,7 @@ pub struct Var {
     pub name: &'static str,
     /// Value reference (equal to the row's index in [`VARIABLES`]).
     pub vr: u32,
-    /// Base type.
+    /// Declared type.
     pub kind: Kind,
     /// Causality.
     pub causality: Causality,
@@ -70,8 +54,8 @@ pub struct Var {
     pub variability: Variability,
     /// Unit name from [`UNITS`], if any.
     pub unit: Option<&'static str>,
-    /// Start value.
-    pub start: Start,
+    /// Start value; outputs have none (initial = "calculated").
+    pub start: Option<Value>,
     /// Lower bound, if any (values below are refused).
     pub min: Option<f64>,
     /// Upper bound, if any (values above are refused).
@@ -80,94 +64,30 @@ pub struct Var {
     pub description: &'static str,
 }
 
-/// Items of the `Scenario` enumeration: (name, value, description).
-pub const SCENARIO_ITEMS: [(&str, i32, &str); 5] = [
-    (
-        "circle",
-        1,
-        "acceleration phase, then circle of radius R at rate w (defaults: 25 m, 0.04 rad/s, 1 m/s)",
-    ),
-    (
-        "sinusoid",
-        2,
-        "acceleration phase, then y_d = A sin(k q) (defaults: 10 m, 0.032 rad/s)",
-    ),
-    (
-        "circle_as_printed",
-        3,
-        "the paper's circle as printed: 25 sin(0.08 q) + 25, 25 cos(0.08 q) - 2",
-    ),
-    (
-        "sinusoid_as_printed",
-        4,
-        "the paper's sinusoid as printed: 10 sin(0.32 q)",
-    ),
-    (
-        "straight",
-        5,
-        "acceleration phase, then a straight line at the speed reached",
-    ),
-];
-
-/// Items of the `Controller` enumeration.
-pub const CONTROLLER_ITEMS: [(&str, i32, &str); 2] = [
-    (
-        "backstepping",
-        1,
-        "the backstepping tracking law, eqs. (6)-(20)",
-    ),
-    ("open_loop", 2, "tau_u = tau_u_in, tau_r = tau_r_in"),
-];
-
-/// A unit: (name, SI base-unit exponents of kg, m, s, rad, factor to the
-/// base units, optional display unit with its factor).
-pub type Unit = (&'static str, [i32; 4], f64, Option<(&'static str, f64)>);
-
-/// Units of the model description.
-pub const UNITS: [Unit; 18] = [
-    ("m", [0, 1, 0, 0], 1.0, None),
-    (
-        "rad",
-        [0, 0, 0, 1],
-        1.0,
-        Some(("deg", 57.295_779_513_082_32)),
-    ),
-    ("s", [0, 0, 1, 0], 1.0, None),
-    ("m/s", [0, 1, -1, 0], 1.0, None),
-    ("m/s2", [0, 1, -2, 0], 1.0, None),
-    (
-        "rad/s",
-        [0, 0, -1, 1],
-        1.0,
-        Some(("deg/s", 57.295_779_513_082_32)),
-    ),
-    ("1/s", [0, 0, -1, 0], 1.0, None),
-    ("1/m", [0, -1, 0, 0], 1.0, None),
-    ("N", [1, 1, -2, 0], 1.0, None),
-    ("N.m", [1, 2, -2, 0], 1.0, None),
-    ("kg", [1, 0, 0, 0], 1.0, None),
-    ("kg.m", [1, 1, 0, 0], 1.0, None),
-    ("kg.m2", [1, 2, 0, 0], 1.0, None),
-    ("kg/s", [1, 0, -1, 0], 1.0, None),
-    ("kg/m", [1, -1, 0, 0], 1.0, None),
-    ("kg.m/s", [1, 1, -1, 0], 1.0, None),
-    ("kg.m2/s", [1, 2, -1, 0], 1.0, None),
-    ("rpm", [0, 0, -1, 1], core::f64::consts::PI / 30.0, None),
-];
+impl Var {
+    /// What the FMI layer checks access against.
+    pub const fn access(&self) -> Access {
+        Access {
+            name: self.name,
+            scalar_type: self.kind.scalar_type(),
+            causality: self.causality,
+            variability: self.variability,
+        }
+    }
+}
 
 /// Value references, by name.
 #[allow(missing_docs)]
 pub mod vr {
     pub const SCENARIO: u32 = 0;
     pub const CONTROLLER: u32 = 1;
+    /// First of the five gains, in the order of `Gains::FIELDS`.
+    pub const GAINS: u32 = 2;
     pub const C1: u32 = 2;
-    pub const C2: u32 = 3;
-    pub const C3: u32 = 4;
-    pub const K1: u32 = 5;
     pub const K2: u32 = 6;
     pub const EXACT_RATES: u32 = 7;
     /// First of the 18 vehicle parameters, in the order of
-    /// `VehicleParams::named`.
+    /// `VehicleParams::FIELDS`.
     pub const VEHICLE: u32 = 8;
     pub const ACCEL: u32 = 26;
     pub const ACCEL_TIME: u32 = 27;
@@ -197,7 +117,8 @@ pub mod vr {
     pub const COUNT: usize = 72;
 }
 
-/// Real outputs in value-reference order from [`vr::FIRST_OUTPUT`].
+/// Real outputs in value-reference order from [`vr::FIRST_OUTPUT`]: the
+/// core's output fields after `t`, up to `saturated` (checked by a test).
 pub const OUTPUT_NAMES: [&str; 21] = [
     "x",
     "y",
@@ -237,7 +158,7 @@ const fn param(
         causality: Causality::Parameter,
         variability,
         unit,
-        start: Start::Real(start),
+        start: Some(Value::Real(start)),
         min: None,
         max: None,
         description,
@@ -271,7 +192,7 @@ const fn input(name: &'static str, vr: u32, unit: &'static str, d: &'static str)
         causality: Causality::Input,
         variability: Variability::Continuous,
         unit: Some(unit),
-        start: Start::Real(0.0),
+        start: Some(Value::Real(0.0)),
         min: None,
         max: None,
         description: d,
@@ -286,7 +207,7 @@ const fn output(name: &'static str, vr: u32, unit: Option<&'static str>, d: &'st
         causality: Causality::Output,
         variability: Variability::Continuous,
         unit,
-        start: Start::None,
+        start: None,
         min: None,
         max: None,
         description: d,
@@ -298,7 +219,7 @@ const fn boolean(
     vr: u32,
     causality: Causality,
     variability: Variability,
-    start: Start,
+    start: Option<Value>,
     d: &'static str,
 ) -> Var {
     Var {
@@ -315,74 +236,131 @@ const fn boolean(
     }
 }
 
-const V: VehicleParams = VehicleParams::JUBILEE;
-const G: Gains = Gains::DEFAULT;
+const fn enumeration(
+    name: &'static str,
+    vr: u32,
+    declared: &'static EnumType,
+    d: &'static str,
+) -> Var {
+    Var {
+        name,
+        vr,
+        kind: Kind::Enumeration(declared),
+        causality: Causality::Parameter,
+        variability: Variability::Fixed,
+        unit: None,
+        start: Some(Value::Integer(1)),
+        min: None,
+        max: None,
+        description: d,
+    }
+}
+
+/// Gain `i` of `Gains::FIELDS`, tunable, in [0, 1000].
+const fn gain(i: usize) -> Var {
+    let f = Gains::FIELDS[i];
+    let g = Gains::DEFAULT;
+    let start = [g.c1, g.c2, g.c3, g.k1, g.k2][i];
+    let v = param(
+        f.name,
+        vr::GAINS + i as u32,
+        Some(f.unit),
+        start,
+        Variability::Tunable,
+        f.description,
+    );
+    within(v, 0.0, 1000.0)
+}
+
+/// Vehicle parameter `i` of `VehicleParams::FIELDS`, fixed: mass and
+/// inertia in [0, 1e6], `xg` in [-100, 100] m, the derivatives in
+/// [-1e6, 1e6].
+const fn vehicle(i: usize) -> Var {
+    let f = VehicleParams::FIELDS[i];
+    let start = VehicleParams::JUBILEE.to_array()[i];
+    let v = fixed(f.name, vr::VEHICLE + i as u32, f.unit, start, f.description);
+    match i {
+        0 | 1 => within(v, 0.0, 1e6),
+        2 => within(v, -100.0, 100.0),
+        _ => within(v, -1e6, 1e6),
+    }
+}
+
+/// Thruster parameter `i` of `Thrusters::FIELDS` with its FMI unit (the
+/// thrust coefficient's N/rpm² has no SI form here) and bounds.
+const fn thruster(i: usize, unit: Option<&'static str>, start: f64, lo: f64, hi: f64) -> Var {
+    let f = Thrusters::FIELDS[i];
+    let v = param(
+        f.name,
+        vr::LEVER + i as u32,
+        unit,
+        start,
+        Variability::Fixed,
+        f.description,
+    );
+    within(v, lo, hi)
+}
+
 const TH: Thrusters = Thrusters::JUBILEE;
 const TR: Trajectory = Trajectory::CIRCLE;
+const CIRCLE: (f64, f64, f64) = match Trajectory::CIRCLE.shape {
+    Shape::Circle {
+        radius,
+        rate,
+        y_offset,
+    } => (radius, rate, y_offset),
+    _ => (0.0, 0.0, 0.0),
+};
+const SINUSOID: (f64, f64) = match Trajectory::SINUSOID.shape {
+    Shape::Sinusoid {
+        amplitude,
+        wavenumber,
+    } => (amplitude, wavenumber),
+    _ => (0.0, 0.0),
+};
+use Causality::Parameter;
 use Variability::{Fixed, Tunable};
 
 /// Every variable, indexed by value reference.
 pub const VARIABLES: [Var; vr::COUNT] = [
-    Var {
-        name: "scenario",
-        vr: vr::SCENARIO,
-        kind: Kind::Enumeration("Scenario"),
-        causality: Causality::Parameter,
-        variability: Fixed,
-        unit: None,
-        start: Start::Int(1),
-        min: None,
-        max: None,
-        description: "reference trajectory",
-    },
-    Var {
-        name: "controller",
-        vr: vr::CONTROLLER,
-        kind: Kind::Enumeration("Controller"),
-        causality: Causality::Parameter,
-        variability: Fixed,
-        unit: None,
-        start: Start::Int(1),
-        min: None,
-        max: None,
-        description: "who sets tau_u and tau_r",
-    },
-    within(param("C1", vr::C1, Some("rad/s"), G.c1, Tunable, "gain C1 on the heading error in alpha_r (eq. 20)"), 0.0, 1000.0),
-    within(param("C2", vr::C2, Some("1/s"), G.c2, Tunable, "gain C2 on the surge error u_e (eq. 19)"), 0.0, 1000.0),
-    within(param("C3", vr::C3, Some("1/s"), G.c3, Tunable, "gain C3 on the yaw-rate error r_e (eq. 19)"), 0.0, 1000.0),
-    within(param("K1", vr::K1, Some("1/s"), G.k1, Tunable, "gain K1 on the along-track error x_e (eq. 20)"), 0.0, 1000.0),
-    within(param("K2", vr::K2, Some("1/m"), G.k2, Tunable, "gain K2 on the cross-track error z1 (eq. 20); the paper prints 2, which makes D_r cross zero near 0.76 m/s"), 0.0, 1000.0),
-    boolean("exact_rates", vr::EXACT_RATES, Causality::Parameter, Fixed, Start::Bool(true), "differentiate beta and gamma exactly in (19) (true) or hold them constant as the paper does (false)"),
-    within(fixed("m", vr::VEHICLE, "kg", V.m, "mass (Table II)"), 0.0, 1e6),
-    within(fixed("Iz", vr::VEHICLE + 1, "kg.m2", V.iz, "yaw moment of inertia (Table II)"), 0.0, 1e6),
-    within(fixed("xg", vr::VEHICLE + 2, "m", V.xg, "longitudinal position of the centre of gravity (not in the paper; 0)"), -100.0, 100.0),
-    within(fixed("X_udot", vr::VEHICLE + 3, "kg", V.x_udot, "added mass in surge, SNAME sign (Table II)"), -1e6, 1e6),
-    within(fixed("Y_vdot", vr::VEHICLE + 4, "kg", V.y_vdot, "added mass in sway, SNAME sign (Table II)"), -1e6, 1e6),
-    within(fixed("Y_rdot", vr::VEHICLE + 5, "kg.m", V.y_rdot, "added mass, sway force from yaw acceleration (Table II, kg.m/rad)"), -1e6, 1e6),
-    within(fixed("N_vdot", vr::VEHICLE + 6, "kg.m", V.n_vdot, "added inertia, yaw moment from sway acceleration (Table II)"), -1e6, 1e6),
-    within(fixed("N_rdot", vr::VEHICLE + 7, "kg.m2", V.n_rdot, "added inertia in yaw, SNAME sign (Table II, kg.m2/rad)"), -1e6, 1e6),
-    within(fixed("X_u", vr::VEHICLE + 8, "kg/s", V.x_u, "surge linear drag, SNAME sign (Table II)"), -1e6, 1e6),
-    within(fixed("X_uu", vr::VEHICLE + 9, "kg/m", V.x_uu, "surge quadratic drag X_u|u|, SNAME sign (Table II)"), -1e6, 1e6),
-    within(fixed("Y_v", vr::VEHICLE + 10, "kg/s", V.y_v, "sway linear drag, SNAME sign (Table II)"), -1e6, 1e6),
-    within(fixed("Y_r", vr::VEHICLE + 11, "kg.m/s", V.y_r, "sway force from yaw rate (Table II)"), -1e6, 1e6),
-    within(fixed("Y_vv", vr::VEHICLE + 12, "kg/m", V.y_vv, "sway quadratic drag Y_v|v|, SNAME sign (Table II)"), -1e6, 1e6),
-    within(fixed("Y_rr", vr::VEHICLE + 13, "kg.m", V.y_rr, "sway quadratic force Y_r|r| (Table II, kg.m/rad2)"), -1e6, 1e6),
-    within(fixed("N_v", vr::VEHICLE + 14, "kg.m/s", V.n_v, "yaw moment from sway velocity (Table II)"), -1e6, 1e6),
-    within(fixed("N_r", vr::VEHICLE + 15, "kg.m2/s", V.n_r, "yaw linear drag, SNAME sign (Table II)"), -1e6, 1e6),
-    within(fixed("N_vv", vr::VEHICLE + 16, "kg", V.n_vv, "yaw quadratic moment N_v|v| (Table II)"), -1e6, 1e6),
-    within(fixed("N_rr", vr::VEHICLE + 17, "kg.m2", V.n_rr, "yaw quadratic drag N_r|r|, SNAME sign (Table II, kg.m2/rad2)"), -1e6, 1e6),
+    enumeration("scenario", vr::SCENARIO, &SCENARIO_TYPE, "reference trajectory"),
+    enumeration("controller", vr::CONTROLLER, &CONTROLLER_TYPE, "who sets tau_u and tau_r"),
+    gain(0),
+    gain(1),
+    gain(2),
+    gain(3),
+    gain(4),
+    boolean("exact_rates", vr::EXACT_RATES, Parameter, Fixed, Some(Value::Boolean(true)), "differentiate beta and gamma exactly in (19) (true) or hold them constant as the paper does (false)"),
+    vehicle(0),
+    vehicle(1),
+    vehicle(2),
+    vehicle(3),
+    vehicle(4),
+    vehicle(5),
+    vehicle(6),
+    vehicle(7),
+    vehicle(8),
+    vehicle(9),
+    vehicle(10),
+    vehicle(11),
+    vehicle(12),
+    vehicle(13),
+    vehicle(14),
+    vehicle(15),
+    vehicle(16),
+    vehicle(17),
     within(fixed("accel", vr::ACCEL, "m/s2", TR.accel, "acceleration of the start phase, x_d = accel s^2 / 2"), 0.0, 100.0),
     within(fixed("accel_time", vr::ACCEL_TIME, "s", TR.accel_time, "length of the acceleration phase"), 0.0, 1e6),
-    within(fixed("radius", vr::RADIUS, "m", 25.0, "circle radius R (scenario = circle)"), 0.0, 1e6),
-    within(fixed("rate", vr::RATE, "rad/s", 0.04, "circle angular rate w (scenario = circle); positive turns towards -y"), -100.0, 100.0),
-    within(fixed("y_offset", vr::Y_OFFSET, "m", 25.0, "offset subtracted from y_d of the circle (scenario = circle); R keeps it continuous"), -1e6, 1e6),
-    within(fixed("amplitude", vr::AMPLITUDE, "m", 10.0, "sinusoid amplitude A (scenario = sinusoid)"), -1e6, 1e6),
-    within(fixed("wavenumber", vr::WAVENUMBER, "rad/s", 0.032, "sinusoid phase rate k in q = s - accel_time (scenario = sinusoid)"), -100.0, 100.0),
-    within(fixed("lever", vr::LEVER, "m", TH.lever, "half the lateral distance between the thrusters (assumed; not in the paper)"), 0.001, 100.0),
-    within(param("k_thrust", vr::K_THRUST, None, TH.k, Fixed, "thrust coefficient k of T = k n|n| in N/rpm^2 (default: 2.9 kgf at 1500 rpm)"), 1e-12, 1.0),
-    within(fixed("max_thrust", vr::MAX_THRUST, "N", TH.max_thrust, "largest thrust of one thruster when saturation is on (2.9 kgf)"), 0.0, 1e6),
-    boolean("saturate", vr::SATURATE, Causality::Parameter, Tunable, Start::Bool(false), "clip each thrust to max_thrust (the paper does not)"),
-    boolean("start_on_reference", vr::START_ON_REFERENCE, Causality::Parameter, Fixed, Start::Bool(true), "start at rest with the transformed point on the reference (x = -m23/m22, y = 0, psi = 0), ignoring x0..r0"),
+    within(fixed("radius", vr::RADIUS, "m", CIRCLE.0, "circle radius R (scenario = circle)"), 0.0, 1e6),
+    within(fixed("rate", vr::RATE, "rad/s", CIRCLE.1, "circle angular rate w (scenario = circle); positive turns towards -y"), -100.0, 100.0),
+    within(fixed("y_offset", vr::Y_OFFSET, "m", CIRCLE.2, "offset subtracted from y_d of the circle (scenario = circle); R keeps it continuous"), -1e6, 1e6),
+    within(fixed("amplitude", vr::AMPLITUDE, "m", SINUSOID.0, "sinusoid amplitude A (scenario = sinusoid)"), -1e6, 1e6),
+    within(fixed("wavenumber", vr::WAVENUMBER, "rad/s", SINUSOID.1, "sinusoid phase rate k in q = s - accel_time (scenario = sinusoid)"), -100.0, 100.0),
+    thruster(0, Some("m"), TH.lever, 0.001, 100.0),
+    thruster(1, None, TH.k, 1e-12, 1.0),
+    thruster(2, Some("N"), TH.max_thrust, 0.0, 1e6),
+    boolean("saturate", vr::SATURATE, Parameter, Tunable, Some(Value::Boolean(false)), "clip each thrust to max_thrust (the paper does not)"),
+    boolean("start_on_reference", vr::START_ON_REFERENCE, Parameter, Fixed, Some(Value::Boolean(true)), "start at rest with the transformed point on the reference (x = -m23/m22, y = 0, psi = 0), ignoring x0..r0"),
     within(fixed("x0", vr::INITIAL, "m", 0.0, "initial x (start_on_reference = false)"), -1e7, 1e7),
     within(fixed("y0", vr::INITIAL + 1, "m", 0.0, "initial y (start_on_reference = false)"), -1e7, 1e7),
     within(fixed("psi0", vr::INITIAL + 2, "rad", 0.0, "initial heading (start_on_reference = false)"), -1000.0, 1000.0),
@@ -423,7 +401,7 @@ pub const VARIABLES: [Var; vr::COUNT] = [
         causality: Causality::Output,
         variability: Variability::Discrete,
         unit: None,
-        start: Start::None,
+        start: None,
         min: None,
         max: None,
         description: "a thruster is at max_thrust",
@@ -434,6 +412,11 @@ pub const VARIABLES: [Var; vr::COUNT] = [
 /// outputs do when controller = open_loop).
 pub fn feeds_through(v: &Var) -> bool {
     matches!(v.name, "tau_u" | "tau_r" | "n_p" | "n_s" | "saturated")
+}
+
+/// The variable with value reference `vr`, if any.
+pub fn variable(vr: u32) -> Option<&'static Var> {
+    VARIABLES.get(vr as usize)
 }
 
 #[cfg(test)]
@@ -453,6 +436,10 @@ mod tests {
             if let Some(u) = v.unit {
                 assert!(UNITS.iter().any(|(n, ..)| *n == u), "unit {u}");
             }
+            if let Some(start) = v.start {
+                assert_eq!(start.scalar_type(), v.kind.scalar_type(), "{}", v.name);
+            }
+            assert_eq!(v.start.is_none(), v.causality == Causality::Output);
         }
         for (i, name) in OUTPUT_NAMES.iter().enumerate() {
             assert_eq!(VARIABLES[vr::FIRST_OUTPUT as usize + i].name, *name);
@@ -470,7 +457,7 @@ mod tests {
     #[test]
     fn bounds_hold_the_start_values_and_the_core_limits() {
         for v in &VARIABLES {
-            if let (Start::Real(x), Some(lo), Some(hi)) = (v.start, v.min, v.max) {
+            if let (Some(Value::Real(x)), Some(lo), Some(hi)) = (v.start, v.min, v.max) {
                 assert!(lo <= x && x <= hi, "{} = {x} outside [{lo}, {hi}]", v.name);
             }
         }
@@ -481,11 +468,25 @@ mod tests {
     }
 
     #[test]
-    fn vehicle_rows_follow_vehicle_params_order() {
-        let named = VehicleParams::JUBILEE.named();
-        for (i, (_, value)) in named.iter().enumerate() {
-            let v = &VARIABLES[vr::VEHICLE as usize + i];
-            assert_eq!(v.start, Start::Real(*value), "{}", v.name);
+    fn named_rows_are_the_cores_parameters() {
+        let rows = |first: u32, n: usize| &VARIABLES[first as usize..first as usize + n];
+        for (v, (name, value)) in rows(vr::VEHICLE, 18)
+            .iter()
+            .zip(VehicleParams::JUBILEE.named())
+        {
+            assert_eq!((v.name, v.start), (name, Some(Value::Real(value))));
         }
+        for (v, (name, value)) in rows(vr::GAINS, 5).iter().zip(Gains::DEFAULT.named()) {
+            assert_eq!((v.name, v.start), (name, Some(Value::Real(value))));
+        }
+        assert_eq!(VARIABLES[vr::K2 as usize].name, "K2");
+        for (v, f) in rows(vr::LEVER, 3).iter().zip(Thrusters::FIELDS) {
+            assert_eq!(v.name, f.name);
+        }
+        assert_eq!(
+            SCENARIO_ITEMS[2],
+            ("circle_as_printed", 3, auv_core::PRESETS[2].description)
+        );
+        assert_eq!(CONTROLLER_ITEMS[1].0, "open_loop");
     }
 }

@@ -3,11 +3,12 @@
 
 use std::fmt::Write;
 
-use crate::variables::{
-    feeds_through, Causality, Kind, Start, Var, Variability, CONTROLLER_ITEMS, SCENARIO_ITEMS,
-    UNITS, VARIABLES,
+use super::variables::{
+    feeds_through, EnumType, Kind, Var, CONTROLLER_TYPE, SCENARIO_TYPE, UNITS, VARIABLES,
 };
-use crate::{GUID, MODEL_IDENTIFIER};
+use super::GUID;
+use crate::fmi2::{Causality, Value, Variability, LOG_CATEGORIES};
+use crate::MODEL_IDENTIFIER;
 
 fn esc(s: &str) -> String {
     s.replace('&', "&amp;")
@@ -19,6 +20,15 @@ fn esc(s: &str) -> String {
 /// Shortest text that parses back to the same `f64`.
 fn real(x: f64) -> String {
     format!("{x:?}")
+}
+
+/// A start value as the model description writes it.
+fn shown(v: Value) -> String {
+    match v {
+        Value::Real(x) => real(x),
+        Value::Integer(k) => k.to_string(),
+        Value::Boolean(b) => b.to_string(),
+    }
 }
 
 fn causality(v: &Var) -> &'static str {
@@ -38,13 +48,14 @@ fn variability(v: &Var) -> &'static str {
     }
 }
 
-fn enumeration(out: &mut String, name: &str, description: &str, items: &[(&str, i32, &str)]) {
+fn enumeration(out: &mut String, t: &EnumType) {
     let _ = writeln!(
         out,
-        "    <SimpleType name=\"{name}\" description=\"{}\">\n      <Enumeration>",
-        esc(description)
+        "    <SimpleType name=\"{}\" description=\"{}\">\n      <Enumeration>",
+        t.name,
+        esc(t.description)
     );
-    for (item, value, d) in items {
+    for (item, value, d) in t.items {
         let _ = writeln!(
             out,
             "        <Item name=\"{item}\" value=\"{value}\" description=\"{}\"/>",
@@ -104,21 +115,11 @@ pub fn model_description() -> String {
         out.push_str("    </Unit>\n");
     }
     out.push_str("  </UnitDefinitions>\n  <TypeDefinitions>\n");
-    enumeration(
-        &mut out,
-        "Scenario",
-        "reference trajectory",
-        &SCENARIO_ITEMS,
-    );
-    enumeration(
-        &mut out,
-        "Controller",
-        "source of the thrust",
-        &CONTROLLER_ITEMS,
-    );
+    enumeration(&mut out, &SCENARIO_TYPE);
+    enumeration(&mut out, &CONTROLLER_TYPE);
     out.push_str("  </TypeDefinitions>\n");
     out.push_str("  <LogCategories>\n");
-    for (name, d) in crate::LOG_CATEGORIES {
+    for (name, d) in LOG_CATEGORIES {
         let _ = writeln!(
             out,
             "    <Category name=\"{name}\" description=\"{}\"/>",
@@ -147,10 +148,8 @@ pub fn model_description() -> String {
         }
         out.push_str(">\n      ");
         let start = match v.start {
-            Start::Real(x) => format!(" start=\"{}\"", real(x)),
-            Start::Int(k) => format!(" start=\"{k}\""),
-            Start::Bool(b) => format!(" start=\"{b}\""),
-            Start::None => String::new(),
+            Some(x) => format!(" start=\"{}\"", shown(x)),
+            None => String::new(),
         };
         match v.kind {
             Kind::Real => {
@@ -167,7 +166,7 @@ pub fn model_description() -> String {
                 let _ = writeln!(out, "{start}/>");
             }
             Kind::Enumeration(t) => {
-                let _ = writeln!(out, "<Enumeration declaredType=\"{t}\"{start}/>");
+                let _ = writeln!(out, "<Enumeration declaredType=\"{}\"{start}/>", t.name);
             }
             Kind::Boolean => {
                 let _ = writeln!(out, "<Boolean{start}/>");
@@ -241,12 +240,7 @@ pub fn documentation() -> String {
     );
     out.push_str("<h2>Variables</h2>\n<table>\n<tr><th>name</th><th>vr</th><th>causality</th><th>variability</th><th>unit</th><th>start</th><th>description</th></tr>\n");
     for v in &VARIABLES {
-        let start = match v.start {
-            Start::Real(x) => real(x),
-            Start::Int(k) => k.to_string(),
-            Start::Bool(b) => b.to_string(),
-            Start::None => String::new(),
-        };
+        let start = v.start.map(shown).unwrap_or_default();
         let _ = writeln!(
             out,
             "<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>",
@@ -260,7 +254,7 @@ pub fn documentation() -> String {
         );
     }
     out.push_str("</table>\n<h2>Enumerations</h2>\n<ul>\n");
-    for (name, value, d) in SCENARIO_ITEMS.iter().chain(CONTROLLER_ITEMS.iter()) {
+    for (name, value, d) in SCENARIO_TYPE.items.iter().chain(CONTROLLER_TYPE.items) {
         let _ = writeln!(out, "<li><code>{name}</code> = {value}: {}</li>", esc(d));
     }
     out.push_str("</ul>\n</body>\n</html>\n");

@@ -1,0 +1,371 @@
+//! The FMI 2.0 co-simulation functions over any [`Model`], written once:
+//! each takes the C arguments, runs through [`guarded`] and converts
+//! values. The exported `extern "C"` symbols (crate root `exports`) bind
+//! these to one model.
+//!
+//! # Safety
+//! Every function here has the contract of the FMI function it implements:
+//! `c` is NULL or an instance from [`instantiate`] of the same model that has
+//! not been freed and is not used by another thread during the call; every
+//! other pointer is NULL or valid for the number of elements the standard
+//! gives (`nvr` values, a NUL-terminated string, one output value).
+
+use std::panic::{catch_unwind, AssertUnwindSafe};
+
+use super::cabi::{put, slice, slice_mut, string};
+use super::component::{guarded, Component};
+use super::error::FmuError;
+use super::logger::{Category, Logger};
+use super::machine::Call;
+use super::model::{Model, StepOutcome};
+use super::types::*;
+use super::variable::{Causality, Scalar, Variability};
+
+fn ok(r: Result<(), FmuError>) -> Result<Status, FmuError> {
+    r.map(|()| Status::Ok)
+}
+
+/// `fmi2SetDebugLogging`.
+///
+/// # Safety
+/// See the module documentation.
+pub unsafe fn set_debug_logging<M: Model>(
+    c: Fmi2Component,
+    logging_on: Fmi2Boolean,
+    n: usize,
+    categories: *const Fmi2String,
+) -> Fmi2Status {
+    let f = "fmi2SetDebugLogging";
+    let args = format_args!("loggingOn = {logging_on}, n = {n}");
+    let body = |comp: &mut Component<M>| {
+        // SAFETY: `categories` holds n strings by contract.
+        let ptrs = unsafe { slice(categories, n, "fmi2SetDebugLogging: categories") }?;
+        let mut names = Vec::with_capacity(n);
+        for &p in ptrs {
+            // SAFETY: each is a NUL-terminated string by contract.
+            names.push(unsafe { string(p, "fmi2SetDebugLogging: a category") }?);
+        }
+        let names: Vec<&str> = names.iter().map(String::as_str).collect();
+        ok(comp.logger.set_debug_logging(logging_on != 0, &names))
+    };
+    // SAFETY: see the module documentation.
+    unsafe { guarded(c, Call::SetDebugLogging, f, args, body) }
+}
+
+/// `fmi2Instantiate`: NULL, with a logged reason where a logger was given,
+/// for a wrong GUID, an interface this model does not have, or a NULL name,
+/// GUID or callback structure.
+///
+/// # Safety
+/// Non-NULL strings are NUL-terminated; a non-NULL `functions` points to a
+/// valid `fmi2CallbackFunctions` whose logger and environment stay valid
+/// until `fmi2FreeInstance`.
+pub unsafe fn instantiate<M: Model>(
+    instance_name: Fmi2String,
+    fmu_type: Fmi2Type,
+    guid: Fmi2String,
+    functions: *const CallbackFunctions,
+    logging_on: Fmi2Boolean,
+) -> Fmi2Component {
+    let made = catch_unwind(AssertUnwindSafe(|| {
+        // SAFETY: a non-NULL `functions` is valid by contract.
+        let cb = unsafe { functions.as_ref() }?;
+        // SAFETY: the logger and environment stay valid by contract.
+        let logger = unsafe { Logger::new(cb.logger, cb.component_environment, logging_on != 0) };
+        // SAFETY: NUL-terminated by contract.
+        let name = unsafe { string(instance_name, "fmi2Instantiate: instanceName") };
+        let shown = name.clone().unwrap_or_default();
+        let checked = name.and_then(|name| {
+            // SAFETY: NUL-terminated by contract.
+            let guid = unsafe { string(guid, "fmi2Instantiate: fmuGUID") }?;
+            if fmu_type != FMI2_COSIMULATION {
+                return Err(FmuError::refused(format!(
+                    "fmi2Instantiate: fmuType = {fmu_type} requested, but this FMU supports only co-simulation ({FMI2_COSIMULATION})"
+                )));
+            }
+            if guid != M::GUID {
+                return Err(FmuError::refused(format!(
+                    "fmi2Instantiate: wrong GUID {guid:?}; this FMU has {} (modelDescription.xml from another version?)",
+                    M::GUID
+                )));
+            }
+            Ok(name)
+        });
+        match checked {
+            Ok(name) => Some(Component::<M>::new(name, logger).into_raw()),
+            Err(e) => {
+                logger.error(&shown, &e);
+                None
+            }
+        }
+    }));
+    made.ok().flatten().unwrap_or(std::ptr::null_mut())
+}
+
+/// `fmi2FreeInstance`: frees the instance and its FMU states; NULL is
+/// ignored.
+///
+/// # Safety
+/// See the module documentation; `c` is not used afterwards.
+pub unsafe fn free_instance<M: Model>(c: Fmi2Component) {
+    // SAFETY: by contract.
+    let _ = catch_unwind(|| unsafe { Component::<M>::free(c) });
+}
+
+/// `fmi2SetupExperiment`: the tolerance is ignored (fixed steps).
+///
+/// # Safety
+/// See the module documentation.
+pub unsafe fn setup_experiment<M: Model>(
+    c: Fmi2Component,
+    tolerance_defined: Fmi2Boolean,
+    tolerance: f64,
+    start_time: f64,
+    stop_time_defined: Fmi2Boolean,
+    stop_time: f64,
+) -> Fmi2Status {
+    let f = "fmi2SetupExperiment";
+    let args = format_args!(
+        "toleranceDefined = {tolerance_defined}, tolerance = {tolerance}, \
+         startTime = {start_time}, stopTimeDefined = {stop_time_defined}, stopTime = {stop_time}"
+    );
+    let stop = (stop_time_defined != 0).then_some(stop_time);
+    let body = |comp: &mut Component<M>| ok(comp.model.setup_experiment(start_time, stop));
+    // SAFETY: see the module documentation.
+    unsafe { guarded(c, Call::SetupExperiment, f, args, body) }
+}
+
+/// `fmi2EnterInitializationMode`, `fmi2ExitInitializationMode`,
+/// `fmi2Terminate` and `fmi2Reset`: the calls without arguments.
+///
+/// # Safety
+/// See the module documentation.
+pub unsafe fn plain_call<M: Model>(c: Fmi2Component, call: Call) -> Fmi2Status {
+    let f = call.name();
+    let body = |comp: &mut Component<M>| match call {
+        Call::EnterInitializationMode => ok(comp.model.enter_initialization_mode()),
+        Call::ExitInitializationMode => ok(comp.model.exit_initialization_mode()),
+        Call::Terminate => ok(comp.model.terminate()),
+        Call::Reset => {
+            comp.model = M::new();
+            Ok(Status::Ok)
+        }
+        _ => Err(FmuError::fatal(format!("{f}: not a plain call"))),
+    };
+    // SAFETY: see the module documentation.
+    unsafe { guarded(c, call, f, format_args!(""), body) }
+}
+
+/// Checks that `vr` names a variable reached by `T`'s function.
+fn variable<M: Model, T: Scalar>(vr: u32, function: &str) -> Result<super::Access, FmuError> {
+    let var = M::access(vr)
+        .ok_or_else(|| FmuError::refused(format!("{function}: unknown value reference {vr}")))?;
+    if var.scalar_type != T::TYPE {
+        return Err(FmuError::refused(format!(
+            "{function}: value reference {vr} ({}) is a {}, not a {}",
+            var.name,
+            var.scalar_type.name(),
+            T::TYPE.name()
+        )));
+    }
+    Ok(var)
+}
+
+/// `fmi2GetReal`, `fmi2GetInteger`, `fmi2GetBoolean`, `fmi2GetString`.
+///
+/// # Safety
+/// See the module documentation.
+pub unsafe fn get<M: Model, T: Scalar>(
+    c: Fmi2Component,
+    function: &'static str,
+    vr: *const Fmi2ValueReference,
+    nvr: usize,
+    value: *mut T,
+) -> Fmi2Status {
+    let body = |comp: &mut Component<M>| {
+        // SAFETY: `vr` and `value` hold nvr elements by contract.
+        let vrs = unsafe { slice(vr, nvr, &format!("{function}: vr")) }?;
+        // SAFETY: as above; `value` is writable and not aliased.
+        let out = unsafe { slice_mut(value, nvr, &format!("{function}: value")) }?;
+        for &v in vrs {
+            variable::<M, T>(v, function)?;
+        }
+        for (o, &v) in out.iter_mut().zip(vrs) {
+            let got = comp.model.get(v).map_err(|e| e.context(function))?;
+            *o = T::from_value(got).ok_or_else(|| {
+                FmuError::fatal(format!("{function}: value reference {v} holds {got:?}"))
+            })?;
+        }
+        Ok(Status::Ok)
+    };
+    // SAFETY: see the module documentation.
+    unsafe { guarded(c, Call::Get, function, format_args!("nvr = {nvr}"), body) }
+}
+
+/// `fmi2SetReal`, `fmi2SetInteger`, `fmi2SetBoolean`, `fmi2SetString`: all
+/// values are set or none; outputs are refused, and fixed parameters after
+/// initialization.
+///
+/// # Safety
+/// See the module documentation.
+pub unsafe fn set<M: Model, T: Scalar>(
+    c: Fmi2Component,
+    function: &'static str,
+    vr: *const Fmi2ValueReference,
+    nvr: usize,
+    value: *const T,
+) -> Fmi2Status {
+    let body = |comp: &mut Component<M>| {
+        // SAFETY: `vr` and `value` hold nvr elements by contract.
+        let vrs = unsafe { slice(vr, nvr, &format!("{function}: vr")) }?;
+        // SAFETY: as above.
+        let vals = unsafe { slice(value, nvr, &format!("{function}: value")) }?;
+        let mut changes = Vec::with_capacity(nvr);
+        for (&v, &x) in vrs.iter().zip(vals) {
+            let var = variable::<M, T>(v, function)?;
+            let settable = match (var.causality, var.variability) {
+                (Causality::Output, _) => Err("is an output and cannot be set"),
+                (Causality::Input, _) | (Causality::Parameter, Variability::Tunable) => Ok(()),
+                (Causality::Parameter, _) if comp.state == super::ModelState::StepComplete => {
+                    Err("is a fixed parameter and cannot be set after initialization")
+                }
+                (Causality::Parameter, _) => Ok(()),
+            };
+            settable.map_err(|why| FmuError::refused(format!("{function}: {} {why}", var.name)))?;
+            let x = x.to_value(v).map_err(|e| e.context(function))?;
+            changes.push((v, x));
+        }
+        let state = comp.state;
+        ok(comp
+            .model
+            .set(state, &changes)
+            .map_err(|e| e.context(function)))
+    };
+    // SAFETY: see the module documentation.
+    unsafe { guarded(c, Call::Set, function, format_args!("nvr = {nvr}"), body) }
+}
+
+/// A function of the standard this model does not provide, as its
+/// capability flag in the model description says: `fmi2Error` with the
+/// reason, after the state check of `call`.
+///
+/// # Safety
+/// See the module documentation.
+pub unsafe fn not_provided<M: Model>(
+    c: Fmi2Component,
+    call: Call,
+    function: &'static str,
+    why: &'static str,
+) -> Fmi2Status {
+    let body = |_: &mut Component<M>| Err(FmuError::refused(format!("{function}: {why}")));
+    // SAFETY: see the module documentation.
+    unsafe { guarded(c, call, function, format_args!(""), body) }
+}
+
+/// `fmi2DoStep`: `fmi2Warning` when the model reports one, whether or not
+/// `logStatusWarning` is on.
+///
+/// # Safety
+/// See the module documentation.
+pub unsafe fn do_step<M: Model>(
+    c: Fmi2Component,
+    t: f64,
+    h: f64,
+    no_set_fmu_state_prior: Fmi2Boolean,
+) -> Fmi2Status {
+    let f = "fmi2DoStep";
+    let args = format_args!(
+        "currentCommunicationPoint = {t}, communicationStepSize = {h}, \
+         noSetFMUStatePriorToCurrentPoint = {no_set_fmu_state_prior}"
+    );
+    let body = |comp: &mut Component<M>| match comp.model.do_step(t, h) {
+        Ok(StepOutcome::Completed) => Ok(Status::Ok),
+        Ok(StepOutcome::Warning(message)) => {
+            let name = &comp.name;
+            comp.logger
+                .log(name, Category::Warning, Status::Warning, &message);
+            Ok(Status::Warning)
+        }
+        Err(e) => Err(e.context(f)),
+    };
+    // SAFETY: see the module documentation.
+    unsafe { guarded(c, Call::DoStep, f, args, body) }
+}
+
+/// `fmi2CancelStep`: steps are never asynchronous, so the call is illegal
+/// in every state.
+///
+/// # Safety
+/// See the module documentation.
+pub unsafe fn cancel_step<M: Model>(c: Fmi2Component) -> Fmi2Status {
+    let body = |_: &mut Component<M>| Ok(Status::Ok);
+    // SAFETY: see the module documentation.
+    unsafe {
+        guarded(
+            c,
+            Call::CancelStep,
+            "fmi2CancelStep",
+            format_args!(""),
+            body,
+        )
+    }
+}
+
+/// What a status inquiry answers.
+pub enum StatusValue {
+    /// `fmi2GetStatus(fmi2DoStepStatus)`: always `fmi2OK`.
+    Status(*mut Fmi2Status),
+    /// `fmi2GetRealStatus`: `fmi2LastSuccessfulTime`.
+    Real(*mut f64),
+    /// `fmi2GetIntegerStatus`: nothing defined.
+    Integer,
+    /// `fmi2GetBooleanStatus`: `fmi2Terminated`, always false.
+    Boolean(*mut Fmi2Boolean),
+    /// `fmi2GetStringStatus`: nothing pending.
+    String,
+}
+
+/// `fmi2GetStatus` and its typed variants: a kind this FMU does not answer
+/// returns `fmi2Discard` with a logged reason.
+///
+/// # Safety
+/// See the module documentation.
+pub unsafe fn get_status<M: Model>(
+    c: Fmi2Component,
+    function: &'static str,
+    kind: Fmi2StatusKind,
+    value: StatusValue,
+) -> Fmi2Status {
+    let body = |comp: &mut Component<M>| {
+        let answered = match (kind, value) {
+            // SAFETY: the output pointer is NULL or writable by contract.
+            (FMI2_DO_STEP_STATUS, StatusValue::Status(p)) => unsafe {
+                put(p, Status::Ok.code(), function)
+            },
+            // SAFETY: the output pointer is NULL or writable by contract.
+            (FMI2_LAST_SUCCESSFUL_TIME, StatusValue::Real(p)) => unsafe {
+                put(p, comp.model.last_successful_time(), function)
+            },
+            // SAFETY: the output pointer is NULL or writable by contract.
+            (FMI2_TERMINATED, StatusValue::Boolean(p)) => unsafe { put(p, FMI2_FALSE, function) },
+            _ => {
+                let why = format!("{function}: status kind {kind} is not available from this FMU");
+                let name = &comp.name;
+                comp.logger
+                    .log(name, Category::Discard, Status::Discard, &why);
+                return Ok(Status::Discard);
+            }
+        };
+        answered.map(|()| Status::Ok)
+    };
+    // SAFETY: see the module documentation.
+    unsafe {
+        guarded(
+            c,
+            Call::GetStatus,
+            function,
+            format_args!("s = {kind}"),
+            body,
+        )
+    }
+}

@@ -1,0 +1,155 @@
+//! What an `fmi2Component` points to, and the guard every FMI function runs
+//! through: the instance is looked up, the call logged (`logCalls`), its
+//! legality in the current state checked, the body run inside
+//! `catch_unwind`, an error logged and the state moved as the error's
+//! severity says. No panic crosses the C boundary.
+
+use std::fmt;
+use std::panic::{catch_unwind, AssertUnwindSafe};
+
+use super::error::{FmuError, Severity};
+use super::logger::{Category, Logger};
+use super::machine::{Call, ModelState};
+use super::model::Model;
+use super::store::StateStore;
+use super::types::{Fmi2Component, Fmi2Status, Status};
+
+const COMPONENT_MAGIC: u64 = 0x464d_4932_434f_4d50; // "FMI2COMP"
+
+/// A saved FMU state: the state machine's state and the model's.
+#[derive(Clone)]
+pub struct Saved<S> {
+    /// State of the state machine when saved.
+    pub state: ModelState,
+    /// The model's part.
+    pub model: S,
+}
+
+/// One instance: its name, logger, state-machine state, model and saved
+/// FMU states. `repr(C)` with the magic first, so that the check in
+/// [`Component::from_raw`] reads the same offset whatever the pointer turns
+/// out to be.
+#[repr(C)]
+pub struct Component<M: Model> {
+    magic: u64,
+    /// Instance name given at instantiation.
+    pub name: String,
+    /// The host's logger.
+    pub logger: Logger,
+    /// State of the state machine.
+    pub state: ModelState,
+    /// The model.
+    pub model: M,
+    /// FMU states made by this instance and not yet freed; freed with it.
+    pub states: StateStore<Saved<M::State>>,
+}
+
+impl<M: Model> Component<M> {
+    /// A new instance in state `Instantiated`.
+    pub fn new(name: String, logger: Logger) -> Self {
+        Self {
+            magic: COMPONENT_MAGIC,
+            name,
+            logger,
+            state: ModelState::Instantiated,
+            model: M::new(),
+            states: StateStore::default(),
+        }
+    }
+
+    /// Hands the instance to the host.
+    pub fn into_raw(self) -> Fmi2Component {
+        Box::into_raw(Box::new(self)) as Fmi2Component
+    }
+
+    /// The instance behind `c`, or `None` for NULL or a pointer without the
+    /// magic of a live instance.
+    ///
+    /// # Safety
+    /// `c` must be NULL or a pointer from [`Component::into_raw`] of this
+    /// model that has not been freed, not used by another thread at the
+    /// same time (the standard's rule for one instance).
+    pub unsafe fn from_raw<'a>(c: Fmi2Component) -> Option<&'a mut Self> {
+        // SAFETY: by the caller's contract a non-NULL `c` points to a live
+        // `Component<M>` that nothing else reaches during the call.
+        let comp = unsafe { (c as *mut Self).as_mut()? };
+        (comp.magic == COMPONENT_MAGIC).then_some(comp)
+    }
+
+    /// Frees the instance behind `c` with its saved states; NULL and
+    /// pointers without the magic are ignored.
+    ///
+    /// # Safety
+    /// As for [`Component::from_raw`]; `c` is not used afterwards.
+    pub unsafe fn free(c: Fmi2Component) {
+        // SAFETY: forwarded contract.
+        if let Some(comp) = unsafe { Self::from_raw(c) } {
+            comp.magic = 0;
+            // SAFETY: `c` came from Box::into_raw in `into_raw` and is live.
+            drop(unsafe { Box::from_raw(c as *mut Self) });
+        }
+    }
+
+    /// Refuses `call` unless it is legal in the current state.
+    pub fn check(&self, call: Call, function: &str) -> Result<(), FmuError> {
+        if call.allowed_in(self.state) {
+            Ok(())
+        } else {
+            Err(FmuError::refused(format!(
+                "{function}: Illegal call sequence (instance is in state {:?}).",
+                self.state
+            )))
+        }
+    }
+
+    /// Logs a failed call and moves the state as its severity says.
+    pub fn report(&mut self, e: &FmuError) {
+        match e.severity {
+            Severity::Refused => {}
+            Severity::Error => self.state = ModelState::Error,
+            Severity::Fatal => self.state = ModelState::Fatal,
+        }
+        self.logger.error(&self.name, e);
+    }
+}
+
+/// Runs `body` on the instance behind `c` as `call` (named `function` in
+/// messages, logged with `args`): see the module documentation. A successful
+/// call moves the state to [`Call::next_state`].
+///
+/// # Safety
+/// As for [`Component::from_raw`].
+pub unsafe fn guarded<M: Model>(
+    c: Fmi2Component,
+    call: Call,
+    function: &'static str,
+    args: fmt::Arguments<'_>,
+    body: impl FnOnce(&mut Component<M>) -> Result<Status, FmuError>,
+) -> Fmi2Status {
+    // SAFETY: forwarded contract.
+    let Some(comp) = (unsafe { Component::<M>::from_raw(c) }) else {
+        return Status::Error.code();
+    };
+    let outcome = catch_unwind(AssertUnwindSafe(|| {
+        if comp.logger.enabled(Category::Calls) {
+            let text = format!("{function}({args})");
+            comp.logger
+                .log(&comp.name, Category::Calls, Status::Ok, &text);
+        }
+        comp.check(call, function)?;
+        let status = body(comp)?;
+        if let Some(next) = call.next_state() {
+            comp.state = next;
+        }
+        Ok(status)
+    }));
+    let e = match outcome {
+        Ok(Ok(status)) => return status.code(),
+        Ok(Err(e)) => e,
+        Err(_) => FmuError::fatal(format!(
+            "{function}: internal error (panic); the instance is unusable"
+        )),
+    };
+    comp.report(&e);
+    e.status().code()
+}

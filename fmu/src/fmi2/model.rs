@@ -1,0 +1,75 @@
+//! What a model provides to the FMI layer. The layer does everything the
+//! standard requires of every FMU (C types, the state machine, access
+//! rules, logging, panics, saved FMU states and their byte envelope); the
+//! model holds the values and the physics.
+
+use super::error::FmuError;
+use super::machine::ModelState;
+use super::variable::{Access, Value};
+
+/// How a successful `fmi2DoStep` ended.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum StepOutcome {
+    /// `fmi2OK`.
+    Completed,
+    /// `fmi2Warning`, whether or not the warning category is logged; the
+    /// message goes to `logStatusWarning`.
+    Warning(String),
+}
+
+/// A co-simulation model behind the FMI layer.
+pub trait Model: Sized {
+    /// The model description's `guid`.
+    const GUID: &'static str;
+    /// Size in bytes of [`Model::serialize`]'s output.
+    const SERIALIZED_SIZE: usize;
+    /// A saved FMU state (what `fmi2GetFMUstate` copies).
+    type State: Clone;
+
+    /// A new instance with every variable at its start value.
+    fn new() -> Self;
+
+    /// The variable with value reference `vr`, if any.
+    fn access(vr: u32) -> Option<Access>;
+
+    /// `fmi2SetupExperiment`: start time and optional stop time, s.
+    fn setup_experiment(&mut self, start: f64, stop: Option<f64>) -> Result<(), FmuError>;
+
+    /// `fmi2EnterInitializationMode`.
+    fn enter_initialization_mode(&mut self) -> Result<(), FmuError>;
+
+    /// `fmi2ExitInitializationMode`: how the values fit together is
+    /// checked here; an error enters the `Error` state.
+    fn exit_initialization_mode(&mut self) -> Result<(), FmuError>;
+
+    /// `fmi2Terminate`.
+    fn terminate(&mut self) -> Result<(), FmuError>;
+
+    /// The value of variable `vr`, whose type the layer has checked.
+    fn get(&mut self, vr: u32) -> Result<Value, FmuError>;
+
+    /// Sets the variables `changes` all at once or not at all; the layer
+    /// has checked that each exists, has the value's type and may be set in
+    /// `state`.
+    fn set(&mut self, state: ModelState, changes: &[(u32, Value)]) -> Result<(), FmuError>;
+
+    /// `fmi2DoStep` from communication point `t` by `h`, s.
+    fn do_step(&mut self, t: f64, h: f64) -> Result<StepOutcome, FmuError>;
+
+    /// `fmi2GetRealStatus(fmi2LastSuccessfulTime)`, s.
+    fn last_successful_time(&self) -> f64;
+
+    /// A copy of everything needed to resume.
+    fn save(&self) -> Self::State;
+
+    /// Resumes from `saved`, bit for bit; on error nothing changes.
+    fn restore(&mut self, saved: &Self::State) -> Result<(), FmuError>;
+
+    /// Appends exactly [`Model::SERIALIZED_SIZE`] bytes describing `saved`.
+    fn serialize(saved: &Self::State, out: &mut Vec<u8>);
+
+    /// Reads what [`Model::serialize`] wrote, saved in `state`, checking
+    /// every field as if it were set through the API; the error says which
+    /// check refused it.
+    fn deserialize(bytes: &[u8], state: ModelState) -> Result<Self::State, String>;
+}

@@ -1,0 +1,91 @@
+//! The C types and constants of the FMI 2.0 headers (`fmi2TypesPlatform.h`,
+//! `fmi2FunctionTypes.h`) that the exported functions take and return.
+
+use std::ffi::{c_char, c_int, c_uint, c_void};
+
+/// `fmi2Status` as C passes it.
+pub type Fmi2Status = c_int;
+
+/// `fmi2Status`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
+#[repr(i32)]
+pub enum Status {
+    /// `fmi2OK`.
+    Ok = 0,
+    /// `fmi2Warning`.
+    Warning = 1,
+    /// `fmi2Discard`.
+    Discard = 2,
+    /// `fmi2Error`.
+    Error = 3,
+    /// `fmi2Fatal`.
+    Fatal = 4,
+}
+
+impl Status {
+    /// The C value.
+    pub const fn code(self) -> Fmi2Status {
+        self as Fmi2Status
+    }
+}
+
+/// `fmi2Type`.
+pub type Fmi2Type = c_int;
+/// `fmi2ModelExchange`.
+pub const FMI2_MODEL_EXCHANGE: Fmi2Type = 0;
+/// `fmi2CoSimulation`.
+pub const FMI2_COSIMULATION: Fmi2Type = 1;
+
+/// `fmi2StatusKind`.
+pub type Fmi2StatusKind = c_int;
+/// `fmi2DoStepStatus`.
+pub const FMI2_DO_STEP_STATUS: Fmi2StatusKind = 0;
+/// `fmi2PendingStatus`.
+pub const FMI2_PENDING_STATUS: Fmi2StatusKind = 1;
+/// `fmi2LastSuccessfulTime`.
+pub const FMI2_LAST_SUCCESSFUL_TIME: Fmi2StatusKind = 2;
+/// `fmi2Terminated`.
+pub const FMI2_TERMINATED: Fmi2StatusKind = 3;
+
+/// `fmi2Boolean` (an `int`: 1 true, 0 false).
+pub type Fmi2Boolean = c_int;
+/// `fmi2True`.
+pub const FMI2_TRUE: Fmi2Boolean = 1;
+/// `fmi2False`.
+pub const FMI2_FALSE: Fmi2Boolean = 0;
+/// `fmi2ValueReference`.
+pub type Fmi2ValueReference = c_uint;
+/// `fmi2Component`.
+pub type Fmi2Component = *mut c_void;
+/// `fmi2FMUstate`.
+pub type Fmi2FmuState = *mut c_void;
+/// `fmi2String`.
+pub type Fmi2String = *const c_char;
+
+/// `fmi2CallbackLogger`: C-variadic, the message being a printf format. The
+/// FMU passes its text as the format with every `%` doubled and no further
+/// argument, so that hosts that format and hosts that print the string as
+/// it is show the same text.
+pub type LoggerFn = unsafe extern "C" fn(
+    env: *mut c_void,
+    instance_name: *const c_char,
+    status: Fmi2Status,
+    category: *const c_char,
+    message: *const c_char,
+    ...
+);
+
+/// `fmi2CallbackFunctions`.
+#[repr(C)]
+pub struct CallbackFunctions {
+    /// `logger`.
+    pub logger: Option<LoggerFn>,
+    /// `allocateMemory` (not used: canNotUseMemoryManagementFunctions).
+    pub allocate_memory: Option<unsafe extern "C" fn(usize, usize) -> *mut c_void>,
+    /// `freeMemory` (not used).
+    pub free_memory: Option<unsafe extern "C" fn(*mut c_void)>,
+    /// `stepFinished` (not used: no asynchronous steps).
+    pub step_finished: Option<unsafe extern "C" fn(*mut c_void, Fmi2Status)>,
+    /// `componentEnvironment`.
+    pub component_environment: *mut c_void,
+}

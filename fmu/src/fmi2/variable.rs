@@ -1,0 +1,178 @@
+//! What the FMI layer knows of a model's variables: their type, causality
+//! and variability (which decide who may set them when), and typed values.
+
+use std::ffi::{c_char, c_int};
+
+use super::error::FmuError;
+use super::types::{Fmi2Boolean, FMI2_FALSE, FMI2_TRUE};
+
+/// Base type of a variable, as the `fmi2Get*`/`fmi2Set*` function that
+/// reaches it.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ScalarType {
+    /// `fmi2Real`.
+    Real,
+    /// `fmi2Integer` (also enumerations).
+    Integer,
+    /// `fmi2Boolean`.
+    Boolean,
+    /// `fmi2String`.
+    String,
+}
+
+impl ScalarType {
+    /// The type's name in the standard.
+    pub fn name(self) -> &'static str {
+        match self {
+            ScalarType::Real => "Real",
+            ScalarType::Integer => "Integer",
+            ScalarType::Boolean => "Boolean",
+            ScalarType::String => "String",
+        }
+    }
+}
+
+/// A typed value of a Real, Integer or Boolean variable.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Value {
+    /// A Real.
+    Real(f64),
+    /// An Integer or enumeration item.
+    Integer(i32),
+    /// A Boolean.
+    Boolean(bool),
+}
+
+impl Value {
+    /// The base type of the value.
+    pub fn scalar_type(self) -> ScalarType {
+        match self {
+            Value::Real(_) => ScalarType::Real,
+            Value::Integer(_) => ScalarType::Integer,
+            Value::Boolean(_) => ScalarType::Boolean,
+        }
+    }
+}
+
+/// FMI causality.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Causality {
+    /// Set before initialization (fixed) or between steps (tunable).
+    Parameter,
+    /// Set by the master between steps.
+    Input,
+    /// Computed by the FMU.
+    Output,
+}
+
+/// FMI variability.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Variability {
+    /// Constant after initialization.
+    Fixed,
+    /// May change between steps.
+    Tunable,
+    /// Continuous-time.
+    Continuous,
+    /// Changes only at communication points.
+    Discrete,
+}
+
+/// The part of a variable's declaration that the FMI layer checks access
+/// against.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Access {
+    /// Name in the model description.
+    pub name: &'static str,
+    /// Base type.
+    pub scalar_type: ScalarType,
+    /// Causality.
+    pub causality: Causality,
+    /// Variability.
+    pub variability: Variability,
+}
+
+/// A C type that an `fmi2Get*`/`fmi2Set*` function moves: the conversions
+/// between it and [`Value`], so that get and set are written once for all
+/// four types.
+pub trait Scalar: Copy {
+    /// The variables this C type reaches.
+    const TYPE: ScalarType;
+    /// The value a host passes in, checked (`vr` names it in a message).
+    fn to_value(self, vr: u32) -> Result<Value, FmuError>;
+    /// The C form of `v`, or `None` when `v` is not of this type.
+    fn from_value(v: Value) -> Option<Self>;
+}
+
+impl Scalar for f64 {
+    const TYPE: ScalarType = ScalarType::Real;
+    fn to_value(self, _vr: u32) -> Result<Value, FmuError> {
+        Ok(Value::Real(self))
+    }
+    fn from_value(v: Value) -> Option<Self> {
+        match v {
+            Value::Real(x) => Some(x),
+            _ => None,
+        }
+    }
+}
+
+/// `fmi2Integer` and `fmi2Boolean` are both `int` in C; the Integer side.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[repr(transparent)]
+pub struct Integer(pub c_int);
+
+/// The Boolean side of `int`: only `fmi2True` and `fmi2False` are accepted.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[repr(transparent)]
+pub struct Boolean(pub Fmi2Boolean);
+
+/// `fmi2String`. No value converts to it: a model with String variables
+/// would add a variant to [`Value`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[repr(transparent)]
+pub struct FmiString(pub *const c_char);
+
+impl Scalar for Integer {
+    const TYPE: ScalarType = ScalarType::Integer;
+    fn to_value(self, _vr: u32) -> Result<Value, FmuError> {
+        Ok(Value::Integer(self.0))
+    }
+    fn from_value(v: Value) -> Option<Self> {
+        match v {
+            Value::Integer(k) => Some(Integer(k)),
+            _ => None,
+        }
+    }
+}
+
+impl Scalar for Boolean {
+    const TYPE: ScalarType = ScalarType::Boolean;
+    fn to_value(self, vr: u32) -> Result<Value, FmuError> {
+        match self.0 {
+            FMI2_TRUE => Ok(Value::Boolean(true)),
+            FMI2_FALSE => Ok(Value::Boolean(false)),
+            x => Err(FmuError::refused(format!(
+                "value {x} for value reference {vr} is neither fmi2True (1) nor fmi2False (0)"
+            ))),
+        }
+    }
+    fn from_value(v: Value) -> Option<Self> {
+        match v {
+            Value::Boolean(b) => Some(Boolean(if b { FMI2_TRUE } else { FMI2_FALSE })),
+            _ => None,
+        }
+    }
+}
+
+impl Scalar for FmiString {
+    const TYPE: ScalarType = ScalarType::String;
+    fn to_value(self, vr: u32) -> Result<Value, FmuError> {
+        Err(FmuError::refused(format!(
+            "value reference {vr}: String values are not supported"
+        )))
+    }
+    fn from_value(_: Value) -> Option<Self> {
+        None
+    }
+}

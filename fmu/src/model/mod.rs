@@ -1,0 +1,303 @@
+//! The AUV model behind the FMI layer: variable values to and from a core
+//! [`auv_core::Simulation`], stepping, outputs and saved states. The FMI
+//! rules (state machine, access, logging, C types) are the generic
+//! layer's, in [`crate::fmi2`].
+
+pub mod enums;
+pub mod serialize;
+pub mod units;
+pub mod values;
+pub mod variables;
+pub mod xml;
+
+use auv_core::{SimError, Simulation, Snapshot};
+
+use crate::fmi2::{Access, Causality, FmuError, Model, ModelState, StepOutcome, Value};
+use values::{param_error, Values};
+use variables::{vr, OUTPUT_NAMES, VARIABLES};
+
+/// Most internal RK4 substeps one `fmi2DoStep` may take. A communication
+/// step that needs more is refused, so that every call returns promptly
+/// (10⁶ substeps take well under a second here; see the benchmark).
+pub const MAX_SUBSTEPS: f64 = 1e6;
+
+/// The GUID of this model interface; changes whenever the variables change.
+pub const GUID: &str = "{a3f23dfc-4738-4aed-84d6-0b490266333b}";
+
+/// Everything `fmi2GetFMUstate` saves of the model. Outputs are not saved:
+/// they are a function of the rest and are recomputed when read.
+#[derive(Clone, Debug, PartialEq)]
+pub struct AuvState {
+    values: Values,
+    time: f64,
+    start_time: f64,
+    stop_time: Option<f64>,
+    sim: Option<Snapshot>,
+    saturated: bool,
+}
+
+/// One instance of the AUV model.
+pub struct AuvModel {
+    values: Values,
+    sim: Option<Simulation>,
+    /// Communication time, s: `start_time` plus the simulation's own clock,
+    /// which starts at 0 with the scenario (the path parameter is
+    /// `s = t - start_time`).
+    time: f64,
+    start_time: f64,
+    stop_time: Option<f64>,
+    /// Whether the outputs in `values` belong to the current state; they
+    /// are computed when first read.
+    outputs_fresh: bool,
+    /// Whether a thruster was at its limit at the current communication
+    /// point (for the warning when one reaches it).
+    saturated: bool,
+}
+
+impl AuvModel {
+    /// A simulation of the current values at their start.
+    fn simulation(values: &Values) -> Result<Simulation, FmuError> {
+        let mut sim = Simulation::new(values.scenario()?).map_err(|e| param_error(&e))?;
+        let (tau_u, tau_r) = values.open_loop();
+        sim.set_open_loop(tau_u, tau_r)
+            .map_err(|e| param_error(&e))?;
+        Ok(sim)
+    }
+
+    /// Computes the outputs of the current state, if not yet done. In
+    /// initialization mode the simulation of the values set so far is built
+    /// for it.
+    fn refresh_outputs(&mut self) -> Result<(), FmuError> {
+        if self.outputs_fresh {
+            return Ok(());
+        }
+        if self.sim.is_none() {
+            self.sim = Some(Self::simulation(&self.values)?);
+        }
+        let Some(sim) = &self.sim else {
+            return Err(FmuError::fatal("no simulation (internal error)"));
+        };
+        let o = sim
+            .outputs()
+            .map_err(|e| FmuError::refused(format!("outputs at t = {}: {e}", self.time)))?;
+        let all = o.to_array();
+        for (i, &x) in all[1..1 + OUTPUT_NAMES.len()].iter().enumerate() {
+            self.values
+                .put_output(vr::FIRST_OUTPUT + i as u32, Value::Real(x));
+        }
+        self.values
+            .put_output(vr::SATURATED, Value::Boolean(o.saturated));
+        self.outputs_fresh = true;
+        Ok(())
+    }
+
+    /// Checks the arguments of `fmi2DoStep` against the clock, the stop
+    /// time and the substep limit.
+    fn check_step(&self, t: f64, h: f64) -> Result<(), FmuError> {
+        let tol = 1e-9 * self.time.abs().max(1.0);
+        if !t.is_finite() || (t - self.time).abs() > tol {
+            return Err(FmuError::refused(format!(
+                "currentCommunicationPoint = {t} does not match the FMU's time {}",
+                self.time
+            )));
+        }
+        if !(h.is_finite() && h > 0.0) {
+            return Err(FmuError::refused(format!(
+                "communicationStepSize = {h} must be positive and finite"
+            )));
+        }
+        if let Some(stop) = self.stop_time {
+            if t + h > stop + 1e-9 * stop.abs().max(1.0) {
+                return Err(FmuError::refused(format!(
+                    "t + h = {} passes the stop time {stop}",
+                    t + h
+                )));
+            }
+        }
+        let step = self.values.real(vr::STEP);
+        if h / step > MAX_SUBSTEPS {
+            return Err(FmuError::refused(format!(
+                "communicationStepSize = {h} s needs {:.3e} internal steps of {step} s; at most {MAX_SUBSTEPS:e} per call",
+                (h / step).ceil()
+            )));
+        }
+        Ok(())
+    }
+}
+
+impl Model for AuvModel {
+    const GUID: &'static str = GUID;
+    const SERIALIZED_SIZE: usize = serialize::SIZE;
+    type State = AuvState;
+
+    fn new() -> Self {
+        Self {
+            values: Values::start(),
+            sim: None,
+            time: 0.0,
+            start_time: 0.0,
+            stop_time: None,
+            outputs_fresh: false,
+            saturated: false,
+        }
+    }
+
+    fn access(vr: u32) -> Option<Access> {
+        variables::variable(vr).map(|v| v.access())
+    }
+
+    fn setup_experiment(&mut self, start: f64, stop: Option<f64>) -> Result<(), FmuError> {
+        if !start.is_finite() {
+            return Err(FmuError::refused(format!(
+                "startTime = {start} is not finite"
+            )));
+        }
+        if let Some(stop) = stop {
+            if !(stop.is_finite() && stop >= start) {
+                return Err(FmuError::refused(format!(
+                    "stopTime = {stop} must be finite and not before startTime = {start}"
+                )));
+            }
+        }
+        self.time = start;
+        self.start_time = start;
+        self.stop_time = stop;
+        Ok(())
+    }
+
+    fn enter_initialization_mode(&mut self) -> Result<(), FmuError> {
+        self.outputs_fresh = false;
+        Ok(())
+    }
+
+    fn exit_initialization_mode(&mut self) -> Result<(), FmuError> {
+        let sim = Self::simulation(&self.values).map_err(|e| FmuError::failed(e.message))?;
+        self.sim = Some(sim);
+        self.outputs_fresh = false;
+        Ok(())
+    }
+
+    fn terminate(&mut self) -> Result<(), FmuError> {
+        Ok(())
+    }
+
+    fn get(&mut self, vr: u32) -> Result<Value, FmuError> {
+        if VARIABLES[vr as usize].causality == Causality::Output {
+            self.refresh_outputs()?;
+        }
+        Ok(self.values.get(vr))
+    }
+
+    /// Before initialization ends, values are checked one by one and how
+    /// they fit together at `fmi2ExitInitializationMode`, so the order of
+    /// the set calls does not matter; in step mode the change takes effect
+    /// at once, so the whole scenario is checked and inputs and tunable
+    /// parameters go to the simulation.
+    fn set(&mut self, state: ModelState, changes: &[(u32, Value)]) -> Result<(), FmuError> {
+        let mut values = self.values.clone();
+        for &(v, x) in changes {
+            values.set(v, x)?;
+        }
+        if state == ModelState::StepComplete {
+            let scenario = values.scenario()?;
+            if let Some(sim) = &mut self.sim {
+                let (tau_u, tau_r) = values.open_loop();
+                sim.set_gains(scenario.gains)
+                    .and_then(|()| sim.set_thrusters(scenario.thrusters))
+                    .and_then(|()| sim.set_disturbance(scenario.disturbance))
+                    .and_then(|()| sim.set_open_loop(tau_u, tau_r))
+                    .map_err(|e| param_error(&e))?;
+            }
+        } else {
+            self.sim = None;
+        }
+        self.values = values;
+        self.outputs_fresh = false;
+        Ok(())
+    }
+
+    /// Advances from `t` by `h` in equal RK4 substeps of at most `step`.
+    /// When the controller stops (a margin is violated) or the state
+    /// diverges, the simulation goes back to the communication point `t`,
+    /// where the outputs stay readable, the instance enters `Error`, and the
+    /// message says why; a smaller step would fail at the same time, so
+    /// this is an error, not a discarded step.
+    fn do_step(&mut self, t: f64, h: f64) -> Result<StepOutcome, FmuError> {
+        self.check_step(t, h)?;
+        let sim = self
+            .sim
+            .as_mut()
+            .ok_or_else(|| FmuError::fatal("no simulation (internal error)"))?;
+        let before = sim.snapshot();
+        self.outputs_fresh = false;
+        if let Err(e) = sim.advance(h) {
+            sim.restore(&before)
+                .map_err(|e| FmuError::fatal(e.to_string()))?;
+            let clock = match e {
+                SimError::Control(_) => "scenario time; ",
+                _ => "",
+            };
+            return Err(FmuError::failed(format!(
+                "{e} ({clock}the step from t = {t} by h = {h} was not taken)"
+            )));
+        }
+        self.time = t + h;
+        // Only clipped thrust can saturate; otherwise the outputs wait
+        // until they are read.
+        let was_saturated = self.saturated;
+        self.saturated = false;
+        if sim.scenario().thrusters.saturate {
+            self.refresh_outputs()?;
+            self.saturated = self.values.get(vr::SATURATED) == Value::Boolean(true);
+        }
+        if self.saturated && !was_saturated {
+            return Ok(StepOutcome::Warning(format!(
+                "a thruster reached max_thrust at t = {}",
+                self.time
+            )));
+        }
+        Ok(StepOutcome::Completed)
+    }
+
+    fn last_successful_time(&self) -> f64 {
+        self.time
+    }
+
+    fn save(&self) -> AuvState {
+        AuvState {
+            values: self.values.clone(),
+            time: self.time,
+            start_time: self.start_time,
+            stop_time: self.stop_time,
+            sim: self.sim.as_ref().map(|s| s.snapshot()),
+            saturated: self.saturated,
+        }
+    }
+
+    fn restore(&mut self, s: &AuvState) -> Result<(), FmuError> {
+        let sim = match &s.sim {
+            Some(snap) => {
+                let mut sim = Self::simulation(&s.values)?;
+                sim.restore(snap).map_err(|e| param_error(&e))?;
+                Some(sim)
+            }
+            None => None,
+        };
+        self.values = s.values.clone();
+        self.time = s.time;
+        self.start_time = s.start_time;
+        self.stop_time = s.stop_time;
+        self.sim = sim;
+        self.saturated = s.saturated;
+        self.outputs_fresh = false;
+        Ok(())
+    }
+
+    fn serialize(saved: &AuvState, out: &mut Vec<u8>) {
+        serialize::write(saved, out);
+    }
+
+    fn deserialize(bytes: &[u8], state: ModelState) -> Result<AuvState, String> {
+        serialize::read(bytes, state)
+    }
+}

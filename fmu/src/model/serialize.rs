@@ -1,0 +1,295 @@
+//! The model's part of a serialized FMU state (after the FMI layer's
+//! envelope, [`crate::fmi2::serial`]), all numbers little-endian:
+//!
+//! ```text
+//! f64 time, f64 start time, u8 stop-time flag, f64 stop time (0 if none),
+//! every variable that is not an output in value-reference order
+//!   (Real: f64, Integer: i32, Boolean: u8),
+//! u8 simulation flag, f64 t_offset, u64 steps, 7 x f64 state (0 if none),
+//! u8 saturated flag
+//! ```
+//!
+//! A payload that passes the envelope's checksum is still checked field by
+//! field, as if its values were set through the API: flags 0 or 1, the
+//! simulation present exactly when the machine state needs one, every
+//! value finite and within its bounds, a valid scenario, and the clocks
+//! consistent. The refusal says which check failed.
+
+use auv_core::sim::State;
+use auv_core::Snapshot;
+
+use super::values::Values;
+use super::variables::{Kind, VARIABLES};
+use super::AuvState;
+use crate::fmi2::serial::Reader;
+use crate::fmi2::{Causality, ModelState, Value};
+
+/// Bytes of one variable's value, 0 for outputs (not saved).
+const fn value_size(i: usize) -> usize {
+    let var = &VARIABLES[i];
+    if matches!(var.causality, Causality::Output) {
+        return 0;
+    }
+    match var.kind {
+        Kind::Real => 8,
+        Kind::Enumeration(_) => 4,
+        Kind::Boolean => 1,
+    }
+}
+
+const VALUES_SIZE: usize = {
+    let mut n = 0;
+    let mut i = 0;
+    while i < VARIABLES.len() {
+        n += value_size(i);
+        i += 1;
+    }
+    n
+};
+
+/// Size of the model's part, bytes.
+pub const SIZE: usize = 8 + 8 + 1 + 8 + VALUES_SIZE + 1 + 8 + 8 + 7 * 8 + 1;
+
+/// Appends `s` to `out`.
+pub fn write(s: &AuvState, out: &mut Vec<u8>) {
+    let start = out.len();
+    out.extend(s.time.to_le_bytes());
+    out.extend(s.start_time.to_le_bytes());
+    out.push(u8::from(s.stop_time.is_some()));
+    out.extend(s.stop_time.unwrap_or(0.0).to_le_bytes());
+    for (var, value) in VARIABLES.iter().zip(s.values.as_slice()) {
+        if var.causality == Causality::Output {
+            continue;
+        }
+        match *value {
+            Value::Real(x) => out.extend(x.to_le_bytes()),
+            Value::Integer(k) => out.extend(k.to_le_bytes()),
+            Value::Boolean(b) => out.push(u8::from(b)),
+        }
+    }
+    out.push(u8::from(s.sim.is_some()));
+    let snap = s.sim.unwrap_or(Snapshot {
+        t_offset: 0.0,
+        steps: 0,
+        x: State::zeros(),
+    });
+    out.extend(snap.t_offset.to_le_bytes());
+    out.extend(snap.steps.to_le_bytes());
+    snap.x.iter().for_each(|x| out.extend(x.to_le_bytes()));
+    out.push(u8::from(s.saturated));
+    debug_assert_eq!(out.len() - start, SIZE);
+}
+
+/// Reads and checks what [`write()`] wrote, saved in machine state `state`;
+/// `bytes` has [`SIZE`] bytes (checked by the envelope).
+pub fn read(bytes: &[u8], state: ModelState) -> Result<AuvState, String> {
+    if bytes.len() != SIZE {
+        return Err(format!(
+            "model part of {} bytes, expected {SIZE}",
+            bytes.len()
+        ));
+    }
+    let mut r = Reader(bytes);
+    let time = r.f64();
+    let start_time = r.f64();
+    let has_stop = r.flag("stop time")?;
+    let stop = r.f64();
+    let mut values = Values::start();
+    for var in VARIABLES
+        .iter()
+        .filter(|v| v.causality != Causality::Output)
+    {
+        let value = match var.kind {
+            Kind::Real => Value::Real(r.f64()),
+            Kind::Enumeration(_) => Value::Integer(r.i32()),
+            Kind::Boolean => Value::Boolean(r.flag(var.name)?),
+        };
+        values.set(var.vr, value).map_err(|e| e.message)?;
+    }
+    let has_sim = r.flag("simulation")?;
+    let t_offset = r.f64();
+    let steps = r.u64();
+    let x = State::from_fn(|_, _| r.f64());
+    let saturated = r.flag("saturated")?;
+    check_machine(state, has_sim)?;
+    if !(time.is_finite() && start_time.is_finite()) {
+        return Err("time is not finite".into());
+    }
+    if has_stop {
+        if !(stop.is_finite() && stop >= start_time) {
+            return Err(format!("stop time {stop} before start time {start_time}"));
+        }
+    } else if stop.to_bits() != 0 {
+        return Err("unused stop-time field is not zero".into());
+    }
+    let sim = if has_sim {
+        values.scenario().map_err(|e| e.message)?;
+        if !t_offset.is_finite() || x.iter().any(|v| !v.is_finite()) {
+            return Err("simulation state is not finite".into());
+        }
+        let step = values.real(super::variables::vr::STEP);
+        let t = start_time + t_offset + steps as f64 * step;
+        if t.is_nan() || (t - time).abs() > 1e-9 * time.abs().max(1.0) {
+            return Err(format!(
+                "communication time {time} does not match the simulation clock {t}"
+            ));
+        }
+        Some(Snapshot { t_offset, steps, x })
+    } else {
+        if t_offset.to_bits() != 0 || steps != 0 || x.iter().any(|v| v.to_bits() != 0) {
+            return Err("unused simulation fields are not zero".into());
+        }
+        None
+    };
+    Ok(AuvState {
+        values,
+        time,
+        start_time,
+        stop_time: has_stop.then_some(stop),
+        sim,
+        saturated,
+    })
+}
+
+/// A simulation exists after initialization and never before it.
+fn check_machine(state: ModelState, has_sim: bool) -> Result<(), String> {
+    use ModelState::*;
+    match (state, has_sim) {
+        (StepComplete | Terminated, false) => {
+            Err(format!("model state {state:?} without simulation state"))
+        }
+        (Instantiated, true) => Err("model state Instantiated with simulation state".into()),
+        _ => Ok(()),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::fmi2::serial::{self, fnv1a, CHECKSUM_AT, HEADER};
+    use crate::fmi2::{Model, Severity};
+    use crate::model::variables::vr;
+    use crate::model::{AuvModel, GUID};
+
+    fn stepped() -> AuvModel {
+        let mut m = AuvModel::new();
+        m.setup_experiment(0.0, None).unwrap();
+        m.enter_initialization_mode().unwrap();
+        m.exit_initialization_mode().unwrap();
+        m.do_step(0.0, 1.0).unwrap();
+        m
+    }
+
+    fn sealed(s: &AuvState, state: ModelState) -> Vec<u8> {
+        let mut body = Vec::new();
+        write(s, &mut body);
+        serial::seal(GUID, state, &body)
+    }
+
+    fn load(bytes: &[u8]) -> Result<(ModelState, AuvState), String> {
+        let (state, body) = serial::open(GUID, SIZE, bytes).map_err(|e| e.message)?;
+        Ok((state, read(body, state)?))
+    }
+
+    /// Re-seals a modified payload with a valid checksum.
+    fn reseal(mut bytes: Vec<u8>) -> Vec<u8> {
+        let sum = fnv1a(&bytes[HEADER..]);
+        bytes[CHECKSUM_AT..CHECKSUM_AT + 8].copy_from_slice(&sum.to_le_bytes());
+        bytes
+    }
+
+    #[test]
+    fn round_trip_is_exact() {
+        let s = stepped().save();
+        let bytes = sealed(&s, ModelState::StepComplete);
+        assert_eq!(bytes.len(), serial::size(SIZE));
+        assert_eq!(load(&bytes).unwrap(), (ModelState::StepComplete, s));
+    }
+
+    #[test]
+    fn every_single_bit_flip_is_refused() {
+        let bytes = sealed(&stepped().save(), ModelState::StepComplete);
+        for i in 0..bytes.len() {
+            for bit in 0..8 {
+                let mut b = bytes.clone();
+                b[i] ^= 1 << bit;
+                assert!(load(&b).is_err(), "byte {i} bit {bit}");
+            }
+        }
+        assert!(load(&bytes[..bytes.len() - 1]).is_err());
+        assert!(load(&[bytes.clone(), vec![0]].concat()).is_err());
+    }
+
+    /// Offset in the sealed bytes of the saved value of `vr`.
+    fn value_at(vr: u32) -> usize {
+        HEADER + 1 + 8 + 8 + 1 + 8 + (0..vr as usize).map(value_size).sum::<usize>()
+    }
+
+    #[test]
+    fn sealed_but_invalid_payloads_are_refused_by_the_check_that_applies() {
+        let s = stepped().save();
+        let base = sealed(&s, ModelState::StepComplete);
+        let f64_at = |at: usize, x: f64| {
+            move |b: &mut Vec<u8>| b[at..at + 8].copy_from_slice(&x.to_le_bytes())
+        };
+        type Mutation = Box<dyn Fn(&mut Vec<u8>)>;
+        let cases: Vec<(&str, Mutation)> = vec![
+            (
+                "model state Fatal cannot be saved",
+                Box::new(|b| b[HEADER] = ModelState::Fatal.code()),
+            ),
+            ("unknown model state", Box::new(|b| b[HEADER] = 3)),
+            (
+                "model state Instantiated with simulation state",
+                Box::new(|b| b[HEADER] = ModelState::Instantiated.code()),
+            ),
+            (
+                "tau_u_in = NaN refused: must be a finite number",
+                Box::new(f64_at(value_at(vr::TAU_U_IN), f64::NAN)),
+            ),
+            (
+                "C1 = 2000 refused: above its maximum 1000",
+                Box::new(f64_at(value_at(vr::C1), 2000.0)),
+            ),
+            (
+                "scenario = 9 refused: not an item of Scenario (1..5)",
+                Box::new(|b| {
+                    let at = value_at(vr::SCENARIO);
+                    b[at..at + 4].copy_from_slice(&9i32.to_le_bytes());
+                }),
+            ),
+            (
+                "saturate flag is 2, not 0 or 1",
+                Box::new(|b| b[value_at(vr::SATURATE)] = 2),
+            ),
+            (
+                "does not match the simulation clock",
+                Box::new(f64_at(HEADER + 1, 7.0)),
+            ),
+            (
+                "unused stop-time field is not zero",
+                Box::new(f64_at(HEADER + 1 + 8 + 8 + 1, 3.0)),
+            ),
+            (
+                "invalid Y_vdot = 50: m22 = m - Y_vdot must be positive",
+                Box::new(f64_at(value_at(vr::VEHICLE + 4), 50.0)),
+            ),
+        ];
+        for (expected, mutate) in cases {
+            let mut b = base.clone();
+            mutate(&mut b);
+            let err = load(&reseal(b)).unwrap_err();
+            assert!(err.contains(expected), "expected {expected:?}, got {err:?}");
+        }
+        // StepComplete without a simulation.
+        let bare = AuvState { sim: None, ..s };
+        let err = load(&sealed(&bare, ModelState::StepComplete)).unwrap_err();
+        assert!(
+            err.contains("StepComplete without simulation state"),
+            "{err}"
+        );
+        // Refusals of the envelope leave nothing changed: they are refusals.
+        let e = serial::open(GUID, SIZE, &base[..10]).unwrap_err();
+        assert_eq!(e.severity, Severity::Refused);
+    }
+}

@@ -1,0 +1,212 @@
+//! The current value of every variable, typed, and the core scenario that
+//! the parameters describe.
+
+use auv_core::thruster::Thrusters;
+use auv_core::{
+    ControlMode, Gains, ParamError, Preset, Scenario, Shape, Trajectory, VehicleParams,
+};
+
+use super::variables::{vr, Kind, Var, VARIABLES};
+use crate::fmi2::{Causality, FmuError, Value};
+
+/// One value per variable, indexed by value reference, each of its
+/// variable's type.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Values([Value; vr::COUNT]);
+
+/// The placeholder of a variable without a start value (outputs).
+const fn zero(kind: Kind) -> Value {
+    match kind {
+        Kind::Real => Value::Real(0.0),
+        Kind::Enumeration(_) => Value::Integer(0),
+        Kind::Boolean => Value::Boolean(false),
+    }
+}
+
+/// The core's refusal of a value, as the FMU reports it: the core names
+/// the variable by its public name, which is the FMU variable's.
+pub fn param_error(e: &ParamError) -> FmuError {
+    FmuError::refused(e.to_string())
+}
+
+impl Values {
+    /// Every variable at its start value (outputs at zero until computed).
+    pub fn start() -> Self {
+        Self(core::array::from_fn(|i| {
+            let var = &VARIABLES[i];
+            var.start.unwrap_or(zero(var.kind))
+        }))
+    }
+
+    /// The value of variable `vr`.
+    pub fn get(&self, vr: u32) -> Value {
+        self.0[vr as usize]
+    }
+
+    /// All values, in value-reference order.
+    pub fn as_slice(&self) -> &[Value] {
+        &self.0
+    }
+
+    /// Values read back from their slice form; `None` when a value's type
+    /// is not its variable's.
+    pub fn from_slice(values: &[Value]) -> Option<Self> {
+        let typed = values.len() == vr::COUNT
+            && values
+                .iter()
+                .zip(&VARIABLES)
+                .all(|(v, var)| v.scalar_type() == var.kind.scalar_type());
+        typed.then(|| Self(core::array::from_fn(|i| values[i])))
+    }
+
+    /// Sets variable `vr` after checking the value on its own (see
+    /// [`check`]); on error nothing changes.
+    pub fn set(&mut self, vr: u32, value: Value) -> Result<(), FmuError> {
+        let var = &VARIABLES[vr as usize];
+        check(var, value)?;
+        self.0[vr as usize] = value;
+        Ok(())
+    }
+
+    /// Writes a computed output.
+    pub fn put_output(&mut self, vr: u32, value: Value) {
+        debug_assert_eq!(VARIABLES[vr as usize].causality, Causality::Output);
+        self.0[vr as usize] = value;
+    }
+
+    /// The Real `vr`.
+    pub fn real(&self, vr: u32) -> f64 {
+        match self.get(vr) {
+            Value::Real(x) => x,
+            _ => f64::NAN,
+        }
+    }
+
+    fn boolean(&self, vr: u32) -> bool {
+        matches!(self.get(vr), Value::Boolean(true))
+    }
+
+    fn integer(&self, vr: u32) -> i32 {
+        match self.get(vr) {
+            Value::Integer(k) => k,
+            _ => 0,
+        }
+    }
+
+    /// Checks every settable variable on its own, as [`Values::set`] does.
+    /// (How the values fit together is checked by [`Values::scenario`].)
+    pub fn check_each(&self) -> Result<(), FmuError> {
+        for var in VARIABLES
+            .iter()
+            .filter(|v| v.causality != Causality::Output)
+        {
+            check(var, self.get(var.vr))?;
+        }
+        Ok(())
+    }
+
+    /// The open-loop surge force (N) and yaw moment (N m).
+    pub fn open_loop(&self) -> (f64, f64) {
+        (self.real(vr::TAU_U_IN), self.real(vr::TAU_R_IN))
+    }
+
+    /// The scenario these values describe, validated by the core.
+    pub fn scenario(&self) -> Result<Scenario, FmuError> {
+        let r = |k: u32| self.real(k);
+        let mut vehicle = VehicleParams::JUBILEE;
+        for (i, f) in VehicleParams::FIELDS.iter().enumerate() {
+            vehicle.set(f.name, r(vr::VEHICLE + i as u32));
+        }
+        let mut gains = Gains::DEFAULT;
+        for (i, f) in Gains::FIELDS.iter().enumerate() {
+            gains.set(f.name, r(vr::GAINS + i as u32));
+        }
+        let k = self.integer(vr::SCENARIO);
+        let preset = Preset::by_index(k).ok_or_else(|| {
+            FmuError::refused(format!(
+                "scenario = {k} is not an item of Scenario (1..{})",
+                auv_core::PRESETS.len()
+            ))
+        })?;
+        let shape = match preset.trajectory.shape {
+            _ if !preset.adjustable => preset.trajectory.shape,
+            Shape::Circle { .. } => Shape::Circle {
+                radius: r(vr::RADIUS),
+                rate: r(vr::RATE),
+                y_offset: r(vr::Y_OFFSET),
+            },
+            Shape::Sinusoid { .. } => Shape::Sinusoid {
+                amplitude: r(vr::AMPLITUDE),
+                wavenumber: r(vr::WAVENUMBER),
+            },
+            Shape::Straight => Shape::Straight,
+        };
+        let trajectory = Trajectory {
+            accel: r(vr::ACCEL),
+            accel_time: r(vr::ACCEL_TIME),
+            shape,
+        };
+        let k = self.integer(vr::CONTROLLER);
+        let mode = ControlMode::by_index(k).ok_or_else(|| {
+            FmuError::refused(format!(
+                "controller = {k} is not an item of Controller (1..{})",
+                ControlMode::ALL.len()
+            ))
+        })?;
+        let initial = if self.boolean(vr::START_ON_REFERENCE) {
+            None
+        } else {
+            Some(core::array::from_fn(|i| r(vr::INITIAL + i as u32)))
+        };
+        let scenario = Scenario {
+            vehicle,
+            gains,
+            trajectory,
+            thrusters: Thrusters {
+                lever: r(vr::LEVER),
+                k: r(vr::K_THRUST),
+                max_thrust: r(vr::MAX_THRUST),
+                saturate: self.boolean(vr::SATURATE),
+            },
+            disturbance: core::array::from_fn(|i| r(vr::TAU_DIS + i as u32)),
+            step: r(vr::STEP),
+            initial,
+            mode,
+            exact_rates: self.boolean(vr::EXACT_RATES),
+        };
+        scenario.validate().map_err(|e| param_error(&e))?;
+        Ok(scenario)
+    }
+}
+
+/// Refuses a value of `var` that is not of its type, a Real that is not
+/// finite or lies outside the variable's bounds, and an enumeration value
+/// that is not one of its items.
+pub fn check(var: &Var, value: Value) -> Result<(), FmuError> {
+    let why = match (var.kind, value) {
+        (Kind::Real, Value::Real(x)) if !x.is_finite() => "must be a finite number".to_owned(),
+        (Kind::Real, Value::Real(x)) if var.min.is_some_and(|m| x < m) => {
+            format!("below its minimum {}", var.min.unwrap_or_default())
+        }
+        (Kind::Real, Value::Real(x)) if var.max.is_some_and(|m| x > m) => {
+            format!("above its maximum {}", var.max.unwrap_or_default())
+        }
+        (Kind::Enumeration(t), Value::Integer(k)) => {
+            if t.items.iter().any(|&(_, value, _)| value == k) {
+                return Ok(());
+            }
+            format!("not an item of {} (1..{})", t.name, t.items.len())
+        }
+        (Kind::Real, Value::Real(_)) | (Kind::Boolean, Value::Boolean(_)) => return Ok(()),
+        (_, v) => format!("{v:?} is not of the variable's type"),
+    };
+    let shown = match value {
+        Value::Real(x) => x.to_string(),
+        Value::Integer(k) => k.to_string(),
+        Value::Boolean(b) => b.to_string(),
+    };
+    Err(FmuError::refused(format!(
+        "{} = {shown} refused: {why}",
+        var.name
+    )))
+}
