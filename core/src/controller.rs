@@ -177,8 +177,20 @@ fn eq6_trig(alpha: f64, f: &PathFrame, sd: f64, cd: f64, beta: f64, gamma: f64) 
 /// `(x_e, y_e, psibar_e)` in m, m, rad (the last wrapped to (-pi, pi]), for
 /// pose `(x, y, psi)` (m, m, rad) and reference frame `f`.
 pub fn path_errors(c: &Coefficients, x: f64, y: f64, psi: f64, f: &PathFrame) -> (f64, f64, f64) {
-    let eps = c.eps();
     let (sp, cp) = libm::sincos(psi);
+    path_errors_trig(c.eps(), x, y, psi, sp, cp, f)
+}
+
+/// [`path_errors`] for `eps` (m) and `sin(psi)`, `cos(psi)`.
+fn path_errors_trig(
+    eps: f64,
+    x: f64,
+    y: f64,
+    psi: f64,
+    sp: f64,
+    cp: f64,
+    f: &PathFrame,
+) -> (f64, f64, f64) {
     let (dx, dy) = (x + eps * cp - f.p[0], y + eps * sp - f.p[1]);
     (
         cp * dx + sp * dy,
@@ -499,6 +511,23 @@ impl Controller {
         delta: f64,
         f: &PathFrame,
     ) -> Result<ControlTerms, ControlError> {
+        let (sp, cp) = libm::sincos(eta[2]);
+        self.evaluate_trig(t, eta, sp, cp, nu, delta, f)
+    }
+
+    /// [`Controller::evaluate`] with `sin(psi)`, `cos(psi)` of the heading
+    /// `eta[2]` already known (the closed loop shares them with eq. 1).
+    #[allow(clippy::too_many_arguments)]
+    pub(crate) fn evaluate_trig(
+        &self,
+        t: f64,
+        eta: &Vector3<f64>,
+        sp: f64,
+        cp: f64,
+        nu: &Vector3<f64>,
+        delta: f64,
+        f: &PathFrame,
+    ) -> Result<ControlTerms, ControlError> {
         let fresh;
         let k = if self.vehicle.coeffs == self.coeffs {
             &self.vehicle
@@ -506,7 +535,7 @@ impl Controller {
             fresh = VehicleConstants::new(&self.coeffs);
             &fresh
         };
-        let tr = self.transform(k, eta, nu, f);
+        let tr = self.transform(k, eta, sp, cp, nu, f);
         let d = self.desired(t, k, f, delta, &tr)?;
         let e = errors(nu, f, delta, &tr, &d);
         let vc = self.virtual_controls(t, k, nu, &tr, &d, &e)?;
@@ -563,6 +592,8 @@ impl Controller {
         &self,
         k: &VehicleConstants,
         eta: &Vector3<f64>,
+        sp: f64,
+        cp: f64,
         nu: &Vector3<f64>,
         f: &PathFrame,
     ) -> Transformed {
@@ -571,7 +602,7 @@ impl Controller {
         let beta = k.beta0 + k.beta_v * av;
         let gamma = k.gamma0 + k.gamma_v * av - k.gamma_r * ar;
         let vbar = v + k.eps * r;
-        let (x_e, y_e, psibar_e) = path_errors(&self.coeffs, eta[0], eta[1], eta[2], f);
+        let (x_e, y_e, psibar_e) = path_errors_trig(k.eps, eta[0], eta[1], eta[2], sp, cp, f);
         Transformed {
             beta,
             inv_beta: 1.0 / beta,

@@ -11,8 +11,22 @@ pub fn rk4<const N: usize, E>(
     x: &SVector<f64, N>,
     h: f64,
 ) -> Result<SVector<f64, N>, E> {
-    let half = 0.5 * h;
     let k1 = f(t, x)?;
+    rk4_from_first_stage(f, t, x, &k1, h)
+}
+
+/// [`rk4`] with the first stage `k1 = f(t, x)` already known (for example
+/// kept from the end of the previous step): `f` is called three times, at
+/// `t + h/2` twice and at `t + h`. The result is that of [`rk4`] bit for
+/// bit.
+pub fn rk4_from_first_stage<const N: usize, E>(
+    mut f: impl FnMut(f64, &SVector<f64, N>) -> Result<SVector<f64, N>, E>,
+    t: f64,
+    x: &SVector<f64, N>,
+    k1: &SVector<f64, N>,
+    h: f64,
+) -> Result<SVector<f64, N>, E> {
+    let half = 0.5 * h;
     let k2 = f(t + half, &(x + k1 * half))?;
     let k3 = f(t + half, &(x + k2 * half))?;
     let k4 = f(t + h, &(x + k3 * h))?;
@@ -43,5 +57,25 @@ mod tests {
         };
         let ratio = err(10) / err(20);
         assert!((ratio - 16.0).abs() < 1.0, "ratio {ratio}");
+    }
+
+    #[test]
+    fn a_given_first_stage_gives_the_same_step() {
+        let f = |t: f64, x: &Vector2<f64>| Ok::<_, ()>(Vector2::new(x[1] * t, -libm::sin(x[0])));
+        let (t, x, h) = (0.3, Vector2::new(0.7, -0.2), 0.05);
+        let k1 = f(t, &x).unwrap();
+        let mut calls = 0;
+        let given = rk4_from_first_stage(
+            |t, x| {
+                calls += 1;
+                f(t, x)
+            },
+            t,
+            &x,
+            &k1,
+            h,
+        );
+        assert_eq!(given, rk4(f, t, &x, h));
+        assert_eq!(calls, 3);
     }
 }

@@ -8,11 +8,11 @@ use nalgebra::{SVector, Vector3};
 
 use crate::controller::{path_errors, ControlTerms, Controller, Gains};
 use crate::error::{ControlError, ParamError};
-use crate::integrator::rk4;
+use crate::integrator::rk4_from_first_stage;
 use crate::params::VehicleParams;
 use crate::plant::Plant;
 use crate::reference::{PathFrame, Reference, Trajectory};
-use crate::thruster::Thrusters;
+use crate::thruster::{Allocation, Thrusters};
 
 /// Closed-loop state `[x, y, psi, u, v, r, delta]` (m, m, rad, m/s, m/s,
 /// rad/s, rad).
@@ -350,12 +350,29 @@ pub struct Snapshot {
     pub x: State,
 }
 
-/// Bookkeeping of one right-hand-side evaluation.
+/// One evaluation of the closed loop, with what the outputs need.
+#[derive(Clone, Copy, Debug)]
 struct Eval {
-    x_dot: State,
     terms: Option<ControlTerms>,
     frame: PathFrame,
-    alloc: crate::thruster::Allocation,
+    alloc: Allocation,
+}
+
+/// The reference frame at one stage time of RK4.
+#[derive(Clone, Copy, Debug)]
+struct Stage {
+    /// Time, s.
+    t: f64,
+    frame: PathFrame,
+}
+
+impl Stage {
+    fn at(sim: &Simulation, t: f64) -> Self {
+        Self {
+            t,
+            frame: sim.frame(t),
+        }
+    }
 }
 
 impl Simulation {
@@ -487,13 +504,28 @@ impl Simulation {
         Ok(())
     }
 
-    fn eval(&self, t: f64, x: &State) -> Result<Eval, ControlError> {
-        let frame = PathFrame::from_sample(&self.scenario.trajectory.sample(t));
+    /// The reference frame (eqs. 8, 14) at time `t`, s.
+    fn frame(&self, t: f64) -> PathFrame {
+        PathFrame::from_sample(&self.scenario.trajectory.sample(t))
+    }
+
+    /// The closed loop at `(t, x)` given the reference frame at `t`: the
+    /// state derivative, the law's terms (closed loop only) and the thrust.
+    #[inline(always)]
+    fn closed_loop(
+        &self,
+        t: f64,
+        frame: &PathFrame,
+        x: &State,
+    ) -> Result<(State, Option<ControlTerms>, Allocation), ControlError> {
+        let (sp, cp) = libm::sincos(x[2]);
         let eta = Vector3::new(x[0], x[1], x[2]);
         let nu = Vector3::new(x[3], x[4], x[5]);
         let (terms, tau_u, tau_r) = match self.scenario.mode {
             ControlMode::Backstepping => {
-                let terms = self.controller.evaluate(t, &eta, &nu, x[6], &frame)?;
+                let terms = self
+                    .controller
+                    .evaluate_trig(t, &eta, sp, cp, &nu, x[6], frame)?;
                 (Some(terms), terms.tau_u, terms.tau_r)
             }
             ControlMode::OpenLoop => (None, self.open_loop[0], self.open_loop[1]),
@@ -502,13 +534,21 @@ impl Simulation {
         let tau = Vector3::new(alloc.tau_u, 0.0, alloc.tau_r);
         let dis = Vector3::from(self.scenario.disturbance);
         let nu_dot = self.plant.nu_dot(&nu, &tau, &dis);
-        let eta_dot = self.plant.eta_dot(x[2], &nu);
+        // Eq. (1), eta_dot = J(psi) nu (as Plant::eta_dot), with the sine
+        // and cosine of psi the law used.
+        let eta_dot = [cp * nu[0] - sp * nu[1], sp * nu[0] + cp * nu[1], nu[2]];
         let delta_dot = terms.map_or(0.0, |k| k.delta_dot);
         let x_dot = State::from_column_slice(&[
             eta_dot[0], eta_dot[1], eta_dot[2], nu_dot[0], nu_dot[1], nu_dot[2], delta_dot,
         ]);
+        Ok((x_dot, terms, alloc))
+    }
+
+    /// The closed loop at `(t, x)` with everything the outputs need.
+    fn eval(&self, t: f64, x: &State) -> Result<Eval, ControlError> {
+        let frame = self.frame(t);
+        let (_, terms, alloc) = self.closed_loop(t, &frame, x)?;
         Ok(Eval {
-            x_dot,
             terms,
             frame,
             alloc,
@@ -517,23 +557,56 @@ impl Simulation {
 
     /// Closed-loop right-hand side `x_dot = f(t, x)`.
     pub fn rhs(&self, t: f64, x: &State) -> Result<State, ControlError> {
-        self.eval(t, x).map(|e| e.x_dot)
+        self.closed_loop(t, &self.frame(t), x)
+            .map(|(x_dot, _, _)| x_dot)
     }
 
-    fn rk4_step(&self, t: f64, h: f64) -> Result<State, SimError> {
-        let next = rk4(|t, x| self.rhs(t, x), t, &self.x, h)?;
+    /// One RK4 step of `h` from `(t, self.x)` whose first stage `k1` is
+    /// known. The reference is sampled once per stage time: the two stages
+    /// at `t + h/2` share one sample. Returns the new state and the sample
+    /// at `t + h`.
+    fn rk4_step(&self, t: f64, h: f64, k1: &State) -> Result<(State, Stage), SimError> {
+        let mid = Stage::at(self, t + 0.5 * h);
+        let end = Stage::at(self, t + h);
+        let next = rk4_from_first_stage(
+            |ts, xs| {
+                let fresh;
+                let frame = if ts.to_bits() == mid.t.to_bits() {
+                    &mid.frame
+                } else if ts.to_bits() == end.t.to_bits() {
+                    &end.frame
+                } else {
+                    fresh = self.frame(ts);
+                    &fresh
+                };
+                self.closed_loop(ts, frame, xs).map(|(x_dot, _, _)| x_dot)
+            },
+            t,
+            &self.x,
+            k1,
+            h,
+        )?;
         if next.iter().all(|v| v.is_finite()) {
-            Ok(next)
+            Ok((next, end))
         } else {
             Err(SimError::Diverged { t })
         }
+    }
+
+    /// One RK4 step of `h` from `(t, self.x)`; on success the state is
+    /// replaced.
+    fn step_from(&mut self, t: f64, h: f64) -> Result<(), SimError> {
+        let k1 = self.rhs(t, &self.x)?;
+        let (next, _) = self.rk4_step(t, h, &k1)?;
+        self.x = next;
+        Ok(())
     }
 
     /// One internal RK4 step of `scenario.step`. On error the state is
     /// left as it was.
     pub fn step(&mut self) -> Result<(), SimError> {
         let t = self.time();
-        self.x = self.rk4_step(t, self.scenario.step)?;
+        self.step_from(t, self.scenario.step)?;
         self.steps += 1;
         Ok(())
     }
@@ -569,7 +642,7 @@ impl Simulation {
         let t_start = self.time();
         for i in 0..n {
             let t = t_start + i as f64 * h;
-            self.x = self.rk4_step(t, h)?;
+            self.step_from(t, h)?;
             self.t_offset = t + h;
             self.steps = 0;
         }
@@ -646,7 +719,7 @@ impl Simulation {
     pub fn control_terms(&self) -> Result<ControlTerms, ControlError> {
         let t = self.time();
         let x = &self.x;
-        let frame = PathFrame::from_sample(&self.scenario.trajectory.sample(t));
+        let frame = self.frame(t);
         self.controller.evaluate(
             t,
             &Vector3::new(x[0], x[1], x[2]),
@@ -654,5 +727,29 @@ impl Simulation {
             x[6],
             &frame,
         )
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The closed loop's eq. (1), which shares `sin(psi)` and `cos(psi)`
+    /// with the law, is `Plant::eta_dot` bit for bit.
+    #[test]
+    fn shared_heading_trig_gives_the_plant_kinematics() {
+        for scenario in [Scenario::circle(), Scenario::sinusoid()] {
+            let mut sim = Simulation::new(scenario).unwrap();
+            for _ in 0..6 {
+                sim.advance(17.3).unwrap();
+                let (t, x) = (sim.time(), *sim.state());
+                let nu = Vector3::new(x[3], x[4], x[5]);
+                let eta_dot = sim.plant().eta_dot(x[2], &nu);
+                let x_dot = sim.rhs(t, &x).unwrap();
+                for i in 0..3 {
+                    assert_eq!(x_dot[i].to_bits(), eta_dot[i].to_bits(), "t = {t}, {i}");
+                }
+            }
+        }
     }
 }
