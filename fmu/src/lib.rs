@@ -4,7 +4,4 @@ pub mod exports;
 pub mod fmi2;
 pub mod model;
 
-pub use model::GUID;
-
-/// `modelIdentifier` and base name of the shared library.
-pub const MODEL_IDENTIFIER: &str = "AuvTracking";
+pub use model::variables::{GUID, MODEL_IDENTIFIER};

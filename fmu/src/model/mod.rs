@@ -5,36 +5,24 @@
 
 pub mod enums;
 pub mod serialize;
+pub mod state;
 pub mod units;
 pub mod values;
 pub mod variables;
 pub mod xml;
 
-use auv_core::{SimError, Simulation, Snapshot};
+use auv_core::{SimError, Simulation};
 
 use crate::fmi2::{Access, Causality, FmuError, Model, ModelState, StepOutcome, Value};
+pub use state::AuvState;
 use values::{param_error, Values};
+pub use variables::GUID;
 use variables::{vr, OUTPUT_NAMES, VARIABLES};
 
 /// Most internal RK4 substeps one `fmi2DoStep` may take. A communication
 /// step that needs more is refused, so that every call returns promptly
 /// (10⁶ substeps take well under a second here; see the benchmark).
 pub const MAX_SUBSTEPS: f64 = 1e6;
-
-/// The GUID of this model interface; changes whenever the variables change.
-pub const GUID: &str = "{a3f23dfc-4738-4aed-84d6-0b490266333b}";
-
-/// Everything `fmi2GetFMUstate` saves of the model. Outputs are not saved:
-/// they are a function of the rest and are recomputed when read.
-#[derive(Clone, Debug, PartialEq)]
-pub struct AuvState {
-    values: Values,
-    time: f64,
-    start_time: f64,
-    stop_time: Option<f64>,
-    sim: Option<Snapshot>,
-    saturated: bool,
-}
 
 /// One instance of the AUV model.
 pub struct AuvModel {

@@ -18,9 +18,9 @@
 use auv_core::sim::State;
 use auv_core::Snapshot;
 
+use super::state::AuvState;
 use super::values::Values;
 use super::variables::{Kind, VARIABLES};
-use super::AuvState;
 use crate::fmi2::serial::Reader;
 use crate::fmi2::{Causality, ModelState, Value};
 

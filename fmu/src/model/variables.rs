@@ -76,6 +76,12 @@ impl Var {
     }
 }
 
+/// `modelIdentifier` and base name of the shared library.
+pub const MODEL_IDENTIFIER: &str = "AuvTracking";
+
+/// The GUID of this model interface; changes whenever the variables change.
+pub const GUID: &str = "{a3f23dfc-4738-4aed-84d6-0b490266333b}";
+
 /// Value references, by name.
 #[allow(missing_docs)]
 pub mod vr {

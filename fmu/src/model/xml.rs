@@ -4,11 +4,10 @@
 use std::fmt::Write;
 
 use super::variables::{
-    feeds_through, EnumType, Kind, Var, CONTROLLER_TYPE, SCENARIO_TYPE, UNITS, VARIABLES,
+    feeds_through, EnumType, Kind, Var, CONTROLLER_TYPE, GUID, MODEL_IDENTIFIER, SCENARIO_TYPE,
+    UNITS, VARIABLES,
 };
-use super::GUID;
 use crate::fmi2::{Causality, Value, Variability, LOG_CATEGORIES};
-use crate::MODEL_IDENTIFIER;
 
 fn esc(s: &str) -> String {
     s.replace('&', "&amp;")

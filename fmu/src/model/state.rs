@@ -1,0 +1,23 @@
+//! A saved FMU state of the AUV model.
+
+use auv_core::Snapshot;
+
+use super::values::Values;
+
+/// Everything `fmi2GetFMUstate` saves of the model. Outputs are not saved:
+/// they are a function of the rest and are recomputed when read.
+#[derive(Clone, Debug, PartialEq)]
+pub struct AuvState {
+    /// Every value (outputs as last computed; they are not serialized).
+    pub values: Values,
+    /// Communication time, s.
+    pub time: f64,
+    /// `startTime` of the experiment, s.
+    pub start_time: f64,
+    /// `stopTime`, if defined, s.
+    pub stop_time: Option<f64>,
+    /// The simulation's clock and state, once initialized.
+    pub sim: Option<Snapshot>,
+    /// Whether a thruster was at its limit.
+    pub saturated: bool,
+}
