@@ -336,6 +336,11 @@ pub struct Simulation {
     steps: u64,
     t_offset: f64,
     open_loop: [f64; 2],
+    /// The closed loop evaluated at the current time and state, once known:
+    /// [`Simulation::outputs`] reads it, and the next step takes it as its
+    /// first RK4 stage. Every step leaves it at the new state; whatever
+    /// changes the state or a setting clears it.
+    current: Option<Current>,
 }
 
 /// The clock and state of a [`Simulation`]: time is
@@ -353,9 +358,18 @@ pub struct Snapshot {
 /// One evaluation of the closed loop, with what the outputs need.
 #[derive(Clone, Copy, Debug)]
 struct Eval {
+    x_dot: State,
     terms: Option<ControlTerms>,
     frame: PathFrame,
     alloc: Allocation,
+}
+
+/// The closed loop evaluated at time `t` (s) and state `x`.
+#[derive(Clone, Copy, Debug)]
+struct Current {
+    t: f64,
+    x: State,
+    eval: Result<Eval, ControlError>,
 }
 
 /// The reference frame at one stage time of RK4.
@@ -390,6 +404,7 @@ impl Simulation {
             steps: 0,
             t_offset: 0.0,
             open_loop: [0.0; 2],
+            current: None,
         };
         sim.reset();
         Ok(sim)
@@ -409,6 +424,7 @@ impl Simulation {
             State::from_column_slice(&[init[0], init[1], init[2], init[3], init[4], init[5], 0.0]);
         self.steps = 0;
         self.t_offset = 0.0;
+        self.current = None;
     }
 
     /// The scenario.
@@ -450,6 +466,7 @@ impl Simulation {
         self.x = x;
         self.steps = 0;
         self.t_offset = t;
+        self.current = None;
         Ok(())
     }
 
@@ -474,6 +491,9 @@ impl Simulation {
     /// Changes the gains (takes effect at the next step).
     pub fn set_gains(&mut self, gains: Gains) -> Result<(), ParamError> {
         gains.validate()?;
+        if gains != self.controller.gains {
+            self.current = None;
+        }
         self.scenario.gains = gains;
         self.controller.gains = gains;
         Ok(())
@@ -484,6 +504,9 @@ impl Simulation {
         for (name, v) in ["tau_dis_u", "tau_dis_v", "tau_dis_r"].into_iter().zip(d) {
             finite(name, v)?;
         }
+        if d.map(f64::to_bits) != self.scenario.disturbance.map(f64::to_bits) {
+            self.current = None;
+        }
         self.scenario.disturbance = d;
         Ok(())
     }
@@ -491,6 +514,9 @@ impl Simulation {
     /// Changes the thrusters (e.g. saturation on or off).
     pub fn set_thrusters(&mut self, th: Thrusters) -> Result<(), ParamError> {
         th.validate()?;
+        if th != self.scenario.thrusters {
+            self.current = None;
+        }
         self.scenario.thrusters = th;
         Ok(())
     }
@@ -500,7 +526,11 @@ impl Simulation {
     pub fn set_open_loop(&mut self, tau_u: f64, tau_r: f64) -> Result<(), ParamError> {
         finite("tau_u_in", tau_u)?;
         finite("tau_r_in", tau_r)?;
-        self.open_loop = [tau_u, tau_r];
+        let open_loop = [tau_u, tau_r];
+        if open_loop.map(f64::to_bits) != self.open_loop.map(f64::to_bits) {
+            self.current = None;
+        }
+        self.open_loop = open_loop;
         Ok(())
     }
 
@@ -545,14 +575,30 @@ impl Simulation {
     }
 
     /// The closed loop at `(t, x)` with everything the outputs need.
-    fn eval(&self, t: f64, x: &State) -> Result<Eval, ControlError> {
-        let frame = self.frame(t);
-        let (_, terms, alloc) = self.closed_loop(t, &frame, x)?;
+    fn eval(&self, t: f64, frame: &PathFrame, x: &State) -> Result<Eval, ControlError> {
+        let (x_dot, terms, alloc) = self.closed_loop(t, frame, x)?;
         Ok(Eval {
+            x_dot,
             terms,
-            frame,
+            frame: *frame,
             alloc,
         })
+    }
+
+    /// The kept evaluation, if it is that at time `t` and the current state.
+    fn current_at(&self, t: f64) -> Option<Result<Eval, ControlError>> {
+        let c = self.current.as_ref()?;
+        let same_state =
+            c.x.iter()
+                .zip(self.x.iter())
+                .all(|(a, b)| a.to_bits() == b.to_bits());
+        (c.t.to_bits() == t.to_bits() && same_state).then_some(c.eval)
+    }
+
+    /// The closed loop at time `t` and the current state: kept or evaluated.
+    fn eval_current(&self, t: f64) -> Result<Eval, ControlError> {
+        self.current_at(t)
+            .unwrap_or_else(|| self.eval(t, &self.frame(t), &self.x))
     }
 
     /// Closed-loop right-hand side `x_dot = f(t, x)`.
@@ -593,20 +639,35 @@ impl Simulation {
         }
     }
 
-    /// One RK4 step of `h` from `(t, self.x)`; on success the state is
-    /// replaced.
-    fn step_from(&mut self, t: f64, h: f64) -> Result<(), SimError> {
-        let k1 = self.rhs(t, &self.x)?;
-        let (next, _) = self.rk4_step(t, h, &k1)?;
+    /// One RK4 step of `h` from `(t, self.x)`, after which the time will
+    /// read `t_next` (s). On success the state is replaced and the closed
+    /// loop evaluated there (kept for the outputs and the next step).
+    fn step_from(&mut self, t: f64, h: f64, t_next: f64) -> Result<(), SimError> {
+        let k1 = match self.current_at(t) {
+            Some(kept) => kept?.x_dot,
+            None => self.rhs(t, &self.x)?,
+        };
+        let (next, end) = self.rk4_step(t, h, &k1)?;
+        let frame = if t_next.to_bits() == end.t.to_bits() {
+            end.frame
+        } else {
+            self.frame(t_next)
+        };
         self.x = next;
+        self.current = Some(Current {
+            t: t_next,
+            x: next,
+            eval: self.eval(t_next, &frame, &next),
+        });
         Ok(())
     }
 
     /// One internal RK4 step of `scenario.step`. On error the state is
     /// left as it was.
     pub fn step(&mut self) -> Result<(), SimError> {
-        let t = self.time();
-        self.step_from(t, self.scenario.step)?;
+        let (t, h) = (self.time(), self.scenario.step);
+        let t_next = self.t_offset + (self.steps + 1) as f64 * h;
+        self.step_from(t, h, t_next)?;
         self.steps += 1;
         Ok(())
     }
@@ -642,7 +703,13 @@ impl Simulation {
         let t_start = self.time();
         for i in 0..n {
             let t = t_start + i as f64 * h;
-            self.step_from(t, h)?;
+            // The time the next substep starts from, or that of the end.
+            let t_next = if i + 1 == n {
+                t_start + dt
+            } else {
+                t_start + (i + 1) as f64 * h
+            };
+            self.step_from(t, h, t_next)?;
             self.t_offset = t + h;
             self.steps = 0;
         }
@@ -681,12 +748,15 @@ impl Simulation {
     pub fn outputs(&self) -> Result<Outputs, SimError> {
         let t = self.time();
         let x = &self.x;
-        let e = self.eval(t, x)?;
-        let (x_e, y_e, heading_error) =
-            path_errors(self.plant.coefficients(), x[0], x[1], x[2], &e.frame);
-        let (psi_e, d_r, delta_den) = match e.terms {
-            Some(k) => (k.psi_e, k.d_r, k.delta_den),
-            None => (heading_error, f64::NAN, f64::NAN),
+        let e = self.eval_current(t)?;
+        let (x_e, y_e, heading_error, psi_e, d_r, delta_den) = match e.terms {
+            // The law's path errors are those of path_errors (eq. 13).
+            Some(k) => (k.x_e, k.y_e, k.psibar_e, k.psi_e, k.d_r, k.delta_den),
+            None => {
+                let (x_e, y_e, psibar_e) =
+                    path_errors(self.plant.coefficients(), x[0], x[1], x[2], &e.frame);
+                (x_e, y_e, psibar_e, psibar_e, f64::NAN, f64::NAN)
+            }
         };
         Ok(Outputs {
             t,
@@ -718,6 +788,11 @@ impl Simulation {
     /// The control terms at the current state (closed loop only).
     pub fn control_terms(&self) -> Result<ControlTerms, ControlError> {
         let t = self.time();
+        match (self.scenario.mode, self.current_at(t)) {
+            (_, Some(Ok(Eval { terms: Some(k), .. }))) => return Ok(k),
+            (ControlMode::Backstepping, Some(Err(e))) => return Err(e),
+            _ => {}
+        }
         let x = &self.x;
         let frame = self.frame(t);
         self.controller.evaluate(
@@ -733,6 +808,83 @@ impl Simulation {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::integrator::rk4;
+
+    fn bits(x: &State) -> [u64; 7] {
+        core::array::from_fn(|i| x[i].to_bits())
+    }
+
+    /// Steps, with or without outputs read in between, are plain RK4 on
+    /// [`Simulation::rhs`] bit for bit, on the step grid and in the unequal
+    /// substeps of `advance`.
+    #[test]
+    fn kept_evaluations_do_not_change_the_steps() {
+        let scenario = Scenario::sinusoid().with_paper_disturbance();
+        let mut a = Simulation::new(scenario).unwrap();
+        let mut b = Simulation::new(scenario).unwrap();
+        for i in 0..3000 {
+            let (t, x) = (a.time(), *a.state());
+            let expected = rk4(|t, x| a.rhs(t, x), t, &x, scenario.step).unwrap();
+            a.step().unwrap();
+            assert_eq!(bits(a.state()), bits(&expected), "step {i}");
+            if i % 3 == 0 {
+                a.outputs().unwrap();
+            }
+            b.step().unwrap();
+        }
+        assert_eq!(bits(a.state()), bits(b.state()));
+        for _ in 0..40 {
+            a.advance(0.0337).unwrap();
+            a.outputs().unwrap();
+            b.advance(0.0337).unwrap();
+        }
+        assert_eq!(bits(a.state()), bits(b.state()));
+        assert_eq!(a.time().to_bits(), b.time().to_bits());
+    }
+
+    /// The outputs and control terms read from the kept evaluation are
+    /// those of a fresh one; a changed setting is not read from it.
+    #[test]
+    fn kept_evaluations_match_fresh_ones_and_follow_settings() {
+        let mut sim = Simulation::new(Scenario::circle()).unwrap();
+        sim.advance(60.0).unwrap();
+        let fresh = |sim: &Simulation| {
+            let mut f = Simulation::new(*sim.scenario()).unwrap();
+            f.set_state(sim.time(), *sim.state()).unwrap();
+            (f.outputs().unwrap(), f.control_terms().unwrap())
+        };
+        assert_eq!(
+            (sim.outputs().unwrap(), sim.control_terms().unwrap()),
+            fresh(&sim)
+        );
+        sim.set_gains(Gains {
+            k1: 1.0,
+            ..Gains::DEFAULT
+        })
+        .unwrap();
+        assert_eq!(
+            (sim.outputs().unwrap(), sim.control_terms().unwrap()),
+            fresh(&sim)
+        );
+        sim.set_disturbance(PAPER_DISTURBANCE).unwrap();
+        assert_eq!(sim.outputs().unwrap(), fresh(&sim).0);
+        let th = Thrusters {
+            saturate: true,
+            max_thrust: 1.0,
+            ..Thrusters::JUBILEE
+        };
+        sim.set_thrusters(th).unwrap();
+        let o = sim.outputs().unwrap();
+        assert!(o.saturated);
+        assert_eq!(o, fresh(&sim).0);
+        // A step after a restore starts from the restored state.
+        let snap = sim.snapshot();
+        sim.step().unwrap();
+        let once = *sim.state();
+        sim.restore(&snap).unwrap();
+        sim.step().unwrap();
+        assert_eq!(bits(sim.state()), bits(&once));
+    }
 
     /// The closed loop's eq. (1), which shares `sin(psi)` and `cos(psi)`
     /// with the law, is `Plant::eta_dot` bit for bit.
