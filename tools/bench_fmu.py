@@ -17,12 +17,26 @@ from fmu_session import Session  # noqa: E402
 
 
 def core_rate():
+    """The core's own figures: `step_ns`, `run_ms`, `steps_per_second`."""
     out = subprocess.run(
         ["cargo", "run", "-q", "--release", "-p", "auv-core", "--example", "core_rate"],
         cwd=ROOT, check=True, capture_output=True, text=True,
     ).stdout
-    fields = dict(kv.split("=") for kv in out.split())
-    return float(fields["steps_per_second"])
+    return {k: float(v) for k, v in (kv.split("=") for kv in out.split())}
+
+
+def c_host_dostep_ns(fmu):
+    """ns per fmi2DoStep(h = 0.01 s) called from C in a loop, no outputs
+    read (tools/bench_dostep.c, built here against the unpacked FMU)."""
+    fmu = pathlib.Path(fmu).resolve()
+    unpacked = fmu.parent / "fmu"
+    lib = unpacked / "binaries" / "linux64" / "AuvTracking.so"
+    xml = (unpacked / "modelDescription.xml").read_text()
+    guid = xml.split('guid="', 1)[1].split('"', 1)[0]
+    exe = fmu.parent / "bench_dostep"
+    subprocess.run(["cc", "-O2", "-o", str(exe), str(ROOT / "tools" / "bench_dostep.c"), "-ldl"], check=True)
+    out = subprocess.run([str(exe), str(lib), guid], check=True, capture_output=True, text=True).stdout
+    return float(out.split("=", 1)[1])
 
 
 def fmu_run(fmu, h, outputs, repeat=3):
@@ -46,8 +60,17 @@ def fmu_run(fmu, h, outputs, repeat=3):
 
 
 def main(fmu):
-    core = core_rate()
-    print(f"core: {core:.3e} RK4 steps/s, real-time factor {core * 0.01:.0f} (circle, h = 0.01 s)")
+    figures = core_rate()
+    core = figures["steps_per_second"]
+    print(
+        f"core: {figures['step_ns']:.0f} ns per RK4 step without outputs; 500 s circle with outputs "
+        f"every step {figures['run_ms']:.1f} ms ({core:.3e} steps/s, real-time factor {core * 0.01:.0f})"
+    )
+    dostep = c_host_dostep_ns(fmu)
+    print(
+        f"FMU from C: {dostep:.0f} ns per fmi2DoStep(h = 0.01 s), no outputs read: "
+        f"{dostep / figures['step_ns']:.2f} x the core's step"
+    )
     for h, outputs in [(0.01, []), (0.01, ["x", "y", "pos_error", "n_p", "n_s"]), (0.1, ["x", "y", "pos_error", "n_p", "n_s"])]:
         wall, n = fmu_run(fmu, h, outputs)
         steps_per_s = 500.0 / 0.01 / wall

@@ -184,9 +184,9 @@ pub unsafe fn get<M: Model, T: Scalar>(
 ) -> Fmi2Status {
     let body = |comp: &mut Component<M>| {
         // SAFETY: `vr` and `value` hold nvr elements by contract.
-        let vrs = unsafe { slice(vr, nvr, &format!("{function}: vr")) }?;
+        let vrs = unsafe { slice(vr, nvr, format_args!("{function}: vr")) }?;
         // SAFETY: as above; `value` is writable and not aliased.
-        let out = unsafe { slice_mut(value, nvr, &format!("{function}: value")) }?;
+        let out = unsafe { slice_mut(value, nvr, format_args!("{function}: value")) }?;
         for &v in vrs {
             variable::<M, T>(v, function)?;
         }
@@ -217,9 +217,9 @@ pub unsafe fn set<M: Model, T: Scalar>(
 ) -> Fmi2Status {
     let body = |comp: &mut Component<M>| {
         // SAFETY: `vr` and `value` hold nvr elements by contract.
-        let vrs = unsafe { slice(vr, nvr, &format!("{function}: vr")) }?;
+        let vrs = unsafe { slice(vr, nvr, format_args!("{function}: vr")) }?;
         // SAFETY: as above.
-        let vals = unsafe { slice(value, nvr, &format!("{function}: value")) }?;
+        let vals = unsafe { slice(value, nvr, format_args!("{function}: value")) }?;
         let mut changes = Vec::with_capacity(nvr);
         for (&v, &x) in vrs.iter().zip(vals) {
             let var = variable::<M, T>(v, function)?;

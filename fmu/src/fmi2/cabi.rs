@@ -2,13 +2,15 @@
 //! value is needed and lengths that no array can have.
 
 use std::ffi::{c_char, CStr};
+use std::fmt::Display;
 
 use super::error::FmuError;
 
 /// Whether a C array of `n` elements at a pointer that `is_null` may be
-/// viewed as a slice: refuses NULL with `n > 0` and lengths no slice can
+/// viewed as a slice (`what` names it in a message; it is formatted only
+/// then, so `format_args!` costs nothing on success): refuses NULL with `n > 0` and lengths no slice can
 /// have. `Ok(false)`: the array is empty.
-fn check_array<T>(is_null: bool, n: usize, what: &str) -> Result<bool, FmuError> {
+fn check_array<T>(is_null: bool, n: usize, what: impl Display) -> Result<bool, FmuError> {
     if n == 0 {
         return Ok(false);
     }
@@ -26,7 +28,7 @@ fn check_array<T>(is_null: bool, n: usize, what: &str) -> Result<bool, FmuError>
 /// # Safety
 /// A non-NULL `p` must point to `n` valid elements that stay unchanged for
 /// `'a`.
-pub unsafe fn slice<'a, T>(p: *const T, n: usize, what: &str) -> Result<&'a [T], FmuError> {
+pub unsafe fn slice<'a, T>(p: *const T, n: usize, what: impl Display) -> Result<&'a [T], FmuError> {
     if !check_array::<T>(p.is_null(), n, what)? {
         return Ok(&[]);
     }
@@ -40,7 +42,11 @@ pub unsafe fn slice<'a, T>(p: *const T, n: usize, what: &str) -> Result<&'a [T],
 /// # Safety
 /// A non-NULL `p` must point to `n` valid, writable elements that nothing
 /// else reaches for `'a`.
-pub unsafe fn slice_mut<'a, T>(p: *mut T, n: usize, what: &str) -> Result<&'a mut [T], FmuError> {
+pub unsafe fn slice_mut<'a, T>(
+    p: *mut T,
+    n: usize,
+    what: impl Display,
+) -> Result<&'a mut [T], FmuError> {
     if !check_array::<T>(p.is_null(), n, what)? {
         return Ok(&mut []);
     }
@@ -53,7 +59,7 @@ pub unsafe fn slice_mut<'a, T>(p: *mut T, n: usize, what: &str) -> Result<&'a mu
 ///
 /// # Safety
 /// A non-NULL `p` must point to a NUL-terminated string.
-pub unsafe fn string(p: *const c_char, what: &str) -> Result<String, FmuError> {
+pub unsafe fn string(p: *const c_char, what: impl Display) -> Result<String, FmuError> {
     if p.is_null() {
         return Err(FmuError::refused(format!("{what} is NULL")));
     }
@@ -66,7 +72,7 @@ pub unsafe fn string(p: *const c_char, what: &str) -> Result<String, FmuError> {
 ///
 /// # Safety
 /// A non-NULL `p` must be valid for writing a `T`.
-pub unsafe fn put<T>(p: *mut T, v: T, what: &str) -> Result<(), FmuError> {
+pub unsafe fn put<T>(p: *mut T, v: T, what: impl Display) -> Result<(), FmuError> {
     // SAFETY: a non-NULL `p` is writable by the caller's contract.
     let r = unsafe { p.as_mut() };
     *r.ok_or_else(|| FmuError::refused(format!("{what}: the output pointer is NULL")))? = v;
