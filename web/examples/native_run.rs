@@ -1,7 +1,9 @@
 //! Runs a configuration natively through the same [`Runner`] the wasm
 //! module wraps, and prints the result as JSON: the final time, integrator
 //! state and frame, and with `--frames` every recorded frame. The browser
-//! and wasm tests compare the page and the wasm module against it.
+//! and wasm tests compare the page and the wasm module against it. A stop is
+//! printed as `error`: the fields of the `Error` the wasm module throws
+//! (`kind`, ...; NaN as `null`) and its `message`.
 //!
 //! `cargo run --release -p auv-web --example native_run -- '{"duration": 100}' [--frames]`
 //!
@@ -51,7 +53,9 @@ fn main() -> ExitCode {
             );
         }
         if let Err(e) = result {
-            stop = json!({ "kind": e.kind(), "message": e.to_string() });
+            // The fields the wasm module sets on its thrown Error, and the message.
+            stop = serde_json::to_value(e.fields()).expect("error fields serialize");
+            stop["message"] = Value::String(e.to_string());
             break;
         }
     }

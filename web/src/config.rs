@@ -4,139 +4,47 @@
 //! misspelt name is reported instead of silently ignored (`deny_unknown_fields`
 //! for deserializers that honour it; serde-wasm-bindgen reads only the fields
 //! a struct knows, so `Sim` checks the keys of the object itself).
+//!
+//! The vocabulary is the core's: scenario names are those of
+//! [`auv_core::PRESETS`], gains the object `{C1, C2, C3, K1, K2}` of
+//! [`Gains`]' own serde form.
 
-use core::fmt;
-use core::str::FromStr;
-
-use auv_core::sim::PAPER_DISTURBANCE;
-use auv_core::{Gains, ParamError, Scenario, Thrusters, Trajectory};
+use auv_core::sim::{MAX_STEPS, PAPER_DISTURBANCE};
+use auv_core::{Gains, ParamError, Preset, Scenario, Thrusters, PRESETS};
 use serde::{Deserialize, Serialize};
 
 use crate::error::WebError;
 
-/// The reference trajectories of the core, by the names the page uses.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "camelCase")]
-pub enum ScenarioName {
-    /// [`Trajectory::CIRCLE`]: R = 25 m at 1 m/s, continuous at s = 50 s.
-    #[default]
-    Circle,
-    /// [`Trajectory::SINUSOID`]: `y_d = 10 sin(0.032 q)` m.
-    Sinusoid,
-    /// [`Trajectory::CIRCLE_AS_PRINTED`]: jumps 23 m and to 2 m/s at s = 50 s.
-    CircleAsPrinted,
-    /// [`Trajectory::SINUSOID_AS_PRINTED`]: `y_d = 10 sin(0.32 q)` m, up to
-    /// 3.35 m/s.
-    SinusoidAsPrinted,
-    /// [`Trajectory::STRAIGHT`]: straight on at 1 m/s.
-    Straight,
-}
+/// The preset of the default run, the core's default circle.
+pub const DEFAULT_PRESET: &Preset = &PRESETS[0];
 
-impl ScenarioName {
-    /// Every scenario, in the order the page lists them.
-    pub const ALL: [Self; 5] = [
-        Self::Circle,
-        Self::Sinusoid,
-        Self::CircleAsPrinted,
-        Self::SinusoidAsPrinted,
-        Self::Straight,
-    ];
-
-    /// The name used in configuration objects and by `setScenario`.
-    pub const fn as_str(self) -> &'static str {
-        match self {
-            Self::Circle => "circle",
-            Self::Sinusoid => "sinusoid",
-            Self::CircleAsPrinted => "circleAsPrinted",
-            Self::SinusoidAsPrinted => "sinusoidAsPrinted",
-            Self::Straight => "straight",
-        }
+/// The names of the core's [`PRESETS`], in order.
+pub const PRESET_NAMES: [&str; PRESETS.len()] = {
+    let mut names = [""; PRESETS.len()];
+    let mut i = 0;
+    while i < names.len() {
+        names[i] = PRESETS[i].name;
+        i += 1;
     }
+    names
+};
 
-    /// The core's trajectory preset.
-    pub const fn trajectory(self) -> Trajectory {
-        match self {
-            Self::Circle => Trajectory::CIRCLE,
-            Self::Sinusoid => Trajectory::SINUSOID,
-            Self::CircleAsPrinted => Trajectory::CIRCLE_AS_PRINTED,
-            Self::SinusoidAsPrinted => Trajectory::SINUSOID_AS_PRINTED,
-            Self::Straight => Trajectory::STRAIGHT,
-        }
-    }
-}
-
-impl fmt::Display for ScenarioName {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(self.as_str())
-    }
-}
-
-impl FromStr for ScenarioName {
-    type Err = WebError;
-
-    fn from_str(s: &str) -> Result<Self, Self::Err> {
-        Self::ALL
-            .into_iter()
-            .find(|n| n.as_str() == s)
-            .ok_or_else(|| WebError::UnknownScenario(s.into()))
-    }
-}
-
-/// The five gains of eqs. (19)-(20) as a plain object `{c1, c2, c3, k1, k2}`.
-/// A missing gain takes its value in [`Gains::DEFAULT`].
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields, default)]
-pub struct GainsConfig {
-    /// `C1`, heading-error gain, rad/s.
-    pub c1: f64,
-    /// `C2`, surge-velocity error gain, 1/s.
-    pub c2: f64,
-    /// `C3`, yaw-rate error gain, 1/s.
-    pub c3: f64,
-    /// `K1`, along-track gain, 1/s.
-    pub k1: f64,
-    /// `K2`, cross-track gain, 1/m (must stay below about 1.5 at 1 m/s).
-    pub k2: f64,
-}
-
-impl Default for GainsConfig {
-    fn default() -> Self {
-        Gains::DEFAULT.into()
-    }
-}
-
-impl From<Gains> for GainsConfig {
-    fn from(g: Gains) -> Self {
-        Self {
-            c1: g.c1,
-            c2: g.c2,
-            c3: g.c3,
-            k1: g.k1,
-            k2: g.k2,
-        }
-    }
-}
-
-impl From<GainsConfig> for Gains {
-    fn from(g: GainsConfig) -> Self {
-        Self {
-            c1: g.c1,
-            c2: g.c2,
-            c3: g.c3,
-            k1: g.k1,
-            k2: g.k2,
-        }
-    }
+/// The core preset called `name` (one of [`PRESET_NAMES`]).
+pub fn preset(name: &str) -> Result<&'static Preset, WebError> {
+    Preset::by_name(name).ok_or_else(|| WebError::UnknownScenario(name.into()))
 }
 
 /// Everything that defines a run in the page; JS field names are camelCase.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(rename_all = "camelCase", deny_unknown_fields, default)]
 pub struct Config {
-    /// Reference trajectory (default `"circle"`).
-    pub scenario: ScenarioName,
-    /// Control gains (default [`Gains::DEFAULT`]).
-    pub gains: GainsConfig,
+    /// Reference trajectory, by its name in [`PRESETS`] (default
+    /// `"circle"`).
+    #[serde(with = "preset_name")]
+    pub scenario: &'static Preset,
+    /// Control gains `{C1, C2, C3, K1, K2}` (default [`Gains::DEFAULT`]; a
+    /// missing gain takes its default).
+    pub gains: Gains,
     /// Constant body-frame disturbance `[X, Y, N]`, N, N, N m (default 0;
     /// the paper's is [`PAPER_DISTURBANCE`]).
     pub disturbance: [f64; 3],
@@ -144,7 +52,8 @@ pub struct Config {
     pub saturate: bool,
     /// Internal RK4 step, s (default 0.01).
     pub step: f64,
-    /// Length of the run, s (default 500).
+    /// Length of the run, s (default 500). A driver setting: the core's
+    /// scenario has no end.
     pub duration: f64,
     /// A frame is recorded every this many internal steps (default 10,
     /// i.e. every 0.1 s at the default step), and at the end of the run.
@@ -158,12 +67,12 @@ impl Default for Config {
     fn default() -> Self {
         let s = Scenario::circle();
         Self {
-            scenario: ScenarioName::Circle,
-            gains: s.gains.into(),
+            scenario: DEFAULT_PRESET,
+            gains: s.gains,
             disturbance: s.disturbance,
             saturate: s.thrusters.saturate,
             step: s.step,
-            duration: s.duration,
+            duration: 500.0,
             record_every: 10,
             exact_rates: s.exact_rates,
         }
@@ -179,32 +88,85 @@ impl Config {
         }
     }
 
-    /// The core scenario, checked; the error names the first bad value.
+    /// The core scenario, checked together with the run length; the error
+    /// names the first bad value.
     pub fn to_scenario(&self) -> Result<Scenario, WebError> {
         if self.record_every == 0 {
             return Err(ParamError::new("recordEvery", 0.0, "must be at least 1").into());
         }
         let scenario = Scenario {
-            gains: self.gains.into(),
-            trajectory: self.scenario.trajectory(),
+            gains: self.gains,
+            trajectory: self.scenario.trajectory,
             thrusters: Thrusters {
                 saturate: self.saturate,
                 ..Thrusters::JUBILEE
             },
             disturbance: self.disturbance,
             step: self.step,
-            duration: self.duration,
             exact_rates: self.exact_rates,
             ..Scenario::circle()
         };
         scenario.validate()?;
+        self.check_duration()?;
         Ok(scenario)
+    }
+
+    /// Checks `duration` against the (valid) step: finite, positive and at
+    /// most [`MAX_STEPS`] internal steps.
+    fn check_duration(&self) -> Result<(), ParamError> {
+        let d = self.duration;
+        if !d.is_finite() {
+            return Err(ParamError::new("duration", d, "must be a finite number"));
+        }
+        if d <= 0.0 {
+            return Err(ParamError::new("duration", d, "must be positive"));
+        }
+        if d / self.step > MAX_STEPS {
+            return Err(ParamError::new(
+                "duration",
+                d,
+                "needs more than 1e8 internal steps; raise step or shorten the run",
+            ));
+        }
+        Ok(())
+    }
+}
+
+/// A preset read and written by its name.
+mod preset_name {
+    use core::fmt;
+
+    use auv_core::Preset;
+    use serde::de::{self, Visitor};
+    use serde::{Deserializer, Serializer};
+
+    use super::PRESET_NAMES;
+
+    pub fn serialize<S: Serializer>(p: &&'static Preset, s: S) -> Result<S::Ok, S::Error> {
+        s.serialize_str(p.name)
+    }
+
+    pub fn deserialize<'de, D: Deserializer<'de>>(d: D) -> Result<&'static Preset, D::Error> {
+        struct Name;
+        impl Visitor<'_> for Name {
+            type Value = &'static Preset;
+
+            fn expecting(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+                f.write_str("a scenario name")
+            }
+
+            fn visit_str<E: de::Error>(self, v: &str) -> Result<Self::Value, E> {
+                Preset::by_name(v).ok_or_else(|| E::unknown_variant(v, &PRESET_NAMES))
+            }
+        }
+        d.deserialize_str(Name)
     }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use auv_core::Trajectory;
 
     fn parse(json: &str) -> Result<Config, String> {
         serde_json::from_str(json).map_err(|e| e.to_string())
@@ -215,18 +177,19 @@ mod tests {
         let c = parse("{}").unwrap();
         assert_eq!(c, Config::default());
         assert_eq!(c.to_scenario().unwrap(), Scenario::circle());
+        assert_eq!(DEFAULT_PRESET.name, "circle");
     }
 
     #[test]
     fn camel_case_fields_and_partial_gains() {
         let c = parse(
-            r#"{"scenario": "sinusoidAsPrinted", "gains": {"k2": 2}, "recordEvery": 1,
+            r#"{"scenario": "sinusoid_as_printed", "gains": {"K2": 2}, "recordEvery": 1,
                 "disturbance": [5, 5, 2], "saturate": true, "exactRates": false}"#,
         )
         .unwrap();
         let s = c.to_scenario().unwrap();
         assert_eq!(s.trajectory, Trajectory::SINUSOID_AS_PRINTED);
-        assert_eq!(Gains::from(c.gains), Gains::AS_PRINTED);
+        assert_eq!(c.gains, Gains::AS_PRINTED);
         assert_eq!(s.disturbance, PAPER_DISTURBANCE);
         assert!(s.thrusters.saturate && !s.exact_rates);
         assert_eq!(c.record_every, 1);
@@ -234,17 +197,18 @@ mod tests {
 
     #[test]
     fn misspelt_field_and_unknown_scenario_are_named() {
-        let e = parse(r#"{"gains": {"k3": 1}}"#).unwrap_err();
-        assert!(e.contains("unknown field `k3`"), "{e}");
+        let e = parse(r#"{"gains": {"k2": 1}}"#).unwrap_err();
+        assert!(e.contains("unknown field `k2`"), "{e}");
         let e = parse(r#"{"recordevery": 3}"#).unwrap_err();
         assert!(e.contains("`recordevery`"), "{e}");
         let e = parse(r#"{"scenario": "ellipse"}"#).unwrap_err();
-        assert!(e.contains("unknown variant `ellipse`"), "{e}");
-        let e = "ellipse".parse::<ScenarioName>().unwrap_err().to_string();
         assert!(
-            e.contains("\"ellipse\"") && e.contains("sinusoidAsPrinted"),
+            e.contains("unknown variant `ellipse`") && e.contains("`circle_as_printed`"),
             "{e}"
         );
+        let e = preset("ellipse").unwrap_err();
+        assert_eq!(e.kind(), "config");
+        assert!(e.to_string().contains("sinusoid_as_printed"), "{e}");
     }
 
     #[test]
@@ -269,11 +233,55 @@ mod tests {
     }
 
     #[test]
-    fn every_name_round_trips() {
-        for n in ScenarioName::ALL {
-            assert_eq!(n.as_str().parse::<ScenarioName>().unwrap(), n);
-            let json = serde_json::to_string(&n).unwrap();
-            assert_eq!(json, format!("\"{n}\""));
+    fn the_run_length_is_checked_here() {
+        let bad = |duration: f64| {
+            Config {
+                duration,
+                ..Config::default()
+            }
+            .to_scenario()
+            .unwrap_err()
+            .to_string()
+        };
+        assert_eq!(
+            bad(f64::NAN),
+            "invalid duration = NaN: must be a finite number"
+        );
+        assert_eq!(bad(0.0), "invalid duration = 0: must be positive");
+        assert_eq!(bad(-5.0), "invalid duration = -5: must be positive");
+        assert!(bad(2e6).starts_with("invalid duration = 2000000: needs more than 1e8"));
+        // A bad step is named before the duration it would divide.
+        let c = Config {
+            step: 0.0,
+            duration: 0.0,
+            ..Config::default()
+        };
+        assert!(c
+            .to_scenario()
+            .unwrap_err()
+            .to_string()
+            .starts_with("invalid step = 0"));
+    }
+
+    #[test]
+    fn every_preset_round_trips_by_name() {
+        for p in &PRESETS {
+            let c = parse(&format!(r#"{{"scenario": "{}"}}"#, p.name)).unwrap();
+            assert_eq!(c.scenario, p);
+            assert_eq!(c.to_scenario().unwrap().trajectory, p.trajectory);
+            let json = serde_json::to_value(c).unwrap();
+            assert_eq!(json["scenario"], p.name);
+            assert_eq!(preset(p.name).unwrap(), p);
         }
+        assert_eq!(PRESET_NAMES.len(), PRESETS.len());
+    }
+
+    #[test]
+    fn gains_serialize_by_their_public_names() {
+        let json = serde_json::to_value(Config::default()).unwrap();
+        let keys: Vec<&String> = json["gains"].as_object().unwrap().keys().collect();
+        let mut want: Vec<&str> = Gains::FIELDS.iter().map(|f| f.name).collect();
+        want.sort_unstable();
+        assert_eq!(keys, want);
     }
 }

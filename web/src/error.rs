@@ -1,12 +1,13 @@
 //! Why a call from the page was refused or a run stopped. In the browser each
-//! becomes a `JsError` with the [`Display`](core::fmt::Display) text as its
-//! message; [`WebError::kind`] tells the page which message to show.
+//! becomes a JS `Error` with the [`Display`](core::fmt::Display) text as its
+//! message and the [`ErrorFields`] of [`WebError::fields`] as its own
+//! properties, so that the page reads which input to mark, or the bound on
+//! K2, from fields instead of the text.
 
 use core::fmt;
 
-use auv_core::{ControlError, Margin, ParamError, SimError};
-
-use crate::config::ScenarioName;
+use auv_core::{ControlError, Margin, ParamError, SimError, PRESETS};
+use serde::Serialize;
 
 /// A refused input or a stopped run.
 #[derive(Clone, Debug, PartialEq)]
@@ -16,11 +17,85 @@ pub enum WebError {
     Param(ParamError),
     /// The run stopped: the controller margin, or divergence.
     Sim(SimError),
-    /// A scenario name that is not one of [`ScenarioName::ALL`].
+    /// A scenario name that is not one of the core's [`PRESETS`].
     UnknownScenario(String),
     /// The configuration object could not be read (wrong type, unknown
     /// field); the text names the field.
     Config(String),
+}
+
+/// The numbers of a controller margin stop, as the core reports them in
+/// [`ControlError::MarginViolated`].
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct MarginFields {
+    /// The margin's value at the failing evaluation: `D_r` (dimensionless)
+    /// or the denominator of eq. (6) (m/s).
+    pub value: f64,
+    /// The threshold it fell below, in the unit of `value`.
+    pub threshold: f64,
+    /// Time of the failing evaluation, s.
+    pub t: f64,
+    /// Desired surge velocity at the failing evaluation, m/s.
+    pub u_d: f64,
+    /// For `D_r`, the largest K2 for which `D_r > 0` at this state,
+    /// `beta Delta² / (alpha u_d - gamma)`, 1/m; NaN for eq. (6).
+    #[serde(rename = "k2Bound")]
+    pub k2_bound: f64,
+    /// The K2 in use, 1/m.
+    pub k2: f64,
+}
+
+/// What the page learns about a [`WebError`] besides its text. Serialized
+/// as a flat object whose `kind` names the variant (`"param"`, `"config"`,
+/// `"margin"`, `"deltaDenominator"`, `"nonFinite"`, `"diverged"`) and whose
+/// other keys are the variant's fields.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+#[serde(tag = "kind", rename_all = "camelCase")]
+pub enum ErrorFields {
+    /// A number was refused.
+    Param {
+        /// Its public name, as in the core's `ParamSpec::name` (`K2`,
+        /// `tau_dis_u`, `step`, ...) or a key of the configuration object
+        /// (`duration`, `recordEvery`).
+        param: &'static str,
+        /// The refused value, in the parameter's unit.
+        value: f64,
+        /// Why it was refused.
+        reason: &'static str,
+    },
+    /// The configuration object or a scenario name could not be read; only
+    /// the message says more.
+    Config,
+    /// `D_r` fell below its threshold.
+    Margin(MarginFields),
+    /// The denominator of eq. (6) fell below its threshold in magnitude.
+    DeltaDenominator(MarginFields),
+    /// A computed quantity was NaN or infinite.
+    NonFinite {
+        /// The quantity, by the core's name for it.
+        quantity: &'static str,
+        /// Time of the evaluation, s.
+        t: f64,
+    },
+    /// The state became NaN or infinite.
+    Diverged {
+        /// Time at which it happened, s.
+        t: f64,
+    },
+}
+
+impl ErrorFields {
+    /// The `kind` key of the serialized fields.
+    pub const fn kind(&self) -> &'static str {
+        match self {
+            Self::Param { .. } => "param",
+            Self::Config => "config",
+            Self::Margin(_) => "margin",
+            Self::DeltaDenominator(_) => "deltaDenominator",
+            Self::NonFinite { .. } => "nonFinite",
+            Self::Diverged { .. } => "diverged",
+        }
+    }
 }
 
 impl WebError {
@@ -28,18 +103,50 @@ impl WebError {
     /// `"margin"` (`D_r` fell below its threshold), `"deltaDenominator"`
     /// (eq. 6 became singular), `"nonFinite"` or `"diverged"`.
     pub fn kind(&self) -> &'static str {
+        self.fields().kind()
+    }
+
+    /// The error's fields, taken from the core's error.
+    pub fn fields(&self) -> ErrorFields {
         match self {
-            WebError::Param(_) | WebError::Sim(SimError::Param(_)) => "param",
-            WebError::UnknownScenario(_) | WebError::Config(_) => "config",
-            WebError::Sim(SimError::Control(ControlError::MarginViolated { margin, .. })) => {
-                match margin {
-                    Margin::DR => "margin",
-                    Margin::DeltaDenominator => "deltaDenominator",
-                }
-            }
-            WebError::Sim(SimError::Control(ControlError::NonFinite { .. })) => "nonFinite",
-            WebError::Sim(SimError::Diverged { .. }) => "diverged",
+            WebError::Param(e) | WebError::Sim(SimError::Param(e)) => ErrorFields::Param {
+                param: e.name,
+                value: e.value,
+                reason: e.reason,
+            },
+            WebError::UnknownScenario(_) | WebError::Config(_) => ErrorFields::Config,
+            WebError::Sim(SimError::Control(e)) => control_fields(*e),
+            WebError::Sim(SimError::Diverged { t }) => ErrorFields::Diverged { t: *t },
         }
+    }
+}
+
+/// The fields of a stop of the controller.
+fn control_fields(e: ControlError) -> ErrorFields {
+    match e {
+        ControlError::MarginViolated {
+            margin,
+            value,
+            threshold,
+            t,
+            u_d,
+            k2_bound,
+            k2,
+        } => {
+            let fields = MarginFields {
+                value,
+                threshold,
+                t,
+                u_d,
+                k2_bound,
+                k2,
+            };
+            match margin {
+                Margin::DR => ErrorFields::Margin(fields),
+                Margin::DeltaDenominator => ErrorFields::DeltaDenominator(fields),
+            }
+        }
+        ControlError::NonFinite { quantity, t } => ErrorFields::NonFinite { quantity, t },
     }
 }
 
@@ -50,8 +157,8 @@ impl fmt::Display for WebError {
             WebError::Sim(e) => e.fmt(f),
             WebError::UnknownScenario(name) => {
                 write!(f, "invalid scenario = {name:?}: expected one of")?;
-                for (i, n) in ScenarioName::ALL.iter().enumerate() {
-                    write!(f, "{}{n}", if i == 0 { " " } else { ", " })?;
+                for (i, p) in PRESETS.iter().enumerate() {
+                    write!(f, "{}{}", if i == 0 { " " } else { ", " }, p.name)?;
                 }
                 Ok(())
             }
@@ -71,5 +178,94 @@ impl From<ParamError> for WebError {
 impl From<SimError> for WebError {
     fn from(e: SimError) -> Self {
         WebError::Sim(e)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn margin(margin: Margin) -> WebError {
+        WebError::Sim(SimError::Control(ControlError::MarginViolated {
+            margin,
+            value: 0.0999,
+            threshold: 0.1,
+            t: 34.035,
+            u_d: 0.77,
+            k2_bound: 1.95,
+            k2: 2.0,
+        }))
+    }
+
+    #[test]
+    fn every_kind_is_the_serialized_tag() {
+        let all = [
+            WebError::Param(ParamError::new("K2", -1.0, "gain must be positive")),
+            WebError::Sim(SimError::Param(ParamError::new("t_end", 1e300, "too long"))),
+            WebError::UnknownScenario("ellipse".into()),
+            WebError::Config("unknown field `x`".into()),
+            margin(Margin::DR),
+            margin(Margin::DeltaDenominator),
+            WebError::Sim(SimError::Control(ControlError::NonFinite {
+                quantity: "tau_u",
+                t: 1.0,
+            })),
+            WebError::Sim(SimError::Diverged { t: 2.5 }),
+        ];
+        let kinds: Vec<&str> = all.iter().map(WebError::kind).collect();
+        assert_eq!(
+            kinds,
+            [
+                "param",
+                "param",
+                "config",
+                "config",
+                "margin",
+                "deltaDenominator",
+                "nonFinite",
+                "diverged"
+            ]
+        );
+        for e in &all {
+            let v = serde_json::to_value(e.fields()).unwrap();
+            assert_eq!(v["kind"], e.kind(), "{e}");
+        }
+    }
+
+    #[test]
+    fn fields_are_the_core_error_fields_by_their_public_keys() {
+        let e = WebError::Param(ParamError::new("tau_dis_u", 3.5, "must be a finite number"));
+        assert_eq!(
+            serde_json::to_value(e.fields()).unwrap(),
+            serde_json::json!({
+                "kind": "param", "param": "tau_dis_u", "value": 3.5,
+                "reason": "must be a finite number"
+            })
+        );
+        assert_eq!(
+            serde_json::to_value(margin(Margin::DR).fields()).unwrap(),
+            serde_json::json!({
+                "kind": "margin", "value": 0.0999, "threshold": 0.1, "t": 34.035,
+                "u_d": 0.77, "k2Bound": 1.95, "k2": 2.0
+            })
+        );
+        let e = WebError::Sim(SimError::Diverged { t: 2.5 });
+        assert_eq!(
+            serde_json::to_value(e.fields()).unwrap(),
+            serde_json::json!({ "kind": "diverged", "t": 2.5 })
+        );
+        assert_eq!(
+            serde_json::to_value(WebError::Config("x".into()).fields()).unwrap(),
+            serde_json::json!({ "kind": "config" })
+        );
+    }
+
+    #[test]
+    fn an_unknown_scenario_lists_the_core_presets() {
+        assert_eq!(
+            WebError::UnknownScenario("ellipse".into()).to_string(),
+            "invalid scenario = \"ellipse\": expected one of circle, sinusoid, \
+             circle_as_printed, sinusoid_as_printed, straight"
+        );
     }
 }

@@ -5,20 +5,28 @@ pub mod error;
 pub mod runner;
 
 use auv_core::sim::PAPER_DISTURBANCE;
-use auv_core::Gains;
+use auv_core::{Gains, PRESETS};
+use serde::Serialize;
 use wasm_bindgen::prelude::*;
 
-pub use config::{Config, GainsConfig, ScenarioName};
-pub use error::WebError;
+pub use config::{Config, PRESET_NAMES};
+pub use error::{ErrorFields, MarginFields, WebError};
 pub use runner::{Frame, Runner, FRAME_FIELDS, FRAME_LEN};
 
-fn js(e: WebError) -> JsError {
-    JsError::new(&e.to_string())
+/// What a call throws: a JS `Error` whose message is the text of `e` and
+/// whose own properties are its [`ErrorFields`] (`kind`, then the fields of
+/// that kind).
+fn throw(e: WebError) -> JsValue {
+    let error = js_sys::Error::new(&e.to_string());
+    if let Ok(fields) = serde_wasm_bindgen::to_value(&e.fields()) {
+        js_sys::Object::assign(&error, fields.unchecked_ref());
+    }
+    error.into()
 }
 
-fn serde_error(e: serde_wasm_bindgen::Error) -> JsError {
+fn serde_error(e: serde_wasm_bindgen::Error) -> JsValue {
     let msg = e.to_string();
-    js(WebError::Config(
+    throw(WebError::Config(
         msg.strip_prefix("Error: ").unwrap_or(&msg).into(),
     ))
 }
@@ -28,10 +36,10 @@ fn serde_error(e: serde_wasm_bindgen::Error) -> JsError {
 /// so a misspelt name would otherwise be ignored without a word.
 /// An array is refused too (serde-wasm-bindgen would read its missing
 /// fields as defaults).
-fn check_keys<T: Default + serde::Serialize>(value: &JsValue, path: &str) -> Result<(), JsError> {
+fn check_keys<T: Default + Serialize>(value: &JsValue, path: &str) -> Result<(), JsValue> {
     if js_sys::Array::is_array(value) {
         let what = path.strip_suffix('.').unwrap_or("the configuration");
-        return Err(js(WebError::Config(format!(
+        return Err(throw(WebError::Config(format!(
             "{what} must be an object, not an array"
         ))));
     }
@@ -47,7 +55,7 @@ fn check_keys<T: Default + serde::Serialize>(value: &JsValue, path: &str) -> Res
                 .iter()
                 .filter_map(|k| k.as_string())
                 .collect();
-            return Err(js(WebError::Config(format!(
+            return Err(throw(WebError::Config(format!(
                 "unknown field `{path}{}`, expected one of {}",
                 key.as_string().unwrap_or_default(),
                 expected.join(", ")
@@ -57,24 +65,24 @@ fn check_keys<T: Default + serde::Serialize>(value: &JsValue, path: &str) -> Res
     Ok(())
 }
 
-fn read_gains(value: JsValue) -> Result<GainsConfig, JsError> {
-    check_keys::<GainsConfig>(&value, "gains.")?;
+fn read_gains(value: JsValue) -> Result<Gains, JsValue> {
+    check_keys::<Gains>(&value, "gains.")?;
     serde_wasm_bindgen::from_value(value).map_err(serde_error)
 }
 
-fn read_config(value: JsValue) -> Result<Config, JsError> {
+fn read_config(value: JsValue) -> Result<Config, JsValue> {
     if value.is_undefined() || value.is_null() {
         return Ok(Config::default());
     }
     check_keys::<Config>(&value, "")?;
     if let Ok(gains) = js_sys::Reflect::get(&value, &JsValue::from_str("gains")) {
-        check_keys::<GainsConfig>(&gains, "gains.")?;
+        check_keys::<Gains>(&gains, "gains.")?;
     }
     serde_wasm_bindgen::from_value(value).map_err(serde_error)
 }
 
-fn to_js<T: serde::Serialize>(value: &T) -> Result<JsValue, JsError> {
-    serde_wasm_bindgen::to_value(value).map_err(|e| JsError::new(&e.to_string()))
+fn to_js<T: Serialize>(value: &T) -> Result<JsValue, JsValue> {
+    serde_wasm_bindgen::to_value(value).map_err(|e| JsError::new(&e.to_string()).into())
 }
 
 /// A closed-loop run of the core [`auv_core::Simulation`] for the page.
@@ -82,6 +90,13 @@ fn to_js<T: serde::Serialize>(value: &T) -> Result<JsValue, JsError> {
 /// Frames are typed arrays of [`FRAME_LEN`] numbers in the order of
 /// [`frame_fields`] (`frameFields()` in JS); SI units as listed by
 /// [`frame_units`].
+///
+/// Every refusal and every stop throws a JS `Error`: its `message` is the
+/// text shown to the user, and its own properties are the
+/// [`ErrorFields`] of the error — `kind` (`"param"`, `"config"`,
+/// `"margin"`, `"deltaDenominator"`, `"nonFinite"`, `"diverged"`) and the
+/// fields of that kind, for instance `param`, `value`, `reason` for a
+/// refused number and `k2Bound`, `k2` for a stop at the margin `D_r`.
 #[wasm_bindgen]
 pub struct Sim {
     inner: Runner,
@@ -93,21 +108,21 @@ impl Sim {
     /// `undefined` gives the default circle). Throws an `Error` naming the
     /// first bad value.
     #[wasm_bindgen(constructor)]
-    pub fn new(config: JsValue) -> Result<Sim, JsError> {
+    pub fn new(config: JsValue) -> Result<Sim, JsValue> {
         Ok(Sim {
-            inner: Runner::new(read_config(config)?).map_err(js)?,
+            inner: Runner::new(read_config(config)?).map_err(throw)?,
         })
     }
 
     /// Replaces the whole configuration and resets. On error the run is
     /// left as it was.
-    pub fn configure(&mut self, config: JsValue) -> Result<(), JsError> {
-        self.inner.configure(read_config(config)?).map_err(js)
+    pub fn configure(&mut self, config: JsValue) -> Result<(), JsValue> {
+        self.inner.configure(read_config(config)?).map_err(throw)
     }
 
     /// The configuration in use, as a plain object.
     #[wasm_bindgen(getter)]
-    pub fn config(&self) -> Result<JsValue, JsError> {
+    pub fn config(&self) -> Result<JsValue, JsValue> {
         to_js(self.inner.config())
     }
 
@@ -120,9 +135,9 @@ impl Sim {
     /// Takes up to `n` internal steps (stopping at the end of the run) and
     /// returns how many it took. Throws when the controller stops at its
     /// margin or the state diverges; the frames up to there stay readable
-    /// with `takeFrames`, and `errorKind` says why.
-    pub fn step(&mut self, n: u32) -> Result<u32, JsError> {
-        self.inner.step(n).map_err(js)
+    /// with `takeFrames`, and `errorKind` says why until the run can go on.
+    pub fn step(&mut self, n: u32) -> Result<u32, JsValue> {
+        self.inner.step(n).map_err(throw)
     }
 
     /// The frames recorded since the last call, as one `Float64Array` of
@@ -153,7 +168,7 @@ impl Sim {
     /// Length of the run, s.
     #[wasm_bindgen(getter)]
     pub fn duration(&self) -> f64 {
-        self.inner.simulation().scenario().duration
+        self.inner.duration()
     }
 
     /// Internal RK4 step, s.
@@ -187,39 +202,39 @@ impl Sim {
         self.inner.error().map_or(String::new(), |e| e.to_string())
     }
 
-    /// Changes the gains from now on, from `{c1, c2, c3, k1, k2}` (missing
+    /// Changes the gains from now on, from `{C1, C2, C3, K1, K2}` (missing
     /// ones take the defaults). Clears a stop at the margin.
     #[wasm_bindgen(js_name = setGains)]
-    pub fn set_gains(&mut self, gains: JsValue) -> Result<(), JsError> {
-        self.inner.set_gains(read_gains(gains)?).map_err(js)
+    pub fn set_gains(&mut self, gains: JsValue) -> Result<(), JsValue> {
+        self.inner.set_gains(read_gains(gains)?).map_err(throw)
     }
 
     /// Changes the body-frame disturbance from now on: surge force `x` (N),
     /// sway force `y` (N), yaw moment `n` (N m).
     #[wasm_bindgen(js_name = setDisturbance)]
-    pub fn set_disturbance(&mut self, x: f64, y: f64, n: f64) -> Result<(), JsError> {
-        self.inner.set_disturbance([x, y, n]).map_err(js)
+    pub fn set_disturbance(&mut self, x: f64, y: f64, n: f64) -> Result<(), JsValue> {
+        self.inner.set_disturbance([x, y, n]).map_err(throw)
     }
 
     /// Turns the clipping of each thrust to its rating on or off.
     #[wasm_bindgen(js_name = setSaturation)]
-    pub fn set_saturation(&mut self, on: bool) -> Result<(), JsError> {
-        self.inner.set_saturation(on).map_err(js)
+    pub fn set_saturation(&mut self, on: bool) -> Result<(), JsValue> {
+        self.inner.set_saturation(on).map_err(throw)
     }
 
-    /// Switches to the scenario `name` (one of [`scenario_names`]) and
-    /// resets, keeping gains, disturbance and saturation.
+    /// Switches to the scenario `name` (one of [`scenarios`]) and resets,
+    /// keeping gains, disturbance and saturation.
     #[wasm_bindgen(js_name = setScenario)]
-    pub fn set_scenario(&mut self, name: &str) -> Result<(), JsError> {
-        let name = name.parse().map_err(js)?;
-        self.inner.set_scenario(name).map_err(js)
+    pub fn set_scenario(&mut self, name: &str) -> Result<(), JsValue> {
+        let preset = config::preset(name).map_err(throw)?;
+        self.inner.set_scenario(preset).map_err(throw)
     }
 
     /// The reference path `[x_d0, y_d0, x_d1, y_d1, ...]` (m) sampled every
     /// `dt` seconds over the run, as a `Float64Array`.
     #[wasm_bindgen(js_name = referencePath)]
-    pub fn reference_path(&self, dt: f64) -> Result<Vec<f64>, JsError> {
-        self.inner.reference_path(dt).map_err(js)
+    pub fn reference_path(&self, dt: f64) -> Result<Vec<f64>, JsValue> {
+        self.inner.reference_path(dt).map_err(throw)
     }
 }
 
@@ -235,26 +250,34 @@ pub fn frame_units() -> Vec<String> {
     FRAME_FIELDS.iter().map(|(_, u)| (*u).into()).collect()
 }
 
-/// Names accepted as `scenario` and by `setScenario`.
-#[wasm_bindgen(js_name = scenarioNames)]
-pub fn scenario_names() -> Vec<String> {
-    ScenarioName::ALL
-        .iter()
-        .map(|n| n.as_str().into())
-        .collect()
+/// One entry of [`scenarios`].
+#[derive(Serialize)]
+struct ScenarioEntry {
+    name: &'static str,
+    description: &'static str,
 }
 
-/// The project's default gains `{c1, c2, c3, k1, k2}` (K2 = 0.5).
+/// The scenarios accepted as `scenario` and by `setScenario`: the core's
+/// [`PRESETS`] in order, as an array of `{name, description}`.
+#[wasm_bindgen]
+pub fn scenarios() -> Result<JsValue, JsValue> {
+    to_js(&PRESETS.map(|p| ScenarioEntry {
+        name: p.name,
+        description: p.description,
+    }))
+}
+
+/// The project's default gains `{C1, C2, C3, K1, K2}` (K2 = 0.5).
 #[wasm_bindgen(js_name = defaultGains)]
-pub fn default_gains() -> Result<JsValue, JsError> {
-    to_js(&GainsConfig::from(Gains::DEFAULT))
+pub fn default_gains() -> Result<JsValue, JsValue> {
+    to_js(&Gains::DEFAULT)
 }
 
 /// The gains printed in the paper (K2 = 2), with which the controller stops
 /// at its margin `D_r`.
 #[wasm_bindgen(js_name = printedGains)]
-pub fn printed_gains() -> Result<JsValue, JsError> {
-    to_js(&GainsConfig::from(Gains::AS_PRINTED))
+pub fn printed_gains() -> Result<JsValue, JsValue> {
+    to_js(&Gains::AS_PRINTED)
 }
 
 /// The paper's disturbance `[X, Y, N]` = (5 N, 5 N, 2 N m), as a

@@ -1,10 +1,11 @@
 //! [`Runner`]: a [`Simulation`] with the bookkeeping the page needs — the
-//! end of the run, recorded frames, the error that stopped it. Plain Rust,
+//! end of the run (its length is the driver's setting, [`Config::duration`]),
+//! recorded frames, the error that stopped it. Plain Rust,
 //! so that it is tested natively; [`crate::Sim`] only converts types.
 
-use auv_core::{Outputs, Reference, SimError, Simulation};
+use auv_core::{Gains, Outputs, Preset, Reference, SimError, Simulation};
 
-use crate::config::{Config, GainsConfig, ScenarioName};
+use crate::config::Config;
 use crate::error::WebError;
 
 /// Name and unit of each value of a frame, in order: the core's
@@ -28,6 +29,8 @@ pub const MAX_PATH_POINTS: f64 = 1e6;
 /// A run as the page drives it.
 #[derive(Clone, Debug)]
 pub struct Runner {
+    /// The configuration, with the run length and the parameters changed
+    /// since.
     config: Config,
     sim: Simulation,
     /// Internal steps since the last reset.
@@ -51,7 +54,7 @@ impl Runner {
     pub fn new(config: Config) -> Result<Self, WebError> {
         let scenario = config.to_scenario()?;
         let sim = Simulation::new(scenario)?;
-        let total = steps_in(scenario.duration / scenario.step);
+        let total = steps_in(config.duration / scenario.step);
         let mut runner = Self {
             config,
             sim,
@@ -171,6 +174,11 @@ impl Runner {
         self.sim.time()
     }
 
+    /// Length of the run, s.
+    pub fn duration(&self) -> f64 {
+        self.config.duration
+    }
+
     /// Internal steps taken since the reset.
     pub fn steps(&self) -> u64 {
         self.steps
@@ -193,8 +201,8 @@ impl Runner {
 
     /// Changes the gains from now on; clears a stop, so that a run halted
     /// at the margin can go on with a safer gain.
-    pub fn set_gains(&mut self, gains: GainsConfig) -> Result<(), WebError> {
-        self.sim.set_gains(gains.into())?;
+    pub fn set_gains(&mut self, gains: Gains) -> Result<(), WebError> {
+        self.sim.set_gains(gains)?;
         self.config.gains = gains;
         self.refresh();
         Ok(())
@@ -220,10 +228,10 @@ impl Runner {
         Ok(())
     }
 
-    /// Switches to another reference trajectory and resets.
-    pub fn set_scenario(&mut self, name: ScenarioName) -> Result<(), WebError> {
+    /// Switches to another of the core's reference trajectories and resets.
+    pub fn set_scenario(&mut self, preset: &'static Preset) -> Result<(), WebError> {
         self.configure(Config {
-            scenario: name,
+            scenario: preset,
             ..self.config
         })
     }
@@ -231,7 +239,7 @@ impl Runner {
     /// The reference position `(x_d, y_d)` (m) every `dt` seconds from 0 to
     /// the duration, flat `[x0, y0, x1, y1, ...]`.
     pub fn reference_path(&self, dt: f64) -> Result<Vec<f64>, WebError> {
-        let duration = self.sim.scenario().duration;
+        let duration = self.config.duration;
         if !(dt.is_finite() && dt > 0.0 && duration / dt <= MAX_PATH_POINTS) {
             return Err(auv_core::ParamError::new(
                 "dt",
@@ -252,7 +260,7 @@ impl Runner {
 }
 
 /// `round(x)` as a count, for a non-negative `x` known to be at most 1e8
-/// (the core refuses longer runs).
+/// ([`Config::to_scenario`] refuses longer runs).
 fn steps_in(x: f64) -> u64 {
     (x + 0.5) as u64
 }
@@ -260,7 +268,9 @@ fn steps_in(x: f64) -> u64 {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use auv_core::{Gains, Scenario};
+    use crate::config::preset;
+    use crate::error::ErrorFields;
+    use auv_core::Scenario;
 
     fn field(name: &str) -> usize {
         FRAME_FIELDS.iter().position(|(n, _)| *n == name).unwrap()
@@ -324,13 +334,24 @@ mod tests {
     #[test]
     fn printed_gains_stop_at_the_margin_and_stay_stopped() {
         let cfg = Config {
-            gains: Gains::AS_PRINTED.into(),
+            gains: Gains::AS_PRINTED,
             ..Config::default()
         };
         let mut r = Runner::new(cfg).unwrap();
         let e = r.step(10_000).unwrap_err();
         assert_eq!(e.kind(), "margin");
         assert!(e.to_string().contains("D_r"), "{e}");
+        // The bound the page advises from is a field, the one the text shows.
+        let ErrorFields::Margin(m) = e.fields() else {
+            panic!("{e:?}")
+        };
+        assert_eq!(m.k2, 2.0);
+        // D_r = 1 - K2 / bound: just below the 0.1 threshold, K2 = 0.9 bound.
+        assert!((1.0 - m.k2 / m.k2_bound - m.value).abs() < 1e-9, "{m:?}");
+        assert!(m.value < m.threshold);
+        assert!(e
+            .to_string()
+            .contains(&format!("= {:.4}, a bound", m.k2_bound)));
         // docs/paper-notes.md section 3: stops at t = 34.0 s.
         let t = r.time();
         assert!((t - 34.0).abs() < 0.05, "{t}");
@@ -339,7 +360,7 @@ mod tests {
         // Sticky until the gains change.
         assert_eq!(r.step(1).unwrap_err(), e);
         assert_eq!(r.time(), t);
-        r.set_gains(Gains::DEFAULT.into()).unwrap();
+        r.set_gains(Gains::DEFAULT).unwrap();
         assert!(r.error().is_none());
         assert_eq!(r.step(100).unwrap(), 100);
     }
@@ -354,13 +375,13 @@ mod tests {
                 ..Gains::AS_PRINTED
             };
             let mut r = Runner::new(Config {
-                gains: gains.into(),
+                gains,
                 ..Config::default()
             })
             .unwrap();
             assert!(r.step(10_000).is_err());
             for _ in 0..3 {
-                r.set_gains(gains.into()).unwrap();
+                r.set_gains(gains).unwrap();
                 assert!(r.step(10).is_err());
             }
             let times: Vec<f64> = r.take_frames().chunks(FRAME_LEN).map(|c| c[0]).collect();
@@ -388,16 +409,24 @@ mod tests {
         );
         assert_eq!(r.config().disturbance, [5.0, 5.0, 2.0]);
         let e = r
-            .set_gains(GainsConfig {
+            .set_gains(Gains {
                 c3: 0.0,
-                ..GainsConfig::default()
+                ..Gains::DEFAULT
             })
             .unwrap_err();
-        assert_eq!(e.kind(), "param");
+        assert_eq!(
+            e.fields(),
+            ErrorFields::Param {
+                param: "C3",
+                value: 0.0,
+                reason: "gain must be positive"
+            }
+        );
         assert!(e.to_string().starts_with("invalid C3 = 0"));
         r.set_saturation(true).unwrap();
         assert!(r.simulation().scenario().thrusters.saturate);
-        r.set_scenario(ScenarioName::Sinusoid).unwrap();
+        r.set_scenario(preset("sinusoid").unwrap()).unwrap();
+        assert_eq!(r.config().scenario.name, "sinusoid");
         assert_eq!(r.time(), 0.0);
         assert_eq!(r.config().disturbance, [5.0, 5.0, 2.0]);
         assert!(r.config().saturate);
