@@ -12,6 +12,9 @@ const MAX_SPEED_BUDGET_MS = 20;
 const MAX_SPEED_CHUNK = 2000; // internal steps, 20 s of simulated time
 // The reference path is sampled every this many seconds for drawing.
 const PATH_DT = 0.2;
+// Inputs of the model's parameters carry its public name as data-param.
+const GAIN_INPUTS = 'fieldset.gains input[data-param]';
+const DIST_INPUTS = 'fieldset.disturbance input[data-param]';
 
 const $ = (id) => document.getElementById(id);
 
@@ -78,9 +81,10 @@ class App {
     this.lastWall = 0;
     this.runStart = null; // wall clock when a run was started from t = 0
 
+    this.fillScenarios(wasm.scenarios());
     this.fillGains(wasm.defaultGains());
     const d = wasm.paperDisturbance();
-    ['dist-x', 'dist-y', 'dist-n'].forEach((id, i) => { $(id).value = d[i]; });
+    document.querySelectorAll(DIST_INPUTS).forEach((el, i) => { el.value = d[i]; });
     this.sim = new wasm.Sim({ scenario: $('scenario').value, gains: this.readGains() });
     // A browser may restore the form on reload or Back: run what it shows.
     this.applyDisturbance();
@@ -104,11 +108,11 @@ class App {
       this.runStart = null;
     });
     $('scenario').addEventListener('change', () => this.setScenario($('scenario').value));
-    document.querySelectorAll('[data-gain]').forEach((el) => el.addEventListener('change', () => this.applyGains()));
+    document.querySelectorAll(GAIN_INPUTS).forEach((el) => el.addEventListener('change', () => this.applyGains()));
     $('gains-default').addEventListener('click', () => { this.fillGains(this.wasm.defaultGains()); this.applyGains(); });
     $('gains-printed').addEventListener('click', () => { this.fillGains(this.wasm.printedGains()); this.applyGains(); });
     $('dist-on').addEventListener('change', () => this.applyDisturbance());
-    document.querySelectorAll('[data-dist]').forEach((el) => el.addEventListener('change', () => this.applyDisturbance()));
+    document.querySelectorAll(DIST_INPUTS).forEach((el) => el.addEventListener('change', () => this.applyDisturbance()));
     $('saturate').addEventListener('change', () => this.guard(() => this.sim.setSaturation($('saturate').checked)));
     $('download').addEventListener('click', () => this.download());
     $('fit').addEventListener('click', () => { this.view.fit(); this.requestDraw(); });
@@ -116,13 +120,33 @@ class App {
     for (const id of ['play', 'step', 'reset', 'download']) $(id).disabled = false;
   }
 
+  /** The scenario menu: the module's list (the core's presets), in order. */
+  fillScenarios(list) {
+    const select = $('scenario');
+    this.descriptions = {};
+    for (const { name, description } of list) {
+      const option = document.createElement('option');
+      option.value = name;
+      option.textContent = name.replaceAll('_', ' ');
+      option.title = description;
+      select.append(option);
+      this.descriptions[name] = description;
+    }
+    this.describeScenario();
+  }
+
+  describeScenario() {
+    $('scenario-description').textContent = this.descriptions[$('scenario').value] ?? '';
+  }
+
+  /** Gain inputs from an object keyed by the public names {C1, ..., K2}. */
   fillGains(g) {
-    for (const el of document.querySelectorAll('[data-gain]')) el.value = g[el.dataset.gain];
+    for (const el of document.querySelectorAll(GAIN_INPUTS)) el.value = g[el.dataset.param];
   }
 
   readGains() {
     const g = {};
-    for (const el of document.querySelectorAll('[data-gain]')) g[el.dataset.gain] = el.valueAsNumber;
+    for (const el of document.querySelectorAll(GAIN_INPUTS)) g[el.dataset.param] = el.valueAsNumber;
     return g;
   }
 
@@ -135,7 +159,7 @@ class App {
     try {
       change();
     } catch (e) {
-      this.invalid(e.message);
+      this.invalid(e);
       return false;
     }
     for (const id of fields) $(id).removeAttribute('aria-invalid');
@@ -151,30 +175,33 @@ class App {
     return true;
   }
 
-  invalid(message) {
-    showMessage('input', `Invalid input: ${message}. The previous value stays in effect.`);
-    const m = /invalid (\w+) =/.exec(message);
-    const inputs = {
-      C1: 'gain-c1', C2: 'gain-c2', C3: 'gain-c3', K1: 'gain-k1', K2: 'gain-k2',
-      tau_dis_u: 'dist-x', tau_dis_v: 'dist-y', tau_dis_r: 'dist-n',
-    };
-    if (m && inputs[m[1]]) $(inputs[m[1]]).setAttribute('aria-invalid', 'true');
+  /**
+   * Reports a refusal of the module and marks the input of the refused
+   * parameter, found by the error's `param` field (its public name).
+   */
+  invalid(e) {
+    if (!e?.kind) throw e; // not a refusal of the model: a bug, reported by the page
+    showMessage('input', `Invalid input: ${e.message}. The previous value stays in effect.`);
+    if (e.kind !== 'param') return;
+    const input = document.querySelector(`input[data-param="${CSS.escape(e.param)}"]`);
+    input?.setAttribute('aria-invalid', 'true');
   }
 
   applyGains() {
-    const ids = [...document.querySelectorAll('[data-gain]')].map((el) => el.id);
+    const ids = [...document.querySelectorAll(GAIN_INPUTS)].map((el) => el.id);
     this.guard(() => this.sim.setGains(this.readGains()), ids);
   }
 
   applyDisturbance() {
-    const ids = ['dist-x', 'dist-y', 'dist-n'];
+    const inputs = [...document.querySelectorAll(DIST_INPUTS)];
     const on = $('dist-on').checked;
-    const d = on ? ids.map((id) => $(id).valueAsNumber) : [0, 0, 0];
-    this.guard(() => this.sim.setDisturbance(d[0], d[1], d[2]), on ? ids : []);
+    const d = on ? inputs.map((el) => el.valueAsNumber) : [0, 0, 0];
+    this.guard(() => this.sim.setDisturbance(d[0], d[1], d[2]), on ? inputs.map((el) => el.id) : []);
   }
 
   setScenario(name) {
     this.pause();
+    this.describeScenario();
     if (this.guard(() => this.sim.setScenario(name))) {
       clearMessage('margin', 'stopped');
       this.newRun();
@@ -295,12 +322,11 @@ class App {
     this.running = false;
     this.runStart = null;
     $('play').textContent = 'Play';
-    const kind = this.sim.errorKind;
+    const kind = e?.kind;
     if (kind === 'margin') {
-      const k2 = $('gain-k2').valueAsNumber;
-      const bound = /K2 = beta\*Delta\^2\/\(alpha\*u_d - gamma\) = ([0-9.eE+-]+)/.exec(e.message);
-      const advice = bound
-        ? `K2 = ${k2} is too large at this speed: D_r vanishes at K2 = ${Number(bound[1]).toFixed(3)} ` +
+      // The error's fields: the K2 in use and the K2 at which D_r vanishes.
+      const advice = Number.isFinite(e.k2Bound)
+        ? `K2 = ${e.k2} is too large at this speed: D_r vanishes at K2 = ${e.k2Bound.toFixed(3)} ` +
           '(docs/paper-notes.md section 3). Set K2 well below that and press Play, or Reset.'
         : 'Change a value and press Play, or Reset.';
       showMessage('margin', `The controller stopped at its margin: ${e.message}. ${advice}`);

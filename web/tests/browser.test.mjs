@@ -114,14 +114,22 @@ test('the page loads with no console error and shows t = 0', async () => {
   assert.equal(r.t, 0);
   assert.equal(r.pos_error, 0); // the transformed point starts on the reference
   assert.equal(await page.locator('#message').isVisible(), false);
-  // The scenario list offers exactly the module's scenarios; the gain fields
-  // start at the core's defaults.
+  // The scenario menu is the module's list (the core's presets: name and
+  // description); index.html writes none of it. The gain inputs carry the
+  // public names of the gains and start at the core's defaults.
   const wasm = await loadWasm();
-  const options = await page.$$eval('#scenario option', (os) => os.map((o) => o.value));
-  assert.deepEqual(options, wasm.scenarioNames());
-  for (const [k, v] of Object.entries(wasm.defaultGains())) {
-    assert.equal(Number(await page.inputValue(`#gain-${k}`)), v, k);
+  const options = await page.$$eval('#scenario option', (os) => os.map((o) => ({ name: o.value, description: o.title })));
+  assert.deepEqual(options, wasm.scenarios());
+  assert.doesNotMatch(await readFile(join(ROOT, 'web', 'index.html'), 'utf8'), /<option value="circle/);
+  assert.equal(await page.textContent('#scenario-description'), wasm.scenarios()[0].description);
+  const gains = wasm.defaultGains();
+  assert.deepEqual(Object.keys(gains), ['C1', 'C2', 'C3', 'K1', 'K2']);
+  for (const [k, v] of Object.entries(gains)) {
+    assert.equal(Number(await page.inputValue(`input[data-param="${k}"]`)), v, k);
   }
+  await page.selectOption('#scenario', 'circle_as_printed');
+  assert.equal(await state(page), 'ready');
+  assert.match(await page.textContent('#scenario-description'), /as printed/);
   assert.deepEqual(errors, []);
   await page.close();
 });
@@ -198,15 +206,21 @@ test('sinusoid with the disturbance: readouts change as the model predicts', asy
 });
 
 test('the printed gain set stops at the margin with a message; a lower K2 goes on', async () => {
-  const native = nativeRun({ gains: { k2: 2 } });
+  const native = nativeRun({ gains: { K2: 2 } });
   const { page, errors } = await openPage();
   await page.click('#gains-printed');
-  assert.equal(await page.inputValue('#gain-k2'), '2');
+  assert.equal(await page.inputValue('input[data-param="K2"]'), '2');
   await runToEnd(page, 'stopped');
   const m = await message(page);
   assert.equal(m?.kind, 'margin');
   assert.match(m.text, /controller stopped at its margin: controller margin D_r = 0\.1000 fell below 0\.1 at t = 34\.035 s/);
   assert.match(m.text, /lower K2/);
+  // The advice is read from the error's fields k2 and k2Bound, the native values.
+  assert.equal(native.error.k2, 2);
+  assert.ok(
+    m.text.includes(`K2 = 2 is too large at this speed: D_r vanishes at K2 = ${native.error.k2Bound.toFixed(3)} `),
+    m.text,
+  );
   const r = await readouts(page);
   assertMatchesNative(r, native);
   assert.equal(r.t, 34.03);
@@ -228,19 +242,36 @@ test('the printed gain set stops at the margin with a message; a lower K2 goes o
 
 test('an invalid input is named on the page and leaves the run as it was', async () => {
   const { page, errors } = await openPage();
-  await page.fill('#gain-k2', '-1');
-  await page.dispatchEvent('#gain-k2', 'change');
+  const K2 = 'input[data-param="K2"]';
+  await page.fill(K2, '-1');
+  await page.dispatchEvent(K2, 'change');
   let m = await message(page);
   assert.equal(m?.kind, 'input');
   assert.match(m.text, /invalid K2 = -1: gain must be positive/);
-  assert.equal(await page.getAttribute('#gain-k2', 'aria-invalid'), 'true');
+  assert.deepEqual(await page.$$eval('[aria-invalid]', (els) => els.map((el) => el.dataset.param)), ['K2']);
+  // The thrown Error names the gain in its `param` field, which is what
+  // the page marks by, not its text.
+  assert.deepEqual(
+    await page.evaluate(() => {
+      try {
+        window.auvApp.sim.setGains({ K2: -1 });
+      } catch (e) {
+        return { kind: e.kind, param: e.param, value: e.value, reason: e.reason };
+      }
+      return null;
+    }),
+    { kind: 'param', param: 'K2', value: -1, reason: 'gain must be positive' },
+  );
+  await page.evaluate(() => window.auvApp.invalid(Object.assign(new Error('no name in this text'), { kind: 'param', param: 'C3' })));
+  assert.equal(await page.getAttribute('input[data-param="C3"]', 'aria-invalid'), 'true');
+  await page.evaluate(() => document.querySelector('input[data-param="C3"]').removeAttribute('aria-invalid'));
   // Still runs, with the previous K2 = 0.5: one step of 0.1 s.
   await page.click('#step');
   assert.equal((await readouts(page)).t, 0.1);
-  await page.fill('#gain-k2', '0.5');
-  await page.dispatchEvent('#gain-k2', 'change');
+  await page.fill(K2, '0.5');
+  await page.dispatchEvent(K2, 'change');
   assert.equal(await message(page), null);
-  assert.equal(await page.getAttribute('#gain-k2', 'aria-invalid'), null);
+  assert.equal(await page.getAttribute(K2, 'aria-invalid'), null);
   // An empty disturbance field is not a number.
   await page.check('#dist-on');
   await page.fill('#dist-x', '');
@@ -248,6 +279,8 @@ test('an invalid input is named on the page and leaves the run as it was', async
   m = await message(page);
   assert.equal(m?.kind, 'input');
   assert.match(m.text, /invalid tau_dis_u = NaN: must be a finite number/);
+  assert.deepEqual(await page.$$eval('[aria-invalid]', (els) => els.map((el) => el.id)), ['dist-x']);
+  assert.equal(await page.getAttribute('#dist-x', 'data-param'), 'tau_dis_u');
   assert.deepEqual(errors, []);
   await page.close();
 });

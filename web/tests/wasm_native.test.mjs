@@ -24,7 +24,9 @@ function runWasm(config) {
     try {
       sim.step(10_000);
     } catch (e) {
-      error = { kind: sim.errorKind, message: e.message };
+      // The fields the module sets on the Error (own enumerable properties),
+      // and its message; the run remembers the kind.
+      error = { ...e, message: e.message, errorKind: sim.errorKind };
       break;
     } finally {
       chunks.push(sim.takeFrames());
@@ -92,35 +94,126 @@ test('sinusoid with the paper disturbance and saturation: wasm and native agree'
   assert.ok(clipped > 0 && clipped < 100, `saturated frames: ${clipped}`);
 });
 
-test('printed gains: both stop at the same step with the same message', () => {
+/**
+ * The error fields of a wasm stop are the native ones: the same keys, the
+ * same texts, numbers within the tolerance of the frames (null: NaN).
+ */
+function assertSameFields(got, native) {
+  const { errorKind, ...fields } = got;
+  assert.equal(errorKind, native.kind);
+  assert.deepEqual(Object.keys(fields).sort(), Object.keys(native).sort());
+  for (const [k, v] of Object.entries(native)) {
+    if (typeof v === 'number' || v === null) compare([fields[k]], [v], `error.${k}`);
+    else assert.equal(fields[k], v, k);
+  }
+}
+
+test('printed gains: both stop at the same step with the same message and fields', () => {
   const { native, got } = check({ gains: wasm.printedGains() });
   assert.equal(got.error.kind, 'margin');
   assert.equal(got.error.message, native.error.message);
+  assertSameFields(got.error, native.error);
   // docs/paper-notes.md section 3: the printed K2 = 2 stops at t = 34.0 s.
   assert.ok(Math.abs(got.t - 34.03) < 1e-9, `t = ${got.t}`);
+  assert.equal(got.error.t, native.error.t);
+  // The fields the page advises from: the K2 in use, and the bound on K2
+  // at which D_r = 1 - K2 / bound vanishes (here D_r just below 0.1).
+  assert.equal(got.error.k2, 2);
+  assert.ok(Number.isFinite(got.error.k2Bound) && got.error.k2Bound > 2, `k2Bound ${got.error.k2Bound}`);
+  assert.ok(Math.abs(1 - got.error.k2 / got.error.k2Bound - got.error.value) < 1e-9);
+  assert.ok(got.error.value < got.error.threshold && got.error.threshold === 0.1);
+  // The text shows the same bound, to 4 decimals.
+  assert.ok(got.error.message.includes(`= ${got.error.k2Bound.toFixed(4)}, a bound`), got.error.message);
+});
+
+test('the scenarios are the core presets, each accepted by name', () => {
+  const list = wasm.scenarios();
+  assert.deepEqual(
+    list.map((s) => s.name),
+    ['circle', 'sinusoid', 'circle_as_printed', 'sinusoid_as_printed', 'straight'],
+  );
+  for (const { name, description } of list) {
+    assert.ok(typeof description === 'string' && description.length > 10, `${name}: ${description}`);
+    const sim = new wasm.Sim({ scenario: name });
+    assert.equal(sim.config.scenario, name);
+    sim.setScenario(name);
+    sim.free();
+  }
+});
+
+test('the as-printed sinusoid: both stop at its 3.35 m/s jump with the same fields', () => {
+  const { native, got } = check({ scenario: 'sinusoid_as_printed', duration: 80 });
+  assert.equal(got.error.kind, 'margin');
+  assertSameFields(got.error, native.error);
+  assert.ok(Math.abs(got.error.t - 50) < 0.02, `t = ${got.error.t}`);
+  assert.ok(got.error.k2Bound < got.error.k2, `k2Bound ${got.error.k2Bound}`);
 });
 
 test('bad configuration is refused with an Error naming the value', () => {
   const refuse = (f, pattern) => {
     assert.throws(f, (e) => e instanceof Error && pattern.test(e.message), String(pattern));
   };
-  refuse(() => new wasm.Sim({ gains: { k2: -1 } }), /^invalid K2 = -1: gain must be positive$/);
-  refuse(() => new wasm.Sim({ gains: { K2: 1 } }), /unknown field `gains\.K2`, expected one of c1, c2, c3, k1, k2/);
+  refuse(() => new wasm.Sim({ gains: { K2: -1 } }), /^invalid K2 = -1: gain must be positive$/);
+  refuse(() => new wasm.Sim({ gains: { k2: 1 } }), /unknown field `gains\.k2`, expected one of C1, C2, C3, K1, K2/);
   refuse(() => new wasm.Sim({ recordevery: 5 }), /unknown field `recordevery`/);
   refuse(() => new wasm.Sim({ gains: [1, 2, 3] }), /gains must be an object/);
   refuse(() => new wasm.Sim({ scenario: 'ellipse' }), /unknown variant `ellipse`/);
+  refuse(() => new wasm.Sim({ scenario: 'circleAsPrinted' }), /unknown variant `circleAsPrinted`, expected one of `circle`/);
+  refuse(() => new wasm.Sim({ duration: -1 }), /^invalid duration = -1: must be positive$/);
   refuse(() => new wasm.Sim({ disturbance: [5, 'five', 2] }), /invalid type: string "five", expected f64/);
   refuse(() => new wasm.Sim({ step: 0 }), /^invalid step = 0/);
   refuse(() => new wasm.Sim({ recordEvery: 0 }), /^invalid recordEvery = 0/);
   const sim = new wasm.Sim();
-  refuse(() => sim.setScenario('ellipse'), /^invalid scenario = "ellipse": expected one of circle, sinusoid/);
+  refuse(
+    () => sim.setScenario('ellipse'),
+    /^invalid scenario = "ellipse": expected one of circle, sinusoid, circle_as_printed, sinusoid_as_printed, straight$/,
+  );
   refuse(() => sim.setDisturbance(Number.NaN, 0, 0), /^invalid tau_dis_u = NaN/);
-  refuse(() => sim.setGains({ c1: 0 }), /^invalid C1 = 0/);
+  refuse(() => sim.setGains({ C1: 0 }), /^invalid C1 = 0/);
   refuse(() => sim.referencePath(0), /^invalid dt = 0/);
   // Nothing was changed by the refusals.
   assert.deepEqual(sim.config.gains, wasm.defaultGains());
   assert.deepEqual(Array.from(sim.config.disturbance), [0, 0, 0]);
   assert.equal(sim.step(7), 7);
   assert.ok(Math.abs(sim.time - 0.07) < 1e-12);
+  sim.free();
+});
+
+test('a refusal carries its fields: kind, and for a number its public name, value and reason', () => {
+  const thrown = (f) => {
+    try {
+      f();
+    } catch (e) {
+      return e;
+    }
+    assert.fail('did not throw');
+  };
+  const fields = (e) => ({ ...e });
+  let e = thrown(() => new wasm.Sim({ gains: { K2: -1 } }));
+  assert.ok(e instanceof Error);
+  assert.equal(e.name, 'Error'); // the public name is `param`: `name` stays the Error's
+  assert.deepEqual(fields(e), { kind: 'param', param: 'K2', value: -1, reason: 'gain must be positive' });
+  const sim = new wasm.Sim();
+  e = thrown(() => sim.setDisturbance(0, Number.POSITIVE_INFINITY, 0));
+  assert.deepEqual(fields(e), { kind: 'param', param: 'tau_dis_v', value: Infinity, reason: 'must be a finite number' });
+  e = thrown(() => sim.setGains({ C3: 0 }));
+  assert.equal(e.param, 'C3');
+  e = thrown(() => sim.referencePath(0));
+  assert.deepEqual([e.kind, e.param, e.value], ['param', 'dt', 0]);
+  e = thrown(() => new wasm.Sim({ duration: Number.NaN }));
+  assert.deepEqual([e.kind, e.param], ['param', 'duration']);
+  assert.ok(Number.isNaN(e.value));
+  for (const f of [() => new wasm.Sim({ recordevery: 5 }), () => sim.setScenario('ellipse'), () => sim.setGains([1])]) {
+    assert.deepEqual(fields(thrown(f)), { kind: 'config' });
+  }
+  // A stop throws the same fields each time it is retried.
+  sim.setGains(wasm.printedGains());
+  const stops = [];
+  for (let i = 0; i < 2; i++) {
+    stops.push(thrown(() => { while (!sim.finished) sim.step(10_000); }));
+  }
+  assert.equal(stops[0].kind, 'margin');
+  assert.deepEqual(fields(stops[1]), fields(stops[0]));
+  assert.equal(sim.errorKind, 'margin');
   sim.free();
 });
