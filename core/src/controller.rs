@@ -363,6 +363,7 @@ impl VehicleConstants {
     }
 
     /// Primary controls of eq. (12), `(tau_u, tau_r)` in N and N m.
+    #[inline(always)]
     fn primary_controls(&self, nu: &Vector3<f64>, taubar_u: f64, taubar_r: f64) -> (f64, f64) {
         let c = &self.coeffs;
         let (u, v, r) = (nu[0], nu[1], nu[2]);
@@ -512,12 +513,21 @@ impl Controller {
         f: &PathFrame,
     ) -> Result<ControlTerms, ControlError> {
         let (sp, cp) = libm::sincos(eta[2]);
-        self.evaluate_trig(t, eta, sp, cp, nu, delta, f)
+        if self.vehicle.coeffs == self.coeffs {
+            self.law(&self.vehicle, t, eta, sp, cp, nu, delta, f)
+        } else {
+            // `coeffs` was changed after `new`.
+            let k = VehicleConstants::new(&self.coeffs);
+            self.law(&k, t, eta, sp, cp, nu, delta, f)
+        }
     }
 
     /// [`Controller::evaluate`] with `sin(psi)`, `cos(psi)` of the heading
-    /// `eta[2]` already known (the closed loop shares them with eq. 1).
+    /// `eta[2]` already known (the closed loop shares them with eq. 1), for
+    /// a controller whose `coeffs` have not been changed since
+    /// [`Controller::new`] (as the one a [`crate::Simulation`] owns).
     #[allow(clippy::too_many_arguments)]
+    #[inline]
     pub(crate) fn evaluate_trig(
         &self,
         t: f64,
@@ -528,13 +538,24 @@ impl Controller {
         delta: f64,
         f: &PathFrame,
     ) -> Result<ControlTerms, ControlError> {
-        let fresh;
-        let k = if self.vehicle.coeffs == self.coeffs {
-            &self.vehicle
-        } else {
-            fresh = VehicleConstants::new(&self.coeffs);
-            &fresh
-        };
+        debug_assert!(self.vehicle.coeffs == self.coeffs);
+        self.law(&self.vehicle, t, eta, sp, cp, nu, delta, f)
+    }
+
+    /// The law, stage by stage, with the vehicle constants `k`.
+    #[allow(clippy::too_many_arguments)]
+    #[inline(always)]
+    fn law(
+        &self,
+        k: &VehicleConstants,
+        t: f64,
+        eta: &Vector3<f64>,
+        sp: f64,
+        cp: f64,
+        nu: &Vector3<f64>,
+        delta: f64,
+        f: &PathFrame,
+    ) -> Result<ControlTerms, ControlError> {
         let tr = self.transform(k, eta, sp, cp, nu, f);
         let d = self.desired(t, k, f, delta, &tr)?;
         let e = errors(nu, f, delta, &tr, &d);
@@ -588,6 +609,7 @@ impl Controller {
     /// Model terms at the measured velocity (eq. 9), the transformation
     /// (eq. 10), the transformed sway dynamics (eq. 11) and the path-frame
     /// errors of the transformed point (eq. 13).
+    #[inline(always)]
     fn transform(
         &self,
         k: &VehicleConstants,
@@ -618,6 +640,7 @@ impl Controller {
     /// The delta dynamics (6) and the desired velocities `u_d`, `v_d`,
     /// `r_d`; with them `v_d` satisfies (17). Refuses a vanishing
     /// denominator of (6) on a curved reference.
+    #[inline(always)]
     fn desired(
         &self,
         t: f64,
@@ -661,6 +684,7 @@ impl Controller {
     /// Virtual controls of eq. (20): surge `alpha_u`, heading `alpha_psi`,
     /// yaw rate `alpha_r`, with the margin `D_r` (refused below
     /// [`Controller::d_r_min`]).
+    #[inline(always)]
     fn virtual_controls(
         &self,
         t: f64,
@@ -743,6 +767,7 @@ impl Controller {
     /// gives each as `at0 + per r_dot` ([`Affine`]) and
     /// `r_dot = taubar_r(r_dot)` is solved in closed form.
     #[allow(clippy::too_many_arguments)]
+    #[inline(always)]
     fn second_derivatives(
         &self,
         t: f64,
@@ -914,6 +939,7 @@ impl core::ops::Mul<f64> for Affine {
 
 /// The error coordinates of eq. (16) and, from the measured state, their
 /// rates of eq. (15) and the disturbance-free sway dynamics of eq. (11).
+#[inline(always)]
 fn errors(nu: &Vector3<f64>, f: &PathFrame, delta: f64, tr: &Transformed, d: &Desired) -> Errors {
     let (u, r) = (nu[0], nu[2]);
     let big_u = f.speed;
