@@ -15,10 +15,26 @@ FMU := $(DIST)/AuvTracking.fmu
 WASM_TARGET := wasm32-unknown-unknown
 
 .PHONY: demo test check fmu venv report bench wasm-core rust-test pytest apt-deps clean \
-	web wasm-bindgen-cli web-deps web-test web-bench serve
+	wasm-target web wasm-bindgen-cli node-deps web-deps web-test web-bench serve
 SUDO := $(shell [ "$$(id -u)" -eq 0 ] || echo sudo)
 
-demo: fmu venv report web
+# Installs those of the Debian packages $(1) that are missing. Quietly:
+# dpkg's progress (stdout) is dropped, and so is debconf's note that
+# apt-utils is not installed; every other message on stderr and the exit
+# status are kept. DEBIAN_FRONTEND goes through env because sudo drops it
+# from the environment.
+define apt_install
+{ missing=$$(for p in $(1); do \
+    dpkg-query -W -f='$${Status}\n' $$p 2>/dev/null | grep -qx 'install ok installed' || echo $$p; done); \
+  if [ -n "$$missing" ]; then \
+    echo "installing Debian packages:" $$missing; \
+    $(SUDO) apt-get update -qq && \
+    $(SUDO) env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq $$missing 2>&1 >/dev/null | \
+      { grep -v '^debconf: delaying package configuration, since apt-utils is not installed' >&2 || true; }; \
+  fi; }
+endef
+
+demo: fmu venv report web node-deps
 	cargo run --release -q -p auv-core --example paper_scenarios
 	$(VPY) tools/demo.py $(FMU)
 	@if [ "$(SERVE_SECONDS)" -gt 0 ]; then \
@@ -32,9 +48,7 @@ test: apt-deps check fmu rust-test wasm-core venv pytest web-test
 # tests, valgrind for the leak check.
 APT_PACKAGES := libclang-dev valgrind
 apt-deps:
-	@missing=$$(for p in $(APT_PACKAGES); do dpkg -s $$p >/dev/null 2>&1 || echo $$p; done); \
-	if [ -n "$$missing" ]; then $(SUDO) apt-get update -qq && \
-	  DEBIAN_FRONTEND=noninteractive $(SUDO) apt-get install -y -qq $$missing; fi
+	@$(call apt_install,$(APT_PACKAGES))
 
 check: apt-deps
 	cargo fmt --all --check
@@ -45,9 +59,11 @@ check: apt-deps
 rust-test: fmu
 	cargo test --workspace --release
 
+wasm-target:
+	@rustup target list --installed | grep -qx $(WASM_TARGET) || rustup -q target add $(WASM_TARGET)
+
 # The core builds for the web without std.
-wasm-core:
-	@rustup target list --installed | grep -qx $(WASM_TARGET) || rustup target add $(WASM_TARGET)
+wasm-core: wasm-target
 	cargo build -q -p auv-core --no-default-features --target $(WASM_TARGET) --release
 
 # dist/AuvTracking.fmu: modelDescription.xml, binaries/linux64/AuvTracking.so,
@@ -64,10 +80,13 @@ fmu:
 	@echo "wrote $(FMU)"
 
 # Python virtualenv with the pinned packages of tests/requirements.txt;
-# rebuilt only when the requirements change.
+# rebuilt only when the requirements change. Debian's python3 needs
+# python3-venv (ensurepip) for it; a .venv without a working pip (left by a
+# failed attempt) is made anew.
 venv: $(VENV)/.installed
 $(VENV)/.installed: tests/requirements.txt
-	test -x $(VPY) || $(PYTHON) -m venv $(VENV)
+	@$(PYTHON) -c 'import ensurepip' 2>/dev/null || $(call apt_install,python3-venv)
+	@$(VPY) -m pip --version >/dev/null 2>&1 || { rm -rf $(VENV) && $(PYTHON) -m venv $(VENV); }
 	$(VPY) -m pip install -q --disable-pip-version-check -r tests/requirements.txt
 	touch $@
 
@@ -90,7 +109,9 @@ bench: fmu venv web-bench
 # ---- The browser page (web/) -------------------------------------------
 # dist/web/: index.html, style.css, js/ and pkg/ (the wasm-bindgen
 # `--target web` output). The wasm-bindgen CLI is installed at exactly the
-# version Cargo.toml pins with `=`.
+# version Cargo.toml pins with `=`, without --locked: the lock file published
+# with wasm-bindgen-cli pins a webpki-roots release that the registry does
+# not offer, so its dependencies are resolved at install time.
 WEB_DIST := $(DIST)/web
 WEB_WASM := target/$(WASM_TARGET)/wasm-release/auv_web.wasm
 WASM_BINDGEN_VERSION := $(shell sed -n 's/^wasm-bindgen = "=\([0-9.]*\)".*/\1/p' Cargo.toml)
@@ -98,8 +119,7 @@ CHROMIUM := /usr/bin/chromium
 PORT ?= 8000
 SERVE_SECONDS ?= 120
 
-web: wasm-bindgen-cli
-	@rustup target list --installed | grep -qx $(WASM_TARGET) || rustup target add $(WASM_TARGET)
+web: wasm-bindgen-cli wasm-target
 	cargo build -q -p auv-web --profile wasm-release --target $(WASM_TARGET)
 	rm -rf $(WEB_DIST) && mkdir -p $(WEB_DIST)/js
 	wasm-bindgen --target web --no-typescript --out-dir $(WEB_DIST)/pkg $(WEB_WASM)
@@ -109,18 +129,23 @@ web: wasm-bindgen-cli
 
 wasm-bindgen-cli:
 	@test -n "$(WASM_BINDGEN_VERSION)" || { echo "no wasm-bindgen = \"=X.Y.Z\" pin in Cargo.toml"; exit 1; }
-	@wasm-bindgen --version 2>/dev/null | grep -qx "wasm-bindgen $(WASM_BINDGEN_VERSION)" || \
-	  cargo install -q wasm-bindgen-cli --version $(WASM_BINDGEN_VERSION) --locked || \
-	  cargo install -q wasm-bindgen-cli --version $(WASM_BINDGEN_VERSION)
+	@wasm-bindgen --version 2>/dev/null | grep -qx "wasm-bindgen $(WASM_BINDGEN_VERSION)" || { \
+	  echo "installing wasm-bindgen-cli $(WASM_BINDGEN_VERSION) with cargo install (takes minutes)"; \
+	  cargo install -q wasm-bindgen-cli --version $(WASM_BINDGEN_VERSION); }
 
-# Debian's chromium and node (>= 20) with npm; playwright-core from
+# node, for serving the page (Debian's nodejs if there is none).
+node-deps:
+	@command -v node >/dev/null || $(call apt_install,nodejs)
+
+# Debian's chromium and node (>= 20, as web/package.json requires; Debian
+# 12's own nodejs is older) with npm; playwright-core from
 # web/package-lock.json (it downloads no browser).
 web-deps: web/node_modules/.installed
-	@test -x $(CHROMIUM) || { $(SUDO) apt-get update -qq && \
-	  DEBIAN_FRONTEND=noninteractive $(SUDO) apt-get install -y -qq chromium; }
-web/node_modules/.installed: web/package-lock.json
-	@command -v npm >/dev/null || { $(SUDO) apt-get update -qq && \
-	  DEBIAN_FRONTEND=noninteractive $(SUDO) apt-get install -y -qq nodejs npm; }
+	@test -x $(CHROMIUM) || $(call apt_install,chromium)
+web/node_modules/.installed: web/package-lock.json | node-deps
+	@command -v npm >/dev/null || $(call apt_install,npm)
+	@node -e 'process.exit(+process.versions.node.split(".")[0] >= 20 ? 0 : 1)' || \
+	  { echo "error: the browser tests need node >= 20 (web/package.json); this is node $$(node --version)"; exit 1; }
 	cd web && npm ci --no-audit --no-fund --loglevel=error
 	touch $@
 
@@ -135,7 +160,7 @@ web-bench: web web-deps
 	node web/bench.mjs $(WEB_DIST)
 
 # Serves dist/web/ on 127.0.0.1 until Ctrl-C.
-serve: web
+serve: web node-deps
 	node web/serve.mjs $(WEB_DIST) --port $(PORT) --seconds 0
 
 clean:
