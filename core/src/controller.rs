@@ -395,6 +395,9 @@ struct Transformed {
     x_e: f64,
     y_e: f64,
     psibar_e: f64,
+    /// `cos(psibar_e)`, `sin(psibar_e)`, from those of `psi` and `psi_d`.
+    cpb: f64,
+    spb: f64,
 }
 
 /// What eq. (6) makes of the reference: `delta_dot` and the desired
@@ -625,6 +628,7 @@ impl Controller {
         let gamma = k.gamma0 + k.gamma_v * av - k.gamma_r * ar;
         let vbar = v + k.eps * r;
         let (x_e, y_e, psibar_e) = path_errors_trig(k.eps, eta[0], eta[1], eta[2], sp, cp, f);
+        let [ct, st] = f.tangent;
         Transformed {
             beta,
             inv_beta: 1.0 / beta,
@@ -634,6 +638,8 @@ impl Controller {
             x_e,
             y_e,
             psibar_e,
+            cpb: cp * ct + sp * st,
+            spb: sp * ct - cp * st,
         }
     }
 
@@ -944,17 +950,16 @@ fn errors(nu: &Vector3<f64>, f: &PathFrame, delta: f64, tr: &Transformed, d: &De
     let (u, r) = (nu[0], nu[2]);
     let big_u = f.speed;
     let psi_e = wrap_angle(tr.psibar_e + delta);
-    let (spe, cpe) = libm::sincos(psi_e);
-    // psibar_e = psi_e - delta: its cosine and sine by the difference formula.
-    let cpb = cpe * d.cd + spe * d.sd;
-    let spb = spe * d.cd - cpe * d.sd;
+    // Sine and cosine of psi_e = psibar_e + delta by the sum formula.
+    let spe = tr.spb * d.cd + tr.cpb * d.sd;
+    let cpe = tr.cpb * d.cd - tr.spb * d.sd;
     Errors {
         psi_e,
         spe,
         cpe,
         v_e: tr.vbar - d.v_d,
-        x_e_dot: u - big_u * cpb + r * tr.y_e,
-        y_e_dot: tr.vbar + big_u * spb - r * tr.x_e,
+        x_e_dot: u - big_u * tr.cpb + r * tr.y_e,
+        y_e_dot: tr.vbar + big_u * tr.spb - r * tr.x_e,
         v_e_dot: tr.vbar_dot - d.v_d_dot,
         psi_e_dot: r - d.r_d,
     }

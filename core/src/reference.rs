@@ -37,6 +37,8 @@ pub struct PathFrame {
     pub p: [f64; 2],
     /// Path heading `psi_d = atan2(y_d', x_d')` (eq. 14), rad.
     pub psi_d: f64,
+    /// Unit tangent `(cos psi_d, sin psi_d)` of the path, `p'/|p'|`.
+    pub tangent: [f64; 2],
     /// Reference speed `U = ubar_d = |p'|` (eq. 8), m/s.
     pub speed: f64,
     /// `dU/ds`, m/s².
@@ -81,6 +83,7 @@ impl PathFrame {
             Self {
                 p,
                 psi_d: libm::atan2(d1[1], d1[0]),
+                tangent: [d1[0] / speed, d1[1] / speed],
                 speed,
                 speed_dot,
                 speed_ddot,
@@ -90,14 +93,20 @@ impl PathFrame {
         } else {
             let a2 = dot(d2, d2);
             let a = libm::sqrt(a2);
-            let (speed_ddot, rbar) = if a2 > 0.0 {
-                (dot(d2, d3) / a, cross(d2, d3) / (2.0 * a2))
+            let psi_d = libm::atan2(d2[1], d2[0]);
+            let (speed_ddot, rbar, tangent) = if a2 > 0.0 {
+                (
+                    dot(d2, d3) / a,
+                    cross(d2, d3) / (2.0 * a2),
+                    [d2[0] / a, d2[1] / a],
+                )
             } else {
-                (0.0, 0.0)
+                (0.0, 0.0, [libm::cos(psi_d), libm::sin(psi_d)])
             };
             Self {
                 p,
-                psi_d: libm::atan2(d2[1], d2[0]),
+                psi_d,
+                tangent,
                 speed: 0.0,
                 speed_dot: a,
                 speed_ddot,
@@ -386,6 +395,8 @@ mod tests {
         assert!(((fb.speed_dot - fa.speed_dot) / (2.0 * h) - fm.speed_ddot).abs() < 1e-6);
         assert!(((fb.psi_d - fa.psi_d) / (2.0 * h) - fm.rbar).abs() < 1e-6);
         assert!(((fb.rbar - fa.rbar) / (2.0 * h) - fm.rbar_dot).abs() < 1e-6);
+        let (sn, cs) = libm::sincos(fm.psi_d);
+        assert!((fm.tangent[0] - cs).abs() < 1e-15 && (fm.tangent[1] - sn).abs() < 1e-15);
     }
 
     #[test]
@@ -435,6 +446,7 @@ mod tests {
         assert_eq!(f.psi_d, 0.0);
         assert_eq!(f.speed_dot, 0.02);
         assert_eq!(f.rbar, 0.0);
+        assert_eq!(f.tangent, [1.0, 0.0]);
         assert!(f.rbar.is_finite() && f.speed_ddot.is_finite());
     }
 
