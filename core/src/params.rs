@@ -456,7 +456,8 @@ mod tests {
             assert_eq!(changed, 1, "{name}");
         }
         assert_eq!(p.get("iz"), None);
-        assert_eq!(VehicleParams::JUBILEE.set("mass", 1.0), None);
+        let mut q = p;
+        assert_eq!(q.set("mass", 1.0), None);
     }
 
     #[test]
