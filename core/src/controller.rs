@@ -148,11 +148,29 @@ pub fn wrap_angle(a: f64) -> f64 {
         // Already in range: the usual case for the law's heading errors.
         return a;
     }
-    let w = a - 2.0 * PI * libm::floor((a + PI) / (2.0 * PI));
+    let turns = (a + PI) / (2.0 * PI);
+    let w = a - 2.0 * PI * floor(turns);
     if w <= -PI {
         w + 2.0 * PI
     } else {
         w
+    }
+}
+
+/// `libm::floor(x)`, exactly, without a call for `|x| < 2^52` (where
+/// truncation to an integer is exact).
+fn floor(x: f64) -> f64 {
+    if x == 0.0 {
+        x // keeps the sign of zero
+    } else if libm::fabs(x) < 4_503_599_627_370_496.0 {
+        let i = x as i64 as f64;
+        if i > x {
+            i - 1.0
+        } else {
+            i
+        }
+    } else {
+        libm::floor(x)
     }
 }
 
@@ -1004,6 +1022,33 @@ mod tests {
         assert_eq!(g.get("k2"), None);
         let mut h = g;
         assert_eq!(h.set("K3", 1.0), None);
+    }
+
+    #[test]
+    fn floor_is_libm_floor() {
+        for x in [
+            0.0,
+            -0.0,
+            0.5,
+            -0.5,
+            1.0,
+            -1.0,
+            2.999,
+            -2.999,
+            1e15 + 0.5,
+            -1e15 - 0.5,
+            4.5e15,
+            -4.5e15,
+            1e300,
+            -1e300,
+            f64::INFINITY,
+            -f64::INFINITY,
+            5e-324,
+            -5e-324,
+        ] {
+            assert_eq!(floor(x).to_bits(), libm::floor(x).to_bits(), "{x}");
+        }
+        assert!(floor(f64::NAN).is_nan());
     }
 
     #[test]

@@ -76,14 +76,15 @@ impl PathFrame {
         let u2 = dot(d1, d1);
         if u2 > 0.0 {
             let speed = libm::sqrt(u2);
-            let speed_dot = dot(d1, d2) / speed;
-            let speed_ddot = (dot(d2, d2) + dot(d1, d3) - speed_dot * speed_dot) / speed;
-            let rbar = cross(d1, d2) / u2;
-            let rbar_dot = cross(d1, d3) / u2 - 2.0 * rbar * speed_dot / speed;
+            let (inv_speed, inv_u2) = (1.0 / speed, 1.0 / u2);
+            let speed_dot = dot(d1, d2) * inv_speed;
+            let speed_ddot = (dot(d2, d2) + dot(d1, d3) - speed_dot * speed_dot) * inv_speed;
+            let rbar = cross(d1, d2) * inv_u2;
+            let rbar_dot = cross(d1, d3) * inv_u2 - 2.0 * rbar * speed_dot * inv_speed;
             Self {
                 p,
                 psi_d: libm::atan2(d1[1], d1[0]),
-                tangent: [d1[0] / speed, d1[1] / speed],
+                tangent: [d1[0] * inv_speed, d1[1] * inv_speed],
                 speed,
                 speed_dot,
                 speed_ddot,
