@@ -5,6 +5,7 @@ pub mod condition;
 pub mod controller;
 pub mod error;
 pub mod integrator;
+pub mod observer;
 pub mod params;
 pub mod plant;
 pub mod reference;
@@ -13,6 +14,7 @@ pub mod thruster;
 
 pub use controller::{ControlTerms, Controller, Gains};
 pub use error::{ControlError, Margin, ParamError, ParamSpec};
+pub use observer::ObserverGains;
 pub use params::{Coefficients, VehicleParams};
 pub use plant::Plant;
 pub use reference::{PathFrame, PathSample, Preset, Reference, Shape, Trajectory, PRESETS};
