@@ -355,12 +355,17 @@ pub struct Snapshot {
     pub x: State,
 }
 
-/// One evaluation of the closed loop, with what the outputs need.
+/// One evaluation of the closed loop: the state derivative and what the
+/// outputs need.
 #[derive(Clone, Copy, Debug)]
 struct Eval {
     x_dot: State,
-    terms: Option<ControlTerms>,
-    frame: PathFrame,
+    /// `x_d`, `y_d` (m) and `psi_d` (rad) of the reference.
+    reference: [f64; 3],
+    /// `x_e`, `y_e` (m), `psi - psi_d` and `psi_e` (rad), eqs. (13), (16).
+    errors: [f64; 4],
+    /// `D_r` and the denominator of eq. (6) (m/s); NaN in open loop.
+    margins: [f64; 2],
     alloc: Allocation,
 }
 
@@ -577,10 +582,20 @@ impl Simulation {
     /// The closed loop at `(t, x)` with everything the outputs need.
     fn eval(&self, t: f64, frame: &PathFrame, x: &State) -> Result<Eval, ControlError> {
         let (x_dot, terms, alloc) = self.closed_loop(t, frame, x)?;
+        let (errors, margins) = match terms {
+            // The law's path errors are those of path_errors (eq. 13).
+            Some(k) => ([k.x_e, k.y_e, k.psibar_e, k.psi_e], [k.d_r, k.delta_den]),
+            None => {
+                let (x_e, y_e, psibar_e) =
+                    path_errors(self.plant.coefficients(), x[0], x[1], x[2], frame);
+                ([x_e, y_e, psibar_e, psibar_e], [f64::NAN; 2])
+            }
+        };
         Ok(Eval {
             x_dot,
-            terms,
-            frame: *frame,
+            reference: [frame.p[0], frame.p[1], frame.psi_d],
+            errors,
+            margins,
             alloc,
         })
     }
@@ -749,15 +764,8 @@ impl Simulation {
         let t = self.time();
         let x = &self.x;
         let e = self.eval_current(t)?;
-        let (x_e, y_e, heading_error, psi_e, d_r, delta_den) = match e.terms {
-            // The law's path errors are those of path_errors (eq. 13).
-            Some(k) => (k.x_e, k.y_e, k.psibar_e, k.psi_e, k.d_r, k.delta_den),
-            None => {
-                let (x_e, y_e, psibar_e) =
-                    path_errors(self.plant.coefficients(), x[0], x[1], x[2], &e.frame);
-                (x_e, y_e, psibar_e, psibar_e, f64::NAN, f64::NAN)
-            }
-        };
+        let [x_e, y_e, heading_error, psi_e] = e.errors;
+        let [d_r, delta_den] = e.margins;
         Ok(Outputs {
             t,
             x: x[0],
@@ -766,9 +774,9 @@ impl Simulation {
             u: x[3],
             v: x[4],
             r: x[5],
-            x_d: e.frame.p[0],
-            y_d: e.frame.p[1],
-            psi_d: e.frame.psi_d,
+            x_d: e.reference[0],
+            y_d: e.reference[1],
+            psi_d: e.reference[2],
             x_e,
             y_e,
             psi_e,
@@ -788,11 +796,6 @@ impl Simulation {
     /// The control terms at the current state (closed loop only).
     pub fn control_terms(&self) -> Result<ControlTerms, ControlError> {
         let t = self.time();
-        match (self.scenario.mode, self.current_at(t)) {
-            (_, Some(Ok(Eval { terms: Some(k), .. }))) => return Ok(k),
-            (ControlMode::Backstepping, Some(Err(e))) => return Err(e),
-            _ => {}
-        }
         let x = &self.x;
         let frame = self.frame(t);
         self.controller.evaluate(
