@@ -601,19 +601,21 @@ impl Simulation {
     }
 
     /// The kept evaluation, if it is that at time `t` and the current state.
-    fn current_at(&self, t: f64) -> Option<Result<Eval, ControlError>> {
+    fn current_at(&self, t: f64) -> Option<&Result<Eval, ControlError>> {
         let c = self.current.as_ref()?;
         let same_state =
             c.x.iter()
                 .zip(self.x.iter())
                 .all(|(a, b)| a.to_bits() == b.to_bits());
-        (c.t.to_bits() == t.to_bits() && same_state).then_some(c.eval)
+        (c.t.to_bits() == t.to_bits() && same_state).then_some(&c.eval)
     }
 
     /// The closed loop at time `t` and the current state: kept or evaluated.
     fn eval_current(&self, t: f64) -> Result<Eval, ControlError> {
-        self.current_at(t)
-            .unwrap_or_else(|| self.eval(t, &self.frame(t), &self.x))
+        match self.current_at(t) {
+            Some(kept) => *kept,
+            None => self.eval(t, &self.frame(t), &self.x),
+        }
     }
 
     /// Closed-loop right-hand side `x_dot = f(t, x)`.
@@ -659,7 +661,7 @@ impl Simulation {
     /// loop evaluated there (kept for the outputs and the next step).
     fn step_from(&mut self, t: f64, h: f64, t_next: f64) -> Result<(), SimError> {
         let k1 = match self.current_at(t) {
-            Some(kept) => kept?.x_dot,
+            Some(kept) => kept.as_ref().map_err(|e| *e)?.x_dot,
             None => self.rhs(t, &self.x)?,
         };
         let (next, end) = self.rk4_step(t, h, &k1)?;
