@@ -1,5 +1,7 @@
-//! Cost of one closed-loop RK4 step and of the 500 s circle scenario at the
-//! default 0.01 s step, as steps per second and real-time factor.
+//! Cost of one closed-loop RK4 step (without and with the outputs read
+//! after it) and of the 500 s circle scenario at the default 0.01 s step,
+//! as steps per second and real-time factor. `examples/core_rate.rs` prints
+//! the same two costs on one line; docs/performance.md explains them.
 //!
 //! `cargo bench -p auv-core --bench closed_loop`
 
@@ -24,6 +26,17 @@ fn one_step(c: &mut Criterion) {
         b.iter_batched_ref(
             || sim.clone(),
             |s| s.step().expect("step"),
+            criterion::BatchSize::SmallInput,
+        )
+    });
+    // The outputs after a step come from the evaluation the step kept.
+    group.bench_function("rk4_step_and_outputs", |b| {
+        b.iter_batched_ref(
+            || sim.clone(),
+            |s| {
+                s.step().expect("step");
+                s.outputs().expect("outputs")
+            },
             criterion::BatchSize::SmallInput,
         )
     });
