@@ -345,8 +345,9 @@ struct VehicleConstants {
     /// `(m22 m33 - m23 m32)/m22` (kg m²) multiplies `taubar_r`, and
     /// `(m11 m22 - m22²)`, `(m11 m32 - m22 (m23 + m32)/2)`,
     /// `(m32 d22 - m22 d32)`, `(m22 d33 - m32 d23)`, `(m32 dn22 - m22 dn32)`,
-    /// `(m22 dn33 - m32 dn23)`, each over `m22`, multiply `u v`, `u r`,
-    /// `v`, `r`, `|v| v`, `|r| r`.
+    /// `(m22 dn33 - m32 dn23)`, each over `m22` (kg, kg m, kg m/s,
+    /// kg m²/s, kg, kg m²), multiply `u v`, `u r`, `v`, `r`, `|v| v`,
+    /// `|r| r`.
     det: f64,
     k_uv: f64,
     k_ur: f64,
@@ -488,7 +489,8 @@ struct Virtual {
     r_e: f64,
 }
 
-/// The second-derivative terms of eq. (19) at one yaw acceleration.
+/// The second-derivative terms of eq. (19) at the yaw acceleration that
+/// eq. (12) produces.
 #[derive(Clone, Copy, Debug)]
 struct Rates {
     /// `taubar_r = d alpha_r/dt - D_r z2 - C3 r_e + d r_d/dt`, rad/s².
@@ -563,7 +565,12 @@ impl Controller {
         self.law(&self.vehicle, t, eta, sp, cp, nu, delta, f)
     }
 
-    /// The law, stage by stage, with the vehicle constants `k`.
+    /// The law, stage by stage, with the vehicle constants `k`: the
+    /// transformation and path-frame errors (eqs. 9-11, 13), the delta
+    /// dynamics and desired velocities (eqs. 6, 17), the error coordinates
+    /// and their rates (eqs. 15-16), the virtual controls (eq. 20), the
+    /// rates of eq. (19), then the new controls (eq. 19) and the primary
+    /// controls (eq. 12).
     #[allow(clippy::too_many_arguments)]
     #[inline(always)]
     fn law(
@@ -1009,6 +1016,7 @@ pub fn primary_controls(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::reference::Reference;
 
     #[test]
     fn gains_are_reached_by_their_names() {
@@ -1049,6 +1057,32 @@ mod tests {
             assert_eq!(floor(x).to_bits(), libm::floor(x).to_bits(), "{x}");
         }
         assert!(floor(f64::NAN).is_nan());
+    }
+
+    /// Coefficients changed after `new` are used as they are.
+    #[test]
+    fn changed_coefficients_take_effect() {
+        let c = crate::VehicleParams::JUBILEE.validate().unwrap();
+        let f = PathFrame::from_sample(&crate::Trajectory::SINUSOID.sample(80.0));
+        let (eta, nu) = (Vector3::new(60.0, 1.0, 0.2), Vector3::new(0.9, 0.05, -0.01));
+        let mut ctrl = Controller::new(c, Gains::DEFAULT).unwrap();
+        let light = Coefficients {
+            m22: 60.0,
+            dn22: 80.0,
+            ..c
+        };
+        ctrl.coeffs = light;
+        let fresh = Controller::new(light, Gains::DEFAULT).unwrap();
+        let a = ctrl.evaluate(80.0, &eta, &nu, 0.01, &f).unwrap();
+        assert_eq!(a, fresh.evaluate(80.0, &eta, &nu, 0.01, &f).unwrap());
+        assert_ne!(
+            a,
+            Controller::new(c, Gains::DEFAULT)
+                .unwrap()
+                .evaluate(80.0, &eta, &nu, 0.01, &f)
+                .unwrap()
+        );
+        assert_eq!(ctrl, fresh);
     }
 
     #[test]
