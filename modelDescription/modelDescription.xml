@@ -2,8 +2,12 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="AuvTracking"
-  guid="{a3f23dfc-4738-4aed-84d6-0b490266333b}"
+  guid="{dd024853-8d8f-4044-924e-020ed2bd953a}"
   description="JUBILEE AUV in the horizontal plane with a backstepping trajectory-tracking controller"
+  author="the auv-tracking contributors"
+  version="0.1.0"
+  copyright="Copyright 2026 the auv-tracking contributors"
+  license="MIT OR Apache-2.0"
   generationTool="auv-fmu 0.1.0"
   variableNamingConvention="flat"
   numberOfEventIndicators="0">
@@ -39,6 +43,7 @@
     <Unit name="rad/s">
       <BaseUnit s="-1" rad="1"/>
       <DisplayUnit name="deg/s" factor="57.29577951308232"/>
+      <DisplayUnit name="rpm" factor="9.549296585513721"/>
     </Unit>
     <Unit name="1/s">
       <BaseUnit s="-1"/>
@@ -73,42 +78,26 @@
     <Unit name="kg.m2/s">
       <BaseUnit kg="1" m="2" s="-1"/>
     </Unit>
-    <Unit name="rpm">
-      <BaseUnit s="-1" rad="1" factor="0.10471975511965977"/>
+    <Unit name="N.s2/rad2">
+      <BaseUnit kg="1" m="1" rad="-2"/>
+      <DisplayUnit name="N/rpm2" factor="0.010966227112321508"/>
     </Unit>
   </UnitDefinitions>
-  <TypeDefinitions>
-    <SimpleType name="Scenario" description="reference trajectory">
-      <Enumeration>
-        <Item name="circle" value="1" description="acceleration phase, then circle of radius R at rate w (defaults: 25 m, 0.04 rad/s, 1 m/s)"/>
-        <Item name="sinusoid" value="2" description="acceleration phase, then y_d = A sin(k q) (defaults: 10 m, 0.032 rad/s)"/>
-        <Item name="circle_as_printed" value="3" description="the paper's circle as printed: 25 sin(0.08 q) + 25, 25 cos(0.08 q) - 2"/>
-        <Item name="sinusoid_as_printed" value="4" description="the paper's sinusoid as printed: 10 sin(0.32 q)"/>
-        <Item name="straight" value="5" description="acceleration phase, then a straight line at the speed reached"/>
-      </Enumeration>
-    </SimpleType>
-    <SimpleType name="Controller" description="source of the thrust">
-      <Enumeration>
-        <Item name="backstepping" value="1" description="the backstepping tracking law, eqs. (6)-(20)"/>
-        <Item name="open_loop" value="2" description="tau_u = tau_u_in, tau_r = tau_r_in"/>
-      </Enumeration>
-    </SimpleType>
-  </TypeDefinitions>
   <LogCategories>
     <Category name="logStatusError" description="errors and fatal errors; always reported, whatever fmi2SetDebugLogging says"/>
     <Category name="logStatusDiscard" description="why a call returned fmi2Discard; always reported"/>
-    <Category name="logStatusWarning" description="warnings, such as a thruster reaching max_thrust"/>
+    <Category name="logStatusWarning" description="warnings, such as a thruster reaching max_thrust or a start value that is set but not used; on unless fmi2SetDebugLogging switches it off"/>
     <Category name="logCalls" description="every FMI function call, with its arguments"/>
   </LogCategories>
   <DefaultExperiment startTime="0.0" stopTime="500.0" stepSize="0.01"/>
   <ModelVariables>
     <!-- index 1 -->
-    <ScalarVariable name="scenario" valueReference="0" description="reference trajectory" causality="parameter" variability="fixed" initial="exact">
-      <Enumeration declaredType="Scenario" start="1"/>
+    <ScalarVariable name="scenario" valueReference="0" description="reference trajectory: 1 circle, 2 sinusoid, 3 circle_as_printed, 4 sinusoid_as_printed, 5 straight" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="5" start="1"/>
     </ScalarVariable>
     <!-- index 2 -->
-    <ScalarVariable name="controller" valueReference="1" description="who sets tau_u and tau_r" causality="parameter" variability="fixed" initial="exact">
-      <Enumeration declaredType="Controller" start="1"/>
+    <ScalarVariable name="controller" valueReference="1" description="who sets tau_u and tau_r: 1 backstepping, 2 open_loop" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="2" start="1"/>
     </ScalarVariable>
     <!-- index 3 -->
     <ScalarVariable name="C1" valueReference="2" description="gain C1 on the heading error in alpha_r (eq. 20)" causality="parameter" variability="tunable" initial="exact">
@@ -220,7 +209,7 @@
     </ScalarVariable>
     <!-- index 30 -->
     <ScalarVariable name="rate" valueReference="29" description="circle angular rate w (scenario = circle); positive turns towards -y" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s" min="-100.0" max="100.0" start="0.04"/>
+      <Real unit="rad/s" displayUnit="deg/s" min="-100.0" max="100.0" start="0.04"/>
     </ScalarVariable>
     <!-- index 31 -->
     <ScalarVariable name="y_offset" valueReference="30" description="offset subtracted from y_d of the circle (scenario = circle); R keeps it continuous" causality="parameter" variability="fixed" initial="exact">
@@ -239,8 +228,8 @@
       <Real unit="m" min="0.001" max="100.0" start="0.15"/>
     </ScalarVariable>
     <!-- index 35 -->
-    <ScalarVariable name="k_thrust" valueReference="34" description="thrust coefficient k of T = k n|n| in N/rpm^2 (default: 2.9 kgf at 1500 rpm)" causality="parameter" variability="fixed" initial="exact">
-      <Real min="1e-12" max="1.0" start="1.2639682222222222e-5"/>
+    <ScalarVariable name="k_thrust" valueReference="34" description="thrust coefficient k of T = k n|n| with n in rad/s, N/(rad/s)^2 (default: 2.9 kgf at 1500 rpm = 50 pi rad/s)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s2/rad2" displayUnit="N/rpm2" min="1e-10" max="100.0" start="0.001152600807256713"/>
     </ScalarVariable>
     <!-- index 36 -->
     <ScalarVariable name="max_thrust" valueReference="35" description="largest thrust of one thruster when saturation is on (2.9 kgf)" causality="parameter" variability="fixed" initial="exact">
@@ -251,7 +240,7 @@
       <Boolean start="false"/>
     </ScalarVariable>
     <!-- index 38 -->
-    <ScalarVariable name="start_on_reference" valueReference="37" description="start at rest with the transformed point on the reference (x = -m23/m22, y = 0, psi = 0), ignoring x0..r0" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="start_on_reference" valueReference="37" description="start at rest with the transformed point on the reference (x = -m23/m22, y = 0, psi = 0); x0..r0 are then not used, and any of them set gets a warning from fmi2ExitInitializationMode" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="true"/>
     </ScalarVariable>
     <!-- index 39 -->
@@ -264,7 +253,7 @@
     </ScalarVariable>
     <!-- index 41 -->
     <ScalarVariable name="psi0" valueReference="40" description="initial heading (start_on_reference = false)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad" min="-1000.0" max="1000.0" start="0.0"/>
+      <Real unit="rad" displayUnit="deg" min="-1000.0" max="1000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 42 -->
     <ScalarVariable name="u0" valueReference="41" description="initial surge velocity (start_on_reference = false)" causality="parameter" variability="fixed" initial="exact">
@@ -276,7 +265,7 @@
     </ScalarVariable>
     <!-- index 44 -->
     <ScalarVariable name="r0" valueReference="43" description="initial yaw rate (start_on_reference = false)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/s" min="-100.0" max="100.0" start="0.0"/>
+      <Real unit="rad/s" displayUnit="deg/s" min="-100.0" max="100.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 45 -->
     <ScalarVariable name="step" valueReference="44" description="internal RK4 step; each doStep takes ceil(h / step) equal substeps" causality="parameter" variability="fixed" initial="exact">
@@ -312,7 +301,7 @@
     </ScalarVariable>
     <!-- index 53 -->
     <ScalarVariable name="psi" valueReference="52" description="heading, continuous (not wrapped)" causality="output" variability="continuous">
-      <Real unit="rad"/>
+      <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- index 54 -->
     <ScalarVariable name="u" valueReference="53" description="surge velocity" causality="output" variability="continuous">
@@ -324,7 +313,7 @@
     </ScalarVariable>
     <!-- index 56 -->
     <ScalarVariable name="r" valueReference="55" description="yaw rate" causality="output" variability="continuous">
-      <Real unit="rad/s"/>
+      <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <!-- index 57 -->
     <ScalarVariable name="x_d" valueReference="56" description="reference x_d" causality="output" variability="continuous">
@@ -336,7 +325,7 @@
     </ScalarVariable>
     <!-- index 59 -->
     <ScalarVariable name="psi_d" valueReference="58" description="path heading psi_d (eq. 14)" causality="output" variability="continuous">
-      <Real unit="rad"/>
+      <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- index 60 -->
     <ScalarVariable name="x_e" valueReference="59" description="tangential error of the transformed point (eq. 13)" causality="output" variability="continuous">
@@ -348,11 +337,11 @@
     </ScalarVariable>
     <!-- index 62 -->
     <ScalarVariable name="psi_e" valueReference="61" description="modified heading error psi - psi_d + delta (eq. 16)" causality="output" variability="continuous">
-      <Real unit="rad"/>
+      <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- index 63 -->
     <ScalarVariable name="heading_error" valueReference="62" description="heading error psi - psi_d, wrapped to (-pi, pi]" causality="output" variability="continuous">
-      <Real unit="rad"/>
+      <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- index 64 -->
     <ScalarVariable name="pos_error" valueReference="63" description="position error sqrt(x_e^2 + y_e^2)" causality="output" variability="continuous">
@@ -368,22 +357,22 @@
     </ScalarVariable>
     <!-- index 67 -->
     <ScalarVariable name="n_p" valueReference="66" description="port thruster speed" causality="output" variability="continuous">
-      <Real unit="rpm"/>
+      <Real unit="rad/s" displayUnit="rpm"/>
     </ScalarVariable>
     <!-- index 68 -->
     <ScalarVariable name="n_s" valueReference="67" description="starboard thruster speed" causality="output" variability="continuous">
-      <Real unit="rpm"/>
+      <Real unit="rad/s" displayUnit="rpm"/>
     </ScalarVariable>
     <!-- index 69 -->
     <ScalarVariable name="delta" valueReference="68" description="controller state delta (eq. 6)" causality="output" variability="continuous">
-      <Real unit="rad"/>
+      <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- index 70 -->
-    <ScalarVariable name="D_r" valueReference="69" description="controller margin D_r (eq. 20); the step fails below 0.1; NaN in open loop" causality="output" variability="continuous">
+    <ScalarVariable name="D_r" valueReference="69" description="controller margin D_r (eq. 20); the step fails below 0.1; 0 when the law is not running (controller = open_loop)" causality="output" variability="continuous">
       <Real/>
     </ScalarVariable>
     <!-- index 71 -->
-    <ScalarVariable name="delta_den" valueReference="70" description="denominator of eq. (6); NaN in open loop" causality="output" variability="continuous">
+    <ScalarVariable name="delta_den" valueReference="70" description="denominator of eq. (6); the step fails below 1e-3 m/s on a curved path; 0 when the law is not running (controller = open_loop)" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 72 -->

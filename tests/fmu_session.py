@@ -44,6 +44,17 @@ def _dispatch(env, instance, status, category, message):
 _LOGGER = fmi2CallbackLoggerTYPE(_dispatch)
 
 
+def display_unit(model_description, name):
+    """The display unit of variable `name` and the factor that takes its
+    value there from the variable's unit (rad/s to rpm: 30/pi), as the
+    model description declares them."""
+    var = next(v for v in model_description.modelVariables if v.name == name)
+    unit = next(u for u in model_description.unitDefinitions if u.name == var.unit)
+    shown = next(d for d in unit.displayUnits if d.name == var.displayUnit)
+    assert shown.offset == 0.0, shown
+    return shown.name, shown.factor
+
+
 class Session:
     """One instance of the FMU with a recording logger.
 

@@ -171,7 +171,7 @@ def test_valgrind_1000_cycles_lose_nothing(fmu_path, tmp_path):
     host = tmp_path / "host"
     subprocess.run(["gcc", "-O1", "-g", "-Wall", "-o", str(host), str(HERE / "leak" / "host.c"), "-ldl", "-lm"], check=True)
     p = subprocess.run(
-        ["valgrind", "--leak-check=full", "--show-leak-kinds=definite,indirect", "--errors-for-leak-kinds=definite,indirect", "--error-exitcode=2", str(host), str(LIB), "1000"],
+        ["valgrind", "--leak-check=full", "--show-leak-kinds=definite,indirect", "--errors-for-leak-kinds=definite,indirect", "--error-exitcode=2", str(host), str(LIB), "1000", GUID.decode()],
         capture_output=True,
         text=True,
     )

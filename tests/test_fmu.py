@@ -4,16 +4,23 @@ save/restore, instance isolation, reset, logging and bad input."""
 
 import math
 import pathlib
+import re
 import subprocess
 import sys
+import tomllib
+import zipfile
 
 import numpy as np
 import pytest
-from fmpy import simulate_fmu
+from fmpy import read_model_description, simulate_fmu
 from fmpy.fmi1 import FMICallException
 from fmpy.validation import validate_fmu
 
-from fmu_session import Session
+from fmu_session import Session, display_unit
+
+ROOT = pathlib.Path(__file__).resolve().parent.parent
+# The FMU's thruster speeds are in rad/s, the core's in rpm.
+RAD_S_PER_RPM = math.pi / 30.0
 
 CASES = {
     "circle": {},
@@ -46,8 +53,9 @@ def test_paper_cases_match_the_core(fmu_path, core_reference, case):
     res = simulate_fmu(fmu_path, stop_time=500.0, output_interval=1.0, start_values=CASES[case], output=COLUMNS)
     assert np.allclose(res["time"], ref["time"])
     for c in COLUMNS:
-        err = np.max(np.abs(res[c] - ref[c]))
-        assert err <= 1e-9 * (1.0 + np.max(np.abs(ref[c]))), f"{c}: {err}"
+        want = ref[c] * RAD_S_PER_RPM if c in ("n_p", "n_s") else ref[c]
+        err = np.max(np.abs(res[c] - want))
+        assert err <= 1e-9 * (1.0 + np.max(np.abs(want))), f"{c}: {err}"
     steady = res["time"] >= 300.0
     pos = np.max(res["pos_error"][steady])
     if case.endswith("disturbed"):
@@ -70,6 +78,96 @@ def test_open_loop_matches_the_core_plant(fmu_path, core_reference):
         assert np.max(np.abs(res[c] - ref[c])) <= 1e-9 * (1.0 + np.max(np.abs(ref[c]))), c
     # Constant thrust and moment: a steady turn.
     assert abs(res["r"][-1] - res["r"][-2]) < 1e-9 and res["r"][-1] > 0.01
+
+
+def test_every_output_is_finite_in_open_loop_and_the_margins_read_zero(fmu_path):
+    """No law runs in open loop: D_r and delta_den are 0, not NaN, and
+    every other output is a number too."""
+    outputs = [v.name for v in read_model_description(fmu_path).modelVariables if v.causality == "output" and v.type == "Real"]
+    res = simulate_fmu(fmu_path, stop_time=60.0, output_interval=1.0, start_values={"controller": 2, "tau_u_in": 5.0}, output=outputs)
+    for name in outputs:
+        assert np.all(np.isfinite(res[name])), name
+    assert np.all(res["D_r"] == 0.0) and np.all(res["delta_den"] == 0.0)
+    # In closed loop the margin is that of a running law.
+    closed = simulate_fmu(fmu_path, stop_time=60.0, output_interval=1.0, output=["D_r", "delta_den"])
+    assert np.all(closed["D_r"] > 0.5)
+
+
+def test_a_start_value_that_is_not_used_is_reported(fmu_path):
+    """x0..r0 are not used while start_on_reference = true: exitInitializationMode
+    returns fmi2Warning and says so in logStatusWarning, with logging off."""
+    s = Session(fmu_path)
+    s.fmu.setupExperiment(startTime=0.0)
+    s.fmu.enterInitializationMode()
+    s.set("x0", 5.0)
+    s.set("scenario", 2)
+    s.set("radius", 30.0)
+    assert s.fmu.exitInitializationMode() == 1
+    assert s.messages == [
+        # In value-reference order.
+        (1, "logStatusWarning", "radius = 30 is ignored because scenario = 2 (sinusoid)"),
+        (1, "logStatusWarning", "x0 = 5 is ignored because start_on_reference = true"),
+    ]
+    assert s.get("x") == pytest.approx(0.014084507042253521, abs=0.0)
+    s.close()
+    # Used when start_on_reference = false: no warning, the vehicle starts there.
+    s = Session(fmu_path)
+    s.start({"x0": 5.0, "psi0": 0.5, "start_on_reference": False})
+    assert s.messages == []
+    assert s.get("x", "psi") == [5.0, 0.5]
+    s.close()
+
+
+def test_model_description_metadata_units_and_selectors(fmu_path):
+    md = read_model_description(fmu_path)
+    workspace = tomllib.loads((ROOT / "Cargo.toml").read_text())["workspace"]["package"]
+    assert md.version == workspace["version"]
+    assert md.license == workspace["license"] == "MIT OR Apache-2.0"
+    assert md.generationTool == f"auv-fmu {workspace['version']}"
+    assert md.author and md.copyright and md.description
+    vars_ = {v.name: v for v in md.modelVariables}
+    # Integers with bounds, not Enumerations (which libcosim and Ecos ignore).
+    assert not md.typeDefinitions
+    assert all(v.type in ("Real", "Integer", "Boolean") for v in md.modelVariables)
+    scenario, controller = vars_["scenario"], vars_["controller"]
+    assert (scenario.type, scenario.min, scenario.max, scenario.start) == ("Integer", "1", "5", "1")
+    assert scenario.description.endswith("1 circle, 2 sinusoid, 3 circle_as_printed, 4 sinusoid_as_printed, 5 straight")
+    assert (controller.type, controller.min, controller.start) == ("Integer", "1", "1")
+    assert "1 backstepping, 2 open_loop" in controller.description
+    assert len(re.findall(r"\d+ \w+", controller.description.split(":")[1])) == int(controller.max)
+    # SI units, human units for display.
+    for name in ("psi", "psi_d", "psi_e", "heading_error", "delta", "psi0"):
+        assert (vars_[name].unit, display_unit(md, name)) == ("rad", ("deg", 180.0 / math.pi)), name
+    for name in ("r", "r0", "rate"):
+        assert (vars_[name].unit, display_unit(md, name)) == ("rad/s", ("deg/s", 180.0 / math.pi)), name
+    for name in ("n_p", "n_s"):
+        assert vars_[name].unit == "rad/s"
+        unit, factor = display_unit(md, name)
+        assert unit == "rpm" and factor == pytest.approx(30.0 / math.pi, rel=1e-15)
+    k = vars_["k_thrust"]
+    base = next(u for u in md.unitDefinitions if u.name == k.unit).baseUnit
+    assert (base.kg, base.m, base.s, base.rad, base.factor) == (1, 1, 0, -2, 1.0)  # N s^2 / rad^2
+    unit, factor = display_unit(md, "k_thrust")
+    assert unit == "N/rpm2" and factor == pytest.approx(RAD_S_PER_RPM**2, rel=1e-15)
+    # 2.9 kgf at 1500 rpm, in N/(rad/s)^2, as the core's default in N/rpm^2.
+    assert float(k.start) * (1500 * RAD_S_PER_RPM) ** 2 == pytest.approx(2.9 * 9.80665, rel=1e-14)
+    assert float(k.start) * factor == pytest.approx(2.9 * 9.80665 / 1500**2, rel=1e-15)
+    assert all(v.unit is not None for v in md.modelVariables if v.type == "Real" and v.name != "D_r")
+
+
+def test_documentation_is_self_contained_and_names_platforms_version_and_license(fmu_path):
+    md = read_model_description(fmu_path)
+    with zipfile.ZipFile(fmu_path) as z:
+        html = z.read("documentation/index.html").decode()
+        platforms = {n.split("/")[1] for n in z.namelist() if n.startswith("binaries/") and n.count("/") >= 2}
+    assert platforms and {"linux64"} <= platforms
+    for p in platforms | {"linux64", "win64"}:
+        assert f"<code>{p}</code>" in html, p
+    assert f"Version {md.version}" in html and f"License: {md.license}" in html
+    # Nothing points outside the FMU.
+    assert "docs/" not in html and ".md" not in html and "href" not in html and "src=" not in html
+    for name in ("scenario", "controller", "k_thrust", "n_p", "D_r", "start_on_reference"):
+        assert f"<td>{name}</td>" in html, name
 
 
 def test_results_do_not_depend_on_the_communication_step(fmu_path):

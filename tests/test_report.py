@@ -88,9 +88,18 @@ def close(a, b, rel=REL, abs_=1e-12):
     return math.isclose(a, b, rel_tol=rel, abs_tol=abs_)
 
 
+RPM_PER_RAD_S = 30.0 / math.pi
+
+
 def rated_rpm(fmu_path):
+    """k_thrust is in N/(rad/s)^2: the root is in rad/s."""
     start = {v.name: float(v.start) for v in read_model_description(fmu_path).modelVariables if v.name in ("k_thrust", "max_thrust")}
-    return math.sqrt(start["max_thrust"] / start["k_thrust"])
+    return math.sqrt(start["max_thrust"] / start["k_thrust"]) * RPM_PER_RAD_S
+
+
+def in_rpm(res):
+    """FMPy's result with the thruster speeds (rad/s) in rpm, as the report shows them."""
+    return {k: res[k] * RPM_PER_RAD_S if k in ("n_p", "n_s") else res[k] for k in res.dtype.names}
 
 
 def entry_time(t, inside):
@@ -162,7 +171,7 @@ def test_completed_cases_match_a_separate_fmpy_run(fmu_path, report, case):
     _, rows, _ = report
     row = rows[case]
     assert row["completed"] == "yes" and float(row["end_time_s"]) == pytest.approx(STOP)
-    res = simulate_fmu(fmu_path, stop_time=STOP, output_interval=INTERVAL, start_values=COMPLETED[case], output=OUTPUT)
+    res = in_rpm(simulate_fmu(fmu_path, stop_time=STOP, output_interval=INTERVAL, start_values=COMPLETED[case], output=OUTPUT))
     want = expected(res, STOP, rated_rpm(fmu_path))
     for key, value in want.items():
         assert close(number(row[key]), value), (key, row[key], value)
@@ -192,7 +201,7 @@ def test_stopped_cases_end_where_the_fmu_stops(fmu_path, report, case):
     for key in ("t_enter_pos_s", "t_enter_heading_s", "t_enter_limits_s"):
         assert row[key] == "never"
     # FMPy alone: the same case runs up to the last sample of the report ...
-    res = simulate_fmu(fmu_path, stop_time=end, output_interval=INTERVAL, start_values=start, output=OUTPUT)
+    res = in_rpm(simulate_fmu(fmu_path, stop_time=end, output_interval=INTERVAL, start_values=start, output=OUTPUT))
     want = expected(res, STOP, rated_rpm(fmu_path))
     for key in ("peak_tau_u_N", "peak_tau_r_Nm", "peak_n_p_rpm", "peak_n_s_rpm", "min_D_r", "peak_pos_error_m", "time_over_rating_s"):
         assert close(number(row[key]), want[key]), (key, row[key], want[key])

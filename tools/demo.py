@@ -5,11 +5,13 @@ controls; then shows how the printed gain set stops.
     .venv/bin/python tools/demo.py dist/AuvTracking.fmu
 """
 
+import math
 import sys
 
 import numpy as np
 from fmpy import simulate_fmu
 
+RPM_PER_RAD_S = 30.0 / math.pi  # the FMU's thruster speeds are in rad/s
 DISTURBANCE = {"tau_dis_u": 5.0, "tau_dis_v": 5.0, "tau_dis_r": 2.0}
 CASES = [
     ("circle", {"scenario": 1}),
@@ -34,7 +36,7 @@ def main(fmu):
             f"{name:<24}{np.max(r['pos_error'][steady]):>13.3e}"
             f"{np.degrees(np.max(np.abs(r['heading_error'][steady]))):>16.3f}"
             f"{np.max(np.abs(r['tau_u'])):>13.2f}{np.max(np.abs(r['tau_r'])):>15.3f}"
-            f"{max(np.max(np.abs(r['n_p'])), np.max(np.abs(r['n_s']))):>11.0f}"
+            f"{max(np.max(np.abs(r['n_p'])), np.max(np.abs(r['n_s']))) * RPM_PER_RAD_S:>11.0f}"
         )
     print("\nprinted gain set (K2 = 2) on the circle; the FMU stops with:")
     try:

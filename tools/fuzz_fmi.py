@@ -12,7 +12,10 @@ only ever NULL or valid: no host can expect safety from a wild pointer.
         --seed 1 --children 10 --calls 2000
 
 Exit status 0 when every child finished its calls; otherwise the failing
-seed, the kind of failure and the tail of the call trace are printed.
+seed, the kind of failure and the tail of the call trace are printed. The
+GUID, the variables, their types and the bounds of the Integers come from
+the committed modelDescription/modelDescription.xml (the packaged one is
+checked equal to it by `make fmu`).
 """
 
 import argparse
@@ -20,17 +23,34 @@ import ctypes as C
 import json
 import math
 import os
+import pathlib
 import random
 import subprocess
 import sys
 import tempfile
+import xml.etree.ElementTree as ET
 
-GUID = b"{a3f23dfc-4738-4aed-84d6-0b490266333b}"
-N_VARS = 72
-NAN_ALLOWED = {69, 70}  # D_r and delta_den are NaN in open loop
-REALS = [v for v in range(N_VARS) if v not in (0, 1, 7, 36, 37, 71)]
-INTS = [0, 1]
-BOOLS = [7, 36, 37, 71]
+MODEL_DESCRIPTION = pathlib.Path(__file__).resolve().parent.parent / "modelDescription" / "modelDescription.xml"
+
+
+def _variables(path):
+    """(GUID, {value reference: (type, min, max)}) of the model description."""
+    root = ET.parse(path).getroot()
+    out = {}
+    for sv in root.iter("ScalarVariable"):
+        (typ,) = list(sv)
+        lo, hi = typ.get("min"), typ.get("max")
+        conv = int if typ.tag == "Integer" else float
+        out[int(sv.get("valueReference"))] = (typ.tag, lo and conv(lo), hi and conv(hi))
+    return root.get("guid").encode(), out
+
+
+GUID, VARIABLES = _variables(MODEL_DESCRIPTION)
+N_VARS = len(VARIABLES)
+assert sorted(VARIABLES) == list(range(N_VARS))
+REALS = [v for v, (t, _, _) in VARIABLES.items() if t == "Real"]
+INTS = [v for v, (t, _, _) in VARIABLES.items() if t == "Integer"]
+BOOLS = [v for v, (t, _, _) in VARIABLES.items() if t == "Boolean"]
 
 LOGGER = C.CFUNCTYPE(None, C.c_void_p, C.c_char_p, C.c_int, C.c_char_p, C.c_char_p)
 
@@ -281,7 +301,8 @@ class Child:
 
     def get_real(self):
         def check(v, x):
-            if not math.isfinite(x) and v not in NAN_ALLOWED:
+            # Every Real, outputs included, is a finite number in every mode.
+            if not math.isfinite(x):
                 raise AssertionError(f"fmi2GetReal: vr {v} = {x}")
         self._get("fmi2GetReal", REALS, C.c_double, check)
 
@@ -290,8 +311,9 @@ class Child:
 
     def get_int(self):
         def check(v, x):
-            if not (1 <= x <= 5):
-                raise AssertionError(f"fmi2GetInteger: vr {v} = {x}")
+            _, lo, hi = VARIABLES[v]
+            if not (lo <= x <= hi):
+                raise AssertionError(f"fmi2GetInteger: vr {v} = {x} outside [{lo}, {hi}]")
         self._get("fmi2GetInteger", INTS, C.c_int, check)
 
     def set_bool(self):

@@ -15,8 +15,10 @@ Definitions used in the table (see docs/reproduction.md):
 - steady errors: the maxima of `pos_error` and |`heading_error`|
   (psi - psi_d) over the steady window, "n/a" if the run stopped;
 - peaks: maxima of |tau_u|, |tau_r|, |n_p|, |n_s| over every sample of the run;
+- thruster speeds: the FMU's `n_p`, `n_s` (rad/s) in their display unit, rpm;
 - time over the rating: total time during which a thruster's speed exceeds
-  the speed at which it gives `max_thrust` (2.9 kgf), n = sqrt(max_thrust / k_thrust);
+  the speed at which it gives `max_thrust` (2.9 kgf), n = sqrt(max_thrust / k_thrust)
+  (k_thrust in N/(rad/s)^2, so n in rad/s, shown in rpm);
 - time to enter a limit: the first sample time from which the signal stays
   within the limit at every later sample up to T; "never" if the last
   sample is outside it or the run stopped before T. Limits of Table I:
@@ -45,7 +47,7 @@ from matplotlib.patches import Rectangle  # noqa: E402
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT / "tests"))  # fmu_session: the FMI session the tests use too
 
-from fmu_session import Session  # noqa: E402
+from fmu_session import Session, display_unit  # noqa: E402
 
 DISTURBANCE = {"tau_dis_u": 5.0, "tau_dis_v": 5.0, "tau_dis_r": 2.0}
 PRINTED_K2 = {"K2": 2.0}
@@ -129,11 +131,20 @@ def simulate(fmu, unzipdir, name, start, stop_time, interval):
     s.close()
     values = np.array(rows)
     d = {k: values[:, j] for j, k in enumerate(OUTPUTS)}
+    # The thruster speeds in rpm, their display unit: the tables and figures
+    # are in rpm, as the paper's Figs. 6 and 9.
+    for key in ("n_p", "n_s"):
+        unit, factor = display_unit(s.md, key)
+        assert unit == "rpm", unit
+        d[key] = d[key] * factor
+    params["rpm_per_rad_s"] = factor
     return Run(name, start, np.array(times), d, completed, message, params)
 
 
 def rated_rpm(run):
-    return math.sqrt(run.params["max_thrust"] / run.params["k_thrust"])
+    """The speed (rpm) at which a thruster gives max_thrust: k_thrust is in
+    N/(rad/s)^2, so the root is in rad/s."""
+    return math.sqrt(run.params["max_thrust"] / run.params["k_thrust"]) * run.params["rpm_per_rad_s"]
 
 
 def time_to_enter(t, inside):

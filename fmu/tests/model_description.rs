@@ -34,3 +34,24 @@ fn default_experiment_step_is_the_solver_step() {
         assert_eq!(xml.matches(&needle).count(), 1, "{}", v.name);
     }
 }
+
+#[test]
+fn metadata_comes_from_cargo_and_selectors_are_integers() {
+    let xml = auv_fmu::model::xml::model_description();
+    for (attr, value) in [
+        ("version", env!("CARGO_PKG_VERSION")),
+        ("license", env!("CARGO_PKG_LICENSE")),
+        (
+            "generationTool",
+            &format!("auv-fmu {}", env!("CARGO_PKG_VERSION")),
+        ),
+    ] {
+        assert!(xml.contains(&format!("\n  {attr}=\"{value}\"")), "{attr}");
+    }
+    assert!(xml.contains("\n  author=\"") && xml.contains("\n  copyright=\""));
+    // libcosim and Ecos ignore Enumeration variables.
+    assert!(!xml.contains("Enumeration") && !xml.contains("TypeDefinitions"));
+    let max = auv_core::ControlMode::ALL.len();
+    assert!(xml.contains(&format!("<Integer min=\"1\" max=\"{max}\" start=\"1\"/>")));
+    assert!(xml.contains("<Real unit=\"rad/s\" displayUnit=\"rpm\"/>"));
+}

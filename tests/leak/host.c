@@ -3,7 +3,9 @@
  * serialize / reset / free, including refused calls, so that valgrind can
  * show that nothing is lost and no invalid access happens.
  *
- *   gcc -O1 -g -o host host.c -ldl && valgrind ./host path/to/AuvTracking.so 1000
+ *   gcc -O1 -g -o host host.c -ldl && valgrind ./host path/to/AuvTracking.so 1000 '{guid}'
+ *
+ * The GUID is the model description's.
  */
 #include <dlfcn.h>
 #include <math.h>
@@ -49,10 +51,9 @@ FN(int, fmi2DeSerializeFMUstate, C, const char *, size_t, void **)
 #define LOAD(name) do { name = (name##_t)dlsym(lib, #name); if (!name) { fprintf(stderr, "missing %s\n", #name); return 2; } } while (0)
 #define CHECK(expr, want) do { int s_ = (expr); if (s_ != (want)) { fprintf(stderr, "cycle %d: %s returned %d, expected %d\n", k, #expr, s_, want); return 1; } } while (0)
 
-static const char *GUID = "{a3f23dfc-4738-4aed-84d6-0b490266333b}";
-
 int main(int argc, char **argv) {
-    if (argc < 3) { fprintf(stderr, "usage: host LIB CYCLES\n"); return 2; }
+    if (argc != 4) { fprintf(stderr, "usage: host LIB CYCLES GUID\n"); return 2; }
+    const char *GUID = argv[3];
     void *lib = dlopen(argv[1], RTLD_NOW | RTLD_LOCAL);
     if (!lib) { fprintf(stderr, "%s\n", dlerror()); return 2; }
     LOAD(fmi2Instantiate); LOAD(fmi2FreeInstance); LOAD(fmi2SetupExperiment);

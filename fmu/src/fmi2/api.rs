@@ -17,12 +17,26 @@ use super::component::{guarded, Component};
 use super::error::FmuError;
 use super::logger::{Category, Logger};
 use super::machine::Call;
-use super::model::{Model, StepOutcome};
+use super::model::{Model, StepOutcome, Warnings};
 use super::types::*;
 use super::variable::{Causality, Scalar, Variability};
 
 fn ok(r: Result<(), FmuError>) -> Result<Status, FmuError> {
     r.map(|()| Status::Ok)
+}
+
+/// Logs each of `warnings` in `logStatusWarning`: `fmi2Warning` if there
+/// are any, whether or not the category is on; `fmi2OK` otherwise.
+fn warn<M: Model>(comp: &Component<M>, warnings: &Warnings) -> Status {
+    for message in warnings {
+        comp.logger
+            .log(&comp.name, Category::Warning, Status::Warning, message);
+    }
+    if warnings.is_empty() {
+        Status::Ok
+    } else {
+        Status::Warning
+    }
 }
 
 /// `fmi2SetDebugLogging`.
@@ -137,6 +151,8 @@ pub unsafe fn setup_experiment<M: Model>(
 
 /// `fmi2EnterInitializationMode`, `fmi2ExitInitializationMode`,
 /// `fmi2Terminate` and `fmi2Reset`: the calls without arguments.
+/// `fmi2ExitInitializationMode` returns `fmi2Warning` when the model
+/// reports [`Warnings`].
 ///
 /// # Safety
 /// See the module documentation.
@@ -144,7 +160,10 @@ pub unsafe fn plain_call<M: Model>(c: Fmi2Component, call: Call) -> Fmi2Status {
     let f = call.name();
     let body = |comp: &mut Component<M>| match call {
         Call::EnterInitializationMode => ok(comp.model.enter_initialization_mode()),
-        Call::ExitInitializationMode => ok(comp.model.exit_initialization_mode()),
+        Call::ExitInitializationMode => {
+            let warnings = comp.model.exit_initialization_mode()?;
+            Ok(warn(comp, &warnings))
+        }
         Call::Terminate => ok(comp.model.terminate()),
         Call::Reset => {
             comp.model = M::new();
@@ -280,12 +299,7 @@ pub unsafe fn do_step<M: Model>(
     );
     let body = |comp: &mut Component<M>| match comp.model.do_step(t, h) {
         Ok(StepOutcome::Completed) => Ok(Status::Ok),
-        Ok(StepOutcome::Warning(message)) => {
-            let name = &comp.name;
-            comp.logger
-                .log(name, Category::Warning, Status::Warning, &message);
-            Ok(Status::Warning)
-        }
+        Ok(StepOutcome::Warning(message)) => Ok(warn(comp, &vec![message])),
         Err(e) => Err(e.context(f)),
     };
     // SAFETY: see the module documentation.

@@ -18,7 +18,7 @@ pub const LOG_CATEGORIES: [(&str, &str); 4] = [
     ),
     (
         "logStatusWarning",
-        "warnings, such as a thruster reaching max_thrust",
+        "warnings, such as a thruster reaching max_thrust or a start value that is set but not used; on unless fmi2SetDebugLogging switches it off",
     ),
     ("logCalls", "every FMI function call, with its arguments"),
 ];
@@ -30,7 +30,9 @@ pub enum Category {
     Error = 0,
     /// `logStatusDiscard`: always on.
     Discard = 1,
-    /// `logStatusWarning`: switched by `fmi2SetDebugLogging`.
+    /// `logStatusWarning`: on from instantiation, whatever `loggingOn`
+    /// says, so that a warning reaches hosts that instantiate with logging
+    /// off; `fmi2SetDebugLogging` switches it.
     Warning = 2,
     /// `logCalls`: switched by `fmi2SetDebugLogging`.
     Calls = 3,
@@ -47,8 +49,8 @@ pub struct Logger {
 }
 
 impl Logger {
-    /// A logger calling `callback` with `env`; the debug categories are on
-    /// when `debug_on`.
+    /// A logger calling `callback` with `env`; `logCalls` is on when
+    /// `debug_on`, the status categories (warnings included) always.
     ///
     /// # Safety
     /// `callback`, if any, must be callable with `env` for as long as the
@@ -58,7 +60,7 @@ impl Logger {
         Self {
             callback,
             env,
-            enabled: [true, true, debug_on, debug_on],
+            enabled: [true, true, true, debug_on],
         }
     }
 
@@ -67,7 +69,7 @@ impl Logger {
         Self {
             callback: None,
             env: std::ptr::null_mut(),
-            enabled: [true, true, false, false],
+            enabled: [true, true, true, false],
         }
     }
 

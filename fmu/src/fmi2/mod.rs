@@ -26,6 +26,6 @@ pub mod variable;
 pub use error::{FmuError, Severity};
 pub use logger::{Category, Logger, LOG_CATEGORIES};
 pub use machine::{Call, ModelState};
-pub use model::{Model, StepOutcome};
+pub use model::{Model, StepOutcome, Warnings};
 pub use types::Status;
 pub use variable::{Access, Causality, ScalarType, Value, Variability};

@@ -17,6 +17,12 @@ pub enum StepOutcome {
     Warning(String),
 }
 
+/// Warnings of an `fmi2ExitInitializationMode` that succeeded, such as a
+/// start value that was set but is not used. Each message goes to
+/// `logStatusWarning`; any makes the call return `fmi2Warning`, whether or
+/// not that category is logged. Empty: `fmi2OK`.
+pub type Warnings = Vec<String>;
+
 /// A co-simulation model behind the FMI layer.
 pub trait Model: Sized {
     /// The model description's `guid`.
@@ -39,8 +45,9 @@ pub trait Model: Sized {
     fn enter_initialization_mode(&mut self) -> Result<(), FmuError>;
 
     /// `fmi2ExitInitializationMode`: how the values fit together is
-    /// checked here; an error enters the `Error` state.
-    fn exit_initialization_mode(&mut self) -> Result<(), FmuError>;
+    /// checked here; an error enters the `Error` state. What is accepted
+    /// but worth telling the user comes back as [`Warnings`].
+    fn exit_initialization_mode(&mut self) -> Result<Warnings, FmuError>;
 
     /// `fmi2Terminate`.
     fn terminate(&mut self) -> Result<(), FmuError>;

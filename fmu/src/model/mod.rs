@@ -3,7 +3,7 @@
 //! rules (state machine, access, logging, C types) are the generic
 //! layer's, in [`crate::fmi2`].
 
-pub mod enums;
+pub mod choices;
 pub mod serialize;
 pub mod state;
 pub mod units;
@@ -11,11 +11,12 @@ pub mod values;
 pub mod variables;
 pub mod xml;
 
-use auv_core::{SimError, Simulation};
+use auv_core::{ControlMode, SimError, Simulation};
 
-use crate::fmi2::{Access, Causality, FmuError, Model, ModelState, StepOutcome, Value};
+use crate::fmi2::{Access, Causality, FmuError, Model, ModelState, StepOutcome, Value, Warnings};
 pub use state::AuvState;
-use values::{param_error, Values};
+use units::RAD_S_PER_RPM;
+use values::{param_error, shown, Values};
 pub use variables::GUID;
 use variables::{vr, OUTPUT_NAMES, VARIABLES};
 
@@ -40,6 +41,17 @@ pub struct AuvModel {
     /// Whether a thruster was at its limit at the current communication
     /// point (for the warning when one reaches it).
     saturated: bool,
+    /// The variables the host set before initialization ended, bit `vr`
+    /// (for the warning about values that are not used).
+    set_by_host: u64,
+}
+
+// Every variable a host can set has a bit in `AuvModel::set_by_host`.
+const _: () = assert!(vr::FIRST_OUTPUT <= u64::BITS);
+
+/// Index in the core's `Outputs::to_array` of the output `vr`.
+const fn output_index(vr: u32) -> usize {
+    (vr - vr::FIRST_OUTPUT) as usize + 1
 }
 
 impl AuvModel {
@@ -68,7 +80,19 @@ impl AuvModel {
         let o = sim
             .outputs()
             .map_err(|e| FmuError::refused(format!("outputs at t = {}: {e}", self.time)))?;
-        let all = o.to_array();
+        let mut all = o.to_array();
+        // SI at the boundary: the core's thruster speeds are in rpm.
+        for i in [vr::N_P, vr::N_S] {
+            all[output_index(i)] *= RAD_S_PER_RPM;
+        }
+        // When no law runs, the core has no margin or denominator (NaN); the
+        // FMU reports 0, which no running law can show (it stops at
+        // D_r < 0.1 and |delta_den| < 1e-3 m/s) and every tool can store.
+        if sim.scenario().mode == ControlMode::OpenLoop {
+            for i in [vr::D_R, vr::DELTA_DEN] {
+                all[output_index(i)] = 0.0;
+            }
+        }
         for (i, &x) in all[1..1 + OUTPUT_NAMES.len()].iter().enumerate() {
             self.values
                 .put_output(vr::FIRST_OUTPUT + i as u32, Value::Real(x));
@@ -127,6 +151,7 @@ impl Model for AuvModel {
             stop_time: None,
             outputs_fresh: false,
             saturated: false,
+            set_by_host: 0,
         }
     }
 
@@ -158,11 +183,23 @@ impl Model for AuvModel {
         Ok(())
     }
 
-    fn exit_initialization_mode(&mut self) -> Result<(), FmuError> {
+    /// Warns of each value the host set that these values do not use
+    /// (see [`Values::unused_because`]), e.g. `x0 = 5 is ignored because
+    /// start_on_reference = true`.
+    fn exit_initialization_mode(&mut self) -> Result<Warnings, FmuError> {
         let sim = Self::simulation(&self.values).map_err(|e| FmuError::failed(e.message))?;
         self.sim = Some(sim);
         self.outputs_fresh = false;
-        Ok(())
+        let warnings = (0..vr::FIRST_OUTPUT)
+            .filter(|&v| self.set_by_host & (1 << v) != 0)
+            .filter_map(|v| {
+                let why = self.values.unused_because(v)?;
+                let name = VARIABLES[v as usize].name;
+                let value = shown(self.values.get(v));
+                Some(format!("{name} = {value} is ignored because {why}"))
+            })
+            .collect();
+        Ok(warnings)
     }
 
     fn terminate(&mut self) -> Result<(), FmuError> {
@@ -198,6 +235,9 @@ impl Model for AuvModel {
             }
         } else {
             self.sim = None;
+            for &(v, _) in changes {
+                self.set_by_host |= 1 << v;
+            }
         }
         self.values = values;
         self.outputs_fresh = false;
@@ -259,6 +299,7 @@ impl Model for AuvModel {
             stop_time: self.stop_time,
             sim: self.sim.as_ref().map(|s| s.snapshot()),
             saturated: self.saturated,
+            set_by_host: self.set_by_host,
         }
     }
 
@@ -277,6 +318,7 @@ impl Model for AuvModel {
         self.stop_time = s.stop_time;
         self.sim = sim;
         self.saturated = s.saturated;
+        self.set_by_host = s.set_by_host;
         self.outputs_fresh = false;
         Ok(())
     }
@@ -287,5 +329,129 @@ impl Model for AuvModel {
 
     fn deserialize(bytes: &[u8], state: ModelState) -> Result<AuvState, String> {
         serialize::read(bytes, state)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use auv_core::{ControlMode, Scenario, PRESETS};
+
+    use super::*;
+
+    /// A model initialized with `changes` set in initialization mode, and
+    /// the warnings of `fmi2ExitInitializationMode`.
+    fn initialized(changes: &[(u32, Value)]) -> (AuvModel, Warnings) {
+        let mut m = AuvModel::new();
+        m.setup_experiment(0.0, None).unwrap();
+        m.enter_initialization_mode().unwrap();
+        m.set(ModelState::InitializationMode, changes).unwrap();
+        let warnings = m.exit_initialization_mode().unwrap();
+        (m, warnings)
+    }
+
+    fn real(m: &mut AuvModel, vr: u32) -> f64 {
+        match m.get(vr).unwrap() {
+            Value::Real(x) => x,
+            v => panic!("{v:?}"),
+        }
+    }
+
+    #[test]
+    fn a_value_set_but_not_used_is_named_with_the_value_that_rules_it_out() {
+        let x0 = (vr::INITIAL, Value::Real(5.0));
+        let (_, w) = initialized(&[x0]);
+        assert_eq!(w, ["x0 = 5 is ignored because start_on_reference = true"]);
+        let (mut m, w) = initialized(&[x0, (vr::START_ON_REFERENCE, Value::Boolean(false))]);
+        assert!(w.is_empty(), "{w:?}");
+        assert_eq!(real(&mut m, vr::FIRST_OUTPUT), 5.0);
+        let (_, w) = initialized(&[
+            (vr::SCENARIO, Value::Integer(2)),
+            (vr::RADIUS, Value::Real(30.0)),
+            (vr::AMPLITUDE, Value::Real(5.0)),
+        ]);
+        assert_eq!(
+            w,
+            ["radius = 30 is ignored because scenario = 2 (sinusoid)"]
+        );
+        let (_, w) = initialized(&[
+            (vr::CONTROLLER, Value::Integer(2)),
+            (vr::K2, Value::Real(2.0)),
+        ]);
+        assert_eq!(w, ["K2 = 2 is ignored because controller = 2 (open_loop)"]);
+        // Values at their defaults that are used, or not set at all: quiet.
+        let (_, w) = initialized(&[
+            (vr::SCENARIO, Value::Integer(1)),
+            (vr::RADIUS, Value::Real(25.0)),
+        ]);
+        assert!(w.is_empty(), "{w:?}");
+        assert!(initialized(&[]).1.is_empty());
+    }
+
+    #[test]
+    fn the_record_of_values_set_is_cleared_by_reset_and_kept_by_saved_states() {
+        let mut m = AuvModel::new();
+        m.set(
+            ModelState::Instantiated,
+            &[(vr::INITIAL + 1, Value::Real(1.0))],
+        )
+        .unwrap();
+        let saved = m.save();
+        m = AuvModel::new();
+        m.restore(&saved).unwrap();
+        m.enter_initialization_mode().unwrap();
+        let w = m.exit_initialization_mode().unwrap();
+        assert_eq!(w, ["y0 = 1 is ignored because start_on_reference = true"]);
+        // A fresh instance (what fmi2Reset makes) has set nothing.
+        let mut fresh = AuvModel::new();
+        fresh.enter_initialization_mode().unwrap();
+        assert!(fresh.exit_initialization_mode().unwrap().is_empty());
+    }
+
+    #[test]
+    fn every_output_is_finite_in_every_mode_and_scenario() {
+        for mode in 1..=ControlMode::ALL.len() as i32 {
+            for scenario in 1..=PRESETS.len() as i32 {
+                let (mut m, _) = initialized(&[
+                    (vr::CONTROLLER, Value::Integer(mode)),
+                    (vr::SCENARIO, Value::Integer(scenario)),
+                    (vr::TAU_U_IN, Value::Real(5.0)),
+                ]);
+                // (The printed sinusoid stops at 50 s on D_r.)
+                for k in 0..=45 {
+                    if k > 0 {
+                        m.do_step(f64::from(k - 1), 1.0).unwrap();
+                    }
+                    for v in vr::FIRST_OUTPUT..vr::SATURATED {
+                        let x = real(&mut m, v);
+                        let name = VARIABLES[v as usize].name;
+                        assert!(
+                            x.is_finite(),
+                            "{name} = {x} (mode {mode}, scenario {scenario}, t = {k})"
+                        );
+                    }
+                }
+                let law_runs = ControlMode::by_index(mode) != Some(ControlMode::OpenLoop);
+                let (d_r, den) = (real(&mut m, vr::D_R), real(&mut m, vr::DELTA_DEN));
+                assert_eq!(law_runs, d_r >= 0.1, "D_r = {d_r}");
+                if !law_runs {
+                    assert_eq!((d_r, den), (0.0, 0.0));
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn thruster_speeds_are_the_cores_in_rad_per_s() {
+        let (mut m, _) = initialized(&[(vr::SCENARIO, Value::Integer(2))]);
+        let mut sim = Simulation::new(Scenario::sinusoid()).unwrap();
+        for k in 0..60 {
+            m.do_step(f64::from(k), 1.0).unwrap();
+            sim.advance(1.0).unwrap();
+            let o = sim.outputs().unwrap();
+            assert_eq!(real(&mut m, vr::N_P), o.n_p * RAD_S_PER_RPM);
+            assert_eq!(real(&mut m, vr::N_S), o.n_s * RAD_S_PER_RPM);
+            assert_eq!(real(&mut m, vr::D_R), o.d_r);
+            assert_eq!(real(&mut m, vr::FIRST_OUTPUT), o.x);
+        }
     }
 }

@@ -6,21 +6,22 @@
 //! every variable that is not an output in value-reference order
 //!   (Real: f64, Integer: i32, Boolean: u8),
 //! u8 simulation flag, f64 t_offset, u64 steps, 7 x f64 state (0 if none),
-//! u8 saturated flag
+//! u8 saturated flag, u64 mask of the variables set by the host before
+//!   initialization ended (bit = value reference)
 //! ```
 //!
 //! A payload that passes the envelope's checksum is still checked field by
 //! field, as if its values were set through the API: flags 0 or 1, the
 //! simulation present exactly when the machine state needs one, every
-//! value finite and within its bounds, a valid scenario, and the clocks
-//! consistent. The refusal says which check failed.
+//! value finite and within its bounds, a valid scenario, the clocks
+//! consistent, and no output in the mask of values set. The refusal says which check failed.
 
 use auv_core::sim::State;
 use auv_core::Snapshot;
 
 use super::state::AuvState;
 use super::values::Values;
-use super::variables::{Kind, VARIABLES};
+use super::variables::{vr, Kind, VARIABLES};
 use crate::fmi2::serial::Reader;
 use crate::fmi2::{Causality, ModelState, Value};
 
@@ -32,7 +33,7 @@ const fn value_size(i: usize) -> usize {
     }
     match var.kind {
         Kind::Real => 8,
-        Kind::Enumeration(_) => 4,
+        Kind::Choice(_) => 4,
         Kind::Boolean => 1,
     }
 }
@@ -48,7 +49,7 @@ const VALUES_SIZE: usize = {
 };
 
 /// Size of the model's part, bytes.
-pub const SIZE: usize = 8 + 8 + 1 + 8 + VALUES_SIZE + 1 + 8 + 8 + 7 * 8 + 1;
+pub const SIZE: usize = 8 + 8 + 1 + 8 + VALUES_SIZE + 1 + 8 + 8 + 7 * 8 + 1 + 8;
 
 /// Appends `s` to `out`.
 pub fn write(s: &AuvState, out: &mut Vec<u8>) {
@@ -77,6 +78,7 @@ pub fn write(s: &AuvState, out: &mut Vec<u8>) {
     out.extend(snap.steps.to_le_bytes());
     snap.x.iter().for_each(|x| out.extend(x.to_le_bytes()));
     out.push(u8::from(s.saturated));
+    out.extend(s.set_by_host.to_le_bytes());
     debug_assert_eq!(out.len() - start, SIZE);
 }
 
@@ -101,7 +103,7 @@ pub fn read(bytes: &[u8], state: ModelState) -> Result<AuvState, String> {
     {
         let value = match var.kind {
             Kind::Real => Value::Real(r.f64()),
-            Kind::Enumeration(_) => Value::Integer(r.i32()),
+            Kind::Choice(_) => Value::Integer(r.i32()),
             Kind::Boolean => Value::Boolean(r.flag(var.name)?),
         };
         values.set(var.vr, value).map_err(|e| e.message)?;
@@ -111,6 +113,12 @@ pub fn read(bytes: &[u8], state: ModelState) -> Result<AuvState, String> {
     let steps = r.u64();
     let x = State::from_fn(|_, _| r.f64());
     let saturated = r.flag("saturated")?;
+    let set_by_host = r.u64();
+    if set_by_host >> vr::FIRST_OUTPUT != 0 {
+        return Err(format!(
+            "mask of values set {set_by_host:#x} names an output"
+        ));
+    }
     check_machine(state, has_sim)?;
     if !(time.is_finite() && start_time.is_finite()) {
         return Err("time is not finite".into());
@@ -127,7 +135,7 @@ pub fn read(bytes: &[u8], state: ModelState) -> Result<AuvState, String> {
         if !t_offset.is_finite() || x.iter().any(|v| !v.is_finite()) {
             return Err("simulation state is not finite".into());
         }
-        let step = values.real(super::variables::vr::STEP);
+        let step = values.real(vr::STEP);
         let t = start_time + t_offset + steps as f64 * step;
         if t.is_nan() || (t - time).abs() > 1e-9 * time.abs().max(1.0) {
             return Err(format!(
@@ -148,6 +156,7 @@ pub fn read(bytes: &[u8], state: ModelState) -> Result<AuvState, String> {
         stop_time: has_stop.then_some(stop),
         sim,
         saturated,
+        set_by_host,
     })
 }
 
@@ -168,7 +177,6 @@ mod tests {
     use super::*;
     use crate::fmi2::serial::{self, fnv1a, CHECKSUM_AT, HEADER};
     use crate::fmi2::{Model, Severity};
-    use crate::model::variables::vr;
     use crate::model::{AuvModel, GUID};
 
     fn stepped() -> AuvModel {
@@ -252,7 +260,7 @@ mod tests {
                 Box::new(f64_at(value_at(vr::C1), 2000.0)),
             ),
             (
-                "scenario = 9 refused: not an item of Scenario (1..5)",
+                "scenario = 9 refused: not one of 1..5 (1 circle, 2 sinusoid,",
                 Box::new(|b| {
                     let at = value_at(vr::SCENARIO);
                     b[at..at + 4].copy_from_slice(&9i32.to_le_bytes());
@@ -261,6 +269,13 @@ mod tests {
             (
                 "saturate flag is 2, not 0 or 1",
                 Box::new(|b| b[value_at(vr::SATURATE)] = 2),
+            ),
+            (
+                "mask of values set 0x4000000000000 names an output",
+                Box::new(|b| {
+                    let at = b.len() - 8;
+                    b[at..].copy_from_slice(&(1u64 << vr::FIRST_OUTPUT).to_le_bytes());
+                }),
             ),
             (
                 "does not match the simulation clock",

@@ -20,4 +20,6 @@ pub struct AuvState {
     pub sim: Option<Snapshot>,
     /// Whether a thruster was at its limit.
     pub saturated: bool,
+    /// The variables the host set before initialization ended, bit `vr`.
+    pub set_by_host: u64,
 }

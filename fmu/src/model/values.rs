@@ -6,6 +6,7 @@ use auv_core::{
     ControlMode, Gains, ParamError, Preset, Scenario, Shape, Trajectory, VehicleParams,
 };
 
+use super::units::k_to_core;
 use super::variables::{vr, Kind, Var, VARIABLES};
 use crate::fmi2::{Causality, FmuError, Value};
 
@@ -18,7 +19,7 @@ pub struct Values([Value; vr::COUNT]);
 const fn zero(kind: Kind) -> Value {
     match kind {
         Kind::Real => Value::Real(0.0),
-        Kind::Enumeration(_) => Value::Integer(0),
+        Kind::Choice(_) => Value::Integer(0),
         Kind::Boolean => Value::Boolean(false),
     }
 }
@@ -110,6 +111,55 @@ impl Values {
         (self.real(vr::TAU_U_IN), self.real(vr::TAU_R_IN))
     }
 
+    /// The trajectory preset `scenario` selects.
+    fn preset(&self) -> Result<&'static Preset, FmuError> {
+        let k = self.integer(vr::SCENARIO);
+        Preset::by_index(k).ok_or_else(|| refused_choice(vr::SCENARIO, k))
+    }
+
+    /// The control mode `controller` selects.
+    pub fn mode(&self) -> Result<ControlMode, FmuError> {
+        let k = self.integer(vr::CONTROLLER);
+        ControlMode::by_index(k).ok_or_else(|| refused_choice(vr::CONTROLLER, k))
+    }
+
+    /// Why the value of parameter `vr` is not used with these values, if
+    /// it is not: the selector that rules it out with its value, e.g.
+    /// `start_on_reference = true`. `x0..r0` are used only when
+    /// `start_on_reference = false`; `radius`, `rate`, `y_offset` only for
+    /// an adjustable circle preset and `amplitude`, `wavenumber` only for an
+    /// adjustable sinusoid; the gains and `exact_rates` only when a control
+    /// law runs (not in open loop).
+    pub fn unused_because(&self, vr: u32) -> Option<String> {
+        let initial = vr::INITIAL..vr::INITIAL + 6;
+        let circle = [vr::RADIUS, vr::RATE, vr::Y_OFFSET];
+        let sinusoid = [vr::AMPLITUDE, vr::WAVENUMBER];
+        let law = vr::GAINS..vr::GAINS + Gains::FIELDS.len() as u32;
+        if initial.contains(&vr) {
+            return self
+                .boolean(vr::START_ON_REFERENCE)
+                .then(|| "start_on_reference = true".to_owned());
+        }
+        if circle.contains(&vr) || sinusoid.contains(&vr) {
+            let preset = self.preset().ok()?;
+            let used = preset.adjustable
+                && match preset.trajectory.shape {
+                    Shape::Circle { .. } => circle.contains(&vr),
+                    Shape::Sinusoid { .. } => sinusoid.contains(&vr),
+                    Shape::Straight => false,
+                };
+            let k = self.integer(vr::SCENARIO);
+            return (!used).then(|| format!("scenario = {k} ({})", preset.name));
+        }
+        if law.contains(&vr) || vr == vr::EXACT_RATES {
+            let mode = self.mode().ok()?;
+            let k = self.integer(vr::CONTROLLER);
+            return (mode == ControlMode::OpenLoop)
+                .then(|| format!("controller = {k} ({})", mode.name()));
+        }
+        None
+    }
+
     /// The scenario these values describe, validated by the core.
     pub fn scenario(&self) -> Result<Scenario, FmuError> {
         let r = |k: u32| self.real(k);
@@ -121,13 +171,7 @@ impl Values {
         for (i, f) in Gains::FIELDS.iter().enumerate() {
             gains.set(f.name, r(vr::GAINS + i as u32));
         }
-        let k = self.integer(vr::SCENARIO);
-        let preset = Preset::by_index(k).ok_or_else(|| {
-            FmuError::refused(format!(
-                "scenario = {k} is not an item of Scenario (1..{})",
-                auv_core::PRESETS.len()
-            ))
-        })?;
+        let preset = self.preset()?;
         let shape = match preset.trajectory.shape {
             _ if !preset.adjustable => preset.trajectory.shape,
             Shape::Circle { .. } => Shape::Circle {
@@ -146,13 +190,7 @@ impl Values {
             accel_time: r(vr::ACCEL_TIME),
             shape,
         };
-        let k = self.integer(vr::CONTROLLER);
-        let mode = ControlMode::by_index(k).ok_or_else(|| {
-            FmuError::refused(format!(
-                "controller = {k} is not an item of Controller (1..{})",
-                ControlMode::ALL.len()
-            ))
-        })?;
+        let mode = self.mode()?;
         let initial = if self.boolean(vr::START_ON_REFERENCE) {
             None
         } else {
@@ -164,7 +202,8 @@ impl Values {
             trajectory,
             thrusters: Thrusters {
                 lever: r(vr::LEVER),
-                k: r(vr::K_THRUST),
+                // N/(rad/s)² here, N/rpm² in the core.
+                k: k_to_core(r(vr::K_THRUST)),
                 max_thrust: r(vr::MAX_THRUST),
                 saturate: self.boolean(vr::SATURATE),
             },
@@ -179,9 +218,32 @@ impl Values {
     }
 }
 
+/// A value as messages show it.
+pub fn shown(value: Value) -> String {
+    match value {
+        Value::Real(x) => x.to_string(),
+        Value::Integer(k) => k.to_string(),
+        Value::Boolean(b) => b.to_string(),
+    }
+}
+
+/// The refusal of `k` for the selector `vr`.
+fn refused_choice(vr: u32, k: i32) -> FmuError {
+    let var = &VARIABLES[vr as usize];
+    match var.kind {
+        Kind::Choice(c) => FmuError::refused(format!(
+            "{} = {k} refused: not one of 1..{} ({})",
+            var.name,
+            c.max(),
+            c.listing()
+        )),
+        _ => FmuError::fatal(format!("{} is not a selector (internal error)", var.name)),
+    }
+}
+
 /// Refuses a value of `var` that is not of its type, a Real that is not
-/// finite or lies outside the variable's bounds, and an enumeration value
-/// that is not one of its items.
+/// finite or lies outside the variable's bounds, and a selector value that
+/// is not one of its choices.
 pub fn check(var: &Var, value: Value) -> Result<(), FmuError> {
     let why = match (var.kind, value) {
         (Kind::Real, Value::Real(x)) if !x.is_finite() => "must be a finite number".to_owned(),
@@ -191,22 +253,18 @@ pub fn check(var: &Var, value: Value) -> Result<(), FmuError> {
         (Kind::Real, Value::Real(x)) if var.max.is_some_and(|m| x > m) => {
             format!("above its maximum {}", var.max.unwrap_or_default())
         }
-        (Kind::Enumeration(t), Value::Integer(k)) => {
-            if t.items.iter().any(|&(_, value, _)| value == k) {
+        (Kind::Choice(c), Value::Integer(k)) => {
+            if c.item(k).is_some() {
                 return Ok(());
             }
-            format!("not an item of {} (1..{})", t.name, t.items.len())
+            return Err(refused_choice(var.vr, k));
         }
         (Kind::Real, Value::Real(_)) | (Kind::Boolean, Value::Boolean(_)) => return Ok(()),
         (_, v) => format!("{v:?} is not of the variable's type"),
     };
-    let shown = match value {
-        Value::Real(x) => x.to_string(),
-        Value::Integer(k) => k.to_string(),
-        Value::Boolean(b) => b.to_string(),
-    };
     Err(FmuError::refused(format!(
-        "{} = {shown} refused: {why}",
-        var.name
+        "{} = {} refused: {why}",
+        var.name,
+        shown(value)
     )))
 }

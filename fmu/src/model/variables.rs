@@ -7,12 +7,13 @@
 //! are generated from this table (see [`super::xml`]), and a test fails
 //! when the committed `modelDescription/modelDescription.xml` drifts.
 
+use std::borrow::Cow;
+
 use auv_core::thruster::Thrusters;
 use auv_core::{Gains, Shape, Trajectory, VehicleParams};
 
-pub use super::enums::{
-    EnumType, Item, CONTROLLER_ITEMS, CONTROLLER_TYPE, SCENARIO_ITEMS, SCENARIO_TYPE,
-};
+pub use super::choices::{Choices, Item, CONTROLLERS, SCENARIOS};
+use super::units::{k_from_core, THRUST_COEFFICIENT};
 pub use super::units::{Unit, UNITS};
 
 use crate::fmi2::{Access, Causality, ScalarType, Value, Variability};
@@ -22,8 +23,8 @@ use crate::fmi2::{Access, Causality, ScalarType, Value, Variability};
 pub enum Kind {
     /// fmi2Real.
     Real,
-    /// fmi2Integer holding an item of an enumeration type.
-    Enumeration(&'static EnumType),
+    /// fmi2Integer selecting one of `choices`, numbered from 1.
+    Choice(&'static Choices),
     /// fmi2Boolean.
     Boolean,
 }
@@ -33,7 +34,7 @@ impl Kind {
     pub const fn scalar_type(self) -> ScalarType {
         match self {
             Kind::Real => ScalarType::Real,
-            Kind::Enumeration(_) => ScalarType::Integer,
+            Kind::Choice(_) => ScalarType::Integer,
             Kind::Boolean => ScalarType::Boolean,
         }
     }
@@ -54,17 +55,30 @@ pub struct Var {
     pub variability: Variability,
     /// Unit name from [`UNITS`], if any.
     pub unit: Option<&'static str>,
+    /// Display unit of `unit` (from its [`Unit::display`]) in which tools
+    /// should show the value, if not the unit itself.
+    pub display_unit: Option<&'static str>,
     /// Start value; outputs have none (initial = "calculated").
     pub start: Option<Value>,
     /// Lower bound, if any (values below are refused).
     pub min: Option<f64>,
     /// Upper bound, if any (values above are refused).
     pub max: Option<f64>,
-    /// Description.
+    /// Description; a [`Kind::Choice`] variable's values are appended by
+    /// [`Var::full_description`].
     pub description: &'static str,
 }
 
 impl Var {
+    /// The description as the model description gives it: for a selector,
+    /// followed by its values (`reference trajectory: 1 circle, ...`).
+    pub fn full_description(&self) -> Cow<'static, str> {
+        match self.kind {
+            Kind::Choice(c) => Cow::Owned(c.description()),
+            _ => Cow::Borrowed(self.description),
+        }
+    }
+
     /// What the FMI layer checks access against.
     pub const fn access(&self) -> Access {
         Access {
@@ -80,7 +94,7 @@ impl Var {
 pub const MODEL_IDENTIFIER: &str = "AuvTracking";
 
 /// The GUID of this model interface; changes whenever the variables change.
-pub const GUID: &str = "{a3f23dfc-4738-4aed-84d6-0b490266333b}";
+pub const GUID: &str = "{dd024853-8d8f-4044-924e-020ed2bd953a}";
 
 /// Value references, by name.
 #[allow(missing_docs)]
@@ -117,6 +131,10 @@ pub mod vr {
     /// First output; outputs run to [`LAST_OUTPUT`] in the order of
     /// [`super::OUTPUT_NAMES`].
     pub const FIRST_OUTPUT: u32 = 50;
+    pub const N_P: u32 = 66;
+    pub const N_S: u32 = 67;
+    pub const D_R: u32 = 69;
+    pub const DELTA_DEN: u32 = 70;
     pub const SATURATED: u32 = 71;
     pub const LAST_OUTPUT: u32 = 71;
     /// Number of variables.
@@ -164,6 +182,7 @@ const fn param(
         causality: Causality::Parameter,
         variability,
         unit,
+        display_unit: None,
         start: Some(Value::Real(start)),
         min: None,
         max: None,
@@ -198,6 +217,7 @@ const fn input(name: &'static str, vr: u32, unit: &'static str, d: &'static str)
         causality: Causality::Input,
         variability: Variability::Continuous,
         unit: Some(unit),
+        display_unit: None,
         start: Some(Value::Real(0.0)),
         min: None,
         max: None,
@@ -213,6 +233,7 @@ const fn output(name: &'static str, vr: u32, unit: Option<&'static str>, d: &'st
         causality: Causality::Output,
         variability: Variability::Continuous,
         unit,
+        display_unit: None,
         start: None,
         min: None,
         max: None,
@@ -235,6 +256,7 @@ const fn boolean(
         causality,
         variability,
         unit: None,
+        display_unit: None,
         start,
         min: None,
         max: None,
@@ -242,24 +264,27 @@ const fn boolean(
     }
 }
 
-const fn enumeration(
-    name: &'static str,
-    vr: u32,
-    declared: &'static EnumType,
-    d: &'static str,
-) -> Var {
+/// A selector: an Integer parameter in `1..=choices.max()`, starting at 1.
+const fn choice(name: &'static str, vr: u32, choices: &'static Choices) -> Var {
     Var {
         name,
         vr,
-        kind: Kind::Enumeration(declared),
+        kind: Kind::Choice(choices),
         causality: Causality::Parameter,
         variability: Variability::Fixed,
         unit: None,
+        display_unit: None,
         start: Some(Value::Integer(1)),
-        min: None,
-        max: None,
-        description: d,
+        min: Some(1.0),
+        max: Some(choices.max() as f64),
+        description: choices.what,
     }
+}
+
+/// `v` shown in `display` (a display unit of its unit).
+const fn shown_in(mut v: Var, display: &'static str) -> Var {
+    v.display_unit = Some(display);
+    v
 }
 
 /// Gain `i` of `Gains::FIELDS`, tunable, in [0, 1000].
@@ -292,20 +317,32 @@ const fn vehicle(i: usize) -> Var {
     }
 }
 
-/// Thruster parameter `i` of `Thrusters::FIELDS` with its FMI unit (the
-/// thrust coefficient's N/rpm² has no SI form here) and bounds.
-const fn thruster(i: usize, unit: Option<&'static str>, start: f64, lo: f64, hi: f64) -> Var {
+/// Thruster parameter `i` of `Thrusters::FIELDS`, with its unit, start
+/// value, bounds and description as given (`k_thrust` is in SI units
+/// here, N/(rad/s)², not in the core's N/rpm²).
+const fn thruster(
+    i: usize,
+    unit: &'static str,
+    start: f64,
+    (lo, hi): (f64, f64),
+    description: &'static str,
+) -> Var {
     let f = Thrusters::FIELDS[i];
     let v = param(
         f.name,
         vr::LEVER + i as u32,
-        unit,
+        Some(unit),
         start,
         Variability::Fixed,
-        f.description,
+        description,
     );
     within(v, lo, hi)
 }
+
+/// Bounds of `k_thrust`, N/(rad/s)²: in the core's units about
+/// [1.1e-12, 1.1] N/rpm², above the core's smallest accepted
+/// [`auv_core::thruster::MIN_K`].
+pub const K_THRUST_BOUNDS: (f64, f64) = (1e-10, 100.0);
 
 const TH: Thrusters = Thrusters::JUBILEE;
 const TR: Trajectory = Trajectory::CIRCLE;
@@ -329,8 +366,8 @@ use Variability::{Fixed, Tunable};
 
 /// Every variable, indexed by value reference.
 pub const VARIABLES: [Var; vr::COUNT] = [
-    enumeration("scenario", vr::SCENARIO, &SCENARIO_TYPE, "reference trajectory"),
-    enumeration("controller", vr::CONTROLLER, &CONTROLLER_TYPE, "who sets tau_u and tau_r"),
+    choice("scenario", vr::SCENARIO, &SCENARIOS),
+    choice("controller", vr::CONTROLLER, &CONTROLLERS),
     gain(0),
     gain(1),
     gain(2),
@@ -358,21 +395,21 @@ pub const VARIABLES: [Var; vr::COUNT] = [
     within(fixed("accel", vr::ACCEL, "m/s2", TR.accel, "acceleration of the start phase, x_d = accel s^2 / 2"), 0.0, 100.0),
     within(fixed("accel_time", vr::ACCEL_TIME, "s", TR.accel_time, "length of the acceleration phase"), 0.0, 1e6),
     within(fixed("radius", vr::RADIUS, "m", CIRCLE.0, "circle radius R (scenario = circle)"), 0.0, 1e6),
-    within(fixed("rate", vr::RATE, "rad/s", CIRCLE.1, "circle angular rate w (scenario = circle); positive turns towards -y"), -100.0, 100.0),
+    shown_in(within(fixed("rate", vr::RATE, "rad/s", CIRCLE.1, "circle angular rate w (scenario = circle); positive turns towards -y"), -100.0, 100.0), "deg/s"),
     within(fixed("y_offset", vr::Y_OFFSET, "m", CIRCLE.2, "offset subtracted from y_d of the circle (scenario = circle); R keeps it continuous"), -1e6, 1e6),
     within(fixed("amplitude", vr::AMPLITUDE, "m", SINUSOID.0, "sinusoid amplitude A (scenario = sinusoid)"), -1e6, 1e6),
     within(fixed("wavenumber", vr::WAVENUMBER, "rad/s", SINUSOID.1, "sinusoid phase rate k in q = s - accel_time (scenario = sinusoid)"), -100.0, 100.0),
-    thruster(0, Some("m"), TH.lever, 0.001, 100.0),
-    thruster(1, None, TH.k, 1e-12, 1.0),
-    thruster(2, Some("N"), TH.max_thrust, 0.0, 1e6),
+    thruster(0, "m", TH.lever, (0.001, 100.0), Thrusters::FIELDS[0].description),
+    shown_in(thruster(1, THRUST_COEFFICIENT, k_from_core(TH.k), K_THRUST_BOUNDS, "thrust coefficient k of T = k n|n| with n in rad/s, N/(rad/s)^2 (default: 2.9 kgf at 1500 rpm = 50 pi rad/s)"), "N/rpm2"),
+    thruster(2, "N", TH.max_thrust, (0.0, 1e6), Thrusters::FIELDS[2].description),
     boolean("saturate", vr::SATURATE, Parameter, Tunable, Some(Value::Boolean(false)), "clip each thrust to max_thrust (the paper does not)"),
-    boolean("start_on_reference", vr::START_ON_REFERENCE, Parameter, Fixed, Some(Value::Boolean(true)), "start at rest with the transformed point on the reference (x = -m23/m22, y = 0, psi = 0), ignoring x0..r0"),
+    boolean("start_on_reference", vr::START_ON_REFERENCE, Parameter, Fixed, Some(Value::Boolean(true)), "start at rest with the transformed point on the reference (x = -m23/m22, y = 0, psi = 0); x0..r0 are then not used, and any of them set gets a warning from fmi2ExitInitializationMode"),
     within(fixed("x0", vr::INITIAL, "m", 0.0, "initial x (start_on_reference = false)"), -1e7, 1e7),
     within(fixed("y0", vr::INITIAL + 1, "m", 0.0, "initial y (start_on_reference = false)"), -1e7, 1e7),
-    within(fixed("psi0", vr::INITIAL + 2, "rad", 0.0, "initial heading (start_on_reference = false)"), -1000.0, 1000.0),
+    shown_in(within(fixed("psi0", vr::INITIAL + 2, "rad", 0.0, "initial heading (start_on_reference = false)"), -1000.0, 1000.0), "deg"),
     within(fixed("u0", vr::INITIAL + 3, "m/s", 0.0, "initial surge velocity (start_on_reference = false)"), -100.0, 100.0),
     within(fixed("v0", vr::INITIAL + 4, "m/s", 0.0, "initial sway velocity (start_on_reference = false)"), -100.0, 100.0),
-    within(fixed("r0", vr::INITIAL + 5, "rad/s", 0.0, "initial yaw rate (start_on_reference = false)"), -100.0, 100.0),
+    shown_in(within(fixed("r0", vr::INITIAL + 5, "rad/s", 0.0, "initial yaw rate (start_on_reference = false)"), -100.0, 100.0), "deg/s"),
     within(fixed("step", vr::STEP, "s", 0.01, "internal RK4 step; each doStep takes ceil(h / step) equal substeps"), 1e-6, 1.0),
     within(input("tau_dis_u", vr::TAU_DIS, "N", "body-frame disturbance force in surge (the paper's case: 5)"), -1e6, 1e6),
     within(input("tau_dis_v", vr::TAU_DIS + 1, "N", "body-frame disturbance force in sway (the paper's case: 5)"), -1e6, 1e6),
@@ -381,25 +418,25 @@ pub const VARIABLES: [Var; vr::COUNT] = [
     within(input("tau_r_in", vr::TAU_R_IN, "N.m", "yaw moment commanded when controller = open_loop"), -1e6, 1e6),
     output("x", vr::FIRST_OUTPUT, Some("m"), "earth-frame position x (north)"),
     output("y", vr::FIRST_OUTPUT + 1, Some("m"), "earth-frame position y (east)"),
-    output("psi", vr::FIRST_OUTPUT + 2, Some("rad"), "heading, continuous (not wrapped)"),
+    shown_in(output("psi", vr::FIRST_OUTPUT + 2, Some("rad"), "heading, continuous (not wrapped)"), "deg"),
     output("u", vr::FIRST_OUTPUT + 3, Some("m/s"), "surge velocity"),
     output("v", vr::FIRST_OUTPUT + 4, Some("m/s"), "sway velocity"),
-    output("r", vr::FIRST_OUTPUT + 5, Some("rad/s"), "yaw rate"),
+    shown_in(output("r", vr::FIRST_OUTPUT + 5, Some("rad/s"), "yaw rate"), "deg/s"),
     output("x_d", vr::FIRST_OUTPUT + 6, Some("m"), "reference x_d"),
     output("y_d", vr::FIRST_OUTPUT + 7, Some("m"), "reference y_d"),
-    output("psi_d", vr::FIRST_OUTPUT + 8, Some("rad"), "path heading psi_d (eq. 14)"),
+    shown_in(output("psi_d", vr::FIRST_OUTPUT + 8, Some("rad"), "path heading psi_d (eq. 14)"), "deg"),
     output("x_e", vr::FIRST_OUTPUT + 9, Some("m"), "tangential error of the transformed point (eq. 13)"),
     output("y_e", vr::FIRST_OUTPUT + 10, Some("m"), "cross-track error of the transformed point (eq. 13)"),
-    output("psi_e", vr::FIRST_OUTPUT + 11, Some("rad"), "modified heading error psi - psi_d + delta (eq. 16)"),
-    output("heading_error", vr::FIRST_OUTPUT + 12, Some("rad"), "heading error psi - psi_d, wrapped to (-pi, pi]"),
+    shown_in(output("psi_e", vr::FIRST_OUTPUT + 11, Some("rad"), "modified heading error psi - psi_d + delta (eq. 16)"), "deg"),
+    shown_in(output("heading_error", vr::FIRST_OUTPUT + 12, Some("rad"), "heading error psi - psi_d, wrapped to (-pi, pi]"), "deg"),
     output("pos_error", vr::FIRST_OUTPUT + 13, Some("m"), "position error sqrt(x_e^2 + y_e^2)"),
     output("tau_u", vr::FIRST_OUTPUT + 14, Some("N"), "surge force acting on the vehicle"),
     output("tau_r", vr::FIRST_OUTPUT + 15, Some("N.m"), "yaw moment acting on the vehicle"),
-    output("n_p", vr::FIRST_OUTPUT + 16, Some("rpm"), "port thruster speed"),
-    output("n_s", vr::FIRST_OUTPUT + 17, Some("rpm"), "starboard thruster speed"),
-    output("delta", vr::FIRST_OUTPUT + 18, Some("rad"), "controller state delta (eq. 6)"),
-    output("D_r", vr::FIRST_OUTPUT + 19, None, "controller margin D_r (eq. 20); the step fails below 0.1; NaN in open loop"),
-    output("delta_den", vr::FIRST_OUTPUT + 20, Some("m/s"), "denominator of eq. (6); NaN in open loop"),
+    shown_in(output("n_p", vr::FIRST_OUTPUT + 16, Some("rad/s"), "port thruster speed"), "rpm"),
+    shown_in(output("n_s", vr::FIRST_OUTPUT + 17, Some("rad/s"), "starboard thruster speed"), "rpm"),
+    shown_in(output("delta", vr::FIRST_OUTPUT + 18, Some("rad"), "controller state delta (eq. 6)"), "deg"),
+    output("D_r", vr::FIRST_OUTPUT + 19, None, "controller margin D_r (eq. 20); the step fails below 0.1; 0 when the law is not running (controller = open_loop)"),
+    output("delta_den", vr::FIRST_OUTPUT + 20, Some("m/s"), "denominator of eq. (6); the step fails below 1e-3 m/s on a curved path; 0 when the law is not running (controller = open_loop)"),
     Var {
         name: "saturated",
         vr: vr::SATURATED,
@@ -407,6 +444,7 @@ pub const VARIABLES: [Var; vr::COUNT] = [
         causality: Causality::Output,
         variability: Variability::Discrete,
         unit: None,
+        display_unit: None,
         start: None,
         min: None,
         max: None,
@@ -427,6 +465,7 @@ pub fn variable(vr: u32) -> Option<&'static Var> {
 
 #[cfg(test)]
 mod tests {
+    use super::super::units::k_to_core;
     use super::*;
 
     #[test]
@@ -440,12 +479,26 @@ mod tests {
                 v.name
             );
             if let Some(u) = v.unit {
-                assert!(UNITS.iter().any(|(n, ..)| *n == u), "unit {u}");
+                let unit = UNITS.iter().find(|unit| unit.name == u);
+                assert!(unit.is_some(), "unit {u}");
+                if let (Some(unit), Some(d)) = (unit, v.display_unit) {
+                    assert!(unit.display.iter().any(|(n, _)| *n == d), "{d}");
+                }
+            } else {
+                assert_eq!(v.display_unit, None, "{}", v.name);
             }
             if let Some(start) = v.start {
                 assert_eq!(start.scalar_type(), v.kind.scalar_type(), "{}", v.name);
             }
             assert_eq!(v.start.is_none(), v.causality == Causality::Output);
+        }
+        for (v, name) in [
+            (vr::N_P, "n_p"),
+            (vr::N_S, "n_s"),
+            (vr::D_R, "D_r"),
+            (vr::DELTA_DEN, "delta_den"),
+        ] {
+            assert_eq!(VARIABLES[v as usize].name, name);
         }
         for (i, name) in OUTPUT_NAMES.iter().enumerate() {
             assert_eq!(VARIABLES[vr::FIRST_OUTPUT as usize + i].name, *name);
@@ -470,7 +523,13 @@ mod tests {
         let min = |vr: u32| VARIABLES[vr as usize].min;
         assert_eq!(min(vr::STEP), Some(auv_core::sim::MIN_STEP));
         assert_eq!(min(vr::LEVER), Some(auv_core::thruster::MIN_LEVER));
-        assert_eq!(min(vr::K_THRUST), Some(auv_core::thruster::MIN_K));
+        // k_thrust in SI; its smallest value is above the core's least k.
+        let k_min = min(vr::K_THRUST).unwrap();
+        assert!(k_to_core(k_min) >= auv_core::thruster::MIN_K);
+        assert_eq!(
+            VARIABLES[vr::K_THRUST as usize].start,
+            Some(Value::Real(k_from_core(Thrusters::JUBILEE.k)))
+        );
     }
 
     #[test]
@@ -490,9 +549,16 @@ mod tests {
             assert_eq!(v.name, f.name);
         }
         assert_eq!(
-            SCENARIO_ITEMS[2],
+            SCENARIOS.items[2],
             ("circle_as_printed", 3, auv_core::PRESETS[2].description)
         );
-        assert_eq!(CONTROLLER_ITEMS[1].0, "open_loop");
+        assert_eq!(CONTROLLERS.items[1].0, "open_loop");
+        let scenario = &VARIABLES[vr::SCENARIO as usize];
+        assert_eq!((scenario.min, scenario.max), (Some(1.0), Some(5.0)));
+        let controller = &VARIABLES[vr::CONTROLLER as usize];
+        assert_eq!(
+            controller.max,
+            Some(auv_core::ControlMode::ALL.len() as f64)
+        );
     }
 }

@@ -3,11 +3,31 @@
 
 use std::fmt::Write;
 
+use super::choices::Choices;
 use super::variables::{
-    feeds_through, EnumType, Kind, Var, CONTROLLER_TYPE, GUID, MODEL_IDENTIFIER, SCENARIO_TYPE,
-    UNITS, VARIABLES,
+    feeds_through, Kind, Var, CONTROLLERS, GUID, MODEL_IDENTIFIER, SCENARIOS, UNITS, VARIABLES,
 };
 use crate::fmi2::{Causality, Value, Variability, LOG_CATEGORIES};
+
+/// The FMU's version, the crate's (`version` in the model description).
+pub const VERSION: &str = env!("CARGO_PKG_VERSION");
+
+/// The FMU's license, the workspace's SPDX expression.
+pub const LICENSE: &str = env!("CARGO_PKG_LICENSE");
+
+/// `author` in the model description.
+pub const AUTHOR: &str = "the auv-tracking contributors";
+
+/// `copyright` in the model description.
+pub const COPYRIGHT: &str = "Copyright 2026 the auv-tracking contributors";
+
+/// One line on the model (`description` in the model description).
+pub const DESCRIPTION: &str =
+    "JUBILEE AUV in the horizontal plane with a backstepping trajectory-tracking controller";
+
+/// The platforms the FMU is built for (`binaries/<platform>`), as `make
+/// fmu` packages them.
+pub const PLATFORMS: [(&str, &str); 2] = [("linux64", "x86-64 Linux"), ("win64", "x86-64 Windows")];
 
 fn esc(s: &str) -> String {
     s.replace('&', "&amp;")
@@ -47,23 +67,6 @@ fn variability(v: &Var) -> &'static str {
     }
 }
 
-fn enumeration(out: &mut String, t: &EnumType) {
-    let _ = writeln!(
-        out,
-        "    <SimpleType name=\"{}\" description=\"{}\">\n      <Enumeration>",
-        t.name,
-        esc(t.description)
-    );
-    for (item, value, d) in t.items {
-        let _ = writeln!(
-            out,
-            "        <Item name=\"{item}\" value=\"{value}\" description=\"{}\"/>",
-            esc(d)
-        );
-    }
-    out.push_str("      </Enumeration>\n    </SimpleType>\n");
-}
-
 /// The complete `modelDescription.xml`.
 pub fn model_description() -> String {
     let mut out = String::new();
@@ -74,8 +77,12 @@ pub fn model_description() -> String {
   fmiVersion="2.0"
   modelName="{MODEL_IDENTIFIER}"
   guid="{GUID}"
-  description="JUBILEE AUV in the horizontal plane with a backstepping trajectory-tracking controller"
-  generationTool="auv-fmu {}"
+  description="{DESCRIPTION}"
+  author="{AUTHOR}"
+  version="{VERSION}"
+  copyright="{COPYRIGHT}"
+  license="{LICENSE}"
+  generationTool="auv-fmu {VERSION}"
   variableNamingConvention="flat"
   numberOfEventIndicators="0">
   <CoSimulation
@@ -89,34 +96,31 @@ pub fn model_description() -> String {
     canNotUseMemoryManagementFunctions="true"
     canGetAndSetFMUstate="true"
     canSerializeFMUstate="true"
-    providesDirectionalDerivative="false"/>"#,
-        env!("CARGO_PKG_VERSION")
+    providesDirectionalDerivative="false"/>"#
     );
     out.push_str("  <UnitDefinitions>\n");
-    for (name, [kg, m, s, rad], factor, display) in UNITS {
-        let _ = write!(out, "    <Unit name=\"{name}\">\n      <BaseUnit");
+    for u in UNITS {
+        let _ = write!(out, "    <Unit name=\"{}\">\n      <BaseUnit", u.name);
+        let [kg, m, s, rad] = u.base;
         for (attr, e) in [("kg", kg), ("m", m), ("s", s), ("rad", rad)] {
             if e != 0 {
                 let _ = write!(out, " {attr}=\"{e}\"");
             }
         }
-        if factor != 1.0 {
-            let _ = write!(out, " factor=\"{}\"", real(factor));
+        if u.factor != 1.0 {
+            let _ = write!(out, " factor=\"{}\"", real(u.factor));
         }
         out.push_str("/>\n");
-        if let Some((d, f)) = display {
+        for (d, f) in u.display {
             let _ = writeln!(
                 out,
                 "      <DisplayUnit name=\"{d}\" factor=\"{}\"/>",
-                real(f)
+                real(*f)
             );
         }
         out.push_str("    </Unit>\n");
     }
-    out.push_str("  </UnitDefinitions>\n  <TypeDefinitions>\n");
-    enumeration(&mut out, &SCENARIO_TYPE);
-    enumeration(&mut out, &CONTROLLER_TYPE);
-    out.push_str("  </TypeDefinitions>\n");
+    out.push_str("  </UnitDefinitions>\n");
     out.push_str("  <LogCategories>\n");
     for (name, d) in LOG_CATEGORIES {
         let _ = writeln!(
@@ -138,7 +142,7 @@ pub fn model_description() -> String {
             "    <ScalarVariable name=\"{}\" valueReference=\"{}\" description=\"{}\" causality=\"{}\" variability=\"{}\"",
             v.name,
             v.vr,
-            esc(v.description),
+            esc(&v.full_description()),
             causality(v),
             variability(v)
         );
@@ -156,6 +160,9 @@ pub fn model_description() -> String {
                 if let Some(u) = v.unit {
                     let _ = write!(out, " unit=\"{u}\"");
                 }
+                if let Some(d) = v.display_unit {
+                    let _ = write!(out, " displayUnit=\"{d}\"");
+                }
                 if let Some(m) = v.min {
                     let _ = write!(out, " min=\"{}\"", real(m));
                 }
@@ -164,8 +171,8 @@ pub fn model_description() -> String {
                 }
                 let _ = writeln!(out, "{start}/>");
             }
-            Kind::Enumeration(t) => {
-                let _ = writeln!(out, "<Enumeration declaredType=\"{}\"{start}/>", t.name);
+            Kind::Choice(c) => {
+                let _ = writeln!(out, "<Integer min=\"1\" max=\"{}\"{start}/>", c.max());
             }
             Kind::Boolean => {
                 let _ = writeln!(out, "<Boolean{start}/>");
@@ -201,7 +208,18 @@ pub fn model_description() -> String {
     out
 }
 
-/// `documentation/index.html`: the model, its variables and its sources.
+/// The values of a selector as an HTML list.
+fn choice_list(out: &mut String, var: &str, c: &Choices) {
+    let _ = writeln!(out, "<p><code>{var}</code> ({}):</p>\n<ul>", esc(c.what));
+    for (name, value, d) in c.items {
+        let _ = writeln!(out, "<li>{value} <code>{name}</code>: {}</li>", esc(d));
+    }
+    out.push_str("</ul>\n");
+}
+
+/// `documentation/index.html`: the model, how it reads the paper, its
+/// units, selectors, messages and variables. It refers to nothing outside
+/// the FMU.
 pub fn documentation() -> String {
     let mut out = String::new();
     out.push_str(concat!(
@@ -216,15 +234,70 @@ pub fn documentation() -> String {
         "controller of eqs. (6)-(20), after <em>Planar Tracking Control of an Underactuated Autonomous ",
         "Underwater Vehicle</em> (JUBILEE AUV, after Do and Pan). Parameters default to Table II of the paper. ",
         "Each <code>fmi2DoStep</code> integrates the closed loop with fixed-step RK4 in ",
-        "<code>ceil(h / step)</code> equal substeps.</p>\n",
-        "<p>The paper's text has misprints; how this model reads it (sign convention of Table II, the repaired ",
-        "control law, the default trajectories and why K2 defaults to 0.5 instead of the printed 2) is ",
-        "documented in <code>docs/paper-notes.md</code> of the source distribution.</p>\n",
-        "<h2>Errors</h2>\n<p>Invalid values (NaN, infinite, non-physical) are refused with <code>fmi2Error</code> ",
+        "<code>ceil(h / step)</code> equal substeps; a communication step that is a whole number of ",
+        "<code>step</code>s follows the same grid whatever its size.</p>\n",
+    ));
+    let _ = writeln!(
+        out,
+        "<p>Version {VERSION}, GUID <code>{GUID}</code>. License: {LICENSE} ({COPYRIGHT}).</p>"
+    );
+    let platforms: Vec<String> = PLATFORMS
+        .iter()
+        .map(|(p, what)| format!("<code>{p}</code> ({what})"))
+        .collect();
+    let _ = writeln!(
+        out,
+        "<p>Platforms: {}. The <code>binaries/</code> folder of this FMU holds the ones it was built with.</p>",
+        platforms.join(", ")
+    );
+    out.push_str(concat!(
+        "<h2>How the model reads the paper</h2>\n<ul>\n",
+        "<li>The hydrodynamic derivatives are entered as Table II prints them, in SNAME form (dissipative ",
+        "derivatives negative, e.g. <code>X_u = -2.12</code>); the control law uses the positive damping ",
+        "coefficients <code>d_ij = -derivative</code>, the only reading with which eq. (12) cancels the ",
+        "plant's damping. The disturbance <code>tau_dis</code> is a constant force and moment in the body frame.</li>\n",
+        "<li>The law is eqs. (6)-(20) with the misprints of the text repaired; its time derivatives are ",
+        "analytic. With <code>exact_rates = true</code> (default) the rates of the damping terms beta and ",
+        "gamma are included; <code>false</code> holds them constant, as the paper's eq. (19) does.</li>\n",
+        "<li><code>K2</code> defaults to 0.5, not the printed 2: the cross-track loop needs the margin ",
+        "<code>D_r = 1 - K2 (alpha u_d - gamma) / (beta Delta^2)</code> to stay positive, and with K2 = 2 it ",
+        "crosses zero at <code>u_d</code> = 0.76 m/s, during the acceleration phase. The other gains are as printed.</li>\n",
+        "<li>The printed circle and sinusoid do not join the acceleration phase continuously (a 23 m jump in ",
+        "<code>y_d</code>; a heading jump of 72.6 deg and 3.35 m/s); the default scenarios are the readings ",
+        "that keep position and speed continuous, and the printed ones are kept as scenarios 3 and 4.</li>\n",
+        "<li>The paper gives neither the thrusters' lever arm nor their thrust coefficient: ",
+        "<code>lever</code> = 0.15 m is assumed, and <code>k_thrust</code> is chosen so that the 2.9 kgf ",
+        "rating is reached at 1500 rpm.</li>\n",
+        "<li>Without disturbance the default circle and sinusoid converge to numerical zero (position error ",
+        "about 1e-12 m); with the paper's disturbance (5 N, 5 N, 2 N m) the error stays bounded at about 1.1 m, ",
+        "since the law has no disturbance compensation.</li>\n</ul>\n",
+        "<h2>Units</h2>\n<p>Every variable is in SI units; <code>displayUnit</code> names the unit tools should ",
+        "show: angles in <code>deg</code>, yaw rates in <code>deg/s</code>, the thruster speeds <code>n_p</code> ",
+        "and <code>n_s</code> (rad/s) in <code>rpm</code>. The thrust coefficient <code>k_thrust</code> of ",
+        "<code>T = k n|n|</code> is in N/(rad/s)<sup>2</sup> (unit <code>N.s2/rad2</code>, shown in ",
+        "<code>N/rpm2</code>), so that the law holds with the FMU's own <code>k_thrust</code>, <code>n_p</code> ",
+        "and <code>n_s</code>: the default 1.1526e-3 N/(rad/s)<sup>2</sup> is 1.264e-5 N/rpm<sup>2</sup>.</p>\n",
+        "<h2>Scenario and controller</h2>\n<p>Both are Integer parameters (not Enumerations, which several ",
+        "co-simulation engines ignore) with <code>min</code> and <code>max</code>; their descriptions list the values.</p>\n",
+    ));
+    choice_list(&mut out, "scenario", &SCENARIOS);
+    choice_list(&mut out, "controller", &CONTROLLERS);
+    out.push_str(concat!(
+        "<p>Every output is a finite number in every mode. When no control law runs (<code>controller</code> = ",
+        "open_loop), <code>D_r</code> and <code>delta_den</code> are 0: the law is not running, and a running law ",
+        "never shows 0 (it stops below <code>D_r</code> = 0.1 and below |<code>delta_den</code>| = 1e-3 m/s).</p>\n",
+        "<h2>Errors and warnings</h2>\n<p>Invalid values (NaN, infinite, non-physical) are refused with <code>fmi2Error</code> ",
         "and a message naming the variable. When the controller margin <code>D_r</code> falls below 0.1 ",
         "(for example with the printed gain K2 = 2), <code>fmi2DoStep</code> returns <code>fmi2Error</code> ",
         "with a message; the step is not taken and the outputs stay readable at the last good ",
         "communication point.</p>\n",
+        "<p><code>fmi2ExitInitializationMode</code> returns <code>fmi2Warning</code>, with one message per value in ",
+        "the category <code>logStatusWarning</code>, when a value was set that the other values leave unused: ",
+        "<code>x0</code>..<code>r0</code> while <code>start_on_reference = true</code> (the default; for example ",
+        "\"x0 = 5 is ignored because start_on_reference = true\"), the circle's <code>radius</code>, <code>rate</code>, ",
+        "<code>y_offset</code> or the sinusoid's <code>amplitude</code>, <code>wavenumber</code> when the scenario is ",
+        "another one, and the gains or <code>exact_rates</code> in open loop. <code>fmi2DoStep</code> returns ",
+        "<code>fmi2Warning</code> when a thruster reaches <code>max_thrust</code> (with <code>saturate = true</code>).</p>\n",
         "<h2>Time and initialization</h2>\n<p>The scenario starts at <code>startTime</code> ",
         "(the path parameter is <code>s = t - startTime</code>). Values are checked one by one when ",
         "set; how they fit together is checked at <code>fmi2ExitInitializationMode</code>. FMU states ",
@@ -232,30 +305,51 @@ pub fn documentation() -> String {
         "to another instance. At most 10<sup>6</sup> internal steps are taken per ",
         "<code>fmi2DoStep</code>.</p>\n",
     ));
-    let _ = writeln!(
-        out,
-        "<p>GUID <code>{GUID}</code>, version {}.</p>",
-        env!("CARGO_PKG_VERSION")
-    );
-    out.push_str("<h2>Variables</h2>\n<table>\n<tr><th>name</th><th>vr</th><th>causality</th><th>variability</th><th>unit</th><th>start</th><th>description</th></tr>\n");
+    out.push_str("<h2>Variables</h2>\n<table>\n<tr><th>name</th><th>vr</th><th>causality</th><th>variability</th><th>unit</th><th>display unit</th><th>start</th><th>min</th><th>max</th><th>description</th></tr>\n");
+    let bound = |b: Option<f64>| b.map(|x| format!("{x}")).unwrap_or_default();
     for v in &VARIABLES {
         let start = v.start.map(shown).unwrap_or_default();
         let _ = writeln!(
             out,
-            "<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>",
+            "<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>",
             v.name,
             v.vr,
             causality(v),
             variability(v),
             v.unit.unwrap_or(""),
+            v.display_unit.unwrap_or(""),
             start,
-            esc(v.description)
+            bound(v.min),
+            bound(v.max),
+            esc(&v.full_description())
         );
     }
-    out.push_str("</table>\n<h2>Enumerations</h2>\n<ul>\n");
-    for (name, value, d) in SCENARIO_TYPE.items.iter().chain(CONTROLLER_TYPE.items) {
-        let _ = writeln!(out, "<li><code>{name}</code> = {value}: {}</li>", esc(d));
-    }
-    out.push_str("</ul>\n</body>\n</html>\n");
+    out.push_str("</table>\n</body>\n</html>\n");
     out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn documentation_refers_to_nothing_outside_the_fmu() {
+        let html = documentation();
+        for outside in ["docs/", ".md", "href=", "src="] {
+            assert!(!html.contains(outside), "{outside}");
+        }
+        assert!(html.contains(&format!("License: {LICENSE}")));
+        assert!(html.contains(VERSION));
+        for (p, _) in PLATFORMS {
+            assert!(html.contains(p));
+        }
+    }
+
+    #[test]
+    fn the_documented_thrust_coefficient_is_the_start_value() {
+        use super::super::units::k_from_core;
+        let k = k_from_core(auv_core::thruster::Thrusters::JUBILEE.k);
+        assert_eq!(format!("{k:.4e}"), "1.1526e-3");
+        assert!(documentation().contains("1.1526e-3 N/(rad/s)"));
+    }
 }

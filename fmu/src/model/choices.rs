@@ -1,0 +1,109 @@
+//! The selector variables `scenario` and `controller`: Integer variables
+//! whose values number the core's trajectory presets ([`PRESETS`]) and
+//! control modes ([`ControlMode::ALL`]) from 1, in the core's order.
+//!
+//! They are declared as FMI Integers with `min` and `max`, not as
+//! Enumerations: libcosim and Ecos ignore Enumeration variables, so a
+//! scenario set through them would be silently dropped. The values and
+//! their names are listed in each variable's description, generated from
+//! the core's lists, so adding a preset or a mode there adds it here.
+
+use auv_core::{ControlMode, PRESETS};
+
+/// One value of a selector: (name, value, description).
+pub type Item = (&'static str, i32, &'static str);
+
+/// The values a selector variable takes, numbered from 1.
+#[derive(Debug, PartialEq, Eq)]
+pub struct Choices {
+    /// What the values choose, as the variable's description begins.
+    pub what: &'static str,
+    /// Items, numbered from 1.
+    pub items: &'static [Item],
+}
+
+impl Choices {
+    /// Largest value (the smallest is 1).
+    pub const fn max(&self) -> i32 {
+        self.items.len() as i32
+    }
+
+    /// The item with value `k`, if any.
+    pub fn item(&self, k: i32) -> Option<&'static Item> {
+        self.items.iter().find(|&&(_, value, _)| value == k)
+    }
+
+    /// The values with their names: `1 circle, 2 sinusoid, ...`.
+    pub fn listing(&self) -> String {
+        let items: Vec<String> = self
+            .items
+            .iter()
+            .map(|(name, value, _)| format!("{value} {name}"))
+            .collect();
+        items.join(", ")
+    }
+
+    /// The variable's description: what it chooses, then the values.
+    pub fn description(&self) -> String {
+        format!("{}: {}", self.what, self.listing())
+    }
+}
+
+/// The values of `scenario`: the core's presets.
+pub const SCENARIOS: Choices = Choices {
+    what: "reference trajectory",
+    items: &SCENARIO_ITEMS,
+};
+
+/// The values of `controller`: the core's control modes.
+pub const CONTROLLERS: Choices = Choices {
+    what: "who sets tau_u and tau_r",
+    items: &CONTROLLER_ITEMS,
+};
+
+/// Items of [`SCENARIOS`]: the core's presets, numbered from 1.
+pub const SCENARIO_ITEMS: [Item; PRESETS.len()] = {
+    let mut items = [("", 0, ""); PRESETS.len()];
+    let mut i = 0;
+    while i < PRESETS.len() {
+        items[i] = (PRESETS[i].name, i as i32 + 1, PRESETS[i].description);
+        i += 1;
+    }
+    items
+};
+
+/// Items of [`CONTROLLERS`]: the core's control modes, numbered from 1.
+pub const CONTROLLER_ITEMS: [Item; ControlMode::ALL.len()] = {
+    let mut items = [("", 0, ""); ControlMode::ALL.len()];
+    let mut i = 0;
+    while i < ControlMode::ALL.len() {
+        let m = ControlMode::ALL[i];
+        items[i] = (m.name(), i as i32 + 1, m.description());
+        i += 1;
+    }
+    items
+};
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn descriptions_list_the_cores_values() {
+        assert_eq!(
+            SCENARIOS.description(),
+            "reference trajectory: 1 circle, 2 sinusoid, 3 circle_as_printed, \
+             4 sinusoid_as_printed, 5 straight"
+        );
+        assert!(CONTROLLERS
+            .description()
+            .starts_with("who sets tau_u and tau_r: 1 backstepping, 2 open_loop"));
+        assert_eq!(CONTROLLERS.max() as usize, ControlMode::ALL.len());
+        for (i, m) in ControlMode::ALL.iter().enumerate() {
+            assert_eq!(ControlMode::by_index(i as i32 + 1), Some(*m));
+            assert_eq!(CONTROLLERS.item(i as i32 + 1).unwrap().0, m.name());
+        }
+        assert_eq!(SCENARIOS.item(0), None);
+        assert_eq!(SCENARIOS.item(6), None);
+    }
+}
