@@ -1,0 +1,188 @@
+"""The sweeps of tools/sweep.py: a small study on a LocalCluster of two
+single-threaded worker processes gives the same rows, bit for bit, as the
+same runs done one after the other in this process; a study during which a
+worker is killed still returns every row, unchanged; the table reads back
+exactly and a row runs again to the same numbers; the plant-only damping
+error, applied as a force through the disturbance inputs, matches the FMU
+run with the perturbed coefficients.
+
+The clusters listen on 127.0.0.1 only and are closed by the tests."""
+
+import math
+import os
+import signal
+import time
+
+import pytest
+
+pytest.importorskip("dask.distributed")
+
+import sweep  # noqa: E402  (tools/ is on the path: tests/conftest.py)
+import sweep_run  # noqa: E402
+from dask.distributed import Client  # noqa: E402
+
+
+@pytest.fixture(scope="module")
+def info(fmu_path):
+    return sweep.FmuInfo(fmu_path)
+
+
+@pytest.fixture(scope="module")
+def study(info):
+    """About 16 runs: 6 cells of the gain maps (stops included) and the
+    Monte Carlo runs of three draws and the nominal case (8 with one law, 16
+    with two; both modes, all three kinds of disturbance)."""
+    g_specs, g_rows = sweep.gains_study(info, 60)
+    pick = [0, 9, 15, 25, 40, 59]  # runs and margin stops, all three maps
+    assert len(g_specs) >= 60
+    specs = [g_specs[i] for i in pick]
+    rows = [g_rows[i] for i in pick]
+    m_specs, m_rows = sweep.montecarlo_study(info, 6, seed=7)
+    specs += m_specs
+    rows += m_rows
+    # Fresh run ids (the table's key) in the order of the list.
+    for k, (s, r) in enumerate(zip(specs, rows)):
+        s["run_id"] = r["run_id"] = k
+    return specs, rows
+
+
+@pytest.fixture(scope="module")
+def serial(study, info):
+    specs, rows = study
+    return sweep.merge(rows, specs, sweep.run_serial(specs, info.data))
+
+
+def assert_same_rows(a, b):
+    assert len(a) == len(b)
+    for ra, rb in zip(a, b):
+        assert list(ra) == list(rb)
+        differ = [k for k in ra if not sweep.same_bits(ra[k], rb[k])]
+        assert not differ, f"run {ra['run_id']}: {[(k, ra[k], rb[k]) for k in differ]}"
+
+
+def test_study_covers_stops_and_all_kinds(serial):
+    reasons = {r["stop_reason"] for r in serial}
+    assert {"completed", "margin"} <= reasons
+    margin = [r for r in serial if r["stop_reason"] == "margin"]
+    assert all("D_r" in r["message"] and r["stop_time_s"] == r["end_time_s"] for r in margin)
+    assert all(math.isnan(r["steady_pos_error_max_m"]) for r in margin)
+    mc = [r for r in serial if r["study"] == "montecarlo"]
+    assert {r["mode"] for r in mc} == {"shared", "plant"}
+    assert {r["dis_kind"] for r in mc} == {"paper", "constant", "slow"}
+    done = [r for r in serial if r["completed"]]
+    assert all(r["steady_pos_error_max_m"] >= 0 and r["peak_n_p_rpm"] > 0 for r in done)
+
+
+def test_distributed_rows_equal_serial_rows(study, serial, info, tmp_path):
+    specs, rows = study
+    with sweep.local_cluster(2) as cluster, Client(cluster) as client:
+        sweep.prepare_client(client)
+        pids = client.run(os.getpid)
+        assert len(set(pids.values())) == 2 and os.getpid() not in pids.values()
+        results = sweep.run_dask(client, specs, info.data, show_progress=False)
+        batched = sweep.run_dask(client, specs, info.data, show_progress=False, batch=3)
+    distributed = sweep.merge(rows, specs, results)
+    assert_same_rows(distributed, serial)
+    assert_same_rows(sweep.merge(rows, specs, batched), serial)
+
+    # The tables read back to the same values; a row runs again from its spec.
+    for name in ("gains", "montecarlo"):
+        part = [r for r in distributed if r["study"] == name]
+        expected = [r for r in serial if r["study"] == name]
+        sweep.write_table(part, tmp_path / name, {"study": name})
+        assert_same_rows(sweep.read_table(tmp_path / f"{name}.parquet"), expected)
+        for r, s in zip(sweep.read_table(tmp_path / f"{name}.csv"), expected):
+            assert list(r) == list(s)
+            for k, v in s.items():
+                if isinstance(v, float):
+                    assert sweep.same_bits(float(r[k]), v), (k, r[k], v)
+    stopped = next(r for r in serial if not r["completed"])
+    slow_plant = next(r for r in serial if r.get("mode") == "plant" and r.get("dis_kind") == "slow")
+    for row in (stopped, slow_plant):
+        table = tmp_path / f"{row['study']}.parquet"
+        assert sweep.main(["--rerun", str(table), "--run-id", str(row["run_id"]), "--fmu", info.path]) == 0
+
+
+def test_killed_worker_loses_no_row(study, serial, info):
+    """Three copies of the study (48 tasks); once four are done, the worker
+    process running a task is killed with SIGKILL. Its nanny starts a new
+    one, the scheduler runs the lost tasks again, and every row comes back
+    equal to the serial one."""
+    specs, rows = study
+    n = len(specs)
+    copies = [dict(s, run_id=s["run_id"] + k * n) for k in range(3) for s in specs]
+    seen = {}
+
+    def kill_one(futures):
+        deadline = time.monotonic() + 60
+        while sum(f.done() for f in futures) < 4:
+            assert time.monotonic() < deadline, "no task finished"
+            time.sleep(0.01)
+        busy = [addr for addr, keys in client.processing().items() if keys]
+        victim = busy[0]
+        seen["done_at_kill"] = sum(f.done() for f in futures)
+        seen["pid"] = pids[victim]
+        os.kill(pids[victim], signal.SIGKILL)
+
+    with sweep.local_cluster(2) as cluster, Client(cluster) as client:
+        sweep.prepare_client(client)
+        pids = client.run(os.getpid)
+        results = sweep.run_dask(client, copies, info.data, show_progress=False, on_submitted=kill_one)
+        after = client.run(os.getpid)
+    assert seen["done_at_kill"] < len(copies), "the study ended before the kill"
+    assert seen["pid"] not in after.values()
+    assert len(results) == len(copies)
+    assert not [r for r in results if r["stop_reason"] == "task_failed"]
+    for k in range(3):
+        got = sweep.merge(rows, specs, results[k * n:(k + 1) * n])
+        assert_same_rows(got, serial)
+
+
+def test_plant_only_damping_force_matches_perturbed_fmu(info):
+    """In open loop (fixed thrust) the plant with its Table II damping
+    derivatives changed by +-20 % (set as FMU parameters) and the nominal
+    plant driven by the equivalent force through tau_dis_* (updated every
+    0.01 s RK4 step) follow the same path to a small fraction of the change
+    the coefficients make."""
+    open_loop = info.laws["open_loop"]
+    thrust = {"scenario": 1, "controller": open_loop, "tau_u_in": 10.0, "tau_r_in": 0.4}
+    factors = dict(zip(info.damping, [1.2, 0.8, 1.2, 0.8, 0.8, 1.2, 0.8, 1.2, 1.2, 0.8]))
+    plant = {n: info.start[n] * f for n, f in factors.items()}
+
+    def spec(start, delta):
+        return {"run_id": 0, "start": start, "disturbance": None, "plant_delta": delta,
+                "stop_time": 60.0, "interval": sweep.MISMATCH_INTERVAL, "steady_from": 30.0}
+
+    nominal = sweep_run.run(spec(thrust, {}), info.data)
+    perturbed = sweep_run.run(spec({**thrust, **plant}, {}), info.data)
+    forced = sweep_run.run(spec(thrust, {n: plant[n] - info.start[n] for n in info.damping}), info.data)
+    zero = sweep_run.run(spec(thrust, {n: 0.0 for n in info.damping}), info.data)
+    # Distance from the circle's reference and heading error over 30-60 s.
+    for key, least in (("steady_pos_error_max_m", 0.3), ("steady_heading_error_max_deg", 5.0)):
+        change = abs(perturbed[key] - nominal[key])
+        assert change > least
+        assert abs(forced[key] - perturbed[key]) < 0.01 * change
+    assert all(sweep.same_bits(zero[k], nominal[k]) for k in sweep.RESULT_FIELDS)
+
+
+def test_laws_and_units_from_model_description(info):
+    assert info.laws["backstepping"] == 1
+    laws = dict(sweep.montecarlo_laws(info))
+    assert ("compensated" in laws) == ("compensated" in info.laws)
+    assert len(info.table2) == 17 and {"m", "Iz", "X_udot", "N_rr"} <= set(info.table2)
+    assert sweep_run.speed_to_rpm(info.md, "rpm") == 1.0
+    assert sweep_run.speed_to_rpm(info.md, "rad/s") == pytest.approx(60 / (2 * math.pi), rel=1e-15)
+    # The analytic bound of docs/paper-notes.md section 3.
+    assert info.bound(1.0) == pytest.approx(1.53, abs=0.01)
+    assert info.bound(2.0) == pytest.approx(0.77, abs=0.01)
+    assert info.bound(0.681) == pytest.approx(2.2222, abs=2e-3)
+
+
+def test_draws_depend_on_seed_only(info):
+    a = sweep.draw(info, 1_000_003, 3)
+    b = sweep.draw(info, 1_000_003, 3)
+    c = sweep.draw(info, 1_000_004, 3)
+    assert a == b and a[0] != c[0]
+    errs, kind, dis = sweep.draw(info, 5, 2)
+    assert kind == "slow" and all(abs(e) <= sweep.REL_ERROR for e in errs.values())
+    assert all(abs(m) + a <= b + 1e-12 for m, a, b in zip(dis["mean"], dis["amp"], sweep.PAPER_DISTURBANCE))
