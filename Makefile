@@ -105,6 +105,15 @@ pytest: apt-deps fmu venv
 bench: fmu venv web-bench
 	cargo bench -p auv-core --bench closed_loop
 	$(VPY) tools/bench_fmu.py $(FMU)
+	$(VPY) tools/bench_sweep.py $(FMU)
+
+# dist/sweep/: the gain maps and the Monte Carlo study of tools/sweep.py,
+# tables and figures, on a LocalCluster of one worker per core with a
+# progress bar (docs/sweeps.md).
+.PHONY: sweep
+sweep: fmu venv
+	rm -rf $(DIST)/sweep
+	$(VPY) tools/sweep.py --fmu $(FMU) --out $(DIST)/sweep
 
 # ---- The browser page (web/) -------------------------------------------
 # dist/web/: index.html, style.css, js/ and pkg/ (the wasm-bindgen
