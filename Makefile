@@ -45,8 +45,8 @@ demo: fmu venv report web node-deps
 test: apt-deps check fmu rust-test wasm-core venv pytest web-test
 
 # Debian packages: libclang-dev for the `fmi` crate (FMU importer) in the
-# tests, valgrind for the leak check.
-APT_PACKAGES := libclang-dev valgrind
+# tests, valgrind for the leak check, libtbb12 for Ecos (ecospy's library).
+APT_PACKAGES := libclang-dev valgrind libtbb12
 apt-deps:
 	@$(call apt_install,$(APT_PACKAGES))
 
@@ -88,6 +88,8 @@ $(VENV)/.installed: tests/requirements.txt
 	@$(PYTHON) -c 'import ensurepip' 2>/dev/null || $(call apt_install,python3-venv)
 	@$(VPY) -m pip --version >/dev/null 2>&1 || { rm -rf $(VENV) && $(PYTHON) -m venv $(VENV); }
 	$(VPY) -m pip install -q --disable-pip-version-check -r tests/requirements.txt
+	@# ecospy's wheel ships its ecos and proxyfmu programs without the run bit.
+	chmod +x $(VENV)/lib/python3*/site-packages/ecospy/binaries/{ecos,proxyfmu}
 	touch $@
 
 # dist/report/: the analogues of the paper's Figs. 4-9, the printed-gain
