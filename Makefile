@@ -101,6 +101,12 @@ report: fmu venv
 	$(VPY) tools/report.py --fmu $(FMU) --out $(REPORT)
 	mkdir -p docs/figures && cp $(REPORT)/*.png docs/figures/
 
+# dist/AuvTracking.ssp: the SSP example of ssp/ packaged with the FMU, for
+# libcosim and Ecos (tools/make_ssp.py; README, "The FMU in OSP engines").
+.PHONY: ssp
+ssp: fmu venv
+	$(VPY) tools/make_ssp.py --fmu $(FMU) --out $(DIST)/AuvTracking.ssp
+
 pytest: apt-deps fmu venv
 	$(VPY) -m pytest -q tests
 
