@@ -57,6 +57,10 @@ def libcosim_run(fmu_path, start, outputs):
     from libcosimpy.CosimExecution import CosimExecution
     from libcosimpy.CosimObserver import CosimObserver
     from libcosimpy.CosimSlave import CosimLocalSlave
+    from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
+
+    # libcosim logs every FMI call by default.
+    log_output_level(CosimLogLevel.WARNING)
 
     ex = CosimExecution.from_step_size(round(H * 1e9))  # ns
     slave = ex.add_local_slave(CosimLocalSlave(fmu_path=fmu_path, instance_name="auv"))

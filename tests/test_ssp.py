@@ -98,6 +98,10 @@ def libcosim_run(path):
     set is the first binding."""
     from libcosimpy.CosimExecution import CosimExecution
     from libcosimpy.CosimObserver import CosimObserver
+    from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
+
+    # libcosim logs every FMI call by default.
+    log_output_level(CosimLogLevel.WARNING)
 
     ex = CosimExecution.from_ssp_file(str(path))
     slave = ex.slave_index_from_instance_name("auv")
