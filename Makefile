@@ -66,18 +66,65 @@ wasm-target:
 wasm-core: wasm-target
 	cargo build -q -p auv-core --no-default-features --target $(WASM_TARGET) --release
 
-# dist/AuvTracking.fmu: modelDescription.xml, binaries/linux64/AuvTracking.so,
-# documentation/index.html.
-fmu:
+# dist/AuvTracking.fmu: modelDescription.xml, documentation/index.html and
+# the library for two platforms:
+#   binaries/linux64/AuvTracking.so   linked by cargo-zigbuild against glibc
+#                                     $(LINUX_GLIBC) (the manylinux2014 baseline),
+#                                     so it loads on glibc 2.17 and later
+#   binaries/win64/AuvTracking.dll    target $(WIN_TARGET), linked by Debian's
+#                                     mingw-w64; imports only system DLLs
+# The host build (target/release) runs auv-fmu-files and the Rust tests.
+LINUX_TARGET := x86_64-unknown-linux-gnu
+LINUX_GLIBC := 2.17
+WIN_TARGET := x86_64-pc-windows-gnu
+fmu: fmu-deps
 	cargo build -q --release -p auv-fmu
-	rm -rf $(DIST)/fmu && mkdir -p $(DIST)/fmu/binaries/linux64 $(DIST)/fmu/documentation
+	CARGO_ZIGBUILD_PYTHON_PATH=$(CURDIR)/$(VPY) cargo zigbuild -q --release -p auv-fmu --lib \
+	  --target $(LINUX_TARGET).$(LINUX_GLIBC)
+	cargo build -q --release -p auv-fmu --lib --target $(WIN_TARGET)
+	rm -rf $(DIST)/fmu && mkdir -p $(DIST)/fmu/binaries/linux64 $(DIST)/fmu/binaries/win64 $(DIST)/fmu/documentation
 	cargo run -q --release -p auv-fmu --bin auv-fmu-files model-description $(DIST)/fmu/modelDescription.xml
 	cmp $(DIST)/fmu/modelDescription.xml modelDescription/modelDescription.xml
 	cargo run -q --release -p auv-fmu --bin auv-fmu-files documentation $(DIST)/fmu/documentation/index.html
-	cp target/release/libauv_fmu.so $(DIST)/fmu/binaries/linux64/AuvTracking.so
+	cp target/$(LINUX_TARGET)/release/libauv_fmu.so $(DIST)/fmu/binaries/linux64/AuvTracking.so
+	cp target/$(WIN_TARGET)/release/auv_fmu.dll $(DIST)/fmu/binaries/win64/AuvTracking.dll
 	rm -f $(FMU)
 	cd $(DIST)/fmu && $(PYTHON) -m zipfile -c ../AuvTracking.fmu modelDescription.xml binaries documentation
 	@echo "wrote $(FMU)"
+
+# What the two cross builds need, each installed only when missing: the
+# rustup target $(WIN_TARGET), Debian's gcc-mingw-w64-x86-64 (its linker),
+# zig (the ziglang wheel at the version tools/build-requirements.txt pins,
+# in $(VENV)) and cargo-zigbuild at exactly this version (cargo install,
+# about a minute and a half the first time).
+CARGO_ZIGBUILD_VERSION := 0.25.0
+.PHONY: fmu-deps wine-deps
+fmu-deps: $(VENV)/.build-installed
+	@rustup target list --installed | grep -qx $(WIN_TARGET) || rustup -q target add $(WIN_TARGET)
+	@$(call apt_install,gcc-mingw-w64-x86-64)
+	@cargo-zigbuild --version 2>/dev/null | grep -qx "cargo-zigbuild $(CARGO_ZIGBUILD_VERSION)" || { \
+	  echo "installing cargo-zigbuild $(CARGO_ZIGBUILD_VERSION) with cargo install"; \
+	  cargo install -q --locked cargo-zigbuild --version $(CARGO_ZIGBUILD_VERSION); }
+
+# The build's Python packages (zig) in the same virtualenv as the tests'.
+$(VENV)/.build-installed: tools/build-requirements.txt
+	@$(PYTHON) -c 'import ensurepip' 2>/dev/null || $(call apt_install,python3-venv)
+	@$(VPY) -m pip --version >/dev/null 2>&1 || { rm -rf $(VENV) && $(PYTHON) -m venv $(VENV); }
+	$(VPY) -m pip install -q --disable-pip-version-check -r tools/build-requirements.txt
+	touch $@
+
+# Debian's wine (64-bit only, without its recommends: no fonts, sound or
+# graphics libraries) for tests/test_platforms.py, which runs the Windows
+# build of the FMU headless.
+wine-deps:
+	@missing=$$(for p in wine wine64; do \
+	    dpkg-query -W -f='$${Status}\n' $$p 2>/dev/null | grep -qx 'install ok installed' || echo $$p; done); \
+	if [ -n "$$missing" ]; then \
+	  echo "installing Debian packages (without recommends):" $$missing; \
+	  $(SUDO) apt-get update -qq && \
+	  $(SUDO) env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends $$missing 2>&1 >/dev/null | \
+	    { grep -v '^debconf: delaying package configuration, since apt-utils is not installed' >&2 || true; }; \
+	fi
 
 # Python virtualenv with the pinned packages of tests/requirements.txt;
 # rebuilt only when the requirements change. Debian's python3 needs
@@ -107,7 +154,7 @@ report: fmu venv
 ssp: fmu venv
 	$(VPY) tools/make_ssp.py --fmu $(FMU) --out $(DIST)/AuvTracking.ssp
 
-pytest: apt-deps fmu venv
+pytest: apt-deps wine-deps fmu venv
 	$(VPY) -m pytest -q tests
 
 bench: fmu venv web-bench
