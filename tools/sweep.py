@@ -410,34 +410,43 @@ def _nanq(x, q):
 
 
 def gains_summary(rows, info):
+    def fmt(x):
+        return "-" if x is None else f"{x:.3g}"
+
     lines = ["## Gain maps", ""]
     lines.append(
         f"Circle, backstepping law, {STOP_TIME:g} s, steady window {STEADY_FROM:g}-{STOP_TIME:g} s. "
         f"Analytic bound at v = r = 0, Delta = 1: K2 < {info.bound(1.0):.3f} 1/m at 1 m/s "
-        f"(FMU stop at D_r < {D_R_MIN}: K2 > {(1 - D_R_MIN) * info.bound(1.0):.3f}), {info.bound(2.0):.3f} at 2 m/s."
+        f"(the FMU stops at D_r < {D_R_MIN}, i.e. K2 > {(1 - D_R_MIN) * info.bound(1.0):.3f}), {info.bound(2.0):.3f} at 2 m/s."
     )
-    lines.append("")
-    for name in ("K2xspeed_undisturbed", "K2xspeed"):
-        sub = [r for r in rows if r["map"] == name]
-        lines.append(f"- {name}: largest K2 that runs 500 s at each speed (analytic D_r = 0 bound, D_r = {D_R_MIN} stop line):")
-        for u in sorted({r["speed_mps"] for r in sub}):
-            ok = [r["K2"] for r in sub if r["speed_mps"] == u and r["completed"]]
-            stop = [r["K2"] for r in sub if r["speed_mps"] == u and not r["completed"]]
-            lines.append(
-                f"  - {u:.3g} m/s: runs up to K2 = {max(ok) if ok else float('nan'):.3g}"
-                f", first stop at K2 = {min(stop) if stop else float('nan'):.3g}; bound {info.bound(u):.3f}, stop line {(1 - D_R_MIN) * info.bound(u):.3f}"
-            )
-    sub = [r for r in rows if r["map"] == "K2xC3" and r["completed"]]
+    lines += ["", "Largest K2 of the grid that runs 500 s, and the smallest that stops, at each speed (C3 = "
+              f"{info.start['C3']:g}; '-': none):", "",
+              "| speed [m/s] | bound [1/m] | stop line [1/m] | no disturbance: runs to | stops from | paper's disturbance: runs to | stops from |",
+              "|---|---|---|---|---|---|---|"]
+    by_map = {name: [r for r in rows if r["map"] == name] for name in ("K2xspeed_undisturbed", "K2xspeed", "K2xC3")}
+    for u in sorted({r["speed_mps"] for r in by_map["K2xspeed"]}):
+        cells = []
+        for name in ("K2xspeed_undisturbed", "K2xspeed"):
+            sub = [r for r in by_map[name] if r["speed_mps"] == u]
+            ok = [r["K2"] for r in sub if r["completed"]]
+            stop = [r["K2"] for r in sub if not r["completed"]]
+            cells += [fmt(max(ok) if ok else None), fmt(min(stop) if stop else None)]
+        lines.append(f"| {u:.3g} | {info.bound(u):.3f} | {(1 - D_R_MIN) * info.bound(u):.3f} | " + " | ".join(cells) + " |")
+    sub = [r for r in by_map["K2xC3"] if r["completed"]]
     if sub:
         best = min(sub, key=lambda r: r["steady_pos_error_max_m"])
-        default = [r for r in rows if r["map"] == "K2xC3" and r["completed"]]
-        lines.append(
-            f"- K2xC3 (1 m/s, paper disturbance): {sum(1 for r in rows if r['map'] == 'K2xC3' and not r['completed'])} of "
-            f"{sum(1 for r in rows if r['map'] == 'K2xC3')} cells stop; smallest steady position error "
-            f"{best['steady_pos_error_max_m']:.3f} m at K2 = {best['K2']:.3g}, C3 = {best['C3']:.3g} "
-            f"(heading {best['steady_heading_error_max_deg']:.2f} deg); largest among running cells "
-            f"{max(r['steady_pos_error_max_m'] for r in default):.3f} m."
-        )
+        default = min(sub, key=lambda r: (abs(r["K2"] - 0.5), abs(math.log(r["C3"] / info.start["C3"]))))
+        lines += ["",
+                  f"K2 x C3 at 1 m/s with the paper's disturbance: {len(by_map['K2xC3']) - len(sub)} of {len(by_map['K2xC3'])} "
+                  f"cells stop; steady position error from {best['steady_pos_error_max_m']:.3f} m (K2 = {best['K2']:.3g}, "
+                  f"C3 = {best['C3']:.3g}, heading {best['steady_heading_error_max_deg']:.2f} deg) to "
+                  f"{max(r['steady_pos_error_max_m'] for r in sub):.3f} m; the cell nearest the default gains "
+                  f"(K2 = {default['K2']:.3g}, C3 = {default['C3']:.3g}) has {default['steady_pos_error_max_m']:.3f} m."]
+        for k2 in sorted({r["K2"] for r in by_map["K2xC3"]}):
+            col = [r for r in by_map["K2xC3"] if r["K2"] == k2]
+            stop = [r["C3"] for r in col if not r["completed"]]
+            if stop:
+                lines.append(f"- K2 = {k2:.3g}: {len(stop)} of {len(col)} values of C3 stop, C3 = {min(stop):.3g} to {max(stop):.3g}")
     return lines
 
 
