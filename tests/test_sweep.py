@@ -178,6 +178,23 @@ def test_laws_and_units_from_model_description(info):
     assert info.bound(0.681) == pytest.approx(2.2222, abs=2e-3)
 
 
+def test_laws_from_a_description_or_an_enumeration():
+    """The compensated law is found however the model description lists
+    the controllers: as "N name" pairs in an Integer's description (within
+    its max) or as enumeration items."""
+    from types import SimpleNamespace as NS
+
+    integer = NS(declaredType=None, min="1", max="3",
+                 description="who sets tau_u and tau_r: 1 backstepping, 2 open_loop, 3 compensated")
+    assert sweep.controller_laws(integer) == {"backstepping": 1, "open_loop": 2, "compensated": 3}
+    assert "compensated" not in sweep.controller_laws(NS(**{**vars(integer), "max": "2"}))
+    items = [NS(name="backstepping", value="1"), NS(name="open_loop", value="2"), NS(name="compensated", value="3")]
+    enum = NS(declaredType=NS(items=items), min=None, max=None, description="who sets tau_u and tau_r")
+    assert sweep.controller_laws(enum)["compensated"] == 3
+    fake = NS(laws={"backstepping": 1, "compensated": 3}, law=lambda name: {"backstepping": 1, "compensated": 3}.get(name))
+    assert sweep.montecarlo_laws(fake) == [("backstepping", 1), ("compensated", 3)]
+
+
 def test_draws_depend_on_seed_only(info):
     a = sweep.draw(info, 1_000_003, 3)
     b = sweep.draw(info, 1_000_003, 3)
