@@ -372,7 +372,7 @@
       <Real/>
     </ScalarVariable>
     <!-- index 71 -->
-    <ScalarVariable name="delta_den" valueReference="70" description="denominator of eq. (6); the step fails below 1e-3 m/s on a curved path; 0 when the law is not running (controller = open_loop)" causality="output" variability="continuous">
+    <ScalarVariable name="delta_den" valueReference="70" description="denominator of eq. (6); the step fails when |delta_den| &lt; 1e-3 m/s on a curved path; 0 when the law is not running (controller = open_loop)" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 72 -->

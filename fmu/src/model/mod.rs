@@ -86,8 +86,8 @@ impl AuvModel {
             all[output_index(i)] *= RAD_S_PER_RPM;
         }
         // When no law runs, the core has no margin or denominator (NaN); the
-        // FMU reports 0, which no running law can show (it stops at
-        // D_r < 0.1 and |delta_den| < 1e-3 m/s) and every tool can store.
+        // FMU reports 0, a number every tool can store. D_r = 0 is no running
+        // law's margin (it stops below 0.1).
         if sim.scenario().mode == ControlMode::OpenLoop {
             for i in [vr::D_R, vr::DELTA_DEN] {
                 all[output_index(i)] = 0.0;

@@ -284,8 +284,10 @@ pub fn documentation() -> String {
     choice_list(&mut out, "controller", &CONTROLLERS);
     out.push_str(concat!(
         "<p>Every output is a finite number in every mode. When no control law runs (<code>controller</code> = ",
-        "open_loop), <code>D_r</code> and <code>delta_den</code> are 0: the law is not running, and a running law ",
-        "never shows 0 (it stops below <code>D_r</code> = 0.1 and below |<code>delta_den</code>| = 1e-3 m/s).</p>\n",
+        "open_loop), <code>D_r</code> and <code>delta_den</code> are 0: the law is not running. <code>D_r</code> = 0 ",
+        "is the sign of it: a running law stops below <code>D_r</code> = 0.1. (A running law's <code>delta_den</code> ",
+        "passes through 0 on a straight stretch, where eq. (6) keeps delta at 0; wherever the path curves the law ",
+        "stops below |<code>delta_den</code>| = 1e-3 m/s.)</p>\n",
         "<h2>Errors and warnings</h2>\n<p>Invalid values (NaN, infinite, non-physical) are refused with <code>fmi2Error</code> ",
         "and a message naming the variable. When the controller margin <code>D_r</code> falls below 0.1 ",
         "(for example with the printed gain K2 = 2), <code>fmi2DoStep</code> returns <code>fmi2Error</code> ",
