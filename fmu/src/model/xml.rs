@@ -27,7 +27,10 @@ pub const DESCRIPTION: &str =
 
 /// The platforms the FMU is built for (`binaries/<platform>`), as `make
 /// fmu` packages them.
-pub const PLATFORMS: [(&str, &str); 2] = [("linux64", "x86-64 Linux"), ("win64", "x86-64 Windows")];
+pub const PLATFORMS: [(&str, &str); 2] = [
+    ("linux64", "x86-64 Linux with glibc 2.17 or later"),
+    ("win64", "64-bit Windows 10 or later"),
+];
 
 fn esc(s: &str) -> String {
     s.replace('&', "&amp;")
