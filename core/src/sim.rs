@@ -600,22 +600,17 @@ impl Simulation {
         })
     }
 
-    /// The kept evaluation, if it is that at time `t` and the current state.
+    /// The kept evaluation, if it is that at time `t` (it is always that
+    /// at the current state: whatever changes the state replaces or clears
+    /// it).
     fn current_at(&self, t: f64) -> Option<&Result<Eval, ControlError>> {
         let c = self.current.as_ref()?;
-        let same_state =
-            c.x.iter()
-                .zip(self.x.iter())
-                .all(|(a, b)| a.to_bits() == b.to_bits());
-        (c.t.to_bits() == t.to_bits() && same_state).then_some(&c.eval)
-    }
-
-    /// The closed loop at time `t` and the current state: kept or evaluated.
-    fn eval_current(&self, t: f64) -> Result<Eval, ControlError> {
-        match self.current_at(t) {
-            Some(kept) => *kept,
-            None => self.eval(t, &self.frame(t), &self.x),
-        }
+        debug_assert!(c
+            .x
+            .iter()
+            .zip(self.x.iter())
+            .all(|(a, b)| a.to_bits() == b.to_bits()));
+        (c.t.to_bits() == t.to_bits()).then_some(&c.eval)
     }
 
     /// Closed-loop right-hand side `x_dot = f(t, x)`.
@@ -625,12 +620,16 @@ impl Simulation {
     }
 
     /// One RK4 step of `h` from `(t, self.x)` whose first stage `k1` is
-    /// known. The reference is sampled once per stage time: the two stages
-    /// at `t + h/2` share one sample. Returns the new state and the sample
-    /// at `t + h`.
-    fn rk4_step(&self, t: f64, h: f64, k1: &State) -> Result<(State, Stage), SimError> {
-        let mid = Stage::at(self, t + 0.5 * h);
-        let end = Stage::at(self, t + h);
+    /// known, given the reference at `t + h/2` (sampled once for the two
+    /// stages there) and at `t + h`.
+    fn rk4_step(
+        &self,
+        t: f64,
+        h: f64,
+        k1: &State,
+        mid: &Stage,
+        end: &Stage,
+    ) -> Result<State, SimError> {
         let next = rk4_from_first_stage(
             |ts, xs| {
                 let fresh;
@@ -650,7 +649,7 @@ impl Simulation {
             h,
         )?;
         if next.iter().all(|v| v.is_finite()) {
-            Ok((next, end))
+            Ok(next)
         } else {
             Err(SimError::Diverged { t })
         }
@@ -664,17 +663,21 @@ impl Simulation {
             Some(kept) => kept.as_ref().map_err(|e| *e)?.x_dot,
             None => self.rhs(t, &self.x)?,
         };
-        let (next, end) = self.rk4_step(t, h, &k1)?;
+        let mid = Stage::at(self, t + 0.5 * h);
+        let end = Stage::at(self, t + h);
+        let next = self.rk4_step(t, h, &k1, &mid, &end)?;
+        let fresh;
         let frame = if t_next.to_bits() == end.t.to_bits() {
-            end.frame
+            &end.frame
         } else {
-            self.frame(t_next)
+            fresh = self.frame(t_next);
+            &fresh
         };
         self.x = next;
         self.current = Some(Current {
             t: t_next,
             x: next,
-            eval: self.eval(t_next, &frame, &next),
+            eval: self.eval(t_next, frame, &next),
         });
         Ok(())
     }
@@ -765,7 +768,14 @@ impl Simulation {
     pub fn outputs(&self) -> Result<Outputs, SimError> {
         let t = self.time();
         let x = &self.x;
-        let e = self.eval_current(t)?;
+        let fresh;
+        let e = match self.current_at(t) {
+            Some(kept) => kept.as_ref().map_err(|e| *e)?,
+            None => {
+                fresh = self.eval(t, &self.frame(t), x)?;
+                &fresh
+            }
+        };
         let [x_e, y_e, heading_error, psi_e] = e.errors;
         let [d_r, delta_den] = e.margins;
         Ok(Outputs {
