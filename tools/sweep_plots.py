@@ -177,14 +177,15 @@ def montecarlo_figures(rows, info, out):
     draws = [r for r in rows if r["group"] == "draw"]
     nominal = {(r["mode"], r["law"]): r for r in rows if r["group"] == "nominal"}
     written = []
-    for key, fname, xlabel, title in [
-        ("steady_pos_error_max_m", "montecarlo_pos_error.png", "max pos_error over 300-500 s [m]", "steady position error"),
-        ("steady_heading_error_max_deg", "montecarlo_heading_error.png", "max |psi - psi_d| over 300-500 s [deg]", "steady heading error"),
+    for key, fname, xlabel, title, limit in [
+        ("steady_pos_error_max_m", "montecarlo_pos_error.png", "max pos_error over 300-500 s [m]", "steady position error", 0.5),
+        ("steady_heading_error_max_deg", "montecarlo_heading_error.png", "max |psi - psi_d| over 300-500 s [deg]", "steady heading error", 2.0),
     ]:
         fig, axes = plt.subplots(2, 3, figsize=(17, 8.6), constrained_layout=True, sharey=True)
         for i, mode in enumerate(("shared", "plant")):
             for j, kind in enumerate(("paper", "constant", "slow")):
                 ax = axes[i, j]
+                values = []
                 for law in laws:
                     sub = [r for r in draws if r["mode"] == mode and r["dis_kind"] == kind and r["law"] == law]
                     if not sub:
@@ -193,13 +194,17 @@ def montecarlo_figures(rows, info, out):
                     style = dict(LAW_STYLE[law])
                     style["label"] += f" ({len(sub)} runs" + (f", {stopped} stopped)" if stopped else ")")
                     _cdf(ax, [r[key] for r in sub], len(sub), **style)
+                    values += [r[key] for r in sub if r["completed"]]
                     if kind == "paper" and (mode, law) in nominal and nominal[(mode, law)]["completed"]:
                         ax.axvline(nominal[(mode, law)][key], color=LAW_STYLE[law]["color"], lw=1.0, ls=":",
                                    label="nominal coefficients")
-                ax.set_xscale("log")
-                ax.xaxis.set_major_locator(LogLocator(subs=(1.0, 2.0, 5.0)))
-                ax.xaxis.set_major_formatter(FuncFormatter(lambda x, _: f"{x:g}"))
-                ax.xaxis.set_minor_formatter(NullFormatter())
+                ax.axvline(limit, color="0.3", lw=1.2, ls="--", label=f"Table I limit, {limit:g}")
+                values = [v for v in values if v > 0] + [limit]
+                if max(values) / min(values) > 4:  # log scale only where the values span a wide range
+                    ax.set_xscale("log")
+                    ax.xaxis.set_major_locator(LogLocator(subs=(1.0, 2.0, 5.0)))
+                    ax.xaxis.set_major_formatter(FuncFormatter(lambda x, _: f"{x:g}"))
+                    ax.xaxis.set_minor_formatter(NullFormatter())
                 ax.grid(True, which="both", alpha=0.3)
                 ax.set_title(f"{KIND_TITLE[kind]}\n{MODE_TITLE[mode]}", fontsize=10)
                 if i == 1:
