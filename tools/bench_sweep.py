@@ -60,6 +60,7 @@ def cluster_rate(info, workers, n):
         results = sweep.run_dask(client, specs, info.data, show_progress=False)
         wall = time.perf_counter() - t0
         assert all(r["completed"] for r in results)
+        in_worker = statistics.median(client.submit(sweep_run.timed_runs, specs[0], info.data, 15, pure=False).result())
         sched = None
         if workers == 2:
             m = 2000
@@ -67,7 +68,7 @@ def cluster_rate(info, workers, n):
             futures = client.map(noop, range(m), pure=False)
             client.gather(futures)
             sched = m / (time.perf_counter() - t0)
-    return n / wall, sched
+    return n / wall, sched, in_worker
 
 
 def main(argv=None):
@@ -80,8 +81,8 @@ def main(argv=None):
     spec = specs_of(info, 1)[0]
     med, best = per_run(spec, info.data, 15)
     pmed, _ = per_run(plant_spec(info), info.data, 5)
-    r1, _ = cluster_rate(info, 1, args.runs)
-    r2, sched = cluster_rate(info, 2, args.runs)
+    r1, _, w1 = cluster_rate(info, 1, args.runs)
+    r2, sched, _ = cluster_rate(info, 2, args.runs)
     load1 = os.getloadavg()
     cores = os.cpu_count()
     print(
@@ -90,8 +91,8 @@ def main(argv=None):
     )
     print(
         f"sweep on a LocalCluster, {args.runs} runs: 1 worker {r1:.1f} runs/s, 2 workers {r2:.1f} runs/s, "
-        f"speed-up {r2 / r1:.2f} on {cores} cores (1 worker: {1e3 / r1:.1f} ms per run, "
-        f"{(1 / r1 - med) * 1e3:+.1f} ms against the run in process)"
+        f"speed-up {r2 / r1:.2f} on {cores} cores (1 worker: {1e3 / r1:.1f} ms per run, of which "
+        f"{w1 * 1e3:.1f} ms inside the task, {(1 / r1 - w1) * 1e3:.1f} ms scheduling and transfer)"
     )
     print(
         f"sweep: scheduler {sched:.0f} empty tasks/s on this machine; load average {load0[0]:.2f} before, "

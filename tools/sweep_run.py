@@ -354,3 +354,16 @@ def run_batch(specs, fmu):
     """`run` for each spec of a list, in order: one Dask task for several
     runs when the scheduler's per-task cost matters (tools/sweep.py --batch)."""
     return [run(spec, fmu) for spec in specs]
+
+
+def timed_runs(spec, fmu, repeat):
+    """Wall time of each of `repeat` runs of one spec, measured where it
+    runs (tools/bench_sweep.py: the cost of a run inside a worker)."""
+    import time
+
+    times = []
+    for i in range(repeat):
+        t0 = time.perf_counter()
+        run(dict(spec, run_id=i), fmu)
+        times.append(time.perf_counter() - t0)
+    return times
