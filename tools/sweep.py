@@ -492,6 +492,10 @@ def execute(study, info, args, client):
     specs, rows = build(info, study, args.runs or DEFAULT_RUNS[study], args.seed)
     fmu = info.data if args.fmu_on_workers is None else args.fmu_on_workers
     print(f"{study}: {len(specs)} runs")
+    if study == "montecarlo":
+        laws = [name for name, _ in montecarlo_laws(info)]
+        print(f"montecarlo: laws {', '.join(laws)}" + ("" if "compensated" in laws else
+              f" alone: this FMU offers no compensated controller (controller: {info.laws})"))
     t0 = time.perf_counter()
     results = run_dask(client, specs, fmu, show_progress=not args.no_progress, batch=args.batch)
     wall = time.perf_counter() - t0
