@@ -480,8 +480,8 @@ struct Virtual {
     /// `B = u_d sin(psi_e) - v_d (cos(psi_e) - 1)` (m/s) and its rate.
     b: f64,
     b_dot: f64,
-    /// `1/sqrt(1 + z2²)`.
-    inv_root: f64,
+    /// `1/sqrt(1 + z2²)³`.
+    inv_root3: f64,
     /// `1/D_r`.
     inv_d_r: f64,
     /// `alpha_r = A/D_r` (rad/s) and `r_e = r - r_d - alpha_r` (rad/s).
@@ -765,7 +765,10 @@ impl Controller {
         let b = d.u_d * e.spe - d.v_d * (e.cpe - 1.0);
         let b_dot = d.u_d_dot * e.spe + d.u_d * e.cpe * e.psi_e_dot - d.v_d_dot * (e.cpe - 1.0)
             + d.v_d * e.spe * e.psi_e_dot;
-        let inv_root = 1.0 / libm::sqrt(1.0 + z2 * z2);
+        // 1/sqrt(1 + z2²) as sqrt(1 + z2²)/(1 + z2²): the square root and
+        // the division run side by side.
+        let (one_z2, inv_one_z2) = (1.0 + z2 * z2, 1.0 / (1.0 + z2 * z2));
+        let inv_root = libm::sqrt(one_z2) * inv_one_z2;
         let a = -g.c1 * z2 * inv_root - k2 * w * b;
         let inv_d_r = 1.0 / d_r;
         let alpha_r = a * inv_d_r;
@@ -781,7 +784,7 @@ impl Controller {
             d_r,
             b,
             b_dot,
-            inv_root,
+            inv_root3: inv_root * inv_one_z2,
             inv_d_r,
             alpha_r,
             r_e: r - d.r_d - alpha_r,
@@ -853,13 +856,13 @@ impl Controller {
         let z2_dot = e.psi_e_dot - alpha_psi_dot;
         let d_r_dot = ((gamma_dot - alpha * d.u_d_dot) * w - w_dot * slope) * (k2 * ib)
             + beta_dot * (k2 * slope * w * ib * ib);
-        let ir = vc.inv_root;
-        let a_dot = z2_dot * (-g.c1 * ir * ir * ir) - (w_dot * vc.b + w * vc.b_dot) * k2;
+        let a_dot = z2_dot * (-g.c1 * vc.inv_root3) - (w_dot * vc.b + w * vc.b_dot) * k2;
         let alpha_r_dot = (a_dot - d_r_dot * vc.alpha_r) * vc.inv_d_r;
         let taubar_r = alpha_r_dot + (r_d_dot - vc.d_r * vc.z2 - g.c3 * vc.r_e);
 
-        // Solve r_dot = taubar_r(r_dot) (nothing to solve with held rates).
-        let r_dot = if self.exact_rates {
+        // Solve r_dot = taubar_r(r_dot); taubar_r is that r_dot. (Nothing
+        // to solve with held rates: r_dot does not enter.)
+        let (r_dot, taubar_r) = if self.exact_rates {
             let gain = 1.0 - taubar_r.per;
             if gain.is_nan() || libm::fabs(gain) < 1e-3 {
                 return Err(ControlError::NonFinite {
@@ -867,12 +870,13 @@ impl Controller {
                     t,
                 });
             }
-            taubar_r.at0 / gain
+            let r_dot = taubar_r.at0 / gain;
+            (r_dot, r_dot)
         } else {
-            0.0
+            (0.0, taubar_r.at0)
         };
         Ok(Rates {
-            taubar_r: taubar_r.at(r_dot),
+            taubar_r,
             delta_ddot: delta_ddot.at(r_dot),
             r_d_dot: r_d_dot.at(r_dot),
             alpha_r_dot: alpha_r_dot.at(r_dot),
