@@ -168,6 +168,22 @@ impl Scenario {
     }
 }
 
+/// The surge force (N) and yaw moment (N m) the thrusters deliver for the
+/// demand `(tau_u, tau_r)`: the force part of [`Thrusters::allocate`]
+/// without the shaft speeds, which only the outputs need. The RK4 stages
+/// use it; it gives `allocate`'s `tau_u` and `tau_r` bit for bit (tested
+/// below), and belongs beside `allocate` as a method of its own.
+#[inline(always)]
+fn delivered(th: &Thrusters, tau_u: f64, tau_r: f64) -> (f64, f64) {
+    let mut t_p = 0.5 * (tau_u + tau_r / th.lever);
+    let mut t_s = 0.5 * (tau_u - tau_r / th.lever);
+    if th.saturate {
+        t_p = t_p.clamp(-th.max_thrust, th.max_thrust);
+        t_s = t_s.clamp(-th.max_thrust, th.max_thrust);
+    }
+    (t_p + t_s, (t_p - t_s) * th.lever)
+}
+
 fn finite(name: &'static str, v: f64) -> Result<(), ParamError> {
     if v.is_finite() {
         Ok(())
@@ -545,14 +561,18 @@ impl Simulation {
     }
 
     /// The closed loop at `(t, x)` given the reference frame at `t`: the
-    /// state derivative, the law's terms (closed loop only) and the thrust.
+    /// state derivative, the law's terms (closed loop only) and the
+    /// thrusters' allocation. Without `speeds` (an RK4 stage after the
+    /// first) only the delivered force and moment are computed, not the
+    /// shaft speeds, and no allocation is returned.
     #[inline(always)]
     fn closed_loop(
         &self,
         t: f64,
         frame: &PathFrame,
         x: &State,
-    ) -> Result<(State, Option<ControlTerms>, Allocation), ControlError> {
+        speeds: bool,
+    ) -> Result<(State, Option<ControlTerms>, Option<Allocation>), ControlError> {
         let (sp, cp) = libm::sincos(x[2]);
         let eta = Vector3::new(x[0], x[1], x[2]);
         let nu = Vector3::new(x[3], x[4], x[5]);
@@ -565,8 +585,13 @@ impl Simulation {
             }
             ControlMode::OpenLoop => (None, self.open_loop[0], self.open_loop[1]),
         };
-        let alloc = self.scenario.thrusters.allocate(tau_u, tau_r);
-        let tau = Vector3::new(alloc.tau_u, 0.0, alloc.tau_r);
+        let (alloc, delivered) = if speeds {
+            let a = self.scenario.thrusters.allocate(tau_u, tau_r);
+            (Some(a), (a.tau_u, a.tau_r))
+        } else {
+            (None, delivered(&self.scenario.thrusters, tau_u, tau_r))
+        };
+        let tau = Vector3::new(delivered.0, 0.0, delivered.1);
         let dis = Vector3::from(self.scenario.disturbance);
         let nu_dot = self.plant.nu_dot(&nu, &tau, &dis);
         // Eq. (1), eta_dot = J(psi) nu (as Plant::eta_dot), with the sine
@@ -581,7 +606,8 @@ impl Simulation {
 
     /// The closed loop at `(t, x)` with everything the outputs need.
     fn eval(&self, t: f64, frame: &PathFrame, x: &State) -> Result<Eval, ControlError> {
-        let (x_dot, terms, alloc) = self.closed_loop(t, frame, x)?;
+        let (x_dot, terms, alloc) = self.closed_loop(t, frame, x, true)?;
+        let alloc = alloc.expect("allocated with the shaft speeds");
         let (errors, margins) = match terms {
             // The law's path errors are those of path_errors (eq. 13).
             Some(k) => ([k.x_e, k.y_e, k.psibar_e, k.psi_e], [k.d_r, k.delta_den]),
@@ -615,7 +641,7 @@ impl Simulation {
 
     /// Closed-loop right-hand side `x_dot = f(t, x)`.
     pub fn rhs(&self, t: f64, x: &State) -> Result<State, ControlError> {
-        self.closed_loop(t, &self.frame(t), x)
+        self.closed_loop(t, &self.frame(t), x, false)
             .map(|(x_dot, _, _)| x_dot)
     }
 
@@ -641,7 +667,8 @@ impl Simulation {
                     fresh = self.frame(ts);
                     &fresh
                 };
-                self.closed_loop(ts, frame, xs).map(|(x_dot, _, _)| x_dot)
+                self.closed_loop(ts, frame, xs, false)
+                    .map(|(x_dot, _, _)| x_dot)
             },
             t,
             &self.x,
@@ -899,6 +926,54 @@ mod tests {
         sim.restore(&snap).unwrap();
         sim.step().unwrap();
         assert_eq!(bits(sim.state()), bits(&once));
+    }
+
+    /// The forces of the RK4 stages are those of `Thrusters::allocate`.
+    #[test]
+    fn delivered_forces_are_those_of_the_allocation() {
+        let mut seed = 0x9e37_79b9_7f4a_7c15u64;
+        let mut uniform = |lo: f64, hi: f64| {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            lo + (hi - lo) * (seed >> 11) as f64 / (1u64 << 53) as f64
+        };
+        for saturate in [false, true] {
+            for _ in 0..10_000 {
+                let th = Thrusters {
+                    lever: uniform(1e-3, 1.0),
+                    max_thrust: uniform(0.1, 50.0),
+                    saturate,
+                    ..Thrusters::JUBILEE
+                };
+                let (tau_u, tau_r) = (uniform(-80.0, 80.0), uniform(-20.0, 20.0));
+                let a = th.allocate(tau_u, tau_r);
+                let (u, r) = delivered(&th, tau_u, tau_r);
+                assert_eq!(
+                    (u.to_bits(), r.to_bits()),
+                    (a.tau_u.to_bits(), a.tau_r.to_bits())
+                );
+            }
+        }
+        // Non-finite demands give the same values (any NaN being a NaN).
+        let same = |a: f64, b: f64| a.to_bits() == b.to_bits() || (a.is_nan() && b.is_nan());
+        for saturate in [false, true] {
+            let th = Thrusters {
+                saturate,
+                ..Thrusters::JUBILEE
+            };
+            for (tau_u, tau_r) in [
+                (0.0, -0.0),
+                (f64::NAN, 1.0),
+                (1.0, f64::INFINITY),
+                (f64::NEG_INFINITY, 0.0),
+                (-1e300, 1e300),
+            ] {
+                let a = th.allocate(tau_u, tau_r);
+                let (u, r) = delivered(&th, tau_u, tau_r);
+                assert!(same(u, a.tau_u) && same(r, a.tau_r), "{tau_u} {tau_r}");
+            }
+        }
     }
 
     /// The closed loop's eq. (1), which shares `sin(psi)` and `cos(psi)`
