@@ -49,6 +49,21 @@ def noop(x):
     return x
 
 
+def machine_parallelism(spec, fmu, repeat=10):
+    """Throughput of two plain processes running the same runs at once,
+    against one alone: what the machine gives two workers right now (2.0
+    on two free cores; less when other work shares them)."""
+    import multiprocessing as mp
+
+    alone = sum(sweep_run.timed_runs(spec, fmu, repeat))
+    with mp.get_context("spawn").Pool(2) as pool:
+        pool.starmap(sweep_run.timed_runs, [(spec, fmu, 1)] * 2)  # warm up
+        t0 = time.perf_counter()
+        pool.starmap(sweep_run.timed_runs, [(spec, fmu, repeat)] * 2)
+        both = time.perf_counter() - t0
+    return 2 * alone / both
+
+
 def cluster_rate(info, workers, n):
     from dask.distributed import Client
 
@@ -81,8 +96,10 @@ def main(argv=None):
     spec = specs_of(info, 1)[0]
     med, best = per_run(spec, info.data, 15)
     pmed, _ = per_run(plant_spec(info), info.data, 5)
+    cap0 = machine_parallelism(spec, info.data)
     r1, _, w1 = cluster_rate(info, 1, args.runs)
     r2, sched, _ = cluster_rate(info, 2, args.runs)
+    cap1 = machine_parallelism(spec, info.data)
     load1 = os.getloadavg()
     cores = os.cpu_count()
     print(
@@ -92,11 +109,11 @@ def main(argv=None):
     print(
         f"sweep on a LocalCluster, {args.runs} runs: 1 worker {r1:.1f} runs/s, 2 workers {r2:.1f} runs/s, "
         f"speed-up {r2 / r1:.2f} on {cores} cores (1 worker: {1e3 / r1:.1f} ms per run, of which "
-        f"{w1 * 1e3:.1f} ms inside the task, {(1 / r1 - w1) * 1e3:.1f} ms scheduling and transfer)"
+        f"{w1 * 1e3:.1f} ms inside the task, {(1 / r1 - w1) * 1e3:+.1f} ms the difference: scheduling and transfer, or noise)"
     )
     print(
-        f"sweep: scheduler {sched:.0f} empty tasks/s on this machine; load average {load0[0]:.2f} before, "
-        f"{load1[0]:.2f} after (1 min)"
+        f"sweep: the machine's own parallelism (2 plain processes against 1) {cap0:.2f} before, {cap1:.2f} after; "
+        f"scheduler {sched:.0f} empty tasks/s; load average {load0[0]:.2f} before, {load1[0]:.2f} after (1 min)"
     )
     per_worker = r2 / 2
     demand = 100 * per_worker
