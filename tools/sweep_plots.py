@@ -79,10 +79,24 @@ def _marks(ax, y_default):
     ax.plot([2.0], [y_default], marker="^", ms=9, color="white", mec="black", ls="none", label="printed K2 = 2")
 
 
+def _colorbar(fig, pc, ax, label):
+    cb = fig.colorbar(pc, ax=ax, label=label)
+    if isinstance(pc.norm, LogNorm):
+        cb.ax.yaxis.set_major_formatter(FuncFormatter(lambda x, _: f"{x:g}"))
+        cb.ax.yaxis.set_minor_formatter(FuncFormatter(lambda x, _: f"{x:g}" if f"{x:g}"[0] in "2345" else ""))
+
+
+def _legend_below(ax, *extra):
+    """The legend under the axes, where it hides no cell."""
+    h, lab = ax.get_legend_handles_labels()
+    ax.legend(h + list(extra), lab + [e.get_label() for e in extra], loc="upper center",
+              bbox_to_anchor=(0.5, -0.11), ncol=2, fontsize=8, frameon=False)
+
+
 def gain_maps(rows, info, out):
     """gain_map.png: three panels; returns the file names written."""
     maps = {name: [r for r in rows if r["map"] == name] for name in ("K2xC3", "K2xspeed", "K2xspeed_undisturbed")}
-    fig, axes = plt.subplots(1, 3, figsize=(19.5, 6.6), constrained_layout=True)
+    fig, axes = plt.subplots(1, 3, figsize=(19.5, 7.6), constrained_layout=True)
     disturbed_err = [r["steady_pos_error_max_m"] for n in ("K2xC3", "K2xspeed") for r in maps[n] if r["completed"]]
     norm = LogNorm(vmin=min(disturbed_err), vmax=max(disturbed_err)) if disturbed_err else LogNorm(0.1, 10)
     stop_patch = Patch(facecolor="0.82", edgecolor="0.45", hatch="xx", label="stopped by the FMU (D_r < 0.1)")
@@ -98,9 +112,8 @@ def gain_maps(rows, info, out):
     ax.plot([0.5], [info.start["C3"]], marker="*", ms=13, color="white", mec="black", ls="none", label="default (K2 0.5, C3 1.5)")
     ax.plot([2.0], [info.start["C3"]], marker="^", ms=9, color="white", mec="black", ls="none", label="printed (K2 2, C3 1.5)")
     ax.set(xlabel="K2 [1/m]", ylabel="C3 [1/s]", title="steady position error at 1 m/s, paper's disturbance")
-    fig.colorbar(pc, ax=ax, label="max pos_error over 300-500 s [m]")
-    h, lab = ax.get_legend_handles_labels()
-    ax.legend(h + [stop_patch], lab + [stop_patch.get_label()], loc="lower right", fontsize=8, framealpha=0.9)
+    _colorbar(fig, pc, ax, "max pos_error over 300-500 s [m]")
+    _legend_below(ax, stop_patch)
 
     # K2 x speed, disturbed and undisturbed
     for ax, name in zip(axes[1:], ("K2xspeed", "K2xspeed_undisturbed")):
@@ -124,9 +137,8 @@ def gain_maps(rows, info, out):
         ax.set_xlim(xe[0], xe[-1])
         ax.set_ylim(ye[0], ye[-1])
         ax.set(xlabel="K2 [1/m]", ylabel="speed after the acceleration phase u_d [m/s]", title=title)
-        fig.colorbar(pc, ax=ax, label=cb_label)
-        h, lab = ax.get_legend_handles_labels()
-        ax.legend(h + [stop_patch], lab + [stop_patch.get_label()], loc="upper right", fontsize=8, framealpha=0.9)
+        _colorbar(fig, pc, ax, cb_label)
+        _legend_below(ax, stop_patch)
     axes[0].set_xlim(_edges(sorted({r["K2"] for r in maps["K2xC3"]}), False)[[0, -1]])
     fig.suptitle("Where the margin D_r stays positive: circle of 25 m radius, backstepping law, 500 s runs; "
                  "bound from Table II at v = r = 0 (docs/paper-notes.md section 3)")
