@@ -115,10 +115,11 @@ def test_killed_worker_loses_no_row(study, serial, info):
 
     def kill_one(futures):
         deadline = time.monotonic() + 60
-        while sum(f.done() for f in futures) < 4:
-            assert time.monotonic() < deadline, "no task finished"
+        busy = []
+        while sum(f.done() for f in futures) < 4 or not busy:
+            assert time.monotonic() < deadline, "no task finished, or no worker busy"
             time.sleep(0.01)
-        busy = [addr for addr, keys in client.processing().items() if keys]
+            busy = [addr for addr, keys in client.processing().items() if keys]
         victim = busy[0]
         seen["done_at_kill"] = sum(f.done() for f in futures)
         seen["pid"] = pids[victim]
