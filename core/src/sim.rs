@@ -8,7 +8,7 @@ use nalgebra::{SVector, Vector3};
 
 use crate::controller::{path_errors, ControlTerms, Controller, Gains};
 use crate::error::{ControlError, ParamError};
-use crate::integrator::rk4_from_first_stage;
+use crate::integrator::{rk4_from_first_stage, Rhs};
 use crate::params::VehicleParams;
 use crate::plant::Plant;
 use crate::reference::{PathFrame, Reference, Trajectory};
@@ -393,6 +393,34 @@ struct Current {
     eval: Result<Eval, ControlError>,
 }
 
+/// The closed loop as the right-hand side of the RK4 stages after the
+/// first, with the reference sampled at their times.
+struct Stages<'a> {
+    sim: &'a Simulation,
+    mid: &'a Stage,
+    end: &'a Stage,
+}
+
+impl Rhs<7> for Stages<'_> {
+    type Error = ControlError;
+
+    #[inline(always)]
+    fn eval(&mut self, t: f64, x: &State) -> Result<State, ControlError> {
+        let fresh;
+        let frame = if t.to_bits() == self.mid.t.to_bits() {
+            &self.mid.frame
+        } else if t.to_bits() == self.end.t.to_bits() {
+            &self.end.frame
+        } else {
+            fresh = self.sim.frame(t);
+            &fresh
+        };
+        self.sim
+            .closed_loop(t, frame, x, false)
+            .map(|(x_dot, _, _)| x_dot)
+    }
+}
+
 /// The reference frame at one stage time of RK4.
 #[derive(Clone, Copy, Debug)]
 struct Stage {
@@ -656,25 +684,12 @@ impl Simulation {
         mid: &Stage,
         end: &Stage,
     ) -> Result<State, SimError> {
-        let next = rk4_from_first_stage(
-            |ts, xs| {
-                let fresh;
-                let frame = if ts.to_bits() == mid.t.to_bits() {
-                    &mid.frame
-                } else if ts.to_bits() == end.t.to_bits() {
-                    &end.frame
-                } else {
-                    fresh = self.frame(ts);
-                    &fresh
-                };
-                self.closed_loop(ts, frame, xs, false)
-                    .map(|(x_dot, _, _)| x_dot)
-            },
-            t,
-            &self.x,
-            k1,
-            h,
-        )?;
+        let mut stages = Stages {
+            sim: self,
+            mid,
+            end,
+        };
+        let next = rk4_from_first_stage(&mut stages, t, &self.x, k1, h)?;
         if next.iter().all(|v| v.is_finite()) {
             Ok(next)
         } else {
