@@ -633,6 +633,7 @@ impl Simulation {
     }
 
     /// The closed loop at `(t, x)` with everything the outputs need.
+    #[inline(always)]
     fn eval(&self, t: f64, frame: &PathFrame, x: &State) -> Result<Eval, ControlError> {
         let (x_dot, terms, alloc) = self.closed_loop(t, frame, x, true)?;
         let alloc = alloc.expect("allocated with the shaft speeds");
