@@ -385,10 +385,12 @@ struct Eval {
     alloc: Allocation,
 }
 
-/// The closed loop evaluated at time `t` (s) and state `x`.
+/// The closed loop evaluated at time `t` (s) and the current state.
 #[derive(Clone, Copy, Debug)]
 struct Current {
     t: f64,
+    /// The state it was evaluated at, to check that it is the current one
+    /// (debug builds).
     x: State,
     eval: Result<Eval, ControlError>,
 }
