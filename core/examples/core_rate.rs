@@ -13,6 +13,13 @@
 //! cost of the FMI layer as a ratio).
 //!
 //! `cargo run --release -p auv-core --example core_rate`
+//!
+//! With `--steps N` (or `--steps-with-outputs N`) it times nothing: it takes
+//! 10 000 steps of the circle (to t = 100 s), then `N` more (reading the
+//! outputs after each), and prints the final state. Run under
+//! `valgrind --tool=callgrind` for `N = 0` and `N = 10000`, the difference
+//! of the instruction counts over 10 000 is the count per step
+//! (docs/performance.md).
 
 use std::hint::black_box;
 use std::time::Instant;
@@ -36,7 +43,36 @@ fn best_of(mut f: impl FnMut()) -> f64 {
         .fold(f64::INFINITY, f64::min)
 }
 
+/// `--steps N` and `--steps-with-outputs N`: see the module documentation.
+fn count_only(args: &[String]) -> Option<(u64, bool)> {
+    let outputs = match args.first()?.as_str() {
+        "--steps" => false,
+        "--steps-with-outputs" => true,
+        other => panic!("unknown argument {other}"),
+    };
+    let n = args
+        .get(1)
+        .and_then(|n| n.parse().ok())
+        .expect("a number of steps");
+    Some((n, outputs))
+}
+
 fn main() {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    if let Some((n, outputs)) = count_only(&args) {
+        let mut sim = Simulation::new(Scenario::circle()).expect("valid scenario");
+        for _ in 0..10_000 {
+            sim.step().expect("step");
+        }
+        for _ in 0..n {
+            sim.step().expect("step");
+            if outputs {
+                black_box(sim.outputs().expect("outputs"));
+            }
+        }
+        println!("state={:?}", sim.state().as_slice());
+        return;
+    }
     let scenario = Scenario::circle();
     let steps = (DURATION / scenario.step).round() as u64;
     let fresh = Simulation::new(scenario).expect("valid scenario");
