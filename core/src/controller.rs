@@ -277,6 +277,19 @@ pub struct ControlTerms {
     pub gamma: f64,
 }
 
+/// What the compensated law adds to the paper's (docs/compensated.md): the
+/// disturbance estimate it cancels and the fade-in of the sway correction.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Compensation {
+    /// The clipped estimate `[X_c, Y_c, N_c]` of the body-frame disturbance
+    /// (C4), N, N, N m.
+    pub tau: [f64; 3],
+    /// `sigma(U)` of (C8), dimensionless, and its time rate, 1/s.
+    pub sigma: f64,
+    /// Time rate of `sigma`, 1/s.
+    pub sigma_dot: f64,
+}
+
 /// The controller: model coefficients, gains and the margin thresholds.
 ///
 /// The constant quantities of the law that depend only on the vehicle
@@ -341,6 +354,10 @@ struct VehicleConstants {
     gamma_r: f64,
     /// `(m23 + m32)/2` (eq. 12), kg m.
     m_sum_half: f64,
+    /// `1/m22` (1/kg) and `m32/m22` (m), for the compensated law (C6b, C7,
+    /// C9).
+    inv_m22: f64,
+    m32_m22: f64,
     /// The yaw moment of eq. (12) divided through by `m22`:
     /// `(m22 m33 - m23 m32)/m22` (kg m²) multiplies `taubar_r`, and
     /// `(m11 m22 - m22²)`, `(m11 m32 - m22 (m23 + m32)/2)`,
@@ -371,6 +388,8 @@ impl VehicleConstants {
             gamma_v: c.dn22 * c.m23 / m22sq,
             gamma_r: c.dn23 / c.m22,
             m_sum_half,
+            inv_m22: 1.0 / c.m22,
+            m32_m22: c.m32 / c.m22,
             det: c.det_sway_yaw() / c.m22,
             k_uv: (c.m11 * c.m22 - m22sq) / c.m22,
             k_ur: (c.m11 * c.m32 - c.m22 * m_sum_half) / c.m22,
@@ -535,13 +554,30 @@ impl Controller {
         delta: f64,
         f: &PathFrame,
     ) -> Result<ControlTerms, ControlError> {
+        self.evaluate_compensated(t, eta, nu, delta, f, None)
+    }
+
+    /// [`Controller::evaluate`] for the compensated law: with `comp`, the
+    /// disturbance estimate is cancelled in the surge and yaw controls
+    /// (C6), enters the `delta` construction faded in by `sigma` (C7) and
+    /// the model of the transformed sway dynamics (C9); without it, the
+    /// paper's law.
+    pub fn evaluate_compensated(
+        &self,
+        t: f64,
+        eta: &Vector3<f64>,
+        nu: &Vector3<f64>,
+        delta: f64,
+        f: &PathFrame,
+        comp: Option<&Compensation>,
+    ) -> Result<ControlTerms, ControlError> {
         let (sp, cp) = libm::sincos(eta[2]);
         if self.vehicle.coeffs == self.coeffs {
-            self.law(&self.vehicle, t, eta, sp, cp, nu, delta, f)
+            self.law(&self.vehicle, t, eta, sp, cp, nu, delta, f, comp)
         } else {
             // `coeffs` was changed after `new`.
             let k = VehicleConstants::new(&self.coeffs);
-            self.law(&k, t, eta, sp, cp, nu, delta, f)
+            self.law(&k, t, eta, sp, cp, nu, delta, f, comp)
         }
     }
 
@@ -560,9 +596,10 @@ impl Controller {
         nu: &Vector3<f64>,
         delta: f64,
         f: &PathFrame,
+        comp: Option<&Compensation>,
     ) -> Result<ControlTerms, ControlError> {
         debug_assert!(self.vehicle.coeffs == self.coeffs);
-        self.law(&self.vehicle, t, eta, sp, cp, nu, delta, f)
+        self.law(&self.vehicle, t, eta, sp, cp, nu, delta, f, comp)
     }
 
     /// The law, stage by stage, with the vehicle constants `k`: the
@@ -583,19 +620,26 @@ impl Controller {
         nu: &Vector3<f64>,
         delta: f64,
         f: &PathFrame,
+        comp: Option<&Compensation>,
     ) -> Result<ControlTerms, ControlError> {
-        let tr = self.transform(k, eta, sp, cp, nu, f);
-        let d = self.desired(t, k, f, delta, &tr)?;
+        let tr = self.transform(k, eta, sp, cp, nu, f, comp);
+        let d = self.desired(t, k, f, delta, &tr, comp)?;
         let e = errors(nu, f, delta, &tr, &d);
         let vc = self.virtual_controls(t, k, nu, &tr, &d, &e)?;
-        let rates = self.second_derivatives(t, k, nu, f, &tr, &d, &e, &vc)?;
+        let rates = self.second_derivatives(t, k, nu, f, &tr, &d, &e, &vc, comp)?;
 
         // Dynamic backstepping (19) and primary controls (12).
         let g = &self.gains;
         let (r, beta) = (nu[2], tr.beta);
         let taubar_u =
             -g.c2 * vc.u_e + vc.alpha_u_dot + g.k2 * k.alpha * tr.inv_beta * vc.w * vc.z2 * r;
-        let (tau_u, tau_r) = k.primary_controls(nu, taubar_u, rates.taubar_r);
+        let (mut tau_u, mut tau_r) = k.primary_controls(nu, taubar_u, rates.taubar_r);
+        if let Some(c) = comp {
+            // Certainty equivalence in the actuated channels (C6).
+            let [x_c, y_c, n_c] = c.tau;
+            tau_u -= x_c;
+            tau_r += k.m32_m22 * y_c - n_c;
+        }
 
         if !(tau_u.is_finite() && tau_r.is_finite() && d.delta_dot.is_finite()) {
             return Err(ControlError::NonFinite {
@@ -636,7 +680,9 @@ impl Controller {
 
     /// Model terms at the measured velocity (eq. 9), the transformation
     /// (eq. 10), the transformed sway dynamics (eq. 11) and the path-frame
-    /// errors of the transformed point (eq. 13).
+    /// errors of the transformed point (eq. 13). With `comp`, the model of
+    /// the sway dynamics includes the estimated sway force (C9).
+    #[allow(clippy::too_many_arguments)]
     #[inline(always)]
     fn transform(
         &self,
@@ -646,6 +692,7 @@ impl Controller {
         cp: f64,
         nu: &Vector3<f64>,
         f: &PathFrame,
+        comp: Option<&Compensation>,
     ) -> Transformed {
         let (u, v, r) = (nu[0], nu[1], nu[2]);
         let (av, ar) = (libm::fabs(v), libm::fabs(r));
@@ -654,12 +701,16 @@ impl Controller {
         let vbar = v + k.eps * r;
         let (x_e, y_e, psibar_e) = path_errors_trig(k.eps, eta[0], eta[1], eta[2], sp, cp, f);
         let [ct, st] = f.tangent;
+        let mut vbar_dot = -k.alpha * u * r - beta * vbar + gamma * r;
+        if let Some(c) = comp {
+            vbar_dot += c.tau[1] * k.inv_m22;
+        }
         Transformed {
             beta,
             inv_beta: 1.0 / beta,
             gamma,
             vbar,
-            vbar_dot: -k.alpha * u * r - beta * vbar + gamma * r,
+            vbar_dot,
             x_e,
             y_e,
             psibar_e,
@@ -679,10 +730,16 @@ impl Controller {
         f: &PathFrame,
         delta: f64,
         tr: &Transformed,
+        comp: Option<&Compensation>,
     ) -> Result<Desired, ControlError> {
         let (sd, cd) = libm::sincos(delta);
-        let (num, delta_den) = eq6_trig(k.alpha, f, sd, cd, tr.beta, tr.gamma);
-        let straight = delta == 0.0 && f.rbar == 0.0 && f.rbar_dot == 0.0;
+        let (mut num, delta_den) = eq6_trig(k.alpha, f, sd, cd, tr.beta, tr.gamma);
+        // The sway correction of (C7), faded in with the speed (C8).
+        let sway = comp.map_or(0.0, |c| c.sigma * c.tau[1] * k.inv_m22);
+        if comp.is_some() {
+            num += sway;
+        }
+        let straight = delta == 0.0 && f.rbar == 0.0 && f.rbar_dot == 0.0 && sway == 0.0;
         if !straight && (delta_den.is_nan() || libm::fabs(delta_den) < self.delta_den_min) {
             return Err(ControlError::MarginViolated {
                 margin: Margin::DeltaDenominator,
@@ -812,6 +869,7 @@ impl Controller {
         d: &Desired,
         e: &Errors,
         vc: &Virtual,
+        comp: Option<&Compensation>,
     ) -> Result<Rates, ControlError> {
         let g = &self.gains;
         let k2 = g.k2;
@@ -843,6 +901,11 @@ impl Controller {
                 - (beta * big_u + u1) * d.cd * d.delta_dot
                 - alpha * d.u_d_dot * f.rbar
                 - vc.slope * f.rbar_dot;
+            // (C7): the estimate is held constant, sigma follows the speed.
+            let num_dot = match comp {
+                Some(c) => num_dot + c.sigma_dot * c.tau[1] * k.inv_m22,
+                None => num_dot,
+            };
             let den_dot = gamma_dot + (1.0 - alpha) * d.u_d_dot;
             (num_dot - den_dot * d.delta_dot) * d.inv_den
         };

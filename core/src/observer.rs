@@ -126,6 +126,31 @@ impl ObserverGains {
     }
 }
 
+/// Reference speed below which the sway correction of the `delta`
+/// construction is off (C8), m/s.
+pub const SWAY_ON: f64 = 0.1;
+
+/// Reference speed from which the sway correction is in full (C8), m/s.
+pub const SWAY_FULL: f64 = 0.3;
+
+/// The fade-in `sigma(U)` of the sway correction (C8) at reference speed
+/// `speed` (m/s) and its time rate for `speed_dot` (m/s²), 1/s: a C1
+/// smoothstep from 0 at [`SWAY_ON`] to 1 at [`SWAY_FULL`].
+pub fn sway_fade(speed: f64, speed_dot: f64) -> (f64, f64) {
+    let width = SWAY_FULL - SWAY_ON;
+    let s = (speed - SWAY_ON) / width;
+    if s <= 0.0 {
+        (0.0, 0.0)
+    } else if s >= 1.0 {
+        (1.0, 0.0)
+    } else {
+        (
+            s * s * (3.0 - 2.0 * s),
+            6.0 * s * (1.0 - s) * speed_dot / width,
+        )
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -150,6 +175,20 @@ mod tests {
         let est = g.estimate(&z, &nu.component_mul(&m));
         let expected = tau_d * (1.0 - libm::exp(-g.l * 2.0));
         assert!((est - expected).norm() < 1e-2, "{est} vs {expected}");
+    }
+
+    #[test]
+    fn sway_fade_is_a_c1_step() {
+        assert_eq!(sway_fade(0.0, 0.02), (0.0, 0.0));
+        assert_eq!(sway_fade(SWAY_ON, 0.02), (0.0, 0.0));
+        assert_eq!(sway_fade(1.0, 0.0), (1.0, 0.0));
+        let (mid, rate) = sway_fade(0.2, 0.02);
+        assert!((mid - 0.5).abs() < 1e-12);
+        // d sigma/dt = sigma'(U) U' = 1.5 / 0.2 * 0.02.
+        assert!((rate - 0.15).abs() < 1e-12, "{rate}");
+        let h = 1e-7;
+        let fd = (sway_fade(0.25 + h, 0.0).0 - sway_fade(0.25 - h, 0.0).0) / (2.0 * h);
+        assert!((fd - sway_fade(0.25, 1.0).1).abs() < 1e-6);
     }
 
     #[test]

@@ -100,8 +100,24 @@ impl Plant {
         tau: &Vector3<f64>,
         tau_dis: &Vector3<f64>,
     ) -> Vector3<f64> {
-        let rhs = -self.coriolis(nu) * nu - self.damping(nu) * nu + tau + tau_dis;
-        self.m_inv * rhs
+        self.m_inv * (self.forces(nu, tau) + tau_dis)
+    }
+
+    /// The right side of eq. (2) without the disturbance,
+    /// `-C(nu) nu - D(nu) nu + tau` (N, N, N m): `M nu_dot` of the
+    /// undisturbed plant.
+    pub fn forces(&self, nu: &Vector3<f64>, tau: &Vector3<f64>) -> Vector3<f64> {
+        -self.coriolis(nu) * nu - self.damping(nu) * nu + tau
+    }
+
+    /// The momentum `M nu` (eq. 2), kg m/s, kg m/s, kg m²/s.
+    pub fn momentum(&self, nu: &Vector3<f64>) -> Vector3<f64> {
+        let c = &self.c;
+        Vector3::new(
+            c.m11 * nu[0],
+            c.m22 * nu[1] + c.m23 * nu[2],
+            c.m32 * nu[1] + c.m33 * nu[2],
+        )
     }
 
     /// Earth-frame velocity `eta_dot = J(psi) nu` (eq. 1).

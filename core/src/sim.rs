@@ -6,17 +6,27 @@ use core::fmt;
 
 use nalgebra::{SVector, Vector3};
 
-use crate::controller::{path_errors, ControlTerms, Controller, Gains};
+use crate::controller::{path_errors, Compensation, ControlTerms, Controller, Gains};
 use crate::error::{ControlError, ParamError};
 use crate::integrator::{rk4_from_first_stage, Rhs};
+use crate::observer::{sway_fade, ObserverGains};
 use crate::params::VehicleParams;
 use crate::plant::Plant;
 use crate::reference::{PathFrame, Reference, Trajectory};
 use crate::thruster::{Allocation, Thrusters};
 
-/// Closed-loop state `[x, y, psi, u, v, r, delta]` (m, m, rad, m/s, m/s,
-/// rad/s, rad).
-pub type State = SVector<f64, 7>;
+/// Number of closed-loop states.
+pub const STATE_LEN: usize = 10;
+
+/// Closed-loop state `[x, y, psi, u, v, r, delta, z_u, z_v, z_r]` (m, m,
+/// rad, m/s, m/s, rad/s, rad, N, N, N m): the plant, the law's `delta`
+/// (eq. 6) and the disturbance observer of the compensated law (C2; zero
+/// and constant for the other modes).
+pub type State = SVector<f64, STATE_LEN>;
+
+/// Names of the entries of [`State`].
+pub const STATE_NAMES: [&str; STATE_LEN] =
+    ["x", "y", "psi", "u", "v", "r", "delta", "z_u", "z_v", "z_r"];
 
 /// Largest internal step accepted, s.
 pub const MAX_STEP: f64 = 1.0;
@@ -36,17 +46,21 @@ pub enum ControlMode {
     Backstepping,
     /// `tau_u`, `tau_r` are set from outside ([`Simulation::set_open_loop`]).
     OpenLoop,
+    /// The backstepping law with a disturbance observer and compensation
+    /// (docs/compensated.md).
+    Compensated,
 }
 
 impl ControlMode {
     /// Every mode, in the order the FMU numbers them (from 1).
-    pub const ALL: [Self; 2] = [Self::Backstepping, Self::OpenLoop];
+    pub const ALL: [Self; 3] = [Self::Backstepping, Self::OpenLoop, Self::Compensated];
 
     /// Public name (`snake_case`).
     pub const fn name(self) -> &'static str {
         match self {
             Self::Backstepping => "backstepping",
             Self::OpenLoop => "open_loop",
+            Self::Compensated => "compensated",
         }
     }
 
@@ -55,6 +69,10 @@ impl ControlMode {
         match self {
             Self::Backstepping => "the backstepping tracking law, eqs. (6)-(20)",
             Self::OpenLoop => "tau_u = tau_u_in, tau_r = tau_r_in",
+            Self::Compensated => {
+                "the backstepping law with a disturbance observer, cancelling surge and yaw \
+                 and correcting delta for sway (docs/compensated.md)"
+            }
         }
     }
 
@@ -95,6 +113,8 @@ pub struct Scenario {
     /// or holds them constant as the paper does; see
     /// [`Controller::exact_rates`].
     pub exact_rates: bool,
+    /// Observer tuning and bounds of [`ControlMode::Compensated`].
+    pub observer: ObserverGains,
 }
 
 impl Default for Scenario {
@@ -120,6 +140,7 @@ impl Scenario {
             initial: None,
             mode: ControlMode::Backstepping,
             exact_rates: true,
+            observer: ObserverGains::DEFAULT,
         }
     }
 
@@ -145,6 +166,7 @@ impl Scenario {
         self.gains.validate()?;
         self.trajectory.validate()?;
         self.thrusters.validate()?;
+        self.observer.validate()?;
         for (name, v) in ["tau_dis_u", "tau_dis_v", "tau_dis_r"]
             .into_iter()
             .zip(self.disturbance)
@@ -280,13 +302,17 @@ pub struct Outputs {
     pub d_r: f64,
     /// Denominator of eq. (6), m/s; NaN in open loop.
     pub delta_den: f64,
+    /// Estimate of the body-frame disturbance `[X, Y, N]` by the observer
+    /// of the compensated law (C1; the law uses it clipped, C4), N, N, N m;
+    /// 0 in the other modes.
+    pub tau_dis_hat: [f64; 3],
 }
 
 impl Outputs {
     /// Name and unit of each entry of [`Outputs::to_array`], in order. The
     /// names are those of the FMU's output variables (the paper's symbols);
     /// `saturated` is 1 or 0 and `D_r` is dimensionless.
-    pub const FIELDS: [(&'static str, &'static str); 23] = [
+    pub const FIELDS: [(&'static str, &'static str); 26] = [
         ("t", "s"),
         ("x", "m"),
         ("y", "m"),
@@ -309,11 +335,14 @@ impl Outputs {
         ("delta", "rad"),
         ("D_r", "1"),
         ("delta_den", "m/s"),
+        ("tau_dis_u_hat", "N"),
+        ("tau_dis_v_hat", "N"),
+        ("tau_dis_r_hat", "N m"),
         ("saturated", "1"),
     ];
 
     /// Every quantity as a number, in the order of [`Outputs::FIELDS`].
-    pub fn to_array(&self) -> [f64; 23] {
+    pub fn to_array(&self) -> [f64; 26] {
         [
             self.t,
             self.x,
@@ -337,6 +366,9 @@ impl Outputs {
             self.delta,
             self.d_r,
             self.delta_den,
+            self.tau_dis_hat[0],
+            self.tau_dis_hat[1],
+            self.tau_dis_hat[2],
             if self.saturated { 1.0 } else { 0.0 },
         ]
     }
@@ -367,7 +399,7 @@ pub struct Snapshot {
     pub t_offset: f64,
     /// Steps taken since `t_offset`.
     pub steps: u64,
-    /// State `[x, y, psi, u, v, r, delta]`.
+    /// State (see [`State`]).
     pub x: State,
 }
 
@@ -383,6 +415,8 @@ struct Eval {
     /// `D_r` and the denominator of eq. (6) (m/s); NaN in open loop.
     margins: [f64; 2],
     alloc: Allocation,
+    /// The observer's estimate (C1), N, N, N m; 0 unless compensated.
+    tau_hat: [f64; 3],
 }
 
 /// The closed loop evaluated at time `t` (s) and the current state.
@@ -403,7 +437,7 @@ struct Stages<'a> {
     end: &'a Stage,
 }
 
-impl Rhs<7> for Stages<'_> {
+impl Rhs<STATE_LEN> for Stages<'_> {
     type Error = ControlError;
 
     #[inline(always)]
@@ -417,10 +451,16 @@ impl Rhs<7> for Stages<'_> {
             fresh = self.sim.frame(t);
             &fresh
         };
-        self.sim
-            .closed_loop(t, frame, x, false)
-            .map(|(x_dot, _, _)| x_dot)
+        self.sim.closed_loop(t, frame, x, false).map(|l| l.x_dot)
     }
+}
+
+/// One evaluation of the closed loop.
+struct Loop {
+    x_dot: State,
+    terms: Option<ControlTerms>,
+    alloc: Option<Allocation>,
+    tau_hat: [f64; 3],
 }
 
 /// The reference frame at one stage time of RK4.
@@ -471,8 +511,9 @@ impl Simulation {
             0.0,
             0.0,
         ]);
-        self.x =
-            State::from_column_slice(&[init[0], init[1], init[2], init[3], init[4], init[5], 0.0]);
+        self.x = State::from_column_slice(&[
+            init[0], init[1], init[2], init[3], init[4], init[5], 0.0, 0.0, 0.0, 0.0,
+        ]);
         self.steps = 0;
         self.t_offset = 0.0;
         self.current = None;
@@ -499,7 +540,7 @@ impl Simulation {
         self.t_offset + self.steps as f64 * self.scenario.step
     }
 
-    /// Current state `[x, y, psi, u, v, r, delta]`.
+    /// Current state (see [`State`]).
     pub fn state(&self) -> &State {
         &self.x
     }
@@ -510,8 +551,7 @@ impl Simulation {
         finite("time", t)?;
         for (i, v) in x.iter().enumerate() {
             if !v.is_finite() {
-                const NAMES: [&str; 7] = ["x", "y", "psi", "u", "v", "r", "delta"];
-                return Err(ParamError::new(NAMES[i], *v, "state must be finite"));
+                return Err(ParamError::new(STATE_NAMES[i], *v, "state must be finite"));
             }
         }
         self.x = x;
@@ -572,6 +612,17 @@ impl Simulation {
         Ok(())
     }
 
+    /// Changes the observer tuning and bounds of the compensated law (takes
+    /// effect at the next step; the observer's state is kept).
+    pub fn set_observer(&mut self, g: ObserverGains) -> Result<(), ParamError> {
+        g.validate()?;
+        if g != self.scenario.observer {
+            self.current = None;
+        }
+        self.scenario.observer = g;
+        Ok(())
+    }
+
     /// Sets the open-loop surge force (N) and yaw moment (N m) used in
     /// [`ControlMode::OpenLoop`].
     pub fn set_open_loop(&mut self, tau_u: f64, tau_r: f64) -> Result<(), ParamError> {
@@ -591,10 +642,10 @@ impl Simulation {
     }
 
     /// The closed loop at `(t, x)` given the reference frame at `t`: the
-    /// state derivative, the law's terms (closed loop only) and the
-    /// thrusters' allocation. Without `speeds` (an RK4 stage after the
-    /// first) only the delivered force and moment are computed, not the
-    /// shaft speeds, and no allocation is returned.
+    /// state derivative, the law's terms (closed loop only), the
+    /// thrusters' allocation and the observer's estimate. Without `speeds`
+    /// (an RK4 stage after the first) only the delivered force and moment
+    /// are computed, not the shaft speeds, and no allocation is returned.
     #[inline(always)]
     fn closed_loop(
         &self,
@@ -602,18 +653,45 @@ impl Simulation {
         frame: &PathFrame,
         x: &State,
         speeds: bool,
-    ) -> Result<(State, Option<ControlTerms>, Option<Allocation>), ControlError> {
+    ) -> Result<Loop, ControlError> {
         let (sp, cp) = libm::sincos(x[2]);
         let eta = Vector3::new(x[0], x[1], x[2]);
         let nu = Vector3::new(x[3], x[4], x[5]);
+        let obs = &self.scenario.observer;
+        let mut observed = None;
         let (terms, tau_u, tau_r) = match self.scenario.mode {
             ControlMode::Backstepping => {
                 let terms = self
                     .controller
-                    .evaluate_trig(t, &eta, sp, cp, &nu, x[6], frame)?;
+                    .evaluate_trig(t, &eta, sp, cp, &nu, x[6], frame, None)?;
                 (Some(terms), terms.tau_u, terms.tau_r)
             }
             ControlMode::OpenLoop => (None, self.open_loop[0], self.open_loop[1]),
+            ControlMode::Compensated => {
+                // The observer's estimate (C1), clipped (C4), and the
+                // fade-in of the sway correction (C8).
+                let z = Vector3::new(x[7], x[8], x[9]);
+                let m_nu = self.plant.momentum(&nu);
+                let tau_hat = obs.estimate(&z, &m_nu);
+                let (sigma, sigma_dot) = sway_fade(frame.speed, frame.speed_dot);
+                let comp = Compensation {
+                    tau: obs.clipped(&tau_hat).into(),
+                    sigma,
+                    sigma_dot,
+                };
+                observed = Some((z, m_nu, tau_hat));
+                let terms = self.controller.evaluate_trig(
+                    t,
+                    &eta,
+                    sp,
+                    cp,
+                    &nu,
+                    x[6],
+                    frame,
+                    Some(&comp),
+                )?;
+                (Some(terms), terms.tau_u, terms.tau_r)
+            }
         };
         let (alloc, delivered) = if speeds {
             let a = self.scenario.thrusters.allocate(tau_u, tau_r);
@@ -628,16 +706,35 @@ impl Simulation {
         // and cosine of psi the law used.
         let eta_dot = [cp * nu[0] - sp * nu[1], sp * nu[0] + cp * nu[1], nu[2]];
         let delta_dot = terms.map_or(0.0, |k| k.delta_dot);
+        // The observer (C2), driven by the thrust delivered.
+        let (z_dot, tau_hat) = match observed {
+            Some((z, m_nu, tau_hat)) => {
+                let forces = self.plant.forces(&nu, &tau);
+                (obs.z_dot(&z, &m_nu, &forces), tau_hat.into())
+            }
+            None => (Vector3::zeros(), [0.0; 3]),
+        };
         let x_dot = State::from_column_slice(&[
             eta_dot[0], eta_dot[1], eta_dot[2], nu_dot[0], nu_dot[1], nu_dot[2], delta_dot,
+            z_dot[0], z_dot[1], z_dot[2],
         ]);
-        Ok((x_dot, terms, alloc))
+        Ok(Loop {
+            x_dot,
+            terms,
+            alloc,
+            tau_hat,
+        })
     }
 
     /// The closed loop at `(t, x)` with everything the outputs need.
     #[inline(always)]
     fn eval(&self, t: f64, frame: &PathFrame, x: &State) -> Result<Eval, ControlError> {
-        let (x_dot, terms, alloc) = self.closed_loop(t, frame, x, true)?;
+        let Loop {
+            x_dot,
+            terms,
+            alloc,
+            tau_hat,
+        } = self.closed_loop(t, frame, x, true)?;
         let alloc = alloc.expect("allocated with the shaft speeds");
         let (errors, margins) = match terms {
             // The law's path errors are those of path_errors (eq. 13).
@@ -654,6 +751,7 @@ impl Simulation {
             errors,
             margins,
             alloc,
+            tau_hat,
         })
     }
 
@@ -673,7 +771,7 @@ impl Simulation {
     /// Closed-loop right-hand side `x_dot = f(t, x)`.
     pub fn rhs(&self, t: f64, x: &State) -> Result<State, ControlError> {
         self.closed_loop(t, &self.frame(t), x, false)
-            .map(|(x_dot, _, _)| x_dot)
+            .map(|l| l.x_dot)
     }
 
     /// One RK4 step of `h` from `(t, self.x)` whose first stage `k1` is
@@ -847,10 +945,12 @@ impl Simulation {
             delta: x[6],
             d_r,
             delta_den,
+            tau_dis_hat: e.tau_hat,
         })
     }
 
-    /// The control terms at the current state (closed loop only).
+    /// The control terms at the current state (closed loop only; the
+    /// paper's law whatever the mode).
     pub fn control_terms(&self) -> Result<ControlTerms, ControlError> {
         let t = self.time();
         let x = &self.x;
@@ -870,7 +970,7 @@ mod tests {
     use super::*;
     use crate::integrator::rk4;
 
-    fn bits(x: &State) -> [u64; 7] {
+    fn bits(x: &State) -> [u64; STATE_LEN] {
         core::array::from_fn(|i| x[i].to_bits())
     }
 

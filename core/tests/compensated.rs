@@ -1,0 +1,119 @@
+//! The compensated law (docs/compensated.md) against its targets on the
+//! paper's cases, 500 s at the default step: steady values are the maxima
+//! over 300-500 s.
+
+use auv_core::{ControlMode, Scenario, Simulation};
+
+/// Per run: steady max position error (m), max position error from 60 s
+/// on (m), transient peak (m), steady max |heading error| (deg), steady
+/// max thrust of one thruster (N), the final disturbance estimate.
+struct Run {
+    steady: f64,
+    after_60: f64,
+    peak: f64,
+    heading_deg: f64,
+    thrust: f64,
+    estimate: [f64; 3],
+}
+
+fn run(scenario: Scenario, sway: impl Fn(f64) -> Option<f64>) -> Run {
+    let lever = scenario.thrusters.lever;
+    let mut sim = Simulation::new(scenario).expect("valid scenario");
+    let mut r = Run {
+        steady: 0.0,
+        after_60: 0.0,
+        peak: 0.0,
+        heading_deg: 0.0,
+        thrust: 0.0,
+        estimate: [0.0; 3],
+    };
+    let mut record = |o: &auv_core::Outputs| {
+        r.peak = r.peak.max(o.pos_error);
+        if o.t >= 60.0 {
+            r.after_60 = r.after_60.max(o.pos_error);
+        }
+        if o.t >= 300.0 {
+            r.steady = r.steady.max(o.pos_error);
+            r.heading_deg = r.heading_deg.max(o.heading_error.abs().to_degrees());
+            let (tp, ts) = (
+                0.5 * (o.tau_u + o.tau_r / lever),
+                0.5 * (o.tau_u - o.tau_r / lever),
+            );
+            r.thrust = r.thrust.max(tp.abs()).max(ts.abs());
+        }
+        r.estimate = o.tau_dis_hat;
+    };
+    record(&sim.outputs().unwrap());
+    while sim.time() < 500.0 - 1e-9 {
+        if let Some(y) = sway(sim.time()) {
+            let [x, _, n] = scenario.disturbance;
+            sim.set_disturbance([x, y, n]).unwrap();
+        }
+        sim.step().expect("no margin stop");
+        record(&sim.outputs().unwrap());
+    }
+    r
+}
+
+fn compensated(s: Scenario) -> Scenario {
+    Scenario {
+        mode: ControlMode::Compensated,
+        ..s
+    }
+}
+
+#[test]
+fn meets_the_specification_under_the_papers_disturbance() {
+    for base in [Scenario::circle(), Scenario::sinusoid()] {
+        let paper = run(base.with_paper_disturbance(), |_| None);
+        let comp = run(compensated(base.with_paper_disturbance()), |_| None);
+        // The paper's law: about 1.1 m (docs/reproduction.md).
+        assert!(paper.steady > 1.0, "paper's law {}", paper.steady);
+        // Measured: 7.3e-13 m (circle), 1.6e-12 m (sinusoid).
+        assert!(comp.steady <= 1e-9, "steady {}", comp.steady);
+        // Within 0.5 m from 11.6 s on (measured; target: from 60 s).
+        assert!(comp.after_60 <= 0.05, "after 60 s {}", comp.after_60);
+        // Steady thrust within the 2.9 kgf rating (measured about 7 N).
+        assert!(comp.thrust <= auv_core::thruster::RATED_THRUST);
+        // The estimate is the disturbance.
+        for (e, d) in comp.estimate.iter().zip(auv_core::sim::PAPER_DISTURBANCE) {
+            assert!((e - d).abs() < 1e-9, "{:?}", comp.estimate);
+        }
+        // The vehicle crabs into the side force: 4-6 deg, beyond the
+        // +-2 deg heading limit (measured 5.2 deg circle, 4.4 sinusoid).
+        assert!(
+            (4.0..6.0).contains(&comp.heading_deg),
+            "{}",
+            comp.heading_deg
+        );
+    }
+}
+
+#[test]
+fn without_disturbance_it_is_the_papers_law() {
+    for base in [Scenario::circle(), Scenario::sinusoid()] {
+        let paper = run(base, |_| None);
+        let comp = run(compensated(base), |_| None);
+        assert!(comp.steady <= 1e-6 && paper.steady <= 1e-6);
+        assert!(
+            (comp.peak - paper.peak).abs() < 1e-6,
+            "{} {}",
+            comp.peak,
+            paper.peak
+        );
+        assert!(comp.estimate.iter().all(|e| e.abs() < 1e-9));
+    }
+    // Transient peak on the circle: 0.036 m (target 0.05 m).
+    assert!(run(compensated(Scenario::circle()), |_| None).peak <= 0.05);
+}
+
+#[test]
+fn a_slowly_varying_sway_force_is_tracked() {
+    // Sway 5 N +- 2 N with a period of 100 s, surge and yaw as in the paper.
+    let sway = |t: f64| Some(5.0 + 2.0 * (2.0 * core::f64::consts::PI * t / 100.0).sin());
+    for base in [Scenario::circle(), Scenario::sinusoid()] {
+        let comp = run(compensated(base.with_paper_disturbance()), sway);
+        // Measured 0.016 m (circle), 0.017 m (sinusoid); target 0.1 m.
+        assert!(comp.steady <= 0.05, "steady {}", comp.steady);
+    }
+}
