@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="AuvTracking"
-  guid="{dd024853-8d8f-4044-924e-020ed2bd953a}"
+  guid="{a33dfc5f-b0cd-4bd7-b70a-f3521a00a9cc}"
   description="JUBILEE AUV in the horizontal plane with a backstepping trajectory-tracking controller"
   author="the auv-tracking contributors"
   version="0.1.0"
@@ -96,8 +96,8 @@
       <Integer min="1" max="5" start="1"/>
     </ScalarVariable>
     <!-- index 2 -->
-    <ScalarVariable name="controller" valueReference="1" description="who sets tau_u and tau_r: 1 backstepping, 2 open_loop" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="1" max="2" start="1"/>
+    <ScalarVariable name="controller" valueReference="1" description="who sets tau_u and tau_r: 1 backstepping, 2 open_loop, 3 compensated" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="3" start="1"/>
     </ScalarVariable>
     <!-- index 3 -->
     <ScalarVariable name="C1" valueReference="2" description="gain C1 on the heading error in alpha_r (eq. 20)" causality="parameter" variability="tunable" initial="exact">
@@ -292,99 +292,120 @@
       <Real unit="N.m" min="-1000000.0" max="1000000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 51 -->
-    <ScalarVariable name="x" valueReference="50" description="earth-frame position x (north)" causality="output" variability="continuous">
-      <Real unit="m"/>
+    <ScalarVariable name="L_obs" valueReference="50" description="bandwidth of the disturbance observer of the compensated controller" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1/s" min="0.001" max="100.0" start="0.5"/>
     </ScalarVariable>
     <!-- index 52 -->
-    <ScalarVariable name="y" valueReference="51" description="earth-frame position y (east)" causality="output" variability="continuous">
-      <Real unit="m"/>
+    <ScalarVariable name="dis_max_force" valueReference="51" description="largest surge or sway disturbance force the compensated controller cancels" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N" min="0.001" max="10000.0" start="20.0"/>
     </ScalarVariable>
     <!-- index 53 -->
-    <ScalarVariable name="psi" valueReference="52" description="heading, continuous (not wrapped)" causality="output" variability="continuous">
-      <Real unit="rad" displayUnit="deg"/>
+    <ScalarVariable name="dis_max_moment" valueReference="52" description="largest yaw disturbance moment the compensated controller cancels" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N.m" min="0.001" max="10000.0" start="5.0"/>
     </ScalarVariable>
     <!-- index 54 -->
-    <ScalarVariable name="u" valueReference="53" description="surge velocity" causality="output" variability="continuous">
-      <Real unit="m/s"/>
+    <ScalarVariable name="x" valueReference="53" description="earth-frame position x (north)" causality="output" variability="continuous">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 55 -->
-    <ScalarVariable name="v" valueReference="54" description="sway velocity" causality="output" variability="continuous">
-      <Real unit="m/s"/>
+    <ScalarVariable name="y" valueReference="54" description="earth-frame position y (east)" causality="output" variability="continuous">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 56 -->
-    <ScalarVariable name="r" valueReference="55" description="yaw rate" causality="output" variability="continuous">
-      <Real unit="rad/s" displayUnit="deg/s"/>
-    </ScalarVariable>
-    <!-- index 57 -->
-    <ScalarVariable name="x_d" valueReference="56" description="reference x_d" causality="output" variability="continuous">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- index 58 -->
-    <ScalarVariable name="y_d" valueReference="57" description="reference y_d" causality="output" variability="continuous">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- index 59 -->
-    <ScalarVariable name="psi_d" valueReference="58" description="path heading psi_d (eq. 14)" causality="output" variability="continuous">
+    <ScalarVariable name="psi" valueReference="55" description="heading, continuous (not wrapped)" causality="output" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
+    <!-- index 57 -->
+    <ScalarVariable name="u" valueReference="56" description="surge velocity" causality="output" variability="continuous">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 58 -->
+    <ScalarVariable name="v" valueReference="57" description="sway velocity" causality="output" variability="continuous">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 59 -->
+    <ScalarVariable name="r" valueReference="58" description="yaw rate" causality="output" variability="continuous">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
     <!-- index 60 -->
-    <ScalarVariable name="x_e" valueReference="59" description="tangential error of the transformed point (eq. 13)" causality="output" variability="continuous">
+    <ScalarVariable name="x_d" valueReference="59" description="reference x_d" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 61 -->
-    <ScalarVariable name="y_e" valueReference="60" description="cross-track error of the transformed point (eq. 13)" causality="output" variability="continuous">
+    <ScalarVariable name="y_d" valueReference="60" description="reference y_d" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 62 -->
-    <ScalarVariable name="psi_e" valueReference="61" description="modified heading error psi - psi_d + delta (eq. 16)" causality="output" variability="continuous">
+    <ScalarVariable name="psi_d" valueReference="61" description="path heading psi_d (eq. 14)" causality="output" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- index 63 -->
-    <ScalarVariable name="heading_error" valueReference="62" description="heading error psi - psi_d, wrapped to (-pi, pi]" causality="output" variability="continuous">
-      <Real unit="rad" displayUnit="deg"/>
+    <ScalarVariable name="x_e" valueReference="62" description="tangential error of the transformed point (eq. 13)" causality="output" variability="continuous">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 64 -->
-    <ScalarVariable name="pos_error" valueReference="63" description="position error sqrt(x_e^2 + y_e^2)" causality="output" variability="continuous">
+    <ScalarVariable name="y_e" valueReference="63" description="cross-track error of the transformed point (eq. 13)" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 65 -->
-    <ScalarVariable name="tau_u" valueReference="64" description="surge force acting on the vehicle" causality="output" variability="continuous">
-      <Real unit="N"/>
-    </ScalarVariable>
-    <!-- index 66 -->
-    <ScalarVariable name="tau_r" valueReference="65" description="yaw moment acting on the vehicle" causality="output" variability="continuous">
-      <Real unit="N.m"/>
-    </ScalarVariable>
-    <!-- index 67 -->
-    <ScalarVariable name="n_p" valueReference="66" description="port thruster speed" causality="output" variability="continuous">
-      <Real unit="rad/s" displayUnit="rpm"/>
-    </ScalarVariable>
-    <!-- index 68 -->
-    <ScalarVariable name="n_s" valueReference="67" description="starboard thruster speed" causality="output" variability="continuous">
-      <Real unit="rad/s" displayUnit="rpm"/>
-    </ScalarVariable>
-    <!-- index 69 -->
-    <ScalarVariable name="delta" valueReference="68" description="controller state delta (eq. 6)" causality="output" variability="continuous">
+    <ScalarVariable name="psi_e" valueReference="64" description="modified heading error psi - psi_d + delta (eq. 16)" causality="output" variability="continuous">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
+    <!-- index 66 -->
+    <ScalarVariable name="heading_error" valueReference="65" description="heading error psi - psi_d, wrapped to (-pi, pi]" causality="output" variability="continuous">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- index 67 -->
+    <ScalarVariable name="pos_error" valueReference="66" description="position error sqrt(x_e^2 + y_e^2)" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 68 -->
+    <ScalarVariable name="tau_u" valueReference="67" description="surge force acting on the vehicle" causality="output" variability="continuous">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 69 -->
+    <ScalarVariable name="tau_r" valueReference="68" description="yaw moment acting on the vehicle" causality="output" variability="continuous">
+      <Real unit="N.m"/>
+    </ScalarVariable>
     <!-- index 70 -->
-    <ScalarVariable name="D_r" valueReference="69" description="controller margin D_r (eq. 20); the step fails below 0.1; 0 when the law is not running (controller = open_loop)" causality="output" variability="continuous">
-      <Real/>
+    <ScalarVariable name="n_p" valueReference="69" description="port thruster speed" causality="output" variability="continuous">
+      <Real unit="rad/s" displayUnit="rpm"/>
     </ScalarVariable>
     <!-- index 71 -->
-    <ScalarVariable name="delta_den" valueReference="70" description="denominator of eq. (6); the step fails when |delta_den| &lt; 1e-3 m/s on a curved path; 0 when the law is not running (controller = open_loop)" causality="output" variability="continuous">
-      <Real unit="m/s"/>
+    <ScalarVariable name="n_s" valueReference="70" description="starboard thruster speed" causality="output" variability="continuous">
+      <Real unit="rad/s" displayUnit="rpm"/>
     </ScalarVariable>
     <!-- index 72 -->
-    <ScalarVariable name="saturated" valueReference="71" description="a thruster is at max_thrust" causality="output" variability="discrete">
+    <ScalarVariable name="delta" valueReference="71" description="controller state delta (eq. 6)" causality="output" variability="continuous">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- index 73 -->
+    <ScalarVariable name="D_r" valueReference="72" description="controller margin D_r (eq. 20); the step fails below 0.1; 0 when the law is not running (controller = open_loop)" causality="output" variability="continuous">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 74 -->
+    <ScalarVariable name="delta_den" valueReference="73" description="denominator of eq. (6); the step fails when |delta_den| &lt; 1e-3 m/s on a curved path; 0 when the law is not running (controller = open_loop)" causality="output" variability="continuous">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 75 -->
+    <ScalarVariable name="tau_dis_u_hat" valueReference="74" description="the compensated law's estimate of tau_dis_u (its disturbance observer); 0 for the other controllers" causality="output" variability="continuous">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 76 -->
+    <ScalarVariable name="tau_dis_v_hat" valueReference="75" description="the compensated law's estimate of tau_dis_v; 0 for the other controllers" causality="output" variability="continuous">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 77 -->
+    <ScalarVariable name="tau_dis_r_hat" valueReference="76" description="the compensated law's estimate of tau_dis_r; 0 for the other controllers" causality="output" variability="continuous">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- index 78 -->
+    <ScalarVariable name="saturated" valueReference="77" description="a thruster is at max_thrust" causality="output" variability="discrete">
       <Boolean/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="51" dependencies=""/>
-      <Unknown index="52" dependencies=""/>
-      <Unknown index="53" dependencies=""/>
       <Unknown index="54" dependencies=""/>
       <Unknown index="55" dependencies=""/>
       <Unknown index="56" dependencies=""/>
@@ -396,19 +417,22 @@
       <Unknown index="62" dependencies=""/>
       <Unknown index="63" dependencies=""/>
       <Unknown index="64" dependencies=""/>
-      <Unknown index="65" dependencies="49 50"/>
-      <Unknown index="66" dependencies="49 50"/>
-      <Unknown index="67" dependencies="49 50"/>
+      <Unknown index="65" dependencies=""/>
+      <Unknown index="66" dependencies=""/>
+      <Unknown index="67" dependencies=""/>
       <Unknown index="68" dependencies="49 50"/>
-      <Unknown index="69" dependencies=""/>
-      <Unknown index="70" dependencies=""/>
-      <Unknown index="71" dependencies=""/>
-      <Unknown index="72" dependencies="49 50"/>
+      <Unknown index="69" dependencies="49 50"/>
+      <Unknown index="70" dependencies="49 50"/>
+      <Unknown index="71" dependencies="49 50"/>
+      <Unknown index="72" dependencies=""/>
+      <Unknown index="73" dependencies=""/>
+      <Unknown index="74" dependencies=""/>
+      <Unknown index="75" dependencies=""/>
+      <Unknown index="76" dependencies=""/>
+      <Unknown index="77" dependencies=""/>
+      <Unknown index="78" dependencies="49 50"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="51"/>
-      <Unknown index="52"/>
-      <Unknown index="53"/>
       <Unknown index="54"/>
       <Unknown index="55"/>
       <Unknown index="56"/>
@@ -428,6 +452,12 @@
       <Unknown index="70"/>
       <Unknown index="71"/>
       <Unknown index="72"/>
+      <Unknown index="73"/>
+      <Unknown index="74"/>
+      <Unknown index="75"/>
+      <Unknown index="76"/>
+      <Unknown index="77"/>
+      <Unknown index="78"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

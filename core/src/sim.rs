@@ -70,8 +70,8 @@ impl ControlMode {
             Self::Backstepping => "the backstepping tracking law, eqs. (6)-(20)",
             Self::OpenLoop => "tau_u = tau_u_in, tau_r = tau_r_in",
             Self::Compensated => {
-                "the backstepping law with a disturbance observer, cancelling surge and yaw \
-                 and correcting delta for sway (docs/compensated.md)"
+                "the backstepping law with a disturbance observer: surge and yaw \
+                 disturbances cancelled, delta corrected for the sway force"
             }
         }
     }

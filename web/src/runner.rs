@@ -10,7 +10,7 @@ use crate::error::WebError;
 
 /// Name and unit of each value of a frame, in order: the core's
 /// [`Outputs::FIELDS`] (`saturated` is 1 or 0, `D_r` is dimensionless).
-pub const FRAME_FIELDS: [(&str, &str); 23] = Outputs::FIELDS;
+pub const FRAME_FIELDS: [(&str, &str); Outputs::FIELDS.len()] = Outputs::FIELDS;
 
 /// Number of values in one frame.
 pub const FRAME_LEN: usize = FRAME_FIELDS.len();

@@ -230,6 +230,7 @@ impl Model for AuvModel {
                 sim.set_gains(scenario.gains)
                     .and_then(|()| sim.set_thrusters(scenario.thrusters))
                     .and_then(|()| sim.set_disturbance(scenario.disturbance))
+                    .and_then(|()| sim.set_observer(scenario.observer))
                     .and_then(|()| sim.set_open_loop(tau_u, tau_r))
                     .map_err(|e| param_error(&e))?;
             }

@@ -5,7 +5,7 @@
 //! f64 time, f64 start time, u8 stop-time flag, f64 stop time (0 if none),
 //! every variable that is not an output in value-reference order
 //!   (Real: f64, Integer: i32, Boolean: u8),
-//! u8 simulation flag, f64 t_offset, u64 steps, 7 x f64 state (0 if none),
+//! u8 simulation flag, f64 t_offset, u64 steps, STATE_LEN x f64 state (0 if none),
 //! u8 saturated flag, u64 mask of the variables set by the host before
 //!   initialization ended (bit = value reference)
 //! ```
@@ -16,7 +16,7 @@
 //! value finite and within its bounds, a valid scenario, the clocks
 //! consistent, and no output in the mask of values set. The refusal says which check failed.
 
-use auv_core::sim::State;
+use auv_core::sim::{State, STATE_LEN};
 use auv_core::Snapshot;
 
 use super::state::AuvState;
@@ -49,7 +49,7 @@ const VALUES_SIZE: usize = {
 };
 
 /// Size of the model's part, bytes.
-pub const SIZE: usize = 8 + 8 + 1 + 8 + VALUES_SIZE + 1 + 8 + 8 + 7 * 8 + 1 + 8;
+pub const SIZE: usize = 8 + 8 + 1 + 8 + VALUES_SIZE + 1 + 8 + 8 + STATE_LEN * 8 + 1 + 8;
 
 /// Appends `s` to `out`.
 pub fn write(s: &AuvState, out: &mut Vec<u8>) {
@@ -271,7 +271,7 @@ mod tests {
                 Box::new(|b| b[value_at(vr::SATURATE)] = 2),
             ),
             (
-                "mask of values set 0x4000000000000 names an output",
+                "names an output",
                 Box::new(|b| {
                     let at = b.len() - 8;
                     b[at..].copy_from_slice(&(1u64 << vr::FIRST_OUTPUT).to_le_bytes());

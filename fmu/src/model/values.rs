@@ -3,7 +3,8 @@
 
 use auv_core::thruster::Thrusters;
 use auv_core::{
-    ControlMode, Gains, ParamError, Preset, Scenario, Shape, Trajectory, VehicleParams,
+    ControlMode, Gains, ObserverGains, ParamError, Preset, Scenario, Shape, Trajectory,
+    VehicleParams,
 };
 
 use super::units::k_to_core;
@@ -129,12 +130,14 @@ impl Values {
     /// `start_on_reference = false`; `radius`, `rate`, `y_offset` only for
     /// an adjustable circle preset and `amplitude`, `wavenumber` only for an
     /// adjustable sinusoid; the gains and `exact_rates` only when a control
-    /// law runs (not in open loop).
+    /// law runs (not in open loop); the observer's parameters only for
+    /// the compensated law.
     pub fn unused_because(&self, vr: u32) -> Option<String> {
         let initial = vr::INITIAL..vr::INITIAL + 6;
         let circle = [vr::RADIUS, vr::RATE, vr::Y_OFFSET];
         let sinusoid = [vr::AMPLITUDE, vr::WAVENUMBER];
         let law = vr::GAINS..vr::GAINS + Gains::FIELDS.len() as u32;
+        let observer = vr::OBSERVER..vr::OBSERVER + ObserverGains::FIELDS.len() as u32;
         if initial.contains(&vr) {
             return self
                 .boolean(vr::START_ON_REFERENCE)
@@ -155,6 +158,12 @@ impl Values {
             let mode = self.mode().ok()?;
             let k = self.integer(vr::CONTROLLER);
             return (mode == ControlMode::OpenLoop)
+                .then(|| format!("controller = {k} ({})", mode.name()));
+        }
+        if observer.contains(&vr) {
+            let mode = self.mode().ok()?;
+            let k = self.integer(vr::CONTROLLER);
+            return (mode != ControlMode::Compensated)
                 .then(|| format!("controller = {k} ({})", mode.name()));
         }
         None
@@ -212,6 +221,11 @@ impl Values {
             initial,
             mode,
             exact_rates: self.boolean(vr::EXACT_RATES),
+            observer: ObserverGains {
+                l: r(vr::OBSERVER),
+                max_force: r(vr::OBSERVER + 1),
+                max_moment: r(vr::OBSERVER + 2),
+            },
         };
         scenario.validate().map_err(|e| param_error(&e))?;
         Ok(scenario)

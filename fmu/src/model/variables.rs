@@ -10,7 +10,7 @@
 use std::borrow::Cow;
 
 use auv_core::thruster::Thrusters;
-use auv_core::{Gains, Shape, Trajectory, VehicleParams};
+use auv_core::{Gains, ObserverGains, Shape, Trajectory, VehicleParams};
 
 pub use super::choices::{Choices, Item, CONTROLLERS, SCENARIOS};
 use super::units::{k_from_core, THRUST_COEFFICIENT};
@@ -94,7 +94,7 @@ impl Var {
 pub const MODEL_IDENTIFIER: &str = "AuvTracking";
 
 /// The GUID of this model interface; changes whenever the variables change.
-pub const GUID: &str = "{dd024853-8d8f-4044-924e-020ed2bd953a}";
+pub const GUID: &str = "{a33dfc5f-b0cd-4bd7-b70a-f3521a00a9cc}";
 
 /// Value references, by name.
 #[allow(missing_docs)]
@@ -128,22 +128,27 @@ pub mod vr {
     pub const TAU_DIS: u32 = 45;
     pub const TAU_U_IN: u32 = 48;
     pub const TAU_R_IN: u32 = 49;
+    /// First of L_obs, dis_max_force, dis_max_moment, in the order of
+    /// `ObserverGains::FIELDS`.
+    pub const OBSERVER: u32 = 50;
     /// First output; outputs run to [`LAST_OUTPUT`] in the order of
     /// [`super::OUTPUT_NAMES`].
-    pub const FIRST_OUTPUT: u32 = 50;
-    pub const N_P: u32 = 66;
-    pub const N_S: u32 = 67;
-    pub const D_R: u32 = 69;
-    pub const DELTA_DEN: u32 = 70;
-    pub const SATURATED: u32 = 71;
-    pub const LAST_OUTPUT: u32 = 71;
+    pub const FIRST_OUTPUT: u32 = 53;
+    pub const N_P: u32 = 69;
+    pub const N_S: u32 = 70;
+    pub const D_R: u32 = 72;
+    pub const DELTA_DEN: u32 = 73;
+    /// First of the observer's estimates tau_dis_u_hat, _v_hat, _r_hat.
+    pub const ESTIMATE: u32 = 74;
+    pub const SATURATED: u32 = 77;
+    pub const LAST_OUTPUT: u32 = 77;
     /// Number of variables.
-    pub const COUNT: usize = 72;
+    pub const COUNT: usize = 78;
 }
 
 /// Real outputs in value-reference order from [`vr::FIRST_OUTPUT`]: the
 /// core's output fields after `t`, up to `saturated` (checked by a test).
-pub const OUTPUT_NAMES: [&str; 21] = [
+pub const OUTPUT_NAMES: [&str; 24] = [
     "x",
     "y",
     "psi",
@@ -165,6 +170,9 @@ pub const OUTPUT_NAMES: [&str; 21] = [
     "delta",
     "D_r",
     "delta_den",
+    "tau_dis_u_hat",
+    "tau_dis_v_hat",
+    "tau_dis_r_hat",
 ];
 
 const fn param(
@@ -344,6 +352,22 @@ const fn thruster(
 /// [`auv_core::thruster::MIN_K`].
 pub const K_THRUST_BOUNDS: (f64, f64) = (1e-10, 100.0);
 
+/// Observer parameter `i` of `ObserverGains::FIELDS`, tunable, in
+/// `bounds`.
+const fn observer(i: usize, unit: &'static str, bounds: (f64, f64)) -> Var {
+    let f = ObserverGains::FIELDS[i];
+    let start = ObserverGains::DEFAULT.to_array()[i];
+    let v = param(
+        f.name,
+        vr::OBSERVER + i as u32,
+        Some(unit),
+        start,
+        Variability::Tunable,
+        f.description,
+    );
+    within(v, bounds.0, bounds.1)
+}
+
 const TH: Thrusters = Thrusters::JUBILEE;
 const TR: Trajectory = Trajectory::CIRCLE;
 const CIRCLE: (f64, f64, f64) = match Trajectory::CIRCLE.shape {
@@ -416,6 +440,9 @@ pub const VARIABLES: [Var; vr::COUNT] = [
     within(input("tau_dis_r", vr::TAU_DIS + 2, "N.m", "body-frame disturbance moment in yaw (the paper's case: 2)"), -1e6, 1e6),
     within(input("tau_u_in", vr::TAU_U_IN, "N", "surge force commanded when controller = open_loop"), -1e6, 1e6),
     within(input("tau_r_in", vr::TAU_R_IN, "N.m", "yaw moment commanded when controller = open_loop"), -1e6, 1e6),
+    observer(0, "1/s", (1e-3, 100.0)),
+    observer(1, "N", (1e-3, 1e4)),
+    observer(2, "N.m", (1e-3, 1e4)),
     output("x", vr::FIRST_OUTPUT, Some("m"), "earth-frame position x (north)"),
     output("y", vr::FIRST_OUTPUT + 1, Some("m"), "earth-frame position y (east)"),
     shown_in(output("psi", vr::FIRST_OUTPUT + 2, Some("rad"), "heading, continuous (not wrapped)"), "deg"),
@@ -437,6 +464,9 @@ pub const VARIABLES: [Var; vr::COUNT] = [
     shown_in(output("delta", vr::FIRST_OUTPUT + 18, Some("rad"), "controller state delta (eq. 6)"), "deg"),
     output("D_r", vr::FIRST_OUTPUT + 19, None, "controller margin D_r (eq. 20); the step fails below 0.1; 0 when the law is not running (controller = open_loop)"),
     output("delta_den", vr::FIRST_OUTPUT + 20, Some("m/s"), "denominator of eq. (6); the step fails when |delta_den| < 1e-3 m/s on a curved path; 0 when the law is not running (controller = open_loop)"),
+    output("tau_dis_u_hat", vr::ESTIMATE, Some("N"), "the compensated law's estimate of tau_dis_u (its disturbance observer); 0 for the other controllers"),
+    output("tau_dis_v_hat", vr::ESTIMATE + 1, Some("N"), "the compensated law's estimate of tau_dis_v; 0 for the other controllers"),
+    output("tau_dis_r_hat", vr::ESTIMATE + 2, Some("N.m"), "the compensated law's estimate of tau_dis_r; 0 for the other controllers"),
     Var {
         name: "saturated",
         vr: vr::SATURATED,
