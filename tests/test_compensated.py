@@ -1,0 +1,126 @@
+"""The compensated controller (controller = 3, docs/compensated.md) through
+FMPy: its targets under the paper's disturbance and a slowly varying one,
+the paper's numbers without disturbance, its observer's estimates as
+outputs and FMU state, reset, and refused values."""
+
+import math
+
+import numpy as np
+import pytest
+from fmpy import simulate_fmu
+
+from fmu_session import Session
+from test_fmu import _expect_error
+
+PAPER = {"tau_dis_u": 5.0, "tau_dis_v": 5.0, "tau_dis_r": 2.0}
+RATED_THRUST = 2.9 * 9.80665  # N, one thruster
+OUT = ["pos_error", "heading_error", "tau_u", "tau_r", "tau_dis_u_hat", "tau_dis_v_hat", "tau_dis_r_hat"]
+
+
+def run(fmu_path, start, inputs=None):
+    res = simulate_fmu(
+        fmu_path, stop_time=500.0, output_interval=0.1, start_values=start, output=OUT, input=inputs,
+    )
+    t = res["time"]
+    steady = t >= 300.0
+    lever = 0.15
+    t_p = 0.5 * (res["tau_u"] + res["tau_r"] / lever)
+    t_s = 0.5 * (res["tau_u"] - res["tau_r"] / lever)
+    outside = t[res["pos_error"] > 0.5]
+    return {
+        "steady": float(np.max(res["pos_error"][steady])),
+        "peak": float(np.max(res["pos_error"])),
+        "within_from": float(outside[-1]) if len(outside) else 0.0,
+        "heading_deg": float(np.degrees(np.max(np.abs(res["heading_error"][steady])))),
+        "thrust": float(max(np.max(np.abs(t_p[steady])), np.max(np.abs(t_s[steady])))),
+        "estimate": [float(res[c][-1]) for c in OUT[4:]],
+    }
+
+
+@pytest.mark.parametrize("scenario", [1, 2])
+def test_meets_the_specification_under_the_papers_disturbance(fmu_path, scenario):
+    paper = run(fmu_path, {"scenario": scenario, **PAPER})
+    comp = run(fmu_path, {"scenario": scenario, "controller": 3, **PAPER})
+    assert paper["steady"] > 1.0, paper  # the paper's law: 1.14 m / 1.11 m
+    assert comp["steady"] <= 0.01, comp  # measured about 1e-12 m
+    assert comp["within_from"] <= 60.0, comp  # measured 11.6 s
+    assert comp["thrust"] <= RATED_THRUST, comp  # measured about 7 N
+    assert comp["estimate"] == pytest.approx([5.0, 5.0, 2.0], abs=1e-9)
+    # It crabs into the side force: beyond the +-2 deg heading limit.
+    assert 4.0 < comp["heading_deg"] < 6.0, comp
+
+
+@pytest.mark.parametrize("scenario", [1, 2])
+def test_without_disturbance_it_is_the_papers_law(fmu_path, scenario):
+    paper = run(fmu_path, {"scenario": scenario})
+    comp = run(fmu_path, {"scenario": scenario, "controller": 3})
+    assert comp["steady"] <= 1e-6 and abs(comp["steady"] - paper["steady"]) <= 1e-6
+    assert abs(comp["peak"] - paper["peak"]) <= 1e-6
+    if scenario == 1:
+        assert comp["peak"] <= 0.05, comp  # measured 0.036 m
+    assert np.max(np.abs(comp["estimate"])) < 1e-9
+
+
+@pytest.mark.parametrize("scenario", [1, 2])
+def test_a_slowly_varying_sway_force_is_tracked(fmu_path, scenario):
+    t = np.arange(0.0, 500.01, 0.01)
+    inputs = np.zeros(len(t), dtype=[("time", np.float64), ("tau_dis_v", np.float64)])
+    inputs["time"] = t
+    inputs["tau_dis_v"] = 5.0 + 2.0 * np.sin(2.0 * math.pi * t / 100.0)
+    start = {"scenario": scenario, "controller": 3, "tau_dis_u": 5.0, "tau_dis_r": 2.0}
+    comp = run(fmu_path, start, inputs)
+    assert comp["steady"] <= 0.1, comp  # measured about 0.017 m
+
+
+def _trace(s, t_end, h=0.5):
+    rows = []
+    while s.time < t_end - 1e-9:
+        s.step(h)
+        rows.append(s.get("x", "y", "psi", "delta", "tau_u", "tau_dis_u_hat", "tau_dis_v_hat", "tau_dis_r_hat"))
+    return np.array(rows)
+
+
+def test_the_estimates_are_fmu_state_replayed_bit_for_bit_and_cleared_by_reset(fmu_path):
+    a = Session(fmu_path, name="comp_a")
+    a.start({"controller": 3, **PAPER})
+    a.run_to(5.0, 0.5)
+    assert 0.0 < a.get("tau_dis_u_hat") < 5.0  # converging
+    state = a.fmu.getFMUState()
+    first = _trace(a, 40.0)
+    a.fmu.setFMUState(state)
+    a.time = 5.0
+    assert np.array_equal(first, _trace(a, 40.0))
+    blob = a.fmu.serializeFMUState(state)
+    a.fmu.freeFMUState(state)
+    b = Session(fmu_path, name="comp_b")
+    b.start()
+    restored = b.fmu.deSerializeFMUstate(blob)
+    b.fmu.setFMUState(restored)
+    b.fmu.freeFMUState(restored)
+    b.time = 5.0
+    assert np.array_equal(first, _trace(b, 40.0))
+    # fmi2Reset clears the observer with everything else.
+    a.fmu.reset()
+    a.start({"controller": 3})
+    assert a.get("tau_dis_u_hat", "tau_dis_v_hat", "tau_dis_r_hat") == [0.0, 0.0, 0.0]
+    a.run_to(5.0, 0.5)
+    assert max(abs(v) for v in a.get("tau_dis_u_hat", "tau_dis_v_hat", "tau_dis_r_hat")) < 1e-9
+    a.close()
+    b.close()
+
+
+def test_observer_parameters_are_tunable_and_bad_values_refused(fmu_path):
+    s = Session(fmu_path, name="comp_bad")
+    s.start({"controller": 3, **PAPER})
+    s.run_to(10.0, 1.0)
+    for name in ("L_obs", "dis_max_force", "dis_max_moment"):
+        before = s.get(name)
+        for bad in (0.0, -1.0, math.nan, math.inf):
+            _expect_error(s, lambda: s.set(name, bad), name)
+            assert s.get(name) == before
+    # A tighter bound takes effect at once: the sway estimate used is
+    # clipped, the estimate itself (the output) still converges.
+    s.set("dis_max_force", 1.0)
+    s.run_to(60.0, 1.0)
+    assert s.get("tau_dis_v_hat") == pytest.approx(5.0, abs=1e-3)
+    s.close()
