@@ -6,11 +6,16 @@
 //! a struct knows, so `Sim` checks the keys of the object itself).
 //!
 //! The vocabulary is the core's: scenario names are those of
-//! [`auv_core::PRESETS`], gains the object `{C1, C2, C3, K1, K2}` of
-//! [`Gains`]' own serde form.
+//! [`auv_core::PRESETS`], controller names those of [`ControlMode::name`]
+//! (the closed-loop ones, [`CONTROLLERS`]), gains the object
+//! `{C1, C2, C3, K1, K2}` of [`Gains`]' own serde form and the observer's
+//! tuning `{L_obs, dis_max_force, dis_max_moment}` that of
+//! [`ObserverGains`].
 
 use auv_core::sim::{MAX_STEPS, PAPER_DISTURBANCE};
-use auv_core::{Gains, ParamError, Preset, Scenario, Thrusters, PRESETS};
+use auv_core::{
+    ControlMode, Gains, ObserverGains, ParamError, Preset, Scenario, Thrusters, PRESETS,
+};
 use serde::{Deserialize, Serialize};
 
 use crate::error::WebError;
@@ -29,6 +34,41 @@ pub const PRESET_NAMES: [&str; PRESETS.len()] = {
     names
 };
 
+/// The controllers a page can run: the core's [`ControlMode::ALL`] in its
+/// order, without [`ControlMode::OpenLoop`], whose thrust the page has no
+/// inputs for.
+pub const CONTROLLERS: [ControlMode; ControlMode::ALL.len() - 1] = {
+    let mut out = [ControlMode::Backstepping; ControlMode::ALL.len() - 1];
+    let (mut i, mut j) = (0, 0);
+    while i < ControlMode::ALL.len() {
+        if !matches!(ControlMode::ALL[i], ControlMode::OpenLoop) {
+            out[j] = ControlMode::ALL[i];
+            j += 1;
+        }
+        i += 1;
+    }
+    out
+};
+
+/// The names of [`CONTROLLERS`], in order.
+pub const CONTROLLER_NAMES: [&str; CONTROLLERS.len()] = {
+    let mut names = [""; CONTROLLERS.len()];
+    let mut i = 0;
+    while i < names.len() {
+        names[i] = CONTROLLERS[i].name();
+        i += 1;
+    }
+    names
+};
+
+/// The controller called `name` (one of [`CONTROLLER_NAMES`]).
+pub fn controller(name: &str) -> Result<ControlMode, WebError> {
+    CONTROLLERS
+        .into_iter()
+        .find(|m| m.name() == name)
+        .ok_or_else(|| WebError::UnknownController(name.into()))
+}
+
 /// The core preset called `name` (one of [`PRESET_NAMES`]).
 pub fn preset(name: &str) -> Result<&'static Preset, WebError> {
     Preset::by_name(name).ok_or_else(|| WebError::UnknownScenario(name.into()))
@@ -42,9 +82,18 @@ pub struct Config {
     /// `"circle"`).
     #[serde(with = "preset_name")]
     pub scenario: &'static Preset,
+    /// Control law, by its name in [`CONTROLLER_NAMES`] (default
+    /// `"backstepping"`, the paper's; `"compensated"` adds the disturbance
+    /// observer of docs/compensated.md).
+    #[serde(with = "controller_name")]
+    pub controller: ControlMode,
     /// Control gains `{C1, C2, C3, K1, K2}` (default [`Gains::DEFAULT`]; a
     /// missing gain takes its default).
     pub gains: Gains,
+    /// Tuning of the compensated law's observer `{L_obs, dis_max_force,
+    /// dis_max_moment}` (1/s, N, N m; default [`ObserverGains::DEFAULT`], a
+    /// missing value takes its default). Unused by the paper's law.
+    pub observer: ObserverGains,
     /// Constant body-frame disturbance `[X, Y, N]`, N, N, N m (default 0;
     /// the paper's is [`PAPER_DISTURBANCE`]).
     pub disturbance: [f64; 3],
@@ -68,7 +117,9 @@ impl Default for Config {
         let s = Scenario::circle();
         Self {
             scenario: DEFAULT_PRESET,
+            controller: s.mode,
             gains: s.gains,
+            observer: s.observer,
             disturbance: s.disturbance,
             saturate: s.thrusters.saturate,
             step: s.step,
@@ -104,6 +155,8 @@ impl Config {
             disturbance: self.disturbance,
             step: self.step,
             exact_rates: self.exact_rates,
+            mode: self.controller,
+            observer: self.observer,
             ..Scenario::circle()
         };
         scenario.validate()?;
@@ -157,6 +210,40 @@ mod preset_name {
 
             fn visit_str<E: de::Error>(self, v: &str) -> Result<Self::Value, E> {
                 Preset::by_name(v).ok_or_else(|| E::unknown_variant(v, &PRESET_NAMES))
+            }
+        }
+        d.deserialize_str(Name)
+    }
+}
+
+/// A controller read and written by its name.
+mod controller_name {
+    use core::fmt;
+
+    use auv_core::ControlMode;
+    use serde::de::{self, Visitor};
+    use serde::{Deserializer, Serializer};
+
+    use super::{CONTROLLERS, CONTROLLER_NAMES};
+
+    pub fn serialize<S: Serializer>(m: &ControlMode, s: S) -> Result<S::Ok, S::Error> {
+        s.serialize_str(m.name())
+    }
+
+    pub fn deserialize<'de, D: Deserializer<'de>>(d: D) -> Result<ControlMode, D::Error> {
+        struct Name;
+        impl Visitor<'_> for Name {
+            type Value = ControlMode;
+
+            fn expecting(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+                f.write_str("a controller name")
+            }
+
+            fn visit_str<E: de::Error>(self, v: &str) -> Result<Self::Value, E> {
+                CONTROLLERS
+                    .into_iter()
+                    .find(|m| m.name() == v)
+                    .ok_or_else(|| E::unknown_variant(v, &CONTROLLER_NAMES))
             }
         }
         d.deserialize_str(Name)
@@ -274,6 +361,80 @@ mod tests {
             assert_eq!(preset(p.name).unwrap(), p);
         }
         assert_eq!(PRESET_NAMES.len(), PRESETS.len());
+    }
+
+    #[test]
+    fn controller_and_observer_by_their_public_names() {
+        assert_eq!(CONTROLLER_NAMES, ["backstepping", "compensated"]);
+        let c = parse(r#"{"controller": "compensated", "observer": {"L_obs": 2}}"#).unwrap();
+        let s = c.to_scenario().unwrap();
+        assert_eq!(s.mode, ControlMode::Compensated);
+        assert_eq!(
+            s.observer,
+            ObserverGains {
+                l: 2.0,
+                ..ObserverGains::DEFAULT
+            }
+        );
+        assert_eq!(Config::default().controller, ControlMode::Backstepping);
+        assert_eq!(Config::default().observer, ObserverGains::DEFAULT);
+        let json = serde_json::to_value(c).unwrap();
+        assert_eq!(json["controller"], "compensated");
+        let mut keys: Vec<&String> = json["observer"].as_object().unwrap().keys().collect();
+        keys.sort_unstable();
+        let mut want: Vec<&str> = ObserverGains::FIELDS.iter().map(|f| f.name).collect();
+        want.sort_unstable();
+        assert_eq!(keys, want);
+        for name in ["open_loop", "Compensated", "pid"] {
+            let e = parse(&format!(r#"{{"controller": "{name}"}}"#)).unwrap_err();
+            assert!(
+                e.contains(&format!("unknown variant `{name}`"))
+                    && e.contains("expected `backstepping` or `compensated`"),
+                "{e}"
+            );
+        }
+        let e = controller("open_loop").unwrap_err();
+        assert_eq!(e.kind(), "config");
+        assert_eq!(
+            e.to_string(),
+            "invalid controller = \"open_loop\": expected one of backstepping, compensated"
+        );
+        assert_eq!(controller("compensated").unwrap(), ControlMode::Compensated);
+        let e = parse(r#"{"observer": {"l": 1}}"#).unwrap_err();
+        assert!(e.contains("unknown field `l`"), "{e}");
+    }
+
+    #[test]
+    fn bad_observer_values_are_named_by_the_core() {
+        let bad = |observer: ObserverGains| {
+            Config {
+                observer,
+                ..Config::default()
+            }
+            .to_scenario()
+            .unwrap_err()
+        };
+        let e = bad(ObserverGains {
+            l: 0.0,
+            ..ObserverGains::DEFAULT
+        });
+        assert_eq!(e.to_string(), "invalid L_obs = 0: must be positive");
+        assert_eq!(
+            e.fields(),
+            crate::ErrorFields::Param {
+                param: "L_obs",
+                value: 0.0,
+                reason: "must be positive"
+            }
+        );
+        let e = bad(ObserverGains {
+            max_moment: f64::INFINITY,
+            ..ObserverGains::DEFAULT
+        });
+        assert!(
+            e.to_string().starts_with("invalid dis_max_moment = inf"),
+            "{e}"
+        );
     }
 
     #[test]

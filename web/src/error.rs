@@ -9,6 +9,8 @@ use core::fmt;
 use auv_core::{ControlError, Margin, ParamError, SimError, PRESETS};
 use serde::Serialize;
 
+use crate::config::CONTROLLER_NAMES;
+
 /// A refused input or a stopped run.
 #[derive(Clone, Debug, PartialEq)]
 pub enum WebError {
@@ -19,6 +21,8 @@ pub enum WebError {
     Sim(SimError),
     /// A scenario name that is not one of the core's [`PRESETS`].
     UnknownScenario(String),
+    /// A controller name that is not one of [`CONTROLLER_NAMES`].
+    UnknownController(String),
     /// The configuration object could not be read (wrong type, unknown
     /// field); the text names the field.
     Config(String),
@@ -114,7 +118,9 @@ impl WebError {
                 value: e.value,
                 reason: e.reason,
             },
-            WebError::UnknownScenario(_) | WebError::Config(_) => ErrorFields::Config,
+            WebError::UnknownScenario(_) | WebError::UnknownController(_) | WebError::Config(_) => {
+                ErrorFields::Config
+            }
             WebError::Sim(SimError::Control(e)) => control_fields(*e),
             WebError::Sim(SimError::Diverged { t }) => ErrorFields::Diverged { t: *t },
         }
@@ -162,6 +168,13 @@ impl fmt::Display for WebError {
                 }
                 Ok(())
             }
+            WebError::UnknownController(name) => {
+                write!(
+                    f,
+                    "invalid controller = {name:?}: expected one of {}",
+                    CONTROLLER_NAMES.join(", ")
+                )
+            }
             WebError::Config(msg) => write!(f, "invalid configuration: {msg}"),
         }
     }
@@ -203,6 +216,7 @@ mod tests {
             WebError::Param(ParamError::new("K2", -1.0, "gain must be positive")),
             WebError::Sim(SimError::Param(ParamError::new("t_end", 1e300, "too long"))),
             WebError::UnknownScenario("ellipse".into()),
+            WebError::UnknownController("pid".into()),
             WebError::Config("unknown field `x`".into()),
             margin(Margin::DR),
             margin(Margin::DeltaDenominator),
@@ -218,6 +232,7 @@ mod tests {
             [
                 "param",
                 "param",
+                "config",
                 "config",
                 "config",
                 "margin",

@@ -5,11 +5,11 @@ pub mod error;
 pub mod runner;
 
 use auv_core::sim::PAPER_DISTURBANCE;
-use auv_core::{Gains, PRESETS};
+use auv_core::{Gains, ObserverGains, PRESETS};
 use serde::Serialize;
 use wasm_bindgen::prelude::*;
 
-pub use config::{Config, PRESET_NAMES};
+pub use config::{Config, CONTROLLERS, CONTROLLER_NAMES, PRESET_NAMES};
 pub use error::{ErrorFields, MarginFields, WebError};
 pub use runner::{Frame, Runner, FRAME_FIELDS, FRAME_LEN};
 
@@ -70,6 +70,11 @@ fn read_gains(value: JsValue) -> Result<Gains, JsValue> {
     serde_wasm_bindgen::from_value(value).map_err(serde_error)
 }
 
+fn read_observer(value: JsValue) -> Result<ObserverGains, JsValue> {
+    check_keys::<ObserverGains>(&value, "observer.")?;
+    serde_wasm_bindgen::from_value(value).map_err(serde_error)
+}
+
 fn read_config(value: JsValue) -> Result<Config, JsValue> {
     if value.is_undefined() || value.is_null() {
         return Ok(Config::default());
@@ -77,6 +82,9 @@ fn read_config(value: JsValue) -> Result<Config, JsValue> {
     check_keys::<Config>(&value, "")?;
     if let Ok(gains) = js_sys::Reflect::get(&value, &JsValue::from_str("gains")) {
         check_keys::<Gains>(&gains, "gains.")?;
+    }
+    if let Ok(observer) = js_sys::Reflect::get(&value, &JsValue::from_str("observer")) {
+        check_keys::<ObserverGains>(&observer, "observer.")?;
     }
     serde_wasm_bindgen::from_value(value).map_err(serde_error)
 }
@@ -153,8 +161,9 @@ impl Sim {
         self.inner.current().to_vec()
     }
 
-    /// The integrator state `[x, y, psi, u, v, r, delta]` (m, m, rad, m/s,
-    /// m/s, rad/s, rad), as a `Float64Array`.
+    /// The integrator state `[x, y, psi, u, v, r, delta, z_u, z_v, z_r]`
+    /// (m, m, rad, m/s, m/s, rad/s, rad, N, N, N m; the last three are the
+    /// compensated law's observer, 0 for the paper's), as a `Float64Array`.
     pub fn state(&self) -> Vec<f64> {
         self.inner.simulation().state().as_slice().to_vec()
     }
@@ -222,6 +231,31 @@ impl Sim {
         self.inner.set_saturation(on).map_err(throw)
     }
 
+    /// The control law's name (one of [`controllers`]).
+    #[wasm_bindgen(getter)]
+    pub fn controller(&self) -> String {
+        self.inner.config().controller.name().into()
+    }
+
+    /// Switches to the control law `name` (one of [`controllers`]) and
+    /// resets, keeping scenario, gains, observer tuning, disturbance and
+    /// saturation.
+    #[wasm_bindgen(js_name = setController)]
+    pub fn set_controller(&mut self, name: &str) -> Result<(), JsValue> {
+        let mode = config::controller(name).map_err(throw)?;
+        self.inner.set_controller(mode).map_err(throw)
+    }
+
+    /// Changes the compensated law's observer from now on, from
+    /// `{L_obs, dis_max_force, dis_max_moment}` (1/s, N, N m; missing ones
+    /// take the defaults). No effect on the paper's law.
+    #[wasm_bindgen(js_name = setObserver)]
+    pub fn set_observer(&mut self, observer: JsValue) -> Result<(), JsValue> {
+        self.inner
+            .set_observer(read_observer(observer)?)
+            .map_err(throw)
+    }
+
     /// Switches to the scenario `name` (one of [`scenarios`]) and resets,
     /// keeping gains, disturbance and saturation.
     #[wasm_bindgen(js_name = setScenario)]
@@ -250,7 +284,7 @@ pub fn frame_units() -> Vec<String> {
     FRAME_FIELDS.iter().map(|(_, u)| (*u).into()).collect()
 }
 
-/// One entry of [`scenarios`].
+/// One entry of [`scenarios`] or [`controllers`].
 #[derive(Serialize)]
 struct ScenarioEntry {
     name: &'static str,
@@ -265,6 +299,25 @@ pub fn scenarios() -> Result<JsValue, JsValue> {
         name: p.name,
         description: p.description,
     }))
+}
+
+/// The control laws accepted as `controller` and by `setController`: the
+/// core's closed-loop [`auv_core::ControlMode`]s in order (`backstepping`,
+/// the paper's; `compensated`), as an array of `{name, description}`. The
+/// open loop is not offered: the page has no inputs for its thrust.
+#[wasm_bindgen]
+pub fn controllers() -> Result<JsValue, JsValue> {
+    to_js(&CONTROLLERS.map(|m| ScenarioEntry {
+        name: m.name(),
+        description: m.description(),
+    }))
+}
+
+/// The default observer tuning of the compensated law,
+/// `{L_obs, dis_max_force, dis_max_moment}` (1/s, N, N m).
+#[wasm_bindgen(js_name = defaultObserver)]
+pub fn default_observer() -> Result<JsValue, JsValue> {
+    to_js(&ObserverGains::DEFAULT)
 }
 
 /// The project's default gains `{C1, C2, C3, K1, K2}` (K2 = 0.5).

@@ -3,7 +3,9 @@
 //! recorded frames, the error that stopped it. Plain Rust,
 //! so that it is tested natively; [`crate::Sim`] only converts types.
 
-use auv_core::{Gains, Outputs, Preset, Reference, SimError, Simulation};
+use auv_core::{
+    ControlMode, Gains, ObserverGains, Outputs, Preset, Reference, SimError, Simulation,
+};
 
 use crate::config::Config;
 use crate::error::WebError;
@@ -228,6 +230,28 @@ impl Runner {
         Ok(())
     }
 
+    /// Changes the tuning and bounds of the compensated law's observer from
+    /// now on (its state is kept); no effect on the paper's law.
+    pub fn set_observer(&mut self, g: ObserverGains) -> Result<(), WebError> {
+        self.sim.set_observer(g)?;
+        self.config.observer = g;
+        self.refresh();
+        Ok(())
+    }
+
+    /// Switches to another control law (one of
+    /// [`crate::config::CONTROLLERS`]) and resets, keeping the scenario,
+    /// gains, observer tuning, disturbance and saturation.
+    pub fn set_controller(&mut self, mode: ControlMode) -> Result<(), WebError> {
+        if mode == ControlMode::OpenLoop {
+            return Err(WebError::UnknownController(mode.name().into()));
+        }
+        self.configure(Config {
+            controller: mode,
+            ..self.config
+        })
+    }
+
     /// Switches to another of the core's reference trajectories and resets.
     pub fn set_scenario(&mut self, preset: &'static Preset) -> Result<(), WebError> {
         self.configure(Config {
@@ -430,6 +454,63 @@ mod tests {
         assert_eq!(r.time(), 0.0);
         assert_eq!(r.config().disturbance, [5.0, 5.0, 2.0]);
         assert!(r.config().saturate);
+    }
+
+    fn run_to_end(config: Config) -> Runner {
+        let mut r = Runner::new(config).unwrap();
+        while !r.finished() {
+            r.step(10_000).unwrap();
+        }
+        r
+    }
+
+    #[test]
+    fn the_compensated_law_removes_the_steady_error_of_the_paper_disturbance() {
+        let disturbed = Config::default().with_paper_disturbance();
+        let paper = run_to_end(disturbed);
+        let comp = run_to_end(Config {
+            controller: ControlMode::Compensated,
+            ..disturbed
+        });
+        let e = |r: &Runner| r.current()[field("pos_error")];
+        assert!(e(&paper) > 0.5, "paper's law: {}", e(&paper));
+        assert!(e(&comp) < 0.01, "compensated: {}", e(&comp));
+        // The observer's estimates are frame values; the surge and yaw ones
+        // have found the disturbance, the paper's law reports 0.
+        let hat = |r: &Runner, n: &str| r.current()[field(n)];
+        assert!((hat(&comp, "tau_dis_u_hat") - 5.0).abs() < 0.05);
+        assert!((hat(&comp, "tau_dis_r_hat") - 2.0).abs() < 0.05);
+        assert_eq!(hat(&paper, "tau_dis_v_hat"), 0.0);
+    }
+
+    #[test]
+    fn controller_and_observer_change_through_the_runner() {
+        let mut r = Runner::new(Config::default().with_paper_disturbance()).unwrap();
+        r.step(100).unwrap();
+        r.set_controller(ControlMode::Compensated).unwrap();
+        assert_eq!(r.time(), 0.0);
+        assert_eq!(r.simulation().scenario().mode, ControlMode::Compensated);
+        assert_eq!(r.config().disturbance, [5.0, 5.0, 2.0]);
+        let e = r.set_controller(ControlMode::OpenLoop).unwrap_err();
+        assert_eq!(e.kind(), "config");
+        assert_eq!(r.config().controller, ControlMode::Compensated);
+        let g = ObserverGains {
+            l: 1.0,
+            ..ObserverGains::DEFAULT
+        };
+        r.set_observer(g).unwrap();
+        assert_eq!(r.simulation().scenario().observer, g);
+        let e = r
+            .set_observer(ObserverGains {
+                max_force: -1.0,
+                ..g
+            })
+            .unwrap_err();
+        assert_eq!(
+            e.to_string(),
+            "invalid dis_max_force = -1: must be positive"
+        );
+        assert_eq!(r.config().observer, g);
     }
 
     #[test]
