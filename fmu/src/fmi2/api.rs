@@ -16,7 +16,7 @@ use super::cabi::{put, slice, slice_mut, string};
 use super::component::{guarded, Component};
 use super::error::FmuError;
 use super::logger::{Category, Logger};
-use super::machine::Call;
+use super::machine::{Call, Interface};
 use super::model::{Model, StepOutcome, Warnings};
 use super::types::*;
 use super::variable::{Causality, Scalar, Variability};
@@ -106,7 +106,7 @@ pub unsafe fn instantiate<M: Model>(
             Ok(name)
         });
         match checked {
-            Ok(name) => Some(Component::<M>::new(name, logger).into_raw()),
+            Ok(name) => Some(Component::<M>::new(name, logger, Interface::CoSimulation).into_raw()),
             Err(e) => {
                 logger.error(&shown, &e);
                 None
@@ -244,8 +244,13 @@ pub unsafe fn set<M: Model, T: Scalar>(
             let var = variable::<M, T>(v, function)?;
             let settable = match (var.causality, var.variability) {
                 (Causality::Output, _) => Err("is an output and cannot be set"),
+                (Causality::Input, Variability::Continuous) => Ok(()),
+                _ if comp.state == super::ModelState::ContinuousTimeMode => Err(
+                    "is not a continuous-time input; in continuous-time mode only those \
+                     can be set (tunable parameters change in event mode)",
+                ),
                 (Causality::Input, _) | (Causality::Parameter, Variability::Tunable) => Ok(()),
-                (Causality::Parameter, _) if comp.state == super::ModelState::StepComplete => {
+                (Causality::Parameter, _) if comp.state.running() => {
                     Err("is a fixed parameter and cannot be set after initialization")
                 }
                 (Causality::Parameter, _) => Ok(()),

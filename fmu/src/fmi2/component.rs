@@ -9,7 +9,7 @@ use std::panic::{catch_unwind, AssertUnwindSafe};
 
 use super::error::{FmuError, Severity};
 use super::logger::{Category, Logger};
-use super::machine::{Call, ModelState};
+use super::machine::{Call, Interface, ModelState};
 use super::model::Model;
 use super::store::StateStore;
 use super::types::{Fmi2Component, Fmi2Status, Status};
@@ -36,6 +36,8 @@ pub struct Component<M: Model> {
     pub name: String,
     /// The host's logger.
     pub logger: Logger,
+    /// The interface it was instantiated for.
+    pub interface: Interface,
     /// State of the state machine.
     pub state: ModelState,
     /// The model.
@@ -45,12 +47,13 @@ pub struct Component<M: Model> {
 }
 
 impl<M: Model> Component<M> {
-    /// A new instance in state `Instantiated`.
-    pub fn new(name: String, logger: Logger) -> Self {
+    /// A new instance of `interface` in state `Instantiated`.
+    pub fn new(name: String, logger: Logger, interface: Interface) -> Self {
         Self {
             magic: COMPONENT_MAGIC,
             name,
             logger,
+            interface,
             state: ModelState::Instantiated,
             model: M::new(),
             states: StateStore::default(),
@@ -92,12 +95,12 @@ impl<M: Model> Component<M> {
 
     /// Refuses `call` unless it is legal in the current state.
     pub fn check(&self, call: Call, function: &str) -> Result<(), FmuError> {
-        if call.allowed_in(self.state) {
+        if call.allowed_in(self.interface, self.state) {
             Ok(())
         } else {
             Err(FmuError::refused(format!(
-                "{function}: Illegal call sequence (instance is in state {:?}).",
-                self.state
+                "{function}: Illegal call sequence (instance is in state {:?} of {:?}).",
+                self.state, self.interface
             )))
         }
     }
@@ -138,7 +141,7 @@ pub unsafe fn guarded<M: Model>(
         }
         comp.check(call, function)?;
         let status = body(comp)?;
-        if let Some(next) = call.next_state() {
+        if let Some(next) = call.next_state(comp.interface) {
             comp.state = next;
         }
         Ok(status)

@@ -1,5 +1,16 @@
-//! The FMI 2.0 co-simulation state machine (section 4.2.4 of the standard):
-//! the states, and in which of them each function may be called.
+//! The FMI 2.0 state machines of co-simulation (section 4.2.4 of the
+//! standard) and model exchange (section 3.2.3): the states, the interface
+//! an instance was made for, and in which state each function may be
+//! called.
+
+/// The interface an instance was instantiated for (`fmi2Type`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Interface {
+    /// `fmi2ModelExchange`.
+    ModelExchange,
+    /// `fmi2CoSimulation`.
+    CoSimulation,
+}
 
 /// States of an instance. `StepInProgress` and `StepCanceled` never occur:
 /// `fmi2DoStep` always completes synchronously.
@@ -9,7 +20,7 @@ pub enum ModelState {
     Instantiated,
     /// Between `fmi2EnterInitializationMode` and `fmi2ExitInitializationMode`.
     InitializationMode,
-    /// Ready for `fmi2DoStep`.
+    /// Co-simulation: ready for `fmi2DoStep`.
     StepComplete,
     /// After `fmi2Terminate`.
     Terminated,
@@ -17,16 +28,24 @@ pub enum ModelState {
     Error,
     /// After a call returned `fmi2Fatal`.
     Fatal,
+    /// Model exchange: after `fmi2ExitInitializationMode` or
+    /// `fmi2EnterEventMode`.
+    EventMode,
+    /// Model exchange: after `fmi2EnterContinuousTimeMode`, while the
+    /// host's solver integrates.
+    ContinuousTimeMode,
 }
 
 impl ModelState {
-    const ALL: [Self; 6] = [
+    const ALL: [Self; 8] = [
         Self::Instantiated,
         Self::InitializationMode,
         Self::StepComplete,
         Self::Terminated,
         Self::Error,
         Self::Fatal,
+        Self::EventMode,
+        Self::ContinuousTimeMode,
     ];
 
     const fn bit(self) -> u8 {
@@ -41,6 +60,24 @@ impl ModelState {
     /// The state of a code from [`ModelState::code`].
     pub fn from_code(c: u8) -> Option<Self> {
         Self::ALL.into_iter().find(|s| s.bit() == c)
+    }
+
+    /// Whether an instance of `interface` can be in this state.
+    pub fn belongs_to(self, interface: Interface) -> bool {
+        match self {
+            Self::StepComplete => interface == Interface::CoSimulation,
+            Self::EventMode | Self::ContinuousTimeMode => interface == Interface::ModelExchange,
+            _ => true,
+        }
+    }
+
+    /// Whether initialization has ended and the instance runs: values set
+    /// now take effect at once, and fixed parameters can no longer change.
+    pub fn running(self) -> bool {
+        matches!(
+            self,
+            Self::StepComplete | Self::EventMode | Self::ContinuousTimeMode
+        )
     }
 }
 
@@ -79,6 +116,23 @@ pub enum Call {
     CancelStep,
     /// `fmi2GetStatus` and its typed variants.
     GetStatus,
+    /// `fmi2EnterEventMode`.
+    EnterEventMode,
+    /// `fmi2NewDiscreteStates`.
+    NewDiscreteStates,
+    /// `fmi2EnterContinuousTimeMode`.
+    EnterContinuousTimeMode,
+    /// `fmi2CompletedIntegratorStep`.
+    CompletedIntegratorStep,
+    /// `fmi2SetTime`.
+    SetTime,
+    /// `fmi2SetContinuousStates`.
+    SetContinuousStates,
+    /// `fmi2GetDerivatives`, `fmi2GetEventIndicators`,
+    /// `fmi2GetContinuousStates`.
+    GetContinuous,
+    /// `fmi2GetNominalsOfContinuousStates`.
+    GetNominals,
 }
 
 impl Call {
@@ -101,47 +155,230 @@ impl Call {
             Call::DoStep => "fmi2DoStep",
             Call::CancelStep => "fmi2CancelStep",
             Call::GetStatus => "fmi2GetStatus",
+            Call::EnterEventMode => "fmi2EnterEventMode",
+            Call::NewDiscreteStates => "fmi2NewDiscreteStates",
+            Call::EnterContinuousTimeMode => "fmi2EnterContinuousTimeMode",
+            Call::CompletedIntegratorStep => "fmi2CompletedIntegratorStep",
+            Call::SetTime => "fmi2SetTime",
+            Call::SetContinuousStates => "fmi2SetContinuousStates",
+            Call::GetContinuous => "fmi2GetDerivatives",
+            Call::GetNominals => "fmi2GetNominalsOfContinuousStates",
         }
     }
 
-    /// Whether the call is legal in `state` (FMI 2.0, section 4.2.4).
-    pub fn allowed_in(self, state: ModelState) -> bool {
+    /// Whether the call is part of `interface`.
+    fn part_of(self, interface: Interface) -> bool {
+        use Call::*;
+        match self {
+            SetInputDerivatives | GetOutputDerivatives | DoStep | CancelStep | GetStatus => {
+                interface == Interface::CoSimulation
+            }
+            EnterEventMode
+            | NewDiscreteStates
+            | EnterContinuousTimeMode
+            | CompletedIntegratorStep
+            | SetTime
+            | SetContinuousStates
+            | GetContinuous
+            | GetNominals => interface == Interface::ModelExchange,
+            _ => true,
+        }
+    }
+
+    /// Whether the call is legal in `state` of an instance of `interface`
+    /// (FMI 2.0, sections 3.2.3 and 4.2.4). A state of the other interface
+    /// never occurs, so the masks list the states of both.
+    pub fn allowed_in(self, interface: Interface, state: ModelState) -> bool {
         use ModelState::*;
+        if !self.part_of(interface) {
+            return false;
+        }
         let bits = |states: &[ModelState]| states.iter().fold(0, |m, s| m | s.bit());
+        let running = [StepComplete, EventMode, ContinuousTimeMode];
         let mask = match self {
-            Call::SetDebugLogging | Call::Reset | Call::FmuState => bits(&[
-                Instantiated,
-                InitializationMode,
-                StepComplete,
-                Terminated,
-                Error,
-            ]),
+            Call::SetDebugLogging | Call::Reset | Call::FmuState => {
+                bits(&[Instantiated, InitializationMode, Terminated, Error]) | bits(&running)
+            }
             Call::FreeFmuState => bits(&ModelState::ALL),
             Call::SetupExperiment | Call::EnterInitializationMode => bits(&[Instantiated]),
             Call::ExitInitializationMode => bits(&[InitializationMode]),
-            Call::Terminate => bits(&[StepComplete]),
-            Call::Get | Call::DirectionalDerivative => {
-                bits(&[InitializationMode, StepComplete, Terminated, Error])
+            Call::Terminate => bits(&running),
+            Call::Get | Call::DirectionalDerivative | Call::GetContinuous => {
+                bits(&[InitializationMode, Terminated, Error]) | bits(&running)
             }
-            Call::Set | Call::SetInputDerivatives => {
-                bits(&[Instantiated, InitializationMode, StepComplete])
+            Call::GetNominals => {
+                bits(&[Instantiated, InitializationMode, Terminated, Error]) | bits(&running)
             }
+            Call::Set => bits(&[Instantiated, InitializationMode]) | bits(&running),
+            Call::SetInputDerivatives => bits(&[Instantiated, InitializationMode, StepComplete]),
             Call::GetOutputDerivatives => bits(&[StepComplete, Terminated, Error]),
             Call::DoStep => bits(&[StepComplete]),
             Call::CancelStep => 0,
             Call::GetStatus => bits(&[StepComplete, Terminated]),
+            Call::EnterEventMode | Call::SetTime => bits(&[EventMode, ContinuousTimeMode]),
+            Call::NewDiscreteStates | Call::EnterContinuousTimeMode => bits(&[EventMode]),
+            Call::CompletedIntegratorStep | Call::SetContinuousStates => {
+                bits(&[ContinuousTimeMode])
+            }
         };
         mask & state.bit() != 0
     }
 
-    /// The state a successful call leads to, where it changes the state.
-    pub fn next_state(self) -> Option<ModelState> {
+    /// The state a successful call leads to in an instance of `interface`,
+    /// where it changes the state.
+    pub fn next_state(self, interface: Interface) -> Option<ModelState> {
         match self {
             Call::EnterInitializationMode => Some(ModelState::InitializationMode),
-            Call::ExitInitializationMode => Some(ModelState::StepComplete),
+            Call::ExitInitializationMode => Some(match interface {
+                Interface::CoSimulation => ModelState::StepComplete,
+                Interface::ModelExchange => ModelState::EventMode,
+            }),
             Call::Terminate => Some(ModelState::Terminated),
             Call::Reset => Some(ModelState::Instantiated),
+            Call::EnterEventMode => Some(ModelState::EventMode),
+            Call::EnterContinuousTimeMode => Some(ModelState::ContinuousTimeMode),
             _ => None,
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use Interface::*;
+    use ModelState::*;
+
+    const CALLS: [Call; 24] = [
+        Call::SetDebugLogging,
+        Call::SetupExperiment,
+        Call::EnterInitializationMode,
+        Call::ExitInitializationMode,
+        Call::Terminate,
+        Call::Reset,
+        Call::Get,
+        Call::Set,
+        Call::FmuState,
+        Call::FreeFmuState,
+        Call::DirectionalDerivative,
+        Call::SetInputDerivatives,
+        Call::GetOutputDerivatives,
+        Call::DoStep,
+        Call::CancelStep,
+        Call::GetStatus,
+        Call::EnterEventMode,
+        Call::NewDiscreteStates,
+        Call::EnterContinuousTimeMode,
+        Call::CompletedIntegratorStep,
+        Call::SetTime,
+        Call::SetContinuousStates,
+        Call::GetContinuous,
+        Call::GetNominals,
+    ];
+
+    /// Follows the calls from `Instantiated`, checking each is legal.
+    fn walk(interface: Interface, calls: &[Call]) -> ModelState {
+        calls.iter().fold(Instantiated, |s, &c| {
+            assert!(c.allowed_in(interface, s), "{c:?} in {s:?}");
+            c.next_state(interface).unwrap_or(s)
+        })
+    }
+
+    #[test]
+    fn model_exchange_runs_through_event_and_continuous_time_mode() {
+        use Call::*;
+        let s = walk(
+            ModelExchange,
+            &[
+                SetupExperiment,
+                EnterInitializationMode,
+                Set,
+                ExitInitializationMode,
+            ],
+        );
+        assert_eq!(s, EventMode);
+        let s = walk(
+            ModelExchange,
+            &[
+                EnterInitializationMode,
+                ExitInitializationMode,
+                NewDiscreteStates,
+                EnterContinuousTimeMode,
+            ],
+        );
+        assert_eq!(s, ContinuousTimeMode);
+        for c in [
+            SetTime,
+            SetContinuousStates,
+            GetContinuous,
+            CompletedIntegratorStep,
+            Get,
+            Set,
+            FmuState,
+        ] {
+            assert!(c.allowed_in(ModelExchange, ContinuousTimeMode), "{c:?}");
+        }
+        assert!(!NewDiscreteStates.allowed_in(ModelExchange, ContinuousTimeMode));
+        assert!(!SetContinuousStates.allowed_in(ModelExchange, EventMode));
+        assert!(!CompletedIntegratorStep.allowed_in(ModelExchange, EventMode));
+        assert!(!EnterContinuousTimeMode.allowed_in(ModelExchange, ContinuousTimeMode));
+        assert_eq!(EnterEventMode.next_state(ModelExchange), Some(EventMode));
+        assert!(EnterEventMode.allowed_in(ModelExchange, ContinuousTimeMode));
+        assert!(Terminate.allowed_in(ModelExchange, EventMode));
+        assert!(Terminate.allowed_in(ModelExchange, ContinuousTimeMode));
+        assert!(GetNominals.allowed_in(ModelExchange, Instantiated));
+        assert!(!GetContinuous.allowed_in(ModelExchange, Instantiated));
+    }
+
+    #[test]
+    fn each_interface_refuses_the_other_ones_functions() {
+        use Call::*;
+        for s in ModelState::ALL {
+            for c in [
+                DoStep,
+                CancelStep,
+                GetStatus,
+                SetInputDerivatives,
+                GetOutputDerivatives,
+            ] {
+                assert!(!c.allowed_in(ModelExchange, s), "{c:?} in {s:?}");
+            }
+            for c in [
+                EnterEventMode,
+                NewDiscreteStates,
+                EnterContinuousTimeMode,
+                CompletedIntegratorStep,
+                SetTime,
+                SetContinuousStates,
+                GetContinuous,
+                GetNominals,
+            ] {
+                assert!(!c.allowed_in(CoSimulation, s), "{c:?} in {s:?}");
+            }
+        }
+        assert_eq!(
+            Call::ExitInitializationMode.next_state(CoSimulation),
+            Some(StepComplete)
+        );
+    }
+
+    #[test]
+    fn nothing_but_freeing_is_legal_after_fatal_and_states_stay_in_their_interface() {
+        for i in [ModelExchange, CoSimulation] {
+            for c in CALLS {
+                assert_eq!(c.allowed_in(i, Fatal), c == Call::FreeFmuState, "{c:?}");
+                if let Some(next) = c.next_state(i).filter(|_| c.part_of(i)) {
+                    assert!(next.belongs_to(i), "{c:?} leads to {next:?}");
+                }
+            }
+        }
+        for s in ModelState::ALL {
+            assert_eq!(ModelState::from_code(s.code()), Some(s));
+            assert!(s.belongs_to(ModelExchange) || s.belongs_to(CoSimulation));
+        }
+        assert!(!StepComplete.belongs_to(ModelExchange));
+        assert!(!EventMode.belongs_to(CoSimulation));
+        // The codes of the co-simulation states are those of earlier versions.
+        assert_eq!(StepComplete.code(), 4);
+        assert_eq!(Error.code(), 16);
     }
 }

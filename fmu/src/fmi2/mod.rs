@@ -25,7 +25,7 @@ pub mod variable;
 
 pub use error::{FmuError, Severity};
 pub use logger::{Category, Logger, LOG_CATEGORIES};
-pub use machine::{Call, ModelState};
+pub use machine::{Call, Interface, ModelState};
 pub use model::{Model, StepOutcome, Warnings};
 pub use types::Status;
 pub use variable::{Access, Causality, ScalarType, Value, Variability};

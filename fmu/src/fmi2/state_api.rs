@@ -86,6 +86,12 @@ pub unsafe fn set_fmu_state<M: Model>(c: Fmi2Component, state: Fmi2FmuState) -> 
     let f = "fmi2SetFMUstate";
     let body = |comp: &mut Component<M>| {
         let saved = owned(comp, state, f)?.clone();
+        if !saved.state.belongs_to(comp.interface) {
+            return Err(FmuError::refused(format!(
+                "{f}: the state was saved in {:?}, which an instance of {:?} cannot be in",
+                saved.state, comp.interface
+            )));
+        }
         comp.model.restore(&saved.model).map_err(|e| e.context(f))?;
         comp.state = saved.state;
         Ok(Status::Ok)

@@ -223,7 +223,7 @@ impl Model for AuvModel {
         for &(v, x) in changes {
             values.set(v, x)?;
         }
-        if state == ModelState::StepComplete {
+        if state.running() {
             let scenario = values.scenario()?;
             if let Some(sim) = &mut self.sim {
                 let (tau_u, tau_r) = values.open_loop();
