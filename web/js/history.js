@@ -56,3 +56,19 @@ export class History {
     return rows.join('\n') + '\n';
   }
 }
+
+/**
+ * Several runs as one CSV: a `law` column (the controller's name) before
+ * the frame fields, then the rows of each run in turn.
+ * @param {{law: string, history: History}[]} runs
+ */
+export function lawsCsv(runs) {
+  const rows = [['law', ...runs[0].history.fields].join(',')];
+  for (const { law, history } of runs) {
+    for (let i = 0; i < history.length; i++) {
+      const row = history.data.subarray(i * history.stride, (i + 1) * history.stride);
+      rows.push(`${law},${Array.from(row, String).join(',')}`);
+    }
+  }
+  return rows.join('\n') + '\n';
+}

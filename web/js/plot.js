@@ -1,8 +1,16 @@
 // A time plot of a few frame fields over the whole run (0 to the duration),
 // scaled to the range of the data so far. Each series is reduced to a
-// min/max envelope per pixel column, so a long run costs one pass.
+// min/max envelope per device pixel column, so a long run costs one pass.
+// With one run each series has its own colour; with several (the compare
+// view) the colour is the run's and the series are told apart by their dash.
+// Drawn at the device pixel ratio (canvas.js); coordinates are CSS pixels.
 
-const PAD = { left: 58, right: 10, top: 10, bottom: 22 };
+import { HiDpiCanvas } from './canvas.js';
+
+export const PAD = { left: 58, right: 10, top: 10, bottom: 22 };
+
+// Dash of each series when the colour is the run's (CSS px).
+const DASHES = [[], [6, 4], [2, 3]];
 
 function niceTicks(lo, hi, count) {
   const raw = (hi - lo) / count;
@@ -26,29 +34,41 @@ export class TimePlot {
    */
   constructor(canvas, series) {
     this.canvas = canvas;
-    this.ctx = canvas.getContext('2d');
+    this.surface = new HiDpiCanvas(canvas);
+    this.ctx = this.surface.ctx;
     this.series = series;
     this.duration = 500;
   }
 
-  /** @param {import('./history.js').History} history */
-  draw(history) {
-    const { ctx, canvas: c } = this;
-    ctx.clearRect(0, 0, c.width, c.height);
+  /** Follows a change of CSS size or pixel ratio; true if it changed. */
+  resize() {
+    return this.surface.resize();
+  }
+
+  /**
+   * Draws the series of each run. A trace without `color` (a single run)
+   * uses the series' own colours.
+   * @param {{history: import('./history.js').History, color?: string, law?: string}[]} traces
+   */
+  draw(traces) {
+    const { ctx } = this;
+    this.surface.begin();
+    const c = { width: this.surface.width, height: this.surface.height };
     const w = c.width - PAD.left - PAD.right;
     const h = c.height - PAD.top - PAD.bottom;
-    const s = history.stride;
-    const d = history.data;
-    const it = history.column('t');
-    const cols = this.series.map((sr) => history.column(sr.field));
     let lo = Infinity;
     let hi = -Infinity;
-    for (let i = 0; i < history.length; i++) {
-      for (const col of cols) {
-        const v = d[i * s + col];
-        if (Number.isFinite(v)) {
-          if (v < lo) lo = v;
-          if (v > hi) hi = v;
+    for (const { history } of traces) {
+      const s = history.stride;
+      const d = history.data;
+      const cols = this.series.map((sr) => history.column(sr.field));
+      for (let i = 0; i < history.length; i++) {
+        for (const col of cols) {
+          const v = d[i * s + col];
+          if (Number.isFinite(v)) {
+            if (v < lo) lo = v;
+            if (v > hi) hi = v;
+          }
         }
       }
     }
@@ -78,32 +98,64 @@ export class TimePlot {
     ctx.strokeStyle = '#9aa3ad';
     ctx.strokeRect(PAD.left, PAD.top, w, h);
 
-    // Series as per-column envelopes.
-    const columns = Math.max(1, Math.floor(w));
-    this.series.forEach((sr, k) => {
-      const col = cols[k];
-      const mins = new Float64Array(columns).fill(Infinity);
-      const maxs = new Float64Array(columns).fill(-Infinity);
-      for (let i = 0; i < history.length; i++) {
-        const v = d[i * s + col];
-        if (!Number.isFinite(v)) continue;
-        const j = Math.min(columns - 1, Math.max(0, Math.floor((d[i * s + it] / this.duration) * columns)));
-        if (v < mins[j]) mins[j] = v;
-        if (v > maxs[j]) maxs[j] = v;
+    // Series as envelopes per device pixel column.
+    const k = this.surface.ratio;
+    const columns = Math.max(1, Math.floor(w * k));
+    const drawn = [];
+    for (const trace of traces) {
+      const { history } = trace;
+      const s = history.stride;
+      const d = history.data;
+      const it = history.column('t');
+      this.series.forEach((sr, n) => {
+        const col = history.column(sr.field);
+        const mins = new Float64Array(columns).fill(Infinity);
+        const maxs = new Float64Array(columns).fill(-Infinity);
+        for (let i = 0; i < history.length; i++) {
+          const v = d[i * s + col];
+          if (!Number.isFinite(v)) continue;
+          const j = Math.min(columns - 1, Math.max(0, Math.floor((d[i * s + it] / this.duration) * columns)));
+          if (v < mins[j]) mins[j] = v;
+          if (v > maxs[j]) maxs[j] = v;
+        }
+        ctx.strokeStyle = trace.color ?? sr.color;
+        ctx.setLineDash(trace.color ? DASHES[n % DASHES.length] : []);
+        ctx.lineWidth = 1.5;
+        ctx.beginPath();
+        let points = 0;
+        for (let j = 0; j < columns; j++) {
+          if (mins[j] > maxs[j]) continue;
+          const x = PAD.left + (j + 0.5) / k;
+          if (points++ === 0) ctx.moveTo(x, Y(mins[j])); else ctx.lineTo(x, Y(mins[j]));
+          if (maxs[j] !== mins[j]) ctx.lineTo(x, Y(maxs[j]));
+        }
+        ctx.stroke();
+        if (points >= 2) drawn.push(trace.law ? `${trace.law}:${sr.field}` : sr.field);
+      });
+    }
+    ctx.setLineDash([]);
+    // Labels: in the series' colours for one run; for several, in the text
+    // colour beside a sample of each series' dash (the page's legend names
+    // the runs' colours).
+    const several = traces.some((t) => t.color);
+    this.series.forEach((sr, n) => {
+      const x = PAD.left + 8 + n * 60;
+      if (several) {
+        ctx.strokeStyle = '#5b6570';
+        ctx.setLineDash(DASHES[n % DASHES.length]);
+        ctx.beginPath();
+        ctx.moveTo(x, PAD.top + 8); ctx.lineTo(x + 18, PAD.top + 8);
+        ctx.stroke();
+        ctx.setLineDash([]);
+        ctx.fillStyle = '#5b6570';
+        ctx.fillText(sr.label, x + 22, PAD.top + 12);
+      } else {
+        ctx.fillStyle = sr.color;
+        ctx.fillText(sr.label, x, PAD.top + 12);
       }
-      ctx.strokeStyle = sr.color;
-      ctx.lineWidth = 1.5;
-      ctx.beginPath();
-      let started = false;
-      for (let j = 0; j < columns; j++) {
-        if (mins[j] > maxs[j]) continue;
-        const x = PAD.left + j + 0.5;
-        if (!started) { ctx.moveTo(x, Y(mins[j])); started = true; } else ctx.lineTo(x, Y(mins[j]));
-        if (maxs[j] !== mins[j]) ctx.lineTo(x, Y(maxs[j]));
-      }
-      ctx.stroke();
-      ctx.fillStyle = sr.color;
-      ctx.fillText(sr.label, PAD.left + 8 + k * 60, PAD.top + 12);
     });
+    // What was drawn, for tests and tools: `law:field` per curve of a run
+    // in the compare view, `field` with one run.
+    this.canvas.dataset.curves = drawn.join(',');
   }
 }

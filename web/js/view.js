@@ -1,7 +1,10 @@
-// The track canvas: reference path, trail, reference point and the vehicle
-// drawn to scale as an oriented hull. Earth frame with x to the right and y
+// The track canvas: reference path, the trail of each run, reference point
+// and each vehicle drawn to scale as an oriented hull. Earth frame with x to the right and y
 // up; the heading psi turns from x towards y. Auto-fit until the user pans
-// (drag) or zooms (wheel); "Fit view" returns to auto-fit.
+// (drag) or zooms (wheel); "Fit view" returns to auto-fit. Drawn at the
+// device pixel ratio (canvas.js); coordinates below are CSS pixels.
+
+import { HiDpiCanvas } from './canvas.js';
 
 // JUBILEE's hull: a 0.25 m diameter cylinder 1.065 m long (Table I of the
 // paper).
@@ -13,7 +16,7 @@ export const HULL_BEAM = 0.25; // m
 // trajectories and is left undrawn.
 const PATH_GAP = 2.0; // m
 
-function cssColor(name, fallback) {
+export function cssColor(name, fallback) {
   const v = getComputedStyle(document.documentElement).getPropertyValue(name).trim();
   return v || fallback;
 }
@@ -22,7 +25,8 @@ export class TrackView {
   /** @param {HTMLCanvasElement} canvas */
   constructor(canvas) {
     this.canvas = canvas;
-    this.ctx = canvas.getContext('2d');
+    this.surface = new HiDpiCanvas(canvas);
+    this.ctx = this.surface.ctx;
     this.path = new Float64Array(0);
     this.autoFit = true;
     // View: world point (cx, cy) at the canvas centre, `scale` px per metre.
@@ -48,6 +52,16 @@ export class TrackView {
     this.autoFit = true;
   }
 
+  /** Drawing width and height, CSS px. */
+  get width() { return this.surface.width; }
+
+  get height() { return this.surface.height; }
+
+  /** Follows a change of CSS size or pixel ratio; true if it changed. */
+  resize() {
+    return this.surface.resize();
+  }
+
   installPanZoom() {
     const c = this.canvas;
     let drag = null;
@@ -58,9 +72,8 @@ export class TrackView {
     });
     c.addEventListener('pointermove', (e) => {
       if (!drag) return;
-      const k = this.cssToPx();
-      const dx = (e.clientX - drag.x) * k;
-      const dy = (e.clientY - drag.y) * k;
+      const dx = e.clientX - drag.x;
+      const dy = e.clientY - drag.y;
       if (this.autoFit && Math.hypot(dx, dy) < 3) return;
       this.autoFit = false;
       this.cx = drag.cx - dx / this.scale;
@@ -75,37 +88,31 @@ export class TrackView {
     c.addEventListener('pointercancel', end);
     c.addEventListener('wheel', (e) => {
       e.preventDefault();
-      const k = this.cssToPx();
       const rect = c.getBoundingClientRect();
-      const px = (e.clientX - rect.left) * k;
-      const py = (e.clientY - rect.top) * k;
+      const px = e.clientX - rect.left - c.clientLeft;
+      const py = e.clientY - rect.top - c.clientTop;
       const [wx, wy] = this.toWorld(px, py);
       const factor = Math.exp(-e.deltaY * 0.0015);
       this.scale = Math.min(2000, Math.max(0.05, this.scale * factor));
       // Keep the point under the cursor fixed.
-      this.cx = wx - (px - c.width / 2) / this.scale;
-      this.cy = wy + (py - c.height / 2) / this.scale;
+      this.cx = wx - (px - this.width / 2) / this.scale;
+      this.cy = wy + (py - this.height / 2) / this.scale;
       this.autoFit = false;
       this.onchange?.();
     }, { passive: false });
   }
 
-  cssToPx() {
-    const rect = this.canvas.getBoundingClientRect();
-    return rect.width > 0 ? this.canvas.width / rect.width : 1;
-  }
-
+  /** World point (m) to canvas point (CSS px). */
   toScreen(x, y) {
-    const c = this.canvas;
-    return [c.width / 2 + (x - this.cx) * this.scale, c.height / 2 - (y - this.cy) * this.scale];
+    return [this.width / 2 + (x - this.cx) * this.scale, this.height / 2 - (y - this.cy) * this.scale];
   }
 
+  /** Canvas point (CSS px) to world point (m). */
   toWorld(px, py) {
-    const c = this.canvas;
-    return [this.cx + (px - c.width / 2) / this.scale, this.cy - (py - c.height / 2) / this.scale];
+    return [this.cx + (px - this.width / 2) / this.scale, this.cy - (py - this.height / 2) / this.scale];
   }
 
-  fitTo(history) {
+  fitTo(traces) {
     let [x0, x1, y0, y1] = [Infinity, -Infinity, Infinity, -Infinity];
     const take = (x, y) => {
       if (!Number.isFinite(x) || !Number.isFinite(y)) return;
@@ -113,35 +120,36 @@ export class TrackView {
       y0 = Math.min(y0, y); y1 = Math.max(y1, y);
     };
     for (let i = 0; i < this.path.length; i += 2) take(this.path[i], this.path[i + 1]);
-    if (history.length > 0) {
+    for (const { history } of traces) {
+      if (history.length === 0) continue;
       const [ix, iy] = [history.column('x'), history.column('y')];
       const s = history.stride;
       for (let i = 0; i < history.length; i++) take(history.data[i * s + ix], history.data[i * s + iy]);
     }
     if (!Number.isFinite(x0)) { x0 = -10; x1 = 10; y0 = -10; y1 = 10; }
-    const c = this.canvas;
     const w = Math.max(x1 - x0, 2);
     const h = Math.max(y1 - y0, 2);
-    this.scale = 0.9 * Math.min(c.width / w, c.height / h);
+    this.scale = 0.9 * Math.min(this.width / w, this.height / h);
     this.cx = (x0 + x1) / 2;
     this.cy = (y0 + y1) / 2;
   }
 
   /**
-   * Draws everything.
-   * @param {import('./history.js').History} history
-   * @param {Float64Array|null} current the current frame
+   * Draws everything: the path, then for each run its trail (in its
+   * colour, or the page's trail colour) and its vehicle at the current frame.
+   * @param {{history: import('./history.js').History, current: Float64Array|null, color?: string}[]} traces
    */
-  draw(history, current) {
-    const { ctx, canvas: c } = this;
-    if (this.autoFit) this.fitTo(history);
-    ctx.setTransform(1, 0, 0, 1, 0, 0);
-    ctx.clearRect(0, 0, c.width, c.height);
+  draw(traces) {
+    if (this.autoFit) this.fitTo(traces);
+    this.surface.begin();
     this.drawGrid();
     this.drawPath();
-    this.drawTrail(history);
-    if (current) this.drawVehicle(history, current);
+    for (const t of traces) this.drawTrail(t.history, t.color ?? this.colors.trail);
+    traces.forEach((t, i) => {
+      if (t.current) this.drawVehicle(t.history, t.current, i === 0);
+    });
     this.drawScaleBar();
+    this.canvas.dataset.trails = String(traces.filter((t) => t.history.length >= 2).length);
   }
 
   gridStep() {
@@ -152,7 +160,8 @@ export class TrackView {
   }
 
   drawGrid() {
-    const { ctx, canvas: c } = this;
+    const { ctx } = this;
+    const c = { width: this.width, height: this.height };
     const step = this.gridStep();
     const [wx0, wy1] = this.toWorld(0, 0);
     const [wx1, wy0] = this.toWorld(c.width, c.height);
@@ -192,13 +201,13 @@ export class TrackView {
     ctx.stroke();
   }
 
-  drawTrail(history) {
+  drawTrail(history, color) {
     if (history.length < 2) return;
     const { ctx } = this;
     const [ix, iy] = [history.column('x'), history.column('y')];
     const s = history.stride;
     const d = history.data;
-    ctx.strokeStyle = this.colors.trail;
+    ctx.strokeStyle = color;
     ctx.lineWidth = 1.5;
     ctx.beginPath();
     ctx.moveTo(...this.toScreen(d[ix], d[iy]));
@@ -206,17 +215,19 @@ export class TrackView {
     ctx.stroke();
   }
 
-  drawVehicle(history, f) {
+  /** The hull at frame `f`, and the reference point unless `reference` is false. */
+  drawVehicle(history, f, reference = true) {
     const { ctx } = this;
     const at = (name) => f[history.column(name)];
     const [x, y, psi] = [at('x'), at('y'), at('psi')];
     const [xd, yd] = [at('x_d'), at('y_d')];
     if (![x, y, psi].every(Number.isFinite)) return;
-    // Reference point.
-    ctx.fillStyle = this.colors.path;
-    ctx.beginPath();
-    ctx.arc(...this.toScreen(xd, yd), 3.5, 0, 2 * Math.PI);
-    ctx.fill();
+    if (reference) {
+      ctx.fillStyle = this.colors.path;
+      ctx.beginPath();
+      ctx.arc(...this.toScreen(xd, yd), 3.5, 0, 2 * Math.PI);
+      ctx.fill();
+    }
     // Hull in body coordinates (m): torpedo with a pointed bow at +x.
     const L = HULL_LENGTH;
     const B = HULL_BEAM;
@@ -249,10 +260,10 @@ export class TrackView {
   }
 
   drawScaleBar() {
-    const { ctx, canvas: c } = this;
+    const { ctx } = this;
     const step = this.gridStep();
     const len = step * this.scale;
-    const y = c.height - 14;
+    const y = this.height - 14;
     ctx.strokeStyle = this.colors.text;
     ctx.lineWidth = 2;
     ctx.beginPath();

@@ -168,7 +168,7 @@ test('circle at maximum speed: position error below 1e-3 m after t >= 300 s, as 
   const [download] = await Promise.all([page.waitForEvent('download'), page.click('#download')]);
   const csv = (await readFile(await download.path(), 'utf8')).trim().split('\n');
   const header = csv[0].split(',');
-  assert.equal(header.length, 23);
+  assert.deepEqual(header, (await loadWasm()).frameFields());
   assert.deepEqual(header.slice(0, 4), ['t', 'x', 'y', 'psi']);
   assert.equal(csv.length, 1 + 5001);
   const last = Object.fromEntries(csv.at(-1).split(',').map((v, i) => [header[i], Number(v)]));
