@@ -8,7 +8,8 @@
 //! `cargo run --release -p auv-web --example native_run -- '{"duration": 100}' [--frames]`
 //!
 //! The argument is the same configuration object the page passes to
-//! `new Sim(config)`.
+//! `new Sim(config)`, including `controller` (`"backstepping"` or
+//! `"compensated"`) and `observer`.
 
 use std::process::ExitCode;
 

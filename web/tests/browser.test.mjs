@@ -107,6 +107,24 @@ async function pixelStats(page, png, colors) {
 
 const PATH_RGB = [0x1f, 0x6f, 0xd1];
 const TRAIL_RGB = [0xe8, 0x59, 0x0c];
+// The second run's trail and curves in the compare view (--trail-2).
+const TRAIL2_RGB = [0x9c, 0x36, 0xb5];
+const PLOTS = ['#plot-pos', '#plot-psi', '#plot-rpm'];
+
+/** The readout `name` of run `run` (0: the first column, 1: the second). */
+async function readout(page, name, run) {
+  const text = await page.textContent(`[data-readout="${name}"][data-run="${run}"]`);
+  return Number(text);
+}
+
+/** Each run's law, state and time, as the page reports them. */
+async function runStates(page) {
+  const text = await page.evaluate(() => document.body.dataset.runs);
+  return text.split(' ').map((r) => {
+    const [law, state, t] = r.split(':');
+    return { law, state, t: Number(t) };
+  });
+}
 
 test('the page loads with no console error and shows t = 0', async () => {
   const { page, errors } = await openPage();
@@ -373,4 +391,259 @@ test('the hull is drawn to scale along the heading, bow forward', async () => {
   }
   assert.deepEqual(errors, []);
   await page.close();
+});
+
+test('the compensated law, chosen on the page, removes the steady error of the paper disturbance', async () => {
+  const paper = nativeRun({ disturbance: [5, 5, 2] });
+  const native = nativeRun({ controller: 'compensated', disturbance: [5, 5, 2] });
+  const { page, errors } = await openPage();
+  // The controller menu is the module's list (the core's closed-loop modes).
+  const wasm = await loadWasm();
+  const options = await page.$$eval('#controller option', (os) => os.map((o) => ({ name: o.value, description: o.title })));
+  assert.deepEqual(options, wasm.controllers());
+  assert.deepEqual(options.map((o) => o.name), ['backstepping', 'compensated']);
+  assert.equal(await page.inputValue('#controller'), 'backstepping');
+  // The observer's rows appear only with the compensated law.
+  assert.equal(await page.locator('[data-readout="tau_dis_u_hat"][data-run="0"]').isVisible(), false);
+  await page.check('#dist-on');
+  // The paper's law first: bounded near 1.1 m.
+  await runToEnd(page);
+  const before = await readouts(page);
+  assert.equal(before.t, 500);
+  assertMatchesNative(before, paper);
+  assert.ok(Math.abs(before.pos_error - 1.1) < 0.1, `paper's law: pos_error = ${before.pos_error}`);
+  await page.selectOption('#controller', 'compensated');
+  assert.equal(await state(page), 'ready');
+  assert.equal((await readouts(page)).t, 0);
+  assert.match(await page.textContent('#controller-description'), /disturbance observer/);
+  assert.equal(await page.evaluate(() => window.auvApp.sim.controller), 'compensated');
+  await runToEnd(page);
+  const r = await readouts(page);
+  assert.equal(r.t, 500);
+  assertMatchesNative(r, native);
+  assert.ok(r.pos_error < 0.01, `compensated: pos_error = ${r.pos_error}`);
+  // The observer's estimates are shown: the disturbance, found.
+  for (const [name, want] of [['tau_dis_u_hat', 5], ['tau_dis_v_hat', 5], ['tau_dis_r_hat', 2]]) {
+    assert.equal(await page.locator(`[data-readout="${name}"][data-run="0"]`).isVisible(), true, name);
+    const shown = await readout(page, name, 0);
+    assert.ok(Math.abs(shown - native.current[name]) <= 1e-5 * Math.abs(want), `${name}: ${shown}`);
+    assert.ok(Math.abs(shown - want) < 1e-3, `${name}: ${shown}`);
+  }
+  // The observer's tuning is an input like the gains; a bad value is named.
+  await page.fill('input[data-param="L_obs"]', '0');
+  await page.dispatchEvent('input[data-param="L_obs"]', 'change');
+  const m = await message(page);
+  assert.equal(m?.kind, 'input');
+  assert.match(m.text, /invalid L_obs = 0: must be positive/);
+  assert.deepEqual(await page.$$eval('[aria-invalid]', (els) => els.map((el) => el.dataset.param)), ['L_obs']);
+  await page.fill('input[data-param="L_obs"]', '1');
+  await page.dispatchEvent('input[data-param="L_obs"]', 'change');
+  assert.equal(await message(page), null);
+  assert.equal(await page.evaluate(() => window.auvApp.sim.config.observer.L_obs), 1);
+  assert.deepEqual(errors, []);
+  await page.close();
+});
+
+test('compare view: both laws on the same scenario, two trails and two curves per plot, both to t = 500 s', async () => {
+  const paper = nativeRun({ disturbance: [5, 5, 2] });
+  const comp = nativeRun({ controller: 'compensated', disturbance: [5, 5, 2] });
+  const { page, errors } = await openPage();
+  await page.check('#dist-on');
+  await page.selectOption('#view', 'compare');
+  assert.equal(await state(page), 'ready');
+  assert.equal(await page.locator('#controller').isVisible(), false);
+  assert.deepEqual((await runStates(page)).map((r) => r.law), ['backstepping', 'compensated']);
+  assert.equal(await page.textContent('#legend-run-0'), 'backstepping');
+  assert.equal(await page.textContent('#legend-run-1'), 'compensated');
+  await runToEnd(page);
+  assert.deepEqual(await runStates(page), [
+    { law: 'backstepping', state: 'finished', t: 500 },
+    { law: 'compensated', state: 'finished', t: 500 },
+  ]);
+  // Readouts side by side: each the native run of its law.
+  for (const [run, native] of [[0, paper], [1, comp]]) {
+    for (const name of READOUTS) {
+      const shown = await readout(page, name, run);
+      const want = native.current[name];
+      assert.ok(Math.abs(shown - want) <= 1e-5 * Math.abs(want) + 1e-9, `run ${run} ${name}: page ${shown}, native ${want}`);
+    }
+  }
+  assert.ok(await readout(page, 'pos_error', 0) > 1, 'the paper law keeps its error');
+  assert.ok(await readout(page, 'pos_error', 1) < 0.01, 'the compensated law removes it');
+  assert.equal(await page.textContent('[data-readout="tau_dis_u_hat"][data-run="0"]'), '—');
+  assert.equal(await readout(page, 'tau_dis_u_hat', 1), Number(comp.current.tau_dis_u_hat.toPrecision(6)));
+  // Two trails in their colours, both gone round the circle.
+  assert.equal(await page.getAttribute('#track', 'data-trails'), '2');
+  const png = await page.locator('#track').screenshot({ path: join(SHOTS, 'track-compare.png') });
+  const t = await pixelStats(page, png, { a: TRAIL_RGB, b: TRAIL2_RGB });
+  for (const k of ['a', 'b']) {
+    assert.ok(t[k].x1 - t[k].x0 > 0.5 * t.width, `trail ${k} width ${t[k].x1 - t[k].x0} of ${t.width}`);
+  }
+  // Two curves of each quantity in each plot: named by the plot, and drawn
+  // in both colours.
+  const wanted = {
+    '#plot-pos': ['x_e', 'y_e'],
+    '#plot-psi': ['psi_e'],
+    '#plot-rpm': ['n_p', 'n_s'],
+  };
+  for (const id of PLOTS) {
+    const curves = (await page.getAttribute(id, 'data-curves')).split(',');
+    assert.deepEqual(curves, ['backstepping', 'compensated'].flatMap((law) => wanted[id].map((f) => `${law}:${f}`)), id);
+    const shot = await page.locator(id).screenshot({ path: join(SHOTS, `compare-${id.slice(1)}.png`) });
+    const p = await pixelStats(page, shot, { a: TRAIL_RGB, b: TRAIL2_RGB });
+    for (const k of ['a', 'b']) {
+      assert.ok(p[k].count > 100 && p[k].x1 - p[k].x0 > 0.8 * (p.width - 68), `${id} curve ${k}: ${JSON.stringify(p[k])}`);
+    }
+  }
+  // Download: one file, a `law` column before the frame fields.
+  const [download] = await Promise.all([page.waitForEvent('download'), page.click('#download')]);
+  assert.match(download.suggestedFilename(), /^auv-circle-compare-t500\.0s\.csv$/);
+  const csv = (await readFile(await download.path(), 'utf8')).trim().split('\n');
+  const header = csv[0].split(',');
+  assert.deepEqual(header, ['law', ...(await loadWasm()).frameFields()]);
+  assert.equal(csv.length, 1 + 2 * 5001);
+  const rows = csv.slice(1).map((line) => line.split(','));
+  assert.deepEqual([...new Set(rows.map((r) => r[0]))], ['backstepping', 'compensated']);
+  const last = (law) => Object.fromEntries(rows.filter((r) => r[0] === law).at(-1).map((v, i) => [header[i], v]));
+  assert.equal(Number(last('backstepping').pos_error), paper.current.pos_error);
+  assert.equal(Number(last('compensated').pos_error), comp.current.pos_error);
+  // Back to one run: the chosen controller alone, the single CSV.
+  await page.selectOption('#view', 'single');
+  assert.deepEqual((await runStates(page)).map((r) => r.law), ['backstepping']);
+  assert.equal(await page.getAttribute('#plot-pos', 'data-curves'), '');
+  assert.deepEqual(errors, []);
+  await page.close();
+});
+
+test('compare view: a stop of one law at its margin is reported for it, the other runs on', async () => {
+  // With K2 = 2 and the paper disturbance, the compensated law stops at its
+  // margin on the circle and the paper's law does not.
+  const config = { gains: { K2: 2 }, disturbance: [5, 5, 2] };
+  const paper = nativeRun(config);
+  const comp = nativeRun({ ...config, controller: 'compensated' });
+  assert.equal(paper.error, null);
+  assert.equal(comp.error?.kind, 'margin');
+  const { page, errors } = await openPage();
+  await page.check('#dist-on');
+  await page.click('#gains-printed');
+  await page.selectOption('#view', 'compare');
+  await runToEnd(page);
+  const runs = await runStates(page);
+  assert.deepEqual(runs.map((r) => [r.law, r.state]), [['backstepping', 'finished'], ['compensated', 'stopped']]);
+  assert.equal(runs[0].t, 500);
+  assert.equal(runs[1].t, Number(comp.t.toFixed(2)));
+  const m = await message(page);
+  assert.equal(m?.kind, 'margin');
+  assert.ok(m.text.startsWith('compensated: The controller stopped at its margin'), m.text);
+  assert.ok(m.text.includes(`K2 = 2 is too large at this speed: D_r vanishes at K2 = ${comp.error.k2Bound.toFixed(3)}`), m.text);
+  assert.match(await page.textContent('#status'), /The compensated run stopped at t = \d+\.\d\d s\./);
+  assert.equal(await readout(page, 't', 0), 500);
+  assert.equal(await readout(page, 't', 1), comp.current.t);
+  assert.ok(Math.abs(await readout(page, 'pos_error', 0) - paper.current.pos_error) < 1e-5);
+  // The stopped run's trail is kept up to its stop.
+  assert.equal(await page.getAttribute('#track', 'data-trails'), '2');
+  // A lower K2 lets the stopped run go on to the end.
+  await page.click('#gains-default');
+  assert.equal(await message(page), null);
+  assert.equal(await state(page), 'paused');
+  await runToEnd(page);
+  assert.deepEqual((await runStates(page)).map((r) => [r.state, r.t]), [['finished', 500], ['finished', 500]]);
+  assert.deepEqual(errors, []);
+  await page.close();
+});
+
+test('at a device pixel ratio of 2 the canvases have twice their CSS size in pixels, lines where expected', async () => {
+  // The CSS size at a ratio of 1, in the test's own browser.
+  const { page: page1 } = await openPage();
+  const size1 = await page1.evaluate(() => [...document.querySelectorAll('canvas')].map((c) => [c.id, c.clientWidth, c.clientHeight, c.width, c.height]));
+  await page1.close();
+  for (const [id, w, h, bw, bh] of size1) assert.deepEqual([bw, bh], [w, h], `${id} at ratio 1`);
+
+  const hidpi = await launchBrowser({ deviceScaleFactor: 2 });
+  try {
+    const page = await hidpi.context.newPage();
+    const errors = [];
+    page.on('pageerror', (e) => errors.push(e.message));
+    // Keep the media queries the page makes: headless chromium sends no
+    // change event when the ratio is overridden below, so the test sends it.
+    await page.addInitScript(() => {
+      const matchMedia = window.matchMedia.bind(window);
+      window.testQueries = [];
+      window.matchMedia = (q) => {
+        const list = matchMedia(q);
+        window.testQueries.push(list);
+        return list;
+      };
+    });
+    await page.goto(url);
+    await page.waitForFunction(() => document.body.dataset.state === 'ready');
+    assert.equal(await page.evaluate(() => window.devicePixelRatio), 2);
+    const size2 = await page.evaluate(() => [...document.querySelectorAll('canvas')].map((c) => [c.id, c.clientWidth, c.clientHeight, c.width, c.height]));
+    assert.equal(size2.length, 4);
+    for (const [i, [id, w, h, bw, bh]] of size2.entries()) {
+      assert.deepEqual([w, h], size1[i].slice(1, 3), `${id}: the same CSS size`);
+      assert.deepEqual([bw, bh], [2 * w, 2 * h], `${id}: backing store twice the CSS size`);
+    }
+    // Where the page says it drew, before the trail covers the path: the
+    // reference path at the view's own screen points (CSS px) times 2, and
+    // each plot's frame at its left edge, read from the backing store.
+    const found = await page.evaluate(async () => {
+      const { PAD } = await import('./js/plot.js');
+      const app = window.auvApp;
+      const near = (canvas, x, y, rgb, r = 1) => {
+        const d = canvas.getContext('2d').getImageData(Math.round(x) - r, Math.round(y) - r, 2 * r + 1, 2 * r + 1).data;
+        for (let i = 0; i < d.length; i += 4) {
+          if (d[i + 3] > 200 && Math.abs(d[i] - rgb[0]) + Math.abs(d[i + 1] - rgb[1]) + Math.abs(d[i + 2] - rgb[2]) < 60) return true;
+        }
+        return false;
+      };
+      const view = app.view;
+      const track = view.canvas;
+      const path = view.path;
+      let onPath = 0;
+      let samples = 0;
+      let offPath = 0;
+      const blue = [0x1f, 0x6f, 0xd1];
+      // From the second sample on: the hull covers the path at the start.
+      for (let i = 2 * 97; i + 3 < path.length; i += 2 * 97) {
+        const [x, y] = view.toScreen(path[i], path[i + 1]);
+        const [x2, y2] = view.toScreen(path[i + 2], path[i + 3]);
+        samples++;
+        if (near(track, 2 * x, 2 * y, blue)) onPath++;
+        // 4 CSS px to either side of the path: no path colour (a 2 px line
+        // drawn at the ratio is 4 device px wide, 2 either side).
+        const len = Math.hypot(x2 - x, y2 - y) || 1;
+        const [nx, ny] = [-(y2 - y) / len, (x2 - x) / len];
+        if (near(track, 2 * (x + 4 * nx), 2 * (y + 4 * ny), blue, 0) || near(track, 2 * (x - 4 * nx), 2 * (y - 4 * ny), blue, 0)) offPath++;
+      }
+      const frames = [...document.querySelectorAll('#plots canvas')].map((c) => {
+        const rows = [0.3, 0.5, 0.7].map((f) => 2 * (PAD.top + f * (c.clientHeight - PAD.top - PAD.bottom)));
+        return rows.every((y) => near(c, 2 * PAD.left - 0.5, y, [0x9a, 0xa3, 0xad], 1));
+      });
+      return { onPath, samples, offPath, frames };
+    });
+    assert.ok(found.samples > 10 && found.onPath === found.samples, `path at ${found.onPath} of ${found.samples} points`);
+    assert.equal(found.offPath, 0);
+    assert.deepEqual(found.frames, [true, true, true]);
+    // The trail is drawn too, at full resolution.
+    await runToEnd(page);
+    const png = await page.locator('#track').screenshot({ path: join(SHOTS, 'track-dpr2.png') });
+    const s = await pixelStats(page, png, { trail: TRAIL_RGB });
+    // The screenshot is at the ratio too: the backing store and its 1 CSS px border.
+    assert.equal(s.width, size2[0][3] + 4);
+    assert.ok(s.trail.x1 - s.trail.x0 > 0.5 * s.width, `trail width ${s.trail.x1 - s.trail.x0} of ${s.width}`);
+    // A change of the ratio (another screen) redraws at the new one.
+    const cdp = await hidpi.context.newCDPSession(page);
+    await cdp.send('Emulation.setDeviceMetricsOverride', { width: 1400, height: 1000, deviceScaleFactor: 1, mobile: false });
+    assert.equal(await page.evaluate(() => window.devicePixelRatio), 1);
+    assert.deepEqual(await page.evaluate(() => window.testQueries.map((q) => [q.media, q.matches])), [['(resolution: 2dppx)', false]]);
+    await page.evaluate(() => window.testQueries[0].dispatchEvent(new Event('change')));
+    await page.waitForFunction(() => [...document.querySelectorAll('canvas')].every((c) => c.width === c.clientWidth));
+    // And it watches the new ratio.
+    assert.deepEqual(await page.evaluate(() => window.testQueries.map((q) => q.media)), ['(resolution: 2dppx)', '(resolution: 1dppx)']);
+    assert.deepEqual(errors, []);
+    await page.close();
+  } finally {
+    await hidpi.close();
+  }
 });

@@ -24,10 +24,11 @@ const CHROMIUM_ARGS = [
 ];
 
 /**
- * Starts chromium headless with a fresh, empty profile.
+ * Starts chromium headless with a fresh, empty profile; `options` are
+ * further playwright context options (for instance `deviceScaleFactor`).
  * @returns {Promise<{context: import('playwright-core').BrowserContext, close: () => Promise<void>}>}
  */
-export async function launchBrowser() {
+export async function launchBrowser(options = {}) {
   const { chromium } = await import('playwright-core');
   const profile = await mkdtemp(join(tmpdir(), 'auv-web-chromium-'));
   const context = await chromium.launchPersistentContext(profile, {
@@ -36,6 +37,7 @@ export async function launchBrowser() {
     args: CHROMIUM_ARGS,
     viewport: { width: 1400, height: 1000 },
     acceptDownloads: true,
+    ...options,
   });
   return {
     context,

@@ -72,7 +72,7 @@ function check(config) {
     `largest scaled difference ${Math.max(s.worst, f.worst)}; ` +
     `${s.identical + f.identical} of ${s.count + f.count} values bit-identical`,
   );
-  return { native, got };
+  return { native, got, identical: s.identical + f.identical, count: s.count + f.count };
 }
 
 test('circle, 100 s at the default 0.01 s step: wasm and native agree', () => {
@@ -92,6 +92,30 @@ test('sinusoid with the paper disturbance and saturation: wasm and native agree'
   const sat = FIELDS.indexOf('saturated');
   const clipped = got.frames.filter((f) => f[sat] === 1).length;
   assert.ok(clipped > 0 && clipped < 100, `saturated frames: ${clipped}`);
+});
+
+test('the compensated law with the paper disturbance and saturation: wasm and native agree bit for bit', () => {
+  const config = { controller: 'compensated', scenario: 'sinusoid', disturbance: [5, 5, 2], saturate: true, duration: 100 };
+  const { native, got, identical, count } = check(config);
+  assert.equal(got.error, null);
+  assert.equal(identical, count, 'every value bit-identical');
+  // The observer is part of the state and has found the disturbance.
+  assert.equal(got.state.length, 10);
+  const at = (name) => native.current[name];
+  assert.ok(Math.abs(at('tau_dis_u_hat') - 5) < 0.05 && Math.abs(at('tau_dis_r_hat') - 2) < 0.05, JSON.stringify(native.current));
+  const sat = FIELDS.indexOf('saturated');
+  assert.ok(got.frames.some((f) => f[sat] === 1), 'the clipping branch ran');
+  // The same run through the paper's law keeps a large error.
+  const paper = nativeRun({ ...config, controller: 'backstepping' });
+  assert.ok(paper.current.pos_error > 10 * native.current.pos_error, `${paper.current.pos_error} vs ${native.current.pos_error}`);
+});
+
+test('the compensated law with a tuned observer on the circle: bit for bit to t = 500 s', () => {
+  const config = { controller: 'compensated', disturbance: [5, 5, 2], observer: { L_obs: 1, dis_max_force: 10 } };
+  const { native, identical, count } = check(config);
+  assert.equal(identical, count, 'every value bit-identical');
+  assert.equal(native.t, 500);
+  assert.ok(native.current.pos_error < 0.01, `pos_error ${native.current.pos_error}`);
 });
 
 /**
@@ -124,6 +148,34 @@ test('printed gains: both stop at the same step with the same message and fields
   assert.ok(got.error.value < got.error.threshold && got.error.threshold === 0.1);
   // The text shows the same bound, to 4 decimals.
   assert.ok(got.error.message.includes(`= ${got.error.k2Bound.toFixed(4)}, a bound`), got.error.message);
+});
+
+test('the compensated law at the printed K2 with the disturbance: both stop at the same step with the same fields', () => {
+  const { native, got, identical, count } = check({ controller: 'compensated', gains: { K2: 2 }, disturbance: [5, 5, 2] });
+  assert.equal(identical, count, 'every value bit-identical');
+  assert.equal(got.error.kind, 'margin');
+  assertSameFields(got.error, native.error);
+  assert.ok(got.t > 30 && got.t < 50, `t = ${got.t}`);
+});
+
+test('the controllers are the core closed-loop modes, each accepted by name', () => {
+  const list = wasm.controllers();
+  assert.deepEqual(list.map((c) => c.name), ['backstepping', 'compensated']);
+  const sim = new wasm.Sim();
+  assert.equal(sim.controller, 'backstepping');
+  for (const { name, description } of list) {
+    assert.ok(typeof description === 'string' && description.length > 10, `${name}: ${description}`);
+    const s = new wasm.Sim({ controller: name });
+    assert.equal(s.config.controller, name);
+    s.free();
+    sim.step(5);
+    sim.setController(name);
+    assert.equal(sim.controller, name);
+    assert.equal(sim.time, 0); // a change of law starts again
+  }
+  assert.deepEqual(sim.config.observer, wasm.defaultObserver());
+  assert.deepEqual(Object.keys(wasm.defaultObserver()).sort(), ['L_obs', 'dis_max_force', 'dis_max_moment']);
+  sim.free();
 });
 
 test('the scenarios are the core presets, each accepted by name', () => {
@@ -163,6 +215,14 @@ test('bad configuration is refused with an Error naming the value', () => {
   refuse(() => new wasm.Sim({ disturbance: [5, 'five', 2] }), /invalid type: string "five", expected f64/);
   refuse(() => new wasm.Sim({ step: 0 }), /^invalid step = 0/);
   refuse(() => new wasm.Sim({ recordEvery: 0 }), /^invalid recordEvery = 0/);
+  refuse(() => new wasm.Sim({ controller: 'open_loop' }), /unknown variant `open_loop`, expected `backstepping` or `compensated`/);
+  refuse(() => new wasm.Sim({ controller: 3 }), /expected a controller name/);
+  refuse(
+    () => new wasm.Sim({ observer: { l: 1 } }),
+    /unknown field `observer\.l`, expected one of L_obs, dis_max_force, dis_max_moment/,
+  );
+  refuse(() => new wasm.Sim({ observer: [1] }), /observer must be an object/);
+  refuse(() => new wasm.Sim({ observer: { L_obs: 0 } }), /^invalid L_obs = 0: must be positive$/);
   const sim = new wasm.Sim();
   refuse(
     () => sim.setScenario('ellipse'),
@@ -171,7 +231,13 @@ test('bad configuration is refused with an Error naming the value', () => {
   refuse(() => sim.setDisturbance(Number.NaN, 0, 0), /^invalid tau_dis_u = NaN/);
   refuse(() => sim.setGains({ C1: 0 }), /^invalid C1 = 0/);
   refuse(() => sim.referencePath(0), /^invalid dt = 0/);
+  refuse(() => sim.setController('pid'), /^invalid controller = "pid": expected one of backstepping, compensated$/);
+  refuse(() => sim.setController('open_loop'), /^invalid controller = "open_loop"/);
+  refuse(() => sim.setObserver({ dis_max_moment: Number.NaN }), /^invalid dis_max_moment = NaN: must be a finite number$/);
+  refuse(() => sim.setObserver({ L_OBS: 1 }), /unknown field `observer\.L_OBS`/);
   // Nothing was changed by the refusals.
+  assert.equal(sim.controller, 'backstepping');
+  assert.deepEqual(sim.config.observer, wasm.defaultObserver());
   assert.deepEqual(sim.config.gains, wasm.defaultGains());
   assert.deepEqual(Array.from(sim.config.disturbance), [0, 0, 0]);
   assert.equal(sim.step(7), 7);
@@ -200,6 +266,13 @@ test('a refusal carries its fields: kind, and for a number its public name, valu
   assert.equal(e.param, 'C3');
   e = thrown(() => sim.referencePath(0));
   assert.deepEqual([e.kind, e.param, e.value], ['param', 'dt', 0]);
+  e = thrown(() => new wasm.Sim({ controller: 'compensated', observer: { dis_max_force: -2 } }));
+  assert.deepEqual(fields(e), { kind: 'param', param: 'dis_max_force', value: -2, reason: 'must be positive' });
+  e = thrown(() => sim.setObserver({ L_obs: 0 }));
+  assert.deepEqual(fields(e), { kind: 'param', param: 'L_obs', value: 0, reason: 'must be positive' });
+  for (const f of [() => new wasm.Sim({ controller: 'pid' }), () => sim.setController('pid'), () => sim.setObserver({ x: 1 })]) {
+    assert.deepEqual(fields(thrown(f)), { kind: 'config' });
+  }
   e = thrown(() => new wasm.Sim({ duration: Number.NaN }));
   assert.deepEqual([e.kind, e.param], ['param', 'duration']);
   assert.ok(Number.isNaN(e.value));
