@@ -32,6 +32,9 @@ FIGURES = [
     "allowable_limits.png",
     "printed_gain.png",
     "printed_trajectories.png",
+    "compensated_paths.png",
+    "compensated_errors.png",
+    "compensated_observer.png",
 ]
 
 # Cases that run to the end, with their start values, written out here
@@ -45,6 +48,22 @@ COMPLETED = {
     "circle_as_printed": {"scenario": 3},
     "circle_as_printed_disturbed": {"scenario": 3, **DISTURBANCE},
 }
+# Beyond the paper: the compensated law (controller = 3) and a slowly
+# varying sway force, 5 N +- 2 N with a period of 100 s, the input
+# tau_dis_v set at every 0.01 s communication point.
+PAPER_LAW_RUNS, COMPENSATED_RUNS = set(), set()
+for _shape, _scenario in (("circle", 1), ("sinusoid", 2)):
+    _base = {"scenario": _scenario, **DISTURBANCE}
+    COMPLETED.update({
+        f"{_shape}_disturbed_paper_law": _base,
+        f"{_shape}_disturbed_compensated": {**_base, "controller": 3},
+        f"{_shape}_varying": _base,
+        f"{_shape}_varying_compensated": {**_base, "controller": 3},
+    })
+    PAPER_LAW_RUNS |= {f"{_shape}_disturbed", f"{_shape}_disturbed_paper_law", f"{_shape}_varying"}
+    COMPENSATED_RUNS |= {f"{_shape}_disturbed_compensated", f"{_shape}_varying_compensated"}
+VARYING = {c for c in COMPLETED if "_varying" in c}
+ESTIMATES = {"u": "steady_dis_u_hat_error_max_N", "v": "steady_dis_v_hat_error_max_N", "r": "steady_dis_r_hat_error_max_Nm"}
 # Cases the FMU stops, with the stop time the FMU's own tests establish.
 STOPPED = {
     "circle_K2_2": ({"scenario": 1, "K2": 2.0}, 34.03),
@@ -53,11 +72,32 @@ STOPPED = {
     "sinusoid_as_printed": ({"scenario": 4}, 49.99),
     "sinusoid_as_printed_disturbed": ({"scenario": 4, **DISTURBANCE}, None),
 }
-OUTPUT = ["pos_error", "heading_error", "x_e", "y_e", "psi_e", "tau_u", "tau_r", "n_p", "n_s", "D_r"]
+OUTPUT = [
+    "pos_error", "heading_error", "x_e", "y_e", "psi_e", "tau_u", "tau_r", "n_p", "n_s", "D_r",
+    "tau_dis_u", "tau_dis_v", "tau_dis_r", "tau_dis_u_hat", "tau_dis_v_hat", "tau_dis_r_hat",
+]
 
 # Both runs take the same 0.01 s communication points, so they see the same
 # numbers; the CSV holds 12 significant digits.
 REL = 1e-9
+
+
+def sway_input(stop):
+    """The varying sway force as FMPy's input signal: a sample at every
+    communication point, so that FMPy sets exactly 5 + 2 sin(2 pi t / 100)
+    before the step from t."""
+    t = np.arange(round(stop / INTERVAL) + 1) * INTERVAL
+    signal = np.zeros(len(t), dtype=[("time", np.float64), ("tau_dis_v", np.float64)])
+    signal["time"] = t
+    signal["tau_dis_v"] = 5.0 + 2.0 * np.sin(2.0 * np.pi * t / 100.0)
+    return signal
+
+
+def simulate(fmu_path, case, stop):
+    """FMPy's simulate_fmu of a completed case, thruster speeds in rpm."""
+    extra = {"input": sway_input(stop)} if case in VARYING else {}
+    return in_rpm(simulate_fmu(fmu_path, stop_time=stop, output_interval=INTERVAL, start_values=COMPLETED[case],
+                               output=OUTPUT, **extra))
 
 
 def run_report(fmu_path, out, stop):
@@ -108,13 +148,17 @@ def entry_time(t, inside):
     return float(t[np.argmax(holds_to_end)]) if holds_to_end[-1] else None
 
 
-def expected(res, stop, rated):
+def start_value(fmu_path, name):
+    return next(float(v.start) for v in read_model_description(fmu_path).modelVariables if v.name == name)
+
+
+def expected(res, stop, rated, k_thrust=None, compensated=False):
     t = res["time"]
     head = np.degrees(np.abs(res["heading_error"]))
     steady = t >= 0.6 * stop - 1e-6
     n = np.maximum(np.abs(res["n_p"]), np.abs(res["n_s"]))
     steady_max = (lambda a: a[steady].max()) if steady.any() else (lambda a: None)
-    return {
+    want = {
         "steady_pos_error_max_m": steady_max(res["pos_error"]),
         "steady_heading_error_max_deg": steady_max(head),
         "steady_x_e_max_m": steady_max(np.abs(res["x_e"])),
@@ -134,6 +178,15 @@ def expected(res, stop, rated):
         "t_enter_heading_s": entry_time(t, head <= 2.0),
         "t_enter_limits_s": entry_time(t, (res["pos_error"] <= 0.5) & (head <= 2.0)),
     }
+    if k_thrust is not None:
+        # T = k n^2 with n in rad/s.
+        thrust = k_thrust * (n / RPM_PER_RAD_S) ** 2
+        want["peak_thrust_N"] = thrust.max()
+        want["steady_thrust_max_N"] = steady_max(thrust)
+    for axis, key in ESTIMATES.items():
+        error = np.abs(res[f"tau_dis_{axis}_hat"] - res[f"tau_dis_{axis}"])
+        want[key] = steady_max(error) if compensated else None
+    return want
 
 
 def test_every_figure_is_a_distinct_legible_png(report):
@@ -142,7 +195,7 @@ def test_every_figure_is_a_distinct_legible_png(report):
     for name in FIGURES:
         path = out / name
         assert path.exists(), name
-        assert 30_000 < path.stat().st_size < 200_000, (name, path.stat().st_size)
+        assert 30_000 < path.stat().st_size < 300_000, (name, path.stat().st_size)
         with Image.open(path) as im:
             assert im.format == "PNG"
             assert im.size[0] >= 1000 and im.size[1] >= 500, (name, im.size)
@@ -171,18 +224,42 @@ def test_completed_cases_match_a_separate_fmpy_run(fmu_path, report, case):
     _, rows, _ = report
     row = rows[case]
     assert row["completed"] == "yes" and float(row["end_time_s"]) == pytest.approx(STOP)
-    res = in_rpm(simulate_fmu(fmu_path, stop_time=STOP, output_interval=INTERVAL, start_values=COMPLETED[case], output=OUTPUT))
-    want = expected(res, STOP, rated_rpm(fmu_path))
+    res = simulate(fmu_path, case, STOP)
+    want = expected(res, STOP, rated_rpm(fmu_path), start_value(fmu_path, "k_thrust"), case in COMPENSATED_RUNS)
     for key, value in want.items():
         assert close(number(row[key]), value), (key, row[key], value)
+    assert int(row["controller"]) == COMPLETED[case].get("controller", 1)
+    assert float(row["tau_dis_v_amplitude"]) == (2.0 if case in VARYING else 0.0)
     # What the numbers say about the physics, on this 120 s horizon.
     pos = float(row["steady_pos_error_max_m"])
-    if case.endswith("disturbed") or case.endswith("disturbed_K2_2"):
+    disturbed = "tau_dis_v" in COMPLETED[case]
+    if disturbed and case not in COMPENSATED_RUNS:
         assert 0.5 < pos < 2.0 and row["t_enter_pos_s"] == "never", (pos, row["t_enter_pos_s"])
-        # 5 N of side force: the heading is never within 2 deg for good.
-        assert row["t_enter_heading_s"] == "never" and float(row["steady_heading_error_max_deg"]) > 2.0
+    elif case in COMPENSATED_RUNS:
+        assert_compensated_targets(row)
     else:
         assert pos < 0.1 and row["t_enter_pos_s"] != "never"
+    if disturbed:
+        # 5 N of side force: the heading is never within 2 deg for good,
+        # whichever the law.
+        assert row["t_enter_heading_s"] == "never" and float(row["steady_heading_error_max_deg"]) > 2.0
+
+
+def assert_compensated_targets(row):
+    """The compensated law's targets (docs/compensated.md), with margins."""
+    pos = float(row["steady_pos_error_max_m"])
+    assert pos <= (0.1 if row["case"] in VARYING else 0.01), (row["case"], pos)
+    assert row["t_enter_pos_s"] != "never" and float(row["t_enter_pos_s"]) <= 60.0, row["t_enter_pos_s"]
+    # Thrust: within the 2.9 kgf rating in the steady window; over the run
+    # too on the circle (the sinusoid's reference turns at 50 s, where the
+    # paper's law exceeds the rating as well).
+    assert float(row["steady_thrust_max_N"]) <= float(row["rated_thrust_N"]), row["steady_thrust_max_N"]
+    if row["case"].startswith("circle"):
+        assert float(row["peak_thrust_N"]) <= float(row["rated_thrust_N"]), row["peak_thrust_N"]
+    # The observer has found the disturbance: to rounding if it is
+    # constant; with the lag max|dY/dt| / L_obs = 0.25 N if it varies.
+    assert float(row[ESTIMATES["u"]]) < 1e-9 and float(row[ESTIMATES["r"]]) < 1e-9
+    assert float(row[ESTIMATES["v"]]) < (0.26 if row["case"] in VARYING else 1e-9), row[ESTIMATES["v"]]
 
 
 @pytest.mark.parametrize("case", STOPPED)
@@ -210,9 +287,9 @@ def test_stopped_cases_end_where_the_fmu_stops(fmu_path, report, case):
         simulate_fmu(fmu_path, stop_time=end + INTERVAL, output_interval=INTERVAL, start_values=start, output=OUTPUT)
 
 
-def table_rows(text):
-    """The data rows of the results table between its markers, as lists of cells."""
-    body = text.split("<!-- results:begin -->")[1].split("<!-- results:end -->")[0]
+def table_rows(text, marker="results"):
+    """The data rows of the table between its markers, as lists of cells."""
+    body = text.split(f"<!-- {marker}:begin -->")[1].split(f"<!-- {marker}:end -->")[0]
     cells = [[c.strip() for c in line.strip().strip("|").split("|")] for line in body.strip().splitlines()]
     return [c for c in cells[2:] if not c[0].startswith("*")]
 
@@ -224,10 +301,10 @@ def test_markdown_table_shows_the_csv_numbers(report):
     order = list(rows.values())
     columns = [
         "steady_pos_error_max_m", "steady_heading_error_max_deg", "peak_tau_u_N", "peak_tau_r_Nm",
-        "peak_rpm", "time_over_rating_s", "t_enter_pos_s", "t_enter_heading_s", "t_enter_limits_s",
+        "peak_rpm", "peak_thrust_N", "time_over_rating_s", "t_enter_pos_s", "t_enter_heading_s", "t_enter_limits_s",
     ]
     for cells, row in zip(md, order):
-        assert len(cells) == 11, cells
+        assert len(cells) == 12, cells
         if row["completed"] == "yes":
             assert cells[1] == f"to {STOP:g} s"
         else:
@@ -246,14 +323,79 @@ def test_markdown_table_shows_the_csv_numbers(report):
                 tol = 0.5 if abs(v) >= 100 else (0.006 if abs(v) >= 1e-3 else 0.05) * abs(v)
             assert abs(shown - v) <= tol + 1e-12, (row["case"], key, text, v)
     assert "fmi2Error" in (out / "results.md").read_text()
+    # The table of the laws: the CSV's numbers of the cases beyond the paper.
+    laws = table_rows((out / "results.md").read_text(), "compensated")
+    beyond = [r for r in order if r["group"].startswith("beyond the paper")]
+    assert len(laws) == len(beyond) == 8
+    for cells, row in zip(laws, beyond):
+        assert len(cells) == 10, cells
+        assert cells[1] == ("compensated" if row["case"] in COMPENSATED_RUNS else "paper's law"), (cells, row["case"])
+        for text, key in zip(cells[3:], ["steady_pos_error_max_m", "t_enter_pos_s", "steady_heading_error_max_deg",
+                                         "peak_thrust_N", "steady_thrust_max_N", "time_over_rating_s",
+                                         "steady_dis_v_hat_error_max_N"]):
+            v = number(row[key])
+            if v is None:
+                assert text == row[key], (key, text, row[key])
+            else:
+                tol = 0.005 if key.startswith("t_enter") else (0.006 if abs(v) >= 1e-3 else 0.05) * abs(v)
+                assert abs(float(text) - v) <= tol + 1e-12, (row["case"], key, text, v)
 
 
-def test_reproduction_doc_shows_the_table_of_a_full_run(fmu_path, tmp_path):
+@pytest.fixture(scope="module")
+def full_report(fmu_path, tmp_path_factory):
+    """The report of `make report`: T = 500 s."""
+    out = tmp_path_factory.mktemp("full_report")
+    run_report(fmu_path, out, 500.0)
+    rows = {r["case"]: r for r in csv.DictReader(open(out / "results.csv", newline=""))}
+    return out, rows
+
+
+def test_reproduction_doc_shows_the_table_of_a_full_run(full_report):
     """docs/reproduction.md quotes the table of `make report` (T = 500 s)
     exactly, and embeds every figure from docs/figures/."""
-    run_report(fmu_path, tmp_path, 500.0)
+    out, _ = full_report
     doc = (ROOT / "docs" / "reproduction.md").read_text()
-    assert table_rows(doc) == table_rows((tmp_path / "results.md").read_text())
+    assert table_rows(doc) == table_rows((out / "results.md").read_text())
+    assert table_rows(doc, "compensated") == table_rows((out / "results.md").read_text(), "compensated")
     for name in FIGURES:
         assert re.search(r"\]\(figures/" + re.escape(name) + r"\)", doc), name
         assert (ROOT / "docs" / "figures" / name).exists(), name
+
+
+def test_compensated_law_meets_its_targets_over_500_s(full_report):
+    """Beyond the paper, on the report's own 500 s runs (steady window
+    300-500 s): the compensated law meets the targets of
+    docs/compensated.md under both disturbances, the paper's law does not,
+    and the heading error stays at the crab angle the side force needs."""
+    _, rows = full_report
+    for case in COMPENSATED_RUNS:
+        row = rows[case]
+        assert row["completed"] == "yes", case
+        assert_compensated_targets(row)
+        heading = float(row["steady_heading_error_max_deg"])
+        # About 4 deg of crab against 5 N of side force (5.2 deg on the
+        # circle, which needs 1.4 deg undisturbed; 4.4 deg on the sinusoid),
+        # more at the varying force's 7 N peak.
+        assert (4.0 if case.endswith("disturbed_compensated") else 5.0) < heading < 7.0, (case, heading)
+    for case in PAPER_LAW_RUNS:
+        row = rows[case]
+        assert row["completed"] == "yes" and float(row["steady_pos_error_max_m"]) > 1.0, (case, row["steady_pos_error_max_m"])
+        assert row["t_enter_pos_s"] == "never", case
+    # The rows of the paper's law under the constant disturbance repeat the paper cases'.
+    for shape in ("circle", "sinusoid"):
+        a, b = dict(rows[f"{shape}_disturbed"]), dict(rows[f"{shape}_disturbed_paper_law"])
+        for r in (a, b):
+            del r["case"], r["group"]
+        assert a == b
+
+
+def test_varying_disturbance_reaches_the_fmu_as_an_input(fmu_path, report):
+    """FMPy's input sets tau_dis_v before every step, as the report does:
+    the value in effect over the step that ends at a sample is the force at
+    that step's start."""
+    _, rows, _ = report
+    res = simulate_fmu(fmu_path, stop_time=1.0, output_interval=INTERVAL,
+                       start_values=COMPLETED["circle_varying"], output=["tau_dis_v"], input=sway_input(1.0))
+    t = res["time"][1:] - INTERVAL
+    assert np.array_equal(res["tau_dis_v"][1:], 5.0 + 2.0 * np.sin(2.0 * np.pi * t / 100.0))
+    assert "circle_varying" in rows

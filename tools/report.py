@@ -22,7 +22,17 @@ Definitions used in the table (see docs/reproduction.md):
 - time to enter a limit: the first sample time from which the signal stays
   within the limit at every later sample up to T; "never" if the last
   sample is outside it or the run stopped before T. Limits of Table I:
-  `pos_error` <= 0.5 m and |`heading_error`| <= 2 deg.
+  `pos_error` <= 0.5 m and |`heading_error`| <= 2 deg;
+- thrust of one thruster: T = k_thrust n^2 from the larger of |n_p|, |n_s|
+  (the peak over the run and the maximum over the steady window), against
+  `max_thrust`.
+
+Beyond the paper, the report also runs the four disturbed cases (circle and
+sinusoid; the paper's constant disturbance and a slowly varying one, sway
+5 N +- 2 N with a period of 100 s) with the paper's law and with the
+compensated law (`controller = 3`, docs/compensated.md). The varying sway
+force is set as the input `tau_dis_v` before every communication step,
+5 + 2 sin(2 pi t / 100) at the step's start t, and held over the step.
 """
 
 import argparse
@@ -42,6 +52,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 from fmpy import extract  # noqa: E402
 from fmpy.fmi1 import FMICallException  # noqa: E402
+from fmpy.fmi2 import fmi2Real, fmi2ValueReference  # noqa: E402
 from matplotlib.patches import Rectangle  # noqa: E402
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
@@ -56,11 +67,19 @@ HEADING_LIMIT = 2.0  # deg, Table I: allowable error in angular displacements
 STEADY_FRACTION = 0.4  # the steady window is the last 40 % of the run
 D_R_MIN = 0.1  # the FMU stops the controller below this margin (docs/paper-notes.md section 3)
 JUBILEE_SPEED = 2.0  # m/s, Table I
+COMPENSATED = {"controller": 3}  # the compensated law (docs/compensated.md), beyond the paper
+# The slowly varying disturbance: sway SWAY_MEAN +- SWAY_AMPLITUDE with
+# period SWAY_PERIOD, surge and yaw as in the paper.
+SWAY_MEAN, SWAY_AMPLITUDE, SWAY_PERIOD = 5.0, 2.0, 100.0
 
 OUTPUTS = [
     "x", "y", "psi", "u", "v", "r", "x_d", "y_d", "psi_d", "x_e", "y_e", "psi_e",
     "heading_error", "pos_error", "tau_u", "tau_r", "n_p", "n_s", "delta", "D_r",
+    "tau_dis_u_hat", "tau_dis_v_hat", "tau_dis_r_hat",
+    # The inputs: the disturbance in effect over the step that ends at the sample.
+    "tau_dis_u", "tau_dis_v", "tau_dis_r",
 ]
+ESTIMATES = [("tau_dis_u", "tau_dis_u_hat"), ("tau_dis_v", "tau_dis_v_hat"), ("tau_dis_r", "tau_dis_r_hat")]
 
 # (name, label, group, start values)
 CASES = [
@@ -77,18 +96,35 @@ CASES = [
     ("sinusoid_as_printed", "sinusoid as printed", "printed trajectories", {"scenario": 4}),
     ("sinusoid_as_printed_disturbed", "sinusoid as printed + disturbance", "printed trajectories", {"scenario": 4, **DISTURBANCE}),
 ]
+BEYOND = "beyond the paper: the compensated law (controller = 3)"
+for _shape, _scenario in (("circle", 1), ("sinusoid", 2)):
+    CASES += [
+        (f"{_shape}_disturbed_paper_law", f"{_shape} + disturbance, paper's law", BEYOND, {"scenario": _scenario, **DISTURBANCE}),
+        (f"{_shape}_disturbed_compensated", f"{_shape} + disturbance, compensated", BEYOND,
+         {"scenario": _scenario, **DISTURBANCE, **COMPENSATED}),
+        (f"{_shape}_varying", f"{_shape} + varying disturbance, paper's law", BEYOND, {"scenario": _scenario, **DISTURBANCE}),
+        (f"{_shape}_varying_compensated", f"{_shape} + varying disturbance, compensated", BEYOND,
+         {"scenario": _scenario, **DISTURBANCE, **COMPENSATED}),
+    ]
+# Cases whose sway force varies (the input tau_dis_v is driven), and cases
+# that repeat another's run: the group beyond the paper shows the paper's
+# law under the constant disturbance beside the compensated law.
+VARYING = {"circle_varying", "circle_varying_compensated", "sinusoid_varying", "sinusoid_varying_compensated"}
+SAME_RUN = {"circle_disturbed_paper_law": "circle_disturbed", "sinusoid_disturbed_paper_law": "sinusoid_disturbed"}
 # The printed sinusoid's reference over the whole horizon, sampled from the
 # FMU in open loop with zero thrust (the closed-loop runs stop at 50 s).
 REFERENCE_ONLY = ("sinusoid_as_printed_reference", {"scenario": 4, "controller": 2})
 
 CSV_COLUMNS = [
-    "case", "group", "scenario", "K2", "tau_dis_u", "tau_dis_v", "tau_dis_r",
+    "case", "group", "scenario", "controller", "K2", "tau_dis_u", "tau_dis_v", "tau_dis_r",
+    "tau_dis_v_amplitude", "tau_dis_v_period_s",
     "stop_time_s", "completed", "end_time_s", "steady_from_s", "steady_to_s",
     "steady_pos_error_max_m", "steady_heading_error_max_deg",
     "steady_x_e_max_m", "steady_y_e_max_m", "steady_psi_e_max_deg",
     "peak_pos_error_m", "peak_heading_error_deg", "min_D_r",
     "peak_tau_u_N", "peak_tau_r_Nm", "peak_n_p_rpm", "peak_n_s_rpm", "peak_rpm",
-    "rated_rpm", "time_over_rating_s",
+    "rated_rpm", "time_over_rating_s", "peak_thrust_N", "steady_thrust_max_N", "rated_thrust_N",
+    "steady_dis_u_hat_error_max_N", "steady_dis_v_hat_error_max_N", "steady_dis_r_hat_error_max_Nm",
     "t_enter_pos_s", "t_enter_heading_s", "t_enter_limits_s", "message",
 ]
 
@@ -110,27 +146,53 @@ class Run:
         self.completed, self.message, self.params = completed, message, params
 
 
-def simulate(fmu, unzipdir, name, start, stop_time, interval):
+def sway_force(t):
+    """The slowly varying sway disturbance at time(s) t."""
+    return SWAY_MEAN + SWAY_AMPLITUDE * np.sin(2.0 * np.pi * np.asarray(t) / SWAY_PERIOD)
+
+
+def simulate(fmu, unzipdir, name, start, stop_time, interval, varying=False):
+    """Runs one case; with `varying`, the input tau_dis_v is set to
+    sway_force(t0) before the step from each communication point t0."""
     s = Session(fmu, unzipdir=unzipdir, name=name)
     s.start(start)
-    params = dict(zip(["k_thrust", "max_thrust", "accel_time", "K2"], s.get("k_thrust", "max_thrust", "accel_time", "K2")))
+    names = ["k_thrust", "max_thrust", "accel_time", "K2", "L_obs"]
+    params = dict(zip(names, s.get(*names)))
     n = int(round(stop_time / interval))
-    times, rows = [0.0], [s.get(*OUTPUTS)]
-    completed = True
     # The communication points are i * interval, as FMPy's simulate_fmu takes them.
+    sway = sway_force(np.arange(n) * interval) if varying else None
+    # Every output at every communication point, read by one fmi2GetReal
+    # into a buffer kept for the run (FMPy's getReal builds its arrays anew
+    # on every call, which would be most of the report's time).
+    vrs = (fmi2ValueReference * len(OUTPUTS))(*[s.vr[k] for k in OUTPUTS])
+    buf = (fmi2Real * len(OUTPUTS))()
+    view = np.ctypeslib.as_array(buf)
+    vr_sway = (fmi2ValueReference * 1)(s.vr["tau_dis_v"])
+    sway_buf = (fmi2Real * 1)()
+    values = np.empty((n + 1, len(OUTPUTS)))
+
+    def sample(j):
+        s.fmu.fmi2GetReal(s.fmu.component, vrs, len(OUTPUTS), buf)
+        values[j] = view
+
+    sample(0)
+    completed, last = True, 0
     for i in range(n):
         t0, t1 = i * interval, (i + 1) * interval
+        if varying:
+            sway_buf[0] = float(sway[i])
+            s.fmu.fmi2SetReal(s.fmu.component, vr_sway, 1, sway_buf)
         try:
             s.fmu.doStep(currentCommunicationPoint=t0, communicationStepSize=t1 - t0)
         except FMICallException:
             completed = False
             break
-        times.append(t1)
-        rows.append(s.get(*OUTPUTS))
+        sample(i + 1)
+        last = i + 1
+    times = np.arange(last + 1) * interval
     message = " ".join(m[2] for m in s.errors())
     s.close()
-    values = np.array(rows)
-    d = {k: values[:, j] for j, k in enumerate(OUTPUTS)}
+    d = {k: values[: last + 1, j].copy() for j, k in enumerate(OUTPUTS)}
     # The thruster speeds in rpm, their display unit: the tables and figures
     # are in rpm, as the paper's Figs. 6 and 9.
     for key in ("n_p", "n_s"):
@@ -138,7 +200,14 @@ def simulate(fmu, unzipdir, name, start, stop_time, interval):
         assert unit == "rpm", unit
         d[key] = d[key] * factor
     params["rpm_per_rad_s"] = factor
-    return Run(name, start, np.array(times), d, completed, message, params)
+    params["controller"] = start.get("controller", 1)
+    params["varying"] = varying
+    return Run(name, start, times, d, completed, message, params)
+
+
+def thrust(run, rpm):
+    """Thrust (N) of a thruster turning at `rpm`: T = k_thrust n^2, n in rad/s."""
+    return run.params["k_thrust"] * (np.asarray(rpm) / run.params["rpm_per_rad_s"]) ** 2
 
 
 def rated_rpm(run):
@@ -178,6 +247,12 @@ def metrics(run, stop_time):
         "peak_rpm": float(np.max(n_max)),
         "rated_rpm": rated,
         "time_over_rating_s": float(np.sum(np.diff(t)[over])),
+        "peak_thrust_N": float(thrust(run, np.max(n_max))),
+        "steady_thrust_max_N": None,
+        "rated_thrust_N": float(run.params["max_thrust"]),
+        "steady_dis_u_hat_error_max_N": None,
+        "steady_dis_v_hat_error_max_N": None,
+        "steady_dis_r_hat_error_max_Nm": None,
         "steady_pos_error_max_m": None,
         "steady_heading_error_max_deg": None,
         "steady_x_e_max_m": None,
@@ -200,7 +275,12 @@ def metrics(run, stop_time):
             t_enter_pos_s=time_to_enter(t, pos_in),
             t_enter_heading_s=time_to_enter(t, head_in),
             t_enter_limits_s=time_to_enter(t, pos_in & head_in),
+            steady_thrust_max_N=float(thrust(run, np.max(n_max[steady]))),
         )
+        if run.params["controller"] == COMPENSATED["controller"]:
+            for (true, est), key in zip(ESTIMATES, ("steady_dis_u_hat_error_max_N", "steady_dis_v_hat_error_max_N",
+                                                    "steady_dis_r_hat_error_max_Nm")):
+                m[key] = float(np.max(np.abs(d[est][steady] - d[true][steady])))
     return m
 
 
@@ -244,7 +324,7 @@ def md_run(m, stop_time):
 
 MD_HEADER = (
     "| Case | Run | Steady pos. error [m] | Steady heading error [deg] | Peak tau_u [N] "
-    "| Peak tau_r [N m] | Peak thruster [rpm] | Time over 2.9 kgf [s] "
+    "| Peak tau_r [N m] | Peak thruster [rpm] | Peak thrust [N] | Time over 2.9 kgf [s] "
     "| Within 0.5 m from [s] | Within 2 deg from [s] | Within both from [s] |"
 )
 
@@ -255,7 +335,7 @@ def results_table(rows, stop_time):
     for label, grp, m in rows:
         if grp != group:
             group = grp
-            lines.append(f"| *{grp}* | | | | | | | | | | |")
+            lines.append(f"| *{grp}* |" + " |" * MD_HEADER.count(" | "))
         lines.append(
             "| " + " | ".join([
                 label,
@@ -265,6 +345,7 @@ def results_table(rows, stop_time):
                 md_number(m["peak_tau_u_N"]),
                 md_number(m["peak_tau_r_Nm"]),
                 md_number(m["peak_rpm"]),
+                md_number(m["peak_thrust_N"]),
                 md_number(m["time_over_rating_s"]),
                 md_time(m, "t_enter_pos_s"),
                 md_time(m, "t_enter_heading_s"),
@@ -274,8 +355,33 @@ def results_table(rows, stop_time):
     return "\n".join(lines)
 
 
+LAWS_HEADER = (
+    "| Case | Law | Run | Steady pos. error [m] | Within 0.5 m from [s] | Steady heading error [deg] "
+    "| Peak thrust [N] | Steady thrust [N] | Time over 2.9 kgf [s] | Steady sway estimate error [N] |"
+)
+
+
+def laws_table(rows, stop_time):
+    """Beyond the paper: the disturbed cases, the paper's law beside the
+    compensated one; thrust of one thruster against the 2.9 kgf rating."""
+    lines = [LAWS_HEADER, "|" + "---|" * (LAWS_HEADER.count(" | ") + 1)]
+    for name, label, m in rows:
+        case, law = label.rsplit(", ", 1)
+        lines.append("| " + " | ".join([
+            case, law, md_run(m, stop_time),
+            md_number(m["steady_pos_error_max_m"]),
+            md_time(m, "t_enter_pos_s"),
+            md_number(m["steady_heading_error_max_deg"]),
+            md_number(m["peak_thrust_N"]),
+            md_number(m["steady_thrust_max_N"]),
+            md_number(m["time_over_rating_s"]),
+            md_number(m["steady_dis_v_hat_error_max_N"]),
+        ]) + " |")
+    return "\n".join(lines)
+
+
 def write_tables(out, runs, stop_time, interval):
-    rows = []
+    rows, beyond = [], []
     with open(out / "results.csv", "w", newline="") as f:
         w = csv.writer(f)
         w.writerow(CSV_COLUMNS)
@@ -283,12 +389,17 @@ def write_tables(out, runs, stop_time, interval):
             run = runs[name]
             m = metrics(run, stop_time)
             rows.append((label, group, m))
+            if group == BEYOND:
+                beyond.append((name, label, m))
             rec = {
                 "case": name,
                 "group": group,
                 "scenario": start["scenario"],
+                "controller": run.params["controller"],
                 "K2": run.params["K2"],
                 **{k: float(start.get(k, 0.0)) for k in DISTURBANCE},
+                "tau_dis_v_amplitude": SWAY_AMPLITUDE if run.params["varying"] else 0.0,
+                "tau_dis_v_period_s": SWAY_PERIOD if run.params["varying"] else None,
                 "stop_time_s": float(stop_time),
                 "message": run.message,
                 **m,
@@ -315,7 +426,26 @@ def write_tables(out, runs, stop_time, interval):
         f"(`pos_error` <= {POS_LIMIT} m, |`heading_error`| <= {HEADING_LIMIT:g} deg, JUBILEE's "
         "allowable errors, Table I) up to the end of the run; \"never\" if it is outside at the end "
         "or the run stopped.",
+        f"- Peak thrust: T = k_thrust n^2 of the faster thruster at its peak; the rating is "
+        f"{runs['circle'].params['max_thrust']:.2f} N (2.9 kgf).",
         "- The disturbance is the paper's: 5 N in surge, 5 N in sway, 2 N m in yaw, constant, body frame.",
+        f"- {BEYOND[0].upper() + BEYOND[1:]}, docs/compensated.md: not in the paper. \"varying\": the sway "
+        f"force is {SWAY_MEAN:g} N +- {SWAY_AMPLITUDE:g} N, a sinusoid of period {SWAY_PERIOD:g} s "
+        "(the input `tau_dis_v`, set before every step); surge and yaw as in the paper. The rows of the paper's "
+        "law under the constant disturbance repeat those of the paper cases.",
+    ]
+    text += [
+        "",
+        "## Beyond the paper: the paper's law and the compensated law under disturbance",
+        "",
+        "<!-- compensated:begin -->",
+        laws_table(beyond, stop_time),
+        "<!-- compensated:end -->",
+        "",
+        f"- Thrust: of the faster thruster, T = k_thrust n^2; peak over the run, steady: the maximum over "
+        f"the steady window; the rating is {runs['circle'].params['max_thrust']:.2f} N (2.9 kgf).",
+        "- Steady sway estimate error: max |tau_dis_v - tau_dis_v_hat| over the steady window "
+        "(the compensated law's observer; n/a for the paper's law, which has none).",
     ]
     if stops:
         text += ["", "The FMU stopped these runs (`fmi2DoStep` returned `fmi2Error`) with the messages:", ""]
@@ -641,10 +771,201 @@ def fig_printed_trajectories(out, runs, reference, stop_time):
     save(fig, out, "printed_trajectories.png")
 
 
+# ---------------------------------------------------------------- beyond the paper: the compensated law
+
+PAPER_LAW = dict(color="tab:red", lw=1.5, label="the paper's law")
+COMP_LAW = dict(color="tab:green", lw=1.5, label="compensated law (controller = 3)")
+# The compensated path lies on the reference: drawn wide and light under it.
+COMP_PATH = dict(COMP_LAW, lw=3.6, alpha=0.5)
+TRUE_DIS = dict(color="black", lw=1.1, ls="--", label="true disturbance")
+SHAPES = (("circle", "circle"), ("sinusoid", "sinusoid"))
+DISTURBANCES = (("disturbed", "constant disturbance (5 N, 5 N, 2 N m)"),
+                ("varying", f"varying: sway {SWAY_MEAN:g} N ± {SWAY_AMPLITUDE:g} N, period {SWAY_PERIOD:g} s"))
+
+
+def law_pair(runs, shape, kind):
+    """(the paper's law, the compensated law) for a disturbed case."""
+    return runs[f"{shape}_{kind}" if kind == "varying" else f"{shape}_disturbed"], runs[f"{shape}_{kind}_compensated"]
+
+
+def draw_law_zoom(ax, paper, comp, k, half_w, half_h):
+    ax.plot(comp.d["x"], comp.d["y"], **COMP_PATH)
+    ax.plot(paper.d["x"], paper.d["y"], **PAPER_LAW)
+    ax.plot(*broken(paper.d["x_d"], paper.d["y_d"]), **REF)
+    cx, cy = paper.d["x_d"][k], paper.d["y_d"][k]
+    for run, style, ms in ((comp, COMP_LAW, 11), (paper, PAPER_LAW, 7)):
+        ax.plot([cx, run.d["x"][k]], [cy, run.d["y"][k]], color=style["color"], lw=0.8)
+        ax.plot(run.d["x"][k], run.d["y"][k], "o", color=style["color"], ms=ms, alpha=0.8)
+    ax.plot(cx, cy, "ks", ms=5, zorder=6)
+    ax.annotate(
+        f"t = {paper.t[k]:.1f} s: reference (square), vehicles (dots)\n"
+        f"position error: paper's law {paper.d['pos_error'][k]:.2f} m,\ncompensated {comp.d['pos_error'][k]:.1e} m",
+        xy=(0.02, 0.97), xycoords="axes fraction", va="top", fontsize=8,
+        bbox=dict(boxstyle="round", fc="white", ec="0.7"),
+    )
+    ax.set_xlim(cx - half_w, cx + half_w)
+    ax.set_ylim(cy - half_h, cy + half_h)
+    ax.set_aspect("equal", adjustable="box")
+    ax.set_xlabel("x [m]")
+    ax.set_ylabel("y [m]")
+    ax.grid(True, lw=0.4)
+
+
+def fig_compensated_paths(out, runs, stop_time):
+    fig, axes = plt.subplots(2, 3, figsize=(14, 8.8), gridspec_kw=dict(width_ratios=[1.25, 1, 1]))
+    for row, (shape, name) in enumerate(SHAPES):
+        paper, comp = law_pair(runs, shape, "disturbed")
+        ax = axes[row, 0]
+        ax.plot(comp.d["x"], comp.d["y"], **COMP_PATH)
+        ax.plot(paper.d["x"], paper.d["y"], **PAPER_LAW)
+        ax.plot(*broken(paper.d["x_d"], paper.d["y_d"]), **REF)
+        ax.plot(paper.d["x"][0], paper.d["y"][0], "ko", ms=5, label="start")
+        ax.set_xlabel("x [m]")
+        ax.set_ylabel("y [m]")
+        ax.grid(True, lw=0.4)
+        if shape == "circle":
+            ax.set_aspect("equal", adjustable="datalim")
+            ax.set_title(f"{name}, constant disturbance: paths")
+        else:
+            ax.set_title(f"{name}, constant disturbance: paths (axes not to scale)")
+        for col, (kind, label) in enumerate(DISTURBANCES, start=1):
+            paper, comp = law_pair(runs, shape, kind)
+            k = zoom_point(paper, stop_time)
+            w = max(2.0, 2.5 * float(paper.d["pos_error"][k]))
+            draw_law_zoom(axes[row, col], paper, comp, k, w, w)
+            axes[row, col].set_title(f"{name}, {label.split(':')[0].split(' (')[0]}: enlarged ({2 * w:.1f} m)", fontsize=10)
+    axes[0, 0].legend(loc="best", fontsize=8.5)
+    fig.suptitle("Beyond the paper: the paper's law and the compensated law under disturbance\n"
+                 f"(enlarged where the paper's law is farthest off in the steady window; "
+                 f"varying: sway {SWAY_MEAN:g} N ± {SWAY_AMPLITUDE:g} N, period {SWAY_PERIOD:g} s)", fontsize=12)
+    fig.tight_layout()
+    save(fig, out, "compensated_paths.png")
+
+
+def fig_compensated_errors(out, runs, stop_time):
+    fig, axes = plt.subplots(4, 2, figsize=(13, 12.5), sharex=True)
+    row = 0
+    for shape, name in SHAPES:
+        for kind, label in DISTURBANCES:
+            paper, comp = law_pair(runs, shape, kind)
+            ax_p, ax_h = axes[row]
+            for run, style in ((paper, PAPER_LAW), (comp, COMP_LAW)):
+                m = metrics(run, stop_time)
+                ax_p.semilogy(run.t, np.maximum(run.d["pos_error"], 1e-16), **style)
+                ax_h.plot(run.t, np.degrees(run.d["heading_error"]), **style)
+                if m["t_enter_pos_s"] is not None and m["t_enter_pos_s"] > 0:
+                    ax_p.axvline(m["t_enter_pos_s"], color=style["color"], lw=0.9, ls="-.")
+            ax_p.axhline(POS_LIMIT, color="k", lw=1.0, ls="--", label=f"limit {POS_LIMIT} m")
+            for sgn in (1, -1):
+                ax_h.axhline(sgn * HEADING_LIMIT, color="k", lw=1.0, ls="--",
+                             label=f"limit ±{HEADING_LIMIT:g} deg" if sgn > 0 else None)
+            ax_p.set_ylim(1e-14, 1e2)
+            ax_p.set_ylabel("pos_error [m] (log)")
+            ax_h.set_ylabel("psi - psi_d [deg]")
+            ax_p.set_title(f"{name}, {label}: position error", fontsize=9.5)
+            ax_h.set_title(f"{name}, {label}: heading error", fontsize=9.5)
+            for ax in (ax_p, ax_h):
+                steady_span(ax, stop_time)
+                mark_curve_start(ax, paper)
+                ax.grid(True, lw=0.4)
+                ax.set_xlim(0, stop_time)
+            row += 1
+    axes[0, 0].legend(loc="center right", fontsize=8)
+    axes[0, 1].legend(loc="lower right", fontsize=8)
+    axes[-1, 0].set_xlabel("time [s]  (dash-dot: within 0.5 m for good; dotted: the path starts to curve; shaded: steady window)",
+                           fontsize=8.5)
+    axes[-1, 1].set_xlabel("time [s]")
+    fig.suptitle("Beyond the paper: errors under disturbance, the paper's law and the compensated law\n"
+                 "(the heading limit is out of reach for any law: against the side force the vehicle crabs)", fontsize=12)
+    fig.tight_layout()
+    save(fig, out, "compensated_errors.png")
+
+
+def fig_observer(out, runs, stop_time):
+    """The estimates against the true disturbance (left: the constant one,
+    over the first seconds; middle: the varying one, over the run), and the
+    estimation error (right): exponential at the rate L_obs for the
+    constant disturbance, a lag of about |d tau_dis_v / dt| / L_obs for the
+    varying one (docs/compensated.md, C3)."""
+    fig, axes = plt.subplots(3, 3, figsize=(15, 9.5), gridspec_kw=dict(width_ratios=[1, 1.4, 1.2]))
+    t_early = min(stop_time, 40.0)
+    units = (("surge X", "N"), ("sway Y", "N"), ("yaw N", "N m"))
+    shape_style = {"circle": dict(color="tab:green", lw=1.5), "sinusoid": dict(color="tab:olive", lw=1.3, ls=(0, (4, 2)))}
+    l_obs = runs["circle_disturbed_compensated"].params["L_obs"]
+    for row, ((true, est), (axis, unit)) in enumerate(zip(ESTIMATES, units)):
+        for col, (kind, _) in enumerate(DISTURBANCES):
+            ax = axes[row, col]
+            t_max = t_early if kind == "disturbed" else stop_time
+            for shape, name in SHAPES:
+                comp = runs[f"{shape}_{kind}_compensated"]
+                sel = comp.t <= t_max + 1e-9
+                ax.plot(comp.t[sel], comp.d[est][sel], label=f"estimate, {name}", **shape_style[shape])
+            ref = runs[f"circle_{kind}_compensated"]
+            sel = ref.t <= t_max + 1e-9
+            ax.plot(ref.t[sel], ref.d[true][sel], **TRUE_DIS)
+            ax.set_xlim(0, t_max)
+            ax.set_ylabel(f"{axis} [{unit}]")
+            ax.grid(True, lw=0.4)
+    # Right, top: the constant disturbance's estimation error, log scale.
+    ax = axes[0, 2]
+    t_max = min(stop_time, 80.0)
+    comp = runs["circle_disturbed_compensated"]
+    sel = comp.t <= t_max + 1e-9
+    for (true, est), (axis, unit), color in zip(ESTIMATES, units, ("tab:blue", "tab:green", "tab:purple")):
+        err = np.abs(comp.d[est] - comp.d[true])[sel]
+        ax.semilogy(comp.t[sel], np.maximum(err, 1e-16), color=color, lw=1.3, label=f"{axis} [{unit}]")
+    ax.semilogy(comp.t[sel], 5.0 * np.exp(-l_obs * comp.t[sel]), color="black", lw=1.0, ls="--",
+                label=f"5 exp(-L_obs t), L_obs = {l_obs:g} 1/s")
+    ax.set_ylim(1e-16, 10)
+    ax.set_xlim(0, t_max)
+    ax.set_ylabel("|estimate - true| (log)")
+    ax.set_title("constant disturbance, circle: estimation error", fontsize=10)
+    ax.legend(loc="upper right", fontsize=7.5)
+    # Right, middle: the varying sway force's estimation error, linear.
+    ax = axes[1, 2]
+    for shape, name in SHAPES:
+        comp = runs[f"{shape}_varying_compensated"]
+        ax.plot(comp.t, comp.d["tau_dis_v"] - comp.d["tau_dis_v_hat"], label=name, **shape_style[shape])
+    lag = SWAY_AMPLITUDE * 2 * np.pi / SWAY_PERIOD / l_obs
+    for sgn in (1, -1):
+        ax.axhline(sgn * lag, color="black", lw=1.0, ls="--",
+                   label=f"±max|dY/dt| / L_obs = ±{lag:.3f} N" if sgn > 0 else None)
+    ax.set_ylim(-2.5 * lag, 2.5 * lag)
+    ax.set_xlim(0, stop_time)
+    ax.set_ylabel("true - estimate, sway [N]")
+    ax.set_title("varying sway force: estimation error (a lag)", fontsize=10)
+    ax.legend(loc="lower right", fontsize=7.5, ncol=3)
+    ax.grid(True, lw=0.4)
+    axes[0, 2].grid(True, lw=0.4)
+    # Right, bottom: the steady numbers.
+    ax = axes[2, 2]
+    ax.axis("off")
+    lines = [f"steady window {(1 - STEADY_FRACTION) * stop_time:g}-{stop_time:g} s: max |estimate - true|", ""]
+    for shape, name in SHAPES:
+        for kind, label in (("disturbed", "constant"), ("varying", "varying")):
+            m = metrics(runs[f"{shape}_{kind}_compensated"], stop_time)
+            vals = [m["steady_dis_u_hat_error_max_N"], m["steady_dis_v_hat_error_max_N"], m["steady_dis_r_hat_error_max_Nm"]]
+            lines.append(f"{name + ', ' + label + ':':<20} " + "  ".join("n/a" if v is None else f"{v:.1e}" for v in vals))
+    lines += ["", f"{'':<20} {'X [N]':<9}{'Y [N]':<9}{'N [N m]'}"]
+    ax.text(0.0, 0.95, "\n".join(lines[:2] + lines[-1:] + lines[2:-2]), va="top", family="monospace", fontsize=9,
+            transform=ax.transAxes)
+    axes[0, 0].set_title(f"constant disturbance, first {t_early:g} s", fontsize=10)
+    axes[0, 1].set_title(f"varying sway force ({SWAY_MEAN:g} N ± {SWAY_AMPLITUDE:g} N, period {SWAY_PERIOD:g} s)", fontsize=10)
+    axes[0, 0].legend(loc="lower right", fontsize=8)
+    for ax in (axes[2, 0], axes[2, 1], axes[1, 2]):
+        ax.set_xlabel("time [s]")
+    axes[0, 2].set_xlabel("time [s]")
+    fig.suptitle("Beyond the paper: the compensated law's disturbance observer (tau_dis_*_hat) against the true disturbance",
+                 fontsize=12)
+    fig.tight_layout()
+    save(fig, out, "compensated_observer.png")
+
+
 FIGURES = [
     "fig4_circle_paths.png", "fig5_circle_errors.png", "fig6_circle_thrusters.png",
     "fig7_sinusoid_paths.png", "fig8_sinusoid_errors.png", "fig9_sinusoid_thrusters.png",
     "allowable_limits.png", "printed_gain.png", "printed_trajectories.png",
+    "compensated_paths.png", "compensated_errors.png", "compensated_observer.png",
 ]
 
 
@@ -664,7 +985,10 @@ def main(argv=None):
     with tempfile.TemporaryDirectory() as tmp:
         unzipdir = extract(args.fmu, unzipdir=tmp)
         for name, label, _, start in CASES:
-            runs[name] = r = simulate(args.fmu, unzipdir, name, start, args.stop_time, args.interval)
+            if name in SAME_RUN:
+                runs[name] = runs[SAME_RUN[name]]
+                continue
+            runs[name] = r = simulate(args.fmu, unzipdir, name, start, args.stop_time, args.interval, name in VARYING)
             status = "completed" if r.completed else f"stopped at t = {r.t[-1]:.2f} s: {r.message}"
             print(f"{label:<36} {status}")
         ref_name, ref_start = REFERENCE_ONLY
@@ -680,6 +1004,9 @@ def main(argv=None):
     fig_limits(out, runs, T)
     fig_printed_gain(out, runs, T)
     fig_printed_trajectories(out, runs, reference, T)
+    fig_compensated_paths(out, runs, T)
+    fig_compensated_errors(out, runs, T)
+    fig_observer(out, runs, T)
     print((out / "results.md").read_text().split("<!-- results:begin -->\n")[1].split("\n<!-- results:end -->")[0])
     print(f"wrote {len(FIGURES)} figures, results.csv and results.md to {out} in {time.perf_counter() - wall:.1f} s")
     return 0
