@@ -2,7 +2,8 @@
 //   - wall time of the 500 s default circle at "as fast as possible" in the
 //     page (headless chromium), from Play to the finished state, measured by
 //     the page itself (stepping, recording and drawing every frame);
-//   - the same run through the wasm module alone, in node (stepping only);
+//   - the same run through the wasm module alone, in the page's chromium
+//     and in node (stepping and recording, no drawing);
 //   - the size of the .wasm, raw and gzipped (level 9).
 //
 //   node web/bench.mjs [DIST] [--runs N] [--budget-ms MS]
@@ -46,6 +47,21 @@ for (let i = 0; i < runs; i++) {
   pageTimes.push(Number(await page.evaluate(() => document.body.dataset.runWallMs)));
 }
 const posError = await page.textContent('[data-readout="pos_error"]');
+// The module alone in the same page: the cost of stepping, without the
+// animation frames and the drawing.
+const inPageTimes = await page.evaluate(async (n) => {
+  const wasm = await import('./pkg/auv_web.js');
+  const out = [];
+  for (let i = 0; i < n; i++) {
+    const t0 = performance.now();
+    const sim = new wasm.Sim({ scenario: 'circle' });
+    while (!sim.finished) sim.step(10_000);
+    sim.takeFrames();
+    out.push(performance.now() - t0);
+    sim.free();
+  }
+  return out;
+}, runs);
 await browser.close();
 server.close();
 
@@ -66,6 +82,7 @@ const gzipped = gzipSync(bytes, { level: 9 }).length;
 
 console.log('500 s circle (50 000 RK4 steps of 0.01 s), "as fast as possible":');
 console.log(`  page (chromium headless):  median ${ms(median(pageTimes))}, min ${ms(Math.min(...pageTimes))} over ${runs} runs; final pos_error ${posError} m`);
+console.log(`  wasm module in chromium:   median ${ms(median(inPageTimes))}, min ${ms(Math.min(...inPageTimes))} (no drawing)`);
 console.log(`  wasm module in node:       median ${ms(median(moduleTimes))}, min ${ms(Math.min(...moduleTimes))}`);
 console.log(`wasm size: ${bytes.length} bytes, gzipped ${gzipped} bytes`);
 const within = median(pageTimes) < budgetMs;
