@@ -20,9 +20,11 @@ LIB = HERE.parent / "dist" / "fmu" / "binaries" / "linux64" / "AuvTracking.so"
 OUT = [50, 51, 52, 53, 54, 55, 64, 65, 68]  # x y psi u v r tau_u tau_r delta
 
 
-def test_all_34_functions_are_exported(fmu_path):
+def test_all_44_functions_are_exported(fmu_path):
+    """The 34 of co-simulation (with those both interfaces share) and the
+    10 of model exchange."""
     lib = C.CDLL(str(LIB))
-    assert len(FUNCTIONS) == 34
+    assert len(FUNCTIONS) == 44
     missing = [n for n in FUNCTIONS if not hasattr(lib, n)]
     assert not missing
 
@@ -77,6 +79,57 @@ def test_eight_threads_match_one_thread(fmu_path):
         t.join()
     assert results == serial
     # The four configurations really differ.
+    assert len({r[-1] for r in serial}) == 4
+
+
+def _run_me(f, cb, scenario, disturbed, steps=1400, h=0.05):
+    """One model-exchange instance integrated by explicit Euler from
+    instantiate to free, to 70 s (the shapes differ after 50 s); returns
+    the states every 100 steps."""
+    c = f["fmi2Instantiate"](b"t", 0, GUID, None, C.byref(cb), 0, 0)
+    assert c
+    assert f["fmi2SetupExperiment"](c, 0, 0.0, 0.0, 0, 0.0) == 0
+    assert f["fmi2EnterInitializationMode"](c) == 0
+    assert f["fmi2SetInteger"](c, (C.c_uint * 1)(0), 1, (C.c_int * 1)(scenario)) == 0
+    if disturbed:
+        assert f["fmi2SetReal"](c, (C.c_uint * 3)(45, 46, 47), 3, (C.c_double * 3)(5.0, 5.0, 2.0)) == 0
+    assert f["fmi2ExitInitializationMode"](c) == 0
+    info = (C.c_int * 8)()
+    assert f["fmi2NewDiscreteStates"](c, info) == 0
+    assert f["fmi2EnterContinuousTimeMode"](c) == 0
+    x, dx = (C.c_double * 10)(), (C.c_double * 10)()
+    enter, stop = C.c_int(), C.c_int()
+    assert f["fmi2GetContinuousStates"](c, x, 10) == 0
+    rows = []
+    for i in range(steps):
+        assert f["fmi2GetDerivatives"](c, dx, 10) == 0
+        for k in range(10):
+            x[k] += h * dx[k]
+        assert f["fmi2SetTime"](c, (i + 1) * h) == 0
+        assert f["fmi2SetContinuousStates"](c, x, 10) == 0
+        assert f["fmi2CompletedIntegratorStep"](c, 1, C.byref(enter), C.byref(stop)) == 0
+        if i % 100 == 99:
+            rows.append(tuple(x))
+    f["fmi2FreeInstance"](c)
+    return rows
+
+
+def test_eight_threads_of_model_exchange_match_one_thread(fmu_path):
+    f = bind(C.CDLL(str(LIB)))
+    cb = Callbacks(LOGGER(lambda *a: None), None, None, None, None)
+    configs = [(1 + k % 2, k % 4 >= 2) for k in range(8)]
+    serial = [_run_me(f, cb, s, d) for s, d in configs]
+    results = [None] * 8
+
+    def worker(k):
+        results[k] = _run_me(f, cb, *configs[k])
+
+    threads = [threading.Thread(target=worker, args=(k,)) for k in range(8)]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    assert results == serial
     assert len({r[-1] for r in serial}) == 4
 
 

@@ -28,6 +28,21 @@ def test_random_call_sequences_neither_crash_nor_hang(fmu_path):
     assert ok > 5000 and err > 5000, out.stdout
 
 
+def test_the_model_exchange_functions_are_reached_and_succeed(fmu_path):
+    """Model-exchange instances reach continuous-time mode: states are set
+    and derivatives computed, not only refused."""
+    out = subprocess.run(
+        [sys.executable, str(FUZZ), "--lib", str(LIB), "--seed", "1", "--children", "10", "--calls", "2000", "--verbose"],
+        capture_output=True,
+        text=True,
+    )
+    assert out.returncode == 0, out.stdout + out.stderr
+    for name in ["fmi2SetContinuousStates", "fmi2GetDerivatives", "fmi2SetTime", "fmi2CompletedIntegratorStep",
+                 "fmi2NewDiscreteStates", "fmi2GetNominalsOfContinuousStates"]:
+        ok, err = map(int, re.search(rf"{name} +OK +(\d+) +Discard +\d+ +Error +(\d+)", out.stdout).groups())
+        assert ok > 0 and err > 0, (name, ok, err)
+
+
 def test_the_harness_detects_a_crash(tmp_path):
     """A library that dies on its first call is reported as a crash with the
     seed and the trace: the harness can fail."""
@@ -61,4 +76,7 @@ FUNCTIONS = [
     "fmi2GetDirectionalDerivative", "fmi2SetRealInputDerivatives", "fmi2GetRealOutputDerivatives",
     "fmi2DoStep", "fmi2CancelStep", "fmi2GetStatus", "fmi2GetRealStatus", "fmi2GetIntegerStatus",
     "fmi2GetBooleanStatus", "fmi2GetStringStatus",
+    "fmi2EnterEventMode", "fmi2NewDiscreteStates", "fmi2EnterContinuousTimeMode", "fmi2CompletedIntegratorStep",
+    "fmi2SetTime", "fmi2SetContinuousStates", "fmi2GetDerivatives", "fmi2GetEventIndicators",
+    "fmi2GetContinuousStates", "fmi2GetNominalsOfContinuousStates",
 ]

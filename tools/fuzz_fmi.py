@@ -51,6 +51,7 @@ assert sorted(VARIABLES) == list(range(N_VARS))
 REALS = [v for v, (t, _, _) in VARIABLES.items() if t == "Real"]
 INTS = [v for v, (t, _, _) in VARIABLES.items() if t == "Integer"]
 BOOLS = [v for v, (t, _, _) in VARIABLES.items() if t == "Boolean"]
+NX = 10  # continuous states of model exchange
 
 LOGGER = C.CFUNCTYPE(None, C.c_void_p, C.c_char_p, C.c_int, C.c_char_p, C.c_char_p)
 
@@ -66,7 +67,7 @@ class Callbacks(C.Structure):
 
 
 def bind(lib):
-    """Prototypes of the 34 functions."""
+    """Prototypes of the 44 functions (34 common and co-simulation, 10 model exchange)."""
     P, I, D, S = C.c_void_p, C.c_int, C.c_double, C.c_size_t
     sig = {
         "fmi2GetTypesPlatform": (C.c_char_p, []),
@@ -103,6 +104,16 @@ def bind(lib):
         "fmi2GetIntegerStatus": (I, [P, I, P]),
         "fmi2GetBooleanStatus": (I, [P, I, P]),
         "fmi2GetStringStatus": (I, [P, I, P]),
+        "fmi2EnterEventMode": (I, [P]),
+        "fmi2NewDiscreteStates": (I, [P, P]),
+        "fmi2EnterContinuousTimeMode": (I, [P]),
+        "fmi2CompletedIntegratorStep": (I, [P, I, P, P]),
+        "fmi2SetTime": (I, [P, D]),
+        "fmi2SetContinuousStates": (I, [P, P, S]),
+        "fmi2GetDerivatives": (I, [P, P, S]),
+        "fmi2GetEventIndicators": (I, [P, P, S]),
+        "fmi2GetContinuousStates": (I, [P, P, S]),
+        "fmi2GetNominalsOfContinuousStates": (I, [P, P, S]),
     }
     fns = {}
     for name, (res, args) in sig.items():
@@ -190,9 +201,9 @@ class Child:
                 self.reset, self.set_real, self.get_real, self.set_int, self.get_int, self.set_bool,
                 self.get_bool, self.strings, self.do_step, self.get_state, self.set_state,
                 self.free_state, self.serialize, self.deserialize, self.logging, self.unsupported,
-                self.statuses_call, self.version,
+                self.statuses_call, self.version, self.me_mode, self.me_array, self.me_time,
             ],
-            weights=[6, 4, 2, 4, 5, 5, 2, 2, 10, 10, 3, 3, 3, 3, 2, 14, 3, 3, 2, 3, 4, 2, 2, 2, 1],
+            weights=[6, 4, 2, 4, 5, 5, 2, 2, 10, 10, 3, 3, 3, 3, 2, 14, 3, 3, 2, 3, 4, 2, 2, 2, 1, 4, 10, 4],
         )[0]
         op()
 
@@ -202,13 +213,14 @@ class Child:
         r = self.rng.random()
         name = None if r < 0.05 else b"fuzz"
         guid = None if 0.05 <= r < 0.1 else (b"{wrong}" if 0.1 <= r < 0.15 else GUID)
-        kind = 0 if 0.15 <= r < 0.2 else 1
+        # A third of the valid instances are for model exchange.
+        kind = 7 if 0.15 <= r < 0.2 else (0 if self.rng.random() < 0.35 else 1)
         cb = None if 0.2 <= r < 0.25 else (self.cb_nolog if 0.25 <= r < 0.3 else self.cb)
         res = None if self.rng.random() < 0.5 else b"file:///nonexistent"
         self.note(f"fmi2Instantiate(name={name}, type={kind}, guid={guid}, resources={res}, callbacks={'NULL' if cb is None else 'set'})")
         self.ncalls += 1
         c = self.f["fmi2Instantiate"](name, kind, guid, res, C.byref(cb) if cb is not None else None, 0, self.rng.random() < 0.3)
-        valid = name and guid == GUID and kind == 1 and cb is not None
+        valid = name and guid == GUID and kind in (0, 1) and cb is not None
         if bool(c) != bool(valid):
             raise AssertionError(f"fmi2Instantiate returned {c} for valid={valid}")
         if c:
@@ -231,6 +243,10 @@ class Child:
             self.status("fmi2SetInteger", self.f["fmi2SetInteger"](inst[0], (C.c_uint * 1)(1), 1, (C.c_int * 1)(2)))
         self.status("fmi2ExitInitializationMode", self.f["fmi2ExitInitializationMode"](inst[0]))
         inst[1] = 0.0
+        if self.rng.random() < 0.5:
+            # Continuous-time mode for model exchange (refused in co-simulation).
+            self.note("fmi2EnterContinuousTimeMode")
+            self.status("fmi2EnterContinuousTimeMode", self.f["fmi2EnterContinuousTimeMode"](inst[0]))
 
     def free(self):
         if not self.instances:
@@ -464,6 +480,74 @@ class Child:
         self.ncalls += 2
         assert self.f["fmi2GetVersion"]() == b"2.0"
         assert self.f["fmi2GetTypesPlatform"]() == b"default"
+
+    # --- model exchange ----------------------------------------------------
+
+    def me_mode(self):
+        """fmi2EnterEventMode, fmi2EnterContinuousTimeMode, fmi2NewDiscreteStates
+        (event info or NULL) and fmi2CompletedIntegratorStep (out-pointers or NULL)."""
+        r = self.rng.random()
+        if r < 0.3:
+            return self._simple("fmi2EnterContinuousTimeMode")
+        if r < 0.5:
+            return self._simple("fmi2EnterEventMode")
+        inst = self.comp()
+        c = inst[0] if inst else None
+        shown = "NULL" if inst is None else hex(inst[0])
+        if r < 0.75:
+            info = None if self.rng.random() < 0.1 else (C.c_int * 8)()
+            self.note(f"fmi2NewDiscreteStates({shown}, {'NULL' if info is None else 'info'})")
+            s = self.status("fmi2NewDiscreteStates", self.f["fmi2NewDiscreteStates"](c, info))
+            if s == 0:
+                flags = list(info)[:5]
+                if any(f not in (0, 1) for f in flags):
+                    raise AssertionError(f"fmi2NewDiscreteStates: flags {flags}")
+            return
+        enter = None if self.rng.random() < 0.1 else C.c_int(7)
+        stop = None if self.rng.random() < 0.1 else C.c_int(7)
+        self.note(f"fmi2CompletedIntegratorStep({shown}, enter={'NULL' if enter is None else 'p'}, stop={'NULL' if stop is None else 'p'})")
+        ref = lambda p: None if p is None else C.byref(p)
+        s = self.status("fmi2CompletedIntegratorStep", self.f["fmi2CompletedIntegratorStep"](c, 1, ref(enter), ref(stop)))
+        if s == 0 and (enter.value, stop.value) != (0, 0):
+            raise AssertionError(f"fmi2CompletedIntegratorStep: {enter.value}, {stop.value}")
+
+    def me_time(self):
+        inst = self.comp()
+        r = self.rng.random()
+        t = self.real() if r < 0.3 else ((inst[1] if inst else 0.0) + self.rng.choice([0.0, 0.01, 0.5, 1.0, 60.0]))
+        self.note(f"fmi2SetTime({'NULL' if inst is None else hex(inst[0])}, {t})")
+        s = self.status("fmi2SetTime", self.f["fmi2SetTime"](inst[0] if inst else None, t))
+        if inst and s == 0:
+            inst[1] = t
+
+    def me_array(self):
+        """The array functions with sizes right and wrong, NULL, and states
+        from the FMU itself, perturbed, or hostile."""
+        name = self.rng.choice([
+            "fmi2SetContinuousStates", "fmi2SetContinuousStates", "fmi2GetDerivatives", "fmi2GetDerivatives",
+            "fmi2GetContinuousStates", "fmi2GetNominalsOfContinuousStates", "fmi2GetEventIndicators",
+        ])
+        inst = self.comp()
+        c = inst[0] if inst else None
+        right = 0 if name == "fmi2GetEventIndicators" else NX
+        n = right if self.rng.random() < 0.8 else self.rng.choice([0, 1, NX - 1, NX + 1, 2**40])
+        buf = (C.c_double * max(n if n < 100 else NX + 1, 1))()
+        if name == "fmi2SetContinuousStates":
+            got = (C.c_double * NX)()
+            if c is not None and self.f["fmi2GetContinuousStates"](c, got, NX) == 0:
+                self.ncalls += 1
+            for i in range(min(len(buf), NX)):
+                r = self.rng.random()
+                buf[i] = got[i] + (0.0 if r < 0.6 else (self.rng.uniform(-1, 1) if r < 0.9 else self.real()))
+        arr = None if self.rng.random() < 0.05 else buf
+        if n >= 100 and arr is not None:
+            n = 2**40  # only ever with an array the FMU must refuse by size
+        self.note(f"{name}({'NULL' if inst is None else hex(inst[0])}, {'NULL' if arr is None else 'buf'}, {n})")
+        s = self.status(name, self.f[name](c, arr, n))
+        if s == 0 and name.startswith("fmi2Get") and arr is not None:
+            for i in range(n):
+                if not math.isfinite(buf[i]):
+                    raise AssertionError(f"{name}: [{i}] = {buf[i]}")
 
     def finish(self):
         for inst in self.instances:

@@ -1,4 +1,5 @@
-//! The exported C symbols of FMI 2.0 co-simulation: each binds one generic
+//! The exported C symbols of FMI 2.0 common to both interfaces and those of
+//! co-simulation (model exchange: [`crate::exports_me`]): each binds one generic
 //! function of [`crate::fmi2::api`] to the AUV model, [`M`]. No logic
 //! lives here.
 //!

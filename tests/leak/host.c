@@ -1,7 +1,9 @@
 /* A small FMI 2.0 host for the leak check: loads the FMU's shared library
  * and runs N cycles of instantiate / initialize / step / save-restore /
- * serialize / reset / free, including refused calls, so that valgrind can
- * show that nothing is lost and no invalid access happens.
+ * serialize / reset / free, including refused calls, in co-simulation and
+ * then in model exchange (event and continuous-time mode, states set and
+ * derivatives computed), so that valgrind can show that nothing is lost and
+ * no invalid access happens.
  *
  *   gcc -O1 -g -o host host.c -ldl && valgrind ./host path/to/AuvTracking.so 1000 '{guid}'
  *
@@ -47,6 +49,16 @@ FN(int, fmi2FreeFMUstate, C, void **)
 FN(int, fmi2SerializedFMUstateSize, C, void *, size_t *)
 FN(int, fmi2SerializeFMUstate, C, void *, char *, size_t)
 FN(int, fmi2DeSerializeFMUstate, C, const char *, size_t, void **)
+typedef struct { int needed, terminate, nominals_changed, values_changed, time_defined; double time; } EventInfo;
+FN(int, fmi2NewDiscreteStates, C, EventInfo *)
+FN(int, fmi2EnterContinuousTimeMode, C)
+FN(int, fmi2EnterEventMode, C)
+FN(int, fmi2SetTime, C, double)
+FN(int, fmi2SetContinuousStates, C, const double *, size_t)
+FN(int, fmi2GetContinuousStates, C, double *, size_t)
+FN(int, fmi2GetDerivatives, C, double *, size_t)
+FN(int, fmi2GetNominalsOfContinuousStates, C, double *, size_t)
+FN(int, fmi2CompletedIntegratorStep, C, int, int *, int *)
 
 #define LOAD(name) do { name = (name##_t)dlsym(lib, #name); if (!name) { fprintf(stderr, "missing %s\n", #name); return 2; } } while (0)
 #define CHECK(expr, want) do { int s_ = (expr); if (s_ != (want)) { fprintf(stderr, "cycle %d: %s returned %d, expected %d\n", k, #expr, s_, want); return 1; } } while (0)
@@ -61,6 +73,9 @@ int main(int argc, char **argv) {
     LOAD(fmi2Terminate); LOAD(fmi2SetReal); LOAD(fmi2GetReal); LOAD(fmi2SetDebugLogging);
     LOAD(fmi2DoStep); LOAD(fmi2GetFMUstate); LOAD(fmi2SetFMUstate); LOAD(fmi2FreeFMUstate);
     LOAD(fmi2SerializedFMUstateSize); LOAD(fmi2SerializeFMUstate); LOAD(fmi2DeSerializeFMUstate);
+    LOAD(fmi2NewDiscreteStates); LOAD(fmi2EnterContinuousTimeMode); LOAD(fmi2EnterEventMode);
+    LOAD(fmi2SetTime); LOAD(fmi2SetContinuousStates); LOAD(fmi2GetContinuousStates);
+    LOAD(fmi2GetDerivatives); LOAD(fmi2GetNominalsOfContinuousStates); LOAD(fmi2CompletedIntegratorStep);
     int cycles = atoi(argv[2]);
     Callbacks cb = {logger, NULL, NULL, NULL, NULL};
     const unsigned vr_k2 = 6, vr_dis[3] = {45, 46, 47}, vr_x = 50;
@@ -110,6 +125,47 @@ int main(int argc, char **argv) {
             CHECK(fmi2FreeFMUstate(c, &s3), 0);
         }
         fmi2FreeInstance(c);
+
+        /* Model exchange: explicit Euler by the host, a saved state
+         * serialized and restored, refusals of bad sizes and values. */
+        C m = fmi2Instantiate("leak-me", 0, GUID, NULL, &cb, 0, k % 2);
+        if (!m) { fprintf(stderr, "cycle %d: instantiate (model exchange) failed\n", k); return 1; }
+        CHECK(fmi2SetupExperiment(m, 0, 0.0, 0.0, 0, 0.0), 0);
+        CHECK(fmi2EnterInitializationMode(m), 0);
+        CHECK(fmi2SetReal(m, vr_dis, 3, dis), 0);
+        CHECK(fmi2ExitInitializationMode(m), 0);
+        EventInfo info;
+        CHECK(fmi2NewDiscreteStates(m, &info), 0);
+        if (!info.time_defined || info.time != 50.0) { fprintf(stderr, "cycle %d: no time event at 50 s\n", k); return 1; }
+        CHECK(fmi2EnterContinuousTimeMode(m), 0);
+        double xs[10], dx[10], nom[10], bad[10];
+        int enter = 0, stop = 0;
+        CHECK(fmi2GetContinuousStates(m, xs, 10), 0);
+        CHECK(fmi2GetNominalsOfContinuousStates(m, nom, 10), 0);
+        CHECK(fmi2GetDerivatives(m, dx, 9), 3);                   /* refused: nx */
+        for (int i = 0; i < 10; i++) bad[i] = nan_value;
+        CHECK(fmi2SetContinuousStates(m, bad, 10), 3);            /* refused: NaN */
+        for (int i = 0; i < 20; i++) {
+            CHECK(fmi2GetDerivatives(m, dx, 10), 0);
+            for (int j = 0; j < 10; j++) xs[j] += 0.05 * dx[j];
+            CHECK(fmi2SetTime(m, 0.05 * (i + 1)), 0);
+            CHECK(fmi2SetContinuousStates(m, xs, 10), 0);
+            CHECK(fmi2CompletedIntegratorStep(m, 1, &enter, &stop), 0);
+        }
+        void *ms = NULL, *ms2 = NULL;
+        CHECK(fmi2GetFMUstate(m, &ms), 0);
+        CHECK(fmi2SerializedFMUstateSize(m, ms, &n), 0);
+        buf = malloc(n);
+        CHECK(fmi2SerializeFMUstate(m, ms, buf, n), 0);
+        CHECK(fmi2DeSerializeFMUstate(m, buf, n, &ms2), 0);
+        free(buf);
+        CHECK(fmi2EnterEventMode(m), 0);
+        CHECK(fmi2SetFMUstate(m, ms2), 0);
+        CHECK(fmi2SetContinuousStates(m, xs, 10), 0);              /* continuous-time mode again */
+        CHECK(fmi2FreeFMUstate(m, &ms), 0);
+        if (k % 3 != 2) CHECK(fmi2FreeFMUstate(m, &ms2), 0);       /* else freed with the instance */
+        CHECK(fmi2Terminate(m), 0);
+        fmi2FreeInstance(m);
     }
     dlclose(lib);
     printf("cycles=%d x_after_restore=%.17g log_messages=%lu\n", cycles, x0, messages);

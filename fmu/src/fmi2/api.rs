@@ -1,4 +1,5 @@
-//! The FMI 2.0 co-simulation functions over any [`Model`], written once:
+//! The FMI 2.0 functions common to both interfaces, and those of
+//! co-simulation, over any [`Model`], written once:
 //! each takes the C arguments, runs through [`guarded`] and converts
 //! values. The exported `extern "C"` symbols (crate root `exports`) bind
 //! these to one model.
@@ -92,21 +93,25 @@ pub unsafe fn instantiate<M: Model>(
         let checked = name.and_then(|name| {
             // SAFETY: NUL-terminated by contract.
             let guid = unsafe { string(guid, "fmi2Instantiate: fmuGUID") }?;
-            if fmu_type != FMI2_COSIMULATION {
-                return Err(FmuError::refused(format!(
-                    "fmi2Instantiate: fmuType = {fmu_type} requested, but this FMU supports only co-simulation ({FMI2_COSIMULATION})"
-                )));
-            }
+            let interface = match fmu_type {
+                FMI2_MODEL_EXCHANGE => Interface::ModelExchange,
+                FMI2_COSIMULATION => Interface::CoSimulation,
+                _ => {
+                    return Err(FmuError::refused(format!(
+                        "fmi2Instantiate: fmuType = {fmu_type} is neither fmi2ModelExchange ({FMI2_MODEL_EXCHANGE}) nor fmi2CoSimulation ({FMI2_COSIMULATION})"
+                    )))
+                }
+            };
             if guid != M::GUID {
                 return Err(FmuError::refused(format!(
                     "fmi2Instantiate: wrong GUID {guid:?}; this FMU has {} (modelDescription.xml from another version?)",
                     M::GUID
                 )));
             }
-            Ok(name)
+            Ok((name, interface))
         });
         match checked {
-            Ok(name) => Some(Component::<M>::new(name, logger, Interface::CoSimulation).into_raw()),
+            Ok((name, interface)) => Some(Component::<M>::new(name, logger, interface).into_raw()),
             Err(e) => {
                 logger.error(&shown, &e);
                 None

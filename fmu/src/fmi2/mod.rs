@@ -1,4 +1,4 @@
-//! A generic FMI 2.0 co-simulation layer: everything the standard asks of
+//! A generic FMI 2.0 layer for co-simulation and model exchange: everything the standard asks of
 //! every FMU, over any [`Model`]. It knows nothing of the AUV.
 //!
 //! From the bottom up: the C types and status codes ([`types`]); errors
@@ -8,7 +8,7 @@
 //! their byte envelope ([`serial`]); C array and string views ([`cabi`]);
 //! the instance and the guard each call runs through ([`component`]); and
 //! the functions of the standard written once over a model ([`api`],
-//! and [`state_api`] for the FMU states).
+//! [`state_api`] for the FMU states and [`me_api`] for model exchange).
 
 pub mod api;
 pub mod cabi;
@@ -16,6 +16,7 @@ pub mod component;
 pub mod error;
 pub mod logger;
 pub mod machine;
+pub mod me_api;
 pub mod model;
 pub mod serial;
 pub mod state_api;
@@ -26,6 +27,6 @@ pub mod variable;
 pub use error::{FmuError, Severity};
 pub use logger::{Category, Logger, LOG_CATEGORIES};
 pub use machine::{Call, Interface, ModelState};
-pub use model::{Model, StepOutcome, Warnings};
+pub use model::{EventInfo, Model, StepOutcome, Warnings};
 pub use types::Status;
 pub use variable::{Access, Causality, ScalarType, Value, Variability};

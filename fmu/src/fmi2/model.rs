@@ -23,7 +23,18 @@ pub enum StepOutcome {
 /// not that category is logged. Empty: `fmi2OK`.
 pub type Warnings = Vec<String>;
 
-/// A co-simulation model behind the FMI layer.
+/// What `fmi2NewDiscreteStates` reports of an event iteration (model
+/// exchange). The model has no discrete states, so one iteration always
+/// suffices.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct EventInfo {
+    /// `nextEventTimeDefined` and `nextEventTime`: the next time event, s.
+    pub next_event_time: Option<f64>,
+    /// `terminateSimulation`.
+    pub terminate: bool,
+}
+
+/// A model behind the FMI layer, for co-simulation and model exchange.
 pub trait Model: Sized {
     /// The model description's `guid`.
     const GUID: &'static str;
@@ -31,6 +42,10 @@ pub trait Model: Sized {
     const SERIALIZED_SIZE: usize;
     /// A saved FMU state (what `fmi2GetFMUstate` copies).
     type State: Clone;
+    /// Number of continuous states (model exchange, `nx`).
+    const NX: usize;
+    /// Number of event indicators (`numberOfEventIndicators`, `ni`).
+    const NZ: usize;
 
     /// A new instance with every variable at its start value.
     fn new() -> Self;
@@ -79,4 +94,29 @@ pub trait Model: Sized {
     /// every field as if it were set through the API; the error says which
     /// check refused it.
     fn deserialize(bytes: &[u8], state: ModelState) -> Result<Self::State, String>;
+
+    /// `fmi2SetTime`: the independent variable, s (finite, checked).
+    fn set_time(&mut self, t: f64) -> Result<(), FmuError>;
+
+    /// `fmi2SetContinuousStates`: [`Model::NX`] finite values (checked).
+    fn set_continuous_states(&mut self, x: &[f64]) -> Result<(), FmuError>;
+
+    /// `fmi2GetContinuousStates` into [`Model::NX`] values.
+    fn continuous_states(&mut self, x: &mut [f64]) -> Result<(), FmuError>;
+
+    /// `fmi2GetDerivatives` into [`Model::NX`] values, at the time and
+    /// states set.
+    fn derivatives(&mut self, dx: &mut [f64]) -> Result<(), FmuError>;
+
+    /// `fmi2GetNominalsOfContinuousStates` into [`Model::NX`] values.
+    fn nominals(&self, x: &mut [f64]);
+
+    /// `fmi2GetEventIndicators` into [`Model::NZ`] values.
+    fn event_indicators(&mut self, z: &mut [f64]) -> Result<(), FmuError>;
+
+    /// `fmi2NewDiscreteStates`: one event iteration at the current time.
+    fn new_discrete_states(&mut self) -> Result<EventInfo, FmuError>;
+
+    /// `fmi2CompletedIntegratorStep`: whether to enter event mode.
+    fn completed_integrator_step(&mut self) -> Result<bool, FmuError>;
 }

@@ -89,3 +89,20 @@ pub struct CallbackFunctions {
     /// `componentEnvironment`.
     pub component_environment: *mut c_void,
 }
+
+/// `fmi2EventInfo`.
+#[repr(C)]
+pub struct EventInfoC {
+    /// `newDiscreteStatesNeeded`.
+    pub new_discrete_states_needed: Fmi2Boolean,
+    /// `terminateSimulation`.
+    pub terminate_simulation: Fmi2Boolean,
+    /// `nominalsOfContinuousStatesChanged`.
+    pub nominals_changed: Fmi2Boolean,
+    /// `valuesOfContinuousStatesChanged`.
+    pub values_changed: Fmi2Boolean,
+    /// `nextEventTimeDefined`.
+    pub next_event_time_defined: Fmi2Boolean,
+    /// `nextEventTime`.
+    pub next_event_time: f64,
+}

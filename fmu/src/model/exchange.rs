@@ -1,0 +1,107 @@
+//! Model exchange of the AUV: the host's solver integrates the closed loop
+//! of the core, [`auv_core::Simulation::rhs`], over its state
+//! `[x, y, psi, u, v, r, delta, z_u, z_v, z_r]` (the plant, the law's
+//! `delta` and the disturbance observer of the compensated law, constant
+//! zero for the others).
+//!
+//! Discontinuities: the reference switches from the acceleration phase to
+//! its shape at `startTime + accel_time`, a time event
+//! (`fmi2NewDiscreteStates` gives it as `nextEventTime` until it has
+//! passed); tunable parameters and the disturbance change only in event
+//! mode (the FMI layer refuses them in continuous-time mode), so a solver
+//! restarts there; the thrusters' saturation clips the thrust, which stays
+//! continuous in the state, so it needs no event. When the law's margin is
+//! violated, `fmi2GetDerivatives` returns `fmi2Error` with the message of
+//! co-simulation, and the instance enters `Error`.
+
+use auv_core::sim::{State, STATE_LEN, STATE_NAMES};
+use auv_core::{SimError, Simulation};
+
+use super::values::param_error;
+use super::variables::vr;
+use super::AuvModel;
+use crate::fmi2::{EventInfo, FmuError};
+
+/// Number of continuous states.
+pub const NX: usize = STATE_LEN;
+
+/// Nominal values of the states (m, m, rad, m/s, m/s, rad/s, rad, N, N,
+/// N m): the size of a typical value, for the solver's absolute tolerance.
+pub const NOMINALS: [f64; NX] = [10.0, 10.0, 1.0, 1.0, 1.0, 1.0, 1.0, 10.0, 10.0, 10.0];
+
+impl AuvModel {
+    /// The simulation, built from the values set so far before
+    /// initialization ends (as for the outputs).
+    fn sim_now(&mut self) -> Result<&mut Simulation, FmuError> {
+        if self.sim.is_none() {
+            self.sim = Some(Self::simulation(&self.values)?);
+        }
+        self.sim
+            .as_mut()
+            .ok_or_else(|| FmuError::fatal("no simulation (internal error)"))
+    }
+
+    /// Moves the simulation to time `t` (s) and state `x`.
+    fn me_place(&mut self, t: f64, x: State) -> Result<(), FmuError> {
+        let s = t - self.start_time;
+        self.sim_now()?
+            .set_state(s, x)
+            .map_err(|e| param_error(&e))?;
+        self.time = t;
+        self.outputs_fresh = false;
+        Ok(())
+    }
+
+    /// `fmi2SetTime`.
+    pub(super) fn me_set_time(&mut self, t: f64) -> Result<(), FmuError> {
+        let x = *self.sim_now()?.state();
+        self.me_place(t, x)
+    }
+
+    /// `fmi2SetContinuousStates`.
+    pub(super) fn me_set_states(&mut self, x: &[f64]) -> Result<(), FmuError> {
+        self.me_place(self.time, State::from_column_slice(x))
+    }
+
+    /// `fmi2GetContinuousStates`.
+    pub(super) fn me_states(&mut self, out: &mut [f64]) -> Result<(), FmuError> {
+        out.copy_from_slice(self.sim_now()?.state().as_slice());
+        Ok(())
+    }
+
+    /// The closed loop's derivative at the current time and state.
+    pub(super) fn me_rhs(&mut self) -> Result<State, FmuError> {
+        let t = self.time;
+        let sim = self.sim_now()?;
+        let dx = sim.rhs(sim.time(), sim.state()).map_err(|e| {
+            FmuError::failed(format!(
+                "{} (scenario time; the derivatives at t = {t} were not computed)",
+                SimError::Control(e)
+            ))
+        })?;
+        if let Some(i) = dx.iter().position(|v| !v.is_finite()) {
+            return Err(FmuError::failed(format!(
+                "the state diverged at t = {t}: the derivative of {} is {}",
+                STATE_NAMES[i], dx[i]
+            )));
+        }
+        Ok(dx)
+    }
+
+    /// `fmi2GetDerivatives`.
+    pub(super) fn me_derivatives(&mut self, out: &mut [f64]) -> Result<(), FmuError> {
+        out.copy_from_slice(self.me_rhs()?.as_slice());
+        Ok(())
+    }
+
+    /// `fmi2NewDiscreteStates`: the end of the acceleration phase is the
+    /// next time event until the time reaches it.
+    pub(super) fn me_event_info(&self) -> EventInfo {
+        let end = self.start_time + self.values.real(vr::ACCEL_TIME);
+        let tol = 1e-9 * end.abs().max(1.0);
+        EventInfo {
+            next_event_time: (self.time < end - tol).then_some(end),
+            terminate: false,
+        }
+    }
+}

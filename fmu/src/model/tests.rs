@@ -1,0 +1,122 @@
+//! Tests of the AUV model behind the FMI layer.
+
+use auv_core::{ControlMode, Scenario, PRESETS};
+
+use super::*;
+
+/// A model initialized with `changes` set in initialization mode, and
+/// the warnings of `fmi2ExitInitializationMode`.
+fn initialized(changes: &[(u32, Value)]) -> (AuvModel, Warnings) {
+    let mut m = AuvModel::new();
+    m.setup_experiment(0.0, None).unwrap();
+    m.enter_initialization_mode().unwrap();
+    m.set(ModelState::InitializationMode, changes).unwrap();
+    let warnings = m.exit_initialization_mode().unwrap();
+    (m, warnings)
+}
+
+fn real(m: &mut AuvModel, vr: u32) -> f64 {
+    match m.get(vr).unwrap() {
+        Value::Real(x) => x,
+        v => panic!("{v:?}"),
+    }
+}
+
+#[test]
+fn a_value_set_but_not_used_is_named_with_the_value_that_rules_it_out() {
+    let x0 = (vr::INITIAL, Value::Real(5.0));
+    let (_, w) = initialized(&[x0]);
+    assert_eq!(w, ["x0 = 5 is ignored because start_on_reference = true"]);
+    let (mut m, w) = initialized(&[x0, (vr::START_ON_REFERENCE, Value::Boolean(false))]);
+    assert!(w.is_empty(), "{w:?}");
+    assert_eq!(real(&mut m, vr::FIRST_OUTPUT), 5.0);
+    let (_, w) = initialized(&[
+        (vr::SCENARIO, Value::Integer(2)),
+        (vr::RADIUS, Value::Real(30.0)),
+        (vr::AMPLITUDE, Value::Real(5.0)),
+    ]);
+    assert_eq!(
+        w,
+        ["radius = 30 is ignored because scenario = 2 (sinusoid)"]
+    );
+    let (_, w) = initialized(&[
+        (vr::CONTROLLER, Value::Integer(2)),
+        (vr::K2, Value::Real(2.0)),
+    ]);
+    assert_eq!(w, ["K2 = 2 is ignored because controller = 2 (open_loop)"]);
+    // Values at their defaults that are used, or not set at all: quiet.
+    let (_, w) = initialized(&[
+        (vr::SCENARIO, Value::Integer(1)),
+        (vr::RADIUS, Value::Real(25.0)),
+    ]);
+    assert!(w.is_empty(), "{w:?}");
+    assert!(initialized(&[]).1.is_empty());
+}
+
+#[test]
+fn the_record_of_values_set_is_cleared_by_reset_and_kept_by_saved_states() {
+    let mut m = AuvModel::new();
+    m.set(
+        ModelState::Instantiated,
+        &[(vr::INITIAL + 1, Value::Real(1.0))],
+    )
+    .unwrap();
+    let saved = m.save();
+    m = AuvModel::new();
+    m.restore(&saved).unwrap();
+    m.enter_initialization_mode().unwrap();
+    let w = m.exit_initialization_mode().unwrap();
+    assert_eq!(w, ["y0 = 1 is ignored because start_on_reference = true"]);
+    // A fresh instance (what fmi2Reset makes) has set nothing.
+    let mut fresh = AuvModel::new();
+    fresh.enter_initialization_mode().unwrap();
+    assert!(fresh.exit_initialization_mode().unwrap().is_empty());
+}
+
+#[test]
+fn every_output_is_finite_in_every_mode_and_scenario() {
+    for mode in 1..=ControlMode::ALL.len() as i32 {
+        for scenario in 1..=PRESETS.len() as i32 {
+            let (mut m, _) = initialized(&[
+                (vr::CONTROLLER, Value::Integer(mode)),
+                (vr::SCENARIO, Value::Integer(scenario)),
+                (vr::TAU_U_IN, Value::Real(5.0)),
+            ]);
+            // (The printed sinusoid stops at 50 s on D_r.)
+            for k in 0..=45 {
+                if k > 0 {
+                    m.do_step(f64::from(k - 1), 1.0).unwrap();
+                }
+                for v in vr::FIRST_OUTPUT..vr::SATURATED {
+                    let x = real(&mut m, v);
+                    let name = VARIABLES[v as usize].name;
+                    assert!(
+                        x.is_finite(),
+                        "{name} = {x} (mode {mode}, scenario {scenario}, t = {k})"
+                    );
+                }
+            }
+            let law_runs = ControlMode::by_index(mode) != Some(ControlMode::OpenLoop);
+            let (d_r, den) = (real(&mut m, vr::D_R), real(&mut m, vr::DELTA_DEN));
+            assert_eq!(law_runs, d_r >= 0.1, "D_r = {d_r}");
+            if !law_runs {
+                assert_eq!((d_r, den), (0.0, 0.0));
+            }
+        }
+    }
+}
+
+#[test]
+fn thruster_speeds_are_the_cores_in_rad_per_s() {
+    let (mut m, _) = initialized(&[(vr::SCENARIO, Value::Integer(2))]);
+    let mut sim = Simulation::new(Scenario::sinusoid()).unwrap();
+    for k in 0..60 {
+        m.do_step(f64::from(k), 1.0).unwrap();
+        sim.advance(1.0).unwrap();
+        let o = sim.outputs().unwrap();
+        assert_eq!(real(&mut m, vr::N_P), o.n_p * RAD_S_PER_RPM);
+        assert_eq!(real(&mut m, vr::N_S), o.n_s * RAD_S_PER_RPM);
+        assert_eq!(real(&mut m, vr::D_R), o.d_r);
+        assert_eq!(real(&mut m, vr::FIRST_OUTPUT), o.x);
+    }
+}

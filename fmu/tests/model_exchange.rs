@@ -1,0 +1,307 @@
+//! Model exchange through the exported C functions, as a host calls them:
+//! the state machine, the derivatives against the core's closed loop, the
+//! time event at the end of the acceleration phase, refusals of bad input,
+//! and FMU states.
+
+use std::ffi::{c_char, CString};
+use std::ptr::{null, null_mut};
+
+use auv_core::sim::State;
+use auv_core::{Scenario, Simulation};
+use auv_fmu::exports::*;
+use auv_fmu::exports_me::*;
+use auv_fmu::fmi2::types::*;
+use auv_fmu::model::variables::vr;
+use auv_fmu::GUID;
+
+const OK: Fmi2Status = 0;
+const ERROR: Fmi2Status = 3;
+const NX: usize = 10;
+
+struct Instance {
+    c: Fmi2Component,
+    _callbacks: Box<CallbackFunctions>,
+}
+
+impl Drop for Instance {
+    fn drop(&mut self) {
+        // SAFETY: `c` came from fmi2Instantiate and is freed once.
+        unsafe { fmi2FreeInstance(self.c) };
+    }
+}
+
+fn instantiate(fmu_type: Fmi2Type) -> Instance {
+    let callbacks = Box::new(CallbackFunctions {
+        logger: None,
+        allocate_memory: None,
+        free_memory: None,
+        step_finished: None,
+        component_environment: null_mut(),
+    });
+    let name = CString::new("me").unwrap();
+    let guid = CString::new(GUID).unwrap();
+    // SAFETY: valid strings and callbacks that outlive the instance.
+    let c = unsafe {
+        fmi2Instantiate(
+            name.as_ptr(),
+            fmu_type,
+            guid.as_ptr(),
+            null(),
+            &*callbacks,
+            0,
+            0,
+        )
+    };
+    assert!(!c.is_null());
+    Instance {
+        c,
+        _callbacks: callbacks,
+    }
+}
+
+/// An instance of model exchange in event mode after initialization with
+/// the real parameters `reals`.
+fn initialized(reals: &[(u32, f64)]) -> Instance {
+    let i = instantiate(FMI2_MODEL_EXCHANGE);
+    // SAFETY: a live instance and arrays of the lengths passed.
+    unsafe {
+        assert_eq!(fmi2SetupExperiment(i.c, 0, 0.0, 0.0, 0, 0.0), OK);
+        assert_eq!(fmi2EnterInitializationMode(i.c), OK);
+        for &(v, x) in reals {
+            assert_eq!(fmi2SetReal(i.c, &v, 1, &x), OK);
+        }
+        assert_eq!(fmi2ExitInitializationMode(i.c), OK);
+    }
+    i
+}
+
+fn event_info(i: &Instance) -> EventInfoC {
+    let mut e = EventInfoC {
+        new_discrete_states_needed: 7,
+        terminate_simulation: 7,
+        nominals_changed: 7,
+        values_changed: 7,
+        next_event_time_defined: 7,
+        next_event_time: -1.0,
+    };
+    // SAFETY: a live instance; `e` is writable.
+    assert_eq!(unsafe { fmi2NewDiscreteStates(i.c, &mut e) }, OK);
+    e
+}
+
+fn states(i: &Instance) -> [f64; NX] {
+    let mut x = [0.0; NX];
+    // SAFETY: a live instance; nx values.
+    assert_eq!(
+        unsafe { fmi2GetContinuousStates(i.c, x.as_mut_ptr(), NX) },
+        OK
+    );
+    x
+}
+
+fn derivatives(i: &Instance) -> Result<[f64; NX], Fmi2Status> {
+    let mut dx = [0.0; NX];
+    // SAFETY: a live instance; nx values.
+    match unsafe { fmi2GetDerivatives(i.c, dx.as_mut_ptr(), NX) } {
+        OK => Ok(dx),
+        s => Err(s),
+    }
+}
+
+#[test]
+fn derivatives_are_the_cores_closed_loop_and_the_acceleration_end_is_a_time_event() {
+    let i = initialized(&[(vr::TAU_DIS, 5.0)]);
+    let e = event_info(&i);
+    assert_eq!(e.next_event_time_defined, FMI2_TRUE);
+    assert_eq!(e.next_event_time, 50.0);
+    assert_eq!(e.new_discrete_states_needed, FMI2_FALSE);
+    assert_eq!(e.terminate_simulation, FMI2_FALSE);
+    // SAFETY: a live instance.
+    assert_eq!(unsafe { fmi2EnterContinuousTimeMode(i.c) }, OK);
+    let mut scenario = Scenario::circle();
+    scenario.disturbance[0] = 5.0;
+    let sim = Simulation::new(scenario).unwrap();
+    assert_eq!(states(&i), sim.state().as_slice());
+    let mut x = *sim.state();
+    // Explicit Euler by the host to t = 60 s, across the event.
+    let h = 0.01;
+    for k in 1..=6000 {
+        let t = f64::from(k - 1) * h;
+        let dx = derivatives(&i).unwrap();
+        let core = sim.rhs(t, &x).unwrap();
+        assert_eq!(dx, core.as_slice(), "t = {t}");
+        x += core * h;
+        // SAFETY: a live instance; nx values; out-pointers valid.
+        unsafe {
+            assert_eq!(fmi2SetTime(i.c, f64::from(k) * h), OK);
+            assert_eq!(fmi2SetContinuousStates(i.c, x.as_ptr(), NX), OK);
+            let (mut enter, mut stop) = (7, 7);
+            assert_eq!(
+                fmi2CompletedIntegratorStep(i.c, 1, &mut enter, &mut stop),
+                OK
+            );
+            assert_eq!((enter, stop), (FMI2_FALSE, FMI2_FALSE));
+        }
+        if k == 5000 {
+            // SAFETY: a live instance.
+            assert_eq!(unsafe { fmi2EnterEventMode(i.c) }, OK);
+            assert_eq!(event_info(&i).next_event_time_defined, FMI2_FALSE);
+            // SAFETY: a live instance.
+            assert_eq!(unsafe { fmi2EnterContinuousTimeMode(i.c) }, OK);
+        }
+    }
+    let mut got = [0.0; 2];
+    let outs = [vr::FIRST_OUTPUT, vr::FIRST_OUTPUT + 1];
+    // SAFETY: a live instance; two values.
+    assert_eq!(
+        unsafe { fmi2GetReal(i.c, outs.as_ptr(), 2, got.as_mut_ptr()) },
+        OK
+    );
+    assert_eq!(got, [x[0], x[1]]);
+    let mut nominals = [0.0; NX];
+    // SAFETY: a live instance; nx values.
+    assert_eq!(
+        unsafe { fmi2GetNominalsOfContinuousStates(i.c, nominals.as_mut_ptr(), NX) },
+        OK
+    );
+    assert!(nominals.iter().all(|&n| n > 0.0));
+}
+
+#[test]
+fn bad_input_and_calls_out_of_order_are_refused_and_change_nothing() {
+    let i = initialized(&[]);
+    let before = states(&i);
+    let nan = [f64::NAN; NX];
+    let mut buf = [0.0; NX];
+    // SAFETY: a live instance; the arrays hold what is passed or NULL.
+    unsafe {
+        // Event mode: no states may be set, no step may be completed.
+        assert_eq!(fmi2SetContinuousStates(i.c, before.as_ptr(), NX), ERROR);
+        assert_eq!(fmi2DoStep(i.c, 0.0, 1.0, 1), ERROR);
+        assert_eq!(fmi2GetStatus(i.c, 0, null_mut()), ERROR);
+        assert_eq!(fmi2EnterContinuousTimeMode(i.c), OK);
+        assert_eq!(fmi2NewDiscreteStates(i.c, null_mut()), ERROR);
+        assert_eq!(fmi2EnterContinuousTimeMode(i.c), ERROR);
+        assert_eq!(fmi2SetContinuousStates(i.c, nan.as_ptr(), NX), ERROR);
+        assert_eq!(fmi2SetContinuousStates(i.c, before.as_ptr(), NX - 1), ERROR);
+        assert_eq!(fmi2SetContinuousStates(i.c, null(), NX), ERROR);
+        assert_eq!(fmi2GetDerivatives(i.c, buf.as_mut_ptr(), NX + 1), ERROR);
+        assert_eq!(fmi2GetDerivatives(i.c, null_mut(), NX), ERROR);
+        assert_eq!(fmi2GetContinuousStates(i.c, buf.as_mut_ptr(), 0), ERROR);
+        assert_eq!(fmi2GetEventIndicators(i.c, null_mut(), 0), OK);
+        assert_eq!(fmi2GetEventIndicators(i.c, buf.as_mut_ptr(), 1), ERROR);
+        assert_eq!(fmi2SetTime(i.c, f64::INFINITY), ERROR);
+        assert_eq!(
+            fmi2CompletedIntegratorStep(i.c, 1, null_mut(), null_mut()),
+            ERROR
+        );
+        // A tunable gain changes in event mode only; an input at any time.
+        let k1 = vr::GAINS + 3;
+        assert_eq!(fmi2SetReal(i.c, &k1, 1, &1.5), ERROR);
+        assert_eq!(fmi2SetReal(i.c, &vr::TAU_U_IN, 1, &1.5), OK);
+        assert_eq!(fmi2EnterEventMode(i.c), OK);
+        assert_eq!(fmi2SetReal(i.c, &k1, 1, &1.5), OK);
+    }
+    assert_eq!(states(&i), before);
+    assert!(derivatives(&i).is_ok());
+    // A co-simulation instance has none of the model-exchange functions.
+    let cs = instantiate(FMI2_COSIMULATION);
+    // SAFETY: a live instance; the arrays hold what is passed.
+    unsafe {
+        assert_eq!(fmi2EnterInitializationMode(cs.c), OK);
+        assert_eq!(fmi2ExitInitializationMode(cs.c), OK);
+        assert_eq!(fmi2GetContinuousStates(cs.c, buf.as_mut_ptr(), NX), ERROR);
+        assert_eq!(fmi2EnterEventMode(cs.c), ERROR);
+        assert_eq!(fmi2SetTime(cs.c, 1.0), ERROR);
+    }
+    // An unknown interface is refused.
+    let name = CString::new("x").unwrap();
+    let guid = CString::new(GUID).unwrap();
+    let cb = CallbackFunctions {
+        logger: None,
+        allocate_memory: None,
+        free_memory: None,
+        step_finished: None,
+        component_environment: null_mut(),
+    };
+    // SAFETY: valid strings and callbacks.
+    let c = unsafe { fmi2Instantiate(name.as_ptr(), 2, guid.as_ptr(), null(), &cb, 0, 0) };
+    assert!(c.is_null());
+}
+
+#[test]
+fn the_margin_stop_is_an_error_of_the_derivatives() {
+    // The printed gain K2 = 2 stops the law during the acceleration phase.
+    let i = initialized(&[(vr::K2, 2.0)]);
+    // SAFETY: a live instance.
+    assert_eq!(unsafe { fmi2EnterContinuousTimeMode(i.c) }, OK);
+    let mut x = State::from_column_slice(&states(&i));
+    let h = 0.01;
+    let mut failed = None;
+    for k in 1..=5000 {
+        match derivatives(&i) {
+            Ok(dx) => x += State::from_column_slice(&dx) * h,
+            Err(s) => {
+                failed = Some((k, s));
+                break;
+            }
+        }
+        // SAFETY: a live instance; nx values.
+        unsafe {
+            assert_eq!(fmi2SetTime(i.c, f64::from(k) * h), OK);
+            assert_eq!(fmi2SetContinuousStates(i.c, x.as_ptr(), NX), OK);
+        }
+    }
+    let (_, status) = failed.expect("the margin stops the law before 50 s");
+    assert_eq!(status, ERROR);
+    // The instance is in Error: the states stay readable, nothing moves.
+    states(&i);
+    // SAFETY: a live instance.
+    assert_eq!(unsafe { fmi2SetTime(i.c, 1.0) }, ERROR);
+}
+
+#[test]
+fn fmu_states_restore_time_and_states_and_stay_in_their_interface() {
+    let i = initialized(&[]);
+    let mut saved: Fmi2FmuState = null_mut();
+    let x0 = states(&i);
+    // SAFETY: a live instance; valid slots and arrays.
+    unsafe {
+        assert_eq!(fmi2EnterContinuousTimeMode(i.c), OK);
+        assert_eq!(fmi2SetTime(i.c, 3.0), OK);
+        assert_eq!(fmi2GetFMUstate(i.c, &mut saved), OK);
+        let moved = [1.0; NX];
+        assert_eq!(fmi2SetContinuousStates(i.c, moved.as_ptr(), NX), OK);
+        assert_eq!(fmi2SetTime(i.c, 9.0), OK);
+        assert_eq!(fmi2SetFMUstate(i.c, saved), OK);
+        // Restored in continuous-time mode: states may be set again.
+        assert_eq!(fmi2SetContinuousStates(i.c, x0.as_ptr(), NX), OK);
+        let mut size = 0;
+        assert_eq!(fmi2SerializedFMUstateSize(i.c, saved, &mut size), OK);
+        let mut bytes = vec![0 as c_char; size];
+        assert_eq!(
+            fmi2SerializeFMUstate(i.c, saved, bytes.as_mut_ptr(), size),
+            OK
+        );
+        // Into a fresh model-exchange instance: the same derivatives.
+        let j = instantiate(FMI2_MODEL_EXCHANGE);
+        let mut copy: Fmi2FmuState = null_mut();
+        assert_eq!(
+            fmi2DeSerializeFMUstate(j.c, bytes.as_ptr(), size, &mut copy),
+            OK
+        );
+        assert_eq!(fmi2SetFMUstate(j.c, copy), OK);
+        assert_eq!(derivatives(&i).unwrap(), derivatives(&j).unwrap());
+        // A co-simulation instance cannot take a continuous-time state.
+        let cs = instantiate(FMI2_COSIMULATION);
+        let mut other: Fmi2FmuState = null_mut();
+        assert_eq!(
+            fmi2DeSerializeFMUstate(cs.c, bytes.as_ptr(), size, &mut other),
+            OK
+        );
+        assert_eq!(fmi2SetFMUstate(cs.c, other), ERROR);
+        assert_eq!(fmi2FreeFMUstate(cs.c, &mut other), OK);
+        assert_eq!(fmi2FreeFMUstate(j.c, &mut copy), OK);
+        assert_eq!(fmi2FreeFMUstate(i.c, &mut saved), OK);
+    }
+}
