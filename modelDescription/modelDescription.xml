@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="AuvTracking"
-  guid="{a33dfc5f-b0cd-4bd7-b70a-f3521a00a9cc}"
+  guid="{8bb6121f-ca0e-40c1-9d2b-656d5c1c08c7}"
   description="JUBILEE AUV in the horizontal plane with a backstepping trajectory-tracking controller"
   author="the auv-tracking contributors"
   version="0.1.0"
@@ -18,6 +18,15 @@
     canInterpolateInputs="false"
     maxOutputDerivativeOrder="0"
     canRunAsynchronuously="false"
+    canBeInstantiatedOnlyOncePerProcess="false"
+    canNotUseMemoryManagementFunctions="true"
+    canGetAndSetFMUstate="true"
+    canSerializeFMUstate="true"
+    providesDirectionalDerivative="false"/>
+  <ModelExchange
+    modelIdentifier="AuvTracking"
+    needsExecutionTool="false"
+    completedIntegratorStepNotNeeded="true"
     canBeInstantiatedOnlyOncePerProcess="false"
     canNotUseMemoryManagementFunctions="true"
     canGetAndSetFMUstate="true"
@@ -45,6 +54,9 @@
       <DisplayUnit name="deg/s" factor="57.29577951308232"/>
       <DisplayUnit name="rpm" factor="9.549296585513721"/>
     </Unit>
+    <Unit name="rad/s2">
+      <BaseUnit s="-2" rad="1"/>
+    </Unit>
     <Unit name="1/s">
       <BaseUnit s="-1"/>
     </Unit>
@@ -56,6 +68,12 @@
     </Unit>
     <Unit name="N.m">
       <BaseUnit kg="1" m="2" s="-2"/>
+    </Unit>
+    <Unit name="N/s">
+      <BaseUnit kg="1" m="1" s="-3"/>
+    </Unit>
+    <Unit name="N.m/s">
+      <BaseUnit kg="1" m="2" s="-3"/>
     </Unit>
     <Unit name="kg">
       <BaseUnit kg="1"/>
@@ -305,27 +323,27 @@
     </ScalarVariable>
     <!-- index 54 -->
     <ScalarVariable name="x" valueReference="53" description="earth-frame position x (north)" causality="output" variability="continuous">
-      <Real unit="m"/>
+      <Real unit="m" nominal="10.0"/>
     </ScalarVariable>
     <!-- index 55 -->
     <ScalarVariable name="y" valueReference="54" description="earth-frame position y (east)" causality="output" variability="continuous">
-      <Real unit="m"/>
+      <Real unit="m" nominal="10.0"/>
     </ScalarVariable>
     <!-- index 56 -->
     <ScalarVariable name="psi" valueReference="55" description="heading, continuous (not wrapped)" causality="output" variability="continuous">
-      <Real unit="rad" displayUnit="deg"/>
+      <Real unit="rad" displayUnit="deg" nominal="1.0"/>
     </ScalarVariable>
     <!-- index 57 -->
     <ScalarVariable name="u" valueReference="56" description="surge velocity" causality="output" variability="continuous">
-      <Real unit="m/s"/>
+      <Real unit="m/s" nominal="1.0"/>
     </ScalarVariable>
     <!-- index 58 -->
     <ScalarVariable name="v" valueReference="57" description="sway velocity" causality="output" variability="continuous">
-      <Real unit="m/s"/>
+      <Real unit="m/s" nominal="1.0"/>
     </ScalarVariable>
     <!-- index 59 -->
     <ScalarVariable name="r" valueReference="58" description="yaw rate" causality="output" variability="continuous">
-      <Real unit="rad/s" displayUnit="deg/s"/>
+      <Real unit="rad/s" displayUnit="deg/s" nominal="1.0"/>
     </ScalarVariable>
     <!-- index 60 -->
     <ScalarVariable name="x_d" valueReference="59" description="reference x_d" causality="output" variability="continuous">
@@ -377,7 +395,7 @@
     </ScalarVariable>
     <!-- index 72 -->
     <ScalarVariable name="delta" valueReference="71" description="controller state delta (eq. 6)" causality="output" variability="continuous">
-      <Real unit="rad" displayUnit="deg"/>
+      <Real unit="rad" displayUnit="deg" nominal="1.0"/>
     </ScalarVariable>
     <!-- index 73 -->
     <ScalarVariable name="D_r" valueReference="72" description="controller margin D_r (eq. 20); the step fails below 0.1; 0 when the law is not running (controller = open_loop)" causality="output" variability="continuous">
@@ -402,6 +420,58 @@
     <!-- index 78 -->
     <ScalarVariable name="saturated" valueReference="77" description="a thruster is at max_thrust" causality="output" variability="discrete">
       <Boolean/>
+    </ScalarVariable>
+    <!-- index 79 -->
+    <ScalarVariable name="z_u" valueReference="78" description="state of the compensated law's disturbance observer in surge (a model-exchange state; constant 0 for the other controllers)" causality="local" variability="continuous">
+      <Real unit="N" nominal="10.0"/>
+    </ScalarVariable>
+    <!-- index 80 -->
+    <ScalarVariable name="z_v" valueReference="79" description="state of the disturbance observer in sway (a model-exchange state)" causality="local" variability="continuous">
+      <Real unit="N" nominal="10.0"/>
+    </ScalarVariable>
+    <!-- index 81 -->
+    <ScalarVariable name="z_r" valueReference="80" description="state of the disturbance observer in yaw (a model-exchange state)" causality="local" variability="continuous">
+      <Real unit="N.m" nominal="10.0"/>
+    </ScalarVariable>
+    <!-- index 82 -->
+    <ScalarVariable name="der_x" valueReference="81" description="time derivative of x" causality="local" variability="continuous">
+      <Real unit="m/s" derivative="54"/>
+    </ScalarVariable>
+    <!-- index 83 -->
+    <ScalarVariable name="der_y" valueReference="82" description="time derivative of y" causality="local" variability="continuous">
+      <Real unit="m/s" derivative="55"/>
+    </ScalarVariable>
+    <!-- index 84 -->
+    <ScalarVariable name="der_psi" valueReference="83" description="time derivative of psi" causality="local" variability="continuous">
+      <Real unit="rad/s" derivative="56"/>
+    </ScalarVariable>
+    <!-- index 85 -->
+    <ScalarVariable name="der_u" valueReference="84" description="time derivative of u" causality="local" variability="continuous">
+      <Real unit="m/s2" derivative="57"/>
+    </ScalarVariable>
+    <!-- index 86 -->
+    <ScalarVariable name="der_v" valueReference="85" description="time derivative of v" causality="local" variability="continuous">
+      <Real unit="m/s2" derivative="58"/>
+    </ScalarVariable>
+    <!-- index 87 -->
+    <ScalarVariable name="der_r" valueReference="86" description="time derivative of r" causality="local" variability="continuous">
+      <Real unit="rad/s2" derivative="59"/>
+    </ScalarVariable>
+    <!-- index 88 -->
+    <ScalarVariable name="der_delta" valueReference="87" description="time derivative of delta (eq. 6)" causality="local" variability="continuous">
+      <Real unit="rad/s" derivative="72"/>
+    </ScalarVariable>
+    <!-- index 89 -->
+    <ScalarVariable name="der_z_u" valueReference="88" description="time derivative of z_u" causality="local" variability="continuous">
+      <Real unit="N/s" derivative="79"/>
+    </ScalarVariable>
+    <!-- index 90 -->
+    <ScalarVariable name="der_z_v" valueReference="89" description="time derivative of z_v" causality="local" variability="continuous">
+      <Real unit="N/s" derivative="80"/>
+    </ScalarVariable>
+    <!-- index 91 -->
+    <ScalarVariable name="der_z_r" valueReference="90" description="time derivative of z_r" causality="local" variability="continuous">
+      <Real unit="N.m/s" derivative="81"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
@@ -432,6 +502,18 @@
       <Unknown index="77" dependencies=""/>
       <Unknown index="78" dependencies="49 50"/>
     </Outputs>
+    <Derivatives>
+      <Unknown index="82"/>
+      <Unknown index="83"/>
+      <Unknown index="84"/>
+      <Unknown index="85"/>
+      <Unknown index="86"/>
+      <Unknown index="87"/>
+      <Unknown index="88"/>
+      <Unknown index="89"/>
+      <Unknown index="90"/>
+      <Unknown index="91"/>
+    </Derivatives>
     <InitialUnknowns>
       <Unknown index="54"/>
       <Unknown index="55"/>
@@ -458,6 +540,19 @@
       <Unknown index="76"/>
       <Unknown index="77"/>
       <Unknown index="78"/>
+      <Unknown index="79"/>
+      <Unknown index="80"/>
+      <Unknown index="81"/>
+      <Unknown index="82"/>
+      <Unknown index="83"/>
+      <Unknown index="84"/>
+      <Unknown index="85"/>
+      <Unknown index="86"/>
+      <Unknown index="87"/>
+      <Unknown index="88"/>
+      <Unknown index="89"/>
+      <Unknown index="90"/>
+      <Unknown index="91"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -254,10 +254,13 @@ fn the_margin_stop_is_an_error_of_the_derivatives() {
     }
     let (_, status) = failed.expect("the margin stops the law before 50 s");
     assert_eq!(status, ERROR);
-    // The instance is in Error: the states stay readable, nothing moves.
-    states(&i);
+    // Refused, not failed: the instance stays in continuous-time mode (a
+    // solver may retry from an earlier state), and the same state fails
+    // again the same way.
+    assert_eq!(states(&i), x.as_slice());
+    assert_eq!(derivatives(&i), Err(ERROR));
     // SAFETY: a live instance.
-    assert_eq!(unsafe { fmi2SetTime(i.c, 1.0) }, ERROR);
+    assert_eq!(unsafe { fmi2SetTime(i.c, 1.0) }, OK);
 }
 
 #[test]

@@ -249,6 +249,7 @@ pub unsafe fn set<M: Model, T: Scalar>(
             let var = variable::<M, T>(v, function)?;
             let settable = match (var.causality, var.variability) {
                 (Causality::Output, _) => Err("is an output and cannot be set"),
+                (Causality::Local, _) => Err("is computed by the FMU and cannot be set"),
                 (Causality::Input, Variability::Continuous) => Ok(()),
                 _ if comp.state == super::ModelState::ContinuousTimeMode => Err(
                     "is not a continuous-time input; in continuous-time mode only those \

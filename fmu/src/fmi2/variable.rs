@@ -63,6 +63,17 @@ pub enum Causality {
     Input,
     /// Computed by the FMU.
     Output,
+    /// Computed by the FMU and not an output: model-exchange states that
+    /// are not outputs, and the state derivatives.
+    Local,
+}
+
+impl Causality {
+    /// Whether the FMU computes the variable (output or local): it has no
+    /// start value and cannot be set.
+    pub const fn computed(self) -> bool {
+        matches!(self, Causality::Output | Causality::Local)
+    }
 }
 
 /// FMI variability.

@@ -7,12 +7,17 @@
 //! Discontinuities: the reference switches from the acceleration phase to
 //! its shape at `startTime + accel_time`, a time event
 //! (`fmi2NewDiscreteStates` gives it as `nextEventTime` until it has
-//! passed); tunable parameters and the disturbance change only in event
-//! mode (the FMI layer refuses them in continuous-time mode), so a solver
-//! restarts there; the thrusters' saturation clips the thrust, which stays
+//! passed); tunable parameters change only in event mode (the FMI layer
+//! refuses them in continuous-time mode), so a solver restarts there; the
+//! inputs (disturbance, open-loop thrust) are continuous-time inputs that
+//! may be set at any time, a step in them being the host's event; the
+//! thrusters' saturation clips the thrust, which stays
 //! continuous in the state, so it needs no event. When the law's margin is
 //! violated, `fmi2GetDerivatives` returns `fmi2Error` with the message of
-//! co-simulation, and the instance enters `Error`.
+//! co-simulation. The instance stays in its state: a variable-step solver
+//! that probes a trial state beyond the margin can reject the step and try
+//! a smaller one; along a solution that really crosses the margin every
+//! later evaluation fails the same way.
 
 use auv_core::sim::{State, STATE_LEN, STATE_NAMES};
 use auv_core::{SimError, Simulation};
@@ -74,7 +79,7 @@ impl AuvModel {
         let t = self.time;
         let sim = self.sim_now()?;
         let dx = sim.rhs(sim.time(), sim.state()).map_err(|e| {
-            FmuError::failed(format!(
+            FmuError::refused(format!(
                 "{} (scenario time; the derivatives at t = {t} were not computed)",
                 SimError::Control(e)
             ))
@@ -86,6 +91,16 @@ impl AuvModel {
             )));
         }
         Ok(dx)
+    }
+
+    /// The local `vr` (an observer state or a state derivative).
+    pub(super) fn me_local(&mut self, vr: u32) -> Result<f64, FmuError> {
+        if let Some(k) = vr.checked_sub(vr::DERIVATIVE) {
+            let dx = self.me_rhs().map_err(|e| FmuError::refused(e.message))?;
+            return Ok(dx[k as usize]);
+        }
+        let k = (vr - vr::Z) as usize + 7;
+        Ok(self.sim_now()?.state()[k])
     }
 
     /// `fmi2GetDerivatives`.

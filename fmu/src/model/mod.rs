@@ -212,8 +212,10 @@ impl Model for AuvModel {
     }
 
     fn get(&mut self, vr: u32) -> Result<Value, FmuError> {
-        if VARIABLES[vr as usize].causality == Causality::Output {
-            self.refresh_outputs()?;
+        match VARIABLES[vr as usize].causality {
+            Causality::Output => self.refresh_outputs()?,
+            Causality::Local => return self.me_local(vr).map(Value::Real),
+            _ => {}
         }
         Ok(self.values.get(vr))
     }

@@ -3,7 +3,7 @@
 //!
 //! ```text
 //! f64 time, f64 start time, u8 stop-time flag, f64 stop time (0 if none),
-//! every variable that is not an output in value-reference order
+//! every variable that is not computed (output or local) in value-reference order
 //!   (Real: f64, Integer: i32, Boolean: u8),
 //! u8 simulation flag, f64 t_offset, u64 steps, STATE_LEN x f64 state (0 if none),
 //! u8 saturated flag, u64 mask of the variables set by the host before
@@ -23,12 +23,12 @@ use super::state::AuvState;
 use super::values::Values;
 use super::variables::{vr, Kind, VARIABLES};
 use crate::fmi2::serial::Reader;
-use crate::fmi2::{Causality, ModelState, Value};
+use crate::fmi2::{ModelState, Value};
 
 /// Bytes of one variable's value, 0 for outputs (not saved).
 const fn value_size(i: usize) -> usize {
     let var = &VARIABLES[i];
-    if matches!(var.causality, Causality::Output) {
+    if var.causality.computed() {
         return 0;
     }
     match var.kind {
@@ -59,7 +59,7 @@ pub fn write(s: &AuvState, out: &mut Vec<u8>) {
     out.push(u8::from(s.stop_time.is_some()));
     out.extend(s.stop_time.unwrap_or(0.0).to_le_bytes());
     for (var, value) in VARIABLES.iter().zip(s.values.as_slice()) {
-        if var.causality == Causality::Output {
+        if var.causality.computed() {
             continue;
         }
         match *value {
@@ -97,10 +97,7 @@ pub fn read(bytes: &[u8], state: ModelState) -> Result<AuvState, String> {
     let has_stop = r.flag("stop time")?;
     let stop = r.f64();
     let mut values = Values::start();
-    for var in VARIABLES
-        .iter()
-        .filter(|v| v.causality != Causality::Output)
-    {
+    for var in VARIABLES.iter().filter(|v| !v.causality.computed()) {
         let value = match var.kind {
             Kind::Real => Value::Real(r.f64()),
             Kind::Choice(_) => Value::Integer(r.i32()),

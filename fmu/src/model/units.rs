@@ -44,7 +44,7 @@ const fn unit(name: &'static str, base: [i32; 4]) -> Unit {
 pub const THRUST_COEFFICIENT: &str = "N.s2/rad2";
 
 /// Units of the model description.
-pub const UNITS: [Unit; 18] = [
+pub const UNITS: [Unit; 21] = [
     unit("m", [0, 1, 0, 0]),
     Unit {
         display: &[("deg", DEG_PER_RAD)],
@@ -57,10 +57,13 @@ pub const UNITS: [Unit; 18] = [
         display: &[("deg/s", DEG_PER_RAD), ("rpm", 1.0 / RAD_S_PER_RPM)],
         ..unit("rad/s", [0, 0, -1, 1])
     },
+    unit("rad/s2", [0, 0, -2, 1]),
     unit("1/s", [0, 0, -1, 0]),
     unit("1/m", [0, -1, 0, 0]),
     unit("N", [1, 1, -2, 0]),
     unit("N.m", [1, 2, -2, 0]),
+    unit("N/s", [1, 1, -3, 0]),
+    unit("N.m/s", [1, 2, -3, 0]),
     unit("kg", [1, 0, 0, 0]),
     unit("kg.m", [1, 1, 0, 0]),
     unit("kg.m2", [1, 2, 0, 0]),

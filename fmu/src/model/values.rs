@@ -9,7 +9,7 @@ use auv_core::{
 
 use super::units::k_to_core;
 use super::variables::{vr, Kind, Var, VARIABLES};
-use crate::fmi2::{Causality, FmuError, Value};
+use crate::fmi2::{FmuError, Value};
 
 /// One value per variable, indexed by value reference, each of its
 /// variable's type.
@@ -72,7 +72,7 @@ impl Values {
 
     /// Writes a computed output.
     pub fn put_output(&mut self, vr: u32, value: Value) {
-        debug_assert_eq!(VARIABLES[vr as usize].causality, Causality::Output);
+        debug_assert!(VARIABLES[vr as usize].causality.computed());
         self.0[vr as usize] = value;
     }
 
@@ -98,10 +98,7 @@ impl Values {
     /// Checks every settable variable on its own, as [`Values::set`] does.
     /// (How the values fit together is checked by [`Values::scenario`].)
     pub fn check_each(&self) -> Result<(), FmuError> {
-        for var in VARIABLES
-            .iter()
-            .filter(|v| v.causality != Causality::Output)
-        {
+        for var in VARIABLES.iter().filter(|v| !v.causality.computed()) {
             check(var, self.get(var.vr))?;
         }
         Ok(())

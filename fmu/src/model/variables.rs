@@ -94,7 +94,7 @@ impl Var {
 pub const MODEL_IDENTIFIER: &str = "AuvTracking";
 
 /// The GUID of this model interface; changes whenever the variables change.
-pub const GUID: &str = "{a33dfc5f-b0cd-4bd7-b70a-f3521a00a9cc}";
+pub const GUID: &str = "{8bb6121f-ca0e-40c1-9d2b-656d5c1c08c7}";
 
 /// Value references, by name.
 #[allow(missing_docs)]
@@ -142,8 +142,27 @@ pub mod vr {
     pub const ESTIMATE: u32 = 74;
     pub const SATURATED: u32 = 77;
     pub const LAST_OUTPUT: u32 = 77;
+    /// First of the observer's states z_u, z_v, z_r (locals).
+    pub const Z: u32 = 78;
+    /// First of the state derivatives der_x .. der_z_r (locals), in the
+    /// order of [`STATES`].
+    pub const DERIVATIVE: u32 = 81;
+    /// The continuous states of model exchange, in the order of the core's
+    /// `State`: x, y, psi, u, v, r, delta, z_u, z_v, z_r.
+    pub const STATES: [u32; 10] = [
+        FIRST_OUTPUT,
+        FIRST_OUTPUT + 1,
+        FIRST_OUTPUT + 2,
+        FIRST_OUTPUT + 3,
+        FIRST_OUTPUT + 4,
+        FIRST_OUTPUT + 5,
+        FIRST_OUTPUT + 18,
+        Z,
+        Z + 1,
+        Z + 2,
+    ];
     /// Number of variables.
-    pub const COUNT: usize = 78;
+    pub const COUNT: usize = 91;
 }
 
 /// Real outputs in value-reference order from [`vr::FIRST_OUTPUT`]: the
@@ -230,6 +249,15 @@ const fn input(name: &'static str, vr: u32, unit: &'static str, d: &'static str)
         min: None,
         max: None,
         description: d,
+    }
+}
+
+/// A local: a model-exchange state that is not an output, or a state
+/// derivative (computed, continuous, no start value).
+const fn local(name: &'static str, vr: u32, unit: &'static str, d: &'static str) -> Var {
+    Var {
+        causality: Causality::Local,
+        ..output(name, vr, Some(unit), d)
     }
 }
 
@@ -480,6 +508,19 @@ pub const VARIABLES: [Var; vr::COUNT] = [
         max: None,
         description: "a thruster is at max_thrust",
     },
+    local("z_u", vr::Z, "N", "state of the compensated law's disturbance observer in surge (a model-exchange state; constant 0 for the other controllers)"),
+    local("z_v", vr::Z + 1, "N", "state of the disturbance observer in sway (a model-exchange state)"),
+    local("z_r", vr::Z + 2, "N.m", "state of the disturbance observer in yaw (a model-exchange state)"),
+    local("der_x", vr::DERIVATIVE, "m/s", "time derivative of x"),
+    local("der_y", vr::DERIVATIVE + 1, "m/s", "time derivative of y"),
+    local("der_psi", vr::DERIVATIVE + 2, "rad/s", "time derivative of psi"),
+    local("der_u", vr::DERIVATIVE + 3, "m/s2", "time derivative of u"),
+    local("der_v", vr::DERIVATIVE + 4, "m/s2", "time derivative of v"),
+    local("der_r", vr::DERIVATIVE + 5, "rad/s2", "time derivative of r"),
+    local("der_delta", vr::DERIVATIVE + 6, "rad/s", "time derivative of delta (eq. 6)"),
+    local("der_z_u", vr::DERIVATIVE + 7, "N/s", "time derivative of z_u"),
+    local("der_z_v", vr::DERIVATIVE + 8, "N/s", "time derivative of z_v"),
+    local("der_z_r", vr::DERIVATIVE + 9, "N.m/s", "time derivative of z_r"),
 ];
 
 /// Whether an output depends directly on the open-loop inputs (the thrust
@@ -494,101 +535,5 @@ pub fn variable(vr: u32) -> Option<&'static Var> {
 }
 
 #[cfg(test)]
-mod tests {
-    use super::super::units::k_to_core;
-    use super::*;
-
-    #[test]
-    fn value_references_are_indices_and_names_unique() {
-        for (i, v) in VARIABLES.iter().enumerate() {
-            assert_eq!(v.vr as usize, i, "{}", v.name);
-            assert_eq!(
-                VARIABLES.iter().filter(|w| w.name == v.name).count(),
-                1,
-                "{}",
-                v.name
-            );
-            if let Some(u) = v.unit {
-                let unit = UNITS.iter().find(|unit| unit.name == u);
-                assert!(unit.is_some(), "unit {u}");
-                if let (Some(unit), Some(d)) = (unit, v.display_unit) {
-                    assert!(unit.display.iter().any(|(n, _)| *n == d), "{d}");
-                }
-            } else {
-                assert_eq!(v.display_unit, None, "{}", v.name);
-            }
-            if let Some(start) = v.start {
-                assert_eq!(start.scalar_type(), v.kind.scalar_type(), "{}", v.name);
-            }
-            assert_eq!(v.start.is_none(), v.causality == Causality::Output);
-        }
-        for (v, name) in [
-            (vr::N_P, "n_p"),
-            (vr::N_S, "n_s"),
-            (vr::D_R, "D_r"),
-            (vr::DELTA_DEN, "delta_den"),
-        ] {
-            assert_eq!(VARIABLES[v as usize].name, name);
-        }
-        for (i, name) in OUTPUT_NAMES.iter().enumerate() {
-            assert_eq!(VARIABLES[vr::FIRST_OUTPUT as usize + i].name, *name);
-        }
-        assert_eq!(
-            vr::FIRST_OUTPUT as usize + OUTPUT_NAMES.len(),
-            vr::SATURATED as usize
-        );
-        // The Real outputs are the core's output fields after `t`.
-        let core: Vec<&str> = auv_core::Outputs::FIELDS.iter().map(|(n, _)| *n).collect();
-        assert_eq!(&core[1..1 + OUTPUT_NAMES.len()], &OUTPUT_NAMES[..]);
-        assert_eq!(core.last(), Some(&"saturated"));
-    }
-
-    #[test]
-    fn bounds_hold_the_start_values_and_the_core_limits() {
-        for v in &VARIABLES {
-            if let (Some(Value::Real(x)), Some(lo), Some(hi)) = (v.start, v.min, v.max) {
-                assert!(lo <= x && x <= hi, "{} = {x} outside [{lo}, {hi}]", v.name);
-            }
-        }
-        let min = |vr: u32| VARIABLES[vr as usize].min;
-        assert_eq!(min(vr::STEP), Some(auv_core::sim::MIN_STEP));
-        assert_eq!(min(vr::LEVER), Some(auv_core::thruster::MIN_LEVER));
-        // k_thrust in SI; its smallest value is above the core's least k.
-        let k_min = min(vr::K_THRUST).unwrap();
-        assert!(k_to_core(k_min) >= auv_core::thruster::MIN_K);
-        assert_eq!(
-            VARIABLES[vr::K_THRUST as usize].start,
-            Some(Value::Real(k_from_core(Thrusters::JUBILEE.k)))
-        );
-    }
-
-    #[test]
-    fn named_rows_are_the_cores_parameters() {
-        let rows = |first: u32, n: usize| &VARIABLES[first as usize..first as usize + n];
-        for (v, (name, value)) in rows(vr::VEHICLE, 18)
-            .iter()
-            .zip(VehicleParams::JUBILEE.named())
-        {
-            assert_eq!((v.name, v.start), (name, Some(Value::Real(value))));
-        }
-        for (v, (name, value)) in rows(vr::GAINS, 5).iter().zip(Gains::DEFAULT.named()) {
-            assert_eq!((v.name, v.start), (name, Some(Value::Real(value))));
-        }
-        assert_eq!(VARIABLES[vr::K2 as usize].name, "K2");
-        for (v, f) in rows(vr::LEVER, 3).iter().zip(Thrusters::FIELDS) {
-            assert_eq!(v.name, f.name);
-        }
-        assert_eq!(
-            SCENARIOS.items[2],
-            ("circle_as_printed", 3, auv_core::PRESETS[2].description)
-        );
-        assert_eq!(CONTROLLERS.items[1].0, "open_loop");
-        let scenario = &VARIABLES[vr::SCENARIO as usize];
-        assert_eq!((scenario.min, scenario.max), (Some(1.0), Some(5.0)));
-        let controller = &VARIABLES[vr::CONTROLLER as usize];
-        assert_eq!(
-            controller.max,
-            Some(auv_core::ControlMode::ALL.len() as f64)
-        );
-    }
-}
+#[path = "variables_tests.rs"]
+mod tests;

@@ -4,8 +4,9 @@
 use std::fmt::Write;
 
 use super::choices::Choices;
+use super::exchange::NOMINALS;
 use super::variables::{
-    feeds_through, Kind, Var, CONTROLLERS, GUID, MODEL_IDENTIFIER, SCENARIOS, UNITS, VARIABLES,
+    feeds_through, vr, Kind, Var, CONTROLLERS, GUID, MODEL_IDENTIFIER, SCENARIOS, UNITS, VARIABLES,
 };
 use crate::fmi2::{Causality, Value, Variability, LOG_CATEGORIES};
 
@@ -58,6 +59,7 @@ fn causality(v: &Var) -> &'static str {
         Causality::Parameter => "parameter",
         Causality::Input => "input",
         Causality::Output => "output",
+        Causality::Local => "local",
     }
 }
 
@@ -95,6 +97,15 @@ pub fn model_description() -> String {
     canInterpolateInputs="false"
     maxOutputDerivativeOrder="0"
     canRunAsynchronuously="false"
+    canBeInstantiatedOnlyOncePerProcess="false"
+    canNotUseMemoryManagementFunctions="true"
+    canGetAndSetFMUstate="true"
+    canSerializeFMUstate="true"
+    providesDirectionalDerivative="false"/>
+  <ModelExchange
+    modelIdentifier="{MODEL_IDENTIFIER}"
+    needsExecutionTool="false"
+    completedIntegratorStepNotNeeded="true"
     canBeInstantiatedOnlyOncePerProcess="false"
     canNotUseMemoryManagementFunctions="true"
     canGetAndSetFMUstate="true"
@@ -172,6 +183,12 @@ pub fn model_description() -> String {
                 if let Some(m) = v.max {
                     let _ = write!(out, " max=\"{}\"", real(m));
                 }
+                if let Some(k) = vr::STATES.iter().position(|&s| s == v.vr) {
+                    let _ = write!(out, " nominal=\"{}\"", real(NOMINALS[k]));
+                }
+                if let Some(k) = derivative_of(v) {
+                    let _ = write!(out, " derivative=\"{}\"", vr::STATES[k] + 1);
+                }
                 let _ = writeln!(out, "{start}/>");
             }
             Kind::Choice(c) => {
@@ -203,12 +220,30 @@ pub fn model_description() -> String {
             i + 1
         );
     }
-    out.push_str("    </Outputs>\n    <InitialUnknowns>\n");
-    for (i, _) in &outputs {
-        let _ = writeln!(out, "      <Unknown index=\"{}\"/>", i + 1);
+    out.push_str("    </Outputs>\n    <Derivatives>\n");
+    for k in 0..vr::STATES.len() {
+        let _ = writeln!(
+            out,
+            "      <Unknown index=\"{}\"/>",
+            vr::DERIVATIVE as usize + k + 1
+        );
+    }
+    out.push_str("    </Derivatives>\n    <InitialUnknowns>\n");
+    // Outputs, then the states that are not outputs and the derivatives,
+    // all calculated: in index order.
+    for (i, v) in VARIABLES.iter().enumerate() {
+        if v.causality.computed() {
+            let _ = writeln!(out, "      <Unknown index=\"{}\"/>", i + 1);
+        }
     }
     out.push_str("    </InitialUnknowns>\n  </ModelStructure>\n</fmiModelDescription>\n");
     out
+}
+
+/// The state whose derivative `v` is (its index in [`vr::STATES`]), if any.
+fn derivative_of(v: &Var) -> Option<usize> {
+    let k = v.vr.checked_sub(vr::DERIVATIVE)? as usize;
+    (k < vr::STATES.len()).then_some(k)
 }
 
 /// The values of a selector as an HTML list.
@@ -232,7 +267,7 @@ pub fn documentation() -> String {
         "</head>\n<body>\n<h1>AuvTracking: JUBILEE AUV with backstepping tracking control</h1>\n",
     ));
     out.push_str(concat!(
-        "<p>An FMI 2.0 co-simulation FMU of an underactuated autonomous underwater vehicle in the ",
+        "<p>An FMI 2.0 FMU for co-simulation and model exchange of an underactuated autonomous underwater vehicle in the ",
         "horizontal plane (surge, sway, yaw; eqs. 1-2 of the paper) with the backstepping trajectory-tracking ",
         "controller of eqs. (6)-(20), after <em>Planar Tracking Control of an Underactuated Autonomous ",
         "Underwater Vehicle</em> (JUBILEE AUV, after Do and Pan). Parameters default to Table II of the paper. ",
@@ -303,6 +338,15 @@ pub fn documentation() -> String {
         "<code>y_offset</code> or the sinusoid's <code>amplitude</code>, <code>wavenumber</code> when the scenario is ",
         "another one, and the gains or <code>exact_rates</code> in open loop. <code>fmi2DoStep</code> returns ",
         "<code>fmi2Warning</code> when a thruster reaches <code>max_thrust</code> (with <code>saturate = true</code>).</p>\n",
+        "<h2>Model exchange</h2>\n<p>The continuous states are <code>x</code>, <code>y</code>, <code>psi</code>, ",
+        "<code>u</code>, <code>v</code>, <code>r</code>, <code>delta</code> (outputs) and the observer's <code>z_u</code>, ",
+        "<code>z_v</code>, <code>z_r</code> (locals, constant 0 unless controller = compensated); their derivatives are ",
+        "<code>der_x</code> .. <code>der_z_r</code>. The end of the acceleration phase, <code>startTime + accel_time</code>, ",
+        "is a time event (<code>nextEventTime</code> of <code>fmi2NewDiscreteStates</code>). Tunable parameters change only in ",
+        "event mode; the inputs (the disturbance and the open-loop thrust) at any time, a step in them being the host's to treat as an event. Thrust ",
+        "saturation keeps the right-hand side continuous and needs no event; there are no event indicators. When the law's ",
+        "margin is violated, <code>fmi2GetDerivatives</code> returns <code>fmi2Error</code> with the message of co-simulation. ",
+        "<code>fmi2SetContinuousStates</code> refuses NaN and infinite values and a wrong <code>nx</code> (10).</p>\n",
         "<h2>Time and initialization</h2>\n<p>The scenario starts at <code>startTime</code> ",
         "(the path parameter is <code>s = t - startTime</code>). Values are checked one by one when ",
         "set; how they fit together is checked at <code>fmi2ExitInitializationMode</code>. FMU states ",
