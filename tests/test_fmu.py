@@ -32,7 +32,11 @@ COLUMNS = ["x", "y", "psi", "u", "v", "r", "x_e", "y_e", "psi_e", "pos_error", "
 
 
 def test_validate_fmu_reports_no_problem(fmu_path):
+    """For both interfaces: the model description declares co-simulation
+    and model exchange (tests/test_model_exchange.py runs the latter)."""
     assert validate_fmu(fmu_path) == []
+    md = read_model_description(fmu_path)
+    assert md.coSimulation is not None and md.modelExchange is not None
 
 
 def test_fmutool_check_passes(fmu_path):
@@ -45,6 +49,13 @@ def test_fmutool_check_passes(fmu_path):
     text = out.stdout + out.stderr
     assert "compliant with FMI-2.0" in text, text
     assert "No semantic error" in text, text
+    # The check covers the model-exchange part: its states and derivatives.
+    assert "ModelExchange" in _model_description_text(fmu_path)
+
+
+def _model_description_text(fmu_path):
+    with zipfile.ZipFile(fmu_path) as z:
+        return z.read("modelDescription.xml").decode()
 
 
 @pytest.mark.parametrize("case", CASES)

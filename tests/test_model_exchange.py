@@ -1,0 +1,139 @@
+"""Model exchange of the packaged FMU through FMPy: the model description
+declares both interfaces, FMPy's CVode and fixed-step Euler integrate the
+paper's cases close to co-simulation, the end of the acceleration phase is
+a time event, and a violated margin stops the run with co-simulation's
+message."""
+
+import re
+
+import numpy as np
+import pytest
+from fmpy import extract, read_model_description, simulate_fmu
+from fmpy.fmi2 import FMU2Model
+from fmpy.validation import validate_fmu
+
+STOP = 500.0
+DISTURBANCE = {"tau_dis_u": 5.0, "tau_dis_v": 5.0, "tau_dis_r": 2.0}
+CASES = [
+    (f"{shape}{', disturbed' if dis else ''}, controller {ctl}", {"scenario": scenario, "controller": ctl, **(DISTURBANCE if dis else {})})
+    for ctl in (1, 3)
+    for scenario, shape in ((1, "circle"), (2, "sinusoid"))
+    for dis in (False, True)
+]
+STATES = ["x", "y", "psi", "u", "v", "r", "delta", "z_u", "z_v", "z_r"]
+
+
+def _steady(res):
+    """Median position error and median |heading error| over the last 100 s
+    (the median: CVode's error at 1e-8 comes and goes with its steps)."""
+    s = res["time"] >= STOP - 100.0
+    return np.median(res["pos_error"][s]), np.median(np.abs(res["heading_error"][s]))
+
+
+def _cosimulation(fmu_path, start):
+    return simulate_fmu(fmu_path, stop_time=STOP, output_interval=1.0, start_values=start,
+                        output=["x", "y", "pos_error", "heading_error"])
+
+
+def _undisturbed(start):
+    """Cases whose steady error is zero in exact arithmetic: no disturbance,
+    or the compensated law (controller 3), which cancels a constant one."""
+    return start["controller"] == 3 or "tau_dis_u" not in start
+
+
+def test_model_description_declares_both_interfaces_and_ten_states(fmu_path):
+    assert validate_fmu(fmu_path) == []
+    md = read_model_description(fmu_path)
+    assert md.coSimulation is not None and md.modelExchange is not None
+    assert md.coSimulation.modelIdentifier == md.modelExchange.modelIdentifier == "AuvTracking"
+    assert md.numberOfEventIndicators == 0
+    assert md.numberOfContinuousStates == 10
+    assert [d.variable.name for d in md.derivatives] == [f"der_{s}" for s in STATES]
+    assert [d.variable.derivative.name for d in md.derivatives] == STATES
+    for d in md.derivatives:
+        state = d.variable.derivative
+        assert state.variability == "continuous" and state.causality in ("output", "local")
+        assert float(state.nominal) > 0
+
+
+@pytest.mark.parametrize("name,start", CASES, ids=[c[0] for c in CASES])
+def test_cvode_matches_cosimulation(fmu_path, name, start):
+    me = simulate_fmu(fmu_path, fmi_type="ModelExchange", solver="CVode", relative_tolerance=1e-8,
+                      stop_time=STOP, output_interval=1.0, start_values=start,
+                      output=["x", "y", "pos_error", "heading_error"])
+    cs = _cosimulation(fmu_path, start)
+    (me_pos, me_head), (cs_pos, cs_head) = _steady(me), _steady(cs)
+    # The event at the end of the acceleration phase adds a sample at 50 s.
+    gap = max(np.abs(np.interp(cs["time"], me["time"], me[k]) - cs[k]).max() for k in ("x", "y"))
+    print(f"{name}: steady pos_error ME {me_pos:.3e} m, CS {cs_pos:.3e} m; heading ME {me_head:.3e}, "
+          f"CS {cs_head:.3e} rad; largest |x, y| difference {gap:.3e} m")
+    assert np.count_nonzero(me["time"] == 50.0) == 2  # before and after the event
+    if _undisturbed(start):
+        assert me_pos <= 1e-6
+    else:
+        assert abs(me_pos - cs_pos) <= 0.01 * cs_pos
+    # The vehicle crabs: the steady heading error is not zero.
+    assert abs(me_head - cs_head) <= 0.01 * cs_head
+    assert gap < 1e-3
+
+
+@pytest.mark.parametrize("name,start", CASES, ids=[c[0] for c in CASES])
+def test_fixed_step_euler_follows_cosimulation(fmu_path, name, start):
+    """FMPy's Euler takes one step per output interval: 0.01 s, co-simulation's own step."""
+    me = simulate_fmu(fmu_path, fmi_type="ModelExchange", solver="Euler", step_size=0.01,
+                      stop_time=STOP, output_interval=0.01, start_values=start,
+                      output=["x", "y", "pos_error", "heading_error"])
+    cs = _cosimulation(fmu_path, start)
+    (me_pos, me_head), (cs_pos, _) = _steady(me), _steady(cs)
+    print(f"{name}: Euler steady pos_error {me_pos:.3e} m (CS {cs_pos:.3e} m), heading {me_head:.3e} rad")
+    if _undisturbed(start):
+        assert me_pos <= 2e-3
+    else:
+        assert abs(me_pos - cs_pos) <= 0.01 * cs_pos
+
+
+def _instance(fmu_path, tmp_path):
+    md = read_model_description(fmu_path)
+    unzipdir = extract(fmu_path, str(tmp_path / "fmu"))
+    fmu = FMU2Model(guid=md.guid, unzipDirectory=unzipdir, modelIdentifier="AuvTracking", instanceName="me")
+    fmu.instantiate(loggingOn=False, callbacks=None)
+    vr = {v.name: v.valueReference for v in md.modelVariables}
+    return fmu, vr
+
+
+@pytest.mark.parametrize("start_time,accel_time", [(0.0, 50.0), (10.0, 30.0)])
+def test_the_end_of_the_acceleration_phase_is_a_time_event(fmu_path, tmp_path, start_time, accel_time):
+    fmu, vr = _instance(fmu_path, tmp_path)
+    fmu.setupExperiment(startTime=start_time)
+    fmu.enterInitializationMode()
+    fmu.setReal([vr["accel_time"]], [accel_time])
+    fmu.exitInitializationMode()
+    info = fmu.newDiscreteStates()
+    # (newDiscreteStatesNeeded, terminate, nominalsChanged, valuesChanged, nextEventTimeDefined, nextEventTime)
+    assert info[0] == 0 and info[1] == 0 and info[4] == 1 and info[5] == start_time + accel_time
+    fmu.enterContinuousTimeMode()
+    fmu.setTime(start_time + accel_time)
+    fmu.enterEventMode()
+    assert fmu.newDiscreteStates()[4] == 0  # passed: no further event
+    fmu.terminate()
+    fmu.freeInstance()
+
+
+def test_a_violated_margin_stops_model_exchange_with_the_message_of_cosimulation(fmu_path):
+    """The printed gain K2 = 2 violates D_r during the acceleration phase."""
+    logged = {}
+    for kind in ("CoSimulation", "ModelExchange"):
+        seen = []
+        logger = lambda comp, name, status, cat, msg: seen.append(msg.decode())
+        with pytest.raises(Exception):
+            simulate_fmu(fmu_path, fmi_type=kind, solver="Euler", step_size=0.01, stop_time=60.0,
+                         output_interval=0.01, start_values={"K2": 2.0}, logger=logger)
+        logged[kind] = next(m for m in seen if "D_r" in m)
+    cs, me = logged["CoSimulation"], logged["ModelExchange"]
+    print(cs, me, sep="\n")
+    # The same reason from the core, at a slightly different time (FMPy's
+    # Euler reads the outputs at 34.04 s before the derivatives there; RK4
+    # fails at a stage at 34.035 s); each message says which call stopped.
+    reason = lambda m: re.sub(r"-?[\d.]+", "#", m.split(": controller margin", 1)[1].split(" (scenario time;")[0])
+    assert reason(cs) == reason(me)
+    assert me.startswith(("fmi2GetDerivatives: ", "fmi2GetReal: "))
