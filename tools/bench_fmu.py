@@ -1,6 +1,10 @@
 """Benchmark of the FMU through FMPy: fmi2DoStep calls per second and the
 real-time factor of the 500 s circle, beside the core's own rate, so that
-the cost of the FMI layer shows as a ratio.
+the cost of the FMI layer shows as a ratio; and for model exchange, the
+derivative evaluations per second (fmi2SetTime, fmi2SetContinuousStates,
+fmi2GetDerivatives, as a solver's right-hand side calls them) from FMPy and
+from Rust, beside the core's own closed-loop evaluation
+(`Simulation::rhs`), and the 500 s circle under FMPy's CVode.
 
     .venv/bin/python tools/bench_fmu.py dist/AuvTracking.fmu
 """
@@ -37,6 +41,68 @@ def c_host_dostep_ns(fmu):
     subprocess.run(["cc", "-O2", "-o", str(exe), str(ROOT / "tools" / "bench_dostep.c"), "-ldl"], check=True)
     out = subprocess.run([str(exe), str(lib), guid], check=True, capture_output=True, text=True).stdout
     return float(out.split("=", 1)[1])
+
+
+def me_rates():
+    """The core's `rhs_ns` and the FMU's `fmi_eval_ns` (time, states and
+    derivatives set and got through the exported functions, from Rust)
+    from fmu/examples/me_rate.rs."""
+    out = subprocess.run(
+        ["cargo", "run", "-q", "--release", "-p", "auv-fmu", "--example", "me_rate"],
+        cwd=ROOT, check=True, capture_output=True, text=True,
+    ).stdout
+    return {k: float(v) for k, v in (kv.split("=") for kv in out.split())}
+
+
+def fmpy_derivative_rate(fmu, n=200_000):
+    """Derivative evaluations per second from FMPy's own FMI 2.0 wrapper in
+    continuous-time mode: what its CVode right-hand side calls each time."""
+    import ctypes
+
+    import numpy as np
+    from fmpy import extract, read_model_description
+    from fmpy.fmi2 import FMU2Model
+
+    md = read_model_description(fmu)
+    unzipdir = extract(fmu)
+    m = FMU2Model(guid=md.guid, unzipDirectory=unzipdir, modelIdentifier=md.modelExchange.modelIdentifier, instanceName="rate")
+    m.instantiate(loggingOn=False)
+    m.setupExperiment(startTime=0.0)
+    m.enterInitializationMode()
+    m.exitInitializationMode()
+    m.enterContinuousTimeMode()
+    nx = md.numberOfContinuousStates
+    x, dx = np.zeros(nx), np.zeros(nx)
+    px, pdx = x.ctypes.data_as(ctypes.POINTER(ctypes.c_double)), dx.ctypes.data_as(ctypes.POINTER(ctypes.c_double))
+    m.getContinuousStates(px, nx)
+    set_time, set_x, get_dx = m.setTime, m.setContinuousStates, m.getDerivatives
+    best = float("inf")
+    for _ in range(3):
+        t0 = time.perf_counter()
+        for i in range(n):
+            set_time(i * 1e-6)
+            set_x(px, nx)
+            get_dx(pdx, nx)
+        best = min(best, time.perf_counter() - t0)
+    m.terminate()
+    m.freeInstance()
+    return n / best
+
+
+def cvode_circle(fmu):
+    """Wall time of the 500 s circle in model exchange under FMPy's CVode
+    (relative tolerance 1e-8, outputs every second), and in co-simulation."""
+    from fmpy import simulate_fmu
+
+    out = {}
+    for kind, extra in [("ModelExchange", {"solver": "CVode", "relative_tolerance": 1e-8}), ("CoSimulation", {})]:
+        best = float("inf")
+        for _ in range(3):
+            t0 = time.perf_counter()
+            simulate_fmu(fmu, fmi_type=kind, stop_time=500.0, output_interval=1.0, output=["pos_error"], **extra)
+            best = min(best, time.perf_counter() - t0)
+        out[kind] = best
+    return out
 
 
 def fmu_run(fmu, h, outputs, repeat=3):
@@ -79,6 +145,23 @@ def main(fmu):
             f"{n / wall:.3e} doStep/s, real-time factor {500.0 / wall:.0f}, "
             f"core/FMU rate ratio {core / steps_per_s:.2f}"
         )
+    me = me_rates()
+    rhs_rate = 1e9 / me["rhs_ns"]
+    print(
+        f"model exchange, core: Simulation::rhs {me['rhs_ns']:.0f} ns ({rhs_rate:.3e} evaluations/s); "
+        f"FMU from Rust (fmi2SetTime + fmi2SetContinuousStates + fmi2GetDerivatives): {me['fmi_eval_ns']:.0f} ns, "
+        f"{me['fmi_eval_ns'] / me['rhs_ns']:.2f} x the core's evaluation"
+    )
+    rate = fmpy_derivative_rate(fmu)
+    print(
+        f"model exchange, FMU via FMPy (the same three calls): {rate:.3e} evaluations/s, "
+        f"core/FMPy rate ratio {rhs_rate / rate:.1f}"
+    )
+    walls = cvode_circle(fmu)
+    print(
+        f"500 s circle through FMPy: model exchange with CVode (rtol 1e-8) {walls['ModelExchange'] * 1e3:.0f} ms, "
+        f"co-simulation (RK4, h = 0.01 s inside, outputs every 1 s) {walls['CoSimulation'] * 1e3:.0f} ms"
+    )
 
 
 if __name__ == "__main__":

@@ -150,18 +150,26 @@ pub unsafe fn get_array<M: Model>(
         check_size(n, expected, what, f)?;
         // SAFETY: `out` holds n writable values by contract.
         let out = unsafe { slice_mut(out, n, format_args!("{f}: the array")) }?;
-        let mut values = vec![0.0; n];
+        // A stack buffer for the usual sizes: no allocation per evaluation.
+        let mut stack = [0.0; 32];
+        let mut heap = Vec::new();
+        let values = if n <= stack.len() {
+            &mut stack[..n]
+        } else {
+            heap.resize(n, 0.0);
+            &mut heap[..]
+        };
         match which {
-            Array::States => comp.model.continuous_states(&mut values),
-            Array::Derivatives => comp.model.derivatives(&mut values),
+            Array::States => comp.model.continuous_states(values),
+            Array::Derivatives => comp.model.derivatives(values),
             Array::Nominals => {
-                comp.model.nominals(&mut values);
+                comp.model.nominals(values);
                 Ok(())
             }
-            Array::EventIndicators => comp.model.event_indicators(&mut values),
+            Array::EventIndicators => comp.model.event_indicators(values),
         }
         .map_err(|e| e.context(f))?;
-        out.copy_from_slice(&values);
+        out.copy_from_slice(values);
         Ok(Status::Ok)
     };
     // SAFETY: see the module documentation.
