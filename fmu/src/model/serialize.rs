@@ -161,7 +161,7 @@ pub fn read(bytes: &[u8], state: ModelState) -> Result<AuvState, String> {
 fn check_machine(state: ModelState, has_sim: bool) -> Result<(), String> {
     use ModelState::*;
     match (state, has_sim) {
-        (StepComplete | Terminated, false) => {
+        (StepComplete | EventMode | ContinuousTimeMode | Terminated, false) => {
             Err(format!("model state {state:?} without simulation state"))
         }
         (Instantiated, true) => Err("model state Instantiated with simulation state".into()),
@@ -298,6 +298,11 @@ mod tests {
         let err = load(&sealed(&bare, ModelState::StepComplete)).unwrap_err();
         assert!(
             err.contains("StepComplete without simulation state"),
+            "{err}"
+        );
+        let err = load(&sealed(&bare, ModelState::ContinuousTimeMode)).unwrap_err();
+        assert!(
+            err.contains("ContinuousTimeMode without simulation"),
             "{err}"
         );
         // Refusals of the envelope leave nothing changed: they are refusals.
