@@ -4,12 +4,14 @@ paper's cases close to co-simulation, the end of the acceleration phase is
 a time event, and a violated margin stops the run with co-simulation's
 message."""
 
+import ctypes
 import re
 
 import numpy as np
 import pytest
 from fmpy import extract, read_model_description, simulate_fmu
-from fmpy.fmi2 import FMU2Model
+from fmpy.fmi1 import FMICallException
+from fmpy.fmi2 import FMU2Model, FMU2Slave, fmi2CallbackFunctions, fmi2CallbackLoggerTYPE
 from fmpy.validation import validate_fmu
 
 STOP = 500.0
@@ -119,21 +121,65 @@ def test_the_end_of_the_acceleration_phase_is_a_time_event(fmu_path, tmp_path, s
     fmu.freeInstance()
 
 
-def test_a_violated_margin_stops_model_exchange_with_the_message_of_cosimulation(fmu_path):
-    """The printed gain K2 = 2 violates D_r during the acceleration phase."""
-    logged = {}
-    for kind in ("CoSimulation", "ModelExchange"):
-        seen = []
-        logger = lambda comp, name, status, cat, msg: seen.append(msg.decode())
-        with pytest.raises(Exception):
-            simulate_fmu(fmu_path, fmi_type=kind, solver="Euler", step_size=0.01, stop_time=60.0,
-                         output_interval=0.01, start_values={"K2": 2.0}, logger=logger)
-        logged[kind] = next(m for m in seen if "D_r" in m)
-    cs, me = logged["CoSimulation"], logged["ModelExchange"]
+# A logger that lives as long as this module, passed without FMPy's logger
+# proxy (whose single process-wide target would dangle once a callback made
+# for one run is freed; see tests/fmu_session.py): the FMU passes its text
+# as the format, with every % doubled and no argument.
+_MESSAGES = []
+_LOGGER = fmi2CallbackLoggerTYPE(lambda env, name, status, cat, msg: _MESSAGES.append(msg.decode()))
+_CALLBACKS = fmi2CallbackFunctions()
+_CALLBACKS.logger = _LOGGER
+
+
+def _first_failure(fmu_path, tmp_path, kind):
+    """The message of the first failed call of the 60 s circle with the
+    printed gain K2 = 2, stepped by 0.01 s (fmi2DoStep, or explicit Euler on
+    fmi2GetDerivatives)."""
+    md = read_model_description(fmu_path)
+    unzipdir = extract(fmu_path, str(tmp_path / kind))
+    cls = FMU2Slave if kind == "cs" else FMU2Model
+    fmu = cls(guid=md.guid, unzipDirectory=unzipdir, modelIdentifier="AuvTracking", instanceName=kind)
+    fmu.instantiate(callbacks=_CALLBACKS)
+    vr = {v.name: v.valueReference for v in md.modelVariables}
+    fmu.setupExperiment(startTime=0.0)
+    fmu.enterInitializationMode()
+    fmu.setReal([vr["K2"]], [2.0])
+    fmu.exitInitializationMode()
+    del _MESSAGES[:]
+    h = 0.01
+    try:
+        if kind == "cs":
+            for k in range(6000):
+                fmu.doStep(k * h, h)
+        else:
+            fmu.enterContinuousTimeMode()
+            nx = md.numberOfContinuousStates
+            x, dx = np.zeros(nx), np.zeros(nx)
+            px = x.ctypes.data_as(ctypes.POINTER(ctypes.c_double))
+            pdx = dx.ctypes.data_as(ctypes.POINTER(ctypes.c_double))
+            fmu.getContinuousStates(px, nx)
+            for k in range(6000):
+                fmu.getDerivatives(pdx, nx)
+                x += h * dx
+                fmu.setTime((k + 1) * h)
+                fmu.setContinuousStates(px, nx)
+    except FMICallException:
+        pass
+    else:
+        pytest.fail(f"{kind}: no failure")
+    finally:
+        fmu.freeInstance()
+    return _MESSAGES[-1]
+
+
+def test_a_violated_margin_stops_model_exchange_with_the_message_of_cosimulation(fmu_path, tmp_path):
+    """The printed gain K2 = 2 violates D_r during the acceleration phase:
+    RK4's stages and Euler's steps reach the bound at slightly different
+    times, and each message names its call; the reason is the core's."""
+    cs, me = _first_failure(fmu_path, tmp_path, "cs"), _first_failure(fmu_path, tmp_path, "me")
     print(cs, me, sep="\n")
-    # The same reason from the core, at a slightly different time (FMPy's
-    # Euler reads the outputs at 34.04 s before the derivatives there; RK4
-    # fails at a stage at 34.035 s); each message says which call stopped.
+    assert cs.startswith("fmi2DoStep: controller margin D_r")
+    assert me.startswith("fmi2GetDerivatives: controller margin D_r")
     reason = lambda m: re.sub(r"-?[\d.]+", "#", m.split(": controller margin", 1)[1].split(" (scenario time;")[0])
     assert reason(cs) == reason(me)
-    assert me.startswith(("fmi2GetDerivatives: ", "fmi2GetReal: "))
+    assert "(scenario time; the derivatives at t = " in me
