@@ -190,22 +190,6 @@ impl Scenario {
     }
 }
 
-/// The surge force (N) and yaw moment (N m) the thrusters deliver for the
-/// demand `(tau_u, tau_r)`: the force part of [`Thrusters::allocate`]
-/// without the shaft speeds, which only the outputs need. The RK4 stages
-/// use it; it gives `allocate`'s `tau_u` and `tau_r` bit for bit (tested
-/// below), and belongs beside `allocate` as a method of its own.
-#[inline(always)]
-fn delivered(th: &Thrusters, tau_u: f64, tau_r: f64) -> (f64, f64) {
-    let mut t_p = 0.5 * (tau_u + tau_r / th.lever);
-    let mut t_s = 0.5 * (tau_u - tau_r / th.lever);
-    if th.saturate {
-        t_p = t_p.clamp(-th.max_thrust, th.max_thrust);
-        t_s = t_s.clamp(-th.max_thrust, th.max_thrust);
-    }
-    (t_p + t_s, (t_p - t_s) * th.lever)
-}
-
 fn finite(name: &'static str, v: f64) -> Result<(), ParamError> {
     if v.is_finite() {
         Ok(())
@@ -697,7 +681,7 @@ impl Simulation {
             let a = self.scenario.thrusters.allocate(tau_u, tau_r);
             (Some(a), (a.tau_u, a.tau_r))
         } else {
-            (None, delivered(&self.scenario.thrusters, tau_u, tau_r))
+            (None, self.scenario.thrusters.delivered(tau_u, tau_r))
         };
         let tau = Vector3::new(delivered.0, 0.0, delivered.1);
         let dis = Vector3::from(self.scenario.disturbance);
@@ -1066,7 +1050,7 @@ mod tests {
                 };
                 let (tau_u, tau_r) = (uniform(-80.0, 80.0), uniform(-20.0, 20.0));
                 let a = th.allocate(tau_u, tau_r);
-                let (u, r) = delivered(&th, tau_u, tau_r);
+                let (u, r) = th.delivered(tau_u, tau_r);
                 assert_eq!(
                     (u.to_bits(), r.to_bits()),
                     (a.tau_u.to_bits(), a.tau_r.to_bits())
@@ -1088,7 +1072,7 @@ mod tests {
                 (-1e300, 1e300),
             ] {
                 let a = th.allocate(tau_u, tau_r);
-                let (u, r) = delivered(&th, tau_u, tau_r);
+                let (u, r) = th.delivered(tau_u, tau_r);
                 assert!(same(u, a.tau_u) && same(r, a.tau_r), "{tau_u} {tau_r}");
             }
         }

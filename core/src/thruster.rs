@@ -122,24 +122,47 @@ impl Thrusters {
     /// Splits a commanded surge force `tau_u` (N) and yaw moment `tau_r`
     /// (N m) into port and starboard thrust and rpm, saturating if enabled.
     pub fn allocate(&self, tau_u: f64, tau_r: f64) -> Allocation {
-        let mut t_p = 0.5 * (tau_u + tau_r / self.lever);
-        let mut t_s = 0.5 * (tau_u - tau_r / self.lever);
-        let mut saturated = false;
-        if self.saturate {
-            let clip = |t: f64| t.clamp(-self.max_thrust, self.max_thrust);
-            saturated = libm::fabs(t_p) > self.max_thrust || libm::fabs(t_s) > self.max_thrust;
-            t_p = clip(t_p);
-            t_s = clip(t_s);
-        }
+        let (t_p, t_s, saturated) = self.thrusts(tau_u, tau_r);
+        let (tau_u, tau_r) = self.forces(t_p, t_s);
         Allocation {
             t_p,
             t_s,
             n_p: self.rpm(t_p),
             n_s: self.rpm(t_s),
-            tau_u: t_p + t_s,
-            tau_r: (t_p - t_s) * self.lever,
+            tau_u,
+            tau_r,
             saturated,
         }
+    }
+
+    /// The surge force (N) and yaw moment (N m) the thrusters deliver for
+    /// the demand `(tau_u, tau_r)`: [`Thrusters::allocate`]'s `tau_u` and
+    /// `tau_r` without the shaft speeds, for the closed loop's RK4 stages,
+    /// which need only the forces.
+    #[inline(always)]
+    pub fn delivered(&self, tau_u: f64, tau_r: f64) -> (f64, f64) {
+        let (t_p, t_s, _) = self.thrusts(tau_u, tau_r);
+        self.forces(t_p, t_s)
+    }
+
+    /// Port and starboard thrust (N) for the demand, saturated if enabled,
+    /// and whether either was clipped.
+    #[inline(always)]
+    fn thrusts(&self, tau_u: f64, tau_r: f64) -> (f64, f64, bool) {
+        let t_p = 0.5 * (tau_u + tau_r / self.lever);
+        let t_s = 0.5 * (tau_u - tau_r / self.lever);
+        if !self.saturate {
+            return (t_p, t_s, false);
+        }
+        let max = self.max_thrust;
+        let saturated = libm::fabs(t_p) > max || libm::fabs(t_s) > max;
+        (t_p.clamp(-max, max), t_s.clamp(-max, max), saturated)
+    }
+
+    /// Surge force and yaw moment of the thrusts `t_p`, `t_s` (N).
+    #[inline(always)]
+    fn forces(&self, t_p: f64, t_s: f64) -> (f64, f64) {
+        (t_p + t_s, (t_p - t_s) * self.lever)
     }
 }
 
