@@ -55,6 +55,17 @@ def display_unit(model_description, name):
     return shown.name, shown.factor
 
 
+# The paper's disturbance (N, N, N m) and its four cases, with the
+# selectors as Integers, as every host sets them.
+PAPER_DISTURBANCE = {"tau_dis_u": 5.0, "tau_dis_v": 5.0, "tau_dis_r": 2.0}
+PAPER_CASES = {
+    "circle": {"scenario": 1, "controller": 1},
+    "circle_disturbed": {"scenario": 1, "controller": 1, **PAPER_DISTURBANCE},
+    "sinusoid": {"scenario": 2, "controller": 1},
+    "sinusoid_disturbed": {"scenario": 2, "controller": 1, **PAPER_DISTURBANCE},
+}
+
+
 class Session:
     """One instance of the FMU with a recording logger.
 

@@ -62,15 +62,17 @@ def test_null_resource_location_and_memory_callbacks(fmu_path):
     assert _run(f, silent, 2, False, steps=10)[-1][0] > 0.014
 
 
-def test_eight_threads_match_one_thread(fmu_path):
+def _eight_threads_match_one_thread(run):
+    """`run(f, cb, scenario, disturbed)` in 8 instances in 8 threads gives
+    what it gives serially; the four configurations really differ."""
     f = bind(C.CDLL(str(LIB)))
     cb = Callbacks(LOGGER(lambda *a: None), None, None, None, None)
     configs = [(1 + k % 2, k % 4 >= 2) for k in range(8)]
-    serial = [_run(f, cb, s, d) for s, d in configs]
+    serial = [run(f, cb, s, d) for s, d in configs]
     results = [None] * 8
 
     def worker(k):
-        results[k] = _run(f, cb, *configs[k])
+        results[k] = run(f, cb, *configs[k])
 
     threads = [threading.Thread(target=worker, args=(k,)) for k in range(8)]
     for t in threads:
@@ -78,8 +80,11 @@ def test_eight_threads_match_one_thread(fmu_path):
     for t in threads:
         t.join()
     assert results == serial
-    # The four configurations really differ.
     assert len({r[-1] for r in serial}) == 4
+
+
+def test_eight_threads_match_one_thread(fmu_path):
+    _eight_threads_match_one_thread(_run)
 
 
 def _run_me(f, cb, scenario, disturbed, steps=1400, h=0.05):
@@ -115,22 +120,7 @@ def _run_me(f, cb, scenario, disturbed, steps=1400, h=0.05):
 
 
 def test_eight_threads_of_model_exchange_match_one_thread(fmu_path):
-    f = bind(C.CDLL(str(LIB)))
-    cb = Callbacks(LOGGER(lambda *a: None), None, None, None, None)
-    configs = [(1 + k % 2, k % 4 >= 2) for k in range(8)]
-    serial = [_run_me(f, cb, s, d) for s, d in configs]
-    results = [None] * 8
-
-    def worker(k):
-        results[k] = _run_me(f, cb, *configs[k])
-
-    threads = [threading.Thread(target=worker, args=(k,)) for k in range(8)]
-    for t in threads:
-        t.start()
-    for t in threads:
-        t.join()
-    assert results == serial
-    assert len({r[-1] for r in serial}) == 4
+    _eight_threads_match_one_thread(_run_me)
 
 
 def test_instances_freed_in_any_order(fmu_path):

@@ -9,10 +9,9 @@ import numpy as np
 import pytest
 from fmpy import simulate_fmu
 
-from fmu_session import Session
+from fmu_session import PAPER_DISTURBANCE, Session
 from test_fmu import _expect_error
 
-PAPER = {"tau_dis_u": 5.0, "tau_dis_v": 5.0, "tau_dis_r": 2.0}
 RATED_THRUST = 2.9 * 9.80665  # N, one thruster
 OUT = ["pos_error", "heading_error", "tau_u", "tau_r", "tau_dis_u_hat", "tau_dis_v_hat", "tau_dis_r_hat"]
 
@@ -39,8 +38,8 @@ def run(fmu_path, start, inputs=None):
 
 @pytest.mark.parametrize("scenario", [1, 2])
 def test_meets_the_specification_under_the_papers_disturbance(fmu_path, scenario):
-    paper = run(fmu_path, {"scenario": scenario, **PAPER})
-    comp = run(fmu_path, {"scenario": scenario, "controller": 3, **PAPER})
+    paper = run(fmu_path, {"scenario": scenario, **PAPER_DISTURBANCE})
+    comp = run(fmu_path, {"scenario": scenario, "controller": 3, **PAPER_DISTURBANCE})
     assert paper["steady"] > 1.0, paper  # the paper's law: 1.14 m / 1.11 m
     assert comp["steady"] <= 0.01, comp  # measured about 1e-12 m
     assert comp["within_from"] <= 60.0, comp  # measured 11.6 s
@@ -82,7 +81,7 @@ def _trace(s, t_end, h=0.5):
 
 def test_the_estimates_are_fmu_state_replayed_bit_for_bit_and_cleared_by_reset(fmu_path):
     a = Session(fmu_path, name="comp_a")
-    a.start({"controller": 3, **PAPER})
+    a.start({"controller": 3, **PAPER_DISTURBANCE})
     a.run_to(5.0, 0.5)
     assert 0.0 < a.get("tau_dis_u_hat") < 5.0  # converging
     state = a.fmu.getFMUState()
@@ -111,7 +110,7 @@ def test_the_estimates_are_fmu_state_replayed_bit_for_bit_and_cleared_by_reset(f
 
 def test_observer_parameters_are_tunable_and_bad_values_refused(fmu_path):
     s = Session(fmu_path, name="comp_bad")
-    s.start({"controller": 3, **PAPER})
+    s.start({"controller": 3, **PAPER_DISTURBANCE})
     s.run_to(10.0, 1.0)
     for name in ("L_obs", "dis_max_force", "dis_max_moment"):
         before = s.get(name)

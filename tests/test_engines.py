@@ -13,17 +13,13 @@ import numpy as np
 import pytest
 from fmpy import read_model_description
 
-from fmu_session import Session
+from fmu_session import PAPER_CASES, Session
 
 H = 0.1  # s, communication step of every host
 STOP = 500.0
-DISTURBANCE = {"tau_dis_u": 5.0, "tau_dis_v": 5.0, "tau_dis_r": 2.0}
 # Start values as each engine gets them: the selectors as Integers.
 CASES = {
-    "circle": {"scenario": 1, "controller": 1},
-    "circle_disturbed": {"scenario": 1, "controller": 1, **DISTURBANCE},
-    "sinusoid": {"scenario": 2, "controller": 1},
-    "sinusoid_disturbed": {"scenario": 2, "controller": 1, **DISTURBANCE},
+    **PAPER_CASES,
     # The controller changes what happens: constant thrust, a steady turn.
     "open_loop": {"scenario": 1, "controller": 2, "tau_u_in": 9.53, "tau_r_in": 0.5},
 }

@@ -18,19 +18,12 @@ import zipfile
 import numpy as np
 import pytest
 
-from fmu_session import Session
+from fmu_session import PAPER_CASES, PAPER_DISTURBANCE, Session
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 H = 0.01  # s, the SSD's osp:FixedStepAlgorithm baseStepSize
 EVERY = 100  # steps between compared samples (1 s)
 STOP = 500.0
-DISTURBANCE = {"tau_dis_u": 5.0, "tau_dis_v": 5.0, "tau_dis_r": 2.0}
-CASES = {
-    "circle": {"scenario": 1, "controller": 1},
-    "circle_disturbed": {"scenario": 1, "controller": 1, **DISTURBANCE},
-    "sinusoid": {"scenario": 2, "controller": 1},
-    "sinusoid_disturbed": {"scenario": 2, "controller": 1, **DISTURBANCE},
-}
 OUTPUTS = ["x", "y", "psi", "u", "v", "r", "x_d", "y_d", "pos_error", "heading_error", "tau_u", "tau_r", "n_p", "n_s", "delta", "D_r"]
 SSV = "{http://ssp-standard.org/SSP1/SystemStructureParameterValues}"
 
@@ -52,7 +45,7 @@ def ssp(fmu_path, tmp_path_factory):
 def fmpy_reference(fmu_path):
     """FMPy's run of each case with the SSP's step, sampled every second."""
     runs = {}
-    for case, start in CASES.items():
+    for case, start in PAPER_CASES.items():
         s = Session(fmu_path, name=case)
         s.start(start)
         rows = []
@@ -80,8 +73,8 @@ def test_archive_layout_and_parameter_sets(fmu_path, ssp):
     with zipfile.ZipFile(archive) as z:
         names = set(z.namelist())
         assert z.read("resources/AuvTracking.fmu") == pathlib.Path(fmu_path).read_bytes()
-    assert names == {"SystemStructure.ssd", "resources/AuvTracking.fmu"} | {f"resources/{c}.ssv" for c in CASES} | {f"{c}.ssd" for c in CASES}
-    for case, start in CASES.items():
+    assert names == {"SystemStructure.ssd", "resources/AuvTracking.fmu"} | {f"resources/{c}.ssv" for c in PAPER_CASES} | {f"{c}.ssd" for c in PAPER_CASES}
+    for case, start in PAPER_CASES.items():
         ssv = ET.parse(unpacked / "resources" / f"{case}.ssv").getroot()
         assert ssv.get("name") == case
         assert parameters(unpacked / "resources" / f"{case}.ssv") == start
@@ -89,7 +82,7 @@ def test_archive_layout_and_parameter_sets(fmu_path, ssp):
         variant = (unpacked / f"{case}.ssd").read_text()
         assert variant.count("<ssd:ParameterBinding ") == 1 and f'source="resources/{case}.ssv"' in variant
     default = (unpacked / "SystemStructure.ssd").read_text()
-    assert default.index("resources/circle.ssv") < min(default.index(f"resources/{c}.ssv") for c in CASES if c != "circle")
+    assert default.index("resources/circle.ssv") < min(default.index(f"resources/{c}.ssv") for c in PAPER_CASES if c != "circle")
 
 
 def libcosim_run(path):
@@ -114,7 +107,7 @@ def libcosim_run(path):
         rows.append(observer.last_real_values(slave, [refs[n] for n in OUTPUTS]))
     assert ex.status().current_time == round(STOP * 1e9)
     applied = {n: v for n, v in zip(("scenario", "controller"), observer.last_integer_values(slave, [refs["scenario"], refs["controller"]]))}
-    applied.update(zip(DISTURBANCE, observer.last_real_values(slave, [refs[n] for n in DISTURBANCE])))
+    applied.update(zip(PAPER_DISTURBANCE, observer.last_real_values(slave, [refs[n] for n in PAPER_DISTURBANCE])))
     return np.array(rows), applied
 
 
@@ -130,17 +123,17 @@ def ecos_run(archive, case):
         rows.append([sim.get_real(f"auv::{n}") for n in OUTPUTS])
     assert sim.get_time() == pytest.approx(STOP, abs=1e-9)
     applied = {"scenario": sim.get_integer("auv::scenario"), "controller": sim.get_integer("auv::controller")}
-    applied.update({n: sim.get_real(f"auv::{n}") for n in DISTURBANCE})
+    applied.update({n: sim.get_real(f"auv::{n}") for n in PAPER_DISTURBANCE})
     sim.terminate()
     sim.free()
     return np.array(rows), applied
 
 
 def expected_applied(case):
-    return {**dict.fromkeys(DISTURBANCE, 0.0), **CASES[case]}
+    return {**dict.fromkeys(PAPER_DISTURBANCE, 0.0), **PAPER_CASES[case]}
 
 
-@pytest.mark.parametrize("case", CASES)
+@pytest.mark.parametrize("case", PAPER_CASES)
 def test_each_case_runs_from_the_archive_in_libcosim_and_ecos(ssp, fmpy_reference, case):
     archive, unpacked = ssp
     ref = fmpy_reference[case]
