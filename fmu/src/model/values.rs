@@ -50,17 +50,6 @@ impl Values {
         &self.0
     }
 
-    /// Values read back from their slice form; `None` when a value's type
-    /// is not its variable's.
-    pub fn from_slice(values: &[Value]) -> Option<Self> {
-        let typed = values.len() == vr::COUNT
-            && values
-                .iter()
-                .zip(&VARIABLES)
-                .all(|(v, var)| v.scalar_type() == var.kind.scalar_type());
-        typed.then(|| Self(core::array::from_fn(|i| values[i])))
-    }
-
     /// Sets variable `vr` after checking the value on its own (see
     /// [`check`]); on error nothing changes.
     pub fn set(&mut self, vr: u32, value: Value) -> Result<(), FmuError> {
@@ -93,15 +82,6 @@ impl Values {
             Value::Integer(k) => k,
             _ => 0,
         }
-    }
-
-    /// Checks every settable variable on its own, as [`Values::set`] does.
-    /// (How the values fit together is checked by [`Values::scenario`].)
-    pub fn check_each(&self) -> Result<(), FmuError> {
-        for var in VARIABLES.iter().filter(|v| !v.causality.computed()) {
-            check(var, self.get(var.vr))?;
-        }
-        Ok(())
     }
 
     /// The open-loop surge force (N) and yaw moment (N m).
