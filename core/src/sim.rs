@@ -933,19 +933,23 @@ impl Simulation {
         })
     }
 
-    /// The control terms at the current state (closed loop only; the
-    /// paper's law whatever the mode).
+    /// The control terms at the current state: those of the law that runs
+    /// (for the compensated law, with its compensation), or in open loop
+    /// those the paper's law would compute.
     pub fn control_terms(&self) -> Result<ControlTerms, ControlError> {
         let t = self.time();
         let x = &self.x;
         let frame = self.frame(t);
-        self.controller.evaluate(
-            t,
-            &Vector3::new(x[0], x[1], x[2]),
-            &Vector3::new(x[3], x[4], x[5]),
-            x[6],
-            &frame,
-        )
+        match self.closed_loop(t, &frame, x, false)?.terms {
+            Some(terms) => Ok(terms),
+            None => self.controller.evaluate(
+                t,
+                &Vector3::new(x[0], x[1], x[2]),
+                &Vector3::new(x[3], x[4], x[5]),
+                x[6],
+                &frame,
+            ),
+        }
     }
 }
 

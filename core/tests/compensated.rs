@@ -117,3 +117,13 @@ fn a_slowly_varying_sway_force_is_tracked() {
         assert!(comp.steady <= 0.05, "steady {}", comp.steady);
     }
 }
+
+#[test]
+fn control_terms_are_those_of_the_compensated_law() {
+    let mut sim =
+        Simulation::new(compensated(Scenario::circle().with_paper_disturbance())).unwrap();
+    sim.advance(100.0).unwrap();
+    let (terms, o) = (sim.control_terms().unwrap(), sim.outputs().unwrap());
+    // No saturation: the thrust acting is the law's demand.
+    assert_eq!((terms.tau_u, terms.tau_r), (o.tau_u, o.tau_r));
+}
