@@ -25,12 +25,15 @@ fn owned<'a, M: Model>(
     if s.is_null() {
         return Err(FmuError::refused(format!("{function}: FMUstate is NULL")));
     }
-    comp.states.get(s).ok_or_else(|| {
-        FmuError::refused(format!(
-            "{function}: FMUstate was not made by this instance or was freed \
-             (to move a state between instances, serialize it)"
-        ))
-    })
+    comp.states.get(s).ok_or_else(|| not_owned(function))
+}
+
+/// The refusal of an FMU state this instance does not hold.
+fn not_owned(function: &str) -> FmuError {
+    FmuError::refused(format!(
+        "{function}: FMUstate was not made by this instance or was freed \
+         (to move a state between instances, serialize it)"
+    ))
 }
 
 /// Stores `saved` in `*out`: into the state already there, or a new one
@@ -50,10 +53,10 @@ unsafe fn store<M: Model>(
     if slot.is_null() {
         *slot = comp.states.insert(saved);
     } else {
-        owned(comp, *slot, function)?;
-        if let Some(existing) = comp.states.get_mut(*slot) {
-            *existing = saved;
-        }
+        *comp
+            .states
+            .get_mut(*slot)
+            .ok_or_else(|| not_owned(function))? = saved;
     }
     Ok(())
 }
