@@ -221,6 +221,7 @@ web-test: web web-deps
 
 # Wall time of the 500 s circle at "as fast as possible" in the page; wasm size.
 web-bench: web web-deps
+	cargo build -q --release -p auv-web --example native_rate
 	node web/bench.mjs $(WEB_DIST)
 
 # Serves dist/web/ on 127.0.0.1 until Ctrl-C.

@@ -14,6 +14,7 @@ use core::f64::consts::PI;
 use nalgebra::Vector3;
 
 use crate::error::{ControlError, Margin, ParamError, ParamSpec};
+use crate::math;
 use crate::params::Coefficients;
 use crate::reference::PathFrame;
 
@@ -149,28 +150,11 @@ pub fn wrap_angle(a: f64) -> f64 {
         return a;
     }
     let turns = (a + PI) / (2.0 * PI);
-    let w = a - 2.0 * PI * floor(turns);
+    let w = a - 2.0 * PI * math::floor(turns);
     if w <= -PI {
         w + 2.0 * PI
     } else {
         w
-    }
-}
-
-/// `libm::floor(x)`, exactly, without a call for `|x| < 2^52` (where
-/// truncation to an integer is exact).
-fn floor(x: f64) -> f64 {
-    if x == 0.0 {
-        x // keeps the sign of zero
-    } else if libm::fabs(x) < 4_503_599_627_370_496.0 {
-        let i = x as i64 as f64;
-        if i > x {
-            i - 1.0
-        } else {
-            i
-        }
-    } else {
-        libm::floor(x)
     }
 }
 
@@ -825,7 +809,7 @@ impl Controller {
         // 1/sqrt(1 + z2²) as sqrt(1 + z2²)/(1 + z2²): the square root and
         // the division run side by side.
         let (one_z2, inv_one_z2) = (1.0 + z2 * z2, 1.0 / (1.0 + z2 * z2));
-        let inv_root = libm::sqrt(one_z2) * inv_one_z2;
+        let inv_root = math::sqrt(one_z2) * inv_one_z2;
         let a = -g.c1 * z2 * inv_root - k2 * w * b;
         let inv_d_r = 1.0 / d_r;
         let alpha_r = a * inv_d_r;
@@ -1097,33 +1081,6 @@ mod tests {
         assert_eq!(g.get("k2"), None);
         let mut h = g;
         assert_eq!(h.set("K3", 1.0), None);
-    }
-
-    #[test]
-    fn floor_is_libm_floor() {
-        for x in [
-            0.0,
-            -0.0,
-            0.5,
-            -0.5,
-            1.0,
-            -1.0,
-            2.999,
-            -2.999,
-            1e15 + 0.5,
-            -1e15 - 0.5,
-            4.5e15,
-            -4.5e15,
-            1e300,
-            -1e300,
-            f64::INFINITY,
-            -f64::INFINITY,
-            5e-324,
-            -5e-324,
-        ] {
-            assert_eq!(floor(x).to_bits(), libm::floor(x).to_bits(), "{x}");
-        }
-        assert!(floor(f64::NAN).is_nan());
     }
 
     /// Coefficients changed after `new` are used as they are.

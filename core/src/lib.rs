@@ -5,6 +5,7 @@ pub mod condition;
 pub mod controller;
 pub mod error;
 pub mod integrator;
+mod math;
 pub mod observer;
 pub mod params;
 pub mod plant;

@@ -8,6 +8,7 @@
 //! a straight line in `q = s - s0` (docs/paper-notes.md section 4).
 
 use crate::error::ParamError;
+use crate::math;
 
 /// Position of a planar reference and its first three derivatives with
 /// respect to the path parameter `s` (= time), earth frame.
@@ -75,7 +76,7 @@ impl PathFrame {
         let PathSample { p, d1, d2, d3 } = *sample;
         let u2 = dot(d1, d1);
         if u2 > 0.0 {
-            let speed = libm::sqrt(u2);
+            let speed = math::sqrt(u2);
             let (inv_speed, inv_u2) = (1.0 / speed, 1.0 / u2);
             let speed_dot = dot(d1, d2) * inv_speed;
             let speed_ddot = (dot(d2, d2) + dot(d1, d3) - speed_dot * speed_dot) * inv_speed;
@@ -93,7 +94,7 @@ impl PathFrame {
             }
         } else {
             let a2 = dot(d2, d2);
-            let a = libm::sqrt(a2);
+            let a = math::sqrt(a2);
             let psi_d = libm::atan2(d2[1], d2[0]);
             let (speed_ddot, rbar, tangent) = if a2 > 0.0 {
                 (

@@ -8,6 +8,7 @@
 //! shaft speed `n` in rpm.
 
 use crate::error::{ParamError, ParamSpec};
+use crate::math;
 
 /// 2.9 kgf, the rating of each JUBILEE thruster (Table I), in N.
 pub const RATED_THRUST: f64 = 2.9 * 9.806_65;
@@ -111,7 +112,7 @@ impl Thrusters {
 
     /// Shaft speed in rpm that gives thrust `t` (N): `n = sign(t) sqrt(|t|/k)`.
     pub fn rpm(&self, t: f64) -> f64 {
-        libm::copysign(libm::sqrt(libm::fabs(t) / self.k), t)
+        libm::copysign(math::sqrt(libm::fabs(t) / self.k), t)
     }
 
     /// Thrust in N at shaft speed `n` (rpm): `T = k n |n|`.

@@ -3,9 +3,11 @@
 //
 // Tolerance: |wasm - native| <= 1e-12 * max(1, |native|) for every value.
 // Both builds do IEEE-754 double arithmetic in the same order, without
-// fused multiply-add, and take every elementary function from libm, so
-// they are expected to agree bit for bit; the tolerance leaves room only
-// for a last-bit difference in a platform square root.
+// fused multiply-add, take every elementary function from libm and the
+// square root from the processor's or wasm's instruction (correctly
+// rounded, so the same bits), so they are expected to agree bit for bit;
+// the tests of the compensated law assert that. The tolerance of the others
+// is a bound to report against, not room that is needed.
 
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
