@@ -204,3 +204,35 @@ def test_draws_depend_on_seed_only(info):
     errs, kind, dis = sweep.draw(info, 5, 2)
     assert kind == "slow" and all(abs(e) <= sweep.REL_ERROR for e in errs.values())
     assert all(abs(m) + a <= b + 1e-12 for m, a, b in zip(dis["mean"], dis["amp"], sweep.PAPER_DISTURBANCE))
+
+
+def test_unpacked_fmus_unused_for_a_week_are_pruned(tmp_path):
+    """The cache of unpacked FMUs: an entry that nobody has taken for longer
+    than the limit goes when another is unpacked; a recent one, the one just
+    unpacked and a non-directory stay."""
+    now = time.time()
+    ages = {"old": sweep_run._UNUSED_FOR_S + 60, "recent": 3600, "new": sweep_run._UNUSED_FOR_S + 60}
+    for name, age in ages.items():
+        d = tmp_path / name
+        d.mkdir()
+        (d / "modelDescription.xml").write_text("<fmiModelDescription/>")
+        os.utime(d, (now - age, now - age))
+    (tmp_path / "note.txt").write_text("not an unpacked FMU")
+    os.utime(tmp_path / "note.txt", (now - 10 * sweep_run._UNUSED_FOR_S,) * 2)
+    assert sweep_run._prune(tmp_path, keep=tmp_path / "new", now=now) == ["old"]
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["new", "note.txt", "recent"]
+
+
+def test_taking_an_unpacked_fmu_marks_it_used(fmu_path, tmp_path, monkeypatch):
+    """_unpack of an archive already unpacked refreshes its mark, so a cache
+    entry in use is never the one pruned."""
+    monkeypatch.setattr(sweep_run.tempfile, "tempdir", str(tmp_path))
+    with open(fmu_path, "rb") as f:
+        data = f.read()
+    digest = "ab" * 32
+    first = sweep_run._unpack(data, digest)
+    assert (first / "modelDescription.xml").exists()
+    old = time.time() - 2 * sweep_run._UNUSED_FOR_S
+    os.utime(first, (old, old))
+    assert sweep_run._unpack(data, digest) == first
+    assert time.time() - first.stat().st_mtime < sweep_run._UNUSED_FOR_S

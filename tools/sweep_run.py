@@ -44,6 +44,7 @@ import pathlib
 import shutil
 import tempfile
 import threading
+import time
 import zipfile
 
 import numpy as np
@@ -129,10 +130,17 @@ def model(fmu):
     return m
 
 
+# An unpacked FMU not used for this long is removed when another is
+# unpacked: each build of the FMU has its own directory, and nothing else
+# would clear them.
+_UNUSED_FOR_S = 7 * 24 * 3600
+
+
 def _unpack(data, digest):
     root = pathlib.Path(tempfile.gettempdir()) / "auv-sweep-fmu"
     target = root / digest[:24]
     if (target / "modelDescription.xml").exists():
+        os.utime(target)  # in use: the mark _prune reads
         return target
     root.mkdir(parents=True, exist_ok=True)
     tmp = pathlib.Path(tempfile.mkdtemp(prefix="unpack-", dir=root))
@@ -142,7 +150,25 @@ def _unpack(data, digest):
         os.rename(tmp, target)  # atomic; another process may have won
     except OSError:
         shutil.rmtree(tmp, ignore_errors=True)
+    _prune(root, keep=target)
     return target
+
+
+def _prune(root, keep, now=None):
+    """Removes the unpacked FMUs under `root`, other than `keep`, that no
+    process has taken for `_UNUSED_FOR_S` (the directory's mtime, set at
+    each use). Returns the names removed."""
+    now = time.time() if now is None else now
+    removed = []
+    for entry in root.iterdir():
+        try:
+            stale = entry != keep and entry.is_dir() and now - entry.stat().st_mtime > _UNUSED_FOR_S
+        except OSError:
+            continue  # removed by another process meanwhile
+        if stale:
+            shutil.rmtree(entry, ignore_errors=True)
+            removed.append(entry.name)
+    return sorted(removed)
 
 
 # ---------------------------------------------------------------- logging
@@ -359,8 +385,6 @@ def run_batch(specs, fmu):
 def timed_runs(spec, fmu, repeat):
     """Wall time of each of `repeat` runs of one spec, measured where it
     runs (tools/bench_sweep.py: the cost of a run inside a worker)."""
-    import time
-
     times = []
     for i in range(repeat):
         t0 = time.perf_counter()
