@@ -126,14 +126,15 @@ def test_the_end_of_the_acceleration_phase_is_a_time_event(fmu_path, tmp_path, s
 # for one run is freed; see tests/fmu_session.py): the FMU passes its text
 # as the format, with every % doubled and no argument.
 _MESSAGES = []
-_LOGGER = fmi2CallbackLoggerTYPE(lambda env, name, status, cat, msg: _MESSAGES.append(msg.decode()))
+_LOGGER = fmi2CallbackLoggerTYPE(lambda env, name, status, cat, msg: _MESSAGES.append((status, cat.decode(), msg.decode())))
 _CALLBACKS = fmi2CallbackFunctions()
 _CALLBACKS.logger = _LOGGER
 
 
 def _first_failure(fmu_path, tmp_path, kind):
-    """The message of the first failed call of the 60 s circle with the
-    printed gain K2 = 2, stepped by 0.01 s (fmi2DoStep, or explicit Euler on
+    """The status, the status returned and the log category, and the message
+    of the first failed call of the 60 s circle with the printed gain
+    K2 = 2, stepped by 0.01 s (fmi2DoStep, or explicit Euler on
     fmi2GetDerivatives)."""
     md = read_model_description(fmu_path)
     unzipdir = extract(fmu_path, str(tmp_path / kind))
@@ -163,21 +164,31 @@ def _first_failure(fmu_path, tmp_path, kind):
                 x += h * dx
                 fmu.setTime((k + 1) * h)
                 fmu.setContinuousStates(px, nx)
-    except FMICallException:
-        pass
+    except FMICallException as e:
+        returned = e.status
     else:
         pytest.fail(f"{kind}: no failure")
     finally:
         fmu.freeInstance()
-    return _MESSAGES[-1]
+    status, category, message = _MESSAGES[-1]
+    assert status == returned
+    return status, category, message
 
 
 def test_a_violated_margin_stops_model_exchange_with_the_message_of_cosimulation(fmu_path, tmp_path):
     """The printed gain K2 = 2 violates D_r during the acceleration phase:
     RK4's stages and Euler's steps reach the bound at slightly different
-    times, and each message names its call; the reason is the core's."""
-    cs, me = _first_failure(fmu_path, tmp_path, "cs"), _first_failure(fmu_path, tmp_path, "me")
+    times, and each message names its call; the reason is the core's.
+    Co-simulation's step is an error (rolled back); model exchange's
+    derivatives are discarded (fmi2Discard: the standard's advice to a
+    solver is a smaller step), each logged in its status category."""
+    (cs_status, cs_category, cs), (me_status, me_category, me) = (
+        _first_failure(fmu_path, tmp_path, "cs"),
+        _first_failure(fmu_path, tmp_path, "me"),
+    )
     print(cs, me, sep="\n")
+    assert (cs_status, cs_category) == (3, "logStatusError")
+    assert (me_status, me_category) == (2, "logStatusDiscard")
     assert cs.startswith("fmi2DoStep: controller margin D_r")
     assert me.startswith("fmi2GetDerivatives: controller margin D_r")
     reason = lambda m: re.sub(r"-?[\d.]+", "#", m.split(": controller margin", 1)[1].split(" (scenario time;")[0])

@@ -15,6 +15,7 @@ use auv_fmu::model::variables::vr;
 use auv_fmu::GUID;
 
 const OK: Fmi2Status = 0;
+const DISCARD: Fmi2Status = 2;
 const ERROR: Fmi2Status = 3;
 const NX: usize = 10;
 
@@ -230,19 +231,24 @@ fn bad_input_and_calls_out_of_order_are_refused_and_change_nothing() {
 }
 
 #[test]
-fn the_margin_stop_is_an_error_of_the_derivatives() {
+fn the_margin_stop_discards_the_derivatives_and_the_outputs() {
     // The printed gain K2 = 2 stops the law during the acceleration phase.
     let i = initialized(&[(vr::K2, 2.0)]);
     // SAFETY: a live instance.
     assert_eq!(unsafe { fmi2EnterContinuousTimeMode(i.c) }, OK);
     let mut x = State::from_column_slice(&states(&i));
     let h = 0.01;
+    // The last state whose derivatives were evaluated: (time, state).
+    let mut good = (0.0, x);
     let mut failed = None;
     for k in 1..=5000 {
         match derivatives(&i) {
-            Ok(dx) => x += State::from_column_slice(&dx) * h,
+            Ok(dx) => {
+                good = (f64::from(k - 1) * h, x);
+                x += State::from_column_slice(&dx) * h;
+            }
             Err(s) => {
-                failed = Some((k, s));
+                failed = Some(s);
                 break;
             }
         }
@@ -252,15 +258,29 @@ fn the_margin_stop_is_an_error_of_the_derivatives() {
             assert_eq!(fmi2SetContinuousStates(i.c, x.as_ptr(), NX), OK);
         }
     }
-    let (_, status) = failed.expect("the margin stops the law before 50 s");
-    assert_eq!(status, ERROR);
-    // Refused, not failed: the instance stays in continuous-time mode (a
-    // solver may retry from an earlier state), and the same state fails
-    // again the same way.
+    let status = failed.expect("the margin stops the law before 50 s");
+    // fmi2Discard, the standard's "outside its domain, try a smaller step":
+    // the instance stays in continuous-time mode, and the same state is
+    // discarded again the same way, its outputs and derivative variables
+    // too.
+    assert_eq!(status, DISCARD);
     assert_eq!(states(&i), x.as_slice());
-    assert_eq!(derivatives(&i), Err(ERROR));
-    // SAFETY: a live instance.
-    assert_eq!(unsafe { fmi2SetTime(i.c, 1.0) }, OK);
+    assert_eq!(derivatives(&i), Err(DISCARD));
+    let mut v = 0.0;
+    for r in [vr::D_R, vr::DERIVATIVE] {
+        // SAFETY: a live instance; one value.
+        assert_eq!(unsafe { fmi2GetReal(i.c, &r, 1, &mut v) }, DISCARD);
+    }
+    // As a solver going back to its last accepted state: evaluated again.
+    let (t, x) = good;
+    // SAFETY: a live instance; nx values, one value.
+    unsafe {
+        assert_eq!(fmi2SetTime(i.c, t), OK);
+        assert_eq!(fmi2SetContinuousStates(i.c, x.as_ptr(), NX), OK);
+        assert!(derivatives(&i).is_ok());
+        assert_eq!(fmi2GetReal(i.c, &vr::D_R, 1, &mut v), OK);
+    }
+    assert!(v > 0.0, "D_r = {v} at t = {t}");
 }
 
 #[test]

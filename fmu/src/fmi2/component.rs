@@ -108,7 +108,7 @@ impl<M: Model> Component<M> {
     /// Logs a failed call and moves the state as its severity says.
     pub fn report(&mut self, e: &FmuError) {
         match e.severity {
-            Severity::Refused => {}
+            Severity::Refused | Severity::Discard => {}
             Severity::Error => self.state = ModelState::Error,
             Severity::Fatal => self.state = ModelState::Fatal,
         }
@@ -153,6 +153,7 @@ pub unsafe fn guarded<M: Model>(
             "{function}: internal error (panic); the instance is unusable"
         )),
     };
+    let e = e.for_call(call.may_discard(comp.interface));
     comp.report(&e);
     e.status().code()
 }

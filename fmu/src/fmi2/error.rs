@@ -10,6 +10,12 @@ pub enum Severity {
     /// `fmi2Error`, and nothing changed: an illegal call, a refused
     /// argument or value. The instance stays in its state.
     Refused,
+    /// `fmi2Discard`, and nothing changed: the call cannot give its result
+    /// at the current values (a function outside its domain). In model
+    /// exchange the standard's advice to the solver is a smaller step;
+    /// where the standard does not allow `fmi2Discard` for the call, the
+    /// FMI layer returns a refusal instead ([`FmuError::for_call`]).
+    Discard,
     /// `fmi2Error` after the call started to act: the instance enters the
     /// `Error` state (it can be reset or set to a saved FMU state).
     Error,
@@ -31,6 +37,15 @@ impl FmuError {
     pub fn refused(message: impl Into<String>) -> Self {
         Self {
             severity: Severity::Refused,
+            message: message.into(),
+        }
+    }
+
+    /// A result that cannot be given at the current values
+    /// (`fmi2Discard`, state unchanged) with `message`.
+    pub fn discard(message: impl Into<String>) -> Self {
+        Self {
+            severity: Severity::Discard,
             message: message.into(),
         }
     }
@@ -57,9 +72,20 @@ impl FmuError {
         self
     }
 
+    /// The error as the call returns it: a discard becomes a refusal
+    /// where `discard_allowed` is false (the standard lists the functions
+    /// that may return `fmi2Discard`, per interface).
+    pub fn for_call(mut self, discard_allowed: bool) -> Self {
+        if self.severity == Severity::Discard && !discard_allowed {
+            self.severity = Severity::Refused;
+        }
+        self
+    }
+
     /// The status the call returns.
     pub fn status(&self) -> Status {
         match self.severity {
+            Severity::Discard => Status::Discard,
             Severity::Refused | Severity::Error => Status::Error,
             Severity::Fatal => Status::Fatal,
         }
@@ -73,3 +99,23 @@ impl fmt::Display for FmuError {
 }
 
 impl std::error::Error for FmuError {}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_discard_is_a_refusal_where_the_call_may_not_discard() {
+        let e = FmuError::discard("outside the domain");
+        assert_eq!(e.status(), Status::Discard);
+        assert_eq!(e.clone().for_call(true), e);
+        let refused = e.for_call(false);
+        assert_eq!(refused.severity, Severity::Refused);
+        assert_eq!(refused.status(), Status::Error);
+        assert_eq!(refused.message, "outside the domain");
+        // Other errors are as they were.
+        for e in [FmuError::failed("f"), FmuError::fatal("x")] {
+            assert_eq!(e.clone().for_call(false), e);
+        }
+    }
+}

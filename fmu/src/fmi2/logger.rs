@@ -3,7 +3,7 @@
 
 use std::ffi::{c_void, CString};
 
-use super::error::FmuError;
+use super::error::{FmuError, Severity};
 use super::types::{LoggerFn, Status};
 
 /// The log categories of the model description: (name, description).
@@ -129,6 +129,10 @@ impl Logger {
 
     /// Reports a failed call (always).
     pub fn error(&self, instance: &str, e: &FmuError) {
-        self.log(instance, Category::Error, e.status(), &e.message);
+        let category = match e.severity {
+            Severity::Discard => Category::Discard,
+            Severity::Refused | Severity::Error | Severity::Fatal => Category::Error,
+        };
+        self.log(instance, category, e.status(), &e.message);
     }
 }

@@ -240,6 +240,24 @@ impl Call {
             _ => None,
         }
     }
+
+    /// Whether the call may return `fmi2Discard` in an instance of
+    /// `interface` (FMI 2.0, section 2.1.3: model exchange the setters,
+    /// `fmi2SetContinuousStates`, `fmi2GetReal` and the other getters,
+    /// `fmi2GetDerivatives`, `fmi2GetContinuousStates` and
+    /// `fmi2GetEventIndicators`; co-simulation the setters, `fmi2DoStep`
+    /// and the status getters).
+    pub fn may_discard(self, interface: Interface) -> bool {
+        match interface {
+            Interface::ModelExchange => matches!(
+                self,
+                Call::Set | Call::SetContinuousStates | Call::Get | Call::GetContinuous
+            ),
+            Interface::CoSimulation => {
+                matches!(self, Call::Set | Call::DoStep | Call::GetStatus)
+            }
+        }
+    }
 }
 
 #[cfg(test)]
@@ -380,5 +398,27 @@ mod tests {
         // The codes of the co-simulation states are those of earlier versions.
         assert_eq!(StepComplete.code(), 4);
         assert_eq!(Error.code(), 16);
+    }
+
+    #[test]
+    fn discard_only_where_the_standard_lists_it() {
+        let me: Vec<Call> = CALLS
+            .into_iter()
+            .filter(|c| c.may_discard(ModelExchange))
+            .collect();
+        let cs: Vec<Call> = CALLS
+            .into_iter()
+            .filter(|c| c.may_discard(CoSimulation))
+            .collect();
+        assert_eq!(
+            me,
+            [
+                Call::Get,
+                Call::Set,
+                Call::SetContinuousStates,
+                Call::GetContinuous
+            ]
+        );
+        assert_eq!(cs, [Call::Set, Call::DoStep, Call::GetStatus]);
     }
 }

@@ -13,11 +13,13 @@
 //! may be set at any time, a step in them being the host's event; the
 //! thrusters' saturation clips the thrust, which stays
 //! continuous in the state, so it needs no event. When the law's margin is
-//! violated, `fmi2GetDerivatives` returns `fmi2Error` with the message of
-//! co-simulation. The instance stays in its state: a variable-step solver
-//! that probes a trial state beyond the margin can reject the step and try
-//! a smaller one; along a solution that really crosses the margin every
-//! later evaluation fails the same way.
+//! violated, `fmi2GetDerivatives` (and `fmi2GetReal` of a derivative or an
+//! output) returns `fmi2Discard` with the message of co-simulation: the
+//! standard's answer for a right-hand side outside its domain, on which a
+//! solver should try a smaller step. The instance stays in its state, so a
+//! variable-step solver that probed a trial state beyond the margin can go
+//! on from an accepted one; along a solution that really crosses the margin
+//! every later evaluation is discarded the same way.
 
 use auv_core::sim::{State, STATE_LEN, STATE_NAMES};
 use auv_core::{SimError, Simulation};
@@ -25,7 +27,7 @@ use auv_core::{SimError, Simulation};
 use super::values::param_error;
 use super::variables::vr;
 use super::AuvModel;
-use crate::fmi2::{EventInfo, FmuError};
+use crate::fmi2::{EventInfo, FmuError, Severity};
 
 /// Number of continuous states.
 pub const NX: usize = STATE_LEN;
@@ -79,7 +81,7 @@ impl AuvModel {
         let t = self.time;
         let sim = self.sim_now()?;
         let dx = sim.rhs(sim.time(), sim.state()).map_err(|e| {
-            FmuError::refused(format!(
+            FmuError::discard(format!(
                 "{} (scenario time; the derivatives at t = {t} were not computed)",
                 SimError::Control(e)
             ))
@@ -96,7 +98,12 @@ impl AuvModel {
     /// The local `vr` (an observer state or a state derivative).
     pub(super) fn me_local(&mut self, vr: u32) -> Result<f64, FmuError> {
         if let Some(k) = vr.checked_sub(vr::DERIVATIVE) {
-            let dx = self.me_rhs().map_err(|e| FmuError::refused(e.message))?;
+            // A diverged state is the derivatives' failure, not this
+            // getter's: refused here, the instance stays as it is.
+            let dx = self.me_rhs().map_err(|e| match e.severity {
+                Severity::Discard => e,
+                _ => FmuError::refused(e.message),
+            })?;
             return Ok(dx[k as usize]);
         }
         let k = (vr - vr::Z) as usize + 7;

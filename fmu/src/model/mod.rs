@@ -80,9 +80,13 @@ impl AuvModel {
         let Some(sim) = &self.sim else {
             return Err(FmuError::fatal("no simulation (internal error)"));
         };
+        // At a state where the law cannot be evaluated (a model exchange
+        // solver's trial state beyond the margin) the outputs are
+        // discarded; co-simulation, where fmi2GetReal may not discard,
+        // refuses them (the FMI layer's rule).
         let o = sim
             .outputs()
-            .map_err(|e| FmuError::refused(format!("outputs at t = {}: {e}", self.time)))?;
+            .map_err(|e| FmuError::discard(format!("outputs at t = {}: {e}", self.time)))?;
         let mut all = o.to_array();
         // SI at the boundary: the core's thruster speeds are in rpm.
         for i in [vr::N_P, vr::N_S] {
@@ -283,7 +287,9 @@ impl Model for AuvModel {
         let was_saturated = self.saturated;
         self.saturated = false;
         if sim.scenario().thrusters.saturate {
-            self.refresh_outputs()?;
+            // fmi2DoStep's discard means "step not taken": not this case.
+            self.refresh_outputs()
+                .map_err(|e| FmuError::refused(e.message))?;
             self.saturated = self.values.get(vr::SATURATED) == Value::Boolean(true);
         }
         if self.saturated && !was_saturated {
