@@ -80,6 +80,26 @@ def test_cvode_matches_cosimulation(fmu_path, name, start):
 
 
 @pytest.mark.parametrize("name,start", CASES, ids=[c[0] for c in CASES])
+def test_cvode_at_a_tight_tolerance_runs_through_the_straight_start(fmu_path, name, start):
+    """At rtol 1e-10 CVode's corrector leaves delta at about 1e-24 rad on the
+    straight start, where the disturbance drives the denominator of eq. (6)
+    through zero; the law takes that for the exact 0 it is (it stopped the
+    disturbed cases with controller 3 at t = 1.1 s before), and the steady
+    errors are those of co-simulation."""
+    me = simulate_fmu(fmu_path, fmi_type="ModelExchange", solver="CVode", relative_tolerance=1e-10,
+                      stop_time=STOP, output_interval=1.0, start_values=start,
+                      output=["x", "y", "pos_error", "heading_error"])
+    assert me["time"][-1] == STOP
+    me_pos, _ = _steady(me)
+    cs_pos, _ = _steady(_cosimulation(fmu_path, start))
+    print(f"{name}: steady pos_error ME (rtol 1e-10) {me_pos:.3e} m, CS {cs_pos:.3e} m")
+    if _undisturbed(start):
+        assert me_pos <= 1e-7
+    else:
+        assert abs(me_pos - cs_pos) <= 1e-4 * cs_pos
+
+
+@pytest.mark.parametrize("name,start", CASES, ids=[c[0] for c in CASES])
 def test_fixed_step_euler_follows_cosimulation(fmu_path, name, start):
     """FMPy's Euler takes one step per output interval: 0.01 s, co-simulation's own step."""
     me = simulate_fmu(fmu_path, fmi_type="ModelExchange", solver="Euler", step_size=0.01,

@@ -317,6 +317,11 @@ pub const D_R_MIN: f64 = 0.1;
 /// Default threshold on the denominator of eq. (6), m/s.
 pub const DELTA_DEN_MIN: f64 = 1e-3;
 
+/// Largest `|delta|` (rad) on a straight reference that is taken as the
+/// straight start's `delta = 0` up to rounding, for which the bound
+/// [`DELTA_DEN_MIN`] is not applied.
+pub const STRAIGHT_DELTA: f64 = 1e-12;
+
 /// The quantities of the law that depend on the vehicle only.
 #[derive(Clone, Copy, Debug, PartialEq)]
 struct VehicleConstants {
@@ -529,7 +534,8 @@ impl Controller {
     /// vanishes identically and `delta` stays 0 whatever the denominator;
     /// this is the case in the paper's acceleration phase, where the
     /// denominator passes through zero at about 0.02 m/s. Only a vanishing
-    /// denominator on a curved reference is an error.
+    /// denominator on a curved reference, or with `|delta|` above
+    /// [`STRAIGHT_DELTA`] (rounding size), is an error.
     pub fn evaluate(
         &self,
         t: f64,
@@ -723,8 +729,14 @@ impl Controller {
         if comp.is_some() {
             num += sway;
         }
-        let straight = delta == 0.0 && f.rbar == 0.0 && f.rbar_dot == 0.0 && sway == 0.0;
-        if !straight && (delta_den.is_nan() || libm::fabs(delta_den) < self.delta_den_min) {
+        let straight_ref = f.rbar == 0.0 && f.rbar_dot == 0.0 && sway == 0.0;
+        let straight = straight_ref && delta == 0.0;
+        // On a straight reference a `delta` of rounding size (a variable-
+        // step solver's corrector leaves about 1e-24 rad where the exact
+        // solution has 0) is no reason to stop: (6) gives it a rate of the
+        // same size over the denominator.
+        let exempt = straight_ref && libm::fabs(delta) <= STRAIGHT_DELTA;
+        if !exempt && (delta_den.is_nan() || libm::fabs(delta_den) < self.delta_den_min) {
             return Err(ControlError::MarginViolated {
                 margin: Margin::DeltaDenominator,
                 value: delta_den,

@@ -1100,4 +1100,38 @@ mod tests {
             }
         }
     }
+
+    /// On the disturbed straight start the denominator of (6) passes
+    /// through zero while `delta` is exactly 0. A `delta` of rounding size
+    /// there, as a variable-step solver leaves it, is evaluated (with a
+    /// rate of its own size); a real one still stops the law.
+    #[test]
+    fn a_rounding_size_delta_on_the_straight_start_is_not_a_margin_stop() {
+        let mut sim = Simulation::new(Scenario::circle().with_paper_disturbance()).unwrap();
+        while sim.outputs().unwrap().delta_den.abs() >= crate::controller::DELTA_DEN_MIN {
+            sim.step().unwrap();
+            assert!(sim.time() < 5.0, "the denominator stays away from zero");
+        }
+        let (t, x) = (sim.time(), *sim.state());
+        assert_eq!(x[6], 0.0);
+        let with_delta = |d: f64| {
+            let mut y = x;
+            y[6] = d;
+            sim.rhs(t, &y)
+        };
+        let dx = with_delta(1e-24).expect("evaluated");
+        assert!(dx[6].abs() < 1e-18, "delta_dot {}", dx[6]);
+        assert_eq!(with_delta(0.0).unwrap()[6], 0.0);
+        let stop = with_delta(1e-6).expect_err("stops");
+        assert!(
+            matches!(
+                stop,
+                ControlError::MarginViolated {
+                    margin: crate::Margin::DeltaDenominator,
+                    ..
+                }
+            ),
+            "{stop}"
+        );
+    }
 }
