@@ -26,7 +26,7 @@
   <ModelExchange
     modelIdentifier="AuvTracking"
     needsExecutionTool="false"
-    completedIntegratorStepNotNeeded="true"
+    completedIntegratorStepNotNeeded="false"
     canBeInstantiatedOnlyOncePerProcess="false"
     canNotUseMemoryManagementFunctions="true"
     canGetAndSetFMUstate="true"

@@ -214,3 +214,23 @@ def test_a_violated_margin_stops_model_exchange_with_the_message_of_cosimulation
     reason = lambda m: re.sub(r"-?[\d.]+", "#", m.split(": controller margin", 1)[1].split(" (scenario time;")[0])
     assert reason(cs) == reason(me)
     assert "(scenario time; the derivatives at t = " in me
+
+
+def test_a_thruster_at_its_limit_is_a_warning_in_both_interfaces(fmu_path, capfd):
+    """The disturbed sinusoid with clipped thrust reaches the rating in the
+    turn at 50 s: fmi2DoStep, and in model exchange
+    fmi2CompletedIntegratorStep (which the model description therefore
+    declares needed, so that FMPy calls it), return fmi2Warning once, with
+    the same message, at the first point where a thruster is at its limit."""
+    start = {"scenario": 2, "saturate": True, **DISTURBANCE}
+    found = {}
+    for kind in ("CoSimulation", "ModelExchange"):
+        res = simulate_fmu(fmu_path, fmi_type=kind, relative_tolerance=1e-8, stop_time=60.0, output_interval=0.01,
+                           start_values=start, output=["saturated"])
+        out = capfd.readouterr().out
+        found[kind] = [float(t) for t in re.findall(r"a thruster reached max_thrust at t = ([\d.]+)", out)]
+        first = res["time"][res["saturated"]][0]
+        assert found[kind] == [pytest.approx(first, abs=1e-9)], (kind, out)
+    print(found)
+    assert read_model_description(fmu_path).modelExchange.needsCompletedIntegratorStep
+    assert abs(found["CoSimulation"][0] - found["ModelExchange"][0]) <= 0.02

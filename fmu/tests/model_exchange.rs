@@ -15,6 +15,7 @@ use auv_fmu::model::variables::vr;
 use auv_fmu::GUID;
 
 const OK: Fmi2Status = 0;
+const WARNING: Fmi2Status = 1;
 const DISCARD: Fmi2Status = 2;
 const ERROR: Fmi2Status = 3;
 const NX: usize = 10;
@@ -327,4 +328,73 @@ fn fmu_states_restore_time_and_states_and_stay_in_their_interface() {
         assert_eq!(fmi2FreeFMUstate(j.c, &mut copy), OK);
         assert_eq!(fmi2FreeFMUstate(i.c, &mut saved), OK);
     }
+}
+
+fn completed_step(i: &Instance) -> Fmi2Status {
+    let (mut enter, mut terminate) = (7, 7);
+    // SAFETY: a live instance; writable flags.
+    let s = unsafe { fmi2CompletedIntegratorStep(i.c, FMI2_TRUE, &mut enter, &mut terminate) };
+    assert_eq!((enter, terminate), (FMI2_FALSE, FMI2_FALSE));
+    s
+}
+
+/// The sinusoid with the paper's disturbance and clipped thrust: the turn
+/// at s = 50 s needs more than the rating. fmi2CompletedIntegratorStep
+/// returns fmi2Warning at the first accepted point where a thruster is at
+/// its limit, as co-simulation's fmi2DoStep does, and fmi2OK before, while
+/// it stays there, and after.
+#[test]
+fn completed_integrator_step_warns_when_a_thruster_reaches_its_limit() {
+    let i = instantiate(FMI2_MODEL_EXCHANGE);
+    let dis = [5.0, 5.0, 2.0];
+    let vrs = [vr::TAU_DIS, vr::TAU_DIS + 1, vr::TAU_DIS + 2];
+    // SAFETY: a live instance and arrays of the lengths passed.
+    unsafe {
+        assert_eq!(fmi2SetupExperiment(i.c, 0, 0.0, 0.0, 0, 0.0), OK);
+        assert_eq!(fmi2EnterInitializationMode(i.c), OK);
+        assert_eq!(fmi2SetInteger(i.c, &vr::SCENARIO, 1, &2), OK);
+        assert_eq!(fmi2SetBoolean(i.c, &vr::SATURATE, 1, &FMI2_TRUE), OK);
+        assert_eq!(fmi2SetReal(i.c, vrs.as_ptr(), 3, dis.as_ptr()), OK);
+        assert_eq!(fmi2ExitInitializationMode(i.c), OK);
+        assert_eq!(fmi2EnterContinuousTimeMode(i.c), OK);
+    }
+    let mut x = State::from_column_slice(&states(&i));
+    let h = 0.001;
+    let (mut warned, mut saturated_points) = (Vec::new(), 0);
+    for k in 1..=60_000 {
+        x += State::from_column_slice(&derivatives(&i).expect("no margin stop")) * h;
+        let t = f64::from(k) * h;
+        // SAFETY: a live instance; nx values.
+        unsafe {
+            assert_eq!(fmi2SetTime(i.c, t), OK);
+            assert_eq!(fmi2SetContinuousStates(i.c, x.as_ptr(), NX), OK);
+        }
+        let status = completed_step(&i);
+        assert!(status == OK || status == WARNING, "status {status}");
+        if status == WARNING {
+            warned.push(t);
+        }
+        let mut sat = FMI2_FALSE;
+        // SAFETY: a live instance; one value.
+        assert_eq!(
+            unsafe { fmi2GetBoolean(i.c, &vr::SATURATED, 1, &mut sat) },
+            OK
+        );
+        if sat == FMI2_TRUE {
+            saturated_points += 1;
+        }
+    }
+    // Co-simulation (RK4, h = 0.01 s) warns once, at t = 50.38 s, and is at
+    // the limit at 84 communication points (0.84 s); explicit Euler at 1 ms
+    // follows it closely.
+    assert_eq!(warned.len(), 1, "warnings at {warned:?}");
+    assert!(
+        (warned[0] - 50.38).abs() < 0.02,
+        "first warning at {}",
+        warned[0]
+    );
+    assert!(
+        (700..1000).contains(&saturated_points),
+        "{saturated_points} saturated points"
+    );
 }

@@ -28,7 +28,7 @@ fn ok(r: Result<(), FmuError>) -> Result<Status, FmuError> {
 
 /// Logs each of `warnings` in `logStatusWarning`: `fmi2Warning` if there
 /// are any, whether or not the category is on; `fmi2OK` otherwise.
-fn warn<M: Model>(comp: &Component<M>, warnings: &Warnings) -> Status {
+pub(super) fn warn<M: Model>(comp: &Component<M>, warnings: &Warnings) -> Status {
     for message in warnings {
         comp.logger
             .log(&comp.name, Category::Warning, Status::Warning, message);

@@ -7,6 +7,7 @@
 //! As in [`super::api`]: every function has the contract of the FMI
 //! function it implements; arrays hold the `nx` (or `ni`) elements passed.
 
+use super::api::warn;
 use super::cabi::{put, slice, slice_mut};
 use super::component::{guarded, Component};
 use super::error::FmuError;
@@ -222,15 +223,15 @@ pub unsafe fn completed_integrator_step<M: Model>(
                 "{f}: enterEventMode or terminateSimulation is NULL"
             )));
         }
-        let enter = comp
+        let step = comp
             .model
             .completed_integrator_step()
             .map_err(|e| e.context(f))?;
         // SAFETY: both are non-NULL and writable by contract.
-        unsafe { put(enter_event_mode, flag(enter), f) }?;
+        unsafe { put(enter_event_mode, flag(step.enter_event_mode), f) }?;
         // SAFETY: as above.
         unsafe { put(terminate_simulation, FMI2_FALSE, f) }?;
-        Ok(Status::Ok)
+        Ok(warn(comp, &step.warnings))
     };
     // SAFETY: see the module documentation.
     unsafe { guarded(c, Call::CompletedIntegratorStep, f, args, body) }

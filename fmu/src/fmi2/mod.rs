@@ -27,6 +27,6 @@ pub mod variable;
 pub use error::{FmuError, Severity};
 pub use logger::{Category, Logger, LOG_CATEGORIES};
 pub use machine::{Call, Interface, ModelState};
-pub use model::{EventInfo, Model, StepOutcome, Warnings};
+pub use model::{CompletedStep, EventInfo, Model, StepOutcome, Warnings};
 pub use types::Status;
 pub use variable::{Access, Causality, ScalarType, Value, Variability};

@@ -23,6 +23,16 @@ pub enum StepOutcome {
 /// not that category is logged. Empty: `fmi2OK`.
 pub type Warnings = Vec<String>;
 
+/// What `fmi2CompletedIntegratorStep` reports.
+#[derive(Clone, Debug, Default, PartialEq, Eq)]
+pub struct CompletedStep {
+    /// `enterEventMode`: an event is due at this point.
+    pub enter_event_mode: bool,
+    /// As for [`Warnings`]: each to `logStatusWarning`, any makes the call
+    /// return `fmi2Warning`.
+    pub warnings: Warnings,
+}
+
 /// What `fmi2NewDiscreteStates` reports of an event iteration (model
 /// exchange). The model has no discrete states, so one iteration always
 /// suffices.
@@ -117,6 +127,7 @@ pub trait Model: Sized {
     /// `fmi2NewDiscreteStates`: one event iteration at the current time.
     fn new_discrete_states(&mut self) -> Result<EventInfo, FmuError>;
 
-    /// `fmi2CompletedIntegratorStep`: whether to enter event mode.
-    fn completed_integrator_step(&mut self) -> Result<bool, FmuError>;
+    /// `fmi2CompletedIntegratorStep` at an accepted point of the host's
+    /// solver.
+    fn completed_integrator_step(&mut self) -> Result<CompletedStep, FmuError>;
 }

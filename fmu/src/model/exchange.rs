@@ -27,7 +27,7 @@ use auv_core::{SimError, Simulation};
 use super::values::param_error;
 use super::variables::vr;
 use super::AuvModel;
-use crate::fmi2::{EventInfo, FmuError, Severity};
+use crate::fmi2::{CompletedStep, EventInfo, FmuError, Severity};
 
 /// Number of continuous states.
 pub const NX: usize = STATE_LEN;
@@ -108,6 +108,23 @@ impl AuvModel {
         }
         let k = (vr - vr::Z) as usize + 7;
         Ok(self.sim_now()?.state()[k])
+    }
+
+    /// `fmi2CompletedIntegratorStep`: no event is due between time events
+    /// (`nextEventTime` gives those); the warning of co-simulation when a
+    /// thruster has just reached its limit. Outputs that cannot be computed
+    /// at this point (beyond the margin) give no warning: the next
+    /// evaluation of the derivatives reports the margin.
+    pub(super) fn me_completed_step(&mut self) -> Result<CompletedStep, FmuError> {
+        let warnings = match self.saturation_warning() {
+            Ok(w) => w.into_iter().collect(),
+            Err(e) if e.severity == Severity::Discard => Vec::new(),
+            Err(e) => return Err(e),
+        };
+        Ok(CompletedStep {
+            enter_event_mode: false,
+            warnings,
+        })
     }
 
     /// `fmi2GetDerivatives`.

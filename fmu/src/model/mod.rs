@@ -15,7 +15,8 @@ pub mod xml;
 use auv_core::{ControlMode, SimError, Simulation};
 
 use crate::fmi2::{
-    Access, Causality, EventInfo, FmuError, Model, ModelState, StepOutcome, Value, Warnings,
+    Access, Causality, CompletedStep, EventInfo, FmuError, Model, ModelState, StepOutcome, Value,
+    Warnings,
 };
 pub use state::AuvState;
 use units::RAD_S_PER_RPM;
@@ -65,6 +66,25 @@ impl AuvModel {
         sim.set_open_loop(tau_u, tau_r)
             .map_err(|e| param_error(&e))?;
         Ok(sim)
+    }
+
+    /// At an accepted point (a communication point, or a completed
+    /// integrator step in model exchange): the warning when a thruster has
+    /// just reached its limit. Only clipped thrust can saturate; otherwise
+    /// the outputs wait until they are read.
+    fn saturation_warning(&mut self) -> Result<Option<String>, FmuError> {
+        let was_saturated = self.saturated;
+        self.saturated = false;
+        if self
+            .sim
+            .as_ref()
+            .is_some_and(|s| s.scenario().thrusters.saturate)
+        {
+            self.refresh_outputs()?;
+            self.saturated = self.values.get(vr::SATURATED) == Value::Boolean(true);
+        }
+        Ok((self.saturated && !was_saturated)
+            .then(|| format!("a thruster reached max_thrust at t = {}", self.time)))
     }
 
     /// Computes the outputs of the current state, if not yet done. In
@@ -282,23 +302,14 @@ impl Model for AuvModel {
             )));
         }
         self.time = t + h;
-        // Only clipped thrust can saturate; otherwise the outputs wait
-        // until they are read.
-        let was_saturated = self.saturated;
-        self.saturated = false;
-        if sim.scenario().thrusters.saturate {
-            // fmi2DoStep's discard means "step not taken": not this case.
-            self.refresh_outputs()
-                .map_err(|e| FmuError::refused(e.message))?;
-            self.saturated = self.values.get(vr::SATURATED) == Value::Boolean(true);
+        // fmi2DoStep's discard means "step not taken": not this case.
+        match self
+            .saturation_warning()
+            .map_err(|e| FmuError::refused(e.message))?
+        {
+            Some(w) => Ok(StepOutcome::Warning(w)),
+            None => Ok(StepOutcome::Completed),
         }
-        if self.saturated && !was_saturated {
-            return Ok(StepOutcome::Warning(format!(
-                "a thruster reached max_thrust at t = {}",
-                self.time
-            )));
-        }
-        Ok(StepOutcome::Completed)
     }
 
     fn last_successful_time(&self) -> f64 {
@@ -373,8 +384,8 @@ impl Model for AuvModel {
         Ok(self.me_event_info())
     }
 
-    fn completed_integrator_step(&mut self) -> Result<bool, FmuError> {
-        Ok(false)
+    fn completed_integrator_step(&mut self) -> Result<CompletedStep, FmuError> {
+        self.me_completed_step()
     }
 }
 

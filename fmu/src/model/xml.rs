@@ -105,7 +105,7 @@ pub fn model_description() -> String {
   <ModelExchange
     modelIdentifier="{MODEL_IDENTIFIER}"
     needsExecutionTool="false"
-    completedIntegratorStepNotNeeded="true"
+    completedIntegratorStepNotNeeded="false"
     canBeInstantiatedOnlyOncePerProcess="false"
     canNotUseMemoryManagementFunctions="true"
     canGetAndSetFMUstate="true"
@@ -336,8 +336,9 @@ pub fn documentation() -> String {
         "<code>x0</code>..<code>r0</code> while <code>start_on_reference = true</code> (the default; for example ",
         "\"x0 = 5 is ignored because start_on_reference = true\"), the circle's <code>radius</code>, <code>rate</code>, ",
         "<code>y_offset</code> or the sinusoid's <code>amplitude</code>, <code>wavenumber</code> when the scenario is ",
-        "another one, and the gains or <code>exact_rates</code> in open loop. <code>fmi2DoStep</code> returns ",
-        "<code>fmi2Warning</code> when a thruster reaches <code>max_thrust</code> (with <code>saturate = true</code>).</p>\n",
+        "another one, and the gains or <code>exact_rates</code> in open loop. <code>fmi2DoStep</code> (in model exchange ",
+        "<code>fmi2CompletedIntegratorStep</code>) returns <code>fmi2Warning</code> when a thruster reaches ",
+        "<code>max_thrust</code> (with <code>saturate = true</code>).</p>\n",
         "<h2>Model exchange</h2>\n<p>The continuous states are <code>x</code>, <code>y</code>, <code>psi</code>, ",
         "<code>u</code>, <code>v</code>, <code>r</code>, <code>delta</code> (outputs) and the observer's <code>z_u</code>, ",
         "<code>z_v</code>, <code>z_r</code> (locals, constant 0 unless controller = compensated); their derivatives are ",
