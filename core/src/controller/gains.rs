@@ -53,7 +53,7 @@ impl Gains {
 
     /// The gains printed in Section IV: `C1 = 0.1, C2 = 0.1, C3 = 1.5,
     /// K1 = 2, K2 = 2`. K2 = 2 makes `D_r` cross zero near u_d = 0.76 m/s,
-    /// so the controller stops with [`ControlError::MarginViolated`].
+    /// so the controller stops with [`ControlError::MarginViolated`](crate::ControlError::MarginViolated).
     pub const AS_PRINTED: Self = Self {
         c1: 0.1,
         c2: 0.1,
