@@ -1,0 +1,122 @@
+//! The outputs of a simulation at one instant, as the paper plots them.
+
+/// Every quantity the paper plots, at one instant.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Outputs {
+    /// Time, s.
+    pub t: f64,
+    /// Earth-frame position `x`, m.
+    pub x: f64,
+    /// Earth-frame position `y`, m.
+    pub y: f64,
+    /// Heading `psi`, rad (continuous, not wrapped).
+    pub psi: f64,
+    /// Surge velocity `u`, m/s.
+    pub u: f64,
+    /// Sway velocity `v`, m/s.
+    pub v: f64,
+    /// Yaw rate `r`, rad/s.
+    pub r: f64,
+    /// Reference `x_d`, m.
+    pub x_d: f64,
+    /// Reference `y_d`, m.
+    pub y_d: f64,
+    /// Path heading `psi_d` (eq. 14), rad.
+    pub psi_d: f64,
+    /// Tangential error `x_e` (eq. 13), m.
+    pub x_e: f64,
+    /// Cross-track error `y_e` (eq. 13), m.
+    pub y_e: f64,
+    /// Modified heading error `psi_e = psi - psi_d + delta` (eq. 16), rad.
+    pub psi_e: f64,
+    /// Heading error `psi - psi_d`, wrapped to (-pi, pi], rad.
+    pub heading_error: f64,
+    /// Position error `sqrt(x_e² + y_e²)` of the transformed point, m.
+    pub pos_error: f64,
+    /// Surge force acting on the plant, N.
+    pub tau_u: f64,
+    /// Yaw moment acting on the plant, N m.
+    pub tau_r: f64,
+    /// Port thruster speed, rpm.
+    pub n_p: f64,
+    /// Starboard thruster speed, rpm.
+    pub n_s: f64,
+    /// Whether a thruster is saturated.
+    pub saturated: bool,
+    /// Controller state `delta` (eq. 6), rad.
+    pub delta: f64,
+    /// Margin `D_r` (eq. 20); NaN in open loop.
+    pub d_r: f64,
+    /// Denominator of eq. (6), m/s; NaN in open loop.
+    pub delta_den: f64,
+    /// Estimate of the body-frame disturbance `[X, Y, N]` by the observer
+    /// of the compensated law (C1; the law uses it clipped, C4), N, N, N m;
+    /// 0 in the other modes.
+    pub tau_dis_hat: [f64; 3],
+}
+
+impl Outputs {
+    /// Name and unit of each entry of [`Outputs::to_array`], in order. The
+    /// names are those of the FMU's output variables (the paper's symbols);
+    /// `saturated` is 1 or 0 and `D_r` is dimensionless.
+    pub const FIELDS: [(&'static str, &'static str); 26] = [
+        ("t", "s"),
+        ("x", "m"),
+        ("y", "m"),
+        ("psi", "rad"),
+        ("u", "m/s"),
+        ("v", "m/s"),
+        ("r", "rad/s"),
+        ("x_d", "m"),
+        ("y_d", "m"),
+        ("psi_d", "rad"),
+        ("x_e", "m"),
+        ("y_e", "m"),
+        ("psi_e", "rad"),
+        ("heading_error", "rad"),
+        ("pos_error", "m"),
+        ("tau_u", "N"),
+        ("tau_r", "N m"),
+        ("n_p", "rpm"),
+        ("n_s", "rpm"),
+        ("delta", "rad"),
+        ("D_r", "1"),
+        ("delta_den", "m/s"),
+        ("tau_dis_u_hat", "N"),
+        ("tau_dis_v_hat", "N"),
+        ("tau_dis_r_hat", "N m"),
+        ("saturated", "1"),
+    ];
+
+    /// Every quantity as a number, in the order of [`Outputs::FIELDS`].
+    pub fn to_array(&self) -> [f64; 26] {
+        [
+            self.t,
+            self.x,
+            self.y,
+            self.psi,
+            self.u,
+            self.v,
+            self.r,
+            self.x_d,
+            self.y_d,
+            self.psi_d,
+            self.x_e,
+            self.y_e,
+            self.psi_e,
+            self.heading_error,
+            self.pos_error,
+            self.tau_u,
+            self.tau_r,
+            self.n_p,
+            self.n_s,
+            self.delta,
+            self.d_r,
+            self.delta_den,
+            self.tau_dis_hat[0],
+            self.tau_dis_hat[1],
+            self.tau_dis_hat[2],
+            if self.saturated { 1.0 } else { 0.0 },
+        ]
+    }
+}

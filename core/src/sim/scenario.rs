@@ -1,0 +1,172 @@
+//! What a simulation runs: the control mode and the scenario (vehicle,
+//! gains, thrusters, trajectory, disturbance, step).
+
+use crate::controller::Gains;
+use crate::error::ParamError;
+use crate::observer::ObserverGains;
+use crate::params::VehicleParams;
+use crate::reference::Trajectory;
+use crate::thruster::Thrusters;
+
+use super::{MAX_STEP, MIN_STEP};
+
+/// Who sets the thrust.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum ControlMode {
+    /// The backstepping law of eqs. (6)-(20).
+    #[default]
+    Backstepping,
+    /// `tau_u`, `tau_r` are set from outside ([`Simulation::set_open_loop`](super::Simulation::set_open_loop)).
+    OpenLoop,
+    /// The backstepping law with a disturbance observer and compensation
+    /// (docs/compensated.md).
+    Compensated,
+}
+
+impl ControlMode {
+    /// Every mode, in the order the FMU numbers them (from 1).
+    pub const ALL: [Self; 3] = [Self::Backstepping, Self::OpenLoop, Self::Compensated];
+
+    /// Public name (`snake_case`).
+    pub const fn name(self) -> &'static str {
+        match self {
+            Self::Backstepping => "backstepping",
+            Self::OpenLoop => "open_loop",
+            Self::Compensated => "compensated",
+        }
+    }
+
+    /// One line on who sets the thrust.
+    pub const fn description(self) -> &'static str {
+        match self {
+            Self::Backstepping => "the backstepping tracking law, eqs. (6)-(20)",
+            Self::OpenLoop => "tau_u = tau_u_in, tau_r = tau_r_in",
+            Self::Compensated => {
+                "the backstepping law with a disturbance observer: surge and yaw \
+                 disturbances cancelled, delta corrected for the sway force"
+            }
+        }
+    }
+
+    /// The mode called `name`, if any.
+    pub fn by_name(name: &str) -> Option<Self> {
+        Self::ALL.into_iter().find(|m| m.name() == name)
+    }
+
+    /// The mode numbered `index` (1-based, as the FMU's `controller`).
+    pub fn by_index(index: i32) -> Option<Self> {
+        let i = usize::try_from(index).ok()?.checked_sub(1)?;
+        Self::ALL.get(i).copied()
+    }
+}
+
+/// Everything that defines a run.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Scenario {
+    /// Vehicle (Table II, SNAME form).
+    pub vehicle: VehicleParams,
+    /// Control gains.
+    pub gains: Gains,
+    /// Reference trajectory.
+    pub trajectory: Trajectory,
+    /// Thrusters.
+    pub thrusters: Thrusters,
+    /// Constant body-frame disturbance `[X, Y, N]` (N, N, N m).
+    pub disturbance: [f64; 3],
+    /// Internal RK4 step, s.
+    pub step: f64,
+    /// Initial `[x, y, psi, u, v, r]`; `None`: at rest with the transformed
+    /// point of eq. (10) on the reference (`x = -eps`, `y = 0`, `psi = 0`),
+    /// so that all initial errors are zero, as in the paper.
+    pub initial: Option<[f64; 6]>,
+    /// Closed or open loop.
+    pub mode: ControlMode,
+    /// Whether the law differentiates `beta` and `gamma` exactly (default)
+    /// or holds them constant as the paper does; see
+    /// [`Controller::exact_rates`](crate::Controller::exact_rates).
+    pub exact_rates: bool,
+    /// Observer tuning and bounds of [`ControlMode::Compensated`].
+    pub observer: ObserverGains,
+}
+
+impl Default for Scenario {
+    fn default() -> Self {
+        Self::circle()
+    }
+}
+
+/// The paper's disturbance: 5 N surge, 5 N sway, 2 N m yaw.
+pub const PAPER_DISTURBANCE: [f64; 3] = [5.0, 5.0, 2.0];
+
+impl Scenario {
+    /// Default circle (R = 25 m, 1 m/s), default gains, no disturbance,
+    /// 0.01 s step.
+    pub fn circle() -> Self {
+        Self {
+            vehicle: VehicleParams::JUBILEE,
+            gains: Gains::DEFAULT,
+            trajectory: Trajectory::CIRCLE,
+            thrusters: Thrusters::JUBILEE,
+            disturbance: [0.0; 3],
+            step: 0.01,
+            initial: None,
+            mode: ControlMode::Backstepping,
+            exact_rates: true,
+            observer: ObserverGains::DEFAULT,
+        }
+    }
+
+    /// Default sinusoid (A = 10 m, 0.032 rad/s), otherwise as [`Self::circle`].
+    pub fn sinusoid() -> Self {
+        Self {
+            trajectory: Trajectory::SINUSOID,
+            ..Self::circle()
+        }
+    }
+
+    /// The same scenario with the paper's disturbance (5 N, 5 N, 2 N m).
+    pub fn with_paper_disturbance(self) -> Self {
+        Self {
+            disturbance: PAPER_DISTURBANCE,
+            ..self
+        }
+    }
+
+    /// Checks every number of the scenario; the error names the first bad one.
+    pub fn validate(&self) -> Result<(), ParamError> {
+        self.vehicle.validate()?;
+        self.gains.validate()?;
+        self.trajectory.validate()?;
+        self.thrusters.validate()?;
+        self.observer.validate()?;
+        for (name, v) in ["tau_dis_u", "tau_dis_v", "tau_dis_r"]
+            .into_iter()
+            .zip(self.disturbance)
+        {
+            finite(name, v)?;
+        }
+        finite("step", self.step)?;
+        if !(MIN_STEP..=MAX_STEP).contains(&self.step) {
+            return Err(ParamError::new(
+                "step",
+                self.step,
+                "internal step must be in [1e-6, 1] s",
+            ));
+        }
+        if let Some(init) = self.initial {
+            for (name, v) in ["x0", "y0", "psi0", "u0", "v0", "r0"].into_iter().zip(init) {
+                finite(name, v)?;
+            }
+        }
+        Ok(())
+    }
+}
+
+/// Refuses `v` under `name` unless it is finite.
+pub(super) fn finite(name: &'static str, v: f64) -> Result<(), ParamError> {
+    if v.is_finite() {
+        Ok(())
+    } else {
+        Err(ParamError::new(name, v, "must be a finite number"))
+    }
+}
