@@ -91,12 +91,12 @@ def test_cvode_at_a_tight_tolerance_runs_through_the_straight_start(fmu_path, na
                       output=["x", "y", "pos_error", "heading_error"])
     assert me["time"][-1] == STOP
     me_pos, _ = _steady(me)
-    cs_pos, _ = _steady(_cosimulation(fmu_path, start))
-    print(f"{name}: steady pos_error ME (rtol 1e-10) {me_pos:.3e} m, CS {cs_pos:.3e} m")
+    print(f"{name}: steady pos_error ME (rtol 1e-10) {me_pos:.3e} m")
     if _undisturbed(start):
         assert me_pos <= 1e-7
     else:
-        assert abs(me_pos - cs_pos) <= 1e-4 * cs_pos
+        cs_pos, _ = _steady(_cosimulation(fmu_path, start))
+        assert abs(me_pos - cs_pos) <= 1e-4 * cs_pos, (me_pos, cs_pos)
 
 
 @pytest.mark.parametrize("name,start", CASES, ids=[c[0] for c in CASES])

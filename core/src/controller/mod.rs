@@ -312,7 +312,8 @@ struct Transformed {
 /// velocities, with which `v_d` obeys eq. (17).
 #[derive(Clone, Copy, Debug)]
 struct Desired {
-    /// Straight reference with `delta = 0`: (6) is 0/0 and `delta` stays 0.
+    /// Straight reference with `delta = 0`, or of rounding size with a small
+    /// denominator: (6) is taken as 0/0 and `delta` keeps its value.
     straight: bool,
     /// `sin(delta)`, `cos(delta)`.
     sd: f64,
@@ -592,7 +593,8 @@ impl Controller {
 
     /// The delta dynamics (6) and the desired velocities `u_d`, `v_d`,
     /// `r_d`; with them `v_d` satisfies (17). Refuses a vanishing
-    /// denominator of (6) on a curved reference.
+    /// denominator of (6) on a curved reference, or on a straight one with
+    /// `|delta|` above [`STRAIGHT_DELTA`].
     #[inline(always)]
     fn desired(
         &self,
@@ -611,13 +613,16 @@ impl Controller {
             num += sway;
         }
         let straight_ref = f.rbar == 0.0 && f.rbar_dot == 0.0 && sway == 0.0;
-        let straight = straight_ref && delta == 0.0;
+        let small_den = delta_den.is_nan() || libm::fabs(delta_den) < self.delta_den_min;
         // On a straight reference a `delta` of rounding size (a variable-
         // step solver's corrector leaves about 1e-24 rad where the exact
-        // solution has 0) is no reason to stop: (6) gives it a rate of the
-        // same size over the denominator.
+        // solution has 0) is the straight start's `delta = 0`: with a
+        // small denominator it is taken as exactly that (rate 0, where (6)
+        // would divide it by almost nothing); otherwise (6) applies, and
+        // gives it a rate of at most about 1e-12 / 1e-3 of `beta U`.
         let exempt = straight_ref && libm::fabs(delta) <= STRAIGHT_DELTA;
-        if !exempt && (delta_den.is_nan() || libm::fabs(delta_den) < self.delta_den_min) {
+        let straight = straight_ref && (delta == 0.0 || (exempt && small_den));
+        if small_den && !exempt {
             return Err(ControlError::MarginViolated {
                 margin: Margin::DeltaDenominator,
                 value: delta_den,

@@ -827,12 +827,22 @@ mod tests {
     }
 
     /// On the disturbed straight start the denominator of (6) passes
-    /// through zero while `delta` is exactly 0. A `delta` of rounding size
-    /// there, as a variable-step solver leaves it, is evaluated (with a
-    /// rate of its own size); a real one still stops the law.
+    /// through zero while `delta` is exactly 0. A `delta` of rounding size,
+    /// as a variable-step solver leaves it, is that 0: where the
+    /// denominator is small its rate is 0, elsewhere (6) gives it a rate of
+    /// its own size; a real `delta` still stops the law.
     #[test]
     fn a_rounding_size_delta_on_the_straight_start_is_not_a_margin_stop() {
         let mut sim = Simulation::new(Scenario::circle().with_paper_disturbance()).unwrap();
+        let rate_at = |sim: &Simulation, d: f64| {
+            let mut y = *sim.state();
+            y[6] = d;
+            sim.rhs(sim.time(), &y).map(|dx| dx[6])
+        };
+        let den = sim.outputs().unwrap().delta_den;
+        assert!(den.abs() > 1e-2, "den {den} at the start");
+        let rate = rate_at(&sim, 1e-24).unwrap();
+        assert!(rate != 0.0 && rate.abs() < 1e-20, "delta_dot {rate}");
         while sim.outputs().unwrap().delta_den.abs() >= crate::controller::DELTA_DEN_MIN {
             sim.step().unwrap();
             assert!(sim.time() < 5.0, "the denominator stays away from zero");
@@ -844,8 +854,8 @@ mod tests {
             y[6] = d;
             sim.rhs(t, &y)
         };
-        let dx = with_delta(1e-24).expect("evaluated");
-        assert!(dx[6].abs() < 1e-18, "delta_dot {}", dx[6]);
+        assert_eq!(with_delta(1e-24).expect("evaluated")[6], 0.0);
+        assert_eq!(with_delta(-1e-12).expect("evaluated")[6], 0.0);
         assert_eq!(with_delta(0.0).unwrap()[6], 0.0);
         let stop = with_delta(1e-6).expect_err("stops");
         assert!(
