@@ -508,7 +508,7 @@ class Child:
         self.note(f"fmi2CompletedIntegratorStep({shown}, enter={'NULL' if enter is None else 'p'}, stop={'NULL' if stop is None else 'p'})")
         ref = lambda p: None if p is None else C.byref(p)
         s = self.status("fmi2CompletedIntegratorStep", self.f["fmi2CompletedIntegratorStep"](c, 1, ref(enter), ref(stop)))
-        if s == 0 and (enter.value, stop.value) != (0, 0):
+        if s in (0, 1) and (enter.value, stop.value) != (0, 0):
             raise AssertionError(f"fmi2CompletedIntegratorStep: {enter.value}, {stop.value}")
 
     def me_time(self):

@@ -272,6 +272,15 @@ fn the_margin_stop_discards_the_derivatives_and_the_outputs() {
         // SAFETY: a live instance; one value.
         assert_eq!(unsafe { fmi2GetReal(i.c, &r, 1, &mut v) }, DISCARD);
     }
+    // fmi2GetBoolean may not discard (the standard lists fmi2GetReal only):
+    // a refusal, and the instance is as it was.
+    let mut sat = FMI2_FALSE;
+    // SAFETY: a live instance; one value.
+    assert_eq!(
+        unsafe { fmi2GetBoolean(i.c, &vr::SATURATED, 1, &mut sat) },
+        ERROR
+    );
+    assert_eq!(derivatives(&i), Err(DISCARD));
     // As a solver going back to its last accepted state: evaluated again.
     let (t, x) = good;
     // SAFETY: a live instance; nx values, one value.

@@ -20,7 +20,7 @@ use super::logger::{Category, Logger};
 use super::machine::{Call, Interface};
 use super::model::{Model, StepOutcome, Warnings};
 use super::types::*;
-use super::variable::{Causality, Scalar, Variability};
+use super::variable::{Causality, Scalar, ScalarType, Variability};
 
 fn ok(r: Result<(), FmuError>) -> Result<Status, FmuError> {
     r.map(|()| Status::Ok)
@@ -214,8 +214,13 @@ pub unsafe fn get<M: Model, T: Scalar>(
         for &v in vrs {
             variable::<M, T>(v, function)?;
         }
+        // Of the getters only fmi2GetReal may discard (FMI 2.0, 2.1.3).
+        let may_discard = T::TYPE == ScalarType::Real;
         for (o, &v) in out.iter_mut().zip(vrs) {
-            let got = comp.model.get(v).map_err(|e| e.context(function))?;
+            let got = comp
+                .model
+                .get(v)
+                .map_err(|e| e.context(function).for_call(may_discard))?;
             *o = T::from_value(got).ok_or_else(|| {
                 FmuError::fatal(format!("{function}: value reference {v} holds {got:?}"))
             })?;

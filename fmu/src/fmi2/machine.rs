@@ -243,10 +243,12 @@ impl Call {
 
     /// Whether the call may return `fmi2Discard` in an instance of
     /// `interface` (FMI 2.0, section 2.1.3: model exchange the setters,
-    /// `fmi2SetContinuousStates`, `fmi2GetReal` and the other getters,
-    /// `fmi2GetDerivatives`, `fmi2GetContinuousStates` and
-    /// `fmi2GetEventIndicators`; co-simulation the setters, `fmi2DoStep`
-    /// and the status getters).
+    /// `fmi2SetContinuousStates`, `fmi2GetReal`, `fmi2GetDerivatives`,
+    /// `fmi2GetContinuousStates` and `fmi2GetEventIndicators`;
+    /// co-simulation the setters, `fmi2DoStep` and the status getters).
+    /// [`Call::Get`] stands for all four getters here; `fmi2GetInteger`,
+    /// `fmi2GetBoolean` and `fmi2GetString` refuse instead of discarding
+    /// (`api::get`).
     pub fn may_discard(self, interface: Interface) -> bool {
         match interface {
             Interface::ModelExchange => matches!(

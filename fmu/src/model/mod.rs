@@ -72,19 +72,20 @@ impl AuvModel {
     /// integrator step in model exchange): the warning when a thruster has
     /// just reached its limit. Only clipped thrust can saturate; otherwise
     /// the outputs wait until they are read.
+    /// When the outputs cannot be computed the flag stays as it was.
     fn saturation_warning(&mut self) -> Result<Option<String>, FmuError> {
-        let was_saturated = self.saturated;
-        self.saturated = false;
-        if self
+        let clipped = self
             .sim
             .as_ref()
-            .is_some_and(|s| s.scenario().thrusters.saturate)
-        {
+            .is_some_and(|s| s.scenario().thrusters.saturate);
+        let now = if clipped {
             self.refresh_outputs()?;
-            self.saturated = self.values.get(vr::SATURATED) == Value::Boolean(true);
-        }
-        Ok((self.saturated && !was_saturated)
-            .then(|| format!("a thruster reached max_thrust at t = {}", self.time)))
+            self.values.get(vr::SATURATED) == Value::Boolean(true)
+        } else {
+            false
+        };
+        let was = std::mem::replace(&mut self.saturated, now);
+        Ok((now && !was).then(|| format!("a thruster reached max_thrust at t = {}", self.time)))
     }
 
     /// Computes the outputs of the current state, if not yet done. In
@@ -302,10 +303,11 @@ impl Model for AuvModel {
             )));
         }
         self.time = t + h;
-        // fmi2DoStep's discard means "step not taken": not this case.
+        // The step was taken: outputs that cannot be computed at its end
+        // are a failure (not fmi2DoStep's discard, "step not taken").
         match self
             .saturation_warning()
-            .map_err(|e| FmuError::refused(e.message))?
+            .map_err(|e| FmuError::failed(e.message))?
         {
             Some(w) => Ok(StepOutcome::Warning(w)),
             None => Ok(StepOutcome::Completed),
