@@ -402,7 +402,7 @@
       <Real/>
     </ScalarVariable>
     <!-- index 74 -->
-    <ScalarVariable name="delta_den" valueReference="73" description="denominator of eq. (6); the step fails when |delta_den| &lt; 1e-3 m/s on a curved path; 0 when the law is not running (controller = open_loop)" causality="output" variability="continuous">
+    <ScalarVariable name="delta_den" valueReference="73" description="denominator of eq. (6); the step fails (model exchange: the derivatives are discarded) when |delta_den| &lt; 1e-3 m/s on a curved path or with |delta| &gt; 1e-12 rad; 0 when the law is not running (controller = open_loop)" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 75 -->

@@ -491,7 +491,7 @@ pub const VARIABLES: [Var; vr::COUNT] = [
     shown_in(output("n_s", vr::FIRST_OUTPUT + 17, Some("rad/s"), "starboard thruster speed"), "rpm"),
     shown_in(output("delta", vr::FIRST_OUTPUT + 18, Some("rad"), "controller state delta (eq. 6)"), "deg"),
     output("D_r", vr::FIRST_OUTPUT + 19, None, "controller margin D_r (eq. 20); the step fails below 0.1; 0 when the law is not running (controller = open_loop)"),
-    output("delta_den", vr::FIRST_OUTPUT + 20, Some("m/s"), "denominator of eq. (6); the step fails when |delta_den| < 1e-3 m/s on a curved path; 0 when the law is not running (controller = open_loop)"),
+    output("delta_den", vr::FIRST_OUTPUT + 20, Some("m/s"), "denominator of eq. (6); the step fails (model exchange: the derivatives are discarded) when |delta_den| < 1e-3 m/s on a curved path or with |delta| > 1e-12 rad; 0 when the law is not running (controller = open_loop)"),
     output("tau_dis_u_hat", vr::ESTIMATE, Some("N"), "the compensated law's estimate of tau_dis_u (its disturbance observer); 0 for the other controllers"),
     output("tau_dis_v_hat", vr::ESTIMATE + 1, Some("N"), "the compensated law's estimate of tau_dis_v; 0 for the other controllers"),
     output("tau_dis_r_hat", vr::ESTIMATE + 2, Some("N.m"), "the compensated law's estimate of tau_dis_r; 0 for the other controllers"),
