@@ -10,6 +10,7 @@ The clusters listen on 127.0.0.1 only and are closed by the tests."""
 
 import math
 import os
+import shutil
 import signal
 import time
 
@@ -236,3 +237,17 @@ def test_taking_an_unpacked_fmu_marks_it_used(fmu_path, tmp_path, monkeypatch):
     os.utime(first, (old, old))
     assert sweep_run._unpack(data, digest) == first
     assert time.time() - first.stat().st_mtime < sweep_run._UNUSED_FOR_S
+
+
+def test_a_pruned_unpacked_fmu_is_unpacked_again(fmu_path, tmp_path, monkeypatch):
+    """A process that holds an unpacked FMU which another process pruned
+    unpacks it again instead of failing its next run."""
+    monkeypatch.setattr(sweep_run.tempfile, "tempdir", str(tmp_path))
+    monkeypatch.setattr(sweep_run, "_MODELS", {})
+    with open(fmu_path, "rb") as f:
+        data = f.read()
+    first = sweep_run.model(data)
+    assert first.unzipdir.startswith(str(tmp_path))
+    shutil.rmtree(first.unzipdir)
+    again = sweep_run.model(data)
+    assert os.path.isfile(os.path.join(again.unzipdir, "modelDescription.xml"))

@@ -124,6 +124,8 @@ def model(fmu):
         key = ("sha256", hashlib.sha256(data).hexdigest())
     with _MODELS_LOCK:
         m = _MODELS.get(key)
+        if m is not None and key[0] == "sha256" and not os.path.isdir(m.unzipdir):
+            m = None  # pruned by another process after a week unused here
         if m is None:
             unzipdir = key[1] if key[0] == "dir" else _unpack(data, key[1])
             m = _MODELS[key] = Model(unzipdir)
@@ -140,7 +142,10 @@ def _unpack(data, digest):
     root = pathlib.Path(tempfile.gettempdir()) / "auv-sweep-fmu"
     target = root / digest[:24]
     if (target / "modelDescription.xml").exists():
-        os.utime(target)  # in use: the mark _prune reads
+        try:
+            os.utime(target)  # in use: the mark _prune reads
+        except OSError:
+            pass  # another user's cache entry: read it, leave its mark
         return target
     root.mkdir(parents=True, exist_ok=True)
     tmp = pathlib.Path(tempfile.mkdtemp(prefix="unpack-", dir=root))
