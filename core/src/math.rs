@@ -1,15 +1,18 @@
 //! The exactly rounded operations of the closed loop, at the speed of the
 //! target's instructions.
 //!
-//! IEEE 754 defines `sqrt` to one result for every input, so any correct
+//! IEEE 754 defines `sqrt` to one correctly rounded result for every
+//! non-negative input (negative inputs give NaN), so any correct
 //! implementation gives the same bits. The `libm` crate uses the processor's
 //! instruction for it on x86-64 (SSE2) and aarch64, but on wasm32 it falls
 //! back to its portable software routine (unless built with a nightly-only
 //! feature), which costs tens of nanoseconds a call where the `f64.sqrt`
 //! instruction costs one. With the `std` feature, [`sqrt`] is the standard
 //! library's, which is the instruction on every target; without it,
-//! `libm`'s. Either way native and wasm builds stay bit-identical (the tests
-//! below pin the results against `libm`).
+//! `libm`'s. Either way native and wasm builds stay bit-identical: the
+//! tests below pin the results against `libm` on the build's target, and
+//! `web/tests/wasm_native.test.mjs` compares whole wasm and native runs
+//! bit for bit.
 //!
 //! The transcendental functions (`sin`, `cos`, `atan2`, ...) are not
 //! exactly rounded and stay `libm`'s everywhere: the same code on every
@@ -88,8 +91,13 @@ mod tests {
     #[test]
     fn sqrt_is_libm_sqrt() {
         for x in CASES {
-            assert_eq!(sqrt(x).to_bits(), libm::sqrt(x).to_bits(), "{x}");
+            if x >= 0.0 {
+                assert_eq!(sqrt(x).to_bits(), libm::sqrt(x).to_bits(), "{x}");
+            } else {
+                // -0.0 is >= 0.0; below zero only NaN is defined, not its bits.
+                assert!(sqrt(x).is_nan() && libm::sqrt(x).is_nan(), "{x}");
+            }
         }
-        assert!(sqrt(f64::NAN).is_nan() && sqrt(-1.0).is_nan());
+        assert!(sqrt(f64::NAN).is_nan());
     }
 }
