@@ -311,7 +311,7 @@
     </ScalarVariable>
     <!-- index 51 -->
     <ScalarVariable name="L_obs" valueReference="50" description="bandwidth of the disturbance observer of the compensated controller" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="1/s" min="0.001" max="100.0" start="0.5"/>
+      <Real unit="1/s" min="0.001" max="100.0" start="1.0"/>
     </ScalarVariable>
     <!-- index 52 -->
     <ScalarVariable name="dis_max_force" valueReference="51" description="largest surge or sway disturbance force the compensated controller cancels" causality="parameter" variability="tunable" initial="exact">

@@ -42,7 +42,8 @@ def test_meets_the_specification_under_the_papers_disturbance(fmu_path, scenario
     comp = run(fmu_path, {"scenario": scenario, "controller": 3, **PAPER_DISTURBANCE})
     assert paper["steady"] > 1.0, paper  # the paper's law: 1.14 m / 1.11 m
     assert comp["steady"] <= 0.01, comp  # measured about 1e-12 m
-    assert comp["within_from"] <= 60.0, comp  # measured 11.6 s
+    # Within Table I's 0.5 m over the whole run (measured peak 0.479 m).
+    assert comp["peak"] <= 0.49 and comp["within_from"] == 0.0, comp
     assert comp["thrust"] <= RATED_THRUST, comp  # measured about 7 N
     assert comp["estimate"] == pytest.approx([5.0, 5.0, 2.0], abs=1e-9)
     # It crabs into the side force: beyond the +-2 deg heading limit.
@@ -68,7 +69,7 @@ def test_a_slowly_varying_sway_force_is_tracked(fmu_path, scenario):
     inputs["tau_dis_v"] = 5.0 + 2.0 * np.sin(2.0 * math.pi * t / 100.0)
     start = {"scenario": scenario, "controller": 3, "tau_dis_u": 5.0, "tau_dis_r": 2.0}
     comp = run(fmu_path, start, inputs)
-    assert comp["steady"] <= 0.1, comp  # measured about 0.017 m
+    assert comp["steady"] <= 0.1, comp  # measured about 0.013 m
 
 
 def _trace(s, t_end, h=0.5):

@@ -257,9 +257,9 @@ def assert_compensated_targets(row):
     if row["case"].startswith("circle"):
         assert float(row["peak_thrust_N"]) <= float(row["rated_thrust_N"]), row["peak_thrust_N"]
     # The observer has found the disturbance: to rounding if it is
-    # constant; with the lag max|dY/dt| / L_obs = 0.25 N if it varies.
+    # constant; with the lag max|dY/dt| / L_obs = 0.126 N if it varies.
     assert float(row[ESTIMATES["u"]]) < 1e-9 and float(row[ESTIMATES["r"]]) < 1e-9
-    assert float(row[ESTIMATES["v"]]) < (0.26 if row["case"] in VARYING else 1e-9), row[ESTIMATES["v"]]
+    assert float(row[ESTIMATES["v"]]) < (0.13 if row["case"] in VARYING else 1e-9), row[ESTIMATES["v"]]
 
 
 @pytest.mark.parametrize("case", STOPPED)

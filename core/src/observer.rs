@@ -50,12 +50,14 @@ impl Default for ObserverGains {
 }
 
 impl ObserverGains {
-    /// Defaults: `l = 0.5` 1/s (a time constant of 2 s, slower than the
-    /// surge and yaw loops need to settle, fast against a current that
-    /// changes over minutes); compensation up to 20 N and 5 N m, inside
-    /// what two 28.4 N thrusters on a 0.15 m lever can oppose.
+    /// Defaults: `l = 1` 1/s (a time constant of 1 s, fast against a
+    /// current that changes over minutes; with the paper's disturbance the
+    /// start from rest stays within Table I's 0.5 m, which `l = 0.5` misses
+    /// by 15 mm at 10.2 s, docs/compensated.md section 7); compensation up
+    /// to 20 N and 5 N m, inside what two 28.4 N thrusters on a 0.15 m
+    /// lever can oppose.
     pub const DEFAULT: Self = Self {
-        l: 0.5,
+        l: 1.0,
         max_force: 20.0,
         max_moment: 5.0,
     };

@@ -69,9 +69,12 @@ fn meets_the_specification_under_the_papers_disturbance() {
         let comp = run(compensated(base.with_paper_disturbance()), |_| None);
         // The paper's law: about 1.1 m (docs/reproduction.md).
         assert!(paper.steady > 1.0, "paper's law {}", paper.steady);
-        // Measured: 7.3e-13 m (circle), 1.6e-12 m (sinusoid).
+        // Measured: 7.4e-13 m (circle), 1.5e-12 m (sinusoid).
         assert!(comp.steady <= 1e-9, "steady {}", comp.steady);
-        // Within 0.5 m from 11.6 s on (measured; target: from 60 s).
+        // Within Table I's 0.5 m over the whole run, the start from rest
+        // included (measured peak 0.479 m at 10.2 s; with L_obs = 0.5 it
+        // was 0.515 m), and close to the path from 60 s on.
+        assert!(comp.peak <= 0.49, "peak {}", comp.peak);
         assert!(comp.after_60 <= 0.05, "after 60 s {}", comp.after_60);
         // Steady thrust within the 2.9 kgf rating (measured about 7 N).
         assert!(comp.thrust <= auv_core::thruster::RATED_THRUST);
