@@ -214,21 +214,21 @@ pub unsafe fn get<M: Model, T: Scalar>(
         for &v in vrs {
             variable::<M, T>(v, function)?;
         }
-        // Of the getters only fmi2GetReal may discard (FMI 2.0, 2.1.3).
-        let may_discard = T::TYPE == ScalarType::Real;
         for (o, &v) in out.iter_mut().zip(vrs) {
-            let got = comp
-                .model
-                .get(v)
-                .map_err(|e| e.context(function).for_call(may_discard))?;
+            let got = comp.model.get(v).map_err(|e| e.context(function))?;
             *o = T::from_value(got).ok_or_else(|| {
                 FmuError::fatal(format!("{function}: value reference {v} holds {got:?}"))
             })?;
         }
         Ok(Status::Ok)
     };
+    // Of the getters only fmi2GetReal may discard (`Call::may_discard`).
+    let call = match T::TYPE {
+        ScalarType::Real => Call::GetReal,
+        _ => Call::Get,
+    };
     // SAFETY: see the module documentation.
-    unsafe { guarded(c, Call::Get, function, format_args!("nvr = {nvr}"), body) }
+    unsafe { guarded(c, call, function, format_args!("nvr = {nvr}"), body) }
 }
 
 /// `fmi2SetReal`, `fmi2SetInteger`, `fmi2SetBoolean`, `fmi2SetString`: all

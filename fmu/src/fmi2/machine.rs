@@ -96,7 +96,9 @@ pub enum Call {
     Terminate,
     /// `fmi2Reset`.
     Reset,
-    /// `fmi2GetReal`, `fmi2GetInteger`, `fmi2GetBoolean`, `fmi2GetString`.
+    /// `fmi2GetReal`.
+    GetReal,
+    /// `fmi2GetInteger`, `fmi2GetBoolean`, `fmi2GetString`.
     Get,
     /// `fmi2SetReal`, `fmi2SetInteger`, `fmi2SetBoolean`, `fmi2SetString`.
     Set,
@@ -145,6 +147,7 @@ impl Call {
             Call::ExitInitializationMode => "fmi2ExitInitializationMode",
             Call::Terminate => "fmi2Terminate",
             Call::Reset => "fmi2Reset",
+            Call::GetReal => "fmi2GetReal",
             Call::Get => "fmi2Get*",
             Call::Set => "fmi2Set*",
             Call::FmuState => "fmi2*FMUstate",
@@ -203,7 +206,7 @@ impl Call {
             Call::SetupExperiment | Call::EnterInitializationMode => bits(&[Instantiated]),
             Call::ExitInitializationMode => bits(&[InitializationMode]),
             Call::Terminate => bits(&running),
-            Call::Get | Call::DirectionalDerivative | Call::GetContinuous => {
+            Call::GetReal | Call::Get | Call::DirectionalDerivative | Call::GetContinuous => {
                 bits(&[InitializationMode, Terminated, Error]) | bits(&running)
             }
             Call::GetNominals => {
@@ -246,14 +249,11 @@ impl Call {
     /// `fmi2SetContinuousStates`, `fmi2GetReal`, `fmi2GetDerivatives`,
     /// `fmi2GetContinuousStates` and `fmi2GetEventIndicators`;
     /// co-simulation the setters, `fmi2DoStep` and the status getters).
-    /// [`Call::Get`] stands for all four getters here; `fmi2GetInteger`,
-    /// `fmi2GetBoolean` and `fmi2GetString` refuse instead of discarding
-    /// (`api::get`).
     pub fn may_discard(self, interface: Interface) -> bool {
         match interface {
             Interface::ModelExchange => matches!(
                 self,
-                Call::Set | Call::SetContinuousStates | Call::Get | Call::GetContinuous
+                Call::Set | Call::SetContinuousStates | Call::GetReal | Call::GetContinuous
             ),
             Interface::CoSimulation => {
                 matches!(self, Call::Set | Call::DoStep | Call::GetStatus)
@@ -268,13 +268,14 @@ mod tests {
     use Interface::*;
     use ModelState::*;
 
-    const CALLS: [Call; 24] = [
+    const CALLS: [Call; 25] = [
         Call::SetDebugLogging,
         Call::SetupExperiment,
         Call::EnterInitializationMode,
         Call::ExitInitializationMode,
         Call::Terminate,
         Call::Reset,
+        Call::GetReal,
         Call::Get,
         Call::Set,
         Call::FmuState,
@@ -331,6 +332,7 @@ mod tests {
             SetContinuousStates,
             GetContinuous,
             CompletedIntegratorStep,
+            GetReal,
             Get,
             Set,
             FmuState,
@@ -415,7 +417,7 @@ mod tests {
         assert_eq!(
             me,
             [
-                Call::Get,
+                Call::GetReal,
                 Call::Set,
                 Call::SetContinuousStates,
                 Call::GetContinuous
