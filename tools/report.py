@@ -496,23 +496,30 @@ def draw_paths(ax, a, b):
     ax.grid(True, lw=0.4)
 
 
-def draw_zoom(ax, a, b, k, half_w, half_h):
-    draw_paths(ax, a, b)
-    cx, cy = a.d["x_d"][k], a.d["y_d"][k]
-    for run, style, ms in ((a, NO_DIST, 11), (b, DIST, 7)):
+def mark_instant(ax, ref, k, marked, text, fontsize, half_w, half_h):
+    """An enlarged view around the reference point of sample `k`: each
+    (run, style, marker size) of `marked` as a dot joined to that point,
+    the point as a square, `text` in a box; returns the point."""
+    cx, cy = ref.d["x_d"][k], ref.d["y_d"][k]
+    for run, style, ms in marked:
         ax.plot([cx, run.d["x"][k]], [cy, run.d["y"][k]], color=style["color"], lw=0.8)
         ax.plot(run.d["x"][k], run.d["y"][k], "o", color=style["color"], ms=ms, alpha=0.8)
     ax.plot(cx, cy, "ks", ms=5, zorder=6)
     ax.annotate(
-        f"t = {a.t[k]:.1f} s: reference point (square) and\nvehicle positions (dots) at the same time;\n"
-        f"position error with disturbance {b.d['pos_error'][k]:.2f} m",
-        xy=(0.02, 0.97), xycoords="axes fraction", va="top", fontsize=8.5,
+        text, xy=(0.02, 0.97), xycoords="axes fraction", va="top", fontsize=fontsize,
         bbox=dict(boxstyle="round", fc="white", ec="0.7"),
     )
     ax.set_xlim(cx - half_w, cx + half_w)
     ax.set_ylim(cy - half_h, cy + half_h)
     ax.set_aspect("equal", adjustable="box")
     return cx, cy
+
+
+def draw_zoom(ax, a, b, k, half_w, half_h):
+    draw_paths(ax, a, b)
+    text = (f"t = {a.t[k]:.1f} s: reference point (square) and\nvehicle positions (dots) at the same time;\n"
+            f"position error with disturbance {b.d['pos_error'][k]:.2f} m")
+    return mark_instant(ax, a, k, ((a, NO_DIST, 11), (b, DIST, 7)), text, 8.5, half_w, half_h)
 
 
 def fig_paths_circle(out, a, b, stop_time, fname, title):
@@ -792,20 +799,9 @@ def draw_law_zoom(ax, paper, comp, k, half_w, half_h):
     ax.plot(comp.d["x"], comp.d["y"], **COMP_PATH)
     ax.plot(paper.d["x"], paper.d["y"], **PAPER_LAW)
     ax.plot(*broken(paper.d["x_d"], paper.d["y_d"]), **REF)
-    cx, cy = paper.d["x_d"][k], paper.d["y_d"][k]
-    for run, style, ms in ((comp, COMP_LAW, 11), (paper, PAPER_LAW, 7)):
-        ax.plot([cx, run.d["x"][k]], [cy, run.d["y"][k]], color=style["color"], lw=0.8)
-        ax.plot(run.d["x"][k], run.d["y"][k], "o", color=style["color"], ms=ms, alpha=0.8)
-    ax.plot(cx, cy, "ks", ms=5, zorder=6)
-    ax.annotate(
-        f"t = {paper.t[k]:.1f} s: reference (square), vehicles (dots)\n"
-        f"position error: paper's law {paper.d['pos_error'][k]:.2f} m,\ncompensated {comp.d['pos_error'][k]:.1e} m",
-        xy=(0.02, 0.97), xycoords="axes fraction", va="top", fontsize=8,
-        bbox=dict(boxstyle="round", fc="white", ec="0.7"),
-    )
-    ax.set_xlim(cx - half_w, cx + half_w)
-    ax.set_ylim(cy - half_h, cy + half_h)
-    ax.set_aspect("equal", adjustable="box")
+    text = (f"t = {paper.t[k]:.1f} s: reference (square), vehicles (dots)\n"
+            f"position error: paper's law {paper.d['pos_error'][k]:.2f} m,\ncompensated {comp.d['pos_error'][k]:.1e} m")
+    mark_instant(ax, paper, k, ((comp, COMP_LAW, 11), (paper, PAPER_LAW, 7)), text, 8, half_w, half_h)
     ax.set_xlabel("x [m]")
     ax.set_ylabel("y [m]")
     ax.grid(True, lw=0.4)
