@@ -135,6 +135,18 @@ class Session:
     def errors(self):
         return [m for m in self.messages if m[0] >= 3]
 
+    def state_into_new_session(self, fmu_path, state, name):
+        """A second, started session of `fmu_path` set to this session's FMU
+        state `state` through its serialized bytes; `state` is freed."""
+        blob = self.fmu.serializeFMUState(state)
+        self.fmu.freeFMUState(state)
+        other = Session(fmu_path, name=name)
+        other.start()
+        restored = other.fmu.deSerializeFMUstate(blob)
+        other.fmu.setFMUState(restored)
+        other.fmu.freeFMUState(restored)
+        return other
+
     def close(self):
         try:
             self.fmu.terminate()

@@ -29,9 +29,10 @@ def test_all_44_functions_are_exported(fmu_path):
     assert not missing
 
 
-def _run(f, cb, scenario, disturbed, steps=100, h=1.0):
-    """One instance from instantiate to free; returns the outputs per step."""
-    c = f["fmi2Instantiate"](b"t", 1, GUID, None, C.byref(cb), 0, 0)
+def _initialized(f, cb, fmu_type, scenario, disturbed):
+    """An instance of `fmu_type` (0 model exchange, 1 co-simulation) of
+    `scenario`, with the paper's disturbance if `disturbed`, initialized."""
+    c = f["fmi2Instantiate"](b"t", fmu_type, GUID, None, C.byref(cb), 0, 0)
     assert c
     assert f["fmi2SetupExperiment"](c, 0, 0.0, 0.0, 0, 0.0) == 0
     assert f["fmi2EnterInitializationMode"](c) == 0
@@ -39,6 +40,12 @@ def _run(f, cb, scenario, disturbed, steps=100, h=1.0):
     if disturbed:
         assert f["fmi2SetReal"](c, (C.c_uint * 3)(45, 46, 47), 3, (C.c_double * 3)(5.0, 5.0, 2.0)) == 0
     assert f["fmi2ExitInitializationMode"](c) == 0
+    return c
+
+
+def _run(f, cb, scenario, disturbed, steps=100, h=1.0):
+    """One instance from instantiate to free; returns the outputs per step."""
+    c = _initialized(f, cb, 1, scenario, disturbed)
     rows = []
     out = (C.c_double * len(OUT))()
     vrs = (C.c_uint * len(OUT))(*OUT)
@@ -91,14 +98,7 @@ def _run_me(f, cb, scenario, disturbed, steps=1400, h=0.05):
     """One model-exchange instance integrated by explicit Euler from
     instantiate to free, to 70 s (the shapes differ after 50 s); returns
     the states every 100 steps."""
-    c = f["fmi2Instantiate"](b"t", 0, GUID, None, C.byref(cb), 0, 0)
-    assert c
-    assert f["fmi2SetupExperiment"](c, 0, 0.0, 0.0, 0, 0.0) == 0
-    assert f["fmi2EnterInitializationMode"](c) == 0
-    assert f["fmi2SetInteger"](c, (C.c_uint * 1)(0), 1, (C.c_int * 1)(scenario)) == 0
-    if disturbed:
-        assert f["fmi2SetReal"](c, (C.c_uint * 3)(45, 46, 47), 3, (C.c_double * 3)(5.0, 5.0, 2.0)) == 0
-    assert f["fmi2ExitInitializationMode"](c) == 0
+    c = _initialized(f, cb, 0, scenario, disturbed)
     info = (C.c_int * 8)()
     assert f["fmi2NewDiscreteStates"](c, info) == 0
     assert f["fmi2EnterContinuousTimeMode"](c) == 0

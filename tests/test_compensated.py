@@ -90,13 +90,7 @@ def test_the_estimates_are_fmu_state_replayed_bit_for_bit_and_cleared_by_reset(f
     a.fmu.setFMUState(state)
     a.time = 5.0
     assert np.array_equal(first, _trace(a, 40.0))
-    blob = a.fmu.serializeFMUState(state)
-    a.fmu.freeFMUState(state)
-    b = Session(fmu_path, name="comp_b")
-    b.start()
-    restored = b.fmu.deSerializeFMUstate(blob)
-    b.fmu.setFMUState(restored)
-    b.fmu.freeFMUState(restored)
+    b = a.state_into_new_session(fmu_path, state, "comp_b")
     b.time = 5.0
     assert np.array_equal(first, _trace(b, 40.0))
     # fmi2Reset clears the observer with everything else.

@@ -216,13 +216,7 @@ def test_state_save_restore_and_serialization_replay_exactly(fmu_path):
     again = _trace(a, 150.0)
     assert np.array_equal(first, again)
     # Serialized into a second instance of another process-wide handle.
-    blob = a.fmu.serializeFMUState(state)
-    a.fmu.freeFMUState(state)
-    b = Session(fmu_path, name="b")
-    b.start()
-    restored = b.fmu.deSerializeFMUstate(blob)
-    b.fmu.setFMUState(restored)
-    b.fmu.freeFMUState(restored)
+    b = a.state_into_new_session(fmu_path, state, "b")
     b.time = 100.0
     assert b.get("tau_dis_v") == 5.0
     assert np.array_equal(first, _trace(b, 150.0))
