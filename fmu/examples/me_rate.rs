@@ -8,7 +8,7 @@
 
 use std::ffi::CString;
 use std::hint::black_box;
-use std::ptr::{null, null_mut};
+use std::ptr::null;
 use std::time::Instant;
 
 use auv_core::{Scenario, Simulation};
@@ -39,13 +39,7 @@ fn main() {
         black_box(sim.rhs(black_box(f64::from(i % 1000) * 1e-3), black_box(&x))).ok();
     });
 
-    let cb = CallbackFunctions {
-        logger: None,
-        allocate_memory: None,
-        free_memory: None,
-        step_finished: None,
-        component_environment: null_mut(),
-    };
+    let cb = CallbackFunctions::NONE;
     let name = CString::new("rate").expect("name");
     let guid = CString::new(GUID).expect("guid");
     let mut dx = [0.0; 10];

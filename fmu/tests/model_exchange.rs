@@ -33,13 +33,7 @@ impl Drop for Instance {
 }
 
 fn instantiate(fmu_type: Fmi2Type) -> Instance {
-    let callbacks = Box::new(CallbackFunctions {
-        logger: None,
-        allocate_memory: None,
-        free_memory: None,
-        step_finished: None,
-        component_environment: null_mut(),
-    });
+    let callbacks = Box::new(CallbackFunctions::NONE);
     let name = CString::new("me").unwrap();
     let guid = CString::new(GUID).unwrap();
     // SAFETY: valid strings and callbacks that outlive the instance.
@@ -219,13 +213,7 @@ fn bad_input_and_calls_out_of_order_are_refused_and_change_nothing() {
     // An unknown interface is refused.
     let name = CString::new("x").unwrap();
     let guid = CString::new(GUID).unwrap();
-    let cb = CallbackFunctions {
-        logger: None,
-        allocate_memory: None,
-        free_memory: None,
-        step_finished: None,
-        component_environment: null_mut(),
-    };
+    let cb = CallbackFunctions::NONE;
     // SAFETY: valid strings and callbacks.
     let c = unsafe { fmi2Instantiate(name.as_ptr(), 2, guid.as_ptr(), null(), &cb, 0, 0) };
     assert!(c.is_null());

@@ -90,6 +90,18 @@ pub struct CallbackFunctions {
     pub component_environment: *mut c_void,
 }
 
+impl CallbackFunctions {
+    /// No callbacks at all (the FMU tolerates it: no logger, no memory
+    /// functions), as a C host without a logger passes them.
+    pub const NONE: Self = Self {
+        logger: None,
+        allocate_memory: None,
+        free_memory: None,
+        step_finished: None,
+        component_environment: core::ptr::null_mut(),
+    };
+}
+
 /// `fmi2EventInfo`.
 #[repr(C)]
 pub struct EventInfoC {
