@@ -14,8 +14,9 @@ from fmpy.fmi1 import FMICallException
 from fmpy.fmi2 import FMU2Model, FMU2Slave, fmi2CallbackFunctions, fmi2CallbackLoggerTYPE
 from fmpy.validation import validate_fmu
 
+from fmu_session import PAPER_DISTURBANCE as DISTURBANCE
+
 STOP = 500.0
-DISTURBANCE = {"tau_dis_u": 5.0, "tau_dis_v": 5.0, "tau_dis_r": 2.0}
 CASES = [
     (f"{shape}{', disturbed' if dis else ''}, controller {ctl}", {"scenario": scenario, "controller": ctl, **(DISTURBANCE if dis else {})})
     for ctl in (1, 3)

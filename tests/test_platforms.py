@@ -18,6 +18,7 @@ import zipfile
 import pytest
 from fmpy import read_model_description
 
+from fmu_session import PAPER_DISTURBANCE as DISTURBANCE
 from test_fuzz import FUNCTIONS
 
 HERE = pathlib.Path(__file__).resolve().parent
@@ -42,7 +43,6 @@ WINDOWS_SYSTEM_DLLS = {
 # The paper's cases: the default circle and sinusoid (scenario 1 and 2, as
 # the README documents), each without and with the constant disturbance.
 STOP, STEP = 500.0, 0.01
-DISTURBANCE = {"tau_dis_u": 5.0, "tau_dis_v": 5.0, "tau_dis_r": 2.0}
 CASES = [
     ("circle", {"scenario": 1}),
     ("circle, disturbed", {"scenario": 1, **DISTURBANCE}),

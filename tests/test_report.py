@@ -16,11 +16,12 @@ from fmpy import read_model_description, simulate_fmu
 from fmpy.fmi1 import FMICallException
 from PIL import Image
 
+from fmu_session import PAPER_DISTURBANCE as DISTURBANCE
+
 HERE = pathlib.Path(__file__).resolve().parent
 ROOT = HERE.parent
 STOP = 120.0
 INTERVAL = 0.01  # the report's default communication step
-DISTURBANCE = {"tau_dis_u": 5.0, "tau_dis_v": 5.0, "tau_dis_r": 2.0}
 
 FIGURES = [
     "fig4_circle_paths.png",
