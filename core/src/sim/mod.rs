@@ -847,17 +847,11 @@ mod tests {
             sim.step().unwrap();
             assert!(sim.time() < 5.0, "the denominator stays away from zero");
         }
-        let (t, x) = (sim.time(), *sim.state());
-        assert_eq!(x[6], 0.0);
-        let with_delta = |d: f64| {
-            let mut y = x;
-            y[6] = d;
-            sim.rhs(t, &y)
-        };
-        assert_eq!(with_delta(1e-24).expect("evaluated")[6], 0.0);
-        assert_eq!(with_delta(-1e-12).expect("evaluated")[6], 0.0);
-        assert_eq!(with_delta(0.0).unwrap()[6], 0.0);
-        let stop = with_delta(1e-6).expect_err("stops");
+        assert_eq!(sim.state()[6], 0.0);
+        assert_eq!(rate_at(&sim, 1e-24).expect("evaluated"), 0.0);
+        assert_eq!(rate_at(&sim, -1e-12).expect("evaluated"), 0.0);
+        assert_eq!(rate_at(&sim, 0.0).unwrap(), 0.0);
+        let stop = rate_at(&sim, 1e-6).expect_err("stops");
         assert!(
             matches!(
                 stop,
