@@ -5,6 +5,8 @@
 
 use core::fmt;
 
+use crate::fmt::Num;
+
 /// A named number of the model, as both wrappers present it.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct ParamSpec {
@@ -53,7 +55,13 @@ impl ParamError {
 
 impl fmt::Display for ParamError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "invalid {} = {}: {}", self.name, self.value, self.reason)
+        write!(
+            f,
+            "invalid {} = {}: {}",
+            self.name,
+            Num(self.value),
+            self.reason
+        )
     }
 }
 
@@ -115,10 +123,12 @@ impl fmt::Display for ControlError {
                 k2,
             } => write!(
                 f,
-                "controller margin D_r = {value:.4} fell below {threshold} at t = {t:.3} s \
-                 (u_d = {u_d:.3} m/s): with K2 = {k2}, D_r reaches 0 at \
+                "controller margin D_r = {value:.4} fell below {} at t = {t:.3} s \
+                 (u_d = {u_d:.3} m/s): with K2 = {}, D_r reaches 0 at \
                  K2 = beta*Delta^2/(alpha*u_d - gamma) = {k2_bound:.4}, a bound that falls \
-                 as the speed rises, and eq. (20) becomes singular; lower K2"
+                 as the speed rises, and eq. (20) becomes singular; lower K2",
+                Num(threshold),
+                Num(k2),
             ),
             ControlError::MarginViolated {
                 margin: Margin::DeltaDenominator,
@@ -130,8 +140,9 @@ impl fmt::Display for ControlError {
             } => write!(
                 f,
                 "denominator of eq. (6), u_d*cos(delta)*(1 - alpha) + gamma = {value:.3e} m/s, \
-                 fell below {threshold} m/s in magnitude at t = {t:.3} s (u_d = {u_d:.3} m/s) \
-                 on a curved reference: the reference is too slow for this vehicle"
+                 fell below {} m/s in magnitude at t = {t:.3} s (u_d = {u_d:.3} m/s) \
+                 on a curved reference: the reference is too slow for this vehicle",
+                Num(threshold),
             ),
             ControlError::NonFinite { quantity, t } => {
                 write!(f, "{quantity} is not finite at t = {t:.3} s")
@@ -142,3 +153,37 @@ impl fmt::Display for ControlError {
 
 #[cfg(feature = "std")]
 impl std::error::Error for ControlError {}
+
+#[cfg(test)]
+mod tests {
+    extern crate std;
+    use std::string::ToString;
+
+    use super::*;
+
+    /// A computed value is printed to 12 significant digits, not with the
+    /// rounding noise of its last bits.
+    #[test]
+    fn messages_print_values_as_people_read_them() {
+        let e = ParamError::new("step", 0.1 + 1.4e-15, "must be a multiple of 0.01 s");
+        assert_eq!(
+            e.to_string(),
+            "invalid step = 0.1: must be a multiple of 0.01 s"
+        );
+        let e = ControlError::MarginViolated {
+            margin: Margin::DR,
+            value: 0.0999,
+            threshold: 0.1,
+            t: 12.5,
+            u_d: 1.0,
+            k2_bound: 2.5,
+            k2: 0.1 + 0.2,
+        };
+        let text = e.to_string();
+        assert!(
+            text.starts_with("controller margin D_r = 0.0999 fell below 0.1 at t = 12.500 s"),
+            "{text}"
+        );
+        assert!(text.contains("with K2 = 0.3, D_r reaches 0"), "{text}");
+    }
+}

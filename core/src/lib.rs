@@ -4,6 +4,7 @@
 pub mod condition;
 pub mod controller;
 pub mod error;
+pub mod fmt;
 pub mod integrator;
 mod math;
 pub mod observer;
