@@ -13,55 +13,13 @@
 //! [`ObserverGains`].
 
 use auv_core::sim::{MAX_STEPS, PAPER_DISTURBANCE};
-use auv_core::{
-    ControlMode, Gains, ObserverGains, ParamError, Preset, Scenario, Thrusters, PRESETS,
-};
+use auv_core::{ControlMode, Gains, ObserverGains, ParamError, Preset, Scenario, Thrusters};
 use serde::{Deserialize, Serialize};
 
 use crate::error::WebError;
+use crate::names::{CONTROLLERS, DEFAULT_PRESET};
 
-/// The preset of the default run, the core's default circle.
-pub const DEFAULT_PRESET: &Preset = &PRESETS[0];
-
-/// The names of the core's [`PRESETS`], in order.
-pub const PRESET_NAMES: [&str; PRESETS.len()] = {
-    let mut names = [""; PRESETS.len()];
-    let mut i = 0;
-    while i < names.len() {
-        names[i] = PRESETS[i].name;
-        i += 1;
-    }
-    names
-};
-
-/// The controllers a page can run: the core's [`ControlMode::ALL`] in its
-/// order, without [`ControlMode::OpenLoop`], whose thrust the page has no
-/// inputs for.
-pub const CONTROLLERS: [ControlMode; ControlMode::ALL.len() - 1] = {
-    let mut out = [ControlMode::Backstepping; ControlMode::ALL.len() - 1];
-    let (mut i, mut j) = (0, 0);
-    while i < ControlMode::ALL.len() {
-        if !matches!(ControlMode::ALL[i], ControlMode::OpenLoop) {
-            out[j] = ControlMode::ALL[i];
-            j += 1;
-        }
-        i += 1;
-    }
-    out
-};
-
-/// The names of [`CONTROLLERS`], in order.
-pub const CONTROLLER_NAMES: [&str; CONTROLLERS.len()] = {
-    let mut names = [""; CONTROLLERS.len()];
-    let mut i = 0;
-    while i < names.len() {
-        names[i] = CONTROLLERS[i].name();
-        i += 1;
-    }
-    names
-};
-
-/// The controller called `name` (one of [`CONTROLLER_NAMES`]).
+/// The controller called `name` (one of [`CONTROLLER_NAMES`](crate::names::CONTROLLER_NAMES)).
 pub fn controller(name: &str) -> Result<ControlMode, WebError> {
     CONTROLLERS
         .into_iter()
@@ -69,7 +27,7 @@ pub fn controller(name: &str) -> Result<ControlMode, WebError> {
         .ok_or_else(|| WebError::UnknownController(name.into()))
 }
 
-/// The core preset called `name` (one of [`PRESET_NAMES`]).
+/// The core preset called `name` (one of [`PRESET_NAMES`](crate::names::PRESET_NAMES)).
 pub fn preset(name: &str) -> Result<&'static Preset, WebError> {
     Preset::by_name(name).ok_or_else(|| WebError::UnknownScenario(name.into()))
 }
@@ -78,11 +36,11 @@ pub fn preset(name: &str) -> Result<&'static Preset, WebError> {
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(rename_all = "camelCase", deny_unknown_fields, default)]
 pub struct Config {
-    /// Reference trajectory, by its name in [`PRESETS`] (default
+    /// Reference trajectory, by its name in [`auv_core::PRESETS`] (default
     /// `"circle"`).
     #[serde(with = "preset_name")]
     pub scenario: &'static Preset,
-    /// Control law, by its name in [`CONTROLLER_NAMES`] (default
+    /// Control law, by its name in [`CONTROLLERS`] (default
     /// `"backstepping"`, the paper's; `"compensated"` adds the disturbance
     /// observer of docs/compensated.md).
     #[serde(with = "controller_name")]
@@ -193,7 +151,7 @@ mod preset_name {
     use serde::de::{self, Visitor};
     use serde::{Deserializer, Serializer};
 
-    use super::PRESET_NAMES;
+    use crate::names::PRESET_NAMES;
 
     pub fn serialize<S: Serializer>(p: &&'static Preset, s: S) -> Result<S::Ok, S::Error> {
         s.serialize_str(p.name)
@@ -224,7 +182,7 @@ mod controller_name {
     use serde::de::{self, Visitor};
     use serde::{Deserializer, Serializer};
 
-    use super::{CONTROLLERS, CONTROLLER_NAMES};
+    use crate::names::{CONTROLLERS, CONTROLLER_NAMES};
 
     pub fn serialize<S: Serializer>(m: &ControlMode, s: S) -> Result<S::Ok, S::Error> {
         s.serialize_str(m.name())
@@ -253,7 +211,8 @@ mod controller_name {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use auv_core::Trajectory;
+    use crate::names::{CONTROLLER_NAMES, PRESET_NAMES};
+    use auv_core::{Trajectory, PRESETS};
 
     fn parse(json: &str) -> Result<Config, String> {
         serde_json::from_str(json).map_err(|e| e.to_string())

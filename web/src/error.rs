@@ -9,7 +9,7 @@ use core::fmt;
 use auv_core::{ControlError, Margin, ParamError, SimError, PRESETS};
 use serde::Serialize;
 
-use crate::config::CONTROLLER_NAMES;
+use crate::names::CONTROLLER_NAMES;
 
 /// A refused input or a stopped run.
 #[derive(Clone, Debug, PartialEq)]

@@ -2,15 +2,17 @@
 
 pub mod config;
 pub mod error;
+pub mod names;
 pub mod runner;
 
 use auv_core::sim::PAPER_DISTURBANCE;
-use auv_core::{Gains, ObserverGains, PRESETS};
+use auv_core::{Gains, ObserverGains};
 use serde::Serialize;
 use wasm_bindgen::prelude::*;
 
-pub use config::{Config, CONTROLLERS, CONTROLLER_NAMES, PRESET_NAMES};
+pub use config::Config;
 pub use error::{ErrorFields, MarginFields, WebError};
+pub use names::{CONTROLLERS, CONTROLLER_NAMES, PRESET_NAMES};
 pub use runner::{Frame, Runner, FRAME_FIELDS, FRAME_LEN};
 
 /// What a call throws: a JS `Error` whose message is the text of `e` and
@@ -284,21 +286,11 @@ pub fn frame_units() -> Vec<String> {
     FRAME_FIELDS.iter().map(|(_, u)| (*u).into()).collect()
 }
 
-/// One entry of [`scenarios`] or [`controllers`].
-#[derive(Serialize)]
-struct ScenarioEntry {
-    name: &'static str,
-    description: &'static str,
-}
-
 /// The scenarios accepted as `scenario` and by `setScenario`: the core's
-/// [`PRESETS`] in order, as an array of `{name, description}`.
+/// [`auv_core::PRESETS`] in order, as an array of `{name, description}`.
 #[wasm_bindgen]
 pub fn scenarios() -> Result<JsValue, JsValue> {
-    to_js(&PRESETS.map(|p| ScenarioEntry {
-        name: p.name,
-        description: p.description,
-    }))
+    to_js(&names::scenario_menu())
 }
 
 /// The control laws accepted as `controller` and by `setController`: the
@@ -307,10 +299,7 @@ pub fn scenarios() -> Result<JsValue, JsValue> {
 /// open loop is not offered: the page has no inputs for its thrust.
 #[wasm_bindgen]
 pub fn controllers() -> Result<JsValue, JsValue> {
-    to_js(&CONTROLLERS.map(|m| ScenarioEntry {
-        name: m.name(),
-        description: m.description(),
-    }))
+    to_js(&names::controller_menu())
 }
 
 /// The default observer tuning of the compensated law,

@@ -240,7 +240,7 @@ impl Runner {
     }
 
     /// Switches to another control law (one of
-    /// [`crate::config::CONTROLLERS`]) and resets, keeping the scenario,
+    /// [`crate::names::CONTROLLERS`]) and resets, keeping the scenario,
     /// gains, observer tuning, disturbance and saturation.
     pub fn set_controller(&mut self, mode: ControlMode) -> Result<(), WebError> {
         if mode == ControlMode::OpenLoop {
