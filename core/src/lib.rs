@@ -3,6 +3,7 @@
 
 pub mod condition;
 pub mod controller;
+pub mod current;
 pub mod error;
 pub mod fmt;
 pub mod integrator;
@@ -15,6 +16,7 @@ pub mod sim;
 pub mod thruster;
 
 pub use controller::{ControlTerms, Controller, Gains};
+pub use current::Current;
 pub use error::{ControlError, Margin, ParamError, ParamSpec};
 pub use observer::ObserverGains;
 pub use params::{Coefficients, VehicleParams};

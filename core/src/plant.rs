@@ -103,6 +103,36 @@ impl Plant {
         self.m_inv * (self.forces(nu, tau) + tau_dis)
     }
 
+    /// Body-frame acceleration `nu_dot` in an earth-fixed current whose
+    /// body-frame velocity is `nu_c = [u_c, v_c, 0]` (m/s, from
+    /// [`current::body`](crate::current::body), K1), docs/current.md:
+    ///
+    /// ```text
+    /// nu_r = nu - nu_c                                                   (K2)
+    /// M nu_r_dot = -C(nu_r) nu_r - D(nu_r) nu_r + tau + tau_dis          (K3)
+    /// nu_dot = nu_r_dot + [r v_c, -r u_c, 0]                             (K4)
+    /// ```
+    ///
+    /// (K4) is the rate of change of a constant earth-fixed current seen
+    /// from the turning body. With `nu_c = 0` this is [`Plant::nu_dot`]
+    /// up to the sign of zero entries.
+    pub fn nu_dot_in_current(
+        &self,
+        nu: &Vector3<f64>,
+        nu_c: [f64; 2],
+        tau: &Vector3<f64>,
+        tau_dis: &Vector3<f64>,
+    ) -> Vector3<f64> {
+        let nu_r = Vector3::new(nu[0] - nu_c[0], nu[1] - nu_c[1], nu[2]);
+        let nu_r_dot = self.nu_dot(&nu_r, tau, tau_dis);
+        let r = nu[2];
+        Vector3::new(
+            nu_r_dot[0] + r * nu_c[1],
+            nu_r_dot[1] - r * nu_c[0],
+            nu_r_dot[2],
+        )
+    }
+
     /// The right side of eq. (2) without the disturbance,
     /// `-C(nu) nu - D(nu) nu + tau` (N, N, N m): `M nu_dot` of the
     /// undisturbed plant.
@@ -173,6 +203,34 @@ mod tests {
             &Vector3::zeros(),
         );
         assert!(a.norm() < 1e-14, "{a}");
+    }
+
+    #[test]
+    fn at_rest_in_the_water_it_drifts_with_the_current() {
+        // nu = nu_c (nu_r = 0), no thrust, no disturbance, not turning:
+        // no force acts, and the body-frame current does not change.
+        let p = plant();
+        let nu_c = [0.17, -0.09];
+        let nu = Vector3::new(nu_c[0], nu_c[1], 0.0);
+        let a = p.nu_dot_in_current(&nu, nu_c, &Vector3::zeros(), &Vector3::zeros());
+        assert_eq!(a, Vector3::zeros());
+    }
+
+    #[test]
+    fn current_acts_through_the_relative_velocity() {
+        // In a current the forces are those of the relative velocity, plus
+        // the turning of the current seen from the body (K4).
+        let p = plant();
+        let nu = Vector3::new(1.1, -0.2, 0.05);
+        let nu_c = [0.15, 0.1];
+        let tau = Vector3::new(9.0, 0.0, 0.4);
+        let dis = Vector3::new(5.0, 5.0, 2.0);
+        let a = p.nu_dot_in_current(&nu, nu_c, &tau, &dis);
+        let nu_r = Vector3::new(1.1 - 0.15, -0.2 - 0.1, 0.05);
+        let m = p.mass_matrix();
+        let residual = m * (a - Vector3::new(0.05 * 0.1, -0.05 * 0.15, 0.0))
+            - (-p.coriolis(&nu_r) * nu_r - p.damping(&nu_r) * nu_r + tau + dis);
+        assert!(residual.norm() < 1e-12, "{residual}");
     }
 
     #[test]
