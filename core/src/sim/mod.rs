@@ -19,7 +19,7 @@ mod scenario;
 
 pub use outputs::Outputs;
 use scenario::finite;
-pub use scenario::{ControlMode, Scenario, PAPER_DISTURBANCE};
+pub use scenario::{ControlMode, Scenario, MAX_STEP, MIN_STEP, PAPER_DISTURBANCE};
 
 /// Number of closed-loop states.
 pub const STATE_LEN: usize = 10;
@@ -33,12 +33,6 @@ pub type State = SVector<f64, STATE_LEN>;
 /// Names of the entries of [`State`].
 pub const STATE_NAMES: [&str; STATE_LEN] =
     ["x", "y", "psi", "u", "v", "r", "delta", "z_u", "z_v", "z_r"];
-
-/// Largest internal step accepted, s.
-pub const MAX_STEP: f64 = 1.0;
-
-/// Smallest internal step accepted, s.
-pub const MIN_STEP: f64 = 1e-6;
 
 /// Most RK4 steps one call of [`Simulation::advance`] or one scenario may
 /// take (10⁸, about a minute of computing); more is refused, not run.

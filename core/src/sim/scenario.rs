@@ -8,15 +8,13 @@ use crate::params::VehicleParams;
 use crate::reference::Trajectory;
 use crate::thruster::Thrusters;
 
-use super::{MAX_STEP, MIN_STEP};
-
 /// Who sets the thrust.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
 pub enum ControlMode {
     /// The backstepping law of eqs. (6)-(20).
     #[default]
     Backstepping,
-    /// `tau_u`, `tau_r` are set from outside ([`Simulation::set_open_loop`](super::Simulation::set_open_loop)).
+    /// `tau_u`, `tau_r` are set from outside ([`Simulation::set_open_loop`](crate::Simulation::set_open_loop)).
     OpenLoop,
     /// The backstepping law with a disturbance observer and compensation
     /// (docs/compensated.md).
@@ -94,6 +92,12 @@ impl Default for Scenario {
         Self::circle()
     }
 }
+
+/// Largest internal step accepted, s.
+pub const MAX_STEP: f64 = 1.0;
+
+/// Smallest internal step accepted, s.
+pub const MIN_STEP: f64 = 1e-6;
 
 /// The paper's disturbance: 5 N surge, 5 N sway, 2 N m yaw.
 pub const PAPER_DISTURBANCE: [f64; 3] = [5.0, 5.0, 2.0];
