@@ -154,6 +154,45 @@ impl fmt::Display for ControlError {
 #[cfg(feature = "std")]
 impl std::error::Error for ControlError {}
 
+/// Why a simulation could not go on.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum SimError {
+    /// A parameter or input was refused.
+    Param(ParamError),
+    /// The controller stopped (margin or non-finite value).
+    Control(ControlError),
+    /// The state became NaN or infinite.
+    Diverged {
+        /// Time at which it happened, s.
+        t: f64,
+    },
+}
+
+impl fmt::Display for SimError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            SimError::Param(e) => e.fmt(f),
+            SimError::Control(e) => e.fmt(f),
+            SimError::Diverged { t } => write!(f, "the state diverged at t = {t:.3} s"),
+        }
+    }
+}
+
+#[cfg(feature = "std")]
+impl std::error::Error for SimError {}
+
+impl From<ParamError> for SimError {
+    fn from(e: ParamError) -> Self {
+        SimError::Param(e)
+    }
+}
+
+impl From<ControlError> for SimError {
+    fn from(e: ControlError) -> Self {
+        SimError::Control(e)
+    }
+}
+
 #[cfg(test)]
 mod tests {
     extern crate std;

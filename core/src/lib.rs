@@ -17,10 +17,10 @@ pub mod thruster;
 
 pub use controller::{ControlTerms, Controller, Gains};
 pub use current::Current;
-pub use error::{ControlError, Margin, ParamError, ParamSpec};
+pub use error::{ControlError, Margin, ParamError, ParamSpec, SimError};
 pub use observer::ObserverGains;
 pub use params::{Coefficients, VehicleParams};
 pub use plant::Plant;
 pub use reference::{PathFrame, PathSample, Preset, Reference, Shape, Trajectory, PRESETS};
-pub use sim::{ControlMode, Outputs, Scenario, SimError, Simulation, Snapshot};
+pub use sim::{ControlMode, Outputs, Scenario, Simulation, Snapshot};
 pub use thruster::Thrusters;

@@ -2,11 +2,10 @@
 //! integrated with fixed-step RK4 over the state
 //! `[x, y, psi, u, v, r, delta]`.
 
-use core::fmt;
-
 use nalgebra::{SVector, Vector3};
 
 use crate::controller::{path_errors, Compensation, ControlTerms, Controller, Gains};
+pub use crate::error::SimError;
 use crate::error::{ControlError, ParamError};
 use crate::integrator::{rk4_from_first_stage, Rhs};
 use crate::observer::{sway_fade, ObserverGains};
@@ -37,45 +36,6 @@ pub const STATE_NAMES: [&str; STATE_LEN] =
 /// Most RK4 steps one call of [`Simulation::advance`] or one scenario may
 /// take (10⁸, about a minute of computing); more is refused, not run.
 pub const MAX_STEPS: f64 = 1e8;
-
-/// Why a simulation could not go on.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub enum SimError {
-    /// A parameter or input was refused.
-    Param(ParamError),
-    /// The controller stopped (margin or non-finite value).
-    Control(ControlError),
-    /// The state became NaN or infinite.
-    Diverged {
-        /// Time at which it happened, s.
-        t: f64,
-    },
-}
-
-impl fmt::Display for SimError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            SimError::Param(e) => e.fmt(f),
-            SimError::Control(e) => e.fmt(f),
-            SimError::Diverged { t } => write!(f, "the state diverged at t = {t:.3} s"),
-        }
-    }
-}
-
-#[cfg(feature = "std")]
-impl std::error::Error for SimError {}
-
-impl From<ParamError> for SimError {
-    fn from(e: ParamError) -> Self {
-        SimError::Param(e)
-    }
-}
-
-impl From<ControlError> for SimError {
-    fn from(e: ControlError) -> Self {
-        SimError::Control(e)
-    }
-}
 
 /// A configured, running simulation.
 #[derive(Clone, Debug)]
