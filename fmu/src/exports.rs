@@ -8,17 +8,48 @@
 //! NULL or an instance from `fmi2Instantiate` of this library that has not
 //! been freed and is not used by another thread during the call, and every
 //! other pointer is NULL or valid for what the standard passes through it.
+//! That is the whole contract of what each body calls ([`Handle::from_raw`]
+//! and one generic function), so the bodies are written by one macro,
+//! [`export!`], which states the argument once.
 
 #![allow(non_snake_case)]
 
 use std::ffi::{c_char, c_int};
 
 use crate::fmi2::api::{self, StatusValue};
+use crate::fmi2::component::Handle;
 use crate::fmi2::state_api;
 use crate::fmi2::types::*;
 use crate::fmi2::variable::{Boolean, FmiString, Integer};
 use crate::fmi2::Call;
 use crate::model::AuvModel as M;
+
+/// Defines exported functions of the standard, each a
+/// `#[unsafe(no_mangle)] pub unsafe extern "C" fn` whose body, one call of
+/// the generic layer, runs in one `unsafe` block; every function gets a
+/// `# Safety` section naming the contract of [`crate::exports`].
+macro_rules! export {
+    ($(
+        $(#[doc = $doc:literal])+
+        fn $name:ident($($arg:ident: $ty:ty),* $(,)?) $(-> $ret:ty)? { $($body:tt)* }
+    )+) => {$(
+        $(#[doc = $doc])+
+        ///
+        /// # Safety
+        /// The contract the FMI 2.0 standard gives the function (module
+        /// documentation of [`crate::exports`]).
+        #[unsafe(no_mangle)]
+        pub unsafe extern "C" fn $name($($arg: $ty),*) $(-> $ret)? {
+            // SAFETY: the caller keeps the standard's contract for this
+            // function, which is the whole contract of what the body calls:
+            // `Handle::from_raw` of the instance and one generic function
+            // with the host's other pointers (module documentation of
+            // `crate::exports`).
+            unsafe { $($body)* }
+        }
+    )+};
+}
+pub(crate) use export;
 
 /// `fmi2GetTypesPlatform`: `"default"`.
 #[unsafe(no_mangle)]
@@ -32,67 +63,47 @@ pub extern "C" fn fmi2GetVersion() -> *const c_char {
     c"2.0".as_ptr()
 }
 
-/// `fmi2SetDebugLogging`.
-///
-/// # Safety
-/// The standard's contract (module documentation).
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2SetDebugLogging(
-    c: Fmi2Component,
-    logging_on: Fmi2Boolean,
-    n: usize,
-    categories: *const Fmi2String,
-) -> Fmi2Status {
-    // SAFETY: the caller keeps the standard's contract (module documentation).
-    unsafe { api::set_debug_logging::<M>(c, logging_on, n, categories) }
-}
+export! {
+    /// `fmi2SetDebugLogging`.
+    fn fmi2SetDebugLogging(
+        c: Fmi2Component,
+        logging_on: Fmi2Boolean,
+        n: usize,
+        categories: *const Fmi2String,
+    ) -> Fmi2Status {
+        api::set_debug_logging::<M>(Handle::from_raw(c), logging_on, n, categories)
+    }
 
-/// `fmi2Instantiate`: NULL, with a logged reason, for a wrong GUID or
-/// interface; a NULL resource location is accepted (none is needed).
-///
-/// # Safety
-/// The standard's contract (module documentation).
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2Instantiate(
-    instance_name: Fmi2String,
-    fmu_type: Fmi2Type,
-    guid: Fmi2String,
-    _resource_location: Fmi2String,
-    functions: *const CallbackFunctions,
-    _visible: Fmi2Boolean,
-    logging_on: Fmi2Boolean,
-) -> Fmi2Component {
-    // SAFETY: the caller keeps the standard's contract (module documentation).
-    unsafe { api::instantiate::<M>(instance_name, fmu_type, guid, functions, logging_on) }
-}
+    /// `fmi2Instantiate`: NULL, with a logged reason, for a wrong GUID or
+    /// interface; a NULL resource location is accepted (none is needed).
+    fn fmi2Instantiate(
+        instance_name: Fmi2String,
+        fmu_type: Fmi2Type,
+        guid: Fmi2String,
+        _resource_location: Fmi2String,
+        functions: *const CallbackFunctions,
+        _visible: Fmi2Boolean,
+        logging_on: Fmi2Boolean,
+    ) -> Fmi2Component {
+        api::instantiate::<M>(instance_name, fmu_type, guid, functions, logging_on)
+    }
 
-/// `fmi2FreeInstance`.
-///
-/// # Safety
-/// The standard's contract (module documentation).
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2FreeInstance(c: Fmi2Component) {
-    // SAFETY: the caller keeps the standard's contract (module documentation).
-    unsafe { api::free_instance::<M>(c) }
-}
+    /// `fmi2FreeInstance`.
+    fn fmi2FreeInstance(c: Fmi2Component) {
+        api::free_instance::<M>(c)
+    }
 
-/// `fmi2SetupExperiment`.
-///
-/// # Safety
-/// The standard's contract (module documentation).
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2SetupExperiment(
-    c: Fmi2Component,
-    tolerance_defined: Fmi2Boolean,
-    tolerance: f64,
-    start_time: f64,
-    stop_time_defined: Fmi2Boolean,
-    stop_time: f64,
-) -> Fmi2Status {
-    // SAFETY: the caller keeps the standard's contract (module documentation).
-    unsafe {
+    /// `fmi2SetupExperiment`.
+    fn fmi2SetupExperiment(
+        c: Fmi2Component,
+        tolerance_defined: Fmi2Boolean,
+        tolerance: f64,
+        start_time: f64,
+        stop_time_defined: Fmi2Boolean,
+        stop_time: f64,
+    ) -> Fmi2Status {
         api::setup_experiment::<M>(
-            c,
+            Handle::from_raw(c),
             tolerance_defined,
             tolerance,
             start_time,
@@ -100,414 +111,262 @@ pub unsafe extern "C" fn fmi2SetupExperiment(
             stop_time,
         )
     }
-}
 
-/// `fmi2EnterInitializationMode`.
-///
-/// # Safety
-/// The standard's contract (module documentation).
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2EnterInitializationMode(c: Fmi2Component) -> Fmi2Status {
-    // SAFETY: the caller keeps the standard's contract (module documentation).
-    unsafe { api::plain_call::<M>(c, Call::EnterInitializationMode) }
-}
+    /// `fmi2EnterInitializationMode`.
+    fn fmi2EnterInitializationMode(c: Fmi2Component) -> Fmi2Status {
+        api::plain_call::<M>(Handle::from_raw(c), Call::EnterInitializationMode)
+    }
 
-/// `fmi2ExitInitializationMode`.
-///
-/// # Safety
-/// The standard's contract (module documentation).
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2ExitInitializationMode(c: Fmi2Component) -> Fmi2Status {
-    // SAFETY: the caller keeps the standard's contract (module documentation).
-    unsafe { api::plain_call::<M>(c, Call::ExitInitializationMode) }
-}
+    /// `fmi2ExitInitializationMode`.
+    fn fmi2ExitInitializationMode(c: Fmi2Component) -> Fmi2Status {
+        api::plain_call::<M>(Handle::from_raw(c), Call::ExitInitializationMode)
+    }
 
-/// `fmi2Terminate`.
-///
-/// # Safety
-/// The standard's contract (module documentation).
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2Terminate(c: Fmi2Component) -> Fmi2Status {
-    // SAFETY: the caller keeps the standard's contract (module documentation).
-    unsafe { api::plain_call::<M>(c, Call::Terminate) }
-}
+    /// `fmi2Terminate`.
+    fn fmi2Terminate(c: Fmi2Component) -> Fmi2Status {
+        api::plain_call::<M>(Handle::from_raw(c), Call::Terminate)
+    }
 
-/// `fmi2Reset`.
-///
-/// # Safety
-/// The standard's contract (module documentation).
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2Reset(c: Fmi2Component) -> Fmi2Status {
-    // SAFETY: the caller keeps the standard's contract (module documentation).
-    unsafe { api::plain_call::<M>(c, Call::Reset) }
-}
+    /// `fmi2Reset`.
+    fn fmi2Reset(c: Fmi2Component) -> Fmi2Status {
+        api::plain_call::<M>(Handle::from_raw(c), Call::Reset)
+    }
 
-/// `fmi2GetReal`.
-///
-/// # Safety
-/// The standard's contract (module documentation).
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetReal(
-    c: Fmi2Component,
-    vr: *const Fmi2ValueReference,
-    nvr: usize,
-    value: *mut f64,
-) -> Fmi2Status {
-    // SAFETY: the caller keeps the standard's contract (module documentation).
-    unsafe { api::get::<M, f64>(c, "fmi2GetReal", vr, nvr, value) }
-}
+    /// `fmi2GetReal`.
+    fn fmi2GetReal(
+        c: Fmi2Component,
+        vr: *const Fmi2ValueReference,
+        nvr: usize,
+        value: *mut f64,
+    ) -> Fmi2Status {
+        api::get::<M, f64>(Handle::from_raw(c), "fmi2GetReal", vr, nvr, value)
+    }
 
-/// `fmi2GetInteger`.
-///
-/// # Safety
-/// The standard's contract (module documentation).
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetInteger(
-    c: Fmi2Component,
-    vr: *const Fmi2ValueReference,
-    nvr: usize,
-    value: *mut c_int,
-) -> Fmi2Status {
-    // SAFETY: the caller keeps the standard's contract (module documentation).
-    unsafe { api::get::<M, Integer>(c, "fmi2GetInteger", vr, nvr, value as *mut Integer) }
-}
+    /// `fmi2GetInteger`.
+    fn fmi2GetInteger(
+        c: Fmi2Component,
+        vr: *const Fmi2ValueReference,
+        nvr: usize,
+        value: *mut c_int,
+    ) -> Fmi2Status {
+        let value = value as *mut Integer;
+        api::get::<M, Integer>(Handle::from_raw(c), "fmi2GetInteger", vr, nvr, value)
+    }
 
-/// `fmi2GetBoolean`.
-///
-/// # Safety
-/// The standard's contract (module documentation).
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetBoolean(
-    c: Fmi2Component,
-    vr: *const Fmi2ValueReference,
-    nvr: usize,
-    value: *mut Fmi2Boolean,
-) -> Fmi2Status {
-    // SAFETY: the caller keeps the standard's contract (module documentation).
-    unsafe { api::get::<M, Boolean>(c, "fmi2GetBoolean", vr, nvr, value as *mut Boolean) }
-}
+    /// `fmi2GetBoolean`.
+    fn fmi2GetBoolean(
+        c: Fmi2Component,
+        vr: *const Fmi2ValueReference,
+        nvr: usize,
+        value: *mut Fmi2Boolean,
+    ) -> Fmi2Status {
+        let value = value as *mut Boolean;
+        api::get::<M, Boolean>(Handle::from_raw(c), "fmi2GetBoolean", vr, nvr, value)
+    }
 
-/// `fmi2GetString`.
-///
-/// # Safety
-/// The standard's contract (module documentation).
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetString(
-    c: Fmi2Component,
-    vr: *const Fmi2ValueReference,
-    nvr: usize,
-    value: *mut Fmi2String,
-) -> Fmi2Status {
-    // SAFETY: the caller keeps the standard's contract (module documentation).
-    unsafe { api::get::<M, FmiString>(c, "fmi2GetString", vr, nvr, value as *mut FmiString) }
-}
+    /// `fmi2GetString`.
+    fn fmi2GetString(
+        c: Fmi2Component,
+        vr: *const Fmi2ValueReference,
+        nvr: usize,
+        value: *mut Fmi2String,
+    ) -> Fmi2Status {
+        let value = value as *mut FmiString;
+        api::get::<M, FmiString>(Handle::from_raw(c), "fmi2GetString", vr, nvr, value)
+    }
 
-/// `fmi2SetReal`.
-///
-/// # Safety
-/// The standard's contract (module documentation).
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2SetReal(
-    c: Fmi2Component,
-    vr: *const Fmi2ValueReference,
-    nvr: usize,
-    value: *const f64,
-) -> Fmi2Status {
-    // SAFETY: the caller keeps the standard's contract (module documentation).
-    unsafe { api::set::<M, f64>(c, "fmi2SetReal", vr, nvr, value) }
-}
+    /// `fmi2SetReal`.
+    fn fmi2SetReal(
+        c: Fmi2Component,
+        vr: *const Fmi2ValueReference,
+        nvr: usize,
+        value: *const f64,
+    ) -> Fmi2Status {
+        api::set::<M, f64>(Handle::from_raw(c), "fmi2SetReal", vr, nvr, value)
+    }
 
-/// `fmi2SetInteger`.
-///
-/// # Safety
-/// The standard's contract (module documentation).
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2SetInteger(
-    c: Fmi2Component,
-    vr: *const Fmi2ValueReference,
-    nvr: usize,
-    value: *const c_int,
-) -> Fmi2Status {
-    // SAFETY: the caller keeps the standard's contract (module documentation).
-    unsafe { api::set::<M, Integer>(c, "fmi2SetInteger", vr, nvr, value as *const Integer) }
-}
+    /// `fmi2SetInteger`.
+    fn fmi2SetInteger(
+        c: Fmi2Component,
+        vr: *const Fmi2ValueReference,
+        nvr: usize,
+        value: *const c_int,
+    ) -> Fmi2Status {
+        let value = value as *const Integer;
+        api::set::<M, Integer>(Handle::from_raw(c), "fmi2SetInteger", vr, nvr, value)
+    }
 
-/// `fmi2SetBoolean`.
-///
-/// # Safety
-/// The standard's contract (module documentation).
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2SetBoolean(
-    c: Fmi2Component,
-    vr: *const Fmi2ValueReference,
-    nvr: usize,
-    value: *const Fmi2Boolean,
-) -> Fmi2Status {
-    // SAFETY: the caller keeps the standard's contract (module documentation).
-    unsafe { api::set::<M, Boolean>(c, "fmi2SetBoolean", vr, nvr, value as *const Boolean) }
-}
+    /// `fmi2SetBoolean`.
+    fn fmi2SetBoolean(
+        c: Fmi2Component,
+        vr: *const Fmi2ValueReference,
+        nvr: usize,
+        value: *const Fmi2Boolean,
+    ) -> Fmi2Status {
+        let value = value as *const Boolean;
+        api::set::<M, Boolean>(Handle::from_raw(c), "fmi2SetBoolean", vr, nvr, value)
+    }
 
-/// `fmi2SetString`.
-///
-/// # Safety
-/// The standard's contract (module documentation).
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2SetString(
-    c: Fmi2Component,
-    vr: *const Fmi2ValueReference,
-    nvr: usize,
-    value: *const Fmi2String,
-) -> Fmi2Status {
-    // SAFETY: the caller keeps the standard's contract (module documentation).
-    unsafe { api::set::<M, FmiString>(c, "fmi2SetString", vr, nvr, value as *const FmiString) }
-}
+    /// `fmi2SetString`.
+    fn fmi2SetString(
+        c: Fmi2Component,
+        vr: *const Fmi2ValueReference,
+        nvr: usize,
+        value: *const Fmi2String,
+    ) -> Fmi2Status {
+        let value = value as *const FmiString;
+        api::set::<M, FmiString>(Handle::from_raw(c), "fmi2SetString", vr, nvr, value)
+    }
 
-/// `fmi2GetFMUstate`.
-///
-/// # Safety
-/// The standard's contract (module documentation).
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetFMUstate(c: Fmi2Component, state: *mut Fmi2FmuState) -> Fmi2Status {
-    // SAFETY: the caller keeps the standard's contract (module documentation).
-    unsafe { state_api::get_fmu_state::<M>(c, state) }
-}
+    /// `fmi2GetFMUstate`.
+    fn fmi2GetFMUstate(c: Fmi2Component, state: *mut Fmi2FmuState) -> Fmi2Status {
+        state_api::get_fmu_state::<M>(Handle::from_raw(c), state)
+    }
 
-/// `fmi2SetFMUstate`.
-///
-/// # Safety
-/// The standard's contract (module documentation).
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2SetFMUstate(c: Fmi2Component, state: Fmi2FmuState) -> Fmi2Status {
-    // SAFETY: the caller keeps the standard's contract (module documentation).
-    unsafe { state_api::set_fmu_state::<M>(c, state) }
-}
+    /// `fmi2SetFMUstate`.
+    fn fmi2SetFMUstate(c: Fmi2Component, state: Fmi2FmuState) -> Fmi2Status {
+        state_api::set_fmu_state::<M>(Handle::from_raw(c), state)
+    }
 
-/// `fmi2FreeFMUstate`.
-///
-/// # Safety
-/// The standard's contract (module documentation).
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2FreeFMUstate(
-    c: Fmi2Component,
-    state: *mut Fmi2FmuState,
-) -> Fmi2Status {
-    // SAFETY: the caller keeps the standard's contract (module documentation).
-    unsafe { state_api::free_fmu_state::<M>(c, state) }
-}
+    /// `fmi2FreeFMUstate`.
+    fn fmi2FreeFMUstate(c: Fmi2Component, state: *mut Fmi2FmuState) -> Fmi2Status {
+        state_api::free_fmu_state::<M>(Handle::from_raw(c), state)
+    }
 
-/// `fmi2SerializedFMUstateSize`.
-///
-/// # Safety
-/// The standard's contract (module documentation).
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
-    c: Fmi2Component,
-    state: Fmi2FmuState,
-    size: *mut usize,
-) -> Fmi2Status {
-    // SAFETY: the caller keeps the standard's contract (module documentation).
-    unsafe { state_api::serialized_size::<M>(c, state, size) }
-}
+    /// `fmi2SerializedFMUstateSize`.
+    fn fmi2SerializedFMUstateSize(
+        c: Fmi2Component,
+        state: Fmi2FmuState,
+        size: *mut usize,
+    ) -> Fmi2Status {
+        state_api::serialized_size::<M>(Handle::from_raw(c), state, size)
+    }
 
-/// `fmi2SerializeFMUstate`.
-///
-/// # Safety
-/// The standard's contract (module documentation).
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2SerializeFMUstate(
-    c: Fmi2Component,
-    state: Fmi2FmuState,
-    buffer: *mut c_char,
-    size: usize,
-) -> Fmi2Status {
-    // SAFETY: the caller keeps the standard's contract (module documentation).
-    unsafe { state_api::serialize::<M>(c, state, buffer, size) }
-}
+    /// `fmi2SerializeFMUstate`.
+    fn fmi2SerializeFMUstate(
+        c: Fmi2Component,
+        state: Fmi2FmuState,
+        buffer: *mut c_char,
+        size: usize,
+    ) -> Fmi2Status {
+        state_api::serialize::<M>(Handle::from_raw(c), state, buffer, size)
+    }
 
-/// `fmi2DeSerializeFMUstate`.
-///
-/// # Safety
-/// The standard's contract (module documentation).
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
-    c: Fmi2Component,
-    buffer: *const c_char,
-    size: usize,
-    state: *mut Fmi2FmuState,
-) -> Fmi2Status {
-    // SAFETY: the caller keeps the standard's contract (module documentation).
-    unsafe { state_api::deserialize::<M>(c, buffer, size, state) }
-}
+    /// `fmi2DeSerializeFMUstate`.
+    fn fmi2DeSerializeFMUstate(
+        c: Fmi2Component,
+        buffer: *const c_char,
+        size: usize,
+        state: *mut Fmi2FmuState,
+    ) -> Fmi2Status {
+        state_api::deserialize::<M>(Handle::from_raw(c), buffer, size, state)
+    }
 
-/// `fmi2GetDirectionalDerivative`: not provided.
-///
-/// # Safety
-/// The standard's contract (module documentation).
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
-    c: Fmi2Component,
-    _v_unknown: *const Fmi2ValueReference,
-    _n_unknown: usize,
-    _v_known: *const Fmi2ValueReference,
-    _n_known: usize,
-    _dv_known: *const f64,
-    _dv_unknown: *mut f64,
-) -> Fmi2Status {
-    // SAFETY: the caller keeps the standard's contract (module documentation).
-    unsafe {
+    /// `fmi2GetDirectionalDerivative`: not provided.
+    fn fmi2GetDirectionalDerivative(
+        c: Fmi2Component,
+        _v_unknown: *const Fmi2ValueReference,
+        _n_unknown: usize,
+        _v_known: *const Fmi2ValueReference,
+        _n_known: usize,
+        _dv_known: *const f64,
+        _dv_unknown: *mut f64,
+    ) -> Fmi2Status {
         api::not_provided::<M>(
-            c,
+            Handle::from_raw(c),
             Call::DirectionalDerivative,
             "fmi2GetDirectionalDerivative",
             "not provided by this FMU (providesDirectionalDerivative = false)",
         )
     }
-}
 
-/// `fmi2SetRealInputDerivatives`: inputs are not interpolated.
-///
-/// # Safety
-/// The standard's contract (module documentation).
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
-    c: Fmi2Component,
-    _vr: *const Fmi2ValueReference,
-    _nvr: usize,
-    _order: *const c_int,
-    _value: *const f64,
-) -> Fmi2Status {
-    // SAFETY: the caller keeps the standard's contract (module documentation).
-    unsafe {
+    /// `fmi2SetRealInputDerivatives`: inputs are not interpolated.
+    fn fmi2SetRealInputDerivatives(
+        c: Fmi2Component,
+        _vr: *const Fmi2ValueReference,
+        _nvr: usize,
+        _order: *const c_int,
+        _value: *const f64,
+    ) -> Fmi2Status {
         api::not_provided::<M>(
-            c,
+            Handle::from_raw(c),
             Call::SetInputDerivatives,
             "fmi2SetRealInputDerivatives",
             "this FMU does not interpolate inputs (canInterpolateInputs = false)",
         )
     }
-}
 
-/// `fmi2GetRealOutputDerivatives`: not provided.
-///
-/// # Safety
-/// The standard's contract (module documentation).
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
-    c: Fmi2Component,
-    _vr: *const Fmi2ValueReference,
-    _nvr: usize,
-    _order: *const c_int,
-    _value: *mut f64,
-) -> Fmi2Status {
-    // SAFETY: the caller keeps the standard's contract (module documentation).
-    unsafe {
+    /// `fmi2GetRealOutputDerivatives`: not provided.
+    fn fmi2GetRealOutputDerivatives(
+        c: Fmi2Component,
+        _vr: *const Fmi2ValueReference,
+        _nvr: usize,
+        _order: *const c_int,
+        _value: *mut f64,
+    ) -> Fmi2Status {
         api::not_provided::<M>(
-            c,
+            Handle::from_raw(c),
             Call::GetOutputDerivatives,
             "fmi2GetRealOutputDerivatives",
             "output derivatives are not provided (maxOutputDerivativeOrder = 0)",
         )
     }
-}
 
-/// `fmi2DoStep`.
-///
-/// # Safety
-/// The standard's contract (module documentation).
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2DoStep(
-    c: Fmi2Component,
-    current_communication_point: f64,
-    communication_step_size: f64,
-    no_set_fmu_state_prior: Fmi2Boolean,
-) -> Fmi2Status {
-    // SAFETY: the caller keeps the standard's contract (module documentation).
-    unsafe {
-        api::do_step::<M>(
-            c,
-            current_communication_point,
-            communication_step_size,
-            no_set_fmu_state_prior,
-        )
+    /// `fmi2DoStep`.
+    fn fmi2DoStep(
+        c: Fmi2Component,
+        current_communication_point: f64,
+        communication_step_size: f64,
+        no_set_fmu_state_prior: Fmi2Boolean,
+    ) -> Fmi2Status {
+        let (t, h) = (current_communication_point, communication_step_size);
+        api::do_step::<M>(Handle::from_raw(c), t, h, no_set_fmu_state_prior)
     }
-}
 
-/// `fmi2CancelStep`: steps are never asynchronous.
-///
-/// # Safety
-/// The standard's contract (module documentation).
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2CancelStep(c: Fmi2Component) -> Fmi2Status {
-    // SAFETY: the caller keeps the standard's contract (module documentation).
-    unsafe { api::cancel_step::<M>(c) }
-}
+    /// `fmi2CancelStep`: steps are never asynchronous.
+    fn fmi2CancelStep(c: Fmi2Component) -> Fmi2Status {
+        api::cancel_step::<M>(Handle::from_raw(c))
+    }
 
-/// `fmi2GetStatus`: `fmi2DoStepStatus` is always `fmi2OK`.
-///
-/// # Safety
-/// The standard's contract (module documentation).
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetStatus(
-    c: Fmi2Component,
-    kind: Fmi2StatusKind,
-    value: *mut Fmi2Status,
-) -> Fmi2Status {
-    // SAFETY: the caller keeps the standard's contract (module documentation).
-    unsafe { api::get_status::<M>(c, "fmi2GetStatus", kind, StatusValue::Status(value)) }
-}
+    /// `fmi2GetStatus`: `fmi2DoStepStatus` is always `fmi2OK`.
+    fn fmi2GetStatus(c: Fmi2Component, kind: Fmi2StatusKind, value: *mut Fmi2Status) -> Fmi2Status {
+        let value = StatusValue::Status(value);
+        api::get_status::<M>(Handle::from_raw(c), "fmi2GetStatus", kind, value)
+    }
 
-/// `fmi2GetRealStatus`: `fmi2LastSuccessfulTime`.
-///
-/// # Safety
-/// The standard's contract (module documentation).
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetRealStatus(
-    c: Fmi2Component,
-    kind: Fmi2StatusKind,
-    value: *mut f64,
-) -> Fmi2Status {
-    // SAFETY: the caller keeps the standard's contract (module documentation).
-    unsafe { api::get_status::<M>(c, "fmi2GetRealStatus", kind, StatusValue::Real(value)) }
-}
+    /// `fmi2GetRealStatus`: `fmi2LastSuccessfulTime`.
+    fn fmi2GetRealStatus(c: Fmi2Component, kind: Fmi2StatusKind, value: *mut f64) -> Fmi2Status {
+        let value = StatusValue::Real(value);
+        api::get_status::<M>(Handle::from_raw(c), "fmi2GetRealStatus", kind, value)
+    }
 
-/// `fmi2GetIntegerStatus`: no kind defined; `fmi2Discard`.
-///
-/// # Safety
-/// The standard's contract (module documentation).
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetIntegerStatus(
-    c: Fmi2Component,
-    kind: Fmi2StatusKind,
-    _value: *mut c_int,
-) -> Fmi2Status {
-    // SAFETY: the caller keeps the standard's contract (module documentation).
-    unsafe { api::get_status::<M>(c, "fmi2GetIntegerStatus", kind, StatusValue::Integer) }
-}
+    /// `fmi2GetIntegerStatus`: no kind defined; `fmi2Discard`.
+    fn fmi2GetIntegerStatus(
+        c: Fmi2Component,
+        kind: Fmi2StatusKind,
+        _value: *mut c_int,
+    ) -> Fmi2Status {
+        let value = StatusValue::Integer;
+        api::get_status::<M>(Handle::from_raw(c), "fmi2GetIntegerStatus", kind, value)
+    }
 
-/// `fmi2GetBooleanStatus`: `fmi2Terminated` is always false.
-///
-/// # Safety
-/// The standard's contract (module documentation).
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetBooleanStatus(
-    c: Fmi2Component,
-    kind: Fmi2StatusKind,
-    value: *mut Fmi2Boolean,
-) -> Fmi2Status {
-    // SAFETY: the caller keeps the standard's contract (module documentation).
-    unsafe { api::get_status::<M>(c, "fmi2GetBooleanStatus", kind, StatusValue::Boolean(value)) }
-}
+    /// `fmi2GetBooleanStatus`: `fmi2Terminated` is always false.
+    fn fmi2GetBooleanStatus(
+        c: Fmi2Component,
+        kind: Fmi2StatusKind,
+        value: *mut Fmi2Boolean,
+    ) -> Fmi2Status {
+        let value = StatusValue::Boolean(value);
+        api::get_status::<M>(Handle::from_raw(c), "fmi2GetBooleanStatus", kind, value)
+    }
 
-/// `fmi2GetStringStatus`: nothing pending; `fmi2Discard`.
-///
-/// # Safety
-/// The standard's contract (module documentation).
-#[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetStringStatus(
-    c: Fmi2Component,
-    kind: Fmi2StatusKind,
-    _value: *mut Fmi2String,
-) -> Fmi2Status {
-    // SAFETY: the caller keeps the standard's contract (module documentation).
-    unsafe { api::get_status::<M>(c, "fmi2GetStringStatus", kind, StatusValue::String) }
+    /// `fmi2GetStringStatus`: nothing pending; `fmi2Discard`.
+    fn fmi2GetStringStatus(
+        c: Fmi2Component,
+        kind: Fmi2StatusKind,
+        _value: *mut Fmi2String,
+    ) -> Fmi2Status {
+        let value = StatusValue::String;
+        api::get_status::<M>(Handle::from_raw(c), "fmi2GetStringStatus", kind, value)
+    }
 }

@@ -1,20 +1,20 @@
 //! The FMI 2.0 functions common to both interfaces, and those of
 //! co-simulation, over any [`Model`], written once:
-//! each takes the C arguments, runs through [`guarded`] and converts
-//! values. The exported `extern "C"` symbols (crate root `exports`) bind
-//! these to one model.
+//! each takes the instance as a [`Handle`] and the other C arguments, runs
+//! through [`guarded`] and converts values. The exported `extern "C"`
+//! symbols (crate root `exports`) bind these to one model.
 //!
 //! # Safety
-//! Every function here has the contract of the FMI function it implements:
-//! `c` is NULL or an instance from [`instantiate`] of the same model that has
-//! not been freed and is not used by another thread during the call; every
-//! other pointer is NULL or valid for the number of elements the standard
-//! gives (`nvr` values, a NUL-terminated string, one output value).
+//! The functions that take pointers other than the instance are `unsafe`
+//! with the contract of the FMI function they implement: every pointer is
+//! NULL or valid for the number of elements the standard gives (`nvr`
+//! values, a NUL-terminated string, one output value). The instance's own
+//! contract is [`Handle::from_raw`]'s.
 
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
 use super::cabi::{put, slice, slice_mut, string};
-use super::component::{guarded, Component};
+use super::component::{guarded, Component, Handle};
 use super::error::FmuError;
 use super::logger::{Category, Logger};
 use super::machine::{Call, Interface};
@@ -45,7 +45,7 @@ pub(super) fn warn<M: Model>(comp: &Component<M>, warnings: &Warnings) -> Status
 /// # Safety
 /// See the module documentation.
 pub unsafe fn set_debug_logging<M: Model>(
-    c: Fmi2Component,
+    c: Handle<'_, M>,
     logging_on: Fmi2Boolean,
     n: usize,
     categories: *const Fmi2String,
@@ -63,8 +63,7 @@ pub unsafe fn set_debug_logging<M: Model>(
         let names: Vec<&str> = names.iter().map(String::as_str).collect();
         ok(comp.logger.set_debug_logging(logging_on != 0, &names))
     };
-    // SAFETY: see the module documentation.
-    unsafe { guarded(c, Call::SetDebugLogging, f, args, body) }
+    guarded(c, Call::SetDebugLogging, f, args, body)
 }
 
 /// `fmi2Instantiate`: NULL, with a logged reason where a logger was given,
@@ -125,18 +124,15 @@ pub unsafe fn instantiate<M: Model>(
 /// ignored.
 ///
 /// # Safety
-/// See the module documentation; `c` is not used afterwards.
+/// As for [`Component::free`].
 pub unsafe fn free_instance<M: Model>(c: Fmi2Component) {
-    // SAFETY: by contract.
+    // SAFETY: forwarded contract.
     let _ = catch_unwind(|| unsafe { Component::<M>::free(c) });
 }
 
 /// `fmi2SetupExperiment`: the tolerance is ignored (fixed steps).
-///
-/// # Safety
-/// See the module documentation.
-pub unsafe fn setup_experiment<M: Model>(
-    c: Fmi2Component,
+pub fn setup_experiment<M: Model>(
+    c: Handle<'_, M>,
     tolerance_defined: Fmi2Boolean,
     tolerance: f64,
     start_time: f64,
@@ -150,18 +146,14 @@ pub unsafe fn setup_experiment<M: Model>(
     );
     let stop = (stop_time_defined != 0).then_some(stop_time);
     let body = |comp: &mut Component<M>| ok(comp.model.setup_experiment(start_time, stop));
-    // SAFETY: see the module documentation.
-    unsafe { guarded(c, Call::SetupExperiment, f, args, body) }
+    guarded(c, Call::SetupExperiment, f, args, body)
 }
 
 /// `fmi2EnterInitializationMode`, `fmi2ExitInitializationMode`,
 /// `fmi2Terminate` and `fmi2Reset`: the calls without arguments.
 /// `fmi2ExitInitializationMode` returns `fmi2Warning` when the model
 /// reports [`Warnings`].
-///
-/// # Safety
-/// See the module documentation.
-pub unsafe fn plain_call<M: Model>(c: Fmi2Component, call: Call) -> Fmi2Status {
+pub fn plain_call<M: Model>(c: Handle<'_, M>, call: Call) -> Fmi2Status {
     let f = call.name();
     let body = |comp: &mut Component<M>| match call {
         Call::EnterInitializationMode => ok(comp.model.enter_initialization_mode()),
@@ -176,8 +168,7 @@ pub unsafe fn plain_call<M: Model>(c: Fmi2Component, call: Call) -> Fmi2Status {
         }
         _ => Err(FmuError::fatal(format!("{f}: not a plain call"))),
     };
-    // SAFETY: see the module documentation.
-    unsafe { guarded(c, call, f, format_args!(""), body) }
+    guarded(c, call, f, format_args!(""), body)
 }
 
 /// Checks that `vr` names a variable reached by `T`'s function.
@@ -200,7 +191,7 @@ fn variable<M: Model, T: Scalar>(vr: u32, function: &str) -> Result<super::Acces
 /// # Safety
 /// See the module documentation.
 pub unsafe fn get<M: Model, T: Scalar>(
-    c: Fmi2Component,
+    c: Handle<'_, M>,
     function: &'static str,
     vr: *const Fmi2ValueReference,
     nvr: usize,
@@ -227,8 +218,7 @@ pub unsafe fn get<M: Model, T: Scalar>(
         ScalarType::Real => Call::GetReal,
         _ => Call::Get,
     };
-    // SAFETY: see the module documentation.
-    unsafe { guarded(c, call, function, format_args!("nvr = {nvr}"), body) }
+    guarded(c, call, function, format_args!("nvr = {nvr}"), body)
 }
 
 /// `fmi2SetReal`, `fmi2SetInteger`, `fmi2SetBoolean`, `fmi2SetString`: all
@@ -238,7 +228,7 @@ pub unsafe fn get<M: Model, T: Scalar>(
 /// # Safety
 /// See the module documentation.
 pub unsafe fn set<M: Model, T: Scalar>(
-    c: Fmi2Component,
+    c: Handle<'_, M>,
     function: &'static str,
     vr: *const Fmi2ValueReference,
     nvr: usize,
@@ -276,34 +266,26 @@ pub unsafe fn set<M: Model, T: Scalar>(
             .set(state, &changes)
             .map_err(|e| e.context(function)))
     };
-    // SAFETY: see the module documentation.
-    unsafe { guarded(c, Call::Set, function, format_args!("nvr = {nvr}"), body) }
+    guarded(c, Call::Set, function, format_args!("nvr = {nvr}"), body)
 }
 
 /// A function of the standard this model does not provide, as its
 /// capability flag in the model description says: `fmi2Error` with the
 /// reason, after the state check of `call`.
-///
-/// # Safety
-/// See the module documentation.
-pub unsafe fn not_provided<M: Model>(
-    c: Fmi2Component,
+pub fn not_provided<M: Model>(
+    c: Handle<'_, M>,
     call: Call,
     function: &'static str,
     why: &'static str,
 ) -> Fmi2Status {
     let body = |_: &mut Component<M>| Err(FmuError::refused(format!("{function}: {why}")));
-    // SAFETY: see the module documentation.
-    unsafe { guarded(c, call, function, format_args!(""), body) }
+    guarded(c, call, function, format_args!(""), body)
 }
 
 /// `fmi2DoStep`: `fmi2Warning` when the model reports one, whether or not
 /// `logStatusWarning` is on.
-///
-/// # Safety
-/// See the module documentation.
-pub unsafe fn do_step<M: Model>(
-    c: Fmi2Component,
+pub fn do_step<M: Model>(
+    c: Handle<'_, M>,
     t: f64,
     h: f64,
     no_set_fmu_state_prior: Fmi2Boolean,
@@ -318,27 +300,20 @@ pub unsafe fn do_step<M: Model>(
         Ok(StepOutcome::Warning(message)) => Ok(warn(comp, &vec![message])),
         Err(e) => Err(e.context(f)),
     };
-    // SAFETY: see the module documentation.
-    unsafe { guarded(c, Call::DoStep, f, args, body) }
+    guarded(c, Call::DoStep, f, args, body)
 }
 
 /// `fmi2CancelStep`: steps are never asynchronous, so the call is illegal
 /// in every state.
-///
-/// # Safety
-/// See the module documentation.
-pub unsafe fn cancel_step<M: Model>(c: Fmi2Component) -> Fmi2Status {
+pub fn cancel_step<M: Model>(c: Handle<'_, M>) -> Fmi2Status {
     let body = |_: &mut Component<M>| Ok(Status::Ok);
-    // SAFETY: see the module documentation.
-    unsafe {
-        guarded(
-            c,
-            Call::CancelStep,
-            "fmi2CancelStep",
-            format_args!(""),
-            body,
-        )
-    }
+    guarded(
+        c,
+        Call::CancelStep,
+        "fmi2CancelStep",
+        format_args!(""),
+        body,
+    )
 }
 
 /// What a status inquiry answers.
@@ -361,7 +336,7 @@ pub enum StatusValue {
 /// # Safety
 /// See the module documentation.
 pub unsafe fn get_status<M: Model>(
-    c: Fmi2Component,
+    c: Handle<'_, M>,
     function: &'static str,
     kind: Fmi2StatusKind,
     value: StatusValue,
@@ -388,14 +363,11 @@ pub unsafe fn get_status<M: Model>(
         };
         answered.map(|()| Status::Ok)
     };
-    // SAFETY: see the module documentation.
-    unsafe {
-        guarded(
-            c,
-            Call::GetStatus,
-            function,
-            format_args!("s = {kind}"),
-            body,
-        )
-    }
+    guarded(
+        c,
+        Call::GetStatus,
+        function,
+        format_args!("s = {kind}"),
+        body,
+    )
 }

@@ -1,8 +1,9 @@
 //! What an `fmi2Component` points to, and the guard every FMI function runs
-//! through: the instance is looked up, the call logged (`logCalls`), its
-//! legality in the current state checked, the body run inside
-//! `catch_unwind`, an error logged and the state moved as the error's
-//! severity says. No panic crosses the C boundary.
+//! through: the instance is looked up where the host's pointer enters (a
+//! [`Handle`]), then the call logged (`logCalls`), its legality in the
+//! current state checked, the body run inside `catch_unwind`, an error
+//! logged and the state moved as the error's severity says. No panic
+//! crosses the C boundary.
 
 use std::fmt;
 use std::panic::{catch_unwind, AssertUnwindSafe};
@@ -116,21 +117,35 @@ impl<M: Model> Component<M> {
     }
 }
 
-/// Runs `body` on the instance behind `c` as `call` (named `function` in
+/// The instance an `fmi2Component` names, looked up once where the host's
+/// pointer enters: the functions of the standard take it instead of the
+/// pointer, so that only the lookup relies on the host's contract.
+pub struct Handle<'a, M: Model>(Option<&'a mut Component<M>>);
+
+impl<'a, M: Model> Handle<'a, M> {
+    /// The instance behind `c`; none for NULL or a pointer without the
+    /// magic of a live instance (every call on it is then `fmi2Error`).
+    ///
+    /// # Safety
+    /// As for [`Component::from_raw`], for as long as the handle lives.
+    pub unsafe fn from_raw(c: Fmi2Component) -> Self {
+        // SAFETY: forwarded contract.
+        Self(unsafe { Component::from_raw(c) })
+    }
+}
+
+/// Runs `body` on the instance of `handle` as `call` (named `function` in
 /// messages, logged with `args`): see the module documentation. A successful
-/// call moves the state to [`Call::next_state`].
-///
-/// # Safety
-/// As for [`Component::from_raw`].
-pub unsafe fn guarded<M: Model>(
-    c: Fmi2Component,
+/// call moves the state to [`Call::next_state`]; without an instance the
+/// call is `fmi2Error`.
+pub fn guarded<M: Model>(
+    handle: Handle<'_, M>,
     call: Call,
     function: &'static str,
     args: fmt::Arguments<'_>,
     body: impl FnOnce(&mut Component<M>) -> Result<Status, FmuError>,
 ) -> Fmi2Status {
-    // SAFETY: forwarded contract.
-    let Some(comp) = (unsafe { Component::<M>::from_raw(c) }) else {
+    let Some(comp) = handle.0 else {
         return Status::Error.code();
     };
     let outcome = catch_unwind(AssertUnwindSafe(|| {

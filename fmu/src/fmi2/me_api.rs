@@ -4,12 +4,12 @@
 //! states), runs through [`guarded`] and hands typed values to the model.
 //!
 //! # Safety
-//! As in [`super::api`]: every function has the contract of the FMI
+//! As in [`super::api`]: every `unsafe` function has the contract of the FMI
 //! function it implements; arrays hold the `nx` (or `ni`) elements passed.
 
 use super::api::warn;
 use super::cabi::{put, slice, slice_mut};
-use super::component::{guarded, Component};
+use super::component::{guarded, Component, Handle};
 use super::error::FmuError;
 use super::machine::Call;
 use super::model::Model;
@@ -36,24 +36,17 @@ fn flag(b: bool) -> Fmi2Boolean {
 
 /// `fmi2EnterEventMode` and `fmi2EnterContinuousTimeMode`: the calls
 /// without arguments that only move the state.
-///
-/// # Safety
-/// See the module documentation.
-pub unsafe fn mode_call<M: Model>(c: Fmi2Component, call: Call) -> Fmi2Status {
+pub fn mode_call<M: Model>(c: Handle<'_, M>, call: Call) -> Fmi2Status {
     let f = call.name();
     let body = |_: &mut Component<M>| match call {
         Call::EnterEventMode | Call::EnterContinuousTimeMode => Ok(Status::Ok),
         _ => Err(FmuError::fatal(format!("{f}: not a mode call"))),
     };
-    // SAFETY: see the module documentation.
-    unsafe { guarded(c, call, f, format_args!(""), body) }
+    guarded(c, call, f, format_args!(""), body)
 }
 
 /// `fmi2SetTime`: refuses a time that is not finite.
-///
-/// # Safety
-/// See the module documentation.
-pub unsafe fn set_time<M: Model>(c: Fmi2Component, time: f64) -> Fmi2Status {
+pub fn set_time<M: Model>(c: Handle<'_, M>, time: f64) -> Fmi2Status {
     let f = "fmi2SetTime";
     let body = |comp: &mut Component<M>| {
         if !time.is_finite() {
@@ -64,8 +57,7 @@ pub unsafe fn set_time<M: Model>(c: Fmi2Component, time: f64) -> Fmi2Status {
         comp.model.set_time(time).map_err(|e| e.context(f))?;
         Ok(Status::Ok)
     };
-    // SAFETY: see the module documentation.
-    unsafe { guarded(c, Call::SetTime, f, format_args!("time = {time}"), body) }
+    guarded(c, Call::SetTime, f, format_args!("time = {time}"), body)
 }
 
 /// `fmi2SetContinuousStates`: all `nx` states or none; refuses a wrong
@@ -74,7 +66,7 @@ pub unsafe fn set_time<M: Model>(c: Fmi2Component, time: f64) -> Fmi2Status {
 /// # Safety
 /// See the module documentation.
 pub unsafe fn set_continuous_states<M: Model>(
-    c: Fmi2Component,
+    c: Handle<'_, M>,
     x: *const f64,
     nx: usize,
 ) -> Fmi2Status {
@@ -93,16 +85,13 @@ pub unsafe fn set_continuous_states<M: Model>(
             .map_err(|e| e.context(f))?;
         Ok(Status::Ok)
     };
-    // SAFETY: see the module documentation.
-    unsafe {
-        guarded(
-            c,
-            Call::SetContinuousStates,
-            f,
-            format_args!("nx = {nx}"),
-            body,
-        )
-    }
+    guarded(
+        c,
+        Call::SetContinuousStates,
+        f,
+        format_args!("nx = {nx}"),
+        body,
+    )
 }
 
 /// Which array `get_array` fills.
@@ -136,7 +125,7 @@ impl Array {
 /// # Safety
 /// See the module documentation.
 pub unsafe fn get_array<M: Model>(
-    c: Fmi2Component,
+    c: Handle<'_, M>,
     which: Array,
     out: *mut f64,
     n: usize,
@@ -173,8 +162,7 @@ pub unsafe fn get_array<M: Model>(
         out.copy_from_slice(values);
         Ok(Status::Ok)
     };
-    // SAFETY: see the module documentation.
-    unsafe { guarded(c, call, f, format_args!("{what} = {n}"), body) }
+    guarded(c, call, f, format_args!("{what} = {n}"), body)
 }
 
 /// `fmi2NewDiscreteStates`: one event iteration; the model has no
@@ -182,7 +170,7 @@ pub unsafe fn get_array<M: Model>(
 ///
 /// # Safety
 /// See the module documentation.
-pub unsafe fn new_discrete_states<M: Model>(c: Fmi2Component, info: *mut EventInfoC) -> Fmi2Status {
+pub unsafe fn new_discrete_states<M: Model>(c: Handle<'_, M>, info: *mut EventInfoC) -> Fmi2Status {
     let f = "fmi2NewDiscreteStates";
     let body = |comp: &mut Component<M>| {
         if info.is_null() {
@@ -201,8 +189,7 @@ pub unsafe fn new_discrete_states<M: Model>(c: Fmi2Component, info: *mut EventIn
         unsafe { put(info, c, f) }?;
         Ok(Status::Ok)
     };
-    // SAFETY: see the module documentation.
-    unsafe { guarded(c, Call::NewDiscreteStates, f, format_args!(""), body) }
+    guarded(c, Call::NewDiscreteStates, f, format_args!(""), body)
 }
 
 /// `fmi2CompletedIntegratorStep`: refuses NULL out-pointers.
@@ -210,7 +197,7 @@ pub unsafe fn new_discrete_states<M: Model>(c: Fmi2Component, info: *mut EventIn
 /// # Safety
 /// See the module documentation.
 pub unsafe fn completed_integrator_step<M: Model>(
-    c: Fmi2Component,
+    c: Handle<'_, M>,
     no_set_fmu_state_prior: Fmi2Boolean,
     enter_event_mode: *mut Fmi2Boolean,
     terminate_simulation: *mut Fmi2Boolean,
@@ -233,6 +220,5 @@ pub unsafe fn completed_integrator_step<M: Model>(
         unsafe { put(terminate_simulation, FMI2_FALSE, f) }?;
         Ok(warn(comp, &step.warnings))
     };
-    // SAFETY: see the module documentation.
-    unsafe { guarded(c, Call::CompletedIntegratorStep, f, args, body) }
+    guarded(c, Call::CompletedIntegratorStep, f, args, body)
 }

@@ -2,18 +2,18 @@
 //! restoring, freeing and (de)serializing the states an instance owns.
 //!
 //! # Safety
-//! As in [`super::api`]: every function has the contract of the FMI
+//! As in [`super::api`]: every `unsafe` function has the contract of the FMI
 //! function it implements.
 
 use std::ffi::c_char;
 
 use super::cabi::{put, slice, slice_mut};
-use super::component::{guarded, Component, Saved};
+use super::component::{guarded, Component, Handle, Saved};
 use super::error::FmuError;
 use super::machine::Call;
 use super::model::Model;
 use super::serial;
-use super::types::{Fmi2Component, Fmi2FmuState, Fmi2Status, Status};
+use super::types::{Fmi2FmuState, Fmi2Status, Status};
 
 /// The saved state behind `s`, which must be one this instance made and has
 /// not freed.
@@ -66,7 +66,7 @@ unsafe fn store<M: Model>(
 ///
 /// # Safety
 /// See the module documentation.
-pub unsafe fn get_fmu_state<M: Model>(c: Fmi2Component, state: *mut Fmi2FmuState) -> Fmi2Status {
+pub unsafe fn get_fmu_state<M: Model>(c: Handle<'_, M>, state: *mut Fmi2FmuState) -> Fmi2Status {
     let f = "fmi2GetFMUstate";
     let body = |comp: &mut Component<M>| {
         let saved = Saved {
@@ -77,15 +77,11 @@ pub unsafe fn get_fmu_state<M: Model>(c: Fmi2Component, state: *mut Fmi2FmuState
         unsafe { store(comp, state, saved, f) }?;
         Ok(Status::Ok)
     };
-    // SAFETY: see the module documentation.
-    unsafe { guarded(c, Call::FmuState, f, format_args!(""), body) }
+    guarded(c, Call::FmuState, f, format_args!(""), body)
 }
 
 /// `fmi2SetFMUstate`: resumes from a saved state, bit for bit.
-///
-/// # Safety
-/// See the module documentation.
-pub unsafe fn set_fmu_state<M: Model>(c: Fmi2Component, state: Fmi2FmuState) -> Fmi2Status {
+pub fn set_fmu_state<M: Model>(c: Handle<'_, M>, state: Fmi2FmuState) -> Fmi2Status {
     let f = "fmi2SetFMUstate";
     let body = |comp: &mut Component<M>| {
         let saved = owned(comp, state, f)?.clone();
@@ -99,8 +95,7 @@ pub unsafe fn set_fmu_state<M: Model>(c: Fmi2Component, state: Fmi2FmuState) -> 
         comp.state = saved.state;
         Ok(Status::Ok)
     };
-    // SAFETY: see the module documentation.
-    unsafe { guarded(c, Call::FmuState, f, format_args!(""), body) }
+    guarded(c, Call::FmuState, f, format_args!(""), body)
 }
 
 /// `fmi2FreeFMUstate`: frees `*state` and sets it to NULL; a NULL `*state`
@@ -108,7 +103,7 @@ pub unsafe fn set_fmu_state<M: Model>(c: Fmi2Component, state: Fmi2FmuState) -> 
 ///
 /// # Safety
 /// See the module documentation.
-pub unsafe fn free_fmu_state<M: Model>(c: Fmi2Component, state: *mut Fmi2FmuState) -> Fmi2Status {
+pub unsafe fn free_fmu_state<M: Model>(c: Handle<'_, M>, state: *mut Fmi2FmuState) -> Fmi2Status {
     let f = "fmi2FreeFMUstate";
     let body = |comp: &mut Component<M>| {
         // SAFETY: a non-NULL `state` is readable and writable by contract.
@@ -125,8 +120,7 @@ pub unsafe fn free_fmu_state<M: Model>(c: Fmi2Component, state: *mut Fmi2FmuStat
         *slot = std::ptr::null_mut();
         Ok(Status::Ok)
     };
-    // SAFETY: see the module documentation.
-    unsafe { guarded(c, Call::FreeFmuState, f, format_args!(""), body) }
+    guarded(c, Call::FreeFmuState, f, format_args!(""), body)
 }
 
 /// `fmi2SerializedFMUstateSize`.
@@ -134,7 +128,7 @@ pub unsafe fn free_fmu_state<M: Model>(c: Fmi2Component, state: *mut Fmi2FmuStat
 /// # Safety
 /// See the module documentation.
 pub unsafe fn serialized_size<M: Model>(
-    c: Fmi2Component,
+    c: Handle<'_, M>,
     state: Fmi2FmuState,
     size: *mut usize,
 ) -> Fmi2Status {
@@ -145,8 +139,7 @@ pub unsafe fn serialized_size<M: Model>(
         unsafe { put(size, serial::size(M::SERIALIZED_SIZE), f) }?;
         Ok(Status::Ok)
     };
-    // SAFETY: see the module documentation.
-    unsafe { guarded(c, Call::FmuState, f, format_args!(""), body) }
+    guarded(c, Call::FmuState, f, format_args!(""), body)
 }
 
 /// `fmi2SerializeFMUstate`: writes the state into `buffer` of `size` bytes
@@ -155,7 +148,7 @@ pub unsafe fn serialized_size<M: Model>(
 /// # Safety
 /// See the module documentation.
 pub unsafe fn serialize<M: Model>(
-    c: Fmi2Component,
+    c: Handle<'_, M>,
     state: Fmi2FmuState,
     buffer: *mut c_char,
     size: usize,
@@ -177,8 +170,7 @@ pub unsafe fn serialize<M: Model>(
         out[..bytes.len()].copy_from_slice(&bytes);
         Ok(Status::Ok)
     };
-    // SAFETY: see the module documentation.
-    unsafe { guarded(c, Call::FmuState, f, format_args!("size = {size}"), body) }
+    guarded(c, Call::FmuState, f, format_args!("size = {size}"), body)
 }
 
 /// `fmi2DeSerializeFMUstate`: checks and loads a serialized state into
@@ -187,7 +179,7 @@ pub unsafe fn serialize<M: Model>(
 /// # Safety
 /// See the module documentation.
 pub unsafe fn deserialize<M: Model>(
-    c: Fmi2Component,
+    c: Handle<'_, M>,
     buffer: *const c_char,
     size: usize,
     state: *mut Fmi2FmuState,
@@ -209,6 +201,5 @@ pub unsafe fn deserialize<M: Model>(
         unsafe { store(comp, state, saved, f) }?;
         Ok(Status::Ok)
     };
-    // SAFETY: see the module documentation.
-    unsafe { guarded(c, Call::FmuState, f, format_args!("size = {size}"), body) }
+    guarded(c, Call::FmuState, f, format_args!("size = {size}"), body)
 }
