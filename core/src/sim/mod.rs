@@ -4,21 +4,23 @@
 
 use nalgebra::{SVector, Vector3};
 
-use crate::controller::{path_errors, Compensation, ControlTerms, Controller, Gains};
+use crate::controller::{path_errors, Compensation, ControlTerms, Controller};
 pub use crate::error::SimError;
 use crate::error::{ControlError, ParamError};
 use crate::integrator::{rk4_from_first_stage, Rhs};
-use crate::observer::{sway_fade, ObserverGains};
+use crate::observer::sway_fade;
 use crate::plant::Plant;
 use crate::reference::{PathFrame, Reference};
-use crate::thruster::{Allocation, Thrusters};
+use crate::thruster::Allocation;
 
 mod outputs;
 mod scenario;
+mod settings;
 
 pub use outputs::Outputs;
 use scenario::finite;
 pub use scenario::{ControlMode, Scenario, MAX_STEP, MIN_STEP, PAPER_DISTURBANCE};
+pub use settings::Snapshot;
 
 /// Number of closed-loop states.
 pub const STATE_LEN: usize = 10;
@@ -52,18 +54,6 @@ pub struct Simulation {
     /// first RK4 stage. Every step leaves it at the new state; whatever
     /// changes the state or a setting clears it.
     current: Option<Current>,
-}
-
-/// The clock and state of a [`Simulation`]: time is
-/// `t_offset + steps * step`.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Snapshot {
-    /// Time at which the current run of equal steps began, s.
-    pub t_offset: f64,
-    /// Steps taken since `t_offset`.
-    pub steps: u64,
-    /// State (see [`State`]).
-    pub x: State,
 }
 
 /// One evaluation of the closed loop: the state derivative and what the
@@ -206,97 +196,6 @@ impl Simulation {
     /// Current state (see [`State`]).
     pub fn state(&self) -> &State {
         &self.x
-    }
-
-    /// Replaces time and state (for restoring a saved state). Refuses
-    /// non-finite values.
-    pub fn set_state(&mut self, t: f64, x: State) -> Result<(), ParamError> {
-        finite("time", t)?;
-        for (i, v) in x.iter().enumerate() {
-            if !v.is_finite() {
-                return Err(ParamError::new(STATE_NAMES[i], *v, "state must be finite"));
-            }
-        }
-        self.x = x;
-        self.steps = 0;
-        self.t_offset = t;
-        self.current = None;
-        Ok(())
-    }
-
-    /// The integrator's clock and state, for saving and restoring a run bit
-    /// for bit.
-    pub fn snapshot(&self) -> Snapshot {
-        Snapshot {
-            t_offset: self.t_offset,
-            steps: self.steps,
-            x: self.x,
-        }
-    }
-
-    /// Restores what [`Simulation::snapshot`] saved. Refuses non-finite
-    /// values.
-    pub fn restore(&mut self, s: &Snapshot) -> Result<(), ParamError> {
-        self.set_state(s.t_offset, s.x)?;
-        self.steps = s.steps;
-        Ok(())
-    }
-
-    /// Changes the gains (takes effect at the next step).
-    pub fn set_gains(&mut self, gains: Gains) -> Result<(), ParamError> {
-        gains.validate()?;
-        if gains != self.controller.gains {
-            self.current = None;
-        }
-        self.scenario.gains = gains;
-        self.controller.gains = gains;
-        Ok(())
-    }
-
-    /// Changes the body-frame disturbance `[X, Y, N]` (N, N, N m).
-    pub fn set_disturbance(&mut self, d: [f64; 3]) -> Result<(), ParamError> {
-        for (name, v) in ["tau_dis_u", "tau_dis_v", "tau_dis_r"].into_iter().zip(d) {
-            finite(name, v)?;
-        }
-        if d.map(f64::to_bits) != self.scenario.disturbance.map(f64::to_bits) {
-            self.current = None;
-        }
-        self.scenario.disturbance = d;
-        Ok(())
-    }
-
-    /// Changes the thrusters (e.g. saturation on or off).
-    pub fn set_thrusters(&mut self, th: Thrusters) -> Result<(), ParamError> {
-        th.validate()?;
-        if th != self.scenario.thrusters {
-            self.current = None;
-        }
-        self.scenario.thrusters = th;
-        Ok(())
-    }
-
-    /// Changes the observer tuning and bounds of the compensated law (takes
-    /// effect at the next step; the observer's state is kept).
-    pub fn set_observer(&mut self, g: ObserverGains) -> Result<(), ParamError> {
-        g.validate()?;
-        if g != self.scenario.observer {
-            self.current = None;
-        }
-        self.scenario.observer = g;
-        Ok(())
-    }
-
-    /// Sets the open-loop surge force (N) and yaw moment (N m) used in
-    /// [`ControlMode::OpenLoop`].
-    pub fn set_open_loop(&mut self, tau_u: f64, tau_r: f64) -> Result<(), ParamError> {
-        finite("tau_u_in", tau_u)?;
-        finite("tau_r_in", tau_r)?;
-        let open_loop = [tau_u, tau_r];
-        if open_loop.map(f64::to_bits) != self.open_loop.map(f64::to_bits) {
-            self.current = None;
-        }
-        self.open_loop = open_loop;
-        Ok(())
     }
 
     /// The reference frame (eqs. 8, 14) at time `t`, s.
@@ -635,7 +534,9 @@ impl Simulation {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::controller::Gains;
     use crate::integrator::rk4;
+    use crate::thruster::Thrusters;
 
     fn bits(x: &State) -> [u64; STATE_LEN] {
         core::array::from_fn(|i| x[i].to_bits())
