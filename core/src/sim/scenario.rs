@@ -143,12 +143,7 @@ impl Scenario {
         self.trajectory.validate()?;
         self.thrusters.validate()?;
         self.observer.validate()?;
-        for (name, v) in ["tau_dis_u", "tau_dis_v", "tau_dis_r"]
-            .into_iter()
-            .zip(self.disturbance)
-        {
-            finite(name, v)?;
-        }
+        all_finite(DISTURBANCE_NAMES, self.disturbance)?;
         finite("step", self.step)?;
         if !(MIN_STEP..=MAX_STEP).contains(&self.step) {
             return Err(ParamError::new(
@@ -158,12 +153,25 @@ impl Scenario {
             ));
         }
         if let Some(init) = self.initial {
-            for (name, v) in ["x0", "y0", "psi0", "u0", "v0", "r0"].into_iter().zip(init) {
-                finite(name, v)?;
-            }
+            all_finite(["x0", "y0", "psi0", "u0", "v0", "r0"], init)?;
         }
         Ok(())
     }
+}
+
+/// Public names of the components of [`Scenario::disturbance`].
+pub(super) const DISTURBANCE_NAMES: [&str; 3] = ["tau_dis_u", "tau_dis_v", "tau_dis_r"];
+
+/// Refuses the first of `values` that is not finite, under its name in
+/// `names`.
+pub(super) fn all_finite<const N: usize>(
+    names: [&'static str; N],
+    values: [f64; N],
+) -> Result<(), ParamError> {
+    for (name, v) in names.into_iter().zip(values) {
+        finite(name, v)?;
+    }
+    Ok(())
 }
 
 /// Refuses `v` under `name` unless it is finite.

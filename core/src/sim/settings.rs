@@ -7,8 +7,8 @@ use crate::error::ParamError;
 use crate::observer::ObserverGains;
 use crate::thruster::Thrusters;
 
-use super::scenario::finite;
-use super::{Simulation, State, STATE_NAMES};
+use super::scenario::{all_finite, finite, DISTURBANCE_NAMES};
+use super::{Current, Simulation, State, STATE_NAMES};
 
 /// The clock and state of a [`Simulation`]: time is
 /// `t_offset + steps * step`.
@@ -60,33 +60,22 @@ impl Simulation {
     /// Changes the gains (takes effect at the next step).
     pub fn set_gains(&mut self, gains: Gains) -> Result<(), ParamError> {
         gains.validate()?;
-        if gains != self.controller.gains {
-            self.current = None;
-        }
+        change(&mut self.current, &mut self.controller.gains, gains);
         self.scenario.gains = gains;
-        self.controller.gains = gains;
         Ok(())
     }
 
     /// Changes the body-frame disturbance `[X, Y, N]` (N, N, N m).
     pub fn set_disturbance(&mut self, d: [f64; 3]) -> Result<(), ParamError> {
-        for (name, v) in ["tau_dis_u", "tau_dis_v", "tau_dis_r"].into_iter().zip(d) {
-            finite(name, v)?;
-        }
-        if d.map(f64::to_bits) != self.scenario.disturbance.map(f64::to_bits) {
-            self.current = None;
-        }
-        self.scenario.disturbance = d;
+        all_finite(DISTURBANCE_NAMES, d)?;
+        change(&mut self.current, &mut self.scenario.disturbance, d);
         Ok(())
     }
 
     /// Changes the thrusters (e.g. saturation on or off).
     pub fn set_thrusters(&mut self, th: Thrusters) -> Result<(), ParamError> {
         th.validate()?;
-        if th != self.scenario.thrusters {
-            self.current = None;
-        }
-        self.scenario.thrusters = th;
+        change(&mut self.current, &mut self.scenario.thrusters, th);
         Ok(())
     }
 
@@ -94,23 +83,91 @@ impl Simulation {
     /// effect at the next step; the observer's state is kept).
     pub fn set_observer(&mut self, g: ObserverGains) -> Result<(), ParamError> {
         g.validate()?;
-        if g != self.scenario.observer {
-            self.current = None;
-        }
-        self.scenario.observer = g;
+        change(&mut self.current, &mut self.scenario.observer, g);
         Ok(())
     }
 
     /// Sets the open-loop surge force (N) and yaw moment (N m) used in
-    /// [`ControlMode::OpenLoop`].
+    /// [`ControlMode::OpenLoop`](super::ControlMode::OpenLoop).
     pub fn set_open_loop(&mut self, tau_u: f64, tau_r: f64) -> Result<(), ParamError> {
-        finite("tau_u_in", tau_u)?;
-        finite("tau_r_in", tau_r)?;
         let open_loop = [tau_u, tau_r];
-        if open_loop.map(f64::to_bits) != self.open_loop.map(f64::to_bits) {
-            self.current = None;
-        }
-        self.open_loop = open_loop;
+        all_finite(["tau_u_in", "tau_r_in"], open_loop)?;
+        change(&mut self.current, &mut self.open_loop, open_loop);
         Ok(())
+    }
+}
+
+/// A setting of a running simulation, compared with the one in use.
+trait Setting {
+    /// Whether the closed loop computes the same bits with `self` as with
+    /// `old`.
+    fn same(&self, old: &Self) -> bool;
+}
+
+impl Setting for Gains {
+    fn same(&self, old: &Self) -> bool {
+        self == old
+    }
+}
+
+impl Setting for Thrusters {
+    fn same(&self, old: &Self) -> bool {
+        self == old
+    }
+}
+
+impl Setting for ObserverGains {
+    fn same(&self, old: &Self) -> bool {
+        self == old
+    }
+}
+
+/// Forces and moments compare by their bits: `-0.0` is not `0.0`, which a
+/// sum with it can tell apart.
+impl<const N: usize> Setting for [f64; N] {
+    fn same(&self, old: &Self) -> bool {
+        self.map(f64::to_bits) == old.map(f64::to_bits)
+    }
+}
+
+/// Puts the accepted setting `new` in `slot`. The kept evaluation of the
+/// closed loop (`current`) was made with the old one and is dropped unless
+/// the two are the same, so that what is read next is computed with `new`.
+fn change<T: Setting>(current: &mut Option<Current>, slot: &mut T, new: T) {
+    if !new.same(slot) {
+        *current = None;
+    }
+    *slot = new;
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::sim::Scenario;
+
+    /// A zero of the other sign is another setting; equal values are the
+    /// same one.
+    #[test]
+    fn settings_compare_forces_by_their_bits() {
+        assert!(![0.0, 5.0, 2.0].same(&[-0.0, 5.0, 2.0]));
+        assert!([0.0, 5.0, 2.0].same(&[0.0, 5.0, 2.0]));
+        assert!(!Gains::DEFAULT.same(&Gains::AS_PRINTED));
+        assert!(Thrusters::JUBILEE.same(&Thrusters::JUBILEE));
+    }
+
+    /// A refused setting names the bad number and leaves the one in use;
+    /// an accepted one drops the kept evaluation only when it differs.
+    #[test]
+    fn a_change_keeps_or_drops_the_kept_evaluation() {
+        let mut sim = Simulation::new(Scenario::circle()).unwrap();
+        sim.step().unwrap();
+        assert!(sim.current.is_some());
+        let e = sim.set_open_loop(1.0, f64::NAN).unwrap_err();
+        assert_eq!((e.name, sim.open_loop), ("tau_r_in", [0.0, 0.0]));
+        sim.set_disturbance([0.0; 3]).unwrap();
+        assert!(sim.current.is_some(), "the disturbance in use");
+        sim.set_disturbance([-0.0, 0.0, 0.0]).unwrap();
+        assert!(sim.current.is_none(), "a zero of the other sign");
+        assert_eq!(sim.scenario().disturbance[0].to_bits(), (-0.0f64).to_bits());
     }
 }
