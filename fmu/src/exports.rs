@@ -10,7 +10,7 @@
 //! other pointer is NULL or valid for what the standard passes through it.
 //! That is the whole contract of what each body calls ([`Handle::from_raw`]
 //! and one generic function), so the bodies are written by one macro,
-//! [`export!`], which states the argument once.
+//! `export!`, which states the argument once.
 
 #![allow(non_snake_case)]
 
@@ -272,12 +272,7 @@ export! {
         _dv_known: *const f64,
         _dv_unknown: *mut f64,
     ) -> Fmi2Status {
-        api::not_provided::<M>(
-            Handle::from_raw(c),
-            Call::DirectionalDerivative,
-            "fmi2GetDirectionalDerivative",
-            "not provided by this FMU (providesDirectionalDerivative = false)",
-        )
+        api::not_provided::<M>(Handle::from_raw(c), Call::DirectionalDerivative)
     }
 
     /// `fmi2SetRealInputDerivatives`: inputs are not interpolated.
@@ -288,12 +283,7 @@ export! {
         _order: *const c_int,
         _value: *const f64,
     ) -> Fmi2Status {
-        api::not_provided::<M>(
-            Handle::from_raw(c),
-            Call::SetInputDerivatives,
-            "fmi2SetRealInputDerivatives",
-            "this FMU does not interpolate inputs (canInterpolateInputs = false)",
-        )
+        api::not_provided::<M>(Handle::from_raw(c), Call::SetInputDerivatives)
     }
 
     /// `fmi2GetRealOutputDerivatives`: not provided.
@@ -304,12 +294,7 @@ export! {
         _order: *const c_int,
         _value: *mut f64,
     ) -> Fmi2Status {
-        api::not_provided::<M>(
-            Handle::from_raw(c),
-            Call::GetOutputDerivatives,
-            "fmi2GetRealOutputDerivatives",
-            "output derivatives are not provided (maxOutputDerivativeOrder = 0)",
-        )
+        api::not_provided::<M>(Handle::from_raw(c), Call::GetOutputDerivatives)
     }
 
     /// `fmi2DoStep`.

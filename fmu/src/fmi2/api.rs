@@ -269,16 +269,17 @@ pub unsafe fn set<M: Model, T: Scalar>(
     guarded(c, Call::Set, function, format_args!("nvr = {nvr}"), body)
 }
 
-/// A function of the standard this model does not provide, as its
-/// capability flag in the model description says: `fmi2Error` with the
-/// reason, after the state check of `call`.
-pub fn not_provided<M: Model>(
-    c: Handle<'_, M>,
-    call: Call,
-    function: &'static str,
-    why: &'static str,
-) -> Fmi2Status {
-    let body = |_: &mut Component<M>| Err(FmuError::refused(format!("{function}: {why}")));
+/// A function of the standard this layer does not implement: the guard
+/// refuses it, after the state check of `call`, with the reason the
+/// model's [`Capabilities`](super::Capabilities) give, and no model can
+/// declare it ([`Capabilities::check`](super::Capabilities::check)).
+pub fn not_provided<M: Model>(c: Handle<'_, M>, call: Call) -> Fmi2Status {
+    let function = call.name();
+    let body = |_: &mut Component<M>| {
+        Err(FmuError::fatal(format!(
+            "{function}: not implemented, although the capabilities provide it"
+        )))
+    };
     guarded(c, call, function, format_args!(""), body)
 }
 

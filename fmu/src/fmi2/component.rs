@@ -1,9 +1,10 @@
 //! What an `fmi2Component` points to, and the guard every FMI function runs
 //! through: the instance is looked up where the host's pointer enters (a
-//! [`Handle`]), then the call logged (`logCalls`), its legality in the
-//! current state checked, the body run inside `catch_unwind`, an error
-//! logged and the state moved as the error's severity says. No panic
-//! crosses the C boundary.
+//! [`Handle`]), then the call logged (`logCalls`), its legality checked in
+//! the current state and against the model's
+//! [`Capabilities`](super::Capabilities), the body run inside
+//! `catch_unwind`, an error logged and the state moved as the error's
+//! severity says. No panic crosses the C boundary.
 
 use std::fmt;
 use std::panic::{catch_unwind, AssertUnwindSafe};
@@ -145,6 +146,8 @@ pub fn guarded<M: Model>(
     args: fmt::Arguments<'_>,
     body: impl FnOnce(&mut Component<M>) -> Result<Status, FmuError>,
 ) -> Fmi2Status {
+    // The flags this layer cannot honour fail the build.
+    const { M::CAPABILITIES.check() };
     let Some(comp) = handle.0 else {
         return Status::Error.code();
     };
@@ -155,6 +158,9 @@ pub fn guarded<M: Model>(
                 .log(&comp.name, Category::Calls, Status::Ok, &text);
         }
         comp.check(call, function)?;
+        if let Some(e) = M::CAPABILITIES.refusal(call, function) {
+            return Err(e);
+        }
         let status = body(comp)?;
         if let Some(next) = call.next_state(comp.interface) {
             comp.state = next;

@@ -102,8 +102,11 @@ pub enum Call {
     Get,
     /// `fmi2SetReal`, `fmi2SetInteger`, `fmi2SetBoolean`, `fmi2SetString`.
     Set,
-    /// `fmi2GetFMUstate`, `fmi2SetFMUstate` and the serialization functions.
+    /// `fmi2GetFMUstate`, `fmi2SetFMUstate`.
     FmuState,
+    /// `fmi2SerializedFMUstateSize`, `fmi2SerializeFMUstate`,
+    /// `fmi2DeSerializeFMUstate`: in the states of [`Call::FmuState`].
+    SerializeFmuState,
     /// `fmi2FreeFMUstate`: in every state, so that no saved state leaks.
     FreeFmuState,
     /// `fmi2GetDirectionalDerivative`.
@@ -151,6 +154,7 @@ impl Call {
             Call::Get => "fmi2Get*",
             Call::Set => "fmi2Set*",
             Call::FmuState => "fmi2*FMUstate",
+            Call::SerializeFmuState => "fmi2*SerializeFMUstate",
             Call::FreeFmuState => "fmi2FreeFMUstate",
             Call::DirectionalDerivative => "fmi2GetDirectionalDerivative",
             Call::SetInputDerivatives => "fmi2SetRealInputDerivatives",
@@ -199,7 +203,7 @@ impl Call {
         let bits = |states: &[ModelState]| states.iter().fold(0, |m, s| m | s.bit());
         let running = [StepComplete, EventMode, ContinuousTimeMode];
         let mask = match self {
-            Call::SetDebugLogging | Call::Reset | Call::FmuState => {
+            Call::SetDebugLogging | Call::Reset | Call::FmuState | Call::SerializeFmuState => {
                 bits(&[Instantiated, InitializationMode, Terminated, Error]) | bits(&running)
             }
             Call::FreeFmuState => bits(&ModelState::ALL),
@@ -268,7 +272,7 @@ mod tests {
     use Interface::*;
     use ModelState::*;
 
-    const CALLS: [Call; 25] = [
+    const CALLS: [Call; 26] = [
         Call::SetDebugLogging,
         Call::SetupExperiment,
         Call::EnterInitializationMode,
@@ -279,6 +283,7 @@ mod tests {
         Call::Get,
         Call::Set,
         Call::FmuState,
+        Call::SerializeFmuState,
         Call::FreeFmuState,
         Call::DirectionalDerivative,
         Call::SetInputDerivatives,
@@ -336,6 +341,7 @@ mod tests {
             Get,
             Set,
             FmuState,
+            SerializeFmuState,
         ] {
             assert!(c.allowed_in(ModelExchange, ContinuousTimeMode), "{c:?}");
         }

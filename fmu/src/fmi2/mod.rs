@@ -4,14 +4,16 @@
 //! From the bottom up: the C types and status codes ([`types`]); errors
 //! ([`error`]); the logger and its categories ([`logger`]); the state
 //! machine ([`machine`]); variable access rules and typed values
-//! ([`variable`]); the [`Model`] trait; saved FMU states ([`store`]) and
-//! their byte envelope ([`serial`]); C array and string views ([`cabi`]);
+//! ([`variable`]); the capability flags ([`capabilities`]); the [`Model`]
+//! trait; saved FMU states ([`store`]) and their byte envelope
+//! ([`serial`]); C array and string views ([`cabi`]);
 //! the instance and the guard each call runs through ([`component`]); and
 //! the functions of the standard written once over a model ([`api`],
 //! [`state_api`] for the FMU states and [`me_api`] for model exchange).
 
 pub mod api;
 pub mod cabi;
+pub mod capabilities;
 pub mod component;
 pub mod error;
 pub mod logger;
@@ -24,6 +26,7 @@ pub mod store;
 pub mod types;
 pub mod variable;
 
+pub use capabilities::Capabilities;
 pub use error::{FmuError, Severity};
 pub use logger::{Category, Logger, LOG_CATEGORIES};
 pub use machine::{Call, Interface, ModelState};

@@ -3,6 +3,7 @@
 //! rules, logging, panics, saved FMU states and their byte envelope); the
 //! model holds the values and the physics.
 
+use super::capabilities::Capabilities;
 use super::error::FmuError;
 use super::machine::ModelState;
 use super::variable::{Access, Value};
@@ -48,6 +49,9 @@ pub struct EventInfo {
 pub trait Model: Sized {
     /// The model description's `guid`.
     const GUID: &'static str;
+    /// The capability flags of the model description; the layer refuses the
+    /// functions they leave out.
+    const CAPABILITIES: Capabilities;
     /// Size in bytes of [`Model::serialize`]'s output.
     const SERIALIZED_SIZE: usize;
     /// A saved FMU state (what `fmi2GetFMUstate` copies).

@@ -139,7 +139,7 @@ pub unsafe fn serialized_size<M: Model>(
         unsafe { put(size, serial::size(M::SERIALIZED_SIZE), f) }?;
         Ok(Status::Ok)
     };
-    guarded(c, Call::FmuState, f, format_args!(""), body)
+    guarded(c, Call::SerializeFmuState, f, format_args!(""), body)
 }
 
 /// `fmi2SerializeFMUstate`: writes the state into `buffer` of `size` bytes
@@ -170,7 +170,8 @@ pub unsafe fn serialize<M: Model>(
         out[..bytes.len()].copy_from_slice(&bytes);
         Ok(Status::Ok)
     };
-    guarded(c, Call::FmuState, f, format_args!("size = {size}"), body)
+    let args = format_args!("size = {size}");
+    guarded(c, Call::SerializeFmuState, f, args, body)
 }
 
 /// `fmi2DeSerializeFMUstate`: checks and loads a serialized state into
@@ -201,5 +202,6 @@ pub unsafe fn deserialize<M: Model>(
         unsafe { store(comp, state, saved, f) }?;
         Ok(Status::Ok)
     };
-    guarded(c, Call::FmuState, f, format_args!("size = {size}"), body)
+    let args = format_args!("size = {size}");
+    guarded(c, Call::SerializeFmuState, f, args, body)
 }

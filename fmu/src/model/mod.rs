@@ -15,8 +15,8 @@ pub mod xml;
 use auv_core::{ControlMode, SimError, Simulation};
 
 use crate::fmi2::{
-    Access, Causality, CompletedStep, EventInfo, FmuError, Model, ModelState, StepOutcome, Value,
-    Warnings,
+    Access, Capabilities, Causality, CompletedStep, EventInfo, FmuError, Model, ModelState,
+    StepOutcome, Value, Warnings,
 };
 pub use state::AuvState;
 use units::RAD_S_PER_RPM;
@@ -28,6 +28,24 @@ use variables::{vr, OUTPUT_NAMES, VARIABLES};
 /// step that needs more is refused, so that every call returns promptly
 /// (10⁶ substeps take well under a second here; see the benchmark).
 pub const MAX_SUBSTEPS: f64 = 1e6;
+
+/// The capability flags of both interfaces, from which the model
+/// description writes its own. `completedIntegratorStepNotNeeded` is false:
+/// `fmi2CompletedIntegratorStep` is where model exchange warns that a
+/// thruster reached `max_thrust`, as `fmi2DoStep` does.
+pub const CAPABILITIES: Capabilities = Capabilities {
+    needs_execution_tool: false,
+    can_be_instantiated_only_once_per_process: false,
+    can_not_use_memory_management_functions: true,
+    can_get_and_set_fmu_state: true,
+    can_serialize_fmu_state: true,
+    provides_directional_derivative: false,
+    completed_integrator_step_not_needed: false,
+    can_handle_variable_communication_step_size: true,
+    can_interpolate_inputs: false,
+    max_output_derivative_order: 0,
+    can_run_asynchronuously: false,
+};
 
 /// One instance of the AUV model.
 pub struct AuvModel {
@@ -167,6 +185,7 @@ impl AuvModel {
 
 impl Model for AuvModel {
     const GUID: &'static str = GUID;
+    const CAPABILITIES: Capabilities = CAPABILITIES;
     const SERIALIZED_SIZE: usize = serialize::SIZE;
     type State = AuvState;
     const NX: usize = exchange::NX;

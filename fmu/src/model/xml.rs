@@ -8,6 +8,7 @@ use super::exchange::NOMINALS;
 use super::variables::{
     feeds_through, vr, Kind, Var, CONTROLLERS, GUID, MODEL_IDENTIFIER, SCENARIOS, UNITS, VARIABLES,
 };
+use super::CAPABILITIES;
 use crate::fmi2::{Causality, Value, Variability, LOG_CATEGORIES};
 
 /// The FMU's version, the crate's (`version` in the model description).
@@ -72,6 +73,16 @@ fn variability(v: &Var) -> &'static str {
     }
 }
 
+/// The element of one interface, `name`, with the capability flags
+/// `attributes`, one to a line.
+fn interface(out: &mut String, name: &str, attributes: &[(&str, String)]) {
+    let _ = write!(out, "  <{name}\n    modelIdentifier=\"{MODEL_IDENTIFIER}\"");
+    for (attribute, value) in attributes {
+        let _ = write!(out, "\n    {attribute}=\"{value}\"");
+    }
+    out.push_str("/>\n");
+}
+
 /// The complete `modelDescription.xml`.
 pub fn model_description() -> String {
     let mut out = String::new();
@@ -89,29 +100,10 @@ pub fn model_description() -> String {
   license="{LICENSE}"
   generationTool="auv-fmu {VERSION}"
   variableNamingConvention="flat"
-  numberOfEventIndicators="0">
-  <CoSimulation
-    modelIdentifier="{MODEL_IDENTIFIER}"
-    needsExecutionTool="false"
-    canHandleVariableCommunicationStepSize="true"
-    canInterpolateInputs="false"
-    maxOutputDerivativeOrder="0"
-    canRunAsynchronuously="false"
-    canBeInstantiatedOnlyOncePerProcess="false"
-    canNotUseMemoryManagementFunctions="true"
-    canGetAndSetFMUstate="true"
-    canSerializeFMUstate="true"
-    providesDirectionalDerivative="false"/>
-  <ModelExchange
-    modelIdentifier="{MODEL_IDENTIFIER}"
-    needsExecutionTool="false"
-    completedIntegratorStepNotNeeded="false"
-    canBeInstantiatedOnlyOncePerProcess="false"
-    canNotUseMemoryManagementFunctions="true"
-    canGetAndSetFMUstate="true"
-    canSerializeFMUstate="true"
-    providesDirectionalDerivative="false"/>"#
+  numberOfEventIndicators="0">"#
     );
+    interface(&mut out, "CoSimulation", &CAPABILITIES.co_simulation());
+    interface(&mut out, "ModelExchange", &CAPABILITIES.model_exchange());
     out.push_str("  <UnitDefinitions>\n");
     for u in UNITS {
         let _ = write!(out, "    <Unit name=\"{}\">\n      <BaseUnit", u.name);
