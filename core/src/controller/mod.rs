@@ -9,8 +9,6 @@
 //! and `gamma`, which vary with `|v|` and `|r|`; the paper's list of partial
 //! derivatives in (19) holds them constant, which is available too.
 
-use core::f64::consts::PI;
-
 use nalgebra::Vector3;
 
 use crate::error::{ControlError, Margin, ParamError};
@@ -19,25 +17,16 @@ use crate::params::Coefficients;
 use crate::reference::PathFrame;
 
 mod affine;
+mod angle;
 mod gains;
+mod terms;
+mod vehicle;
 
 use affine::Affine;
+pub use angle::wrap_angle;
 pub use gains::Gains;
-
-/// Wraps an angle to `(-pi, pi]`, rad.
-pub fn wrap_angle(a: f64) -> f64 {
-    if a > -PI && a <= PI {
-        // Already in range: the usual case for the law's heading errors.
-        return a;
-    }
-    let turns = (a + PI) / (2.0 * PI);
-    let w = a - 2.0 * PI * math::floor(turns);
-    if w <= -PI {
-        w + 2.0 * PI
-    } else {
-        w
-    }
-}
+pub use terms::ControlTerms;
+use vehicle::VehicleConstants;
 
 /// Numerator and denominator of eq. (6), `delta_dot = num / den`:
 /// `num = -(beta U + U_dot) sin(delta) - (alpha U cos(delta) - gamma) rbar_d`
@@ -80,66 +69,6 @@ fn path_errors_trig(
         -sp * dx + cp * dy,
         wrap_angle(psi - f.psi_d),
     )
-}
-
-/// Everything the law computes at one instant: the controls, the margins,
-/// and the intermediate quantities of eqs. (6)-(20).
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
-pub struct ControlTerms {
-    /// Surge force `tau_u` (eq. 12), N.
-    pub tau_u: f64,
-    /// Yaw moment `tau_r` (eq. 12), N m.
-    pub tau_r: f64,
-    /// New surge control `taubar_u` (eq. 19), m/s².
-    pub taubar_u: f64,
-    /// New yaw control `taubar_r` (eq. 19), rad/s².
-    pub taubar_r: f64,
-    /// `d delta / dt` (eq. 6), rad/s.
-    pub delta_dot: f64,
-    /// `d² delta / dt²`, rad/s².
-    pub delta_ddot: f64,
-    /// Margin `D_r = 1 - K2 (alpha u_d - gamma) / (beta Delta²)` (eq. 20).
-    pub d_r: f64,
-    /// Denominator of (6), `u_d cos(delta)(1 - alpha) + gamma`, m/s.
-    pub delta_den: f64,
-    /// Tangential error `x_e` of the transformed point (eq. 13), m.
-    pub x_e: f64,
-    /// Cross-track error `y_e` of the transformed point (eq. 13), m.
-    pub y_e: f64,
-    /// Heading error `psibar_e = psi - psi_d` (eq. 13), rad, in (-pi, pi].
-    pub psibar_e: f64,
-    /// Modified heading error `psi_e = psibar_e + delta` (eq. 16), rad.
-    pub psi_e: f64,
-    /// Sway velocity error `v_e = vbar - v_d` (eq. 16), m/s.
-    pub v_e: f64,
-    /// Desired surge velocity `u_d = U cos(delta)`, m/s.
-    pub u_d: f64,
-    /// Desired transformed sway velocity `v_d = U sin(delta)`, m/s.
-    pub v_d: f64,
-    /// Desired yaw rate `r_d = rbar_d - delta_dot`, rad/s.
-    pub r_d: f64,
-    /// `d r_d / dt`, rad/s².
-    pub r_d_dot: f64,
-    /// Virtual surge control `alpha_u = -K1 x_e + u_d` (eq. 20), m/s.
-    pub alpha_u: f64,
-    /// Surge error `u_e = u - alpha_u` (eq. 20), m/s.
-    pub u_e: f64,
-    /// `z1 = y_e + v_e / beta` (eq. 20), m.
-    pub z1: f64,
-    /// `z2 = psi_e - alpha_psi` (eq. 20), rad.
-    pub z2: f64,
-    /// `alpha_psi = -asin(K2 z1 / Delta)` (eq. 20), rad.
-    pub alpha_psi: f64,
-    /// Virtual yaw control `alpha_r` (eq. 20), rad/s.
-    pub alpha_r: f64,
-    /// `d alpha_r / dt`, rad/s².
-    pub alpha_r_dot: f64,
-    /// Yaw-rate error `r_e = r - r_d - alpha_r` (eq. 20), rad/s.
-    pub r_e: f64,
-    /// `beta` of eq. (9) at the measured sway velocity, 1/s.
-    pub beta: f64,
-    /// `gamma` of eq. (9) at the measured sway velocity and yaw rate, m/s.
-    pub gamma: f64,
 }
 
 /// What the compensated law adds to the paper's (docs/compensated.md): the
@@ -202,89 +131,6 @@ pub const DELTA_DEN_MIN: f64 = 1e-3;
 /// straight start's `delta = 0` up to rounding, for which the bound
 /// [`DELTA_DEN_MIN`] is not applied.
 pub const STRAIGHT_DELTA: f64 = 1e-12;
-
-/// The quantities of the law that depend on the vehicle only.
-#[derive(Clone, Copy, Debug, PartialEq)]
-struct VehicleConstants {
-    /// The coefficients the rest is derived from.
-    coeffs: Coefficients,
-    /// `alpha = m11/m22` (eq. 9).
-    alpha: f64,
-    /// `eps = m23/m22` (eq. 10), m.
-    eps: f64,
-    /// `beta = beta0 + beta_v |v|` (eq. 9): `d22/m22` (1/s), `dn22/m22`
-    /// (1/m).
-    beta0: f64,
-    beta_v: f64,
-    /// `gamma = gamma0 + gamma_v |v| - gamma_r |r|` (eq. 9):
-    /// `d22 m23/m22² - d23/m22` (m/s), `dn22 m23/m22²` (1),
-    /// `dn23/m22` (m).
-    gamma0: f64,
-    gamma_v: f64,
-    gamma_r: f64,
-    /// `(m23 + m32)/2` (eq. 12), kg m.
-    m_sum_half: f64,
-    /// `1/m22` (1/kg) and `m32/m22` (m), for the compensated law (C6b, C7,
-    /// C9).
-    inv_m22: f64,
-    m32_m22: f64,
-    /// The yaw moment of eq. (12) divided through by `m22`:
-    /// `(m22 m33 - m23 m32)/m22` (kg m²) multiplies `taubar_r`, and
-    /// `(m11 m22 - m22²)`, `(m11 m32 - m22 (m23 + m32)/2)`,
-    /// `(m32 d22 - m22 d32)`, `(m22 d33 - m32 d23)`, `(m32 dn22 - m22 dn32)`,
-    /// `(m22 dn33 - m32 dn23)`, each over `m22` (kg, kg m, kg m/s,
-    /// kg m²/s, kg, kg m²), multiply `u v`, `u r`, `v`, `r`, `|v| v`,
-    /// `|r| r`.
-    det: f64,
-    k_uv: f64,
-    k_ur: f64,
-    k_v: f64,
-    k_r: f64,
-    k_vv: f64,
-    k_rr: f64,
-}
-
-impl VehicleConstants {
-    fn new(c: &Coefficients) -> Self {
-        let m_sum_half = (c.m23 + c.m32) / 2.0;
-        let m22sq = c.m22 * c.m22;
-        Self {
-            coeffs: *c,
-            alpha: c.alpha(),
-            eps: c.eps(),
-            beta0: c.d22 / c.m22,
-            beta_v: c.dn22 / c.m22,
-            gamma0: c.d22 * c.m23 / m22sq - c.d23 / c.m22,
-            gamma_v: c.dn22 * c.m23 / m22sq,
-            gamma_r: c.dn23 / c.m22,
-            m_sum_half,
-            inv_m22: 1.0 / c.m22,
-            m32_m22: c.m32 / c.m22,
-            det: c.det_sway_yaw() / c.m22,
-            k_uv: (c.m11 * c.m22 - m22sq) / c.m22,
-            k_ur: (c.m11 * c.m32 - c.m22 * m_sum_half) / c.m22,
-            k_v: (c.m32 * c.d22 - c.m22 * c.d32) / c.m22,
-            k_r: (c.m22 * c.d33 - c.m32 * c.d23) / c.m22,
-            k_vv: (c.m32 * c.dn22 - c.m22 * c.dn32) / c.m22,
-            k_rr: (c.m22 * c.dn33 - c.m32 * c.dn23) / c.m22,
-        }
-    }
-
-    /// Primary controls of eq. (12), `(tau_u, tau_r)` in N and N m.
-    #[inline(always)]
-    fn primary_controls(&self, nu: &Vector3<f64>, taubar_u: f64, taubar_r: f64) -> (f64, f64) {
-        let c = &self.coeffs;
-        let (u, v, r) = (nu[0], nu[1], nu[2]);
-        let (au, av, ar) = (libm::fabs(u), libm::fabs(v), libm::fabs(r));
-        let tau_u = c.m11 * taubar_u - c.m22 * v * r + c.d11 * u + c.dn11 * au * u
-            - self.m_sum_half * r * r;
-        let tau_r = self.det * taubar_r
-            - (self.k_uv * u * v + self.k_ur * u * r + self.k_v * v - self.k_r * r
-                + self.k_vv * av * v
-                - self.k_rr * ar * r);
-        (tau_u, tau_r)
-    }
-}
 
 /// The vehicle in the transformed coordinates (eqs. 9-11) and the
 /// path-frame errors of the transformed point (eq. 13).
@@ -903,13 +749,5 @@ mod tests {
                 .unwrap()
         );
         assert_eq!(ctrl, fresh);
-    }
-
-    #[test]
-    fn wrap_angle_range() {
-        assert_eq!(wrap_angle(PI), PI);
-        assert!((wrap_angle(-PI) - PI).abs() < 1e-15);
-        assert!((wrap_angle(3.0 * PI / 2.0) + PI / 2.0).abs() < 1e-15);
-        assert!((wrap_angle(0.3 - 4.0 * PI) - 0.3).abs() < 1e-14);
     }
 }
