@@ -4,7 +4,7 @@
 
 use nalgebra::{SVector, Vector3};
 
-use crate::controller::{path_errors, Compensation, ControlTerms, Controller};
+use crate::controller::{path_errors, Compensation, ControlTerms, Controller, Input};
 pub use crate::error::SimError;
 use crate::error::{ControlError, ParamError};
 use crate::integrator::{rk4_from_first_stage, Rhs};
@@ -221,11 +221,19 @@ impl Simulation {
         let nu = Vector3::new(x[3], x[4], x[5]);
         let obs = &self.scenario.observer;
         let mut observed = None;
+        let input = Input {
+            t,
+            eta: &eta,
+            sp,
+            cp,
+            nu: &nu,
+            delta: x[6],
+            f: frame,
+            comp: None,
+        };
         let (terms, tau_u, tau_r) = match self.scenario.mode {
             ControlMode::Backstepping => {
-                let terms = self
-                    .controller
-                    .evaluate_trig(t, &eta, sp, cp, &nu, x[6], frame, None)?;
+                let terms = self.controller.evaluate_trig(input)?;
                 (Some(terms), terms.tau_u, terms.tau_r)
             }
             ControlMode::OpenLoop => (None, self.open_loop[0], self.open_loop[1]),
@@ -242,16 +250,10 @@ impl Simulation {
                     sigma_dot,
                 };
                 observed = Some((z, m_nu, tau_hat));
-                let terms = self.controller.evaluate_trig(
-                    t,
-                    &eta,
-                    sp,
-                    cp,
-                    &nu,
-                    x[6],
-                    frame,
-                    Some(&comp),
-                )?;
+                let terms = self.controller.evaluate_trig(Input {
+                    comp: Some(&comp),
+                    ..input
+                })?;
                 (Some(terms), terms.tau_u, terms.tau_r)
             }
         };
