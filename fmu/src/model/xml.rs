@@ -102,8 +102,10 @@ pub fn model_description() -> String {
   variableNamingConvention="flat"
   numberOfEventIndicators="0">"#
     );
-    interface(&mut out, "CoSimulation", &CAPABILITIES.co_simulation());
+    // The schema's order: the FMI Library (libcosim, OMSimulator, PyFMI)
+    // skips a <ModelExchange> that follows <CoSimulation>.
     interface(&mut out, "ModelExchange", &CAPABILITIES.model_exchange());
+    interface(&mut out, "CoSimulation", &CAPABILITIES.co_simulation());
     out.push_str("  <UnitDefinitions>\n");
     for u in UNITS {
         let _ = write!(out, "    <Unit name=\"{}\">\n      <BaseUnit", u.name);
@@ -387,6 +389,35 @@ mod tests {
         for (p, _) in PLATFORMS {
             assert!(html.contains(p));
         }
+    }
+
+    /// The FMI Library (libcosim, OMSimulator, PyFMI) reads the interfaces
+    /// in the schema's order and skips a `<ModelExchange>` after
+    /// `<CoSimulation>`.
+    #[test]
+    fn model_exchange_comes_first_and_both_carry_the_models_capabilities() {
+        let xml = model_description();
+        let element = |name: &str| {
+            let at = xml.find(&format!("<{name}\n")).expect(name);
+            (at, &xml[at..at + xml[at..].find("/>").unwrap()])
+        };
+        let (me_at, me) = element("ModelExchange");
+        let (cs_at, cs) = element("CoSimulation");
+        assert!(me_at < cs_at && cs_at < xml.find("<UnitDefinitions>").unwrap());
+        for (text, attributes) in [
+            (me, CAPABILITIES.model_exchange()),
+            (cs, CAPABILITIES.co_simulation()),
+        ] {
+            assert_eq!(text.matches('=').count(), 1 + attributes.len(), "{text}");
+            for (name, value) in attributes {
+                assert!(
+                    text.contains(&format!("\n    {name}=\"{value}\"")),
+                    "{name}"
+                );
+            }
+        }
+        assert!(me.contains("completedIntegratorStepNotNeeded=\"false\""));
+        assert!(cs.contains("canHandleVariableCommunicationStepSize=\"true\""));
     }
 
     #[test]
