@@ -1,5 +1,6 @@
 """Session fixtures: the packaged FMU and the core's own reference runs.
-Puts tools/ on the import path, for the fuzz harness's FMI bindings."""
+Puts tools/ on the import path, for the support package `auvfmu` and the
+tools under test."""
 
 import pathlib
 import subprocess
@@ -7,6 +8,8 @@ import sys
 
 import numpy as np
 import pytest
+from fmpy import read_model_description
+from fmpy.fmi1 import FMICallException
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 FMU = ROOT / "dist" / "AuvTracking.fmu"
@@ -22,6 +25,16 @@ def fmu_path():
 
 
 @pytest.fixture(scope="session")
+def start_x(fmu_path):
+    """x (m) at t = 0 with start_on_reference = true and the default
+    parameters: the transformed point on the reference, x = -eps = -m23 / m22
+    (eq. 10) with m23 = m xg - Y_rdot and m22 = m - Y_vdot (eq. 2), from the
+    model description's start values (1.04 / 73.84 = 1/71 m)."""
+    start = {v.name: float(v.start) for v in read_model_description(fmu_path).modelVariables if v.name in ("m", "xg", "Y_rdot", "Y_vdot")}
+    return -((start["m"] * start["xg"] - start["Y_rdot"]) / (start["m"] - start["Y_vdot"]))
+
+
+@pytest.fixture(scope="session")
 def core_reference(tmp_path_factory):
     """The core simulation of the paper cases, sampled every second, as
     structured arrays keyed by case name."""
@@ -32,3 +45,23 @@ def core_reference(tmp_path_factory):
         cwd=ROOT,
     )
     return {p.stem: np.genfromtxt(p, delimiter=",", names=True) for p in out.glob("*.csv")}
+
+
+def _expect_error(session, call, *words):
+    """`call` fails with fmi2Error and the session's logger names each word
+    at error status; returns the text logged there."""
+    before = len(session.messages)
+    with pytest.raises(FMICallException) as info:
+        call()
+    assert info.value.status == 3
+    text = " ".join(m[2] for m in session.messages[before:] if m[0] == 3)
+    for w in words:
+        assert w in text, (w, text)
+    return text
+
+
+@pytest.fixture
+def expect_error():
+    """`expect_error(session, call, *words)`: `call` fails with fmi2Error
+    and the session's logger names each word; returns the logged text."""
+    return _expect_error

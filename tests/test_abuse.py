@@ -12,33 +12,44 @@ import shutil
 import subprocess
 import threading
 
-from test_fuzz import FUNCTIONS
-from fuzz_fmi import GUID, LOGGER, Callbacks, bind  # tools/fuzz_fmi.py, on the path by conftest.py
+import fmpy
+from auvfmu.cases import PAPER_DISTURBANCE
+from auvfmu.fmi import FUNCTIONS, GUID, LOGGER, SELECTOR_VALUES, VR, Callbacks, bind
 
 HERE = pathlib.Path(__file__).resolve().parent
 LIB = HERE.parent / "dist" / "fmu" / "binaries" / "linux64" / "AuvTracking.so"
-OUT = [50, 51, 52, 53, 54, 55, 64, 65, 68]  # x y psi u v r tau_u tau_r delta
+OUT = [VR[name] for name in ("x", "y", "psi", "u", "v", "r", "tau_u", "tau_r", "delta")]
+DISTURBANCE_VR = [VR[name] for name in PAPER_DISTURBANCE]
 
 
-def test_all_44_functions_are_exported(fmu_path):
-    """The 34 of co-simulation (with those both interfaces share) and the
-    10 of model exchange."""
+def test_every_fmi_function_is_exported(fmu_path):
+    """Every function the standard's header declares for export (FMI 2.0's
+    fmi2Functions.h, as FMPy ships it): those of co-simulation, with those
+    both interfaces share, and those of model exchange. The harness's
+    prototypes cover the same functions."""
+    header = (pathlib.Path(fmpy.__file__).parent / "c-code" / "fmi2Functions.h").read_text()
+    standard = re.findall(r"FMI2_Export\s+fmi2\w+TYPE\s+(fmi2\w+);", header)
+    # One of each part read: common, co-simulation, model exchange.
+    assert {"fmi2Instantiate", "fmi2DoStep", "fmi2GetDerivatives"} <= set(standard)
+    assert sorted(FUNCTIONS) == sorted(standard)
     lib = C.CDLL(str(LIB))
-    assert len(FUNCTIONS) == 44
-    missing = [n for n in FUNCTIONS if not hasattr(lib, n)]
+    missing = [n for n in standard if not hasattr(lib, n)]
     assert not missing
 
 
 def _initialized(f, cb, fmu_type, scenario, disturbed):
     """An instance of `fmu_type` (0 model exchange, 1 co-simulation) of
-    `scenario`, with the paper's disturbance if `disturbed`, initialized."""
+    `scenario` (by name), with the paper's disturbance if `disturbed`,
+    initialized."""
     c = f["fmi2Instantiate"](b"t", fmu_type, GUID, None, C.byref(cb), 0, 0)
     assert c
     assert f["fmi2SetupExperiment"](c, 0, 0.0, 0.0, 0, 0.0) == 0
     assert f["fmi2EnterInitializationMode"](c) == 0
-    assert f["fmi2SetInteger"](c, (C.c_uint * 1)(0), 1, (C.c_int * 1)(scenario)) == 0
+    value = SELECTOR_VALUES.value("scenario", scenario)
+    assert f["fmi2SetInteger"](c, (C.c_uint * 1)(VR["scenario"]), 1, (C.c_int * 1)(value)) == 0
     if disturbed:
-        assert f["fmi2SetReal"](c, (C.c_uint * 3)(45, 46, 47), 3, (C.c_double * 3)(5.0, 5.0, 2.0)) == 0
+        vrs = (C.c_uint * 3)(*DISTURBANCE_VR)
+        assert f["fmi2SetReal"](c, vrs, 3, (C.c_double * 3)(*PAPER_DISTURBANCE.values())) == 0
     assert f["fmi2ExitInitializationMode"](c) == 0
     return c
 
@@ -57,16 +68,16 @@ def _run(f, cb, scenario, disturbed, steps=100, h=1.0):
     return rows
 
 
-def test_null_resource_location_and_memory_callbacks(fmu_path):
+def test_null_resource_location_and_memory_callbacks(fmu_path, start_x):
     f = bind(C.CDLL(str(LIB)))
     seen = []
     log = LOGGER(lambda env, name, status, cat, msg: seen.append(msg))
     cb = Callbacks(log, None, None, None, None)  # NULL allocateMemory/freeMemory
-    rows = _run(f, cb, 1, False, steps=10)
-    assert rows[-1][0] > 0.014
+    rows = _run(f, cb, "circle", False, steps=10)
+    assert rows[-1][0] > start_x  # x has moved on from the start
     # And no logger at all: still works, errors simply go unreported.
     silent = Callbacks(LOGGER(), None, None, None, None)
-    assert _run(f, silent, 2, False, steps=10)[-1][0] > 0.014
+    assert _run(f, silent, "sinusoid", False, steps=10)[-1][0] > start_x
 
 
 def _eight_threads_match_one_thread(run):
@@ -74,7 +85,7 @@ def _eight_threads_match_one_thread(run):
     what it gives serially; the four configurations really differ."""
     f = bind(C.CDLL(str(LIB)))
     cb = Callbacks(LOGGER(lambda *a: None), None, None, None, None)
-    configs = [(1 + k % 2, k % 4 >= 2) for k in range(8)]
+    configs = [(("circle", "sinusoid")[k % 2], k % 4 >= 2) for k in range(8)]
     serial = [run(f, cb, s, d) for s, d in configs]
     results = [None] * 8
 
@@ -123,7 +134,7 @@ def test_eight_threads_of_model_exchange_match_one_thread(fmu_path):
     _eight_threads_match_one_thread(_run_me)
 
 
-def test_instances_freed_in_any_order(fmu_path):
+def test_instances_freed_in_any_order(fmu_path, start_x):
     f = bind(C.CDLL(str(LIB)))
     seen = []
     cb = Callbacks(LOGGER(lambda env, name, status, cat, msg: seen.append((status, msg.decode()))), None, None, None, None)
@@ -160,7 +171,7 @@ def test_instances_freed_in_any_order(fmu_path):
         # Same start values, same run; the second step moved on.
         assert len({v[1:] for v in saved.values()}) == 1
         _, at1, at2 = next(iter(saved.values()))
-        assert at1 != at2 and at1[0] > 0.014
+        assert at1 != at2 and at1[0] > start_x
         assert len({v[0] for v in saved.values()}) == 3
         rng.shuffle(live)
         freed_states = []
@@ -199,7 +210,7 @@ def test_library_unloaded_and_reloaded_50_times(fmu_path, tmp_path):
         lib = C.CDLL(str(path))
         f = bind(lib)
         cb = Callbacks(LOGGER(lambda *a: None), None, None, None, None)
-        rows = _run(f, cb, 2, True, steps=20)
+        rows = _run(f, cb, "sinusoid", True, steps=20)
         first = first or rows
         assert rows == first
         del f

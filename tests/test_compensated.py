@@ -1,23 +1,23 @@
-"""The compensated controller (controller = 3, docs/compensated.md) through
-FMPy: its targets under the paper's disturbance and a slowly varying one,
-the paper's numbers without disturbance, its observer's estimates as
-outputs and FMU state, reset, and refused values."""
+"""The compensated controller (`controller = "compensated"`,
+docs/compensated.md) through FMPy: its targets under the paper's
+disturbance and a slowly varying one, the paper's numbers without
+disturbance, its observer's estimates as outputs and FMU state, reset,
+and refused values."""
 
 import math
 
 import numpy as np
 import pytest
-from fmpy import simulate_fmu
 
-from fmu_session import PAPER_DISTURBANCE, Session
-from test_fmu import _expect_error
+from auvfmu.cases import PAPER_DISTURBANCE
+from auvfmu.session import Session, simulate
 
 RATED_THRUST = 2.9 * 9.80665  # N, one thruster
 OUT = ["pos_error", "heading_error", "tau_u", "tau_r", "tau_dis_u_hat", "tau_dis_v_hat", "tau_dis_r_hat"]
 
 
 def run(fmu_path, start, inputs=None):
-    res = simulate_fmu(
+    res = simulate(
         fmu_path, stop_time=500.0, output_interval=0.1, start_values=start, output=OUT, input=inputs,
     )
     t = res["time"]
@@ -36,10 +36,10 @@ def run(fmu_path, start, inputs=None):
     }
 
 
-@pytest.mark.parametrize("scenario", [1, 2])
+@pytest.mark.parametrize("scenario", ["circle", "sinusoid"])
 def test_meets_the_specification_under_the_papers_disturbance(fmu_path, scenario):
     paper = run(fmu_path, {"scenario": scenario, **PAPER_DISTURBANCE})
-    comp = run(fmu_path, {"scenario": scenario, "controller": 3, **PAPER_DISTURBANCE})
+    comp = run(fmu_path, {"scenario": scenario, "controller": "compensated", **PAPER_DISTURBANCE})
     assert paper["steady"] > 1.0, paper  # the paper's law: 1.14 m / 1.11 m
     assert comp["steady"] <= 0.01, comp  # measured about 1e-12 m
     # Within Table I's 0.5 m over the whole run (measured peak 0.479 m).
@@ -50,24 +50,24 @@ def test_meets_the_specification_under_the_papers_disturbance(fmu_path, scenario
     assert 4.0 < comp["heading_deg"] < 6.0, comp
 
 
-@pytest.mark.parametrize("scenario", [1, 2])
+@pytest.mark.parametrize("scenario", ["circle", "sinusoid"])
 def test_without_disturbance_it_is_the_papers_law(fmu_path, scenario):
     paper = run(fmu_path, {"scenario": scenario})
-    comp = run(fmu_path, {"scenario": scenario, "controller": 3})
+    comp = run(fmu_path, {"scenario": scenario, "controller": "compensated"})
     assert comp["steady"] <= 1e-6 and abs(comp["steady"] - paper["steady"]) <= 1e-6
     assert abs(comp["peak"] - paper["peak"]) <= 1e-6
-    if scenario == 1:
+    if scenario == "circle":
         assert comp["peak"] <= 0.05, comp  # measured 0.036 m
     assert np.max(np.abs(comp["estimate"])) < 1e-9
 
 
-@pytest.mark.parametrize("scenario", [1, 2])
+@pytest.mark.parametrize("scenario", ["circle", "sinusoid"])
 def test_a_slowly_varying_sway_force_is_tracked(fmu_path, scenario):
     t = np.arange(0.0, 500.01, 0.01)
     inputs = np.zeros(len(t), dtype=[("time", np.float64), ("tau_dis_v", np.float64)])
     inputs["time"] = t
     inputs["tau_dis_v"] = 5.0 + 2.0 * np.sin(2.0 * math.pi * t / 100.0)
-    start = {"scenario": scenario, "controller": 3, "tau_dis_u": 5.0, "tau_dis_r": 2.0}
+    start = {"scenario": scenario, "controller": "compensated", "tau_dis_u": 5.0, "tau_dis_r": 2.0}
     comp = run(fmu_path, start, inputs)
     assert comp["steady"] <= 0.1, comp  # measured about 0.013 m
 
@@ -82,7 +82,7 @@ def _trace(s, t_end, h=0.5):
 
 def test_the_estimates_are_fmu_state_replayed_bit_for_bit_and_cleared_by_reset(fmu_path):
     a = Session(fmu_path, name="comp_a")
-    a.start({"controller": 3, **PAPER_DISTURBANCE})
+    a.start({"controller": "compensated", **PAPER_DISTURBANCE})
     a.run_to(5.0, 0.5)
     assert 0.0 < a.get("tau_dis_u_hat") < 5.0  # converging
     state = a.fmu.getFMUState()
@@ -95,7 +95,7 @@ def test_the_estimates_are_fmu_state_replayed_bit_for_bit_and_cleared_by_reset(f
     assert np.array_equal(first, _trace(b, 40.0))
     # fmi2Reset clears the observer with everything else.
     a.fmu.reset()
-    a.start({"controller": 3})
+    a.start({"controller": "compensated"})
     assert a.get("tau_dis_u_hat", "tau_dis_v_hat", "tau_dis_r_hat") == [0.0, 0.0, 0.0]
     a.run_to(5.0, 0.5)
     assert max(abs(v) for v in a.get("tau_dis_u_hat", "tau_dis_v_hat", "tau_dis_r_hat")) < 1e-9
@@ -103,14 +103,14 @@ def test_the_estimates_are_fmu_state_replayed_bit_for_bit_and_cleared_by_reset(f
     b.close()
 
 
-def test_observer_parameters_are_tunable_and_bad_values_refused(fmu_path):
+def test_observer_parameters_are_tunable_and_bad_values_refused(fmu_path, expect_error):
     s = Session(fmu_path, name="comp_bad")
-    s.start({"controller": 3, **PAPER_DISTURBANCE})
+    s.start({"controller": "compensated", **PAPER_DISTURBANCE})
     s.run_to(10.0, 1.0)
     for name in ("L_obs", "dis_max_force", "dis_max_moment"):
         before = s.get(name)
         for bad in (0.0, -1.0, math.nan, math.inf):
-            _expect_error(s, lambda: s.set(name, bad), name)
+            expect_error(s, lambda: s.set(name, bad), name)
             assert s.get(name) == before
     # A tighter bound takes effect at once: the sway estimate used is
     # clipped, the estimate itself (the output) still converges.

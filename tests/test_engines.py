@@ -13,15 +13,15 @@ import numpy as np
 import pytest
 from fmpy import read_model_description
 
-from fmu_session import PAPER_CASES, Session
+from auvfmu.cases import PAPER_CASES
+from auvfmu.session import Session, selectors
 
 H = 0.1  # s, communication step of every host
 STOP = 500.0
-# Start values as each engine gets them: the selectors as Integers.
 CASES = {
     **PAPER_CASES,
     # The controller changes what happens: constant thrust, a steady turn.
-    "open_loop": {"scenario": 1, "controller": 2, "tau_u_in": 9.53, "tau_r_in": 0.5},
+    "open_loop": {"scenario": "circle", "controller": "open_loop", "tau_u_in": 9.53, "tau_r_in": 0.5},
 }
 
 
@@ -109,7 +109,8 @@ def mismatch(a, b, outputs):
 
 @pytest.mark.parametrize("case", CASES)
 def test_libcosim_and_ecos_give_fmpys_numbers(fmu_path, outputs, case):
-    start = CASES[case]
+    # Start values as each engine gets them: the selectors as Integers.
+    start = selectors(fmu_path).resolve(CASES[case])
     ref = fmpy_run(fmu_path, start, outputs)
     assert np.all(np.isfinite(ref))
     for engine, run in (("libcosim", libcosim_run), ("Ecos", ecos_run)):
@@ -128,4 +129,4 @@ def test_libcosim_and_ecos_give_fmpys_numbers(fmu_path, outputs, case):
         assert pos.max() < 1e-6
     # The sinusoid runs on along x (to 475 m), the circle stays within 50 m.
     x_d = ref[:, outputs.index("x_d")]
-    assert (x_d.max() > 400.0) if start["scenario"] == 2 else (x_d.max() < 50.0 + 1e-9)
+    assert (x_d.max() > 400.0) if CASES[case]["scenario"] == "sinusoid" else (x_d.max() < 50.0 + 1e-9)

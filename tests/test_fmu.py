@@ -12,22 +12,17 @@ import zipfile
 
 import numpy as np
 import pytest
-from fmpy import read_model_description, simulate_fmu
+from fmpy import read_model_description
 from fmpy.fmi1 import FMICallException
 from fmpy.validation import validate_fmu
 
-from fmu_session import Session, display_unit
+from auvfmu.cases import PAPER_CASES
+from auvfmu.session import Session, display_unit, simulate
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 # The FMU's thruster speeds are in rad/s, the core's in rpm.
 RAD_S_PER_RPM = math.pi / 30.0
 
-CASES = {
-    "circle": {},
-    "circle_disturbed": {"tau_dis_u": 5.0, "tau_dis_v": 5.0, "tau_dis_r": 2.0},
-    "sinusoid": {"scenario": 2},
-    "sinusoid_disturbed": {"scenario": 2, "tau_dis_u": 5.0, "tau_dis_v": 5.0, "tau_dis_r": 2.0},
-}
 COLUMNS = ["x", "y", "psi", "u", "v", "r", "x_e", "y_e", "psi_e", "pos_error", "tau_u", "tau_r", "n_p", "n_s", "delta", "D_r"]
 
 
@@ -58,10 +53,10 @@ def _model_description_text(fmu_path):
         return z.read("modelDescription.xml").decode()
 
 
-@pytest.mark.parametrize("case", CASES)
+@pytest.mark.parametrize("case", PAPER_CASES)
 def test_paper_cases_match_the_core(fmu_path, core_reference, case):
     ref = core_reference[case]
-    res = simulate_fmu(fmu_path, stop_time=500.0, output_interval=1.0, start_values=CASES[case], output=COLUMNS)
+    res = simulate(fmu_path, stop_time=500.0, output_interval=1.0, start_values=PAPER_CASES[case], output=COLUMNS)
     assert np.allclose(res["time"], ref["time"])
     for c in COLUMNS:
         want = ref[c] * RAD_S_PER_RPM if c in ("n_p", "n_s") else ref[c]
@@ -78,11 +73,11 @@ def test_paper_cases_match_the_core(fmu_path, core_reference, case):
 
 def test_open_loop_matches_the_core_plant(fmu_path, core_reference):
     ref = core_reference["open_loop"]
-    res = simulate_fmu(
+    res = simulate(
         fmu_path,
         stop_time=200.0,
         output_interval=1.0,
-        start_values={"controller": 2, "tau_u_in": 9.53, "tau_r_in": 0.5},
+        start_values={"controller": "open_loop", "tau_u_in": 9.53, "tau_r_in": 0.5},
         output=["x", "y", "psi", "u", "v", "r", "tau_u", "tau_r"],
     )
     for c in ["x", "y", "psi", "u", "v", "r", "tau_u", "tau_r"]:
@@ -95,31 +90,33 @@ def test_every_output_is_finite_in_open_loop_and_the_margins_read_zero(fmu_path)
     """No law runs in open loop: D_r and delta_den are 0, not NaN, and
     every other output is a number too."""
     outputs = [v.name for v in read_model_description(fmu_path).modelVariables if v.causality == "output" and v.type == "Real"]
-    res = simulate_fmu(fmu_path, stop_time=60.0, output_interval=1.0, start_values={"controller": 2, "tau_u_in": 5.0}, output=outputs)
+    res = simulate(fmu_path, stop_time=60.0, output_interval=1.0, start_values={"controller": "open_loop", "tau_u_in": 5.0},
+                   output=outputs)
     for name in outputs:
         assert np.all(np.isfinite(res[name])), name
     assert np.all(res["D_r"] == 0.0) and np.all(res["delta_den"] == 0.0)
     # In closed loop the margin is that of a running law.
-    closed = simulate_fmu(fmu_path, stop_time=60.0, output_interval=1.0, output=["D_r", "delta_den"])
+    closed = simulate(fmu_path, stop_time=60.0, output_interval=1.0, output=["D_r", "delta_den"])
     assert np.all(closed["D_r"] > 0.5)
 
 
-def test_a_start_value_that_is_not_used_is_reported(fmu_path):
+def test_a_start_value_that_is_not_used_is_reported(fmu_path, start_x):
     """x0..r0 are not used while start_on_reference = true: exitInitializationMode
     returns fmi2Warning and says so in logStatusWarning, with logging off."""
     s = Session(fmu_path)
     s.fmu.setupExperiment(startTime=0.0)
     s.fmu.enterInitializationMode()
     s.set("x0", 5.0)
-    s.set("scenario", 2)
+    s.set("scenario", "sinusoid")
     s.set("radius", 30.0)
     assert s.fmu.exitInitializationMode() == 1
+    sinusoid = s.selectors.value("scenario", "sinusoid")
     assert s.messages == [
         # In value-reference order.
-        (1, "logStatusWarning", "radius = 30 is ignored because scenario = 2 (sinusoid)"),
+        (1, "logStatusWarning", f"radius = 30 is ignored because scenario = {sinusoid} (sinusoid)"),
         (1, "logStatusWarning", "x0 = 5 is ignored because start_on_reference = true"),
     ]
-    assert s.get("x") == pytest.approx(0.014084507042253521, abs=0.0)
+    assert s.get("x") == start_x  # x0 = 5 not used: the start on the reference
     s.close()
     # Used when start_on_reference = false: no warning, the vehicle starts there.
     s = Session(fmu_path)
@@ -186,7 +183,7 @@ def test_results_do_not_depend_on_the_communication_step(fmu_path):
     finals = {}
     for h in [0.01, 0.1, 0.333, 0.9]:
         s = Session(fmu_path, name=f"h{h}")
-        s.start({"scenario": 2})
+        s.start({"scenario": "sinusoid"})
         s.run_to(t_end, h)
         finals[h] = np.array(s.get("x", "y", "psi", "u", "v", "r", "delta"))
         s.close()
@@ -207,7 +204,7 @@ def _trace(s, t_end, h=0.5):
 
 def test_state_save_restore_and_serialization_replay_exactly(fmu_path):
     a = Session(fmu_path, name="a")
-    a.start({"scenario": 2, "tau_dis_v": 5.0})
+    a.start({"scenario": "sinusoid", "tau_dis_v": 5.0})
     a.run_to(100.0, 0.5)
     state = a.fmu.getFMUState()
     first = _trace(a, 150.0)
@@ -226,28 +223,28 @@ def test_state_save_restore_and_serialization_replay_exactly(fmu_path):
 
 def test_two_instances_do_not_interfere(fmu_path):
     alone = {}
-    for scen in (1, 2):
-        s = Session(fmu_path, name=f"alone{scen}")
+    for scen in ("circle", "sinusoid"):
+        s = Session(fmu_path, name=f"alone_{scen}")
         s.start({"scenario": scen})
         alone[scen] = _trace(s, 60.0)
         s.close()
     a = Session(fmu_path, name="c1")
     b = Session(fmu_path, name="c2")
-    a.start({"scenario": 1})
-    b.start({"scenario": 2})
+    a.start({"scenario": "circle"})
+    b.start({"scenario": "sinusoid"})
     ra, rb = [], []
     while a.time < 60.0 - 1e-9:
         a.step(0.5)
         b.step(0.5)
         ra.append(a.get("x", "y", "psi", "u", "v", "r", "tau_u", "tau_r", "delta"))
         rb.append(b.get("x", "y", "psi", "u", "v", "r", "tau_u", "tau_r", "delta"))
-    assert np.array_equal(np.array(ra), alone[1])
-    assert np.array_equal(np.array(rb), alone[2])
+    assert np.array_equal(np.array(ra), alone["circle"])
+    assert np.array_equal(np.array(rb), alone["sinusoid"])
     a.close()
     b.close()
 
 
-def test_reset_restores_start_values(fmu_path):
+def test_reset_restores_start_values(fmu_path, start_x):
     s = Session(fmu_path)
     s.start({"K2": 0.3, "tau_dis_u": 5.0})
     s.run_to(20.0, 1.0)
@@ -259,7 +256,7 @@ def test_reset_restores_start_values(fmu_path):
     assert s.get("tau_dis_u") == 0.0
     s.fmu.exitInitializationMode()
     s.time = 0.0
-    assert s.get("x") == pytest.approx(0.014084507042253521, abs=0.0)
+    assert s.get("x") == start_x
     s.run_to(20.0, 1.0)
     fresh = Session(fmu_path, name="fresh")
     fresh.start()
@@ -269,19 +266,7 @@ def test_reset_restores_start_values(fmu_path):
     fresh.close()
 
 
-def _expect_error(s, call, *words):
-    """`call` fails with fmi2Error and the logger names each word."""
-    before = len(s.messages)
-    with pytest.raises(FMICallException) as info:
-        call()
-    assert info.value.status == 3
-    text = " ".join(m[2] for m in s.messages[before:] if m[0] == 3)
-    for w in words:
-        assert w in text, (w, text)
-    return text
-
-
-def test_nan_and_inf_are_refused_on_every_real_and_state_is_kept(fmu_path):
+def test_nan_and_inf_are_refused_on_every_real_and_state_is_kept(fmu_path, expect_error):
     s = Session(fmu_path)
     s.start()
     s.run_to(10.0, 1.0)
@@ -294,14 +279,14 @@ def test_nan_and_inf_are_refused_on_every_real_and_state_is_kept(fmu_path):
     for name in settable:
         before = s.get(name)
         for bad in (math.nan, math.inf, -math.inf, 1e300, -1e300):
-            _expect_error(s, lambda: s.set(name, bad), name)
+            expect_error(s, lambda: s.set(name, bad), name)
             assert s.get(name) == before
     s.step(1.0)  # the instance goes on
     assert s.get("x") > 0
     s.close()
 
 
-def test_fixed_parameters_are_checked_before_initialization(fmu_path):
+def test_fixed_parameters_are_checked_before_initialization(fmu_path, expect_error):
     s = Session(fmu_path)
     s.fmu.setupExperiment(startTime=0.0)
     s.fmu.enterInitializationMode()
@@ -309,19 +294,19 @@ def test_fixed_parameters_are_checked_before_initialization(fmu_path):
     # Each value on its own: refused by fmi2SetReal.
     for name in fixed_reals:
         for bad in (math.nan, math.inf, 1e300, -1e300):
-            _expect_error(s, lambda: s.set(name, bad), name)
+            expect_error(s, lambda: s.set(name, bad), name)
     for name, bad in [("m", -39.0), ("step", 0.0), ("step", 2.0), ("radius", -1.0),
                       # found by the fuzz harness: a subnormal thrust coefficient or
                       # lever arm made the thruster speeds infinite
                       ("k_thrust", 5e-324), ("lever", 5e-324)]:
-        _expect_error(s, lambda: s.set(name, bad), name)
-    _expect_error(s, lambda: s.set("scenario", 9), "scenario")
-    _expect_error(s, lambda: s.set("controller", -2147483648), "controller")
-    _expect_error(s, lambda: s.fmu.setReal([9999], [1.0]), "unknown value reference 9999")
-    _expect_error(s, lambda: s.fmu.setReal([s.vr["x"]], [1.0]), "output")
+        expect_error(s, lambda: s.set(name, bad), name)
+    expect_error(s, lambda: s.set("scenario", 9), "scenario")
+    expect_error(s, lambda: s.set("controller", -2147483648), "controller")
+    expect_error(s, lambda: s.fmu.setReal([9999], [1.0]), "unknown value reference 9999")
+    expect_error(s, lambda: s.fmu.setReal([s.vr["x"]], [1.0]), "output")
     s.fmu.exitInitializationMode()
     # After initialization a fixed parameter cannot change.
-    _expect_error(s, lambda: s.set("m", 40.0), "fixed parameter")
+    expect_error(s, lambda: s.set("m", 40.0), "fixed parameter")
     s.close()
 
 
@@ -329,7 +314,7 @@ def test_fixed_parameters_are_checked_before_initialization(fmu_path):
     "name, bad, word",
     [("Iz", 0.0, "Iz"), ("Y_v", 10.0, "Y_v"), ("Y_vdot", 50.0, "Y_vdot"), ("N_rr", 1.0, "N_rr"), ("rate", 0.0, "rate")],
 )
-def test_values_that_do_not_fit_together_are_refused_at_exit(fmu_path, name, bad, word):
+def test_values_that_do_not_fit_together_are_refused_at_exit(fmu_path, name, bad, word, expect_error):
     """How values fit together (M positive definite, damping dissipative, a
     circle that turns) is checked when initialization ends, so the order of
     the set calls does not matter."""
@@ -337,7 +322,7 @@ def test_values_that_do_not_fit_together_are_refused_at_exit(fmu_path, name, bad
     s.fmu.setupExperiment(startTime=0.0)
     s.fmu.enterInitializationMode()
     s.set(name, bad)
-    _expect_error(s, lambda: s.fmu.exitInitializationMode(), word)
+    expect_error(s, lambda: s.fmu.exitInitializationMode(), word)
     s.fmu.freeInstance()
 
 
@@ -346,7 +331,7 @@ def test_the_order_of_start_values_does_not_matter(fmu_path):
     s.fmu.setupExperiment(startTime=0.0)
     s.fmu.enterInitializationMode()
     s.set("rate", 0.0)  # meaningless for a circle, irrelevant for the sinusoid
-    s.set("scenario", 2)
+    s.set("scenario", "sinusoid")
     s.fmu.exitInitializationMode()
     s.time = 0.0
     s.run_to(60.0, 1.0)
@@ -369,29 +354,29 @@ def test_start_time_shifts_the_scenario(fmu_path, core_reference):
     s.close()
 
 
-def test_illegal_call_sequences_are_refused(fmu_path):
+def test_illegal_call_sequences_are_refused(fmu_path, start_x, expect_error):
     s = Session(fmu_path)
-    _expect_error(s, lambda: s.fmu.doStep(0.0, 1.0), "fmi2DoStep", "Illegal call sequence")
-    _expect_error(s, lambda: s.fmu.getReal([s.vr["x"]]), "Illegal call sequence")
-    _expect_error(s, lambda: s.fmu.exitInitializationMode(), "Illegal call sequence")
+    expect_error(s, lambda: s.fmu.doStep(0.0, 1.0), "fmi2DoStep", "Illegal call sequence")
+    expect_error(s, lambda: s.fmu.getReal([s.vr["x"]]), "Illegal call sequence")
+    expect_error(s, lambda: s.fmu.exitInitializationMode(), "Illegal call sequence")
     s.start()
-    _expect_error(s, lambda: s.fmu.setupExperiment(startTime=0.0), "Illegal call sequence")
-    _expect_error(s, lambda: s.fmu.doStep(5.0, 1.0), "does not match")
-    _expect_error(s, lambda: s.fmu.doStep(0.0, 0.0), "communicationStepSize")
-    _expect_error(s, lambda: s.fmu.doStep(0.0, -1.0), "communicationStepSize")
-    _expect_error(s, lambda: s.fmu.doStep(0.0, math.nan), "communicationStepSize")
-    _expect_error(s, lambda: s.fmu.doStep(0.0, 1e9), "internal steps")
+    expect_error(s, lambda: s.fmu.setupExperiment(startTime=0.0), "Illegal call sequence")
+    expect_error(s, lambda: s.fmu.doStep(5.0, 1.0), "does not match")
+    expect_error(s, lambda: s.fmu.doStep(0.0, 0.0), "communicationStepSize")
+    expect_error(s, lambda: s.fmu.doStep(0.0, -1.0), "communicationStepSize")
+    expect_error(s, lambda: s.fmu.doStep(0.0, math.nan), "communicationStepSize")
+    expect_error(s, lambda: s.fmu.doStep(0.0, 1e9), "internal steps")
     s.step(1.0)
-    assert s.get("x") > 0.014
+    assert s.get("x") > start_x  # the refused calls left the instance able to step
     s.close()
 
 
-def test_stop_time_is_enforced(fmu_path):
+def test_stop_time_is_enforced(fmu_path, expect_error):
     s = Session(fmu_path)
     s.start(stop=2.0)
     s.step(1.0)
     s.step(1.0)
-    _expect_error(s, lambda: s.fmu.doStep(2.0, 0.5), "stop time")
+    expect_error(s, lambda: s.fmu.doStep(2.0, 0.5), "stop time")
     s.close()
 
 
@@ -422,7 +407,7 @@ def test_printed_gains_stop_at_the_margin_with_a_message(fmu_path, core_referenc
     assert x == pytest.approx(sim_x[0], rel=1e-12)
 
 
-def test_debug_logging_categories_are_honoured(fmu_path):
+def test_debug_logging_categories_are_honoured(fmu_path, expect_error):
     s = Session(fmu_path)
     s.start()
     s.step(1.0)
@@ -435,5 +420,5 @@ def test_debug_logging_categories_are_honoured(fmu_path):
     n = len(s.messages)
     s.step(1.0)
     assert len(s.messages) == n
-    _expect_error(s, lambda: s.fmu.setDebugLogging(True, ["logNothing"]), "unknown log category")
+    expect_error(s, lambda: s.fmu.setDebugLogging(True, ["logNothing"]), "unknown log category")
     s.close()

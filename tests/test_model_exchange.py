@@ -9,18 +9,19 @@ import re
 
 import numpy as np
 import pytest
-from fmpy import extract, read_model_description, simulate_fmu
+from fmpy import extract, read_model_description
 from fmpy.fmi1 import FMICallException
 from fmpy.fmi2 import FMU2Model, FMU2Slave, fmi2CallbackFunctions, fmi2CallbackLoggerTYPE
 from fmpy.validation import validate_fmu
 
-from fmu_session import PAPER_DISTURBANCE as DISTURBANCE
+from auvfmu.cases import PAPER_DISTURBANCE as DISTURBANCE
+from auvfmu.session import simulate
 
 STOP = 500.0
 CASES = [
-    (f"{shape}{', disturbed' if dis else ''}, controller {ctl}", {"scenario": scenario, "controller": ctl, **(DISTURBANCE if dis else {})})
-    for ctl in (1, 3)
-    for scenario, shape in ((1, "circle"), (2, "sinusoid"))
+    (f"{shape}{', disturbed' if dis else ''}, {law}", {"scenario": shape, "controller": law, **(DISTURBANCE if dis else {})})
+    for law in ("backstepping", "compensated")
+    for shape in ("circle", "sinusoid")
     for dis in (False, True)
 ]
 STATES = ["x", "y", "psi", "u", "v", "r", "delta", "z_u", "z_v", "z_r"]
@@ -34,14 +35,14 @@ def _steady(res):
 
 
 def _cosimulation(fmu_path, start):
-    return simulate_fmu(fmu_path, stop_time=STOP, output_interval=1.0, start_values=start,
-                        output=["x", "y", "pos_error", "heading_error"])
+    return simulate(fmu_path, stop_time=STOP, output_interval=1.0, start_values=start,
+                    output=["x", "y", "pos_error", "heading_error"])
 
 
 def _undisturbed(start):
     """Cases whose steady error is zero in exact arithmetic: no disturbance,
-    or the compensated law (controller 3), which cancels a constant one."""
-    return start["controller"] == 3 or "tau_dis_u" not in start
+    or the compensated law, which cancels a constant one."""
+    return start["controller"] == "compensated" or "tau_dis_u" not in start
 
 
 def test_model_description_declares_both_interfaces_and_ten_states(fmu_path):
@@ -61,9 +62,9 @@ def test_model_description_declares_both_interfaces_and_ten_states(fmu_path):
 
 @pytest.mark.parametrize("name,start", CASES, ids=[c[0] for c in CASES])
 def test_cvode_matches_cosimulation(fmu_path, name, start):
-    me = simulate_fmu(fmu_path, fmi_type="ModelExchange", solver="CVode", relative_tolerance=1e-8,
-                      stop_time=STOP, output_interval=1.0, start_values=start,
-                      output=["x", "y", "pos_error", "heading_error"])
+    me = simulate(fmu_path, fmi_type="ModelExchange", solver="CVode", relative_tolerance=1e-8,
+                  stop_time=STOP, output_interval=1.0, start_values=start,
+                  output=["x", "y", "pos_error", "heading_error"])
     cs = _cosimulation(fmu_path, start)
     (me_pos, me_head), (cs_pos, cs_head) = _steady(me), _steady(cs)
     # The event at the end of the acceleration phase adds a sample at 50 s.
@@ -85,11 +86,11 @@ def test_cvode_at_a_tight_tolerance_runs_through_the_straight_start(fmu_path, na
     """At rtol 1e-10 CVode's corrector leaves delta at about 1e-24 rad on the
     straight start, where the disturbance drives the denominator of eq. (6)
     through zero; the law takes that for the exact 0 it is (it stopped the
-    disturbed cases with controller 3 at t = 1.1 s before), and the steady
-    errors are those of co-simulation."""
-    me = simulate_fmu(fmu_path, fmi_type="ModelExchange", solver="CVode", relative_tolerance=1e-10,
-                      stop_time=STOP, output_interval=1.0, start_values=start,
-                      output=["x", "y", "pos_error", "heading_error"])
+    disturbed cases with the compensated law at t = 1.1 s before), and the
+    steady errors are those of co-simulation."""
+    me = simulate(fmu_path, fmi_type="ModelExchange", solver="CVode", relative_tolerance=1e-10,
+                  stop_time=STOP, output_interval=1.0, start_values=start,
+                  output=["x", "y", "pos_error", "heading_error"])
     assert me["time"][-1] == STOP
     me_pos, _ = _steady(me)
     print(f"{name}: steady pos_error ME (rtol 1e-10) {me_pos:.3e} m")
@@ -103,9 +104,9 @@ def test_cvode_at_a_tight_tolerance_runs_through_the_straight_start(fmu_path, na
 @pytest.mark.parametrize("name,start", CASES, ids=[c[0] for c in CASES])
 def test_fixed_step_euler_follows_cosimulation(fmu_path, name, start):
     """FMPy's Euler takes one step per output interval: 0.01 s, co-simulation's own step."""
-    me = simulate_fmu(fmu_path, fmi_type="ModelExchange", solver="Euler", step_size=0.01,
-                      stop_time=STOP, output_interval=0.01, start_values=start,
-                      output=["x", "y", "pos_error", "heading_error"])
+    me = simulate(fmu_path, fmi_type="ModelExchange", solver="Euler", step_size=0.01,
+                  stop_time=STOP, output_interval=0.01, start_values=start,
+                  output=["x", "y", "pos_error", "heading_error"])
     cs = _cosimulation(fmu_path, start)
     (me_pos, me_head), (cs_pos, _) = _steady(me), _steady(cs)
     print(f"{name}: Euler steady pos_error {me_pos:.3e} m (CS {cs_pos:.3e} m), heading {me_head:.3e} rad")
@@ -144,7 +145,7 @@ def test_the_end_of_the_acceleration_phase_is_a_time_event(fmu_path, tmp_path, s
 
 # A logger that lives as long as this module, passed without FMPy's logger
 # proxy (whose single process-wide target would dangle once a callback made
-# for one run is freed; see tests/fmu_session.py): the FMU passes its text
+# for one run is freed; see tools/auvfmu/session.py): the FMU passes its text
 # as the format, with every % doubled and no argument.
 _MESSAGES = []
 _LOGGER = fmi2CallbackLoggerTYPE(lambda env, name, status, cat, msg: _MESSAGES.append((status, cat.decode(), msg.decode())))
@@ -223,11 +224,11 @@ def test_a_thruster_at_its_limit_is_a_warning_in_both_interfaces(fmu_path, capfd
     fmi2CompletedIntegratorStep (which the model description therefore
     declares needed, so that FMPy calls it), return fmi2Warning once, with
     the same message, at the first point where a thruster is at its limit."""
-    start = {"scenario": 2, "saturate": True, **DISTURBANCE}
+    start = {"scenario": "sinusoid", "saturate": True, **DISTURBANCE}
     found = {}
     for kind in ("CoSimulation", "ModelExchange"):
-        res = simulate_fmu(fmu_path, fmi_type=kind, relative_tolerance=1e-8, stop_time=60.0, output_interval=0.01,
-                           start_values=start, output=["saturated"])
+        res = simulate(fmu_path, fmi_type=kind, relative_tolerance=1e-8, stop_time=60.0, output_interval=0.01,
+                       start_values=start, output=["saturated"])
         out = capfd.readouterr().out
         found[kind] = [float(t) for t in re.findall(r"a thruster reached max_thrust at t = ([\d.]+)", out)]
         first = res["time"][res["saturated"]][0]

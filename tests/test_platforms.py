@@ -6,7 +6,9 @@ give the numbers, bit for bit, that the same host built natively gives
 with the Linux library.
 
 Needs gcc, Debian's gcc-mingw-w64-x86-64 (`make fmu` installs it) and wine
-(`make wine-deps`). The wine prefix is dist/wine, made on first use."""
+(`make wine-deps`). The wine prefix is target/wine, test scaffolding beside
+the build's other products (dist/ holds only what a user takes away), made
+on first use."""
 
 import os
 import pathlib
@@ -18,12 +20,13 @@ import zipfile
 import pytest
 from fmpy import read_model_description
 
-from fmu_session import PAPER_DISTURBANCE as DISTURBANCE
-from test_fuzz import FUNCTIONS
+from auvfmu.cases import PAPER_CASES
+from auvfmu.fmi import FUNCTIONS
+from auvfmu.selectors import Selectors
 
 HERE = pathlib.Path(__file__).resolve().parent
 ROOT = HERE.parent
-WINEPREFIX = ROOT / "dist" / "wine"
+WINEPREFIX = ROOT / "target" / "wine"
 MINGW_GCC = "x86_64-w64-mingw32-gcc"
 MINGW_OBJDUMP = "x86_64-w64-mingw32-objdump"
 
@@ -40,15 +43,8 @@ WINDOWS_SYSTEM_DLLS = {
     "bcryptprimitives.dll", "userenv.dll", "ws2_32.dll", "synchronization.dll",
 }
 
-# The paper's cases: the default circle and sinusoid (scenario 1 and 2, as
-# the README documents), each without and with the constant disturbance.
+# The paper's cases, each run to STOP with communication step STEP.
 STOP, STEP = 500.0, 0.01
-CASES = [
-    ("circle", {"scenario": 1}),
-    ("circle, disturbed", {"scenario": 1, **DISTURBANCE}),
-    ("sinusoid", {"scenario": 2}),
-    ("sinusoid, disturbed", {"scenario": 2, **DISTURBANCE}),
-]
 
 
 def _tool(name):
@@ -112,7 +108,8 @@ def test_windows_dll_imports_only_system_dlls(unpacked):
     assert not foreign, f"imports non-system DLLs: {foreign}"
 
 
-def test_windows_dll_exports_the_34_functions_and_nothing_else(unpacked):
+def test_windows_dll_exports_every_fmi_function_and_nothing_else(unpacked):
+    """Both interfaces' functions (auvfmu.fmi.FUNCTIONS), no other symbol."""
     out = _pe_header(unpacked / "binaries" / "win64" / "AuvTracking.dll")
     table = out.split("[Ordinal/Name Pointer] Table", 1)[1].split("\n\n", 1)[0]
     exports = re.findall(r"\[\s*\d+\]\s+(\S+)", table)
@@ -138,7 +135,7 @@ def hosts(tmp_path_factory):
 
 @pytest.fixture(scope="module")
 def wine_env():
-    """The environment for wine: the prefix dist/wine, no debug output, no
+    """The environment for wine: the prefix target/wine, no debug output, no
     display, no Mono or Gecko installer. Waits for the prefix's wineserver to
     exit at the end."""
     _tool("wine")
@@ -151,15 +148,17 @@ def wine_env():
 
 def _host_arguments(md):
     """GUID, stop, step and the cases as host arguments, with the value
-    references and types taken from the model description."""
+    references, types and the selectors' Integers taken from the model
+    description."""
     variables = {v.name: v for v in md.modelVariables}
+    selectors = Selectors.from_model_description(md)
     setter = {"Real": "r", "Integer": "i", "Enumeration": "i", "Boolean": "b"}
     getter = {"Real": "R", "Integer": "I", "Enumeration": "I", "Boolean": "B"}
     outputs = [v for v in md.modelVariables if v.causality == "output"]
     args = [md.guid, repr(STOP), repr(STEP)]
-    for _, values in CASES:
+    for values in PAPER_CASES.values():
         args.append("case")
-        for name, value in values.items():
+        for name, value in selectors.resolve(values).items():
             v = variables[name]
             text = repr(float(value)) if v.type == "Real" else str(int(value))
             args.append(f"{setter[v.type]}{v.valueReference}={text}")
@@ -172,7 +171,7 @@ def _parse(stdout, names):
     result, current = {}, None
     for line in stdout.splitlines():
         if line.startswith("case "):
-            current = result.setdefault(CASES[int(line.split()[1]) - 1][0], {})
+            current = result.setdefault(list(PAPER_CASES)[int(line.split()[1]) - 1], {})
         elif line.strip():
             key, text, bits = line.split()
             current[names[key]] = (text, bits)
@@ -195,7 +194,7 @@ def test_windows_build_gives_the_linux_numbers_bit_for_bit(unpacked, hosts, wine
     assert windows.returncode == 0, windows.stdout + windows.stderr
 
     lin, win = _parse(linux.stdout, names), _parse(windows.stdout, names)
-    assert list(lin) == [c for c, _ in CASES]
+    assert list(lin) == list(PAPER_CASES)
     assert all(len(values) == len(names) for values in lin.values())
     differ = [
         (case, name, value[0], win.get(case, {}).get(name))
@@ -210,5 +209,5 @@ def test_windows_build_gives_the_linux_numbers_bit_for_bit(unpacked, hosts, wine
     # scenarios differ.
     pos = {case: float(lin[case]["pos_error"][0]) for case in lin}
     assert pos["circle"] < 1e-6 and pos["sinusoid"] < 1e-6, pos
-    assert 0.1 < pos["circle, disturbed"] < 10 and 0.1 < pos["sinusoid, disturbed"] < 10, pos
+    assert 0.1 < pos["circle_disturbed"] < 10 and 0.1 < pos["sinusoid_disturbed"] < 10, pos
     assert lin["circle"]["y_d"] != lin["sinusoid"]["y_d"]

@@ -12,11 +12,13 @@ import sys
 
 import numpy as np
 import pytest
-from fmpy import read_model_description, simulate_fmu
+from fmpy import read_model_description
 from fmpy.fmi1 import FMICallException
 from PIL import Image
 
-from fmu_session import PAPER_DISTURBANCE as DISTURBANCE
+from auvfmu.cases import PAPER_CASES
+from auvfmu.cases import PAPER_DISTURBANCE as DISTURBANCE
+from auvfmu.session import selectors, simulate
 
 HERE = pathlib.Path(__file__).resolve().parent
 ROOT = HERE.parent
@@ -41,25 +43,22 @@ FIGURES = [
 # Cases that run to the end, with their start values, written out here
 # rather than taken from the script.
 COMPLETED = {
-    "circle": {"scenario": 1},
-    "circle_disturbed": {"scenario": 1, **DISTURBANCE},
-    "sinusoid": {"scenario": 2},
-    "sinusoid_disturbed": {"scenario": 2, **DISTURBANCE},
-    "circle_disturbed_K2_2": {"scenario": 1, "K2": 2.0, **DISTURBANCE},
-    "circle_as_printed": {"scenario": 3},
-    "circle_as_printed_disturbed": {"scenario": 3, **DISTURBANCE},
+    **PAPER_CASES,
+    "circle_disturbed_K2_2": {"scenario": "circle", "K2": 2.0, **DISTURBANCE},
+    "circle_as_printed": {"scenario": "circle_as_printed"},
+    "circle_as_printed_disturbed": {"scenario": "circle_as_printed", **DISTURBANCE},
 }
-# Beyond the paper: the compensated law (controller = 3) and a slowly
-# varying sway force, 5 N +- 2 N with a period of 100 s, the input
-# tau_dis_v set at every 0.01 s communication point.
+# Beyond the paper: the compensated law and a slowly varying sway force,
+# 5 N +- 2 N with a period of 100 s, the input tau_dis_v set at every
+# 0.01 s communication point.
 PAPER_LAW_RUNS, COMPENSATED_RUNS = set(), set()
-for _shape, _scenario in (("circle", 1), ("sinusoid", 2)):
-    _base = {"scenario": _scenario, **DISTURBANCE}
+for _shape in ("circle", "sinusoid"):
+    _base = PAPER_CASES[f"{_shape}_disturbed"]
     COMPLETED.update({
         f"{_shape}_disturbed_paper_law": _base,
-        f"{_shape}_disturbed_compensated": {**_base, "controller": 3},
+        f"{_shape}_disturbed_compensated": {**_base, "controller": "compensated"},
         f"{_shape}_varying": _base,
-        f"{_shape}_varying_compensated": {**_base, "controller": 3},
+        f"{_shape}_varying_compensated": {**_base, "controller": "compensated"},
     })
     PAPER_LAW_RUNS |= {f"{_shape}_disturbed", f"{_shape}_disturbed_paper_law", f"{_shape}_varying"}
     COMPENSATED_RUNS |= {f"{_shape}_disturbed_compensated", f"{_shape}_varying_compensated"}
@@ -67,11 +66,11 @@ VARYING = {c for c in COMPLETED if "_varying" in c}
 ESTIMATES = {"u": "steady_dis_u_hat_error_max_N", "v": "steady_dis_v_hat_error_max_N", "r": "steady_dis_r_hat_error_max_Nm"}
 # Cases the FMU stops, with the stop time the FMU's own tests establish.
 STOPPED = {
-    "circle_K2_2": ({"scenario": 1, "K2": 2.0}, 34.03),
-    "sinusoid_K2_2": ({"scenario": 2, "K2": 2.0}, 34.03),
-    "sinusoid_disturbed_K2_2": ({"scenario": 2, "K2": 2.0, **DISTURBANCE}, None),
-    "sinusoid_as_printed": ({"scenario": 4}, 49.99),
-    "sinusoid_as_printed_disturbed": ({"scenario": 4, **DISTURBANCE}, None),
+    "circle_K2_2": ({"scenario": "circle", "K2": 2.0}, 34.03),
+    "sinusoid_K2_2": ({"scenario": "sinusoid", "K2": 2.0}, 34.03),
+    "sinusoid_disturbed_K2_2": ({"scenario": "sinusoid", "K2": 2.0, **DISTURBANCE}, None),
+    "sinusoid_as_printed": ({"scenario": "sinusoid_as_printed"}, 49.99),
+    "sinusoid_as_printed_disturbed": ({"scenario": "sinusoid_as_printed", **DISTURBANCE}, None),
 }
 OUTPUT = [
     "pos_error", "heading_error", "x_e", "y_e", "psi_e", "tau_u", "tau_r", "n_p", "n_s", "D_r",
@@ -94,11 +93,11 @@ def sway_input(stop):
     return signal
 
 
-def simulate(fmu_path, case, stop):
+def fmpy_run(fmu_path, case, stop):
     """FMPy's simulate_fmu of a completed case, thruster speeds in rpm."""
     extra = {"input": sway_input(stop)} if case in VARYING else {}
-    return in_rpm(simulate_fmu(fmu_path, stop_time=stop, output_interval=INTERVAL, start_values=COMPLETED[case],
-                               output=OUTPUT, **extra))
+    return in_rpm(simulate(fmu_path, stop_time=stop, output_interval=INTERVAL, start_values=COMPLETED[case],
+                           output=OUTPUT, **extra))
 
 
 def run_report(fmu_path, out, stop):
@@ -225,11 +224,14 @@ def test_completed_cases_match_a_separate_fmpy_run(fmu_path, report, case):
     _, rows, _ = report
     row = rows[case]
     assert row["completed"] == "yes" and float(row["end_time_s"]) == pytest.approx(STOP)
-    res = simulate(fmu_path, case, STOP)
+    res = fmpy_run(fmu_path, case, STOP)
     want = expected(res, STOP, rated_rpm(fmu_path), start_value(fmu_path, "k_thrust"), case in COMPENSATED_RUNS)
     for key, value in want.items():
         assert close(number(row[key]), value), (key, row[key], value)
-    assert int(row["controller"]) == COMPLETED[case].get("controller", 1)
+    want = {"scenario": "circle", "controller": "backstepping", **COMPLETED[case]}
+    assert [int(row["scenario"]), int(row["controller"])] == [
+        selectors(fmu_path).value(k, want[k]) for k in ("scenario", "controller")
+    ]
     assert float(row["tau_dis_v_amplitude"]) == (2.0 if case in VARYING else 0.0)
     # What the numbers say about the physics, on this 120 s horizon.
     pos = float(row["steady_pos_error_max_m"])
@@ -279,13 +281,13 @@ def test_stopped_cases_end_where_the_fmu_stops(fmu_path, report, case):
     for key in ("t_enter_pos_s", "t_enter_heading_s", "t_enter_limits_s"):
         assert row[key] == "never"
     # FMPy alone: the same case runs up to the last sample of the report ...
-    res = in_rpm(simulate_fmu(fmu_path, stop_time=end, output_interval=INTERVAL, start_values=start, output=OUTPUT))
+    res = in_rpm(simulate(fmu_path, stop_time=end, output_interval=INTERVAL, start_values=start, output=OUTPUT))
     want = expected(res, STOP, rated_rpm(fmu_path))
     for key in ("peak_tau_u_N", "peak_tau_r_Nm", "peak_n_p_rpm", "peak_n_s_rpm", "min_D_r", "peak_pos_error_m", "time_over_rating_s"):
         assert close(number(row[key]), want[key]), (key, row[key], want[key])
     # ... and fails on the next step.
     with pytest.raises(FMICallException):
-        simulate_fmu(fmu_path, stop_time=end + INTERVAL, output_interval=INTERVAL, start_values=start, output=OUTPUT)
+        simulate(fmu_path, stop_time=end + INTERVAL, output_interval=INTERVAL, start_values=start, output=OUTPUT)
 
 
 def table_rows(text, marker="results"):
@@ -395,8 +397,8 @@ def test_varying_disturbance_reaches_the_fmu_as_an_input(fmu_path, report):
     the value in effect over the step that ends at a sample is the force at
     that step's start."""
     _, rows, _ = report
-    res = simulate_fmu(fmu_path, stop_time=1.0, output_interval=INTERVAL,
-                       start_values=COMPLETED["circle_varying"], output=["tau_dis_v"], input=sway_input(1.0))
+    res = simulate(fmu_path, stop_time=1.0, output_interval=INTERVAL,
+                   start_values=COMPLETED["circle_varying"], output=["tau_dis_v"], input=sway_input(1.0))
     t = res["time"][1:] - INTERVAL
     assert np.array_equal(res["tau_dis_v"][1:], 5.0 + 2.0 * np.sin(2.0 * np.pi * t / 100.0))
     assert "circle_varying" in rows

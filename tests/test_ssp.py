@@ -18,7 +18,8 @@ import zipfile
 import numpy as np
 import pytest
 
-from fmu_session import PAPER_CASES, PAPER_DISTURBANCE, Session
+from auvfmu.cases import PAPER_CASES, PAPER_DISTURBANCE
+from auvfmu.session import Session, selectors
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 H = 0.01  # s, the SSD's osp:FixedStepAlgorithm baseStepSize
@@ -77,7 +78,8 @@ def test_archive_layout_and_parameter_sets(fmu_path, ssp):
     for case, start in PAPER_CASES.items():
         ssv = ET.parse(unpacked / "resources" / f"{case}.ssv").getroot()
         assert ssv.get("name") == case
-        assert parameters(unpacked / "resources" / f"{case}.ssv") == start
+        # The selectors as Integers, as every host sets them.
+        assert parameters(unpacked / "resources" / f"{case}.ssv") == selectors(fmu_path).resolve(start)
         # The variant binds that case only.
         variant = (unpacked / f"{case}.ssd").read_text()
         assert variant.count("<ssd:ParameterBinding ") == 1 and f'source="resources/{case}.ssv"' in variant
@@ -129,12 +131,12 @@ def ecos_run(archive, case):
     return np.array(rows), applied
 
 
-def expected_applied(case):
-    return {**dict.fromkeys(PAPER_DISTURBANCE, 0.0), **PAPER_CASES[case]}
+def expected_applied(fmu_path, case):
+    return {**dict.fromkeys(PAPER_DISTURBANCE, 0.0), **selectors(fmu_path).resolve(PAPER_CASES[case])}
 
 
 @pytest.mark.parametrize("case", PAPER_CASES)
-def test_each_case_runs_from_the_archive_in_libcosim_and_ecos(ssp, fmpy_reference, case):
+def test_each_case_runs_from_the_archive_in_libcosim_and_ecos(fmu_path, ssp, fmpy_reference, case):
     archive, unpacked = ssp
     ref = fmpy_reference[case]
     # libcosim: the archive itself gives the default set (circle); each
@@ -143,12 +145,12 @@ def test_each_case_runs_from_the_archive_in_libcosim_and_ecos(ssp, fmpy_referenc
     if case == "circle":
         runs["libcosim, archive"] = libcosim_run(archive)
     for engine, (got, applied) in runs.items():
-        assert applied == expected_applied(case), engine
+        assert applied == expected_applied(fmu_path, case), engine
         diff = {n: float(np.max(np.abs(got[:, j] - ref[:, j]))) for j, n in enumerate(OUTPUTS) if not np.array_equal(got[:, j], ref[:, j])}
         assert diff == {}, engine
 
 
-def test_ecos_command_runs_a_parameter_set_of_the_archive(ssp, fmpy_reference, tmp_path):
+def test_ecos_command_runs_a_parameter_set_of_the_archive(fmu_path, ssp, fmpy_reference, tmp_path):
     """`ecos simulate` as the README shows it; the bundled binary needs its
     run bit, which `make venv` sets."""
     import ecospy
@@ -172,4 +174,5 @@ def test_ecos_command_runs_a_parameter_set_of_the_archive(ssp, fmpy_reference, t
         row = by_time[float(k)]
         for j, n in enumerate(OUTPUTS):
             assert float(row[f"auv::{n}[REAL]"]) == pytest.approx(ref[k - 1, j], abs=1e-6), (k, n)
-    assert int(rows[-1]["auv::scenario[INT]"]) == 2 and int(rows[-1]["auv::controller[INT]"]) == 1
+    applied = {name: int(rows[-1][f"auv::{name}[INT]"]) for name in ("scenario", "controller")}
+    assert applied == selectors(fmu_path).resolve({"scenario": "sinusoid", "controller": "backstepping"})

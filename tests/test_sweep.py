@@ -147,7 +147,7 @@ def test_plant_only_damping_force_matches_perturbed_fmu(info):
     0.01 s RK4 step) follow the same path to a small fraction of the change
     the coefficients make."""
     open_loop = info.laws["open_loop"]
-    thrust = {"scenario": 1, "controller": open_loop, "tau_u_in": 10.0, "tau_r_in": 0.4}
+    thrust = {"scenario": info.circle, "controller": open_loop, "tau_u_in": 10.0, "tau_r_in": 0.4}
     factors = dict(zip(info.damping, [1.2, 0.8, 1.2, 0.8, 0.8, 1.2, 0.8, 1.2, 1.2, 0.8]))
     plant = {n: info.start[n] * f for n, f in factors.items()}
 

@@ -14,10 +14,9 @@ import subprocess
 import sys
 import time
 
-ROOT = pathlib.Path(__file__).resolve().parent.parent
-sys.path.insert(0, str(ROOT / "tests"))  # fmu_session: the FMI session the tests use too
+from auvfmu.session import Session
 
-from fmu_session import Session  # noqa: E402
+ROOT = pathlib.Path(__file__).resolve().parent.parent
 
 
 def core_rate():

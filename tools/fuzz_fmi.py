@@ -23,105 +23,23 @@ import ctypes as C
 import json
 import math
 import os
-import pathlib
 import random
 import subprocess
 import sys
 import tempfile
-import xml.etree.ElementTree as ET
 
-MODEL_DESCRIPTION = pathlib.Path(__file__).resolve().parent.parent / "modelDescription" / "modelDescription.xml"
+from auvfmu.fmi import GUID, LOGGER, N_STATES, SELECTOR_VALUES, VARIABLES, VR, Callbacks, bind
 
-
-def _variables(path):
-    """(GUID, {value reference: (type, min, max)}) of the model description."""
-    root = ET.parse(path).getroot()
-    out = {}
-    for sv in root.iter("ScalarVariable"):
-        (typ,) = list(sv)
-        lo, hi = typ.get("min"), typ.get("max")
-        conv = int if typ.tag == "Integer" else float
-        out[int(sv.get("valueReference"))] = (typ.tag, lo and conv(lo), hi and conv(hi))
-    return root.get("guid").encode(), out
-
-
-GUID, VARIABLES = _variables(MODEL_DESCRIPTION)
 N_VARS = len(VARIABLES)
 assert sorted(VARIABLES) == list(range(N_VARS))
-REALS = [v for v, (t, _, _) in VARIABLES.items() if t == "Real"]
-INTS = [v for v, (t, _, _) in VARIABLES.items() if t == "Integer"]
-BOOLS = [v for v, (t, _, _) in VARIABLES.items() if t == "Boolean"]
-NX = 10  # continuous states of model exchange
-
-LOGGER = C.CFUNCTYPE(None, C.c_void_p, C.c_char_p, C.c_int, C.c_char_p, C.c_char_p)
-
-
-class Callbacks(C.Structure):
-    _fields_ = [
-        ("logger", LOGGER),
-        ("allocateMemory", C.c_void_p),
-        ("freeMemory", C.c_void_p),
-        ("stepFinished", C.c_void_p),
-        ("componentEnvironment", C.c_void_p),
-    ]
-
-
-def bind(lib):
-    """Prototypes of the 44 functions (34 common and co-simulation, 10 model exchange)."""
-    P, I, D, S = C.c_void_p, C.c_int, C.c_double, C.c_size_t
-    sig = {
-        "fmi2GetTypesPlatform": (C.c_char_p, []),
-        "fmi2GetVersion": (C.c_char_p, []),
-        "fmi2SetDebugLogging": (I, [P, I, S, P]),
-        "fmi2Instantiate": (P, [C.c_char_p, I, C.c_char_p, C.c_char_p, P, I, I]),
-        "fmi2FreeInstance": (None, [P]),
-        "fmi2SetupExperiment": (I, [P, I, D, D, I, D]),
-        "fmi2EnterInitializationMode": (I, [P]),
-        "fmi2ExitInitializationMode": (I, [P]),
-        "fmi2Terminate": (I, [P]),
-        "fmi2Reset": (I, [P]),
-        "fmi2GetReal": (I, [P, P, S, P]),
-        "fmi2GetInteger": (I, [P, P, S, P]),
-        "fmi2GetBoolean": (I, [P, P, S, P]),
-        "fmi2GetString": (I, [P, P, S, P]),
-        "fmi2SetReal": (I, [P, P, S, P]),
-        "fmi2SetInteger": (I, [P, P, S, P]),
-        "fmi2SetBoolean": (I, [P, P, S, P]),
-        "fmi2SetString": (I, [P, P, S, P]),
-        "fmi2GetFMUstate": (I, [P, P]),
-        "fmi2SetFMUstate": (I, [P, P]),
-        "fmi2FreeFMUstate": (I, [P, P]),
-        "fmi2SerializedFMUstateSize": (I, [P, P, P]),
-        "fmi2SerializeFMUstate": (I, [P, P, P, S]),
-        "fmi2DeSerializeFMUstate": (I, [P, P, S, P]),
-        "fmi2GetDirectionalDerivative": (I, [P, P, S, P, S, P, P]),
-        "fmi2SetRealInputDerivatives": (I, [P, P, S, P, P]),
-        "fmi2GetRealOutputDerivatives": (I, [P, P, S, P, P]),
-        "fmi2DoStep": (I, [P, D, D, I]),
-        "fmi2CancelStep": (I, [P]),
-        "fmi2GetStatus": (I, [P, I, P]),
-        "fmi2GetRealStatus": (I, [P, I, P]),
-        "fmi2GetIntegerStatus": (I, [P, I, P]),
-        "fmi2GetBooleanStatus": (I, [P, I, P]),
-        "fmi2GetStringStatus": (I, [P, I, P]),
-        "fmi2EnterEventMode": (I, [P]),
-        "fmi2NewDiscreteStates": (I, [P, P]),
-        "fmi2EnterContinuousTimeMode": (I, [P]),
-        "fmi2CompletedIntegratorStep": (I, [P, I, P, P]),
-        "fmi2SetTime": (I, [P, D]),
-        "fmi2SetContinuousStates": (I, [P, P, S]),
-        "fmi2GetDerivatives": (I, [P, P, S]),
-        "fmi2GetEventIndicators": (I, [P, P, S]),
-        "fmi2GetContinuousStates": (I, [P, P, S]),
-        "fmi2GetNominalsOfContinuousStates": (I, [P, P, S]),
-    }
-    fns = {}
-    for name, (res, args) in sig.items():
-        f = getattr(lib, name)
-        f.restype = res
-        f.argtypes = args
-        fns[name] = f
-    return fns
+REALS = [vr for vr, v in VARIABLES.items() if v.type == "Real"]
+INTS = [vr for vr, v in VARIABLES.items() if v.type == "Integer"]
+BOOLS = [vr for vr, v in VARIABLES.items() if v.type == "Boolean"]
+NX = N_STATES  # continuous states of model exchange
+SCENARIO = VARIABLES[VR["scenario"]]
+# Every scenario; and the open loop, whose thrust the host sets.
+SCENARIOS = list(range(SCENARIO.min, SCENARIO.max + 1))
+OPEN_LOOP = SELECTOR_VALUES.value("controller", "open_loop")
 
 
 class Child:
@@ -237,10 +155,11 @@ class Child:
         self.status("fmi2SetupExperiment", self.f["fmi2SetupExperiment"](inst[0], 0, 0.0, 0.0, 0, 0.0))
         self.status("fmi2EnterInitializationMode", self.f["fmi2EnterInitializationMode"](inst[0]))
         if self.rng.random() < 0.5:
-            vr = (C.c_int * 1)(self.rng.choice([1, 2, 3, 4, 5]))
-            self.status("fmi2SetInteger", self.f["fmi2SetInteger"](inst[0], (C.c_uint * 1)(0), 1, vr))
+            value = (C.c_int * 1)(self.rng.choice(SCENARIOS))
+            self.status("fmi2SetInteger", self.f["fmi2SetInteger"](inst[0], (C.c_uint * 1)(VR["scenario"]), 1, value))
         if self.rng.random() < 0.3:
-            self.status("fmi2SetInteger", self.f["fmi2SetInteger"](inst[0], (C.c_uint * 1)(1), 1, (C.c_int * 1)(2)))
+            controller = (C.c_uint * 1)(VR["controller"])
+            self.status("fmi2SetInteger", self.f["fmi2SetInteger"](inst[0], controller, 1, (C.c_int * 1)(OPEN_LOOP)))
         self.status("fmi2ExitInitializationMode", self.f["fmi2ExitInitializationMode"](inst[0]))
         inst[1] = 0.0
         if self.rng.random() < 0.5:
@@ -327,7 +246,7 @@ class Child:
 
     def get_int(self):
         def check(v, x):
-            _, lo, hi = VARIABLES[v]
+            lo, hi = VARIABLES[v].min, VARIABLES[v].max
             if not (lo <= x <= hi):
                 raise AssertionError(f"fmi2GetInteger: vr {v} = {x} outside [{lo}, {hi}]")
         self._get("fmi2GetInteger", INTS, C.c_int, check)

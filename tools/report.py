@@ -55,10 +55,9 @@ from fmpy.fmi1 import FMICallException  # noqa: E402
 from fmpy.fmi2 import fmi2Real, fmi2ValueReference  # noqa: E402
 from matplotlib.patches import Rectangle  # noqa: E402
 
-ROOT = pathlib.Path(__file__).resolve().parent.parent
-sys.path.insert(0, str(ROOT / "tests"))  # fmu_session: the FMI session the tests use too
+from auvfmu.session import Session, display_unit  # noqa: E402
 
-from fmu_session import Session, display_unit  # noqa: E402
+ROOT = pathlib.Path(__file__).resolve().parent.parent
 
 DISTURBANCE = {"tau_dis_u": 5.0, "tau_dis_v": 5.0, "tau_dis_r": 2.0}
 PRINTED_K2 = {"K2": 2.0}

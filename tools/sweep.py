@@ -35,7 +35,6 @@ import json
 import math
 import os
 import pathlib
-import re
 import sys
 import time
 import uuid
@@ -46,6 +45,7 @@ ROOT = pathlib.Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT / "tools"))
 
 import sweep_run  # noqa: E402
+from auvfmu.selectors import Selectors, choices_of  # noqa: E402
 
 STOP_TIME = 500.0  # s
 STEADY_FROM = 300.0  # s: steady window [300, 500] s, as in docs/paper-notes.md
@@ -65,7 +65,8 @@ RESULT_FIELDS = sweep_run.RESULT_FIELDS
 
 class FmuInfo:
     """What the studies read from the model description: nominal start
-    values, Table II's coefficients, the controller's laws."""
+    values, Table II's coefficients, the selectors' values (the
+    controller's laws, the circle's scenario)."""
 
     def __init__(self, fmu_path):
         from fmpy import read_model_description
@@ -78,7 +79,9 @@ class FmuInfo:
         # The coefficients of Table II, in the model description's order.
         self.table2 = [v.name for v in self.md.modelVariables if v.causality == "parameter" and "Table II" in (v.description or "")]
         self.damping = [n for n in sweep_run.DAMPING if n in self.table2]
+        self.selectors = Selectors.from_model_description(self.md)
         self.laws = controller_laws(self.vars["controller"])
+        self.circle = self.selectors.value("scenario", "circle")
         self.n_unit = self.vars["n_p"].unit
         import hashlib
 
@@ -116,15 +119,9 @@ def controller_laws(var):
     """{name: value} of the `controller` variable: the items of its
     enumeration type if it has one, else the "N name" pairs of its
     description ("who sets tau_u and tau_r: 1 backstepping, 2 open_loop"),
-    values within its min and max."""
-    declared = var.declaredType
-    if declared is not None and getattr(declared, "items", None):
-        return {it.name: int(it.value) for it in declared.items}
-    lo = int(var.min) if var.min is not None else 1
-    hi = int(var.max) if var.max is not None else 1 << 30
-    text = (var.description or "").split(":", 1)[-1]
-    laws = {name: int(value) for value, name in re.findall(r"\b(\d+)\s+([A-Za-z_]\w*)", text) if lo <= int(value) <= hi}
-    return laws or {"backstepping": 1}
+    values within its min and max; the paper's law alone, 1, if it lists
+    none."""
+    return choices_of(var) or {"backstepping": 1}
 
 
 # ---------------------------------------------------------------- studies
@@ -170,7 +167,7 @@ def gains_study(info, runs):
         for k2, c3, u in cells:
             run_id = len(specs)
             start = {
-                "scenario": 1, "controller": backstepping, "K2": float(k2), "C3": float(c3),
+                "scenario": info.circle, "controller": backstepping, "K2": float(k2), "C3": float(c3),
                 # speed u: the acceleration phase ends at u, the circle of the same radius turns at u / R
                 "accel": float(u) / accel_time, "rate": math.copysign(float(u) / radius, rate0),
             }
@@ -180,7 +177,7 @@ def gains_study(info, runs):
             mean = dis["mean"] if dis else [0.0, 0.0, 0.0]
             rows.append({
                 "run_id": run_id, "study": "gains", "map": name, "law": "backstepping",
-                "controller": backstepping, "seed": -1, "scenario": 1,
+                "controller": backstepping, "seed": -1, "scenario": info.circle,
                 "K2": float(k2), "C3": float(c3), "speed_mps": float(u),
                 "accel": start["accel"], "rate": start["rate"],
                 "tau_dis_u": mean[0], "tau_dis_v": mean[1], "tau_dis_r": mean[2],
@@ -237,7 +234,7 @@ def montecarlo_study(info, runs, seed):
             plant = {n: info.start[n] * (1.0 + applied[n]) for n in info.table2}
             for law, value in laws:
                 run_id = len(specs)
-                start = {"scenario": 1, "controller": value}
+                start = {"scenario": info.circle, "controller": value}
                 if mode == "shared":
                     start.update(plant)
                     delta, interval = {}, GAINS_INTERVAL
@@ -248,7 +245,7 @@ def montecarlo_study(info, runs, seed):
                 specs.append(spec)
                 row = {
                     "run_id": run_id, "study": "montecarlo", "group": group, "mode": mode, "law": law,
-                    "controller": value, "seed": run_seed, "draw": j, "scenario": 1, "dis_kind": kind,
+                    "controller": value, "seed": run_seed, "draw": j, "scenario": info.circle, "dis_kind": kind,
                 }
                 for key in ("mean", "amp", "period", "phase"):
                     for axis, x in zip("uvr", dis[key]):

@@ -1,11 +1,14 @@
 """A low-level FMI 2.0 co-simulation session over FMPy that records what
-the FMU sends to the logger."""
+the FMU sends to the logger, and FMPy's `simulate_fmu` with the selectors
+given by name."""
 
 import ctypes
+import functools
 import itertools
+import os
 import weakref
 
-from fmpy import extract, read_model_description
+from fmpy import extract, read_model_description, simulate_fmu
 from fmpy.fmi2 import (
     FMU2Slave,
     fmi2CallbackFunctions,
@@ -15,6 +18,8 @@ from fmpy.fmi2 import (
     printLogMessage,
 )
 from fmpy.logging import addLoggerProxy
+
+from auvfmu.selectors import Selectors
 
 _libc = ctypes.CDLL(None)
 _libc.calloc.restype = ctypes.c_void_p
@@ -55,15 +60,21 @@ def display_unit(model_description, name):
     return shown.name, shown.factor
 
 
-# The paper's disturbance (N, N, N m) and its four cases, with the
-# selectors as Integers, as every host sets them.
-PAPER_DISTURBANCE = {"tau_dis_u": 5.0, "tau_dis_v": 5.0, "tau_dis_r": 2.0}
-PAPER_CASES = {
-    "circle": {"scenario": 1, "controller": 1},
-    "circle_disturbed": {"scenario": 1, "controller": 1, **PAPER_DISTURBANCE},
-    "sinusoid": {"scenario": 2, "controller": 1},
-    "sinusoid_disturbed": {"scenario": 2, "controller": 1, **PAPER_DISTURBANCE},
-}
+@functools.lru_cache(maxsize=None)
+def _selectors(path, mtime_ns):
+    return Selectors.from_model_description(read_model_description(path))
+
+
+def selectors(fmu_path):
+    """The selectors of the FMU at `fmu_path` (read once per file version)."""
+    path = os.fspath(fmu_path)
+    return _selectors(path, os.stat(path).st_mtime_ns)
+
+
+def simulate(fmu_path, start_values=None, **kwargs):
+    """FMPy's simulate_fmu with `start_values` whose selectors may be given
+    by name (`{"controller": "compensated"}`)."""
+    return simulate_fmu(fmu_path, start_values=selectors(fmu_path).resolve(start_values), **kwargs)
 
 
 class Session:
@@ -74,6 +85,7 @@ class Session:
 
     def __init__(self, fmu_path, unzipdir=None, name="auv", guid=None, logging_on=False, instantiate=True):
         self.md = read_model_description(fmu_path)
+        self.selectors = Selectors.from_model_description(self.md)
         self.unzipdir = unzipdir or extract(fmu_path)
         self.vr = {v.name: v.valueReference for v in self.md.modelVariables}
         self.messages = []
@@ -100,7 +112,7 @@ class Session:
         self.fmu.instantiate(callbacks=self.callbacks, loggingOn=self.logging_on)
 
     def start(self, start_values=None, stop=None):
-        """Setup, set start values, initialize."""
+        """Setup, set start values (selectors by name or Integer), initialize."""
         self.fmu.setupExperiment(startTime=0.0, stopTime=stop)
         self.fmu.enterInitializationMode()
         for name, value in (start_values or {}).items():
@@ -109,6 +121,10 @@ class Session:
         self.time = 0.0
 
     def set(self, name, value):
+        """Sets one variable by the type of `value`; a string is a choice of
+        a selector, set as its Integer."""
+        if isinstance(value, str):
+            value = self.selectors.value(name, value)
         vr = [self.vr[name]]
         if isinstance(value, bool):
             self.fmu.setBoolean(vr, [value])

@@ -1,0 +1,17 @@
+"""Support shared by the tools and the tests: the packaged FMU as the
+hosts see it.
+
+- `session`: one co-simulation instance through FMPy with a recording
+  logger (`Session`), FMPy's `simulate_fmu` with the selectors by name
+  (`simulate`), display units;
+- `selectors`: the values of the Integer selectors `scenario` and
+  `controller` by name, read from the model description's own
+  descriptions of those variables;
+- `cases`: the paper's disturbance and its four cases;
+- `fmi`: ctypes prototypes of the 44 FMI 2.0 functions and the committed
+  model description's variables, for hosts that call the shared library
+  directly (the fuzz harness, the stress tests).
+
+The tools put `tools/` on the import path by being run from it; the tests
+by `tests/conftest.py`.
+"""
