@@ -36,7 +36,8 @@ def c_host_dostep_ns(fmu):
     lib = unpacked / "binaries" / "linux64" / "AuvTracking.so"
     xml = (unpacked / "modelDescription.xml").read_text()
     guid = xml.split('guid="', 1)[1].split('"', 1)[0]
-    exe = fmu.parent / "bench_dostep"
+    exe = ROOT / "target" / "bench_dostep"  # a build product, not for dist/
+    exe.parent.mkdir(exist_ok=True)
     subprocess.run(["cc", "-O2", "-o", str(exe), str(ROOT / "tools" / "bench_dostep.c"), "-ldl"], check=True)
     out = subprocess.run([str(exe), str(lib), guid], check=True, capture_output=True, text=True).stdout
     return float(out.split("=", 1)[1])
