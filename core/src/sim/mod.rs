@@ -1,6 +1,10 @@
 //! Closed-loop simulation: plant + controller + thrusters + reference,
-//! integrated with fixed-step RK4 over the state
-//! `[x, y, psi, u, v, r, delta]`.
+//! integrated with fixed-step RK4 over the [`State`] (the plant's, the
+//! law's `delta` and the disturbance observer's).
+//!
+//! This file holds the [`Simulation`] and its closed loop; `scenario.rs`
+//! what a run is made of, `settings.rs` what changes it from outside,
+//! `stepping.rs` how it advances in time, `outputs.rs` what it reports.
 
 use nalgebra::{SVector, Vector3};
 
