@@ -5,6 +5,7 @@
 
 pub mod choices;
 pub mod exchange;
+mod rows;
 pub mod serialize;
 pub mod state;
 pub mod units;

@@ -1,18 +1,21 @@
 //! The table of the AUV model's variables: one row per FMI variable, with
 //! its value reference, type, causality, variability, unit, start value,
 //! bounds and description. The names, units and descriptions of the vehicle
-//! parameters, gains, thrusters, presets and controllers come from the core
-//! (`auv_core`'s `FIELDS`, `PRESETS`, `ControlMode`), so that adding one is
-//! one change there. `modelDescription.xml` and `documentation/index.html`
-//! are generated from this table (see [`super::xml`]), and a test fails
-//! when the committed `modelDescription/modelDescription.xml` drifts.
+//! parameters, gains, thrusters, presets and controllers, and the names,
+//! order and units of the outputs, come from the core (`auv_core`'s
+//! `FIELDS`, `PRESETS`, `ControlMode`, `Outputs::FIELDS`; the rows are
+//! built in `rows.rs`), so that adding one is one change there.
+//! `modelDescription.xml` and `documentation/index.html` are generated from
+//! this table (see [`super::xml`]), and a test fails when the committed
+//! `modelDescription/modelDescription.xml` drifts.
 
 use std::borrow::Cow;
 
 use auv_core::thruster::Thrusters;
-use auv_core::{Gains, ObserverGains, Shape, Trajectory, VehicleParams};
+use auv_core::Outputs;
 
 pub use super::choices::{Choices, Item, CONTROLLERS, SCENARIOS};
+use super::rows::{self, *};
 use super::units::{k_from_core, THRUST_COEFFICIENT};
 pub use super::units::{Unit, UNITS};
 
@@ -134,14 +137,15 @@ pub mod vr {
     /// First output; outputs run to [`LAST_OUTPUT`] in the order of
     /// [`super::OUTPUT_NAMES`].
     pub const FIRST_OUTPUT: u32 = 53;
-    pub const N_P: u32 = 69;
-    pub const N_S: u32 = 70;
-    pub const D_R: u32 = 72;
-    pub const DELTA_DEN: u32 = 73;
+    pub const N_P: u32 = output("n_p");
+    pub const N_S: u32 = output("n_s");
+    pub const D_R: u32 = output("D_r");
+    pub const DELTA_DEN: u32 = output("delta_den");
     /// First of the observer's estimates tau_dis_u_hat, _v_hat, _r_hat.
-    pub const ESTIMATE: u32 = 74;
-    pub const SATURATED: u32 = 77;
-    pub const LAST_OUTPUT: u32 = 77;
+    pub const ESTIMATE: u32 = output("tau_dis_u_hat");
+    /// The Boolean output, after the Real ones.
+    pub const SATURATED: u32 = FIRST_OUTPUT + super::OUTPUT_NAMES.len() as u32;
+    pub const LAST_OUTPUT: u32 = SATURATED;
     /// First of the observer's states z_u, z_v, z_r (locals).
     pub const Z: u32 = 78;
     /// First of the state derivatives der_x .. der_z_r (locals), in the
@@ -156,263 +160,55 @@ pub mod vr {
         FIRST_OUTPUT + 3,
         FIRST_OUTPUT + 4,
         FIRST_OUTPUT + 5,
-        FIRST_OUTPUT + 18,
+        output("delta"),
         Z,
         Z + 1,
         Z + 2,
     ];
     /// Number of variables.
     pub const COUNT: usize = 91;
+
+    /// Value reference of the core's Real output `name`, one of
+    /// [`super::OUTPUT_NAMES`]; any other name fails the build.
+    pub const fn output(name: &str) -> u32 {
+        let mut i = 0;
+        while i < super::OUTPUT_NAMES.len() {
+            if super::rows::same(super::OUTPUT_NAMES[i], name) {
+                return FIRST_OUTPUT + i as u32;
+            }
+            i += 1;
+        }
+        panic!("not a Real output of the core (Outputs::FIELDS)")
+    }
 }
+
+/// Number of Real outputs: the core's output fields but `t` and
+/// `saturated`.
+const N_REAL_OUTPUTS: usize = Outputs::FIELDS.len() - 2;
 
 /// Real outputs in value-reference order from [`vr::FIRST_OUTPUT`]: the
-/// core's output fields after `t`, up to `saturated` (checked by a test).
-pub const OUTPUT_NAMES: [&str; 24] = [
-    "x",
-    "y",
-    "psi",
-    "u",
-    "v",
-    "r",
-    "x_d",
-    "y_d",
-    "psi_d",
-    "x_e",
-    "y_e",
-    "psi_e",
-    "heading_error",
-    "pos_error",
-    "tau_u",
-    "tau_r",
-    "n_p",
-    "n_s",
-    "delta",
-    "D_r",
-    "delta_den",
-    "tau_dis_u_hat",
-    "tau_dis_v_hat",
-    "tau_dis_r_hat",
-];
-
-const fn param(
-    name: &'static str,
-    vr: u32,
-    unit: Option<&'static str>,
-    start: f64,
-    variability: Variability,
-    description: &'static str,
-) -> Var {
-    Var {
-        name,
-        vr,
-        kind: Kind::Real,
-        causality: Causality::Parameter,
-        variability,
-        unit,
-        display_unit: None,
-        start: Some(Value::Real(start)),
-        min: None,
-        max: None,
-        description,
+/// core's output fields ([`Outputs::FIELDS`]) after `t`, up to `saturated`,
+/// which is the FMU's one Boolean output ([`vr::SATURATED`]).
+pub const OUTPUT_NAMES: [&str; N_REAL_OUTPUTS] = {
+    assert!(rows::same(Outputs::FIELDS[0].0, "t"));
+    assert!(rows::same(
+        Outputs::FIELDS[N_REAL_OUTPUTS + 1].0,
+        "saturated"
+    ));
+    let mut names = [""; N_REAL_OUTPUTS];
+    let mut i = 0;
+    while i < N_REAL_OUTPUTS {
+        names[i] = Outputs::FIELDS[1 + i].0;
+        i += 1;
     }
-}
-
-const fn fixed(
-    name: &'static str,
-    vr: u32,
-    unit: &'static str,
-    start: f64,
-    d: &'static str,
-) -> Var {
-    param(name, vr, Some(unit), start, Variability::Fixed, d)
-}
-
-/// Bounds `[lo, hi]`: generous physical limits, so that a mistyped or
-/// hostile value is refused with a message instead of driving the model
-/// far outside anything it was built for.
-const fn within(mut v: Var, lo: f64, hi: f64) -> Var {
-    v.min = Some(lo);
-    v.max = Some(hi);
-    v
-}
-
-const fn input(name: &'static str, vr: u32, unit: &'static str, d: &'static str) -> Var {
-    Var {
-        name,
-        vr,
-        kind: Kind::Real,
-        causality: Causality::Input,
-        variability: Variability::Continuous,
-        unit: Some(unit),
-        display_unit: None,
-        start: Some(Value::Real(0.0)),
-        min: None,
-        max: None,
-        description: d,
-    }
-}
-
-/// A local: a model-exchange state that is not an output, or a state
-/// derivative (computed, continuous, no start value).
-const fn local(name: &'static str, vr: u32, unit: &'static str, d: &'static str) -> Var {
-    Var {
-        causality: Causality::Local,
-        ..output(name, vr, Some(unit), d)
-    }
-}
-
-const fn output(name: &'static str, vr: u32, unit: Option<&'static str>, d: &'static str) -> Var {
-    Var {
-        name,
-        vr,
-        kind: Kind::Real,
-        causality: Causality::Output,
-        variability: Variability::Continuous,
-        unit,
-        display_unit: None,
-        start: None,
-        min: None,
-        max: None,
-        description: d,
-    }
-}
-
-const fn boolean(
-    name: &'static str,
-    vr: u32,
-    causality: Causality,
-    variability: Variability,
-    start: Option<Value>,
-    d: &'static str,
-) -> Var {
-    Var {
-        name,
-        vr,
-        kind: Kind::Boolean,
-        causality,
-        variability,
-        unit: None,
-        display_unit: None,
-        start,
-        min: None,
-        max: None,
-        description: d,
-    }
-}
-
-/// A selector: an Integer parameter in `1..=choices.max()`, starting at 1.
-const fn choice(name: &'static str, vr: u32, choices: &'static Choices) -> Var {
-    Var {
-        name,
-        vr,
-        kind: Kind::Choice(choices),
-        causality: Causality::Parameter,
-        variability: Variability::Fixed,
-        unit: None,
-        display_unit: None,
-        start: Some(Value::Integer(1)),
-        min: Some(1.0),
-        max: Some(choices.max() as f64),
-        description: choices.what,
-    }
-}
-
-/// `v` shown in `display` (a display unit of its unit).
-const fn shown_in(mut v: Var, display: &'static str) -> Var {
-    v.display_unit = Some(display);
-    v
-}
-
-/// Gain `i` of `Gains::FIELDS`, tunable, in [0, 1000].
-const fn gain(i: usize) -> Var {
-    let f = Gains::FIELDS[i];
-    let g = Gains::DEFAULT;
-    let start = [g.c1, g.c2, g.c3, g.k1, g.k2][i];
-    let v = param(
-        f.name,
-        vr::GAINS + i as u32,
-        Some(f.unit),
-        start,
-        Variability::Tunable,
-        f.description,
-    );
-    within(v, 0.0, 1000.0)
-}
-
-/// Vehicle parameter `i` of `VehicleParams::FIELDS`, fixed: mass and
-/// inertia in [0, 1e6], `xg` in [-100, 100] m, the derivatives in
-/// [-1e6, 1e6].
-const fn vehicle(i: usize) -> Var {
-    let f = VehicleParams::FIELDS[i];
-    let start = VehicleParams::JUBILEE.to_array()[i];
-    let v = fixed(f.name, vr::VEHICLE + i as u32, f.unit, start, f.description);
-    match i {
-        0 | 1 => within(v, 0.0, 1e6),
-        2 => within(v, -100.0, 100.0),
-        _ => within(v, -1e6, 1e6),
-    }
-}
-
-/// Thruster parameter `i` of `Thrusters::FIELDS`, with its unit, start
-/// value, bounds and description as given (`k_thrust` is in SI units
-/// here, N/(rad/s)², not in the core's N/rpm²).
-const fn thruster(
-    i: usize,
-    unit: &'static str,
-    start: f64,
-    (lo, hi): (f64, f64),
-    description: &'static str,
-) -> Var {
-    let f = Thrusters::FIELDS[i];
-    let v = param(
-        f.name,
-        vr::LEVER + i as u32,
-        Some(unit),
-        start,
-        Variability::Fixed,
-        description,
-    );
-    within(v, lo, hi)
-}
+    names
+};
 
 /// Bounds of `k_thrust`, N/(rad/s)²: in the core's units about
 /// [1.1e-12, 1.1] N/rpm², above the core's smallest accepted
 /// [`auv_core::thruster::MIN_K`].
 pub const K_THRUST_BOUNDS: (f64, f64) = (1e-10, 100.0);
 
-/// Observer parameter `i` of `ObserverGains::FIELDS`, tunable, in
-/// `bounds`.
-const fn observer(i: usize, unit: &'static str, bounds: (f64, f64)) -> Var {
-    let f = ObserverGains::FIELDS[i];
-    let start = ObserverGains::DEFAULT.to_array()[i];
-    let v = param(
-        f.name,
-        vr::OBSERVER + i as u32,
-        Some(unit),
-        start,
-        Variability::Tunable,
-        f.description,
-    );
-    within(v, bounds.0, bounds.1)
-}
-
-const TH: Thrusters = Thrusters::JUBILEE;
-const TR: Trajectory = Trajectory::CIRCLE;
-const CIRCLE: (f64, f64, f64) = match Trajectory::CIRCLE.shape {
-    Shape::Circle {
-        radius,
-        rate,
-        y_offset,
-    } => (radius, rate, y_offset),
-    _ => (0.0, 0.0, 0.0),
-};
-const SINUSOID: (f64, f64) = match Trajectory::SINUSOID.shape {
-    Shape::Sinusoid {
-        amplitude,
-        wavenumber,
-    } => (amplitude, wavenumber),
-    _ => (0.0, 0.0),
-};
 use Causality::Parameter;
 use Variability::{Fixed, Tunable};
 
@@ -471,43 +267,31 @@ pub const VARIABLES: [Var; vr::COUNT] = [
     observer(0, "1/s", (1e-3, 100.0)),
     observer(1, "N", (1e-3, 1e4)),
     observer(2, "N.m", (1e-3, 1e4)),
-    output("x", vr::FIRST_OUTPUT, Some("m"), "earth-frame position x (north)"),
-    output("y", vr::FIRST_OUTPUT + 1, Some("m"), "earth-frame position y (east)"),
-    shown_in(output("psi", vr::FIRST_OUTPUT + 2, Some("rad"), "heading, continuous (not wrapped)"), "deg"),
-    output("u", vr::FIRST_OUTPUT + 3, Some("m/s"), "surge velocity"),
-    output("v", vr::FIRST_OUTPUT + 4, Some("m/s"), "sway velocity"),
-    shown_in(output("r", vr::FIRST_OUTPUT + 5, Some("rad/s"), "yaw rate"), "deg/s"),
-    output("x_d", vr::FIRST_OUTPUT + 6, Some("m"), "reference x_d"),
-    output("y_d", vr::FIRST_OUTPUT + 7, Some("m"), "reference y_d"),
-    shown_in(output("psi_d", vr::FIRST_OUTPUT + 8, Some("rad"), "path heading psi_d (eq. 14)"), "deg"),
-    output("x_e", vr::FIRST_OUTPUT + 9, Some("m"), "tangential error of the transformed point (eq. 13)"),
-    output("y_e", vr::FIRST_OUTPUT + 10, Some("m"), "cross-track error of the transformed point (eq. 13)"),
-    shown_in(output("psi_e", vr::FIRST_OUTPUT + 11, Some("rad"), "modified heading error psi - psi_d + delta (eq. 16)"), "deg"),
-    shown_in(output("heading_error", vr::FIRST_OUTPUT + 12, Some("rad"), "heading error psi - psi_d, wrapped to (-pi, pi]"), "deg"),
-    output("pos_error", vr::FIRST_OUTPUT + 13, Some("m"), "position error sqrt(x_e^2 + y_e^2)"),
-    output("tau_u", vr::FIRST_OUTPUT + 14, Some("N"), "surge force acting on the vehicle"),
-    output("tau_r", vr::FIRST_OUTPUT + 15, Some("N.m"), "yaw moment acting on the vehicle"),
-    shown_in(output("n_p", vr::FIRST_OUTPUT + 16, Some("rad/s"), "port thruster speed"), "rpm"),
-    shown_in(output("n_s", vr::FIRST_OUTPUT + 17, Some("rad/s"), "starboard thruster speed"), "rpm"),
-    shown_in(output("delta", vr::FIRST_OUTPUT + 18, Some("rad"), "controller state delta (eq. 6)"), "deg"),
-    output("D_r", vr::FIRST_OUTPUT + 19, None, "controller margin D_r (eq. 20); the step fails below 0.1; 0 when the law is not running (controller = open_loop)"),
-    output("delta_den", vr::FIRST_OUTPUT + 20, Some("m/s"), "denominator of eq. (6); the step fails (model exchange: the derivatives are discarded) when |delta_den| < 1e-3 m/s on a curved path or with |delta| > 1e-12 rad; 0 when the law is not running (controller = open_loop)"),
-    output("tau_dis_u_hat", vr::ESTIMATE, Some("N"), "the compensated law's estimate of tau_dis_u (its disturbance observer); 0 for the other controllers"),
-    output("tau_dis_v_hat", vr::ESTIMATE + 1, Some("N"), "the compensated law's estimate of tau_dis_v; 0 for the other controllers"),
-    output("tau_dis_r_hat", vr::ESTIMATE + 2, Some("N.m"), "the compensated law's estimate of tau_dis_r; 0 for the other controllers"),
-    Var {
-        name: "saturated",
-        vr: vr::SATURATED,
-        kind: Kind::Boolean,
-        causality: Causality::Output,
-        variability: Variability::Discrete,
-        unit: None,
-        display_unit: None,
-        start: None,
-        min: None,
-        max: None,
-        description: "a thruster is at max_thrust",
-    },
+    output("x", "earth-frame position x (north)"),
+    output("y", "earth-frame position y (east)"),
+    shown_in(output("psi", "heading, continuous (not wrapped)"), "deg"),
+    output("u", "surge velocity"),
+    output("v", "sway velocity"),
+    shown_in(output("r", "yaw rate"), "deg/s"),
+    output("x_d", "reference x_d"),
+    output("y_d", "reference y_d"),
+    shown_in(output("psi_d", "path heading psi_d (eq. 14)"), "deg"),
+    output("x_e", "tangential error of the transformed point (eq. 13)"),
+    output("y_e", "cross-track error of the transformed point (eq. 13)"),
+    shown_in(output("psi_e", "modified heading error psi - psi_d + delta (eq. 16)"), "deg"),
+    shown_in(output("heading_error", "heading error psi - psi_d, wrapped to (-pi, pi]"), "deg"),
+    output("pos_error", "position error sqrt(x_e^2 + y_e^2)"),
+    output("tau_u", "surge force acting on the vehicle"),
+    output("tau_r", "yaw moment acting on the vehicle"),
+    shown_in(output("n_p", "port thruster speed"), "rpm"),
+    shown_in(output("n_s", "starboard thruster speed"), "rpm"),
+    shown_in(output("delta", "controller state delta (eq. 6)"), "deg"),
+    output("D_r", "controller margin D_r (eq. 20); the step fails below 0.1; 0 when the law is not running (controller = open_loop)"),
+    output("delta_den", "denominator of eq. (6); the step fails (model exchange: the derivatives are discarded) when |delta_den| < 1e-3 m/s on a curved path or with |delta| > 1e-12 rad; 0 when the law is not running (controller = open_loop)"),
+    output("tau_dis_u_hat", "the compensated law's estimate of tau_dis_u (its disturbance observer); 0 for the other controllers"),
+    output("tau_dis_v_hat", "the compensated law's estimate of tau_dis_v; 0 for the other controllers"),
+    output("tau_dis_r_hat", "the compensated law's estimate of tau_dis_r; 0 for the other controllers"),
+    SATURATED,
     local("z_u", vr::Z, "N", "state of the compensated law's disturbance observer in surge (a model-exchange state; constant 0 for the other controllers)"),
     local("z_v", vr::Z + 1, "N", "state of the disturbance observer in sway (a model-exchange state)"),
     local("z_r", vr::Z + 2, "N.m", "state of the disturbance observer in yaw (a model-exchange state)"),

@@ -1,7 +1,8 @@
 //! Tests of the variable table.
 
-use super::super::units::k_to_core;
+use super::super::units::{k_to_core, RAD_S_PER_RPM};
 use super::*;
+use auv_core::{Gains, VehicleParams};
 
 #[test]
 fn value_references_are_indices_and_names_unique() {
@@ -35,17 +36,6 @@ fn value_references_are_indices_and_names_unique() {
     ] {
         assert_eq!(VARIABLES[v as usize].name, name);
     }
-    for (i, name) in OUTPUT_NAMES.iter().enumerate() {
-        assert_eq!(VARIABLES[vr::FIRST_OUTPUT as usize + i].name, *name);
-    }
-    assert_eq!(
-        vr::FIRST_OUTPUT as usize + OUTPUT_NAMES.len(),
-        vr::SATURATED as usize
-    );
-    // The Real outputs are the core's output fields after `t`.
-    let core: Vec<&str> = auv_core::Outputs::FIELDS.iter().map(|(n, _)| *n).collect();
-    assert_eq!(&core[1..1 + OUTPUT_NAMES.len()], &OUTPUT_NAMES[..]);
-    assert_eq!(core.last(), Some(&"saturated"));
     // The states are named after the core's, their derivatives der_<state>.
     for (i, (&s, name)) in vr::STATES
         .iter()
@@ -59,6 +49,51 @@ fn value_references_are_indices_and_names_unique() {
         assert_eq!(der.causality, Causality::Local);
     }
     assert_eq!(vr::DERIVATIVE as usize + vr::STATES.len(), vr::COUNT);
+}
+
+/// The outputs are the core's output fields after `t`, in its order, with
+/// its units in the FMU's SI spelling; the thruster speeds, the only
+/// outputs the FMU converts, are the ones the core gives in rpm.
+#[test]
+fn outputs_are_the_cores_fields_in_si_units() {
+    let core = &auv_core::Outputs::FIELDS;
+    assert_eq!(core.len(), OUTPUT_NAMES.len() + 2);
+    for (i, &(name, core_unit)) in core[1..core.len() - 1].iter().enumerate() {
+        let v = &VARIABLES[vr::FIRST_OUTPUT as usize + i];
+        assert_eq!((v.name, v.kind), (name, Kind::Real));
+        assert_eq!((OUTPUT_NAMES[i], v.causality), (name, Causality::Output));
+        let unit = match core_unit {
+            "1" => None,
+            "N m" => Some("N.m"),
+            "rpm" => Some("rad/s"),
+            u => Some(u),
+        };
+        assert_eq!(v.unit, unit, "{name}");
+        assert_eq!(
+            core_unit == "rpm",
+            [vr::N_P, vr::N_S].contains(&v.vr),
+            "{name}"
+        );
+    }
+    let rad_s = UNITS.iter().find(|u| u.name == "rad/s").unwrap();
+    assert!(rad_s.display.contains(&("rpm", 1.0 / RAD_S_PER_RPM)));
+    let saturated = &VARIABLES[vr::SATURATED as usize];
+    assert_eq!(
+        (saturated.name, saturated.kind),
+        (core[core.len() - 1].0, Kind::Boolean)
+    );
+    // Value references are the model description's: a change of the
+    // core's order must show here (and change the GUID).
+    assert_eq!(
+        [vr::N_P, vr::D_R, vr::ESTIMATE, vr::SATURATED, vr::STATES[6]],
+        [69, 72, 74, 77, 71]
+    );
+}
+
+#[test]
+#[should_panic(expected = "not a Real output")]
+fn a_name_that_is_no_core_output_has_no_value_reference() {
+    vr::output("saturated");
 }
 
 #[test]

@@ -1,0 +1,285 @@
+//! The constructors of the rows of [`VARIABLES`](super::variables::VARIABLES):
+//! the parameters, gains, thrusters, observer settings and outputs take
+//! their names, start values, descriptions and units from the core
+//! (`FIELDS` of `VehicleParams`, `Gains`, `Thrusters`, `ObserverGains` and
+//! `Outputs`), bounds and the FMU's own wording from here.
+
+use auv_core::thruster::Thrusters;
+use auv_core::{Gains, ObserverGains, Outputs, Shape, Trajectory, VehicleParams};
+
+use super::choices::Choices;
+use super::variables::{vr, Kind, Var};
+use crate::fmi2::{Causality, Value, Variability};
+
+/// Whether `a` and `b` are the same text (`==` in a constant).
+pub(super) const fn same(a: &str, b: &str) -> bool {
+    let (a, b) = (a.as_bytes(), b.as_bytes());
+    if a.len() != b.len() {
+        return false;
+    }
+    let mut i = 0;
+    while i < a.len() {
+        if a[i] != b[i] {
+            return false;
+        }
+        i += 1;
+    }
+    true
+}
+
+/// The model description's unit of a core output given in `core_unit`
+/// (as [`Outputs::FIELDS`] writes it): none for a number (`1`), the FMI
+/// spelling `N.m` of `N m`, and rad/s for the thruster speeds, which the
+/// core gives in rpm and the FMU in SI ([`super::units::RAD_S_PER_RPM`]);
+/// otherwise the same.
+pub(super) const fn si_unit(core_unit: &'static str) -> Option<&'static str> {
+    if same(core_unit, "1") {
+        None
+    } else if same(core_unit, "N m") {
+        Some("N.m")
+    } else if same(core_unit, "rpm") {
+        Some("rad/s")
+    } else {
+        Some(core_unit)
+    }
+}
+
+pub(super) const fn param(
+    name: &'static str,
+    vr: u32,
+    unit: Option<&'static str>,
+    start: f64,
+    variability: Variability,
+    description: &'static str,
+) -> Var {
+    Var {
+        name,
+        vr,
+        kind: Kind::Real,
+        causality: Causality::Parameter,
+        variability,
+        unit,
+        display_unit: None,
+        start: Some(Value::Real(start)),
+        min: None,
+        max: None,
+        description,
+    }
+}
+
+pub(super) const fn fixed(
+    name: &'static str,
+    vr: u32,
+    unit: &'static str,
+    start: f64,
+    d: &'static str,
+) -> Var {
+    param(name, vr, Some(unit), start, Variability::Fixed, d)
+}
+
+/// Bounds `[lo, hi]`: generous physical limits, so that a mistyped or
+/// hostile value is refused with a message instead of driving the model
+/// far outside anything it was built for.
+pub(super) const fn within(mut v: Var, lo: f64, hi: f64) -> Var {
+    v.min = Some(lo);
+    v.max = Some(hi);
+    v
+}
+
+pub(super) const fn input(name: &'static str, vr: u32, unit: &'static str, d: &'static str) -> Var {
+    Var {
+        name,
+        vr,
+        kind: Kind::Real,
+        causality: Causality::Input,
+        variability: Variability::Continuous,
+        unit: Some(unit),
+        display_unit: None,
+        start: Some(Value::Real(0.0)),
+        min: None,
+        max: None,
+        description: d,
+    }
+}
+
+/// A local: a model-exchange state that is not an output, or a state
+/// derivative (computed, continuous, no start value).
+pub(super) const fn local(name: &'static str, vr: u32, unit: &'static str, d: &'static str) -> Var {
+    Var {
+        causality: Causality::Local,
+        ..computed(name, vr, Some(unit), d)
+    }
+}
+
+/// A Real the FMU computes: an output (no start value, continuous).
+const fn computed(name: &'static str, vr: u32, unit: Option<&'static str>, d: &'static str) -> Var {
+    Var {
+        name,
+        vr,
+        kind: Kind::Real,
+        causality: Causality::Output,
+        variability: Variability::Continuous,
+        unit,
+        display_unit: None,
+        start: None,
+        min: None,
+        max: None,
+        description: d,
+    }
+}
+
+/// The core's Real output `name` (value reference [`vr::output`]), with
+/// its unit from [`Outputs::FIELDS`] ([`si_unit`]) and the description `d`.
+pub(super) const fn output(name: &'static str, d: &'static str) -> Var {
+    let vr = vr::output(name);
+    let unit = si_unit(Outputs::FIELDS[(vr - vr::FIRST_OUTPUT) as usize + 1].1);
+    computed(name, vr, unit, d)
+}
+
+/// The Boolean output `saturated`, the core's last output field: whether a
+/// thruster is at `max_thrust`.
+pub(super) const SATURATED: Var = Var {
+    name: Outputs::FIELDS[Outputs::FIELDS.len() - 1].0,
+    vr: vr::SATURATED,
+    kind: Kind::Boolean,
+    causality: Causality::Output,
+    variability: Variability::Discrete,
+    unit: None,
+    display_unit: None,
+    start: None,
+    min: None,
+    max: None,
+    description: "a thruster is at max_thrust",
+};
+
+pub(super) const fn boolean(
+    name: &'static str,
+    vr: u32,
+    causality: Causality,
+    variability: Variability,
+    start: Option<Value>,
+    d: &'static str,
+) -> Var {
+    Var {
+        name,
+        vr,
+        kind: Kind::Boolean,
+        causality,
+        variability,
+        unit: None,
+        display_unit: None,
+        start,
+        min: None,
+        max: None,
+        description: d,
+    }
+}
+
+/// A selector: an Integer parameter in `1..=choices.max()`, starting at 1.
+pub(super) const fn choice(name: &'static str, vr: u32, choices: &'static Choices) -> Var {
+    Var {
+        name,
+        vr,
+        kind: Kind::Choice(choices),
+        causality: Causality::Parameter,
+        variability: Variability::Fixed,
+        unit: None,
+        display_unit: None,
+        start: Some(Value::Integer(1)),
+        min: Some(1.0),
+        max: Some(choices.max() as f64),
+        description: choices.what,
+    }
+}
+
+/// `v` shown in `display` (a display unit of its unit).
+pub(super) const fn shown_in(mut v: Var, display: &'static str) -> Var {
+    v.display_unit = Some(display);
+    v
+}
+
+/// Gain `i` of `Gains::FIELDS`, tunable, in [0, 1000].
+pub(super) const fn gain(i: usize) -> Var {
+    let f = Gains::FIELDS[i];
+    let g = Gains::DEFAULT;
+    let start = [g.c1, g.c2, g.c3, g.k1, g.k2][i];
+    let v = param(
+        f.name,
+        vr::GAINS + i as u32,
+        Some(f.unit),
+        start,
+        Variability::Tunable,
+        f.description,
+    );
+    within(v, 0.0, 1000.0)
+}
+
+/// Vehicle parameter `i` of `VehicleParams::FIELDS`, fixed: mass and
+/// inertia in [0, 1e6], `xg` in [-100, 100] m, the derivatives in
+/// [-1e6, 1e6].
+pub(super) const fn vehicle(i: usize) -> Var {
+    let f = VehicleParams::FIELDS[i];
+    let start = VehicleParams::JUBILEE.to_array()[i];
+    let v = fixed(f.name, vr::VEHICLE + i as u32, f.unit, start, f.description);
+    match i {
+        0 | 1 => within(v, 0.0, 1e6),
+        2 => within(v, -100.0, 100.0),
+        _ => within(v, -1e6, 1e6),
+    }
+}
+
+/// Thruster parameter `i` of `Thrusters::FIELDS`, with its unit, start
+/// value, bounds and description as given (`k_thrust` is in SI units
+/// here, N/(rad/s)², not in the core's N/rpm²).
+pub(super) const fn thruster(
+    i: usize,
+    unit: &'static str,
+    start: f64,
+    (lo, hi): (f64, f64),
+    description: &'static str,
+) -> Var {
+    let f = Thrusters::FIELDS[i];
+    let v = param(
+        f.name,
+        vr::LEVER + i as u32,
+        Some(unit),
+        start,
+        Variability::Fixed,
+        description,
+    );
+    within(v, lo, hi)
+}
+
+/// Observer parameter `i` of `ObserverGains::FIELDS`, tunable, in
+/// `bounds`.
+pub(super) const fn observer(i: usize, unit: &'static str, bounds: (f64, f64)) -> Var {
+    let f = ObserverGains::FIELDS[i];
+    let start = ObserverGains::DEFAULT.to_array()[i];
+    let v = param(
+        f.name,
+        vr::OBSERVER + i as u32,
+        Some(unit),
+        start,
+        Variability::Tunable,
+        f.description,
+    );
+    within(v, bounds.0, bounds.1)
+}
+
+pub(super) const TH: Thrusters = Thrusters::JUBILEE;
+pub(super) const TR: Trajectory = Trajectory::CIRCLE;
+pub(super) const CIRCLE: (f64, f64, f64) = match Trajectory::CIRCLE.shape {
+    Shape::Circle {
+        radius,
+        rate,
+        y_offset,
+    } => (radius, rate, y_offset),
+    _ => (0.0, 0.0, 0.0),
+};
+pub(super) const SINUSOID: (f64, f64) = match Trajectory::SINUSOID.shape {
+    Shape::Sinusoid {
+        amplitude,
+        wavenumber,
+    } => (amplitude, wavenumber),
+    _ => (0.0, 0.0),
+};
