@@ -295,8 +295,10 @@ pub fn scenarios() -> Result<JsValue, JsValue> {
 
 /// The control laws accepted as `controller` and by `setController`: the
 /// core's closed-loop [`auv_core::ControlMode`]s in order (`backstepping`,
-/// the paper's; `compensated`), as an array of `{name, description}`. The
-/// open loop is not offered: the page has no inputs for its thrust.
+/// the paper's; `compensated`), as an array of `{name, description,
+/// observer}`, `observer` telling whether the law's frames carry the
+/// disturbance observer's estimates. The open loop is not offered: the page
+/// has no inputs for its thrust.
 #[wasm_bindgen]
 pub fn controllers() -> Result<JsValue, JsValue> {
     to_js(&names::controller_menu())

@@ -47,6 +47,13 @@ pub const CONTROLLER_NAMES: [&str; CONTROLLERS.len()] = {
     names
 };
 
+/// Whether the law `mode` runs the disturbance observer, so that its
+/// frames carry the estimates `tau_dis_u_hat`, `tau_dis_v_hat`,
+/// `tau_dis_r_hat` (N, N, N m; 0 for the other laws).
+pub const fn has_observer(mode: ControlMode) -> bool {
+    matches!(mode, ControlMode::Compensated)
+}
+
 /// One entry of a page's menu of scenarios or controllers.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
 pub struct MenuEntry {
@@ -64,11 +71,24 @@ pub fn scenario_menu() -> [MenuEntry; PRESETS.len()] {
     })
 }
 
+/// One entry of the controller menu: a [`MenuEntry`] and whether the law
+/// runs the disturbance observer ([`has_observer`]).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+pub struct ControllerEntry {
+    /// The law's public name ([`ControlMode::name`]).
+    pub name: &'static str,
+    /// One line on the law ([`ControlMode::description`]).
+    pub description: &'static str,
+    /// Whether its frames carry the observer's estimates.
+    pub observer: bool,
+}
+
 /// The controller menu: [`CONTROLLERS`] in order.
-pub fn controller_menu() -> [MenuEntry; CONTROLLERS.len()] {
-    CONTROLLERS.map(|m| MenuEntry {
+pub fn controller_menu() -> [ControllerEntry; CONTROLLERS.len()] {
+    CONTROLLERS.map(|m| ControllerEntry {
         name: m.name(),
         description: m.description(),
+        observer: has_observer(m),
     })
 }
 
@@ -95,9 +115,23 @@ mod tests {
         assert_eq!(CONTROLLER_NAMES, ["backstepping", "compensated"]);
         let controllers = controller_menu();
         assert_eq!(controllers.map(|e| e.name), CONTROLLER_NAMES);
+        assert_eq!(controllers.map(|e| e.observer), [false, true]);
         assert_eq!(
             controllers[1].description,
             ControlMode::Compensated.description()
+        );
+        assert!(!has_observer(ControlMode::OpenLoop));
+    }
+
+    #[test]
+    fn a_controller_entry_serializes_by_its_keys() {
+        assert_eq!(
+            serde_json::to_value(controller_menu()[0]).unwrap(),
+            serde_json::json!({
+                "name": "backstepping",
+                "description": ControlMode::Backstepping.description(),
+                "observer": false
+            })
         );
     }
 }

@@ -397,11 +397,13 @@ test('the compensated law, chosen on the page, removes the steady error of the p
   const paper = nativeRun({ disturbance: [5, 5, 2] });
   const native = nativeRun({ controller: 'compensated', disturbance: [5, 5, 2] });
   const { page, errors } = await openPage();
-  // The controller menu is the module's list (the core's closed-loop modes).
+  // The controller menu is the module's list (the core's closed-loop
+  // modes), which also says which law runs the observer.
   const wasm = await loadWasm();
   const options = await page.$$eval('#controller option', (os) => os.map((o) => ({ name: o.value, description: o.title })));
-  assert.deepEqual(options, wasm.controllers());
+  assert.deepEqual(options, wasm.controllers().map(({ name, description }) => ({ name, description })));
   assert.deepEqual(options.map((o) => o.name), ['backstepping', 'compensated']);
+  assert.deepEqual(wasm.controllers().map((c) => c.observer), [false, true]);
   assert.equal(await page.inputValue('#controller'), 'backstepping');
   // The observer's rows appear only with the compensated law.
   assert.equal(await page.locator('[data-readout="tau_dis_u_hat"][data-run="0"]').isVisible(), false);
