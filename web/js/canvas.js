@@ -4,6 +4,11 @@
 // screens. A canvas that is not laid out (detached, hidden) keeps its
 // attribute size at a ratio of 1.
 
+/** The value of the custom property `name` of the page's style sheet, e.g. a colour. */
+export function cssColor(name) {
+  return getComputedStyle(document.documentElement).getPropertyValue(name).trim();
+}
+
 export class HiDpiCanvas {
   /** @param {HTMLCanvasElement} canvas */
   constructor(canvas) {

@@ -5,7 +5,8 @@
 // view) the colour is the run's and the series are told apart by their dash.
 // Drawn at the device pixel ratio (canvas.js); coordinates are CSS pixels.
 
-import { HiDpiCanvas } from './canvas.js';
+import { HiDpiCanvas, cssColor } from './canvas.js';
+import { CANVAS_FONT, COLORS } from './constants.js';
 
 export const PAD = { left: 58, right: 10, top: 10, bottom: 22 };
 
@@ -30,14 +31,16 @@ function label(v) {
 export class TimePlot {
   /**
    * @param {HTMLCanvasElement} canvas
-   * @param {{field: string, label: string, color: string}[]} series
+   * @param {{field: string, label: string, color: string}[]} series the
+   *   frame field, its label and its colour (a custom property of style.css)
    */
   constructor(canvas, series) {
     this.canvas = canvas;
     this.surface = new HiDpiCanvas(canvas);
     this.ctx = this.surface.ctx;
-    this.series = series;
-    this.duration = 500;
+    this.series = series.map((s) => ({ ...s, color: cssColor(s.color) }));
+    this.colors = { grid: cssColor(COLORS.grid), text: cssColor(COLORS.text), frame: cssColor(COLORS.frame) };
+    this.duration = 500; // s, until the run's is set
   }
 
   /** Follows a change of CSS size or pixel ratio; true if it changed. */
@@ -81,9 +84,9 @@ export class TimePlot {
     const Y = (v) => PAD.top + (1 - (v - lo) / (hi - lo)) * h;
 
     // Axes and ticks.
-    ctx.font = '11px system-ui, sans-serif';
-    ctx.strokeStyle = '#e7eaee';
-    ctx.fillStyle = '#5b6570';
+    ctx.font = CANVAS_FONT;
+    ctx.strokeStyle = this.colors.grid;
+    ctx.fillStyle = this.colors.text;
     ctx.lineWidth = 1;
     ctx.beginPath();
     for (const v of niceTicks(lo, hi, 4)) {
@@ -95,7 +98,7 @@ export class TimePlot {
       ctx.fillText(String(t), X(t) - 8, c.height - 6);
     }
     ctx.stroke();
-    ctx.strokeStyle = '#9aa3ad';
+    ctx.strokeStyle = this.colors.frame;
     ctx.strokeRect(PAD.left, PAD.top, w, h);
 
     // Series as envelopes per device pixel column.
@@ -141,13 +144,13 @@ export class TimePlot {
     this.series.forEach((sr, n) => {
       const x = PAD.left + 8 + n * 60;
       if (several) {
-        ctx.strokeStyle = '#5b6570';
+        ctx.strokeStyle = this.colors.text;
         ctx.setLineDash(DASHES[n % DASHES.length]);
         ctx.beginPath();
         ctx.moveTo(x, PAD.top + 8); ctx.lineTo(x + 18, PAD.top + 8);
         ctx.stroke();
         ctx.setLineDash([]);
-        ctx.fillStyle = '#5b6570';
+        ctx.fillStyle = this.colors.text;
         ctx.fillText(sr.label, x + 22, PAD.top + 12);
       } else {
         ctx.fillStyle = sr.color;

@@ -4,22 +4,10 @@
 // (drag) or zooms (wheel); "Fit view" returns to auto-fit. Drawn at the
 // device pixel ratio (canvas.js); coordinates below are CSS pixels.
 
-import { HiDpiCanvas } from './canvas.js';
-
-// JUBILEE's hull: a 0.25 m diameter cylinder 1.065 m long (Table I of the
-// paper).
-export const HULL_LENGTH = 1.065; // m
-export const HULL_BEAM = 0.25; // m
-
-// A reference path sampled every 0.2 s moves at most 0.7 m (3.35 m/s, the
-// printed sinusoid) between samples; a longer gap is a jump of the printed
-// trajectories and is left undrawn.
-const PATH_GAP = 2.0; // m
-
-export function cssColor(name, fallback) {
-  const v = getComputedStyle(document.documentElement).getPropertyValue(name).trim();
-  return v || fallback;
-}
+import { HiDpiCanvas, cssColor } from './canvas.js';
+import {
+  CANVAS_FONT, COLORS, HULL_BEAM, HULL_LENGTH, HULL_RING_BELOW, MAX_SCALE, MIN_SCALE, PATH_GAP,
+} from './constants.js';
 
 export class TrackView {
   /** @param {HTMLCanvasElement} canvas */
@@ -34,11 +22,11 @@ export class TrackView {
     this.cy = 0;
     this.scale = 10;
     this.colors = {
-      path: cssColor('--path', '#1f6fd1'),
-      trail: cssColor('--trail', '#e8590c'),
-      hull: cssColor('--hull', '#222'),
-      grid: '#e7eaee',
-      text: '#5b6570',
+      path: cssColor(COLORS.path),
+      trail: cssColor(COLORS.runs[0]),
+      hull: cssColor(COLORS.hull),
+      grid: cssColor(COLORS.grid),
+      text: cssColor(COLORS.text),
     };
     this.installPanZoom();
   }
@@ -93,7 +81,7 @@ export class TrackView {
       const py = e.clientY - rect.top - c.clientTop;
       const [wx, wy] = this.toWorld(px, py);
       const factor = Math.exp(-e.deltaY * 0.0015);
-      this.scale = Math.min(2000, Math.max(0.05, this.scale * factor));
+      this.scale = Math.min(MAX_SCALE, Math.max(MIN_SCALE, this.scale * factor));
       // Keep the point under the cursor fixed.
       this.cx = wx - (px - this.width / 2) / this.scale;
       this.cy = wy + (py - this.height / 2) / this.scale;
@@ -168,7 +156,7 @@ export class TrackView {
     ctx.strokeStyle = this.colors.grid;
     ctx.lineWidth = 1;
     ctx.fillStyle = this.colors.text;
-    ctx.font = '11px system-ui, sans-serif';
+    ctx.font = CANVAS_FONT;
     ctx.beginPath();
     for (let x = Math.ceil(wx0 / step) * step; x <= wx1; x += step) {
       const [px] = this.toScreen(x, 0);
@@ -250,7 +238,7 @@ export class TrackView {
     ctx.fill();
     ctx.restore();
     // When the hull is only a few pixels long, a ring marks where it is.
-    if (L * this.scale < 24) {
+    if (L * this.scale < HULL_RING_BELOW) {
       ctx.strokeStyle = this.colors.hull;
       ctx.lineWidth = 1;
       ctx.beginPath();

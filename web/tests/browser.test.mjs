@@ -344,7 +344,8 @@ test('the hull is drawn to scale along the heading, bow forward', async () => {
   // hull length, and the pointed bow has fewer pixels near its end than the
   // blunt stern (the world frame has y up, the screen y down).
   const results = await page.evaluate(async () => {
-    const { TrackView, HULL_LENGTH } = await import('./js/view.js');
+    const { TrackView } = await import('./js/view.js');
+    const { HULL_LENGTH } = await import('./js/constants.js');
     const canvas = document.createElement('canvas');
     canvas.width = 400;
     canvas.height = 400;

@@ -1,0 +1,172 @@
+// The form: the menus filled from the wasm module's lists (scenarios and
+// controllers, with their descriptions), the parameter inputs named by the
+// model's public names (data-param), the run buttons and the speed. It
+// reads and marks inputs and reports what the user did through handlers;
+// it runs nothing itself.
+
+import { INPUTS } from './constants.js';
+
+const $ = (id) => document.getElementById(id);
+
+/** Inputs of `selector` set from an object keyed by their public names. */
+function fillInputs(selector, values) {
+  for (const el of document.querySelectorAll(selector)) el.value = values[el.dataset.param];
+}
+
+/** Inputs of `selector` as an object keyed by their public names. */
+function readInputs(selector) {
+  const values = {};
+  for (const el of document.querySelectorAll(selector)) values[el.dataset.param] = el.valueAsNumber;
+  return values;
+}
+
+/** The ids of the inputs of `selector`. */
+function inputIds(selector) {
+  return [...document.querySelectorAll(selector)].map((el) => el.id);
+}
+
+export class Controls {
+  /** Fills the menus and the inputs from the module: its lists and defaults. */
+  constructor(wasm) {
+    this.wasm = wasm;
+    this.descriptions = {};
+    this.controllers = wasm.controllers();
+    this.fillMenu('scenario', wasm.scenarios());
+    this.fillMenu('controller', this.controllers);
+    fillInputs(INPUTS.gains, wasm.defaultGains());
+    fillInputs(INPUTS.observer, wasm.defaultObserver());
+    const d = wasm.paperDisturbance();
+    document.querySelectorAll(INPUTS.disturbance).forEach((el, i) => {
+      el.value = d[i];
+    });
+    document.body.dataset.view = this.view;
+  }
+
+  /** The menu `what` from the module's list of `{name, description}`, in order. */
+  fillMenu(what, list) {
+    this.descriptions[what] = {};
+    for (const { name, description } of list) {
+      const option = document.createElement('option');
+      option.value = name;
+      option.textContent = name.replaceAll('_', ' ');
+      option.title = description;
+      $(what).append(option);
+      this.descriptions[what][name] = description;
+    }
+    this.describe();
+  }
+
+  /** Shows the description of each menu's choice. */
+  describe() {
+    for (const what of Object.keys(this.descriptions)) {
+      $(`${what}-description`).textContent = this.descriptions[what][$(what).value] ?? '';
+    }
+  }
+
+  get scenario() {
+    return $('scenario').value;
+  }
+
+  /** `single` or `compare`. */
+  get view() {
+    return $('view').value;
+  }
+
+  /** The chosen speed: a factor of real time, or `max`. */
+  get speed() {
+    return $('speed').value;
+  }
+
+  /** The chosen speed as its menu shows it ("real time", "×10", ...). */
+  get speedLabel() {
+    return $('speed').selectedOptions[0].textContent;
+  }
+
+  /** The laws to run: the chosen one, or in the compare view every law the module offers, in its order. */
+  laws() {
+    if (this.view !== 'compare') return [$('controller').value];
+    return this.controllers.map((c) => c.name);
+  }
+
+  /** Whether the law `name` runs the disturbance observer (the module says which). */
+  hasObserver(name) {
+    return this.controllers.some((c) => c.name === name && c.observer);
+  }
+
+  gains() {
+    return readInputs(INPUTS.gains);
+  }
+
+  observer() {
+    return readInputs(INPUTS.observer);
+  }
+
+  /** The disturbance `[X, Y, N]` (N, N, N m) in effect: the inputs' when on, else zero. */
+  disturbance() {
+    if (!$('dist-on').checked) return [0, 0, 0];
+    return [...document.querySelectorAll(INPUTS.disturbance)].map((el) => el.valueAsNumber);
+  }
+
+  /** The ids of the inputs that the values of `what` (`gains`, `observer`, `disturbance`) were read from. */
+  inputsOf(what) {
+    if (what === 'disturbance' && !$('dist-on').checked) return [];
+    return inputIds(INPUTS[what]);
+  }
+
+  get saturate() {
+    return $('saturate').checked;
+  }
+
+  /** Marks the input of the parameter `param` (its public name) as refused. */
+  markInvalid(param) {
+    document.querySelector(`input[data-param="${CSS.escape(param)}"]`)?.setAttribute('aria-invalid', 'true');
+  }
+
+  /** Clears the refusal marks of the inputs `ids`; returns whether any input is still marked. */
+  clearMarks(ids) {
+    for (const id of ids) $(id).removeAttribute('aria-invalid');
+    return document.querySelector('[aria-invalid]') !== null;
+  }
+
+  /** The Play button's label: Pause while running. */
+  showRunning(running) {
+    $('play').textContent = running ? 'Pause' : 'Play';
+  }
+
+  /**
+   * Calls the handler of each user action: `playPause`, `step`, `reset`,
+   * `speed`, `scenario`, `controller`, `view`, `gains`, `observer`,
+   * `disturbance`, `saturate`, `download`, `fit`, `dismiss`; then enables
+   * the run buttons.
+   */
+  wire(on) {
+    const listen = (id, event, handler) => $(id).addEventListener(event, handler);
+    listen('play', 'click', on.playPause);
+    listen('step', 'click', on.step);
+    listen('reset', 'click', on.reset);
+    listen('speed', 'change', on.speed);
+    listen('scenario', 'change', on.scenario);
+    listen('controller', 'change', on.controller);
+    listen('view', 'change', () => {
+      document.body.dataset.view = this.view;
+      on.view();
+    });
+    for (const what of ['gains', 'observer', 'disturbance']) {
+      for (const el of document.querySelectorAll(INPUTS[what])) el.addEventListener('change', on[what]);
+    }
+    listen('gains-default', 'click', () => {
+      fillInputs(INPUTS.gains, this.wasm.defaultGains());
+      on.gains();
+    });
+    listen('gains-printed', 'click', () => {
+      fillInputs(INPUTS.gains, this.wasm.printedGains());
+      on.gains();
+    });
+    listen('dist-on', 'change', on.disturbance);
+    listen('saturate', 'change', on.saturate);
+    listen('download', 'click', on.download);
+    listen('fit', 'click', on.fit);
+    listen('message-close', 'click', on.dismiss);
+    for (const id of ['play', 'step', 'reset', 'download']) $(id).disabled = false;
+  }
+}
