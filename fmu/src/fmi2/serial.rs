@@ -21,10 +21,20 @@ use super::machine::ModelState;
 
 const MAGIC: &[u8; 8] = b"FMI2STAT";
 const VERSION: u32 = 2;
-/// Bytes before the payload.
-pub const HEADER: usize = 36;
+/// Offset of the format version.
+pub const VERSION_AT: usize = MAGIC.len();
+/// Offset of the hash of the model GUID.
+pub const GUID_AT: usize = VERSION_AT + 4;
+/// Offset of the payload length.
+pub const LENGTH_AT: usize = GUID_AT + 8;
 /// Offset of the checksum in the header.
-pub const CHECKSUM_AT: usize = 28;
+pub const CHECKSUM_AT: usize = LENGTH_AT + 8;
+/// Bytes before the payload.
+pub const HEADER: usize = CHECKSUM_AT + 8;
+/// Offset of the state-machine state, the payload's first byte.
+pub const STATE_AT: usize = HEADER;
+/// Offset of the model's bytes, after the state-machine state.
+pub const MODEL_AT: usize = STATE_AT + 1;
 
 /// FNV-1a, 64 bit.
 pub fn fnv1a(bytes: &[u8]) -> u64 {
@@ -36,7 +46,7 @@ pub fn fnv1a(bytes: &[u8]) -> u64 {
 /// Total size of a serialized state whose model part has `model_size`
 /// bytes.
 pub const fn size(model_size: usize) -> usize {
-    HEADER + 1 + model_size
+    MODEL_AT + model_size
 }
 
 /// Seals `model_bytes`, saved in `state`, for the model with `guid`.
@@ -81,19 +91,19 @@ pub fn open<'a>(
     if &bytes[..8] != MAGIC {
         return Err(refused("not a serialized FMU state (bad magic)"));
     }
-    let version = u32::from_le_bytes([bytes[8], bytes[9], bytes[10], bytes[11]]);
+    let version = u32::from_le_bytes([0, 1, 2, 3].map(|i| bytes[VERSION_AT + i]));
     if version != VERSION {
         return Err(refused(&format!(
             "format version {version}, this FMU reads version {VERSION}"
         )));
     }
-    if u64_at(bytes, 12) != fnv1a(guid.as_bytes()) {
+    if u64_at(bytes, GUID_AT) != fnv1a(guid.as_bytes()) {
         return Err(refused(
             "saved by another model or model version (GUID differs)",
         ));
     }
     let expected = 1 + model_size;
-    let len = u64_at(bytes, 20);
+    let len = u64_at(bytes, LENGTH_AT);
     let body = bytes.len() - HEADER;
     if len != expected as u64 || body != expected {
         let what = if body < expected {
@@ -163,6 +173,21 @@ mod tests {
     fn sealed_bytes_open_and_damage_is_named() {
         let bytes = seal("{g}", ModelState::StepComplete, &[7, 8, 9]);
         assert_eq!(bytes.len(), size(3));
+        // The layout of the module documentation.
+        assert_eq!(
+            [
+                VERSION_AT,
+                GUID_AT,
+                LENGTH_AT,
+                CHECKSUM_AT,
+                STATE_AT,
+                MODEL_AT
+            ],
+            [8, 12, 20, 28, 36, 37]
+        );
+        assert_eq!(&bytes[MODEL_AT..], &[7, 8, 9]);
+        assert_eq!(bytes[STATE_AT], ModelState::StepComplete.code());
+        assert_eq!(u64_at(&bytes, LENGTH_AT), 4);
         let (state, body) = open("{g}", 3, &bytes).unwrap();
         assert_eq!((state, body), (ModelState::StepComplete, &[7u8, 8, 9][..]));
         let why = |b: &[u8], guid: &str| open(guid, 3, b).unwrap_err().message;
@@ -173,7 +198,7 @@ mod tests {
         b[0] ^= 1;
         assert!(why(&b, "{g}").contains("bad magic"));
         let mut b = bytes.clone();
-        b[8] = 1;
+        b[VERSION_AT] = 1;
         assert!(why(&b, "{g}").contains("format version 1"));
         let mut b = bytes.clone();
         *b.last_mut().unwrap() ^= 1;

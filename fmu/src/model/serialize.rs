@@ -48,8 +48,38 @@ const VALUES_SIZE: usize = {
     n
 };
 
+/// Offsets of the fields of the model's part (the layout of the module
+/// documentation), bytes from its start.
+pub mod at {
+    use super::{STATE_LEN, VALUES_SIZE};
+
+    /// `f64` communication time.
+    pub const TIME: usize = 0;
+    /// `f64` start time.
+    pub const START_TIME: usize = TIME + 8;
+    /// `u8` stop-time flag.
+    pub const HAS_STOP: usize = START_TIME + 8;
+    /// `f64` stop time, 0 if none.
+    pub const STOP_TIME: usize = HAS_STOP + 1;
+    /// The values that are not computed, in value-reference order.
+    pub const VALUES: usize = STOP_TIME + 8;
+    /// `u8` simulation flag.
+    pub const HAS_SIM: usize = VALUES + VALUES_SIZE;
+    /// `f64` the simulation's time offset.
+    pub const T_OFFSET: usize = HAS_SIM + 1;
+    /// `u64` the simulation's step count.
+    pub const STEPS: usize = T_OFFSET + 8;
+    /// `STATE_LEN` x `f64` the simulation's state.
+    pub const STATE: usize = STEPS + 8;
+    /// `u8` saturated flag.
+    pub const SATURATED: usize = STATE + STATE_LEN * 8;
+    /// `u64` mask of the variables set by the host before initialization
+    /// ended.
+    pub const SET_BY_HOST: usize = SATURATED + 1;
+}
+
 /// Size of the model's part, bytes.
-pub const SIZE: usize = 8 + 8 + 1 + 8 + VALUES_SIZE + 1 + 8 + 8 + STATE_LEN * 8 + 1 + 8;
+pub const SIZE: usize = at::SET_BY_HOST + 8;
 
 /// Appends `s` to `out`.
 pub fn write(s: &AuvState, out: &mut Vec<u8>) {
@@ -68,6 +98,7 @@ pub fn write(s: &AuvState, out: &mut Vec<u8>) {
             Value::Boolean(b) => out.push(u8::from(b)),
         }
     }
+    debug_assert_eq!(out.len() - start, at::HAS_SIM);
     out.push(u8::from(s.sim.is_some()));
     let snap = s.sim.unwrap_or(Snapshot {
         t_offset: 0.0,
@@ -172,7 +203,7 @@ fn check_machine(state: ModelState, has_sim: bool) -> Result<(), String> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::fmi2::serial::{self, fnv1a, CHECKSUM_AT, HEADER};
+    use crate::fmi2::serial::{self, fnv1a, CHECKSUM_AT, HEADER, MODEL_AT, STATE_AT};
     use crate::fmi2::{Model, Severity};
     use crate::model::{AuvModel, GUID};
 
@@ -225,9 +256,37 @@ mod tests {
         assert!(load(&[bytes.clone(), vec![0]].concat()).is_err());
     }
 
+    /// Offset in the sealed bytes of the model's field at `offset` (one of
+    /// [`at`]).
+    fn field(offset: usize) -> usize {
+        MODEL_AT + offset
+    }
+
     /// Offset in the sealed bytes of the saved value of `vr`.
     fn value_at(vr: u32) -> usize {
-        HEADER + 1 + 8 + 8 + 1 + 8 + (0..vr as usize).map(value_size).sum::<usize>()
+        field(at::VALUES) + (0..vr as usize).map(value_size).sum::<usize>()
+    }
+
+    #[test]
+    fn each_field_is_at_its_offset() {
+        let mut s = stepped().save();
+        s.stop_time = Some(500.0);
+        s.set_by_host = 1 << vr::SATURATE;
+        let bytes = sealed(&s, ModelState::StepComplete);
+        let f64_at = |at: usize| f64::from_le_bytes(bytes[at..at + 8].try_into().unwrap());
+        let u64_at = |at: usize| u64::from_le_bytes(bytes[at..at + 8].try_into().unwrap());
+        let snap = s.sim.unwrap();
+        assert_eq!(f64_at(field(at::TIME)), 1.0);
+        assert_eq!(f64_at(field(at::START_TIME)), 0.0);
+        assert_eq!(bytes[field(at::HAS_STOP)], 1);
+        assert_eq!(f64_at(field(at::STOP_TIME)), 500.0);
+        assert_eq!(f64_at(value_at(vr::K2)), s.values.real(vr::K2));
+        assert_eq!(bytes[field(at::HAS_SIM)], 1);
+        assert_eq!(u64_at(field(at::STEPS)), snap.steps);
+        assert_eq!(f64_at(field(at::STATE) + 8 * 3), snap.x[3]);
+        assert_eq!(bytes[field(at::SATURATED)], 0);
+        assert_eq!(u64_at(field(at::SET_BY_HOST)), 1 << vr::SATURATE);
+        assert_eq!(field(at::SET_BY_HOST) + 8, bytes.len());
     }
 
     #[test]
@@ -241,12 +300,12 @@ mod tests {
         let cases: Vec<(&str, Mutation)> = vec![
             (
                 "model state Fatal cannot be saved",
-                Box::new(|b| b[HEADER] = ModelState::Fatal.code()),
+                Box::new(|b| b[STATE_AT] = ModelState::Fatal.code()),
             ),
-            ("unknown model state", Box::new(|b| b[HEADER] = 3)),
+            ("unknown model state", Box::new(|b| b[STATE_AT] = 3)),
             (
                 "model state Instantiated with simulation state",
-                Box::new(|b| b[HEADER] = ModelState::Instantiated.code()),
+                Box::new(|b| b[STATE_AT] = ModelState::Instantiated.code()),
             ),
             (
                 "tau_u_in = NaN refused: must be a finite number",
@@ -270,17 +329,17 @@ mod tests {
             (
                 "names an output",
                 Box::new(|b| {
-                    let at = b.len() - 8;
-                    b[at..].copy_from_slice(&(1u64 << vr::FIRST_OUTPUT).to_le_bytes());
+                    let mask = field(at::SET_BY_HOST);
+                    b[mask..].copy_from_slice(&(1u64 << vr::FIRST_OUTPUT).to_le_bytes());
                 }),
             ),
             (
                 "does not match the simulation clock",
-                Box::new(f64_at(HEADER + 1, 7.0)),
+                Box::new(f64_at(field(at::TIME), 7.0)),
             ),
             (
                 "unused stop-time field is not zero",
-                Box::new(f64_at(HEADER + 1 + 8 + 8 + 1, 3.0)),
+                Box::new(f64_at(field(at::STOP_TIME), 3.0)),
             ),
             (
                 "invalid Y_vdot = 50: m22 = m - Y_vdot must be positive",
