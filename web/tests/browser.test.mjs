@@ -231,7 +231,21 @@ test('the printed gain set stops at the margin with a message; a lower K2 goes o
   await runToEnd(page, 'stopped');
   const m = await message(page);
   assert.equal(m?.kind, 'margin');
-  assert.match(m.text, /controller stopped at its margin: controller margin D_r = 0\.1000 fell below 0\.1 at t = 34\.035 s/);
+  // Where it stops: on the straight start the errors are zero and the
+  // reference speed rises as u_d = 0.02 t m/s, so D_r = 1 - K2 / bound falls
+  // with the bound beta / (alpha u_d - gamma), below 0.1 once the bound is
+  // under K2 / 0.9 = 2.22 (docs/paper-notes.md section 3: u_d = 0.68 m/s,
+  // t = 34.0 s). The law is evaluated at each RK4 stage: the last state the
+  // run reaches is t = 34.03 s, and the failing evaluation is the midpoint
+  // stage of the next step, 34.03 s + h/2 = 34.035 s, the time the message
+  // names. Both numbers, and D_r, are those of the native run.
+  const h = await page.evaluate(() => window.auvApp.sim.stepSize);
+  assert.equal(h, 0.01);
+  assert.equal(native.t, 34.03);
+  assert.ok(Math.abs(native.error.t - (native.t + h / 2)) < 1e-9, `stop at t = ${native.error.t}`);
+  const stop = `D_r = ${native.error.value.toFixed(4)} fell below ${native.error.threshold} at t = ${native.error.t.toFixed(3)} s`;
+  assert.equal(stop, 'D_r = 0.1000 fell below 0.1 at t = 34.035 s');
+  assert.ok(m.text.includes(`controller stopped at its margin: controller margin ${stop}`), m.text);
   assert.match(m.text, /lower K2/);
   // The advice is read from the error's fields k2 and k2Bound, the native values.
   assert.equal(native.error.k2, 2);
@@ -313,6 +327,7 @@ test('single step, reset and the x100 speed advance the clock as set', async () 
   await page.selectOption('#speed', '100');
   const wall0 = Date.now();
   await page.click('#play');
+  assert.equal(await page.textContent('#status'), 'Running (×100).');
   await page.waitForTimeout(1000);
   await page.click('#play'); // pause
   const wall = (Date.now() - wall0) / 1000;
