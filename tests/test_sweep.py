@@ -1,10 +1,11 @@
-"""The sweeps of tools/sweep.py: a small study on a LocalCluster of two
-single-threaded worker processes gives the same rows, bit for bit, as the
-same runs done one after the other in this process; a study during which a
-worker is killed still returns every row, unchanged; the table reads back
-exactly and a row runs again to the same numbers; the plant-only damping
-error, applied as a force through the disturbance inputs, matches the FMU
-run with the perturbed coefficients.
+"""The sweeps of tools/sweep.py (its studies: tools/sweep_studies.py): a
+small study on a LocalCluster of two single-threaded worker processes
+gives the same rows, bit for bit, as the same runs done one after the
+other in this process; a study during which a worker is killed still
+returns every row, unchanged; the table reads back exactly and a row runs
+again to the same numbers; the plant-only damping error, applied as a
+force through the disturbance inputs, matches the FMU run with the
+perturbed coefficients.
 
 The clusters listen on 127.0.0.1 only and are closed by the tests."""
 
@@ -20,12 +21,13 @@ pytest.importorskip("dask.distributed")
 
 import sweep  # noqa: E402  (tools/ is on the path: tests/conftest.py)
 import sweep_run  # noqa: E402
+import sweep_studies  # noqa: E402
 from dask.distributed import Client  # noqa: E402
 
 
 @pytest.fixture(scope="module")
 def info(fmu_path):
-    return sweep.FmuInfo(fmu_path)
+    return sweep_studies.FmuInfo(fmu_path)
 
 
 @pytest.fixture(scope="module")
@@ -33,12 +35,12 @@ def study(info):
     """About 16 runs: 6 cells of the gain maps (stops included) and the
     Monte Carlo runs of three draws and the nominal case (8 with one law, 16
     with two; both modes, all three kinds of disturbance)."""
-    g_specs, g_rows = sweep.gains_study(info, 60)
+    g_specs, g_rows = sweep_studies.gains_study(info, 60)
     pick = [0, 9, 15, 25, 40, 59]  # runs and margin stops, all three maps
     assert len(g_specs) >= 60
     specs = [g_specs[i] for i in pick]
     rows = [g_rows[i] for i in pick]
-    m_specs, m_rows = sweep.montecarlo_study(info, 6, seed=7)
+    m_specs, m_rows = sweep_studies.montecarlo_study(info, 6, seed=7)
     specs += m_specs
     rows += m_rows
     # Fresh run ids (the table's key) in the order of the list.
@@ -153,7 +155,7 @@ def test_plant_only_damping_force_matches_perturbed_fmu(info):
 
     def spec(start, delta):
         return {"run_id": 0, "start": start, "disturbance": None, "plant_delta": delta,
-                "stop_time": 60.0, "interval": sweep.MISMATCH_INTERVAL, "steady_from": 30.0}
+                "stop_time": 60.0, "interval": sweep_studies.MISMATCH_INTERVAL, "steady_from": 30.0}
 
     nominal = sweep_run.run(spec(thrust, {}), info.data)
     perturbed = sweep_run.run(spec({**thrust, **plant}, {}), info.data)
@@ -169,7 +171,7 @@ def test_plant_only_damping_force_matches_perturbed_fmu(info):
 
 def test_laws_and_units_from_model_description(info):
     assert info.laws["backstepping"] == 1
-    laws = dict(sweep.montecarlo_laws(info))
+    laws = dict(sweep_studies.montecarlo_laws(info))
     assert ("compensated" in laws) == ("compensated" in info.laws)
     assert len(info.table2) == 17 and {"m", "Iz", "X_udot", "N_rr"} <= set(info.table2)
     assert sweep_run.speed_to_rpm(info.md, "rpm") == 1.0
@@ -188,23 +190,23 @@ def test_laws_from_a_description_or_an_enumeration():
 
     integer = NS(declaredType=None, min="1", max="3",
                  description="who sets tau_u and tau_r: 1 backstepping, 2 open_loop, 3 compensated")
-    assert sweep.controller_laws(integer) == {"backstepping": 1, "open_loop": 2, "compensated": 3}
-    assert "compensated" not in sweep.controller_laws(NS(**{**vars(integer), "max": "2"}))
+    assert sweep_studies.controller_laws(integer) == {"backstepping": 1, "open_loop": 2, "compensated": 3}
+    assert "compensated" not in sweep_studies.controller_laws(NS(**{**vars(integer), "max": "2"}))
     items = [NS(name="backstepping", value="1"), NS(name="open_loop", value="2"), NS(name="compensated", value="3")]
     enum = NS(declaredType=NS(items=items), min=None, max=None, description="who sets tau_u and tau_r")
-    assert sweep.controller_laws(enum)["compensated"] == 3
+    assert sweep_studies.controller_laws(enum)["compensated"] == 3
     fake = NS(laws={"backstepping": 1, "compensated": 3}, law=lambda name: {"backstepping": 1, "compensated": 3}.get(name))
-    assert sweep.montecarlo_laws(fake) == [("backstepping", 1), ("compensated", 3)]
+    assert sweep_studies.montecarlo_laws(fake) == [("backstepping", 1), ("compensated", 3)]
 
 
 def test_draws_depend_on_seed_only(info):
-    a = sweep.draw(info, 1_000_003, 3)
-    b = sweep.draw(info, 1_000_003, 3)
-    c = sweep.draw(info, 1_000_004, 3)
+    a = sweep_studies.draw(info, 1_000_003, 3)
+    b = sweep_studies.draw(info, 1_000_003, 3)
+    c = sweep_studies.draw(info, 1_000_004, 3)
     assert a == b and a[0] != c[0]
-    errs, kind, dis = sweep.draw(info, 5, 2)
-    assert kind == "slow" and all(abs(e) <= sweep.REL_ERROR for e in errs.values())
-    assert all(abs(m) + a <= b + 1e-12 for m, a, b in zip(dis["mean"], dis["amp"], sweep.PAPER_DISTURBANCE))
+    errs, kind, dis = sweep_studies.draw(info, 5, 2)
+    assert kind == "slow" and all(abs(e) <= sweep_studies.REL_ERROR for e in errs.values())
+    assert all(abs(m) + a <= b + 1e-12 for m, a, b in zip(dis["mean"], dis["amp"], sweep_studies.PAPER_DISTURBANCE))
 
 
 def test_unpacked_fmus_unused_for_a_week_are_pruned(tmp_path):

@@ -20,19 +20,20 @@ sys.path.insert(0, str(ROOT / "tools"))
 
 import sweep  # noqa: E402
 import sweep_run  # noqa: E402
+import sweep_studies  # noqa: E402
 
 
 def specs_of(info, n):
     """n copies of the gain maps' default cell (circle, K2 = 0.5, C3 = 1.5,
     1 m/s, the paper's disturbance): 500 s, communication step 0.1 s."""
-    specs, _ = sweep.gains_study(info, 3)
+    specs, _ = sweep_studies.gains_study(info, 3)
     base = next(s for s in specs if s["disturbance"] is not None)
     base = dict(base, start=dict(base["start"], K2=0.5, C3=1.5, accel=0.02, rate=0.04))
     return [dict(base, run_id=i) for i in range(n)]
 
 
 def plant_spec(info):
-    specs, _ = sweep.montecarlo_study(info, 3, seed=1)
+    specs, _ = sweep_studies.montecarlo_study(info, 3, seed=1)
     return next(s for s in specs if s["plant_delta"])
 
 
@@ -91,7 +92,7 @@ def main(argv=None):
     p.add_argument("fmu", nargs="?", default=str(ROOT / "dist" / "AuvTracking.fmu"))
     p.add_argument("--runs", type=int, default=80, help="runs timed per cluster size (default 80)")
     args = p.parse_args(argv)
-    info = sweep.FmuInfo(args.fmu)
+    info = sweep_studies.FmuInfo(args.fmu)
     load0 = os.getloadavg()
     spec = specs_of(info, 1)[0]
     med, best = per_run(spec, info.data, 15)

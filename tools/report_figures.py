@@ -16,14 +16,10 @@ from matplotlib.patches import Rectangle  # noqa: E402
 
 from report_runs import (  # noqa: E402
     D_R_MIN,
-    ESTIMATES,
     HEADING_LIMIT,
     JUBILEE_SPEED,
     POS_LIMIT,
     STEADY_FRACTION,
-    SWAY_AMPLITUDE,
-    SWAY_MEAN,
-    SWAY_PERIOD,
     metrics,
     rated_rpm,
 )

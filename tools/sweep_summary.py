@@ -1,0 +1,90 @@
+"""The summary of tools/sweep.py (summary.md): the gain maps against the
+analytic bound on K2, and the Monte Carlo quantiles per mode, disturbance
+and law."""
+
+import math
+
+import numpy as np
+
+from sweep_studies import D_R_MIN, DISTURBANCE_KINDS, MODES, REL_ERROR, STEADY_FROM, STOP_TIME
+
+def _nanq(x, q):
+    x = np.asarray(x, dtype=float)
+    x = x[~np.isnan(x)]
+    return float(np.quantile(x, q)) if len(x) else float("nan")
+
+
+def gains_summary(rows, info):
+    def fmt(x):
+        return "-" if x is None else f"{x:.3g}"
+
+    lines = ["## Gain maps", ""]
+    lines.append(
+        f"Circle, backstepping law, {STOP_TIME:g} s, steady window {STEADY_FROM:g}-{STOP_TIME:g} s. "
+        f"Analytic bound at v = r = 0, Delta = 1: K2 < {info.bound(1.0):.3f} 1/m at 1 m/s "
+        f"(the FMU stops at D_r < {D_R_MIN}, i.e. K2 > {(1 - D_R_MIN) * info.bound(1.0):.3f}), {info.bound(2.0):.3f} at 2 m/s."
+    )
+    lines += ["", "Largest K2 of the grid that runs 500 s, and the smallest that stops, at each speed (C3 = "
+              f"{info.start['C3']:g}; '-': none):", "",
+              "| speed [m/s] | bound [1/m] | stop line [1/m] | no disturbance: runs to | stops from | paper's disturbance: runs to | stops from |",
+              "|---|---|---|---|---|---|---|"]
+    by_map = {name: [r for r in rows if r["map"] == name] for name in ("K2xspeed_undisturbed", "K2xspeed", "K2xC3")}
+    for u in sorted({r["speed_mps"] for r in by_map["K2xspeed"]}):
+        cells = []
+        for name in ("K2xspeed_undisturbed", "K2xspeed"):
+            sub = [r for r in by_map[name] if r["speed_mps"] == u]
+            ok = [r["K2"] for r in sub if r["completed"]]
+            stop = [r["K2"] for r in sub if not r["completed"]]
+            cells += [fmt(max(ok) if ok else None), fmt(min(stop) if stop else None)]
+        lines.append(f"| {u:.3g} | {info.bound(u):.3f} | {(1 - D_R_MIN) * info.bound(u):.3f} | " + " | ".join(cells) + " |")
+    sub = [r for r in by_map["K2xC3"] if r["completed"]]
+    if sub:
+        best = min(sub, key=lambda r: r["steady_pos_error_max_m"])
+        default = min(sub, key=lambda r: (abs(r["K2"] - 0.5), abs(math.log(r["C3"] / info.start["C3"]))))
+        lines += ["",
+                  f"K2 x C3 at 1 m/s with the paper's disturbance: {len(by_map['K2xC3']) - len(sub)} of {len(by_map['K2xC3'])} "
+                  f"cells stop; steady position error from {best['steady_pos_error_max_m']:.3f} m (K2 = {best['K2']:.3g}, "
+                  f"C3 = {best['C3']:.3g}, heading {best['steady_heading_error_max_deg']:.2f} deg) to "
+                  f"{max(r['steady_pos_error_max_m'] for r in sub):.3f} m; the cell nearest the default gains "
+                  f"(K2 = {default['K2']:.3g}, C3 = {default['C3']:.3g}) has {default['steady_pos_error_max_m']:.3f} m."]
+        for k2 in sorted({r["K2"] for r in by_map["K2xC3"]}):
+            col = [r for r in by_map["K2xC3"] if r["K2"] == k2]
+            stop = [r["C3"] for r in col if not r["completed"]]
+            if stop:
+                lines.append(f"- K2 = {k2:.3g}: {len(stop)} of {len(col)} values of C3 stop, C3 = {min(stop):.3g} to {max(stop):.3g}")
+    return lines
+
+
+def montecarlo_summary(rows, info):
+    laws = sorted({r["law"] for r in rows}, key=["backstepping", "compensated"].index)
+    lines = ["## Monte Carlo", ""]
+    if "compensated" not in laws:
+        lines.append("The FMU offers no `compensated` controller (its model description lists "
+                     f"{', '.join(f'{k} = {v}' for k, v in info.laws.items())}): the paper's law runs alone.")
+        lines.append("")
+    n = len({r["draw"] for r in rows if r["group"] == "draw"})
+    lines.append(f"{n} draws (+-{REL_ERROR:.0%} on {len(info.table2)} Table II coefficients), each with every law in both modes; "
+                 "steady maxima over 300-500 s; quantiles over the draws that ran to 500 s.")
+    lines.append("")
+    lines.append("| mode | disturbance | law | runs | stopped | pos. error median [m] | 90 % [m] | max [m] | heading 90 % [deg] | peak thruster 90 % [rpm] |")
+    lines.append("|---|---|---|---|---|---|---|---|---|---|")
+    for mode in MODES:
+        for kind in DISTURBANCE_KINDS:
+            for law in laws:
+                sub = [r for r in rows if r["group"] == "draw" and r["mode"] == mode and r["dis_kind"] == kind and r["law"] == law]
+                if not sub:
+                    continue
+                pos = [r["steady_pos_error_max_m"] for r in sub]
+                head = [r["steady_heading_error_max_deg"] for r in sub]
+                peak = [max(r["peak_n_p_rpm"], r["peak_n_s_rpm"]) for r in sub]
+                lines.append(
+                    f"| {mode} | {kind} | {law} | {len(sub)} | {sum(not r['completed'] for r in sub)} | "
+                    f"{_nanq(pos, 0.5):.3g} | {_nanq(pos, 0.9):.3g} | {np.nanmax(pos) if not all(np.isnan(pos)) else float('nan'):.3g} | "
+                    f"{_nanq(head, 0.9):.3g} | {_nanq(peak, 0.9):.0f} |"
+                )
+    nominal = [r for r in rows if r["group"] == "nominal"]
+    lines.append("")
+    for r in nominal:
+        lines.append(f"- nominal coefficients, paper disturbance, {r['mode']}, {r['law']}: "
+                     f"{r['steady_pos_error_max_m']:.4g} m, {r['steady_heading_error_max_deg']:.3g} deg")
+    return lines
