@@ -50,10 +50,13 @@ APT_PACKAGES := libclang-dev valgrind libtbb12
 apt-deps:
 	@$(call apt_install,$(APT_PACKAGES))
 
-check: apt-deps
+# The page's JavaScript is linted and its format checked by Biome
+# (web/biome.json), installed from web/package-lock.json as web-deps does.
+check: apt-deps web/node_modules/.installed
 	cargo fmt --all --check
 	cargo clippy --workspace --all-targets -- -D warnings
 	RUSTDOCFLAGS="-D warnings" cargo doc --workspace --no-deps -q
+	cd web && node_modules/.bin/biome ci --colors=off js tests *.mjs
 
 # Needs dist/AuvTracking.fmu for fmu/tests/fmi_import.rs.
 rust-test: fmu
@@ -202,14 +205,15 @@ node-deps:
 	@command -v node >/dev/null || $(call apt_install,nodejs)
 
 # Debian's chromium and node (>= 20, as web/package.json requires; Debian
-# 12's own nodejs is older) with npm; playwright-core from
-# web/package-lock.json (it downloads no browser).
+# 12's own nodejs is older) with npm; playwright-core (it downloads no
+# browser) and Biome (its binary is an npm package) from
+# web/package-lock.json.
 web-deps: web/node_modules/.installed
 	@test -x $(CHROMIUM) || $(call apt_install,chromium)
 web/node_modules/.installed: web/package-lock.json | node-deps
 	@command -v npm >/dev/null || $(call apt_install,npm)
 	@node -e 'process.exit(+process.versions.node.split(".")[0] >= 20 ? 0 : 1)' || \
-	  { echo "error: the browser tests need node >= 20 (web/package.json); this is node $$(node --version)"; exit 1; }
+	  { echo "error: the browser tests and the lint of web/ need node >= 20 (web/package.json); this is node $$(node --version)"; exit 1; }
 	cd web && npm ci --no-audit --no-fund --loglevel=error
 	touch $@
 

@@ -43,7 +43,7 @@ export async function serve(dir, port = 0) {
       return;
     }
     if (path.endsWith('/')) path += 'index.html';
-    const file = resolve(root, '.' + path);
+    const file = resolve(root, `.${path}`);
     if (file !== root && !file.startsWith(root + sep)) {
       res.writeHead(403).end();
       return;

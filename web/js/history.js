@@ -53,7 +53,7 @@ export class History {
       const row = this.data.subarray(i * this.stride, (i + 1) * this.stride);
       rows.push(Array.from(row, String).join(','));
     }
-    return rows.join('\n') + '\n';
+    return `${rows.join('\n')}\n`;
   }
 }
 
@@ -70,5 +70,5 @@ export function lawsCsv(runs) {
       rows.push(`${law},${Array.from(row, String).join(',')}`);
     }
   }
-  return rows.join('\n') + '\n';
+  return `${rows.join('\n')}\n`;
 }
