@@ -42,6 +42,13 @@ SCENARIOS = list(range(SCENARIO.min, SCENARIO.max + 1))
 OPEN_LOOP = SELECTOR_VALUES.value("controller", "open_loop")
 
 
+def number(x):
+    """A float as a person reads it in the trace, 10 significant digits
+    (a time summed from steps shows as 0.3, not 0.30000000000000004);
+    the seed gives the exact values."""
+    return f"{x:.10g}"
+
+
 class Child:
     """Runs `calls` random calls with `rng`, writing each to `trace` first."""
 
@@ -194,7 +201,7 @@ class Child:
         start = self.rng.choice([0.0, 0.0, 10.0, math.nan, -1.0, 1e300])
         stop_def = self.rng.random() < 0.5
         stop = self.rng.choice([500.0, 1.0, math.nan, -5.0, math.inf])
-        self.note(f"fmi2SetupExperiment({'NULL' if inst is None else hex(inst[0])}, start={start}, stop={stop if stop_def else 'undefined'})")
+        self.note(f"fmi2SetupExperiment({'NULL' if inst is None else hex(inst[0])}, start={number(start)}, stop={number(stop) if stop_def else 'undefined'})")
         s = self.status("fmi2SetupExperiment", self.f["fmi2SetupExperiment"](inst[0] if inst else None, 0, 0.0, start, stop_def, stop))
         if inst and s == 0:
             inst[1] = start
@@ -276,7 +283,7 @@ class Child:
         inst = self.comp()
         t = inst[1] if inst and self.rng.random() < 0.85 else self.rng.choice([0.0, 1.0, math.nan, -1.0, 1e300])
         h = self.rng.choice([0.01, 0.1, 0.5, 1.0, 1.0, 2.5, 0.0, -1.0, math.nan, math.inf, 5e-324, 1e300, 1e7, 100.0])
-        self.note(f"fmi2DoStep({'NULL' if inst is None else hex(inst[0])}, t={t!r}, h={h!r})")
+        self.note(f"fmi2DoStep({'NULL' if inst is None else hex(inst[0])}, t={number(t)}, h={number(h)})")
         s = self.status("fmi2DoStep", self.f["fmi2DoStep"](inst[0] if inst else None, t, h, 0))
         if inst and s == 0:
             inst[1] = t + h
@@ -434,7 +441,7 @@ class Child:
         inst = self.comp()
         r = self.rng.random()
         t = self.real() if r < 0.3 else ((inst[1] if inst else 0.0) + self.rng.choice([0.0, 0.01, 0.5, 1.0, 60.0]))
-        self.note(f"fmi2SetTime({'NULL' if inst is None else hex(inst[0])}, {t})")
+        self.note(f"fmi2SetTime({'NULL' if inst is None else hex(inst[0])}, {number(t)})")
         s = self.status("fmi2SetTime", self.f["fmi2SetTime"](inst[0] if inst else None, t))
         if inst and s == 0:
             inst[1] = t

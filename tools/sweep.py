@@ -202,6 +202,11 @@ def execute(study, info, args, client):
     return merge(rows, specs, results), wall
 
 
+def shown(v):
+    """A result as a person reads it: floats to 6 significant digits."""
+    return f"{v:.6g}" if isinstance(v, float) else str(v)
+
+
 def rerun(args):
     rows = read_table(args.rerun)
     match = [r for r in rows if int(r["run_id"]) == args.run_id]
@@ -217,9 +222,12 @@ def rerun(args):
         if isinstance(stored, str) and not isinstance(v, str):  # from CSV
             stored = type(v)(float(stored)) if not isinstance(v, bool) else stored == "True"
         if not same_bits(v, stored):
-            differ.append(f"  {k}: stored {stored!r}, now {v!r}")
+            line = f"  {k}: stored {shown(stored)}, now {shown(v)}"
+            if shown(stored) == shown(v):  # they differ beyond the digits shown
+                line += f" (in full {stored!r} and {v!r})"
+            differ.append(line)
     for k in RESULT_FIELDS:
-        print(f"{k} = {res[k]!r}")
+        print(f"{k} = {shown(res[k])}")
     if differ:
         print("differs from the stored row:\n" + "\n".join(differ))
         return 1
