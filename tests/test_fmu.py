@@ -17,7 +17,7 @@ from fmpy.fmi1 import FMICallException
 from fmpy.validation import validate_fmu
 
 from auvfmu.cases import PAPER_CASES
-from auvfmu.session import Session, display_unit, simulate
+from auvfmu.session import Session, display_unit, selectors, simulate
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 # The FMU's thruster speeds are in rad/s, the core's in rpm.
@@ -161,6 +161,31 @@ def test_model_description_metadata_units_and_selectors(fmu_path):
     assert float(k.start) * (1500 * RAD_S_PER_RPM) ** 2 == pytest.approx(2.9 * 9.80665, rel=1e-14)
     assert float(k.start) * factor == pytest.approx(2.9 * 9.80665 / 1500**2, rel=1e-15)
     assert all(v.unit is not None for v in md.modelVariables if v.type == "Real" and v.name != "D_r")
+
+
+def test_selectors_by_name_are_the_integers_the_descriptions_list(fmu_path):
+    """The hosts' names for the selectors' values come from the model
+    description (auvfmu.selectors), in the order of the core's lists; an
+    unknown name is refused with the valid ones."""
+    sel = selectors(fmu_path)
+    assert sel.table == {
+        "scenario": {"circle": 1, "sinusoid": 2, "circle_as_printed": 3, "sinusoid_as_printed": 4, "straight": 5},
+        "controller": {"backstepping": 1, "open_loop": 2, "compensated": 3},
+    }
+    # Names become Integers; Integers and every other value pass as they are.
+    start = {"scenario": 2, "controller": "compensated", "K2": 0.5}
+    assert sel.resolve(start) == {"scenario": 2, "controller": 3, "K2": 0.5}
+    with pytest.raises(ValueError) as info:
+        sel.resolve({"controller": "compensate"})
+    assert str(info.value) == ("controller = 'compensate' is not one of the model description's choices: "
+                               "backstepping (1), open_loop (2), compensated (3)")
+    with pytest.raises(ValueError, match="'K2' is not a selector; the selectors are scenario, controller"):
+        sel.value("K2", "high")
+    # A session sets a name as its Integer.
+    s = Session(fmu_path)
+    s.start({"scenario": "straight"})
+    assert s.fmu.getInteger([s.vr["scenario"]]) == [5]
+    s.close()
 
 
 def test_documentation_is_self_contained_and_names_platforms_version_and_license(fmu_path):
