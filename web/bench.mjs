@@ -19,7 +19,7 @@ import { join, resolve } from 'node:path';
 import { gzipSync } from 'node:zlib';
 
 import { serve } from './serve.mjs';
-import { ROOT, launchBrowser, loadWasm } from './tests/helpers.mjs';
+import { launchBrowser, loadWasm, ROOT } from './tests/helpers.mjs';
 
 const argv = process.argv.slice(2);
 const opt = (name, fallback) => {
@@ -55,7 +55,9 @@ await page.selectOption('#speed', 'max');
 const pageTimes = [];
 for (let i = 0; i < runs; i++) {
   await page.click('#reset');
-  await page.evaluate(() => { delete document.body.dataset.runWallMs; });
+  await page.evaluate(() => {
+    delete document.body.dataset.runWallMs;
+  });
   await page.click('#play');
   await page.waitForFunction(() => document.body.dataset.state === 'finished', null, { timeout: 60_000 });
   pageTimes.push(Number(await page.evaluate(() => document.body.dataset.runWallMs)));
@@ -99,8 +101,12 @@ const bytes = await readFile(join(dist, 'pkg', 'auv_web_bg.wasm'));
 const gzipped = gzipSync(bytes, { level: 9 }).length;
 
 console.log('500 s circle (50 000 RK4 steps of 0.01 s), "as fast as possible":');
-console.log(`  page (chromium headless):  median ${ms(median(pageTimes))}, min ${ms(Math.min(...pageTimes))} over ${runs} runs; final pos_error ${posError} m`);
-console.log(`  wasm module in chromium:   median ${ms(median(inPageTimes))}, min ${ms(Math.min(...inPageTimes))} (no drawing)`);
+console.log(
+  `  page (chromium headless):  median ${ms(median(pageTimes))}, min ${ms(Math.min(...pageTimes))} over ${runs} runs; final pos_error ${posError} m`,
+);
+console.log(
+  `  wasm module in chromium:   median ${ms(median(inPageTimes))}, min ${ms(Math.min(...inPageTimes))} (no drawing)`,
+);
 console.log(`  wasm module in node:       median ${ms(median(moduleTimes))}, min ${ms(Math.min(...moduleTimes))}`);
 console.log(`  native, the same loop:     median ${ms(native.median)}, min ${ms(native.best)}`);
 const ratio = (t) => (Math.min(...t) / native.best).toFixed(2);

@@ -6,8 +6,8 @@
 // is taken, another free one is used. The tests import `serve` and close
 // the server themselves.
 
-import { createServer } from 'node:http';
 import { readFile, stat } from 'node:fs/promises';
+import { createServer } from 'node:http';
 import { extname, join, resolve, sep } from 'node:path';
 import { fileURLToPath } from 'node:url';
 
@@ -60,10 +60,14 @@ export async function serve(dir, port = 0) {
       res.writeHead(404, { 'Content-Type': 'text/plain' }).end('not found\n');
     }
   });
-  const listen = (p) => new Promise((ok, fail) => {
-    server.once('error', fail);
-    server.listen(p, '127.0.0.1', () => { server.off('error', fail); ok(); });
-  });
+  const listen = (p) =>
+    new Promise((ok, fail) => {
+      server.once('error', fail);
+      server.listen(p, '127.0.0.1', () => {
+        server.off('error', fail);
+        ok();
+      });
+    });
   try {
     await listen(port);
   } catch (e) {
@@ -91,7 +95,10 @@ async function cli(argv) {
     console.log(`Open ${url} (serving ${args.dir} for ${args.seconds} s; make serve keeps it up until Ctrl-C)`);
     // setTimeout holds at most 2^31 - 1 ms (24.8 days).
     const ms = Math.min(args.seconds * 1000, 2 ** 31 - 1);
-    setTimeout(() => { server.close(); server.closeAllConnections(); }, ms);
+    setTimeout(() => {
+      server.close();
+      server.closeAllConnections();
+    }, ms);
   } else {
     console.log(`Open ${url} (serving ${args.dir}; Ctrl-C stops)`);
   }

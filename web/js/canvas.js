@@ -58,10 +58,14 @@ export function watchResize(canvases, callback) {
   for (const c of canvases) observer.observe(c);
   const watchRatio = () => {
     const query = matchMedia(`(resolution: ${window.devicePixelRatio || 1}dppx)`);
-    query.addEventListener('change', () => {
-      callback();
-      watchRatio();
-    }, { once: true });
+    query.addEventListener(
+      'change',
+      () => {
+        callback();
+        watchRatio();
+      },
+      { once: true },
+    );
   };
   watchRatio();
   return observer;

@@ -5,8 +5,8 @@
 // stepped, when, and when it is over; what is said about it is the
 // caller's.
 
-import { History } from './history.js';
 import { MAX_FRAME_WALL, MAX_SPEED_BUDGET_MS, MAX_SPEED_CHUNK } from './constants.js';
+import { History } from './history.js';
 
 /** One run: its Sim, its recorded frames and whether it stopped. */
 export class Run {

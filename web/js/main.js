@@ -102,7 +102,9 @@ class App {
    */
   makeRuns(base) {
     const c = this.controls;
-    const runs = c.laws().map((law) => new Run(this.wasm, this.fields, { ...base, controller: law }, c.hasObserver(law)));
+    const runs = c
+      .laws()
+      .map((law) => new Run(this.wasm, this.fields, { ...base, controller: law }, c.hasObserver(law)));
     this.loop.setRuns(runs);
     this.output.label(runs);
   }

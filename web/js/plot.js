@@ -5,7 +5,7 @@
 // view) the colour is the run's and the series are told apart by their dash.
 // Drawn at the device pixel ratio (canvas.js); coordinates are CSS pixels.
 
-import { HiDpiCanvas, cssColor } from './canvas.js';
+import { cssColor, HiDpiCanvas } from './canvas.js';
 import { CANVAS_FONT, COLORS } from './constants.js';
 
 export const PAD = { left: 58, right: 10, top: 10, bottom: 22 };
@@ -75,8 +75,14 @@ export class TimePlot {
         }
       }
     }
-    if (!Number.isFinite(lo)) { lo = -1; hi = 1; }
-    if (hi - lo < 1e-12 * Math.max(1, Math.abs(hi))) { lo -= 1e-12 + Math.abs(lo) * 0.1; hi += 1e-12 + Math.abs(hi) * 0.1; }
+    if (!Number.isFinite(lo)) {
+      lo = -1;
+      hi = 1;
+    }
+    if (hi - lo < 1e-12 * Math.max(1, Math.abs(hi))) {
+      lo -= 1e-12 + Math.abs(lo) * 0.1;
+      hi += 1e-12 + Math.abs(hi) * 0.1;
+    }
     const span = hi - lo;
     lo -= 0.05 * span;
     hi += 0.05 * span;
@@ -90,11 +96,13 @@ export class TimePlot {
     ctx.lineWidth = 1;
     ctx.beginPath();
     for (const v of niceTicks(lo, hi, 4)) {
-      ctx.moveTo(PAD.left, Y(v)); ctx.lineTo(PAD.left + w, Y(v));
+      ctx.moveTo(PAD.left, Y(v));
+      ctx.lineTo(PAD.left + w, Y(v));
       ctx.fillText(label(v), 4, Y(v) + 4);
     }
     for (const t of niceTicks(0, this.duration, 5)) {
-      ctx.moveTo(X(t), PAD.top); ctx.lineTo(X(t), PAD.top + h);
+      ctx.moveTo(X(t), PAD.top);
+      ctx.lineTo(X(t), PAD.top + h);
       ctx.fillText(String(t), X(t) - 8, c.height - 6);
     }
     ctx.stroke();
@@ -129,7 +137,8 @@ export class TimePlot {
         for (let j = 0; j < columns; j++) {
           if (mins[j] > maxs[j]) continue;
           const x = PAD.left + (j + 0.5) / k;
-          if (points++ === 0) ctx.moveTo(x, Y(mins[j])); else ctx.lineTo(x, Y(mins[j]));
+          if (points++ === 0) ctx.moveTo(x, Y(mins[j]));
+          else ctx.lineTo(x, Y(mins[j]));
           if (maxs[j] !== mins[j]) ctx.lineTo(x, Y(maxs[j]));
         }
         ctx.stroke();
@@ -147,7 +156,8 @@ export class TimePlot {
         ctx.strokeStyle = this.colors.text;
         ctx.setLineDash(DASHES[n % DASHES.length]);
         ctx.beginPath();
-        ctx.moveTo(x, PAD.top + 8); ctx.lineTo(x + 18, PAD.top + 8);
+        ctx.moveTo(x, PAD.top + 8);
+        ctx.lineTo(x + 18, PAD.top + 8);
         ctx.stroke();
         ctx.setLineDash([]);
         ctx.fillStyle = this.colors.text;

@@ -4,9 +4,16 @@
 // (drag) or zooms (wheel); "Fit view" returns to auto-fit. Drawn at the
 // device pixel ratio (canvas.js); coordinates below are CSS pixels.
 
-import { HiDpiCanvas, cssColor } from './canvas.js';
+import { cssColor, HiDpiCanvas } from './canvas.js';
 import {
-  CANVAS_FONT, COLORS, HULL_BEAM, HULL_LENGTH, HULL_RING_BELOW, MAX_SCALE, MIN_SCALE, PATH_GAP,
+  CANVAS_FONT,
+  COLORS,
+  HULL_BEAM,
+  HULL_LENGTH,
+  HULL_RING_BELOW,
+  MAX_SCALE,
+  MIN_SCALE,
+  PATH_GAP,
 } from './constants.js';
 
 export class TrackView {
@@ -41,9 +48,13 @@ export class TrackView {
   }
 
   /** Drawing width and height, CSS px. */
-  get width() { return this.surface.width; }
+  get width() {
+    return this.surface.width;
+  }
 
-  get height() { return this.surface.height; }
+  get height() {
+    return this.surface.height;
+  }
 
   /** Follows a change of CSS size or pixel ratio; true if it changed. */
   resize() {
@@ -74,20 +85,24 @@ export class TrackView {
     };
     c.addEventListener('pointerup', end);
     c.addEventListener('pointercancel', end);
-    c.addEventListener('wheel', (e) => {
-      e.preventDefault();
-      const rect = c.getBoundingClientRect();
-      const px = e.clientX - rect.left - c.clientLeft;
-      const py = e.clientY - rect.top - c.clientTop;
-      const [wx, wy] = this.toWorld(px, py);
-      const factor = Math.exp(-e.deltaY * 0.0015);
-      this.scale = Math.min(MAX_SCALE, Math.max(MIN_SCALE, this.scale * factor));
-      // Keep the point under the cursor fixed.
-      this.cx = wx - (px - this.width / 2) / this.scale;
-      this.cy = wy + (py - this.height / 2) / this.scale;
-      this.autoFit = false;
-      this.onchange?.();
-    }, { passive: false });
+    c.addEventListener(
+      'wheel',
+      (e) => {
+        e.preventDefault();
+        const rect = c.getBoundingClientRect();
+        const px = e.clientX - rect.left - c.clientLeft;
+        const py = e.clientY - rect.top - c.clientTop;
+        const [wx, wy] = this.toWorld(px, py);
+        const factor = Math.exp(-e.deltaY * 0.0015);
+        this.scale = Math.min(MAX_SCALE, Math.max(MIN_SCALE, this.scale * factor));
+        // Keep the point under the cursor fixed.
+        this.cx = wx - (px - this.width / 2) / this.scale;
+        this.cy = wy + (py - this.height / 2) / this.scale;
+        this.autoFit = false;
+        this.onchange?.();
+      },
+      { passive: false },
+    );
   }
 
   /** World point (m) to canvas point (CSS px). */
@@ -104,8 +119,10 @@ export class TrackView {
     let [x0, x1, y0, y1] = [Infinity, -Infinity, Infinity, -Infinity];
     const take = (x, y) => {
       if (!Number.isFinite(x) || !Number.isFinite(y)) return;
-      x0 = Math.min(x0, x); x1 = Math.max(x1, x);
-      y0 = Math.min(y0, y); y1 = Math.max(y1, y);
+      x0 = Math.min(x0, x);
+      x1 = Math.max(x1, x);
+      y0 = Math.min(y0, y);
+      y1 = Math.max(y1, y);
     };
     for (let i = 0; i < this.path.length; i += 2) take(this.path[i], this.path[i + 1]);
     for (const { history } of traces) {
@@ -114,7 +131,12 @@ export class TrackView {
       const s = history.stride;
       for (let i = 0; i < history.length; i++) take(history.data[i * s + ix], history.data[i * s + iy]);
     }
-    if (!Number.isFinite(x0)) { x0 = -10; x1 = 10; y0 = -10; y1 = 10; }
+    if (!Number.isFinite(x0)) {
+      x0 = -10;
+      x1 = 10;
+      y0 = -10;
+      y1 = 10;
+    }
     const w = Math.max(x1 - x0, 2);
     const h = Math.max(y1 - y0, 2);
     this.scale = 0.9 * Math.min(this.width / w, this.height / h);
@@ -160,11 +182,13 @@ export class TrackView {
     ctx.beginPath();
     for (let x = Math.ceil(wx0 / step) * step; x <= wx1; x += step) {
       const [px] = this.toScreen(x, 0);
-      ctx.moveTo(px, 0); ctx.lineTo(px, c.height);
+      ctx.moveTo(px, 0);
+      ctx.lineTo(px, c.height);
     }
     for (let y = Math.ceil(wy0 / step) * step; y <= wy1; y += step) {
       const [, py] = this.toScreen(0, y);
-      ctx.moveTo(0, py); ctx.lineTo(c.width, py);
+      ctx.moveTo(0, py);
+      ctx.lineTo(c.width, py);
     }
     ctx.stroke();
     ctx.fillText('x →', c.width - 30, c.height - 8);
@@ -255,7 +279,8 @@ export class TrackView {
     ctx.strokeStyle = this.colors.text;
     ctx.lineWidth = 2;
     ctx.beginPath();
-    ctx.moveTo(12, y); ctx.lineTo(12 + len, y);
+    ctx.moveTo(12, y);
+    ctx.lineTo(12 + len, y);
     ctx.stroke();
     ctx.fillStyle = this.colors.text;
     ctx.fillText(`${step} m`, 12 + len + 6, y + 4);

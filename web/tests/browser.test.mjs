@@ -2,13 +2,13 @@
 // 127.0.0.1 by the test itself. Readouts are compared with the native run
 // of the same configuration (web/examples/native_run.rs).
 
-import { after, before, test } from 'node:test';
 import assert from 'node:assert/strict';
 import { mkdir, readFile } from 'node:fs/promises';
 import { join } from 'node:path';
+import { after, before, test } from 'node:test';
 
 import { serve } from '../serve.mjs';
-import { DIST, ROOT, launchBrowser, loadWasm, nativeRun } from './helpers.mjs';
+import { DIST, launchBrowser, loadWasm, nativeRun, ROOT } from './helpers.mjs';
 
 const READOUTS = ['t', 'pos_error', 'psi_e', 'tau_u', 'tau_r', 'n_p', 'n_s', 'D_r'];
 const SHOTS = join(ROOT, 'target', 'web-test');
@@ -34,7 +34,9 @@ after(async () => {
 async function openPage() {
   const page = await browser.context.newPage();
   const errors = [];
-  page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
+  page.on('console', (m) => {
+    if (m.type() === 'error') errors.push(m.text());
+  });
   page.on('pageerror', (e) => errors.push(e.message));
   await page.goto(url);
   await page.waitForFunction(() => document.body.dataset.state !== 'loading');
@@ -77,32 +79,37 @@ async function message(page) {
 
 /** Pixel statistics of a PNG, decoded by the browser itself. */
 async function pixelStats(page, png, colors) {
-  return page.evaluate(async ({ b64, colors }) => {
-    const img = new Image();
-    img.src = `data:image/png;base64,${b64}`;
-    await img.decode();
-    const c = new OffscreenCanvas(img.width, img.height);
-    const g = c.getContext('2d');
-    g.drawImage(img, 0, 0);
-    const d = g.getImageData(0, 0, img.width, img.height).data;
-    const out = { width: img.width, height: img.height, nonWhite: 0 };
-    for (const [name] of Object.entries(colors)) out[name] = { count: 0, x0: Infinity, x1: -1, y0: Infinity, y1: -1 };
-    for (let i = 0; i < d.length; i += 4) {
-      const [r, gr, b] = [d[i], d[i + 1], d[i + 2]];
-      if (r + gr + b < 735) out.nonWhite++;
-      for (const [name, [R, G, B]] of Object.entries(colors)) {
-        if (Math.abs(r - R) + Math.abs(gr - G) + Math.abs(b - B) < 60) {
-          const p = i / 4;
-          const [x, y] = [p % img.width, Math.floor(p / img.width)];
-          const s = out[name];
-          s.count++;
-          s.x0 = Math.min(s.x0, x); s.x1 = Math.max(s.x1, x);
-          s.y0 = Math.min(s.y0, y); s.y1 = Math.max(s.y1, y);
+  return page.evaluate(
+    async ({ b64, colors }) => {
+      const img = new Image();
+      img.src = `data:image/png;base64,${b64}`;
+      await img.decode();
+      const c = new OffscreenCanvas(img.width, img.height);
+      const g = c.getContext('2d');
+      g.drawImage(img, 0, 0);
+      const d = g.getImageData(0, 0, img.width, img.height).data;
+      const out = { width: img.width, height: img.height, nonWhite: 0 };
+      for (const [name] of Object.entries(colors)) out[name] = { count: 0, x0: Infinity, x1: -1, y0: Infinity, y1: -1 };
+      for (let i = 0; i < d.length; i += 4) {
+        const [r, gr, b] = [d[i], d[i + 1], d[i + 2]];
+        if (r + gr + b < 735) out.nonWhite++;
+        for (const [name, [R, G, B]] of Object.entries(colors)) {
+          if (Math.abs(r - R) + Math.abs(gr - G) + Math.abs(b - B) < 60) {
+            const p = i / 4;
+            const [x, y] = [p % img.width, Math.floor(p / img.width)];
+            const s = out[name];
+            s.count++;
+            s.x0 = Math.min(s.x0, x);
+            s.x1 = Math.max(s.x1, x);
+            s.y0 = Math.min(s.y0, y);
+            s.y1 = Math.max(s.y1, y);
+          }
         }
       }
-    }
-    return out;
-  }, { b64: png.toString('base64'), colors });
+      return out;
+    },
+    { b64: png.toString('base64'), colors },
+  );
 }
 
 const PATH_RGB = [0x1f, 0x6f, 0xd1];
@@ -136,7 +143,9 @@ test('the page loads with no console error and shows t = 0', async () => {
   // description); index.html writes none of it. The gain inputs carry the
   // public names of the gains and start at the core's defaults.
   const wasm = await loadWasm();
-  const options = await page.$$eval('#scenario option', (os) => os.map((o) => ({ name: o.value, description: o.title })));
+  const options = await page.$$eval('#scenario option', (os) =>
+    os.map((o) => ({ name: o.value, description: o.title })),
+  );
   assert.deepEqual(options, wasm.scenarios());
   assert.doesNotMatch(await readFile(join(ROOT, 'web', 'index.html'), 'utf8'), /<option value="circle/);
   assert.equal(await page.textContent('#scenario-description'), wasm.scenarios()[0].description);
@@ -189,7 +198,12 @@ test('circle at maximum speed: position error below 1e-3 m after t >= 300 s, as 
   assert.deepEqual(header, (await loadWasm()).frameFields());
   assert.deepEqual(header.slice(0, 4), ['t', 'x', 'y', 'psi']);
   assert.equal(csv.length, 1 + 5001);
-  const last = Object.fromEntries(csv.at(-1).split(',').map((v, i) => [header[i], Number(v)]));
+  const last = Object.fromEntries(
+    csv
+      .at(-1)
+      .split(',')
+      .map((v, i) => [header[i], Number(v)]),
+  );
   assert.equal(last.t, 500);
   assert.equal(last.pos_error, native.current.pos_error);
   assert.equal(last.x, native.state[0]);
@@ -204,10 +218,11 @@ test('sinusoid with the disturbance: readouts change as the model predicts', asy
   await page.selectOption('#scenario', 'sinusoid');
   assert.equal(await state(page), 'ready');
   await page.check('#dist-on');
-  assert.deepEqual(
-    await Promise.all(['#dist-x', '#dist-y', '#dist-n'].map((id) => page.inputValue(id))),
-    ['5', '5', '2'],
-  );
+  assert.deepEqual(await Promise.all(['#dist-x', '#dist-y', '#dist-n'].map((id) => page.inputValue(id))), [
+    '5',
+    '5',
+    '2',
+  ]);
   await runToEnd(page);
   const r = await readouts(page);
   assertMatchesNative(r, native);
@@ -294,7 +309,9 @@ test('an invalid input is named on the page and leaves the run as it was', async
     }),
     { kind: 'param', param: 'K2', value: -1, reason: 'gain must be positive' },
   );
-  await page.evaluate(() => window.auvApp.invalid(Object.assign(new Error('no name in this text'), { kind: 'param', param: 'C3' })));
+  await page.evaluate(() =>
+    window.auvApp.invalid(Object.assign(new Error('no name in this text'), { kind: 'param', param: 'C3' })),
+  );
   assert.equal(await page.getAttribute('input[data-param="C3"]', 'aria-invalid'), 'true');
   await page.evaluate(() => document.querySelector('input[data-param="C3"]').removeAttribute('aria-invalid'));
   // Still runs, with the previous K2 = 0.5: one step of 0.1 s.
@@ -386,8 +403,14 @@ test('the hull is drawn to scale along the heading, bow forward', async () => {
       const n = pts.length;
       const mx = pts.reduce((s, p) => s + p[0], 0) / n;
       const my = pts.reduce((s, p) => s + p[1], 0) / n;
-      let sxx = 0, syy = 0, sxy = 0;
-      for (const [x, y] of pts) { sxx += (x - mx) ** 2; syy += (y - my) ** 2; sxy += (x - mx) * (y - my); }
+      let sxx = 0,
+        syy = 0,
+        sxy = 0;
+      for (const [x, y] of pts) {
+        sxx += (x - mx) ** 2;
+        syy += (y - my) ** 2;
+        sxy += (x - mx) * (y - my);
+      }
       const axis = 0.5 * Math.atan2(2 * sxy, sxx - syy);
       // Extent along the heading, and pixels in the last 10 % at each end.
       const half = (HULL_LENGTH / 2) * view.scale;
@@ -400,7 +423,7 @@ test('the hull is drawn to scale along the heading, bow forward', async () => {
     return out;
   });
   for (const r of results) {
-    const d = Math.abs(((r.axis - r.psi) % Math.PI + 1.5 * Math.PI) % Math.PI - 0.5 * Math.PI);
+    const d = Math.abs(((((r.axis - r.psi) % Math.PI) + 1.5 * Math.PI) % Math.PI) - 0.5 * Math.PI);
     assert.ok(d < 0.02, `axis ${r.axis} for psi ${r.psi}`);
     assert.ok(Math.abs(r.length - r.expected) < 4, `length ${r.length} px, expected ${r.expected}`);
     assert.ok(r.stern > 1.5 * r.bow, `bow ${r.bow} px, stern ${r.stern} px at psi ${r.psi}`);
@@ -416,10 +439,21 @@ test('the compensated law, chosen on the page, removes the steady error of the p
   // The controller menu is the module's list (the core's closed-loop
   // modes), which also says which law runs the observer.
   const wasm = await loadWasm();
-  const options = await page.$$eval('#controller option', (os) => os.map((o) => ({ name: o.value, description: o.title })));
-  assert.deepEqual(options, wasm.controllers().map(({ name, description }) => ({ name, description })));
-  assert.deepEqual(options.map((o) => o.name), ['backstepping', 'compensated']);
-  assert.deepEqual(wasm.controllers().map((c) => c.observer), [false, true]);
+  const options = await page.$$eval('#controller option', (os) =>
+    os.map((o) => ({ name: o.value, description: o.title })),
+  );
+  assert.deepEqual(
+    options,
+    wasm.controllers().map(({ name, description }) => ({ name, description })),
+  );
+  assert.deepEqual(
+    options.map((o) => o.name),
+    ['backstepping', 'compensated'],
+  );
+  assert.deepEqual(
+    wasm.controllers().map((c) => c.observer),
+    [false, true],
+  );
   assert.equal(await page.inputValue('#controller'), 'backstepping');
   // The observer's rows appear only with the compensated law.
   assert.equal(await page.locator('[data-readout="tau_dis_u_hat"][data-run="0"]').isVisible(), false);
@@ -441,7 +475,11 @@ test('the compensated law, chosen on the page, removes the steady error of the p
   assertMatchesNative(r, native);
   assert.ok(r.pos_error < 0.01, `compensated: pos_error = ${r.pos_error}`);
   // The observer's estimates are shown: the disturbance, found.
-  for (const [name, want] of [['tau_dis_u_hat', 5], ['tau_dis_v_hat', 5], ['tau_dis_r_hat', 2]]) {
+  for (const [name, want] of [
+    ['tau_dis_u_hat', 5],
+    ['tau_dis_v_hat', 5],
+    ['tau_dis_r_hat', 2],
+  ]) {
     assert.equal(await page.locator(`[data-readout="${name}"][data-run="0"]`).isVisible(), true, name);
     const shown = await readout(page, name, 0);
     assert.ok(Math.abs(shown - native.current[name]) <= 1e-5 * Math.abs(want), `${name}: ${shown}`);
@@ -470,7 +508,10 @@ test('compare view: both laws on the same scenario, two trails and two curves pe
   await page.selectOption('#view', 'compare');
   assert.equal(await state(page), 'ready');
   assert.equal(await page.locator('#controller').isVisible(), false);
-  assert.deepEqual((await runStates(page)).map((r) => r.law), ['backstepping', 'compensated']);
+  assert.deepEqual(
+    (await runStates(page)).map((r) => r.law),
+    ['backstepping', 'compensated'],
+  );
   assert.equal(await page.textContent('#legend-run-0'), 'backstepping');
   assert.equal(await page.textContent('#legend-run-1'), 'compensated');
   await runToEnd(page);
@@ -479,15 +520,21 @@ test('compare view: both laws on the same scenario, two trails and two curves pe
     { law: 'compensated', state: 'finished', t: 500 },
   ]);
   // Readouts side by side: each the native run of its law.
-  for (const [run, native] of [[0, paper], [1, comp]]) {
+  for (const [run, native] of [
+    [0, paper],
+    [1, comp],
+  ]) {
     for (const name of READOUTS) {
       const shown = await readout(page, name, run);
       const want = native.current[name];
-      assert.ok(Math.abs(shown - want) <= 1e-5 * Math.abs(want) + 1e-9, `run ${run} ${name}: page ${shown}, native ${want}`);
+      assert.ok(
+        Math.abs(shown - want) <= 1e-5 * Math.abs(want) + 1e-9,
+        `run ${run} ${name}: page ${shown}, native ${want}`,
+      );
     }
   }
-  assert.ok(await readout(page, 'pos_error', 0) > 1, 'the paper law keeps its error');
-  assert.ok(await readout(page, 'pos_error', 1) < 0.01, 'the compensated law removes it');
+  assert.ok((await readout(page, 'pos_error', 0)) > 1, 'the paper law keeps its error');
+  assert.ok((await readout(page, 'pos_error', 1)) < 0.01, 'the compensated law removes it');
   assert.equal(await page.textContent('[data-readout="tau_dis_u_hat"][data-run="0"]'), '—');
   assert.equal(await readout(page, 'tau_dis_u_hat', 1), Number(comp.current.tau_dis_u_hat.toPrecision(6)));
   // Two trails in their colours, both gone round the circle.
@@ -506,14 +553,21 @@ test('compare view: both laws on the same scenario, two trails and two curves pe
   };
   for (const id of PLOTS) {
     const curves = (await page.getAttribute(id, 'data-curves')).split(',');
-    assert.deepEqual(curves, ['backstepping', 'compensated'].flatMap((law) => wanted[id].map((f) => `${law}:${f}`)), id);
+    assert.deepEqual(
+      curves,
+      ['backstepping', 'compensated'].flatMap((law) => wanted[id].map((f) => `${law}:${f}`)),
+      id,
+    );
     const shot = await page.locator(id).screenshot({ path: join(SHOTS, `compare-${id.slice(1)}.png`) });
     const p = await pixelStats(page, shot, { a: TRAIL_RGB, b: TRAIL2_RGB });
     // Both colours are drawn (a converged curve may lie on a pixel
     // boundary and be antialiased out of the colour match over part of the
     // run, so only its presence is checked here; data-curves names it).
     for (const k of ['a', 'b']) {
-      assert.ok(p[k].count > 50 && p[k].x1 - p[k].x0 > 0.1 * (p.width - 68), `${id} curve ${k}: ${JSON.stringify(p[k])}`);
+      assert.ok(
+        p[k].count > 50 && p[k].x1 - p[k].x0 > 0.1 * (p.width - 68),
+        `${id} curve ${k}: ${JSON.stringify(p[k])}`,
+      );
     }
   }
   // Download: one file, a `law` column before the frame fields.
@@ -525,12 +579,21 @@ test('compare view: both laws on the same scenario, two trails and two curves pe
   assert.equal(csv.length, 1 + 2 * 5001);
   const rows = csv.slice(1).map((line) => line.split(','));
   assert.deepEqual([...new Set(rows.map((r) => r[0]))], ['backstepping', 'compensated']);
-  const last = (law) => Object.fromEntries(rows.filter((r) => r[0] === law).at(-1).map((v, i) => [header[i], v]));
+  const last = (law) =>
+    Object.fromEntries(
+      rows
+        .filter((r) => r[0] === law)
+        .at(-1)
+        .map((v, i) => [header[i], v]),
+    );
   assert.equal(Number(last('backstepping').pos_error), paper.current.pos_error);
   assert.equal(Number(last('compensated').pos_error), comp.current.pos_error);
   // Back to one run: the chosen controller alone, the single CSV.
   await page.selectOption('#view', 'single');
-  assert.deepEqual((await runStates(page)).map((r) => r.law), ['backstepping']);
+  assert.deepEqual(
+    (await runStates(page)).map((r) => r.law),
+    ['backstepping'],
+  );
   assert.equal(await page.getAttribute('#plot-pos', 'data-curves'), '');
   assert.deepEqual(errors, []);
   await page.close();
@@ -550,17 +613,26 @@ test('compare view: a stop of one law at its margin is reported for it, the othe
   await page.selectOption('#view', 'compare');
   await runToEnd(page);
   const runs = await runStates(page);
-  assert.deepEqual(runs.map((r) => [r.law, r.state]), [['backstepping', 'finished'], ['compensated', 'stopped']]);
+  assert.deepEqual(
+    runs.map((r) => [r.law, r.state]),
+    [
+      ['backstepping', 'finished'],
+      ['compensated', 'stopped'],
+    ],
+  );
   assert.equal(runs[0].t, 500);
   assert.equal(runs[1].t, Number(comp.t.toFixed(2)));
   const m = await message(page);
   assert.equal(m?.kind, 'margin');
   assert.ok(m.text.startsWith('compensated: The controller stopped at its margin'), m.text);
-  assert.ok(m.text.includes(`K2 = 2 is too large at this speed: D_r vanishes at K2 = ${comp.error.k2Bound.toFixed(3)}`), m.text);
+  assert.ok(
+    m.text.includes(`K2 = 2 is too large at this speed: D_r vanishes at K2 = ${comp.error.k2Bound.toFixed(3)}`),
+    m.text,
+  );
   assert.match(await page.textContent('#status'), /The compensated run stopped at t = \d+\.\d\d s\./);
   assert.equal(await readout(page, 't', 0), 500);
   assert.equal(await readout(page, 't', 1), comp.current.t);
-  assert.ok(Math.abs(await readout(page, 'pos_error', 0) - paper.current.pos_error) < 1e-5);
+  assert.ok(Math.abs((await readout(page, 'pos_error', 0)) - paper.current.pos_error) < 1e-5);
   // The stopped run's trail is kept up to its stop.
   assert.equal(await page.getAttribute('#track', 'data-trails'), '2');
   // A lower K2 lets the stopped run go on to the end.
@@ -568,7 +640,13 @@ test('compare view: a stop of one law at its margin is reported for it, the othe
   assert.equal(await message(page), null);
   assert.equal(await state(page), 'paused');
   await runToEnd(page);
-  assert.deepEqual((await runStates(page)).map((r) => [r.state, r.t]), [['finished', 500], ['finished', 500]]);
+  assert.deepEqual(
+    (await runStates(page)).map((r) => [r.state, r.t]),
+    [
+      ['finished', 500],
+      ['finished', 500],
+    ],
+  );
   assert.deepEqual(errors, []);
   await page.close();
 });
@@ -576,7 +654,9 @@ test('compare view: a stop of one law at its margin is reported for it, the othe
 test('at a device pixel ratio of 2 the canvases have twice their CSS size in pixels, lines where expected', async () => {
   // The CSS size at a ratio of 1, in the test's own browser.
   const { page: page1 } = await openPage();
-  const size1 = await page1.evaluate(() => [...document.querySelectorAll('canvas')].map((c) => [c.id, c.clientWidth, c.clientHeight, c.width, c.height]));
+  const size1 = await page1.evaluate(() =>
+    [...document.querySelectorAll('canvas')].map((c) => [c.id, c.clientWidth, c.clientHeight, c.width, c.height]),
+  );
   await page1.close();
   for (const [id, w, h, bw, bh] of size1) assert.deepEqual([bw, bh], [w, h], `${id} at ratio 1`);
 
@@ -599,7 +679,9 @@ test('at a device pixel ratio of 2 the canvases have twice their CSS size in pix
     await page.goto(url);
     await page.waitForFunction(() => document.body.dataset.state === 'ready');
     assert.equal(await page.evaluate(() => window.devicePixelRatio), 2);
-    const size2 = await page.evaluate(() => [...document.querySelectorAll('canvas')].map((c) => [c.id, c.clientWidth, c.clientHeight, c.width, c.height]));
+    const size2 = await page.evaluate(() =>
+      [...document.querySelectorAll('canvas')].map((c) => [c.id, c.clientWidth, c.clientHeight, c.width, c.height]),
+    );
     assert.equal(size2.length, 4);
     for (const [i, [id, w, h, bw, bh]] of size2.entries()) {
       assert.deepEqual([w, h], size1[i].slice(1, 3), `${id}: the same CSS size`);
@@ -614,7 +696,11 @@ test('at a device pixel ratio of 2 the canvases have twice their CSS size in pix
       const near = (canvas, x, y, rgb, r = 1) => {
         const d = canvas.getContext('2d').getImageData(Math.round(x) - r, Math.round(y) - r, 2 * r + 1, 2 * r + 1).data;
         for (let i = 0; i < d.length; i += 4) {
-          if (d[i + 3] > 200 && Math.abs(d[i] - rgb[0]) + Math.abs(d[i + 1] - rgb[1]) + Math.abs(d[i + 2] - rgb[2]) < 60) return true;
+          if (
+            d[i + 3] > 200 &&
+            Math.abs(d[i] - rgb[0]) + Math.abs(d[i + 1] - rgb[1]) + Math.abs(d[i + 2] - rgb[2]) < 60
+          )
+            return true;
         }
         return false;
       };
@@ -635,7 +721,11 @@ test('at a device pixel ratio of 2 the canvases have twice their CSS size in pix
         // drawn at the ratio is 4 device px wide, 2 either side).
         const len = Math.hypot(x2 - x, y2 - y) || 1;
         const [nx, ny] = [-(y2 - y) / len, (x2 - x) / len];
-        if (near(track, 2 * (x + 4 * nx), 2 * (y + 4 * ny), blue, 0) || near(track, 2 * (x - 4 * nx), 2 * (y - 4 * ny), blue, 0)) offPath++;
+        if (
+          near(track, 2 * (x + 4 * nx), 2 * (y + 4 * ny), blue, 0) ||
+          near(track, 2 * (x - 4 * nx), 2 * (y - 4 * ny), blue, 0)
+        )
+          offPath++;
       }
       const frames = [...document.querySelectorAll('#plots canvas')].map((c) => {
         const rows = [0.3, 0.5, 0.7].map((f) => 2 * (PAD.top + f * (c.clientHeight - PAD.top - PAD.bottom)));
@@ -643,7 +733,10 @@ test('at a device pixel ratio of 2 the canvases have twice their CSS size in pix
       });
       return { onPath, samples, offPath, frames };
     });
-    assert.ok(found.samples > 10 && found.onPath === found.samples, `path at ${found.onPath} of ${found.samples} points`);
+    assert.ok(
+      found.samples > 10 && found.onPath === found.samples,
+      `path at ${found.onPath} of ${found.samples} points`,
+    );
     assert.equal(found.offPath, 0);
     assert.deepEqual(found.frames, [true, true, true]);
     // The trail is drawn too, at full resolution.
@@ -655,13 +748,23 @@ test('at a device pixel ratio of 2 the canvases have twice their CSS size in pix
     assert.ok(s.trail.x1 - s.trail.x0 > 0.5 * s.width, `trail width ${s.trail.x1 - s.trail.x0} of ${s.width}`);
     // A change of the ratio (another screen) redraws at the new one.
     const cdp = await hidpi.context.newCDPSession(page);
-    await cdp.send('Emulation.setDeviceMetricsOverride', { width: 1400, height: 1000, deviceScaleFactor: 1, mobile: false });
+    await cdp.send('Emulation.setDeviceMetricsOverride', {
+      width: 1400,
+      height: 1000,
+      deviceScaleFactor: 1,
+      mobile: false,
+    });
     assert.equal(await page.evaluate(() => window.devicePixelRatio), 1);
-    assert.deepEqual(await page.evaluate(() => window.testQueries.map((q) => [q.media, q.matches])), [['(resolution: 2dppx)', false]]);
+    assert.deepEqual(await page.evaluate(() => window.testQueries.map((q) => [q.media, q.matches])), [
+      ['(resolution: 2dppx)', false],
+    ]);
     await page.evaluate(() => window.testQueries[0].dispatchEvent(new Event('change')));
     await page.waitForFunction(() => [...document.querySelectorAll('canvas')].every((c) => c.width === c.clientWidth));
     // And it watches the new ratio.
-    assert.deepEqual(await page.evaluate(() => window.testQueries.map((q) => q.media)), ['(resolution: 2dppx)', '(resolution: 1dppx)']);
+    assert.deepEqual(await page.evaluate(() => window.testQueries.map((q) => q.media)), [
+      '(resolution: 2dppx)',
+      '(resolution: 1dppx)',
+    ]);
     assert.deepEqual(errors, []);
     await page.close();
   } finally {

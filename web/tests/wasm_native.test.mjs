@@ -9,8 +9,8 @@
 // the tests of the compensated law assert that. The tolerance of the others
 // is a bound to report against, not room that is needed.
 
-import { test } from 'node:test';
 import assert from 'node:assert/strict';
+import { test } from 'node:test';
 
 import { loadWasm, nativeRun } from './helpers.mjs';
 
@@ -71,8 +71,8 @@ function check(config) {
   const f = compare(got.frames.flat(), native.frames.flat(), 'frames');
   console.log(
     `${JSON.stringify(config)}: t = ${got.t} s, ${got.frames.length} frames; ` +
-    `largest scaled difference ${Math.max(s.worst, f.worst)}; ` +
-    `${s.identical + f.identical} of ${s.count + f.count} values bit-identical`,
+      `largest scaled difference ${Math.max(s.worst, f.worst)}; ` +
+      `${s.identical + f.identical} of ${s.count + f.count} values bit-identical`,
   );
   return { native, got, identical: s.identical + f.identical, count: s.count + f.count };
 }
@@ -97,19 +97,34 @@ test('sinusoid with the paper disturbance and saturation: wasm and native agree'
 });
 
 test('the compensated law with the paper disturbance and saturation: wasm and native agree bit for bit', () => {
-  const config = { controller: 'compensated', scenario: 'sinusoid', disturbance: [5, 5, 2], saturate: true, duration: 100 };
+  const config = {
+    controller: 'compensated',
+    scenario: 'sinusoid',
+    disturbance: [5, 5, 2],
+    saturate: true,
+    duration: 100,
+  };
   const { native, got, identical, count } = check(config);
   assert.equal(got.error, null);
   assert.equal(identical, count, 'every value bit-identical');
   // The observer is part of the state and has found the disturbance.
   assert.equal(got.state.length, 10);
   const at = (name) => native.current[name];
-  assert.ok(Math.abs(at('tau_dis_u_hat') - 5) < 0.05 && Math.abs(at('tau_dis_r_hat') - 2) < 0.05, JSON.stringify(native.current));
+  assert.ok(
+    Math.abs(at('tau_dis_u_hat') - 5) < 0.05 && Math.abs(at('tau_dis_r_hat') - 2) < 0.05,
+    JSON.stringify(native.current),
+  );
   const sat = FIELDS.indexOf('saturated');
-  assert.ok(got.frames.some((f) => f[sat] === 1), 'the clipping branch ran');
+  assert.ok(
+    got.frames.some((f) => f[sat] === 1),
+    'the clipping branch ran',
+  );
   // The same run through the paper's law keeps a large error.
   const paper = nativeRun({ ...config, controller: 'backstepping' });
-  assert.ok(paper.current.pos_error > 10 * native.current.pos_error, `${paper.current.pos_error} vs ${native.current.pos_error}`);
+  assert.ok(
+    paper.current.pos_error > 10 * native.current.pos_error,
+    `${paper.current.pos_error} vs ${native.current.pos_error}`,
+  );
 });
 
 test('the compensated law with a tuned observer on the circle: bit for bit to t = 500 s', () => {
@@ -153,7 +168,11 @@ test('printed gains: both stop at the same step with the same message and fields
 });
 
 test('the compensated law at the printed K2 with the disturbance: both stop at the same step with the same fields', () => {
-  const { native, got, identical, count } = check({ controller: 'compensated', gains: { K2: 2 }, disturbance: [5, 5, 2] });
+  const { native, got, identical, count } = check({
+    controller: 'compensated',
+    gains: { K2: 2 },
+    disturbance: [5, 5, 2],
+  });
   assert.equal(identical, count, 'every value bit-identical');
   assert.equal(got.error.kind, 'margin');
   assertSameFields(got.error, native.error);
@@ -162,7 +181,10 @@ test('the compensated law at the printed K2 with the disturbance: both stop at t
 
 test('the controllers are the core closed-loop modes, each accepted by name', () => {
   const list = wasm.controllers();
-  assert.deepEqual(list.map((c) => c.name), ['backstepping', 'compensated']);
+  assert.deepEqual(
+    list.map((c) => c.name),
+    ['backstepping', 'compensated'],
+  );
   const sim = new wasm.Sim();
   assert.equal(sim.controller, 'backstepping');
   for (const { name, description } of list) {
@@ -212,12 +234,18 @@ test('bad configuration is refused with an Error naming the value', () => {
   refuse(() => new wasm.Sim({ recordevery: 5 }), /unknown field `recordevery`/);
   refuse(() => new wasm.Sim({ gains: [1, 2, 3] }), /gains must be an object/);
   refuse(() => new wasm.Sim({ scenario: 'ellipse' }), /unknown variant `ellipse`/);
-  refuse(() => new wasm.Sim({ scenario: 'circleAsPrinted' }), /unknown variant `circleAsPrinted`, expected one of `circle`/);
+  refuse(
+    () => new wasm.Sim({ scenario: 'circleAsPrinted' }),
+    /unknown variant `circleAsPrinted`, expected one of `circle`/,
+  );
   refuse(() => new wasm.Sim({ duration: -1 }), /^invalid duration = -1: must be positive$/);
   refuse(() => new wasm.Sim({ disturbance: [5, 'five', 2] }), /invalid type: string "five", expected f64/);
   refuse(() => new wasm.Sim({ step: 0 }), /^invalid step = 0/);
   refuse(() => new wasm.Sim({ recordEvery: 0 }), /^invalid recordEvery = 0/);
-  refuse(() => new wasm.Sim({ controller: 'open_loop' }), /unknown variant `open_loop`, expected `backstepping` or `compensated`/);
+  refuse(
+    () => new wasm.Sim({ controller: 'open_loop' }),
+    /unknown variant `open_loop`, expected `backstepping` or `compensated`/,
+  );
   refuse(() => new wasm.Sim({ controller: 3 }), /expected a controller name/);
   refuse(
     () => new wasm.Sim({ observer: { l: 1 } }),
@@ -235,7 +263,10 @@ test('bad configuration is refused with an Error naming the value', () => {
   refuse(() => sim.referencePath(0), /^invalid dt = 0/);
   refuse(() => sim.setController('pid'), /^invalid controller = "pid": expected one of backstepping, compensated$/);
   refuse(() => sim.setController('open_loop'), /^invalid controller = "open_loop"/);
-  refuse(() => sim.setObserver({ dis_max_moment: Number.NaN }), /^invalid dis_max_moment = NaN: must be a finite number$/);
+  refuse(
+    () => sim.setObserver({ dis_max_moment: Number.NaN }),
+    /^invalid dis_max_moment = NaN: must be a finite number$/,
+  );
   refuse(() => sim.setObserver({ L_OBS: 1 }), /unknown field `observer\.L_OBS`/);
   // Nothing was changed by the refusals.
   assert.equal(sim.controller, 'backstepping');
@@ -263,7 +294,12 @@ test('a refusal carries its fields: kind, and for a number its public name, valu
   assert.deepEqual(fields(e), { kind: 'param', param: 'K2', value: -1, reason: 'gain must be positive' });
   const sim = new wasm.Sim();
   e = thrown(() => sim.setDisturbance(0, Number.POSITIVE_INFINITY, 0));
-  assert.deepEqual(fields(e), { kind: 'param', param: 'tau_dis_v', value: Infinity, reason: 'must be a finite number' });
+  assert.deepEqual(fields(e), {
+    kind: 'param',
+    param: 'tau_dis_v',
+    value: Infinity,
+    reason: 'must be a finite number',
+  });
   e = thrown(() => sim.setGains({ C3: 0 }));
   assert.equal(e.param, 'C3');
   e = thrown(() => sim.referencePath(0));
@@ -272,7 +308,11 @@ test('a refusal carries its fields: kind, and for a number its public name, valu
   assert.deepEqual(fields(e), { kind: 'param', param: 'dis_max_force', value: -2, reason: 'must be positive' });
   e = thrown(() => sim.setObserver({ L_obs: 0 }));
   assert.deepEqual(fields(e), { kind: 'param', param: 'L_obs', value: 0, reason: 'must be positive' });
-  for (const f of [() => new wasm.Sim({ controller: 'pid' }), () => sim.setController('pid'), () => sim.setObserver({ x: 1 })]) {
+  for (const f of [
+    () => new wasm.Sim({ controller: 'pid' }),
+    () => sim.setController('pid'),
+    () => sim.setObserver({ x: 1 }),
+  ]) {
     assert.deepEqual(fields(thrown(f)), { kind: 'config' });
   }
   e = thrown(() => new wasm.Sim({ duration: Number.NaN }));
@@ -285,7 +325,11 @@ test('a refusal carries its fields: kind, and for a number its public name, valu
   sim.setGains(wasm.printedGains());
   const stops = [];
   for (let i = 0; i < 2; i++) {
-    stops.push(thrown(() => { while (!sim.finished) sim.step(10_000); }));
+    stops.push(
+      thrown(() => {
+        while (!sim.finished) sim.step(10_000);
+      }),
+    );
   }
   assert.equal(stops[0].kind, 'margin');
   assert.deepEqual(fields(stops[1]), fields(stops[0]));
