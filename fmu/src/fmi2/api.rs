@@ -13,6 +13,8 @@
 
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
+use auv_core::fmt::Num;
+
 use super::cabi::{put, slice, slice_mut, string};
 use super::component::{guarded, Component, Handle};
 use super::error::FmuError;
@@ -141,8 +143,11 @@ pub fn setup_experiment<M: Model>(
 ) -> Fmi2Status {
     let f = "fmi2SetupExperiment";
     let args = format_args!(
-        "toleranceDefined = {tolerance_defined}, tolerance = {tolerance}, \
-         startTime = {start_time}, stopTimeDefined = {stop_time_defined}, stopTime = {stop_time}"
+        "toleranceDefined = {tolerance_defined}, tolerance = {}, startTime = {}, \
+         stopTimeDefined = {stop_time_defined}, stopTime = {}",
+        Num(tolerance),
+        Num(start_time),
+        Num(stop_time)
     );
     let stop = (stop_time_defined != 0).then_some(stop_time);
     let body = |comp: &mut Component<M>| ok(comp.model.setup_experiment(start_time, stop));
@@ -293,8 +298,10 @@ pub fn do_step<M: Model>(
 ) -> Fmi2Status {
     let f = "fmi2DoStep";
     let args = format_args!(
-        "currentCommunicationPoint = {t}, communicationStepSize = {h}, \
-         noSetFMUStatePriorToCurrentPoint = {no_set_fmu_state_prior}"
+        "currentCommunicationPoint = {}, communicationStepSize = {}, \
+         noSetFMUStatePriorToCurrentPoint = {no_set_fmu_state_prior}",
+        Num(t),
+        Num(h)
     );
     let body = |comp: &mut Component<M>| match comp.model.do_step(t, h) {
         Ok(StepOutcome::Completed) => Ok(Status::Ok),

@@ -7,6 +7,8 @@
 //! As in [`super::api`]: every `unsafe` function has the contract of the FMI
 //! function it implements; arrays hold the `nx` (or `ni`) elements passed.
 
+use auv_core::fmt::Num;
+
 use super::api::warn;
 use super::cabi::{put, slice, slice_mut};
 use super::component::{guarded, Component, Handle};
@@ -57,7 +59,8 @@ pub fn set_time<M: Model>(c: Handle<'_, M>, time: f64) -> Fmi2Status {
         comp.model.set_time(time).map_err(|e| e.context(f))?;
         Ok(Status::Ok)
     };
-    guarded(c, Call::SetTime, f, format_args!("time = {time}"), body)
+    let args = format_args!("time = {}", Num(time));
+    guarded(c, Call::SetTime, f, args, body)
 }
 
 /// `fmi2SetContinuousStates`: all `nx` states or none; refuses a wrong

@@ -21,6 +21,7 @@
 //! on from an accepted one; along a solution that really crosses the margin
 //! every later evaluation is discarded the same way.
 
+use auv_core::fmt::Num;
 use auv_core::sim::{State, STATE_LEN, STATE_NAMES};
 use auv_core::{SimError, Simulation};
 
@@ -82,14 +83,17 @@ impl AuvModel {
         let sim = self.sim_now()?;
         let dx = sim.rhs(sim.time(), sim.state()).map_err(|e| {
             FmuError::discard(format!(
-                "{} (scenario time; the derivatives at t = {t} were not computed)",
-                SimError::Control(e)
+                "{} (scenario time; the derivatives at t = {} were not computed)",
+                SimError::Control(e),
+                Num(t)
             ))
         })?;
         if let Some(i) = dx.iter().position(|v| !v.is_finite()) {
             return Err(FmuError::failed(format!(
-                "the state diverged at t = {t}: the derivative of {} is {}",
-                STATE_NAMES[i], dx[i]
+                "the state diverged at t = {}: the derivative of {} is {}",
+                Num(t),
+                STATE_NAMES[i],
+                Num(dx[i])
             )));
         }
         Ok(dx)

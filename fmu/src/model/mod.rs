@@ -13,6 +13,7 @@ pub mod values;
 pub mod variables;
 pub mod xml;
 
+use auv_core::fmt::Num;
 use auv_core::{ControlMode, SimError, Simulation};
 
 use crate::fmi2::{
@@ -104,7 +105,8 @@ impl AuvModel {
             false
         };
         let was = std::mem::replace(&mut self.saturated, now);
-        Ok((now && !was).then(|| format!("a thruster reached max_thrust at t = {}", self.time)))
+        Ok((now && !was)
+            .then(|| format!("a thruster reached max_thrust at t = {}", Num(self.time))))
     }
 
     /// Computes the outputs of the current state, if not yet done. In
@@ -126,7 +128,7 @@ impl AuvModel {
         // refuses them (the FMI layer's rule).
         let o = sim
             .outputs()
-            .map_err(|e| FmuError::discard(format!("outputs at t = {}: {e}", self.time)))?;
+            .map_err(|e| FmuError::discard(format!("outputs at t = {}: {e}", Num(self.time))))?;
         let mut all = o.to_array();
         // SI at the boundary: the core's thruster speeds are in rpm.
         for i in [vr::N_P, vr::N_S] {
@@ -156,28 +158,33 @@ impl AuvModel {
         let tol = 1e-9 * self.time.abs().max(1.0);
         if !t.is_finite() || (t - self.time).abs() > tol {
             return Err(FmuError::refused(format!(
-                "currentCommunicationPoint = {t} does not match the FMU's time {}",
-                self.time
+                "currentCommunicationPoint = {} does not match the FMU's time {}",
+                Num(t),
+                Num(self.time)
             )));
         }
         if !(h.is_finite() && h > 0.0) {
             return Err(FmuError::refused(format!(
-                "communicationStepSize = {h} must be positive and finite"
+                "communicationStepSize = {} must be positive and finite",
+                Num(h)
             )));
         }
         if let Some(stop) = self.stop_time {
             if t + h > stop + 1e-9 * stop.abs().max(1.0) {
                 return Err(FmuError::refused(format!(
-                    "t + h = {} passes the stop time {stop}",
-                    t + h
+                    "t + h = {} passes the stop time {}",
+                    Num(t + h),
+                    Num(stop)
                 )));
             }
         }
         let step = self.values.real(vr::STEP);
         if h / step > MAX_SUBSTEPS {
             return Err(FmuError::refused(format!(
-                "communicationStepSize = {h} s needs {:.3e} internal steps of {step} s; at most {MAX_SUBSTEPS:e} per call",
-                (h / step).ceil()
+                "communicationStepSize = {} s needs {:.3e} internal steps of {} s; at most {MAX_SUBSTEPS:e} per call",
+                Num(h),
+                (h / step).ceil(),
+                Num(step)
             )));
         }
         Ok(())
@@ -212,13 +219,16 @@ impl Model for AuvModel {
     fn setup_experiment(&mut self, start: f64, stop: Option<f64>) -> Result<(), FmuError> {
         if !start.is_finite() {
             return Err(FmuError::refused(format!(
-                "startTime = {start} is not finite"
+                "startTime = {} is not finite",
+                Num(start)
             )));
         }
         if let Some(stop) = stop {
             if !(stop.is_finite() && stop >= start) {
                 return Err(FmuError::refused(format!(
-                    "stopTime = {stop} must be finite and not before startTime = {start}"
+                    "stopTime = {} must be finite and not before startTime = {}",
+                    Num(stop),
+                    Num(start)
                 )));
             }
         }
@@ -319,7 +329,9 @@ impl Model for AuvModel {
                 _ => "",
             };
             return Err(FmuError::failed(format!(
-                "{e} ({clock}the step from t = {t} by h = {h} was not taken)"
+                "{e} ({clock}the step from t = {} by h = {} was not taken)",
+                Num(t),
+                Num(h)
             )));
         }
         self.time = t + h;

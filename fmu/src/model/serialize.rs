@@ -16,6 +16,7 @@
 //! value finite and within its bounds, a valid scenario, the clocks
 //! consistent, and no output in the mask of values set. The refusal says which check failed.
 
+use auv_core::fmt::Num;
 use auv_core::sim::{State, STATE_LEN};
 use auv_core::Snapshot;
 
@@ -153,7 +154,11 @@ pub fn read(bytes: &[u8], state: ModelState) -> Result<AuvState, String> {
     }
     if has_stop {
         if !(stop.is_finite() && stop >= start_time) {
-            return Err(format!("stop time {stop} before start time {start_time}"));
+            return Err(format!(
+                "stop time {} before start time {}",
+                Num(stop),
+                Num(start_time)
+            ));
         }
     } else if stop.to_bits() != 0 {
         return Err("unused stop-time field is not zero".into());
@@ -167,7 +172,9 @@ pub fn read(bytes: &[u8], state: ModelState) -> Result<AuvState, String> {
         let t = start_time + t_offset + steps as f64 * step;
         if t.is_nan() || (t - time).abs() > 1e-9 * time.abs().max(1.0) {
             return Err(format!(
-                "communication time {time} does not match the simulation clock {t}"
+                "communication time {} does not match the simulation clock {}",
+                Num(time),
+                Num(t)
             ));
         }
         Some(Snapshot { t_offset, steps, x })

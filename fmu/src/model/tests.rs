@@ -120,3 +120,46 @@ fn thruster_speeds_are_the_cores_in_rad_per_s() {
         assert_eq!(real(&mut m, vr::FIRST_OUTPUT), o.x);
     }
 }
+
+/// Messages show numbers as a person reads them (`auv_core::fmt::Num`):
+/// three steps of 0.1 s end at 0.30000000000000004 s, shown as 0.3; a
+/// value refused at a bound keeps the digits that tell it from the bound.
+#[test]
+fn messages_show_numbers_to_twelve_significant_digits() {
+    let mut m = AuvModel::new();
+    m.setup_experiment(0.0, Some(0.25)).unwrap();
+    m.enter_initialization_mode().unwrap();
+    m.exit_initialization_mode().unwrap();
+    m.do_step(0.0, 0.1).unwrap();
+    m.do_step(0.1, 0.1).unwrap();
+    let message = |r: Result<StepOutcome, FmuError>| r.unwrap_err().message;
+    assert_eq!(
+        message(m.do_step(0.2, 0.1)),
+        "t + h = 0.3 passes the stop time 0.25"
+    );
+    assert_eq!(m.time, 0.2);
+    m.stop_time = None;
+    m.do_step(0.2, 0.1).unwrap();
+    assert_eq!(m.time, 0.30000000000000004);
+    assert_eq!(
+        message(m.do_step(5.0, 0.1)),
+        "currentCommunicationPoint = 5 does not match the FMU's time 0.3"
+    );
+    let refused = |x: f64| {
+        let changes = [(vr::C1, Value::Real(x))];
+        AuvModel::new()
+            .set(ModelState::Instantiated, &changes)
+            .unwrap_err()
+            .message
+    };
+    assert_eq!(refused(2000.0), "C1 = 2000 refused: above its maximum 1000");
+    let above = f64::from_bits(1000f64.to_bits() + 1);
+    assert_eq!(
+        refused(above),
+        "C1 = 1000.0000000000001 refused: above its maximum 1000"
+    );
+    assert_eq!(
+        refused(-1e-300),
+        "C1 = -1e-300 refused: below its minimum 0"
+    );
+}

@@ -1,6 +1,7 @@
 //! The current value of every variable, typed, and the core scenario that
 //! the parameters describe.
 
+use auv_core::fmt::Num;
 use auv_core::thruster::Thrusters;
 use auv_core::{
     ControlMode, Gains, ObserverGains, ParamError, Preset, Scenario, Shape, Trajectory,
@@ -209,10 +210,10 @@ impl Values {
     }
 }
 
-/// A value as messages show it.
+/// A value as messages show it: a Real to [`Num`]'s significant digits.
 pub fn shown(value: Value) -> String {
     match value {
-        Value::Real(x) => x.to_string(),
+        Value::Real(x) => Num(x).to_string(),
         Value::Integer(k) => k.to_string(),
         Value::Boolean(b) => b.to_string(),
     }
@@ -232,6 +233,16 @@ fn refused_choice(vr: u32, k: i32) -> FmuError {
     }
 }
 
+/// The refusal of `x` for `var`, `which` (below its minimum, above its
+/// maximum) `bound`. Where `x` would show as the bound's digits, it is
+/// shown in full, so that the message never reads `1000 refused: above its
+/// maximum 1000`.
+fn out_of_bounds(var: &Var, x: f64, which: &str, bound: f64) -> FmuError {
+    let (value, bound) = (Num(x).to_string(), Num(bound).to_string());
+    let value = if value == bound { x.to_string() } else { value };
+    FmuError::refused(format!("{} = {value} refused: {which} {bound}", var.name))
+}
+
 /// Refuses a value of `var` that is not of its type, a Real that is not
 /// finite or lies outside the variable's bounds, and a selector value that
 /// is not one of its choices.
@@ -239,10 +250,12 @@ pub fn check(var: &Var, value: Value) -> Result<(), FmuError> {
     let why = match (var.kind, value) {
         (Kind::Real, Value::Real(x)) if !x.is_finite() => "must be a finite number".to_owned(),
         (Kind::Real, Value::Real(x)) if var.min.is_some_and(|m| x < m) => {
-            format!("below its minimum {}", var.min.unwrap_or_default())
+            let min = var.min.unwrap_or_default();
+            return Err(out_of_bounds(var, x, "below its minimum", min));
         }
         (Kind::Real, Value::Real(x)) if var.max.is_some_and(|m| x > m) => {
-            format!("above its maximum {}", var.max.unwrap_or_default())
+            let max = var.max.unwrap_or_default();
+            return Err(out_of_bounds(var, x, "above its maximum", max));
         }
         (Kind::Choice(c), Value::Integer(k)) => {
             if c.item(k).is_some() {
