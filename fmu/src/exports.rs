@@ -8,9 +8,9 @@
 //! NULL or an instance from `fmi2Instantiate` of this library that has not
 //! been freed and is not used by another thread during the call, and every
 //! other pointer is NULL or valid for what the standard passes through it.
-//! That is the whole contract of what each body calls ([`Handle::from_raw`]
-//! and one generic function), so the bodies are written by one macro,
-//! `export!`, which states the argument once.
+//! That is the whole contract of what each body calls (one generic
+//! function, and [`Handle::from_raw`] for the instance), so the functions
+//! are written by one macro, `export!`, which states the argument once.
 
 #![allow(non_snake_case)]
 
@@ -23,6 +23,10 @@ use crate::fmi2::types::*;
 use crate::fmi2::variable::{Boolean, FmiString, Integer};
 use crate::fmi2::Call;
 use crate::model::AuvModel as M;
+
+/// The value references a getter or setter takes,
+/// `const fmi2ValueReference vr[]`.
+type Vrs = *const Fmi2ValueReference;
 
 /// Defines exported functions of the standard, each a
 /// `#[unsafe(no_mangle)] pub unsafe extern "C" fn` whose body, one call of
@@ -42,8 +46,8 @@ macro_rules! export {
         pub unsafe extern "C" fn $name($($arg: $ty),*) $(-> $ret)? {
             // SAFETY: the caller keeps the standard's contract for this
             // function, which is the whole contract of what the body calls:
-            // `Handle::from_raw` of the instance and one generic function
-            // with the host's other pointers (module documentation of
+            // one generic function with the host's pointers, and
+            // `Handle::from_raw` for the instance (module documentation of
             // `crate::exports`).
             unsafe { $($body)* }
         }
@@ -133,89 +137,58 @@ export! {
     }
 
     /// `fmi2GetReal`.
-    fn fmi2GetReal(
-        c: Fmi2Component,
-        vr: *const Fmi2ValueReference,
-        nvr: usize,
-        value: *mut f64,
-    ) -> Fmi2Status {
+    fn fmi2GetReal(c: Fmi2Component, vr: Vrs, nvr: usize, value: *mut f64) -> Fmi2Status {
         api::get::<M, f64>(Handle::from_raw(c), "fmi2GetReal", vr, nvr, value)
     }
 
     /// `fmi2GetInteger`.
-    fn fmi2GetInteger(
-        c: Fmi2Component,
-        vr: *const Fmi2ValueReference,
-        nvr: usize,
-        value: *mut c_int,
-    ) -> Fmi2Status {
-        let value = value as *mut Integer;
-        api::get::<M, Integer>(Handle::from_raw(c), "fmi2GetInteger", vr, nvr, value)
+    fn fmi2GetInteger(c: Fmi2Component, vr: Vrs, nvr: usize, value: *mut c_int) -> Fmi2Status {
+        api::get::<M, Integer>(Handle::from_raw(c), "fmi2GetInteger", vr, nvr, value.cast())
     }
 
     /// `fmi2GetBoolean`.
     fn fmi2GetBoolean(
         c: Fmi2Component,
-        vr: *const Fmi2ValueReference,
+        vr: Vrs,
         nvr: usize,
         value: *mut Fmi2Boolean,
     ) -> Fmi2Status {
-        let value = value as *mut Boolean;
-        api::get::<M, Boolean>(Handle::from_raw(c), "fmi2GetBoolean", vr, nvr, value)
+        api::get::<M, Boolean>(Handle::from_raw(c), "fmi2GetBoolean", vr, nvr, value.cast())
     }
 
     /// `fmi2GetString`.
-    fn fmi2GetString(
-        c: Fmi2Component,
-        vr: *const Fmi2ValueReference,
-        nvr: usize,
-        value: *mut Fmi2String,
-    ) -> Fmi2Status {
-        let value = value as *mut FmiString;
-        api::get::<M, FmiString>(Handle::from_raw(c), "fmi2GetString", vr, nvr, value)
+    fn fmi2GetString(c: Fmi2Component, vr: Vrs, nvr: usize, value: *mut Fmi2String) -> Fmi2Status {
+        api::get::<M, FmiString>(Handle::from_raw(c), "fmi2GetString", vr, nvr, value.cast())
     }
 
     /// `fmi2SetReal`.
-    fn fmi2SetReal(
-        c: Fmi2Component,
-        vr: *const Fmi2ValueReference,
-        nvr: usize,
-        value: *const f64,
-    ) -> Fmi2Status {
+    fn fmi2SetReal(c: Fmi2Component, vr: Vrs, nvr: usize, value: *const f64) -> Fmi2Status {
         api::set::<M, f64>(Handle::from_raw(c), "fmi2SetReal", vr, nvr, value)
     }
 
     /// `fmi2SetInteger`.
-    fn fmi2SetInteger(
-        c: Fmi2Component,
-        vr: *const Fmi2ValueReference,
-        nvr: usize,
-        value: *const c_int,
-    ) -> Fmi2Status {
-        let value = value as *const Integer;
-        api::set::<M, Integer>(Handle::from_raw(c), "fmi2SetInteger", vr, nvr, value)
+    fn fmi2SetInteger(c: Fmi2Component, vr: Vrs, nvr: usize, value: *const c_int) -> Fmi2Status {
+        api::set::<M, Integer>(Handle::from_raw(c), "fmi2SetInteger", vr, nvr, value.cast())
     }
 
     /// `fmi2SetBoolean`.
     fn fmi2SetBoolean(
         c: Fmi2Component,
-        vr: *const Fmi2ValueReference,
+        vr: Vrs,
         nvr: usize,
         value: *const Fmi2Boolean,
     ) -> Fmi2Status {
-        let value = value as *const Boolean;
-        api::set::<M, Boolean>(Handle::from_raw(c), "fmi2SetBoolean", vr, nvr, value)
+        api::set::<M, Boolean>(Handle::from_raw(c), "fmi2SetBoolean", vr, nvr, value.cast())
     }
 
     /// `fmi2SetString`.
     fn fmi2SetString(
         c: Fmi2Component,
-        vr: *const Fmi2ValueReference,
+        vr: Vrs,
         nvr: usize,
         value: *const Fmi2String,
     ) -> Fmi2Status {
-        let value = value as *const FmiString;
-        api::set::<M, FmiString>(Handle::from_raw(c), "fmi2SetString", vr, nvr, value)
+        api::set::<M, FmiString>(Handle::from_raw(c), "fmi2SetString", vr, nvr, value.cast())
     }
 
     /// `fmi2GetFMUstate`.
