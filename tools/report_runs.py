@@ -52,7 +52,7 @@ for _shape in ("circle", "sinusoid"):
          _start(_printed, **PAPER_DISTURBANCE)),
     ]
 # The group beyond the paper; the tables and figures add the compensated
-# law's Integer ("(controller = 3)"), as the FMU reports it.
+# law's value of `controller`, as the FMU reports it.
 BEYOND = "beyond the paper: the compensated law"
 for _shape in ("circle", "sinusoid"):
     CASES += [

@@ -8,7 +8,7 @@ hosts see it.
   `controller` by name, read from the model description's own
   descriptions of those variables;
 - `cases`: the paper's disturbance and its four cases;
-- `fmi`: ctypes prototypes of the 44 FMI 2.0 functions and the committed
+- `fmi`: ctypes prototypes of the FMI 2.0 functions and the committed
   model description's variables, for hosts that call the shared library
   directly (the fuzz harness, the stress tests).
 
