@@ -130,6 +130,19 @@ pub fn body(earth: [f64; 2], sp: f64, cp: f64) -> [f64; 2] {
     ]
 }
 
+/// An estimated earth-frame current velocity `c` (m/s) with its speed
+/// limited to [`MAX_CURRENT_SPEED`].
+#[inline]
+pub fn clamped(c: [f64; 2]) -> [f64; 2] {
+    let speed = libm::hypot(c[0], c[1]);
+    if speed > MAX_CURRENT_SPEED {
+        let k = MAX_CURRENT_SPEED / speed;
+        [c[0] * k, c[1] * k]
+    } else {
+        c
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

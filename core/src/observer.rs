@@ -41,6 +41,14 @@ pub struct ObserverGains {
     /// Largest yaw moment the controller compensates, N m.
     #[cfg_attr(feature = "serde", serde(rename = "dis_max_moment"))]
     pub max_moment: f64,
+    /// Rate `k_i` at which the integral part `b` of the estimate takes over
+    /// a constant body-frame disturbance (C10), 1/s; 0 turns it off.
+    #[cfg_attr(feature = "serde", serde(rename = "K_int"))]
+    pub k_int: f64,
+    /// Rate `k_c` of the estimate of the earth-fixed current (C11), 1/s;
+    /// 0 turns it off.
+    #[cfg_attr(feature = "serde", serde(rename = "K_cur"))]
+    pub k_cur: f64,
 }
 
 impl Default for ObserverGains {
@@ -50,20 +58,27 @@ impl Default for ObserverGains {
 }
 
 impl ObserverGains {
-    /// Defaults: `l = 1` 1/s (a time constant of 1 s, fast against a
+    /// Defaults: `l = 2` 1/s (a time constant of 0.5 s, fast against a
     /// current that changes over minutes; with the paper's disturbance the
     /// start from rest stays within Table I's 0.5 m, which `l = 0.5` misses
-    /// by 15 mm at 10.2 s, docs/compensated.md section 7); compensation up
-    /// to 20 N and 5 N m, inside what two 28.4 N thrusters on a 0.15 m
-    /// lever can oppose.
+    /// by 15 mm at 10.2 s, and the lag behind a force that turns with the
+    /// heading is half that of `l = 1`, docs/compensated.md sections 7 and
+    /// 9); compensation up to 20 N and 5 N m, inside what two 28.4 N
+    /// thrusters on a 0.15 m lever can oppose; the integral part and the
+    /// current estimate at `k_i = 0.02` and `k_c = 0.05` 1/s, slower than the
+    /// heading turns on the paper's circle (0.04 rad/s), which is what lets
+    /// them tell a force fixed to the body from a current fixed to the
+    /// earth (section 9).
     pub const DEFAULT: Self = Self {
-        l: 1.0,
+        l: 2.0,
         max_force: 20.0,
         max_moment: 5.0,
+        k_int: 0.02,
+        k_cur: 0.05,
     };
 
     /// Public name, unit and meaning of each number, in declaration order.
-    pub const FIELDS: [ParamSpec; 3] = [
+    pub const FIELDS: [ParamSpec; 5] = [
         ParamSpec::new(
             "L_obs",
             "1/s",
@@ -79,21 +94,41 @@ impl ObserverGains {
             "N.m",
             "largest yaw disturbance moment the compensated controller cancels",
         ),
+        ParamSpec::new(
+            "K_int",
+            "1/s",
+            "rate at which the compensated controller's integral estimate takes over a constant body disturbance (0: off)",
+        ),
+        ParamSpec::new(
+            "K_cur",
+            "1/s",
+            "rate of the compensated controller's estimate of the earth-fixed current (0: off)",
+        ),
     ];
 
     /// The values in the order of [`ObserverGains::FIELDS`].
-    pub const fn to_array(&self) -> [f64; 3] {
-        [self.l, self.max_force, self.max_moment]
+    pub const fn to_array(&self) -> [f64; 5] {
+        [
+            self.l,
+            self.max_force,
+            self.max_moment,
+            self.k_int,
+            self.k_cur,
+        ]
     }
 
-    /// Checks that every number is finite and positive.
+    /// Checks that every number is finite, the bandwidth and bounds
+    /// positive, and the two rates of the extension at least 0.
     pub fn validate(&self) -> Result<(), ParamError> {
-        for (f, v) in Self::FIELDS.iter().zip(self.to_array()) {
+        for (i, (f, v)) in Self::FIELDS.iter().zip(self.to_array()).enumerate() {
             if !v.is_finite() {
                 return Err(ParamError::new(f.name, v, "must be a finite number"));
             }
-            if v <= 0.0 {
+            if i < 3 && v <= 0.0 {
                 return Err(ParamError::new(f.name, v, "must be positive"));
+            }
+            if v < 0.0 {
+                return Err(ParamError::new(f.name, v, "must be at least 0"));
             }
         }
         Ok(())
@@ -128,6 +163,34 @@ impl ObserverGains {
     }
 }
 
+impl ObserverGains {
+    /// Whether the extension of the estimate (C10-C11) is on.
+    pub fn extended(&self) -> bool {
+        self.k_int > 0.0 || self.k_cur > 0.0
+    }
+
+    /// The rate of the estimated earth-fixed current `c_hat` (C11), m/s²,
+    /// from the proportional estimate `tau_p` (C1) of what the model with
+    /// `c_hat` and `b` leaves unexplained, the damping slopes `d_u`, `d_v`
+    /// (N s/m) of surge and sway at the estimated relative velocity, the
+    /// sway damping `d22` (N s/m) that scales the rate, and the sine `sp`
+    /// and cosine `cp` of the heading: the surge and sway residuals, turned
+    /// into the earth frame along the gradient of the current's force.
+    pub fn current_rate(
+        &self,
+        tau_p: &Vector3<f64>,
+        d_u: f64,
+        d_v: f64,
+        d22: f64,
+        sp: f64,
+        cp: f64,
+    ) -> [f64; 2] {
+        let k = self.k_cur / (d22 * d22);
+        let (a, b) = (d_u * tau_p[0] * k, d_v * tau_p[1] * k);
+        [cp * a - sp * b, sp * a + cp * b]
+    }
+}
+
 /// Reference speed below which the sway correction of the `delta`
 /// construction is off (C8), m/s.
 pub const SWAY_ON: f64 = 0.1;
@@ -150,6 +213,34 @@ pub fn sway_fade(speed: f64, speed_dot: f64) -> (f64, f64) {
             s * s * (3.0 - 2.0 * s),
             6.0 * s * (1.0 - s) * speed_dot / width,
         )
+    }
+}
+
+/// Reference speed below which the law runs in the earth frame (C13), m/s.
+pub const WATER_ON: f64 = 0.4;
+
+/// Reference speed from which the law runs wholly in the frame of the
+/// estimated current (C13), m/s.
+pub const WATER_FULL: f64 = 0.8;
+
+/// The fade-in `sigma_c(U)` of the water frame (C13) at reference speed
+/// `speed` (m/s) with its first and second time rates for `speed_dot`
+/// (m/s²) and `speed_ddot` (m/s³), 1/s and 1/s²: a C2 smootherstep
+/// `6x^5 - 15x^4 + 10x^3` from 0 at [`WATER_ON`] to 1 at [`WATER_FULL`]
+/// (C2 because its second rate enters the reference's third derivative).
+pub fn water_fade(speed: f64, speed_dot: f64, speed_ddot: f64) -> (f64, f64, f64) {
+    let width = WATER_FULL - WATER_ON;
+    let x = (speed - WATER_ON) / width;
+    if x <= 0.0 {
+        (0.0, 0.0, 0.0)
+    } else if x >= 1.0 {
+        (1.0, 0.0, 0.0)
+    } else {
+        let (x1, x2) = (speed_dot / width, speed_ddot / width);
+        let s = x * x * x * (10.0 + x * (-15.0 + 6.0 * x));
+        let ds = 30.0 * x * x * (1.0 - x) * (1.0 - x);
+        let dds = 60.0 * x * (1.0 - x) * (1.0 - 2.0 * x);
+        (s, ds * x1, dds * x1 * x1 + ds * x2)
     }
 }
 

@@ -133,6 +133,23 @@ impl Plant {
         )
     }
 
+    /// The force an earth-fixed current whose body-frame velocity is
+    /// `nu_c = [u_c, v_c, 0]` (m/s) adds to eq. (2) written in the
+    /// absolute velocity, N, N, N m: with it
+    /// `M nu_dot = -C(nu) nu - D(nu) nu + tau + tau_dis + g`, which is
+    /// (K3)-(K4) rearranged (docs/compensated.md, C12):
+    ///
+    /// ```text
+    /// g = h(nu - nu_c) - h(nu) + M [r v_c, -r u_c, 0],   h(nu) = -C(nu) nu - D(nu) nu
+    /// ```
+    pub fn current_force(&self, nu: &Vector3<f64>, nu_c: [f64; 2]) -> Vector3<f64> {
+        let nu_r = Vector3::new(nu[0] - nu_c[0], nu[1] - nu_c[1], nu[2]);
+        let r = nu[2];
+        let zero = Vector3::zeros();
+        self.forces(&nu_r, &zero) - self.forces(nu, &zero)
+            + self.momentum(&Vector3::new(r * nu_c[1], -r * nu_c[0], 0.0))
+    }
+
     /// The right side of eq. (2) without the disturbance,
     /// `-C(nu) nu - D(nu) nu + tau` (N, N, N m): `M nu_dot` of the
     /// undisturbed plant.

@@ -62,11 +62,22 @@ fn compensated(s: Scenario) -> Scenario {
     }
 }
 
+/// The compensated law without its extension (C10-C14): no integral part,
+/// no current estimate, the observer bandwidth of 1 1/s it had before the
+/// extension; this is the law of docs/compensated.md sections 1-7.
+fn without_extension(s: Scenario) -> Scenario {
+    let mut s = compensated(s);
+    s.observer.l = 1.0;
+    s.observer.k_int = 0.0;
+    s.observer.k_cur = 0.0;
+    s
+}
+
 #[test]
 fn meets_the_specification_under_the_papers_disturbance() {
     for base in [Scenario::circle(), Scenario::sinusoid()] {
         let paper = run(base.with_paper_disturbance(), |_| None);
-        let comp = run(compensated(base.with_paper_disturbance()), |_| None);
+        let comp = run(without_extension(base.with_paper_disturbance()), |_| None);
         // The paper's law: about 1.1 m (docs/reproduction.md).
         assert!(paper.steady > 1.0, "paper's law {}", paper.steady);
         // Measured: 7.4e-13 m (circle), 1.5e-12 m (sinusoid).
@@ -96,15 +107,19 @@ fn meets_the_specification_under_the_papers_disturbance() {
 fn without_disturbance_it_is_the_papers_law() {
     for base in [Scenario::circle(), Scenario::sinusoid()] {
         let paper = run(base, |_| None);
-        let comp = run(compensated(base), |_| None);
-        assert!(comp.steady <= 1e-6 && paper.steady <= 1e-6);
-        assert!(
-            (comp.peak - paper.peak).abs() < 1e-6,
-            "{} {}",
-            comp.peak,
-            paper.peak
-        );
-        assert!(comp.estimate.iter().all(|e| e.abs() < 1e-9));
+        for comp in [
+            run(compensated(base), |_| None),
+            run(without_extension(base), |_| None),
+        ] {
+            assert!(comp.steady <= 1e-6 && paper.steady <= 1e-6);
+            assert!(
+                (comp.peak - paper.peak).abs() < 1e-6,
+                "{} {}",
+                comp.peak,
+                paper.peak
+            );
+            assert!(comp.estimate.iter().all(|e| e.abs() < 1e-9));
+        }
     }
     // Transient peak on the circle: 0.036 m (target 0.05 m).
     assert!(run(compensated(Scenario::circle()), |_| None).peak <= 0.05);
@@ -115,7 +130,7 @@ fn a_slowly_varying_sway_force_is_tracked() {
     // Sway 5 N +- 2 N with a period of 100 s, surge and yaw as in the paper.
     let sway = |t: f64| Some(5.0 + 2.0 * (2.0 * core::f64::consts::PI * t / 100.0).sin());
     for base in [Scenario::circle(), Scenario::sinusoid()] {
-        let comp = run(compensated(base.with_paper_disturbance()), sway);
+        let comp = run(without_extension(base.with_paper_disturbance()), sway);
         // Measured 0.016 m (circle), 0.017 m (sinusoid); target 0.1 m.
         assert!(comp.steady <= 0.05, "steady {}", comp.steady);
     }
@@ -123,10 +138,33 @@ fn a_slowly_varying_sway_force_is_tracked() {
 
 #[test]
 fn control_terms_are_those_of_the_compensated_law() {
-    let mut sim =
-        Simulation::new(compensated(Scenario::circle().with_paper_disturbance())).unwrap();
+    let mut sim = Simulation::new(without_extension(
+        Scenario::circle().with_paper_disturbance(),
+    ))
+    .unwrap();
     sim.advance(100.0).unwrap();
     let (terms, o) = (sim.control_terms().unwrap(), sim.outputs().unwrap());
     // No saturation: the thrust acting is the law's demand.
     assert_eq!((terms.tau_u, terms.tau_r), (o.tau_u, o.tau_r));
+}
+
+/// With its extension (the default), the law still meets the goal under
+/// the paper's body disturbance alone, though not at the numerical floor:
+/// until the heading has turned enough, the estimate cannot tell the body
+/// force from a current, and takes part of it for one (docs/compensated.md
+/// section 9).
+#[test]
+fn with_the_current_estimate_the_papers_disturbance_stays_within_the_goal() {
+    let sway = |t: f64| Some(5.0 + 2.0 * (2.0 * core::f64::consts::PI * t / 100.0).sin());
+    for base in [Scenario::circle(), Scenario::sinusoid()] {
+        let comp = run(compensated(base.with_paper_disturbance()), |_| None);
+        // Measured 3.1e-3 m (circle), 1.9e-3 m (sinusoid).
+        assert!(comp.steady <= 0.01, "steady {}", comp.steady);
+        // Measured peak 0.463 m: within Table I's 0.5 m from the start.
+        assert!(comp.peak <= 0.49, "peak {}", comp.peak);
+        assert!(comp.thrust <= auv_core::thruster::RATED_THRUST);
+        // Measured 4.7e-3 m (circle), 7.6e-3 m (sinusoid).
+        let varying = run(compensated(base.with_paper_disturbance()), sway);
+        assert!(varying.steady <= 0.02, "varying {}", varying.steady);
+    }
 }

@@ -11,9 +11,9 @@ use nalgebra::{SVector, Vector3};
 use crate::controller::{path_errors, Compensation, ControlTerms, Controller, Input};
 pub use crate::error::SimError;
 use crate::error::{ControlError, ParamError};
-use crate::observer::sway_fade;
+use crate::observer::{sway_fade, water_fade};
 use crate::plant::Plant;
-use crate::reference::{PathFrame, Reference};
+use crate::reference::{PathFrame, PathSample, Reference};
 use crate::thruster::Allocation;
 
 mod outputs;
@@ -26,7 +26,7 @@ pub use scenario::{ControlMode, Scenario, MAX_STEP, MIN_STEP, PAPER_DISTURBANCE}
 pub use settings::Snapshot;
 
 /// Number of closed-loop states.
-pub const STATE_LEN: usize = 10;
+pub const STATE_LEN: usize = 15;
 
 /// Closed-loop state `[x, y, psi, u, v, r, delta, z_u, z_v, z_r]` (m, m,
 /// rad, m/s, m/s, rad/s, rad, N, N, N m): the plant, the law's `delta`
@@ -35,8 +35,9 @@ pub const STATE_LEN: usize = 10;
 pub type State = SVector<f64, STATE_LEN>;
 
 /// Names of the entries of [`State`].
-pub const STATE_NAMES: [&str; STATE_LEN] =
-    ["x", "y", "psi", "u", "v", "r", "delta", "z_u", "z_v", "z_r"];
+pub const STATE_NAMES: [&str; STATE_LEN] = [
+    "x", "y", "psi", "u", "v", "r", "delta", "z_u", "z_v", "z_r", "b_u", "b_v", "b_r", "c_x", "c_y",
+];
 
 /// Most RK4 steps one call of [`Simulation::advance`] or one scenario may
 /// take (10⁸, about a minute of computing); more is refused, not run.
@@ -52,11 +53,14 @@ pub struct Simulation {
     steps: u64,
     t_offset: f64,
     open_loop: [f64; 2],
+    /// The scenario's current as an earth-frame velocity
+    /// ([`crate::current::Current::earth`]), m/s.
+    current_earth: [f64; 2],
     /// The closed loop evaluated at the current time and state, once known:
     /// [`Simulation::outputs`] reads it, and the next step takes it as its
     /// first RK4 stage. Every step leaves it at the new state; whatever
     /// changes the state or a setting clears it.
-    current: Option<Current>,
+    kept: Option<Kept>,
 }
 
 /// One evaluation of the closed loop: the state derivative and what the
@@ -77,7 +81,7 @@ struct Eval {
 
 /// The closed loop evaluated at time `t` (s) and the current state.
 #[derive(Clone, Copy, Debug)]
-struct Current {
+struct Kept {
     t: f64,
     /// The state it was evaluated at, to check that it is the current one
     /// (debug builds).
@@ -91,6 +95,9 @@ struct Loop {
     terms: Option<ControlTerms>,
     alloc: Option<Allocation>,
     tau_hat: [f64; 3],
+    /// Whether the law ran in the frame of the estimated current (C13), so
+    /// that its path heading is not that of the reference over the ground.
+    in_water: bool,
 }
 
 impl Simulation {
@@ -108,7 +115,8 @@ impl Simulation {
             steps: 0,
             t_offset: 0.0,
             open_loop: [0.0; 2],
-            current: None,
+            current_earth: scenario.current.earth(),
+            kept: None,
         };
         sim.reset();
         Ok(sim)
@@ -125,11 +133,12 @@ impl Simulation {
             0.0,
         ]);
         self.x = State::from_column_slice(&[
-            init[0], init[1], init[2], init[3], init[4], init[5], 0.0, 0.0, 0.0, 0.0,
+            init[0], init[1], init[2], init[3], init[4], init[5], 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+            0.0, 0.0, 0.0,
         ]);
         self.steps = 0;
         self.t_offset = 0.0;
-        self.current = None;
+        self.kept = None;
     }
 
     /// The scenario.
@@ -181,6 +190,7 @@ impl Simulation {
         let nu = Vector3::new(x[3], x[4], x[5]);
         let obs = &self.scenario.observer;
         let mut observed = None;
+        let mut in_water = false;
         let input = Input {
             t,
             eta: &eta,
@@ -199,18 +209,73 @@ impl Simulation {
             ControlMode::OpenLoop => (None, self.open_loop[0], self.open_loop[1]),
             ControlMode::Compensated => {
                 // The observer's estimate (C1), clipped (C4), and the
-                // fade-in of the sway correction (C8).
+                // fade-in of the sway correction (C8); with the extension,
+                // the integral part (C10) and the force of the estimated
+                // current (C12).
                 let z = Vector3::new(x[7], x[8], x[9]);
                 let m_nu = self.plant.momentum(&nu);
-                let tau_hat = obs.estimate(&z, &m_nu);
-                let (sigma, sigma_dot) = sway_fade(frame.speed, frame.speed_dot);
+                let tau_p = obs.estimate(&z, &m_nu);
+                let ext = if obs.extended() {
+                    let b = Vector3::new(x[10], x[11], x[12]);
+                    let c_hat = crate::current::clamped([x[13], x[14]]);
+                    let nu_c = crate::current::body(c_hat, sp, cp);
+                    Some((b, nu_c, self.plant.current_force(&nu, nu_c)))
+                } else {
+                    None
+                };
+                let tau_hat = match ext {
+                    Some((b, _, _)) => tau_p + b,
+                    None => tau_p,
+                };
+                // With the extension the law runs in the frame of the
+                // estimated current, faded in with the reference speed
+                // (C13): velocity relative to that water, the reference's
+                // velocity over it, and the force that frame leaves (C14).
+                let (law_frame, law_nu, tau_c) = match ext {
+                    Some((_, nu_c, g)) => {
+                        let c_hat = crate::current::clamped([x[13], x[14]]);
+                        let (sc, sc_dot, sc_ddot) =
+                            water_fade(frame.speed, frame.speed_dot, frame.speed_ddot);
+                        let nu_w = Vector3::new(nu[0] - sc * nu_c[0], nu[1] - sc * nu_c[1], nu[2]);
+                        in_water = sc > 0.0;
+                        let wf = if sc > 0.0 {
+                            let s = self.scenario.trajectory.sample(t);
+                            let sub =
+                                |d: [f64; 2], k: f64| [d[0] - k * c_hat[0], d[1] - k * c_hat[1]];
+                            PathFrame::from_sample(&PathSample {
+                                p: s.p,
+                                d1: sub(s.d1, sc),
+                                d2: sub(s.d2, sc_dot),
+                                d3: sub(s.d3, sc_ddot),
+                            })
+                        } else {
+                            *frame
+                        };
+                        // (C14): g of (C12) less what the water frame takes
+                        // out of it.
+                        let zero = Vector3::zeros();
+                        let r = nu[2];
+                        let w = self.plant.forces(&nu, &zero)
+                            - self.plant.forces(&nu_w, &zero)
+                            - self.plant.momentum(&Vector3::new(
+                                sc * r * nu_c[1] + sc_dot * nu_c[0],
+                                -sc * r * nu_c[0] + sc_dot * nu_c[1],
+                                0.0,
+                            ));
+                        (wf, nu_w, obs.clipped(&tau_hat) + g + w)
+                    }
+                    None => (*frame, nu, obs.clipped(&tau_hat)),
+                };
+                let (sigma, sigma_dot) = sway_fade(law_frame.speed, law_frame.speed_dot);
                 let comp = Compensation {
-                    tau: obs.clipped(&tau_hat).into(),
+                    tau: tau_c.into(),
                     sigma,
                     sigma_dot,
                 };
-                observed = Some((z, m_nu, tau_hat));
+                observed = Some((z, m_nu, tau_p, tau_hat, ext));
                 let terms = self.controller.evaluate_trig(Input {
+                    nu: &law_nu,
+                    f: &law_frame,
                     comp: Some(&comp),
                     ..input
                 })?;
@@ -225,28 +290,56 @@ impl Simulation {
         };
         let tau = Vector3::new(delivered.0, 0.0, delivered.1);
         let dis = Vector3::from(self.scenario.disturbance);
-        let nu_dot = self.plant.nu_dot(&nu, &tau, &dis);
+        let nu_dot = if self.scenario.current.is_none() {
+            self.plant.nu_dot(&nu, &tau, &dis)
+        } else {
+            // (K1)-(K4), docs/current.md.
+            let nu_c = crate::current::body(self.current_earth, sp, cp);
+            self.plant.nu_dot_in_current(&nu, nu_c, &tau, &dis)
+        };
         // Eq. (1), eta_dot = J(psi) nu (as Plant::eta_dot), with the sine
         // and cosine of psi the law used.
         let eta_dot = [cp * nu[0] - sp * nu[1], sp * nu[0] + cp * nu[1], nu[2]];
         let delta_dot = terms.map_or(0.0, |k| k.delta_dot);
-        // The observer (C2), driven by the thrust delivered.
-        let (z_dot, tau_hat) = match observed {
-            Some((z, m_nu, tau_hat)) => {
+        // The observer (C2), driven by the thrust delivered, and its
+        // extension (C10-C11).
+        let (z_dot, ext_dot, tau_hat) = match observed {
+            Some((z, m_nu, _, tau_hat, None)) => {
                 let forces = self.plant.forces(&nu, &tau);
-                (obs.z_dot(&z, &m_nu, &forces), tau_hat.into())
+                (obs.z_dot(&z, &m_nu, &forces), [0.0; 5], tau_hat.into())
             }
-            None => (Vector3::zeros(), [0.0; 3]),
+            Some((z, m_nu, tau_p, tau_hat, Some((b, nu_c, g)))) => {
+                let forces = self.plant.forces(&nu, &tau) + g + b;
+                let b_dot = tau_p * obs.k_int;
+                let c = self.plant.coefficients();
+                let (ur, vr) = (libm::fabs(nu[0] - nu_c[0]), libm::fabs(nu[1] - nu_c[1]));
+                let c_dot = obs.current_rate(
+                    &tau_p,
+                    c.d11 + 2.0 * c.dn11 * ur,
+                    c.d22 + 2.0 * c.dn22 * vr,
+                    c.d22,
+                    sp,
+                    cp,
+                );
+                (
+                    obs.z_dot(&z, &m_nu, &forces),
+                    [b_dot[0], b_dot[1], b_dot[2], c_dot[0], c_dot[1]],
+                    tau_hat.into(),
+                )
+            }
+            None => (Vector3::zeros(), [0.0; 5], [0.0; 3]),
         };
         let x_dot = State::from_column_slice(&[
             eta_dot[0], eta_dot[1], eta_dot[2], nu_dot[0], nu_dot[1], nu_dot[2], delta_dot,
-            z_dot[0], z_dot[1], z_dot[2],
+            z_dot[0], z_dot[1], z_dot[2], ext_dot[0], ext_dot[1], ext_dot[2], ext_dot[3],
+            ext_dot[4],
         ]);
         Ok(Loop {
             x_dot,
             terms,
             alloc,
             tau_hat,
+            in_water,
         })
     }
 
@@ -258,9 +351,18 @@ impl Simulation {
             terms,
             alloc,
             tau_hat,
+            in_water,
         } = self.closed_loop(t, frame, x, true)?;
         let alloc = alloc.expect("allocated with the shaft speeds");
         let (errors, margins) = match terms {
+            // In the frame of the estimated current the law's path heading
+            // is the water's; the heading error is that of the path over the
+            // ground (the position errors are the same in both frames).
+            Some(k) if in_water => {
+                let (_, _, psibar_e) =
+                    path_errors(self.plant.coefficients(), x[0], x[1], x[2], frame);
+                ([k.x_e, k.y_e, psibar_e, k.psi_e], [k.d_r, k.delta_den])
+            }
             // The law's path errors are those of path_errors (eq. 13).
             Some(k) => ([k.x_e, k.y_e, k.psibar_e, k.psi_e], [k.d_r, k.delta_den]),
             None => {
@@ -282,8 +384,8 @@ impl Simulation {
     /// The kept evaluation, if it is that at time `t` (it is always that
     /// at the current state: whatever changes the state replaces or clears
     /// it).
-    fn current_at(&self, t: f64) -> Option<&Result<Eval, ControlError>> {
-        let c = self.current.as_ref()?;
+    fn kept_at(&self, t: f64) -> Option<&Result<Eval, ControlError>> {
+        let c = self.kept.as_ref()?;
         debug_assert!(c
             .x
             .iter()
@@ -303,7 +405,7 @@ impl Simulation {
         let t = self.time();
         let x = &self.x;
         let fresh;
-        let e = match self.current_at(t) {
+        let e = match self.kept_at(t) {
             Some(kept) => kept.as_ref().map_err(|e| *e)?,
             None => {
                 fresh = self.eval(t, &self.frame(t), x)?;
@@ -312,6 +414,8 @@ impl Simulation {
         };
         let [x_e, y_e, heading_error, psi_e] = e.errors;
         let [d_r, delta_den] = e.margins;
+        let (sp, cp) = libm::sincos(x[2]);
+        let nu_c = crate::current::body(self.current_earth, sp, cp);
         Ok(Outputs {
             t,
             x: x[0],
@@ -337,6 +441,18 @@ impl Simulation {
             d_r,
             delta_den,
             tau_dis_hat: e.tau_hat,
+            u_r: x[3] - nu_c[0],
+            v_r: x[4] - nu_c[1],
+            crab_angle: if x[3] == 0.0 && x[4] == 0.0 {
+                0.0
+            } else {
+                libm::atan2(x[4], x[3])
+            },
+            current_hat: if self.scenario.mode == ControlMode::Compensated {
+                crate::current::clamped([x[13], x[14]])
+            } else {
+                [0.0; 2]
+            },
         })
     }
 

@@ -53,13 +53,23 @@ pub struct Outputs {
     /// of the compensated law (C1; the law uses it clipped, C4), N, N, N m;
     /// 0 in the other modes.
     pub tau_dis_hat: [f64; 3],
+    /// Surge velocity relative to the water `u_r = u - u_c` (K2), m/s.
+    pub u_r: f64,
+    /// Sway velocity relative to the water `v_r = v - v_c` (K2), m/s.
+    pub v_r: f64,
+    /// Crab angle: course over ground less heading, `atan2(v, u)`, rad
+    /// (0 at rest).
+    pub crab_angle: f64,
+    /// The compensated law's estimate of the current in the earth frame
+    /// (C11), m/s; 0 in the other modes.
+    pub current_hat: [f64; 2],
 }
 
 impl Outputs {
     /// Name and unit of each entry of [`Outputs::to_array`], in order. The
     /// names are those of the FMU's output variables (the paper's symbols);
     /// `saturated` is 1 or 0 and `D_r` is dimensionless.
-    pub const FIELDS: [(&'static str, &'static str); 26] = [
+    pub const FIELDS: [(&'static str, &'static str); 31] = [
         ("t", "s"),
         ("x", "m"),
         ("y", "m"),
@@ -85,11 +95,16 @@ impl Outputs {
         ("tau_dis_u_hat", "N"),
         ("tau_dis_v_hat", "N"),
         ("tau_dis_r_hat", "N m"),
+        ("u_r", "m/s"),
+        ("v_r", "m/s"),
+        ("crab_angle", "rad"),
+        ("current_x_hat", "m/s"),
+        ("current_y_hat", "m/s"),
         ("saturated", "1"),
     ];
 
     /// Every quantity as a number, in the order of [`Outputs::FIELDS`].
-    pub fn to_array(&self) -> [f64; 26] {
+    pub fn to_array(&self) -> [f64; 31] {
         [
             self.t,
             self.x,
@@ -116,6 +131,11 @@ impl Outputs {
             self.tau_dis_hat[0],
             self.tau_dis_hat[1],
             self.tau_dis_hat[2],
+            self.u_r,
+            self.v_r,
+            self.crab_angle,
+            self.current_hat[0],
+            self.current_hat[1],
             if self.saturated { 1.0 } else { 0.0 },
         ]
     }

@@ -2,6 +2,7 @@
 //! gains, thrusters, trajectory, disturbance, step).
 
 use crate::controller::Gains;
+use crate::current::Current;
 use crate::error::ParamError;
 use crate::observer::ObserverGains;
 use crate::params::VehicleParams;
@@ -71,6 +72,9 @@ pub struct Scenario {
     pub thrusters: Thrusters,
     /// Constant body-frame disturbance `[X, Y, N]` (N, N, N m).
     pub disturbance: [f64; 3],
+    /// Earth-fixed ocean current (docs/current.md); [`Current::NONE`] for
+    /// still water, the paper's case.
+    pub current: Current,
     /// Internal RK4 step, s.
     pub step: f64,
     /// Initial `[x, y, psi, u, v, r]`; `None`: at rest with the transformed
@@ -112,6 +116,7 @@ impl Scenario {
             trajectory: Trajectory::CIRCLE,
             thrusters: Thrusters::JUBILEE,
             disturbance: [0.0; 3],
+            current: Current::NONE,
             step: 0.01,
             initial: None,
             mode: ControlMode::Backstepping,
@@ -143,6 +148,7 @@ impl Scenario {
         self.trajectory.validate()?;
         self.thrusters.validate()?;
         self.observer.validate()?;
+        self.current.validate()?;
         all_finite(DISTURBANCE_NAMES, self.disturbance)?;
         finite("step", self.step)?;
         if !(MIN_STEP..=MAX_STEP).contains(&self.step) {

@@ -1,14 +1,15 @@
 //! What changes a running simulation from outside: its clock and state
-//! (restored from a save) and its settings (gains, disturbance, thrusters,
-//! observer, open-loop controls).
+//! (restored from a save) and its settings (gains, disturbance, current,
+//! thrusters, observer, open-loop controls).
 
 use crate::controller::Gains;
+use crate::current::Current as OceanCurrent;
 use crate::error::ParamError;
 use crate::observer::ObserverGains;
 use crate::thruster::Thrusters;
 
 use super::scenario::{all_finite, finite, DISTURBANCE_NAMES};
-use super::{Current, Simulation, State, STATE_NAMES};
+use super::{Kept, Simulation, State, STATE_NAMES};
 
 /// The clock and state of a [`Simulation`]: time is
 /// `t_offset + steps * step`.
@@ -35,7 +36,7 @@ impl Simulation {
         self.x = x;
         self.steps = 0;
         self.t_offset = t;
-        self.current = None;
+        self.kept = None;
         Ok(())
     }
 
@@ -60,7 +61,7 @@ impl Simulation {
     /// Changes the gains (takes effect at the next step).
     pub fn set_gains(&mut self, gains: Gains) -> Result<(), ParamError> {
         gains.validate()?;
-        change(&mut self.current, &mut self.controller.gains, gains);
+        change(&mut self.kept, &mut self.controller.gains, gains);
         self.scenario.gains = gains;
         Ok(())
     }
@@ -68,14 +69,24 @@ impl Simulation {
     /// Changes the body-frame disturbance `[X, Y, N]` (N, N, N m).
     pub fn set_disturbance(&mut self, d: [f64; 3]) -> Result<(), ParamError> {
         all_finite(DISTURBANCE_NAMES, d)?;
-        change(&mut self.current, &mut self.scenario.disturbance, d);
+        change(&mut self.kept, &mut self.scenario.disturbance, d);
+        Ok(())
+    }
+
+    /// Changes the ocean current (docs/current.md). The state, and so the
+    /// velocity over the ground, is kept: the velocity relative to the
+    /// water changes at once.
+    pub fn set_current(&mut self, c: OceanCurrent) -> Result<(), ParamError> {
+        c.validate()?;
+        change(&mut self.kept, &mut self.scenario.current, c);
+        self.current_earth = c.earth();
         Ok(())
     }
 
     /// Changes the thrusters (e.g. saturation on or off).
     pub fn set_thrusters(&mut self, th: Thrusters) -> Result<(), ParamError> {
         th.validate()?;
-        change(&mut self.current, &mut self.scenario.thrusters, th);
+        change(&mut self.kept, &mut self.scenario.thrusters, th);
         Ok(())
     }
 
@@ -83,7 +94,7 @@ impl Simulation {
     /// effect at the next step; the observer's state is kept).
     pub fn set_observer(&mut self, g: ObserverGains) -> Result<(), ParamError> {
         g.validate()?;
-        change(&mut self.current, &mut self.scenario.observer, g);
+        change(&mut self.kept, &mut self.scenario.observer, g);
         Ok(())
     }
 
@@ -92,7 +103,7 @@ impl Simulation {
     pub fn set_open_loop(&mut self, tau_u: f64, tau_r: f64) -> Result<(), ParamError> {
         let open_loop = [tau_u, tau_r];
         all_finite(["tau_u_in", "tau_r_in"], open_loop)?;
-        change(&mut self.current, &mut self.open_loop, open_loop);
+        change(&mut self.kept, &mut self.open_loop, open_loop);
         Ok(())
     }
 }
@@ -116,6 +127,13 @@ impl Setting for Thrusters {
     }
 }
 
+/// A current compares by the bits of its speed and direction.
+impl Setting for OceanCurrent {
+    fn same(&self, old: &Self) -> bool {
+        self.to_array().same(&old.to_array())
+    }
+}
+
 impl Setting for ObserverGains {
     fn same(&self, old: &Self) -> bool {
         self == old
@@ -131,11 +149,11 @@ impl<const N: usize> Setting for [f64; N] {
 }
 
 /// Puts the accepted setting `new` in `slot`. The kept evaluation of the
-/// closed loop (`current`) was made with the old one and is dropped unless
+/// closed loop (`kept`) was made with the old one and is dropped unless
 /// the two are the same, so that what is read next is computed with `new`.
-fn change<T: Setting>(current: &mut Option<Current>, slot: &mut T, new: T) {
+fn change<T: Setting>(kept: &mut Option<Kept>, slot: &mut T, new: T) {
     if !new.same(slot) {
-        *current = None;
+        *kept = None;
     }
     *slot = new;
 }
@@ -161,13 +179,13 @@ mod tests {
     fn a_change_keeps_or_drops_the_kept_evaluation() {
         let mut sim = Simulation::new(Scenario::circle()).unwrap();
         sim.step().unwrap();
-        assert!(sim.current.is_some());
+        assert!(sim.kept.is_some());
         let e = sim.set_open_loop(1.0, f64::NAN).unwrap_err();
         assert_eq!((e.name, sim.open_loop), ("tau_r_in", [0.0, 0.0]));
         sim.set_disturbance([0.0; 3]).unwrap();
-        assert!(sim.current.is_some(), "the disturbance in use");
+        assert!(sim.kept.is_some(), "the disturbance in use");
         sim.set_disturbance([-0.0, 0.0, 0.0]).unwrap();
-        assert!(sim.current.is_none(), "a zero of the other sign");
+        assert!(sim.kept.is_none(), "a zero of the other sign");
         assert_eq!(sim.scenario().disturbance[0].to_bits(), (-0.0f64).to_bits());
     }
 }

@@ -6,7 +6,7 @@ use crate::integrator::{rk4_from_first_stage, Rhs};
 use crate::reference::PathFrame;
 
 use super::scenario::finite;
-use super::{Current, Outputs, Simulation, State, MAX_STEPS, STATE_LEN};
+use super::{Kept, Outputs, Simulation, State, MAX_STEPS, STATE_LEN};
 
 /// The closed loop as the right-hand side of the RK4 stages after the
 /// first, with the reference sampled at their times.
@@ -80,7 +80,7 @@ impl Simulation {
     /// read `t_next` (s). On success the state is replaced and the closed
     /// loop evaluated there (kept for the outputs and the next step).
     fn step_from(&mut self, t: f64, h: f64, t_next: f64) -> Result<(), SimError> {
-        let k1 = match self.current_at(t) {
+        let k1 = match self.kept_at(t) {
             Some(kept) => kept.as_ref().map_err(|e| *e)?.x_dot,
             None => self.rhs(t, &self.x)?,
         };
@@ -95,7 +95,7 @@ impl Simulation {
             &fresh
         };
         self.x = next;
-        self.current = Some(Current {
+        self.kept = Some(Kept {
             t: t_next,
             x: next,
             eval: self.eval(t_next, frame, &next),

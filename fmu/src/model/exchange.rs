@@ -34,8 +34,11 @@ use crate::fmi2::{CompletedStep, EventInfo, FmuError, Severity};
 pub const NX: usize = STATE_LEN;
 
 /// Nominal values of the states (m, m, rad, m/s, m/s, rad/s, rad, N, N,
-/// N m): the size of a typical value, for the solver's absolute tolerance.
-pub const NOMINALS: [f64; NX] = [10.0, 10.0, 1.0, 1.0, 1.0, 1.0, 1.0, 10.0, 10.0, 10.0];
+/// N m, N, N, N m, m/s, m/s): the size of a typical value, for the
+/// solver's absolute tolerance.
+pub const NOMINALS: [f64; NX] = [
+    10.0, 10.0, 1.0, 1.0, 1.0, 1.0, 1.0, 10.0, 10.0, 10.0, 10.0, 10.0, 10.0, 1.0, 1.0,
+];
 
 impl AuvModel {
     /// The simulation, built from the values set so far before

@@ -203,7 +203,9 @@ impl Values {
                 l: r(vr::OBSERVER),
                 max_force: r(vr::OBSERVER + 1),
                 max_moment: r(vr::OBSERVER + 2),
+                ..ObserverGains::DEFAULT
             },
+            current: auv_core::Current::NONE,
         };
         scenario.validate().map_err(|e| param_error(&e))?;
         Ok(scenario)
