@@ -147,6 +147,29 @@ fn the_compensated_law_holds_the_track_in_a_current() {
     }
 }
 
+/// At 0.3 m/s, beyond the goal's speed, the law still runs through from
+/// every direction (no margin stop) and keeps the track to centimetres
+/// (measured at most 0.015 m, sinusoid).
+#[test]
+fn a_stronger_current_stops_nothing() {
+    for base in [Scenario::circle(), Scenario::sinusoid()] {
+        for dis in [[0.0; 3], PAPER_DISTURBANCE] {
+            for k in 0..8 {
+                let mut s = base;
+                s.mode = ControlMode::Compensated;
+                s.disturbance = dis;
+                s.current = Current::new(0.3, f64::from(k) * core::f64::consts::FRAC_PI_4);
+                let (steady, _, _) = run(s);
+                assert!(
+                    steady <= 0.02,
+                    "{:?} {dis:?} {k}: {steady}",
+                    base.trajectory
+                );
+            }
+        }
+    }
+}
+
 /// The paper's law has no way to know the current: it keeps the track only
 /// to metres (measured 2.5 m on the circle, 2.3 m on the sinusoid at
 /// 0.2 m/s).

@@ -252,7 +252,11 @@ impl Simulation {
                             *frame
                         };
                         // (C14): g of (C12) less what the water frame takes
-                        // out of it.
+                        // out of it, clipped with the estimate (C4): while
+                        // the law is still in the earth frame (the start,
+                        // sigma_c < 1) the current's sway force can exceed
+                        // what eq. (6)'s sway correction survives at low
+                        // speed.
                         let zero = Vector3::zeros();
                         let r = nu[2];
                         let w = self.plant.forces(&nu, &zero)
@@ -262,7 +266,7 @@ impl Simulation {
                                 -sc * r * nu_c[0] + sc_dot * nu_c[1],
                                 0.0,
                             ));
-                        (wf, nu_w, obs.clipped(&tau_hat) + g + w)
+                        (wf, nu_w, obs.clipped(&(tau_hat + g + w)))
                     }
                     None => (*frame, nu, obs.clipped(&tau_hat)),
                 };
