@@ -14,9 +14,18 @@
 //!
 //! `cargo run --release -p auv-core --example core_rate`
 //!
+//! A third line times the same circle in an earth-fixed current of 0.2 m/s
+//! towards 45 deg (docs/current.md), with the paper's law, and gives its
+//! ratio to the step in still water:
+//!
+//! ```text
+//! current_step_ns=<ns per RK4 step in the current> current_ratio=<that / step_ns>
+//! ```
+//!
 //! With `--steps N` (or `--steps-with-outputs N`) it times nothing: it takes
 //! 10 000 steps of the circle (to t = 100 s), then `N` more (reading the
-//! outputs after each), and prints the final state. Run under
+//! outputs after each), and prints the final state; `--current` as a third
+//! argument runs it in the current of the third line. Run under
 //! `valgrind --tool=callgrind` for `N = 0` and `N = 10000`, the difference
 //! of the instruction counts over 10 000 is the count per step
 //! (docs/performance.md).
@@ -24,13 +33,36 @@
 use std::hint::black_box;
 use std::time::Instant;
 
-use auv_core::{Scenario, Simulation};
+use auv_core::{Current, Scenario, Simulation};
 
 /// Length of the timed run, s.
 const DURATION: f64 = 500.0;
 
 /// Timed repetitions of each measurement; the best is printed.
 const RUNS: usize = 15;
+
+/// The default circle, in the current of the third line if `current`.
+fn circle(current: bool) -> Scenario {
+    let mut s = Scenario::circle();
+    if current {
+        s.current = Current::new(0.2, core::f64::consts::FRAC_PI_4);
+    }
+    s
+}
+
+/// Wall time per RK4 step of the 500 s run of `scenario` without outputs,
+/// best of [`RUNS`], s.
+fn step_time(scenario: Scenario) -> f64 {
+    let steps = (DURATION / scenario.step).round() as u64;
+    let fresh = Simulation::new(scenario).expect("valid scenario");
+    best_of(|| {
+        let mut sim = black_box(fresh.clone());
+        for _ in 0..steps {
+            sim.step().expect("step");
+        }
+        black_box(sim.state());
+    }) / steps as f64
+}
 
 /// Best wall time of `f` over [`RUNS`] runs, s.
 fn best_of(mut f: impl FnMut()) -> f64 {
@@ -60,7 +92,8 @@ fn count_only(args: &[String]) -> Option<(u64, bool)> {
 fn main() {
     let args: Vec<String> = std::env::args().skip(1).collect();
     if let Some((n, outputs)) = count_only(&args) {
-        let mut sim = Simulation::new(Scenario::circle()).expect("valid scenario");
+        let current = args.get(2).map(String::as_str) == Some("--current");
+        let mut sim = Simulation::new(circle(current)).expect("valid scenario");
         for _ in 0..10_000 {
             sim.step().expect("step");
         }
@@ -73,16 +106,9 @@ fn main() {
         println!("state={:?}", sim.state().as_slice());
         return;
     }
-    let scenario = Scenario::circle();
+    let scenario = circle(false);
     let steps = (DURATION / scenario.step).round() as u64;
-    let fresh = Simulation::new(scenario).expect("valid scenario");
-    let stepping = best_of(|| {
-        let mut sim = black_box(fresh.clone());
-        for _ in 0..steps {
-            sim.step().expect("step");
-        }
-        black_box(sim.state());
-    });
+    let stepping = step_time(scenario);
     let run = best_of(|| {
         let mut sim = Simulation::new(black_box(scenario)).expect("valid scenario");
         sim.run_until(DURATION, |o| {
@@ -90,14 +116,16 @@ fn main() {
         })
         .expect("run");
     });
-    println!(
-        "step_ns={:.1} run_ms={:.3}",
-        stepping / steps as f64 * 1e9,
-        run * 1e3
-    );
+    println!("step_ns={:.1} run_ms={:.3}", stepping * 1e9, run * 1e3);
     println!(
         "steps_per_second={:.6e} real_time_factor={:.6e}",
         steps as f64 / run,
         DURATION / run
+    );
+    let in_current = step_time(circle(true));
+    println!(
+        "current_step_ns={:.1} current_ratio={:.3}",
+        in_current * 1e9,
+        in_current / stepping
     );
 }
