@@ -34,7 +34,8 @@ define apt_install
   fi; }
 endef
 
-demo: fmu venv report web node-deps
+demo: venv web node-deps
+	$(MAKE) --no-print-directory fmu report FMU_PLATFORMS=linux64
 	cargo run --release -q -p auv-core --example paper_scenarios
 	$(VPY) tools/demo.py $(FMU)
 	@if [ "$(SERVE_SECONDS)" -gt 0 ]; then \
@@ -70,46 +71,54 @@ wasm-core: wasm-target
 	cargo build -q -p auv-core --no-default-features --target $(WASM_TARGET) --release
 
 # dist/AuvTracking.fmu: modelDescription.xml, documentation/index.html and
-# the library for two platforms:
+# the library for the platforms in FMU_PLATFORMS (default both):
 #   binaries/linux64/AuvTracking.so   linked by cargo-zigbuild against glibc
 #                                     $(LINUX_GLIBC) (the manylinux2014 baseline),
 #                                     so it loads on glibc 2.17 and later
 #   binaries/win64/AuvTracking.dll    target $(WIN_TARGET), linked by Debian's
 #                                     mingw-w64; imports only system DLLs
+# `make demo` packages linux64 alone (FMU_PLATFORMS=linux64), which spares a
+# first run the Windows toolchain; `make fmu` and `make test` package both.
 # The host build (target/release) runs auv-fmu-files and the Rust tests.
 LINUX_TARGET := x86_64-unknown-linux-gnu
 LINUX_GLIBC := 2.17
 WIN_TARGET := x86_64-pc-windows-gnu
+FMU_PLATFORMS ?= linux64 win64
 fmu: fmu-deps
 	cargo build -q --release -p auv-fmu
-	CARGO_ZIGBUILD_PYTHON_PATH=$(CURDIR)/$(VPY) cargo zigbuild -q --release -p auv-fmu --lib \
-	  --target $(LINUX_TARGET).$(LINUX_GLIBC)
-	cargo build -q --release -p auv-fmu --lib --target $(WIN_TARGET)
-	rm -rf $(DIST)/fmu && mkdir -p $(DIST)/fmu/binaries/linux64 $(DIST)/fmu/binaries/win64 $(DIST)/fmu/documentation
+	rm -rf $(DIST)/fmu && mkdir -p $(DIST)/fmu/documentation
 	cargo run -q --release -p auv-fmu --bin auv-fmu-files model-description $(DIST)/fmu/modelDescription.xml
 	cmp $(DIST)/fmu/modelDescription.xml modelDescription/modelDescription.xml
 	cargo run -q --release -p auv-fmu --bin auv-fmu-files documentation $(DIST)/fmu/documentation/index.html
+ifneq ($(filter linux64,$(FMU_PLATFORMS)),)
+	CARGO_ZIGBUILD_PYTHON_PATH=$(CURDIR)/$(VPY) $(VENV)/bin/cargo-zigbuild zigbuild -q --release -p auv-fmu --lib \
+	  --target $(LINUX_TARGET).$(LINUX_GLIBC)
+	mkdir -p $(DIST)/fmu/binaries/linux64
 	cp target/$(LINUX_TARGET)/release/libauv_fmu.so $(DIST)/fmu/binaries/linux64/AuvTracking.so
+endif
+ifneq ($(filter win64,$(FMU_PLATFORMS)),)
+	cargo build -q --release -p auv-fmu --lib --target $(WIN_TARGET)
+	mkdir -p $(DIST)/fmu/binaries/win64
 	cp target/$(WIN_TARGET)/release/auv_fmu.dll $(DIST)/fmu/binaries/win64/AuvTracking.dll
+endif
 	rm -f $(FMU)
 	cd $(DIST)/fmu && $(PYTHON) -m zipfile -c ../AuvTracking.fmu modelDescription.xml binaries documentation
-	@echo "wrote $(FMU)"
+	@echo "wrote $(FMU) ($(FMU_PLATFORMS))"
 
-# What the two cross builds need, each installed only when missing: the
-# rustup target $(WIN_TARGET), Debian's gcc-mingw-w64-x86-64 (its linker),
-# zig (the ziglang wheel at the version tools/build-requirements.txt pins,
-# in $(VENV)) and cargo-zigbuild at exactly this version (cargo install,
-# about a minute and a half the first time).
-CARGO_ZIGBUILD_VERSION := 0.25.0
+# What the builds need, each installed only when missing: zig and
+# cargo-zigbuild (the ziglang and cargo-zigbuild wheels at the versions
+# tools/build-requirements.txt pins, in $(VENV): seconds, where a cargo
+# install of cargo-zigbuild took a minute and a half); for win64 the rustup
+# target $(WIN_TARGET) and Debian's gcc-mingw-w64-x86-64 (its linker).
 .PHONY: fmu-deps wine-deps
 fmu-deps: $(VENV)/.build-installed
+ifneq ($(filter win64,$(FMU_PLATFORMS)),)
 	@rustup target list --installed | grep -qx $(WIN_TARGET) || rustup -q target add $(WIN_TARGET)
 	@$(call apt_install,gcc-mingw-w64-x86-64)
-	@cargo-zigbuild --version 2>/dev/null | grep -qx "cargo-zigbuild $(CARGO_ZIGBUILD_VERSION)" || { \
-	  echo "installing cargo-zigbuild $(CARGO_ZIGBUILD_VERSION) with cargo install"; \
-	  cargo install -q --locked cargo-zigbuild --version $(CARGO_ZIGBUILD_VERSION); }
+endif
 
-# The build's Python packages (zig) in the same virtualenv as the tests'.
+# The build's Python packages (zig, cargo-zigbuild) in the same virtualenv
+# as the tests'.
 $(VENV)/.build-installed: tools/build-requirements.txt
 	@$(PYTHON) -c 'import ensurepip' 2>/dev/null || $(call apt_install,python3-venv)
 	@$(VPY) -m pip --version >/dev/null 2>&1 || { rm -rf $(VENV) && $(PYTHON) -m venv $(VENV); }
@@ -178,7 +187,10 @@ sweep: fmu venv
 # `--target web` output). The wasm-bindgen CLI is installed at exactly the
 # version Cargo.toml pins with `=`, without --locked: the lock file published
 # with wasm-bindgen-cli pins a webpki-roots release that the registry does
-# not offer, so its dependencies are resolved at install time.
+# not offer, so its dependencies are resolved at install time. It is built
+# with --debug: on a module this size the debug build runs in 0.3 s (0.1 s
+# released) and writes the same files, and it compiles in a fraction of the
+# time (docs/development.md).
 WEB_DIST := $(DIST)/web
 WEB_WASM := target/$(WASM_TARGET)/wasm-release/auv_web.wasm
 WASM_BINDGEN_VERSION := $(shell sed -n 's/^wasm-bindgen = "=\([0-9.]*\)".*/\1/p' Cargo.toml)
@@ -198,7 +210,7 @@ wasm-bindgen-cli:
 	@test -n "$(WASM_BINDGEN_VERSION)" || { echo "no wasm-bindgen = \"=X.Y.Z\" pin in Cargo.toml"; exit 1; }
 	@wasm-bindgen --version 2>/dev/null | grep -qx "wasm-bindgen $(WASM_BINDGEN_VERSION)" || { \
 	  echo "installing wasm-bindgen-cli $(WASM_BINDGEN_VERSION) with cargo install (takes minutes)"; \
-	  cargo install -q wasm-bindgen-cli --version $(WASM_BINDGEN_VERSION); }
+	  cargo install -q --debug wasm-bindgen-cli --version $(WASM_BINDGEN_VERSION); }
 
 # node, for serving the page (Debian's nodejs if there is none).
 node-deps:
