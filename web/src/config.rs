@@ -8,12 +8,15 @@
 //! The vocabulary is the core's: scenario names are those of
 //! [`auv_core::PRESETS`], controller names those of [`ControlMode::name`]
 //! (the closed-loop ones, [`CONTROLLERS`]), gains the object
-//! `{C1, C2, C3, K1, K2}` of [`Gains`]' own serde form and the observer's
-//! tuning `{L_obs, dis_max_force, dis_max_moment}` that of
-//! [`ObserverGains`].
+//! `{C1, C2, C3, K1, K2}` of [`Gains`]' own serde form, the observer's
+//! tuning `{L_obs, dis_max_force, dis_max_moment, K_int, K_cur}` that of
+//! [`ObserverGains`] and the ocean current `{current_speed,
+//! current_direction}` that of [`Current`].
 
 use auv_core::sim::{MAX_STEPS, PAPER_DISTURBANCE};
-use auv_core::{ControlMode, Gains, ObserverGains, ParamError, Preset, Scenario, Thrusters};
+use auv_core::{
+    ControlMode, Current, Gains, ObserverGains, ParamError, Preset, Scenario, Thrusters,
+};
 use serde::{Deserialize, Serialize};
 
 use crate::error::WebError;
@@ -49,12 +52,19 @@ pub struct Config {
     /// missing gain takes its default).
     pub gains: Gains,
     /// Tuning of the compensated law's observer `{L_obs, dis_max_force,
-    /// dis_max_moment}` (1/s, N, N m; default [`ObserverGains::DEFAULT`], a
-    /// missing value takes its default). Unused by the paper's law.
+    /// dis_max_moment, K_int, K_cur}` (1/s, N, N m, 1/s, 1/s; default
+    /// [`ObserverGains::DEFAULT`], a missing value takes its default).
+    /// Unused by the paper's law.
     pub observer: ObserverGains,
     /// Constant body-frame disturbance `[X, Y, N]`, N, N, N m (default 0;
     /// the paper's is [`PAPER_DISTURBANCE`]).
     pub disturbance: [f64; 3],
+    /// Earth-fixed ocean current `{current_speed, current_direction}`: m/s,
+    /// in `[0, MAX_CURRENT_SPEED]` ([`auv_core::current::MAX_CURRENT_SPEED`],
+    /// 2 m/s), and rad, the direction the
+    /// water flows towards, measured like `psi` from the earth x axis
+    /// (default [`Current::NONE`], still water; a missing value is 0).
+    pub current: Current,
     /// Whether each thrust is clipped to the 28.44 N rating (default off).
     pub saturate: bool,
     /// Internal RK4 step, s (default 0.01).
@@ -79,6 +89,7 @@ impl Default for Config {
             gains: s.gains,
             observer: s.observer,
             disturbance: s.disturbance,
+            current: s.current,
             saturate: s.thrusters.saturate,
             step: s.step,
             duration: 500.0,
@@ -111,6 +122,7 @@ impl Config {
                 ..Thrusters::JUBILEE
             },
             disturbance: self.disturbance,
+            current: self.current,
             step: self.step,
             exact_rates: self.exact_rates,
             mode: self.controller,
@@ -394,6 +406,89 @@ mod tests {
             e.to_string().starts_with("invalid dis_max_moment = inf"),
             "{e}"
         );
+    }
+
+    #[test]
+    fn the_current_by_its_public_names() {
+        let c = parse(r#"{"current": {"current_speed": 0.3, "current_direction": 1.5}}"#).unwrap();
+        assert_eq!(c.to_scenario().unwrap().current, Current::new(0.3, 1.5));
+        // A missing value is 0: still water, or water flowing along x.
+        let c = parse(r#"{"current": {"current_speed": 0.2}}"#).unwrap();
+        assert_eq!(c.current, Current::new(0.2, 0.0));
+        assert_eq!(Config::default().current, Current::NONE);
+        assert_eq!(
+            Config::default().to_scenario().unwrap().current,
+            Current::NONE
+        );
+        let json = serde_json::to_value(c).unwrap();
+        let mut keys: Vec<&String> = json["current"].as_object().unwrap().keys().collect();
+        keys.sort_unstable();
+        let mut want = Current::FIELDS.map(|f| f.name);
+        want.sort_unstable();
+        assert_eq!(keys, want);
+        assert_eq!(json["current"]["current_speed"], 0.2);
+        let e = parse(r#"{"current": {"speed": 1}}"#).unwrap_err();
+        assert!(e.contains("unknown field `speed`"), "{e}");
+    }
+
+    #[test]
+    fn bad_currents_are_named_by_the_core() {
+        let bad = |speed: f64, direction: f64| {
+            Config {
+                current: Current::new(speed, direction),
+                ..Config::default()
+            }
+            .to_scenario()
+            .unwrap_err()
+        };
+        let e = bad(3.0, 0.0);
+        assert_eq!(
+            e.to_string(),
+            "invalid current_speed = 3: must be at most 2 m/s, the vehicle's rated speed"
+        );
+        assert_eq!(
+            e.fields(),
+            crate::ErrorFields::Param {
+                param: "current_speed",
+                value: 3.0,
+                reason: "must be at most 2 m/s, the vehicle's rated speed"
+            }
+        );
+        assert_eq!(
+            bad(-0.1, 0.0).to_string(),
+            "invalid current_speed = -0.1: must be at least 0 (the direction gives the sense)"
+        );
+        assert_eq!(
+            bad(0.2, f64::NAN).to_string(),
+            "invalid current_direction = NaN: must be a finite number"
+        );
+        // The largest speed is accepted, and any finite direction.
+        let c = Config {
+            current: Current::new(auv_core::current::MAX_CURRENT_SPEED, -7.0),
+            ..Config::default()
+        };
+        assert_eq!(c.to_scenario().unwrap().current.speed, 2.0);
+    }
+
+    #[test]
+    fn the_observer_rates_of_the_extension_by_their_public_names() {
+        let c = parse(r#"{"observer": {"K_int": 0, "K_cur": 0.1}}"#).unwrap();
+        let o = c.to_scenario().unwrap().observer;
+        assert_eq!(
+            (o.k_int, o.k_cur, o.l),
+            (0.0, 0.1, ObserverGains::DEFAULT.l)
+        );
+        let e = Config {
+            observer: ObserverGains {
+                k_cur: -0.1,
+                ..ObserverGains::DEFAULT
+            },
+            ..Config::default()
+        }
+        .to_scenario()
+        .unwrap_err();
+        assert_eq!(e.to_string(), "invalid K_cur = -0.1: must be at least 0");
+        assert_eq!(e.kind(), "param");
     }
 
     #[test]

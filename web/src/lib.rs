@@ -5,8 +5,9 @@ pub mod error;
 pub mod names;
 pub mod runner;
 
+use auv_core::current::MAX_CURRENT_SPEED;
 use auv_core::sim::PAPER_DISTURBANCE;
-use auv_core::{Gains, ObserverGains};
+use auv_core::{Current, Gains, ObserverGains};
 use serde::Serialize;
 use wasm_bindgen::prelude::*;
 
@@ -77,6 +78,11 @@ fn read_observer(value: JsValue) -> Result<ObserverGains, JsValue> {
     serde_wasm_bindgen::from_value(value).map_err(serde_error)
 }
 
+fn read_current(value: JsValue) -> Result<Current, JsValue> {
+    check_keys::<Current>(&value, "current.")?;
+    serde_wasm_bindgen::from_value(value).map_err(serde_error)
+}
+
 fn read_config(value: JsValue) -> Result<Config, JsValue> {
     if value.is_undefined() || value.is_null() {
         return Ok(Config::default());
@@ -87,6 +93,9 @@ fn read_config(value: JsValue) -> Result<Config, JsValue> {
     }
     if let Ok(observer) = js_sys::Reflect::get(&value, &JsValue::from_str("observer")) {
         check_keys::<ObserverGains>(&observer, "observer.")?;
+    }
+    if let Ok(current) = js_sys::Reflect::get(&value, &JsValue::from_str("current")) {
+        check_keys::<Current>(&current, "current.")?;
     }
     serde_wasm_bindgen::from_value(value).map_err(serde_error)
 }
@@ -137,7 +146,7 @@ impl Sim {
     }
 
     /// Back to `t = 0`, keeping the configuration and any changed gains,
-    /// disturbance and saturation.
+    /// observer tuning, disturbance, current and saturation.
     pub fn reset(&mut self) {
         self.inner.reset();
     }
@@ -163,9 +172,12 @@ impl Sim {
         self.inner.current().to_vec()
     }
 
-    /// The integrator state `[x, y, psi, u, v, r, delta, z_u, z_v, z_r]`
-    /// (m, m, rad, m/s, m/s, rad/s, rad, N, N, N m; the last three are the
-    /// compensated law's observer, 0 for the paper's), as a `Float64Array`.
+    /// The integrator state `[x, y, psi, u, v, r, delta, z_u, z_v, z_r,
+    /// b_u, b_v, b_r, c_x, c_y]` (m, m, rad, m/s, m/s, rad/s, rad, N, N,
+    /// N m, N, N, N m, m/s, m/s; the core's `STATE_NAMES`): the plant, the
+    /// law's `delta`, then the compensated law's observer, its integral
+    /// part and its estimate of the current, 0 for the paper's law), as a
+    /// `Float64Array`.
     pub fn state(&self) -> Vec<f64> {
         self.inner.simulation().state().as_slice().to_vec()
     }
@@ -227,6 +239,32 @@ impl Sim {
         self.inner.set_disturbance([x, y, n]).map_err(throw)
     }
 
+    /// Changes the earth-fixed ocean current from now on, from
+    /// `{current_speed, current_direction}` (m/s, at most
+    /// [`max_current_speed`]; rad, the direction the water flows towards,
+    /// from the earth x axis like `psi`; a missing value is 0). The state is
+    /// kept: the velocity over the ground stays, the velocity relative to
+    /// the water changes at once.
+    #[wasm_bindgen(js_name = setCurrent)]
+    pub fn set_current(&mut self, current: JsValue) -> Result<(), JsValue> {
+        self.inner
+            .set_current(read_current(current)?)
+            .map_err(throw)
+    }
+
+    /// Speed of the ocean current in use, m/s.
+    #[wasm_bindgen(getter, js_name = currentSpeed)]
+    pub fn current_speed(&self) -> f64 {
+        self.inner.config().current.speed
+    }
+
+    /// Direction of the ocean current in use, rad: where the water flows
+    /// towards, measured like `psi` from the earth x axis.
+    #[wasm_bindgen(getter, js_name = currentDirection)]
+    pub fn current_direction(&self) -> f64 {
+        self.inner.config().current.direction
+    }
+
     /// Turns the clipping of each thrust to its rating on or off.
     #[wasm_bindgen(js_name = setSaturation)]
     pub fn set_saturation(&mut self, on: bool) -> Result<(), JsValue> {
@@ -240,8 +278,8 @@ impl Sim {
     }
 
     /// Switches to the control law `name` (one of [`controllers`]) and
-    /// resets, keeping scenario, gains, observer tuning, disturbance and
-    /// saturation.
+    /// resets, keeping scenario, gains, observer tuning, disturbance,
+    /// current and saturation.
     #[wasm_bindgen(js_name = setController)]
     pub fn set_controller(&mut self, name: &str) -> Result<(), JsValue> {
         let mode = config::controller(name).map_err(throw)?;
@@ -249,8 +287,9 @@ impl Sim {
     }
 
     /// Changes the compensated law's observer from now on, from
-    /// `{L_obs, dis_max_force, dis_max_moment}` (1/s, N, N m; missing ones
-    /// take the defaults). No effect on the paper's law.
+    /// `{L_obs, dis_max_force, dis_max_moment, K_int, K_cur}` (1/s, N, N m,
+    /// 1/s, 1/s; missing ones take the defaults). No effect on the paper's
+    /// law.
     #[wasm_bindgen(js_name = setObserver)]
     pub fn set_observer(&mut self, observer: JsValue) -> Result<(), JsValue> {
         self.inner
@@ -259,7 +298,7 @@ impl Sim {
     }
 
     /// Switches to the scenario `name` (one of [`scenarios`]) and resets,
-    /// keeping gains, disturbance and saturation.
+    /// keeping gains, observer tuning, disturbance, current and saturation.
     #[wasm_bindgen(js_name = setScenario)]
     pub fn set_scenario(&mut self, name: &str) -> Result<(), JsValue> {
         let preset = config::preset(name).map_err(throw)?;
@@ -305,7 +344,8 @@ pub fn controllers() -> Result<JsValue, JsValue> {
 }
 
 /// The default observer tuning of the compensated law,
-/// `{L_obs, dis_max_force, dis_max_moment}` (1/s, N, N m).
+/// `{L_obs, dis_max_force, dis_max_moment, K_int, K_cur}` (1/s, N, N m,
+/// 1/s, 1/s).
 #[wasm_bindgen(js_name = defaultObserver)]
 pub fn default_observer() -> Result<JsValue, JsValue> {
     to_js(&ObserverGains::DEFAULT)
@@ -329,4 +369,18 @@ pub fn printed_gains() -> Result<JsValue, JsValue> {
 #[wasm_bindgen(js_name = paperDisturbance)]
 pub fn paper_disturbance() -> Vec<f64> {
     PAPER_DISTURBANCE.to_vec()
+}
+
+/// The default ocean current, still water: `{current_speed,
+/// current_direction}` (m/s, rad) of the core's `Current::NONE`.
+#[wasm_bindgen(js_name = defaultCurrent)]
+pub fn default_current() -> Result<JsValue, JsValue> {
+    to_js(&Current::NONE)
+}
+
+/// The largest current speed `setCurrent` and the configuration accept,
+/// m/s: the core's `MAX_CURRENT_SPEED`, the vehicle's rated speed.
+#[wasm_bindgen(js_name = maxCurrentSpeed)]
+pub fn max_current_speed() -> f64 {
+    MAX_CURRENT_SPEED
 }

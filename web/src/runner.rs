@@ -4,7 +4,7 @@
 //! so that it is tested natively; [`crate::Sim`] only converts types.
 
 use auv_core::{
-    ControlMode, Gains, ObserverGains, Outputs, Preset, Reference, SimError, Simulation,
+    ControlMode, Current, Gains, ObserverGains, Outputs, Preset, Reference, SimError, Simulation,
 };
 
 use crate::config::Config;
@@ -72,7 +72,7 @@ impl Runner {
     }
 
     /// Back to `t = 0`; keeps the configuration, including changed gains,
-    /// disturbance and saturation. Drops unread frames and records the
+    /// observer tuning, disturbance, current and saturation. Drops unread frames and records the
     /// initial one.
     pub fn reset(&mut self) {
         self.sim.reset();
@@ -218,6 +218,17 @@ impl Runner {
         Ok(())
     }
 
+    /// Changes the earth-fixed ocean current from now on (speed m/s,
+    /// direction rad). The state, and so the velocity over the ground, is
+    /// kept: the velocity relative to the water changes at once
+    /// (docs/current.md section 3).
+    pub fn set_current(&mut self, c: Current) -> Result<(), WebError> {
+        self.sim.set_current(c)?;
+        self.config.current = c;
+        self.refresh();
+        Ok(())
+    }
+
     /// Turns thruster saturation on or off from now on.
     pub fn set_saturation(&mut self, on: bool) -> Result<(), WebError> {
         let th = auv_core::Thrusters {
@@ -241,7 +252,7 @@ impl Runner {
 
     /// Switches to another control law (one of
     /// [`crate::names::CONTROLLERS`]) and resets, keeping the scenario,
-    /// gains, observer tuning, disturbance and saturation.
+    /// gains, observer tuning, disturbance, current and saturation.
     pub fn set_controller(&mut self, mode: ControlMode) -> Result<(), WebError> {
         if mode == ControlMode::OpenLoop {
             return Err(WebError::UnknownController(mode.name().into()));
@@ -252,7 +263,8 @@ impl Runner {
         })
     }
 
-    /// Switches to another of the core's reference trajectories and resets.
+    /// Switches to another of the core's reference trajectories and resets,
+    /// keeping every other setting.
     pub fn set_scenario(&mut self, preset: &'static Preset) -> Result<(), WebError> {
         self.configure(Config {
             scenario: preset,
@@ -511,6 +523,137 @@ mod tests {
             "invalid dis_max_force = -1: must be positive"
         );
         assert_eq!(r.config().observer, g);
+    }
+
+    /// A current of `speed` (m/s) towards +y, across the straight line.
+    fn beam(speed: f64) -> Current {
+        Current::new(speed, core::f64::consts::FRAC_PI_2)
+    }
+
+    #[test]
+    fn frames_carry_the_relative_velocity_crab_angle_and_current_estimate() {
+        let names: Vec<&str> = FRAME_FIELDS[FRAME_LEN - 6..].iter().map(|f| f.0).collect();
+        assert_eq!(
+            names,
+            [
+                "u_r",
+                "v_r",
+                "crab_angle",
+                "current_x_hat",
+                "current_y_hat",
+                "saturated"
+            ]
+        );
+        assert_eq!(FRAME_FIELDS[field("crab_angle")].1, "rad");
+        assert_eq!(FRAME_FIELDS[field("current_y_hat")].1, "m/s");
+    }
+
+    #[test]
+    fn a_beam_current_on_the_straight_line_sets_the_vehicle_crabbing() {
+        let config = Config {
+            scenario: preset("straight").unwrap(),
+            current: beam(0.2),
+            ..Config::default()
+        };
+        let paper = run_to_end(config);
+        let comp = run_to_end(Config {
+            controller: ControlMode::Compensated,
+            ..config
+        });
+        for r in [&paper, &comp] {
+            let at = |n: &str| r.current()[field(n)];
+            // At 1 m/s along x over the ground, through water that moves at
+            // 0.2 m/s along y: the bow points into the current, along
+            // (1, -0.2) (pure surge through the water), so the course leads
+            // the heading by atan(0.2) = 11.31 deg and u_r = |(1, -0.2)|.
+            assert!(
+                (at("crab_angle") - 0.2f64.atan()).abs() < 1e-6,
+                "{}",
+                at("crab_angle").to_degrees()
+            );
+            assert!((at("u_r") - 1.04f64.sqrt()).abs() < 1e-6, "{}", at("u_r"));
+            assert!(at("v_r").abs() < 1e-6, "{}", at("v_r"));
+        }
+        // The paper's law holds the line 2.1 m down-current; the compensated
+        // law runs in the estimated water and stays on it.
+        let e = |r: &Runner| r.current()[field("pos_error")];
+        assert!((e(&paper) - 2.1).abs() < 0.01, "paper's law: {}", e(&paper));
+        assert!(e(&comp) < 1e-3, "compensated: {}", e(&comp));
+        assert_eq!(paper.current()[field("current_y_hat")], 0.0);
+    }
+
+    #[test]
+    fn the_compensated_law_estimates_the_current_on_the_circle() {
+        // On the circle the heading turns, which tells the earth-fixed
+        // current from a body force (docs/compensated.md): the estimate
+        // finds 0.2 m/s towards +y.
+        let r = run_to_end(Config {
+            controller: ControlMode::Compensated,
+            current: beam(0.2),
+            ..Config::default()
+        });
+        let at = |n: &str| r.current()[field(n)];
+        assert!(at("current_x_hat").abs() < 0.005, "{}", at("current_x_hat"));
+        assert!(
+            (at("current_y_hat") - 0.2).abs() < 0.005,
+            "{}",
+            at("current_y_hat")
+        );
+        assert!(at("pos_error") < 1e-3, "{}", at("pos_error"));
+    }
+
+    #[test]
+    fn the_current_changes_during_a_run_and_keeps_the_state() {
+        let mut r = Runner::new(Config::default()).unwrap();
+        r.step(6000).unwrap();
+        let (state, before) = (*r.simulation().state(), *r.current());
+        assert_eq!(before[field("u_r")], before[field("u")]);
+        // 0.3 m/s towards -x, from t = 60 s on.
+        let c = Current::new(0.3, core::f64::consts::PI);
+        r.set_current(c).unwrap();
+        assert_eq!(r.simulation().state(), &state);
+        assert_eq!(r.time(), 60.0);
+        assert_eq!(r.config().current, c);
+        assert_eq!(r.simulation().scenario().current, c);
+        // The velocity over the ground is kept; that through the water
+        // changes by the current in the body frame (K1): the water moving
+        // at (-0.3, 0) over the ground is (-0.3 cos psi, 0.3 sin psi) in
+        // the body, so u_r = u + 0.3 cos psi, v_r = v - 0.3 sin psi.
+        let now = r.current();
+        let psi = now[field("psi")];
+        assert_eq!(now[field("u")], before[field("u")]);
+        let u_r = now[field("u")] + 0.3 * psi.cos();
+        let v_r = now[field("v")] - 0.3 * psi.sin();
+        assert!((now[field("u_r")] - u_r).abs() < 1e-12, "{u_r}");
+        assert!((now[field("v_r")] - v_r).abs() < 1e-12, "{v_r}");
+        // A current faster than the vehicle is refused by name; the one in
+        // use stays.
+        let e = r.set_current(beam(3.0)).unwrap_err();
+        assert_eq!(
+            e.fields(),
+            ErrorFields::Param {
+                param: "current_speed",
+                value: 3.0,
+                reason: "must be at most 2 m/s, the vehicle's rated speed"
+            }
+        );
+        let e = r.set_current(Current::new(0.1, f64::INFINITY)).unwrap_err();
+        assert!(
+            e.to_string()
+                .starts_with("invalid current_direction = inf: must be a finite number"),
+            "{e}"
+        );
+        assert_eq!(r.config().current, c);
+        assert_eq!(r.simulation().scenario().current, c);
+        // It goes on in the new water, and a reset, another law or another
+        // scenario keep it.
+        assert_eq!(r.step(100).unwrap(), 100);
+        r.reset();
+        assert_eq!(r.simulation().scenario().current, c);
+        r.set_controller(ControlMode::Compensated).unwrap();
+        assert_eq!(r.simulation().scenario().current, c);
+        r.set_scenario(preset("sinusoid").unwrap()).unwrap();
+        assert_eq!(r.simulation().scenario().current, c);
     }
 
     #[test]
