@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="AuvTracking"
-  guid="{8bb6121f-ca0e-40c1-9d2b-656d5c1c08c7}"
+  guid="{a96e487a-9830-4780-886d-94ba6d46b98c}"
   description="JUBILEE AUV in the horizontal plane with a backstepping trajectory-tracking controller"
   author="the auv-tracking contributors"
   version="0.1.0"
@@ -311,7 +311,7 @@
     </ScalarVariable>
     <!-- index 51 -->
     <ScalarVariable name="L_obs" valueReference="50" description="bandwidth of the disturbance observer of the compensated controller" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="1/s" min="0.001" max="100.0" start="1.0"/>
+      <Real unit="1/s" min="0.001" max="100.0" start="2.0"/>
     </ScalarVariable>
     <!-- index 52 -->
     <ScalarVariable name="dis_max_force" valueReference="51" description="largest surge or sway disturbance force the compensated controller cancels" causality="parameter" variability="tunable" initial="exact">
@@ -473,6 +473,82 @@
     <ScalarVariable name="der_z_r" valueReference="90" description="time derivative of z_r" causality="local" variability="continuous">
       <Real unit="N.m/s" derivative="81"/>
     </ScalarVariable>
+    <!-- index 92 -->
+    <ScalarVariable name="current_speed" valueReference="91" description="speed of the earth-fixed ocean current" causality="input" variability="continuous">
+      <Real unit="m/s" min="0.0" max="2.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 93 -->
+    <ScalarVariable name="current_direction" valueReference="92" description="direction the current flows towards, from the earth x axis like psi" causality="input" variability="continuous">
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 94 -->
+    <ScalarVariable name="K_int" valueReference="93" description="rate at which the compensated controller's integral estimate takes over a constant body disturbance (0: off)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1/s" min="0.0" max="100.0" start="0.02"/>
+    </ScalarVariable>
+    <!-- index 95 -->
+    <ScalarVariable name="K_cur" valueReference="94" description="rate of the compensated controller's estimate of the earth-fixed current (0: off)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1/s" min="0.0" max="100.0" start="0.05"/>
+    </ScalarVariable>
+    <!-- index 96 -->
+    <ScalarVariable name="u_r" valueReference="95" description="surge velocity relative to the water, u - u_c (u_c: the current along the bow)" causality="output" variability="continuous">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 97 -->
+    <ScalarVariable name="v_r" valueReference="96" description="sway velocity relative to the water, v - v_c (v_c: the current towards starboard)" causality="output" variability="continuous">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 98 -->
+    <ScalarVariable name="crab_angle" valueReference="97" description="crab angle atan2(v, u): the course over ground less the heading; 0 at rest" causality="output" variability="continuous">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- index 99 -->
+    <ScalarVariable name="current_x_hat" valueReference="98" description="the compensated law's estimate of the current's earth-frame velocity along x, its speed limited to 2 m/s; 0 for the other controllers" causality="output" variability="continuous">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 100 -->
+    <ScalarVariable name="current_y_hat" valueReference="99" description="the compensated law's estimate of the current's earth-frame velocity along y; 0 for the other controllers" causality="output" variability="continuous">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 101 -->
+    <ScalarVariable name="b_u" valueReference="100" description="integral part of the compensated law's surge disturbance estimate (a model-exchange state; constant 0 for the other controllers and with K_int = 0)" causality="local" variability="continuous">
+      <Real unit="N" nominal="10.0"/>
+    </ScalarVariable>
+    <!-- index 102 -->
+    <ScalarVariable name="b_v" valueReference="101" description="integral part of the sway disturbance estimate (a model-exchange state)" causality="local" variability="continuous">
+      <Real unit="N" nominal="10.0"/>
+    </ScalarVariable>
+    <!-- index 103 -->
+    <ScalarVariable name="b_r" valueReference="102" description="integral part of the yaw disturbance estimate (a model-exchange state)" causality="local" variability="continuous">
+      <Real unit="N.m" nominal="10.0"/>
+    </ScalarVariable>
+    <!-- index 104 -->
+    <ScalarVariable name="c_x" valueReference="103" description="the compensated law's estimate of the current's x velocity before its speed is limited (a model-exchange state; constant 0 for the other controllers and with K_cur = 0)" causality="local" variability="continuous">
+      <Real unit="m/s" nominal="1.0"/>
+    </ScalarVariable>
+    <!-- index 105 -->
+    <ScalarVariable name="c_y" valueReference="104" description="the estimate of the current's y velocity before its speed is limited (a model-exchange state)" causality="local" variability="continuous">
+      <Real unit="m/s" nominal="1.0"/>
+    </ScalarVariable>
+    <!-- index 106 -->
+    <ScalarVariable name="der_b_u" valueReference="105" description="time derivative of b_u" causality="local" variability="continuous">
+      <Real unit="N/s" derivative="101"/>
+    </ScalarVariable>
+    <!-- index 107 -->
+    <ScalarVariable name="der_b_v" valueReference="106" description="time derivative of b_v" causality="local" variability="continuous">
+      <Real unit="N/s" derivative="102"/>
+    </ScalarVariable>
+    <!-- index 108 -->
+    <ScalarVariable name="der_b_r" valueReference="107" description="time derivative of b_r" causality="local" variability="continuous">
+      <Real unit="N.m/s" derivative="103"/>
+    </ScalarVariable>
+    <!-- index 109 -->
+    <ScalarVariable name="der_c_x" valueReference="108" description="time derivative of c_x" causality="local" variability="continuous">
+      <Real unit="m/s2" derivative="104"/>
+    </ScalarVariable>
+    <!-- index 110 -->
+    <ScalarVariable name="der_c_y" valueReference="109" description="time derivative of c_y" causality="local" variability="continuous">
+      <Real unit="m/s2" derivative="105"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -501,6 +577,11 @@
       <Unknown index="76" dependencies=""/>
       <Unknown index="77" dependencies=""/>
       <Unknown index="78" dependencies="49 50"/>
+      <Unknown index="96" dependencies="92 93"/>
+      <Unknown index="97" dependencies="92 93"/>
+      <Unknown index="98" dependencies=""/>
+      <Unknown index="99" dependencies=""/>
+      <Unknown index="100" dependencies=""/>
     </Outputs>
     <Derivatives>
       <Unknown index="82"/>
@@ -513,6 +594,11 @@
       <Unknown index="89"/>
       <Unknown index="90"/>
       <Unknown index="91"/>
+      <Unknown index="106"/>
+      <Unknown index="107"/>
+      <Unknown index="108"/>
+      <Unknown index="109"/>
+      <Unknown index="110"/>
     </Derivatives>
     <InitialUnknowns>
       <Unknown index="54"/>
@@ -553,6 +639,21 @@
       <Unknown index="89"/>
       <Unknown index="90"/>
       <Unknown index="91"/>
+      <Unknown index="96"/>
+      <Unknown index="97"/>
+      <Unknown index="98"/>
+      <Unknown index="99"/>
+      <Unknown index="100"/>
+      <Unknown index="101"/>
+      <Unknown index="102"/>
+      <Unknown index="103"/>
+      <Unknown index="104"/>
+      <Unknown index="105"/>
+      <Unknown index="106"/>
+      <Unknown index="107"/>
+      <Unknown index="108"/>
+      <Unknown index="109"/>
+      <Unknown index="110"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

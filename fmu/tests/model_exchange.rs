@@ -1,13 +1,13 @@
 //! Model exchange through the exported C functions, as a host calls them:
 //! the state machine, the derivatives against the core's closed loop, the
-//! time event at the end of the acceleration phase, refusals of bad input,
-//! and FMU states.
+//! time event at the end of the acceleration phase, the current as a
+//! continuous input, refusals of bad input, and FMU states.
 
 use std::ffi::{c_char, CString};
 use std::ptr::{null, null_mut};
 
-use auv_core::sim::State;
-use auv_core::{Scenario, Simulation};
+use auv_core::sim::{State, STATE_LEN};
+use auv_core::{ControlMode, Current, Scenario, Simulation};
 use auv_fmu::exports::*;
 use auv_fmu::exports_me::*;
 use auv_fmu::fmi2::types::*;
@@ -18,7 +18,7 @@ const OK: Fmi2Status = 0;
 const WARNING: Fmi2Status = 1;
 const DISCARD: Fmi2Status = 2;
 const ERROR: Fmi2Status = 3;
-const NX: usize = 10;
+const NX: usize = STATE_LEN;
 
 struct Instance {
     c: Fmi2Component,
@@ -195,8 +195,22 @@ fn bad_input_and_calls_out_of_order_are_refused_and_change_nothing() {
         let k1 = vr::GAINS + 3;
         assert_eq!(fmi2SetReal(i.c, &k1, 1, &1.5), ERROR);
         assert_eq!(fmi2SetReal(i.c, &vr::TAU_U_IN, 1, &1.5), OK);
+        assert_eq!(fmi2SetReal(i.c, &vr::CURRENT, 1, &0.2), OK);
+        assert_eq!(fmi2SetReal(i.c, &vr::CURRENT, 1, &-0.1), ERROR);
+        assert_eq!(fmi2SetReal(i.c, &vr::CURRENT, 1, &2.5), ERROR);
+        let direction = vr::CURRENT + 1;
+        assert_eq!(fmi2SetReal(i.c, &direction, 1, &f64::NAN), ERROR);
+        let rates = [vr::OBSERVER_EXT, vr::OBSERVER_EXT + 1];
+        assert_eq!(
+            fmi2SetReal(i.c, rates.as_ptr(), 2, [0.1, 0.1].as_ptr()),
+            ERROR
+        );
         assert_eq!(fmi2EnterEventMode(i.c), OK);
         assert_eq!(fmi2SetReal(i.c, &k1, 1, &1.5), OK);
+        assert_eq!(fmi2SetReal(i.c, rates.as_ptr(), 2, [0.1, 0.0].as_ptr()), OK);
+        let mut speed = 0.0;
+        assert_eq!(fmi2GetReal(i.c, &vr::CURRENT, 1, &mut speed), OK);
+        assert_eq!(speed, 0.2);
     }
     assert_eq!(states(&i), before);
     assert!(derivatives(&i).is_ok());
@@ -325,6 +339,77 @@ fn fmu_states_restore_time_and_states_and_stay_in_their_interface() {
         assert_eq!(fmi2FreeFMUstate(j.c, &mut copy), OK);
         assert_eq!(fmi2FreeFMUstate(i.c, &mut saved), OK);
     }
+}
+
+/// The current is a continuous input: set in continuous-time mode, the
+/// next derivatives are the core's closed loop under it (the compensated
+/// law, whose extension states then move); a current out of range is
+/// refused and the derivatives stay those of the current in force.
+#[test]
+fn the_derivatives_use_the_current_in_force() {
+    let i = instantiate(FMI2_MODEL_EXCHANGE);
+    let first = [0.3, 1.0];
+    let current = [vr::CURRENT, vr::CURRENT + 1];
+    // SAFETY: a live instance and arrays of the lengths passed.
+    unsafe {
+        assert_eq!(fmi2SetupExperiment(i.c, 0, 0.0, 0.0, 0, 0.0), OK);
+        assert_eq!(fmi2EnterInitializationMode(i.c), OK);
+        assert_eq!(fmi2SetInteger(i.c, &vr::CONTROLLER, 1, &3), OK);
+        assert_eq!(fmi2SetReal(i.c, current.as_ptr(), 2, first.as_ptr()), OK);
+        assert_eq!(fmi2ExitInitializationMode(i.c), OK);
+        assert_eq!(fmi2EnterContinuousTimeMode(i.c), OK);
+    }
+    let scenario = Scenario {
+        mode: ControlMode::Compensated,
+        current: Current::new(first[0], first[1]),
+        ..Scenario::circle()
+    };
+    let mut sim = Simulation::new(scenario).unwrap();
+    let mut x = State::from_column_slice(&states(&i));
+    let h = 0.01;
+    // Explicit Euler by the host for 2 s under the first current.
+    for k in 1..=200 {
+        let dx = derivatives(&i).unwrap();
+        assert_eq!(dx, sim.rhs(f64::from(k - 1) * h, &x).unwrap().as_slice());
+        x += State::from_column_slice(&dx) * h;
+        // SAFETY: a live instance; nx values.
+        unsafe {
+            assert_eq!(fmi2SetTime(i.c, f64::from(k) * h), OK);
+            assert_eq!(fmi2SetContinuousStates(i.c, x.as_ptr(), NX), OK);
+        }
+    }
+    let t = 2.0;
+    let before = derivatives(&i).unwrap();
+    // The current estimate and the integral part move under a current.
+    assert!(
+        before[10..].iter().all(|&d| d != 0.0),
+        "{:?}",
+        &before[10..]
+    );
+    let second = [0.5, -2.0];
+    // SAFETY: a live instance; two values.
+    assert_eq!(
+        unsafe { fmi2SetReal(i.c, current.as_ptr(), 2, second.as_ptr()) },
+        OK
+    );
+    sim.set_current(Current::new(second[0], second[1])).unwrap();
+    let after = derivatives(&i).unwrap();
+    assert_eq!(after, sim.rhs(t, &x).unwrap().as_slice());
+    assert_ne!(after, before);
+    // The state did not move: only the water did.
+    assert_eq!(states(&i), x.as_slice());
+    for (vr, bad) in [(vr::CURRENT, 2.000001), (vr::CURRENT + 1, f64::INFINITY)] {
+        // SAFETY: a live instance; one value.
+        assert_eq!(unsafe { fmi2SetReal(i.c, &vr, 1, &bad) }, ERROR);
+        assert_eq!(derivatives(&i).unwrap(), after);
+    }
+    let mut got = [0.0; 2];
+    // SAFETY: a live instance; two values.
+    assert_eq!(
+        unsafe { fmi2GetReal(i.c, current.as_ptr(), 2, got.as_mut_ptr()) },
+        OK
+    );
+    assert_eq!(got, second);
 }
 
 fn completed_step(i: &Instance) -> Fmi2Status {

@@ -54,6 +54,10 @@ pub trait Model: Sized {
     const CAPABILITIES: Capabilities;
     /// Size in bytes of [`Model::serialize`]'s output.
     const SERIALIZED_SIZE: usize;
+    /// Format version of a serialized state, written in its envelope: to
+    /// be raised whenever the layout of [`Model::serialize`] changes, so
+    /// that a state of another layout is refused by its version.
+    const SERIAL_VERSION: u32;
     /// A saved FMU state (what `fmi2GetFMUstate` copies).
     type State: Clone;
     /// Number of continuous states (model exchange, `nx`).

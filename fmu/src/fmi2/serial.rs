@@ -4,7 +4,9 @@
 //! ```text
 //! offset  size  field
 //! 0       8     magic "FMI2STAT"
-//! 8       4     format version (little-endian u32, currently 2)
+//! 8       4     format version (little-endian u32, the model's
+//!               Model::SERIAL_VERSION: the envelope's layout with the
+//!               model's)
 //! 12      8     FNV-1a 64 hash of the model GUID
 //! 20      8     payload length in bytes (u64)
 //! 28      8     FNV-1a 64 checksum of the payload
@@ -20,7 +22,6 @@ use super::error::FmuError;
 use super::machine::ModelState;
 
 const MAGIC: &[u8; 8] = b"FMI2STAT";
-const VERSION: u32 = 2;
 /// Offset of the format version.
 pub const VERSION_AT: usize = MAGIC.len();
 /// Offset of the hash of the model GUID.
@@ -49,14 +50,15 @@ pub const fn size(model_size: usize) -> usize {
     MODEL_AT + model_size
 }
 
-/// Seals `model_bytes`, saved in `state`, for the model with `guid`.
-pub fn seal(guid: &str, state: ModelState, model_bytes: &[u8]) -> Vec<u8> {
+/// Seals `model_bytes` of format `version`, saved in `state`, for the
+/// model with `guid`.
+pub fn seal(guid: &str, version: u32, state: ModelState, model_bytes: &[u8]) -> Vec<u8> {
     let mut payload = Vec::with_capacity(1 + model_bytes.len());
     payload.push(state.code());
     payload.extend_from_slice(model_bytes);
     let mut out = Vec::with_capacity(HEADER + payload.len());
     out.extend(MAGIC);
-    out.extend(VERSION.to_le_bytes());
+    out.extend(version.to_le_bytes());
     out.extend(fnv1a(guid.as_bytes()).to_le_bytes());
     out.extend((payload.len() as u64).to_le_bytes());
     out.extend(fnv1a(&payload).to_le_bytes());
@@ -75,10 +77,12 @@ fn u64_at(bytes: &[u8], at: usize) -> u64 {
     u64::from_le_bytes(b)
 }
 
-/// Checks the envelope of `bytes` (a model part of `model_size` bytes is
-/// expected) and returns the machine state and the model's bytes.
+/// Checks the envelope of `bytes` (format `version` with a model part of
+/// `model_size` bytes is expected) and returns the machine state and the
+/// model's bytes.
 pub fn open<'a>(
     guid: &str,
+    version: u32,
     model_size: usize,
     bytes: &'a [u8],
 ) -> Result<(ModelState, &'a [u8]), FmuError> {
@@ -91,10 +95,10 @@ pub fn open<'a>(
     if &bytes[..8] != MAGIC {
         return Err(refused("not a serialized FMU state (bad magic)"));
     }
-    let version = u32::from_le_bytes([0, 1, 2, 3].map(|i| bytes[VERSION_AT + i]));
-    if version != VERSION {
+    let found = u32::from_le_bytes([0, 1, 2, 3].map(|i| bytes[VERSION_AT + i]));
+    if found != version {
         return Err(refused(&format!(
-            "format version {version}, this FMU reads version {VERSION}"
+            "format version {found}, this FMU reads version {version} (saved by another version of the FMU)"
         )));
     }
     if u64_at(bytes, GUID_AT) != fnv1a(guid.as_bytes()) {
@@ -151,6 +155,10 @@ impl Reader<'_> {
     pub fn u64(&mut self) -> u64 {
         u64::from_le_bytes(self.take())
     }
+    /// A `u128`.
+    pub fn u128(&mut self) -> u128 {
+        u128::from_le_bytes(self.take())
+    }
     /// An `i32`.
     pub fn i32(&mut self) -> i32 {
         i32::from_le_bytes(self.take())
@@ -171,7 +179,7 @@ mod tests {
 
     #[test]
     fn sealed_bytes_open_and_damage_is_named() {
-        let bytes = seal("{g}", ModelState::StepComplete, &[7, 8, 9]);
+        let bytes = seal("{g}", 5, ModelState::StepComplete, &[7, 8, 9]);
         assert_eq!(bytes.len(), size(3));
         // The layout of the module documentation.
         assert_eq!(
@@ -188,9 +196,17 @@ mod tests {
         assert_eq!(&bytes[MODEL_AT..], &[7, 8, 9]);
         assert_eq!(bytes[STATE_AT], ModelState::StepComplete.code());
         assert_eq!(u64_at(&bytes, LENGTH_AT), 4);
-        let (state, body) = open("{g}", 3, &bytes).unwrap();
+        assert_eq!(
+            u32::from_le_bytes(bytes[VERSION_AT..GUID_AT].try_into().unwrap()),
+            5
+        );
+        let (state, body) = open("{g}", 5, 3, &bytes).unwrap();
         assert_eq!((state, body), (ModelState::StepComplete, &[7u8, 8, 9][..]));
-        let why = |b: &[u8], guid: &str| open(guid, 3, b).unwrap_err().message;
+        let why = |b: &[u8], guid: &str| open(guid, 5, 3, b).unwrap_err().message;
+        assert!(open("{g}", 6, 3, &bytes)
+            .unwrap_err()
+            .message
+            .contains("format version 5, this FMU reads version 6"));
         assert!(why(&bytes, "{other}").contains("GUID differs"));
         assert!(why(&bytes[..10], "{g}").contains("shorter than the 36-byte header"));
         assert!(why(&bytes[..bytes.len() - 1], "{g}").contains("truncated: payload"));
@@ -199,11 +215,11 @@ mod tests {
         assert!(why(&b, "{g}").contains("bad magic"));
         let mut b = bytes.clone();
         b[VERSION_AT] = 1;
-        assert!(why(&b, "{g}").contains("format version 1"));
+        assert!(why(&b, "{g}").contains("format version 1,"));
         let mut b = bytes.clone();
         *b.last_mut().unwrap() ^= 1;
         assert!(why(&b, "{g}").contains("checksum mismatch"));
-        let fatal = seal("{g}", ModelState::Fatal, &[7, 8, 9]);
+        let fatal = seal("{g}", 5, ModelState::Fatal, &[7, 8, 9]);
         assert!(why(&fatal, "{g}").contains("Fatal cannot be saved"));
     }
 }

@@ -164,7 +164,7 @@ pub unsafe fn serialize<M: Model>(
         }
         let mut model_bytes = Vec::with_capacity(M::SERIALIZED_SIZE);
         M::serialize(&saved.model, &mut model_bytes);
-        let bytes = serial::seal(M::GUID, saved.state, &model_bytes);
+        let bytes = serial::seal(M::GUID, M::SERIAL_VERSION, saved.state, &model_bytes);
         // SAFETY: `buffer` holds `size` writable bytes by contract.
         let out = unsafe { slice_mut(buffer as *mut u8, size, "fmi2SerializeFMUstate: buffer") }?;
         out[..bytes.len()].copy_from_slice(&bytes);
@@ -192,7 +192,8 @@ pub unsafe fn deserialize<M: Model>(
         }
         // SAFETY: `buffer` holds `size` readable bytes by contract.
         let bytes = unsafe { slice(buffer as *const u8, size, "fmi2DeSerializeFMUstate: buffer") }?;
-        let (machine, model_bytes) = serial::open(M::GUID, M::SERIALIZED_SIZE, bytes)?;
+        let (machine, model_bytes) =
+            serial::open(M::GUID, M::SERIAL_VERSION, M::SERIALIZED_SIZE, bytes)?;
         let model = M::deserialize(model_bytes, machine).map_err(|why| serial::refused(&why))?;
         let saved = Saved {
             state: machine,

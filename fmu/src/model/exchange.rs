@@ -1,7 +1,8 @@
 //! Model exchange of the AUV: the host's solver integrates the closed loop
 //! of the core, [`auv_core::Simulation::rhs`], over its state
-//! `[x, y, psi, u, v, r, delta, z_u, z_v, z_r]` (the plant, the law's
-//! `delta` and the disturbance observer of the compensated law, constant
+//! `[x, y, psi, u, v, r, delta, z_u, z_v, z_r, b_u, b_v, b_r, c_x, c_y]`
+//! (the plant, the law's `delta`, and the disturbance observer of the
+//! compensated law with its integral part and current estimate, constant
 //! zero for the others).
 //!
 //! Discontinuities: the reference switches from the acceleration phase to
@@ -9,8 +10,11 @@
 //! (`fmi2NewDiscreteStates` gives it as `nextEventTime` until it has
 //! passed); tunable parameters change only in event mode (the FMI layer
 //! refuses them in continuous-time mode), so a solver restarts there; the
-//! inputs (disturbance, open-loop thrust) are continuous-time inputs that
-//! may be set at any time, a step in them being the host's event; the
+//! inputs (disturbance, current, open-loop thrust) are continuous-time
+//! inputs that may be set at any time, the derivatives using the values in
+//! force, a step in them being the host's event (a current the host ramps
+//! adds a rate of its own that the derivatives leave out, docs/current.md
+//! section 3); the
 //! thrusters' saturation clips the thrust, which stays
 //! continuous in the state, so it needs no event. When the law's margin is
 //! violated, `fmi2GetDerivatives` (and `fmi2GetReal` of a derivative or an
@@ -102,18 +106,22 @@ impl AuvModel {
         Ok(dx)
     }
 
-    /// The local `vr` (an observer state or a state derivative).
+    /// The local `vr` (a state that is not an output, or a state
+    /// derivative).
     pub(super) fn me_local(&mut self, vr: u32) -> Result<f64, FmuError> {
-        if let Some(k) = vr.checked_sub(vr::DERIVATIVE) {
+        if let Some(k) = vr::DERIVATIVES.iter().position(|&d| d == vr) {
             // A diverged state is the derivatives' failure, not this
             // getter's: refused here, the instance stays as it is.
             let dx = self.me_rhs().map_err(|e| match e.severity {
                 Severity::Discard => e,
                 _ => FmuError::refused(e.message),
             })?;
-            return Ok(dx[k as usize]);
+            return Ok(dx[k]);
         }
-        let k = (vr - vr::Z) as usize + 7;
+        let k = vr::STATES
+            .iter()
+            .position(|&s| s == vr)
+            .ok_or_else(|| FmuError::fatal(format!("local {vr} is no state (internal error)")))?;
         Ok(self.sim_now()?.state()[k])
     }
 

@@ -24,7 +24,7 @@ pub use state::AuvState;
 use units::RAD_S_PER_RPM;
 use values::{param_error, shown, Values};
 pub use variables::GUID;
-use variables::{vr, OUTPUT_NAMES, VARIABLES};
+use variables::{vr, VARIABLES};
 
 /// Most internal RK4 substeps one `fmi2DoStep` may take. A communication
 /// step that needs more is refused, so that every call returns promptly
@@ -67,15 +67,19 @@ pub struct AuvModel {
     saturated: bool,
     /// The variables the host set before initialization ended, bit `vr`
     /// (for the warning about values that are not used).
-    set_by_host: u64,
+    set_by_host: u128,
 }
 
-// Every variable a host can set has a bit in `AuvModel::set_by_host`.
-const _: () = assert!(vr::FIRST_OUTPUT <= u64::BITS);
+// Every variable has a bit in `AuvModel::set_by_host`.
+const _: () = assert!(vr::COUNT <= u128::BITS as usize);
 
-/// Index in the core's `Outputs::to_array` of the output `vr`.
+/// Index in the core's `Outputs::to_array` of the Real output `vr`.
 const fn output_index(vr: u32) -> usize {
-    (vr - vr::FIRST_OUTPUT) as usize + 1
+    let mut i = 0;
+    while vr::OUTPUTS[i] != vr {
+        i += 1;
+    }
+    i + 1
 }
 
 impl AuvModel {
@@ -142,9 +146,8 @@ impl AuvModel {
                 all[output_index(i)] = 0.0;
             }
         }
-        for (i, &x) in all[1..1 + OUTPUT_NAMES.len()].iter().enumerate() {
-            self.values
-                .put_output(vr::FIRST_OUTPUT + i as u32, Value::Real(x));
+        for (&v, &x) in vr::OUTPUTS.iter().zip(&all[1..]) {
+            self.values.put_output(v, Value::Real(x));
         }
         self.values
             .put_output(vr::SATURATED, Value::Boolean(o.saturated));
@@ -195,6 +198,7 @@ impl Model for AuvModel {
     const GUID: &'static str = GUID;
     const CAPABILITIES: Capabilities = CAPABILITIES;
     const SERIALIZED_SIZE: usize = serialize::SIZE;
+    const SERIAL_VERSION: u32 = serialize::FORMAT;
     type State = AuvState;
     const NX: usize = exchange::NX;
     const NZ: usize = 0;
@@ -250,7 +254,7 @@ impl Model for AuvModel {
         let sim = Self::simulation(&self.values).map_err(|e| FmuError::failed(e.message))?;
         self.sim = Some(sim);
         self.outputs_fresh = false;
-        let warnings = (0..vr::FIRST_OUTPUT)
+        let warnings = (0..vr::COUNT as u32)
             .filter(|&v| self.set_by_host & (1 << v) != 0)
             .filter_map(|v| {
                 let why = self.values.unused_because(v)?;
@@ -292,6 +296,7 @@ impl Model for AuvModel {
                 sim.set_gains(scenario.gains)
                     .and_then(|()| sim.set_thrusters(scenario.thrusters))
                     .and_then(|()| sim.set_disturbance(scenario.disturbance))
+                    .and_then(|()| sim.set_current(scenario.current))
                     .and_then(|()| sim.set_observer(scenario.observer))
                     .and_then(|()| sim.set_open_loop(tau_u, tau_r))
                     .map_err(|e| param_error(&e))?;

@@ -5,7 +5,7 @@
 //! `Outputs`), bounds and the FMU's own wording from here.
 
 use auv_core::thruster::Thrusters;
-use auv_core::{Gains, ObserverGains, Outputs, Shape, Trajectory, VehicleParams};
+use auv_core::{Current, Gains, ObserverGains, Outputs, Shape, Trajectory, VehicleParams};
 
 use super::choices::Choices;
 use super::variables::{vr, Kind, Var};
@@ -131,9 +131,8 @@ const fn computed(name: &'static str, vr: u32, unit: Option<&'static str>, d: &'
 /// The core's Real output `name` (value reference [`vr::output`]), with
 /// its unit from [`Outputs::FIELDS`] ([`si_unit`]) and the description `d`.
 pub(super) const fn output(name: &'static str, d: &'static str) -> Var {
-    let vr = vr::output(name);
-    let unit = si_unit(Outputs::FIELDS[(vr - vr::FIRST_OUTPUT) as usize + 1].1);
-    computed(name, vr, unit, d)
+    let unit = si_unit(Outputs::FIELDS[vr::output_position(name) + 1].1);
+    computed(name, vr::output(name), unit, d)
 }
 
 /// The Boolean output `saturated`, the core's last output field: whether a
@@ -250,20 +249,27 @@ pub(super) const fn thruster(
     within(v, lo, hi)
 }
 
-/// Observer parameter `i` of `ObserverGains::FIELDS`, tunable, in
-/// `bounds`.
+/// Observer parameter `i` of `ObserverGains::FIELDS` (value reference
+/// [`vr::observer`]), tunable, in `bounds`.
 pub(super) const fn observer(i: usize, unit: &'static str, bounds: (f64, f64)) -> Var {
     let f = ObserverGains::FIELDS[i];
     let start = ObserverGains::DEFAULT.to_array()[i];
     let v = param(
         f.name,
-        vr::OBSERVER + i as u32,
+        vr::observer(i),
         Some(unit),
         start,
         Variability::Tunable,
         f.description,
     );
     within(v, bounds.0, bounds.1)
+}
+
+/// Entry `i` of `Current::FIELDS`, in the core's unit: a continuous input
+/// starting at 0, still water.
+pub(super) const fn current(i: usize) -> Var {
+    let f = Current::FIELDS[i];
+    input(f.name, vr::CURRENT + i as u32, f.unit, f.description)
 }
 
 pub(super) const TH: Thrusters = Thrusters::JUBILEE;

@@ -6,9 +6,12 @@
 //! every variable that is not computed (output or local) in value-reference order
 //!   (Real: f64, Integer: i32, Boolean: u8),
 //! u8 simulation flag, f64 t_offset, u64 steps, STATE_LEN x f64 state (0 if none),
-//! u8 saturated flag, u64 mask of the variables set by the host before
+//! u8 saturated flag, u128 mask of the variables set by the host before
 //!   initialization ended (bit = value reference)
 //! ```
+//!
+//! The layout's version is [`FORMAT`], in the envelope; a state of another
+//! version is refused by it, before its bytes are read.
 //!
 //! A payload that passes the envelope's checksum is still checked field by
 //! field, as if its values were set through the API: flags 0 or 1, the
@@ -25,6 +28,12 @@ use super::values::Values;
 use super::variables::{vr, Kind, VARIABLES};
 use crate::fmi2::serial::Reader;
 use crate::fmi2::{ModelState, Value};
+
+/// Format version of the serialized state (the envelope's and this
+/// layout's): 2 had the ten states of the first release and a 64-bit mask;
+/// 3 has the 15 states, the current's inputs, K_int and K_cur and a
+/// 128-bit mask.
+pub const FORMAT: u32 = 3;
 
 /// Bytes of one variable's value, 0 for outputs (not saved).
 const fn value_size(i: usize) -> usize {
@@ -74,13 +83,26 @@ pub mod at {
     pub const STATE: usize = STEPS + 8;
     /// `u8` saturated flag.
     pub const SATURATED: usize = STATE + STATE_LEN * 8;
-    /// `u64` mask of the variables set by the host before initialization
-    /// ended.
+    /// `u128` mask of the variables set by the host before
+    /// initialization ended.
     pub const SET_BY_HOST: usize = SATURATED + 1;
 }
 
 /// Size of the model's part, bytes.
-pub const SIZE: usize = at::SET_BY_HOST + 8;
+pub const SIZE: usize = at::SET_BY_HOST + 16;
+
+/// The bits of the variables a host can set (those that are not computed).
+const SETTABLE: u128 = {
+    let mut mask = 0;
+    let mut i = 0;
+    while i < VARIABLES.len() {
+        if !VARIABLES[i].causality.computed() {
+            mask |= 1 << i;
+        }
+        i += 1;
+    }
+    mask
+};
 
 /// Appends `s` to `out`.
 pub fn write(s: &AuvState, out: &mut Vec<u8>) {
@@ -142,10 +164,10 @@ pub fn read(bytes: &[u8], state: ModelState) -> Result<AuvState, String> {
     let steps = r.u64();
     let x = State::from_fn(|_, _| r.f64());
     let saturated = r.flag("saturated")?;
-    let set_by_host = r.u64();
-    if set_by_host >> vr::FIRST_OUTPUT != 0 {
+    let set_by_host = r.u128();
+    if set_by_host & !SETTABLE != 0 {
         return Err(format!(
-            "mask of values set {set_by_host:#x} names an output"
+            "mask of values set {set_by_host:#x} names an output or a local"
         ));
     }
     check_machine(state, has_sim)?;
@@ -210,7 +232,7 @@ fn check_machine(state: ModelState, has_sim: bool) -> Result<(), String> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::fmi2::serial::{self, fnv1a, CHECKSUM_AT, HEADER, MODEL_AT, STATE_AT};
+    use crate::fmi2::serial::{self, fnv1a, CHECKSUM_AT, HEADER, MODEL_AT, STATE_AT, VERSION_AT};
     use crate::fmi2::{Model, Severity};
     use crate::model::{AuvModel, GUID};
 
@@ -226,11 +248,11 @@ mod tests {
     fn sealed(s: &AuvState, state: ModelState) -> Vec<u8> {
         let mut body = Vec::new();
         write(s, &mut body);
-        serial::seal(GUID, state, &body)
+        serial::seal(GUID, FORMAT, state, &body)
     }
 
     fn load(bytes: &[u8]) -> Result<(ModelState, AuvState), String> {
-        let (state, body) = serial::open(GUID, SIZE, bytes).map_err(|e| e.message)?;
+        let (state, body) = serial::open(GUID, FORMAT, SIZE, bytes).map_err(|e| e.message)?;
         Ok((state, read(body, state)?))
     }
 
@@ -278,22 +300,38 @@ mod tests {
     fn each_field_is_at_its_offset() {
         let mut s = stepped().save();
         s.stop_time = Some(500.0);
-        s.set_by_host = 1 << vr::SATURATE;
+        // A bit past the first 64: the mask has one for every variable.
+        let mask = 1 << vr::SATURATE | 1 << (vr::CURRENT + 1);
+        s.set_by_host = mask;
+        s.values.set(vr::CURRENT, Value::Real(0.25)).unwrap();
+        s.values.set(vr::CURRENT + 1, Value::Real(-2.0)).unwrap();
         let bytes = sealed(&s, ModelState::StepComplete);
         let f64_at = |at: usize| f64::from_le_bytes(bytes[at..at + 8].try_into().unwrap());
         let u64_at = |at: usize| u64::from_le_bytes(bytes[at..at + 8].try_into().unwrap());
+        let u128_at = |at: usize| u128::from_le_bytes(bytes[at..at + 16].try_into().unwrap());
         let snap = s.sim.unwrap();
         assert_eq!(f64_at(field(at::TIME)), 1.0);
         assert_eq!(f64_at(field(at::START_TIME)), 0.0);
         assert_eq!(bytes[field(at::HAS_STOP)], 1);
         assert_eq!(f64_at(field(at::STOP_TIME)), 500.0);
         assert_eq!(f64_at(value_at(vr::K2)), s.values.real(vr::K2));
+        assert_eq!(f64_at(value_at(vr::CURRENT)), 0.25);
+        assert_eq!(f64_at(value_at(vr::CURRENT + 1)), -2.0);
+        assert_eq!(
+            f64_at(value_at(vr::observer(4))),
+            auv_core::ObserverGains::DEFAULT.k_cur
+        );
         assert_eq!(bytes[field(at::HAS_SIM)], 1);
         assert_eq!(u64_at(field(at::STEPS)), snap.steps);
         assert_eq!(f64_at(field(at::STATE) + 8 * 3), snap.x[3]);
+        assert_eq!(f64_at(field(at::STATE) + 8 * 14), snap.x[14]);
         assert_eq!(bytes[field(at::SATURATED)], 0);
-        assert_eq!(u64_at(field(at::SET_BY_HOST)), 1 << vr::SATURATE);
-        assert_eq!(field(at::SET_BY_HOST) + 8, bytes.len());
+        assert_eq!(u128_at(field(at::SET_BY_HOST)), mask);
+        assert_eq!(field(at::SET_BY_HOST) + 16, bytes.len());
+        assert_eq!(
+            u32::from_le_bytes(bytes[VERSION_AT..VERSION_AT + 4].try_into().unwrap()),
+            FORMAT
+        );
     }
 
     #[test]
@@ -337,8 +375,31 @@ mod tests {
                 "names an output",
                 Box::new(|b| {
                     let mask = field(at::SET_BY_HOST);
-                    b[mask..].copy_from_slice(&(1u64 << vr::FIRST_OUTPUT).to_le_bytes());
+                    b[mask..].copy_from_slice(&(1u128 << vr::FIRST_OUTPUT).to_le_bytes());
                 }),
+            ),
+            (
+                "names an output or a local",
+                Box::new(|b| {
+                    let mask = field(at::SET_BY_HOST);
+                    b[mask..].copy_from_slice(&(1u128 << vr::EXTENSION).to_le_bytes());
+                }),
+            ),
+            (
+                "current_speed = 2.5 refused: above its maximum 2",
+                Box::new(f64_at(value_at(vr::CURRENT), 2.5)),
+            ),
+            (
+                "current_direction = inf refused: must be a finite number",
+                Box::new(f64_at(value_at(vr::CURRENT + 1), f64::INFINITY)),
+            ),
+            (
+                "K_int = -0.5 refused: below its minimum 0",
+                Box::new(f64_at(value_at(vr::observer(3)), -0.5)),
+            ),
+            (
+                "format version 2, this FMU reads version 3",
+                Box::new(|b| b[VERSION_AT] = 2),
             ),
             (
                 "does not match the simulation clock",
@@ -372,7 +433,7 @@ mod tests {
             "{err}"
         );
         // Refusals of the envelope leave nothing changed: they are refusals.
-        let e = serial::open(GUID, SIZE, &base[..10]).unwrap_err();
+        let e = serial::open(GUID, FORMAT, SIZE, &base[..10]).unwrap_err();
         assert_eq!(e.severity, Severity::Refused);
     }
 }

@@ -21,5 +21,5 @@ pub struct AuvState {
     /// Whether a thruster was at its limit.
     pub saturated: bool,
     /// The variables the host set before initialization ended, bit `vr`.
-    pub set_by_host: u64,
+    pub set_by_host: u128,
 }

@@ -1,6 +1,6 @@
 //! Tests of the AUV model behind the FMI layer.
 
-use auv_core::{ControlMode, Scenario, PRESETS};
+use auv_core::{ControlMode, Current, Scenario, PRESETS};
 
 use super::*;
 
@@ -162,4 +162,112 @@ fn messages_show_numbers_to_twelve_significant_digits() {
         refused(-1e-300),
         "C1 = -1e-300 refused: below its minimum 0"
     );
+}
+
+/// A current set between communication steps applies from the next step,
+/// as the core's `set_current` between two advances does, bit for bit; the
+/// outputs of the current and of its estimate are the core's. A bad current
+/// is refused with a message naming the variable, and nothing changes.
+#[test]
+fn a_current_set_between_steps_applies_from_the_next_step() {
+    let (mut m, w) = initialized(&[
+        (vr::CONTROLLER, Value::Integer(3)),
+        (vr::CURRENT, Value::Real(0.2)),
+        (vr::CURRENT + 1, Value::Real(2.0)),
+    ]);
+    assert!(w.is_empty(), "{w:?}");
+    let mut sim = Simulation::new(Scenario {
+        mode: ControlMode::Compensated,
+        current: Current::new(0.2, 2.0),
+        ..Scenario::circle()
+    })
+    .unwrap();
+    let names = [
+        "u_r",
+        "v_r",
+        "crab_angle",
+        "current_x_hat",
+        "current_y_hat",
+        "x",
+    ];
+    for k in 0..300 {
+        if k == 60 {
+            let changes = [
+                (vr::CURRENT, Value::Real(0.4)),
+                (vr::CURRENT + 1, Value::Real(-1.0)),
+            ];
+            m.set(ModelState::StepComplete, &changes).unwrap();
+            sim.set_current(Current::new(0.4, -1.0)).unwrap();
+        }
+        m.do_step(f64::from(k), 1.0).unwrap();
+        sim.advance(1.0).unwrap();
+        let o = sim.outputs().unwrap();
+        let core = [
+            o.u_r,
+            o.v_r,
+            o.crab_angle,
+            o.current_hat[0],
+            o.current_hat[1],
+            o.x,
+        ];
+        for (name, want) in names.iter().zip(core) {
+            let got = real(&mut m, vr::output(name));
+            assert_eq!(got.to_bits(), want.to_bits(), "{name} at t = {}", k + 1);
+        }
+    }
+    // The estimate has found the new water 240 s after the change (it is
+    // 1.7e-2 m/s off; the change was 0.52 m/s).
+    let estimate = [
+        real(&mut m, vr::output("current_x_hat")),
+        real(&mut m, vr::output("current_y_hat")),
+    ];
+    let [cx, cy] = Current::new(0.4, -1.0).earth();
+    let miss = (estimate[0] - cx).hypot(estimate[1] - cy);
+    assert!(miss < 0.03, "{estimate:?} misses the current by {miss} m/s");
+    let before = m.save();
+    for (v, x, message) in [
+        (
+            vr::CURRENT,
+            -0.1,
+            "current_speed = -0.1 refused: below its minimum 0",
+        ),
+        (
+            vr::CURRENT,
+            2.5,
+            "current_speed = 2.5 refused: above its maximum 2",
+        ),
+        (
+            vr::CURRENT,
+            f64::NAN,
+            "current_speed = NaN refused: must be a finite number",
+        ),
+        (
+            vr::CURRENT + 1,
+            f64::NEG_INFINITY,
+            "current_direction = -inf refused: must be a finite number",
+        ),
+    ] {
+        let e = m
+            .set(ModelState::StepComplete, &[(v, Value::Real(x))])
+            .unwrap_err();
+        assert_eq!(e.message, message);
+        assert_eq!(m.save(), before);
+    }
+}
+
+/// The extension's rates are used by the compensated law only, like the
+/// observer's other parameters.
+#[test]
+fn the_extension_rates_are_unused_by_the_other_laws() {
+    let (_, w) = initialized(&[(vr::observer(3), Value::Real(0.1))]);
+    assert_eq!(
+        w,
+        ["K_int = 0.1 is ignored because controller = 1 (backstepping)"]
+    );
+    let (_, w) = initialized(&[
+        (vr::CONTROLLER, Value::Integer(3)),
+        (vr::observer(4), Value::Real(0.0)),
+        (vr::CURRENT, Value::Real(1.0)),
+    ]);
+    assert!(w.is_empty(), "{w:?}");
 }

@@ -4,7 +4,7 @@
 use auv_core::fmt::Num;
 use auv_core::thruster::Thrusters;
 use auv_core::{
-    ControlMode, Gains, ObserverGains, ParamError, Preset, Scenario, Shape, Trajectory,
+    ControlMode, Current, Gains, ObserverGains, ParamError, Preset, Scenario, Shape, Trajectory,
     VehicleParams,
 };
 
@@ -90,6 +90,12 @@ impl Values {
         (self.real(vr::TAU_U_IN), self.real(vr::TAU_R_IN))
     }
 
+    /// The ocean current the inputs `current_speed` (m/s) and
+    /// `current_direction` (rad) describe.
+    pub fn current(&self) -> Current {
+        Current::new(self.real(vr::CURRENT), self.real(vr::CURRENT + 1))
+    }
+
     /// The trajectory preset `scenario` selects.
     fn preset(&self) -> Result<&'static Preset, FmuError> {
         let k = self.integer(vr::SCENARIO);
@@ -115,7 +121,7 @@ impl Values {
         let circle = [vr::RADIUS, vr::RATE, vr::Y_OFFSET];
         let sinusoid = [vr::AMPLITUDE, vr::WAVENUMBER];
         let law = vr::GAINS..vr::GAINS + Gains::FIELDS.len() as u32;
-        let observer = vr::OBSERVER..vr::OBSERVER + ObserverGains::FIELDS.len() as u32;
+        let mut observer = (0..ObserverGains::FIELDS.len()).map(vr::observer);
         if initial.contains(&vr) {
             return self
                 .boolean(vr::START_ON_REFERENCE)
@@ -138,7 +144,7 @@ impl Values {
             return (mode == ControlMode::OpenLoop)
                 .then(|| format!("controller = {k} ({})", mode.name()));
         }
-        if observer.contains(&vr) {
+        if observer.any(|o| o == vr) {
             let mode = self.mode().ok()?;
             let k = self.integer(vr::CONTROLLER);
             return (mode != ControlMode::Compensated)
@@ -200,12 +206,13 @@ impl Values {
             mode,
             exact_rates: self.boolean(vr::EXACT_RATES),
             observer: ObserverGains {
-                l: r(vr::OBSERVER),
-                max_force: r(vr::OBSERVER + 1),
-                max_moment: r(vr::OBSERVER + 2),
-                ..ObserverGains::DEFAULT
+                l: r(vr::observer(0)),
+                max_force: r(vr::observer(1)),
+                max_moment: r(vr::observer(2)),
+                k_int: r(vr::observer(3)),
+                k_cur: r(vr::observer(4)),
             },
-            current: auv_core::Current::NONE,
+            current: self.current(),
         };
         scenario.validate().map_err(|e| param_error(&e))?;
         Ok(scenario)

@@ -11,6 +11,7 @@
 
 use std::borrow::Cow;
 
+use auv_core::current::MAX_CURRENT_SPEED;
 use auv_core::thruster::Thrusters;
 use auv_core::Outputs;
 
@@ -97,11 +98,16 @@ impl Var {
 pub const MODEL_IDENTIFIER: &str = "AuvTracking";
 
 /// The GUID of this model interface; changes whenever the variables change.
-pub const GUID: &str = "{8bb6121f-ca0e-40c1-9d2b-656d5c1c08c7}";
+pub const GUID: &str = "{a96e487a-9830-4780-886d-94ba6d46b98c}";
 
-/// Value references, by name.
+/// Value references, by name. Those of the first release (0 to 90) never
+/// move, since hosts connect by them: variables added since take new value
+/// references after them (the current and the compensated law's extension
+/// from [`vr::CURRENT`] on).
 #[allow(missing_docs)]
 pub mod vr {
+    use auv_core::sim::STATE_LEN;
+
     pub const SCENARIO: u32 = 0;
     pub const CONTROLLER: u32 = 1;
     /// First of the five gains, in the order of `Gains::FIELDS`.
@@ -131,29 +137,46 @@ pub mod vr {
     pub const TAU_DIS: u32 = 45;
     pub const TAU_U_IN: u32 = 48;
     pub const TAU_R_IN: u32 = 49;
-    /// First of L_obs, dis_max_force, dis_max_moment, in the order of
-    /// `ObserverGains::FIELDS`.
+    /// First of L_obs, dis_max_force, dis_max_moment, the first three of
+    /// `ObserverGains::FIELDS` (the other two from [`OBSERVER_EXT`]).
     pub const OBSERVER: u32 = 50;
-    /// First output; outputs run to [`LAST_OUTPUT`] in the order of
-    /// [`super::OUTPUT_NAMES`].
+    /// First output; the core's Real outputs up to tau_dis_r_hat run from
+    /// here in the order of [`super::OUTPUT_NAMES`], the later ones from
+    /// [`CURRENT_OUTPUT`] ([`OUTPUTS`] has them all).
     pub const FIRST_OUTPUT: u32 = 53;
+    /// How many of the core's Real outputs have value references from
+    /// [`FIRST_OUTPUT`]: those of the first release, up to tau_dis_r_hat.
+    pub const FIRST_OUTPUTS: usize = 24;
     pub const N_P: u32 = output("n_p");
     pub const N_S: u32 = output("n_s");
     pub const D_R: u32 = output("D_r");
     pub const DELTA_DEN: u32 = output("delta_den");
     /// First of the observer's estimates tau_dis_u_hat, _v_hat, _r_hat.
     pub const ESTIMATE: u32 = output("tau_dis_u_hat");
-    /// The Boolean output, after the Real ones.
-    pub const SATURATED: u32 = FIRST_OUTPUT + super::OUTPUT_NAMES.len() as u32;
-    pub const LAST_OUTPUT: u32 = SATURATED;
+    /// The Boolean output, after the Real ones of the first release.
+    pub const SATURATED: u32 = FIRST_OUTPUT + FIRST_OUTPUTS as u32;
     /// First of the observer's states z_u, z_v, z_r (locals).
     pub const Z: u32 = 78;
-    /// First of the state derivatives der_x .. der_z_r (locals), in the
-    /// order of [`STATES`].
+    /// First of the derivatives der_x .. der_z_r (locals) of the first ten
+    /// states; [`DERIVATIVES`] has them all.
     pub const DERIVATIVE: u32 = 81;
+    /// current_speed, then current_direction, in the order of
+    /// `Current::FIELDS` (inputs).
+    pub const CURRENT: u32 = 91;
+    /// K_int, then K_cur: the last two of `ObserverGains::FIELDS`.
+    pub const OBSERVER_EXT: u32 = 93;
+    /// First of the core's Real outputs after tau_dis_r_hat: u_r, v_r,
+    /// crab_angle, current_x_hat, current_y_hat.
+    pub const CURRENT_OUTPUT: u32 = 95;
+    /// First of the compensated law's extension states b_u, b_v, b_r, c_x,
+    /// c_y (locals).
+    pub const EXTENSION: u32 = 100;
+    /// First of their derivatives der_b_u .. der_c_y (locals).
+    pub const EXTENSION_DERIVATIVE: u32 = 105;
     /// The continuous states of model exchange, in the order of the core's
-    /// `State`: x, y, psi, u, v, r, delta, z_u, z_v, z_r.
-    pub const STATES: [u32; 10] = [
+    /// `State`: x, y, psi, u, v, r, delta, z_u, z_v, z_r, b_u, b_v, b_r,
+    /// c_x, c_y.
+    pub const STATES: [u32; STATE_LEN] = [
         FIRST_OUTPUT,
         FIRST_OUTPUT + 1,
         FIRST_OUTPUT + 2,
@@ -164,31 +187,89 @@ pub mod vr {
         Z,
         Z + 1,
         Z + 2,
+        EXTENSION,
+        EXTENSION + 1,
+        EXTENSION + 2,
+        EXTENSION + 3,
+        EXTENSION + 4,
     ];
+    /// The derivatives of [`STATES`], in their order.
+    pub const DERIVATIVES: [u32; STATE_LEN] = {
+        let mut d = [0; STATE_LEN];
+        let mut i = 0;
+        while i < STATE_LEN {
+            d[i] = if i < 10 {
+                DERIVATIVE + i as u32
+            } else {
+                EXTENSION_DERIVATIVE + (i - 10) as u32
+            };
+            i += 1;
+        }
+        d
+    };
     /// Number of variables.
-    pub const COUNT: usize = 91;
+    pub const COUNT: usize = 110;
+
+    /// Value references of the core's Real outputs, in the order of
+    /// [`super::OUTPUT_NAMES`].
+    pub const OUTPUTS: [u32; super::OUTPUT_NAMES.len()] = {
+        let mut v = [0; super::OUTPUT_NAMES.len()];
+        let mut i = 0;
+        while i < v.len() {
+            v[i] = if i < FIRST_OUTPUTS {
+                FIRST_OUTPUT + i as u32
+            } else {
+                CURRENT_OUTPUT + (i - FIRST_OUTPUTS) as u32
+            };
+            i += 1;
+        }
+        v
+    };
+
+    /// Value reference of observer parameter `i` of
+    /// `ObserverGains::FIELDS`.
+    pub const fn observer(i: usize) -> u32 {
+        if i < 3 {
+            OBSERVER + i as u32
+        } else {
+            OBSERVER_EXT + (i - 3) as u32
+        }
+    }
 
     /// Value reference of the core's Real output `name`, one of
     /// [`super::OUTPUT_NAMES`]; any other name fails the build.
     pub const fn output(name: &str) -> u32 {
+        OUTPUTS[output_position(name)]
+    }
+
+    /// Position of the core's Real output `name` in
+    /// [`super::OUTPUT_NAMES`]; any other name fails the build.
+    pub const fn output_position(name: &str) -> usize {
         let mut i = 0;
         while i < super::OUTPUT_NAMES.len() {
             if super::rows::same(super::OUTPUT_NAMES[i], name) {
-                return FIRST_OUTPUT + i as u32;
+                return i;
             }
             i += 1;
         }
         panic!("not a Real output of the core (Outputs::FIELDS)")
     }
+
+    // The outputs of the first release end where they always did, and the
+    // later ones end where the extension's states begin.
+    const _: () = assert!(output_position("tau_dis_r_hat") + 1 == FIRST_OUTPUTS);
+    const _: () = assert!(
+        CURRENT_OUTPUT as usize + super::OUTPUT_NAMES.len() - FIRST_OUTPUTS == EXTENSION as usize
+    );
 }
 
 /// Number of Real outputs: the core's output fields but `t` and
 /// `saturated`.
 const N_REAL_OUTPUTS: usize = Outputs::FIELDS.len() - 2;
 
-/// Real outputs in value-reference order from [`vr::FIRST_OUTPUT`]: the
-/// core's output fields ([`Outputs::FIELDS`]) after `t`, up to `saturated`,
-/// which is the FMU's one Boolean output ([`vr::SATURATED`]).
+/// The core's Real outputs ([`Outputs::FIELDS`] after `t`, up to
+/// `saturated`, which is the FMU's one Boolean output [`vr::SATURATED`]),
+/// in the core's order; their value references are [`vr::OUTPUTS`].
 pub const OUTPUT_NAMES: [&str; N_REAL_OUTPUTS] = {
     assert!(rows::same(Outputs::FIELDS[0].0, "t"));
     assert!(rows::same(
@@ -305,12 +386,36 @@ pub const VARIABLES: [Var; vr::COUNT] = [
     local("der_z_u", vr::DERIVATIVE + 7, "N/s", "time derivative of z_u"),
     local("der_z_v", vr::DERIVATIVE + 8, "N/s", "time derivative of z_v"),
     local("der_z_r", vr::DERIVATIVE + 9, "N.m/s", "time derivative of z_r"),
+    within(current(0), 0.0, MAX_CURRENT_SPEED),
+    shown_in(current(1), "deg"),
+    observer(3, "1/s", (0.0, 100.0)),
+    observer(4, "1/s", (0.0, 100.0)),
+    output("u_r", "surge velocity relative to the water, u - u_c (u_c: the current along the bow)"),
+    output("v_r", "sway velocity relative to the water, v - v_c (v_c: the current towards starboard)"),
+    shown_in(output("crab_angle", "crab angle atan2(v, u): the course over ground less the heading; 0 at rest"), "deg"),
+    output("current_x_hat", "the compensated law's estimate of the current's earth-frame velocity along x, its speed limited to 2 m/s; 0 for the other controllers"),
+    output("current_y_hat", "the compensated law's estimate of the current's earth-frame velocity along y; 0 for the other controllers"),
+    local("b_u", vr::EXTENSION, "N", "integral part of the compensated law's surge disturbance estimate (a model-exchange state; constant 0 for the other controllers and with K_int = 0)"),
+    local("b_v", vr::EXTENSION + 1, "N", "integral part of the sway disturbance estimate (a model-exchange state)"),
+    local("b_r", vr::EXTENSION + 2, "N.m", "integral part of the yaw disturbance estimate (a model-exchange state)"),
+    local("c_x", vr::EXTENSION + 3, "m/s", "the compensated law's estimate of the current's x velocity before its speed is limited (a model-exchange state; constant 0 for the other controllers and with K_cur = 0)"),
+    local("c_y", vr::EXTENSION + 4, "m/s", "the estimate of the current's y velocity before its speed is limited (a model-exchange state)"),
+    local("der_b_u", vr::EXTENSION_DERIVATIVE, "N/s", "time derivative of b_u"),
+    local("der_b_v", vr::EXTENSION_DERIVATIVE + 1, "N/s", "time derivative of b_v"),
+    local("der_b_r", vr::EXTENSION_DERIVATIVE + 2, "N.m/s", "time derivative of b_r"),
+    local("der_c_x", vr::EXTENSION_DERIVATIVE + 3, "m/s2", "time derivative of c_x"),
+    local("der_c_y", vr::EXTENSION_DERIVATIVE + 4, "m/s2", "time derivative of c_y"),
 ];
 
-/// Whether an output depends directly on the open-loop inputs (the thrust
-/// outputs do when controller = open_loop).
-pub fn feeds_through(v: &Var) -> bool {
-    matches!(v.name, "tau_u" | "tau_r" | "n_p" | "n_s" | "saturated")
+/// The inputs an output depends on directly (not through the states): the
+/// thrust outputs on the open-loop thrust (when controller = open_loop),
+/// the velocities relative to the water on the current.
+pub fn direct_inputs(v: &Var) -> &'static [&'static str] {
+    match v.name {
+        "tau_u" | "tau_r" | "n_p" | "n_s" | "saturated" => &["tau_u_in", "tau_r_in"],
+        "u_r" | "v_r" => &["current_speed", "current_direction"],
+        _ => &[],
+    }
 }
 
 /// The variable with value reference `vr`, if any.

@@ -37,18 +37,126 @@ fn value_references_are_indices_and_names_unique() {
         assert_eq!(VARIABLES[v as usize].name, name);
     }
     // The states are named after the core's, their derivatives der_<state>.
-    for (i, (&s, name)) in vr::STATES
+    for ((&s, &d), name) in vr::STATES
         .iter()
+        .zip(&vr::DERIVATIVES)
         .zip(auv_core::sim::STATE_NAMES)
-        .enumerate()
     {
         assert_eq!(VARIABLES[s as usize].name, name);
-        let der = &VARIABLES[vr::DERIVATIVE as usize + i];
+        let der = &VARIABLES[d as usize];
         assert_eq!(der.name, format!("der_{name}"));
         assert_eq!(VARIABLES[s as usize].variability, Variability::Continuous);
         assert_eq!(der.causality, Causality::Local);
     }
-    assert_eq!(vr::DERIVATIVE as usize + vr::STATES.len(), vr::COUNT);
+    // Every local is a state or a derivative.
+    for v in VARIABLES.iter().filter(|v| v.causality == Causality::Local) {
+        assert!(
+            vr::STATES.contains(&v.vr) || vr::DERIVATIVES.contains(&v.vr),
+            "{}",
+            v.name
+        );
+    }
+    assert_eq!(vr::EXTENSION_DERIVATIVE as usize + 5, vr::COUNT);
+}
+
+/// Hosts connect by value reference: the variables of the first release
+/// keep theirs (0 to 90, as in its model description), and those added
+/// since come after them.
+#[test]
+fn the_first_releases_value_references_did_not_move() {
+    let at = |vr: u32| VARIABLES[vr as usize].name;
+    assert_eq!(
+        [
+            at(0),
+            at(7),
+            at(49),
+            at(50),
+            at(52),
+            at(53),
+            at(76),
+            at(77),
+            at(78),
+            at(81),
+            at(90)
+        ],
+        [
+            "scenario",
+            "exact_rates",
+            "tau_r_in",
+            "L_obs",
+            "dis_max_moment",
+            "x",
+            "tau_dis_r_hat",
+            "saturated",
+            "z_u",
+            "der_x",
+            "der_z_r"
+        ]
+    );
+    let names: Vec<_> = VARIABLES[91..].iter().map(|v| v.name).collect();
+    assert_eq!(
+        names,
+        [
+            "current_speed",
+            "current_direction",
+            "K_int",
+            "K_cur",
+            "u_r",
+            "v_r",
+            "crab_angle",
+            "current_x_hat",
+            "current_y_hat",
+            "b_u",
+            "b_v",
+            "b_r",
+            "c_x",
+            "c_y",
+            "der_b_u",
+            "der_b_v",
+            "der_b_r",
+            "der_c_x",
+            "der_c_y"
+        ]
+    );
+}
+
+/// The current's inputs and the extension's rates: names, units and
+/// meaning from the core, bounds from its limits.
+#[test]
+fn the_current_and_the_extension_are_the_cores() {
+    use auv_core::current::MAX_CURRENT_SPEED;
+    use auv_core::{Current, ObserverGains};
+    for (i, f) in Current::FIELDS.iter().enumerate() {
+        let v = &VARIABLES[vr::CURRENT as usize + i];
+        assert_eq!(
+            (v.name, v.unit, v.description),
+            (f.name, Some(f.unit), f.description)
+        );
+        assert_eq!(
+            (v.causality, v.variability, v.start),
+            (
+                Causality::Input,
+                Variability::Continuous,
+                Some(Value::Real(0.0))
+            )
+        );
+    }
+    let speed = &VARIABLES[vr::CURRENT as usize];
+    assert_eq!((speed.min, speed.max), (Some(0.0), Some(MAX_CURRENT_SPEED)));
+    let direction = &VARIABLES[vr::CURRENT as usize + 1];
+    assert_eq!(
+        (direction.min, direction.max, direction.display_unit),
+        (None, None, Some("deg"))
+    );
+    for (i, f) in ObserverGains::FIELDS.iter().enumerate() {
+        let v = &VARIABLES[vr::observer(i) as usize];
+        let start = ObserverGains::DEFAULT.to_array()[i];
+        assert_eq!((v.name, v.start), (f.name, Some(Value::Real(start))));
+        assert_eq!(v.variability, Variability::Tunable);
+    }
+    for i in [3, 4] {
+        assert_eq!(VARIABLES[vr::observer(i) as usize].min, Some(0.0));
+    }
 }
 
 /// The outputs are the core's output fields after `t`, in its order, with
@@ -59,7 +167,7 @@ fn outputs_are_the_cores_fields_in_si_units() {
     let core = &auv_core::Outputs::FIELDS;
     assert_eq!(core.len(), OUTPUT_NAMES.len() + 2);
     for (i, &(name, core_unit)) in core[1..core.len() - 1].iter().enumerate() {
-        let v = &VARIABLES[vr::FIRST_OUTPUT as usize + i];
+        let v = &VARIABLES[vr::OUTPUTS[i] as usize];
         assert_eq!((v.name, v.kind), (name, Kind::Real));
         assert_eq!((OUTPUT_NAMES[i], v.causality), (name, Causality::Output));
         let unit = match core_unit {
@@ -88,6 +196,20 @@ fn outputs_are_the_cores_fields_in_si_units() {
         [vr::N_P, vr::D_R, vr::ESTIMATE, vr::SATURATED, vr::STATES[6]],
         [69, 72, 74, 77, 71]
     );
+    assert_eq!(
+        [
+            vr::output("u_r"),
+            vr::output("current_y_hat"),
+            vr::STATES[14]
+        ],
+        [95, 99, 104]
+    );
+    // Every output is one of the core's, once.
+    let outputs = VARIABLES
+        .iter()
+        .filter(|v| v.causality == Causality::Output)
+        .count();
+    assert_eq!(outputs, OUTPUT_NAMES.len() + 1);
 }
 
 #[test]

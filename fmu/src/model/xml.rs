@@ -6,7 +6,7 @@ use std::fmt::Write;
 use super::choices::Choices;
 use super::exchange::NOMINALS;
 use super::variables::{
-    feeds_through, vr, Kind, Var, CONTROLLERS, GUID, MODEL_IDENTIFIER, SCENARIOS, UNITS, VARIABLES,
+    direct_inputs, vr, Kind, Var, CONTROLLERS, GUID, MODEL_IDENTIFIER, SCENARIOS, UNITS, VARIABLES,
 };
 use super::CAPABILITIES;
 use crate::fmi2::{Causality, Value, Variability, LOG_CATEGORIES};
@@ -196,31 +196,26 @@ pub fn model_description() -> String {
     }
     out.push_str("  </ModelVariables>\n  <ModelStructure>\n    <Outputs>\n");
     let index_of = |name: &str| VARIABLES.iter().position(|v| v.name == name).unwrap() + 1;
-    let feedthrough = format!("{} {}", index_of("tau_u_in"), index_of("tau_r_in"));
     let outputs: Vec<_> = VARIABLES
         .iter()
         .enumerate()
         .filter(|(_, v)| v.causality == Causality::Output)
         .collect();
     for (i, v) in &outputs {
-        let deps = if feeds_through(v) {
-            feedthrough.as_str()
-        } else {
-            ""
-        };
+        let deps: Vec<String> = direct_inputs(v)
+            .iter()
+            .map(|name| index_of(name).to_string())
+            .collect();
         let _ = writeln!(
             out,
-            "      <Unknown index=\"{}\" dependencies=\"{deps}\"/>",
-            i + 1
+            "      <Unknown index=\"{}\" dependencies=\"{}\"/>",
+            i + 1,
+            deps.join(" ")
         );
     }
     out.push_str("    </Outputs>\n    <Derivatives>\n");
-    for k in 0..vr::STATES.len() {
-        let _ = writeln!(
-            out,
-            "      <Unknown index=\"{}\"/>",
-            vr::DERIVATIVE as usize + k + 1
-        );
+    for d in vr::DERIVATIVES {
+        let _ = writeln!(out, "      <Unknown index=\"{}\"/>", d + 1);
     }
     out.push_str("    </Derivatives>\n    <InitialUnknowns>\n");
     // Outputs, then the states that are not outputs and the derivatives,
@@ -236,8 +231,7 @@ pub fn model_description() -> String {
 
 /// The state whose derivative `v` is (its index in [`vr::STATES`]), if any.
 fn derivative_of(v: &Var) -> Option<usize> {
-    let k = v.vr.checked_sub(vr::DERIVATIVE)? as usize;
-    (k < vr::STATES.len()).then_some(k)
+    vr::DERIVATIVES.iter().position(|&d| d == v.vr)
 }
 
 /// The values of a selector as an HTML list.
@@ -333,17 +327,30 @@ pub fn documentation() -> String {
         "another one, and the gains or <code>exact_rates</code> in open loop. <code>fmi2DoStep</code> (in model exchange ",
         "<code>fmi2CompletedIntegratorStep</code>) returns <code>fmi2Warning</code> when a thruster reaches ",
         "<code>max_thrust</code> (with <code>saturate = true</code>).</p>\n",
+        "<h2>Ocean current</h2>\n<p>The inputs <code>current_speed</code> (0 to 2 m/s) and <code>current_direction</code> ",
+        "(the direction the water flows towards, from the earth x axis like <code>psi</code>) set an earth-fixed current; ",
+        "the default 0 is still water, the paper's case, in which every result is the one without a current. Damping and ",
+        "added-mass Coriolis act on the velocity relative to the water, <code>u_r</code> and <code>v_r</code> (outputs), ",
+        "and the vehicle moves over the ground at that velocity plus the current. A current set between communication ",
+        "steps applies from the next step: the state (the velocity over the ground) is kept, the velocity relative to the ",
+        "water changes at once. <code>crab_angle</code> is the course over ground less the heading. The compensated law ",
+        "estimates the current (<code>current_x_hat</code>, <code>current_y_hat</code>, at the rate <code>K_cur</code>) ",
+        "and a constant body-frame force (the integral part <code>b_u</code>, <code>b_v</code>, <code>b_r</code> of its ",
+        "estimate, at the rate <code>K_int</code>); with <code>L_obs</code> = 1 and <code>K_int</code> = <code>K_cur</code> = 0 ",
+        "it is the law without these estimates.</p>\n",
         "<h2>Model exchange</h2>\n<p>The continuous states are <code>x</code>, <code>y</code>, <code>psi</code>, ",
-        "<code>u</code>, <code>v</code>, <code>r</code>, <code>delta</code> (outputs) and the observer's <code>z_u</code>, ",
-        "<code>z_v</code>, <code>z_r</code> (locals, constant 0 unless controller = compensated); their derivatives are ",
-        "<code>der_x</code> .. <code>der_z_r</code>. The end of the acceleration phase, <code>startTime + accel_time</code>, ",
+        "<code>u</code>, <code>v</code>, <code>r</code>, <code>delta</code> (outputs), the observer's <code>z_u</code>, ",
+        "<code>z_v</code>, <code>z_r</code> and its extension's <code>b_u</code>, <code>b_v</code>, <code>b_r</code>, ",
+        "<code>c_x</code>, <code>c_y</code> (locals, constant 0 unless controller = compensated); their derivatives are ",
+        "<code>der_x</code> .. <code>der_c_y</code>. The end of the acceleration phase, <code>startTime + accel_time</code>, ",
         "is a time event (<code>nextEventTime</code> of <code>fmi2NewDiscreteStates</code>). Tunable parameters change only in ",
-        "event mode; the inputs (the disturbance and the open-loop thrust) at any time, a step in them being the host's to treat as an event. Thrust ",
+        "event mode; the inputs (the disturbance, the current and the open-loop thrust) at any time, the derivatives using ",
+        "the values in force, a step in them being the host's to treat as an event. Thrust ",
         "saturation keeps the right-hand side continuous and needs no event; there are no event indicators. When the law's ",
         "margin is violated, <code>fmi2GetDerivatives</code> (and <code>fmi2GetReal</code> of an output or a derivative) ",
         "returns <code>fmi2Discard</code> with the message of co-simulation: the state is outside the law's domain, and a ",
         "solver should try a smaller step; the instance stays usable. ",
-        "<code>fmi2SetContinuousStates</code> refuses NaN and infinite values and a wrong <code>nx</code> (10).</p>\n",
+        "<code>fmi2SetContinuousStates</code> refuses NaN and infinite values and a wrong <code>nx</code> (15).</p>\n",
         "<h2>Time and initialization</h2>\n<p>The scenario starts at <code>startTime</code> ",
         "(the path parameter is <code>s = t - startTime</code>). Values are checked one by one when ",
         "set; how they fit together is checked at <code>fmi2ExitInitializationMode</code>. FMU states ",
