@@ -33,6 +33,17 @@ export const HULL_RING_BELOW = 24;
 export const MIN_SCALE = 0.05;
 export const MAX_SCALE = 2000;
 
+// The current's arrow in the track's top right corner, CSS px: its length,
+// the badge around it (the arrow and its label below) and its distance from
+// the edges. While the view fits itself, the track is kept out of the badge.
+export const CURRENT_ARROW = { length: 40, width: 84, height: 70, margin: 10 };
+
+// ---- units shown ------------------------------------------------------------
+
+// Angles are rad in the module and degrees on the page where an input or a
+// readout says so (data-display="deg").
+export const DEG_PER_RAD = 180 / Math.PI;
+
 // ---- colours and text -------------------------------------------------------
 
 /** Custom properties of style.css, by role. */
@@ -40,6 +51,8 @@ export const COLORS = {
   path: '--path', // the reference path and point
   runs: ['--trail', '--trail-2'], // one run, or the two laws compared
   hull: '--hull',
+  current: '--current', // the ocean current's arrow
+  panel: '--panel', // the background of the arrow's badge
   grid: '--grid',
   text: '--muted',
   frame: '--frame', // a plot's frame
@@ -54,6 +67,7 @@ export const INPUTS = {
   gains: 'fieldset.gains input[data-param]',
   observer: 'fieldset.observer input[data-param]',
   disturbance: 'fieldset.disturbance input[data-param]',
+  current: 'fieldset.current input[data-param]',
 };
 
 // ---- the plots --------------------------------------------------------------

@@ -4,19 +4,29 @@
 // reads and marks inputs and reports what the user did through handlers;
 // it runs nothing itself.
 
-import { INPUTS } from './constants.js';
+import { DEG_PER_RAD, INPUTS } from './constants.js';
 
 const $ = (id) => document.getElementById(id);
 
+/** How many of the module's units one unit shown is: an angle shown in degrees (data-display="deg") is taken in rad. */
+const shownPerModule = (el) => (el.dataset.display === 'deg' ? DEG_PER_RAD : 1);
+
 /** Inputs of `selector` set from an object keyed by their public names. */
 function fillInputs(selector, values) {
-  for (const el of document.querySelectorAll(selector)) el.value = values[el.dataset.param];
+  for (const el of document.querySelectorAll(selector)) {
+    const v = values[el.dataset.param];
+    const k = shownPerModule(el);
+    // A converted angle to 12 digits, so that 90 deg shows as 90.
+    el.value = k === 1 ? v : Number((v * k).toPrecision(12));
+  }
 }
 
-/** Inputs of `selector` as an object keyed by their public names. */
+/** Inputs of `selector` as an object keyed by their public names, in the module's units. */
 function readInputs(selector) {
   const values = {};
-  for (const el of document.querySelectorAll(selector)) values[el.dataset.param] = el.valueAsNumber;
+  for (const el of document.querySelectorAll(selector)) {
+    values[el.dataset.param] = el.valueAsNumber / shownPerModule(el);
+  }
   return values;
 }
 
@@ -35,6 +45,11 @@ export class Controls {
     this.fillMenu('controller', this.controllers);
     fillInputs(INPUTS.gains, wasm.defaultGains());
     fillInputs(INPUTS.observer, wasm.defaultObserver());
+    fillInputs(INPUTS.current, wasm.defaultCurrent());
+    // The largest current speed is the module's (the core's MAX_CURRENT_SPEED).
+    const maxSpeed = wasm.maxCurrentSpeed();
+    $('current-speed').max = maxSpeed;
+    $('current-max').textContent = maxSpeed;
     const d = wasm.paperDisturbance();
     document.querySelectorAll(INPUTS.disturbance).forEach((el, i) => {
       el.value = d[i];
@@ -101,13 +116,18 @@ export class Controls {
     return readInputs(INPUTS.observer);
   }
 
+  /** The ocean current `{current_speed, current_direction}` (m/s, rad), as `setCurrent` takes it. */
+  current() {
+    return readInputs(INPUTS.current);
+  }
+
   /** The disturbance `[X, Y, N]` (N, N, N m) in effect: the inputs' when on, else zero. */
   disturbance() {
     if (!$('dist-on').checked) return [0, 0, 0];
     return [...document.querySelectorAll(INPUTS.disturbance)].map((el) => el.valueAsNumber);
   }
 
-  /** The ids of the inputs that the values of `what` (`gains`, `observer`, `disturbance`) were read from. */
+  /** The ids of the inputs that the values of `what` (`gains`, `observer`, `disturbance`, `current`) were read from. */
   inputsOf(what) {
     if (what === 'disturbance' && !$('dist-on').checked) return [];
     return inputIds(INPUTS[what]);
@@ -136,7 +156,7 @@ export class Controls {
   /**
    * Calls the handler of each user action: `playPause`, `step`, `reset`,
    * `speed`, `scenario`, `controller`, `view`, `gains`, `observer`,
-   * `disturbance`, `saturate`, `download`, `fit`, `dismiss`; then enables
+   * `disturbance`, `current`, `saturate`, `download`, `fit`, `dismiss`; then enables
    * the run buttons.
    */
   wire(on) {
@@ -151,7 +171,7 @@ export class Controls {
       document.body.dataset.view = this.view;
       on.view();
     });
-    for (const what of ['gains', 'observer', 'disturbance']) {
+    for (const what of ['gains', 'observer', 'disturbance', 'current']) {
       for (const el of document.querySelectorAll(INPUTS[what])) el.addEventListener('change', on[what]);
     }
     listen('gains-default', 'click', () => {

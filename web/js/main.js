@@ -48,6 +48,7 @@ class App {
     this.makeRuns({ scenario: c.scenario, gains: c.gains(), observer: c.observer() });
     // A browser may restore the form on reload or Back: run what it shows.
     this.applyDisturbance();
+    this.applyCurrent();
     this.guard((sim) => sim.setSaturation(c.saturate));
     c.wire({
       playPause: () => (this.loop.running ? this.pause() : this.play()),
@@ -60,6 +61,7 @@ class App {
       gains: () => this.applyGains(),
       observer: () => this.applyObserver(),
       disturbance: () => this.applyDisturbance(),
+      current: () => this.applyCurrent(),
       saturate: () => this.guard((sim) => sim.setSaturation(c.saturate)),
       download: () => this.output.download(this.loop.runs, c.scenario, this.loop.time),
       fit: () => {
@@ -163,6 +165,12 @@ class App {
   applyDisturbance() {
     const d = this.controls.disturbance();
     this.guard((sim) => sim.setDisturbance(d[0], d[1], d[2]), this.controls.inputsOf('disturbance'));
+  }
+
+  /** The ocean current, from now on; the run goes on from its state. */
+  applyCurrent() {
+    const current = this.controls.current();
+    this.guard((sim) => sim.setCurrent(current), this.controls.inputsOf('current'));
   }
 
   /**

@@ -3,7 +3,7 @@
 // download. It draws what the runs hold and computes nothing of the model.
 
 import { cssColor, watchResize } from './canvas.js';
-import { COLORS, PLOTS } from './constants.js';
+import { COLORS, DEG_PER_RAD, PLOTS } from './constants.js';
 import { lawsCsv } from './history.js';
 import { TimePlot } from './plot.js';
 import { TrackView } from './view.js';
@@ -28,12 +28,14 @@ export class Output {
     this.view = new TrackView($('track'));
     this.plots = PLOTS.map(({ id, series }) => new TimePlot($(id), series));
     this.runColors = COLORS.runs.map(cssColor);
-    // The observer's estimates have readouts only for a law that runs it.
+    // The observer's estimates have readouts only for a law that runs it;
+    // an angle marked data-display="deg" is shown in degrees.
     this.readouts = [...document.querySelectorAll('[data-readout]')].map((el) => ({
       el,
       name: el.dataset.readout,
       run: Number(el.dataset.run ?? 0),
       observer: el.closest('.observer-row') !== null,
+      scale: el.dataset.display === 'deg' ? DEG_PER_RAD : 1,
     }));
   }
 
@@ -84,14 +86,16 @@ export class Output {
     }));
   }
 
+  /** Draws the runs; the current's arrow is that of the first run's Sim (the runs share their water). */
   draw(runs) {
     const traces = this.traces(runs);
-    this.view.draw(traces);
+    const sim = runs[0].sim;
+    this.view.draw(traces, { speed: sim.currentSpeed, direction: sim.currentDirection });
     for (const p of this.plots) p.draw(traces);
-    for (const { el, name, run: i, observer } of this.readouts) {
+    for (const { el, name, run: i, observer, scale } of this.readouts) {
       const run = runs[i];
       if (!run) continue;
-      el.textContent = observer && !run.observer ? '—' : formatValue(name, run.current[this.index[name]]);
+      el.textContent = observer && !run.observer ? '—' : formatValue(name, scale * run.current[this.index[name]]);
     }
     // For tests and tools: each run's law, state and time.
     document.body.dataset.runs = runs

@@ -1,13 +1,18 @@
 // The track canvas: reference path, the trail of each run, reference point
-// and each vehicle drawn to scale as an oriented hull. Earth frame with x to the right and y
-// up; the heading psi turns from x towards y. Auto-fit until the user pans
-// (drag) or zooms (wheel); "Fit view" returns to auto-fit. Drawn at the
-// device pixel ratio (canvas.js); coordinates below are CSS pixels.
+// and each vehicle drawn to scale as an oriented hull, and in the top right
+// corner an arrow where the ocean current flows, with its speed and
+// direction. Earth frame with x to the right and y up; the heading psi and
+// the current's direction turn from x towards y. Auto-fit until the user
+// pans (drag) or zooms (wheel); "Fit view" returns to auto-fit, which keeps
+// the track out of the arrow's corner. Drawn at the device pixel ratio
+// (canvas.js); coordinates below are CSS pixels.
 
 import { cssColor, HiDpiCanvas } from './canvas.js';
 import {
   CANVAS_FONT,
   COLORS,
+  CURRENT_ARROW,
+  DEG_PER_RAD,
   HULL_BEAM,
   HULL_LENGTH,
   HULL_RING_BELOW,
@@ -28,12 +33,18 @@ export class TrackView {
     this.cx = 0;
     this.cy = 0;
     this.scale = 10;
+    // The ocean current drawn: speed (m/s) and direction (rad), and where
+    // its arrow was drawn ({tail, tip, box} in CSS px), null in still water.
+    this.current = { speed: 0, direction: 0 };
+    this.arrow = null;
     this.colors = {
       path: cssColor(COLORS.path),
       trail: cssColor(COLORS.runs[0]),
       hull: cssColor(COLORS.hull),
       grid: cssColor(COLORS.grid),
       text: cssColor(COLORS.text),
+      current: cssColor(COLORS.current),
+      panel: cssColor(COLORS.panel),
     };
     this.installPanZoom();
   }
@@ -139,17 +150,35 @@ export class TrackView {
     }
     const w = Math.max(x1 - x0, 2);
     const h = Math.max(y1 - y0, 2);
-    this.scale = 0.9 * Math.min(this.width / w, this.height / h);
-    this.cx = (x0 + x1) / 2;
-    this.cy = (y0 + y1) / 2;
+    // The area fitted to, [width, height, its centre's offset from the
+    // canvas centre right and down] (CSS px): the whole canvas, or with the
+    // current's arrow, below its badge or left of it, whichever gives the
+    // larger scale.
+    const { width: W, height: H } = this;
+    const areas = [[W, H, 0, 0]];
+    if (this.current.speed > 0) {
+      const { width, height, margin } = CURRENT_ARROW;
+      const [bw, bh] = [width + 2 * margin, height + 2 * margin];
+      areas[0] = [W, H - bh, 0, bh / 2];
+      areas.push([W - bw, H, -bw / 2, 0]);
+    }
+    const fits = areas.map(([aw, ah, dx, dy]) => ({ scale: 0.9 * Math.min(aw / w, ah / h), dx, dy }));
+    const best = fits.reduce((a, b) => (b.scale > a.scale ? b : a));
+    this.scale = best.scale;
+    this.cx = (x0 + x1) / 2 - best.dx / best.scale;
+    this.cy = (y0 + y1) / 2 + best.dy / best.scale;
   }
 
   /**
    * Draws everything: the path, then for each run its trail (in its
-   * colour, or the page's trail colour) and its vehicle at the current frame.
+   * colour, or the page's trail colour) and its vehicle at the current
+   * frame, and the arrow of the ocean `current` (`{speed, direction}`, m/s
+   * and rad, the module's) unless the water is still.
    * @param {{history: import('./history.js').History, current: Float64Array|null, color?: string}[]} traces
+   * @param {{speed: number, direction: number}} [current]
    */
-  draw(traces) {
+  draw(traces, current = { speed: 0, direction: 0 }) {
+    this.current = current;
     if (this.autoFit) this.fitTo(traces);
     this.surface.begin();
     this.drawGrid();
@@ -159,7 +188,61 @@ export class TrackView {
       if (t.current) this.drawVehicle(t.history, t.current, i === 0);
     });
     this.drawScaleBar();
+    this.drawCurrent();
     this.canvas.dataset.trails = String(traces.filter((t) => t.history.length >= 2).length);
+    // For tests and tools: the current drawn, `speed direction` (m/s, rad), or empty.
+    this.canvas.dataset.current = this.arrow ? `${current.speed} ${current.direction}` : '';
+  }
+
+  /**
+   * The current's arrow in the top right corner, on a badge that covers the
+   * grid: pointing where the water flows, its speed and direction below it.
+   */
+  drawCurrent() {
+    const { speed, direction } = this.current;
+    if (!(speed > 0)) {
+      this.arrow = null;
+      return;
+    }
+    const { ctx } = this;
+    const { length, width, height, margin } = CURRENT_ARROW;
+    const box = [this.width - margin - width, margin, this.width - margin, margin + height];
+    const [cx, cy] = [(box[0] + box[2]) / 2, box[1] + 4 + length / 2];
+    // Screen y points down: the direction turns from x towards y, upwards.
+    const [ux, uy] = [Math.cos(direction), -Math.sin(direction)];
+    const tail = [cx - (ux * length) / 2, cy - (uy * length) / 2];
+    const tip = [cx + (ux * length) / 2, cy + (uy * length) / 2];
+    ctx.fillStyle = this.colors.panel;
+    ctx.fillRect(box[0], box[1], width, height);
+    ctx.strokeStyle = this.colors.grid;
+    ctx.lineWidth = 1;
+    ctx.beginPath();
+    ctx.arc(cx, cy, length / 2 + 3, 0, 2 * Math.PI);
+    ctx.stroke();
+    // The shaft up to the head, then the head: 10 px long, 10 px wide.
+    const head = 10;
+    ctx.strokeStyle = this.colors.current;
+    ctx.fillStyle = this.colors.current;
+    ctx.lineWidth = 2.5;
+    ctx.beginPath();
+    ctx.moveTo(...tail);
+    ctx.lineTo(tip[0] - ux * head, tip[1] - uy * head);
+    ctx.stroke();
+    ctx.beginPath();
+    ctx.moveTo(...tip);
+    ctx.lineTo(tip[0] - ux * head - (uy * head) / 2, tip[1] - uy * head + (ux * head) / 2);
+    ctx.lineTo(tip[0] - ux * head + (uy * head) / 2, tip[1] - uy * head - (ux * head) / 2);
+    ctx.closePath();
+    ctx.fill();
+    // Speed as given; direction in degrees in [0, 360), to 0.1 deg.
+    const deg = Number((direction * DEG_PER_RAD).toFixed(1));
+    const shown = Number((((deg % 360) + 360) % 360).toFixed(1));
+    ctx.font = CANVAS_FONT;
+    ctx.fillStyle = this.colors.text;
+    ctx.textAlign = 'center';
+    ctx.fillText(`${Number(speed.toPrecision(4))} m/s, ${shown}°`, cx, box[3] - 4);
+    ctx.textAlign = 'start';
+    this.arrow = { tail, tip, box };
   }
 
   gridStep() {
