@@ -118,6 +118,18 @@ const TRAIL_RGB = [0xe8, 0x59, 0x0c];
 const TRAIL2_RGB = [0x9c, 0x36, 0xb5];
 const PLOTS = ['#plot-pos', '#plot-psi', '#plot-rpm'];
 
+// The current's arrow on the track (--current).
+const CURRENT_RGB = [0x0c, 0x85, 0x99];
+
+/** Types `value` into the input `selector` and sends the change the page listens to. */
+async function setInput(page, selector, value) {
+  await page.fill(selector, value);
+  await page.dispatchEvent(selector, 'change');
+}
+
+/** The public names (data-param) of the inputs marked as refused. */
+const marked = (page) => page.$$eval('[aria-invalid]', (els) => els.map((el) => el.dataset.param));
+
 /** The readout `name` of run `run` (0: the first column, 1: the second). */
 async function readout(page, name, run) {
   const text = await page.textContent(`[data-readout="${name}"][data-run="${run}"]`);
@@ -474,16 +486,21 @@ test('the compensated law, chosen on the page, removes the steady error of the p
   assert.equal(r.t, 500);
   assertMatchesNative(r, native);
   assert.ok(r.pos_error < 0.01, `compensated: pos_error = ${r.pos_error}`);
-  // The observer's estimates are shown: the disturbance, found.
-  for (const [name, want] of [
-    ['tau_dis_u_hat', 5],
-    ['tau_dis_v_hat', 5],
-    ['tau_dis_r_hat', 2],
+  // The observer's estimates are shown: the disturbance, found to 5 %
+  // (with the default K_int and K_cur the estimate of the current, a few
+  // mm/s in still water, takes a little of the body force, 0.2 N of sway),
+  // and the estimated current beside them, near zero.
+  for (const [name, want, tol] of [
+    ['tau_dis_u_hat', 5, 0.25],
+    ['tau_dis_v_hat', 5, 0.25],
+    ['tau_dis_r_hat', 2, 0.1],
+    ['current_x_hat', 0, 0.01],
+    ['current_y_hat', 0, 0.01],
   ]) {
     assert.equal(await page.locator(`[data-readout="${name}"][data-run="0"]`).isVisible(), true, name);
     const shown = await readout(page, name, 0);
-    assert.ok(Math.abs(shown - native.current[name]) <= 1e-5 * Math.abs(want), `${name}: ${shown}`);
-    assert.ok(Math.abs(shown - want) < 1e-3, `${name}: ${shown}`);
+    assert.ok(Math.abs(shown - native.current[name]) <= 1e-5 * Math.abs(native.current[name]), `${name}: ${shown}`);
+    assert.ok(Math.abs(shown - want) < tol, `${name}: ${shown}`);
   }
   // The observer's tuning is an input like the gains; a bad value is named.
   await page.fill('input[data-param="L_obs"]', '0');
@@ -496,6 +513,223 @@ test('the compensated law, chosen on the page, removes the steady error of the p
   await page.dispatchEvent('input[data-param="L_obs"]', 'change');
   assert.equal(await message(page), null);
   assert.equal(await page.evaluate(() => window.auvApp.sim.config.observer.L_obs), 1);
+  // So are the rates of its integral part and of its current estimate,
+  // beside L_obs, from the module's defaults; 0 turns one off, below is refused.
+  const observer = wasm.defaultObserver();
+  for (const name of ['K_int', 'K_cur']) {
+    assert.equal(Number(await page.inputValue(`input[data-param="${name}"]`)), observer[name], name);
+  }
+  assert.deepEqual([observer.K_int, observer.K_cur], [0.02, 0.05]);
+  await setInput(page, 'input[data-param="K_cur"]', '-0.1');
+  assert.match((await message(page))?.text, /invalid K_cur = -0\.1: must be at least 0/);
+  assert.deepEqual(await marked(page), ['K_cur']);
+  await setInput(page, 'input[data-param="K_cur"]', '0');
+  assert.equal(await message(page), null);
+  assert.equal(await page.evaluate(() => window.auvApp.sim.config.observer.K_cur), 0);
+  assert.deepEqual(errors, []);
+  await page.close();
+});
+
+/**
+ * Where the current's arrow was drawn ({tail, tip, box}, CSS px), the track
+ * canvas's size, the path and trail points (of every run) that lie under the
+ * arrow's badge, and the colour at points along the arrow.
+ */
+async function arrowOnTrack(page) {
+  return page.evaluate(
+    ({ rgb }) => {
+      const view = window.auvApp.view;
+      const { arrow } = view;
+      if (!arrow) return null;
+      const [x0, y0, x1, y1] = arrow.box;
+      const under = (x, y) => {
+        const [px, py] = view.toScreen(x, y);
+        return px >= x0 && px <= x1 && py >= y0 && py <= y1;
+      };
+      let points = 0;
+      let hidden = 0;
+      for (let i = 0; i < view.path.length; i += 2) {
+        points++;
+        if (under(view.path[i], view.path[i + 1])) hidden++;
+      }
+      for (const { history } of window.auvApp.loop.runs) {
+        for (let i = 0; i < history.length; i++) {
+          points++;
+          if (under(history.get(i, 'x'), history.get(i, 'y'))) hidden++;
+        }
+      }
+      // The arrow's colour near a point (CSS px) of the backing store.
+      const ratio = view.canvas.width / view.width;
+      const ctx = view.canvas.getContext('2d');
+      const colored = ([x, y]) => {
+        const d = ctx.getImageData(Math.round(x * ratio) - 1, Math.round(y * ratio) - 1, 3, 3).data;
+        for (let i = 0; i < d.length; i += 4) {
+          if (Math.abs(d[i] - rgb[0]) + Math.abs(d[i + 1] - rgb[1]) + Math.abs(d[i + 2] - rgb[2]) < 60) return true;
+        }
+        return false;
+      };
+      const along = (f) => [
+        arrow.tail[0] + f * (arrow.tip[0] - arrow.tail[0]),
+        arrow.tail[1] + f * (arrow.tip[1] - arrow.tail[1]),
+      ];
+      return {
+        ...arrow,
+        width: view.width,
+        height: view.height,
+        points,
+        hidden,
+        shaft: [0.1, 0.3, 0.5].map((f) => colored(along(f))),
+        head: colored(along(0.9)),
+        beside: colored([arrow.tail[0] + 12, arrow.tail[1]]),
+      };
+    },
+    { rgb: CURRENT_RGB },
+  );
+}
+
+test('a beam current: its arrow in the corner off the track, the crab angle as natively, 3 m/s refused by name', async () => {
+  const wasm = await loadWasm();
+  const { page, errors } = await openPage();
+  // Still water from the module's default, and no arrow; the largest speed
+  // is the module's (the core's MAX_CURRENT_SPEED), not the page's.
+  assert.deepEqual(wasm.defaultCurrent(), { current_speed: 0, current_direction: 0 });
+  assert.deepEqual(await Promise.all(['#current-speed', '#current-direction'].map((id) => page.inputValue(id))), [
+    '0',
+    '0',
+  ]);
+  assert.equal(await page.getAttribute('#track', 'data-current'), '');
+  assert.equal(await arrowOnTrack(page), null);
+  assert.equal(wasm.maxCurrentSpeed(), 2);
+  assert.equal(await page.getAttribute('#current-speed', 'max'), String(wasm.maxCurrentSpeed()));
+  assert.equal(await page.textContent('#current-max'), '2');
+  assert.equal(await readout(page, 'crab_angle', 0), 0);
+  // 0.2 m/s towards +y (90 deg, typed in degrees, taken in rad), across
+  // the straight line along x.
+  await page.selectOption('#scenario', 'straight');
+  await setInput(page, '#current-speed', '0.2');
+  await setInput(page, '#current-direction', '90');
+  assert.equal(await message(page), null);
+  const direction = await page.evaluate(() => window.auvApp.sim.currentDirection);
+  assert.equal(direction, Math.PI / 2);
+  assert.equal(await page.evaluate(() => window.auvApp.sim.currentSpeed), 0.2);
+  assert.equal(await page.getAttribute('#track', 'data-current'), `0.2 ${Math.PI / 2}`);
+  const check = async (when) => {
+    const a = await arrowOnTrack(page);
+    // Up the screen (+y), 40 px long, in the top right corner, drawn in its
+    // colour along the shaft and at the head and not beside it, and no
+    // point of the path or trail under its badge.
+    assert.ok(Math.abs(a.tip[0] - a.tail[0]) < 1e-9 && Math.abs(a.tail[1] - a.tip[1] - 40) < 1e-9, when);
+    assert.ok(a.box[0] > 0.75 * a.width && a.box[3] < 0.25 * a.height, `${when}: box ${a.box} of ${a.width}`);
+    assert.deepEqual([...a.shaft, a.head, a.beside], [true, true, true, true, false], when);
+    assert.ok(a.points > 1000, `${when}: ${a.points} points`);
+    assert.equal(a.hidden, 0, `${when}: points under the arrow`);
+    return a;
+  };
+  const a = await check('ready');
+  const png = await page.locator('#track').screenshot({ path: join(SHOTS, 'track-current.png') });
+  const s = await pixelStats(page, png, { current: CURRENT_RGB });
+  // The shot has the canvas's 1 px border: the arrow's pixels in its badge.
+  assert.ok(s.current.count > 60, `arrow pixels ${s.current.count}`);
+  assert.ok(s.current.x0 >= a.box[0] && s.current.x1 <= a.box[2] + 2, JSON.stringify(s.current));
+  assert.ok(s.current.y0 >= a.box[1] && s.current.y1 <= a.box[3] + 2, JSON.stringify(s.current));
+  // Upright: about its 40 px long (the antialiased tip is out of the colour
+  // match), as wide as its 10 px head.
+  assert.ok(s.current.y1 - s.current.y0 >= 34 && s.current.x1 - s.current.x0 <= 12, JSON.stringify(s.current));
+  // At 1 m/s along x through water moving at 0.2 m/s along y, the bow
+  // points along (1, -0.2) into the current: the course leads the heading
+  // by atan(0.2) = 11.31 deg, shown in degrees, as the native run has it.
+  const native = nativeRun({ scenario: 'straight', current: { current_speed: 0.2, current_direction: direction } });
+  await runToEnd(page);
+  const r = await readouts(page);
+  assertMatchesNative(r, native);
+  const crab = await readout(page, 'crab_angle', 0);
+  const want = (native.current.crab_angle * 180) / Math.PI;
+  assert.ok(Math.abs(crab - want) <= 1e-5 * want, `crab angle: page ${crab}, native ${want} deg`);
+  assert.ok(Math.abs(crab - (Math.atan(0.2) * 180) / Math.PI) < 1e-4, `crab angle ${crab} deg`);
+  // The paper's law holds the line 2.1 m down-current.
+  assert.ok(Math.abs(r.pos_error - 2.1) < 0.01, `pos_error ${r.pos_error}`);
+  await check('finished');
+  // 3 m/s is faster than the vehicle: refused by the module, named, its
+  // input marked; the 0.2 m/s stays in effect and on the track.
+  await setInput(page, '#current-speed', '3');
+  const m = await message(page);
+  assert.equal(m?.kind, 'input');
+  assert.match(m.text, /invalid current_speed = 3: must be at most 2 m\/s, the vehicle's rated speed/);
+  assert.deepEqual(await marked(page), ['current_speed']);
+  assert.equal(await page.evaluate(() => window.auvApp.sim.currentSpeed), 0.2);
+  assert.equal(await page.getAttribute('#track', 'data-current'), `0.2 ${Math.PI / 2}`);
+  assert.deepEqual(
+    await page.evaluate(() => {
+      try {
+        window.auvApp.sim.setCurrent({ current_speed: 3 });
+      } catch (e) {
+        return { ...e };
+      }
+      return null;
+    }),
+    { kind: 'param', param: 'current_speed', value: 3, reason: "must be at most 2 m/s, the vehicle's rated speed" },
+  );
+  // A speed within the limit clears the refusal and turns the arrow's label.
+  await setInput(page, '#current-speed', '0.3');
+  assert.equal(await message(page), null);
+  assert.deepEqual(await marked(page), []);
+  assert.equal(await page.getAttribute('#track', 'data-current'), `0.3 ${Math.PI / 2}`);
+  // An empty direction is no number; still water clears the arrow.
+  await setInput(page, '#current-direction', '');
+  assert.match((await message(page))?.text, /invalid current_direction = NaN: must be a finite number/);
+  assert.deepEqual(await marked(page), ['current_direction']);
+  await setInput(page, '#current-direction', '90');
+  await setInput(page, '#current-speed', '0');
+  assert.equal(await message(page), null);
+  assert.deepEqual(await marked(page), []);
+  assert.equal(await page.getAttribute('#track', 'data-current'), '');
+  assert.equal(await arrowOnTrack(page), null);
+  assert.deepEqual(errors, []);
+  await page.close();
+});
+
+test('compare view under a current: the crab angle of each law, and the estimate of the current beside the observer', async () => {
+  const current = { current_speed: 0.2, current_direction: Math.PI / 2 };
+  const paper = nativeRun({ current });
+  const comp = nativeRun({ controller: 'compensated', current });
+  const { page, errors } = await openPage();
+  await setInput(page, '#current-speed', '0.2');
+  await setInput(page, '#current-direction', '90');
+  assert.equal(await message(page), null);
+  // The current set in the one-run view goes with the configuration to the
+  // two new runs: both laws are in the same water; the arrow is drawn once.
+  await page.selectOption('#view', 'compare');
+  assert.deepEqual(
+    await page.evaluate(() => window.auvApp.loop.runs.map((r) => [r.law, r.sim.currentSpeed, r.sim.currentDirection])),
+    [
+      ['backstepping', 0.2, Math.PI / 2],
+      ['compensated', 0.2, Math.PI / 2],
+    ],
+  );
+  assert.equal(await page.getAttribute('#track', 'data-current'), `0.2 ${Math.PI / 2}`);
+  await runToEnd(page);
+  for (const [run, native] of [
+    [0, paper],
+    [1, comp],
+  ]) {
+    const crab = await readout(page, 'crab_angle', run);
+    const want = (native.current.crab_angle * 180) / Math.PI;
+    assert.ok(Math.abs(crab - want) <= 1e-5 * Math.abs(want), `run ${run}: crab angle ${crab}, native ${want} deg`);
+    assert.ok(crab > 5, `run ${run}: crab angle ${crab} deg`);
+  }
+  // The paper's law is carried off the circle; the compensated law finds
+  // the current (0.2 m/s towards +y; the heading turns, which tells it from
+  // a body force) and stays on it.
+  assert.ok((await readout(page, 'pos_error', 0)) > 1, 'the paper law keeps an error');
+  assert.ok((await readout(page, 'pos_error', 1)) < 1e-3, 'the compensated law removes it');
+  for (const name of ['current_x_hat', 'current_y_hat']) {
+    assert.equal(await page.textContent(`[data-readout="${name}"][data-run="0"]`), '—');
+    assert.equal(await page.locator(`[data-readout="${name}"][data-run="1"]`).isVisible(), true, name);
+    assert.equal(await readout(page, name, 1), Number(comp.current[name].toPrecision(6)), name);
+  }
+  assert.ok(Math.abs(await readout(page, 'current_x_hat', 1)) < 0.005);
+  assert.ok(Math.abs((await readout(page, 'current_y_hat', 1)) - 0.2) < 0.005);
+  assert.equal((await arrowOnTrack(page)).hidden, 0);
   assert.deepEqual(errors, []);
   await page.close();
 });

@@ -6,8 +6,9 @@
 // fused multiply-add, take every elementary function from libm and the
 // square root from the processor's or wasm's instruction (correctly
 // rounded, so the same bits), so they are expected to agree bit for bit;
-// the tests of the compensated law assert that. The tolerance of the others
-// is a bound to report against, not room that is needed.
+// the tests of the compensated law and of the current assert that. The
+// tolerance of the others is a bound to report against, not room that is
+// needed.
 
 import assert from 'node:assert/strict';
 import { test } from 'node:test';
@@ -107,13 +108,13 @@ test('the compensated law with the paper disturbance and saturation: wasm and na
   const { native, got, identical, count } = check(config);
   assert.equal(got.error, null);
   assert.equal(identical, count, 'every value bit-identical');
-  // The observer is part of the state and has found the disturbance.
-  assert.equal(got.state.length, 10);
-  const at = (name) => native.current[name];
-  assert.ok(
-    Math.abs(at('tau_dis_u_hat') - 5) < 0.05 && Math.abs(at('tau_dis_r_hat') - 2) < 0.05,
-    JSON.stringify(native.current),
-  );
+  // The observer is part of the state, with its integral part b and its
+  // estimate of the current: the core's 15 states. On the sinusoid the
+  // heading hardly turns, so in 100 s the estimate has not told the body
+  // force from a current (of 6 cm/s, say) that would push the same way; the
+  // sum is what the law cancels, and the vehicle is on the path.
+  assert.equal(got.state.length, 15);
+  assert.ok(native.current.pos_error < 0.01, JSON.stringify(native.current));
   const sat = FIELDS.indexOf('saturated');
   assert.ok(
     got.frames.some((f) => f[sat] === 1),
@@ -133,6 +134,58 @@ test('the compensated law with a tuned observer on the circle: bit for bit to t 
   assert.equal(identical, count, 'every value bit-identical');
   assert.equal(native.t, 500);
   assert.ok(native.current.pos_error < 0.01, `pos_error ${native.current.pos_error}`);
+});
+
+test('under a current, both laws on the circle: bit for bit, and the compensated law finds the current', () => {
+  // 0.2 m/s towards +y with the paper disturbance beside it, 500 s: the
+  // heading turns once every 157 s, which is what lets the compensated law
+  // tell the earth-fixed current from the body force (at 200 s its estimate
+  // is still 0.05 m/s off in x, at 500 s within 1 mm/s).
+  const current = { current_speed: 0.2, current_direction: Math.PI / 2 };
+  for (const controller of ['backstepping', 'compensated']) {
+    const { native, got, identical, count } = check({ controller, current, disturbance: [5, 5, 2], duration: 500 });
+    assert.equal(got.error, null);
+    assert.equal(identical, count, `${controller}: every value bit-identical`);
+    // The vehicle crabs into the current on either law.
+    const crab = FIELDS.indexOf('crab_angle');
+    assert.ok(got.frames.at(-1)[crab] > 0.1, `${controller}: crab angle ${got.frames.at(-1)[crab]} rad`);
+    if (controller === 'compensated') {
+      const [cx, cy] = [native.current.current_x_hat, native.current.current_y_hat];
+      assert.ok(Math.abs(cx) < 0.01 && Math.abs(cy - 0.2) < 0.01, `estimated current (${cx}, ${cy})`);
+      // The estimate is the last two states.
+      assert.deepEqual(got.state.slice(13), [cx, cy]);
+    }
+  }
+});
+
+test('a current set during a run: wasm and native agree bit for bit with a run that had it from the start', () => {
+  // setCurrent keeps the state: a run in still water whose current is set
+  // at t = 0 is the run configured with it, and after 30 s the same state
+  // through wasm as natively.
+  const current = { current_speed: 0.5, current_direction: 2.5 };
+  const config = { scenario: 'sinusoid', controller: 'compensated', saturate: true, duration: 100 };
+  const native = nativeRun({ ...config, current }, { frames: true });
+  const sim = new wasm.Sim(config);
+  sim.setCurrent(current);
+  assert.deepEqual(sim.config.current, current);
+  assert.equal(sim.currentSpeed, 0.5);
+  assert.equal(sim.currentDirection, 2.5);
+  while (!sim.finished) sim.step(10_000);
+  const s = compare(Array.from(sim.state()), native.state, 'state');
+  assert.equal(s.identical, s.count, 'every state bit-identical');
+  // A change part way keeps the time and the state, and moves u_r by the
+  // current in the body frame (K1): still water again, u_r = u.
+  const u = FIELDS.indexOf('u');
+  const uR = FIELDS.indexOf('u_r');
+  sim.reset();
+  sim.step(3000);
+  const before = Array.from(sim.state());
+  assert.notEqual(sim.current()[uR], sim.current()[u]);
+  sim.setCurrent(wasm.defaultCurrent());
+  assert.deepEqual(Array.from(sim.state()), before);
+  assert.ok(Math.abs(sim.time - 30) < 1e-12);
+  assert.equal(sim.current()[uR], sim.current()[u]);
+  sim.free();
 });
 
 /**
@@ -198,7 +251,13 @@ test('the controllers are the core closed-loop modes, each accepted by name', ()
     assert.equal(sim.time, 0); // a change of law starts again
   }
   assert.deepEqual(sim.config.observer, wasm.defaultObserver());
-  assert.deepEqual(Object.keys(wasm.defaultObserver()).sort(), ['L_obs', 'dis_max_force', 'dis_max_moment']);
+  assert.deepEqual(Object.keys(wasm.defaultObserver()).sort(), [
+    'K_cur',
+    'K_int',
+    'L_obs',
+    'dis_max_force',
+    'dis_max_moment',
+  ]);
   sim.free();
 });
 
@@ -253,6 +312,20 @@ test('bad configuration is refused with an Error naming the value', () => {
   );
   refuse(() => new wasm.Sim({ observer: [1] }), /observer must be an object/);
   refuse(() => new wasm.Sim({ observer: { L_obs: 0 } }), /^invalid L_obs = 0: must be positive$/);
+  refuse(() => new wasm.Sim({ observer: { K_int: -1 } }), /^invalid K_int = -1: must be at least 0$/);
+  refuse(
+    () => new wasm.Sim({ current: { speed: 1 } }),
+    /unknown field `current\.speed`, expected one of current_speed, current_direction/,
+  );
+  refuse(() => new wasm.Sim({ current: [0.2, 1] }), /current must be an object/);
+  refuse(
+    () => new wasm.Sim({ current: { current_speed: 3 } }),
+    /^invalid current_speed = 3: must be at most 2 m\/s, the vehicle's rated speed$/,
+  );
+  refuse(
+    () => new wasm.Sim({ current: { current_speed: 0.2, current_direction: 'north' } }),
+    /invalid type: string "north", expected f64/,
+  );
   const sim = new wasm.Sim();
   refuse(
     () => sim.setScenario('ellipse'),
@@ -268,11 +341,20 @@ test('bad configuration is refused with an Error naming the value', () => {
     /^invalid dis_max_moment = NaN: must be a finite number$/,
   );
   refuse(() => sim.setObserver({ L_OBS: 1 }), /unknown field `observer\.L_OBS`/);
+  sim.setCurrent({ current_speed: 0.3, current_direction: 1 });
+  refuse(() => sim.setCurrent({ current_speed: -0.1 }), /^invalid current_speed = -0\.1: must be at least 0/);
+  refuse(
+    () => sim.setCurrent({ current_speed: 0.1, current_direction: Number.NaN }),
+    /^invalid current_direction = NaN: must be a finite number$/,
+  );
+  refuse(() => sim.setCurrent({ current_speed: 0.1, direction: 1 }), /unknown field `current\.direction`/);
   // Nothing was changed by the refusals.
   assert.equal(sim.controller, 'backstepping');
   assert.deepEqual(sim.config.observer, wasm.defaultObserver());
   assert.deepEqual(sim.config.gains, wasm.defaultGains());
   assert.deepEqual(Array.from(sim.config.disturbance), [0, 0, 0]);
+  assert.deepEqual(sim.config.current, { current_speed: 0.3, current_direction: 1 });
+  assert.deepEqual([sim.currentSpeed, sim.currentDirection], [0.3, 1]);
   assert.equal(sim.step(7), 7);
   assert.ok(Math.abs(sim.time - 0.07) < 1e-12);
   sim.free();
@@ -308,10 +390,24 @@ test('a refusal carries its fields: kind, and for a number its public name, valu
   assert.deepEqual(fields(e), { kind: 'param', param: 'dis_max_force', value: -2, reason: 'must be positive' });
   e = thrown(() => sim.setObserver({ L_obs: 0 }));
   assert.deepEqual(fields(e), { kind: 'param', param: 'L_obs', value: 0, reason: 'must be positive' });
+  // The largest current speed is the module's, the core's MAX_CURRENT_SPEED.
+  assert.equal(wasm.maxCurrentSpeed(), 2);
+  e = thrown(() => sim.setCurrent({ current_speed: 2 * wasm.maxCurrentSpeed() }));
+  assert.deepEqual(fields(e), {
+    kind: 'param',
+    param: 'current_speed',
+    value: 4,
+    reason: "must be at most 2 m/s, the vehicle's rated speed",
+  });
+  sim.setCurrent({ current_speed: wasm.maxCurrentSpeed() });
+  assert.equal(sim.currentSpeed, 2);
+  e = thrown(() => new wasm.Sim({ current: { current_direction: Number.POSITIVE_INFINITY } }));
+  assert.deepEqual([e.kind, e.param, e.value], ['param', 'current_direction', Infinity]);
   for (const f of [
     () => new wasm.Sim({ controller: 'pid' }),
     () => sim.setController('pid'),
     () => sim.setObserver({ x: 1 }),
+    () => sim.setCurrent({ x: 1 }),
   ]) {
     assert.deepEqual(fields(thrown(f)), { kind: 'config' });
   }
