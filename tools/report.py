@@ -8,8 +8,9 @@ Every case is run through the FMU's FMI 2.0 co-simulation interface
 RK4 step) with a logger that records what the FMU reports, so a run that
 the FMU stops ends with the FMU's own message. The work is split by job:
 tools/report_runs.py (the cases, their runs and measures),
-report_tables.py, report_figures.py (the paper's cases) and
-report_compensated.py (the figures beyond the paper).
+report_tables.py, report_figures.py (the paper's cases),
+report_compensated.py (the figures beyond the paper) and report_current.py
+(beyond the paper: both laws under an earth-fixed current).
 
 Definitions used in the table (see docs/reproduction.md):
 
@@ -37,6 +38,12 @@ compensated law (`controller = "compensated"`, docs/compensated.md). The
 varying sway force is set as the input `tau_dis_v` before every
 communication step, 5 + 2 sin(2 pi t / 100) at the step's start t, and
 held over the step.
+
+Beyond the paper too, the study of core/examples/current_study.rs through
+the FMU: both laws on both paths, with and without the paper's
+disturbance, in currents of 0.1, 0.2 and 0.3 m/s towards 8 directions
+(every 45 deg) and in still water (200 runs; results_current.csv, a table
+in results.md, and three figures).
 """
 
 import argparse
@@ -48,6 +55,8 @@ import time
 from fmpy import extract
 
 from report_compensated import fig_compensated_errors, fig_compensated_paths, fig_observer
+from report_current import FIGURES as CURRENT_FIGURES
+from report_current import fig_current_errors, fig_current_paths, fig_current_thrust, run_study, write_current
 from report_figures import (
     fig_errors,
     fig_limits,
@@ -67,6 +76,7 @@ FIGURES = [
     "fig7_sinusoid_paths.png", "fig8_sinusoid_errors.png", "fig9_sinusoid_thrusters.png",
     "allowable_limits.png", "printed_gain.png", "printed_trajectories.png",
     "compensated_paths.png", "compensated_errors.png", "compensated_observer.png",
+    *CURRENT_FIGURES,
 ]
 
 
@@ -94,8 +104,12 @@ def main(argv=None):
             print(f"{label:<36} {status}")
         ref_name, ref_start = REFERENCE_ONLY
         reference = simulate(args.fmu, unzipdir, ref_name, ref_start, min(args.stop_time, 100.0), args.interval)
+        current = run_study(args.fmu, unzipdir, args.stop_time, args.interval)
     T = args.stop_time
     write_tables(out, runs, T, args.interval)
+    current_lines = write_current(out, current, T)
+    with open(out / "results.md", "a") as f:
+        f.write("\n".join(current_lines) + "\n")
     fig_paths_circle(out, runs["circle"], runs["circle_disturbed"], T, FIGURES[0], "Fig. 4 analogue: circular tracking, reference and actual paths")
     fig_errors(out, runs["circle"], runs["circle_disturbed"], T, FIGURES[1], "Fig. 5 analogue: tracking errors, circular tracking")
     fig_thrusters(out, runs["circle"], runs["circle_disturbed"], T, FIGURES[2], "Fig. 6 analogue: port and starboard thruster rotations, circular tracking")
@@ -108,8 +122,13 @@ def main(argv=None):
     fig_compensated_paths(out, runs, T)
     fig_compensated_errors(out, runs, T)
     fig_observer(out, runs, T)
-    print((out / "results.md").read_text().split("<!-- results:begin -->\n")[1].split("\n<!-- results:end -->")[0])
-    print(f"wrote {len(FIGURES)} figures, results.csv and results.md to {out} in {time.perf_counter() - wall:.1f} s")
+    fig_current_errors(out, current, T)
+    fig_current_paths(out, current, T)
+    fig_current_thrust(out, current, T)
+    text = (out / "results.md").read_text()
+    for marker in ("results", "current"):
+        print(text.split(f"<!-- {marker}:begin -->\n")[1].split(f"\n<!-- {marker}:end -->")[0])
+    print(f"wrote {len(FIGURES)} figures, results.csv, results_current.csv and results.md to {out} in {time.perf_counter() - wall:.1f} s")
     return 0
 
 

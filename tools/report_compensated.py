@@ -125,80 +125,75 @@ def fig_compensated_errors(out, runs, stop_time):
 
 
 def fig_observer(out, runs, stop_time):
-    """The estimates against the true disturbance (left: the constant one,
-    over the first seconds; middle: the varying one, over the run), and the
-    estimation error (right): exponential at the rate L_obs for the
-    constant disturbance, a lag of about |d tau_dis_v / dt| / L_obs for the
-    varying one (docs/compensated.md, C3)."""
-    fig, axes = plt.subplots(3, 3, figsize=(15, 9.5), gridspec_kw=dict(width_ratios=[1, 1.4, 1.2]))
-    t_early = min(stop_time, 40.0)
+    """The body-force estimates (tau_dis_*_hat) against the true
+    disturbance over the run, constant (left) and varying (middle); right:
+    the current the estimate infers though there is none (current_x_hat,
+    current_y_hat), the sway estimate's error, and the steady numbers. The
+    estimate of the compensated law's defaults splits the force between a
+    body force and a current (docs/compensated.md section 9), which it
+    tells apart only as the heading turns."""
+    fig, axes = plt.subplots(3, 3, figsize=(15, 9.5), gridspec_kw=dict(width_ratios=[1.2, 1.2, 1.2]))
     units = (("surge X", "N"), ("sway Y", "N"), ("yaw N", "N m"))
     shape_style = {"circle": dict(color="tab:green", lw=1.5), "sinusoid": dict(color="tab:olive", lw=1.3, ls=(0, (4, 2)))}
-    l_obs = runs["circle_disturbed_compensated"].params["L_obs"]
+    kind_style = {"disturbed": {}, "varying": dict(lw=1.0, alpha=0.75)}
+    params = runs["circle_disturbed_compensated"].params
     for row, ((true, est), (axis, unit)) in enumerate(zip(ESTIMATES, units)):
         for col, (kind, _) in enumerate(DISTURBANCES):
             ax = axes[row, col]
-            t_max = t_early if kind == "disturbed" else stop_time
             for shape, name in SHAPES:
                 comp = runs[f"{shape}_{kind}_compensated"]
-                sel = comp.t <= t_max + 1e-9
-                ax.plot(comp.t[sel], comp.d[est][sel], label=f"estimate, {name}", **shape_style[shape])
+                ax.plot(comp.t, comp.d[est], label=f"estimate, {name}", **shape_style[shape])
             ref = runs[f"circle_{kind}_compensated"]
-            sel = ref.t <= t_max + 1e-9
-            ax.plot(ref.t[sel], ref.d[true][sel], **TRUE_DIS)
-            ax.set_xlim(0, t_max)
+            ax.plot(ref.t, ref.d[true], **TRUE_DIS)
+            ax.set_xlim(0, stop_time)
             ax.set_ylabel(f"{axis} [{unit}]")
             ax.grid(True, lw=0.4)
-    # Right, top: the constant disturbance's estimation error, log scale.
+    # Right, top: the current the estimate infers; there is none.
     ax = axes[0, 2]
-    t_max = min(stop_time, 80.0)
-    comp = runs["circle_disturbed_compensated"]
-    sel = comp.t <= t_max + 1e-9
-    for (true, est), (axis, unit), color in zip(ESTIMATES, units, ("tab:blue", "tab:green", "tab:purple")):
-        err = np.abs(comp.d[est] - comp.d[true])[sel]
-        ax.semilogy(comp.t[sel], np.maximum(err, 1e-16), color=color, lw=1.3, label=f"{axis} [{unit}]")
-    ax.semilogy(comp.t[sel], 5.0 * np.exp(-l_obs * comp.t[sel]), color="black", lw=1.0, ls="--",
-                label=f"5 exp(-L_obs t), L_obs = {l_obs:g} 1/s")
-    ax.set_ylim(1e-16, 10)
-    ax.set_xlim(0, t_max)
-    ax.set_ylabel("|estimate - true| (log)")
-    ax.set_title("constant disturbance, circle: estimation error", fontsize=10)
-    ax.legend(loc="upper right", fontsize=7.5)
-    # Right, middle: the varying sway force's estimation error, linear.
+    for shape, name in SHAPES:
+        for kind, label in (("disturbed", "constant"), ("varying", "varying")):
+            comp = runs[f"{shape}_{kind}_compensated"]
+            ax.plot(comp.t, np.hypot(comp.d["current_x_hat"], comp.d["current_y_hat"]), label=f"{name}, {label}",
+                    **dict(shape_style[shape], **kind_style[kind]))
+    ax.set_xlim(0, stop_time)
+    ax.set_ylabel("|c_hat| [m/s]")
+    ax.set_title("no current in these runs: the current the estimate infers", fontsize=10)
+    ax.legend(loc="upper right", fontsize=7.5, ncol=2)
+    ax.grid(True, lw=0.4)
+    # Right, middle: the sway estimate's error, log scale.
     ax = axes[1, 2]
     for shape, name in SHAPES:
-        comp = runs[f"{shape}_varying_compensated"]
-        ax.plot(comp.t, comp.d["tau_dis_v"] - comp.d["tau_dis_v_hat"], label=name, **shape_style[shape])
-    lag = SWAY_AMPLITUDE * 2 * np.pi / SWAY_PERIOD / l_obs
-    for sgn in (1, -1):
-        ax.axhline(sgn * lag, color="black", lw=1.0, ls="--",
-                   label=f"±max|dY/dt| / L_obs = ±{lag:.3f} N" if sgn > 0 else None)
-    ax.set_ylim(-2.5 * lag, 2.5 * lag)
+        for kind, label in (("disturbed", "constant"), ("varying", "varying")):
+            comp = runs[f"{shape}_{kind}_compensated"]
+            err = np.abs(comp.d["tau_dis_v_hat"] - comp.d["tau_dis_v"])
+            ax.semilogy(comp.t, np.maximum(err, 1e-6), label=f"{name}, {label}", **dict(shape_style[shape], **kind_style[kind]))
+    ax.set_ylim(1e-3, 20)
     ax.set_xlim(0, stop_time)
-    ax.set_ylabel("true - estimate, sway [N]")
-    ax.set_title("varying sway force: estimation error (a lag)", fontsize=10)
-    ax.legend(loc="lower right", fontsize=7.5, ncol=3)
-    ax.grid(True, lw=0.4)
-    axes[0, 2].grid(True, lw=0.4)
+    ax.set_ylabel("|estimate - true|, sway [N] (log)")
+    ax.set_title("sway: what the estimate puts down to a current instead", fontsize=10)
+    ax.legend(loc="lower right", fontsize=7.5, ncol=2)
+    ax.grid(True, which="both", lw=0.4, alpha=0.6)
     # Right, bottom: the steady numbers.
     ax = axes[2, 2]
     ax.axis("off")
-    lines = [f"steady window {(1 - STEADY_FRACTION) * stop_time:g}-{stop_time:g} s: max |estimate - true|", ""]
+    lines = [f"steady window {(1 - STEADY_FRACTION) * stop_time:g}-{stop_time:g} s: max |estimate - true|, max |c_hat|", "",
+             f"{'':<20} {'X [N]':<9}{'Y [N]':<9}{'N [N m]':<9}{'|c_hat| [m/s]'}"]
     for shape, name in SHAPES:
         for kind, label in (("disturbed", "constant"), ("varying", "varying")):
-            m = metrics(runs[f"{shape}_{kind}_compensated"], stop_time)
+            run = runs[f"{shape}_{kind}_compensated"]
+            m = metrics(run, stop_time)
             vals = [m["steady_dis_u_hat_error_max_N"], m["steady_dis_v_hat_error_max_N"], m["steady_dis_r_hat_error_max_Nm"]]
-            lines.append(f"{name + ', ' + label + ':':<20} " + "  ".join("n/a" if v is None else f"{v:.1e}" for v in vals))
-    lines += ["", f"{'':<20} {'X [N]':<9}{'Y [N]':<9}{'N [N m]'}"]
-    ax.text(0.0, 0.95, "\n".join(lines[:2] + lines[-1:] + lines[2:-2]), va="top", family="monospace", fontsize=9,
-            transform=ax.transAxes)
-    axes[0, 0].set_title(f"constant disturbance, first {t_early:g} s", fontsize=10)
+            steady = run.t >= (1 - STEADY_FRACTION) * stop_time - 1e-9
+            c_hat = float(np.max(np.hypot(run.d["current_x_hat"], run.d["current_y_hat"])[steady])) if run.completed else None
+            lines.append(f"{name + ', ' + label + ':':<20} " + "  ".join("n/a" if v is None else f"{v:.1e}" for v in [*vals, c_hat]))
+    lines += ["", f"L_obs = {params['L_obs']:g} 1/s, K_int = {params['K_int']:g} 1/s, K_cur = {params['K_cur']:g} 1/s"]
+    ax.text(0.0, 0.95, "\n".join(lines), va="top", family="monospace", fontsize=8.5, transform=ax.transAxes)
+    axes[0, 0].set_title("constant disturbance", fontsize=10)
     axes[0, 1].set_title(f"varying sway force ({SWAY_MEAN:g} N ± {SWAY_AMPLITUDE:g} N, period {SWAY_PERIOD:g} s)", fontsize=10)
     axes[0, 0].legend(loc="lower right", fontsize=8)
     for ax in (axes[2, 0], axes[2, 1], axes[1, 2]):
         ax.set_xlabel("time [s]")
-    axes[0, 2].set_xlabel("time [s]")
-    fig.suptitle("Beyond the paper: the compensated law's disturbance observer (tau_dis_*_hat) against the true disturbance",
-                 fontsize=12)
+    fig.suptitle("Beyond the paper: the compensated law's estimates of the body force (tau_dis_*_hat) against the true "
+                 "disturbance,\nand of a current (current_x_hat, current_y_hat) where there is none", fontsize=12)
     fig.tight_layout()
     save(fig, out, "compensated_observer.png")

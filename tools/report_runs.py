@@ -24,7 +24,7 @@ SWAY_MEAN, SWAY_AMPLITUDE, SWAY_PERIOD = 5.0, 2.0, 100.0
 OUTPUTS = [
     "x", "y", "psi", "u", "v", "r", "x_d", "y_d", "psi_d", "x_e", "y_e", "psi_e",
     "heading_error", "pos_error", "tau_u", "tau_r", "n_p", "n_s", "delta", "D_r",
-    "tau_dis_u_hat", "tau_dis_v_hat", "tau_dis_r_hat",
+    "tau_dis_u_hat", "tau_dis_v_hat", "tau_dis_r_hat", "current_x_hat", "current_y_hat",
     # The inputs: the disturbance in effect over the step that ends at the sample.
     "tau_dis_u", "tau_dis_v", "tau_dis_r",
 ]
@@ -94,7 +94,7 @@ def simulate(fmu, unzipdir, name, start, stop_time, interval, varying=False):
     sway_force(t0) before the step from each communication point t0."""
     s = Session(fmu, unzipdir=unzipdir, name=name)
     s.start(start)
-    names = ["k_thrust", "max_thrust", "accel_time", "K2", "L_obs"]
+    names = ["k_thrust", "max_thrust", "accel_time", "K2", "L_obs", "K_int", "K_cur"]
     params = dict(zip(names, s.get(*names)))
     # The selectors' Integers, as the FMU holds them (the table shows them).
     params["scenario"], params["controller"] = s.fmu.getInteger([s.vr["scenario"], s.vr["controller"]])
