@@ -14,7 +14,7 @@ import threading
 
 import fmpy
 from auvfmu.cases import PAPER_DISTURBANCE
-from auvfmu.fmi import FUNCTIONS, GUID, LOGGER, SELECTOR_VALUES, VR, Callbacks, bind
+from auvfmu.fmi import FUNCTIONS, GUID, LOGGER, N_STATES, SELECTOR_VALUES, VR, Callbacks, bind
 
 HERE = pathlib.Path(__file__).resolve().parent
 LIB = HERE.parent / "dist" / "fmu" / "binaries" / "linux64" / "AuvTracking.so"
@@ -113,16 +113,17 @@ def _run_me(f, cb, scenario, disturbed, steps=1400, h=0.05):
     info = (C.c_int * 8)()
     assert f["fmi2NewDiscreteStates"](c, info) == 0
     assert f["fmi2EnterContinuousTimeMode"](c) == 0
-    x, dx = (C.c_double * 10)(), (C.c_double * 10)()
+    nx = N_STATES
+    x, dx = (C.c_double * nx)(), (C.c_double * nx)()
     enter, stop = C.c_int(), C.c_int()
-    assert f["fmi2GetContinuousStates"](c, x, 10) == 0
+    assert f["fmi2GetContinuousStates"](c, x, nx) == 0
     rows = []
     for i in range(steps):
-        assert f["fmi2GetDerivatives"](c, dx, 10) == 0
-        for k in range(10):
+        assert f["fmi2GetDerivatives"](c, dx, nx) == 0
+        for k in range(nx):
             x[k] += h * dx[k]
         assert f["fmi2SetTime"](c, (i + 1) * h) == 0
-        assert f["fmi2SetContinuousStates"](c, x, 10) == 0
+        assert f["fmi2SetContinuousStates"](c, x, nx) == 0
         assert f["fmi2CompletedIntegratorStep"](c, 1, C.byref(enter), C.byref(stop)) == 0
         if i % 100 == 99:
             rows.append(tuple(x))
@@ -221,9 +222,32 @@ def test_library_unloaded_and_reloaded_50_times(fmu_path, tmp_path):
     assert unloaded == 50
 
 
+# The host's number of states and value references, by name from the
+# committed model description (compiled in as -D options).
+HOST_DEFINES = {
+    "NX": N_STATES,
+    "VR_X": VR["x"],
+    "VR_K2": VR["K2"],
+    "VR_TAU_DIS_U": VR["tau_dis_u"],
+    "VR_CONTROLLER": VR["controller"],
+    "COMPENSATED": SELECTOR_VALUES.value("controller", "compensated"),
+    "VR_CURRENT_SPEED": VR["current_speed"],
+    "VR_CURRENT_DIRECTION": VR["current_direction"],
+    "VR_K_INT": VR["K_int"],
+    "VR_K_CUR": VR["K_cur"],
+}
+
+
 def test_valgrind_1000_cycles_lose_nothing(fmu_path, tmp_path):
+    """Co-simulation and model exchange of the compensated law under a
+    current that changes between steps (and, in model exchange, in
+    continuous-time mode), with the extension's rates tuned and bad values
+    refused, 1000 times under valgrind."""
+    # The disturbance's three value references are consecutive, as the host assumes.
+    assert [VR[n] for n in PAPER_DISTURBANCE] == [VR["tau_dis_u"] + i for i in range(3)]
     host = tmp_path / "host"
-    subprocess.run(["gcc", "-O1", "-g", "-Wall", "-o", str(host), str(HERE / "leak" / "host.c"), "-ldl", "-lm"], check=True)
+    defines = [f"-D{k}={v}" for k, v in HOST_DEFINES.items()]
+    subprocess.run(["gcc", "-O1", "-g", "-Wall", *defines, "-o", str(host), str(HERE / "leak" / "host.c"), "-ldl", "-lm"], check=True)
     p = subprocess.run(
         ["valgrind", "--leak-check=full", "--show-leak-kinds=definite,indirect", "--errors-for-leak-kinds=definite,indirect", "--error-exitcode=2", str(host), str(LIB), "1000", GUID.decode()],
         capture_output=True,

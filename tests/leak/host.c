@@ -5,15 +5,23 @@
  * derivatives computed), so that valgrind can show that nothing is lost and
  * no invalid access happens.
  *
- *   gcc -O1 -g -o host host.c -ldl && valgrind ./host path/to/AuvTracking.so 1000 '{guid}'
+ *   gcc -O1 -g -DNX=15 -DVR_X=53 ... -o host host.c -ldl && valgrind ./host path/to/AuvTracking.so 1000 '{guid}'
  *
- * The GUID is the model description's.
+ * The GUID, the number of states and the value references are the model
+ * description's: tests/test_abuse.py passes the latter as -D options, by
+ * name from the committed model description.
  */
 #include <dlfcn.h>
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
+
+#if !defined(NX) || !defined(VR_X) || !defined(VR_K2) || !defined(VR_TAU_DIS_U) || !defined(VR_CONTROLLER) \
+    || !defined(COMPENSATED) || !defined(VR_CURRENT_SPEED) || !defined(VR_CURRENT_DIRECTION) \
+    || !defined(VR_K_INT) || !defined(VR_K_CUR)
+#error "compile with the model description's -DNX=... -DVR_...=... (see tests/test_abuse.py)"
+#endif
 
 typedef void *C;
 typedef void (*Logger)(void *, const char *, int, const char *, const char *, ...);
@@ -40,6 +48,7 @@ FN(int, fmi2ExitInitializationMode, C)
 FN(int, fmi2Reset, C)
 FN(int, fmi2Terminate, C)
 FN(int, fmi2SetReal, C, const unsigned *, size_t, const double *)
+FN(int, fmi2SetInteger, C, const unsigned *, size_t, const int *)
 FN(int, fmi2GetReal, C, const unsigned *, size_t, double *)
 FN(int, fmi2SetDebugLogging, C, int, size_t, const char *const *)
 FN(int, fmi2DoStep, C, double, double, int)
@@ -70,7 +79,7 @@ int main(int argc, char **argv) {
     if (!lib) { fprintf(stderr, "%s\n", dlerror()); return 2; }
     LOAD(fmi2Instantiate); LOAD(fmi2FreeInstance); LOAD(fmi2SetupExperiment);
     LOAD(fmi2EnterInitializationMode); LOAD(fmi2ExitInitializationMode); LOAD(fmi2Reset);
-    LOAD(fmi2Terminate); LOAD(fmi2SetReal); LOAD(fmi2GetReal); LOAD(fmi2SetDebugLogging);
+    LOAD(fmi2Terminate); LOAD(fmi2SetReal); LOAD(fmi2SetInteger); LOAD(fmi2GetReal); LOAD(fmi2SetDebugLogging);
     LOAD(fmi2DoStep); LOAD(fmi2GetFMUstate); LOAD(fmi2SetFMUstate); LOAD(fmi2FreeFMUstate);
     LOAD(fmi2SerializedFMUstateSize); LOAD(fmi2SerializeFMUstate); LOAD(fmi2DeSerializeFMUstate);
     LOAD(fmi2NewDiscreteStates); LOAD(fmi2EnterContinuousTimeMode); LOAD(fmi2EnterEventMode);
@@ -78,8 +87,12 @@ int main(int argc, char **argv) {
     LOAD(fmi2GetDerivatives); LOAD(fmi2GetNominalsOfContinuousStates); LOAD(fmi2CompletedIntegratorStep);
     int cycles = atoi(argv[2]);
     Callbacks cb = {logger, NULL, NULL, NULL, NULL};
-    const unsigned vr_k2 = 6, vr_dis[3] = {45, 46, 47}, vr_x = 50;
+    const unsigned vr_k2 = VR_K2, vr_dis[3] = {VR_TAU_DIS_U, VR_TAU_DIS_U + 1, VR_TAU_DIS_U + 2}, vr_x = VR_X;
+    const unsigned vr_controller = VR_CONTROLLER, vr_current[2] = {VR_CURRENT_SPEED, VR_CURRENT_DIRECTION};
+    const unsigned vr_rates[2] = {VR_K_INT, VR_K_CUR};
+    const int compensated = COMPENSATED;
     const double dis[3] = {5.0, 5.0, 2.0}, nan_value = NAN;
+    const double current[2] = {0.2, 1.0}, turned[2] = {0.3, -2.0}, too_fast = 2.5, rates[2] = {0.03, 0.06};
     const char *cats[] = {"logCalls"};
     double x0 = 0.0;
     for (int k = 0; k < cycles; k++) {
@@ -90,10 +103,18 @@ int main(int argc, char **argv) {
         CHECK(fmi2EnterInitializationMode(c), 0);
         CHECK(fmi2SetReal(c, vr_dis, 3, dis), 0);
         CHECK(fmi2SetReal(c, &vr_k2, 1, &nan_value), 3);        /* refused */
+        CHECK(fmi2SetInteger(c, &vr_controller, 1, &compensated), 0);
+        CHECK(fmi2SetReal(c, vr_current, 2, current), 0);
+        CHECK(fmi2SetReal(c, vr_current, 1, &too_fast), 3);     /* refused */
         CHECK(fmi2ExitInitializationMode(c), 0);
         CHECK(fmi2DoStep(c, 0.0, -1.0, 0), 3);                  /* refused */
         double t = 0.0;
         for (int i = 0; i < 3; i++, t += 1.0) CHECK(fmi2DoStep(c, t, 1.0, 0), 0);
+        /* Between steps: a new current and new rates of the extension
+         * (tunable), and a current refused. */
+        CHECK(fmi2SetReal(c, vr_current, 2, turned), 0);
+        CHECK(fmi2SetReal(c, vr_rates, 2, rates), 0);
+        CHECK(fmi2SetReal(c, vr_current + 1, 1, &nan_value), 3); /* refused */
         void *s = NULL, *s2 = NULL;
         CHECK(fmi2GetFMUstate(c, &s), 0);
         CHECK(fmi2GetFMUstate(c, &s), 0);                       /* overwrite in place */
@@ -133,23 +154,28 @@ int main(int argc, char **argv) {
         CHECK(fmi2SetupExperiment(m, 0, 0.0, 0.0, 0, 0.0), 0);
         CHECK(fmi2EnterInitializationMode(m), 0);
         CHECK(fmi2SetReal(m, vr_dis, 3, dis), 0);
+        CHECK(fmi2SetInteger(m, &vr_controller, 1, &compensated), 0);
+        CHECK(fmi2SetReal(m, vr_current, 2, current), 0);
         CHECK(fmi2ExitInitializationMode(m), 0);
         EventInfo info;
         CHECK(fmi2NewDiscreteStates(m, &info), 0);
         if (!info.time_defined || info.time != 50.0) { fprintf(stderr, "cycle %d: no time event at 50 s\n", k); return 1; }
         CHECK(fmi2EnterContinuousTimeMode(m), 0);
-        double xs[10], dx[10], nom[10], bad[10];
+        double xs[NX], dx[NX], nom[NX], bad[NX];
         int enter = 0, stop = 0;
-        CHECK(fmi2GetContinuousStates(m, xs, 10), 0);
-        CHECK(fmi2GetNominalsOfContinuousStates(m, nom, 10), 0);
-        CHECK(fmi2GetDerivatives(m, dx, 9), 3);                   /* refused: nx */
-        for (int i = 0; i < 10; i++) bad[i] = nan_value;
-        CHECK(fmi2SetContinuousStates(m, bad, 10), 3);            /* refused: NaN */
+        CHECK(fmi2GetContinuousStates(m, xs, NX), 0);
+        CHECK(fmi2GetNominalsOfContinuousStates(m, nom, NX), 0);
+        CHECK(fmi2GetDerivatives(m, dx, NX - 1), 3);              /* refused: nx */
+        for (int i = 0; i < NX; i++) bad[i] = nan_value;
+        CHECK(fmi2SetContinuousStates(m, bad, NX), 3);            /* refused: NaN */
         for (int i = 0; i < 20; i++) {
-            CHECK(fmi2GetDerivatives(m, dx, 10), 0);
-            for (int j = 0; j < 10; j++) xs[j] += 0.05 * dx[j];
+            /* The current is a continuous input: it changes at any time. */
+            if (i == 10) CHECK(fmi2SetReal(m, vr_current, 2, turned), 0);
+            if (i == 11) CHECK(fmi2SetReal(m, vr_current, 1, &too_fast), 3); /* refused */
+            CHECK(fmi2GetDerivatives(m, dx, NX), 0);
+            for (int j = 0; j < NX; j++) xs[j] += 0.05 * dx[j];
             CHECK(fmi2SetTime(m, 0.05 * (i + 1)), 0);
-            CHECK(fmi2SetContinuousStates(m, xs, 10), 0);
+            CHECK(fmi2SetContinuousStates(m, xs, NX), 0);
             CHECK(fmi2CompletedIntegratorStep(m, 1, &enter, &stop), 0);
         }
         void *ms = NULL, *ms2 = NULL;
@@ -161,7 +187,7 @@ int main(int argc, char **argv) {
         free(buf);
         CHECK(fmi2EnterEventMode(m), 0);
         CHECK(fmi2SetFMUstate(m, ms2), 0);
-        CHECK(fmi2SetContinuousStates(m, xs, 10), 0);              /* continuous-time mode again */
+        CHECK(fmi2SetContinuousStates(m, xs, NX), 0);              /* continuous-time mode again */
         CHECK(fmi2FreeFMUstate(m, &ms), 0);
         if (k % 3 != 2) CHECK(fmi2FreeFMUstate(m, &ms2), 0);       /* else freed with the instance */
         CHECK(fmi2Terminate(m), 0);
