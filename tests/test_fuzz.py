@@ -28,6 +28,9 @@ def test_random_call_sequences_neither_crash_nor_hang(fmu_path):
     ok = int(re.search(r"OK (\d+)", out.stdout).group(1))
     err = int(re.search(r"Error (\d+)", out.stdout).group(1))
     assert ok > 5000 and err > 5000, out.stdout
+    # The current and the extension's rates are set both ways and read back.
+    accepted, refused = map(int, re.search(r"read back after a set: (\d+) accepted, (\d+) refused", out.stdout).groups())
+    assert accepted > 50 and refused > 50, out.stdout
 
 
 def test_the_model_exchange_functions_are_reached_and_succeed(fmu_path):

@@ -5,8 +5,11 @@ hang (timeout) is caught and reported with the seed and the calls that led
 to it. Everything is deterministic by seed. Arguments are hostile on
 purpose: NULL pointers, NaN, infinite, huge and subnormal numbers,
 out-of-range value references and enumeration items, calls in the wrong
-state, truncated, extended and corrupted serialized states. Pointers are
-only ever NULL or valid: no host can expect safety from a wild pointer.
+state, truncated, extended and corrupted serialized states. The ocean
+current and the compensated law's rates are set often, in and out of their
+bounds, and a refused value must leave the one read back as it was.
+Pointers are only ever NULL or valid: no host can expect safety from a
+wild pointer.
 
     python tools/fuzz_fmi.py --lib dist/fmu/binaries/linux64/AuvTracking.so \\
         --seed 1 --children 10 --calls 2000
@@ -40,6 +43,11 @@ SCENARIO = VARIABLES[VR["scenario"]]
 # Every scenario; and the open loop, whose thrust the host sets.
 SCENARIOS = list(range(SCENARIO.min, SCENARIO.max + 1))
 OPEN_LOOP = SELECTOR_VALUES.value("controller", "open_loop")
+COMPENSATED = SELECTOR_VALUES.value("controller", "compensated")
+# The current's inputs and the compensated law's extension rates, set by
+# an operation of their own.
+CURRENT = [VR["current_speed"], VR["current_direction"]]
+EXTENSION_RATES = [VR["K_int"], VR["K_cur"]]
 
 
 def number(x):
@@ -66,6 +74,7 @@ class Child:
         self.statuses = {}
         self.per_fn = {}
         self.ncalls = 0  # FMI function calls made
+        self.current_sets = [0, 0]  # current or extension rate: accepted, refused, read back
 
     def _log(self, env, name, status, category, message):
         assert category is not None and message is not None
@@ -126,9 +135,9 @@ class Child:
                 self.reset, self.set_real, self.get_real, self.set_int, self.get_int, self.set_bool,
                 self.get_bool, self.strings, self.do_step, self.get_state, self.set_state,
                 self.free_state, self.serialize, self.deserialize, self.logging, self.unsupported,
-                self.statuses_call, self.version, self.me_mode, self.me_array, self.me_time,
+                self.statuses_call, self.version, self.me_mode, self.me_array, self.me_time, self.current,
             ],
-            weights=[6, 4, 2, 4, 5, 5, 2, 2, 10, 10, 3, 3, 3, 3, 2, 14, 3, 3, 2, 3, 4, 2, 2, 2, 1, 4, 10, 4],
+            weights=[6, 4, 2, 4, 5, 5, 2, 2, 10, 10, 3, 3, 3, 3, 2, 14, 3, 3, 2, 3, 4, 2, 2, 2, 1, 4, 10, 4, 5],
         )[0]
         op()
 
@@ -164,9 +173,14 @@ class Child:
         if self.rng.random() < 0.5:
             value = (C.c_int * 1)(self.rng.choice(SCENARIOS))
             self.status("fmi2SetInteger", self.f["fmi2SetInteger"](inst[0], (C.c_uint * 1)(VR["scenario"]), 1, value))
-        if self.rng.random() < 0.3:
+        r = self.rng.random()
+        if r < 0.6:
+            law = OPEN_LOOP if r < 0.3 else COMPENSATED
             controller = (C.c_uint * 1)(VR["controller"])
-            self.status("fmi2SetInteger", self.f["fmi2SetInteger"](inst[0], controller, 1, (C.c_int * 1)(OPEN_LOOP)))
+            self.status("fmi2SetInteger", self.f["fmi2SetInteger"](inst[0], controller, 1, (C.c_int * 1)(law)))
+        if self.rng.random() < 0.5:
+            current = (C.c_double * 2)(self.rng.uniform(0.0, 0.5), self.rng.uniform(-4.0, 4.0))
+            self.status("fmi2SetReal", self.f["fmi2SetReal"](inst[0], (C.c_uint * 2)(*CURRENT), 2, current))
         self.status("fmi2ExitInitializationMode", self.f["fmi2ExitInitializationMode"](inst[0]))
         inst[1] = 0.0
         if self.rng.random() < 0.5:
@@ -240,6 +254,31 @@ class Child:
 
     def set_real(self):
         self._set("fmi2SetReal", REALS, C.c_double, self.real)
+
+    def current(self):
+        """One of the current's inputs or the extension's rates set on its
+        own, in or out of its bounds, and read back: the value set if it
+        was accepted, the one before if it was refused."""
+        inst = self.comp()
+        c = inst[0] if inst else None
+        vr = self.rng.choice(CURRENT + EXTENSION_RATES)
+        if self.rng.random() < 0.6:
+            x = self.rng.uniform(0.0, 2.0) if vr != VR["current_direction"] else self.rng.uniform(-10.0, 10.0)
+        else:
+            x = self.rng.choice([-0.1, -5e-324, 2.0, 2.0000000001, 3.0, 100.0, 1e300, math.nan, math.inf, -math.inf, 0.0])
+        va = (C.c_uint * 1)(vr)
+        before, after = (C.c_double * 1)(), (C.c_double * 1)()
+        read = lambda out: c is not None and self.f["fmi2GetReal"](c, va, 1, out) == 0
+        had = read(before)
+        self.note(f"fmi2SetReal({'NULL' if c is None else hex(c)}, vr=[{vr}] ({VARIABLES[vr].name}), value=[{number(x)}])")
+        s = self.status("fmi2SetReal", self.f["fmi2SetReal"](c, va, 1, (C.c_double * 1)(x)))
+        if had and read(after):
+            self.current_sets[0 if s == 0 else 1] += 1
+            want = x if s == 0 else before[0]
+            if not (after[0] == want or (math.isnan(want) and math.isnan(after[0]))):
+                raise AssertionError(f"{VARIABLES[vr].name}: set {x} (status {s}), was {before[0]}, reads {after[0]}")
+            if s == 0 and not math.isfinite(x):
+                raise AssertionError(f"{VARIABLES[vr].name} = {x} accepted")
 
     def get_real(self):
         def check(v, x):
@@ -486,11 +525,12 @@ def child(args):
         for _ in range(args.calls):
             ch.call()
         ch.finish()
-    print(json.dumps({"calls": ch.ncalls, "statuses": ch.statuses, "messages": ch.messages, "per_fn": ch.per_fn}))
+    print(json.dumps({"calls": ch.ncalls, "statuses": ch.statuses, "messages": ch.messages, "per_fn": ch.per_fn,
+                      "current_sets": ch.current_sets}))
 
 
 def parent(args):
-    total, statuses, failures, messages, per_fn = 0, {}, [], 0, {}
+    total, statuses, failures, messages, per_fn, current_sets = 0, {}, [], 0, {}, [0, 0]
     with tempfile.TemporaryDirectory() as tmp:
         for k in range(args.children):
             seed = args.seed + k
@@ -514,6 +554,7 @@ def parent(args):
             res = json.loads(p.stdout.strip().splitlines()[-1])
             total += res["calls"]
             messages += res["messages"]
+            current_sets = [a + b for a, b in zip(current_sets, res["current_sets"])]
             for s, n in res["statuses"].items():
                 statuses[s] = statuses.get(s, 0) + n
             for name, counts in res["per_fn"].items():
@@ -523,6 +564,7 @@ def parent(args):
     names = {"0": "OK", "1": "Warning", "2": "Discard", "3": "Error", "4": "Fatal"}
     print(f"fuzz: {total} FMI calls in {args.children - len(failures)} of {args.children} children, seeds {args.seed}..{args.seed + args.children - 1}")
     print("statuses: " + ", ".join(f"{names[s]} {n}" for s, n in sorted(statuses.items())) + f"; {messages} log messages")
+    print(f"current and extension rates read back after a set: {current_sets[0]} accepted, {current_sets[1]} refused")
     if args.verbose:
         for name, c in sorted(per_fn.items()):
             print(f"  {name:<32} OK {c[0]:>6}  Discard {c[2]:>5}  Error {c[3]:>6}  Fatal {c[4]:>3}")
