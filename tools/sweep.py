@@ -2,7 +2,7 @@
 
     .venv/bin/python tools/sweep.py [--study gains|montecarlo|all] [--runs N] [--out DIR]
         [--scheduler tcp://HOST:PORT | --workers N] [--fmu FMU] [--fmu-on-workers PATH]
-        [--seed S] [--batch B] [--no-progress]
+        [--seed S] [--max-current V] [--batch B] [--no-progress]
     .venv/bin/python tools/sweep.py --rerun DIR/montecarlo.parquet --run-id K
 
 Without --scheduler it starts a LocalCluster on 127.0.0.1 (one single-threaded
@@ -16,9 +16,11 @@ file, or as a path valid on every worker with --fmu-on-workers. The studies
   1 m/s and K2 x speed (C3 = 1.5) with the paper's constant disturbance
   (5 N, 5 N, 2 N m), and K2 x speed without disturbance; the analytic bound
   on K2 (docs/paper-notes.md section 3) is drawn over them.
-- montecarlo: each draw has uniform +-20 % errors on Table II's coefficients
-  and one of three disturbances (the paper's, random constant, random slowly
-  varying); each draw is run with each law the FMU offers (backstepping and,
+- montecarlo: each draw has uniform +-20 % errors on Table II's coefficients,
+  one of three disturbances (the paper's, random constant, random slowly
+  varying) and an earth-fixed current (speed uniform in [0, --max-current],
+  default 0.3 m/s, direction uniform in [0, 2 pi), through the FMU's inputs
+  current_speed and current_direction); each draw is run with each law the FMU offers (backstepping and,
   when the model description lists it, compensated) and in two ways of
   applying the errors: "shared" (set as FMU parameters: plant and controller
   change together) and "plant" (the ten damping derivatives change in the
@@ -46,7 +48,7 @@ ROOT = pathlib.Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT / "tools"))
 
 import sweep_run  # noqa: E402
-from sweep_studies import DEFAULT_RUNS, MODES, FmuInfo, build, montecarlo_laws  # noqa: E402
+from sweep_studies import DEFAULT_RUNS, MAX_CURRENT, MODES, FmuInfo, build, montecarlo_laws  # noqa: E402
 from sweep_summary import gains_summary, montecarlo_summary  # noqa: E402
 
 RESULT_FIELDS = sweep_run.RESULT_FIELDS
@@ -189,7 +191,7 @@ def same_bits(a, b):
 
 
 def execute(study, info, args, client):
-    specs, rows = build(info, study, args.runs or DEFAULT_RUNS[study], args.seed)
+    specs, rows = build(info, study, args.runs or DEFAULT_RUNS[study], args.seed, args.max_current)
     fmu = info.data if args.fmu_on_workers is None else args.fmu_on_workers
     print(f"{study}: {len(specs)} runs")
     if study == "montecarlo":
@@ -242,6 +244,8 @@ def main(argv=None):
     p.add_argument("--study", choices=["gains", "montecarlo", "all"], default="all")
     p.add_argument("--runs", type=int, default=None, help="runs per study (default: gains 600, montecarlo 600)")
     p.add_argument("--seed", type=int, default=1, help="Monte Carlo seed; draw j uses seed * 1000000 + j (default 1)")
+    p.add_argument("--max-current", type=float, default=MAX_CURRENT,
+                   help=f"Monte Carlo: largest current speed in m/s (default {MAX_CURRENT:g}; 0: still water)")
     p.add_argument("--scheduler", default=None, help="address of a running Dask scheduler, tcp://HOST:PORT (default: a LocalCluster)")
     p.add_argument("--workers", type=int, default=None, help="LocalCluster worker processes (default: one per core)")
     p.add_argument("--fmu-on-workers", default=None, help="path of the FMU valid on every worker (default: send its bytes)")
@@ -250,6 +254,8 @@ def main(argv=None):
     p.add_argument("--rerun", default=None, help="a table written by this tool: run --run-id again and compare")
     p.add_argument("--run-id", type=int, default=None)
     args = p.parse_args(argv)
+    if not 0.0 <= args.max_current <= 2.0:
+        p.error("--max-current: a speed in [0, 2] m/s, the FMU's range of current_speed")
     if args.rerun:
         if args.run_id is None:
             p.error("--rerun needs --run-id")
@@ -278,7 +284,8 @@ def main(argv=None):
 
         for study in studies:
             rows, wall = execute(study, info, args, client)
-            meta = {"study": study, "runs": len(rows), "seed": args.seed, "fmu_sha256": info.sha256,
+            meta = {"study": study, "runs": len(rows), "seed": args.seed, "max_current_mps": args.max_current,
+                    "fmu_sha256": info.sha256,
                     "controller_laws": info.laws, "n_unit_in_fmu": info.n_unit, "speeds_in": "rpm"}
             write_table(rows, out / study, meta)
             counts = {k: sum(r["stop_reason"] == k for r in rows) for k in sorted({r["stop_reason"] for r in rows})}

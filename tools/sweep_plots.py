@@ -25,6 +25,7 @@ KIND_TITLE = {
     "constant": "random constant disturbance",
     "slow": "random slowly varying disturbance",
 }
+MODES_SHOWN = ("shared", "plant")
 MODE_TITLE = {
     "shared": "coefficients shared by plant and controller",
     "plant": "damping errors in the plant only",
@@ -188,6 +189,8 @@ def montecarlo_figures(rows, info, out):
     note = "" if "compensated" in laws else "  (this FMU offers no compensated law: the paper's law alone)"
     draws = [r for r in rows if r["group"] == "draw"]
     nominal = {(r["mode"], r["law"]): r for r in rows if r["group"] == "nominal"}
+    top = max((r.get("current_speed_mps", 0.0) for r in draws), default=0.0)
+    water = f", a current of up to {top:.2g} m/s" if top > 0 else ""
     written = []
     for key, fname, xlabel, title, limit in [
         ("steady_pos_error_max_m", "montecarlo_pos_error.png", "max pos_error over 300-500 s [m]", "steady position error", 0.5),
@@ -224,7 +227,7 @@ def montecarlo_figures(rows, info, out):
                 if j == 0:
                     ax.set_ylabel("fraction of runs")
                 ax.legend(fontsize=8, loc="upper left")
-        fig.suptitle(f"Monte Carlo, {title}: +-20 % errors on Table II's coefficients, circle, 500 s{note}")
+        fig.suptitle(f"Monte Carlo, {title}: +-20 % errors on Table II's coefficients{water}, circle, 500 s{note}")
         fig.savefig(out / fname, dpi=DPI)
         plt.close(fig)
         written.append(fname)
@@ -250,4 +253,42 @@ def montecarlo_figures(rows, info, out):
     fig.savefig(out / "montecarlo_sensitivity.png", dpi=DPI)
     plt.close(fig)
     written.append("montecarlo_sensitivity.png")
+    if any(r.get("current_speed_mps", 0.0) > 0 for r in draws):
+        written.append(current_figure(draws, laws, out, note))
     return written
+
+
+KIND_MARKER = {"paper": "o", "constant": "s", "slow": "^"}
+
+
+def current_figure(draws, laws, out, note=""):
+    """montecarlo_current.png: the steady position error of each draw
+    against its current's speed, one panel per mode; a run that stopped is
+    an x at the top."""
+    fig, axes = plt.subplots(1, 2, figsize=(15, 5.8), constrained_layout=True, sharey=True)
+    top = 200.0  # m: where the stopped runs are drawn
+    for ax, mode in zip(axes, MODES_SHOWN):
+        for law in laws:
+            color = LAW_STYLE[law]["color"]
+            for kind in KIND_TITLE:
+                sub = [r for r in draws if r["mode"] == mode and r["law"] == law and r["dis_kind"] == kind]
+                done = [r for r in sub if r["completed"]]
+                ax.semilogy([r["current_speed_mps"] for r in done], [max(r["steady_pos_error_max_m"], 1e-6) for r in done],
+                            KIND_MARKER[kind], color=color, ms=5, alpha=0.75, mfc="none" if kind != "paper" else color,
+                            label=f"{LAW_STYLE[law]['label']}, {KIND_TITLE[kind]}")
+                stopped = [r for r in sub if not r["completed"]]
+                if stopped:
+                    ax.plot([r["current_speed_mps"] for r in stopped], [top] * len(stopped), "x", color=color, ms=9, mew=2,
+                            label=f"{LAW_STYLE[law]['label']}: stopped ({len(stopped)})")
+        ax.axhline(0.5, color="0.3", lw=1.2, ls="--", label="Table I limit, 0.5 m")
+        ax.set_ylim(1e-4, 2 * top)
+        ax.set_xlabel("speed of the current [m/s] (direction uniform in 0-360 deg)")
+        ax.set_title(MODE_TITLE[mode], fontsize=10)
+        ax.grid(True, which="both", alpha=0.3)
+    axes[0].set_ylabel("max pos_error over 300-500 s [m] (log)")
+    axes[1].legend(fontsize=7.5, loc="center right")
+    fig.suptitle("Monte Carlo: the steady position error against the speed of the earth-fixed current, "
+                 "+-20 % errors on Table II's coefficients, circle, 500 s" + note)
+    fig.savefig(out / "montecarlo_current.png", dpi=DPI)
+    plt.close(fig)
+    return "montecarlo_current.png"

@@ -11,7 +11,9 @@ A run is described by a plain, JSON-serializable dict (a "spec"):
 
     run_id         int
     start          {FMU variable name: value}, set in initialization mode
-                   (int for Enumeration/Integer, bool for Boolean, float for Real)
+                   (int for Enumeration/Integer, bool for Boolean, float for Real);
+                   the inputs current_speed (m/s) and current_direction (rad)
+                   of an earth-fixed current among them, held over the run
     disturbance    None or {"mean", "amp", "period", "phase"}: three numbers
                    each (surge N, sway N, yaw N m); the body-frame disturbance
                    tau_k(t) = mean_k + amp_k sin(2 pi t / period_k + phase_k),
@@ -21,10 +23,12 @@ A run is described by a plain, JSON-serializable dict (a "spec"):
     plant_delta    {Table II damping derivative: plant value - controller value}
                    (SNAME sign): the plant-only coefficient error, applied as
                    the equivalent body-frame force through the same inputs,
-                   evaluated from u, v, r at the start of every step (the
-                   force the extra damping exerts: -D(nu) nu of
-                   docs/paper-notes.md section 1 with d = -derivative, for
-                   the differences); {} for none
+                   evaluated from the velocity relative to the water u_r,
+                   v_r, r at the start of every step (the force the extra
+                   damping exerts: -D(nu_r) nu_r of docs/paper-notes.md
+                   section 1 and docs/current.md (K3) with d = -derivative,
+                   for the differences; u, v for an FMU without u_r, v_r,
+                   the same in still water); {} for none
     stop_time      s (500)
     interval       s, the communication step (each doStep takes
                    ceil(interval / step) RK4 substeps inside the FMU)
@@ -58,10 +62,12 @@ from fmpy.fmi2 import (
 )
 from fmpy.logging import addLoggerProxy
 
-# Outputs sampled at every communication point; u, v, r only when the plant
-# has its own damping coefficients.
+# Outputs sampled at every communication point; the velocity relative to
+# the water only when the plant has its own damping coefficients (the
+# damping acts on it; an FMU without a current has u and v alone).
 SAMPLED = ["pos_error", "heading_error", "n_p", "n_s", "D_r"]
-VELOCITIES = ["u", "v", "r"]
+VELOCITIES = ["u_r", "v_r", "r"]
+VELOCITIES_STILL_WATER = ["u", "v", "r"]
 DISTURBANCE_INPUTS = ["tau_dis_u", "tau_dis_v", "tau_dis_r"]
 # The damping derivatives of Table II a plant-only error may change, and the
 # velocity each multiplies: X = X_u u + X_uu |u| u, Y = (Y_v + Y_vv |v|) v +
@@ -92,6 +98,7 @@ class Model:
         self.variables = {v.name: v for v in self.md.modelVariables}
         self.vr = {name: v.valueReference for name, v in self.variables.items()}
         self.to_rpm = speed_to_rpm(self.md, self.variables["n_p"].unit)
+        self.velocities = VELOCITIES if all(n in self.variables for n in VELOCITIES) else VELOCITIES_STILL_WATER
 
 
 def speed_to_rpm(md, unit_name):
@@ -259,7 +266,7 @@ def run(spec, fmu):
     delta = spec.get("plant_delta") or {}
     dis = spec.get("disturbance")
     varying = bool(delta) or (dis is not None and any(dis["amp"]))
-    names = SAMPLED + (VELOCITIES if delta else [])
+    names = SAMPLED + (m.velocities if delta else [])
     k = len(names)
     h = float(spec["interval"])
     n = int(round(float(spec["stop_time"]) / h))

@@ -19,6 +19,8 @@ GAINS_INTERVAL = 0.1  # s, communication step where the inputs stay constant
 MISMATCH_INTERVAL = 0.01  # s, = the FMU's RK4 step: the equivalent damping force is updated every substep
 REL_ERROR = 0.2  # +-20 % on Table II's coefficients
 SLOW_PERIODS = (60.0, 300.0)  # s, range of the periods of a slowly varying disturbance
+MAX_CURRENT = 0.3  # m/s: a draw's current speed is uniform in [0, MAX_CURRENT], its direction in [0, 2 pi)
+CURRENT_INPUTS = ("current_speed", "current_direction")  # m/s, rad (docs/current.md)
 DISTURBANCE_KINDS = ("paper", "constant", "slow")
 MODES = ("shared", "plant")
 DEFAULT_RUNS = {"gains": 600, "montecarlo": 600}
@@ -157,11 +159,15 @@ def montecarlo_laws(info):
     return laws
 
 
-def draw(info, seed, draw_index, bound=PAPER_DISTURBANCE):
+def draw(info, seed, draw_index, bound=PAPER_DISTURBANCE, max_current=MAX_CURRENT):
     """The random inputs of one draw, from its seed alone: relative errors
     of Table II's coefficients (uniform in +-REL_ERROR, in the model
     description's order), then the disturbance of kind
-    DISTURBANCE_KINDS[draw_index % 3] (12 numbers drawn whatever the kind)."""
+    DISTURBANCE_KINDS[draw_index % 3] (12 numbers drawn whatever the kind),
+    then the earth-fixed current (speed m/s uniform in [0, max_current],
+    direction rad uniform in [0, 2 pi); drawn after the rest, so the
+    coefficients and the disturbance of a seed are those it had before the
+    current was drawn)."""
     rng = np.random.default_rng(seed)
     errs = rng.uniform(-REL_ERROR, REL_ERROR, size=len(info.table2))
     u = rng.uniform(size=(4, 3))
@@ -174,20 +180,28 @@ def draw(info, seed, draw_index, bound=PAPER_DISTURBANCE):
     else:  # slow: mean in +-bound/2, amplitude up to bound/2, so |tau| <= bound
         lo, hi = SLOW_PERIODS
         dis = _disturbance((u[0] - 0.5) * b, 0.5 * u[1] * b, lo + (hi - lo) * u[2], 2.0 * math.pi * u[3])
-    return dict(zip(info.table2, (float(e) for e in errs))), kind, dis
+    c = rng.uniform(size=2)
+    current = (float(max_current * c[0]), float(2.0 * math.pi * c[1]))
+    return dict(zip(info.table2, (float(e) for e in errs))), kind, dis, current
 
 
-def montecarlo_study(info, runs, seed):
+def montecarlo_study(info, runs, seed, max_current=MAX_CURRENT):
+    """Specs and rows of the Monte Carlo draws, and of the nominal
+    coefficients with the paper's disturbance in still water. The current
+    is set through the FMU's inputs current_speed and current_direction
+    (start values, held over the run) when the FMU has them; without them
+    every run is in still water."""
     laws = montecarlo_laws(info)
     per_draw = len(MODES) * len(laws)
     n_draws = max(len(DISTURBANCE_KINDS), int(math.ceil(runs / per_draw)))
-    draws = [(-1, "nominal", {n: 0.0 for n in info.table2}, "paper", _disturbance(PAPER_DISTURBANCE))]
+    has_current = all(name in info.vars for name in CURRENT_INPUTS)
+    draws = [(-1, "nominal", {n: 0.0 for n in info.table2}, "paper", _disturbance(PAPER_DISTURBANCE), (0.0, 0.0))]
     for j in range(n_draws):
         s = int(seed) * 1_000_000 + j
-        errs, kind, dis = draw(info, s, j)
-        draws.append((j, s, errs, kind, dis))
+        errs, kind, dis, current = draw(info, s, j, max_current=max_current if has_current else 0.0)
+        draws.append((j, s, errs, kind, dis, current))
     specs, rows = [], []
-    for j, s, errs, kind, dis in draws:
+    for j, s, errs, kind, dis, current in draws:
         group = "nominal" if j < 0 else "draw"
         run_seed = -1 if j < 0 else s
         for mode in MODES:
@@ -196,6 +210,8 @@ def montecarlo_study(info, runs, seed):
             for law, value in laws:
                 run_id = len(specs)
                 start = {"scenario": info.circle, "controller": value}
+                if j >= 0 and has_current:
+                    start.update(zip(CURRENT_INPUTS, current))
                 if mode == "shared":
                     start.update(plant)
                     delta, interval = {}, GAINS_INTERVAL
@@ -211,6 +227,7 @@ def montecarlo_study(info, runs, seed):
                 for key in ("mean", "amp", "period", "phase"):
                     for axis, x in zip("uvr", dis[key]):
                         row[f"dis_{key}_{axis}"] = x
+                row["current_speed_mps"], row["current_direction_rad"] = current
                 row.update({f"err_{n}": applied[n] for n in info.table2})
                 row.update({f"plant_{n}": plant[n] for n in info.table2})
                 row["interval_s"] = interval
@@ -218,7 +235,7 @@ def montecarlo_study(info, runs, seed):
     return specs, rows
 
 
-def build(info, study, runs, seed):
+def build(info, study, runs, seed, max_current=MAX_CURRENT):
     if study == "gains":
         return gains_study(info, runs)
-    return montecarlo_study(info, runs, seed)
+    return montecarlo_study(info, runs, seed, max_current)

@@ -8,6 +8,9 @@ import numpy as np
 
 from sweep_studies import D_R_MIN, DISTURBANCE_KINDS, MODES, REL_ERROR, STEADY_FROM, STOP_TIME
 
+# Bins of the current's speed in the summary, m/s (the last one closed).
+CURRENT_BINS = (0.0, 0.1, 0.2, 0.3)
+
 def _nanq(x, q):
     x = np.asarray(x, dtype=float)
     x = x[~np.isnan(x)]
@@ -62,9 +65,12 @@ def montecarlo_summary(rows, info):
         lines.append("The FMU offers no `compensated` controller (its model description lists "
                      f"{', '.join(f'{k} = {v}' for k, v in info.laws.items())}): the paper's law runs alone.")
         lines.append("")
-    n = len({r["draw"] for r in rows if r["group"] == "draw"})
-    lines.append(f"{n} draws (+-{REL_ERROR:.0%} on {len(info.table2)} Table II coefficients), each with every law in both modes; "
-                 "steady maxima over 300-500 s; quantiles over the draws that ran to 500 s.")
+    draws = [r for r in rows if r["group"] == "draw"]
+    n = len({r["draw"] for r in draws})
+    top = max((r.get("current_speed_mps", 0.0) for r in draws), default=0.0)
+    water = (f"a current of up to {top:.3g} m/s (uniform speed and direction)" if top > 0 else "still water")
+    lines.append(f"{n} draws (+-{REL_ERROR:.0%} on {len(info.table2)} Table II coefficients, {water}), each with every law "
+                 "in both modes; steady maxima over 300-500 s; quantiles over the draws that ran to 500 s.")
     lines.append("")
     lines.append("| mode | disturbance | law | runs | stopped | pos. error median [m] | 90 % [m] | max [m] | heading 90 % [deg] | peak thruster 90 % [rpm] |")
     lines.append("|---|---|---|---|---|---|---|---|---|---|")
@@ -82,9 +88,38 @@ def montecarlo_summary(rows, info):
                     f"{_nanq(pos, 0.5):.3g} | {_nanq(pos, 0.9):.3g} | {np.nanmax(pos) if not all(np.isnan(pos)) else float('nan'):.3g} | "
                     f"{_nanq(head, 0.9):.3g} | {_nanq(peak, 0.9):.0f} |"
                 )
+    if top > 0:
+        lines += current_summary(draws, laws)
     nominal = [r for r in rows if r["group"] == "nominal"]
     lines.append("")
     for r in nominal:
         lines.append(f"- nominal coefficients, paper disturbance, {r['mode']}, {r['law']}: "
                      f"{r['steady_pos_error_max_m']:.4g} m, {r['steady_heading_error_max_deg']:.3g} deg")
+    return lines
+
+
+def current_summary(draws, laws):
+    """The steady position error by the speed of the current, over every
+    disturbance and both modes; the runs that stopped, with their current."""
+    lines = ["", "By the current's speed (every disturbance, both modes):", "",
+             "| current [m/s] | law | runs | stopped | pos. error median [m] | 90 % [m] | max [m] |", "|---|---|---|---|---|---|---|"]
+    edges = list(CURRENT_BINS[:-1]) + [max(CURRENT_BINS[-1], max(r["current_speed_mps"] for r in draws))]
+    for k, (lo, hi) in enumerate(zip(edges[:-1], edges[1:])):
+        last = k == len(edges) - 2
+        for law in laws:
+            sub = [r for r in draws if r["law"] == law and lo <= r["current_speed_mps"] and
+                   (r["current_speed_mps"] <= hi if last else r["current_speed_mps"] < hi)]
+            if not sub:
+                continue
+            pos = [r["steady_pos_error_max_m"] for r in sub]
+            done = [x for x in pos if not math.isnan(x)]
+            lines.append(f"| {lo:g}-{hi:g} | {law} | {len(sub)} | {sum(not r['completed'] for r in sub)} | "
+                         f"{_nanq(pos, 0.5):.3g} | {_nanq(pos, 0.9):.3g} | {max(done) if done else float('nan'):.3g} |")
+    stopped = [r for r in draws if not r["completed"]]
+    if stopped:
+        lines.append("")
+    for r in stopped:
+        lines.append(f"- run {r['run_id']} ({r['mode']}, {r['law']}, {r['dis_kind']} disturbance) stopped at "
+                     f"{r['stop_time_s']:.2f} s in a current of {r['current_speed_mps']:.3f} m/s towards "
+                     f"{math.degrees(r['current_direction_rad']):.0f} deg: {r['message'][:160]}")
     return lines
