@@ -479,7 +479,7 @@
     </ScalarVariable>
     <!-- index 93 -->
     <ScalarVariable name="current_direction" valueReference="92" description="direction the current flows towards, from the earth x axis like psi" causality="input" variability="continuous">
-      <Real unit="rad" displayUnit="deg" start="0.0"/>
+      <Real unit="rad" displayUnit="deg" min="-1000.0" max="1000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 94 -->
     <ScalarVariable name="K_int" valueReference="93" description="rate at which the compensated controller's integral estimate takes over a constant body disturbance (0: off)" causality="parameter" variability="tunable" initial="exact">

@@ -198,6 +198,7 @@ def test_bad_currents_are_refused_naming_the_variable_and_change_nothing(fmu_pat
         ("current_speed", 2.5, "current_speed = 2.5 refused: above its maximum 2"),
         ("current_direction", math.nan, "current_direction = NaN refused: must be a finite number"),
         ("current_direction", -math.inf, "current_direction = -inf refused: must be a finite number"),
+        ("current_direction", 1e300, "current_direction = 1e300 refused: above its maximum 1000"),
         ("K_int", -0.01, "K_int = -0.01 refused: below its minimum 0"),
         ("K_cur", math.nan, "K_cur = NaN refused: must be a finite number"),
     ]
@@ -205,7 +206,7 @@ def test_bad_currents_are_refused_naming_the_variable_and_change_nothing(fmu_pat
         before = s.get(name)
         expect_error(s, lambda: s.set(name, bad), message)
         assert s.get(name) == before
-    # The largest speed is accepted, and so is any finite direction.
+    # Four turns more is the same water.
     s.set("current_direction", 1.0 + 8.0 * math.pi)
     s.set("current_direction", 1.0)
     # Nothing changed: the run goes on bit for bit as one that never saw them.

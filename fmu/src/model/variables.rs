@@ -387,7 +387,7 @@ pub const VARIABLES: [Var; vr::COUNT] = [
     local("der_z_v", vr::DERIVATIVE + 8, "N/s", "time derivative of z_v"),
     local("der_z_r", vr::DERIVATIVE + 9, "N.m/s", "time derivative of z_r"),
     within(current(0), 0.0, MAX_CURRENT_SPEED),
-    shown_in(current(1), "deg"),
+    shown_in(within(current(1), -1000.0, 1000.0), "deg"),
     observer(3, "1/s", (0.0, 100.0)),
     observer(4, "1/s", (0.0, 100.0)),
     output("u_r", "surge velocity relative to the water, u - u_c (u_c: the current along the bow)"),

@@ -144,9 +144,11 @@ fn the_current_and_the_extension_are_the_cores() {
     let speed = &VARIABLES[vr::CURRENT as usize];
     assert_eq!((speed.min, speed.max), (Some(0.0), Some(MAX_CURRENT_SPEED)));
     let direction = &VARIABLES[vr::CURRENT as usize + 1];
+    // Any angle the host means, like psi0's bounds: a hostile 1e300 is
+    // refused.
     assert_eq!(
         (direction.min, direction.max, direction.display_unit),
-        (None, None, Some("deg"))
+        (Some(-1000.0), Some(1000.0), Some("deg"))
     );
     for (i, f) in ObserverGains::FIELDS.iter().enumerate() {
         let v = &VARIABLES[vr::observer(i) as usize];
