@@ -9,6 +9,7 @@ perturbed coefficients.
 
 The clusters listen on 127.0.0.1 only and are closed by the tests."""
 
+import json
 import math
 import os
 import shutil
@@ -74,6 +75,11 @@ def test_study_covers_stops_and_all_kinds(serial):
     assert {r["dis_kind"] for r in mc} == {"paper", "constant", "slow"}
     done = [r for r in serial if r["completed"]]
     assert all(r["steady_pos_error_max_m"] >= 0 and r["peak_n_p_rpm"] > 0 for r in done)
+    # Each draw in its own current; the nominal run in still water.
+    draws = [r for r in mc if r["group"] == "draw"]
+    assert all(0 <= r["current_speed_mps"] <= sweep_studies.MAX_CURRENT for r in draws)
+    assert len({r["current_speed_mps"] for r in draws}) == 3 and max(r["current_speed_mps"] for r in draws) > 0.05
+    assert all(r["current_speed_mps"] == 0 for r in mc if r["group"] == "nominal")
 
 
 def test_distributed_rows_equal_serial_rows(study, serial, info, tmp_path):
@@ -101,7 +107,12 @@ def test_distributed_rows_equal_serial_rows(study, serial, info, tmp_path):
                     assert sweep.same_bits(float(r[k]), v), (k, r[k], v)
     stopped = next(r for r in serial if not r["completed"])
     slow_plant = next(r for r in serial if r.get("mode") == "plant" and r.get("dis_kind") == "slow")
-    for row in (stopped, slow_plant):
+    # A draw's current, as the row records it, is what its spec sets through the FMU's inputs.
+    in_current = next(r for r in serial if r.get("mode") == "shared" and r.get("current_speed_mps", 0) > 0.05)
+    for row in (slow_plant, in_current):
+        start = json.loads(row["spec"])["start"]
+        assert (start["current_speed"], start["current_direction"]) == (row["current_speed_mps"], row["current_direction_rad"])
+    for row in (stopped, slow_plant, in_current):
         table = tmp_path / f"{row['study']}.parquet"
         assert sweep.main(["--rerun", str(table), "--run-id", str(row["run_id"]), "--fmu", info.path]) == 0
 
@@ -142,14 +153,17 @@ def test_killed_worker_loses_no_row(study, serial, info):
         assert_same_rows(got, serial)
 
 
-def test_plant_only_damping_force_matches_perturbed_fmu(info):
+@pytest.mark.parametrize("current", [{}, {"current_speed": 0.3, "current_direction": 1.0}], ids=["still", "current"])
+def test_plant_only_damping_force_matches_perturbed_fmu(info, current):
     """In open loop (fixed thrust) the plant with its Table II damping
     derivatives changed by +-20 % (set as FMU parameters) and the nominal
     plant driven by the equivalent force through tau_dis_* (updated every
     0.01 s RK4 step) follow the same path to a small fraction of the change
-    the coefficients make."""
+    the coefficients make; in a current too, where the force is that of the
+    velocity relative to the water (from u and v instead, it is off by
+    twice the change)."""
     open_loop = info.laws["open_loop"]
-    thrust = {"scenario": info.circle, "controller": open_loop, "tau_u_in": 10.0, "tau_r_in": 0.4}
+    thrust = {"scenario": info.circle, "controller": open_loop, "tau_u_in": 10.0, "tau_r_in": 0.4, **current}
     factors = dict(zip(info.damping, [1.2, 0.8, 1.2, 0.8, 0.8, 1.2, 0.8, 1.2, 1.2, 0.8]))
     plant = {n: info.start[n] * f for n, f in factors.items()}
 
@@ -203,10 +217,16 @@ def test_draws_depend_on_seed_only(info):
     a = sweep_studies.draw(info, 1_000_003, 3)
     b = sweep_studies.draw(info, 1_000_003, 3)
     c = sweep_studies.draw(info, 1_000_004, 3)
-    assert a == b and a[0] != c[0]
-    errs, kind, dis = sweep_studies.draw(info, 5, 2)
+    assert a == b and a[0] != c[0] and a[3] != c[3]
+    errs, kind, dis, (speed, direction) = sweep_studies.draw(info, 5, 2)
     assert kind == "slow" and all(abs(e) <= sweep_studies.REL_ERROR for e in errs.values())
     assert all(abs(m) + a <= b + 1e-12 for m, a, b in zip(dis["mean"], dis["amp"], sweep_studies.PAPER_DISTURBANCE))
+    assert 0 <= speed <= sweep_studies.MAX_CURRENT and 0 <= direction < 2 * math.pi
+    # The current is drawn last: without it, the rest of the draw is the same.
+    assert sweep_studies.draw(info, 5, 2, max_current=0.0) == (errs, kind, dis, (0.0, direction))
+    currents = [sweep_studies.draw(info, 1_000_000 + j, j)[3] for j in range(60)]
+    assert max(v for v, _ in currents) > 0.25 and min(v for v, _ in currents) < 0.05
+    assert max(d for _, d in currents) > 5.5 and min(d for _, d in currents) < 0.8
 
 
 def test_unpacked_fmus_unused_for_a_week_are_pruned(tmp_path):
