@@ -24,7 +24,7 @@ CASES = [
     for shape in ("circle", "sinusoid")
     for dis in (False, True)
 ]
-STATES = ["x", "y", "psi", "u", "v", "r", "delta", "z_u", "z_v", "z_r"]
+STATES = ["x", "y", "psi", "u", "v", "r", "delta", "z_u", "z_v", "z_r", "b_u", "b_v", "b_r", "c_x", "c_y"]
 
 
 def _steady(res):
@@ -40,18 +40,21 @@ def _cosimulation(fmu_path, start):
 
 
 def _undisturbed(start):
-    """Cases whose steady error is zero in exact arithmetic: no disturbance,
-    or the compensated law, which cancels a constant one."""
-    return start["controller"] == "compensated" or "tau_dis_u" not in start
+    """Cases whose steady error is zero in exact arithmetic: no disturbance.
+    (With its default estimate of a current, the compensated law leaves
+    about a millimetre under the paper's disturbance, 5.4e-4 m on the circle
+    and 1.2e-3 m on the sinusoid (medians of the last 100 s): until the
+    heading has turned, it takes part of the body force for a current.)"""
+    return "tau_dis_u" not in start
 
 
-def test_model_description_declares_both_interfaces_and_ten_states(fmu_path):
+def test_model_description_declares_both_interfaces_and_fifteen_states(fmu_path):
     assert validate_fmu(fmu_path) == []
     md = read_model_description(fmu_path)
     assert md.coSimulation is not None and md.modelExchange is not None
     assert md.coSimulation.modelIdentifier == md.modelExchange.modelIdentifier == "AuvTracking"
     assert md.numberOfEventIndicators == 0
-    assert md.numberOfContinuousStates == 10
+    assert md.numberOfContinuousStates == 15
     assert [d.variable.name for d in md.derivatives] == [f"der_{s}" for s in STATES]
     assert [d.variable.derivative.name for d in md.derivatives] == STATES
     for d in md.derivatives:
@@ -112,6 +115,11 @@ def test_fixed_step_euler_follows_cosimulation(fmu_path, name, start):
     print(f"{name}: Euler steady pos_error {me_pos:.3e} m (CS {cs_pos:.3e} m), heading {me_head:.3e} rad")
     if _undisturbed(start):
         assert me_pos <= 2e-3
+    elif start["controller"] == "compensated":
+        # The law's millimetre is of the size of Euler's first-order error
+        # at 0.01 s (measured 7.6e-4 m against 5.4e-4 m on the circle,
+        # 1.09e-3 m against 1.25e-3 m on the sinusoid).
+        assert me_pos <= 2e-3 and abs(me_pos - cs_pos) <= 1e-3
     else:
         assert abs(me_pos - cs_pos) <= 0.01 * cs_pos
 
