@@ -2,7 +2,10 @@
 docs/compensated.md) through FMPy: its targets under the paper's
 disturbance and a slowly varying one, the paper's numbers without
 disturbance, its observer's estimates as outputs and FMU state, reset,
-and refused values."""
+and refused values. With its defaults the law estimates a current too
+(K_int, K_cur; tests/test_current.py has it in one); `PREVIOUS` is the law
+without that extension, bit for bit the law before it, where a test pins
+that law's numbers."""
 
 import math
 
@@ -14,6 +17,9 @@ from auvfmu.session import Session, simulate
 
 RATED_THRUST = 2.9 * 9.80665  # N, one thruster
 OUT = ["pos_error", "heading_error", "tau_u", "tau_r", "tau_dis_u_hat", "tau_dis_v_hat", "tau_dis_r_hat"]
+# The compensated law without the integral part and the current estimate,
+# at the observer bandwidth it had before them: the previous law bit for bit.
+PREVIOUS = {"L_obs": 1.0, "K_int": 0.0, "K_cur": 0.0}
 
 
 def run(fmu_path, start, inputs=None):
@@ -38,15 +44,31 @@ def run(fmu_path, start, inputs=None):
 
 @pytest.mark.parametrize("scenario", ["circle", "sinusoid"])
 def test_meets_the_specification_under_the_papers_disturbance(fmu_path, scenario):
+    """With the defaults: until the heading has turned enough the estimate
+    cannot tell the body force from a current and takes part of it for one,
+    so the error is not at the numerical floor, but within the goal."""
     paper = run(fmu_path, {"scenario": scenario, **PAPER_DISTURBANCE})
     comp = run(fmu_path, {"scenario": scenario, "controller": "compensated", **PAPER_DISTURBANCE})
     assert paper["steady"] > 1.0, paper  # the paper's law: 1.14 m / 1.11 m
-    assert comp["steady"] <= 0.01, comp  # measured about 1e-12 m
+    assert comp["steady"] <= 0.01, comp  # measured 3.1e-3 m (circle), 1.9e-3 m (sinusoid)
+    # Within Table I's 0.5 m over the whole run (measured peak 0.463 m).
+    assert comp["peak"] <= 0.49 and comp["within_from"] == 0.0, comp
+    assert comp["thrust"] <= RATED_THRUST, comp  # measured 7.1 N (circle), 4.6 N (sinusoid)
+    # It crabs into the side force: beyond the +-2 deg heading limit
+    # (measured 5.2 deg, 4.4 deg).
+    assert 4.0 < comp["heading_deg"] < 6.0, comp
+
+
+@pytest.mark.parametrize("scenario", ["circle", "sinusoid"])
+def test_without_its_extension_it_cancels_the_papers_disturbance_to_the_floor(fmu_path, scenario):
+    """The previous law's numbers (`PREVIOUS`): the estimate is the force
+    itself, and the error is at the numerical floor."""
+    comp = run(fmu_path, {"scenario": scenario, "controller": "compensated", **PAPER_DISTURBANCE, **PREVIOUS})
+    assert comp["steady"] <= 1e-9, comp  # measured 7.4e-13 m (circle), 1.5e-12 m (sinusoid)
     # Within Table I's 0.5 m over the whole run (measured peak 0.479 m).
     assert comp["peak"] <= 0.49 and comp["within_from"] == 0.0, comp
     assert comp["thrust"] <= RATED_THRUST, comp  # measured about 7 N
     assert comp["estimate"] == pytest.approx([5.0, 5.0, 2.0], abs=1e-9)
-    # It crabs into the side force: beyond the +-2 deg heading limit.
     assert 4.0 < comp["heading_deg"] < 6.0, comp
 
 
@@ -69,7 +91,9 @@ def test_a_slowly_varying_sway_force_is_tracked(fmu_path, scenario):
     inputs["tau_dis_v"] = 5.0 + 2.0 * np.sin(2.0 * math.pi * t / 100.0)
     start = {"scenario": scenario, "controller": "compensated", "tau_dis_u": 5.0, "tau_dis_r": 2.0}
     comp = run(fmu_path, start, inputs)
-    assert comp["steady"] <= 0.1, comp  # measured about 0.013 m
+    # Measured 4.7e-3 m (circle), 7.6e-3 m (sinusoid); without the
+    # extension 0.012 m, 0.013 m.
+    assert comp["steady"] <= 0.1, comp
 
 
 def _trace(s, t_end, h=0.5):
@@ -84,7 +108,9 @@ def test_the_estimates_are_fmu_state_replayed_bit_for_bit_and_cleared_by_reset(f
     a = Session(fmu_path, name="comp_a")
     a.start({"controller": "compensated", **PAPER_DISTURBANCE})
     a.run_to(5.0, 0.5)
-    assert 0.0 < a.get("tau_dis_u_hat") < 5.0  # converging
+    # On its way: well off zero and not settled (5.027 N at 5 s, 5.045 N
+    # after 500 s).
+    assert 1.0 < a.get("tau_dis_u_hat") and abs(a.get("tau_dis_u_hat") - 5.0) > 1e-3
     state = a.fmu.getFMUState()
     first = _trace(a, 40.0)
     a.fmu.setFMUState(state)
@@ -104,14 +130,21 @@ def test_the_estimates_are_fmu_state_replayed_bit_for_bit_and_cleared_by_reset(f
 
 
 def test_observer_parameters_are_tunable_and_bad_values_refused(fmu_path, expect_error):
+    """Without the extension (`PREVIOUS`), so that the estimate is the force
+    itself."""
     s = Session(fmu_path, name="comp_bad")
-    s.start({"controller": "compensated", **PAPER_DISTURBANCE})
+    s.start({"controller": "compensated", **PAPER_DISTURBANCE, **PREVIOUS})
     s.run_to(10.0, 1.0)
     for name in ("L_obs", "dis_max_force", "dis_max_moment"):
         before = s.get(name)
         for bad in (0.0, -1.0, math.nan, math.inf):
             expect_error(s, lambda: s.set(name, bad), name)
             assert s.get(name) == before
+    # The extension's rates may be 0 (off), not negative.
+    for name in ("K_int", "K_cur"):
+        for bad in (-1e-9, -1.0, math.nan, math.inf, 1e300):
+            expect_error(s, lambda: s.set(name, bad), name)
+            assert s.get(name) == 0.0
     # A tighter bound takes effect at once: the sway estimate used is
     # clipped, the estimate itself (the output) still converges.
     s.set("dis_max_force", 1.0)
