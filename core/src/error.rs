@@ -40,6 +40,9 @@ pub struct ParamError {
     pub value: f64,
     /// Why it was rejected.
     pub reason: &'static str,
+    /// For a list of values (the waypoints of a mission), the 0-based
+    /// index of the offending entry; `None` for a single value.
+    pub index: Option<usize>,
 }
 
 impl ParamError {
@@ -49,19 +52,26 @@ impl ParamError {
             name,
             value,
             reason,
+            index: None,
+        }
+    }
+
+    /// The same error at entry `index` (0-based) of a list.
+    pub const fn at(self, index: usize) -> Self {
+        Self {
+            index: Some(index),
+            ..self
         }
     }
 }
 
 impl fmt::Display for ParamError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(
-            f,
-            "invalid {} = {}: {}",
-            self.name,
-            Num(self.value),
-            self.reason
-        )
+        write!(f, "invalid {}", self.name)?;
+        if let Some(i) = self.index {
+            write!(f, "[{i}]")?;
+        }
+        write!(f, " = {}: {}", Num(self.value), self.reason)
     }
 }
 
@@ -224,5 +234,7 @@ mod tests {
             "{text}"
         );
         assert!(text.contains("with K2 = 0.3, D_r reaches 0"), "{text}");
+        let e = ParamError::new("waypoints", 12.5, "too close").at(3);
+        assert_eq!(e.to_string(), "invalid waypoints[3] = 12.5: too close");
     }
 }

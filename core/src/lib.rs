@@ -14,6 +14,7 @@ pub mod plant;
 pub mod reference;
 pub mod sim;
 pub mod thruster;
+pub mod waypoints;
 
 pub use controller::{ControlTerms, Controller, Gains};
 pub use current::Current;
@@ -24,3 +25,4 @@ pub use plant::Plant;
 pub use reference::{PathFrame, PathSample, Preset, Reference, Shape, Trajectory, PRESETS};
 pub use sim::{ControlMode, Outputs, Scenario, Simulation, Snapshot};
 pub use thruster::Thrusters;
+pub use waypoints::Waypoints;

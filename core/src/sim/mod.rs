@@ -15,6 +15,7 @@ use crate::observer::{sway_fade, water_fade};
 use crate::plant::Plant;
 use crate::reference::{PathFrame, PathSample, Reference};
 use crate::thruster::Allocation;
+use crate::waypoints::Waypoints;
 
 mod outputs;
 mod scenario;
@@ -61,6 +62,9 @@ pub struct Simulation {
     /// first RK4 stage. Every step leaves it at the new state; whatever
     /// changes the state or a setting clears it.
     kept: Option<Kept>,
+    /// The waypoint mission tracked instead of the scenario's trajectory,
+    /// if any ([`Simulation::with_waypoints`]).
+    mission: Option<Waypoints>,
 }
 
 /// One evaluation of the closed loop: the state derivative and what the
@@ -103,6 +107,19 @@ struct Loop {
 impl Simulation {
     /// A simulation at `t = 0` in the initial state of `scenario`.
     pub fn new(scenario: Scenario) -> Result<Self, ParamError> {
+        Self::build(scenario, None)
+    }
+
+    /// A simulation of `scenario` tracking the waypoint `mission` instead
+    /// of `scenario.trajectory` (docs/waypoints.md). Without
+    /// `scenario.initial` the vehicle starts at rest on the first leg,
+    /// heading along it, with the transformed point of eq. (10) on the first
+    /// waypoint.
+    pub fn with_waypoints(scenario: Scenario, mission: Waypoints) -> Result<Self, ParamError> {
+        Self::build(scenario, Some(mission))
+    }
+
+    fn build(scenario: Scenario, mission: Option<Waypoints>) -> Result<Self, ParamError> {
         scenario.validate()?;
         let plant = Plant::new(&scenario.vehicle)?;
         let mut controller = Controller::new(*plant.coefficients(), scenario.gains)?;
@@ -117,6 +134,7 @@ impl Simulation {
             open_loop: [0.0; 2],
             current_earth: scenario.current.earth(),
             kept: None,
+            mission,
         };
         sim.reset();
         Ok(sim)
@@ -124,14 +142,15 @@ impl Simulation {
 
     /// Back to `t = 0` and the initial state; keeps the scenario.
     pub fn reset(&mut self) {
-        let init = self.scenario.initial.unwrap_or([
-            -self.plant.coefficients().eps(),
-            0.0,
-            0.0,
-            0.0,
-            0.0,
-            0.0,
-        ]);
+        let eps = self.plant.coefficients().eps();
+        let [x0, y0, psi0] = match &self.mission {
+            Some(m) => m.start_pose(eps),
+            None => [-eps, 0.0, 0.0],
+        };
+        let init = self
+            .scenario
+            .initial
+            .unwrap_or([x0, y0, psi0, 0.0, 0.0, 0.0]);
         self.x = State::from_column_slice(&[
             init[0], init[1], init[2], init[3], init[4], init[5], 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
             0.0, 0.0, 0.0,
@@ -144,6 +163,21 @@ impl Simulation {
     /// The scenario.
     pub fn scenario(&self) -> &Scenario {
         &self.scenario
+    }
+
+    /// The waypoint mission tracked, if any.
+    pub fn waypoints(&self) -> Option<&Waypoints> {
+        self.mission.as_ref()
+    }
+
+    /// The reference at time `t` (s): the mission's if there is one, else
+    /// the scenario's trajectory.
+    #[inline(always)]
+    fn sample(&self, t: f64) -> PathSample {
+        match &self.mission {
+            Some(m) => m.sample(t),
+            None => self.scenario.trajectory.sample(t),
+        }
     }
 
     /// The plant.
@@ -169,7 +203,7 @@ impl Simulation {
 
     /// The reference frame (eqs. 8, 14) at time `t`, s.
     fn frame(&self, t: f64) -> PathFrame {
-        PathFrame::from_sample(&self.scenario.trajectory.sample(t))
+        PathFrame::from_sample(&self.sample(t))
     }
 
     /// The closed loop at `(t, x)` given the reference frame at `t`: the
@@ -239,7 +273,7 @@ impl Simulation {
                         let nu_w = Vector3::new(nu[0] - sc * nu_c[0], nu[1] - sc * nu_c[1], nu[2]);
                         in_water = sc > 0.0;
                         let wf = if sc > 0.0 {
-                            let s = self.scenario.trajectory.sample(t);
+                            let s = self.sample(t);
                             let sub =
                                 |d: [f64; 2], k: f64| [d[0] - k * c_hat[0], d[1] - k * c_hat[1]];
                             PathFrame::from_sample(&PathSample {

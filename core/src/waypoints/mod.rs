@@ -1,0 +1,437 @@
+//! Waypoint missions: 2 to 64 waypoints in the plane turned into a
+//! reference that is C3 in time, straight between the turns
+//! (docs/waypoints.md).
+//!
+//! The reference starts from rest at the first waypoint with the paper's
+//! acceleration (0.02 m/s²), eased into the cruise speed so that the jerk
+//! stays continuous; then it runs at the cruise speed `U` on the straight
+//! legs, exactly on the line through their waypoints, and turns inside
+//! each corner on a polynomial of degree 7 in time per axis whose
+//! curvature never exceeds `1/R` ([`blend`]). After the last waypoint it
+//! goes on straight along the last leg at `U`.
+
+mod blend;
+mod presets;
+mod turn;
+
+pub use presets::{SURVEY_LINE, SURVEY_LINES, SURVEY_SPACING};
+
+pub use turn::{default_turn_radius, smallest_radius, SteadyTurn, TURN_THRUST_SHARE};
+
+use crate::error::ParamError;
+use crate::reference::{PathFrame, PathSample, Reference};
+use blend::Septic;
+
+/// Most waypoints a mission takes.
+pub const MAX_WAYPOINTS: usize = 64;
+const MAX_LEGS: usize = MAX_WAYPOINTS - 1;
+const MAX_CORNERS: usize = MAX_WAYPOINTS - 2;
+const MAX_KNOTS: usize = 2 * MAX_CORNERS + 1;
+
+/// Acceleration of the start from rest, m/s² (the paper's 0.02).
+pub const ACCEL: f64 = 0.02;
+/// Cruise speed when none is given, m/s (the paper's).
+pub const DEFAULT_CRUISE_SPEED: f64 = 1.0;
+/// Smallest cruise speed accepted, m/s.
+pub const MIN_CRUISE_SPEED: f64 = 0.2;
+/// Largest cruise speed accepted, m/s (the speed rating, docs/paper-notes.md
+/// section 4).
+pub const MAX_CRUISE_SPEED: f64 = 2.0;
+/// Smallest turn radius accepted, m (a radius whose steady turn needs more
+/// than the full thrust rating is refused too).
+pub const MIN_TURN_RADIUS: f64 = 1.0;
+/// Largest turn radius accepted, m.
+pub const MAX_TURN_RADIUS: f64 = 1000.0;
+/// Sharpest turn accepted at a corner, rad (150 deg).
+pub const MAX_TURN: f64 = 5.0 * core::f64::consts::PI / 6.0;
+/// Share of the cruise speed the reference never falls below after the
+/// start (eq. 6's denominator needs the speed clear of zero wherever the
+/// path curves; at 0.2 m/s cruise this is 0.1 m/s, four times the
+/// 0.023 m/s where the denominator vanishes).
+pub const SPEED_FLOOR: f64 = 0.5;
+/// Constant acceleration of the start lasts `RAMP U / a`, s.
+const RAMP: f64 = 0.8;
+/// The ease from the acceleration into the cruise lasts `EASE U / a`, s.
+const EASE: f64 = 0.4;
+/// Smallest cut-back, as a share of the turn radius (a near-straight
+/// corner gets a blend long enough for its polynomial to be well
+/// conditioned).
+const MIN_CUT: f64 = 0.05;
+/// The cut-back is made this much larger than the curvature bound needs.
+const CUT_MARGIN: f64 = 1e-6;
+
+/// A waypoint mission as a time-parametrized [`Reference`]. `Copy`, no
+/// allocation: fixed arrays sized for [`MAX_WAYPOINTS`].
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Waypoints {
+    n: usize,
+    points: [[f64; 2]; MAX_WAYPOINTS],
+    /// Unit direction of each leg.
+    dirs: [[f64; 2]; MAX_LEGS],
+    speed: f64,
+    radius: f64,
+    /// Where and when (m, s) the straight part of each leg begins.
+    line_p: [[f64; 2]; MAX_LEGS],
+    line_t: [f64; MAX_LEGS],
+    /// When each corner's blend begins (s), one over its duration (1/s),
+    /// and its polynomial.
+    corner_t: [f64; MAX_CORNERS],
+    corner_rate: [f64; MAX_CORNERS],
+    corner: [Septic; MAX_CORNERS],
+    /// Cut-back, pass distance (m) and largest curvature (1/m) per corner.
+    cut: [f64; MAX_CORNERS],
+    pass: [f64; MAX_CORNERS],
+    kappa: [f64; MAX_CORNERS],
+    /// The smallest speed after the start, m/s.
+    min_speed: f64,
+    /// Start times of the pieces after the start: line 0, corner 0,
+    /// line 1, ... (`2 n - 3` of them), s.
+    knots: [f64; MAX_KNOTS],
+}
+
+/// A refused mission: `waypoints` at the waypoint `index` (0-based).
+fn bad_point(index: usize, value: f64, reason: &'static str) -> ParamError {
+    ParamError::new("waypoints", value, reason).at(index)
+}
+
+impl Waypoints {
+    /// A mission through `points` (m) at `cruise_speed` (m/s, in
+    /// [[`MIN_CRUISE_SPEED`], [`MAX_CRUISE_SPEED`]]) turning on
+    /// `turn_radius` (m, in [[`MIN_TURN_RADIUS`], [`MAX_TURN_RADIUS`]];
+    /// `None`: [`default_turn_radius`] at that speed).
+    ///
+    /// Refused, by name (`waypoints` with the index of the waypoint,
+    /// `cruise_speed`, `turn_radius`): fewer than 2 or more than
+    /// [`MAX_WAYPOINTS`] points, a coordinate that is not finite, a leg
+    /// shorter than the turns at its ends need (the first leg also the
+    /// start from rest, [`Self::start_distance`]), a turn sharper than
+    /// [`MAX_TURN`], a speed or radius out of range, a radius whose
+    /// steady turn needs more than the thrusters' rating.
+    pub fn new(
+        points: &[[f64; 2]],
+        cruise_speed: f64,
+        turn_radius: Option<f64>,
+    ) -> Result<Self, ParamError> {
+        let n = points.len();
+        if !(2..=MAX_WAYPOINTS).contains(&n) {
+            return Err(ParamError::new(
+                "waypoints",
+                n as f64,
+                "a mission needs 2 to 64 waypoints",
+            ));
+        }
+        let speed = cruise_speed;
+        if !(MIN_CRUISE_SPEED..=MAX_CRUISE_SPEED).contains(&speed) {
+            return Err(ParamError::new(
+                "cruise_speed",
+                speed,
+                "must be in [0.2, 2] m/s",
+            ));
+        }
+        let radius = match turn_radius {
+            Some(r) => {
+                if !(MIN_TURN_RADIUS..=MAX_TURN_RADIUS).contains(&r) {
+                    return Err(ParamError::new("turn_radius", r, "must be in [1, 1000] m"));
+                }
+                let vehicle = crate::params::VehicleParams::JUBILEE;
+                let th = crate::thruster::Thrusters::JUBILEE;
+                if r < smallest_radius(&vehicle, &th, speed, 1.0)? {
+                    return Err(ParamError::new(
+                        "turn_radius",
+                        r,
+                        "its steady turn at the cruise speed needs more than the thrusters' rating",
+                    ));
+                }
+                r
+            }
+            None => default_turn_radius(speed)?,
+        };
+        for (i, p) in points.iter().enumerate() {
+            for v in *p {
+                if !v.is_finite() {
+                    return Err(bad_point(i, v, "coordinates must be finite numbers"));
+                }
+            }
+        }
+        let mut w = Self {
+            n,
+            points: [[0.0; 2]; MAX_WAYPOINTS],
+            dirs: [[0.0; 2]; MAX_LEGS],
+            speed,
+            radius,
+            line_p: [[0.0; 2]; MAX_LEGS],
+            line_t: [0.0; MAX_LEGS],
+            corner_t: [0.0; MAX_CORNERS],
+            corner_rate: [0.0; MAX_CORNERS],
+            corner: [Septic::default(); MAX_CORNERS],
+            cut: [0.0; MAX_CORNERS],
+            pass: [0.0; MAX_CORNERS],
+            kappa: [0.0; MAX_CORNERS],
+            min_speed: speed,
+            knots: [0.0; MAX_KNOTS],
+        };
+        w.points[..n].copy_from_slice(points);
+        let mut lengths = [0.0; MAX_LEGS];
+        for i in 0..n - 1 {
+            let (a, b) = (points[i], points[i + 1]);
+            let len = libm::hypot(b[0] - a[0], b[1] - a[1]);
+            if len.is_nan() || len == 0.0 {
+                return Err(bad_point(i + 1, 0.0, "a waypoint repeats the one before"));
+            }
+            lengths[i] = len;
+            w.dirs[i] = [(b[0] - a[0]) / len, (b[1] - a[1]) / len];
+        }
+        let mut times = [0.0; MAX_CORNERS];
+        for (k, time) in times.iter_mut().enumerate().take(n.saturating_sub(2)) {
+            let (di, dout) = (w.dirs[k], w.dirs[k + 1]);
+            let cross = di[0] * dout[1] - di[1] * dout[0];
+            let theta = libm::fabs(libm::atan2(cross, di[0] * dout[0] + di[1] * dout[1]));
+            if theta > MAX_TURN {
+                return Err(bad_point(
+                    k + 1,
+                    theta.to_degrees(),
+                    "the turn (deg) is sharper than 150 deg",
+                ));
+            }
+            let shape = blend::shape(theta);
+            let c = radius * shape.kappa.max(MIN_CUT) * (1.0 + CUT_MARGIN);
+            w.cut[k] = c;
+            w.pass[k] = c * shape.pass;
+            w.kappa[k] = shape.kappa / c;
+            w.min_speed = w.min_speed.min(speed * shape.min_speed);
+            *time = blend::time_ratio(theta) * c / speed;
+        }
+        // The cut-back at each waypoint (none at the ends).
+        let cut_at = |j: usize| {
+            if j == 0 || j == n - 1 {
+                0.0
+            } else {
+                w.cut[j - 1]
+            }
+        };
+        let start = Self::start_distance_at(speed);
+        for (i, &len) in lengths.iter().enumerate().take(n - 1) {
+            let need = cut_at(i) + cut_at(i + 1) + if i == 0 { start } else { 0.0 };
+            if len < need {
+                return Err(bad_point(
+                    i + 1,
+                    len,
+                    "too close (m) to the waypoint before: the turns at both ends \
+                     (on the first leg also the start from rest) need more",
+                ));
+            }
+        }
+        // The timeline.
+        let p0 = points[0];
+        let d0 = w.dirs[0];
+        w.line_p[0] = [p0[0] + start * d0[0], p0[1] + start * d0[1]];
+        w.line_t[0] = (RAMP + EASE) * speed / ACCEL;
+        for k in 0..n.saturating_sub(2) {
+            let straight =
+                lengths[k] - cut_at(k) - cut_at(k + 1) - if k == 0 { start } else { 0.0 };
+            let (c, corner, di, dout) = (w.cut[k], points[k + 1], w.dirs[k], w.dirs[k + 1]);
+            let a = [corner[0] - c * di[0], corner[1] - c * di[1]];
+            let b = [corner[0] + c * dout[0], corner[1] + c * dout[1]];
+            w.corner_t[k] = w.line_t[k] + straight / speed;
+            w.corner_rate[k] = 1.0 / times[k];
+            w.corner[k] = Septic::new(a, b, di, dout, speed * times[k]);
+            w.line_t[k + 1] = w.corner_t[k] + times[k];
+            w.line_p[k + 1] = b;
+        }
+        for k in 0..2 * n - 3 {
+            w.knots[k] = if k % 2 == 0 {
+                w.line_t[k / 2]
+            } else {
+                w.corner_t[k / 2]
+            };
+        }
+        Ok(w)
+    }
+
+    /// A mission through `points` at the paper's 1 m/s on the default
+    /// turn radius (5.74 m).
+    pub fn with_defaults(points: &[[f64; 2]]) -> Result<Self, ParamError> {
+        Self::new(points, DEFAULT_CRUISE_SPEED, None)
+    }
+
+    /// Distance the start from rest takes to reach `speed` (m/s), m:
+    /// `0.696 U² / a` (34.8 m at 1 m/s).
+    fn start_distance_at(speed: f64) -> f64 {
+        let (t1, tb) = (RAMP * speed / ACCEL, EASE * speed / ACCEL);
+        0.5 * ACCEL * t1 * t1 + ACCEL * t1 * tb + 0.35 * ACCEL * tb * tb
+    }
+
+    /// Distance along the first leg the start from rest takes to reach the
+    /// cruise speed, m (34.8 m at 1 m/s).
+    pub fn start_distance(&self) -> f64 {
+        Self::start_distance_at(self.speed)
+    }
+
+    /// Time at which the start from rest reaches the cruise speed, s
+    /// (`1.2 U / a`, 60 s at 1 m/s).
+    pub fn start_time(&self) -> f64 {
+        self.line_t[0]
+    }
+
+    /// The waypoints, m.
+    pub fn points(&self) -> &[[f64; 2]] {
+        &self.points[..self.n]
+    }
+
+    /// Cruise speed `U`, m/s.
+    pub fn cruise_speed(&self) -> f64 {
+        self.speed
+    }
+
+    /// Turn radius `R`: the bound on the curvature is `1/R`, m.
+    pub fn turn_radius(&self) -> f64 {
+        self.radius
+    }
+
+    /// Unit direction of leg `leg` (1-based: leg 1 joins waypoints 0 and 1).
+    pub fn direction(&self, leg: usize) -> [f64; 2] {
+        self.dirs[leg - 1]
+    }
+
+    /// How far before and after waypoint `index` (0-based) the turn begins
+    /// and ends along the legs, m (0 at the first and last waypoint).
+    pub fn cut_back(&self, index: usize) -> f64 {
+        self.corner_index(index).map_or(0.0, |k| self.cut[k])
+    }
+
+    /// How far from waypoint `index` (0-based) the path passes, m: the
+    /// distance to the middle of its turn, the closest point (0 at the
+    /// first and last waypoint, which the path goes through).
+    pub fn pass_distance(&self, index: usize) -> f64 {
+        self.corner_index(index).map_or(0.0, |k| self.pass[k])
+    }
+
+    /// The blend of waypoint `index` (0-based) as `(start, end)` times, s;
+    /// `None` at the first and last waypoint.
+    pub fn turn_times(&self, index: usize) -> Option<(f64, f64)> {
+        let k = self.corner_index(index)?;
+        Some((self.corner_t[k], self.line_t[k + 1]))
+    }
+
+    /// The times (s) at which the pieces of the reference meet: the end of
+    /// the constant acceleration, the end of the start, and the start and
+    /// end of each turn.
+    pub fn joints(&self) -> impl Iterator<Item = f64> + '_ {
+        core::iter::once(RAMP * self.speed / ACCEL)
+            .chain(self.knots[..2 * self.n - 3].iter().copied())
+    }
+
+    /// The largest curvature of the path, 1/m: at most `1 / turn_radius`
+    /// (0 for a mission of one leg).
+    pub fn max_curvature(&self) -> f64 {
+        self.kappa[..self.n - 2].iter().fold(0.0, |a, &k| a.max(k))
+    }
+
+    /// The smallest speed of the reference after the start, m/s: at least
+    /// [`SPEED_FLOOR`] times the cruise speed.
+    pub fn min_speed(&self) -> f64 {
+        self.min_speed
+    }
+
+    /// Time at which the reference passes the last waypoint, s; after it,
+    /// it goes on straight along the last leg at the cruise speed.
+    pub fn arrival_time(&self) -> f64 {
+        let last = self.n - 2;
+        let p = self.line_p[last];
+        let end = self.points[self.n - 1];
+        self.line_t[last] + libm::hypot(end[0] - p[0], end[1] - p[1]) / self.speed
+    }
+
+    /// The leg tracked at time `t` (s), 1-based (leg `i` joins waypoints
+    /// `i - 1` and `i`): a turn counts as the leg it leads into, and after
+    /// the last waypoint the last leg goes on.
+    pub fn leg_at(&self, t: f64) -> usize {
+        let j = self.knots[..2 * self.n - 3].partition_point(|&k| k <= t);
+        (j / 2 + 1).min(self.n - 1)
+    }
+
+    /// The reference's speed `|p'|` (m/s) and yaw rate (rad/s, speed times
+    /// signed curvature): `ubar_d` and `rbar_d` of eq. (8) at time `t` (s).
+    pub fn speed_and_yaw_rate(&self, t: f64) -> (f64, f64) {
+        let f = PathFrame::from_sample(&self.sample(t));
+        (f.speed, f.rbar)
+    }
+
+    /// The heading of the first leg, rad, and where the vehicle's body
+    /// origin starts so that the transformed point of eq. (10), `eps`
+    /// metres ahead of it, sits on the first waypoint: `(x, y, psi)`.
+    pub fn start_pose(&self, eps: f64) -> [f64; 3] {
+        let (p, d) = (self.points[0], self.dirs[0]);
+        [
+            p[0] - eps * d[0],
+            p[1] - eps * d[1],
+            libm::atan2(d[1], d[0]),
+        ]
+    }
+
+    fn corner_index(&self, index: usize) -> Option<usize> {
+        (1..self.n - 1).contains(&index).then(|| index - 1)
+    }
+
+    /// The start from rest along the first leg: distance, speed,
+    /// acceleration and jerk at `t` (s).
+    #[inline(always)]
+    fn start(&self, t: f64) -> [f64; 4] {
+        let (a, u) = (ACCEL, self.speed);
+        let (t1, tb) = (RAMP * u / a, EASE * u / a);
+        if t < t1 {
+            return [0.5 * a * t * t, a * t, a, 0.0];
+        }
+        // a(tau) = a (1 - 3 tau² + 2 tau³): the acceleration eases to 0
+        // with zero jerk at both ends.
+        let tau = (t - t1) / tb;
+        let t2 = tau * tau;
+        [
+            0.5 * a * t1 * t1
+                + a * t1 * tb * tau
+                + a * tb * tb * t2 * (0.5 - t2 * (0.25 - 0.1 * tau)),
+            a * t1 + a * tb * tau * (1.0 - t2 + 0.5 * t2 * tau),
+            a * (1.0 - t2 * (3.0 - 2.0 * tau)),
+            a * 6.0 * tau * (tau - 1.0) / tb,
+        ]
+    }
+}
+
+impl Reference for Waypoints {
+    #[inline]
+    fn sample(&self, t: f64) -> PathSample {
+        let j = self.knots[..2 * self.n - 3].partition_point(|&k| k <= t);
+        if j == 0 {
+            let [s, v, a, jerk] = self.start(t);
+            let (p, d) = (self.points[0], self.dirs[0]);
+            return PathSample {
+                p: [p[0] + s * d[0], p[1] + s * d[1]],
+                d1: [v * d[0], v * d[1]],
+                d2: [a * d[0], a * d[1]],
+                d3: [jerk * d[0], jerk * d[1]],
+            };
+        }
+        let i = j - 1;
+        if i % 2 == 0 {
+            let leg = i / 2;
+            let (p, d, u) = (self.line_p[leg], self.dirs[leg], self.speed);
+            let s = u * (t - self.line_t[leg]);
+            return PathSample {
+                p: [p[0] + s * d[0], p[1] + s * d[1]],
+                d1: [u * d[0], u * d[1]],
+                d2: [0.0; 2],
+                d3: [0.0; 2],
+            };
+        }
+        let k = i / 2;
+        let w = self.corner_rate[k];
+        let [p, d1, d2, d3] = self.corner[k].eval((t - self.corner_t[k]) * w);
+        let (w2, w3) = (w * w, w * w * w);
+        PathSample {
+            p,
+            d1: [d1[0] * w, d1[1] * w],
+            d2: [d2[0] * w2, d2[1] * w2],
+            d3: [d3[0] * w3, d3[1] * w3],
+        }
+    }
+}
