@@ -53,10 +53,11 @@ pub const SPEED_FLOOR: f64 = 0.5;
 const RAMP: f64 = 0.8;
 /// The ease from the acceleration into the cruise lasts `EASE U / a`, s.
 const EASE: f64 = 0.4;
-/// Smallest cut-back, as a share of the turn radius (a near-straight
-/// corner gets a blend long enough for its polynomial to be well
-/// conditioned).
-const MIN_CUT: f64 = 0.05;
+/// Smallest cut-back, as a share of the turn radius. A gentle corner
+/// (below about 17 deg) needs less for its curvature; with half the radius
+/// its blend lasts at least `R / U`, which keeps its yaw acceleration near
+/// that of a 90 deg turn instead of growing as the blend shortens.
+const MIN_CUT: f64 = 0.5;
 /// The cut-back is made this much larger than the curvature bound needs.
 const CUT_MARGIN: f64 = 1e-6;
 
