@@ -22,10 +22,21 @@
 //! current_step_ns=<ns per RK4 step in the current> current_ratio=<that / step_ns>
 //! ```
 //!
+//! A fourth line times the waypoint survey (`Waypoints::survey`,
+//! docs/waypoints.md) over its first 500 s, with the paper's law, and
+//! gives its ratio to the circle; then the cost of sampling each
+//! reference alone, at the times of the 500 s run's RK4 stages:
+//!
+//! ```text
+//! survey_step_ns=<ns per RK4 step on the survey> survey_ratio=<that / step_ns>
+//! sample_ns circle=<ns per sample of the circle> survey=<ns per sample of the survey>
+//! ```
+//!
 //! With `--steps N` (or `--steps-with-outputs N`) it times nothing: it takes
 //! 10 000 steps of the circle (to t = 100 s), then `N` more (reading the
 //! outputs after each), and prints the final state; `--current` as a third
-//! argument runs it in the current of the third line. Run under
+//! argument runs it in the current of the third line, `--survey` on the
+//! survey of the fourth. Run under
 //! `valgrind --tool=callgrind` for `N = 0` and `N = 10000`, the difference
 //! of the instruction counts over 10 000 is the count per step
 //! (docs/performance.md).
@@ -33,7 +44,7 @@
 use std::hint::black_box;
 use std::time::Instant;
 
-use auv_core::{Current, Scenario, Simulation};
+use auv_core::{Current, Reference, Scenario, Simulation, Trajectory, Waypoints};
 
 /// Length of the timed run, s.
 const DURATION: f64 = 500.0;
@@ -53,8 +64,13 @@ fn circle(current: bool) -> Scenario {
 /// Wall time per RK4 step of the 500 s run of `scenario` without outputs,
 /// best of [`RUNS`], s.
 fn step_time(scenario: Scenario) -> f64 {
-    let steps = (DURATION / scenario.step).round() as u64;
-    let fresh = Simulation::new(scenario).expect("valid scenario");
+    step_time_of(Simulation::new(scenario).expect("valid scenario"))
+}
+
+/// Wall time per RK4 step of the 500 s run of `fresh` without outputs,
+/// best of [`RUNS`], s.
+fn step_time_of(fresh: Simulation) -> f64 {
+    let steps = (DURATION / fresh.scenario().step).round() as u64;
     best_of(|| {
         let mut sim = black_box(fresh.clone());
         for _ in 0..steps {
@@ -62,6 +78,17 @@ fn step_time(scenario: Scenario) -> f64 {
         }
         black_box(sim.state());
     }) / steps as f64
+}
+
+/// Wall time per sample of `reference` at the stage times of the 500 s
+/// run (every half step), best of [`RUNS`], s.
+fn sample_time(reference: &impl Reference) -> f64 {
+    let samples = (2.0 * DURATION / 0.01).round() as u64;
+    best_of(|| {
+        for i in 0..samples {
+            black_box(black_box(reference).sample(black_box(i as f64 * 0.005)));
+        }
+    }) / samples as f64
 }
 
 /// Best wall time of `f` over [`RUNS`] runs, s.
@@ -92,8 +119,14 @@ fn count_only(args: &[String]) -> Option<(u64, bool)> {
 fn main() {
     let args: Vec<String> = std::env::args().skip(1).collect();
     if let Some((n, outputs)) = count_only(&args) {
-        let current = args.get(2).map(String::as_str) == Some("--current");
-        let mut sim = Simulation::new(circle(current)).expect("valid scenario");
+        let third = args.get(2).map(String::as_str);
+        let current = third == Some("--current");
+        let mut sim = if third == Some("--survey") {
+            Simulation::with_waypoints(circle(false), Waypoints::survey())
+        } else {
+            Simulation::new(circle(current))
+        }
+        .expect("valid scenario");
         for _ in 0..10_000 {
             sim.step().expect("step");
         }
@@ -127,5 +160,17 @@ fn main() {
         "current_step_ns={:.1} current_ratio={:.3}",
         in_current * 1e9,
         in_current / stepping
+    );
+    let survey = Simulation::with_waypoints(circle(false), Waypoints::survey()).expect("valid");
+    let on_survey = step_time_of(survey);
+    println!(
+        "survey_step_ns={:.1} survey_ratio={:.3}",
+        on_survey * 1e9,
+        on_survey / stepping
+    );
+    println!(
+        "sample_ns circle={:.1} survey={:.1}",
+        sample_time(&Trajectory::CIRCLE) * 1e9,
+        sample_time(&Waypoints::survey()) * 1e9
     );
 }

@@ -51,7 +51,10 @@ impl SteadyTurn {
         u: f64,
         radius: f64,
     ) -> Result<Self, ParamError> {
-        let plant = Plant::new(vehicle)?;
+        Ok(Self::of(&Plant::new(vehicle)?, thrusters, u, radius))
+    }
+
+    fn of(plant: &Plant, thrusters: &Thrusters, u: f64, radius: f64) -> Self {
         let c = plant.coefficients();
         let r = u / radius;
         // (d22 + dn22 |v|) v = b.
@@ -65,14 +68,14 @@ impl SteadyTurn {
         };
         let tau = -plant.forces(&Vector3::new(u, v, r), &Vector3::zeros());
         let a = thrusters.allocate(tau[0], tau[2]);
-        Ok(Self {
+        Self {
             u,
             v,
             r,
             tau_u: tau[0],
             tau_r: tau[2],
             thrusts: [a.t_p, a.t_s],
-        })
+        }
     }
 
     /// The larger of the two thrusts' magnitudes, N.
@@ -81,9 +84,17 @@ impl SteadyTurn {
     }
 }
 
-/// The smallest radius (m) whose steady turn at `u` (m/s) needs at most
-/// `share` of [`RATED_THRUST`] on either thruster, by bisection on the
-/// radius (the peak thrust falls as the radius grows) to 1e-9 relative.
+/// Largest radius of the search, m: beyond it the turn is a straight line.
+const WIDEST: f64 = 1e4;
+/// Smallest radius of the search, m.
+const TIGHTEST: f64 = 1e-2;
+
+/// The smallest radius `R` (m) such that the steady turn at `u` (m/s) on
+/// `R` and on every wider radius needs at most `share` of [`RATED_THRUST`]
+/// on either thruster. The peak thrust need not fall as the radius grows
+/// (at 2 m/s the sway-yaw coupling of eq. 2 makes an 8 m turn cheaper
+/// than a 15 m one), so the search walks down from [`WIDEST`] in steps of
+/// 1 % until a turn needs more, then bisects that step to 1e-9 relative.
 /// Refuses a speed at which even the straight line needs more.
 pub fn smallest_radius(
     vehicle: &VehicleParams,
@@ -91,32 +102,39 @@ pub fn smallest_radius(
     u: f64,
     share: f64,
 ) -> Result<f64, ParamError> {
+    let plant = Plant::new(vehicle)?;
     let limit = share * RATED_THRUST;
-    let peak =
-        |radius: f64| SteadyTurn::new(vehicle, thrusters, u, radius).map(|t| t.peak_thrust());
-    let (mut lo, mut hi) = (1e-3, 1e6);
-    if peak(hi)? > limit {
+    let fits = |radius: f64| SteadyTurn::of(&plant, thrusters, u, radius).peak_thrust() <= limit;
+    if !fits(WIDEST) {
         return Err(ParamError::new(
             "cruise_speed",
             u,
             "the straight line at this speed needs more than the thrusters' rating",
         ));
     }
+    let mut hi = WIDEST;
+    while hi > TIGHTEST && fits(0.99 * hi) {
+        hi *= 0.99;
+    }
+    if hi <= TIGHTEST {
+        return Ok(TIGHTEST);
+    }
+    let mut lo = 0.99 * hi;
     while hi - lo > 1e-9 * hi {
         let mid = 0.5 * (lo + hi);
-        if peak(mid)? > limit {
-            lo = mid;
-        } else {
+        if fits(mid) {
             hi = mid;
+        } else {
+            lo = mid;
         }
     }
     Ok(hi)
 }
 
 /// The default turn radius at cruise speed `u` (m/s), m: the smallest whose
-/// steady turn needs at most [`TURN_THRUST_SHARE`] of [`RATED_THRUST`] with
-/// [`VehicleParams::JUBILEE`] and [`Thrusters::JUBILEE`] (5.74 m at
-/// 1 m/s; docs/waypoints.md).
+/// steady turn, and that of every wider radius, needs at most
+/// [`TURN_THRUST_SHARE`] of [`RATED_THRUST`] with [`VehicleParams::JUBILEE`]
+/// and [`Thrusters::JUBILEE`] (5.74 m at 1 m/s; docs/waypoints.md).
 pub fn default_turn_radius(u: f64) -> Result<f64, ParamError> {
     smallest_radius(
         &VehicleParams::JUBILEE,
@@ -155,5 +173,23 @@ mod tests {
     fn a_speed_the_thrusters_cannot_hold_is_refused() {
         assert_eq!(default_turn_radius(3.0).unwrap_err().name, "cruise_speed");
         assert!(default_turn_radius(2.0).unwrap() > default_turn_radius(1.0).unwrap());
+    }
+
+    /// At 2 m/s an 8 m turn needs less than 80 % but a 15 m one more: the
+    /// default is the radius above which every turn fits (33.28 m), not
+    /// the first that fits.
+    #[test]
+    fn every_wider_turn_fits_where_the_thrust_is_not_monotone() {
+        let (v, th) = (VehicleParams::JUBILEE, Thrusters::JUBILEE);
+        let peak = |radius| SteadyTurn::new(&v, &th, 2.0, radius).unwrap().peak_thrust();
+        let limit = TURN_THRUST_SHARE * RATED_THRUST;
+        assert!(peak(8.0) < limit && peak(15.0) > limit);
+        let radius = default_turn_radius(2.0).unwrap();
+        assert!((radius - 33.276).abs() < 1e-3, "{radius}");
+        for i in 0..2000 {
+            let wider = radius * (1.0 + i as f64 * 0.01);
+            assert!(peak(wider) <= limit * (1.0 + 1e-9), "{wider}");
+        }
+        assert!(peak(0.999 * radius) > limit);
     }
 }
