@@ -120,7 +120,7 @@ fn legs_are_straight() {
             let t1 = m.turn_times(leg).map_or(end, |t| t.0);
             let (a, d) = (pts[leg - 1], m.direction(leg));
             for j in 0..=200 {
-                let t = t0 + (t1 - t0) * j as f64 / 200.0;
+                let t = (t0 + (t1 - t0) * j as f64 / 200.0).min(t1);
                 let s = m.sample(t);
                 let off = (s.p[0] - a[0]) * d[1] - (s.p[1] - a[1]) * d[0];
                 assert!(off.abs() < 1e-9, "leg {leg}, t = {t}: {off} m off the line");
