@@ -7,7 +7,7 @@
 //! stays continuous; then it runs at the cruise speed `U` on the straight
 //! legs, exactly on the line through their waypoints, and turns inside
 //! each corner on a polynomial of degree 7 in time per axis whose
-//! curvature never exceeds `1/R` ([`blend`]). After the last waypoint it
+//! curvature never exceeds `1/R` (docs/waypoints.md). After the last waypoint it
 //! goes on straight along the last leg at `U`.
 
 mod blend;

@@ -93,7 +93,7 @@ const TIGHTEST: f64 = 1e-2;
 /// `R` and on every wider radius needs at most `share` of [`RATED_THRUST`]
 /// on either thruster. The peak thrust need not fall as the radius grows
 /// (at 2 m/s the sway-yaw coupling of eq. 2 makes an 8 m turn cheaper
-/// than a 15 m one), so the search walks down from [`WIDEST`] in steps of
+/// than a 15 m one), so the search walks down from 10 km in steps of
 /// 1 % until a turn needs more, then bisects that step to 1e-9 relative.
 /// Refuses a speed at which even the straight line needs more.
 pub fn smallest_radius(
