@@ -239,7 +239,7 @@ def test_completed_cases_match_a_separate_fmpy_run(fmu_path, report, case):
     if disturbed and case not in COMPENSATED_RUNS:
         assert 0.5 < pos < 2.0 and row["t_enter_pos_s"] == "never", (pos, row["t_enter_pos_s"])
     elif case in COMPENSATED_RUNS:
-        assert_compensated_targets(row)
+        assert_compensated_targets(row, settled=False)
     else:
         assert pos < 0.1 and row["t_enter_pos_s"] != "never"
     if disturbed:
@@ -248,10 +248,28 @@ def test_completed_cases_match_a_separate_fmpy_run(fmu_path, report, case):
         assert row["t_enter_heading_s"] == "never" and float(row["steady_heading_error_max_deg"]) > 2.0
 
 
-def assert_compensated_targets(row):
-    """The compensated law's targets (docs/compensated.md), with margins."""
+def assert_compensated_targets(row, settled=True):
+    """The compensated law's targets (docs/compensated.md), with margins;
+    `settled`: the steady window is the goal's, 300-500 s.
+
+    With its defaults the law also estimates a current, and its estimate of
+    the body force is not the force: until the heading has turned it takes
+    part of the force for a current (docs/compensated.md section 9;
+    measured up to 0.7 N off on the circle, 5.5 N on the sinusoid), so the
+    estimate is no target of these runs. tests/test_compensated.py checks
+    the law without that extension, whose estimate is the force."""
     pos = float(row["steady_pos_error_max_m"])
-    assert pos <= (0.1 if row["case"] in VARYING else 0.01), (row["case"], pos)
+    if settled:
+        # Measured 3.1e-3 m (circle), 1.9e-3 m (sinusoid); varying 4.7e-3 m,
+        # 7.6e-3 m.
+        assert pos <= (0.1 if row["case"] in VARYING else 0.01), (row["case"], pos)
+    else:
+        # On the short run the steady window is 72-120 s, where the integral
+        # part and the current estimate (rates 0.02 and 0.05 1/s) have not
+        # settled: measured 0.0117 m (circle), 6.2e-3 m (sinusoid); varying
+        # 0.014 m, 6.0e-3 m. The goal is checked in its own window by
+        # test_compensated_law_meets_its_targets_over_500_s.
+        assert pos <= (0.1 if row["case"] in VARYING else 0.02), (row["case"], pos)
     assert row["t_enter_pos_s"] != "never" and float(row["t_enter_pos_s"]) <= 60.0, row["t_enter_pos_s"]
     # Thrust: within the 2.9 kgf rating in the steady window; over the run
     # too on the circle (the sinusoid's reference turns at 50 s, where the
@@ -259,10 +277,11 @@ def assert_compensated_targets(row):
     assert float(row["steady_thrust_max_N"]) <= float(row["rated_thrust_N"]), row["steady_thrust_max_N"]
     if row["case"].startswith("circle"):
         assert float(row["peak_thrust_N"]) <= float(row["rated_thrust_N"]), row["peak_thrust_N"]
-    # The observer has found the disturbance: to rounding if it is
-    # constant; with the lag max|dY/dt| / L_obs = 0.126 N if it varies.
-    assert float(row[ESTIMATES["u"]]) < 1e-9 and float(row[ESTIMATES["r"]]) < 1e-9
-    assert float(row[ESTIMATES["v"]]) < (0.13 if row["case"] in VARYING else 1e-9), row[ESTIMATES["v"]]
+    if settled and row["case"] == "circle_disturbed_compensated":
+        # The circle turns the heading all the way round, which lets the
+        # estimate tell the body force from a current: within 1 N of it
+        # (measured 0.29 N, 0.70 N, 0.14 N m).
+        assert all(float(row[k]) < 1.0 for k in ESTIMATES.values()), [row[k] for k in ESTIMATES.values()]
 
 
 @pytest.mark.parametrize("case", STOPPED)
