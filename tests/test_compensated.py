@@ -96,6 +96,26 @@ def test_a_slowly_varying_sway_force_is_tracked(fmu_path, scenario):
     assert comp["steady"] <= 0.1, comp
 
 
+def test_without_its_extension_the_estimate_follows_a_varying_force_with_its_lag(fmu_path):
+    """The previous law's numbers (`PREVIOUS`), on the circle under the
+    varying sway force: the observer finds the constant surge force and yaw
+    moment to rounding, and the sway force with the lag
+    max|dY/dt| / L_obs = 2 * 2 pi / 100 N/s / 1 1/s = 0.126 N."""
+    t = np.arange(0.0, 500.01, 0.01)
+    inputs = np.zeros(len(t), dtype=[("time", np.float64), ("tau_dis_v", np.float64)])
+    inputs["time"] = t
+    inputs["tau_dis_v"] = 5.0 + 2.0 * np.sin(2.0 * math.pi * t / 100.0)
+    start = {"controller": "compensated", "tau_dis_u": 5.0, "tau_dis_r": 2.0, **PREVIOUS}
+    res = simulate(fmu_path, stop_time=500.0, output_interval=0.01, start_values=start, input=inputs,
+                   output=["tau_dis_v", "tau_dis_u_hat", "tau_dis_v_hat", "tau_dis_r_hat"])
+    steady = res["time"] >= 300.0
+    errors = [float(np.max(np.abs(res[f"tau_dis_{k}_hat"][steady] - want[steady]))) for k, want in
+              [("u", np.full(len(steady), 5.0)), ("v", res["tau_dis_v"]), ("r", np.full(len(steady), 2.0))]]
+    print(errors)
+    assert errors[0] < 1e-9 and errors[2] < 1e-9, errors
+    assert 0.1 < errors[1] < 0.13, errors
+
+
 def _trace(s, t_end, h=0.5):
     rows = []
     while s.time < t_end - 1e-9:
