@@ -436,3 +436,68 @@ impl Reference for Waypoints {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn mission() -> Waypoints {
+        Waypoints::with_defaults(&[[10.0, 5.0], [10.0, 105.0], [60.0, 105.0]]).unwrap()
+    }
+
+    /// The start: the paper's acceleration, then the ease, ending at the
+    /// cruise speed after the distance and time documented.
+    #[test]
+    fn the_start_reaches_the_cruise_speed_where_documented() {
+        let m = mission();
+        assert_eq!(m.start(10.0), [1.0, 0.2, 0.02, 0.0]);
+        let [s, v, a, j] = m.start(m.start_time() - 1e-12);
+        assert!(
+            (s - 34.8).abs() < 1e-9 && (v - 1.0).abs() < 1e-12,
+            "{s} {v}"
+        );
+        assert!(a.abs() < 1e-12 && j.abs() < 1e-12, "{a} {j}");
+        // Halfway through the ease the jerk is at its most negative,
+        // -1.5 a / Tb.
+        let [_, _, a, j] = m.start(50.0);
+        assert!((a - 0.01).abs() < 1e-15 && (j + 1.5 * 0.02 / 20.0).abs() < 1e-15);
+        // Along the first leg, which points north.
+        let p = m.sample(m.start_time()).p;
+        assert!(
+            (p[0] - 10.0).abs() < 1e-12 && (p[1] - 39.8).abs() < 1e-12,
+            "{p:?}"
+        );
+        assert_eq!(m.start_pose(0.5), [10.0, 4.5, core::f64::consts::FRAC_PI_2]);
+    }
+
+    /// The leg convention: the start and the first line are leg 1, the
+    /// turn leads into leg 2, which goes on after the last waypoint.
+    #[test]
+    fn legs_are_numbered_from_one_and_turns_belong_to_the_next() {
+        let m = mission();
+        let (t0, t1) = m.turn_times(1).unwrap();
+        assert_eq!(m.leg_at(0.0), 1);
+        assert_eq!(m.leg_at(t0 - 1e-9), 1);
+        assert_eq!(m.leg_at(t0), 2);
+        assert_eq!(m.leg_at(0.5 * (t0 + t1)), 2);
+        assert_eq!(m.leg_at(1e6), 2);
+        assert_eq!(m.turn_times(0), None);
+        assert_eq!(m.turn_times(2), None);
+        assert_eq!((m.cut_back(0), m.pass_distance(2)), (0.0, 0.0));
+        // A right turn (north to east): negative yaw rate, at most U/R.
+        let (speed, rate) = m.speed_and_yaw_rate(0.5 * (t0 + t1));
+        assert!(rate < 0.0 && -rate / speed <= 1.0 / m.turn_radius());
+        // The turn lasts k c / U.
+        let k = blend::time_ratio(core::f64::consts::FRAC_PI_2);
+        assert!((t1 - t0 - k * m.cut_back(1)).abs() < 1e-12);
+    }
+
+    #[test]
+    fn a_mission_is_copy_and_fixed_in_size() {
+        let m = mission();
+        let copy = m;
+        assert_eq!(copy, m);
+        assert!(core::mem::size_of::<Waypoints>() < 16 * 1024);
+        assert_eq!(copy.points().len(), 3);
+    }
+}
