@@ -11,6 +11,7 @@ use std::hint::black_box;
 use std::ptr::null;
 use std::time::Instant;
 
+use auv_core::sim::STATE_LEN;
 use auv_core::{Scenario, Simulation};
 use auv_fmu::exports::*;
 use auv_fmu::exports_me::*;
@@ -42,9 +43,9 @@ fn main() {
     let cb = CallbackFunctions::NONE;
     let name = CString::new("rate").expect("name");
     let guid = CString::new(GUID).expect("guid");
-    let mut dx = [0.0; 10];
+    let mut dx = [0.0; STATE_LEN];
     // SAFETY: valid strings and callbacks that outlive the instance, arrays
-    // of the ten states, one instance used by this thread only.
+    // of the STATE_LEN states, one instance used by this thread only.
     let (eval, get) = unsafe {
         let c = fmi2Instantiate(
             name.as_ptr(),
@@ -59,13 +60,16 @@ fn main() {
         assert_eq!(fmi2EnterInitializationMode(c), 0);
         assert_eq!(fmi2ExitInitializationMode(c), 0);
         assert_eq!(fmi2EnterContinuousTimeMode(c), 0);
+        // What is timed succeeds (a refusal would be timed instead).
+        assert_eq!(fmi2SetContinuousStates(c, x.as_ptr(), STATE_LEN), 0);
+        assert_eq!(fmi2GetDerivatives(c, dx.as_mut_ptr(), STATE_LEN), 0);
         let eval = ns_per(|i| {
             fmi2SetTime(c, f64::from(i % 1000) * 1e-3);
-            fmi2SetContinuousStates(c, x.as_ptr(), 10);
-            fmi2GetDerivatives(c, dx.as_mut_ptr(), 10);
+            fmi2SetContinuousStates(c, x.as_ptr(), STATE_LEN);
+            fmi2GetDerivatives(c, dx.as_mut_ptr(), STATE_LEN);
         });
         let get = ns_per(|_| {
-            fmi2GetDerivatives(c, dx.as_mut_ptr(), 10);
+            fmi2GetDerivatives(c, dx.as_mut_ptr(), STATE_LEN);
         });
         fmi2FreeInstance(c);
         (eval, get)
