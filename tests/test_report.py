@@ -5,6 +5,7 @@ cases; the table in docs/reproduction.md is that of a full 500 s run."""
 import csv
 import hashlib
 import math
+import os
 import pathlib
 import re
 import subprocess
@@ -38,6 +39,9 @@ FIGURES = [
     "compensated_paths.png",
     "compensated_errors.png",
     "compensated_observer.png",
+    "current_errors.png",
+    "current_paths.png",
+    "current_thrust.png",
 ]
 
 # Cases that run to the end, with their start values, written out here
@@ -421,3 +425,111 @@ def test_varying_disturbance_reaches_the_fmu_as_an_input(fmu_path, report):
     t = res["time"][1:] - INTERVAL
     assert np.array_equal(res["tau_dis_v"][1:], 5.0 + 2.0 * np.sin(2.0 * np.pi * t / 100.0))
     assert "circle_varying" in rows
+
+
+# Beyond the paper: the report's study under an earth-fixed current (the
+# cases of core/examples/current_study.rs, and still water).
+CURRENT_SPEEDS, CURRENT_DIRECTIONS = (0.1, 0.2, 0.3), tuple(range(0, 360, 45))
+
+
+def current_rows(out):
+    return list(csv.DictReader(open(out / "results_current.csv", newline="")))
+
+
+def current_start(law, path, disturbed, speed, direction_deg):
+    return {"scenario": path, "controller": law, **(DISTURBANCE if disturbed else {}),
+            "current_speed": speed, "current_direction": math.radians(direction_deg)}
+
+
+def test_current_study_has_every_case(report):
+    out, _, _ = report
+    rows = current_rows(out)
+    keys = [(r["law"], r["path"], r["disturbance"], float(r["current_speed_mps"]), int(r["current_direction_deg"])) for r in rows]
+    want = [(law, path, dis, v, d) for law in ("backstepping", "compensated") for path in ("circle", "sinusoid")
+            for dis in ("none", "paper") for v, d in [(0.0, 0), *((v, d) for v in CURRENT_SPEEDS for d in CURRENT_DIRECTIONS)]]
+    assert keys == want
+    # The direction as the FMU takes it, to the CSV's 12 digits.
+    assert all(math.isclose(float(r["current_direction_rad"]), math.radians(int(r["current_direction_deg"])), rel_tol=1e-11)
+               for r in rows)
+
+
+@pytest.mark.parametrize("case", [("compensated", "circle", True, 0.2, 90), ("backstepping", "circle", True, 0.2, 90),
+                                  ("compensated", "sinusoid", False, 0.3, 0)])
+def test_current_study_matches_a_separate_fmpy_run(fmu_path, report, case):
+    """A run of the current study against FMPy's simulate_fmu of the same
+    case, the current set as a start value of the inputs."""
+    out, _, _ = report
+    law, path, disturbed, speed, direction = case
+    row = next(r for r in current_rows(out) if (r["law"], r["path"], r["disturbance"], float(r["current_speed_mps"]),
+                                                 int(r["current_direction_deg"])) == (law, path, "paper" if disturbed else "none", speed, direction))
+    res = in_rpm(simulate(fmu_path, stop_time=STOP, output_interval=INTERVAL, start_values=current_start(*case),
+                          output=OUTPUT + ["current_x_hat", "current_y_hat"]))
+    want = expected(res, STOP, rated_rpm(fmu_path), start_value(fmu_path, "k_thrust"))
+    for key in ("steady_pos_error_max_m", "steady_heading_error_max_deg", "peak_pos_error_m", "t_enter_pos_s",
+                "peak_thrust_N", "steady_thrust_max_N"):
+        assert close(number(row[key]), want[key]), (key, row[key], want[key])
+    steady = res["time"] >= 0.6 * STOP - 1e-6
+    c = (speed * math.cos(math.radians(direction)), speed * math.sin(math.radians(direction)))
+    estimate = np.hypot(res["current_x_hat"] - c[0], res["current_y_hat"] - c[1])[steady].max()
+    assert close(number(row["steady_current_estimate_error_max_mps"]), estimate if law == "compensated" else None)
+
+
+def test_current_table_over_500_s(full_report):
+    """On the 500 s report: in 0.1-0.3 m/s of current from any of the 8
+    directions the compensated law keeps the steady error within 0.01 m at
+    0.2 m/s (within 0.016 m at 0.3 m/s on the sinusoid, which turns least),
+    within 0.5 m from 60 s at the latest and its steady thrust within the
+    rating; the paper's law is over 0.5 m in every group; no run stops;
+    docs/reproduction.md quotes the table."""
+    out, _ = full_report
+    rows = current_rows(out)
+    assert all(r["completed"] == "yes" for r in rows)
+    for r in rows:
+        pos, speed = float(r["steady_pos_error_max_m"]), float(r["current_speed_mps"])
+        if r["law"] == "compensated":
+            if speed > 0:
+                assert pos <= (0.01 if speed <= 0.2 or r["path"] == "circle" else 0.016), (r["case"], pos)
+                assert r["t_enter_pos_s"] != "never" and float(r["t_enter_pos_s"]) <= 60.0, (r["case"], r["t_enter_pos_s"])
+                if r["path"] == "circle":  # it turns: the estimate finds the current (docs/compensated.md section 9)
+                    assert float(r["steady_current_estimate_error_max_mps"]) < 0.05, r["case"]
+            assert float(r["steady_thrust_max_N"]) <= float(r["rated_thrust_N"]), (r["case"], r["steady_thrust_max_N"])
+    for law, path, dis in [(law, path, dis) for law in ("backstepping", "compensated") for path in ("circle", "sinusoid")
+                           for dis in ("none", "paper")]:
+        for speed in CURRENT_SPEEDS:
+            group = [float(r["steady_pos_error_max_m"]) for r in rows
+                     if (r["law"], r["path"], r["disturbance"], float(r["current_speed_mps"])) == (law, path, dis, speed)]
+            assert len(group) == 8
+            if law == "backstepping":
+                assert max(group) > 0.5, (law, path, dis, speed, max(group))
+    md = table_rows((out / "results.md").read_text(), "current")
+    assert len(md) == 32
+    at_02 = [c for c in md if c[3] == "0.2"]
+    assert [c[0] for c in at_02] == ["paper's law"] * 4 + ["compensated"] * 4
+    assert all(float(c[4]) <= 0.01 for c in at_02[4:]) and all(float(c[4]) > 0.5 for c in at_02[:4]), at_02
+    doc = (ROOT / "docs" / "reproduction.md").read_text()
+    assert table_rows(doc, "current") == md
+
+
+def test_current_study_agrees_with_the_core(full_report):
+    """The FMU's runs at 0.2 m/s are the core's (core/examples/current_study.rs,
+    the same core at the same 0.01 s step): the steady errors to the CSV's 12
+    digits, the entry into 0.5 m one sample after the core's last sample
+    outside it, the thrust to the example's 3 decimals."""
+    out, _ = full_report
+    native = subprocess.run(
+        ["cargo", "run", "-q", "--release", "-p", "auv-core", "--example", "current_study", "--", "csv"],
+        check=True, capture_output=True, text=True, cwd=ROOT, env={**os.environ, "SPEEDS": "0.2"},
+    ).stdout
+    core = {(r["law"], r["path"], r["disturbance"] == "true", int(float(r["direction_deg"]))): r for r in csv.DictReader(native.splitlines())}
+    rows = [r for r in current_rows(out) if float(r["current_speed_mps"]) == 0.2]
+    assert len(core) == len(rows) == 64
+    for r in rows:
+        c = core[(r["law"], r["path"], r["disturbance"] == "paper", int(r["current_direction_deg"]))]
+        assert math.isclose(float(r["steady_pos_error_max_m"]), float(c["steady_m"]), rel_tol=1e-11), (r["case"], c["steady_m"])
+        assert abs(float(r["steady_thrust_max_N"]) - float(c["steady_thrust_n"])) <= 5e-4 + 1e-9, r["case"]
+        # The core gives the last time outside 0.5 m (0 if never; inf if outside after 499 s).
+        last_out = float(c["within_0_5_m_from_s"])
+        if r["t_enter_pos_s"] == "never" or last_out == math.inf:
+            assert last_out == math.inf and (r["t_enter_pos_s"] == "never" or float(r["t_enter_pos_s"]) > 499), r["case"]
+        else:
+            assert abs(float(r["t_enter_pos_s"]) - (last_out + INTERVAL if last_out > 0 else 0.0)) < 1e-9, r["case"]
