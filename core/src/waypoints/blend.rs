@@ -83,6 +83,97 @@ impl Septic {
     }
 }
 
+/// A corner's polynomial ready for sampling in time: the coefficients of
+/// the position and of its three time derivatives, the factors of
+/// differentiation and the powers of `1/T` folded in, each as an `[x, y]`
+/// pair so that both axes go through the same operations side by side (the
+/// compiler evaluates them as one two-lane vector where it can).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Timed {
+    /// `[a, c1, c4, c5, c6, c7]` (m), `[c1, 4 c4, 5 c5, 6 c6, 7 c7] / T`
+    /// (m/s), `[12 c4, 20 c5, 30 c6, 42 c7] / T²` (m/s²),
+    /// `[24 c4, 60 c5, 120 c6, 210 c7] / T³` (m/s³), each `[x, y]`.
+    c: [[f64; 2]; 19],
+}
+
+impl Default for Timed {
+    fn default() -> Self {
+        Self { c: [[0.0; 2]; 19] }
+    }
+}
+
+impl Septic {
+    /// The polynomial in time for a blend lasting `1 / rate` s.
+    pub fn timed(&self, rate: f64) -> Timed {
+        let (w, w2) = (rate, rate * rate);
+        let w3 = w2 * rate;
+        let axis = |[a, c1, c4, c5, c6, c7]: [f64; 6]| {
+            [
+                a,
+                c1,
+                c4,
+                c5,
+                c6,
+                c7,
+                c1 * w,
+                4.0 * c4 * w,
+                5.0 * c5 * w,
+                6.0 * c6 * w,
+                7.0 * c7 * w,
+                12.0 * c4 * w2,
+                20.0 * c5 * w2,
+                30.0 * c6 * w2,
+                42.0 * c7 * w2,
+                24.0 * c4 * w3,
+                60.0 * c5 * w3,
+                120.0 * c6 * w3,
+                210.0 * c7 * w3,
+            ]
+        };
+        let (x, y) = (axis(self.c[0]), axis(self.c[1]));
+        Timed {
+            c: core::array::from_fn(|j| [x[j], y[j]]),
+        }
+    }
+}
+
+/// `a + s b` lane by lane.
+#[inline(always)]
+fn mad(a: [f64; 2], s: f64, b: [f64; 2]) -> [f64; 2] {
+    [a[0] + s * b[0], a[1] + s * b[1]]
+}
+
+/// `s a` lane by lane.
+#[inline(always)]
+fn scale(s: f64, a: [f64; 2]) -> [f64; 2] {
+    [s * a[0], s * a[1]]
+}
+
+impl Timed {
+    /// Position (m) and its first three time derivatives (m/s, m/s²,
+    /// m/s³) at `tau` in `[0, 1]`.
+    #[inline(always)]
+    pub fn eval(&self, tau: f64) -> [[f64; 2]; 4] {
+        let k = &self.c;
+        let t2 = tau * tau;
+        let t3 = t2 * tau;
+        // Horner: (k[j] + tau (k[j+1] + tau (... + tau k[last]))).
+        let horner = |from: usize, to: usize| {
+            let mut acc = k[to];
+            for j in (from..to).rev() {
+                acc = mad(k[j], tau, acc);
+            }
+            acc
+        };
+        [
+            mad(k[0], tau, mad(k[1], t3, horner(2, 5))),
+            mad(k[6], t3, horner(7, 10)),
+            scale(t2, horner(11, 14)),
+            scale(tau, horner(15, 18)),
+        ]
+    }
+}
+
 /// What the dense check finds on the blend shape of one turn angle, for
 /// `c = 1` and `U = 1`.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -164,6 +255,23 @@ mod tests {
             assert!((v1[i] - 3.0 * dout[i]).abs() < 1e-12);
             assert_eq!((a0[i], j0[i]), (0.0, 0.0));
             assert!(a1[i].abs() < 1e-11 && j1[i].abs() < 1e-10, "{a1:?} {j1:?}");
+        }
+    }
+
+    /// The polynomial in time is that in `tau` with its derivatives
+    /// divided by `T`, `T²`, `T³`.
+    #[test]
+    fn the_timed_polynomial_is_the_scaled_one() {
+        let p = Septic::new([1.0, 2.0], [4.0, 7.0], [1.0, 0.0], [0.6, 0.8], 3.0);
+        let rate = 0.25;
+        for tau in [0.0, 0.3, 0.77, 1.0] {
+            let (a, b) = (p.eval(tau), p.timed(rate).eval(tau));
+            for k in 0..4 {
+                for i in 0..2 {
+                    let scaled = a[k][i] * libm::pow(rate, k as f64);
+                    assert!((scaled - b[k][i]).abs() < 1e-13, "{k} {tau}");
+                }
+            }
         }
     }
 

@@ -20,7 +20,7 @@ pub use turn::{default_turn_radius, smallest_radius, SteadyTurn, TURN_THRUST_SHA
 
 use crate::error::ParamError;
 use crate::reference::{PathFrame, PathSample, Reference};
-use blend::Septic;
+use blend::{Septic, Timed};
 
 /// Most waypoints a mission takes.
 pub const MAX_WAYPOINTS: usize = 64;
@@ -78,7 +78,7 @@ pub struct Waypoints {
     /// and its polynomial.
     corner_t: [f64; MAX_CORNERS],
     corner_rate: [f64; MAX_CORNERS],
-    corner: [Septic; MAX_CORNERS],
+    corner: [Timed; MAX_CORNERS],
     /// Cut-back, pass distance (m) and largest curvature (1/m) per corner.
     cut: [f64; MAX_CORNERS],
     pass: [f64; MAX_CORNERS],
@@ -88,7 +88,16 @@ pub struct Waypoints {
     /// Start times of the pieces after the start: line 0, corner 0,
     /// line 1, ... (`2 n - 3` of them), s.
     knots: [f64; MAX_KNOTS],
+    /// For [`GRID`] equal intervals from the first knot to the last, how
+    /// many knots lie at or before the interval's start: where the search
+    /// for the piece of a time begins.
+    grid: [u8; GRID],
+    /// [`GRID`] over the time from the first knot to the last, 1/s.
+    grid_rate: f64,
 }
+
+/// Intervals of the lookup grid over the knots' times.
+const GRID: usize = 256;
 
 /// A refused mission: `waypoints` at the waypoint `index` (0-based).
 fn bad_point(index: usize, value: f64, reason: &'static str) -> ParamError {
@@ -164,12 +173,14 @@ impl Waypoints {
             line_t: [0.0; MAX_LEGS],
             corner_t: [0.0; MAX_CORNERS],
             corner_rate: [0.0; MAX_CORNERS],
-            corner: [Septic::default(); MAX_CORNERS],
+            corner: [Timed::default(); MAX_CORNERS],
             cut: [0.0; MAX_CORNERS],
             pass: [0.0; MAX_CORNERS],
             kappa: [0.0; MAX_CORNERS],
             min_speed: speed,
             knots: [0.0; MAX_KNOTS],
+            grid: [1; GRID],
+            grid_rate: 0.0,
         };
         w.points[..n].copy_from_slice(points);
         let mut lengths = [0.0; MAX_LEGS];
@@ -235,7 +246,7 @@ impl Waypoints {
             let b = [corner[0] + c * dout[0], corner[1] + c * dout[1]];
             w.corner_t[k] = w.line_t[k] + straight / speed;
             w.corner_rate[k] = 1.0 / times[k];
-            w.corner[k] = Septic::new(a, b, di, dout, speed * times[k]);
+            w.corner[k] = Septic::new(a, b, di, dout, speed * times[k]).timed(w.corner_rate[k]);
             w.line_t[k + 1] = w.corner_t[k] + times[k];
             w.line_p[k + 1] = b;
         }
@@ -245,6 +256,15 @@ impl Waypoints {
             } else {
                 w.corner_t[k / 2]
             };
+        }
+        let m = 2 * n - 3;
+        let span = w.knots[m - 1] - w.knots[0];
+        if span > 0.0 {
+            w.grid_rate = GRID as f64 / span;
+            for (b, g) in w.grid.iter_mut().enumerate() {
+                let t = w.knots[0] + b as f64 / w.grid_rate;
+                *g = w.knots[..m].partition_point(|&k| k <= t) as u8;
+            }
         }
         Ok(w)
     }
@@ -347,8 +367,7 @@ impl Waypoints {
     /// `i - 1` and `i`): a turn counts as the leg it leads into, and after
     /// the last waypoint the last leg goes on.
     pub fn leg_at(&self, t: f64) -> usize {
-        let j = self.knots[..2 * self.n - 3].partition_point(|&k| k <= t);
-        (j / 2 + 1).min(self.n - 1)
+        (self.piece(t) / 2 + 1).min(self.n - 1)
     }
 
     /// The reference's speed `|p'|` (m/s) and yaw rate (rad/s, speed times
@@ -368,6 +387,29 @@ impl Waypoints {
             p[1] - eps * d[1],
             libm::atan2(d[1], d[0]),
         ]
+    }
+
+    /// How many knots lie at or before `t` (s): 0 in the start, then
+    /// odd on a line, even in a turn. The grid gives where to begin; the
+    /// scans make the count exact whatever its rounding.
+    #[inline(always)]
+    fn piece(&self, t: f64) -> usize {
+        let m = 2 * self.n - 3;
+        let k0 = self.knots[0];
+        // Before the first knot, or NaN: the start.
+        if t < k0 || t.is_nan() {
+            return 0;
+        }
+        // Saturating: a time past the last knot lands in the last interval.
+        let b = (((t - k0) * self.grid_rate) as usize).min(GRID - 1);
+        let mut j = self.grid[b] as usize;
+        while j < m && self.knots[j] <= t {
+            j += 1;
+        }
+        while self.knots[j - 1] > t {
+            j -= 1;
+        }
+        j
     }
 
     fn corner_index(&self, index: usize) -> Option<usize> {
@@ -401,7 +443,7 @@ impl Waypoints {
 impl Reference for Waypoints {
     #[inline]
     fn sample(&self, t: f64) -> PathSample {
-        let j = self.knots[..2 * self.n - 3].partition_point(|&k| k <= t);
+        let j = self.piece(t);
         if j == 0 {
             let [s, v, a, jerk] = self.start(t);
             let (p, d) = (self.points[0], self.dirs[0]);
@@ -425,15 +467,8 @@ impl Reference for Waypoints {
             };
         }
         let k = i / 2;
-        let w = self.corner_rate[k];
-        let [p, d1, d2, d3] = self.corner[k].eval((t - self.corner_t[k]) * w);
-        let (w2, w3) = (w * w, w * w * w);
-        PathSample {
-            p,
-            d1: [d1[0] * w, d1[1] * w],
-            d2: [d2[0] * w2, d2[1] * w2],
-            d3: [d3[0] * w3, d3[1] * w3],
-        }
+        let [p, d1, d2, d3] = self.corner[k].eval((t - self.corner_t[k]) * self.corner_rate[k]);
+        PathSample { p, d1, d2, d3 }
     }
 }
 
@@ -492,12 +527,33 @@ mod tests {
         assert!((t1 - t0 - k * m.cut_back(1)).abs() < 1e-12);
     }
 
+    /// The grid lookup finds the piece a binary search over the knots
+    /// finds, at the knots themselves, one rounding either side of them,
+    /// between them and beyond the last.
+    #[test]
+    fn the_grid_lookup_is_the_binary_search() {
+        for m in [Waypoints::survey(), Waypoints::zigzag(), mission()] {
+            let knots = &m.knots[..2 * m.n - 3];
+            let mut times: [f64; 7] = [-1.0, 0.0, 30.0, 1e4, 1e9, f64::INFINITY, -0.0];
+            for &k in knots {
+                times[0] = k;
+                times[1] = f64::from_bits(k.to_bits() - 1);
+                times[2] = f64::from_bits(k.to_bits() + 1);
+                times[3] = k + 0.37;
+                for &t in &times {
+                    assert_eq!(m.piece(t), knots.partition_point(|&k| k <= t), "{t}");
+                }
+            }
+            assert_eq!(m.piece(f64::NAN), 0);
+        }
+    }
+
     #[test]
     fn a_mission_is_copy_and_fixed_in_size() {
         let m = mission();
         let copy = m;
         assert_eq!(copy, m);
-        assert!(core::mem::size_of::<Waypoints>() < 16 * 1024);
+        assert!(core::mem::size_of::<Waypoints>() < 28 * 1024);
         assert_eq!(copy.points().len(), 3);
     }
 }
