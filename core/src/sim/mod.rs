@@ -46,6 +46,10 @@ pub const MAX_STEPS: f64 = 1e8;
 
 /// A configured, running simulation.
 #[derive(Clone, Debug)]
+// The fields in their order, the 26 kB mission last: with the compiler's
+// order the mission landed among the fields the step reads and writes,
+// and the circle's step took 2 % longer for the same instructions.
+#[repr(C)]
 pub struct Simulation {
     scenario: Scenario,
     plant: Plant,
