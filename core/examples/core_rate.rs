@@ -29,7 +29,7 @@
 //!
 //! ```text
 //! survey_step_ns=<ns per RK4 step on the survey> survey_ratio=<that / step_ns>
-//! sample_ns circle=<ns per sample of the circle> survey=<ns per sample of the survey>
+//! sample_ns circle=<ns per sample of the circle> survey=<ns per sample of the survey> survey_turn=<ns per sample inside its first turn>
 //! ```
 //!
 //! With `--steps N` (or `--steps-with-outputs N`) it times nothing: it takes
@@ -83,10 +83,17 @@ fn step_time_of(fresh: Simulation) -> f64 {
 /// Wall time per sample of `reference` at the stage times of the 500 s
 /// run (every half step), best of [`RUNS`], s.
 fn sample_time(reference: &impl Reference) -> f64 {
-    let samples = (2.0 * DURATION / 0.01).round() as u64;
+    sample_time_in(reference, 0.0, DURATION)
+}
+
+/// Wall time per sample of `reference` at 100 000 equally spaced times
+/// from `t0` to `t1` (s), best of [`RUNS`], s.
+fn sample_time_in(reference: &impl Reference, t0: f64, t1: f64) -> f64 {
+    let samples = 100_000u64;
+    let dt = (t1 - t0) / samples as f64;
     best_of(|| {
         for i in 0..samples {
-            black_box(black_box(reference).sample(black_box(i as f64 * 0.005)));
+            black_box(black_box(reference).sample(black_box(t0 + i as f64 * dt)));
         }
     }) / samples as f64
 }
@@ -168,9 +175,12 @@ fn main() {
         on_survey * 1e9,
         on_survey / stepping
     );
+    let mission = Waypoints::survey();
+    let (turn_start, turn_end) = mission.turn_times(1).expect("the survey turns");
     println!(
-        "sample_ns circle={:.1} survey={:.1}",
+        "sample_ns circle={:.1} survey={:.1} survey_turn={:.1}",
         sample_time(&Trajectory::CIRCLE) * 1e9,
-        sample_time(&Waypoints::survey()) * 1e9
+        sample_time(&mission) * 1e9,
+        sample_time_in(&mission, turn_start, turn_end) * 1e9
     );
 }
