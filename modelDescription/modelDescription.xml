@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="AuvTracking"
-  guid="{a96e487a-9830-4780-886d-94ba6d46b98c}"
+  guid="{c9aa1144-f9d9-4ca2-9fce-82acdebfd0e8}"
   description="JUBILEE AUV in the horizontal plane with a backstepping trajectory-tracking controller"
   author="the auv-tracking contributors"
   version="0.1.0"
@@ -110,8 +110,8 @@
   <DefaultExperiment startTime="0.0" stopTime="500.0" stepSize="0.01"/>
   <ModelVariables>
     <!-- index 1 -->
-    <ScalarVariable name="scenario" valueReference="0" description="reference trajectory: 1 circle, 2 sinusoid, 3 circle_as_printed, 4 sinusoid_as_printed, 5 straight" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="1" max="5" start="1"/>
+    <ScalarVariable name="scenario" valueReference="0" description="reference trajectory: 1 circle, 2 sinusoid, 3 circle_as_printed, 4 sinusoid_as_printed, 5 straight, 6 survey, 7 zigzag" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="7" start="1"/>
     </ScalarVariable>
     <!-- index 2 -->
     <ScalarVariable name="controller" valueReference="1" description="who sets tau_u and tau_r: 1 backstepping, 2 open_loop, 3 compensated" causality="parameter" variability="fixed" initial="exact">
@@ -549,6 +549,22 @@
     <ScalarVariable name="der_c_y" valueReference="109" description="time derivative of c_y" causality="local" variability="continuous">
       <Real unit="m/s2" derivative="105"/>
     </ScalarVariable>
+    <!-- index 111 -->
+    <ScalarVariable name="ubar_d" valueReference="110" description="reference speed ubar_d = |p'| (eq. 8)" causality="output" variability="continuous">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 112 -->
+    <ScalarVariable name="rbar_d" valueReference="111" description="reference yaw rate rbar_d (eq. 8): the reference's speed times its signed curvature" causality="output" variability="continuous">
+      <Real unit="rad/s" displayUnit="deg/s"/>
+    </ScalarVariable>
+    <!-- index 113 -->
+    <ScalarVariable name="cruise_speed" valueReference="112" description="cruise speed of a waypoint mission (scenario = survey, zigzag)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" min="0.2" max="2.0" start="1.0"/>
+    </ScalarVariable>
+    <!-- index 114 -->
+    <ScalarVariable name="turn_radius" valueReference="113" description="turn radius of a waypoint mission, the bound 1/R on its curvature (scenario = survey, zigzag); 0: the model's default, the smallest radius whose steady turn at the cruise speed keeps within 80 % of the thrust rating (5.74 m at 1 m/s)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.0" max="1000.0" start="0.0"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -582,6 +598,8 @@
       <Unknown index="98" dependencies=""/>
       <Unknown index="99" dependencies=""/>
       <Unknown index="100" dependencies=""/>
+      <Unknown index="111" dependencies=""/>
+      <Unknown index="112" dependencies=""/>
     </Outputs>
     <Derivatives>
       <Unknown index="82"/>
@@ -654,6 +672,8 @@
       <Unknown index="108"/>
       <Unknown index="109"/>
       <Unknown index="110"/>
+      <Unknown index="111"/>
+      <Unknown index="112"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -138,8 +138,8 @@ def test_model_description_metadata_units_and_selectors(fmu_path):
     assert not md.typeDefinitions
     assert all(v.type in ("Real", "Integer", "Boolean") for v in md.modelVariables)
     scenario, controller = vars_["scenario"], vars_["controller"]
-    assert (scenario.type, scenario.min, scenario.max, scenario.start) == ("Integer", "1", "5", "1")
-    assert scenario.description.endswith("1 circle, 2 sinusoid, 3 circle_as_printed, 4 sinusoid_as_printed, 5 straight")
+    assert (scenario.type, scenario.min, scenario.max, scenario.start) == ("Integer", "1", "7", "1")
+    assert scenario.description.endswith("1 circle, 2 sinusoid, 3 circle_as_printed, 4 sinusoid_as_printed, 5 straight, 6 survey, 7 zigzag")
     assert (controller.type, controller.min, controller.start) == ("Integer", "1", "1")
     assert "1 backstepping, 2 open_loop" in controller.description
     assert len(re.findall(r"\d+ \w+", controller.description.split(":")[1])) == int(controller.max)
@@ -169,7 +169,8 @@ def test_selectors_by_name_are_the_integers_the_descriptions_list(fmu_path):
     unknown name is refused with the valid ones."""
     sel = selectors(fmu_path)
     assert sel.table == {
-        "scenario": {"circle": 1, "sinusoid": 2, "circle_as_printed": 3, "sinusoid_as_printed": 4, "straight": 5},
+        "scenario": {"circle": 1, "sinusoid": 2, "circle_as_printed": 3, "sinusoid_as_printed": 4, "straight": 5,
+                     "survey": 6, "zigzag": 7},
         "controller": {"backstepping": 1, "open_loop": 2, "compensated": 3},
     }
     # Names become Integers; Integers and every other value pass as they are.

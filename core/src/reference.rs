@@ -9,6 +9,7 @@
 
 use crate::error::ParamError;
 use crate::math;
+use crate::waypoints::Waypoints;
 
 /// Position of a planar reference and its first three derivatives with
 /// respect to the path parameter `s` (= time), earth frame.
@@ -121,6 +122,9 @@ impl PathFrame {
 
 /// What follows the acceleration phase.
 #[derive(Clone, Copy, Debug, PartialEq)]
+// A mission is held by value: the core allocates nothing, and a Scenario
+// stays Copy. Nothing copies a scenario per step (docs/waypoints.md).
+#[allow(clippy::large_enum_variant)]
 pub enum Shape {
     /// `x_d = R sin(w q) + x0`, `y_d = R cos(w q) - y_offset`, with `x0`
     /// where the acceleration phase ends. For `w > 0` the path turns towards
@@ -145,6 +149,31 @@ pub enum Shape {
     },
     /// `x_d = U0 q + x0`, `y_d = 0`: continues at the speed reached.
     Straight,
+    /// A waypoint mission (docs/waypoints.md). It has its own start from
+    /// rest at its first waypoint, so the trajectory's `accel` and
+    /// `accel_time` are not used. 26 kB: a [`Trajectory`] holding one is
+    /// that large.
+    Waypoints(Waypoints),
+    /// The survey preset, [`Waypoints::survey`], named rather than held so
+    /// that [`PRESETS`] stays a constant; [`Trajectory::resolved`] (which
+    /// a [`Simulation`](crate::Simulation) applies when it is built) turns
+    /// it into [`Shape::Waypoints`].
+    Survey,
+    /// The zigzag preset, [`Waypoints::zigzag`]; as [`Shape::Survey`].
+    Zigzag,
+}
+
+impl Shape {
+    /// The mission this shape is or names, built if named (a few
+    /// microseconds); `None` for the shapes without waypoints.
+    pub fn waypoints(&self) -> Option<Waypoints> {
+        match self {
+            Self::Waypoints(w) => Some(*w),
+            Self::Survey => Some(Waypoints::survey()),
+            Self::Zigzag => Some(Waypoints::zigzag()),
+            Self::Circle { .. } | Self::Sinusoid { .. } | Self::Straight => None,
+        }
+    }
 }
 
 /// A paper trajectory: the acceleration phase, then a [`Shape`].
@@ -186,6 +215,30 @@ impl Trajectory {
     });
     /// Straight line at 1 m/s after the acceleration phase.
     pub const STRAIGHT: Self = Self::accelerated(Shape::Straight);
+
+    /// The survey mission (docs/waypoints.md, "Missions"), by name.
+    pub const SURVEY: Self = Self::accelerated(Shape::Survey);
+    /// The zigzag mission (docs/waypoints.md, "Missions"), by name.
+    pub const ZIGZAG: Self = Self::accelerated(Shape::Zigzag);
+
+    /// The trajectory of the waypoint `mission`.
+    pub const fn waypoints(mission: Waypoints) -> Self {
+        Self::accelerated(Shape::Waypoints(mission))
+    }
+
+    /// The same trajectory with a named mission ([`Shape::Survey`],
+    /// [`Shape::Zigzag`]) built into [`Shape::Waypoints`], so that
+    /// sampling it costs what sampling a mission costs; other shapes
+    /// unchanged.
+    pub fn resolved(&self) -> Self {
+        match self.shape {
+            Shape::Survey | Shape::Zigzag => Self {
+                shape: self.shape.waypoints().map_or(self.shape, Shape::Waypoints),
+                ..*self
+            },
+            _ => *self,
+        }
+    }
 
     const fn accelerated(shape: Shape) -> Self {
         Self {
@@ -239,7 +292,8 @@ impl Trajectory {
                 finite("amplitude", amplitude)?;
                 finite("wavenumber", wavenumber)?;
             }
-            Shape::Straight => {}
+            // A mission is checked when it is built (Waypoints::new).
+            Shape::Straight | Shape::Waypoints(_) | Shape::Survey | Shape::Zigzag => {}
         }
         Ok(())
     }
@@ -269,8 +323,10 @@ pub struct Preset {
     pub adjustable: bool,
 }
 
-/// Every trajectory preset, in the order the FMU numbers them (from 1).
-pub const PRESETS: [Preset; 5] = [
+/// Every trajectory preset, in the order the FMU numbers them (from 1). A
+/// `static`, not a `const`: [`Shape`] is 26 kB wide (it can hold a
+/// mission), and each use of a constant would copy the list.
+pub static PRESETS: [Preset; 7] = [
     Preset {
         name: "circle",
         description: "acceleration phase, then circle of radius R at rate w (defaults: 25 m, 0.04 rad/s, 1 m/s)",
@@ -301,6 +357,18 @@ pub const PRESETS: [Preset; 5] = [
         trajectory: Trajectory::STRAIGHT,
         adjustable: true,
     },
+    Preset {
+        name: "survey",
+        description: "waypoint mission: a lawnmower survey of 6 lines of 100 m, 20 m apart (cruise speed and turn radius adjustable; defaults 1 m/s, 5.74 m)",
+        trajectory: Trajectory::SURVEY,
+        adjustable: true,
+    },
+    Preset {
+        name: "zigzag",
+        description: "waypoint mission: 80 m east, then five legs of 100 m at +60 and -60 deg (cruise speed and turn radius adjustable; defaults 1 m/s, 5.74 m)",
+        trajectory: Trajectory::ZIGZAG,
+        adjustable: true,
+    },
 ];
 
 impl Preset {
@@ -317,7 +385,15 @@ impl Preset {
 }
 
 impl Reference for Trajectory {
+    /// The reference at `s`; a named mission ([`Shape::Survey`],
+    /// [`Shape::Zigzag`]) is built at every call, so sample
+    /// [`Trajectory::resolved`] instead where it is sampled often.
     fn sample(&self, s: f64) -> PathSample {
+        match &self.shape {
+            Shape::Waypoints(w) => return w.sample(s),
+            Shape::Survey | Shape::Zigzag => return self.resolved().sample(s),
+            _ => {}
+        }
         let s0 = self.accel_time;
         if s < s0 {
             // Acceleration phase: x_d = a s²/2 (the paper's 0.01 s²).
@@ -363,7 +439,7 @@ impl Reference for Trajectory {
                     d3: [0.0, -amplitude * k * k * k * cs],
                 }
             }
-            Shape::Straight => PathSample {
+            Shape::Straight | Shape::Waypoints(_) | Shape::Survey | Shape::Zigzag => PathSample {
                 p: [u0 * q + x0, 0.0],
                 d1: [u0, 0.0],
                 d2: [0.0, 0.0],
@@ -483,8 +559,31 @@ mod tests {
         }
         assert_eq!(Preset::by_name("ellipse"), None);
         assert_eq!(Preset::by_index(0), None);
-        assert_eq!(Preset::by_index(6), None);
+        assert_eq!(Preset::by_index(8), None);
         assert_eq!(Preset::by_index(-1), None);
+    }
+
+    /// The named missions are the core's survey and zigzag once resolved;
+    /// other shapes resolve to themselves.
+    #[test]
+    fn named_missions_resolve_to_their_waypoints() {
+        let survey = Preset::by_name("survey").unwrap().trajectory;
+        assert_eq!(survey.shape, Shape::Survey);
+        assert_eq!(
+            survey.resolved().shape,
+            Shape::Waypoints(Waypoints::survey())
+        );
+        assert_eq!(
+            Trajectory::ZIGZAG.resolved().shape.waypoints(),
+            Some(Waypoints::zigzag())
+        );
+        assert_eq!(Trajectory::CIRCLE.resolved(), Trajectory::CIRCLE);
+        assert_eq!(Trajectory::CIRCLE.shape.waypoints(), None);
+        // Sampled by name or resolved, the same numbers.
+        for t in [0.0, 61.0, 150.0, 1e4] {
+            assert_eq!(survey.sample(t), survey.resolved().sample(t));
+        }
+        assert_eq!(survey.sample(150.0), Waypoints::survey().sample(150.0));
     }
 
     #[test]

@@ -4,7 +4,9 @@
 
 use auv_core::thruster::RATED_THRUST;
 use auv_core::waypoints::{self, Waypoints, MAX_TURN, SPEED_FLOOR};
-use auv_core::{ControlMode, PathFrame, PathSample, Reference, Scenario, Simulation, Thrusters};
+use auv_core::{
+    ControlMode, PathFrame, PathSample, Preset, Reference, Scenario, Simulation, Thrusters,
+};
 
 /// A seeded xorshift generator of uniform numbers in `[lo, hi)`.
 struct Rng(u64);
@@ -331,4 +333,36 @@ fn bad_missions_are_refused_by_name() {
         Waypoints::new(&ok, 2.0, None).is_err(),
         "the start needs 139 m at 2 m/s"
     );
+}
+
+/// A scenario whose trajectory is the survey preset runs the survey: the
+/// simulation holds the mission built, starts where `with_waypoints`
+/// starts, and reports the leg and the reference's speed and yaw rate.
+#[test]
+fn the_survey_preset_is_the_survey_mission() {
+    let scenario = Scenario {
+        trajectory: Preset::by_name("survey").unwrap().trajectory,
+        ..Scenario::circle()
+    };
+    let mut by_name = Simulation::new(scenario).unwrap();
+    let mut by_mission = Simulation::with_waypoints(scenario, Waypoints::survey()).unwrap();
+    assert_eq!(by_name.waypoints(), Some(&Waypoints::survey()));
+    assert_eq!(by_name.state(), by_mission.state());
+    assert_eq!(by_name.leg(), 1);
+    let (t0, t1) = Waypoints::survey().turn_times(1).unwrap();
+    by_name.run_until(0.5 * (t0 + t1), |_| {}).unwrap();
+    by_mission.run_until(0.5 * (t0 + t1), |_| {}).unwrap();
+    assert_eq!(by_name.state(), by_mission.state());
+    assert_eq!(by_name.leg(), 2);
+    let o = by_name.outputs().unwrap();
+    let (speed, rate) = Waypoints::survey().speed_and_yaw_rate(by_name.time());
+    assert_eq!((o.ubar_d, o.rbar_d), (speed, rate));
+    assert!(o.rbar_d > 0.1, "{}", o.rbar_d);
+    // The circle has no waypoints: leg 0, and its reference's speed and
+    // yaw rate after the acceleration phase.
+    let mut circle = Simulation::new(Scenario::circle()).unwrap();
+    assert_eq!(circle.leg(), 0);
+    circle.run_until(100.0, |_| {}).unwrap();
+    let o = circle.outputs().unwrap();
+    assert!((o.ubar_d - 1.0).abs() < 1e-12 && (o.rbar_d + 0.04).abs() < 1e-12);
 }

@@ -13,7 +13,7 @@ pub use crate::error::SimError;
 use crate::error::{ControlError, ParamError};
 use crate::observer::{sway_fade, water_fade};
 use crate::plant::Plant;
-use crate::reference::{PathFrame, PathSample, Reference};
+use crate::reference::{PathFrame, PathSample, Reference, Shape};
 use crate::thruster::Allocation;
 use crate::waypoints::Waypoints;
 
@@ -46,9 +46,10 @@ pub const MAX_STEPS: f64 = 1e8;
 
 /// A configured, running simulation.
 #[derive(Clone, Debug)]
-// The fields in their order, the 26 kB mission last: with the compiler's
-// order the mission landed among the fields the step reads and writes,
-// and the circle's step took 2 % longer for the same instructions.
+// The fields in their order, the scenario last and in it the trajectory
+// last: a waypoint mission (26 kB) among the fields the step reads and
+// writes made the circle's step take 2 % longer for the same
+// instructions.
 #[repr(C)]
 pub struct Simulation {
     scenario: Scenario,
@@ -66,9 +67,6 @@ pub struct Simulation {
     /// first RK4 stage. Every step leaves it at the new state; whatever
     /// changes the state or a setting clears it.
     kept: Option<Kept>,
-    /// The waypoint mission tracked instead of the scenario's trajectory,
-    /// if any ([`Simulation::with_waypoints`]).
-    mission: Option<Waypoints>,
 }
 
 /// One evaluation of the closed loop: the state derivative and what the
@@ -76,8 +74,9 @@ pub struct Simulation {
 #[derive(Clone, Copy, Debug)]
 struct Eval {
     x_dot: State,
-    /// `x_d`, `y_d` (m) and `psi_d` (rad) of the reference.
-    reference: [f64; 3],
+    /// `x_d`, `y_d` (m), `psi_d` (rad), `ubar_d` (m/s) and `rbar_d`
+    /// (rad/s) of the reference.
+    reference: [f64; 5],
     /// `x_e`, `y_e` (m), `psi - psi_d` and `psi_e` (rad), eqs. (13), (16).
     errors: [f64; 4],
     /// `D_r` and the denominator of eq. (6) (m/s); NaN in open loop.
@@ -111,20 +110,25 @@ struct Loop {
 impl Simulation {
     /// A simulation at `t = 0` in the initial state of `scenario`.
     pub fn new(scenario: Scenario) -> Result<Self, ParamError> {
-        Self::build(scenario, None)
+        Self::build(scenario)
     }
 
     /// A simulation of `scenario` tracking the waypoint `mission` instead
-    /// of `scenario.trajectory` (docs/waypoints.md). Without
-    /// `scenario.initial` the vehicle starts at rest on the first leg,
-    /// heading along it, with the transformed point of eq. (10) on the first
-    /// waypoint.
+    /// of `scenario.trajectory` (docs/waypoints.md): that of
+    /// `scenario` with the trajectory [`Trajectory::waypoints`](crate::Trajectory::waypoints).
+    /// Without `scenario.initial` the vehicle starts at rest on the first
+    /// leg, heading along it, with the transformed point of eq. (10) on the
+    /// first waypoint (so does any scenario whose shape is a mission).
     pub fn with_waypoints(scenario: Scenario, mission: Waypoints) -> Result<Self, ParamError> {
-        Self::build(scenario, Some(mission))
+        Self::build(Scenario {
+            trajectory: crate::Trajectory::waypoints(mission),
+            ..scenario
+        })
     }
 
-    fn build(scenario: Scenario, mission: Option<Waypoints>) -> Result<Self, ParamError> {
+    fn build(mut scenario: Scenario) -> Result<Self, ParamError> {
         scenario.validate()?;
+        scenario.trajectory = scenario.trajectory.resolved();
         let plant = Plant::new(&scenario.vehicle)?;
         let mut controller = Controller::new(*plant.coefficients(), scenario.gains)?;
         controller.exact_rates = scenario.exact_rates;
@@ -138,7 +142,6 @@ impl Simulation {
             open_loop: [0.0; 2],
             current_earth: scenario.current.earth(),
             kept: None,
-            mission,
         };
         sim.reset();
         Ok(sim)
@@ -147,7 +150,7 @@ impl Simulation {
     /// Back to `t = 0` and the initial state; keeps the scenario.
     pub fn reset(&mut self) {
         let eps = self.plant.coefficients().eps();
-        let [x0, y0, psi0] = match &self.mission {
+        let [x0, y0, psi0] = match self.waypoints() {
             Some(m) => m.start_pose(eps),
             None => [-eps, 0.0, 0.0],
         };
@@ -171,17 +174,22 @@ impl Simulation {
 
     /// The waypoint mission tracked, if any.
     pub fn waypoints(&self) -> Option<&Waypoints> {
-        self.mission.as_ref()
+        match &self.scenario.trajectory.shape {
+            Shape::Waypoints(m) => Some(m),
+            _ => None,
+        }
     }
 
-    /// The reference at time `t` (s): the mission's if there is one, else
-    /// the scenario's trajectory.
+    /// The waypoint leg tracked now, 1-based ([`Waypoints::leg_at`]); 0
+    /// when the trajectory has no waypoints.
+    pub fn leg(&self) -> usize {
+        self.waypoints().map_or(0, |m| m.leg_at(self.time()))
+    }
+
+    /// The reference at time `t` (s).
     #[inline(always)]
     fn sample(&self, t: f64) -> PathSample {
-        match &self.mission {
-            Some(m) => m.sample(t),
-            None => self.scenario.trajectory.sample(t),
-        }
+        self.scenario.trajectory.sample(t)
     }
 
     /// The plant.
@@ -415,7 +423,7 @@ impl Simulation {
         };
         Ok(Eval {
             x_dot,
-            reference: [frame.p[0], frame.p[1], frame.psi_d],
+            reference: [frame.p[0], frame.p[1], frame.psi_d, frame.speed, frame.rbar],
             errors,
             margins,
             alloc,
@@ -469,6 +477,8 @@ impl Simulation {
             x_d: e.reference[0],
             y_d: e.reference[1],
             psi_d: e.reference[2],
+            ubar_d: e.reference[3],
+            rbar_d: e.reference[4],
             x_e,
             y_e,
             psi_e,

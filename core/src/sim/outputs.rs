@@ -43,6 +43,11 @@ pub struct Outputs {
     pub n_s: f64,
     /// Whether a thruster is saturated.
     pub saturated: bool,
+    /// Reference speed `ubar_d = |p'|` (eq. 8), m/s.
+    pub ubar_d: f64,
+    /// Reference yaw rate `rbar_d` (eq. 8), the reference's speed times its
+    /// signed curvature, rad/s.
+    pub rbar_d: f64,
     /// Controller state `delta` (eq. 6), rad.
     pub delta: f64,
     /// Margin `D_r` (eq. 20); NaN in open loop.
@@ -69,7 +74,7 @@ impl Outputs {
     /// Name and unit of each entry of [`Outputs::to_array`], in order. The
     /// names are those of the FMU's output variables (the paper's symbols);
     /// `saturated` is 1 or 0 and `D_r` is dimensionless.
-    pub const FIELDS: [(&'static str, &'static str); 31] = [
+    pub const FIELDS: [(&'static str, &'static str); 33] = [
         ("t", "s"),
         ("x", "m"),
         ("y", "m"),
@@ -100,11 +105,13 @@ impl Outputs {
         ("crab_angle", "rad"),
         ("current_x_hat", "m/s"),
         ("current_y_hat", "m/s"),
+        ("ubar_d", "m/s"),
+        ("rbar_d", "rad/s"),
         ("saturated", "1"),
     ];
 
     /// Every quantity as a number, in the order of [`Outputs::FIELDS`].
-    pub fn to_array(&self) -> [f64; 31] {
+    pub fn to_array(&self) -> [f64; 33] {
         [
             self.t,
             self.x,
@@ -136,6 +143,8 @@ impl Outputs {
             self.crab_angle,
             self.current_hat[0],
             self.current_hat[1],
+            self.ubar_d,
+            self.rbar_d,
             if self.saturated { 1.0 } else { 0.0 },
         ]
     }

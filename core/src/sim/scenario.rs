@@ -66,8 +66,6 @@ pub struct Scenario {
     pub vehicle: VehicleParams,
     /// Control gains.
     pub gains: Gains,
-    /// Reference trajectory.
-    pub trajectory: Trajectory,
     /// Thrusters.
     pub thrusters: Thrusters,
     /// Constant body-frame disturbance `[X, Y, N]` (N, N, N m).
@@ -89,6 +87,8 @@ pub struct Scenario {
     pub exact_rates: bool,
     /// Observer tuning and bounds of [`ControlMode::Compensated`].
     pub observer: ObserverGains,
+    /// Reference trajectory.
+    pub trajectory: Trajectory,
 }
 
 impl Default for Scenario {

@@ -93,7 +93,7 @@ mod tests {
         assert_eq!(
             SCENARIOS.description(),
             "reference trajectory: 1 circle, 2 sinusoid, 3 circle_as_printed, \
-             4 sinusoid_as_printed, 5 straight"
+             4 sinusoid_as_printed, 5 straight, 6 survey, 7 zigzag"
         );
         assert!(CONTROLLERS
             .description()
@@ -104,6 +104,6 @@ mod tests {
             assert_eq!(CONTROLLERS.item(i as i32 + 1).unwrap().0, m.name());
         }
         assert_eq!(SCENARIOS.item(0), None);
-        assert_eq!(SCENARIOS.item(6), None);
+        assert_eq!(SCENARIOS.item(8), None);
     }
 }

@@ -32,8 +32,9 @@ use crate::fmi2::{ModelState, Value};
 /// Format version of the serialized state (the envelope's and this
 /// layout's): 2 had the ten states of the first release and a 64-bit mask;
 /// 3 has the 15 states, the current's inputs, K_int and K_cur and a
-/// 128-bit mask.
-pub const FORMAT: u32 = 3;
+/// 128-bit mask; 4 also the waypoint missions' `cruise_speed` and
+/// `turn_radius`.
+pub const FORMAT: u32 = 4;
 
 /// Bytes of one variable's value, 0 for outputs (not saved).
 const fn value_size(i: usize) -> usize {
@@ -361,7 +362,7 @@ mod tests {
                 Box::new(f64_at(value_at(vr::C1), 2000.0)),
             ),
             (
-                "scenario = 9 refused: not one of 1..5 (1 circle, 2 sinusoid,",
+                "scenario = 9 refused: not one of 1..7 (1 circle, 2 sinusoid,",
                 Box::new(|b| {
                     let at = value_at(vr::SCENARIO);
                     b[at..at + 4].copy_from_slice(&9i32.to_le_bytes());
@@ -398,8 +399,8 @@ mod tests {
                 Box::new(f64_at(value_at(vr::observer(3)), -0.5)),
             ),
             (
-                "format version 2, this FMU reads version 3",
-                Box::new(|b| b[VERSION_AT] = 2),
+                "format version 3, this FMU reads version 4",
+                Box::new(|b| b[VERSION_AT] = 3),
             ),
             (
                 "does not match the simulation clock",

@@ -271,3 +271,88 @@ fn the_extension_rates_are_unused_by_the_other_laws() {
     ]);
     assert!(w.is_empty(), "{w:?}");
 }
+
+/// The survey through the FMU: the paper's law tracks it to 1e-6 m (it
+/// starts on the reference, heading along the first leg) with each
+/// thrust within the rating, `ubar_d` is the cruise speed on the first
+/// line and `rbar_d` 0 there, non-zero in the first turn.
+#[test]
+fn the_survey_is_tracked_within_the_rating() {
+    use auv_core::thruster::RATED_THRUST;
+    let (mut m, w) = initialized(&[(vr::SCENARIO, Value::Integer(6))]);
+    assert!(w.is_empty(), "{w:?}");
+    // x = x_d - eps with eps = m23 / m22 = -1/71 m (eq. 10), x_d = -34.8 m.
+    assert!((real(&mut m, vr::FIRST_OUTPUT) + 34.8 - 1.0 / 71.0).abs() < 1e-9);
+    let k = real(&mut m, vr::K_THRUST);
+    let (mut worst, mut peak, mut turn_rate) = (0.0f64, 0.0f64, 0.0f64);
+    let mut t = 0.0;
+    while t < 900.0 {
+        m.do_step(t, 0.5).unwrap();
+        t += 0.5;
+        worst = worst.max(real(&mut m, vr::output("pos_error")));
+        for n in [vr::N_P, vr::N_S] {
+            peak = peak.max(k * real(&mut m, n).powi(2));
+        }
+        let (ubar, rbar) = (
+            real(&mut m, vr::output("ubar_d")),
+            real(&mut m, vr::output("rbar_d")),
+        );
+        if t > 65.0 && t < 155.0 {
+            assert_eq!((ubar, rbar), (1.0, 0.0), "t = {t}");
+        }
+        if t > 160.0 && t < 176.0 {
+            turn_rate = turn_rate.max(rbar);
+        }
+    }
+    assert!(worst <= 1e-6, "{worst} m");
+    assert!(
+        peak <= RATED_THRUST && peak > 0.7 * RATED_THRUST,
+        "{peak} N"
+    );
+    assert!(turn_rate > 0.1 && turn_rate <= 1.0 / 5.74, "{turn_rate}");
+}
+
+/// A mission that does not fit is refused with the core's message naming
+/// the waypoint; a cruise speed or radius out of range is refused when set;
+/// a turn radius set for the circle gets the warning.
+#[test]
+fn a_mission_that_does_not_fit_is_refused_naming_the_waypoint() {
+    let mut m = AuvModel::new();
+    m.setup_experiment(0.0, None).unwrap();
+    m.enter_initialization_mode().unwrap();
+    m.set(
+        ModelState::InitializationMode,
+        &[
+            (vr::SCENARIO, Value::Integer(6)),
+            (vr::TURN_RADIUS, Value::Real(12.0)),
+        ],
+    )
+    .unwrap();
+    let e = m.exit_initialization_mode().unwrap_err();
+    assert!(
+        e.message
+            .starts_with("invalid waypoints[2] = 20: too close (m)"),
+        "{}",
+        e.message
+    );
+    let e = m
+        .set(
+            ModelState::InitializationMode,
+            &[(vr::CRUISE_SPEED, Value::Real(3.0))],
+        )
+        .unwrap_err();
+    assert_eq!(e.message, "cruise_speed = 3 refused: above its maximum 2");
+    let (_, w) = initialized(&[(vr::TURN_RADIUS, Value::Real(8.0))]);
+    assert_eq!(
+        w,
+        ["turn_radius = 8 is ignored because scenario = 1 (circle)"]
+    );
+    // A larger radius that fits: the zigzag on 8 m.
+    let (mut m, w) = initialized(&[
+        (vr::SCENARIO, Value::Integer(7)),
+        (vr::TURN_RADIUS, Value::Real(8.0)),
+    ]);
+    assert!(w.is_empty(), "{w:?}");
+    m.do_step(0.0, 100.0).unwrap();
+    assert!(real(&mut m, vr::output("pos_error")) < 1e-6);
+}

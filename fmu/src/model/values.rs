@@ -5,7 +5,7 @@ use auv_core::fmt::Num;
 use auv_core::thruster::Thrusters;
 use auv_core::{
     ControlMode, Current, Gains, ObserverGains, ParamError, Preset, Scenario, Shape, Trajectory,
-    VehicleParams,
+    VehicleParams, Waypoints,
 };
 
 use super::units::k_to_core;
@@ -134,7 +134,14 @@ impl Values {
                     Shape::Circle { .. } => circle.contains(&vr),
                     Shape::Sinusoid { .. } => sinusoid.contains(&vr),
                     Shape::Straight => false,
+                    Shape::Waypoints(_) | Shape::Survey | Shape::Zigzag => false,
                 };
+            let k = self.integer(vr::SCENARIO);
+            return (!used).then(|| format!("scenario = {k} ({})", preset.name));
+        }
+        if vr == vr::CRUISE_SPEED || vr == vr::TURN_RADIUS {
+            let preset = self.preset().ok()?;
+            let used = preset.adjustable && preset.trajectory.shape.waypoints().is_some();
             let k = self.integer(vr::SCENARIO);
             return (!used).then(|| format!("scenario = {k} ({})", preset.name));
         }
@@ -151,6 +158,19 @@ impl Values {
                 .then(|| format!("controller = {k} ({})", mode.name()));
         }
         None
+    }
+
+    /// The waypoint mission of `shape` at `cruise_speed` on `turn_radius`
+    /// (0: the core's default radius at that speed), checked by the core.
+    fn mission(&self, shape: &Shape) -> Result<Shape, FmuError> {
+        let Some(base) = shape.waypoints() else {
+            return Ok(*shape);
+        };
+        let radius = self.real(vr::TURN_RADIUS);
+        let radius = (radius != 0.0).then_some(radius);
+        Waypoints::new(base.points(), self.real(vr::CRUISE_SPEED), radius)
+            .map(Shape::Waypoints)
+            .map_err(|e| param_error(&e))
     }
 
     /// The scenario these values describe, validated by the core.
@@ -177,6 +197,9 @@ impl Values {
                 wavenumber: r(vr::WAVENUMBER),
             },
             Shape::Straight => Shape::Straight,
+            Shape::Waypoints(_) | Shape::Survey | Shape::Zigzag => {
+                self.mission(&preset.trajectory.shape)?
+            }
         };
         let trajectory = Trajectory {
             accel: r(vr::ACCEL),

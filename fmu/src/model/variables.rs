@@ -13,6 +13,9 @@ use std::borrow::Cow;
 
 use auv_core::current::MAX_CURRENT_SPEED;
 use auv_core::thruster::Thrusters;
+use auv_core::waypoints::{
+    DEFAULT_CRUISE_SPEED, MAX_CRUISE_SPEED, MAX_TURN_RADIUS, MIN_CRUISE_SPEED,
+};
 use auv_core::Outputs;
 
 pub use super::choices::{Choices, Item, CONTROLLERS, SCENARIOS};
@@ -98,7 +101,7 @@ impl Var {
 pub const MODEL_IDENTIFIER: &str = "AuvTracking";
 
 /// The GUID of this model interface; changes whenever the variables change.
-pub const GUID: &str = "{a96e487a-9830-4780-886d-94ba6d46b98c}";
+pub const GUID: &str = "{c9aa1144-f9d9-4ca2-9fce-82acdebfd0e8}";
 
 /// Value references, by name. Those of the first release (0 to 90) never
 /// move, since hosts connect by them: variables added since take new value
@@ -173,6 +176,16 @@ pub mod vr {
     pub const EXTENSION: u32 = 100;
     /// First of their derivatives der_b_u .. der_c_y (locals).
     pub const EXTENSION_DERIVATIVE: u32 = 105;
+    /// First of the core's Real outputs after current_y_hat: ubar_d,
+    /// rbar_d.
+    pub const REFERENCE_OUTPUT: u32 = 110;
+    /// Number of the core's Real outputs from [`CURRENT_OUTPUT`] (u_r ..
+    /// current_y_hat); the ones after them run from [`REFERENCE_OUTPUT`].
+    pub const CURRENT_OUTPUTS: usize = 5;
+    /// The cruise speed of a waypoint mission (m/s).
+    pub const CRUISE_SPEED: u32 = 112;
+    /// The turn radius of a waypoint mission (m; 0: the model's default).
+    pub const TURN_RADIUS: u32 = 113;
     /// The continuous states of model exchange, in the order of the core's
     /// `State`: x, y, psi, u, v, r, delta, z_u, z_v, z_r, b_u, b_v, b_r,
     /// c_x, c_y.
@@ -208,7 +221,7 @@ pub mod vr {
         d
     };
     /// Number of variables.
-    pub const COUNT: usize = 110;
+    pub const COUNT: usize = 114;
 
     /// Value references of the core's Real outputs, in the order of
     /// [`super::OUTPUT_NAMES`].
@@ -218,8 +231,10 @@ pub mod vr {
         while i < v.len() {
             v[i] = if i < FIRST_OUTPUTS {
                 FIRST_OUTPUT + i as u32
-            } else {
+            } else if i < FIRST_OUTPUTS + CURRENT_OUTPUTS {
                 CURRENT_OUTPUT + (i - FIRST_OUTPUTS) as u32
+            } else {
+                REFERENCE_OUTPUT + (i - FIRST_OUTPUTS - CURRENT_OUTPUTS) as u32
             };
             i += 1;
         }
@@ -258,8 +273,11 @@ pub mod vr {
     // The outputs of the first release end where they always did, and the
     // later ones end where the extension's states begin.
     const _: () = assert!(output_position("tau_dis_r_hat") + 1 == FIRST_OUTPUTS);
+    const _: () = assert!(CURRENT_OUTPUT as usize + CURRENT_OUTPUTS == EXTENSION as usize);
+    const _: () = assert!(output_position("current_y_hat") + 1 == FIRST_OUTPUTS + CURRENT_OUTPUTS);
     const _: () = assert!(
-        CURRENT_OUTPUT as usize + super::OUTPUT_NAMES.len() - FIRST_OUTPUTS == EXTENSION as usize
+        REFERENCE_OUTPUT as usize + super::OUTPUT_NAMES.len() - FIRST_OUTPUTS - CURRENT_OUTPUTS
+            == CRUISE_SPEED as usize
     );
 }
 
@@ -405,6 +423,10 @@ pub const VARIABLES: [Var; vr::COUNT] = [
     local("der_b_r", vr::EXTENSION_DERIVATIVE + 2, "N.m/s", "time derivative of b_r"),
     local("der_c_x", vr::EXTENSION_DERIVATIVE + 3, "m/s2", "time derivative of c_x"),
     local("der_c_y", vr::EXTENSION_DERIVATIVE + 4, "m/s2", "time derivative of c_y"),
+    output("ubar_d", "reference speed ubar_d = |p'| (eq. 8)"),
+    shown_in(output("rbar_d", "reference yaw rate rbar_d (eq. 8): the reference's speed times its signed curvature"), "deg/s"),
+    within(fixed("cruise_speed", vr::CRUISE_SPEED, "m/s", DEFAULT_CRUISE_SPEED, "cruise speed of a waypoint mission (scenario = survey, zigzag)"), MIN_CRUISE_SPEED, MAX_CRUISE_SPEED),
+    within(fixed("turn_radius", vr::TURN_RADIUS, "m", 0.0, "turn radius of a waypoint mission, the bound 1/R on its curvature (scenario = survey, zigzag); 0: the model's default, the smallest radius whose steady turn at the cruise speed keeps within 80 % of the thrust rating (5.74 m at 1 m/s)"), 0.0, MAX_TURN_RADIUS),
 ];
 
 /// The inputs an output depends on directly (not through the states): the

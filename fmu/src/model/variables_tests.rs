@@ -56,7 +56,11 @@ fn value_references_are_indices_and_names_unique() {
             v.name
         );
     }
-    assert_eq!(vr::EXTENSION_DERIVATIVE as usize + 5, vr::COUNT);
+    assert_eq!(
+        vr::EXTENSION_DERIVATIVE as usize + 5,
+        vr::REFERENCE_OUTPUT as usize
+    );
+    assert_eq!(vr::TURN_RADIUS as usize + 1, vr::COUNT);
 }
 
 /// Hosts connect by value reference: the variables of the first release
@@ -115,7 +119,11 @@ fn the_first_releases_value_references_did_not_move() {
             "der_b_v",
             "der_b_r",
             "der_c_x",
-            "der_c_y"
+            "der_c_y",
+            "ubar_d",
+            "rbar_d",
+            "cruise_speed",
+            "turn_radius"
         ]
     );
 }
@@ -261,7 +269,7 @@ fn named_rows_are_the_cores_parameters() {
     );
     assert_eq!(CONTROLLERS.items[1].0, "open_loop");
     let scenario = &VARIABLES[vr::SCENARIO as usize];
-    assert_eq!((scenario.min, scenario.max), (Some(1.0), Some(5.0)));
+    assert_eq!((scenario.min, scenario.max), (Some(1.0), Some(7.0)));
     let controller = &VARIABLES[vr::CONTROLLER as usize];
     assert_eq!(
         controller.max,
