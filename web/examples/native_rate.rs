@@ -19,7 +19,7 @@ fn main() {
     let mut times: Vec<f64> = (0..runs.max(1))
         .map(|_| {
             let t0 = Instant::now();
-            let mut run = Runner::new(config).expect("the circle runs");
+            let mut run = Runner::new(config.clone()).expect("the circle runs");
             while !run.finished() {
                 run.step(10_000).expect("the circle runs to its end");
             }

@@ -38,6 +38,17 @@ export const MAX_SCALE = 2000;
 // the edges. While the view fits itself, the track is kept out of the badge.
 export const CURRENT_ARROW = { length: 40, width: 84, height: 70, margin: 10 };
 
+// The waypoint editor: a waypoint's circle and how near a press must be to
+// take it, CSS px; the grid a waypoint snaps to, m; the area an empty
+// mission shows, [x0, x1, y0, y1] in m (a first leg needs 34.8 m at 1 m/s
+// for the start from rest).
+export const WAYPOINT_RADIUS = 6;
+export const WAYPOINT_HIT = 10;
+export const WAYPOINT_SNAP = 0.1;
+export const MISSION_AREA = [-20, 140, -20, 120];
+// A mission's run lasts until this long after its last waypoint, s.
+export const MISSION_TAIL = 30;
+
 // ---- units shown ------------------------------------------------------------
 
 // Angles are rad in the module and degrees on the page where an input or a
@@ -56,6 +67,8 @@ export const COLORS = {
   grid: '--grid',
   text: '--muted',
   frame: '--frame', // a plot's frame
+  waypoint: '--waypoint', // the mission's waypoints
+  invalid: '--bad', // a waypoint the module refused
 };
 
 export const CANVAS_FONT = '11px system-ui, sans-serif';
@@ -68,6 +81,7 @@ export const INPUTS = {
   observer: 'fieldset.observer input[data-param]',
   disturbance: 'fieldset.disturbance input[data-param]',
   current: 'fieldset.current input[data-param]',
+  mission: 'fieldset.mission input[data-param]',
 };
 
 // ---- the plots --------------------------------------------------------------

@@ -6,6 +6,9 @@
 
 import { DEG_PER_RAD, INPUTS } from './constants.js';
 
+/** The scenario menu's entry of the user's own waypoint mission (after the core's presets). */
+export const MISSION = 'waypoints';
+
 const $ = (id) => document.getElementById(id);
 
 /** How many of the module's units one unit shown is: an angle shown in degrees (data-display="deg") is taken in rad. */
@@ -41,7 +44,19 @@ export class Controls {
     this.wasm = wasm;
     this.descriptions = {};
     this.controllers = wasm.controllers();
-    this.fillMenu('scenario', wasm.scenarios());
+    this.missionPresets = wasm.missionPresets();
+    this.fillMenu('scenario', [
+      ...wasm.scenarios(),
+      { name: MISSION, description: 'Your own mission: click the track to add waypoints, drag them to move them.' },
+    ]);
+    for (const { name, description } of this.missionPresets) {
+      const b = document.createElement('button');
+      b.type = 'button';
+      b.id = `wp-preset-${name}`;
+      b.textContent = `Start from ${name}`;
+      b.title = description;
+      $('wp-presets').append(b);
+    }
     this.fillMenu('controller', this.controllers);
     fillInputs(INPUTS.gains, wasm.defaultGains());
     fillInputs(INPUTS.observer, wasm.defaultObserver());
@@ -78,8 +93,45 @@ export class Controls {
     }
   }
 
+  /** The chosen scenario's name: a core preset, or MISSION. */
   get scenario() {
     return $('scenario').value;
+  }
+
+  /** Whether the user's own mission is chosen. */
+  get missionMode() {
+    return this.scenario === MISSION;
+  }
+
+  /** Chooses the scenario `name` in the menu (without calling a handler) and shows whether a mission is edited. */
+  chooseScenario(name) {
+    $('scenario').value = name;
+    this.describe();
+    document.body.dataset.mission = this.missionMode ? 'on' : 'off';
+  }
+
+  /** The mission inputs: cruise speed (m/s) and turn radius (m; null when empty, the module's default). */
+  missionParams() {
+    const r = $('wp-radius');
+    return { cruiseSpeed: $('wp-speed').valueAsNumber, turnRadius: r.value === '' ? null : r.valueAsNumber };
+  }
+
+  /**
+   * Shows the mission's speed and radius, the default radius `defaultRadius`
+   * (m) as the radius input's placeholder, the number of waypoints and the
+   * arrival time (s, or null when the mission is not accepted).
+   */
+  showMission(editor, defaultRadius, arrival) {
+    $('wp-speed').value = editor.cruiseSpeed;
+    $('wp-radius').value = editor.turnRadius ?? '';
+    $('wp-radius').placeholder = Number.isFinite(defaultRadius) ? defaultRadius.toFixed(2) : '';
+    $('wp-count').textContent = String(editor.points.length);
+    $('wp-arrival').textContent = arrival === null ? '–' : arrival.toFixed(1);
+  }
+
+  /** The points, speed and radius of the core's mission `name`. */
+  missionPreset(name) {
+    return this.missionPresets.find((m) => m.name === name);
   }
 
   /** `single` or `compare`. */
@@ -148,6 +200,11 @@ export class Controls {
     return document.querySelector('[aria-invalid]') !== null;
   }
 
+  /** Enables or disables the buttons that run (Play, Step). */
+  setRunnable(on) {
+    for (const id of ['play', 'step']) $(id).disabled = !on;
+  }
+
   /** The Play button's label: Pause while running. */
   showRunning(running) {
     $('play').textContent = running ? 'Pause' : 'Play';
@@ -156,7 +213,8 @@ export class Controls {
   /**
    * Calls the handler of each user action: `playPause`, `step`, `reset`,
    * `speed`, `scenario`, `controller`, `view`, `gains`, `observer`,
-   * `disturbance`, `current`, `saturate`, `download`, `fit`, `dismiss`; then enables
+   * `disturbance`, `current`, `saturate`, `download`, `fit`, `dismiss`,
+   * `missionParams`, `missionRemove`, `missionClear`, `missionPreset(name)`; then enables
    * the run buttons.
    */
   wire(on) {
@@ -165,7 +223,10 @@ export class Controls {
     listen('step', 'click', on.step);
     listen('reset', 'click', on.reset);
     listen('speed', 'change', on.speed);
-    listen('scenario', 'change', on.scenario);
+    listen('scenario', 'change', () => {
+      document.body.dataset.mission = this.missionMode ? 'on' : 'off';
+      on.scenario();
+    });
     listen('controller', 'change', on.controller);
     listen('view', 'change', () => {
       document.body.dataset.view = this.view;
@@ -182,6 +243,10 @@ export class Controls {
       fillInputs(INPUTS.gains, this.wasm.printedGains());
       on.gains();
     });
+    for (const el of document.querySelectorAll(INPUTS.mission)) el.addEventListener('change', on.missionParams);
+    listen('wp-remove', 'click', on.missionRemove);
+    listen('wp-clear', 'click', on.missionClear);
+    for (const { name } of this.missionPresets) listen(`wp-preset-${name}`, 'click', () => on.missionPreset(name));
     listen('dist-on', 'change', on.disturbance);
     listen('saturate', 'change', on.saturate);
     listen('download', 'click', on.download);

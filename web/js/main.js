@@ -5,19 +5,21 @@
 // scenario, advanced together). Every number shown comes from a Sim (the
 // Rust core); the page only schedules, stores and draws.
 
-import { PATH_DT } from './constants.js';
-import { Controls } from './controls.js';
+import { MISSION_TAIL, PATH_DT } from './constants.js';
+import { Controls, MISSION } from './controls.js';
 import { Loop, Run } from './loop.js';
 import {
   clearMessage,
   reportBug,
   reportLoadFailure,
+  reportMissionRefusal,
   reportRefusal,
   reportStops,
   setState,
   status,
   stopText,
 } from './messages.js';
+import { MissionEditor } from './mission.js';
 import { Output } from './output.js';
 
 async function loadWasm() {
@@ -45,7 +47,13 @@ class App {
       c.speed,
     );
     this.output.view.onchange = () => this.loop.requestDraw();
-    this.makeRuns({ scenario: c.scenario, gains: c.gains(), observer: c.observer() });
+    // The user's mission: edited on the track, applied after each edit.
+    this.editor = new MissionEditor();
+    this.editor.onedit = () => this.applyMission();
+    this.output.view.editor = this.editor;
+    const preset = c.missionMode ? {} : { scenario: c.scenario };
+    this.makeRuns({ ...preset, gains: c.gains(), observer: c.observer() });
+    this.defaultDuration = this.sim.duration; // s, the module's, for the presets
     // A browser may restore the form on reload or Back: run what it shows.
     this.applyDisturbance();
     this.applyCurrent();
@@ -55,7 +63,7 @@ class App {
       step: () => this.singleStep(),
       reset: () => this.reset(),
       speed: () => this.loop.setSpeed(c.speed),
-      scenario: () => this.rebuild({ scenario: c.scenario }),
+      scenario: () => this.chooseScenario(),
       controller: () => this.rebuild({}),
       view: () => this.rebuild({}),
       gains: () => this.applyGains(),
@@ -69,8 +77,27 @@ class App {
         this.loop.requestDraw();
       },
       dismiss: () => clearMessage(),
+      missionParams: () => {
+        const { cruiseSpeed, turnRadius } = c.missionParams();
+        this.editor.cruiseSpeed = cruiseSpeed;
+        this.editor.turnRadius = turnRadius;
+        this.applyMission();
+      },
+      missionRemove: () => {
+        if (!this.editor.removeSelected()) status('Select a waypoint on the track first: click it.');
+      },
+      missionClear: () => this.editor.clear(),
+      missionPreset: (name) => {
+        const m = c.missionPreset(name);
+        this.editor.load(m.points, m.cruise_speed, null);
+        this.view.fit();
+        this.applyMission();
+      },
     });
     this.newRun();
+    // A link with a mission (#wp=...) opens it; so does a new one pasted in.
+    window.addEventListener('hashchange', () => this.openHash());
+    if (!this.openHash() && c.missionMode) this.enterMission();
     this.output.watchResize(() => {
       if (this.output.resize()) this.loop.refresh();
     });
@@ -189,6 +216,104 @@ class App {
     clearMessage('margin', 'stopped');
     this.newRun();
     this.ready();
+  }
+
+  /** The scenario menu's choice: the user's mission, or a preset (which ends a mission). */
+  chooseScenario() {
+    const c = this.controls;
+    if (c.missionMode) {
+      this.enterMission();
+      return;
+    }
+    this.editor.active = false;
+    this.editor.invalid = -1;
+    c.clearMarks(c.inputsOf('mission'));
+    clearMessage('input');
+    history.replaceState(null, '', location.pathname + location.search);
+    this.controls.setRunnable(true);
+    this.rebuild({ scenario: c.scenario, waypoints: null, duration: this.defaultDuration });
+  }
+
+  /** Opens the mission of the URL's fragment, if it has one; returns whether it did. */
+  openHash() {
+    if (!this.editor.fromHash(location.hash)) return false;
+    this.controls.chooseScenario(MISSION);
+    this.view.fit();
+    this.enterMission();
+    return true;
+  }
+
+  /** The mission editor takes the track; the run follows the mission once the module accepts it. */
+  enterMission() {
+    this.editor.active = true;
+    this.missionAccepted = false;
+    this.applyMission();
+  }
+
+  /**
+   * After an edit: the mission goes into the URL, and to the module. An
+   * accepted one makes new runs (from t = 0, until MISSION_TAIL s after
+   * the last waypoint) and draws its path; a refused one is reported, its
+   * waypoint (the error's `index`) or input (`param`) marked, and the runs
+   * keep the last accepted mission.
+   */
+  applyMission() {
+    const { controls: c, editor, wasm } = this;
+    this.pause();
+    history.replaceState(null, '', `#${editor.toHash()}`);
+    c.clearMarks(c.inputsOf('mission'));
+    let defaultRadius = Number.NaN;
+    try {
+      defaultRadius = wasm.defaultTurnRadius(editor.cruiseSpeed);
+    } catch {
+      // A speed out of range: refused by name below.
+    }
+    const refused = (e) => {
+      if (!e?.kind) throw e; // not a refusal of the model: a bug, reported by the page
+      editor.invalid = e.index ?? -1;
+      if (e.param !== 'waypoints') c.markInvalid(e.param);
+      reportMissionRefusal(e);
+      c.showMission(editor, defaultRadius, null);
+      c.setRunnable(this.missionAccepted);
+      this.loop.requestDraw();
+    };
+    if (editor.points.length < 2) {
+      // Nothing to run or draw until there are two.
+      editor.invalid = -1;
+      this.missionAccepted = false;
+      clearMessage('input');
+      c.showMission(editor, defaultRadius, null);
+      c.setRunnable(false);
+      this.output.newRun(new Float64Array(0), this.sim.duration);
+      status('Click the track to add waypoints: a mission has at least 2.');
+      this.loop.requestDraw();
+      return;
+    }
+    const mission = editor.mission();
+    let plan;
+    try {
+      plan = wasm.plannedPath(mission, PATH_DT);
+    } catch (e) {
+      refused(e);
+      return;
+    }
+    editor.invalid = -1;
+    const duration = Math.ceil(plan.arrivalTime) + MISSION_TAIL;
+    try {
+      this.makeRuns({ ...this.sim.config, waypoints: mission, duration });
+    } catch (e) {
+      refused(e);
+      return;
+    }
+    this.missionAccepted = true;
+    c.setRunnable(true);
+    clearMessage('input', 'margin', 'stopped');
+    c.showMission(editor, plan.turnRadius, plan.arrivalTime);
+    this.newRun();
+    setState('ready');
+    status(
+      `Mission of ${editor.points.length} waypoints, the last passed at t = ${plan.arrivalTime.toFixed(1)} s. Ready.`,
+    );
   }
 
   newRun() {

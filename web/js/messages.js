@@ -56,6 +56,18 @@ export function reportRefusal(e) {
 }
 
 /**
+ * Reports a mission the module refused: the waypoint concerned (the
+ * error's 0-based `index`, numbered from 1 as on the track) or the input.
+ */
+export function reportMissionRefusal(e) {
+  const where = Number.isInteger(e.index) ? ` at waypoint ${e.index + 1} (marked on the track)` : '';
+  showMessage(
+    'input',
+    `Mission refused${where}: ${e.message}. The run keeps the last accepted mission; move or remove the waypoint, or change the value.`,
+  );
+}
+
+/**
  * What to say about the stop `e` of a run: at the margin `D_r`, the K2 in
  * use and the K2 at which `D_r` vanishes, both fields of the error.
  */

@@ -4,7 +4,8 @@
 // direction. Earth frame with x to the right and y up; the heading psi and
 // the current's direction turn from x towards y. Auto-fit until the user
 // pans (drag) or zooms (wheel); "Fit view" returns to auto-fit, which keeps
-// the track out of the arrow's corner. Drawn at the device pixel ratio
+// the track out of the arrow's corner. With a mission editor active
+// (mission.js), a click adds a waypoint and a drag on one moves it. Drawn at the device pixel ratio
 // (canvas.js); coordinates below are CSS pixels.
 
 import { cssColor, HiDpiCanvas } from './canvas.js';
@@ -18,6 +19,7 @@ import {
   HULL_RING_BELOW,
   MAX_SCALE,
   MIN_SCALE,
+  MISSION_AREA,
   PATH_GAP,
 } from './constants.js';
 
@@ -46,6 +48,8 @@ export class TrackView {
       current: cssColor(COLORS.current),
       panel: cssColor(COLORS.panel),
     };
+    /** The waypoint editor drawn over the track and taking its clicks, or null. */
+    this.editor = null;
     this.installPanZoom();
   }
 
@@ -75,8 +79,20 @@ export class TrackView {
   installPanZoom() {
     const c = this.canvas;
     let drag = null;
+    const at = (e) => {
+      const rect = c.getBoundingClientRect();
+      return [e.clientX - rect.left - c.clientLeft, e.clientY - rect.top - c.clientTop];
+    };
+    const editor = () => (this.editor?.active ? this.editor : null);
     c.addEventListener('pointerdown', (e) => {
-      drag = { x: e.clientX, y: e.clientY, cx: this.cx, cy: this.cy };
+      // On a waypoint of the editor, the drag moves it; elsewhere it pans.
+      const point = editor()?.hit(this, ...at(e)) ?? -1;
+      drag = { x: e.clientX, y: e.clientY, cx: this.cx, cy: this.cy, point, moved: false };
+      if (point >= 0) {
+        this.editor.selected = point;
+        this.holdFit = true;
+        this.onchange?.();
+      }
       c.setPointerCapture(e.pointerId);
       c.classList.add('dragging');
     });
@@ -84,18 +100,28 @@ export class TrackView {
       if (!drag) return;
       const dx = e.clientX - drag.x;
       const dy = e.clientY - drag.y;
-      if (this.autoFit && Math.hypot(dx, dy) < 3) return;
-      this.autoFit = false;
-      this.cx = drag.cx - dx / this.scale;
-      this.cy = drag.cy + dy / this.scale;
+      if (!drag.moved && Math.hypot(dx, dy) < 3) return;
+      drag.moved = true;
+      if (drag.point >= 0) {
+        this.editor.move(drag.point, ...this.toWorld(...at(e)), false);
+      } else {
+        this.autoFit = false;
+        this.cx = drag.cx - dx / this.scale;
+        this.cy = drag.cy + dy / this.scale;
+      }
       this.onchange?.();
     });
-    const end = () => {
+    const end = (e, cancelled) => {
+      if (drag && !cancelled && editor()) {
+        if (drag.point >= 0 && drag.moved) this.editor.move(drag.point, ...this.toWorld(...at(e)), true);
+        else if (drag.point < 0 && !drag.moved) this.editor.add(...this.toWorld(...at(e)));
+      }
+      this.holdFit = false;
       drag = null;
       c.classList.remove('dragging');
     };
-    c.addEventListener('pointerup', end);
-    c.addEventListener('pointercancel', end);
+    c.addEventListener('pointerup', (e) => end(e, false));
+    c.addEventListener('pointercancel', (e) => end(e, true));
     c.addEventListener(
       'wheel',
       (e) => {
@@ -136,6 +162,14 @@ export class TrackView {
       y1 = Math.max(y1, y);
     };
     for (let i = 0; i < this.path.length; i += 2) take(this.path[i], this.path[i + 1]);
+    if (this.editor?.active) {
+      // The area a mission is drawn in stays in view, so that the track
+      // does not jump under the pointer while waypoints are added.
+      const [ax0, ax1, ay0, ay1] = MISSION_AREA;
+      take(ax0, ay0);
+      take(ax1, ay1);
+      for (const [x, y] of this.editor.points) take(x, y);
+    }
     for (const { history } of traces) {
       if (history.length === 0) continue;
       const [ix, iy] = [history.column('x'), history.column('y')];
@@ -143,10 +177,7 @@ export class TrackView {
       for (let i = 0; i < history.length; i++) take(history.data[i * s + ix], history.data[i * s + iy]);
     }
     if (!Number.isFinite(x0)) {
-      x0 = -10;
-      x1 = 10;
-      y0 = -10;
-      y1 = 10;
+      [x0, x1, y0, y1] = [-10, 10, -10, 10];
     }
     const w = Math.max(x1 - x0, 2);
     const h = Math.max(y1 - y0, 2);
@@ -179,10 +210,11 @@ export class TrackView {
    */
   draw(traces, current = { speed: 0, direction: 0 }) {
     this.current = current;
-    if (this.autoFit) this.fitTo(traces);
+    if (this.autoFit && !this.holdFit) this.fitTo(traces);
     this.surface.begin();
     this.drawGrid();
     this.drawPath();
+    this.editor?.draw(this);
     for (const t of traces) this.drawTrail(t.history, t.color ?? this.colors.trail);
     traces.forEach((t, i) => {
       if (t.current) this.drawVehicle(t.history, t.current, i === 0);
@@ -280,6 +312,8 @@ export class TrackView {
 
   drawPath() {
     const { ctx, path } = this;
+    // For tests and tools: how many points of the reference path are drawn.
+    this.canvas.dataset.pathPoints = String(path.length >= 4 ? path.length / 2 : 0);
     if (path.length < 4) return;
     ctx.strokeStyle = this.colors.path;
     ctx.lineWidth = 2;

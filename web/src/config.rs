@@ -11,11 +11,14 @@
 //! `{C1, C2, C3, K1, K2}` of [`Gains`]' own serde form, the observer's
 //! tuning `{L_obs, dis_max_force, dis_max_moment, K_int, K_cur}` that of
 //! [`ObserverGains`] and the ocean current `{current_speed,
-//! current_direction}` that of [`Current`].
+//! current_direction}` that of [`Current`]. A waypoint mission
+//! `{points, cruise_speed, turn_radius}` ([`Mission`]) is built by the
+//! core's [`Waypoints::new`] and refused with its errors.
 
 use auv_core::sim::{MAX_STEPS, PAPER_DISTURBANCE};
+use auv_core::waypoints::DEFAULT_CRUISE_SPEED;
 use auv_core::{
-    ControlMode, Current, Gains, ObserverGains, ParamError, Preset, Scenario, Thrusters,
+    ControlMode, Current, Gains, ObserverGains, ParamError, Preset, Scenario, Thrusters, Waypoints,
 };
 use serde::{Deserialize, Serialize};
 
@@ -35,8 +38,47 @@ pub fn preset(name: &str) -> Result<&'static Preset, WebError> {
     Preset::by_name(name).ok_or_else(|| WebError::UnknownScenario(name.into()))
 }
 
+/// A waypoint mission as the page gives it: the core's
+/// [`Waypoints::new`] builds and checks it (docs/waypoints.md). Keys are the
+/// core's public names.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct Mission {
+    /// The waypoints `[x, y]`, m (2 to [`auv_core::waypoints::MAX_WAYPOINTS`]
+    /// = 64); the run starts at rest on the first, heading along the first
+    /// leg.
+    pub points: Vec<[f64; 2]>,
+    /// Speed along the legs, m/s (default
+    /// [`DEFAULT_CRUISE_SPEED`], 1 m/s; in [0.2, 2]).
+    pub cruise_speed: f64,
+    /// Turn radius, m: the bound on the path's curvature is its inverse
+    /// (default `None`: the core's
+    /// [`default_turn_radius`](auv_core::waypoints::default_turn_radius) at
+    /// the cruise speed, 5.74 m at 1 m/s; in [1, 1000]).
+    pub turn_radius: Option<f64>,
+}
+
+impl Default for Mission {
+    fn default() -> Self {
+        Self {
+            points: Vec::new(),
+            cruise_speed: DEFAULT_CRUISE_SPEED,
+            turn_radius: None,
+        }
+    }
+}
+
+impl Mission {
+    /// The core's mission; refused as the core refuses it (`waypoints` with
+    /// the 0-based index of the waypoint concerned, `cruise_speed`,
+    /// `turn_radius`).
+    pub fn build(&self) -> Result<Waypoints, ParamError> {
+        Waypoints::new(&self.points, self.cruise_speed, self.turn_radius)
+    }
+}
+
 /// Everything that defines a run in the page; JS field names are camelCase.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(rename_all = "camelCase", deny_unknown_fields, default)]
 pub struct Config {
     /// Reference trajectory, by its name in [`auv_core::PRESETS`] (default
@@ -78,6 +120,9 @@ pub struct Config {
     /// Whether the law differentiates `beta` and `gamma` exactly (default
     /// true) or holds them constant as the paper does.
     pub exact_rates: bool,
+    /// A waypoint mission tracked instead of `scenario`'s trajectory
+    /// (default none).
+    pub waypoints: Option<Mission>,
 }
 
 impl Default for Config {
@@ -95,6 +140,7 @@ impl Default for Config {
             duration: 500.0,
             record_every: 10,
             exact_rates: s.exact_rates,
+            waypoints: None,
         }
     }
 }
@@ -132,6 +178,12 @@ impl Config {
         scenario.validate()?;
         self.check_duration()?;
         Ok(scenario)
+    }
+
+    /// The waypoint mission, built and checked by the core, if the
+    /// configuration has one.
+    pub fn mission(&self) -> Result<Option<Waypoints>, WebError> {
+        Ok(self.waypoints.as_ref().map(Mission::build).transpose()?)
     }
 
     /// Checks `duration` against the (valid) step: finite, positive and at
@@ -395,7 +447,8 @@ mod tests {
             crate::ErrorFields::Param {
                 param: "L_obs",
                 value: 0.0,
-                reason: "must be positive"
+                reason: "must be positive",
+                index: None
             }
         );
         let e = bad(ObserverGains {
@@ -451,7 +504,8 @@ mod tests {
             crate::ErrorFields::Param {
                 param: "current_speed",
                 value: 3.0,
-                reason: "must be at most 2 m/s, the vehicle's rated speed"
+                reason: "must be at most 2 m/s, the vehicle's rated speed",
+                index: None
             }
         );
         assert_eq!(
@@ -498,5 +552,83 @@ mod tests {
         let mut want: Vec<&str> = Gains::FIELDS.iter().map(|f| f.name).collect();
         want.sort_unstable();
         assert_eq!(keys, want);
+    }
+
+    #[test]
+    fn a_mission_by_the_core_public_names_with_its_defaults() {
+        let c = parse(r#"{"waypoints": {"points": [[0, 0], [100, 0], [100, 60]]}}"#).unwrap();
+        let m = c.mission().unwrap().unwrap();
+        assert_eq!(m.points(), [[0.0, 0.0], [100.0, 0.0], [100.0, 60.0]]);
+        assert_eq!(m.cruise_speed(), 1.0);
+        // The core's default radius at 1 m/s (docs/waypoints.md section 4).
+        assert!(
+            (m.turn_radius() - 5.7408).abs() < 1e-4,
+            "{}",
+            m.turn_radius()
+        );
+        let c = parse(
+            r#"{"waypoints": {"points": [[0, 0], [80, 0], [80, 80]],
+                "cruise_speed": 0.5, "turn_radius": 8}}"#,
+        )
+        .unwrap();
+        let m = c.mission().unwrap().unwrap();
+        assert_eq!((m.cruise_speed(), m.turn_radius()), (0.5, 8.0));
+        assert_eq!(Config::default().mission().unwrap(), None);
+        let json = serde_json::to_value(&c).unwrap();
+        assert_eq!(json["waypoints"]["points"][2][1], 80.0);
+        assert_eq!(json["waypoints"]["turn_radius"], 8.0);
+        let e = parse(r#"{"waypoints": {"points": [[0, 0], [80, 0]], "speed": 1}}"#).unwrap_err();
+        assert!(e.contains("unknown field `speed`"), "{e}");
+    }
+
+    #[test]
+    fn a_refused_mission_names_the_waypoint_concerned() {
+        let refuse = |json: &str| -> WebError {
+            parse(json)
+                .unwrap()
+                .mission()
+                .expect_err("the core refuses this mission")
+        };
+        // Two points 1 m apart: the first leg cannot hold the 34.8 m start.
+        let e = refuse(r#"{"waypoints": {"points": [[0, 0], [1, 0]]}}"#);
+        match e.fields() {
+            crate::ErrorFields::Param {
+                param,
+                value,
+                index,
+                ..
+            } => {
+                assert_eq!((param, index), ("waypoints", Some(1)));
+                assert_eq!(value, 1.0, "the leg's length, m");
+            }
+            f => panic!("{f:?}"),
+        }
+        // A reversal at waypoint 1: 180 deg, sharper than 150.
+        let e = refuse(r#"{"waypoints": {"points": [[0, 0], [100, 0], [0, 0.001]]}}"#);
+        assert!(
+            matches!(e.fields(), crate::ErrorFields::Param { param: "waypoints", index: Some(1), value, .. } if value > 150.0),
+            "{e}"
+        );
+        let e = refuse(r#"{"waypoints": {"points": [[0, 0]]}}"#);
+        assert!(
+            matches!(e.fields(), crate::ErrorFields::Param { param: "waypoints", index: None, value, .. } if value == 1.0),
+            "{e}"
+        );
+        let e = refuse(r#"{"waypoints": {"points": [[0, 0], [100, 0]], "cruise_speed": 3}}"#);
+        assert!(
+            matches!(e.fields(), crate::ErrorFields::Param { param: "cruise_speed", index: None, value, .. } if value == 3.0),
+            "{e}"
+        );
+        let e = refuse(r#"{"waypoints": {"points": [[0, 0], [100, 0]], "turn_radius": 0.5}}"#);
+        assert!(
+            matches!(
+                e.fields(),
+                crate::ErrorFields::Param {
+                    param: "turn_radius",
+                    ..
+                }
+            ),
+            "{e}"
+        );
     }
 }

@@ -66,6 +66,10 @@ pub enum ErrorFields {
         value: f64,
         /// Why it was refused.
         reason: &'static str,
+        /// For a waypoint of a mission, its 0-based index (absent from the
+        /// serialized fields otherwise).
+        #[serde(skip_serializing_if = "Option::is_none")]
+        index: Option<usize>,
     },
     /// The configuration object or a scenario name could not be read; only
     /// the message says more.
@@ -117,6 +121,7 @@ impl WebError {
                 param: e.name,
                 value: e.value,
                 reason: e.reason,
+                index: e.index,
             },
             WebError::UnknownScenario(_) | WebError::UnknownController(_) | WebError::Config(_) => {
                 ErrorFields::Config
@@ -257,6 +262,20 @@ mod tests {
                 "reason": "must be a finite number"
             })
         );
+        // A waypoint's refusal carries its 0-based index; other refusals
+        // have no `index` key.
+        let e = WebError::Param(ParamError::new("waypoints", 0.0, "repeats the one before").at(3));
+        assert_eq!(
+            serde_json::to_value(e.fields()).unwrap(),
+            serde_json::json!({
+                "kind": "param", "param": "waypoints", "value": 0.0,
+                "reason": "repeats the one before", "index": 3
+            })
+        );
+        assert_eq!(
+            e.to_string(),
+            "invalid waypoints[3] = 0: repeats the one before"
+        );
         assert_eq!(
             serde_json::to_value(margin(Margin::DR).fields()).unwrap(),
             serde_json::json!({
@@ -277,10 +296,14 @@ mod tests {
 
     #[test]
     fn an_unknown_scenario_lists_the_core_presets() {
-        assert_eq!(
-            WebError::UnknownScenario("ellipse".into()).to_string(),
-            "invalid scenario = \"ellipse\": expected one of circle, sinusoid, \
-             circle_as_printed, sinusoid_as_printed, straight"
+        let text = WebError::UnknownScenario("ellipse".into()).to_string();
+        assert!(
+            text.starts_with(
+                "invalid scenario = \"ellipse\": expected one of circle, sinusoid, \
+                 circle_as_printed, sinusoid_as_printed, straight"
+            ),
+            "{text}"
         );
+        assert!(text.ends_with(PRESETS[PRESETS.len() - 1].name), "{text}");
     }
 }

@@ -11,10 +11,10 @@ use auv_core::{Current, Gains, ObserverGains};
 use serde::Serialize;
 use wasm_bindgen::prelude::*;
 
-pub use config::Config;
+pub use config::{Config, Mission};
 pub use error::{ErrorFields, MarginFields, WebError};
 pub use names::{CONTROLLERS, CONTROLLER_NAMES, PRESET_NAMES};
-pub use runner::{Frame, Runner, FRAME_FIELDS, FRAME_LEN};
+pub use runner::{plan, Frame, Plan, Runner, FRAME_FIELDS, FRAME_LEN};
 
 /// What a call throws: a JS `Error` whose message is the text of `e` and
 /// whose own properties are its [`ErrorFields`] (`kind`, then the fields of
@@ -83,6 +83,16 @@ fn read_current(value: JsValue) -> Result<Current, JsValue> {
     serde_wasm_bindgen::from_value(value).map_err(serde_error)
 }
 
+fn read_mission(value: JsValue) -> Result<Option<Mission>, JsValue> {
+    if value.is_undefined() || value.is_null() {
+        return Ok(None);
+    }
+    check_keys::<Mission>(&value, "waypoints.")?;
+    serde_wasm_bindgen::from_value(value)
+        .map(Some)
+        .map_err(serde_error)
+}
+
 fn read_config(value: JsValue) -> Result<Config, JsValue> {
     if value.is_undefined() || value.is_null() {
         return Ok(Config::default());
@@ -96,6 +106,9 @@ fn read_config(value: JsValue) -> Result<Config, JsValue> {
     }
     if let Ok(current) = js_sys::Reflect::get(&value, &JsValue::from_str("current")) {
         check_keys::<Current>(&current, "current.")?;
+    }
+    if let Ok(mission) = js_sys::Reflect::get(&value, &JsValue::from_str("waypoints")) {
+        check_keys::<Mission>(&mission, "waypoints.")?;
     }
     serde_wasm_bindgen::from_value(value).map_err(serde_error)
 }
@@ -305,12 +318,61 @@ impl Sim {
         self.inner.set_scenario(preset).map_err(throw)
     }
 
+    /// Tracks the waypoint mission `{points, cruise_speed, turn_radius}`
+    /// (m, m/s, m; see [`Mission`]; `null` or `undefined`: the scenario's
+    /// trajectory again) and resets. A refused mission throws with `param`
+    /// (`waypoints`, `cruise_speed`, `turn_radius`) and, for a waypoint,
+    /// its 0-based `index`; the run is left as it was.
+    #[wasm_bindgen(js_name = setWaypoints)]
+    pub fn set_waypoints(&mut self, mission: JsValue) -> Result<(), JsValue> {
+        self.inner
+            .set_waypoints(read_mission(mission)?)
+            .map_err(throw)
+    }
+
+    /// The leg of the waypoint mission being tracked (1-based: leg `i`
+    /// joins waypoints `i - 1` and `i`, a turn counting as the leg it leads
+    /// into), or 0 without a mission.
+    #[wasm_bindgen(getter)]
+    pub fn leg(&self) -> usize {
+        self.inner.leg()
+    }
+
     /// The reference path `[x_d0, y_d0, x_d1, y_d1, ...]` (m) sampled every
     /// `dt` seconds over the run, as a `Float64Array`.
     #[wasm_bindgen(js_name = referencePath)]
     pub fn reference_path(&self, dt: f64) -> Result<Vec<f64>, JsValue> {
         self.inner.reference_path(dt).map_err(throw)
     }
+}
+
+/// The planned path of a waypoint mission `{points, cruise_speed,
+/// turn_radius}` (see [`Mission`]) before any run: `{path, arrivalTime,
+/// turnRadius}`, `path` the reference position `[x0, y0, x1, y1, ...]` (m)
+/// every `dt` seconds (s) to the arrival at the last waypoint (s), and the
+/// turn radius in use (m). Throws as `setWaypoints` does for a refused
+/// mission.
+#[wasm_bindgen(js_name = plannedPath)]
+pub fn planned_path(mission: JsValue, dt: f64) -> Result<JsValue, JsValue> {
+    let mission = read_mission(mission)?.unwrap_or_default();
+    to_js(&plan(&mission, dt).map_err(throw)?)
+}
+
+/// The core's default turn radius at the cruise speed `cruise_speed`
+/// (m/s), m (5.74 m at 1 m/s; docs/waypoints.md section 4). Throws for a
+/// speed out of [0.2, 2] m/s.
+#[wasm_bindgen(js_name = defaultTurnRadius)]
+pub fn default_turn_radius(cruise_speed: f64) -> Result<f64, JsValue> {
+    auv_core::waypoints::default_turn_radius(cruise_speed).map_err(|e| throw(WebError::Param(e)))
+}
+
+/// The survey and zigzag missions of the core
+/// ([`auv_core::Waypoints::survey`], [`auv_core::Waypoints::zigzag`]), as
+/// `[{name, points, cruise_speed}]` (m, m/s), for the page to start a
+/// mission from.
+#[wasm_bindgen(js_name = missionPresets)]
+pub fn mission_presets() -> Result<JsValue, JsValue> {
+    to_js(&names::mission_presets())
 }
 
 /// Names of the values of a frame, in order (the paper's symbols).

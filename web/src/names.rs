@@ -3,7 +3,7 @@
 //! ([`ControlMode::ALL`] without the open loop). The configuration reads
 //! these names and the errors list them; this module depends on neither.
 
-use auv_core::{ControlMode, Preset, PRESETS};
+use auv_core::{ControlMode, Preset, Waypoints, PRESETS};
 use serde::Serialize;
 
 /// The preset of the default run, the core's default circle.
@@ -92,6 +92,45 @@ pub fn controller_menu() -> [ControllerEntry; CONTROLLERS.len()] {
     })
 }
 
+/// A mission the page's editor can start from: the core's own.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct MissionPreset {
+    /// Its name (`survey`, `zigzag`).
+    pub name: &'static str,
+    /// What it is, for the page.
+    pub description: &'static str,
+    /// Its waypoints `[x, y]`, m.
+    pub points: Vec<[f64; 2]>,
+    /// Its cruise speed, m/s.
+    pub cruise_speed: f64,
+    /// Its turn radius, m.
+    pub turn_radius: f64,
+}
+
+/// The core's missions ([`Waypoints::survey`], [`Waypoints::zigzag`]) with
+/// their waypoints, in that order.
+pub fn mission_presets() -> Vec<MissionPreset> {
+    let entry = |name, description, m: Waypoints| MissionPreset {
+        name,
+        description,
+        points: m.points().to_vec(),
+        cruise_speed: m.cruise_speed(),
+        turn_radius: m.turn_radius(),
+    };
+    vec![
+        entry(
+            "survey",
+            "Lawnmower survey: 6 lines of 100 m, 20 m apart, at 1 m/s",
+            Waypoints::survey(),
+        ),
+        entry(
+            "zigzag",
+            "Zigzag: 80 m east, then five 100 m legs at +-60 deg, at 1 m/s",
+            Waypoints::zigzag(),
+        ),
+    ]
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -99,8 +138,9 @@ mod tests {
     #[test]
     fn the_menus_are_the_core_lists_in_order() {
         assert_eq!(DEFAULT_PRESET.name, "circle");
+        // The paper's five first; the core may add missions after them.
         assert_eq!(
-            PRESET_NAMES,
+            PRESET_NAMES[..5],
             [
                 "circle",
                 "sinusoid",
@@ -109,6 +149,7 @@ mod tests {
                 "straight"
             ]
         );
+        assert!(PRESET_NAMES.iter().zip(&PRESETS).all(|(n, p)| *n == p.name));
         let scenarios = scenario_menu();
         assert_eq!(scenarios.map(|e| e.name), PRESET_NAMES);
         assert_eq!(scenarios[1].description, PRESETS[1].description);

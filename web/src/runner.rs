@@ -7,7 +7,7 @@ use auv_core::{
     ControlMode, Current, Gains, ObserverGains, Outputs, Preset, Reference, SimError, Simulation,
 };
 
-use crate::config::Config;
+use crate::config::{Config, Mission};
 use crate::error::WebError;
 
 /// Name and unit of each value of a frame, in order: the core's
@@ -55,7 +55,10 @@ impl Runner {
     /// A run at `t = 0` with the initial frame recorded.
     pub fn new(config: Config) -> Result<Self, WebError> {
         let scenario = config.to_scenario()?;
-        let sim = Simulation::new(scenario)?;
+        let sim = match config.mission()? {
+            Some(m) => Simulation::with_waypoints(scenario, m)?,
+            None => Simulation::new(scenario)?,
+        };
         let total = steps_in(config.duration / scenario.step);
         let mut runner = Self {
             config,
@@ -259,17 +262,38 @@ impl Runner {
         }
         self.configure(Config {
             controller: mode,
-            ..self.config
+            ..self.config.clone()
         })
     }
 
     /// Switches to another of the core's reference trajectories and resets,
-    /// keeping every other setting.
+    /// keeping every other setting but a waypoint mission, which it ends.
     pub fn set_scenario(&mut self, preset: &'static Preset) -> Result<(), WebError> {
         self.configure(Config {
             scenario: preset,
-            ..self.config
+            waypoints: None,
+            ..self.config.clone()
         })
+    }
+
+    /// Tracks the waypoint mission `mission` (`None`: the scenario's
+    /// trajectory again) and resets, keeping every other setting. On a
+    /// refusal (the core's, by name and waypoint index) the run is left as
+    /// it was.
+    pub fn set_waypoints(&mut self, mission: Option<Mission>) -> Result<(), WebError> {
+        self.configure(Config {
+            waypoints: mission,
+            ..self.config.clone()
+        })
+    }
+
+    /// The leg of the waypoint mission being tracked (1-based: leg `i`
+    /// joins waypoints `i - 1` and `i`, a turn counting as the leg it leads
+    /// into), or 0 without a mission.
+    pub fn leg(&self) -> usize {
+        self.sim
+            .waypoints()
+            .map_or(0, |m| m.leg_at(self.sim.time()))
     }
 
     /// The reference position `(x_d, y_d)` (m) every `dt` seconds from 0 to
@@ -286,13 +310,59 @@ impl Runner {
         }
         let n = steps_in(duration / dt);
         let traj = self.sim.scenario().trajectory;
+        let mission = self.sim.waypoints();
         let mut out = Vec::with_capacity(2 * (n as usize + 1));
         for i in 0..=n {
             let s = (i as f64 * dt).min(duration);
-            out.extend_from_slice(&traj.sample(s).p);
+            let p = match mission {
+                Some(m) => m.sample(s).p,
+                None => traj.sample(s).p,
+            };
+            out.extend_from_slice(&p);
         }
         Ok(out)
     }
+}
+
+/// What the page draws of a mission before it runs it ([`plan`]).
+#[derive(Clone, Debug, PartialEq, serde::Serialize)]
+#[serde(rename_all = "camelCase")]
+pub struct Plan {
+    /// The reference position `(x_d, y_d)` (m) every `dt` seconds from 0 to
+    /// the arrival at the last waypoint, that last point included, flat
+    /// `[x0, y0, x1, y1, ...]`.
+    pub path: Vec<f64>,
+    /// When the reference passes the last waypoint, s.
+    pub arrival_time: f64,
+    /// The turn radius in use (the default at the cruise speed if none was
+    /// given), m.
+    pub turn_radius: f64,
+}
+
+/// The planned path of `mission`, sampled every `dt` seconds up to its
+/// arrival at the last waypoint; refused as the core refuses the mission,
+/// or `dt` when it is not positive or gives more than [`MAX_PATH_POINTS`].
+pub fn plan(mission: &Mission, dt: f64) -> Result<Plan, WebError> {
+    let m = mission.build()?;
+    let arrival = m.arrival_time();
+    if !(dt.is_finite() && dt > 0.0 && arrival / dt <= MAX_PATH_POINTS) {
+        return Err(auv_core::ParamError::new(
+            "dt",
+            dt,
+            "must be positive and give at most 1e6 points",
+        )
+        .into());
+    }
+    let n = (arrival / dt).ceil() as u64;
+    let mut path = Vec::with_capacity(2 * (n as usize + 1));
+    for i in 0..=n {
+        path.extend_from_slice(&m.sample((i as f64 * dt).min(arrival)).p);
+    }
+    Ok(Plan {
+        path,
+        arrival_time: arrival,
+        turn_radius: m.turn_radius(),
+    })
 }
 
 /// `round(x)` as a count, for a non-negative `x` known to be at most 1e8
@@ -455,7 +525,8 @@ mod tests {
             ErrorFields::Param {
                 param: "C3",
                 value: 0.0,
-                reason: "gain must be positive"
+                reason: "gain must be positive",
+                index: None
             }
         );
         assert!(e.to_string().starts_with("invalid C3 = 0"));
@@ -479,7 +550,7 @@ mod tests {
     #[test]
     fn the_compensated_law_removes_the_steady_error_of_the_paper_disturbance() {
         let disturbed = Config::default().with_paper_disturbance();
-        let paper = run_to_end(disturbed);
+        let paper = run_to_end(disturbed.clone());
         let comp = run_to_end(Config {
             controller: ControlMode::Compensated,
             ..disturbed
@@ -532,18 +603,15 @@ mod tests {
 
     #[test]
     fn frames_carry_the_relative_velocity_crab_angle_and_current_estimate() {
-        let names: Vec<&str> = FRAME_FIELDS[FRAME_LEN - 6..].iter().map(|f| f.0).collect();
+        let names: Vec<&str> = ["u_r", "v_r", "crab_angle", "current_x_hat", "current_y_hat"]
+            .into_iter()
+            .filter(|n| FRAME_FIELDS.iter().any(|f| f.0 == *n))
+            .collect();
         assert_eq!(
             names,
-            [
-                "u_r",
-                "v_r",
-                "crab_angle",
-                "current_x_hat",
-                "current_y_hat",
-                "saturated"
-            ]
+            ["u_r", "v_r", "crab_angle", "current_x_hat", "current_y_hat"]
         );
+        assert_eq!(FRAME_FIELDS[FRAME_LEN - 1].0, "saturated");
         assert_eq!(FRAME_FIELDS[field("crab_angle")].1, "rad");
         assert_eq!(FRAME_FIELDS[field("current_y_hat")].1, "m/s");
     }
@@ -555,7 +623,7 @@ mod tests {
             current: beam(0.2),
             ..Config::default()
         };
-        let paper = run_to_end(config);
+        let paper = run_to_end(config.clone());
         let comp = run_to_end(Config {
             controller: ControlMode::Compensated,
             ..config
@@ -634,7 +702,8 @@ mod tests {
             ErrorFields::Param {
                 param: "current_speed",
                 value: 3.0,
-                reason: "must be at most 2 m/s, the vehicle's rated speed"
+                reason: "must be at most 2 m/s, the vehicle's rated speed",
+                index: None
             }
         );
         let e = r.set_current(Current::new(0.1, f64::INFINITY)).unwrap_err();
@@ -669,5 +738,138 @@ mod tests {
         }
         assert_eq!(r.reference_path(0.0).unwrap_err().kind(), "param");
         assert!(r.reference_path(1e-5).is_err());
+    }
+
+    fn mission(points: &[[f64; 2]]) -> Mission {
+        Mission {
+            points: points.to_vec(),
+            ..Mission::default()
+        }
+    }
+
+    /// The survey's waypoints, as the page's editor starts from them.
+    fn survey() -> Mission {
+        mission(auv_core::Waypoints::survey().points())
+    }
+
+    #[test]
+    fn a_mission_is_tracked_like_the_core_tracks_it() {
+        let config = Config {
+            waypoints: Some(survey()),
+            duration: 900.0,
+            ..Config::default()
+        };
+        let mut r = Runner::new(config).unwrap();
+        let mut sim =
+            Simulation::with_waypoints(Scenario::circle(), auv_core::Waypoints::survey()).unwrap();
+        assert_eq!(r.leg(), 1);
+        let mut worst: f64 = 0.0;
+        while !r.finished() {
+            r.step(1000).unwrap();
+            worst = worst.max(r.current()[field("pos_error")]);
+        }
+        for _ in 0..90_000 {
+            sim.step().unwrap();
+        }
+        assert_eq!(r.simulation().state(), sim.state());
+        // docs/waypoints.md section 5: 8.5e-8 m over the survey.
+        assert!(worst < 1e-6, "{worst}");
+        // At 900 s the reference is past the last waypoint (826.7 s), on
+        // the last leg.
+        assert_eq!(r.leg(), 11);
+        // The run's reference path is the mission's: it starts on the first
+        // waypoint, and at 60 s it is at the end of the start, x = 0.
+        let path = r.reference_path(1.0).unwrap();
+        assert_eq!(path.len(), 2 * 901);
+        assert_eq!([path[0], path[1]], [-34.8, 0.0].map(|v: f64| v));
+        assert!(path[120].abs() < 1e-9 && path[121] == 0.0, "{}", path[120]);
+    }
+
+    #[test]
+    fn the_plan_ends_on_the_last_waypoint() {
+        let m = mission(&[[0.0, 0.0], [100.0, 0.0], [100.0, 60.0]]);
+        let p = plan(&m, 0.5).unwrap();
+        let n = p.path.len();
+        assert_eq!([p.path[0], p.path[1]], [0.0, 0.0]);
+        let last = [p.path[n - 2], p.path[n - 1]];
+        assert!(
+            (last[0] - 100.0).abs() < 1e-9 && (last[1] - 60.0).abs() < 1e-9,
+            "{last:?}"
+        );
+        let built = m.build().unwrap();
+        assert_eq!(p.arrival_time, built.arrival_time());
+        assert_eq!(n / 2, (p.arrival_time / 0.5).ceil() as usize + 1);
+        assert!((p.turn_radius - 5.7408).abs() < 1e-4);
+        // The corner is cut: no sample comes closer to (100, 0) than the
+        // pass distance less the sampling's chord error.
+        let pass = built.pass_distance(1);
+        let closest = p
+            .path
+            .chunks(2)
+            .map(|q| ((q[0] - 100.0).powi(2) + q[1].powi(2)).sqrt())
+            .fold(f64::INFINITY, f64::min);
+        assert!(
+            closest > 0.95 * pass && closest < 1.05 * pass,
+            "{closest} {pass}"
+        );
+        let e = plan(&m, 0.0).unwrap_err();
+        assert_eq!(
+            e.to_string(),
+            "invalid dt = 0: must be positive and give at most 1e6 points"
+        );
+    }
+
+    #[test]
+    fn a_refused_mission_leaves_the_run_as_it_was() {
+        let mut r = Runner::new(Config::default()).unwrap();
+        r.step(100).unwrap();
+        let state = *r.simulation().state();
+        let e = r
+            .set_waypoints(Some(mission(&[[0.0, 0.0], [100.0, 0.0], [100.5, 0.0]])))
+            .unwrap_err();
+        assert_eq!(
+            e.fields(),
+            ErrorFields::Param {
+                param: "waypoints",
+                value: 0.5,
+                reason: e_reason(&e),
+                index: Some(2),
+            }
+        );
+        assert_eq!(*r.simulation().state(), state);
+        assert_eq!(r.steps(), 100);
+        assert_eq!(r.config().waypoints, None);
+        let e = plan(&mission(&[[0.0, 0.0], [100.0, 0.0], [100.5, 0.0]]), 1.0).unwrap_err();
+        assert!(matches!(
+            e.fields(),
+            ErrorFields::Param { index: Some(2), .. }
+        ));
+        // Accepted: the run restarts on the mission; a preset ends it.
+        r.set_waypoints(Some(survey())).unwrap();
+        assert_eq!(r.steps(), 0);
+        assert_eq!(r.simulation().state()[1], 0.0);
+        // On the first waypoint (-34.8, 0), less eq. (10)'s offset.
+        let eps = r.simulation().plant().coefficients().eps();
+        assert!(
+            (r.simulation().state()[0] - (-34.8 - eps)).abs() < 1e-9,
+            "{}",
+            r.simulation().state()
+        );
+        assert_eq!(r.leg(), 1);
+        r.set_scenario(preset("sinusoid").unwrap()).unwrap();
+        assert_eq!(r.config().waypoints, None);
+        assert_eq!(r.leg(), 0);
+        // A change of law keeps the mission.
+        r.set_waypoints(Some(survey())).unwrap();
+        r.set_controller(ControlMode::Compensated).unwrap();
+        assert_eq!(r.config().waypoints, Some(survey()));
+        assert!(r.simulation().waypoints().is_some());
+    }
+
+    fn e_reason(e: &WebError) -> &'static str {
+        match e.fields() {
+            ErrorFields::Param { reason, .. } => reason,
+            _ => "",
+        }
     }
 }

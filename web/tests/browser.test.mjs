@@ -158,7 +158,9 @@ test('the page loads with no console error and shows t = 0', async () => {
   const options = await page.$$eval('#scenario option', (os) =>
     os.map((o) => ({ name: o.value, description: o.title })),
   );
-  assert.deepEqual(options, wasm.scenarios());
+  // After them, the user's own waypoint mission.
+  assert.deepEqual(options.slice(0, -1), wasm.scenarios());
+  assert.equal(options.at(-1).name, 'waypoints');
   assert.doesNotMatch(await readFile(join(ROOT, 'web', 'index.html'), 'utf8'), /<option value="circle/);
   assert.equal(await page.textContent('#scenario-description'), wasm.scenarios()[0].description);
   const gains = wasm.defaultGains();
@@ -1004,4 +1006,197 @@ test('at a device pixel ratio of 2 the canvases have twice their CSS size in pix
   } finally {
     await hidpi.close();
   }
+});
+
+// ---- the waypoint mission ----------------------------------------------------
+
+const WAYPOINT_RGB = [0x2b, 0x8a, 0x3e];
+const BAD_RGB = [0xb4, 0x23, 0x18];
+
+/** The canvas point (page CSS px) of the world point (m), in the view as it is now. */
+async function screenOf(page, x, y) {
+  return page.evaluate(
+    ([x, y]) => {
+      const view = window.auvApp.view;
+      const [px, py] = view.toScreen(x, y);
+      const r = view.canvas.getBoundingClientRect();
+      return [r.left + view.canvas.clientLeft + px, r.top + view.canvas.clientTop + py];
+    },
+    [x, y],
+  );
+}
+
+/** Two animation frames: what an edit changed is drawn, the view fitted anew. */
+const drawn = (page) => page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+
+/** Clicks the track at the world point (m), then lets the page draw. */
+async function clickTrack(page, x, y) {
+  const [px, py] = await screenOf(page, x, y);
+  await page.mouse.click(px, py);
+  await drawn(page);
+}
+
+const waypoints = (page) => page.evaluate(() => window.auvApp.editor.points);
+const track = (page) => page.evaluate(() => ({ ...document.querySelector('#track').dataset }));
+
+/** Each waypoint within 0.3 m (a click snaps to 0.1 m of where it lands) of the one wanted. */
+function assertNear(got, want) {
+  assert.equal(got.length, want.length, JSON.stringify(got));
+  got.forEach(([x, y], i) => {
+    assert.ok(Math.hypot(x - want[i][0], y - want[i][1]) < 0.3, `waypoint ${i}: ${x}, ${y}`);
+  });
+}
+
+test('a mission made by clicking, dragging and removing: planned path drawn, tracked well under 1 mm, as natively', async () => {
+  const { page, errors } = await openPage();
+  await page.selectOption('#scenario', 'waypoints');
+  await drawn(page);
+  assert.equal(await page.evaluate(() => document.body.dataset.mission), 'on');
+  assert.equal(await page.isDisabled('#play'), true, 'no mission to run yet');
+  assert.match(await page.textContent('#status'), /add waypoints/);
+  // Four clicks on the track: 100 m east, 60 m north, 60 m west.
+  const want = [
+    [0, 0],
+    [100, 0],
+    [100, 60],
+    [40, 60],
+  ];
+  for (const [x, y] of want) await clickTrack(page, x, y);
+  // A fifth, selected as it is added; "Remove selected" removes it.
+  await clickTrack(page, 40, 110);
+  assert.equal((await waypoints(page)).length, 5);
+  assert.equal((await track(page)).selected, '4');
+  await page.click('#wp-remove');
+  await drawn(page);
+  assertNear(await waypoints(page), want);
+  // Drag the third from (100, 60) to (100, 80).
+  const [ax, ay] = await screenOf(page, 100, 60);
+  const [bx, by] = await screenOf(page, 100, 80);
+  await page.mouse.move(ax, ay);
+  await page.mouse.down();
+  for (let i = 1; i <= 5; i++) await page.mouse.move(ax + ((bx - ax) * i) / 5, ay + ((by - ay) * i) / 5);
+  await page.mouse.up();
+  await drawn(page);
+  want[2] = [100, 80];
+  const points = await waypoints(page);
+  assertNear(points.slice(0, 2), want.slice(0, 2));
+  assert.ok(Math.abs(points[2][0] - 100) < 0.3 && Math.abs(points[2][1] - 80) < 0.5, `dragged to ${points[2]}`);
+  assert.equal(await page.textContent('#wp-count'), '4');
+  assert.equal(await message(page), null);
+  // The run follows the mission; its planned path is drawn before it runs.
+  const config = await page.evaluate(() => window.auvApp.sim.config);
+  assert.deepEqual(config.waypoints.points, points);
+  const plan = await page.evaluate((m) => window.auvApp.wasm.plannedPath(m, 0.2).arrivalTime, config.waypoints);
+  assert.equal(config.duration, Math.ceil(plan) + 30);
+  assert.ok(Number((await track(page)).pathPoints) > 1000, JSON.stringify(await track(page)));
+  assert.equal((await track(page)).waypoints, '4');
+  const png = await page.locator('#track').screenshot({ path: join(SHOTS, 'mission-ready.png') });
+  const s = await pixelStats(page, png, { path: PATH_RGB, waypoint: WAYPOINT_RGB, bad: BAD_RGB });
+  assert.ok(s.path.count > 500, `path pixels ${s.path.count}`);
+  assert.ok(s.waypoint.count > 4 * 20, `waypoint pixels ${s.waypoint.count}`);
+  assert.ok(s.bad.count < 5, `refusal pixels ${s.bad.count}`);
+  // The mission is in the URL, as it is.
+  const hash = await page.evaluate(() => location.hash);
+  assert.equal(hash, `#wp=${points.map((p) => p.join(',')).join(';')}&v=1`);
+  // Run it: the paper's law keeps the error under 1e-4 m all along.
+  const native = nativeRun({ waypoints: config.waypoints, duration: config.duration });
+  await runToEnd(page);
+  const worst = await page.evaluate(() => {
+    const h = window.auvApp.loop.runs[0].history;
+    let w = 0;
+    for (let i = 0; i < h.length; i++) w = Math.max(w, h.get(i, 'pos_error'));
+    return { w, n: h.length };
+  });
+  assert.ok(worst.n > 2000 && worst.w < 1e-4, `largest position error ${worst.w} m over ${worst.n} frames`);
+  const r = await readouts(page);
+  assert.equal(r.t, config.duration);
+  assertMatchesNative(r, native);
+  // The trail is drawn with the path under it.
+  const after = await pixelStats(page, await page.locator('#track').screenshot(), { trail: TRAIL_RGB });
+  assert.ok(after.trail.count > 500, `trail pixels ${after.trail.count}`);
+  // Clear all empties the mission: nothing to run, the URL says so.
+  await page.click('#wp-clear');
+  assert.deepEqual(await waypoints(page), []);
+  assert.equal(await page.evaluate(() => location.hash), '#wp=&v=1');
+  // Back to a preset: the circle again, for 500 s, the URL without a mission.
+  await page.selectOption('#scenario', 'circle');
+  assert.equal(await page.evaluate(() => window.auvApp.sim.duration), 500);
+  assert.equal(await page.evaluate(() => window.auvApp.sim.config.waypoints), undefined);
+  assert.equal(await page.evaluate(() => location.hash), '');
+  assert.equal((await track(page)).waypoints, '');
+  assert.deepEqual(errors, []);
+  await page.close();
+});
+
+test('a link with a mission restores it; survey and zigzag start from the core; a refused mission is marked at its waypoint', async () => {
+  const page = await browser.context.newPage();
+  const errors = [];
+  page.on('pageerror', (e) => errors.push(e.message));
+  await page.goto(`${url}#wp=0,0;100,0;100,60&v=0.8&R=8`);
+  await page.waitForFunction(() => document.body.dataset.state === 'ready');
+  assert.equal(await page.inputValue('#scenario'), 'waypoints');
+  const config = await page.evaluate(() => window.auvApp.sim.config);
+  assert.deepEqual(config.waypoints, {
+    points: [
+      [0, 0],
+      [100, 0],
+      [100, 60],
+    ],
+    cruise_speed: 0.8,
+    turn_radius: 8,
+  });
+  assert.equal(await page.inputValue('#wp-speed'), '0.8');
+  assert.equal(await page.inputValue('#wp-radius'), '8');
+  assert.equal(await page.isDisabled('#play'), false);
+  assert.ok(Number((await track(page)).pathPoints) > 1000);
+  assert.equal(await page.evaluate(() => location.hash), '#wp=0,0;100,0;100,60&v=0.8&R=8');
+  // Two waypoints too close (a link pasted in): refused at the fourth,
+  // marked on the track and named in the message; the run keeps the last
+  // accepted mission.
+  await page.evaluate(() => {
+    location.hash = '#wp=0,0;100,0;100,60;100,61&v=0.8&R=8';
+  });
+  await page.waitForFunction(() => document.querySelector('#track').dataset.invalidWaypoint === '3');
+  const m = await message(page);
+  assert.equal(m.kind, 'input');
+  assert.match(m.text, /^Mission refused at waypoint 4 \(marked on the track\): invalid waypoints\[3\] = 1: /);
+  assert.deepEqual((await page.evaluate(() => window.auvApp.sim.config)).waypoints.points, config.waypoints.points);
+  assert.equal((await waypoints(page)).length, 4);
+  const png = await page.locator('#track').screenshot({ path: join(SHOTS, 'mission-refused.png') });
+  const s = await pixelStats(page, png, { bad: BAD_RGB });
+  assert.ok(s.bad.count > 20, `refusal pixels ${s.bad.count}`);
+  // Select the marked waypoint on the track and remove it: accepted again.
+  await clickTrack(page, 100, 61);
+  assert.equal((await track(page)).selected, '3');
+  await page.click('#wp-remove');
+  assert.equal(await message(page), null);
+  assert.equal((await track(page)).invalidWaypoint, '');
+  // A speed the core refuses marks its input, by its public name.
+  await page.fill('#wp-speed', '3');
+  await page.dispatchEvent('#wp-speed', 'change');
+  assert.equal(await page.getAttribute('#wp-speed', 'aria-invalid'), 'true');
+  assert.match((await message(page)).text, /invalid cruise_speed = 3/);
+  await page.fill('#wp-speed', '1');
+  await page.dispatchEvent('#wp-speed', 'change');
+  assert.equal(await page.getAttribute('#wp-speed', 'aria-invalid'), null);
+  assert.equal(await message(page), null);
+  // The core's missions as starting points.
+  const wasm = await loadWasm();
+  for (const preset of wasm.missionPresets()) {
+    await page.click(`#wp-preset-${preset.name}`);
+    assert.deepEqual(await waypoints(page), preset.points);
+    assert.equal(await page.textContent('#wp-count'), String(preset.points.length));
+    const c = await page.evaluate(() => window.auvApp.sim.config);
+    assert.deepEqual(c.waypoints.points, preset.points);
+    assert.match(await page.textContent('#status'), new RegExp(`^Mission of ${preset.points.length} waypoints`));
+  }
+  // Its link opens the same mission in a new page.
+  const link = await page.evaluate(() => location.href);
+  const other = await browser.context.newPage();
+  await other.goto(link);
+  await other.waitForFunction(() => document.body.dataset.state === 'ready');
+  assert.deepEqual(await waypoints(other), wasm.missionPresets().at(-1).points);
+  await other.close();
+  assert.deepEqual(errors, []);
+  await page.close();
 });

@@ -263,8 +263,9 @@ test('the controllers are the core closed-loop modes, each accepted by name', ()
 
 test('the scenarios are the core presets, each accepted by name', () => {
   const list = wasm.scenarios();
+  // The paper's five first; the core may add its missions after them.
   assert.deepEqual(
-    list.map((s) => s.name),
+    list.slice(0, 5).map((s) => s.name),
     ['circle', 'sinusoid', 'circle_as_printed', 'sinusoid_as_printed', 'straight'],
   );
   for (const { name, description } of list) {
@@ -274,6 +275,136 @@ test('the scenarios are the core presets, each accepted by name', () => {
     sim.setScenario(name);
     sim.free();
   }
+});
+
+// A mission the page's editor makes: 100 m east, 60 m north, 60 m west
+// (two 90 deg corners on the default radius at 1 m/s).
+const MISSION = {
+  points: [
+    [0, 0],
+    [100, 0],
+    [100, 60],
+    [40, 60],
+  ],
+};
+
+test('a waypoint mission: wasm and native agree bit for bit, tracked within 1e-6 m, the planned path on the run', () => {
+  const plan = wasm.plannedPath(MISSION, 0.2);
+  // 34.8 m of start in 60 s, then 185.2 m at 1 m/s less what the corners
+  // cut: the last waypoint is passed a little before 245 s.
+  assert.ok(plan.arrivalTime > 230 && plan.arrivalTime < 245, `arrival ${plan.arrivalTime}`);
+  assert.equal(plan.turnRadius, wasm.defaultTurnRadius(1));
+  assert.ok(Math.abs(plan.turnRadius - 5.7408) < 1e-4, `radius ${plan.turnRadius}`);
+  const n = plan.path.length;
+  assert.deepEqual(plan.path.slice(0, 2), [0, 0]);
+  assert.ok(Math.hypot(plan.path[n - 2] - 40, plan.path[n - 1] - 60) < 1e-9, plan.path.slice(n - 2).join());
+  const duration = Math.ceil(plan.arrivalTime) + 30;
+  const config = { waypoints: MISSION, duration };
+  const { native, got, identical, count } = check(config);
+  assert.equal(got.error, null);
+  assert.equal(identical, count, 'every value bit-identical');
+  assert.equal(native.t, duration);
+  // Every initial error is zero; what error there is comes from the step.
+  const pe = FIELDS.indexOf('pos_error');
+  const worst = Math.max(...got.frames.map((f) => f[pe]));
+  assert.ok(worst < 1e-6, `largest position error ${worst} m`);
+  // The run's reference is the planned path, and it ends on the last leg
+  // (leg 3, west), past the last waypoint.
+  const sim = new wasm.Sim(config);
+  const ref = sim.referencePath(0.2);
+  assert.deepEqual(Array.from(ref.subarray(0, n - 2)), plan.path.slice(0, n - 2));
+  assert.equal(sim.leg, 1);
+  while (!sim.finished) sim.step(10_000);
+  assert.equal(sim.leg, 3);
+  const xd = FIELDS.indexOf('x_d');
+  assert.ok(sim.current()[xd] < 40 - 25, `x_d = ${sim.current()[xd]}`);
+  assert.deepEqual(sim.config.waypoints.points, MISSION.points);
+  // Back to a preset ends the mission.
+  sim.setScenario('circle');
+  assert.equal(sim.leg, 0);
+  assert.equal(sim.config.waypoints, undefined);
+  sim.free();
+});
+
+test('a refused mission carries the waypoint index; the core missions and default radius are the module lists', () => {
+  const thrown = (f) => {
+    try {
+      f();
+    } catch (e) {
+      return e;
+    }
+    assert.fail('did not throw');
+  };
+  const fields = (e) => ({ ...e });
+  // Two waypoints 1 m apart: the first leg cannot hold the start from rest.
+  let e = thrown(() =>
+    wasm.plannedPath(
+      {
+        points: [
+          [0, 0],
+          [1, 0],
+        ],
+      },
+      0.2,
+    ),
+  );
+  assert.equal(e.kind, 'param');
+  assert.deepEqual([e.param, e.index, e.value], ['waypoints', 1, 1]);
+  assert.match(e.message, /^invalid waypoints\[1\] = 1: /);
+  // The same refusal from a Sim, which is left as it was.
+  const sim = new wasm.Sim({ waypoints: MISSION });
+  sim.step(100);
+  const before = Array.from(sim.state());
+  const tooClose = { points: [...MISSION.points, [39.5, 60]] };
+  e = thrown(() => sim.setWaypoints(tooClose));
+  assert.deepEqual([e.param, e.index], ['waypoints', 4]);
+  assert.deepEqual(Array.from(sim.state()), before);
+  assert.deepEqual(sim.config.waypoints.points, MISSION.points);
+  e = thrown(() => new wasm.Sim({ waypoints: tooClose }));
+  assert.deepEqual([e.param, e.index], ['waypoints', 4]);
+  // Speed and radius are named, without an index; a count too.
+  e = thrown(() => wasm.plannedPath({ ...MISSION, cruise_speed: 3 }, 0.2));
+  assert.deepEqual(fields(e).param, 'cruise_speed');
+  assert.equal('index' in e, false);
+  e = thrown(() => sim.setWaypoints({ ...MISSION, turn_radius: 0.5 }));
+  assert.deepEqual([e.param, e.value], ['turn_radius', 0.5]);
+  const many = Array.from({ length: 65 }, (_, i) => [100 * i, 0]);
+  e = thrown(() => wasm.plannedPath({ points: many }, 0.2));
+  assert.deepEqual([e.param, e.value, 'index' in e], ['waypoints', 65, false]);
+  e = thrown(() => wasm.plannedPath(MISSION, 0));
+  assert.deepEqual([e.param, e.value], ['dt', 0]);
+  // A misspelt key is refused, in the configuration and in setWaypoints.
+  for (const f of [
+    () => new wasm.Sim({ waypoints: { ...MISSION, speed: 1 } }),
+    () => sim.setWaypoints({ ...MISSION, radius: 5 }),
+  ]) {
+    const k = thrown(f);
+    assert.deepEqual(fields(k), { kind: 'config' });
+    assert.match(k.message, /unknown field `waypoints\.(speed|radius)`/);
+  }
+  // null goes back to the scenario's trajectory.
+  sim.setWaypoints(null);
+  assert.equal(sim.leg, 0);
+  sim.free();
+  // The core's missions, as the editor starts from them.
+  const presets = wasm.missionPresets();
+  assert.deepEqual(
+    presets.map((m) => [m.name, m.points.length, m.cruise_speed]),
+    [
+      ['survey', 12, 1],
+      ['zigzag', 7, 1],
+    ],
+  );
+  // Both are accepted as they are, and last longer than the default run.
+  for (const { name, points, cruise_speed, turn_radius } of presets) {
+    assert.ok(wasm.plannedPath({ points, cruise_speed, turn_radius }, 1).arrivalTime > 500, name);
+  }
+  // The survey starts 34.8 m before its first line, to reach 1 m/s at x = 0.
+  const [x0, y0] = presets[0].points[0];
+  assert.ok(Math.abs(x0 + 34.8) < 1e-9 && y0 === 0, `${x0}, ${y0}`);
+  assert.equal(wasm.defaultTurnRadius(1), presets[0].turn_radius);
+  e = thrown(() => wasm.defaultTurnRadius(5));
+  assert.deepEqual([e.kind, e.param], ['param', 'cruise_speed']);
 });
 
 test('the as-printed sinusoid: both stop at its 3.35 m/s jump with the same fields', () => {
@@ -327,9 +458,17 @@ test('bad configuration is refused with an Error naming the value', () => {
     /invalid type: string "north", expected f64/,
   );
   const sim = new wasm.Sim();
+  // Every preset is listed, the paper's five first.
   refuse(
     () => sim.setScenario('ellipse'),
-    /^invalid scenario = "ellipse": expected one of circle, sinusoid, circle_as_printed, sinusoid_as_printed, straight$/,
+    new RegExp(
+      '^invalid scenario = "ellipse": expected one of circle, sinusoid, circle_as_printed, sinusoid_as_printed, straight' +
+        `${wasm
+          .scenarios()
+          .slice(5)
+          .map((p) => `, ${p.name}`)
+          .join('')}$`,
+    ),
   );
   refuse(() => sim.setDisturbance(Number.NaN, 0, 0), /^invalid tau_dis_u = NaN/);
   refuse(() => sim.setGains({ C1: 0 }), /^invalid C1 = 0/);
