@@ -97,6 +97,9 @@ export class Output {
       if (!run) continue;
       el.textContent = observer && !run.observer ? '—' : formatValue(name, scale * run.current[this.index[name]]);
     }
+    // The mission's leg being tracked (the module's, 1-based), if there is a mission.
+    const leg = sim.leg;
+    $('wp-leg').textContent = leg > 0 ? String(leg) : '–';
     // For tests and tools: each run's law, state and time.
     document.body.dataset.runs = runs
       .map((r) => `${r.law}:${r.sim.finished ? 'finished' : r.stopText ? 'stopped' : 'open'}:${r.sim.time.toFixed(2)}`)

@@ -1111,6 +1111,8 @@ test('a mission made by clicking, dragging and removing: planned path drawn, tra
   const r = await readouts(page);
   assert.equal(r.t, config.duration);
   assertMatchesNative(r, native);
+  // Past the last waypoint the last leg goes on: leg 3, the module's.
+  assert.equal(await page.textContent('#wp-leg'), '3');
   // The trail is drawn with the path under it.
   const after = await pixelStats(page, await page.locator('#track').screenshot(), { trail: TRAIL_RGB });
   assert.ok(after.trail.count > 500, `trail pixels ${after.trail.count}`);
@@ -1165,6 +1167,25 @@ test('a link with a mission restores it; survey and zigzag start from the core; 
   const png = await page.locator('#track').screenshot({ path: join(SHOTS, 'mission-refused.png') });
   const s = await pixelStats(page, png, { bad: BAD_RGB });
   assert.ok(s.bad.count > 20, `refusal pixels ${s.bad.count}`);
+  // A turn sharper than 150 deg is refused at its corner, and 65
+  // waypoints as a whole (no waypoint marked).
+  await page.evaluate(() => {
+    location.hash = '#wp=0,0;100,0;0,20&v=1';
+  });
+  await page.waitForFunction(() => document.querySelector('#track').dataset.invalidWaypoint === '1');
+  assert.match((await message(page)).text, /^Mission refused at waypoint 2 .*invalid waypoints\[1\] = 168\.\d+/);
+  const many = Array.from({ length: 65 }, (_, i) => `${100 * i},0`).join(';');
+  await page.evaluate((many) => {
+    location.hash = `#wp=${many}&v=1`;
+  }, many);
+  await page.waitForFunction(() => document.querySelector('#track').dataset.waypoints === '65');
+  assert.equal((await track(page)).invalidWaypoint, '');
+  assert.match((await message(page)).text, /^Mission refused: invalid waypoints = 65: /);
+  assert.deepEqual((await page.evaluate(() => window.auvApp.sim.config)).waypoints.points, config.waypoints.points);
+  await page.evaluate(() => {
+    location.hash = '#wp=0,0;100,0;100,60;100,61&v=0.8&R=8';
+  });
+  await page.waitForFunction(() => document.querySelector('#track').dataset.invalidWaypoint === '3');
   // Select the marked waypoint on the track and remove it: accepted again.
   await clickTrack(page, 100, 61);
   assert.equal((await track(page)).selected, '3');
