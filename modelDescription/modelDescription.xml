@@ -110,8 +110,8 @@
   <DefaultExperiment startTime="0.0" stopTime="500.0" stepSize="0.01"/>
   <ModelVariables>
     <!-- index 1 -->
-    <ScalarVariable name="scenario" valueReference="0" description="reference trajectory: 1 circle, 2 sinusoid, 3 circle_as_printed, 4 sinusoid_as_printed, 5 straight, 6 survey, 7 zigzag" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="1" max="7" start="1"/>
+    <ScalarVariable name="scenario" valueReference="0" description="reference trajectory: 1 circle, 2 sinusoid, 3 circle_as_printed, 4 sinusoid_as_printed, 5 straight, 6 survey, 7 zigzag, 8 waypoints" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="8" start="1"/>
     </ScalarVariable>
     <!-- index 2 -->
     <ScalarVariable name="controller" valueReference="1" description="who sets tau_u and tau_r: 1 backstepping, 2 open_loop, 3 compensated" causality="parameter" variability="fixed" initial="exact">
@@ -558,12 +558,20 @@
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
     <!-- index 113 -->
-    <ScalarVariable name="cruise_speed" valueReference="112" description="cruise speed of a waypoint mission (scenario = survey, zigzag)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="cruise_speed" valueReference="112" description="cruise speed of a waypoint mission (scenario = survey, zigzag, waypoints)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" min="0.2" max="2.0" start="1.0"/>
     </ScalarVariable>
     <!-- index 114 -->
-    <ScalarVariable name="turn_radius" valueReference="113" description="turn radius of a waypoint mission, the bound 1/R on its curvature (scenario = survey, zigzag); 0: the model's default, the smallest radius whose steady turn at the cruise speed keeps within 80 % of the thrust rating (5.74 m at 1 m/s)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="turn_radius" valueReference="113" description="turn radius of a waypoint mission, the bound 1/R on its curvature (scenario = survey, zigzag, waypoints); 0: the model's default, the smallest radius whose steady turn at the cruise speed keeps within 80 % of the thrust rating (5.74 m at 1 m/s)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0.0" max="1000.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 115 -->
+    <ScalarVariable name="leg" valueReference="114" description="the waypoint leg tracked, 1-based (leg i joins waypoints i - 1 and i; a turn counts as the leg it leads into); 0 where the scenario has no waypoints" causality="output" variability="discrete">
+      <Integer min="0" max="63"/>
+    </ScalarVariable>
+    <!-- index 116 -->
+    <ScalarVariable name="waypoints" valueReference="115" description="the waypoints of scenario = waypoints, in m: &quot;x1, y1; x2, y2; ...&quot;, 2 to 64 points (default: the survey's)" causality="parameter" variability="fixed" initial="exact">
+      <String start="-34.8, 0; 109.42876039924323, 0; 109.42876039924323, 20; -9.428760399243224, 20; -9.428760399243224, 40; 109.42876039924323, 40; 109.42876039924323, 60; -9.428760399243224, 60; -9.428760399243224, 80; 109.42876039924323, 80; 109.42876039924323, 100; 0, 100"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
@@ -600,6 +608,7 @@
       <Unknown index="100" dependencies=""/>
       <Unknown index="111" dependencies=""/>
       <Unknown index="112" dependencies=""/>
+      <Unknown index="115" dependencies=""/>
     </Outputs>
     <Derivatives>
       <Unknown index="82"/>
@@ -674,6 +683,7 @@
       <Unknown index="110"/>
       <Unknown index="111"/>
       <Unknown index="112"/>
+      <Unknown index="115"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -136,10 +136,11 @@ def test_model_description_metadata_units_and_selectors(fmu_path):
     vars_ = {v.name: v for v in md.modelVariables}
     # Integers with bounds, not Enumerations (which libcosim and Ecos ignore).
     assert not md.typeDefinitions
-    assert all(v.type in ("Real", "Integer", "Boolean") for v in md.modelVariables)
+    assert all(v.type in ("Real", "Integer", "Boolean", "String") for v in md.modelVariables)
+    assert [v.name for v in md.modelVariables if v.type == "String"] == ["waypoints"]
     scenario, controller = vars_["scenario"], vars_["controller"]
-    assert (scenario.type, scenario.min, scenario.max, scenario.start) == ("Integer", "1", "7", "1")
-    assert scenario.description.endswith("1 circle, 2 sinusoid, 3 circle_as_printed, 4 sinusoid_as_printed, 5 straight, 6 survey, 7 zigzag")
+    assert (scenario.type, scenario.min, scenario.max, scenario.start) == ("Integer", "1", "8", "1")
+    assert scenario.description.endswith("1 circle, 2 sinusoid, 3 circle_as_printed, 4 sinusoid_as_printed, 5 straight, 6 survey, 7 zigzag, 8 waypoints")
     assert (controller.type, controller.min, controller.start) == ("Integer", "1", "1")
     assert "1 backstepping, 2 open_loop" in controller.description
     assert len(re.findall(r"\d+ \w+", controller.description.split(":")[1])) == int(controller.max)
@@ -170,7 +171,7 @@ def test_selectors_by_name_are_the_integers_the_descriptions_list(fmu_path):
     sel = selectors(fmu_path)
     assert sel.table == {
         "scenario": {"circle": 1, "sinusoid": 2, "circle_as_printed": 3, "sinusoid_as_printed": 4, "straight": 5,
-                     "survey": 6, "zigzag": 7},
+                     "survey": 6, "zigzag": 7, "waypoints": 8},
         "controller": {"backstepping": 1, "open_loop": 2, "compensated": 3},
     }
     # Names become Integers; Integers and every other value pass as they are.

@@ -1,7 +1,9 @@
 """Waypoint missions through the packaged FMU (docs/waypoints.md, "In the
 FMU"): the survey tracked by the paper's law within the thrust rating, the
-reference's speed and yaw rate, and a state saved mid-mission replayed
-in a second instance."""
+leg counted along it, the reference's speed and yaw rate, a custom mission
+through the String parameter waypoints (fmi2SetString, fmi2GetString),
+malformed text and missions the core refuses named where they go wrong,
+and a state saved mid-mission replayed in a second instance."""
 
 import numpy as np
 import pytest
@@ -19,7 +21,7 @@ def survey(fmu_path):
     """The survey through co-simulation with the paper's law, every 0.1 s."""
     return simulate(fmu_path, stop_time=SURVEY_END, output_interval=0.1,
                     start_values={"scenario": "survey"},
-                    output=["x", "y", "x_d", "y_d", "pos_error", "n_p", "n_s", "ubar_d", "rbar_d", "r", "psi_d"])
+                    output=["x", "y", "x_d", "y_d", "pos_error", "n_p", "n_s", "ubar_d", "rbar_d", "r", "psi_d", "leg"])
 
 
 def test_the_paper_law_tracks_the_survey_within_the_rating(fmu_path, survey):
@@ -36,6 +38,15 @@ def test_the_paper_law_tracks_the_survey_within_the_rating(fmu_path, survey):
     # The six lines span y = 0 to 100.
     assert np.min(survey["y_d"]) == pytest.approx(0.0, abs=1e-9)
     assert np.max(survey["y_d"]) == pytest.approx(100.0, abs=1e-9)
+
+
+def test_leg_counts_up_along_the_survey(survey):
+    """leg runs 1, 2, ..., 11 in order (12 waypoints), each leg once; it
+    changes where a turn begins (x = 100 m after the first line, 160 s)."""
+    leg = survey["leg"].astype(int)
+    changes = np.flatnonzero(np.diff(leg)) + 1
+    assert list(leg[np.r_[0, changes]]) == list(range(1, 12))
+    assert survey["time"][changes[0]] == pytest.approx(160.0, abs=0.15)
 
 
 def test_the_reference_speed_and_yaw_rate_on_a_leg_and_in_a_turn(survey):
@@ -74,6 +85,7 @@ def test_a_state_saved_mid_mission_replays_bit_for_bit(fmu_path):
     instance gives the same outputs, bit for bit, 100 s later."""
     a = Session(fmu_path, name="a")
     a.start({"scenario": "survey", "cruise_speed": 1.0})
+    assert a.fmu.getInteger([a.vr["leg"]]) == [1]
     a.run_to(140.0, 0.5)
     state = a.fmu.getFMUState()
     b = a.state_into_new_session(fmu_path, state, "b")
@@ -82,6 +94,108 @@ def test_a_state_saved_mid_mission_replays_bit_for_bit(fmu_path):
     a.run_to(240.0, 0.5)
     b.run_to(240.0, 0.5)
     assert a.get(*names) == b.get(*names)
+    assert a.fmu.getInteger([a.vr["leg"]]) == b.fmu.getInteger([b.vr["leg"]]) == [3]
     assert a.get("x") != 0.0
+    a.close()
+    b.close()
+
+
+def _waypoints_session(fmu_path, text, name="w", **start):
+    """A session in initialization mode with scenario = waypoints and the
+    text `text` set through fmi2SetString (its status returned)."""
+    s = Session(fmu_path, name=name)
+    s.fmu.setupExperiment(startTime=0.0)
+    s.fmu.enterInitializationMode()
+    s.set("scenario", "waypoints")
+    for k, v in start.items():
+        s.set(k, v)
+    return s
+
+
+def test_a_custom_mission_string_is_tracked(fmu_path):
+    """"10, 5; 10, 105; 60, 105" (spaces allowed): the vehicle starts on
+    the first waypoint heading north, tracks the mission to 1e-6 m, turns
+    east, and fmi2GetString gives the text back as set."""
+    text = "10, 5;10,105 ;  60, 105"
+    s = _waypoints_session(fmu_path, text)
+    s.fmu.setString([s.vr["waypoints"]], [text])
+    s.fmu.exitInitializationMode()
+    assert s.fmu.getString([s.vr["waypoints"]]) == [text.encode()]
+    assert s.get("x_d", "y_d") == [10.0, 5.0]
+    assert s.get("psi_d") == pytest.approx(np.pi / 2, abs=1e-15)
+    worst = 0.0
+    legs = []
+    for _ in range(250):
+        s.step(1.0)
+        worst = max(worst, s.get("pos_error"))
+        legs.append(s.fmu.getInteger([s.vr["leg"]])[0])
+    assert worst <= 1e-6
+    assert legs[0] == 1 and legs[-1] == 2 and sorted(legs) == legs
+    assert s.get("y_d") == pytest.approx(105.0, abs=1e-9) and s.get("x_d") > 100.0
+    assert s.get("ubar_d") == 1.0 and s.get("rbar_d") == 0.0
+    s.close()
+
+
+def test_the_default_text_is_the_survey(fmu_path):
+    """The start value of waypoints is the survey's points: scenario =
+    waypoints with it runs what scenario = survey runs, bit for bit."""
+    md = read_model_description(fmu_path)
+    start = next(v.start for v in md.modelVariables if v.name == "waypoints")
+    assert start.startswith("-34.8, 0; 109.42876039924323, 0;") and start.endswith("0, 100")
+    a = simulate(fmu_path, stop_time=300.0, output_interval=1.0, start_values={"scenario": "waypoints"}, output=["x", "y", "leg"])
+    b = simulate(fmu_path, stop_time=300.0, output_interval=1.0, start_values={"scenario": "survey"}, output=["x", "y", "leg"])
+    assert np.array_equal(a["x"], b["x"]) and np.array_equal(a["y"], b["y"]) and np.array_equal(a["leg"], b["leg"])
+
+
+many = "; ".join(f"{10 * i}, 0" for i in range(65))
+
+
+@pytest.mark.parametrize("text,words", [
+    ("0,0; 100 0", ["waypoints refused at character 5 (point 2)", "no comma"]),
+    ("0,0; 100,abc", ["waypoints refused at character 9 (point 2)", '"abc" is not a number']),
+    ("0,0; NaN,100", ["waypoints refused at character 5 (point 2)", '"NaN" is not a finite number']),
+    (many, [f"waypoints refused at character {len(many) - len('640, 0')} (point 65)", "more than 64 waypoints"]),
+])
+def test_malformed_text_is_refused_naming_the_position(fmu_path, expect_error, text, words):
+    """fmi2SetString refuses malformed text with fmi2Error, the message
+    naming the character (from 0) and the point (from 1); the text before
+    stays."""
+    s = _waypoints_session(fmu_path, text)
+    expect_error(s, lambda: s.fmu.setString([s.vr["waypoints"]], [text]), *words)
+    assert s.fmu.getString([s.vr["waypoints"]])[0].startswith(b"-34.8, 0;")
+    s.close()
+
+
+@pytest.mark.parametrize("text,words", [
+    ("0, 0", ["invalid waypoints = 1", "a mission needs 2 to 64 waypoints"]),
+    ("0,0; 20,0; 20,100", ["invalid waypoints[1] = 20", "too close (m) to the waypoint before"]),
+    ("0,0; 100,0; 0,5", ["invalid waypoints[1]", "sharper than 150 deg"]),
+])
+def test_a_mission_the_core_refuses_is_refused_naming_the_waypoint(fmu_path, expect_error, text, words):
+    """Text that parses but makes no mission (one point, a pair too close
+    for the start, a reversal) is refused at fmi2ExitInitializationMode
+    with the core's message, naming the waypoint (from 0)."""
+    s = _waypoints_session(fmu_path, text)
+    s.fmu.setString([s.vr["waypoints"]], [text])
+    expect_error(s, s.fmu.exitInitializationMode, *words)
+    s.close()
+
+
+def test_a_custom_mission_in_a_saved_state_replays_bit_for_bit(fmu_path):
+    """A state of a custom mission, serialized mid-mission and restored in
+    a new instance, carries the text and replays bit for bit."""
+    text = "0,0; 100,0; 100,80; 0,80"
+    a = _waypoints_session(fmu_path, text, name="wa")
+    a.fmu.setString([a.vr["waypoints"]], [text])
+    a.fmu.exitInitializationMode()
+    a.run_to(150.0, 1.0)
+    b = a.state_into_new_session(fmu_path, a.fmu.getFMUState(), "wb")
+    b.time = a.time
+    assert b.fmu.getString([b.vr["waypoints"]]) == [text.encode()]
+    a.run_to(250.0, 1.0)
+    b.run_to(250.0, 1.0)
+    names = ("x", "y", "psi", "rbar_d")
+    assert a.get(*names) == b.get(*names)
+    assert a.fmu.getInteger([a.vr["leg"]]) == b.fmu.getInteger([b.vr["leg"]]) == [3]
     a.close()
     b.close()

@@ -20,7 +20,7 @@ use crate::fmi2::api::{self, StatusValue};
 use crate::fmi2::component::Handle;
 use crate::fmi2::state_api;
 use crate::fmi2::types::*;
-use crate::fmi2::variable::{Boolean, FmiString, Integer};
+use crate::fmi2::variable::{Boolean, Integer};
 use crate::fmi2::Call;
 use crate::model::AuvModel as M;
 
@@ -158,7 +158,7 @@ export! {
 
     /// `fmi2GetString`.
     fn fmi2GetString(c: Fmi2Component, vr: Vrs, nvr: usize, value: *mut Fmi2String) -> Fmi2Status {
-        api::get::<M, FmiString>(Handle::from_raw(c), "fmi2GetString", vr, nvr, value.cast())
+        api::get_string::<M>(Handle::from_raw(c), vr, nvr, value)
     }
 
     /// `fmi2SetReal`.
@@ -188,7 +188,7 @@ export! {
         nvr: usize,
         value: *const Fmi2String,
     ) -> Fmi2Status {
-        api::set::<M, FmiString>(Handle::from_raw(c), "fmi2SetString", vr, nvr, value.cast())
+        api::set_string::<M>(Handle::from_raw(c), vr, nvr, value)
     }
 
     /// `fmi2GetFMUstate`.

@@ -11,6 +11,7 @@
 //! values, a NUL-terminated string, one output value). The instance's own
 //! contract is [`Handle::from_raw`]'s.
 
+use std::ffi::CString;
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
 use auv_core::fmt::Num;
@@ -178,20 +179,54 @@ pub fn plain_call<M: Model>(c: Handle<'_, M>, call: Call) -> Fmi2Status {
 
 /// Checks that `vr` names a variable reached by `T`'s function.
 fn variable<M: Model, T: Scalar>(vr: u32, function: &str) -> Result<super::Access, FmuError> {
+    variable_of::<M>(vr, function, T::TYPE)
+}
+
+/// Checks that `vr` names a variable of type `ty`, reached by `function`.
+fn variable_of<M: Model>(
+    vr: u32,
+    function: &str,
+    ty: ScalarType,
+) -> Result<super::Access, FmuError> {
     let var = M::access(vr)
         .ok_or_else(|| FmuError::refused(format!("{function}: unknown value reference {vr}")))?;
-    if var.scalar_type != T::TYPE {
+    if var.scalar_type != ty {
         return Err(FmuError::refused(format!(
             "{function}: value reference {vr} ({}) is a {}, not a {}",
             var.name,
             var.scalar_type.name(),
-            T::TYPE.name()
+            ty.name()
         )));
     }
     Ok(var)
 }
 
-/// `fmi2GetReal`, `fmi2GetInteger`, `fmi2GetBoolean`, `fmi2GetString`.
+/// Refuses to set `var` in the instance's state: outputs and locals never,
+/// fixed parameters not after initialization, and in continuous-time mode
+/// only continuous inputs.
+fn settable<M: Model>(
+    comp: &Component<M>,
+    var: &super::Access,
+    function: &str,
+) -> Result<(), FmuError> {
+    let settable = match (var.causality, var.variability) {
+        (Causality::Output, _) => Err("is an output and cannot be set"),
+        (Causality::Local, _) => Err("is computed by the FMU and cannot be set"),
+        (Causality::Input, Variability::Continuous) => Ok(()),
+        _ if comp.state == super::ModelState::ContinuousTimeMode => Err(
+            "is not a continuous-time input; in continuous-time mode only those \
+             can be set (tunable parameters change in event mode)",
+        ),
+        (Causality::Input, _) | (Causality::Parameter, Variability::Tunable) => Ok(()),
+        (Causality::Parameter, _) if comp.state.running() => {
+            Err("is a fixed parameter and cannot be set after initialization")
+        }
+        (Causality::Parameter, _) => Ok(()),
+    };
+    settable.map_err(|why| FmuError::refused(format!("{function}: {} {why}", var.name)))
+}
+
+/// `fmi2GetReal`, `fmi2GetInteger`, `fmi2GetBoolean`.
 ///
 /// # Safety
 /// See the module documentation.
@@ -226,8 +261,8 @@ pub unsafe fn get<M: Model, T: Scalar>(
     guarded(c, call, function, format_args!("nvr = {nvr}"), body)
 }
 
-/// `fmi2SetReal`, `fmi2SetInteger`, `fmi2SetBoolean`, `fmi2SetString`: all
-/// values are set or none; outputs are refused, and fixed parameters after
+/// `fmi2SetReal`, `fmi2SetInteger`, `fmi2SetBoolean`: all values are set
+/// or none; outputs are refused, and fixed parameters after
 /// initialization.
 ///
 /// # Safety
@@ -247,21 +282,7 @@ pub unsafe fn set<M: Model, T: Scalar>(
         let mut changes = Vec::with_capacity(nvr);
         for (&v, &x) in vrs.iter().zip(vals) {
             let var = variable::<M, T>(v, function)?;
-            let settable = match (var.causality, var.variability) {
-                (Causality::Output, _) => Err("is an output and cannot be set"),
-                (Causality::Local, _) => Err("is computed by the FMU and cannot be set"),
-                (Causality::Input, Variability::Continuous) => Ok(()),
-                _ if comp.state == super::ModelState::ContinuousTimeMode => Err(
-                    "is not a continuous-time input; in continuous-time mode only those \
-                     can be set (tunable parameters change in event mode)",
-                ),
-                (Causality::Input, _) | (Causality::Parameter, Variability::Tunable) => Ok(()),
-                (Causality::Parameter, _) if comp.state.running() => {
-                    Err("is a fixed parameter and cannot be set after initialization")
-                }
-                (Causality::Parameter, _) => Ok(()),
-            };
-            settable.map_err(|why| FmuError::refused(format!("{function}: {} {why}", var.name)))?;
+            settable(comp, &var, function)?;
             let x = x.to_value(v).map_err(|e| e.context(function))?;
             changes.push((v, x));
         }
@@ -269,6 +290,77 @@ pub unsafe fn set<M: Model, T: Scalar>(
         ok(comp
             .model
             .set(state, &changes)
+            .map_err(|e| e.context(function)))
+    };
+    guarded(c, Call::Set, function, format_args!("nvr = {nvr}"), body)
+}
+
+/// `fmi2GetString`: the strings stay valid until the next `fmi2GetString`
+/// on the instance, or until it is freed (the instance owns them).
+///
+/// # Safety
+/// See the module documentation.
+pub unsafe fn get_string<M: Model>(
+    c: Handle<'_, M>,
+    vr: *const Fmi2ValueReference,
+    nvr: usize,
+    value: *mut Fmi2String,
+) -> Fmi2Status {
+    let function = "fmi2GetString";
+    let body = |comp: &mut Component<M>| {
+        // SAFETY: `vr` and `value` hold nvr elements by contract.
+        let vrs = unsafe { slice(vr, nvr, format_args!("{function}: vr")) }?;
+        // SAFETY: as above; `value` is writable and not aliased.
+        let out = unsafe { slice_mut(value, nvr, format_args!("{function}: value")) }?;
+        for &v in vrs {
+            variable_of::<M>(v, function, ScalarType::String)?;
+        }
+        let mut strings = Vec::with_capacity(nvr);
+        for &v in vrs {
+            let text = comp.model.get_string(v).map_err(|e| e.context(function))?;
+            let text = CString::new(text).map_err(|_| {
+                FmuError::fatal(format!("{function}: value reference {v} holds a NUL byte"))
+            })?;
+            strings.push(text);
+        }
+        comp.strings = strings;
+        for (o, text) in out.iter_mut().zip(&comp.strings) {
+            *o = text.as_ptr();
+        }
+        Ok(Status::Ok)
+    };
+    guarded(c, Call::Get, function, format_args!("nvr = {nvr}"), body)
+}
+
+/// `fmi2SetString`: all values are set or none, under the rules of
+/// [`set`]; a NULL string is refused.
+///
+/// # Safety
+/// See the module documentation; each non-NULL string is NUL-terminated.
+pub unsafe fn set_string<M: Model>(
+    c: Handle<'_, M>,
+    vr: *const Fmi2ValueReference,
+    nvr: usize,
+    value: *const Fmi2String,
+) -> Fmi2Status {
+    let function = "fmi2SetString";
+    let body = |comp: &mut Component<M>| {
+        // SAFETY: `vr` and `value` hold nvr elements by contract.
+        let vrs = unsafe { slice(vr, nvr, format_args!("{function}: vr")) }?;
+        // SAFETY: as above.
+        let vals = unsafe { slice(value, nvr, format_args!("{function}: value")) }?;
+        let mut changes = Vec::with_capacity(nvr);
+        for (&v, &p) in vrs.iter().zip(vals) {
+            let var = variable_of::<M>(v, function, ScalarType::String)?;
+            settable(comp, &var, function)?;
+            // SAFETY: NULL or NUL-terminated by contract.
+            let text = unsafe { string(p, format_args!("{function}: the value of {}", var.name)) }?;
+            changes.push((v, text));
+        }
+        let state = comp.state;
+        ok(comp
+            .model
+            .set_strings(state, &changes)
             .map_err(|e| e.context(function)))
     };
     guarded(c, Call::Set, function, format_args!("nvr = {nvr}"), body)

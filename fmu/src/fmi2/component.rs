@@ -46,6 +46,9 @@ pub struct Component<M: Model> {
     pub model: M,
     /// FMU states made by this instance and not yet freed; freed with it.
     pub states: StateStore<Saved<M::State>>,
+    /// The strings the last `fmi2GetString` returned, owned here until the
+    /// next one or until the instance is freed.
+    pub strings: Vec<std::ffi::CString>,
 }
 
 impl<M: Model> Component<M> {
@@ -59,6 +62,7 @@ impl<M: Model> Component<M> {
             state: ModelState::Instantiated,
             model: M::new(),
             states: StateStore::default(),
+            strings: Vec::new(),
         }
     }
 

@@ -96,6 +96,27 @@ pub trait Model: Sized {
     /// `fmi2DoStep` from communication point `t` by `h`, s.
     fn do_step(&mut self, t: f64, h: f64) -> Result<StepOutcome, FmuError>;
 
+    /// The value of the String variable `vr` (the layer has checked that it
+    /// is one). A model without String variables keeps the default.
+    fn get_string(&mut self, vr: u32) -> Result<String, FmuError> {
+        Err(FmuError::fatal(format!(
+            "value reference {vr}: the model has no String variables (internal error)"
+        )))
+    }
+
+    /// Sets the String variables of `changes` in machine state `state`, all
+    /// or none (the layer has checked that each is a String it may set).
+    fn set_strings(
+        &mut self,
+        state: ModelState,
+        changes: &[(u32, String)],
+    ) -> Result<(), FmuError> {
+        let _ = (state, changes);
+        Err(FmuError::fatal(
+            "the model has no String variables (internal error)",
+        ))
+    }
+
     /// `fmi2GetRealStatus(fmi2LastSuccessfulTime)`, s.
     fn last_successful_time(&self) -> f64;
 

@@ -159,6 +159,10 @@ impl Reader<'_> {
     pub fn u128(&mut self) -> u128 {
         u128::from_le_bytes(self.take())
     }
+    /// A `u32`.
+    pub fn u32(&mut self) -> u32 {
+        u32::from_le_bytes(self.take())
+    }
     /// An `i32`.
     pub fn i32(&mut self) -> i32 {
         i32::from_le_bytes(self.take())

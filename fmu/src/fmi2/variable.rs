@@ -1,7 +1,7 @@
 //! What the FMI layer knows of a model's variables: their type, causality
 //! and variability (which decide who may set them when), and typed values.
 
-use std::ffi::{c_char, c_int};
+use std::ffi::c_int;
 
 use super::error::FmuError;
 use super::types::{Fmi2Boolean, FMI2_FALSE, FMI2_TRUE};
@@ -104,8 +104,9 @@ pub struct Access {
 }
 
 /// A C type that an `fmi2Get*`/`fmi2Set*` function moves: the conversions
-/// between it and [`Value`], so that get and set are written once for all
-/// four types.
+/// between it and [`Value`], so that get and set are written once for the
+/// three numeric types (strings have their own pair, `api::get_string`
+/// and `api::set_string`, since the instance owns what it returns).
 pub trait Scalar: Copy {
     /// The variables this C type reaches.
     const TYPE: ScalarType;
@@ -138,12 +139,6 @@ pub struct Integer(pub c_int);
 #[repr(transparent)]
 pub struct Boolean(pub Fmi2Boolean);
 
-/// `fmi2String`. No value converts to it: a model with String variables
-/// would add a variant to [`Value`].
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-#[repr(transparent)]
-pub struct FmiString(pub *const c_char);
-
 impl Scalar for Integer {
     const TYPE: ScalarType = ScalarType::Integer;
     fn to_value(self, _vr: u32) -> Result<Value, FmuError> {
@@ -173,17 +168,5 @@ impl Scalar for Boolean {
             Value::Boolean(b) => Some(Boolean(if b { FMI2_TRUE } else { FMI2_FALSE })),
             _ => None,
         }
-    }
-}
-
-impl Scalar for FmiString {
-    const TYPE: ScalarType = ScalarType::String;
-    fn to_value(self, vr: u32) -> Result<Value, FmuError> {
-        Err(FmuError::refused(format!(
-            "value reference {vr}: String values are not supported"
-        )))
-    }
-    fn from_value(_: Value) -> Option<Self> {
-        None
     }
 }

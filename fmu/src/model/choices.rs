@@ -61,14 +61,25 @@ pub const CONTROLLERS: Choices = Choices {
     items: &CONTROLLER_ITEMS,
 };
 
-/// Items of [`SCENARIOS`]: the core's presets, numbered from 1.
-pub const SCENARIO_ITEMS: [Item; PRESETS.len()] = {
-    let mut items = [("", 0, ""); PRESETS.len()];
+/// The value of `scenario` after the core's presets: the waypoint mission
+/// of the String parameter `waypoints`.
+pub const WAYPOINTS_SCENARIO: i32 = PRESETS.len() as i32 + 1;
+
+/// Items of [`SCENARIOS`]: the core's presets, numbered from 1, then
+/// [`WAYPOINTS_SCENARIO`].
+pub const SCENARIO_ITEMS: [Item; PRESETS.len() + 1] = {
+    let mut items = [("", 0, ""); PRESETS.len() + 1];
     let mut i = 0;
     while i < PRESETS.len() {
         items[i] = (PRESETS[i].name, i as i32 + 1, PRESETS[i].description);
         i += 1;
     }
+    items[i] = (
+        "waypoints",
+        WAYPOINTS_SCENARIO,
+        "waypoint mission through the points of the String parameter waypoints, \
+         at cruise_speed on turn_radius",
+    );
     items
 };
 
@@ -93,7 +104,7 @@ mod tests {
         assert_eq!(
             SCENARIOS.description(),
             "reference trajectory: 1 circle, 2 sinusoid, 3 circle_as_printed, \
-             4 sinusoid_as_printed, 5 straight, 6 survey, 7 zigzag"
+             4 sinusoid_as_printed, 5 straight, 6 survey, 7 zigzag, 8 waypoints"
         );
         assert!(CONTROLLERS
             .description()
@@ -104,6 +115,6 @@ mod tests {
             assert_eq!(CONTROLLERS.item(i as i32 + 1).unwrap().0, m.name());
         }
         assert_eq!(SCENARIOS.item(0), None);
-        assert_eq!(SCENARIOS.item(8), None);
+        assert_eq!(SCENARIOS.item(9), None);
     }
 }

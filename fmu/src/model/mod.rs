@@ -5,6 +5,7 @@
 
 pub mod choices;
 pub mod exchange;
+pub mod mission;
 mod rows;
 pub mod serialize;
 pub mod state;
@@ -22,7 +23,7 @@ use crate::fmi2::{
 };
 pub use state::AuvState;
 use units::RAD_S_PER_RPM;
-use values::{param_error, shown, Values};
+use values::{param_error, Values};
 pub use variables::GUID;
 use variables::{vr, VARIABLES};
 
@@ -151,6 +152,9 @@ impl AuvModel {
         }
         self.values
             .put_output(vr::SATURATED, Value::Boolean(o.saturated));
+        // At most 63 legs.
+        self.values
+            .put_output(vr::LEG, Value::Integer(sim.leg() as i32));
         self.outputs_fresh = true;
         Ok(())
     }
@@ -259,7 +263,7 @@ impl Model for AuvModel {
             .filter_map(|v| {
                 let why = self.values.unused_because(v)?;
                 let name = VARIABLES[v as usize].name;
-                let value = shown(self.values.get(v));
+                let value = self.values.shown(v);
                 Some(format!("{name} = {value} is ignored because {why}"))
             })
             .collect();
@@ -306,6 +310,48 @@ impl Model for AuvModel {
             for &(v, _) in changes {
                 self.set_by_host |= 1 << v;
             }
+        }
+        self.values = values;
+        self.outputs_fresh = false;
+        Ok(())
+    }
+
+    fn get_string(&mut self, vr: u32) -> Result<String, FmuError> {
+        match vr {
+            vr::WAYPOINTS => Ok(self.values.text().to_owned()),
+            _ => Err(FmuError::fatal(format!(
+                "value reference {vr} is no String (internal error)"
+            ))),
+        }
+    }
+
+    /// As [`Model::set`]: `waypoints` is a fixed parameter, so the layer
+    /// lets it change only before initialization ends; its text is checked
+    /// when set, the mission at `fmi2ExitInitializationMode`.
+    fn set_strings(
+        &mut self,
+        state: ModelState,
+        changes: &[(u32, String)],
+    ) -> Result<(), FmuError> {
+        let mut values = self.values.clone();
+        for (v, text) in changes {
+            match *v {
+                vr::WAYPOINTS => values.set_text(text)?,
+                _ => {
+                    return Err(FmuError::fatal(format!(
+                        "value reference {v} is no String (internal error)"
+                    )))
+                }
+            }
+        }
+        if state.running() {
+            return Err(FmuError::fatal(
+                "a String changed after initialization (internal error)",
+            ));
+        }
+        self.sim = None;
+        for (v, _) in changes {
+            self.set_by_host |= 1 << v;
         }
         self.values = values;
         self.outputs_fresh = false;

@@ -174,6 +174,40 @@ pub(super) const fn boolean(
     }
 }
 
+/// An Integer output that counts from 0 to `max` (no choices, no unit).
+pub(super) const fn count(name: &'static str, vr: u32, max: i32, d: &'static str) -> Var {
+    Var {
+        name,
+        vr,
+        kind: Kind::Count,
+        causality: Causality::Output,
+        variability: Variability::Discrete,
+        unit: None,
+        display_unit: None,
+        start: None,
+        min: Some(0.0),
+        max: Some(max as f64),
+        description: d,
+    }
+}
+
+/// A fixed String parameter starting at `start`.
+pub(super) const fn text(name: &'static str, vr: u32, start: &'static str, d: &'static str) -> Var {
+    Var {
+        name,
+        vr,
+        kind: Kind::Text(start),
+        causality: Causality::Parameter,
+        variability: Variability::Fixed,
+        unit: None,
+        display_unit: None,
+        start: None,
+        min: None,
+        max: None,
+        description: d,
+    }
+}
+
 /// A selector: an Integer parameter in `1..=choices.max()`, starting at 1.
 pub(super) const fn choice(name: &'static str, vr: u32, choices: &'static Choices) -> Var {
     Var {

@@ -7,7 +7,9 @@
 //!   (Real: f64, Integer: i32, Boolean: u8),
 //! u8 simulation flag, f64 t_offset, u64 steps, STATE_LEN x f64 state (0 if none),
 //! u8 saturated flag, u128 mask of the variables set by the host before
-//!   initialization ended (bit = value reference)
+//!   initialization ended (bit = value reference),
+//! u32 length of the text of `waypoints` in bytes, then MAX_TEXT bytes: the
+//!   text (UTF-8), zero after it
 //! ```
 //!
 //! The layout's version is [`FORMAT`], in the envelope; a state of another
@@ -23,6 +25,7 @@ use auv_core::fmt::Num;
 use auv_core::sim::{State, STATE_LEN};
 use auv_core::Snapshot;
 
+use super::mission::MAX_TEXT;
 use super::state::AuvState;
 use super::values::Values;
 use super::variables::{vr, Kind, VARIABLES};
@@ -32,9 +35,9 @@ use crate::fmi2::{ModelState, Value};
 /// Format version of the serialized state (the envelope's and this
 /// layout's): 2 had the ten states of the first release and a 64-bit mask;
 /// 3 has the 15 states, the current's inputs, K_int and K_cur and a
-/// 128-bit mask; 4 also the waypoint missions' `cruise_speed` and
-/// `turn_radius`.
-pub const FORMAT: u32 = 4;
+/// 128-bit mask; 5 also the waypoint missions' `cruise_speed` and
+/// `turn_radius` and the String `waypoints`.
+pub const FORMAT: u32 = 5;
 
 /// Bytes of one variable's value, 0 for outputs (not saved).
 const fn value_size(i: usize) -> usize {
@@ -44,8 +47,10 @@ const fn value_size(i: usize) -> usize {
     }
     match var.kind {
         Kind::Real => 8,
-        Kind::Choice(_) => 4,
+        Kind::Choice(_) | Kind::Count => 4,
         Kind::Boolean => 1,
+        // Apart, at the end (`at::TEXT`).
+        Kind::Text(_) => 0,
     }
 }
 
@@ -87,10 +92,14 @@ pub mod at {
     /// `u128` mask of the variables set by the host before
     /// initialization ended.
     pub const SET_BY_HOST: usize = SATURATED + 1;
+    /// `u32` length of the text of `waypoints`, bytes.
+    pub const TEXT_LEN: usize = SET_BY_HOST + 16;
+    /// The text, [`MAX_TEXT`](super::MAX_TEXT) bytes, zero after it.
+    pub const TEXT: usize = TEXT_LEN + 4;
 }
 
 /// Size of the model's part, bytes.
-pub const SIZE: usize = at::SET_BY_HOST + 16;
+pub const SIZE: usize = at::TEXT + MAX_TEXT;
 
 /// The bits of the variables a host can set (those that are not computed).
 const SETTABLE: u128 = {
@@ -113,7 +122,7 @@ pub fn write(s: &AuvState, out: &mut Vec<u8>) {
     out.push(u8::from(s.stop_time.is_some()));
     out.extend(s.stop_time.unwrap_or(0.0).to_le_bytes());
     for (var, value) in VARIABLES.iter().zip(s.values.as_slice()) {
-        if var.causality.computed() {
+        if var.causality.computed() || matches!(var.kind, Kind::Text(_)) {
             continue;
         }
         match *value {
@@ -134,6 +143,10 @@ pub fn write(s: &AuvState, out: &mut Vec<u8>) {
     snap.x.iter().for_each(|x| out.extend(x.to_le_bytes()));
     out.push(u8::from(s.saturated));
     out.extend(s.set_by_host.to_le_bytes());
+    let text = s.values.text().as_bytes();
+    out.extend((text.len() as u32).to_le_bytes());
+    out.extend(text);
+    out.resize(start + SIZE, 0);
     debug_assert_eq!(out.len() - start, SIZE);
 }
 
@@ -155,8 +168,9 @@ pub fn read(bytes: &[u8], state: ModelState) -> Result<AuvState, String> {
     for var in VARIABLES.iter().filter(|v| !v.causality.computed()) {
         let value = match var.kind {
             Kind::Real => Value::Real(r.f64()),
-            Kind::Choice(_) => Value::Integer(r.i32()),
+            Kind::Choice(_) | Kind::Count => Value::Integer(r.i32()),
             Kind::Boolean => Value::Boolean(r.flag(var.name)?),
+            Kind::Text(_) => continue,
         };
         values.set(var.vr, value).map_err(|e| e.message)?;
     }
@@ -166,6 +180,16 @@ pub fn read(bytes: &[u8], state: ModelState) -> Result<AuvState, String> {
     let x = State::from_fn(|_, _| r.f64());
     let saturated = r.flag("saturated")?;
     let set_by_host = r.u128();
+    let text_len = r.u32() as usize;
+    let text = &bytes[at::TEXT..];
+    if text_len > MAX_TEXT || text[text_len.min(MAX_TEXT)..].iter().any(|&b| b != 0) {
+        return Err(format!(
+            "text of waypoints of {text_len} bytes, or not zero after it"
+        ));
+    }
+    let text = std::str::from_utf8(&text[..text_len])
+        .map_err(|_| "text of waypoints is not UTF-8".to_owned())?;
+    values.set_text(text).map_err(|e| e.message)?;
     if set_by_host & !SETTABLE != 0 {
         return Err(format!(
             "mask of values set {set_by_host:#x} names an output or a local"
@@ -328,7 +352,11 @@ mod tests {
         assert_eq!(f64_at(field(at::STATE) + 8 * 14), snap.x[14]);
         assert_eq!(bytes[field(at::SATURATED)], 0);
         assert_eq!(u128_at(field(at::SET_BY_HOST)), mask);
-        assert_eq!(field(at::SET_BY_HOST) + 16, bytes.len());
+        let text = s.values.text().as_bytes();
+        let len = u32::from_le_bytes(bytes[field(at::TEXT_LEN)..][..4].try_into().unwrap());
+        assert_eq!(len as usize, text.len());
+        assert_eq!(&bytes[field(at::TEXT)..][..text.len()], text);
+        assert_eq!(field(at::TEXT) + MAX_TEXT, bytes.len());
         assert_eq!(
             u32::from_le_bytes(bytes[VERSION_AT..VERSION_AT + 4].try_into().unwrap()),
             FORMAT
@@ -362,7 +390,7 @@ mod tests {
                 Box::new(f64_at(value_at(vr::C1), 2000.0)),
             ),
             (
-                "scenario = 9 refused: not one of 1..7 (1 circle, 2 sinusoid,",
+                "scenario = 9 refused: not one of 1..8 (1 circle, 2 sinusoid,",
                 Box::new(|b| {
                     let at = value_at(vr::SCENARIO);
                     b[at..at + 4].copy_from_slice(&9i32.to_le_bytes());
@@ -376,14 +404,14 @@ mod tests {
                 "names an output",
                 Box::new(|b| {
                     let mask = field(at::SET_BY_HOST);
-                    b[mask..].copy_from_slice(&(1u128 << vr::FIRST_OUTPUT).to_le_bytes());
+                    b[mask..mask + 16].copy_from_slice(&(1u128 << vr::FIRST_OUTPUT).to_le_bytes());
                 }),
             ),
             (
                 "names an output or a local",
                 Box::new(|b| {
                     let mask = field(at::SET_BY_HOST);
-                    b[mask..].copy_from_slice(&(1u128 << vr::EXTENSION).to_le_bytes());
+                    b[mask..mask + 16].copy_from_slice(&(1u128 << vr::EXTENSION).to_le_bytes());
                 }),
             ),
             (
@@ -399,8 +427,25 @@ mod tests {
                 Box::new(f64_at(value_at(vr::observer(3)), -0.5)),
             ),
             (
-                "format version 3, this FMU reads version 4",
-                Box::new(|b| b[VERSION_AT] = 3),
+                "format version 4, this FMU reads version 5",
+                Box::new(|b| b[VERSION_AT] = 4),
+            ),
+            (
+                "waypoints refused at character 0 (point 1): no comma in \"x\"",
+                Box::new(|b| {
+                    let at = field(at::TEXT_LEN);
+                    b[at..at + 4].copy_from_slice(&1u32.to_le_bytes());
+                    let text = &mut b[field(at::TEXT)..field(at::TEXT) + MAX_TEXT];
+                    text.fill(0);
+                    text[0] = b'x';
+                }),
+            ),
+            (
+                "text of waypoints of 8193 bytes",
+                Box::new(|b| {
+                    let at = field(at::TEXT_LEN);
+                    b[at..at + 4].copy_from_slice(&8193u32.to_le_bytes());
+                }),
             ),
             (
                 "does not match the simulation clock",

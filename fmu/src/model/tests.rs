@@ -356,3 +356,116 @@ fn a_mission_that_does_not_fit_is_refused_naming_the_waypoint() {
     m.do_step(0.0, 100.0).unwrap();
     assert!(real(&mut m, vr::output("pos_error")) < 1e-6);
 }
+
+/// A model in initialization mode with `waypoints` set to `text` and
+/// `scenario` = waypoints; the result of setting it.
+fn with_text(text: &str) -> (AuvModel, Result<(), FmuError>) {
+    let mut m = AuvModel::new();
+    m.setup_experiment(0.0, None).unwrap();
+    m.enter_initialization_mode().unwrap();
+    let s = ModelState::InitializationMode;
+    m.set(s, &[(vr::SCENARIO, Value::Integer(8))]).unwrap();
+    let r = m.set_strings(s, &[(vr::WAYPOINTS, text.to_owned())]);
+    (m, r)
+}
+
+/// A custom mission through the String parameter: tracked from its first
+/// waypoint, `leg` counting up along it (0 on the circle), the text read
+/// back as set.
+#[test]
+fn a_custom_mission_is_tracked_leg_by_leg() {
+    let text = "10, 5; 10, 105 ; 60,105";
+    let (mut m, r) = with_text(text);
+    r.unwrap();
+    assert!(m.exit_initialization_mode().unwrap().is_empty());
+    assert_eq!(m.get_string(vr::WAYPOINTS).unwrap(), text);
+    let leg = |m: &mut AuvModel| match m.get(vr::LEG).unwrap() {
+        Value::Integer(k) => k,
+        v => panic!("{v:?}"),
+    };
+    assert_eq!(leg(&mut m), 1);
+    let mut legs = vec![1];
+    let mut t = 0.0;
+    while t < 200.0 {
+        m.do_step(t, 1.0).unwrap();
+        t += 1.0;
+        assert!(real(&mut m, vr::output("pos_error")) < 1e-6, "t = {t}");
+        if legs.last() != Some(&leg(&mut m)) {
+            legs.push(leg(&mut m));
+        }
+    }
+    assert_eq!(legs, [1, 2]);
+    // North along x = 10, then east along y = 105.
+    assert!((real(&mut m, vr::output("y_d")) - 105.0).abs() < 1e-9);
+    let (mut circle, _) = initialized(&[]);
+    assert_eq!(leg(&mut circle), 0);
+}
+
+/// Malformed text is refused when set, naming the position; the text
+/// before stays. A mission the core refuses is refused at
+/// fmi2ExitInitializationMode with the core's message naming the waypoint.
+#[test]
+fn bad_missions_are_refused_naming_where() {
+    let (mut m, r) = with_text("0,0; 100 0");
+    assert_eq!(
+        r.unwrap_err().message,
+        "waypoints refused at character 5 (point 2): no comma in \"100 0\", expected \"x, y\""
+    );
+    assert_eq!(m.get_string(vr::WAYPOINTS).unwrap(), mission::SURVEY_TEXT);
+    let (mut m, r) = with_text("0,0");
+    r.unwrap();
+    let e = m.exit_initialization_mode().unwrap_err();
+    assert_eq!(
+        e.message,
+        "invalid waypoints = 1: a mission needs 2 to 64 waypoints"
+    );
+    // The second waypoint 20 m from the first: the start needs 34.8 m.
+    let (mut m, r) = with_text("0,0; 20,0; 20,100");
+    r.unwrap();
+    let e = m.exit_initialization_mode().unwrap_err();
+    assert!(
+        e.message
+            .starts_with("invalid waypoints[1] = 20: too close (m)"),
+        "{}",
+        e.message
+    );
+    // Set for another scenario, the text is named in the warning.
+    let mut m = AuvModel::new();
+    m.enter_initialization_mode().unwrap();
+    m.set_strings(
+        ModelState::InitializationMode,
+        &[(vr::WAYPOINTS, "0,0; 100,0".into())],
+    )
+    .unwrap();
+    assert_eq!(
+        m.exit_initialization_mode().unwrap(),
+        ["waypoints = \"0,0; 100,0\" is ignored because scenario = 1 (circle)"]
+    );
+}
+
+/// A state saved mid-mission, serialized and restored in a new instance,
+/// replays bit for bit, with the mission's text.
+#[test]
+fn a_serialized_state_carries_the_mission() {
+    let (mut a, r) = with_text("0,0; 100,0; 100,80; 0,80");
+    r.unwrap();
+    a.exit_initialization_mode().unwrap();
+    a.do_step(0.0, 150.0).unwrap();
+    let mut bytes = Vec::new();
+    AuvModel::serialize(&a.save(), &mut bytes);
+    let saved = AuvModel::deserialize(&bytes, ModelState::StepComplete).unwrap();
+    let mut b = AuvModel::new();
+    b.restore(&saved).unwrap();
+    assert_eq!(
+        b.get_string(vr::WAYPOINTS).unwrap(),
+        "0,0; 100,0; 100,80; 0,80"
+    );
+    for m in [&mut a, &mut b] {
+        m.do_step(150.0, 100.0).unwrap();
+    }
+    for v in [vr::FIRST_OUTPUT, vr::FIRST_OUTPUT + 1, vr::output("rbar_d")] {
+        assert_eq!(real(&mut a, v).to_bits(), real(&mut b, v).to_bits());
+    }
+    assert_eq!(a.get(vr::LEG).unwrap(), Value::Integer(3));
+    assert_eq!(b.get(vr::LEG).unwrap(), Value::Integer(3));
+}

@@ -8,14 +8,20 @@ use auv_core::{
     VehicleParams, Waypoints,
 };
 
+use super::choices::WAYPOINTS_SCENARIO;
+use super::mission;
 use super::units::k_to_core;
-use super::variables::{vr, Kind, Var, VARIABLES};
+use super::variables::{vr, Kind, Var, SCENARIOS, VARIABLES};
 use crate::fmi2::{FmuError, Value};
 
 /// One value per variable, indexed by value reference, each of its
-/// variable's type.
+/// variable's type; the one String variable's text apart.
 #[derive(Clone, Debug, PartialEq)]
-pub struct Values([Value; vr::COUNT]);
+pub struct Values {
+    numbers: [Value; vr::COUNT],
+    /// The text of `waypoints`, checked by [`mission::parse`].
+    text: String,
+}
 
 /// The placeholder of a variable without a start value (outputs).
 const fn zero(kind: Kind) -> Value {
@@ -23,6 +29,8 @@ const fn zero(kind: Kind) -> Value {
         Kind::Real => Value::Real(0.0),
         Kind::Choice(_) => Value::Integer(0),
         Kind::Boolean => Value::Boolean(false),
+        // A placeholder: the text is `Values::text`.
+        Kind::Count | Kind::Text(_) => Value::Integer(0),
     }
 }
 
@@ -35,20 +43,52 @@ pub fn param_error(e: &ParamError) -> FmuError {
 impl Values {
     /// Every variable at its start value (outputs at zero until computed).
     pub fn start() -> Self {
-        Self(core::array::from_fn(|i| {
-            let var = &VARIABLES[i];
-            var.start.unwrap_or(zero(var.kind))
-        }))
+        Self {
+            numbers: core::array::from_fn(|i| {
+                let var = &VARIABLES[i];
+                var.start.unwrap_or(zero(var.kind))
+            }),
+            text: mission::SURVEY_TEXT.to_owned(),
+        }
     }
 
-    /// The value of variable `vr`.
+    /// The value of variable `vr` (a placeholder for the String variable:
+    /// its text is [`Values::text`]).
     pub fn get(&self, vr: u32) -> Value {
-        self.0[vr as usize]
+        self.numbers[vr as usize]
     }
 
     /// All values, in value-reference order.
     pub fn as_slice(&self) -> &[Value] {
-        &self.0
+        &self.numbers
+    }
+
+    /// The text of the String parameter `waypoints`.
+    pub fn text(&self) -> &str {
+        &self.text
+    }
+
+    /// Sets the text of `waypoints` after checking that it parses; on
+    /// error nothing changes.
+    pub fn set_text(&mut self, text: &str) -> Result<(), FmuError> {
+        if text.len() > mission::MAX_TEXT {
+            return Err(FmuError::refused(format!(
+                "waypoints refused: {} bytes, at most {}",
+                text.len(),
+                mission::MAX_TEXT
+            )));
+        }
+        mission::parse(text).map_err(FmuError::refused)?;
+        self.text = text.to_owned();
+        Ok(())
+    }
+
+    /// The value of `vr` as messages show it (the String in quotes).
+    pub fn shown(&self, vr: u32) -> String {
+        match VARIABLES[vr as usize].kind {
+            Kind::Text(_) => format!("{:?}", self.text),
+            _ => shown(self.get(vr)),
+        }
     }
 
     /// Sets variable `vr` after checking the value on its own (see
@@ -56,14 +96,14 @@ impl Values {
     pub fn set(&mut self, vr: u32, value: Value) -> Result<(), FmuError> {
         let var = &VARIABLES[vr as usize];
         check(var, value)?;
-        self.0[vr as usize] = value;
+        self.numbers[vr as usize] = value;
         Ok(())
     }
 
     /// Writes a computed output.
     pub fn put_output(&mut self, vr: u32, value: Value) {
         debug_assert!(VARIABLES[vr as usize].causality.computed());
-        self.0[vr as usize] = value;
+        self.numbers[vr as usize] = value;
     }
 
     /// The Real `vr`.
@@ -96,10 +136,24 @@ impl Values {
         Current::new(self.real(vr::CURRENT), self.real(vr::CURRENT + 1))
     }
 
-    /// The trajectory preset `scenario` selects.
-    fn preset(&self) -> Result<&'static Preset, FmuError> {
+    /// The trajectory preset `scenario` selects; `None` for
+    /// [`WAYPOINTS_SCENARIO`], the mission of `waypoints`.
+    fn preset(&self) -> Result<Option<&'static Preset>, FmuError> {
         let k = self.integer(vr::SCENARIO);
-        Preset::by_index(k).ok_or_else(|| refused_choice(vr::SCENARIO, k))
+        if k == WAYPOINTS_SCENARIO {
+            return Ok(None);
+        }
+        Preset::by_index(k)
+            .map(Some)
+            .ok_or_else(|| refused_choice(vr::SCENARIO, k))
+    }
+
+    /// The name of the scenario selected, as messages show it:
+    /// `scenario = 2 (sinusoid)`.
+    fn scenario_shown(&self) -> String {
+        let k = self.integer(vr::SCENARIO);
+        let name = SCENARIOS.item(k).map_or("?", |item| item.0);
+        format!("scenario = {k} ({name})")
     }
 
     /// The control mode `controller` selects.
@@ -129,21 +183,26 @@ impl Values {
         }
         if circle.contains(&vr) || sinusoid.contains(&vr) {
             let preset = self.preset().ok()?;
-            let used = preset.adjustable
-                && match preset.trajectory.shape {
-                    Shape::Circle { .. } => circle.contains(&vr),
-                    Shape::Sinusoid { .. } => sinusoid.contains(&vr),
-                    Shape::Straight => false,
-                    Shape::Waypoints(_) | Shape::Survey | Shape::Zigzag => false,
-                };
-            let k = self.integer(vr::SCENARIO);
-            return (!used).then(|| format!("scenario = {k} ({})", preset.name));
+            let used = preset.is_some_and(|preset| {
+                preset.adjustable
+                    && match preset.trajectory.shape {
+                        Shape::Circle { .. } => circle.contains(&vr),
+                        Shape::Sinusoid { .. } => sinusoid.contains(&vr),
+                        Shape::Straight => false,
+                        Shape::Waypoints(_) | Shape::Survey | Shape::Zigzag => false,
+                    }
+            });
+            return (!used).then(|| self.scenario_shown());
         }
-        if vr == vr::CRUISE_SPEED || vr == vr::TURN_RADIUS {
+        if vr == vr::CRUISE_SPEED || vr == vr::TURN_RADIUS || vr == vr::WAYPOINTS {
             let preset = self.preset().ok()?;
-            let used = preset.adjustable && preset.trajectory.shape.waypoints().is_some();
-            let k = self.integer(vr::SCENARIO);
-            return (!used).then(|| format!("scenario = {k} ({})", preset.name));
+            let used = match preset {
+                None => true,
+                Some(p) => {
+                    vr != vr::WAYPOINTS && p.adjustable && p.trajectory.shape.waypoints().is_some()
+                }
+            };
+            return (!used).then(|| self.scenario_shown());
         }
         if law.contains(&vr) || vr == vr::EXACT_RATES {
             let mode = self.mode().ok()?;
@@ -166,9 +225,7 @@ impl Values {
         let Some(base) = shape.waypoints() else {
             return Ok(*shape);
         };
-        let radius = self.real(vr::TURN_RADIUS);
-        let radius = (radius != 0.0).then_some(radius);
-        Waypoints::new(base.points(), self.real(vr::CRUISE_SPEED), radius)
+        Waypoints::new(base.points(), self.real(vr::CRUISE_SPEED), self.radius())
             .map(Shape::Waypoints)
             .map_err(|e| param_error(&e))
     }
@@ -176,15 +233,9 @@ impl Values {
     /// The scenario these values describe, validated by the core.
     pub fn scenario(&self) -> Result<Scenario, FmuError> {
         let r = |k: u32| self.real(k);
-        let mut vehicle = VehicleParams::JUBILEE;
-        for (i, f) in VehicleParams::FIELDS.iter().enumerate() {
-            vehicle.set(f.name, r(vr::VEHICLE + i as u32));
-        }
-        let mut gains = Gains::DEFAULT;
-        for (i, f) in Gains::FIELDS.iter().enumerate() {
-            gains.set(f.name, r(vr::GAINS + i as u32));
-        }
-        let preset = self.preset()?;
+        let Some(preset) = self.preset()? else {
+            return self.finish(Shape::Waypoints(self.custom_mission()?));
+        };
         let shape = match preset.trajectory.shape {
             _ if !preset.adjustable => preset.trajectory.shape,
             Shape::Circle { .. } => Shape::Circle {
@@ -201,6 +252,36 @@ impl Values {
                 self.mission(&preset.trajectory.shape)?
             }
         };
+        self.finish(shape)
+    }
+
+    /// The mission of the String parameter `waypoints` at `cruise_speed`
+    /// on `turn_radius`, checked by the core (its refusal names the
+    /// waypoint, 0-based).
+    fn custom_mission(&self) -> Result<Waypoints, FmuError> {
+        let points = mission::parse(&self.text).map_err(FmuError::refused)?;
+        Waypoints::new(&points, self.real(vr::CRUISE_SPEED), self.radius())
+            .map_err(|e| param_error(&e))
+    }
+
+    /// `turn_radius`, `None` for 0 (the core's default).
+    fn radius(&self) -> Option<f64> {
+        let radius = self.real(vr::TURN_RADIUS);
+        (radius != 0.0).then_some(radius)
+    }
+
+    /// The scenario of these values with the trajectory's `shape`,
+    /// validated by the core.
+    fn finish(&self, shape: Shape) -> Result<Scenario, FmuError> {
+        let r = |k: u32| self.real(k);
+        let mut vehicle = VehicleParams::JUBILEE;
+        for (i, f) in VehicleParams::FIELDS.iter().enumerate() {
+            vehicle.set(f.name, r(vr::VEHICLE + i as u32));
+        }
+        let mut gains = Gains::DEFAULT;
+        for (i, f) in Gains::FIELDS.iter().enumerate() {
+            gains.set(f.name, r(vr::GAINS + i as u32));
+        }
         let trajectory = Trajectory {
             accel: r(vr::ACCEL),
             accel_time: r(vr::ACCEL_TIME),

@@ -14,11 +14,12 @@ use std::borrow::Cow;
 use auv_core::current::MAX_CURRENT_SPEED;
 use auv_core::thruster::Thrusters;
 use auv_core::waypoints::{
-    DEFAULT_CRUISE_SPEED, MAX_CRUISE_SPEED, MAX_TURN_RADIUS, MIN_CRUISE_SPEED,
+    DEFAULT_CRUISE_SPEED, MAX_CRUISE_SPEED, MAX_TURN_RADIUS, MAX_WAYPOINTS, MIN_CRUISE_SPEED,
 };
 use auv_core::Outputs;
 
 pub use super::choices::{Choices, Item, CONTROLLERS, SCENARIOS};
+use super::mission::SURVEY_TEXT;
 use super::rows::{self, *};
 use super::units::{k_from_core, THRUST_COEFFICIENT};
 pub use super::units::{Unit, UNITS};
@@ -34,6 +35,11 @@ pub enum Kind {
     Choice(&'static Choices),
     /// fmi2Boolean.
     Boolean,
+    /// fmi2Integer counting something (an output), no choices.
+    Count,
+    /// fmi2String, with its start value; the text is held apart from the
+    /// numbers (`Values::text`).
+    Text(&'static str),
 }
 
 impl Kind {
@@ -43,6 +49,8 @@ impl Kind {
             Kind::Real => ScalarType::Real,
             Kind::Choice(_) => ScalarType::Integer,
             Kind::Boolean => ScalarType::Boolean,
+            Kind::Count => ScalarType::Integer,
+            Kind::Text(_) => ScalarType::String,
         }
     }
 }
@@ -186,6 +194,10 @@ pub mod vr {
     pub const CRUISE_SPEED: u32 = 112;
     /// The turn radius of a waypoint mission (m; 0: the model's default).
     pub const TURN_RADIUS: u32 = 113;
+    /// The waypoint leg tracked (Integer output; 0 without waypoints).
+    pub const LEG: u32 = 114;
+    /// The points of the `waypoints` scenario (String parameter).
+    pub const WAYPOINTS: u32 = 115;
     /// The continuous states of model exchange, in the order of the core's
     /// `State`: x, y, psi, u, v, r, delta, z_u, z_v, z_r, b_u, b_v, b_r,
     /// c_x, c_y.
@@ -221,7 +233,7 @@ pub mod vr {
         d
     };
     /// Number of variables.
-    pub const COUNT: usize = 114;
+    pub const COUNT: usize = 116;
 
     /// Value references of the core's Real outputs, in the order of
     /// [`super::OUTPUT_NAMES`].
@@ -311,8 +323,9 @@ pub const K_THRUST_BOUNDS: (f64, f64) = (1e-10, 100.0);
 use Causality::Parameter;
 use Variability::{Fixed, Tunable};
 
-/// Every variable, indexed by value reference.
-pub const VARIABLES: [Var; vr::COUNT] = [
+/// Every variable, indexed by value reference (a `static`: a constant this
+/// size would be copied where it is used).
+pub static VARIABLES: [Var; vr::COUNT] = [
     choice("scenario", vr::SCENARIO, &SCENARIOS),
     choice("controller", vr::CONTROLLER, &CONTROLLERS),
     gain(0),
@@ -425,8 +438,10 @@ pub const VARIABLES: [Var; vr::COUNT] = [
     local("der_c_y", vr::EXTENSION_DERIVATIVE + 4, "m/s2", "time derivative of c_y"),
     output("ubar_d", "reference speed ubar_d = |p'| (eq. 8)"),
     shown_in(output("rbar_d", "reference yaw rate rbar_d (eq. 8): the reference's speed times its signed curvature"), "deg/s"),
-    within(fixed("cruise_speed", vr::CRUISE_SPEED, "m/s", DEFAULT_CRUISE_SPEED, "cruise speed of a waypoint mission (scenario = survey, zigzag)"), MIN_CRUISE_SPEED, MAX_CRUISE_SPEED),
-    within(fixed("turn_radius", vr::TURN_RADIUS, "m", 0.0, "turn radius of a waypoint mission, the bound 1/R on its curvature (scenario = survey, zigzag); 0: the model's default, the smallest radius whose steady turn at the cruise speed keeps within 80 % of the thrust rating (5.74 m at 1 m/s)"), 0.0, MAX_TURN_RADIUS),
+    within(fixed("cruise_speed", vr::CRUISE_SPEED, "m/s", DEFAULT_CRUISE_SPEED, "cruise speed of a waypoint mission (scenario = survey, zigzag, waypoints)"), MIN_CRUISE_SPEED, MAX_CRUISE_SPEED),
+    within(fixed("turn_radius", vr::TURN_RADIUS, "m", 0.0, "turn radius of a waypoint mission, the bound 1/R on its curvature (scenario = survey, zigzag, waypoints); 0: the model's default, the smallest radius whose steady turn at the cruise speed keeps within 80 % of the thrust rating (5.74 m at 1 m/s)"), 0.0, MAX_TURN_RADIUS),
+    count("leg", vr::LEG, MAX_WAYPOINTS as i32 - 1, "the waypoint leg tracked, 1-based (leg i joins waypoints i - 1 and i; a turn counts as the leg it leads into); 0 where the scenario has no waypoints"),
+    text("waypoints", vr::WAYPOINTS, SURVEY_TEXT, "the waypoints of scenario = waypoints, in m: \"x1, y1; x2, y2; ...\", 2 to 64 points (default: the survey's)"),
 ];
 
 /// The inputs an output depends on directly (not through the states): the

@@ -26,7 +26,9 @@ fn value_references_are_indices_and_names_unique() {
         if let Some(start) = v.start {
             assert_eq!(start.scalar_type(), v.kind.scalar_type(), "{}", v.name);
         }
-        assert_eq!(v.start.is_none(), v.causality.computed());
+        // A String's start value is its kind's.
+        let text = matches!(v.kind, Kind::Text(_));
+        assert_eq!(v.start.is_none(), v.causality.computed() || text);
     }
     for (v, name) in [
         (vr::N_P, "n_p"),
@@ -60,7 +62,7 @@ fn value_references_are_indices_and_names_unique() {
         vr::EXTENSION_DERIVATIVE as usize + 5,
         vr::REFERENCE_OUTPUT as usize
     );
-    assert_eq!(vr::TURN_RADIUS as usize + 1, vr::COUNT);
+    assert_eq!(vr::WAYPOINTS as usize + 1, vr::COUNT);
 }
 
 /// Hosts connect by value reference: the variables of the first release
@@ -123,7 +125,9 @@ fn the_first_releases_value_references_did_not_move() {
             "ubar_d",
             "rbar_d",
             "cruise_speed",
-            "turn_radius"
+            "turn_radius",
+            "leg",
+            "waypoints"
         ]
     );
 }
@@ -214,12 +218,16 @@ fn outputs_are_the_cores_fields_in_si_units() {
         ],
         [95, 99, 104]
     );
-    // Every output is one of the core's, once.
+    assert_eq!(
+        [vr::output("ubar_d"), vr::output("rbar_d"), vr::LEG],
+        [110, 111, 114]
+    );
+    // Every output is one of the core's, once, or leg.
     let outputs = VARIABLES
         .iter()
         .filter(|v| v.causality == Causality::Output)
         .count();
-    assert_eq!(outputs, OUTPUT_NAMES.len() + 1);
+    assert_eq!(outputs, OUTPUT_NAMES.len() + 2);
 }
 
 #[test]
@@ -269,7 +277,7 @@ fn named_rows_are_the_cores_parameters() {
     );
     assert_eq!(CONTROLLERS.items[1].0, "open_loop");
     let scenario = &VARIABLES[vr::SCENARIO as usize];
-    assert_eq!((scenario.min, scenario.max), (Some(1.0), Some(7.0)));
+    assert_eq!((scenario.min, scenario.max), (Some(1.0), Some(8.0)));
     let controller = &VARIABLES[vr::CONTROLLER as usize];
     assert_eq!(
         controller.max,

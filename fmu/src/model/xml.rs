@@ -191,6 +191,13 @@ pub fn model_description() -> String {
             Kind::Boolean => {
                 let _ = writeln!(out, "<Boolean{start}/>");
             }
+            Kind::Count => {
+                let (lo, hi) = (v.min.unwrap_or_default(), v.max.unwrap_or_default());
+                let _ = writeln!(out, "<Integer min=\"{lo}\" max=\"{hi}\"/>");
+            }
+            Kind::Text(text) => {
+                let _ = writeln!(out, "<String start=\"{}\"/>", esc(text));
+            }
         }
         out.push_str("    </ScalarVariable>\n");
     }
@@ -361,7 +368,10 @@ pub fn documentation() -> String {
     out.push_str("<h2>Variables</h2>\n<table>\n<tr><th>name</th><th>vr</th><th>causality</th><th>variability</th><th>unit</th><th>display unit</th><th>start</th><th>min</th><th>max</th><th>description</th></tr>\n");
     let bound = |b: Option<f64>| b.map(|x| format!("{x}")).unwrap_or_default();
     for v in &VARIABLES {
-        let start = v.start.map(shown).unwrap_or_default();
+        let start = match v.kind {
+            Kind::Text(text) => format!("{text:?}"),
+            _ => v.start.map(shown).unwrap_or_default(),
+        };
         let _ = writeln!(
             out,
             "<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>",
