@@ -199,3 +199,21 @@ def test_a_custom_mission_in_a_saved_state_replays_bit_for_bit(fmu_path):
     assert a.fmu.getInteger([a.vr["leg"]]) == b.fmu.getInteger([b.vr["leg"]]) == [3]
     a.close()
     b.close()
+
+
+def test_fmi2_string_calls_refuse_null_wrong_types_and_fixed_changes(fmu_path, expect_error):
+    """fmi2SetString refuses a NULL string, a Real through
+    fmi2SetString, the String through fmi2GetReal, and a change after
+    initialization (waypoints is fixed); fmi2GetString reads the start value
+    before anything is set."""
+    s = Session(fmu_path, name="strings")
+    s.fmu.setupExperiment(startTime=0.0)
+    s.fmu.enterInitializationMode()
+    wp = s.vr["waypoints"]
+    assert s.fmu.getString([wp])[0].startswith(b"-34.8, 0; 109.42876039924323, 0;")
+    expect_error(s, lambda: s.fmu.setString([wp], [None]), "fmi2SetString: the value of waypoints is NULL")
+    expect_error(s, lambda: s.fmu.setString([s.vr["K2"]], ["1"]), "is a Real, not a String")
+    expect_error(s, lambda: s.fmu.getReal([wp]), "is a String, not a Real")
+    s.fmu.exitInitializationMode()
+    expect_error(s, lambda: s.fmu.setString([wp], ["0,0; 100,0"]), "waypoints is a fixed parameter")
+    s.close()
