@@ -42,6 +42,9 @@ FIGURES = [
     "current_errors.png",
     "current_paths.png",
     "current_thrust.png",
+    "survey_paths.png",
+    "survey_errors.png",
+    "survey_thrust.png",
 ]
 
 # Cases that run to the end, with their start values, written out here
@@ -533,3 +536,90 @@ def test_current_study_agrees_with_the_core(full_report):
             assert last_out == math.inf and (r["t_enter_pos_s"] == "never" or float(r["t_enter_pos_s"]) > 499), r["case"]
         else:
             assert abs(float(r["t_enter_pos_s"]) - (last_out + INTERVAL if last_out > 0 else 0.0)) < 1e-9, r["case"]
+
+
+# Beyond the paper: the survey mission (the waypoint preset), both laws,
+# without a disturbance, with the paper's and in a current of 0.2 m/s
+# towards 90 deg; each run to 900 s whatever the report's stop time,
+# steady from 100 s on.
+SURVEY_STOP, SURVEY_STEADY_FROM = 900.0, 100.0
+SURVEY_CONDITIONS = {
+    "none": {},
+    "paper": DISTURBANCE,
+    "current": {"current_speed": 0.2, "current_direction": math.radians(90)},
+}
+
+
+def survey_rows(out):
+    return {(r["law"], r["condition"]): r for r in csv.DictReader(open(out / "results_survey.csv", newline=""))}
+
+
+def test_survey_has_every_case(fmu_path, report):
+    """Six runs, every one to 900 s through the mission's 11 legs, on the
+    FMU's survey scenario."""
+    out, _, _ = report
+    rows = survey_rows(out)
+    assert list(rows) == [(law, c) for law in ("backstepping", "compensated") for c in SURVEY_CONDITIONS]
+    survey = selectors(fmu_path).value("scenario", "survey")
+    for r in rows.values():
+        assert r["completed"] == "yes" and float(r["end_time_s"]) == SURVEY_STOP, r["case"]
+        assert float(r["stop_time_s"]) == SURVEY_STOP and float(r["steady_from_s"]) == SURVEY_STEADY_FROM
+        assert int(r["scenario"]) == survey and r["last_leg"] == "11", r["case"]
+
+
+@pytest.mark.parametrize("case", [("backstepping", "paper"), ("compensated", "current")])
+def test_survey_matches_a_separate_fmpy_run(fmu_path, report, case):
+    """A survey run against FMPy's simulate_fmu of the same case over 900 s."""
+    out, _, _ = report
+    law, condition = case
+    row = survey_rows(out)[case]
+    res = in_rpm(simulate(fmu_path, stop_time=SURVEY_STOP, output_interval=INTERVAL,
+                          start_values={"scenario": "survey", "controller": law, **SURVEY_CONDITIONS[condition]},
+                          output=["pos_error", "heading_error", "n_p", "n_s"]))
+    t = res["time"]
+    steady = t >= SURVEY_STEADY_FROM - 1e-6
+    thrust = start_value(fmu_path, "k_thrust") * (np.maximum(np.abs(res["n_p"]), np.abs(res["n_s"])) / RPM_PER_RAD_S) ** 2
+    rated = start_value(fmu_path, "max_thrust")
+    want = {
+        "steady_pos_error_max_m": res["pos_error"][steady].max(), "peak_pos_error_m": res["pos_error"].max(),
+        "steady_heading_error_max_deg": np.degrees(np.abs(res["heading_error"][steady])).max(),
+        "peak_thrust_N": thrust.max(), "steady_thrust_max_N": thrust[steady].max(),
+        "time_over_rating_s": INTERVAL * np.count_nonzero(thrust[1:] > rated),
+    }
+    for key, value in want.items():
+        assert close(number(row[key]), value), (key, row[key], value)
+
+
+def test_survey_numbers(report):
+    """From 100 s on: the paper's law without a disturbance tracks the
+    survey to within 1e-6 m (the RK4 step's error at the turns), as does
+    the compensated law; under the paper's disturbance and in the cross
+    current the paper's law is over 0.5 m all along, the compensated law
+    within 0.1 m (its largest errors at the turn-arounds, 0.076 m and
+    0.084 m; on the lines they decay under 1e-3 m) and at least 10 times
+    closer; the thrust stays within the rating except for the compensated
+    law in the current (28.6 N, 3.5 s over the rating in the turns against
+    the current); docs/reproduction.md quotes the table."""
+    out, _, _ = report
+    rows = survey_rows(out)
+    steady = {k: float(r["steady_pos_error_max_m"]) for k, r in rows.items()}
+    assert steady["backstepping", "none"] <= 1e-6 and steady["compensated", "none"] <= 1e-6, steady
+    for condition in ("paper", "current"):
+        assert steady["backstepping", condition] > 0.5, steady
+        assert steady["compensated", condition] <= 0.1, steady
+        assert steady["compensated", condition] * 10 < steady["backstepping", condition], steady
+    for k, r in rows.items():
+        over = float(r["time_over_rating_s"])
+        if k == ("compensated", "current"):
+            assert 0 < over < 10 and float(r["peak_thrust_N"]) < 1.05 * float(r["rated_thrust_N"]), (k, over)
+        else:
+            assert over == 0 and float(r["peak_thrust_N"]) <= float(r["rated_thrust_N"]), k
+    md = table_rows((out / "results.md").read_text(), "survey")
+    assert [c[:2] for c in md] == [[law, condition] for law in ("paper's law", "compensated")
+                                   for condition in ("none", "paper's disturbance", "current 0.2 m/s towards 90 deg")]
+    for (k, r), cells in zip(rows.items(), md):
+        for key, cell in (("steady_pos_error_max_m", cells[2]), ("peak_thrust_N", cells[5])):
+            assert math.isclose(float(cell), float(r[key]), rel_tol=6e-3), (k, key, cell, r[key])
+        assert math.isclose(float(cells[6]), float(r["time_over_rating_s"]), abs_tol=0.006), k
+    doc = (ROOT / "docs" / "reproduction.md").read_text()
+    assert table_rows(doc, "survey") == md

@@ -9,8 +9,9 @@ RK4 step) with a logger that records what the FMU reports, so a run that
 the FMU stops ends with the FMU's own message. The work is split by job:
 tools/report_runs.py (the cases, their runs and measures),
 report_tables.py, report_figures.py (the paper's cases),
-report_compensated.py (the figures beyond the paper) and report_current.py
-(beyond the paper: both laws under an earth-fixed current).
+report_compensated.py (the figures beyond the paper), report_current.py
+(beyond the paper: both laws under an earth-fixed current) and
+report_survey.py (beyond the paper: the survey mission).
 
 Definitions used in the table (see docs/reproduction.md):
 
@@ -44,6 +45,13 @@ the FMU: both laws on both paths, with and without the paper's
 disturbance, in currents of 0.1, 0.2 and 0.3 m/s towards 8 directions
 (every 45 deg) and in still water (200 runs; results_current.csv, a table
 in results.md, and three figures).
+
+Beyond the paper too, the survey mission (scenario = "survey", the
+waypoint preset of docs/waypoints.md) with both laws, without a
+disturbance, with the paper's and in a current of 0.2 m/s across the lines,
+each run to 900 s whatever the stop time (the mission ends at 826.7 s);
+steady there: from 100 s on (results_survey.csv, a table in results.md,
+and three figures).
 """
 
 import argparse
@@ -67,6 +75,8 @@ from report_figures import (
     fig_thrusters,
 )
 from report_runs import CASES, REFERENCE_ONLY, SAME_RUN, VARYING, simulate
+from report_survey import FIGURES as SURVEY_FIGURES
+from report_survey import fig_survey_errors, fig_survey_paths, fig_survey_thrust, run_survey, write_survey
 from report_tables import write_tables
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
@@ -76,7 +86,7 @@ FIGURES = [
     "fig7_sinusoid_paths.png", "fig8_sinusoid_errors.png", "fig9_sinusoid_thrusters.png",
     "allowable_limits.png", "printed_gain.png", "printed_trajectories.png",
     "compensated_paths.png", "compensated_errors.png", "compensated_observer.png",
-    *CURRENT_FIGURES,
+    *CURRENT_FIGURES, *SURVEY_FIGURES,
 ]
 
 
@@ -105,11 +115,14 @@ def main(argv=None):
         ref_name, ref_start = REFERENCE_ONLY
         reference = simulate(args.fmu, unzipdir, ref_name, ref_start, min(args.stop_time, 100.0), args.interval)
         current = run_study(args.fmu, unzipdir, args.stop_time, args.interval)
+        survey = run_survey(args.fmu, unzipdir, args.interval)
     T = args.stop_time
     write_tables(out, runs, T, args.interval)
     current_lines = write_current(out, current, T)
+    survey_lines = write_survey(out, survey)
     with open(out / "results.md", "a") as f:
         f.write("\n".join(current_lines) + "\n")
+        f.write("\n".join(survey_lines) + "\n")
     fig_paths_circle(out, runs["circle"], runs["circle_disturbed"], T, FIGURES[0], "Fig. 4 analogue: circular tracking, reference and actual paths")
     fig_errors(out, runs["circle"], runs["circle_disturbed"], T, FIGURES[1], "Fig. 5 analogue: tracking errors, circular tracking")
     fig_thrusters(out, runs["circle"], runs["circle_disturbed"], T, FIGURES[2], "Fig. 6 analogue: port and starboard thruster rotations, circular tracking")
@@ -125,10 +138,13 @@ def main(argv=None):
     fig_current_errors(out, current, T)
     fig_current_paths(out, current, T)
     fig_current_thrust(out, current, T)
+    fig_survey_paths(out, survey)
+    fig_survey_errors(out, survey)
+    fig_survey_thrust(out, survey)
     text = (out / "results.md").read_text()
-    for marker in ("results", "current"):
+    for marker in ("results", "current", "survey"):
         print(text.split(f"<!-- {marker}:begin -->\n")[1].split(f"\n<!-- {marker}:end -->")[0])
-    print(f"wrote {len(FIGURES)} figures, results.csv, results_current.csv and results.md to {out} in {time.perf_counter() - wall:.1f} s")
+    print(f"wrote {len(FIGURES)} figures, results.csv, results_current.csv, results_survey.csv and results.md to {out} in {time.perf_counter() - wall:.1f} s")
     return 0
 
 
