@@ -52,7 +52,6 @@ pub const MAX_STEPS: f64 = 1e8;
 // instructions.
 #[repr(C)]
 pub struct Simulation {
-    scenario: Scenario,
     plant: Plant,
     controller: Controller,
     x: State,
@@ -67,6 +66,7 @@ pub struct Simulation {
     /// first RK4 stage. Every step leaves it at the new state; whatever
     /// changes the state or a setting clears it.
     kept: Option<Kept>,
+    scenario: Scenario,
 }
 
 /// One evaluation of the closed loop: the state derivative and what the
