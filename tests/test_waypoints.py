@@ -3,7 +3,9 @@ FMU"): the survey tracked by the paper's law within the thrust rating, the
 leg counted along it, the reference's speed and yaw rate, a custom mission
 through the String parameter waypoints (fmi2SetString, fmi2GetString),
 malformed text and missions the core refuses named where they go wrong,
-and a state saved mid-mission replayed in a second instance."""
+a state saved mid-mission replayed in a second instance, and model
+exchange with CVode through the survey's turns, restarted at the joints of
+its reference."""
 
 import numpy as np
 import pytest
@@ -69,6 +71,34 @@ def test_the_reference_speed_and_yaw_rate_on_a_leg_and_in_a_turn(survey):
     # Its speed stays above the floor (0.97 m/s in the survey's turns).
     after = t > 60
     assert np.min(survey["ubar_d"][after]) > 0.97
+
+
+@pytest.mark.parametrize("rtol,bound", [(1e-6, 1e-3), (1e-8, 1e-5)])
+def test_model_exchange_with_cvode_follows_cosimulation_through_the_survey_turns(fmu_path, survey, rtol, bound):
+    """The survey's time events are the joints of its reference, not the
+    end of an acceleration phase at 50 s: the starts and ends of its turns
+    among them (two samples at each). Without them CVode stepped into the
+    first turn (160 s) from the straight leg's v = r = 0, built its Jacobian
+    across the jump of the law's exact rates there and left r at 0: 1.3 m
+    off by 167 s at rtol 1e-6, and at 1e-8 its error test failed at 165 s.
+    Measured over the whole mission: 1.4e-4 m at 1e-6, 2.7e-6 m at 1e-8."""
+    me = simulate(fmu_path, fmi_type="ModelExchange", solver="CVode", relative_tolerance=rtol,
+                  stop_time=SURVEY_END, output_interval=1.0, start_values={"scenario": "survey"},
+                  output=["x", "y", "pos_error"])
+    assert me["time"][-1] == SURVEY_END
+    events = me["time"][1:][np.diff(me["time"]) == 0.0]
+    assert 50.0 not in events
+    assert np.any((events > 159.0) & (events < 161.0)), events
+    # Co-simulation's samples every 0.1 s at ME's whole seconds.
+    t = me["time"]
+    whole = np.abs(t - np.round(t)) < 1e-9
+    i = np.round(10.0 * t[whole]).astype(int)
+    assert np.allclose(survey["time"][i], t[whole], rtol=0, atol=1e-9)
+    gap = max(np.abs(me[k][whole] - survey[k][i]).max() for k in ("x", "y"))
+    print(f"rtol {rtol:g}: largest |x, y| difference from co-simulation {gap:.3e} m, "
+          f"largest pos_error {np.max(me['pos_error']):.3e} m")
+    assert gap < bound
+    assert np.max(me["pos_error"]) < bound
 
 
 def test_other_scenarios_have_the_reference_speed_and_no_waypoints(fmu_path):

@@ -1,13 +1,14 @@
 //! Model exchange through the exported C functions, as a host calls them:
 //! the state machine, the derivatives against the core's closed loop, the
-//! time event at the end of the acceleration phase, the current as a
+//! time event at the end of the acceleration phase (on a waypoint mission
+//! those at the joints of its reference), the current as a
 //! continuous input, refusals of bad input, and FMU states.
 
 use std::ffi::{c_char, CString};
 use std::ptr::{null, null_mut};
 
 use auv_core::sim::{State, STATE_LEN};
-use auv_core::{ControlMode, Current, Scenario, Simulation};
+use auv_core::{ControlMode, Current, Scenario, Simulation, Waypoints};
 use auv_fmu::exports::*;
 use auv_fmu::exports_me::*;
 use auv_fmu::fmi2::types::*;
@@ -161,6 +162,47 @@ fn derivatives_are_the_cores_closed_loop_and_the_acceleration_end_is_a_time_even
         OK
     );
     assert!(nominals.iter().all(|&n| n > 0.0));
+}
+
+/// A waypoint mission has no acceleration phase: its time events are the
+/// joints of its reference, from `startTime`, the starts of the turns
+/// among them (without them CVode stepped into the survey's first turn
+/// from the straight leg's `v = r = 0` and left the reference, 1.3 m by
+/// 167 s at rtol 1e-6; tests/test_waypoints.py runs it).
+#[test]
+fn a_missions_time_events_are_the_joints_of_its_reference() {
+    let start = 10.0;
+    let i = instantiate(FMI2_MODEL_EXCHANGE);
+    // SAFETY: a live instance and arrays of the lengths passed.
+    unsafe {
+        assert_eq!(fmi2SetupExperiment(i.c, 0, 0.0, start, 0, 0.0), OK);
+        assert_eq!(fmi2EnterInitializationMode(i.c), OK);
+        assert_eq!(fmi2SetInteger(i.c, &vr::SCENARIO, 1, &6), OK);
+        assert_eq!(fmi2ExitInitializationMode(i.c), OK);
+    }
+    let survey = Waypoints::survey();
+    let joints: Vec<f64> = survey.joints().collect();
+    // The end of the constant acceleration and 2 n - 3 knots of 12 waypoints.
+    assert_eq!(joints.len(), 22);
+    let (turn, _) = survey.turn_times(1).unwrap();
+    assert!(
+        joints.contains(&turn) && (turn - 160.0).abs() < 1.0,
+        "{turn}"
+    );
+    assert!(!joints.contains(&50.0));
+    for &s in &joints {
+        let e = event_info(&i);
+        assert_eq!(e.next_event_time_defined, FMI2_TRUE);
+        assert_eq!(e.next_event_time, start + s);
+        // The host integrates to the event and handles it there.
+        // SAFETY: a live instance.
+        unsafe {
+            assert_eq!(fmi2EnterContinuousTimeMode(i.c), OK);
+            assert_eq!(fmi2SetTime(i.c, start + s), OK);
+            assert_eq!(fmi2EnterEventMode(i.c), OK);
+        }
+    }
+    assert_eq!(event_info(&i).next_event_time_defined, FMI2_FALSE);
 }
 
 #[test]

@@ -8,7 +8,19 @@
 //! Discontinuities: the reference switches from the acceleration phase to
 //! its shape at `startTime + accel_time`, a time event
 //! (`fmi2NewDiscreteStates` gives it as `nextEventTime` until it has
-//! passed); tunable parameters change only in event mode (the FMI layer
+//! passed). A waypoint mission has no such phase: its time events are the
+//! joints of its reference instead ([`auv_core::Waypoints::joints`]: the
+//! end of the constant acceleration, the end of the start, and the start
+//! and end of each turn), where the reference is C3 but not smoother. On a
+//! straight leg the closed loop holds `v` and `r` at exactly 0, where the
+//! law's exact rates (the signs of `v` and `r` in the rates of eq. 9's
+//! `beta` and `gamma`) jump as soon as the reference turns; a solver that
+//! stepped into a turn unannounced would extrapolate the straight leg and
+//! build its finite-difference Jacobian on that jump (entries of 5e8
+//! where they are about 2 off it), with which CVode's Newton iteration
+//! leaves `r` at the straight leg's 0 and accepts the step. Restarted at
+//! the turn's start, it builds its Jacobian again as the vehicle turns.
+//! Tunable parameters change only in event mode (the FMI layer
 //! refuses them in continuous-time mode), so a solver restarts there; the
 //! inputs (disturbance, current, open-loop thrust) are continuous-time
 //! inputs that may be set at any time, the derivatives using the values in
@@ -148,13 +160,24 @@ impl AuvModel {
         Ok(())
     }
 
-    /// `fmi2NewDiscreteStates`: the end of the acceleration phase is the
-    /// next time event until the time reaches it.
+    /// `fmi2NewDiscreteStates`: the next time event still ahead of the
+    /// time, if any: the end of the acceleration phase, or on a waypoint
+    /// mission the next joint of its reference (see the module
+    /// documentation).
     pub(super) fn me_event_info(&self) -> EventInfo {
-        let end = self.start_time + self.values.real(vr::ACCEL_TIME);
-        let tol = 1e-9 * end.abs().max(1.0);
+        let ahead = |t: f64| self.time < t - 1e-9 * t.abs().max(1.0);
+        let next_event_time = match self.sim.as_ref().and_then(Simulation::waypoints) {
+            Some(mission) => mission
+                .joints()
+                .map(|s| self.start_time + s)
+                .find(|&t| ahead(t)),
+            None => {
+                let end = self.start_time + self.values.real(vr::ACCEL_TIME);
+                ahead(end).then_some(end)
+            }
+        };
         EventInfo {
-            next_event_time: (self.time < end - tol).then_some(end),
+            next_event_time,
             terminate: false,
         }
     }
