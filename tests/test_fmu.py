@@ -183,10 +183,17 @@ def test_selectors_by_name_are_the_integers_the_descriptions_list(fmu_path):
                                "backstepping (1), open_loop (2), compensated (3)")
     with pytest.raises(ValueError, match="'K2' is not a selector; the selectors are scenario, controller"):
         sel.value("K2", "high")
-    # A session sets a name as its Integer.
+    # A String variable's text is not a selector's name.
+    mission = "0, 0; 100, 0; 100, 40"
+    assert sel.resolve({"scenario": "waypoints", "waypoints": mission}) == {"scenario": 8, "waypoints": mission}
+    # A session sets a name as its Integer, and a String variable's text.
     s = Session(fmu_path)
     s.start({"scenario": "straight"})
     assert s.fmu.getInteger([s.vr["scenario"]]) == [5]
+    s.close()
+    s = Session(fmu_path)
+    s.start({"scenario": "waypoints", "waypoints": mission})
+    assert s.fmu.getString([s.vr["waypoints"]]) == [mission.encode()]
     s.close()
 
 

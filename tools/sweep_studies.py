@@ -75,6 +75,8 @@ def _start_value(v):
         return float(v.start)
     if v.type == "Boolean":
         return str(v.start).lower() in ("true", "1")
+    if v.type == "String":
+        return v.start
     return int(v.start)
 
 

@@ -58,6 +58,7 @@ class Selectors:
         return next(n for n, v in self.table[variable].items() if v == value)
 
     def resolve(self, start):
-        """`start` ({variable: value}) with each choice given by name
-        replaced by its Integer; every other entry as it is."""
-        return {k: self.value(k, v) if isinstance(v, str) else v for k, v in (start or {}).items()}
+        """`start` ({variable: value}) with each choice of a selector given
+        by name replaced by its Integer; every other entry (a String
+        variable's text among them) as it is."""
+        return {k: self.value(k, v) if isinstance(v, str) and k in self.table else v for k, v in (start or {}).items()}

@@ -88,6 +88,7 @@ class Session:
         self.selectors = Selectors.from_model_description(self.md)
         self.unzipdir = unzipdir or extract(fmu_path)
         self.vr = {v.name: v.valueReference for v in self.md.modelVariables}
+        self.types = {v.name: v.type for v in self.md.modelVariables}
         self.messages = []
         self._env = next(_ENVIRONMENTS)
         _SESSIONS[self._env] = self
@@ -121,11 +122,15 @@ class Session:
         self.time = 0.0
 
     def set(self, name, value):
-        """Sets one variable by the type of `value`; a string is a choice of
-        a selector, set as its Integer."""
-        if isinstance(value, str):
-            value = self.selectors.value(name, value)
+        """Sets one variable by the type of `value`; a string is the text of
+        a String variable, or else a choice of a selector, set as its
+        Integer."""
         vr = [self.vr[name]]
+        if isinstance(value, str):
+            if self.types[name] == "String":
+                self.fmu.setString(vr, [value])
+                return
+            value = self.selectors.value(name, value)
         if isinstance(value, bool):
             self.fmu.setBoolean(vr, [value])
         elif isinstance(value, int):
