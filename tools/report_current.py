@@ -13,7 +13,6 @@ per run), a table in results.md (worst over the directions), and the
 figures current_errors.png, current_paths.png, current_thrust.png."""
 
 import csv
-import ctypes
 import math
 import time
 from typing import NamedTuple
@@ -24,10 +23,10 @@ matplotlib.use("Agg")
 
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
-from fmpy.fmi2 import fmi2Real, fmi2ValueReference  # noqa: E402
 
 from auvfmu.cases import PAPER_DISTURBANCE  # noqa: E402
 from auvfmu.session import Session  # noqa: E402
+from auvfmu.stepping import record  # noqa: E402
 from report_figures import REF, broken, save, steady_span  # noqa: E402
 from report_runs import COMPENSATED, POS_LIMIT, STEADY_FRACTION, time_to_enter  # noqa: E402
 from report_tables import csv_value, md_number  # noqa: E402
@@ -55,9 +54,6 @@ SPEED_STYLE = {0.1: dict(ls=":", marker="v", ms=4), 0.2: dict(ls="-", marker="o"
 
 # fmi2DoStep and fmi2GetReal called with plain addresses: no ctypes array
 # is made per step (the functions are those of the library FMPy loaded).
-_DO_STEP = ctypes.CFUNCTYPE(ctypes.c_int, ctypes.c_void_p, ctypes.c_double, ctypes.c_double, ctypes.c_int)
-_GET_REAL = ctypes.CFUNCTYPE(ctypes.c_int, ctypes.c_void_p, ctypes.c_void_p, ctypes.c_size_t, ctypes.c_void_p)
-_FMI_WARNING = 1
 
 
 class Case(NamedTuple):
@@ -101,10 +97,6 @@ class CurrentRun(NamedTuple):
     kept: dict  # every FIGURE_STEP: "t" and the outputs of KEPT (the path case only)
 
 
-def _address(function):
-    return ctypes.cast(function, ctypes.c_void_p).value
-
-
 def simulate_current(fmu, unzipdir, case, stop_time, interval, keep=False):
     """One run to `stop_time`, its measures from every communication point
     (definitions as tools/report.py's; the steady current estimate error is
@@ -113,21 +105,9 @@ def simulate_current(fmu, unzipdir, case, stop_time, interval, keep=False):
     s.start(case.start())
     k_thrust, max_thrust = s.get("k_thrust", "max_thrust")
     scenario, controller = s.fmu.getInteger([s.vr["scenario"], s.vr["controller"]])
-    k = len(OUTPUTS)
     n = int(round(stop_time / interval))
-    values = np.empty((n + 1, k))
-    vrs = (fmi2ValueReference * k)(*[s.vr[name] for name in OUTPUTS])
-    do_step = _DO_STEP(_address(s.fmu.dll.fmi2DoStep))
-    get_real = _GET_REAL(_address(s.fmu.dll.fmi2GetReal))
-    c, vrs_a, base, row = s.fmu.component, ctypes.addressof(vrs), values.ctypes.data, 8 * k
-    get_real(c, vrs_a, k, base)
-    last = 0
-    for i in range(n):
-        # The communication points are i * interval, as in tools/report_runs.py.
-        if do_step(c, i * interval, interval, 1) > _FMI_WARNING:
-            break
-        get_real(c, vrs_a, k, base + (i + 1) * row)
-        last = i + 1
+    # The communication points are i * interval, as in tools/report_runs.py.
+    values, last = record(s, OUTPUTS, n, interval)
     completed = last == n
     message = " ".join(msg[2] for msg in s.errors())
     s.close()

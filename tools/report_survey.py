@@ -15,7 +15,6 @@ results_survey.csv (one row per run), a table in results.md and the
 figures survey_paths.png, survey_errors.png, survey_thrust.png."""
 
 import csv
-import ctypes
 import math
 from typing import NamedTuple
 
@@ -25,11 +24,11 @@ matplotlib.use("Agg")
 
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
-from fmpy.fmi2 import fmi2ValueReference  # noqa: E402
 
 from auvfmu.cases import PAPER_DISTURBANCE  # noqa: E402
 from auvfmu.session import Session  # noqa: E402
-from report_current import _DO_STEP, _FMI_WARNING, _GET_REAL, LAW_COLOR, LAWS, _address  # noqa: E402
+from auvfmu.stepping import record  # noqa: E402
+from report_current import LAW_COLOR, LAWS  # noqa: E402
 from report_figures import save  # noqa: E402
 from report_runs import COMPENSATED, POS_LIMIT  # noqa: E402
 from report_tables import csv_value, md_number  # noqa: E402
@@ -99,26 +98,17 @@ def simulate_survey(fmu, unzipdir, case, interval, stop_time=STOP_TIME):
     s.start(case.start())
     k_thrust, max_thrust = s.get("k_thrust", "max_thrust")
     scenario, controller = s.fmu.getInteger([s.vr["scenario"], s.vr["controller"]])
-    k = len(OUTPUTS)
     n = int(round(stop_time / interval))
     every = max(1, int(round(FIGURE_STEP / interval)))
-    values = np.empty((n + 1, k))
     legs = np.zeros(n // every + 1, dtype=int)
-    vrs = (fmi2ValueReference * k)(*[s.vr[name] for name in OUTPUTS])
     leg_vr = [s.vr["leg"]]
-    do_step = _DO_STEP(_address(s.fmu.dll.fmi2DoStep))
-    get_real = _GET_REAL(_address(s.fmu.dll.fmi2GetReal))
-    c, vrs_a, base, row = s.fmu.component, ctypes.addressof(vrs), values.ctypes.data, 8 * k
-    get_real(c, vrs_a, k, base)
     legs[0] = s.fmu.getInteger(leg_vr)[0]
-    last = 0
-    for i in range(n):
-        if do_step(c, i * interval, interval, 1) > _FMI_WARNING:
-            break
-        get_real(c, vrs_a, k, base + (i + 1) * row)
-        last = i + 1
-        if last % every == 0:
-            legs[last // every] = s.fmu.getInteger(leg_vr)[0]
+
+    def read_leg(i):
+        if i % every == 0:
+            legs[i // every] = s.fmu.getInteger(leg_vr)[0]
+
+    values, last = record(s, OUTPUTS, n, interval, read_leg)
     completed = last == n
     message = " ".join(msg[2] for msg in s.errors())
     s.close()
