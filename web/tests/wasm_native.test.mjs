@@ -78,6 +78,19 @@ function check(config) {
   return { native, got, identical: s.identical + f.identical, count: s.count + f.count };
 }
 
+/** The error `f` throws; fails the test if it throws nothing. */
+const thrown = (f) => {
+  try {
+    f();
+  } catch (e) {
+    return e;
+  }
+  assert.fail('did not throw');
+};
+
+/** The fields a refusal carries besides its message. */
+const fields = (e) => ({ ...e });
+
 test('circle, 100 s at the default 0.01 s step: wasm and native agree', () => {
   const { native, got } = check({ duration: 100 });
   assert.equal(got.frames.length, 1001);
@@ -327,15 +340,6 @@ test('a waypoint mission: wasm and native agree bit for bit, tracked within 1e-6
 });
 
 test('a refused mission carries the waypoint index; the core missions and default radius are the module lists', () => {
-  const thrown = (f) => {
-    try {
-      f();
-    } catch (e) {
-      return e;
-    }
-    assert.fail('did not throw');
-  };
-  const fields = (e) => ({ ...e });
   // Two waypoints 1 m apart: the first leg cannot hold the start from rest.
   let e = thrown(() =>
     wasm.plannedPath(
@@ -500,15 +504,6 @@ test('bad configuration is refused with an Error naming the value', () => {
 });
 
 test('a refusal carries its fields: kind, and for a number its public name, value and reason', () => {
-  const thrown = (f) => {
-    try {
-      f();
-    } catch (e) {
-      return e;
-    }
-    assert.fail('did not throw');
-  };
-  const fields = (e) => ({ ...e });
   let e = thrown(() => new wasm.Sim({ gains: { K2: -1 } }));
   assert.ok(e instanceof Error);
   assert.equal(e.name, 'Error'); // the public name is `param`: `name` stays the Error's
