@@ -1,30 +1,21 @@
 //! Whole-model checks of the plant and the control law against identities
 //! that must hold exactly, or against independently computed values.
 
+mod common;
 use auv_core::controller::primary_controls;
 use auv_core::integrator::rk4;
 use auv_core::{Plant, VehicleParams};
+use common::Rng;
 use nalgebra::Vector3;
 
-/// A small deterministic generator (xorshift), so the checks cover many
-/// states without a dependency.
-struct Rng(u64);
-
-impl Rng {
-    fn uniform(&mut self, lo: f64, hi: f64) -> f64 {
-        self.0 ^= self.0 << 13;
-        self.0 ^= self.0 >> 7;
-        self.0 ^= self.0 << 17;
-        lo + (hi - lo) * ((self.0 >> 11) as f64 / (1u64 << 53) as f64)
-    }
-
-    fn nu(&mut self) -> Vector3<f64> {
-        Vector3::new(
-            self.uniform(-2.0, 2.0),
-            self.uniform(-1.0, 1.0),
-            self.uniform(-1.0, 1.0),
-        )
-    }
+/// A body-frame velocity `[u, v, r]` from `rng`: m/s in [-2, 2] and
+/// [-1, 1], rad/s in [-1, 1].
+fn nu(rng: &mut Rng) -> Vector3<f64> {
+    Vector3::new(
+        rng.uniform(-2.0, 2.0),
+        rng.uniform(-1.0, 1.0),
+        rng.uniform(-1.0, 1.0),
+    )
 }
 
 fn jubilee() -> Plant {
@@ -39,7 +30,7 @@ fn free_motion_energy_never_increases() {
     let mut rng = Rng(0x9e37_79b9_7f4a_7c15);
     let zero = Vector3::zeros();
     for _ in 0..200 {
-        let mut nu = rng.nu();
+        let mut nu = nu(&mut rng);
         let mut e = plant.kinetic_energy(&nu);
         let e0 = e;
         for _ in 0..2000 {
@@ -71,7 +62,7 @@ fn transformed_sway_equation_holds_for_full_model() {
     let c = *plant.coefficients();
     let mut rng = Rng(42);
     for _ in 0..1000 {
-        let nu = rng.nu();
+        let nu = nu(&mut rng);
         let tau = Vector3::new(rng.uniform(-30.0, 30.0), 0.0, rng.uniform(-8.0, 8.0));
         let dis_v = rng.uniform(-5.0, 5.0);
         let a = plant.nu_dot(&nu, &tau, &Vector3::new(0.0, dis_v, 0.0));
@@ -91,7 +82,7 @@ fn primary_controls_invert_the_plant() {
     let c = *plant.coefficients();
     let mut rng = Rng(7);
     for _ in 0..1000 {
-        let nu = rng.nu();
+        let nu = nu(&mut rng);
         let (tbu, tbr) = (rng.uniform(-1.0, 1.0), rng.uniform(-1.0, 1.0));
         let (tau_u, tau_r) = primary_controls(&c, &nu, tbu, tbr);
         let a = plant.nu_dot(&nu, &Vector3::new(tau_u, 0.0, tau_r), &Vector3::zeros());

@@ -2,23 +2,13 @@
 //! missions, straight legs, the curvature bound, the speed floor, the
 //! paper's law on the survey, and every bad input refused by name.
 
+mod common;
 use auv_core::thruster::RATED_THRUST;
 use auv_core::waypoints::{self, Waypoints, MAX_TURN, SPEED_FLOOR};
 use auv_core::{
     ControlMode, PathFrame, PathSample, Preset, Reference, Scenario, Simulation, Thrusters,
 };
-
-/// A seeded xorshift generator of uniform numbers in `[lo, hi)`.
-struct Rng(u64);
-
-impl Rng {
-    fn uniform(&mut self, lo: f64, hi: f64) -> f64 {
-        self.0 ^= self.0 << 13;
-        self.0 ^= self.0 >> 7;
-        self.0 ^= self.0 << 17;
-        lo + (hi - lo) * (self.0 >> 11) as f64 / (1u64 << 53) as f64
-    }
-}
+use common::Rng;
 
 /// A random mission of `n` waypoints: legs of 60 to 160 m (the first
 /// longer, for the start), turns of up to 145 deg either way, a random
