@@ -116,12 +116,7 @@ def test_without_its_extension_the_estimate_follows_a_varying_force_with_its_lag
     assert 0.1 < errors[1] < 0.13, errors
 
 
-def _trace(s, t_end, h=0.5):
-    rows = []
-    while s.time < t_end - 1e-9:
-        s.step(h)
-        rows.append(s.get("x", "y", "psi", "delta", "tau_u", "tau_dis_u_hat", "tau_dis_v_hat", "tau_dis_r_hat"))
-    return np.array(rows)
+TRACED = ["x", "y", "psi", "delta", "tau_u", "tau_dis_u_hat", "tau_dis_v_hat", "tau_dis_r_hat"]  # the outputs the replay tests compare
 
 
 def test_the_estimates_are_fmu_state_replayed_bit_for_bit_and_cleared_by_reset(fmu_path):
@@ -132,13 +127,13 @@ def test_the_estimates_are_fmu_state_replayed_bit_for_bit_and_cleared_by_reset(f
     # after 500 s).
     assert 1.0 < a.get("tau_dis_u_hat") and abs(a.get("tau_dis_u_hat") - 5.0) > 1e-3
     state = a.fmu.getFMUState()
-    first = _trace(a, 40.0)
+    first = a.trace(TRACED, 40.0)
     a.fmu.setFMUState(state)
     a.time = 5.0
-    assert np.array_equal(first, _trace(a, 40.0))
+    assert np.array_equal(first, a.trace(TRACED, 40.0))
     b = a.state_into_new_session(fmu_path, state, "comp_b")
     b.time = 5.0
-    assert np.array_equal(first, _trace(b, 40.0))
+    assert np.array_equal(first, b.trace(TRACED, 40.0))
     # fmi2Reset clears the observer with everything else.
     a.fmu.reset()
     a.start({"controller": "compensated"})

@@ -219,12 +219,7 @@ def test_bad_currents_are_refused_naming_the_variable_and_change_nothing(fmu_pat
     reference.close()
 
 
-def _trace(s, t_end, h=0.5):
-    rows = []
-    while s.time < t_end - 1e-9:
-        s.step(h)
-        rows.append(s.get("x", "y", "psi", "u_r", "v_r", "crab_angle", "current_x_hat", "current_y_hat", "tau_dis_u_hat"))
-    return np.array(rows)
+TRACED = ["x", "y", "psi", "u_r", "v_r", "crab_angle", "current_x_hat", "current_y_hat", "tau_dis_u_hat"]  # the outputs the replay tests compare
 
 
 def test_a_state_saved_in_a_current_replays_bit_for_bit_in_a_second_instance(fmu_path, expect_error):
@@ -237,14 +232,14 @@ def test_a_state_saved_in_a_current_replays_bit_for_bit_in_a_second_instance(fmu
     a.run_to(30.0, 0.5)
     state = a.fmu.getFMUState()
     blob = a.fmu.serializeFMUState(state)
-    first = _trace(a, 80.0)
+    first = a.trace(TRACED, 80.0)
     # A different current after the save is not part of the state.
     a.set("current_speed", 0.4)
     a.run_to(85.0, 0.5)
     b = a.state_into_new_session(fmu_path, state, "current_b")
     assert b.get("current_speed", "current_direction") == [0.2, 2.5]
     b.time = 30.0
-    second = _trace(b, 80.0)
+    second = b.trace(TRACED, 80.0)
     assert np.array_equal(first, second)
     # The estimate of the current has moved off zero by then.
     assert abs(first[-1, 6]) > 0.01 or abs(first[-1, 7]) > 0.01

@@ -228,12 +228,7 @@ def test_results_do_not_depend_on_the_communication_step(fmu_path):
     assert np.max(np.abs(finals[0.333] - finals[0.01])) < 1e-7
 
 
-def _trace(s, t_end, h=0.5):
-    rows = []
-    while s.time < t_end - 1e-9:
-        s.step(h)
-        rows.append(s.get("x", "y", "psi", "u", "v", "r", "tau_u", "tau_r", "delta"))
-    return np.array(rows)
+TRACED = ["x", "y", "psi", "u", "v", "r", "tau_u", "tau_r", "delta"]  # the outputs the replay tests compare
 
 
 def test_state_save_restore_and_serialization_replay_exactly(fmu_path):
@@ -241,16 +236,16 @@ def test_state_save_restore_and_serialization_replay_exactly(fmu_path):
     a.start({"scenario": "sinusoid", "tau_dis_v": 5.0})
     a.run_to(100.0, 0.5)
     state = a.fmu.getFMUState()
-    first = _trace(a, 150.0)
+    first = a.trace(TRACED, 150.0)
     a.fmu.setFMUState(state)
     a.time = 100.0
-    again = _trace(a, 150.0)
+    again = a.trace(TRACED, 150.0)
     assert np.array_equal(first, again)
     # Serialized into a second instance of another process-wide handle.
     b = a.state_into_new_session(fmu_path, state, "b")
     b.time = 100.0
     assert b.get("tau_dis_v") == 5.0
-    assert np.array_equal(first, _trace(b, 150.0))
+    assert np.array_equal(first, b.trace(TRACED, 150.0))
     a.close()
     b.close()
 
@@ -260,7 +255,7 @@ def test_two_instances_do_not_interfere(fmu_path):
     for scen in ("circle", "sinusoid"):
         s = Session(fmu_path, name=f"alone_{scen}")
         s.start({"scenario": scen})
-        alone[scen] = _trace(s, 60.0)
+        alone[scen] = s.trace(TRACED, 60.0)
         s.close()
     a = Session(fmu_path, name="c1")
     b = Session(fmu_path, name="c2")

@@ -8,6 +8,8 @@ import itertools
 import os
 import weakref
 
+import numpy as np
+
 from fmpy import extract, read_model_description, simulate_fmu
 from fmpy.fmi2 import (
     FMU2Slave,
@@ -152,6 +154,15 @@ class Session:
         for i in range(n):
             self.fmu.doStep(currentCommunicationPoint=t0 + i * h, communicationStepSize=h)
         self.time = t0 + n * h
+
+    def trace(self, names, t_end, h=0.5):
+        """Steps by `h` (s) until `t_end` (s), reading the Reals `names`
+        after each step: an array of one row per step."""
+        rows = []
+        while self.time < t_end - 1e-9:
+            self.step(h)
+            rows.append(self.get(*names))
+        return np.array(rows)
 
     def errors(self):
         return [m for m in self.messages if m[0] >= 3]
