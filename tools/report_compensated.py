@@ -9,7 +9,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from report_figures import REF, broken, mark_curve_start, mark_instant, save, steady_span, zoom_point  # noqa: E402
+from report_figures import REF, broken, draw_paths, mark_curve_start, mark_instant, save, steady_span, zoom_point  # noqa: E402
 from report_runs import (  # noqa: E402
     ESTIMATES,
     HEADING_LIMIT,
@@ -59,13 +59,7 @@ def fig_compensated_paths(out, runs, stop_time):
     for row, (shape, name) in enumerate(SHAPES):
         paper, comp = law_pair(runs, shape, "disturbed")
         ax = axes[row, 0]
-        ax.plot(comp.d["x"], comp.d["y"], **comp_style(comp, COMP_PATH))
-        ax.plot(paper.d["x"], paper.d["y"], **PAPER_LAW)
-        ax.plot(*broken(paper.d["x_d"], paper.d["y_d"]), **REF)
-        ax.plot(paper.d["x"][0], paper.d["y"][0], "ko", ms=5, label="start")
-        ax.set_xlabel("x [m]")
-        ax.set_ylabel("y [m]")
-        ax.grid(True, lw=0.4)
+        draw_paths(ax, comp, paper, (comp_style(comp, COMP_PATH), PAPER_LAW))
         if shape == "circle":
             ax.set_aspect("equal", adjustable="datalim")
             ax.set_title(f"{name}, constant disturbance: paths")

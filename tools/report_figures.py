@@ -62,9 +62,11 @@ def broken(x, y):
     return np.insert(x, gaps, np.nan), np.insert(y, gaps, np.nan)
 
 
-def draw_paths(ax, a, b):
-    ax.plot(a.d["x"], a.d["y"], **NO_DIST_PATH)
-    ax.plot(b.d["x"], b.d["y"], **DIST)
+def draw_paths(ax, a, b, styles=(NO_DIST_PATH, DIST)):
+    """The paths of runs `a` and `b` (in `styles`), the reference and the
+    start (those of `a`; the two runs share them), on labelled axes."""
+    ax.plot(a.d["x"], a.d["y"], **styles[0])
+    ax.plot(b.d["x"], b.d["y"], **styles[1])
     ax.plot(*broken(a.d["x_d"], a.d["y_d"]), **REF)
     ax.plot(a.d["x"][0], a.d["y"][0], "ko", ms=5, label="start")
     ax.set_xlabel("x [m]")
