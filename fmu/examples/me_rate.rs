@@ -14,9 +14,8 @@ use std::time::Instant;
 use auv_core::sim::STATE_LEN;
 use auv_core::{Scenario, Simulation};
 use auv_fmu::exports::*;
-use auv_fmu::exports_me::*;
-use auv_fmu::fmi2::types::{CallbackFunctions, FMI2_MODEL_EXCHANGE};
 use auv_fmu::GUID;
+use fmi_layer::fmi2::types::{CallbackFunctions, FMI2_MODEL_EXCHANGE};
 
 const N: u32 = 1_000_000;
 

@@ -2,8 +2,8 @@
 //! variable table generates, and its DefaultExperiment step equals the
 //! internal solver step's start value.
 
-use auv_fmu::fmi2::Value;
 use auv_fmu::model::variables::{vr, VARIABLES};
+use fmi_layer::fmi2::Value;
 
 #[test]
 fn committed_model_description_matches_the_variable_table() {

@@ -10,10 +10,9 @@ use std::ptr::{null, null_mut};
 use auv_core::sim::{State, STATE_LEN};
 use auv_core::{ControlMode, Current, Scenario, Simulation, Waypoints};
 use auv_fmu::exports::*;
-use auv_fmu::exports_me::*;
-use auv_fmu::fmi2::types::*;
 use auv_fmu::model::variables::vr;
 use auv_fmu::GUID;
+use fmi_layer::fmi2::types::*;
 
 const OK: Fmi2Status = 0;
 const WARNING: Fmi2Status = 1;

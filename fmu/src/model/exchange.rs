@@ -44,7 +44,7 @@ use auv_core::{SimError, Simulation};
 use super::values::param_error;
 use super::variables::vr;
 use super::AuvModel;
-use crate::fmi2::{CompletedStep, EventInfo, FmuError, Severity};
+use fmi_layer::fmi2::{CompletedStep, EventInfo, FmuError, Severity};
 
 /// Number of continuous states.
 pub const NX: usize = STATE_LEN;

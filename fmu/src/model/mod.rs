@@ -1,7 +1,7 @@
 //! The AUV model behind the FMI layer: variable values to and from a core
 //! [`auv_core::Simulation`], stepping, outputs and saved states. The FMI
 //! rules (state machine, access, logging, C types) are the generic
-//! layer's, in [`crate::fmi2`].
+//! layer's, in [`fmi_layer::fmi2`].
 
 pub mod choices;
 pub mod exchange;
@@ -17,7 +17,7 @@ pub mod xml;
 use auv_core::fmt::Num;
 use auv_core::{ControlMode, SimError, Simulation};
 
-use crate::fmi2::{
+use fmi_layer::fmi2::{
     Access, Capabilities, Causality, CompletedStep, EventInfo, FmuError, Model, ModelState,
     StepOutcome, Value, Warnings,
 };

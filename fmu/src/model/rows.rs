@@ -9,7 +9,7 @@ use auv_core::{Current, Gains, ObserverGains, Outputs, Shape, Trajectory, Vehicl
 
 use super::choices::Choices;
 use super::variables::{vr, Kind, Var};
-use crate::fmi2::{Causality, Value, Variability};
+use fmi_layer::fmi2::{Causality, Value, Variability};
 
 /// Whether `a` and `b` are the same text (`==` in a constant).
 pub(super) const fn same(a: &str, b: &str) -> bool {

@@ -9,7 +9,7 @@ use super::variables::{
     direct_inputs, vr, Kind, Var, CONTROLLERS, GUID, MODEL_IDENTIFIER, SCENARIOS, UNITS, VARIABLES,
 };
 use super::CAPABILITIES;
-use crate::fmi2::{Causality, Value, Variability, LOG_CATEGORIES};
+use fmi_layer::fmi2::{Causality, Value, Variability, LOG_CATEGORIES};
 
 /// The FMU's version, the crate's (`version` in the model description).
 pub const VERSION: &str = env!("CARGO_PKG_VERSION");

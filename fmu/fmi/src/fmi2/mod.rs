@@ -16,6 +16,7 @@ pub mod cabi;
 pub mod capabilities;
 pub mod component;
 pub mod error;
+pub mod exports;
 pub mod logger;
 pub mod machine;
 pub mod me_api;
