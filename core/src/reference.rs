@@ -7,7 +7,7 @@
 //! speed reaches 1 m/s at `s0`), then continues with a circle, a sinusoid or
 //! a straight line in `q = s - s0` (docs/paper-notes.md section 4).
 
-use crate::error::ParamError;
+use crate::error::{ParamError, ParamSpec};
 use crate::math;
 use crate::waypoints::Waypoints;
 
@@ -23,6 +23,42 @@ pub struct PathSample {
     pub d2: [f64; 2],
     /// Third derivative, m/s³.
     pub d3: [f64; 2],
+}
+
+impl PathSample {
+    /// Public name, unit and meaning of each number, in the order of
+    /// [`PathSample::to_array`]: the reference as a system passes it from
+    /// a guidance block to the vehicle (the mission FMU's outputs and the
+    /// vehicle FMU's inputs of the same names).
+    pub const FIELDS: [ParamSpec; 8] = [
+        ParamSpec::new("x_ref", "m", "reference position x_d, earth frame"),
+        ParamSpec::new("y_ref", "m", "reference position y_d, earth frame"),
+        ParamSpec::new("vx_ref", "m/s", "first time derivative of x_d"),
+        ParamSpec::new("vy_ref", "m/s", "first time derivative of y_d"),
+        ParamSpec::new("ax_ref", "m/s2", "second time derivative of x_d"),
+        ParamSpec::new("ay_ref", "m/s2", "second time derivative of y_d"),
+        ParamSpec::new("jx_ref", "m/s3", "third time derivative of x_d"),
+        ParamSpec::new("jy_ref", "m/s3", "third time derivative of y_d"),
+    ];
+
+    /// The values in the order of [`PathSample::FIELDS`]: `x, y`, then
+    /// the first, second and third derivatives of each.
+    pub const fn to_array(&self) -> [f64; 8] {
+        [
+            self.p[0], self.p[1], self.d1[0], self.d1[1], self.d2[0], self.d2[1], self.d3[0],
+            self.d3[1],
+        ]
+    }
+
+    /// The sample of [`PathSample::to_array`]'s values.
+    pub const fn from_array(a: [f64; 8]) -> Self {
+        Self {
+            p: [a[0], a[1]],
+            d1: [a[2], a[3]],
+            d2: [a[4], a[5]],
+            d3: [a[6], a[7]],
+        }
+    }
 }
 
 /// A planar reference trajectory, smooth enough to give derivatives up to
@@ -452,6 +488,18 @@ impl Reference for Trajectory {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_sample_goes_through_its_array_and_back_in_the_order_of_its_fields() {
+        let sample = Trajectory::CIRCLE.sample(73.0);
+        let a = sample.to_array();
+        assert_eq!(PathSample::from_array(a), sample);
+        assert_eq!((a[0], a[3], a[6]), (sample.p[0], sample.d1[1], sample.d3[0]));
+        let names: Vec<_> = PathSample::FIELDS.iter().map(|f| f.name).collect();
+        assert_eq!(names[0], "x_ref");
+        assert_eq!(names[3], "vy_ref");
+        assert_eq!(names[6], "jx_ref");
+    }
 
     fn fd_check(traj: &Trajectory, s: f64) {
         let h = 1e-5;
