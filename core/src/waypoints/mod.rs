@@ -12,6 +12,8 @@
 
 mod blend;
 mod presets;
+#[cfg(feature = "std")]
+pub mod text;
 mod turn;
 
 pub use presets::{SURVEY_LINE, SURVEY_LINES, SURVEY_SPACING};
