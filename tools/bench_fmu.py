@@ -1,6 +1,8 @@
 """Benchmark of the FMU through FMPy: fmi2DoStep calls per second and the
 real-time factor of the 500 s circle, beside the core's own rate, so that
-the cost of the FMI layer shows as a ratio; and for model exchange, the
+the cost of the FMI layer shows as a ratio; fmi3DoStep against fmi2DoStep
+from one C host on the same library when dist/AuvTracking-fmi3.fmu is
+beside the FMU; and for model exchange, the
 derivative evaluations per second (fmi2SetTime, fmi2SetContinuousStates,
 fmi2GetDerivatives, as a solver's right-hand side calls them) from FMPy and
 from Rust, beside the core's own closed-loop evaluation
@@ -13,6 +15,7 @@ import pathlib
 import subprocess
 import sys
 import time
+import zipfile
 
 from auvfmu.session import Session
 
@@ -28,19 +31,26 @@ def core_rate():
     return {k: float(v) for k, v in (kv.split("=") for kv in out.split())}
 
 
-def c_host_dostep_ns(fmu):
-    """ns per fmi2DoStep(h = 0.01 s) called from C in a loop, no outputs
-    read (tools/bench_dostep.c, built here against the unpacked FMU)."""
+def c_host_dostep_ns(fmu, fmu3=None):
+    """{"dostep_ns": ns per fmi2DoStep(h = 0.01 s) called from C in a loop,
+    no outputs read} (tools/bench_dostep.c, built here against the unpacked
+    FMU); with the FMI 3.0 FMU `fmu3` also "dostep3_ns", fmi3DoStep of the
+    same library run the same way, and "ratio", the FMI 3.0 time over the
+    FMI 2.0 time."""
     fmu = pathlib.Path(fmu).resolve()
     unpacked = fmu.parent / "fmu"
     lib = unpacked / "binaries" / "linux64" / "AuvTracking.so"
     xml = (unpacked / "modelDescription.xml").read_text()
-    guid = xml.split('guid="', 1)[1].split('"', 1)[0]
+    ids = [xml.split('guid="', 1)[1].split('"', 1)[0]]
+    if fmu3 is not None:
+        with zipfile.ZipFile(fmu3) as z:
+            xml3 = z.read("modelDescription.xml").decode()
+        ids.append(xml3.split('instantiationToken="', 1)[1].split('"', 1)[0])
     exe = ROOT / "target" / "bench_dostep"  # a build product, not for dist/
     exe.parent.mkdir(exist_ok=True)
     subprocess.run(["cc", "-O2", "-o", str(exe), str(ROOT / "tools" / "bench_dostep.c"), "-ldl"], check=True)
-    out = subprocess.run([str(exe), str(lib), guid], check=True, capture_output=True, text=True).stdout
-    return float(out.split("=", 1)[1])
+    out = subprocess.run([str(exe), str(lib), *ids], check=True, capture_output=True, text=True).stdout
+    return {k: float(v) for k, v in (kv.split("=") for kv in out.split())}
 
 
 def me_rates():
@@ -132,11 +142,19 @@ def main(fmu):
         f"core: {figures['step_ns']:.0f} ns per RK4 step without outputs; 500 s circle with outputs "
         f"every step {figures['run_ms']:.1f} ms ({core:.3e} steps/s, real-time factor {core * 0.01:.0f})"
     )
-    dostep = c_host_dostep_ns(fmu)
+    fmu3 = pathlib.Path(fmu).with_name("AuvTracking-fmi3.fmu")
+    c_host = c_host_dostep_ns(fmu, fmu3 if fmu3.exists() else None)
+    dostep = c_host["dostep_ns"]
     print(
         f"FMU from C: {dostep:.0f} ns per fmi2DoStep(h = 0.01 s), no outputs read: "
         f"{dostep / figures['step_ns']:.2f} x the core's step"
     )
+    if "dostep3_ns" in c_host:
+        print(
+            f"FMI 3.0 from the same C host and library: {c_host['dostep3_ns']:.0f} ns per fmi3DoStep(h = 0.01 s) "
+            f"({1e9 / c_host['dostep3_ns']:.3e} steps/s against {1e9 / dostep:.3e} for fmi2DoStep), "
+            f"fmi3/fmi2 time ratio {c_host['ratio']:.3f}"
+        )
     for h, outputs in [(0.01, []), (0.01, ["x", "y", "pos_error", "n_p", "n_s"]), (0.1, ["x", "y", "pos_error", "n_p", "n_s"])]:
         wall, n = fmu_run(fmu, h, outputs)
         steps_per_s = 500.0 / 0.01 / wall
