@@ -61,6 +61,56 @@ impl PathSample {
     }
 }
 
+/// A reference given from outside at one instant, extended in time by
+/// its cubic Taylor polynomial (docs/external-reference.md): at
+/// `s = t0 + tau`, `p = p0 + v0 tau + a0 tau²/2 + j0 tau³/6`, whose
+/// derivatives are `v0 + a0 tau + j0 tau²/2`, `a0 + j0 tau` and `j0`. It
+/// assumes that `at` holds the reference and its first three derivatives
+/// at `t0`, consistent with each other; the extension is exact for a
+/// cubic and leaves `O(tau⁴)` otherwise.
+#[derive(Clone, Copy, Debug, PartialEq, Default)]
+pub struct Taylor {
+    /// Path parameter (= time) at which `at` was given, s.
+    pub t0: f64,
+    /// The reference and its first three derivatives at `t0`.
+    pub at: PathSample,
+}
+
+impl Taylor {
+    /// The segment of `at` given at `t0` (s).
+    pub const fn new(t0: f64, at: PathSample) -> Self {
+        Self { t0, at }
+    }
+
+    /// Refuses a number that is not finite, under its public name
+    /// ([`PathSample::FIELDS`], or `time` for `t0`).
+    pub fn validate(&self) -> Result<(), ParamError> {
+        if !self.t0.is_finite() {
+            return Err(ParamError::new("time", self.t0, "must be a finite number"));
+        }
+        for (f, v) in PathSample::FIELDS.iter().zip(self.at.to_array()) {
+            if !v.is_finite() {
+                return Err(ParamError::new(f.name, v, "must be a finite number"));
+            }
+        }
+        Ok(())
+    }
+}
+
+impl Reference for Taylor {
+    fn sample(&self, s: f64) -> PathSample {
+        let tau = s - self.t0;
+        let PathSample { p, d1, d2, d3 } = self.at;
+        let (h2, h3) = (0.5 * tau * tau, tau * tau * tau / 6.0);
+        PathSample {
+            p: core::array::from_fn(|i| p[i] + d1[i] * tau + d2[i] * h2 + d3[i] * h3),
+            d1: core::array::from_fn(|i| d1[i] + d2[i] * tau + d3[i] * h2),
+            d2: core::array::from_fn(|i| d2[i] + d3[i] * tau),
+            d3,
+        }
+    }
+}
+
 /// A planar reference trajectory, smooth enough to give derivatives up to
 /// third order (the law needs `r_d_dot`, which needs the third derivative).
 pub trait Reference {
@@ -197,6 +247,11 @@ pub enum Shape {
     Survey,
     /// The zigzag preset, [`Waypoints::zigzag`]; as [`Shape::Survey`].
     Zigzag,
+    /// A reference given from outside, held as the [`Taylor`] segment of
+    /// its last sample ([`Simulation::set_reference`](crate::Simulation::set_reference)
+    /// replaces it); like a mission it has no acceleration phase of its
+    /// own, so the trajectory's `accel` and `accel_time` are not used.
+    External(Taylor),
 }
 
 impl Shape {
@@ -207,7 +262,9 @@ impl Shape {
             Self::Waypoints(w) => Some(*w),
             Self::Survey => Some(Waypoints::survey()),
             Self::Zigzag => Some(Waypoints::zigzag()),
-            Self::Circle { .. } | Self::Sinusoid { .. } | Self::Straight => None,
+            Self::Circle { .. } | Self::Sinusoid { .. } | Self::Straight | Self::External(_) => {
+                None
+            }
         }
     }
 }
@@ -260,6 +317,12 @@ impl Trajectory {
     /// The trajectory of the waypoint `mission`.
     pub const fn waypoints(mission: Waypoints) -> Self {
         Self::accelerated(Shape::Waypoints(mission))
+    }
+
+    /// The reference given from outside, starting as the segment
+    /// `start`.
+    pub const fn external(start: Taylor) -> Self {
+        Self::accelerated(Shape::External(start))
     }
 
     /// The same trajectory with a named mission ([`Shape::Survey`],
@@ -328,6 +391,7 @@ impl Trajectory {
                 finite("amplitude", amplitude)?;
                 finite("wavenumber", wavenumber)?;
             }
+            Shape::External(seg) => seg.validate()?,
             // A mission is checked when it is built (Waypoints::new).
             Shape::Straight | Shape::Waypoints(_) | Shape::Survey | Shape::Zigzag => {}
         }
@@ -427,6 +491,7 @@ impl Reference for Trajectory {
     fn sample(&self, s: f64) -> PathSample {
         match &self.shape {
             Shape::Waypoints(w) => return w.sample(s),
+            Shape::External(seg) => return seg.sample(s),
             Shape::Survey | Shape::Zigzag => return self.resolved().sample(s),
             _ => {}
         }
@@ -475,7 +540,11 @@ impl Reference for Trajectory {
                     d3: [0.0, -amplitude * k * k * k * cs],
                 }
             }
-            Shape::Straight | Shape::Waypoints(_) | Shape::Survey | Shape::Zigzag => PathSample {
+            Shape::Straight
+            | Shape::Waypoints(_)
+            | Shape::Survey
+            | Shape::Zigzag
+            | Shape::External(_) => PathSample {
                 p: [u0 * q + x0, 0.0],
                 d1: [u0, 0.0],
                 d2: [0.0, 0.0],
@@ -494,7 +563,10 @@ mod tests {
         let sample = Trajectory::CIRCLE.sample(73.0);
         let a = sample.to_array();
         assert_eq!(PathSample::from_array(a), sample);
-        assert_eq!((a[0], a[3], a[6]), (sample.p[0], sample.d1[1], sample.d3[0]));
+        assert_eq!(
+            (a[0], a[3], a[6]),
+            (sample.p[0], sample.d1[1], sample.d3[0])
+        );
         let names: Vec<_> = PathSample::FIELDS.iter().map(|f| f.name).collect();
         assert_eq!(names[0], "x_ref");
         assert_eq!(names[3], "vy_ref");

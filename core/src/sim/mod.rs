@@ -150,9 +150,20 @@ impl Simulation {
     /// Back to `t = 0` and the initial state; keeps the scenario.
     pub fn reset(&mut self) {
         let eps = self.plant.coefficients().eps();
-        let [x0, y0, psi0] = match self.waypoints() {
-            Some(m) => m.start_pose(eps),
-            None => [-eps, 0.0, 0.0],
+        let [x0, y0, psi0] = match (&self.scenario.trajectory.shape, self.waypoints()) {
+            (_, Some(m)) => m.start_pose(eps),
+            // On the external reference as given at the start: the
+            // transformed point of eq. (10) on it, heading along its path
+            // heading (eq. 14).
+            (Shape::External(seg), None) => {
+                let f = PathFrame::from_sample(&seg.sample(0.0));
+                [
+                    f.p[0] - eps * f.tangent[0],
+                    f.p[1] - eps * f.tangent[1],
+                    f.psi_d,
+                ]
+            }
+            (_, None) => [-eps, 0.0, 0.0],
         };
         let init = self
             .scenario

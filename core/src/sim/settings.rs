@@ -6,6 +6,7 @@ use crate::controller::Gains;
 use crate::current::Current as OceanCurrent;
 use crate::error::ParamError;
 use crate::observer::ObserverGains;
+use crate::reference::{Shape, Taylor};
 use crate::thruster::Thrusters;
 
 use super::scenario::{all_finite, finite, DISTURBANCE_NAMES};
@@ -98,6 +99,27 @@ impl Simulation {
         Ok(())
     }
 
+    /// Replaces the segment of an external reference
+    /// ([`Shape::External`]), at once: the reference from `seg.t0` on is
+    /// its cubic Taylor polynomial. Refuses a number that is not finite
+    /// under its public name ([`PathSample::FIELDS`](crate::PathSample::FIELDS)),
+    /// and any segment when the trajectory is not external (as
+    /// `scenario`).
+    pub fn set_reference(&mut self, seg: Taylor) -> Result<(), ParamError> {
+        seg.validate()?;
+        match &mut self.scenario.trajectory.shape {
+            Shape::External(slot) => {
+                change(&mut self.kept, slot, seg);
+                Ok(())
+            }
+            _ => Err(ParamError::new(
+                "scenario",
+                f64::NAN,
+                "has no external reference to set",
+            )),
+        }
+    }
+
     /// Sets the open-loop surge force (N) and yaw moment (N m) used in
     /// [`ControlMode::OpenLoop`](super::ControlMode::OpenLoop).
     pub fn set_open_loop(&mut self, tau_u: f64, tau_r: f64) -> Result<(), ParamError> {
@@ -137,6 +159,13 @@ impl Setting for OceanCurrent {
 impl Setting for ObserverGains {
     fn same(&self, old: &Self) -> bool {
         self == old
+    }
+}
+
+/// A segment compares by the bits of its time and numbers.
+impl Setting for Taylor {
+    fn same(&self, old: &Self) -> bool {
+        self.t0.to_bits() == old.t0.to_bits() && self.at.to_array().same(&old.at.to_array())
     }
 }
 

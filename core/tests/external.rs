@@ -1,0 +1,149 @@
+//! The external reference (docs/external-reference.md): the Taylor
+//! segment is exact for a cubic, and a closed loop fed the circle preset's
+//! own samples every 0.01 s through it follows the run with the circle
+//! inside, to within 1e-5 m but in the eleven seconds after the
+//! acceleration phase ends (its jump in acceleration), where within
+//! 1e-3 m; extended to lower orders it is far worse. Run with
+//! `--nocapture` for the measured numbers (docs/external-reference.md).
+
+use auv_core::{PathSample, Reference, Scenario, Simulation, Taylor, Trajectory};
+
+/// The seconds after the jump in the circle's acceleration at 50 s,
+/// where the cubic extension of the step before it misses the circle
+/// (measured: 8.96e-5 m at most, 1.06e-5 m at 60.0 s, below 1e-5 m from
+/// 60.2 s on).
+const JUMP: core::ops::Range<f64> = 50.0..61.0;
+
+/// End of the runs, s.
+const END: f64 = 200.0;
+
+/// The cubic `c0 + c1 s + c2 s² + c3 s³` in each coordinate, with its
+/// derivatives.
+fn cubic(c: [[f64; 4]; 2], s: f64) -> PathSample {
+    let f = |k: [f64; 4]| {
+        [
+            k[0] + s * (k[1] + s * (k[2] + s * k[3])),
+            k[1] + s * (2.0 * k[2] + 3.0 * s * k[3]),
+            2.0 * k[2] + 6.0 * s * k[3],
+            6.0 * k[3],
+        ]
+    };
+    let (x, y) = (f(c[0]), f(c[1]));
+    PathSample {
+        p: [x[0], y[0]],
+        d1: [x[1], y[1]],
+        d2: [x[2], y[2]],
+        d3: [x[3], y[3]],
+    }
+}
+
+#[test]
+fn the_segment_of_a_cubic_is_the_cubic_with_its_derivatives() {
+    let c = [[3.0, -0.5, 0.02, -1e-3], [-7.0, 1.25, -0.04, 2e-3]];
+    let t0 = 12.5;
+    let seg = Taylor::new(t0, cubic(c, t0));
+    for s in [t0, t0 + 0.005, t0 + 0.01, t0 + 1.0, t0 - 3.0, t0 + 40.0] {
+        let (got, want) = (seg.sample(s).to_array(), cubic(c, s).to_array());
+        for (i, (g, w)) in got.iter().zip(want).enumerate() {
+            let tol = 1e-12 * w.abs().max(1.0);
+            assert!(
+                (g - w).abs() <= tol,
+                "{} at s = {s}: {g} vs {w}",
+                PathSample::FIELDS[i].name
+            );
+        }
+    }
+    // At its own time it is the sample itself, bit for bit.
+    assert_eq!(seg.sample(t0), cubic(c, t0));
+}
+
+#[test]
+fn a_number_that_is_not_finite_is_refused_under_its_name() {
+    let mut sim = Simulation::new(Scenario {
+        trajectory: Trajectory::external(Taylor::new(0.0, Trajectory::CIRCLE.sample(0.0))),
+        ..Scenario::circle()
+    })
+    .unwrap();
+    let mut bad = Trajectory::CIRCLE.sample(0.0).to_array();
+    bad[5] = f64::INFINITY;
+    let e = sim
+        .set_reference(Taylor::new(0.0, PathSample::from_array(bad)))
+        .unwrap_err();
+    assert_eq!(e.name, "ay_ref");
+    assert!(e.value.is_infinite());
+    // The same in the scenario the simulation is built from.
+    bad[5] = 0.0;
+    bad[0] = f64::NAN;
+    let e = Simulation::new(Scenario {
+        trajectory: Trajectory::external(Taylor::new(0.0, PathSample::from_array(bad))),
+        ..Scenario::circle()
+    })
+    .unwrap_err();
+    assert_eq!(e.name, "x_ref");
+    // A trajectory that is not external takes no segment.
+    let mut circle = Simulation::new(Scenario::circle()).unwrap();
+    let e = circle
+        .set_reference(Taylor::new(0.0, Trajectory::CIRCLE.sample(0.0)))
+        .unwrap_err();
+    assert_eq!(e.name, "scenario");
+}
+
+/// The largest distance between the positions of the circle run with the
+/// preset inside and that fed its samples at every step (0.01 s) through
+/// a segment whose derivatives above `order` are zero: outside [`JUMP`]
+/// and within.
+fn fed_against_inside(order: usize) -> (f64, f64) {
+    let circle = Trajectory::CIRCLE;
+    let given = |t: f64| {
+        let mut a = circle.sample(t).to_array();
+        a[2 * (order + 1)..].fill(0.0);
+        PathSample::from_array(a)
+    };
+    let mut inside = Simulation::new(Scenario::circle()).unwrap();
+    let mut fed = Simulation::new(Scenario {
+        trajectory: Trajectory::external(Taylor::new(0.0, given(0.0))),
+        ..Scenario::circle()
+    })
+    .unwrap();
+    assert_eq!(fed.state(), inside.state(), "the start on the reference");
+    let (mut outside, mut within) = (0.0f64, 0.0f64);
+    while inside.time() < END - 1e-9 {
+        let t = fed.time();
+        fed.set_reference(Taylor::new(t, given(t))).unwrap();
+        fed.step().unwrap();
+        inside.step().unwrap();
+        let (a, b) = (fed.state(), inside.state());
+        let d = (a[0] - b[0]).hypot(a[1] - b[1]);
+        let t = inside.time();
+        if JUMP.contains(&t) {
+            within = within.max(d);
+        } else {
+            outside = outside.max(d);
+        }
+    }
+    let names = ["", "first order", "quadratic", "cubic"];
+    eprintln!(
+        "{}: max |p - p_inside| {outside:.3e} m outside [50, 61) s, {within:.3e} m within",
+        names[order]
+    );
+    (outside, within)
+}
+
+#[test]
+fn the_cubic_extension_follows_the_circle_inside() {
+    let (outside, within) = fed_against_inside(3);
+    assert!(outside < 1e-5, "{outside}");
+    assert!(within < 1e-3, "{within}");
+    // The path's position and velocity alone leave far more.
+    let (outside, _) = fed_against_inside(1);
+    assert!(outside > 1e-4, "{outside}");
+}
+
+#[test]
+fn each_order_left_out_costs_more() {
+    let cubic = fed_against_inside(3).0;
+    let quadratic = fed_against_inside(2).0;
+    let first = fed_against_inside(1).0;
+    assert!(quadratic > 10.0 * cubic, "{quadratic} vs {cubic}");
+    assert!(first > 10.0 * quadratic, "{first} vs {quadratic}");
+}
