@@ -19,7 +19,16 @@
  * "R<vr> <value as %.17g> <the 64 bits of the double in hex>" (integers and
  * booleans print their value twice, in decimal and hex).
  *
- * Linux:   gcc -O2 -o host host.c -ldl
+ * Built with -DFMI3 the host is the same through the FMI 3.0 interface of
+ * the library (fmi3InstantiateCoSimulation, fmi3SetFloat64, fmi3DoStep...),
+ * instantiationToken in place of GUID, and one more SPEC:
+ *
+ *   e<vr>=<int>   an Enumeration, through fmi3SetInt64
+ *
+ * (i and I are then Int32 variables). The run is the same: the two
+ * interfaces can be compared number for number too.
+ *
+ * Linux:   gcc -O2 -o host host.c -ldl              (add -DFMI3 for FMI 3.0)
  * Windows: x86_64-w64-mingw32-gcc -O2 -o host.exe host.c
  */
 #define __USE_MINGW_ANSI_STDIO 1 /* mingw's own printf: exact %.17g */
@@ -48,6 +57,82 @@ static void lib_error(const char *path) { fprintf(stderr, "dlopen(%s) failed: %s
 
 typedef void *Component;
 typedef unsigned int ValueReference;
+
+#ifdef FMI3
+#include <stdbool.h>
+static void logger(void *env, int status, const char *category, const char *message) {
+    (void)env;
+    fprintf(stderr, "[%d %s] %s\n", status, category ? category : "?", message ? message : "?");
+}
+
+#define FMI_FUNCTIONS(X)                                                                             \
+    X(Component, fmi3InstantiateCoSimulation, const char *, const char *, const char *, bool, bool, bool, \
+      bool, const ValueReference *, size_t, void *, void (*)(void *, int, const char *, const char *),  \
+      void *)                                                                                        \
+    X(void, fmi3FreeInstance, Component)                                                             \
+    X(int, fmi3EnterInitializationMode, Component, bool, double, double, bool, double)               \
+    X(int, fmi3ExitInitializationMode, Component)                                                    \
+    X(int, fmi3Terminate, Component)                                                                 \
+    X(int, fmi3SetFloat64, Component, const ValueReference *, size_t, const double *, size_t)        \
+    X(int, fmi3SetInt32, Component, const ValueReference *, size_t, const int32_t *, size_t)         \
+    X(int, fmi3SetInt64, Component, const ValueReference *, size_t, const int64_t *, size_t)         \
+    X(int, fmi3SetBoolean, Component, const ValueReference *, size_t, const bool *, size_t)          \
+    X(int, fmi3GetFloat64, Component, const ValueReference *, size_t, double *, size_t)              \
+    X(int, fmi3GetInt32, Component, const ValueReference *, size_t, int32_t *, size_t)               \
+    X(int, fmi3GetBoolean, Component, const ValueReference *, size_t, bool *, size_t)                \
+    X(int, fmi3DoStep, Component, double, double, bool, bool *, bool *, bool *, double *)
+
+#define DECLARE(ret, name, ...) static ret (*name)(__VA_ARGS__);
+FMI_FUNCTIONS(DECLARE)
+
+/* The calls of a case, the same for both interfaces. */
+static Component instantiate(const char *token) {
+    return fmi3InstantiateCoSimulation("host", token, NULL, false, false, false, false, NULL, 0, NULL, logger, NULL);
+}
+static int enter_initialization(Component c, double stop) {
+    return fmi3EnterInitializationMode(c, false, 0.0, 0.0, true, stop);
+}
+static int exit_initialization(Component c) { return fmi3ExitInitializationMode(c); }
+static int set_real(Component c, ValueReference vr, double v) { return fmi3SetFloat64(c, &vr, 1, &v, 1); }
+static int set_int(Component c, ValueReference vr, int v) {
+    int32_t x = v;
+    return fmi3SetInt32(c, &vr, 1, &x, 1);
+}
+static int set_enum(Component c, ValueReference vr, int v) {
+    int64_t x = v;
+    return fmi3SetInt64(c, &vr, 1, &x, 1);
+}
+static int set_bool(Component c, ValueReference vr, int v) {
+    bool x = v != 0;
+    return fmi3SetBoolean(c, &vr, 1, &x, 1);
+}
+static int get_real(Component c, ValueReference vr, double *v) { return fmi3GetFloat64(c, &vr, 1, v, 1); }
+static int get_int(Component c, ValueReference vr, int *v) {
+    int32_t x = 0;
+    int s = fmi3GetInt32(c, &vr, 1, &x, 1);
+    *v = x;
+    return s;
+}
+static int get_bool(Component c, ValueReference vr, int *v) {
+    bool x = false;
+    int s = fmi3GetBoolean(c, &vr, 1, &x, 1);
+    *v = x;
+    return s;
+}
+static int do_step(Component c, double t, double h) {
+    bool event = false, terminate = false, early = false;
+    double last = 0.0;
+    int s = fmi3DoStep(c, t, h, true, &event, &terminate, &early, &last);
+    if (s == 0 && (terminate || early || event)) {
+        fprintf(stderr, "fmi3DoStep(%.17g, %.17g): terminate %d, early return %d (at %.17g), event %d\n", t, h,
+                terminate, early, last, event);
+        return -1;
+    }
+    return s;
+}
+static int terminate(Component c) { return fmi3Terminate(c); }
+static void free_instance(Component c) { fmi3FreeInstance(c); }
+#else
 typedef struct {
     void (*logger)(void *, const char *, int, const char *, const char *, ...);
     void *(*allocate)(size_t, size_t);
@@ -85,6 +170,28 @@ static void logger(void *env, const char *instance, int status, const char *cate
 #define DECLARE(ret, name, ...) static ret (*name)(__VA_ARGS__);
 FMI_FUNCTIONS(DECLARE)
 
+/* The calls of a case, the same for both interfaces. */
+static Component instantiate(const char *guid) {
+    static const Callbacks callbacks = {logger, calloc, free, NULL, NULL};
+    return fmi2Instantiate("host", 1 /* fmi2CoSimulation */, guid, NULL, &callbacks, 0, 0);
+}
+static int enter_initialization(Component c, double stop) {
+    int s = fmi2SetupExperiment(c, 0, 0.0, 0.0, 1, stop);
+    return s != 0 ? s : fmi2EnterInitializationMode(c);
+}
+static int exit_initialization(Component c) { return fmi2ExitInitializationMode(c); }
+static int set_real(Component c, ValueReference vr, double v) { return fmi2SetReal(c, &vr, 1, &v); }
+static int set_int(Component c, ValueReference vr, int v) { return fmi2SetInteger(c, &vr, 1, &v); }
+static int set_enum(Component c, ValueReference vr, int v) { return fmi2SetInteger(c, &vr, 1, &v); }
+static int set_bool(Component c, ValueReference vr, int v) { return fmi2SetBoolean(c, &vr, 1, &v); }
+static int get_real(Component c, ValueReference vr, double *v) { return fmi2GetReal(c, &vr, 1, v); }
+static int get_int(Component c, ValueReference vr, int *v) { return fmi2GetInteger(c, &vr, 1, v); }
+static int get_bool(Component c, ValueReference vr, int *v) { return fmi2GetBoolean(c, &vr, 1, v); }
+static int do_step(Component c, double t, double h) { return fmi2DoStep(c, t, h, 1); }
+static int terminate(Component c) { return fmi2Terminate(c); }
+static void free_instance(Component c) { fmi2FreeInstance(c); }
+#endif
+
 #define CHECK(call)                                                                 \
     do {                                                                            \
         int status_ = (call);                                                       \
@@ -105,36 +212,35 @@ static int parse_vr(const char *text, ValueReference *vr, const char **rest) {
 
 /* Runs one case from its SPECs; prints its outputs. */
 static int run_case(int case_no, const char *guid, double stop, double step, char **specs, int n) {
-    static const Callbacks callbacks = {logger, calloc, free, NULL, NULL};
-    Component c = fmi2Instantiate("host", 1 /* fmi2CoSimulation */, guid, NULL, &callbacks, 0, 0);
+    Component c = instantiate(guid);
     if (!c) {
-        fprintf(stderr, "case %d: fmi2Instantiate failed\n", case_no);
+        fprintf(stderr, "case %d: instantiation failed\n", case_no);
         return 1;
     }
-    CHECK(fmi2SetupExperiment(c, 0, 0.0, 0.0, 1, stop));
-    CHECK(fmi2EnterInitializationMode(c));
+    CHECK(enter_initialization(c, stop));
     for (int k = 0; k < n; k++) {
         ValueReference vr;
         const char *rest;
         char kind = specs[k][0];
-        if (kind != 'i' && kind != 'b' && kind != 'r') continue;
+        if (kind != 'i' && kind != 'e' && kind != 'b' && kind != 'r') continue;
         if (!parse_vr(specs[k] + 1, &vr, &rest) || *rest != '=') {
             fprintf(stderr, "bad spec %s\n", specs[k]);
             return 2;
         }
         if (kind == 'r') {
             double value = strtod(rest + 1, NULL);
-            CHECK(fmi2SetReal(c, &vr, 1, &value));
+            CHECK(set_real(c, vr, value));
         } else {
             int value = atoi(rest + 1);
-            if (kind == 'i') CHECK(fmi2SetInteger(c, &vr, 1, &value));
-            else CHECK(fmi2SetBoolean(c, &vr, 1, &value));
+            if (kind == 'i') CHECK(set_int(c, vr, value));
+            else if (kind == 'e') CHECK(set_enum(c, vr, value));
+            else CHECK(set_bool(c, vr, value));
         }
     }
-    CHECK(fmi2ExitInitializationMode(c));
+    CHECK(exit_initialization(c));
     /* The communication points are k * step, not a running sum. */
     long steps = (long)(stop / step + 0.5);
-    for (long k = 0; k < steps; k++) CHECK(fmi2DoStep(c, (double)k * step, step, 1));
+    for (long k = 0; k < steps; k++) CHECK(do_step(c, (double)k * step, step));
     printf("case %d\n", case_no);
     for (int k = 0; k < n; k++) {
         ValueReference vr;
@@ -148,18 +254,18 @@ static int run_case(int case_no, const char *guid, double stop, double step, cha
         if (kind == 'R') {
             double value;
             uint64_t bits;
-            CHECK(fmi2GetReal(c, &vr, 1, &value));
+            CHECK(get_real(c, vr, &value));
             memcpy(&bits, &value, sizeof bits);
             printf("R%u %.17g %016" PRIx64 "\n", vr, value, bits);
         } else {
             int value;
-            if (kind == 'I') CHECK(fmi2GetInteger(c, &vr, 1, &value));
-            else CHECK(fmi2GetBoolean(c, &vr, 1, &value));
+            if (kind == 'I') CHECK(get_int(c, vr, &value));
+            else CHECK(get_bool(c, vr, &value));
             printf("%c%u %d %08x\n", kind, vr, value, (unsigned)value);
         }
     }
-    CHECK(fmi2Terminate(c));
-    fmi2FreeInstance(c);
+    CHECK(terminate(c));
+    free_instance(c);
     return 0;
 }
 
