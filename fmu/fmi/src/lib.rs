@@ -1,3 +1,4 @@
 #![doc = include_str!("../README.md")]
 
 pub mod fmi2;
+pub mod fmi3;

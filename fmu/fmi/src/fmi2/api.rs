@@ -31,7 +31,7 @@ fn ok(r: Result<(), FmuError>) -> Result<Status, FmuError> {
 
 /// Logs each of `warnings` in `logStatusWarning`: `fmi2Warning` if there
 /// are any, whether or not the category is on; `fmi2OK` otherwise.
-pub(super) fn warn<M: Model>(comp: &Component<M>, warnings: &Warnings) -> Status {
+pub fn warn<M: Model>(comp: &Component<M>, warnings: &Warnings) -> Status {
     for message in warnings {
         comp.logger
             .log(&comp.name, Category::Warning, Status::Warning, message);
@@ -53,18 +53,33 @@ pub unsafe fn set_debug_logging<M: Model>(
     n: usize,
     categories: *const Fmi2String,
 ) -> Fmi2Status {
-    let f = "fmi2SetDebugLogging";
+    // SAFETY: forwarded contract.
+    unsafe { set_debug_logging_as(c, "fmi2SetDebugLogging", logging_on, n, categories) }
+}
+
+/// [`set_debug_logging`] as `f` (FMI 3.0's name of the function).
+///
+/// # Safety
+/// See the module documentation.
+pub unsafe fn set_debug_logging_as<M: Model>(
+    c: Handle<'_, M>,
+    f: &'static str,
+    logging_on: Fmi2Boolean,
+    n: usize,
+    categories: *const Fmi2String,
+) -> Fmi2Status {
     let args = format_args!("loggingOn = {logging_on}, n = {n}");
     let body = |comp: &mut Component<M>| {
         // SAFETY: `categories` holds n strings by contract.
-        let ptrs = unsafe { slice(categories, n, "fmi2SetDebugLogging: categories") }?;
+        let ptrs = unsafe { slice(categories, n, format_args!("{f}: categories")) }?;
         let mut names = Vec::with_capacity(n);
         for &p in ptrs {
             // SAFETY: each is a NUL-terminated string by contract.
-            names.push(unsafe { string(p, "fmi2SetDebugLogging: a category") }?);
+            names.push(unsafe { string(p, format_args!("{f}: a category")) }?);
         }
         let names: Vec<&str> = names.iter().map(String::as_str).collect();
-        ok(comp.logger.set_debug_logging(logging_on != 0, &names))
+        let set = comp.logger.set_debug_logging(logging_on != 0, &names);
+        ok(set.map_err(|e| e.context(f)))
     };
     guarded(c, Call::SetDebugLogging, f, args, body)
 }
@@ -160,7 +175,11 @@ pub fn setup_experiment<M: Model>(
 /// `fmi2ExitInitializationMode` returns `fmi2Warning` when the model
 /// reports [`Warnings`].
 pub fn plain_call<M: Model>(c: Handle<'_, M>, call: Call) -> Fmi2Status {
-    let f = call.name();
+    plain_call_as(c, call, call.name())
+}
+
+/// [`plain_call`] as `f` (FMI 3.0's name of the function).
+pub fn plain_call_as<M: Model>(c: Handle<'_, M>, call: Call, f: &'static str) -> Fmi2Status {
     let body = |comp: &mut Component<M>| match call {
         Call::EnterInitializationMode => ok(comp.model.enter_initialization_mode()),
         Call::ExitInitializationMode => {
@@ -237,7 +256,36 @@ pub unsafe fn get<M: Model, T: Scalar>(
     nvr: usize,
     value: *mut T,
 ) -> Fmi2Status {
+    // SAFETY: forwarded contract.
+    unsafe { get_n(c, function, vr, nvr, value, nvr) }
+}
+
+/// Refuses a number of values other than the number of value references
+/// (FMI 3.0's `nValues`: every variable of these models is a scalar).
+fn check_values(function: &str, nvr: usize, n_values: usize) -> Result<(), FmuError> {
+    if n_values == nvr {
+        return Ok(());
+    }
+    Err(FmuError::refused(format!(
+        "{function}: nValues = {n_values} differs from nValueReferences = {nvr} \
+         (every variable of this FMU is a scalar)"
+    )))
+}
+
+/// [`get`] with FMI 3.0's `nValues`, which must equal `nvr`.
+///
+/// # Safety
+/// See the module documentation.
+pub unsafe fn get_n<M: Model, T: Scalar>(
+    c: Handle<'_, M>,
+    function: &'static str,
+    vr: *const Fmi2ValueReference,
+    nvr: usize,
+    value: *mut T,
+    n_values: usize,
+) -> Fmi2Status {
     let body = |comp: &mut Component<M>| {
+        check_values(function, nvr, n_values)?;
         // SAFETY: `vr` and `value` hold nvr elements by contract.
         let vrs = unsafe { slice(vr, nvr, format_args!("{function}: vr")) }?;
         // SAFETY: as above; `value` is writable and not aliased.
@@ -274,7 +322,24 @@ pub unsafe fn set<M: Model, T: Scalar>(
     nvr: usize,
     value: *const T,
 ) -> Fmi2Status {
+    // SAFETY: forwarded contract.
+    unsafe { set_n(c, function, vr, nvr, value, nvr) }
+}
+
+/// [`set`] with FMI 3.0's `nValues`, which must equal `nvr`.
+///
+/// # Safety
+/// See the module documentation.
+pub unsafe fn set_n<M: Model, T: Scalar>(
+    c: Handle<'_, M>,
+    function: &'static str,
+    vr: *const Fmi2ValueReference,
+    nvr: usize,
+    value: *const T,
+    n_values: usize,
+) -> Fmi2Status {
     let body = |comp: &mut Component<M>| {
+        check_values(function, nvr, n_values)?;
         // SAFETY: `vr` and `value` hold nvr elements by contract.
         let vrs = unsafe { slice(vr, nvr, format_args!("{function}: vr")) }?;
         // SAFETY: as above.
@@ -306,8 +371,25 @@ pub unsafe fn get_string<M: Model>(
     nvr: usize,
     value: *mut Fmi2String,
 ) -> Fmi2Status {
-    let function = "fmi2GetString";
+    // SAFETY: forwarded contract.
+    unsafe { get_string_n(c, "fmi2GetString", vr, nvr, value, nvr) }
+}
+
+/// [`get_string`] as `function`, with FMI 3.0's `nValues`, which must
+/// equal `nvr`.
+///
+/// # Safety
+/// See the module documentation.
+pub unsafe fn get_string_n<M: Model>(
+    c: Handle<'_, M>,
+    function: &'static str,
+    vr: *const Fmi2ValueReference,
+    nvr: usize,
+    value: *mut Fmi2String,
+    n_values: usize,
+) -> Fmi2Status {
     let body = |comp: &mut Component<M>| {
+        check_values(function, nvr, n_values)?;
         // SAFETY: `vr` and `value` hold nvr elements by contract.
         let vrs = unsafe { slice(vr, nvr, format_args!("{function}: vr")) }?;
         // SAFETY: as above; `value` is writable and not aliased.
@@ -343,8 +425,25 @@ pub unsafe fn set_string<M: Model>(
     nvr: usize,
     value: *const Fmi2String,
 ) -> Fmi2Status {
-    let function = "fmi2SetString";
+    // SAFETY: forwarded contract.
+    unsafe { set_string_n(c, "fmi2SetString", vr, nvr, value, nvr) }
+}
+
+/// [`set_string`] as `function`, with FMI 3.0's `nValues`, which must
+/// equal `nvr`.
+///
+/// # Safety
+/// See the module documentation; each non-NULL string is NUL-terminated.
+pub unsafe fn set_string_n<M: Model>(
+    c: Handle<'_, M>,
+    function: &'static str,
+    vr: *const Fmi2ValueReference,
+    nvr: usize,
+    value: *const Fmi2String,
+    n_values: usize,
+) -> Fmi2Status {
     let body = |comp: &mut Component<M>| {
+        check_values(function, nvr, n_values)?;
         // SAFETY: `vr` and `value` hold nvr elements by contract.
         let vrs = unsafe { slice(vr, nvr, format_args!("{function}: vr")) }?;
         // SAFETY: as above.

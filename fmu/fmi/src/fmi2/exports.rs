@@ -29,29 +29,35 @@
 /// Defines exported functions of the standard, each a
 /// `#[unsafe(no_mangle)] pub unsafe extern "C" fn` whose body, one call of
 /// the generic layer, runs in one `unsafe` block; every function gets a
-/// `# Safety` section naming the contract of this module.
+/// `# Safety` section naming the contract of this module (or, after
+/// `standard = "3.0", module = "..."`, of that standard's exports module).
 #[doc(hidden)]
 #[macro_export]
 macro_rules! __fmi2_export {
-    ($(
+    (standard = $std:literal, module = $module:literal; $(
         $(#[doc = $doc:literal])+
         fn $name:ident($($arg:ident: $ty:ty),* $(,)?) $(-> $ret:ty)? { $($body:tt)* }
     )+) => {$(
         $(#[doc = $doc])+
         ///
         /// # Safety
-        /// The contract the FMI 2.0 standard gives the function (module
-        /// documentation of `fmi_layer::fmi2::exports`).
+        #[doc = concat!(
+            "The contract the FMI ", $std, " standard gives the function (module documentation of `",
+            $module, "`)."
+        )]
         #[unsafe(no_mangle)]
         pub unsafe extern "C" fn $name($($arg: $ty),*) $(-> $ret)? {
             // SAFETY: the caller keeps the standard's contract for this
             // function, which is the whole contract of what the body calls:
             // one generic function with the host's pointers, and
             // `Handle::from_raw` for the instance (module documentation of
-            // `fmi_layer::fmi2::exports`).
+            // the standard's exports module, named in the doc comment).
             unsafe { $($body)* }
         }
     )+};
+    ($($t:tt)+) => {
+        $crate::__fmi2_export! { standard = "2.0", module = "fmi_layer::fmi2::exports"; $($t)+ }
+    };
 }
 
 /// Writes the 44 exported `fmi2*` functions of co-simulation and model

@@ -1,10 +1,12 @@
-//! Messages to the host through `fmi2CallbackLogger`, filtered by the log
-//! categories declared in the model description.
+//! Messages to the host through `fmi2CallbackLogger` (or FMI 3.0's
+//! `fmi3LogMessageCallback`, for an instance of [`crate::fmi3`]), filtered
+//! by the log categories declared in the model description.
 
 use std::ffi::{c_void, CString};
 
 use super::error::{FmuError, Severity};
 use super::types::{LoggerFn, Status};
+use crate::fmi3::types::LogMessageFn;
 
 /// The log categories of the model description: (name, description).
 pub const LOG_CATEGORIES: [(&str, &str); 4] = [
@@ -41,9 +43,18 @@ pub enum Category {
 /// The first category that `fmi2SetDebugLogging` switches.
 const FIRST_DEBUG: usize = Category::Warning as usize;
 
+/// The host's callback, of one standard or the other.
+#[derive(Clone, Copy)]
+enum Callback {
+    /// FMI 2.0: C-variadic, with the instance name, the message a format.
+    Fmi2(LoggerFn),
+    /// FMI 3.0: not variadic, no instance name, the message as it is.
+    Fmi3(LogMessageFn),
+}
+
 /// The host's logger and which categories are on.
 pub struct Logger {
-    callback: Option<LoggerFn>,
+    callback: Option<Callback>,
     env: *mut c_void,
     enabled: [bool; LOG_CATEGORIES.len()],
 }
@@ -58,7 +69,20 @@ impl Logger {
     /// until `fmi2FreeInstance`).
     pub unsafe fn new(callback: Option<LoggerFn>, env: *mut c_void, debug_on: bool) -> Self {
         Self {
-            callback,
+            callback: callback.map(Callback::Fmi2),
+            env,
+            enabled: [true, true, true, debug_on],
+        }
+    }
+
+    /// A logger calling FMI 3.0's `callback` with `env`, the categories on
+    /// as for [`Logger::new`].
+    ///
+    /// # Safety
+    /// As for [`Logger::new`] (until `fmi3FreeInstance`).
+    pub unsafe fn fmi3(callback: Option<LogMessageFn>, env: *mut c_void, debug_on: bool) -> Self {
+        Self {
+            callback: callback.map(Callback::Fmi3),
             env,
             enabled: [true, true, true, debug_on],
         }
@@ -78,7 +102,7 @@ impl Logger {
         self.enabled[category as usize]
     }
 
-    /// `fmi2SetDebugLogging`: with no categories, switches all debug
+    /// `fmi2SetDebugLogging` and `fmi3SetDebugLogging`: with no categories, switches all debug
     /// categories; otherwise the named ones, refusing unknown names (and
     /// then changing none).
     pub fn set_debug_logging(&mut self, on: bool, categories: &[&str]) -> Result<(), FmuError> {
@@ -93,7 +117,7 @@ impl Logger {
                 Some(_) => {} // the status categories are always on
                 None => {
                     return Err(FmuError::refused(format!(
-                        "fmi2SetDebugLogging: unknown log category {name:?}; declared: {}",
+                        "unknown log category {name:?}; declared: {}",
                         LOG_CATEGORIES.map(|(n, _)| n).join(", ")
                     )))
                 }
@@ -112,18 +136,29 @@ impl Logger {
             return;
         };
         let clean = |s: &str| CString::new(s.replace('\0', " ")).unwrap_or_default();
-        let (name, cat) = (clean(instance), clean(LOG_CATEGORIES[category as usize].0));
-        let msg = clean(&message.replace('%', "%%"));
-        // SAFETY: `new` requires the callback and environment to stay valid;
-        // every string is NUL-terminated and outlives the call.
-        unsafe {
-            callback(
-                self.env,
-                name.as_ptr(),
-                status.code(),
-                cat.as_ptr(),
-                msg.as_ptr(),
-            )
+        let cat = clean(LOG_CATEGORIES[category as usize].0);
+        match callback {
+            Callback::Fmi2(callback) => {
+                let name = clean(instance);
+                let msg = clean(&message.replace('%', "%%"));
+                // SAFETY: `new` requires the callback and environment to
+                // stay valid; every string is NUL-terminated and outlives
+                // the call.
+                unsafe {
+                    callback(
+                        self.env,
+                        name.as_ptr(),
+                        status.code(),
+                        cat.as_ptr(),
+                        msg.as_ptr(),
+                    )
+                }
+            }
+            Callback::Fmi3(callback) => {
+                let msg = clean(message);
+                // SAFETY: as above, by the contract of `fmi3`.
+                unsafe { callback(self.env, status.code(), cat.as_ptr(), msg.as_ptr()) }
+            }
         }
     }
 

@@ -39,7 +39,11 @@ fn flag(b: bool) -> Fmi2Boolean {
 /// `fmi2EnterEventMode` and `fmi2EnterContinuousTimeMode`: the calls
 /// without arguments that only move the state.
 pub fn mode_call<M: Model>(c: Handle<'_, M>, call: Call) -> Fmi2Status {
-    let f = call.name();
+    mode_call_as(c, call, call.name())
+}
+
+/// [`mode_call`] as `f` (FMI 3.0's name of the function).
+pub fn mode_call_as<M: Model>(c: Handle<'_, M>, call: Call, f: &'static str) -> Fmi2Status {
     let body = |_: &mut Component<M>| match call {
         Call::EnterEventMode | Call::EnterContinuousTimeMode => Ok(Status::Ok),
         _ => Err(FmuError::fatal(format!("{f}: not a mode call"))),
@@ -49,7 +53,11 @@ pub fn mode_call<M: Model>(c: Handle<'_, M>, call: Call) -> Fmi2Status {
 
 /// `fmi2SetTime`: refuses a time that is not finite.
 pub fn set_time<M: Model>(c: Handle<'_, M>, time: f64) -> Fmi2Status {
-    let f = "fmi2SetTime";
+    set_time_as(c, "fmi2SetTime", time)
+}
+
+/// [`set_time`] as `f` (FMI 3.0's name of the function).
+pub fn set_time_as<M: Model>(c: Handle<'_, M>, f: &'static str, time: f64) -> Fmi2Status {
     let body = |comp: &mut Component<M>| {
         if !time.is_finite() {
             return Err(FmuError::refused(format!(
@@ -73,7 +81,20 @@ pub unsafe fn set_continuous_states<M: Model>(
     x: *const f64,
     nx: usize,
 ) -> Fmi2Status {
-    let f = "fmi2SetContinuousStates";
+    // SAFETY: forwarded contract.
+    unsafe { set_continuous_states_as(c, "fmi2SetContinuousStates", x, nx) }
+}
+
+/// [`set_continuous_states`] as `f` (FMI 3.0's name of the function).
+///
+/// # Safety
+/// See the module documentation.
+pub unsafe fn set_continuous_states_as<M: Model>(
+    c: Handle<'_, M>,
+    f: &'static str,
+    x: *const f64,
+    nx: usize,
+) -> Fmi2Status {
     let body = |comp: &mut Component<M>| {
         check_size(nx, M::NX, "nx", f)?;
         // SAFETY: `x` holds nx values by contract.
@@ -133,7 +154,21 @@ pub unsafe fn get_array<M: Model>(
     out: *mut f64,
     n: usize,
 ) -> Fmi2Status {
-    let f = which.function();
+    // SAFETY: forwarded contract.
+    unsafe { get_array_as(c, which, which.function(), out, n) }
+}
+
+/// [`get_array`] as `f` (FMI 3.0's name of the function).
+///
+/// # Safety
+/// See the module documentation.
+pub unsafe fn get_array_as<M: Model>(
+    c: Handle<'_, M>,
+    which: Array,
+    f: &'static str,
+    out: *mut f64,
+    n: usize,
+) -> Fmi2Status {
     let (call, expected, what) = match which {
         Array::Nominals => (Call::GetNominals, M::NX, "nx"),
         Array::EventIndicators => (Call::GetContinuous, M::NZ, "ni"),

@@ -67,7 +67,19 @@ unsafe fn store<M: Model>(
 /// # Safety
 /// See the module documentation.
 pub unsafe fn get_fmu_state<M: Model>(c: Handle<'_, M>, state: *mut Fmi2FmuState) -> Fmi2Status {
-    let f = "fmi2GetFMUstate";
+    // SAFETY: forwarded contract.
+    unsafe { get_fmu_state_as(c, "fmi2GetFMUstate", state) }
+}
+
+/// [`get_fmu_state`] as `f` (FMI 3.0's name of the function).
+///
+/// # Safety
+/// See the module documentation.
+pub unsafe fn get_fmu_state_as<M: Model>(
+    c: Handle<'_, M>,
+    f: &'static str,
+    state: *mut Fmi2FmuState,
+) -> Fmi2Status {
     let body = |comp: &mut Component<M>| {
         let saved = Saved {
             state: comp.state,
@@ -82,7 +94,15 @@ pub unsafe fn get_fmu_state<M: Model>(c: Handle<'_, M>, state: *mut Fmi2FmuState
 
 /// `fmi2SetFMUstate`: resumes from a saved state, bit for bit.
 pub fn set_fmu_state<M: Model>(c: Handle<'_, M>, state: Fmi2FmuState) -> Fmi2Status {
-    let f = "fmi2SetFMUstate";
+    set_fmu_state_as(c, "fmi2SetFMUstate", state)
+}
+
+/// [`set_fmu_state`] as `f` (FMI 3.0's name of the function).
+pub fn set_fmu_state_as<M: Model>(
+    c: Handle<'_, M>,
+    f: &'static str,
+    state: Fmi2FmuState,
+) -> Fmi2Status {
     let body = |comp: &mut Component<M>| {
         let saved = owned(comp, state, f)?.clone();
         if !saved.state.belongs_to(comp.interface) {
@@ -104,7 +124,19 @@ pub fn set_fmu_state<M: Model>(c: Handle<'_, M>, state: Fmi2FmuState) -> Fmi2Sta
 /// # Safety
 /// See the module documentation.
 pub unsafe fn free_fmu_state<M: Model>(c: Handle<'_, M>, state: *mut Fmi2FmuState) -> Fmi2Status {
-    let f = "fmi2FreeFMUstate";
+    // SAFETY: forwarded contract.
+    unsafe { free_fmu_state_as(c, "fmi2FreeFMUstate", state) }
+}
+
+/// [`free_fmu_state`] as `f` (FMI 3.0's name of the function).
+///
+/// # Safety
+/// See the module documentation.
+pub unsafe fn free_fmu_state_as<M: Model>(
+    c: Handle<'_, M>,
+    f: &'static str,
+    state: *mut Fmi2FmuState,
+) -> Fmi2Status {
     let body = |comp: &mut Component<M>| {
         // SAFETY: a non-NULL `state` is readable and writable by contract.
         let slot = unsafe { state.as_mut() }
@@ -132,7 +164,20 @@ pub unsafe fn serialized_size<M: Model>(
     state: Fmi2FmuState,
     size: *mut usize,
 ) -> Fmi2Status {
-    let f = "fmi2SerializedFMUstateSize";
+    // SAFETY: forwarded contract.
+    unsafe { serialized_size_as(c, "fmi2SerializedFMUstateSize", state, size) }
+}
+
+/// [`serialized_size`] as `f` (FMI 3.0's name of the function).
+///
+/// # Safety
+/// See the module documentation.
+pub unsafe fn serialized_size_as<M: Model>(
+    c: Handle<'_, M>,
+    f: &'static str,
+    state: Fmi2FmuState,
+    size: *mut usize,
+) -> Fmi2Status {
     let body = |comp: &mut Component<M>| {
         owned(comp, state, f)?;
         // SAFETY: `size` is NULL or writable by contract.
@@ -153,7 +198,21 @@ pub unsafe fn serialize<M: Model>(
     buffer: *mut c_char,
     size: usize,
 ) -> Fmi2Status {
-    let f = "fmi2SerializeFMUstate";
+    // SAFETY: forwarded contract.
+    unsafe { serialize_as(c, "fmi2SerializeFMUstate", state, buffer, size) }
+}
+
+/// [`serialize`] as `f` (FMI 3.0's name of the function).
+///
+/// # Safety
+/// See the module documentation.
+pub unsafe fn serialize_as<M: Model>(
+    c: Handle<'_, M>,
+    f: &'static str,
+    state: Fmi2FmuState,
+    buffer: *mut c_char,
+    size: usize,
+) -> Fmi2Status {
     let body = |comp: &mut Component<M>| {
         let saved = owned(comp, state, f)?;
         let need = serial::size(M::SERIALIZED_SIZE);
@@ -166,7 +225,7 @@ pub unsafe fn serialize<M: Model>(
         M::serialize(&saved.model, &mut model_bytes);
         let bytes = serial::seal(M::GUID, M::SERIAL_VERSION, saved.state, &model_bytes);
         // SAFETY: `buffer` holds `size` writable bytes by contract.
-        let out = unsafe { slice_mut(buffer as *mut u8, size, "fmi2SerializeFMUstate: buffer") }?;
+        let out = unsafe { slice_mut(buffer as *mut u8, size, format_args!("{f}: buffer")) }?;
         out[..bytes.len()].copy_from_slice(&bytes);
         Ok(Status::Ok)
     };
@@ -185,16 +244,36 @@ pub unsafe fn deserialize<M: Model>(
     size: usize,
     state: *mut Fmi2FmuState,
 ) -> Fmi2Status {
-    let f = "fmi2DeSerializeFMUstate";
+    // SAFETY: forwarded contract.
+    unsafe { deserialize_as(c, "fmi2DeSerializeFMUstate", buffer, size, state) }
+}
+
+/// [`deserialize`] as `f` (FMI 3.0's name of the function).
+///
+/// # Safety
+/// See the module documentation.
+pub unsafe fn deserialize_as<M: Model>(
+    c: Handle<'_, M>,
+    f: &'static str,
+    buffer: *const c_char,
+    size: usize,
+    state: *mut Fmi2FmuState,
+) -> Fmi2Status {
     let body = |comp: &mut Component<M>| {
         if buffer.is_null() {
             return Err(FmuError::refused(format!("{f}: buffer is NULL")));
         }
         // SAFETY: `buffer` holds `size` readable bytes by contract.
-        let bytes = unsafe { slice(buffer as *const u8, size, "fmi2DeSerializeFMUstate: buffer") }?;
+        let bytes = unsafe { slice(buffer as *const u8, size, format_args!("{f}: buffer")) }?;
+        // The envelope's refusals name FMI 2.0's function.
+        let named = |mut e: FmuError| {
+            e.message = e.message.replacen("fmi2DeSerializeFMUstate", f, 1);
+            e
+        };
         let (machine, model_bytes) =
-            serial::open(M::GUID, M::SERIAL_VERSION, M::SERIALIZED_SIZE, bytes)?;
-        let model = M::deserialize(model_bytes, machine).map_err(|why| serial::refused(&why))?;
+            serial::open(M::GUID, M::SERIAL_VERSION, M::SERIALIZED_SIZE, bytes).map_err(named)?;
+        let model =
+            M::deserialize(model_bytes, machine).map_err(|why| named(serial::refused(&why)))?;
         let saved = Saved {
             state: machine,
             model,
