@@ -17,34 +17,17 @@ pub const RAD_S_PER_RPM: f64 = PI / 30.0;
 /// Degrees in one radian (display factor of `deg` and `deg/s`).
 pub const DEG_PER_RAD: f64 = 180.0 / PI;
 
-/// A unit of the model description.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Unit {
-    /// Name, as the variables' `unit` attribute names it.
-    pub name: &'static str,
-    /// Exponents of the SI base units kg, m, s and of rad.
-    pub base: [i32; 4],
-    /// Value in base units of one of this unit (`BaseUnit factor`).
-    pub factor: f64,
-    /// Display units: (name, factor), a value shown in the display unit
-    /// being `factor` times the value in this unit.
-    pub display: &'static [(&'static str, f64)],
-}
+pub use fmi_layer::fmi2::xml::Unit;
 
 const fn unit(name: &'static str, base: [i32; 4]) -> Unit {
-    Unit {
-        name,
-        base,
-        factor: 1.0,
-        display: &[],
-    }
+    Unit::si(name, base)
 }
 
 /// The SI thrust-coefficient unit of `k_thrust`, N/(rad/s)².
 pub const THRUST_COEFFICIENT: &str = "N.s2/rad2";
 
 /// Units of the model description.
-pub const UNITS: [Unit; 21] = [
+pub const UNITS: [Unit; 22] = [
     unit("m", [0, 1, 0, 0]),
     Unit {
         display: &[("deg", DEG_PER_RAD)],
@@ -53,6 +36,7 @@ pub const UNITS: [Unit; 21] = [
     unit("s", [0, 0, 1, 0]),
     unit("m/s", [0, 1, -1, 0]),
     unit("m/s2", [0, 1, -2, 0]),
+    unit("m/s3", [0, 1, -3, 0]),
     Unit {
         display: &[("deg/s", DEG_PER_RAD), ("rpm", 1.0 / RAD_S_PER_RPM)],
         ..unit("rad/s", [0, 0, -1, 1])

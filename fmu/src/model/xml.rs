@@ -9,7 +9,8 @@ use super::variables::{
     direct_inputs, vr, Kind, Var, CONTROLLERS, GUID, MODEL_IDENTIFIER, SCENARIOS, UNITS, VARIABLES,
 };
 use super::CAPABILITIES;
-use fmi_layer::fmi2::{Causality, Value, Variability, LOG_CATEGORIES};
+use fmi_layer::fmi2::xml::{self, escape as esc, real, value as shown, ScalarVariable};
+use fmi_layer::fmi2::Causality;
 
 /// The FMU's version, the crate's (`version` in the model description).
 pub const VERSION: &str = env!("CARGO_PKG_VERSION");
@@ -34,206 +35,129 @@ pub const PLATFORMS: [(&str, &str); 2] = [
     ("win64", "64-bit Windows 10 or later"),
 ];
 
-fn esc(s: &str) -> String {
-    s.replace('&', "&amp;")
-        .replace('<', "&lt;")
-        .replace('>', "&gt;")
-        .replace('"', "&quot;")
-}
-
-/// Shortest text that parses back to the same `f64`.
-fn real(x: f64) -> String {
-    format!("{x:?}")
-}
-
-/// A start value as the model description writes it.
-fn shown(v: Value) -> String {
-    match v {
-        Value::Real(x) => real(x),
-        Value::Integer(k) => k.to_string(),
-        Value::Boolean(b) => b.to_string(),
-    }
-}
-
 fn causality(v: &Var) -> &'static str {
-    match v.causality {
-        Causality::Parameter => "parameter",
-        Causality::Input => "input",
-        Causality::Output => "output",
-        Causality::Local => "local",
-    }
+    xml::causality(v.causality)
 }
 
 fn variability(v: &Var) -> &'static str {
-    match v.variability {
-        Variability::Fixed => "fixed",
-        Variability::Tunable => "tunable",
-        Variability::Continuous => "continuous",
-        Variability::Discrete => "discrete",
-    }
-}
-
-/// The element of one interface, `name`, with the capability flags
-/// `attributes`, one to a line.
-fn interface(out: &mut String, name: &str, attributes: &[(&str, String)]) {
-    let _ = write!(out, "  <{name}\n    modelIdentifier=\"{MODEL_IDENTIFIER}\"");
-    for (attribute, value) in attributes {
-        let _ = write!(out, "\n    {attribute}=\"{value}\"");
-    }
-    out.push_str("/>\n");
+    xml::variability(v.variability)
 }
 
 /// The complete `modelDescription.xml`.
 pub fn model_description() -> String {
     let mut out = String::new();
-    let _ = writeln!(
-        out,
-        r#"<?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription
-  fmiVersion="2.0"
-  modelName="{MODEL_IDENTIFIER}"
-  guid="{GUID}"
-  description="{DESCRIPTION}"
-  author="{AUTHOR}"
-  version="{VERSION}"
-  copyright="{COPYRIGHT}"
-  license="{LICENSE}"
-  generationTool="auv-fmu {VERSION}"
-  variableNamingConvention="flat"
-  numberOfEventIndicators="0">"#
+    let tool = format!("auv-fmu {VERSION}");
+    xml::header(
+        &mut out,
+        &xml::Header {
+            model_identifier: MODEL_IDENTIFIER,
+            guid: GUID,
+            description: DESCRIPTION,
+            author: AUTHOR,
+            version: VERSION,
+            copyright: COPYRIGHT,
+            license: LICENSE,
+            generation_tool: &tool,
+            event_indicators: 0,
+        },
     );
     // The schema's order: the FMI Library (libcosim, OMSimulator, PyFMI)
     // skips a <ModelExchange> that follows <CoSimulation>.
-    interface(&mut out, "ModelExchange", &CAPABILITIES.model_exchange());
-    interface(&mut out, "CoSimulation", &CAPABILITIES.co_simulation());
-    out.push_str("  <UnitDefinitions>\n");
-    for u in UNITS {
-        let _ = write!(out, "    <Unit name=\"{}\">\n      <BaseUnit", u.name);
-        let [kg, m, s, rad] = u.base;
-        for (attr, e) in [("kg", kg), ("m", m), ("s", s), ("rad", rad)] {
-            if e != 0 {
-                let _ = write!(out, " {attr}=\"{e}\"");
-            }
-        }
-        if u.factor != 1.0 {
-            let _ = write!(out, " factor=\"{}\"", real(u.factor));
-        }
-        out.push_str("/>\n");
-        for (d, f) in u.display {
-            let _ = writeln!(
-                out,
-                "      <DisplayUnit name=\"{d}\" factor=\"{}\"/>",
-                real(*f)
-            );
-        }
-        out.push_str("    </Unit>\n");
-    }
-    out.push_str("  </UnitDefinitions>\n");
-    out.push_str("  <LogCategories>\n");
-    for (name, d) in LOG_CATEGORIES {
-        let _ = writeln!(
-            out,
-            "    <Category name=\"{name}\" description=\"{}\"/>",
-            esc(d)
-        );
-    }
-    out.push_str("  </LogCategories>\n");
-    let _ = writeln!(
-        out,
-        "  <DefaultExperiment startTime=\"0.0\" stopTime=\"500.0\" stepSize=\"0.01\"/>"
-    );
+    let me = CAPABILITIES.model_exchange();
+    xml::interface(&mut out, "ModelExchange", MODEL_IDENTIFIER, &me);
+    let cs = CAPABILITIES.co_simulation();
+    xml::interface(&mut out, "CoSimulation", MODEL_IDENTIFIER, &cs);
+    xml::unit_definitions(&mut out, &UNITS);
+    xml::log_categories(&mut out);
+    xml::default_experiment(&mut out, 0.0, 500.0, 0.01);
     out.push_str("  <ModelVariables>\n");
     for (i, v) in VARIABLES.iter().enumerate() {
-        let _ = writeln!(out, "    <!-- index {} -->", i + 1);
-        let _ = write!(
-            out,
-            "    <ScalarVariable name=\"{}\" valueReference=\"{}\" description=\"{}\" causality=\"{}\" variability=\"{}\"",
-            v.name,
-            v.vr,
-            esc(&v.full_description()),
-            causality(v),
-            variability(v)
-        );
-        if v.causality == Causality::Parameter {
-            out.push_str(" initial=\"exact\"");
-        }
-        out.push_str(">\n      ");
-        let start = match v.start {
-            Some(x) => format!(" start=\"{}\"", shown(x)),
-            None => String::new(),
-        };
-        match v.kind {
-            Kind::Real => {
-                out.push_str("<Real");
-                if let Some(u) = v.unit {
-                    let _ = write!(out, " unit=\"{u}\"");
-                }
-                if let Some(d) = v.display_unit {
-                    let _ = write!(out, " displayUnit=\"{d}\"");
-                }
-                if let Some(m) = v.min {
-                    let _ = write!(out, " min=\"{}\"", real(m));
-                }
-                if let Some(m) = v.max {
-                    let _ = write!(out, " max=\"{}\"", real(m));
-                }
-                if let Some(k) = vr::STATES.iter().position(|&s| s == v.vr) {
-                    let _ = write!(out, " nominal=\"{}\"", real(NOMINALS[k]));
-                }
-                if let Some(k) = derivative_of(v) {
-                    let _ = write!(out, " derivative=\"{}\"", vr::STATES[k] + 1);
-                }
-                let _ = writeln!(out, "{start}/>");
-            }
-            Kind::Choice(c) => {
-                let _ = writeln!(out, "<Integer min=\"1\" max=\"{}\"{start}/>", c.max());
-            }
-            Kind::Boolean => {
-                let _ = writeln!(out, "<Boolean{start}/>");
-            }
-            Kind::Count => {
-                let (lo, hi) = (v.min.unwrap_or_default(), v.max.unwrap_or_default());
-                let _ = writeln!(out, "<Integer min=\"{lo}\" max=\"{hi}\"/>");
-            }
-            Kind::Text(text) => {
-                let _ = writeln!(out, "<String start=\"{}\"/>", esc(text));
-            }
-        }
-        out.push_str("    </ScalarVariable>\n");
+        xml::scalar_variable(&mut out, i + 1, &row(v, &v.full_description()));
     }
-    out.push_str("  </ModelVariables>\n  <ModelStructure>\n    <Outputs>\n");
+    out.push_str("  </ModelVariables>\n");
     let index_of = |name: &str| VARIABLES.iter().position(|v| v.name == name).unwrap() + 1;
-    let outputs: Vec<_> = VARIABLES
+    let outputs: Vec<(usize, Vec<usize>)> = VARIABLES
         .iter()
         .enumerate()
         .filter(|(_, v)| v.causality == Causality::Output)
+        .map(|(i, v)| {
+            (
+                i + 1,
+                direct_inputs(v).iter().map(|n| index_of(n)).collect(),
+            )
+        })
         .collect();
-    for (i, v) in &outputs {
-        let deps: Vec<String> = direct_inputs(v)
-            .iter()
-            .map(|name| index_of(name).to_string())
-            .collect();
-        let _ = writeln!(
-            out,
-            "      <Unknown index=\"{}\" dependencies=\"{}\"/>",
-            i + 1,
-            deps.join(" ")
-        );
-    }
-    out.push_str("    </Outputs>\n    <Derivatives>\n");
-    for d in vr::DERIVATIVES {
-        let _ = writeln!(out, "      <Unknown index=\"{}\"/>", d + 1);
-    }
-    out.push_str("    </Derivatives>\n    <InitialUnknowns>\n");
+    let derivatives: Vec<usize> = vr::DERIVATIVES.iter().map(|&d| d as usize + 1).collect();
     // Outputs, then the states that are not outputs and the derivatives,
     // all calculated: in index order.
-    for (i, v) in VARIABLES.iter().enumerate() {
-        if v.causality.computed() {
-            let _ = writeln!(out, "      <Unknown index=\"{}\"/>", i + 1);
-        }
-    }
-    out.push_str("    </InitialUnknowns>\n  </ModelStructure>\n</fmiModelDescription>\n");
+    let initial: Vec<usize> = (0..VARIABLES.len())
+        .filter(|&i| VARIABLES[i].causality.computed())
+        .map(|i| i + 1)
+        .collect();
+    xml::model_structure(&mut out, &outputs, &derivatives, &initial);
+    out.push_str(xml::END);
     out
+}
+
+/// The row of `v` as the model description writes it: its type element's
+/// attributes from its kind, unit, bounds, nominal, derivative and start,
+/// with its `description`.
+fn row<'a>(v: &'a Var, description: &'a str) -> ScalarVariable<'a> {
+    let mut a: Vec<(&'static str, String)> = Vec::new();
+    let start = v.start.map(shown);
+    let type_name = match v.kind {
+        Kind::Real => {
+            if let Some(u) = v.unit {
+                a.push(("unit", u.to_owned()));
+            }
+            if let Some(d) = v.display_unit {
+                a.push(("displayUnit", d.to_owned()));
+            }
+            if let Some(m) = v.min {
+                a.push(("min", real(m)));
+            }
+            if let Some(m) = v.max {
+                a.push(("max", real(m)));
+            }
+            if let Some(k) = vr::STATES.iter().position(|&s| s == v.vr) {
+                a.push(("nominal", real(NOMINALS[k])));
+            }
+            if let Some(k) = derivative_of(v) {
+                a.push(("derivative", (vr::STATES[k] + 1).to_string()));
+            }
+            a.extend(start.map(|s| ("start", s)));
+            "Real"
+        }
+        Kind::Choice(c) => {
+            a.push(("min", "1".to_owned()));
+            a.push(("max", c.max().to_string()));
+            a.extend(start.map(|s| ("start", s)));
+            "Integer"
+        }
+        Kind::Boolean => {
+            a.extend(start.map(|s| ("start", s)));
+            "Boolean"
+        }
+        Kind::Count => {
+            let (lo, hi) = (v.min.unwrap_or_default(), v.max.unwrap_or_default());
+            a.push(("min", lo.to_string()));
+            a.push(("max", hi.to_string()));
+            "Integer"
+        }
+        Kind::Text(text) => {
+            a.push(("start", esc(text)));
+            "String"
+        }
+    };
+    ScalarVariable {
+        name: v.name,
+        vr: v.vr,
+        description,
+        causality: v.causality,
+        variability: v.variability,
+        type_name,
+        attributes: a,
+    }
 }
 
 /// The state whose derivative `v` is (its index in [`vr::STATES`]), if any.

@@ -119,6 +119,11 @@ pub unsafe fn instantiate<M: Model>(
                     )))
                 }
             };
+            if interface == Interface::ModelExchange && !M::MODEL_EXCHANGE {
+                return Err(FmuError::refused(
+                    "fmi2Instantiate: fmuType = fmi2ModelExchange refused: this FMU provides co-simulation only (its model description has no <ModelExchange>)",
+                ));
+            }
             if guid != M::GUID {
                 return Err(FmuError::refused(format!(
                     "fmi2Instantiate: wrong GUID {guid:?}; this FMU has {} (modelDescription.xml from another version?)",

@@ -13,6 +13,7 @@
 
 pub mod api;
 pub mod cabi;
+pub mod check;
 pub mod capabilities;
 pub mod component;
 pub mod error;
@@ -26,6 +27,7 @@ pub mod state_api;
 pub mod store;
 pub mod types;
 pub mod variable;
+pub mod xml;
 
 pub use capabilities::Capabilities;
 pub use error::{FmuError, Severity};

@@ -60,6 +60,10 @@ pub trait Model: Sized {
     const SERIAL_VERSION: u32;
     /// A saved FMU state (what `fmi2GetFMUstate` copies).
     type State: Clone;
+    /// Whether the FMU provides model exchange (its model description
+    /// has a `<ModelExchange>`); without it `fmi2Instantiate` refuses
+    /// `fmi2ModelExchange`. Every FMU of this layer provides co-simulation.
+    const MODEL_EXCHANGE: bool = true;
     /// Number of continuous states (model exchange, `nx`).
     const NX: usize;
     /// Number of event indicators (`numberOfEventIndicators`, `ni`).

@@ -1,0 +1,361 @@
+//! The parts of an FMI 2.0 `modelDescription.xml` that every model writes
+//! the same way: escaping, numbers, the root element, the interface
+//! elements with their capability flags, the unit definitions, the log
+//! categories, the default experiment, one `<ScalarVariable>` and the
+//! model structure. Each appends to a `String`; a model writes its
+//! description by calling them in the schema's order with its own table.
+
+use std::fmt::Write;
+
+use super::logger::LOG_CATEGORIES;
+use super::variable::{Causality, Value, Variability};
+
+/// `s` with the five characters XML reserves in attribute values escaped
+/// (`&`, `<`, `>`, `"`; `'` needs none inside `"`).
+pub fn escape(s: &str) -> String {
+    s.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
+        .replace('"', "&quot;")
+}
+
+/// The shortest text that parses back to the same `f64` (`1.0`, `0.01`,
+/// `1e-10`).
+pub fn real(x: f64) -> String {
+    format!("{x:?}")
+}
+
+/// A start value as a model description writes it.
+pub fn value(v: Value) -> String {
+    match v {
+        Value::Real(x) => real(x),
+        Value::Integer(k) => k.to_string(),
+        Value::Boolean(b) => b.to_string(),
+    }
+}
+
+/// The `causality` attribute of `c`.
+pub const fn causality(c: Causality) -> &'static str {
+    match c {
+        Causality::Parameter => "parameter",
+        Causality::Input => "input",
+        Causality::Output => "output",
+        Causality::Local => "local",
+    }
+}
+
+/// The `variability` attribute of `v`.
+pub const fn variability(v: Variability) -> &'static str {
+    match v {
+        Variability::Fixed => "fixed",
+        Variability::Tunable => "tunable",
+        Variability::Continuous => "continuous",
+        Variability::Discrete => "discrete",
+    }
+}
+
+/// The attributes of `<fmiModelDescription>` a model chooses.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Header<'a> {
+    /// `modelName`, also the `modelIdentifier` of the interfaces.
+    pub model_identifier: &'a str,
+    /// `guid`.
+    pub guid: &'a str,
+    /// `description` (escaped when written).
+    pub description: &'a str,
+    /// `author`.
+    pub author: &'a str,
+    /// `version`.
+    pub version: &'a str,
+    /// `copyright`.
+    pub copyright: &'a str,
+    /// `license`.
+    pub license: &'a str,
+    /// `generationTool`.
+    pub generation_tool: &'a str,
+    /// `numberOfEventIndicators`.
+    pub event_indicators: usize,
+}
+
+/// The XML declaration and the opening `<fmiModelDescription>` with one
+/// attribute to a line (`variableNamingConvention="flat"`).
+pub fn header(out: &mut String, h: &Header) {
+    let _ = writeln!(
+        out,
+        r#"<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription
+  fmiVersion="2.0"
+  modelName="{}"
+  guid="{}"
+  description="{}"
+  author="{}"
+  version="{}"
+  copyright="{}"
+  license="{}"
+  generationTool="{}"
+  variableNamingConvention="flat"
+  numberOfEventIndicators="{}">"#,
+        h.model_identifier,
+        h.guid,
+        escape(h.description),
+        escape(h.author),
+        h.version,
+        escape(h.copyright),
+        h.license,
+        escape(h.generation_tool),
+        h.event_indicators
+    );
+}
+
+/// The element of one interface, `name` (`ModelExchange`, `CoSimulation`),
+/// with `modelIdentifier` and the capability flags `attributes`
+/// ([`super::Capabilities::co_simulation`] and its kin), one to a line.
+/// A model with both writes `ModelExchange` first: the FMI Library
+/// (libcosim, OMSimulator, PyFMI) skips one that follows `CoSimulation`.
+pub fn interface(
+    out: &mut String,
+    name: &str,
+    model_identifier: &str,
+    attributes: &[(&str, String)],
+) {
+    let _ = write!(out, "  <{name}\n    modelIdentifier=\"{model_identifier}\"");
+    for (attribute, value) in attributes {
+        let _ = write!(out, "\n    {attribute}=\"{value}\"");
+    }
+    out.push_str("/>\n");
+}
+
+/// A unit of the model description.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Unit {
+    /// Name, as the variables' `unit` attribute names it.
+    pub name: &'static str,
+    /// Exponents of the SI base units kg, m, s and of rad.
+    pub base: [i32; 4],
+    /// Value in base units of one of this unit (`BaseUnit factor`).
+    pub factor: f64,
+    /// Display units: (name, factor), a value shown in the display unit
+    /// being `factor` times the value in this unit.
+    pub display: &'static [(&'static str, f64)],
+}
+
+impl Unit {
+    /// The unit `name` of the SI base exponents `base` (kg, m, s, rad),
+    /// factor 1, without display units.
+    pub const fn si(name: &'static str, base: [i32; 4]) -> Self {
+        Self {
+            name,
+            base,
+            factor: 1.0,
+            display: &[],
+        }
+    }
+}
+
+/// `<UnitDefinitions>` of `units`, in their order.
+pub fn unit_definitions(out: &mut String, units: &[Unit]) {
+    out.push_str("  <UnitDefinitions>\n");
+    for u in units {
+        let _ = write!(out, "    <Unit name=\"{}\">\n      <BaseUnit", u.name);
+        let [kg, m, s, rad] = u.base;
+        for (attr, e) in [("kg", kg), ("m", m), ("s", s), ("rad", rad)] {
+            if e != 0 {
+                let _ = write!(out, " {attr}=\"{e}\"");
+            }
+        }
+        if u.factor != 1.0 {
+            let _ = write!(out, " factor=\"{}\"", real(u.factor));
+        }
+        out.push_str("/>\n");
+        for (d, f) in u.display {
+            let _ = writeln!(
+                out,
+                "      <DisplayUnit name=\"{d}\" factor=\"{}\"/>",
+                real(*f)
+            );
+        }
+        out.push_str("    </Unit>\n");
+    }
+    out.push_str("  </UnitDefinitions>\n");
+}
+
+/// `<LogCategories>`: the layer's [`LOG_CATEGORIES`].
+pub fn log_categories(out: &mut String) {
+    out.push_str("  <LogCategories>\n");
+    for (name, d) in LOG_CATEGORIES {
+        let _ = writeln!(
+            out,
+            "    <Category name=\"{name}\" description=\"{}\"/>",
+            escape(d)
+        );
+    }
+    out.push_str("  </LogCategories>\n");
+}
+
+/// `<DefaultExperiment>` from `start` to `stop` by `step`, s.
+pub fn default_experiment(out: &mut String, start: f64, stop: f64, step: f64) {
+    let _ = writeln!(
+        out,
+        "  <DefaultExperiment startTime=\"{}\" stopTime=\"{}\" stepSize=\"{}\"/>",
+        real(start),
+        real(stop),
+        real(step)
+    );
+}
+
+/// One row of a model's table as the model description writes it.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ScalarVariable<'a> {
+    /// `name`.
+    pub name: &'a str,
+    /// `valueReference`.
+    pub vr: u32,
+    /// `description` (escaped when written).
+    pub description: &'a str,
+    /// `causality`; a parameter is written `initial="exact"`.
+    pub causality: Causality,
+    /// `variability`.
+    pub variability: Variability,
+    /// The type element's name: `Real`, `Integer`, `Boolean` or `String`.
+    pub type_name: &'static str,
+    /// The type element's attributes in order (`unit`, `min`, `start`
+    /// ...), their values as written (escape text with [`escape`]).
+    pub attributes: Vec<(&'static str, String)>,
+}
+
+/// `<ScalarVariable>` of `v`, the `index`-th (from 1) of
+/// `<ModelVariables>`, after a comment giving the index.
+pub fn scalar_variable(out: &mut String, index: usize, v: &ScalarVariable) {
+    let _ = writeln!(out, "    <!-- index {index} -->");
+    let _ = write!(
+        out,
+        "    <ScalarVariable name=\"{}\" valueReference=\"{}\" description=\"{}\" causality=\"{}\" variability=\"{}\"",
+        v.name,
+        v.vr,
+        escape(v.description),
+        causality(v.causality),
+        variability(v.variability)
+    );
+    if v.causality == Causality::Parameter {
+        out.push_str(" initial=\"exact\"");
+    }
+    let _ = write!(out, ">\n      <{}", v.type_name);
+    for (attribute, value) in &v.attributes {
+        let _ = write!(out, " {attribute}=\"{value}\"");
+    }
+    out.push_str("/>\n    </ScalarVariable>\n");
+}
+
+/// `<ModelStructure>`: the outputs (index, the indices they depend on
+/// directly), the derivatives and the initial unknowns, by index from 1.
+/// A list that is empty is left out, as the schema wants at least one
+/// `<Unknown>` in each element written.
+pub fn model_structure(
+    out: &mut String,
+    outputs: &[(usize, Vec<usize>)],
+    derivatives: &[usize],
+    initial_unknowns: &[usize],
+) {
+    out.push_str("  <ModelStructure>\n");
+    if !outputs.is_empty() {
+        out.push_str("    <Outputs>\n");
+        for (i, deps) in outputs {
+            let deps: Vec<String> = deps.iter().map(usize::to_string).collect();
+            let _ = writeln!(
+                out,
+                "      <Unknown index=\"{i}\" dependencies=\"{}\"/>",
+                deps.join(" ")
+            );
+        }
+        out.push_str("    </Outputs>\n");
+    }
+    for (element, list) in [
+        ("Derivatives", derivatives),
+        ("InitialUnknowns", initial_unknowns),
+    ] {
+        if list.is_empty() {
+            continue;
+        }
+        let _ = writeln!(out, "    <{element}>");
+        for i in list {
+            let _ = writeln!(out, "      <Unknown index=\"{i}\"/>");
+        }
+        let _ = writeln!(out, "    </{element}>");
+    }
+    out.push_str("  </ModelStructure>\n");
+}
+
+/// The end of the model description, after [`model_structure`].
+pub const END: &str = "</fmiModelDescription>\n";
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn text_and_numbers_as_xml_writes_them() {
+        assert_eq!(
+            escape(r#"a < b & "c" > d"#),
+            "a &lt; b &amp; &quot;c&quot; &gt; d"
+        );
+        assert_eq!(real(0.01), "0.01");
+        assert_eq!(real(500.0), "500.0");
+        assert_eq!(real(1e-10), "1e-10");
+        assert_eq!(value(Value::Integer(-3)), "-3");
+        assert_eq!(value(Value::Boolean(true)), "true");
+    }
+
+    #[test]
+    fn one_scalar_variable_with_its_type_element() {
+        let mut out = String::new();
+        scalar_variable(
+            &mut out,
+            2,
+            &ScalarVariable {
+                name: "k",
+                vr: 7,
+                description: "gain \"k\" < 1",
+                causality: Causality::Parameter,
+                variability: Variability::Fixed,
+                type_name: "Real",
+                attributes: vec![("unit", "1/s".into()), ("start", real(0.5))],
+            },
+        );
+        assert_eq!(
+            out,
+            "    <!-- index 2 -->\n    <ScalarVariable name=\"k\" valueReference=\"7\" \
+             description=\"gain &quot;k&quot; &lt; 1\" causality=\"parameter\" variability=\"fixed\" \
+             initial=\"exact\">\n      <Real unit=\"1/s\" start=\"0.5\"/>\n    </ScalarVariable>\n"
+        );
+    }
+
+    #[test]
+    fn empty_lists_of_the_model_structure_are_left_out() {
+        let mut out = String::new();
+        model_structure(&mut out, &[(3, vec![1, 2])], &[], &[3]);
+        assert_eq!(
+            out,
+            "  <ModelStructure>\n    <Outputs>\n      <Unknown index=\"3\" dependencies=\"1 2\"/>\n    \
+             </Outputs>\n    <InitialUnknowns>\n      <Unknown index=\"3\"/>\n    </InitialUnknowns>\n  \
+             </ModelStructure>\n"
+        );
+    }
+
+    #[test]
+    fn units_with_display_units_and_factors() {
+        let mut out = String::new();
+        unit_definitions(
+            &mut out,
+            &[Unit {
+                display: &[("deg", 2.0)],
+                factor: 0.5,
+                ..Unit::si("rad", [0, 0, 0, 1])
+            }],
+        );
+        assert_eq!(
+            out,
+            "  <UnitDefinitions>\n    <Unit name=\"rad\">\n      <BaseUnit rad=\"1\" factor=\"0.5\"/>\n      \
+             <DisplayUnit name=\"deg\" factor=\"2.0\"/>\n    </Unit>\n  </UnitDefinitions>\n"
+        );
+    }
+}
