@@ -39,11 +39,14 @@ class StateAndExchangeCalls:
         self.note(f"fmi2SetFMUstate({'NULL' if inst is None else hex(inst[0])}, {st})")
         s = self.status("fmi2SetFMUstate", self.f["fmi2SetFMUstate"](inst[0] if inst else None, st))
         if inst and s == 0:
-            t = C.c_double()
-            if self.f["fmi2GetRealStatus"](inst[0], 2, C.byref(t)) == 0:
-                inst[1] = t.value
-            else:
-                inst[1] = math.nan  # unknown; DoStep with it is refused
+            inst[1] = self.time_of(inst[0], st)
+
+    def time_of(self, c, st):
+        """The time of instance `c` just restored to the state `st`: its
+        last successful time (fmi2GetRealStatus), NaN if unknown (DoStep
+        with it is refused)."""
+        t = C.c_double()
+        return t.value if self.f["fmi2GetRealStatus"](c, 2, C.byref(t)) == 0 else math.nan
 
     def free_state(self):
         inst = self.comp()

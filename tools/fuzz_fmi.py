@@ -46,15 +46,18 @@ OPEN_LOOP = SELECTOR_VALUES.value("controller", "open_loop")
 COMPENSATED = SELECTOR_VALUES.value("controller", "compensated")
 # The current's inputs and the compensated law's extension rates, set by
 # an operation of their own.
-CURRENT = [VR["current_speed"], VR["current_direction"]]
-EXTENSION_RATES = [VR["K_int"], VR["K_cur"]]
+CURRENT_AND_RATES = ["current_speed", "current_direction", "K_int", "K_cur"]
+CURRENT = [VR[n] for n in CURRENT_AND_RATES[:2]]
 
 
 class Child(StateAndExchangeCalls):
     """Runs `calls` random calls with `rng`, writing each to `trace` first."""
 
+    # Value references past the last one are unknown to the FMU.
+    n_vars = N_VARS
+
     def __init__(self, lib_path, rng, trace):
-        self.f = bind(C.CDLL(lib_path))
+        self.f = self.load(lib_path)
         self.rng = rng
         self.trace = trace
         self.messages = 0
@@ -68,6 +71,10 @@ class Child(StateAndExchangeCalls):
         self.per_fn = {}
         self.ncalls = 0  # FMI function calls made
         self.current_sets = [0, 0]  # current or extension rate: accepted, refused, read back
+
+    def load(self, lib_path):
+        """{name: function} of the library at `lib_path`."""
+        return bind(C.CDLL(lib_path))
 
     def _log(self, env, name, status, category, message):
         assert category is not None and message is not None
@@ -109,9 +116,9 @@ class Child(StateAndExchangeCalls):
             if r < 0.8:
                 out.append(self.rng.choice(pool))
             elif r < 0.9:
-                out.append(self.rng.randrange(N_VARS))
+                out.append(self.rng.randrange(self.n_vars))
             else:
-                out.append(self.rng.choice([N_VARS, 1000, 2**31, 2**32 - 1]))
+                out.append(self.rng.choice([self.n_vars, 1000, 2**31, 2**32 - 1]))
         return out
 
     def array(self, ctype, values, null_ok=True):
@@ -254,24 +261,38 @@ class Child(StateAndExchangeCalls):
         was accepted, the one before if it was refused."""
         inst = self.comp()
         c = inst[0] if inst else None
-        vr = self.rng.choice(CURRENT + EXTENSION_RATES)
+        vr = self.rng.choice([self.vr[n] for n in CURRENT_AND_RATES])
         if self.rng.random() < 0.6:
-            x = self.rng.uniform(0.0, 2.0) if vr != VR["current_direction"] else self.rng.uniform(-10.0, 10.0)
+            x = self.rng.uniform(0.0, 2.0) if vr != self.vr["current_direction"] else self.rng.uniform(-10.0, 10.0)
         else:
             x = self.rng.choice([-0.1, -5e-324, 2.0, 2.0000000001, 3.0, 100.0, 1e300, math.nan, math.inf, -math.inf, 0.0])
         va = (C.c_uint * 1)(vr)
         before, after = (C.c_double * 1)(), (C.c_double * 1)()
-        read = lambda out: c is not None and self.f["fmi2GetReal"](c, va, 1, out) == 0
+        read = lambda out: c is not None and self.get_reals(c, va, 1, out) == 0
         had = read(before)
-        self.note(f"fmi2SetReal({'NULL' if c is None else hex(c)}, vr=[{vr}] ({VARIABLES[vr].name}), value=[{number(x)}])")
-        s = self.status("fmi2SetReal", self.f["fmi2SetReal"](c, va, 1, (C.c_double * 1)(x)))
+        self.note(f"{self.SET_REAL}({'NULL' if c is None else hex(c)}, vr=[{vr}] ({self.variables[vr].name}), value=[{number(x)}])")
+        s = self.status(self.SET_REAL, self.set_reals(c, va, 1, (C.c_double * 1)(x)))
         if had and read(after):
             self.current_sets[0 if s == 0 else 1] += 1
             want = x if s == 0 else before[0]
             if not (after[0] == want or (math.isnan(want) and math.isnan(after[0]))):
-                raise AssertionError(f"{VARIABLES[vr].name}: set {x} (status {s}), was {before[0]}, reads {after[0]}")
+                raise AssertionError(f"{self.variables[vr].name}: set {x} (status {s}), was {before[0]}, reads {after[0]}")
             if s == 0 and not math.isfinite(x):
-                raise AssertionError(f"{VARIABLES[vr].name} = {x} accepted")
+                raise AssertionError(f"{self.variables[vr].name} = {x} accepted")
+
+    # The function that sets Reals, and the variables, as the operations
+    # above name them; a harness of FMI 3.0 has its own.
+    SET_REAL = "fmi2SetReal"
+    variables = VARIABLES
+    vr = VR
+
+    def get_reals(self, c, vrs, n, out):
+        """fmi2GetReal of `n` value references into `out`: the status."""
+        return self.f["fmi2GetReal"](c, vrs, n, out)
+
+    def set_reals(self, c, vrs, n, values):
+        """fmi2SetReal of `n` value references: the status."""
+        return self.f["fmi2SetReal"](c, vrs, n, values)
 
     def get_real(self):
         def check(v, x):
@@ -325,9 +346,11 @@ class Child(StateAndExchangeCalls):
             self.f["fmi2FreeInstance"](inst[0])
 
 
-def child(args):
+def child(args, make=Child):
+    """Runs one child's calls (`make` builds it) and prints its counts as
+    JSON."""
     with open(args.trace, "w") as trace:
-        ch = Child(args.lib, random.Random(args.seed), trace)
+        ch = make(args.lib, random.Random(args.seed), trace)
         for _ in range(args.calls):
             ch.call()
         ch.finish()
@@ -335,13 +358,15 @@ def child(args):
                       "current_sets": ch.current_sets}))
 
 
-def parent(args):
+def parent(args, script=__file__):
+    """Runs the children, each `script --child`, and prints the summary;
+    the exit status."""
     total, statuses, failures, messages, per_fn, current_sets = 0, {}, [], 0, {}, [0, 0]
     with tempfile.TemporaryDirectory() as tmp:
         for k in range(args.children):
             seed = args.seed + k
             trace = os.path.join(tmp, f"trace{seed}.txt")
-            cmd = [sys.executable, __file__, "--child", "--lib", args.lib, "--seed", str(seed), "--calls", str(args.calls), "--trace", trace]
+            cmd = [sys.executable, script, "--child", "--lib", args.lib, "--seed", str(seed), "--calls", str(args.calls), "--trace", trace]
             try:
                 p = subprocess.run(cmd, capture_output=True, text=True, timeout=args.timeout)
                 kind = None
@@ -379,8 +404,10 @@ def parent(args):
     return 1 if failures else 0
 
 
-def main():
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+def main(make=Child, script=__file__, doc=__doc__):
+    """The command line of a harness: its children built by `make`, run
+    as `script --child`; `doc` its help."""
+    ap = argparse.ArgumentParser(description=doc, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--lib", required=True)
     ap.add_argument("--seed", type=int, default=1)
     ap.add_argument("--children", type=int, default=10)
@@ -391,9 +418,9 @@ def main():
     ap.add_argument("--trace")
     args = ap.parse_args()
     if args.child:
-        child(args)
+        child(args, make)
         return 0
-    return parent(args)
+    return parent(args, script)
 
 
 if __name__ == "__main__":
