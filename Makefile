@@ -12,6 +12,8 @@ VENV := .venv
 VPY := $(VENV)/bin/python
 DIST := dist
 FMU := $(DIST)/AuvTracking.fmu
+# The mission FMU (fmu/mission/, docs/mission-fmu.md), packaged beside it.
+MISSION := $(DIST)/AuvMission.fmu
 WASM_TARGET := wasm32-unknown-unknown
 
 .PHONY: demo test check fmu venv report bench wasm-core rust-test pytest apt-deps clean \
@@ -77,6 +79,9 @@ wasm-core: wasm-target
 #                                     so it loads on glibc 2.17 and later
 #   binaries/win64/AuvTracking.dll    target $(WIN_TARGET), linked by Debian's
 #                                     mingw-w64; imports only system DLLs
+# dist/AuvMission.fmu, the mission FMU, is built beside it the same way
+# (AuvMission.so, AuvMission.dll; its committed model description in
+# modelDescription/AuvMission/).
 # `make demo` packages linux64 alone (FMU_PLATFORMS=linux64), which spares a
 # first run the Windows toolchain; `make fmu` and `make test` package both.
 # The host build (target/release) runs auv-fmu-files and the Rust tests.
@@ -85,25 +90,32 @@ LINUX_GLIBC := 2.17
 WIN_TARGET := x86_64-pc-windows-gnu
 FMU_PLATFORMS ?= linux64 win64
 fmu: fmu-deps
-	cargo build -q --release -p auv-fmu
-	rm -rf $(DIST)/fmu && mkdir -p $(DIST)/fmu/documentation
+	cargo build -q --release -p auv-fmu -p auv-mission
+	rm -rf $(DIST)/fmu $(DIST)/mission && mkdir -p $(DIST)/fmu/documentation $(DIST)/mission/documentation
 	cargo run -q --release -p auv-fmu --bin auv-fmu-files model-description $(DIST)/fmu/modelDescription.xml
 	cmp $(DIST)/fmu/modelDescription.xml modelDescription/modelDescription.xml
 	cargo run -q --release -p auv-fmu --bin auv-fmu-files documentation $(DIST)/fmu/documentation/index.html
+	cargo run -q --release -p auv-mission --bin auv-mission-files model-description $(DIST)/mission/modelDescription.xml
+	cmp $(DIST)/mission/modelDescription.xml modelDescription/AuvMission/modelDescription.xml
+	cargo run -q --release -p auv-mission --bin auv-mission-files documentation $(DIST)/mission/documentation/index.html
 ifneq ($(filter linux64,$(FMU_PLATFORMS)),)
-	CARGO_ZIGBUILD_PYTHON_PATH=$(CURDIR)/$(VPY) $(VENV)/bin/cargo-zigbuild zigbuild -q --release -p auv-fmu --lib \
+	CARGO_ZIGBUILD_PYTHON_PATH=$(CURDIR)/$(VPY) $(VENV)/bin/cargo-zigbuild zigbuild -q --release -p auv-fmu -p auv-mission --lib \
 	  --target $(LINUX_TARGET).$(LINUX_GLIBC)
-	mkdir -p $(DIST)/fmu/binaries/linux64
+	mkdir -p $(DIST)/fmu/binaries/linux64 $(DIST)/mission/binaries/linux64
 	cp target/$(LINUX_TARGET)/release/libauv_fmu.so $(DIST)/fmu/binaries/linux64/AuvTracking.so
+	cp target/$(LINUX_TARGET)/release/libauv_mission.so $(DIST)/mission/binaries/linux64/AuvMission.so
 endif
 ifneq ($(filter win64,$(FMU_PLATFORMS)),)
-	cargo build -q --release -p auv-fmu --lib --target $(WIN_TARGET)
-	mkdir -p $(DIST)/fmu/binaries/win64
+	cargo build -q --release -p auv-fmu -p auv-mission --lib --target $(WIN_TARGET)
+	mkdir -p $(DIST)/fmu/binaries/win64 $(DIST)/mission/binaries/win64
 	cp target/$(WIN_TARGET)/release/auv_fmu.dll $(DIST)/fmu/binaries/win64/AuvTracking.dll
+	cp target/$(WIN_TARGET)/release/auv_mission.dll $(DIST)/mission/binaries/win64/AuvMission.dll
 endif
 	rm -f $(FMU)
 	cd $(DIST)/fmu && $(PYTHON) -m zipfile -c ../AuvTracking.fmu modelDescription.xml binaries documentation
-	@echo "wrote $(FMU) ($(FMU_PLATFORMS))"
+	rm -f $(MISSION)
+	cd $(DIST)/mission && $(PYTHON) -m zipfile -c ../AuvMission.fmu modelDescription.xml binaries documentation
+	@echo "wrote $(FMU) and $(MISSION) ($(FMU_PLATFORMS))"
 
 # What the builds need, each installed only when missing: zig and
 # cargo-zigbuild (the ziglang and cargo-zigbuild wheels at the versions

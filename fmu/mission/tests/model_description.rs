@@ -1,0 +1,35 @@
+//! The committed `modelDescription/AuvMission/modelDescription.xml` is
+//! exactly what the variable table generates.
+
+use auv_mission::variables::VARIABLES;
+
+#[test]
+fn committed_model_description_matches_the_variable_table() {
+    let path = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../modelDescription/AuvMission/modelDescription.xml"
+    );
+    let committed = std::fs::read_to_string(path).expect("modelDescription.xml");
+    let generated = auv_mission::xml::model_description();
+    assert!(
+        committed == generated,
+        "modelDescription/AuvMission/modelDescription.xml is out of date: run \
+         `cargo run -p auv-mission --bin auv-mission-files model-description \
+         modelDescription/AuvMission/modelDescription.xml`"
+    );
+}
+
+#[test]
+fn every_variable_once_with_its_value_reference() {
+    let xml = auv_mission::xml::model_description();
+    for v in &VARIABLES {
+        let needle = format!("name=\"{}\" valueReference=\"{}\"", v.name, v.vr);
+        assert_eq!(xml.matches(&needle).count(), 1, "{}", v.name);
+    }
+    for (attr, value) in [
+        ("version", env!("CARGO_PKG_VERSION")),
+        ("license", env!("CARGO_PKG_LICENSE")),
+    ] {
+        assert!(xml.contains(&format!("\n  {attr}=\"{value}\"")), "{attr}");
+    }
+}

@@ -1,0 +1,176 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription
+  fmiVersion="2.0"
+  modelName="AuvMission"
+  guid="{5b0e3c1e-8a4f-4d39-9c57-2f6a1d7e4b90}"
+  description="Reference trajectory of the JUBILEE AUV (a preset or a waypoint mission) as the vehicle FMU's reference inputs"
+  author="the auv-tracking contributors"
+  version="0.1.0"
+  copyright="Copyright 2026 the auv-tracking contributors"
+  license="MIT OR Apache-2.0"
+  generationTool="auv-mission 0.1.0"
+  variableNamingConvention="flat"
+  numberOfEventIndicators="0">
+  <CoSimulation
+    modelIdentifier="AuvMission"
+    needsExecutionTool="false"
+    canHandleVariableCommunicationStepSize="true"
+    canInterpolateInputs="false"
+    maxOutputDerivativeOrder="0"
+    canRunAsynchronuously="false"
+    canBeInstantiatedOnlyOncePerProcess="false"
+    canNotUseMemoryManagementFunctions="true"
+    canGetAndSetFMUstate="true"
+    canSerializeFMUstate="true"
+    providesDirectionalDerivative="false"/>
+  <UnitDefinitions>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+    </Unit>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+      <DisplayUnit name="deg" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+    </Unit>
+    <Unit name="m/s">
+      <BaseUnit m="1" s="-1"/>
+    </Unit>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
+    </Unit>
+    <Unit name="m/s3">
+      <BaseUnit m="1" s="-3"/>
+    </Unit>
+    <Unit name="rad/s">
+      <BaseUnit s="-1" rad="1"/>
+      <DisplayUnit name="deg/s" factor="57.29577951308232"/>
+    </Unit>
+  </UnitDefinitions>
+  <LogCategories>
+    <Category name="logStatusError" description="errors and fatal errors; always reported, whatever fmi2SetDebugLogging says"/>
+    <Category name="logStatusDiscard" description="why a call returned fmi2Discard; always reported"/>
+    <Category name="logStatusWarning" description="warnings, such as a thruster reaching max_thrust or a start value that is set but not used; on unless fmi2SetDebugLogging switches it off"/>
+    <Category name="logCalls" description="every FMI function call, with its arguments"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0.0" stopTime="900.0" stepSize="0.01"/>
+  <ModelVariables>
+    <!-- index 1 -->
+    <ScalarVariable name="scenario" valueReference="0" description="reference trajectory: 1 circle, 2 sinusoid, 3 circle_as_printed, 4 sinusoid_as_printed, 5 straight, 6 survey, 7 zigzag, 8 waypoints" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="8" start="1"/>
+    </ScalarVariable>
+    <!-- index 2 -->
+    <ScalarVariable name="waypoints" valueReference="1" description="the waypoints of scenario = waypoints, in m: &quot;x1, y1; x2, y2; ...&quot;, 2 to 64 points (default: the survey's)" causality="parameter" variability="fixed" initial="exact">
+      <String start="-34.8, 0; 109.42876039924323, 0; 109.42876039924323, 20; -9.428760399243224, 20; -9.428760399243224, 40; 109.42876039924323, 40; 109.42876039924323, 60; -9.428760399243224, 60; -9.428760399243224, 80; 109.42876039924323, 80; 109.42876039924323, 100; 0, 100"/>
+    </ScalarVariable>
+    <!-- index 3 -->
+    <ScalarVariable name="accel" valueReference="2" description="acceleration of the start phase, x_d = accel s^2 / 2" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s2" min="0.0" max="100.0" start="0.02"/>
+    </ScalarVariable>
+    <!-- index 4 -->
+    <ScalarVariable name="accel_time" valueReference="3" description="length of the acceleration phase" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0.0" max="1000000.0" start="50.0"/>
+    </ScalarVariable>
+    <!-- index 5 -->
+    <ScalarVariable name="radius" valueReference="4" description="circle radius R (scenario = circle)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.0" max="1000000.0" start="25.0"/>
+    </ScalarVariable>
+    <!-- index 6 -->
+    <ScalarVariable name="rate" valueReference="5" description="circle angular rate w (scenario = circle); positive turns towards -y" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" displayUnit="deg/s" min="-100.0" max="100.0" start="0.04"/>
+    </ScalarVariable>
+    <!-- index 7 -->
+    <ScalarVariable name="y_offset" valueReference="6" description="offset subtracted from y_d of the circle (scenario = circle); R keeps it continuous" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="-1000000.0" max="1000000.0" start="25.0"/>
+    </ScalarVariable>
+    <!-- index 8 -->
+    <ScalarVariable name="amplitude" valueReference="7" description="sinusoid amplitude A (scenario = sinusoid)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="-1000000.0" max="1000000.0" start="10.0"/>
+    </ScalarVariable>
+    <!-- index 9 -->
+    <ScalarVariable name="wavenumber" valueReference="8" description="sinusoid phase rate k in q = s - accel_time (scenario = sinusoid)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" min="-100.0" max="100.0" start="0.032"/>
+    </ScalarVariable>
+    <!-- index 10 -->
+    <ScalarVariable name="cruise_speed" valueReference="9" description="cruise speed of a waypoint mission (scenario = survey, zigzag, waypoints)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" min="0.2" max="2.0" start="1.0"/>
+    </ScalarVariable>
+    <!-- index 11 -->
+    <ScalarVariable name="turn_radius" valueReference="10" description="turn radius of a waypoint mission, the bound 1/R on its curvature (scenario = survey, zigzag, waypoints); 0: the model's default, the smallest radius whose steady turn at the cruise speed keeps within 80 % of the thrust rating (5.74 m at 1 m/s)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0.0" max="1000.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 12 -->
+    <ScalarVariable name="x_ref" valueReference="11" description="reference position x_d, earth frame" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 13 -->
+    <ScalarVariable name="y_ref" valueReference="12" description="reference position y_d, earth frame" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 14 -->
+    <ScalarVariable name="vx_ref" valueReference="13" description="first time derivative of x_d" causality="output" variability="continuous">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 15 -->
+    <ScalarVariable name="vy_ref" valueReference="14" description="first time derivative of y_d" causality="output" variability="continuous">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 16 -->
+    <ScalarVariable name="ax_ref" valueReference="15" description="second time derivative of x_d" causality="output" variability="continuous">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 17 -->
+    <ScalarVariable name="ay_ref" valueReference="16" description="second time derivative of y_d" causality="output" variability="continuous">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 18 -->
+    <ScalarVariable name="jx_ref" valueReference="17" description="third time derivative of x_d" causality="output" variability="continuous">
+      <Real unit="m/s3"/>
+    </ScalarVariable>
+    <!-- index 19 -->
+    <ScalarVariable name="jy_ref" valueReference="18" description="third time derivative of y_d" causality="output" variability="continuous">
+      <Real unit="m/s3"/>
+    </ScalarVariable>
+    <!-- index 20 -->
+    <ScalarVariable name="psi_d" valueReference="19" description="path heading psi_d (eq. 14), atan2 of the reference's velocity, as the vehicle FMU's output psi_d" causality="output" variability="continuous">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <!-- index 21 -->
+    <ScalarVariable name="leg" valueReference="20" description="the waypoint leg of the reference, 1-based (leg i joins waypoints i - 1 and i; a turn counts as the leg it leads into), as the vehicle FMU's output leg; 0 where the scenario has no waypoints" causality="output" variability="discrete">
+      <Integer min="0" max="63"/>
+    </ScalarVariable>
+    <!-- index 22 -->
+    <ScalarVariable name="done" valueReference="21" description="the mission is over: the reference has passed the last waypoint (scenario = survey, zigzag, waypoints); always false for the endless trajectories" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="12" dependencies=""/>
+      <Unknown index="13" dependencies=""/>
+      <Unknown index="14" dependencies=""/>
+      <Unknown index="15" dependencies=""/>
+      <Unknown index="16" dependencies=""/>
+      <Unknown index="17" dependencies=""/>
+      <Unknown index="18" dependencies=""/>
+      <Unknown index="19" dependencies=""/>
+      <Unknown index="20" dependencies=""/>
+      <Unknown index="21" dependencies=""/>
+      <Unknown index="22" dependencies=""/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="12"/>
+      <Unknown index="13"/>
+      <Unknown index="14"/>
+      <Unknown index="15"/>
+      <Unknown index="16"/>
+      <Unknown index="17"/>
+      <Unknown index="18"/>
+      <Unknown index="19"/>
+      <Unknown index="20"/>
+      <Unknown index="21"/>
+      <Unknown index="22"/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>
