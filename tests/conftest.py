@@ -13,6 +13,7 @@ from fmpy.fmi1 import FMICallException
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 FMU = ROOT / "dist" / "AuvTracking.fmu"
+MISSION = ROOT / "dist" / "AuvMission.fmu"
 sys.path.insert(0, str(ROOT / "tools"))
 
 
@@ -22,6 +23,14 @@ def fmu_path():
     if not FMU.exists():
         subprocess.run(["make", "-C", str(ROOT), "fmu"], check=True)
     return str(FMU)
+
+
+@pytest.fixture(scope="session")
+def mission_path(fmu_path):
+    """dist/AuvMission.fmu, the mission FMU, which `make fmu` builds with
+    the vehicle's."""
+    assert MISSION.exists(), f"{MISSION} is missing: run `make fmu`"
+    return str(MISSION)
 
 
 @pytest.fixture(scope="session")

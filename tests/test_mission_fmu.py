@@ -1,0 +1,129 @@
+"""The mission FMU, dist/AuvMission.fmu: it validates, its outputs are the
+vehicle FMU's own reference bit for bit (x_ref, y_ref, psi_d, leg against
+the vehicle's x_d, y_d, psi_d, leg, stepped together at 0.01 s), `done`
+turns true at the step the reference passes the last waypoint and not
+before, and bad waypoints are refused with the core's message."""
+
+import pathlib
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+from fmpy import read_model_description
+from fmpy.validation import validate_fmu
+
+from auvfmu.session import Session
+from auvfmu.stepping import record
+
+STEP = 0.01
+# A mission of three waypoints: east 60 m, then north 40 m.
+L_MISSION = "0, 0; 60, 0; 60, 40"
+
+
+def test_validate_fmu_reports_no_problem(mission_path):
+    assert validate_fmu(mission_path) == []
+
+
+def test_fmutool_check_passes(mission_path):
+    out = subprocess.run(
+        [str(pathlib.Path(sys.executable).parent / "fmutool"), "-input", mission_path, "-check"],
+        capture_output=True, text=True, timeout=120,
+    )
+    text = out.stdout + out.stderr
+    assert out.returncode == 0, text
+    assert "This FMU seems to be compliant with FMI-2.0." in text, text
+    assert "No semantic error" in text, text
+    assert "ERROR" not in text, text
+
+
+def test_co_simulation_only_with_the_reference_outputs(mission_path):
+    md = read_model_description(mission_path)
+    assert md.modelExchange is None and md.coSimulation.modelIdentifier == "AuvMission"
+    outputs = [(v.name, v.unit, v.type) for v in md.modelVariables if v.causality == "output"]
+    assert outputs == [
+        ("x_ref", "m", "Real"), ("y_ref", "m", "Real"), ("vx_ref", "m/s", "Real"), ("vy_ref", "m/s", "Real"),
+        ("ax_ref", "m/s2", "Real"), ("ay_ref", "m/s2", "Real"), ("jx_ref", "m/s3", "Real"), ("jy_ref", "m/s3", "Real"),
+        ("psi_d", "rad", "Real"), ("leg", None, "Integer"), ("done", None, "Boolean"),
+    ]
+
+
+def _run(path, start, n, names, flags):
+    """Steps a started session of `path` n times by STEP; the Reals `names`
+    and the Integer/Boolean `flags` before the first step and after each."""
+    s = Session(path, name=pathlib.Path(path).stem)
+    s.start(start, stop=n * STEP)
+    read = {"leg": s.fmu.getInteger, "done": s.fmu.getBoolean}
+    ints = np.empty((n + 1, len(flags)), dtype=np.int64)
+
+    def flags_at(i):
+        ints[i] = [read[f]([s.vr[f]])[0] for f in flags]
+
+    flags_at(0)
+    values, taken = record(s, names, n, STEP, after_step=flags_at)
+    assert taken == n, s.errors()
+    s.close()
+    return values, ints
+
+
+# (vehicle's start values, mission's, steps, the last waypoint, the last leg's
+# direction): the survey past its end (826.7 s), the circle, and a mission
+# of the String parameter.
+CASES = {
+    "survey": ({"scenario": "survey"}, {"scenario": "survey"}, 83_000, (0.0, 100.0), (-1.0, 0.0)),
+    "circle": ({"scenario": "circle"}, {"scenario": "circle"}, 20_000, None, None),
+    "waypoints": ({"scenario": "waypoints", "waypoints": L_MISSION}, {"scenario": "waypoints", "waypoints": L_MISSION},
+                  20_000, (60.0, 40.0), (0.0, 1.0)),
+}
+
+
+@pytest.mark.parametrize("case", list(CASES))
+def test_outputs_are_the_vehicles_reference_bit_for_bit_and_done_at_the_end(fmu_path, mission_path, case):
+    vehicle_start, mission_start, n, last, direction = CASES[case]
+    auv, auv_leg = _run(fmu_path, vehicle_start, n, ["x_d", "y_d", "psi_d"], ["leg"])
+    ref, flags = _run(mission_path, mission_start, n, ["x_ref", "y_ref", "psi_d", "vx_ref", "vy_ref"], ["leg", "done"])
+    # Bit for bit, at every one of the n + 1 communication points.
+    assert np.array_equal(auv.view(np.uint64), ref[:, :3].view(np.uint64))
+    assert np.array_equal(auv_leg[:, 0], flags[:, 0])
+    # psi_d is the heading of the reference's velocity.
+    moving = np.hypot(ref[:, 3], ref[:, 4]) > 0.1
+    assert np.allclose(np.arctan2(ref[moving, 4], ref[moving, 3]), ref[moving, 2], atol=1e-12)
+    done = flags[:, 1].astype(bool)
+    if last is None:
+        assert not done.any() and not flags[:, 0].any()
+        return
+    # done from the first point where the reference is at or past the last
+    # waypoint along the last leg, and at every point after it.
+    beyond = (ref[:, 0] - last[0]) * direction[0] + (ref[:, 1] - last[1]) * direction[1]
+    first = int(np.argmax(done))
+    assert done[first:].all() and not done[:first].any()
+    assert beyond[first] >= -1e-9 and beyond[first - 1] < 0, (beyond[first - 1], beyond[first])
+    assert flags[-1, 0] == flags[:, 0].max() == (12 - 1 if case == "survey" else 2)
+    print(f"{case}: done from t = {first * STEP:.2f} s, {beyond[first]:.4f} m past the last waypoint")
+
+
+def test_bad_waypoints_are_refused_with_the_cores_message(mission_path, expect_error):
+    s = Session(mission_path, name="bad")
+    s.fmu.setupExperiment(startTime=0.0)
+    s.fmu.enterInitializationMode()
+    expect_error(s, lambda: s.set("waypoints", "0,0; 100,abc"),
+                 'waypoints refused at character 9 (point 2): "abc" is not a number')
+    expect_error(s, lambda: s.set("scenario", 9), "scenario = 9 refused: not one of 1..8")
+    expect_error(s, lambda: s.set("cruise_speed", 5.0), "cruise_speed = 5 refused: above its maximum 2")
+    # Text that parses but a mission the core refuses: at the end of
+    # initialization, naming the waypoint.
+    s.set("scenario", "waypoints")
+    s.set("waypoints", "0, 0; 100, 0; 0, 1")
+    text = expect_error(s, s.fmu.exitInitializationMode, "waypoint")
+    print(text)
+    s.fmu.freeInstance()
+
+
+def test_model_exchange_is_refused_at_instantiation(mission_path):
+    from fmpy.fmi2 import FMU2Model
+
+    s = Session(mission_path, name="me", instantiate=False)
+    model = FMU2Model(guid=s.md.guid, unzipDirectory=s.unzipdir, modelIdentifier="AuvMission", instanceName="me")
+    with pytest.raises(Exception):
+        model.instantiate(callbacks=s.callbacks)
+    assert any("provides co-simulation only" in m[2] for m in s.messages), s.messages
