@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="AuvTracking"
-  guid="{c9aa1144-f9d9-4ca2-9fce-82acdebfd0e8}"
+  guid="{94bfe234-db70-4aee-bf45-f776dce1b9a1}"
   description="JUBILEE AUV in the horizontal plane with a backstepping trajectory-tracking controller"
   author="the auv-tracking contributors"
   version="0.1.0"
@@ -48,6 +48,9 @@
     </Unit>
     <Unit name="m/s2">
       <BaseUnit m="1" s="-2"/>
+    </Unit>
+    <Unit name="m/s3">
+      <BaseUnit m="1" s="-3"/>
     </Unit>
     <Unit name="rad/s">
       <BaseUnit s="-1" rad="1"/>
@@ -110,8 +113,8 @@
   <DefaultExperiment startTime="0.0" stopTime="500.0" stepSize="0.01"/>
   <ModelVariables>
     <!-- index 1 -->
-    <ScalarVariable name="scenario" valueReference="0" description="reference trajectory: 1 circle, 2 sinusoid, 3 circle_as_printed, 4 sinusoid_as_printed, 5 straight, 6 survey, 7 zigzag, 8 waypoints" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="1" max="8" start="1"/>
+    <ScalarVariable name="scenario" valueReference="0" description="reference trajectory: 1 circle, 2 sinusoid, 3 circle_as_printed, 4 sinusoid_as_printed, 5 straight, 6 survey, 7 zigzag, 8 waypoints, 9 external" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="9" start="1"/>
     </ScalarVariable>
     <!-- index 2 -->
     <ScalarVariable name="controller" valueReference="1" description="who sets tau_u and tau_r: 1 backstepping, 2 open_loop, 3 compensated" causality="parameter" variability="fixed" initial="exact">
@@ -573,6 +576,38 @@
     <ScalarVariable name="waypoints" valueReference="115" description="the waypoints of scenario = waypoints, in m: &quot;x1, y1; x2, y2; ...&quot;, 2 to 64 points (default: the survey's)" causality="parameter" variability="fixed" initial="exact">
       <String start="-34.8, 0; 109.42876039924323, 0; 109.42876039924323, 20; -9.428760399243224, 20; -9.428760399243224, 40; 109.42876039924323, 40; 109.42876039924323, 60; -9.428760399243224, 60; -9.428760399243224, 80; 109.42876039924323, 80; 109.42876039924323, 100; 0, 100"/>
     </ScalarVariable>
+    <!-- index 117 -->
+    <ScalarVariable name="x_ref" valueReference="116" description="reference position x_d, earth frame" causality="input" variability="continuous">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 118 -->
+    <ScalarVariable name="y_ref" valueReference="117" description="reference position y_d, earth frame" causality="input" variability="continuous">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 119 -->
+    <ScalarVariable name="vx_ref" valueReference="118" description="first time derivative of x_d" causality="input" variability="continuous">
+      <Real unit="m/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 120 -->
+    <ScalarVariable name="vy_ref" valueReference="119" description="first time derivative of y_d" causality="input" variability="continuous">
+      <Real unit="m/s" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 121 -->
+    <ScalarVariable name="ax_ref" valueReference="120" description="second time derivative of x_d" causality="input" variability="continuous">
+      <Real unit="m/s2" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 122 -->
+    <ScalarVariable name="ay_ref" valueReference="121" description="second time derivative of y_d" causality="input" variability="continuous">
+      <Real unit="m/s2" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 123 -->
+    <ScalarVariable name="jx_ref" valueReference="122" description="third time derivative of x_d" causality="input" variability="continuous">
+      <Real unit="m/s3" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 124 -->
+    <ScalarVariable name="jy_ref" valueReference="123" description="third time derivative of y_d" causality="input" variability="continuous">
+      <Real unit="m/s3" start="0.0"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -582,32 +617,32 @@
       <Unknown index="57" dependencies=""/>
       <Unknown index="58" dependencies=""/>
       <Unknown index="59" dependencies=""/>
-      <Unknown index="60" dependencies=""/>
-      <Unknown index="61" dependencies=""/>
-      <Unknown index="62" dependencies=""/>
-      <Unknown index="63" dependencies=""/>
-      <Unknown index="64" dependencies=""/>
-      <Unknown index="65" dependencies=""/>
-      <Unknown index="66" dependencies=""/>
-      <Unknown index="67" dependencies=""/>
-      <Unknown index="68" dependencies="49 50"/>
-      <Unknown index="69" dependencies="49 50"/>
-      <Unknown index="70" dependencies="49 50"/>
-      <Unknown index="71" dependencies="49 50"/>
+      <Unknown index="60" dependencies="117 118 119 120 121 122 123 124"/>
+      <Unknown index="61" dependencies="117 118 119 120 121 122 123 124"/>
+      <Unknown index="62" dependencies="117 118 119 120 121 122 123 124"/>
+      <Unknown index="63" dependencies="117 118 119 120 121 122 123 124"/>
+      <Unknown index="64" dependencies="117 118 119 120 121 122 123 124"/>
+      <Unknown index="65" dependencies="117 118 119 120 121 122 123 124"/>
+      <Unknown index="66" dependencies="117 118 119 120 121 122 123 124"/>
+      <Unknown index="67" dependencies="117 118 119 120 121 122 123 124"/>
+      <Unknown index="68" dependencies="49 50 117 118 119 120 121 122 123 124"/>
+      <Unknown index="69" dependencies="49 50 117 118 119 120 121 122 123 124"/>
+      <Unknown index="70" dependencies="49 50 117 118 119 120 121 122 123 124"/>
+      <Unknown index="71" dependencies="49 50 117 118 119 120 121 122 123 124"/>
       <Unknown index="72" dependencies=""/>
-      <Unknown index="73" dependencies=""/>
-      <Unknown index="74" dependencies=""/>
+      <Unknown index="73" dependencies="117 118 119 120 121 122 123 124"/>
+      <Unknown index="74" dependencies="117 118 119 120 121 122 123 124"/>
       <Unknown index="75" dependencies=""/>
       <Unknown index="76" dependencies=""/>
       <Unknown index="77" dependencies=""/>
-      <Unknown index="78" dependencies="49 50"/>
+      <Unknown index="78" dependencies="49 50 117 118 119 120 121 122 123 124"/>
       <Unknown index="96" dependencies="92 93"/>
       <Unknown index="97" dependencies="92 93"/>
       <Unknown index="98" dependencies=""/>
       <Unknown index="99" dependencies=""/>
       <Unknown index="100" dependencies=""/>
-      <Unknown index="111" dependencies=""/>
-      <Unknown index="112" dependencies=""/>
+      <Unknown index="111" dependencies="117 118 119 120 121 122 123 124"/>
+      <Unknown index="112" dependencies="117 118 119 120 121 122 123 124"/>
       <Unknown index="115" dependencies=""/>
     </Outputs>
     <Derivatives>

@@ -65,10 +65,14 @@ pub const CONTROLLERS: Choices = Choices {
 /// of the String parameter `waypoints`.
 pub const WAYPOINTS_SCENARIO: i32 = PRESETS.len() as i32 + 1;
 
+/// The value of `scenario` after [`WAYPOINTS_SCENARIO`]: the reference
+/// given by the inputs x_ref .. jy_ref (docs/external-reference.md).
+pub const EXTERNAL_SCENARIO: i32 = WAYPOINTS_SCENARIO + 1;
+
 /// Items of [`SCENARIOS`]: the core's presets, numbered from 1, then
-/// [`WAYPOINTS_SCENARIO`].
-pub const SCENARIO_ITEMS: [Item; PRESETS.len() + 1] = {
-    let mut items = [("", 0, ""); PRESETS.len() + 1];
+/// [`WAYPOINTS_SCENARIO`] and [`EXTERNAL_SCENARIO`].
+pub const SCENARIO_ITEMS: [Item; PRESETS.len() + 2] = {
+    let mut items = [("", 0, ""); PRESETS.len() + 2];
     let mut i = 0;
     while i < PRESETS.len() {
         items[i] = (PRESETS[i].name, i as i32 + 1, PRESETS[i].description);
@@ -79,6 +83,12 @@ pub const SCENARIO_ITEMS: [Item; PRESETS.len() + 1] = {
         WAYPOINTS_SCENARIO,
         "waypoint mission through the points of the String parameter waypoints, \
          at cruise_speed on turn_radius",
+    );
+    items[i + 1] = (
+        "external",
+        EXTERNAL_SCENARIO,
+        "the reference of the inputs x_ref, y_ref and their first three time \
+         derivatives, extended within a communication step by its cubic Taylor polynomial",
     );
     items
 };
@@ -104,7 +114,7 @@ mod tests {
         assert_eq!(
             SCENARIOS.description(),
             "reference trajectory: 1 circle, 2 sinusoid, 3 circle_as_printed, \
-             4 sinusoid_as_printed, 5 straight, 6 survey, 7 zigzag, 8 waypoints"
+             4 sinusoid_as_printed, 5 straight, 6 survey, 7 zigzag, 8 waypoints, 9 external"
         );
         assert!(CONTROLLERS
             .description()
@@ -115,6 +125,7 @@ mod tests {
             assert_eq!(CONTROLLERS.item(i as i32 + 1).unwrap().0, m.name());
         }
         assert_eq!(SCENARIOS.item(0), None);
-        assert_eq!(SCENARIOS.item(9), None);
+        assert_eq!(SCENARIOS.item(9).unwrap().0, "external");
+        assert_eq!(SCENARIOS.item(10), None);
     }
 }

@@ -20,6 +20,11 @@
 //! where they are about 2 off it), with which CVode's Newton iteration
 //! leaves `r` at the straight leg's 0 and accepts the step. Restarted at
 //! the turn's start, it builds its Jacobian again as the vehicle turns.
+//! The external reference (scenario = external) has no time event of
+//! its own: its inputs are continuous-time inputs like the others, the
+//! derivatives taking them as the reference and its derivatives at the
+//! time in force (no extension; the host interpolates), and a jump in them
+//! is the host's event.
 //! Tunable parameters change only in event mode (the FMI layer
 //! refuses them in continuous-time mode), so a solver restarts there; the
 //! inputs (disturbance, current, open-loop thrust) are continuous-time
@@ -74,6 +79,10 @@ impl AuvModel {
         self.sim_now()?
             .set_state(s, x)
             .map_err(|e| param_error(&e))?;
+        // The inputs in force are the reference at this time (tau = 0).
+        if let Some(sim) = self.sim.as_mut() {
+            Self::anchor_reference(sim, &self.values)?;
+        }
         self.time = t;
         self.outputs_fresh = false;
         Ok(())
@@ -167,6 +176,8 @@ impl AuvModel {
     pub(super) fn me_event_info(&self) -> EventInfo {
         let ahead = |t: f64| self.time < t - 1e-9 * t.abs().max(1.0);
         let next_event_time = match self.sim.as_ref().and_then(Simulation::waypoints) {
+            // The host's inputs carry the external reference's events.
+            None if self.values.external() => None,
             Some(mission) => mission
                 .joints()
                 .map(|s| self.start_time + s)

@@ -15,7 +15,7 @@ pub mod variables;
 pub mod xml;
 
 use auv_core::fmt::Num;
-use auv_core::{ControlMode, SimError, Simulation};
+use auv_core::{ControlMode, Shape, SimError, Simulation, Taylor};
 
 use fmi_layer::fmi2::{
     Access, Capabilities, Causality, CompletedStep, EventInfo, FmuError, Model, ModelState,
@@ -91,6 +91,27 @@ impl AuvModel {
         sim.set_open_loop(tau_u, tau_r)
             .map_err(|e| param_error(&e))?;
         Ok(sim)
+    }
+
+    /// Gives the simulation the external reference's inputs as they are,
+    /// as the reference and its derivatives at its current time: the
+    /// segment that extends them by their cubic Taylor polynomial
+    /// (scenario = external; nothing otherwise).
+    fn anchor_reference(sim: &mut Simulation, values: &Values) -> Result<(), FmuError> {
+        if values.external() {
+            sim.set_reference(Taylor::new(sim.time(), values.reference()))
+                .map_err(|e| param_error(&e))?;
+        }
+        Ok(())
+    }
+
+    /// The path parameter (s) at which the external reference's segment
+    /// was given; 0 without one.
+    fn reference_start(sim: &Simulation) -> f64 {
+        match sim.scenario().trajectory.shape {
+            Shape::External(seg) => seg.t0,
+            _ => 0.0,
+        }
     }
 
     /// At an accepted point (a communication point, or a completed
@@ -304,6 +325,7 @@ impl Model for AuvModel {
                     .and_then(|()| sim.set_observer(scenario.observer))
                     .and_then(|()| sim.set_open_loop(tau_u, tau_r))
                     .map_err(|e| param_error(&e))?;
+                Self::anchor_reference(sim, &values)?;
             }
         } else {
             self.sim = None;
@@ -370,6 +392,8 @@ impl Model for AuvModel {
             .sim
             .as_mut()
             .ok_or_else(|| FmuError::fatal("no simulation (internal error)"))?;
+        // The inputs at the communication point extend over the step.
+        Self::anchor_reference(sim, &self.values)?;
         let before = sim.snapshot();
         self.outputs_fresh = false;
         if let Err(e) = sim.advance(h) {
@@ -408,6 +432,7 @@ impl Model for AuvModel {
             start_time: self.start_time,
             stop_time: self.stop_time,
             sim: self.sim.as_ref().map(|s| s.snapshot()),
+            reference_start: self.sim.as_ref().map_or(0.0, Self::reference_start),
             saturated: self.saturated,
             set_by_host: self.set_by_host,
         }
@@ -418,6 +443,10 @@ impl Model for AuvModel {
             Some(snap) => {
                 let mut sim = Self::simulation(&s.values)?;
                 sim.restore(snap).map_err(|e| param_error(&e))?;
+                if s.values.external() {
+                    sim.set_reference(Taylor::new(s.reference_start, s.values.reference()))
+                        .map_err(|e| param_error(&e))?;
+                }
                 Some(sim)
             }
             None => None,

@@ -5,7 +5,9 @@
 //! `Outputs`), bounds and the FMU's own wording from here.
 
 use auv_core::thruster::Thrusters;
-use auv_core::{Current, Gains, ObserverGains, Outputs, Shape, Trajectory, VehicleParams};
+use auv_core::{
+    Current, Gains, ObserverGains, Outputs, PathSample, Shape, Trajectory, VehicleParams,
+};
 
 use super::choices::Choices;
 use super::variables::{vr, Kind, Var};
@@ -304,6 +306,18 @@ pub(super) const fn observer(i: usize, unit: &'static str, bounds: (f64, f64)) -
 pub(super) const fn current(i: usize) -> Var {
     let f = Current::FIELDS[i];
     input(f.name, vr::CURRENT + i as u32, f.unit, f.description)
+}
+
+/// Input `i` of the external reference, `PathSample::FIELDS[i]`
+/// (scenario = external).
+pub(super) const fn reference_input(i: usize) -> Var {
+    let f = PathSample::FIELDS[i];
+    input(
+        f.name,
+        vr::REFERENCE_INPUT + i as u32,
+        f.unit,
+        f.description,
+    )
 }
 
 pub(super) const TH: Thrusters = Thrusters::JUBILEE;

@@ -8,6 +8,8 @@
 //! u8 simulation flag, f64 t_offset, u64 steps, STATE_LEN x f64 state (0 if none),
 //! u8 saturated flag, u128 mask of the variables set by the host before
 //!   initialization ended (bit = value reference),
+//! f64 the path parameter at which the external reference's segment was
+//!   given (0 without one),
 //! u32 length of the text of `waypoints` in bytes, then MAX_TEXT bytes: the
 //!   text (UTF-8), zero after it
 //! ```
@@ -36,8 +38,9 @@ use fmi_layer::fmi2::{ModelState, Value};
 /// layout's): 2 had the ten states of the first release and a 64-bit mask;
 /// 3 has the 15 states, the current's inputs, K_int and K_cur and a
 /// 128-bit mask; 5 also the waypoint missions' `cruise_speed` and
-/// `turn_radius` and the String `waypoints`.
-pub const FORMAT: u32 = 5;
+/// `turn_radius` and the String `waypoints`; 6 also the external
+/// reference's inputs (among the values) and its segment's time.
+pub const FORMAT: u32 = 6;
 
 /// Bytes of one variable's value, 0 for outputs (not saved).
 const fn value_size(i: usize) -> usize {
@@ -92,8 +95,11 @@ pub mod at {
     /// `u128` mask of the variables set by the host before
     /// initialization ended.
     pub const SET_BY_HOST: usize = SATURATED + 1;
+    /// `f64` the path parameter at which the external reference's
+    /// segment was given.
+    pub const REFERENCE_START: usize = SET_BY_HOST + 16;
     /// `u32` length of the text of `waypoints`, bytes.
-    pub const TEXT_LEN: usize = SET_BY_HOST + 16;
+    pub const TEXT_LEN: usize = REFERENCE_START + 8;
     /// The text, [`MAX_TEXT`](super::MAX_TEXT) bytes, zero after it.
     pub const TEXT: usize = TEXT_LEN + 4;
 }
@@ -143,6 +149,7 @@ pub fn write(s: &AuvState, out: &mut Vec<u8>) {
     snap.x.iter().for_each(|x| out.extend(x.to_le_bytes()));
     out.push(u8::from(s.saturated));
     out.extend(s.set_by_host.to_le_bytes());
+    out.extend(s.reference_start.to_le_bytes());
     let text = s.values.text().as_bytes();
     out.extend((text.len() as u32).to_le_bytes());
     out.extend(text);
@@ -180,6 +187,7 @@ pub fn read(bytes: &[u8], state: ModelState) -> Result<AuvState, String> {
     let x = State::from_fn(|_, _| r.f64());
     let saturated = r.flag("saturated")?;
     let set_by_host = r.u128();
+    let reference_start = r.f64();
     let text_len = r.u32() as usize;
     let text = &bytes[at::TEXT..];
     if text_len > MAX_TEXT || text[text_len.min(MAX_TEXT)..].iter().any(|&b| b != 0) {
@@ -210,6 +218,12 @@ pub fn read(bytes: &[u8], state: ModelState) -> Result<AuvState, String> {
     } else if stop.to_bits() != 0 {
         return Err("unused stop-time field is not zero".into());
     }
+    if !reference_start.is_finite() || (!(has_sim && values.external()) && reference_start != 0.0) {
+        return Err(format!(
+            "time of the external reference {} is not finite, or not 0 without one",
+            Num(reference_start)
+        ));
+    }
     let sim = if has_sim {
         values.scenario().map_err(|e| e.message)?;
         if !t_offset.is_finite() || x.iter().any(|v| !v.is_finite()) {
@@ -237,6 +251,7 @@ pub fn read(bytes: &[u8], state: ModelState) -> Result<AuvState, String> {
         start_time,
         stop_time: has_stop.then_some(stop),
         sim,
+        reference_start,
         saturated,
         set_by_host,
     })
@@ -392,10 +407,10 @@ mod tests {
                 Box::new(f64_at(value_at(vr::C1), 2000.0)),
             ),
             (
-                "scenario = 9 refused: not one of 1..8 (1 circle, 2 sinusoid,",
+                "scenario = 10 refused: not one of 1..9 (1 circle, 2 sinusoid,",
                 Box::new(|b| {
                     let at = value_at(vr::SCENARIO);
-                    b[at..at + 4].copy_from_slice(&9i32.to_le_bytes());
+                    b[at..at + 4].copy_from_slice(&10i32.to_le_bytes());
                 }),
             ),
             (
@@ -429,8 +444,16 @@ mod tests {
                 Box::new(f64_at(value_at(vr::observer(3)), -0.5)),
             ),
             (
-                "format version 4, this FMU reads version 5",
-                Box::new(|b| b[VERSION_AT] = 4),
+                "format version 5, this FMU reads version 6",
+                Box::new(|b| b[VERSION_AT] = 5),
+            ),
+            (
+                "x_ref = inf refused: must be a finite number",
+                Box::new(f64_at(value_at(vr::REFERENCE_INPUT), f64::INFINITY)),
+            ),
+            (
+                "time of the external reference 0.5 is not finite, or not 0 without one",
+                Box::new(f64_at(field(at::REFERENCE_START), 0.5)),
             ),
             (
                 "waypoints refused at character 0 (point 1): no comma in \"x\"",

@@ -18,6 +18,9 @@ pub struct AuvState {
     pub stop_time: Option<f64>,
     /// The simulation's clock and state, once initialized.
     pub sim: Option<Snapshot>,
+    /// The path parameter (s) at which the external reference's segment
+    /// was given (its inputs are in `values`); 0 without one.
+    pub reference_start: f64,
     /// Whether a thruster was at its limit.
     pub saturated: bool,
     /// The variables the host set before initialization ended, bit `vr`.

@@ -4,11 +4,11 @@
 use auv_core::fmt::Num;
 use auv_core::thruster::Thrusters;
 use auv_core::{
-    ControlMode, Current, Gains, ObserverGains, ParamError, Preset, Scenario, Shape, Trajectory,
-    VehicleParams, Waypoints,
+    ControlMode, Current, Gains, ObserverGains, ParamError, PathSample, Preset, Scenario, Shape,
+    Taylor, Trajectory, VehicleParams, Waypoints,
 };
 
-use super::choices::WAYPOINTS_SCENARIO;
+use super::choices::{EXTERNAL_SCENARIO, WAYPOINTS_SCENARIO};
 use super::mission;
 use super::units::k_to_core;
 use super::variables::{vr, Kind, Var, SCENARIOS, VARIABLES};
@@ -136,11 +136,25 @@ impl Values {
         Current::new(self.real(vr::CURRENT), self.real(vr::CURRENT + 1))
     }
 
+    /// The external reference's inputs x_ref .. jy_ref, as a sample.
+    pub fn reference(&self) -> PathSample {
+        PathSample::from_array(core::array::from_fn(|i| {
+            self.real(vr::REFERENCE_INPUT + i as u32)
+        }))
+    }
+
+    /// Whether `scenario` is [`EXTERNAL_SCENARIO`], the reference of the
+    /// inputs.
+    pub fn external(&self) -> bool {
+        self.integer(vr::SCENARIO) == EXTERNAL_SCENARIO
+    }
+
     /// The trajectory preset `scenario` selects; `None` for
-    /// [`WAYPOINTS_SCENARIO`], the mission of `waypoints`.
+    /// [`WAYPOINTS_SCENARIO`], the mission of `waypoints`, and for
+    /// [`EXTERNAL_SCENARIO`], the reference of the inputs.
     fn preset(&self) -> Result<Option<&'static Preset>, FmuError> {
         let k = self.integer(vr::SCENARIO);
-        if k == WAYPOINTS_SCENARIO {
+        if k == WAYPOINTS_SCENARIO || k == EXTERNAL_SCENARIO {
             return Ok(None);
         }
         Preset::by_index(k)
@@ -169,13 +183,17 @@ impl Values {
     /// an adjustable circle preset and `amplitude`, `wavenumber` only for an
     /// adjustable sinusoid; the gains and `exact_rates` only when a control
     /// law runs (not in open loop); the observer's parameters only for
-    /// the compensated law.
+    /// the compensated law; x_ref .. jy_ref only when scenario = external.
     pub fn unused_because(&self, vr: u32) -> Option<String> {
         let initial = vr::INITIAL..vr::INITIAL + 6;
         let circle = [vr::RADIUS, vr::RATE, vr::Y_OFFSET];
         let sinusoid = [vr::AMPLITUDE, vr::WAVENUMBER];
         let law = vr::GAINS..vr::GAINS + Gains::FIELDS.len() as u32;
         let mut observer = (0..ObserverGains::FIELDS.len()).map(vr::observer);
+        let reference = vr::REFERENCE_INPUT..vr::REFERENCE_INPUT + 8;
+        if reference.contains(&vr) {
+            return (!self.external()).then(|| self.scenario_shown());
+        }
         if initial.contains(&vr) {
             return self
                 .boolean(vr::START_ON_REFERENCE)
@@ -189,7 +207,10 @@ impl Values {
                         Shape::Circle { .. } => circle.contains(&vr),
                         Shape::Sinusoid { .. } => sinusoid.contains(&vr),
                         Shape::Straight => false,
-                        Shape::Waypoints(_) | Shape::Survey | Shape::Zigzag => false,
+                        Shape::Waypoints(_)
+                        | Shape::Survey
+                        | Shape::Zigzag
+                        | Shape::External(_) => false,
                     }
             });
             return (!used).then(|| self.scenario_shown());
@@ -197,7 +218,7 @@ impl Values {
         if vr == vr::CRUISE_SPEED || vr == vr::TURN_RADIUS || vr == vr::WAYPOINTS {
             let preset = self.preset().ok()?;
             let used = match preset {
-                None => true,
+                None => self.integer(vr::SCENARIO) == WAYPOINTS_SCENARIO,
                 Some(p) => {
                     vr != vr::WAYPOINTS && p.adjustable && p.trajectory.shape.waypoints().is_some()
                 }
@@ -233,6 +254,10 @@ impl Values {
     /// The scenario these values describe, validated by the core.
     pub fn scenario(&self) -> Result<Scenario, FmuError> {
         let r = |k: u32| self.real(k);
+        if self.external() {
+            // The inputs as given at the start, the path parameter's 0.
+            return self.finish(Shape::External(Taylor::new(0.0, self.reference())));
+        }
         let Some(preset) = self.preset()? else {
             return self.finish(Shape::Waypoints(self.custom_mission()?));
         };
@@ -248,7 +273,7 @@ impl Values {
                 wavenumber: r(vr::WAVENUMBER),
             },
             Shape::Straight => Shape::Straight,
-            Shape::Waypoints(_) | Shape::Survey | Shape::Zigzag => {
+            Shape::Waypoints(_) | Shape::Survey | Shape::Zigzag | Shape::External(_) => {
                 self.mission(&preset.trajectory.shape)?
             }
         };

@@ -16,7 +16,7 @@ use auv_core::thruster::Thrusters;
 use auv_core::waypoints::{
     DEFAULT_CRUISE_SPEED, MAX_CRUISE_SPEED, MAX_TURN_RADIUS, MAX_WAYPOINTS, MIN_CRUISE_SPEED,
 };
-use auv_core::Outputs;
+use auv_core::{Outputs, PathSample};
 
 pub use super::choices::{Choices, Item, CONTROLLERS, SCENARIOS};
 use super::mission::SURVEY_TEXT;
@@ -109,7 +109,7 @@ impl Var {
 pub const MODEL_IDENTIFIER: &str = "AuvTracking";
 
 /// The GUID of this model interface; changes whenever the variables change.
-pub const GUID: &str = "{c9aa1144-f9d9-4ca2-9fce-82acdebfd0e8}";
+pub const GUID: &str = "{94bfe234-db70-4aee-bf45-f776dce1b9a1}";
 
 /// Value references, by name. Those of the first release (0 to 90) never
 /// move, since hosts connect by them: variables added since take new value
@@ -198,6 +198,9 @@ pub mod vr {
     pub const LEG: u32 = 114;
     /// The points of the `waypoints` scenario (String parameter).
     pub const WAYPOINTS: u32 = 115;
+    /// First of the external reference's inputs x_ref .. jy_ref, in the
+    /// order of `PathSample::FIELDS` (scenario = external).
+    pub const REFERENCE_INPUT: u32 = 116;
     /// The continuous states of model exchange, in the order of the core's
     /// `State`: x, y, psi, u, v, r, delta, z_u, z_v, z_r, b_u, b_v, b_r,
     /// c_x, c_y.
@@ -233,7 +236,7 @@ pub mod vr {
         d
     };
     /// Number of variables.
-    pub const COUNT: usize = 116;
+    pub const COUNT: usize = 124;
 
     /// Value references of the core's Real outputs, in the order of
     /// [`super::OUTPUT_NAMES`].
@@ -442,15 +445,50 @@ pub static VARIABLES: [Var; vr::COUNT] = [
     within(fixed("turn_radius", vr::TURN_RADIUS, "m", 0.0, "turn radius of a waypoint mission, the bound 1/R on its curvature (scenario = survey, zigzag, waypoints); 0: the model's default, the smallest radius whose steady turn at the cruise speed keeps within 80 % of the thrust rating (5.74 m at 1 m/s)"), 0.0, MAX_TURN_RADIUS),
     count("leg", vr::LEG, MAX_WAYPOINTS as i32 - 1, "the waypoint leg tracked, 1-based (leg i joins waypoints i - 1 and i; a turn counts as the leg it leads into); 0 where the scenario has no waypoints"),
     text("waypoints", vr::WAYPOINTS, SURVEY_TEXT, "the waypoints of scenario = waypoints, in m: \"x1, y1; x2, y2; ...\", 2 to 64 points (default: the survey's)"),
+    reference_input(0),
+    reference_input(1),
+    reference_input(2),
+    reference_input(3),
+    reference_input(4),
+    reference_input(5),
+    reference_input(6),
+    reference_input(7),
 ];
 
+/// The names of the external reference's inputs, `PathSample::FIELDS`.
+const REFERENCE_INPUTS: [&str; 8] = {
+    let mut names = [""; 8];
+    let mut i = 0;
+    while i < names.len() {
+        names[i] = PathSample::FIELDS[i].name;
+        i += 1;
+    }
+    names
+};
+
+/// The open-loop thrust, then the external reference's inputs.
+const THRUST_INPUTS: [&str; 10] = {
+    let mut names = ["tau_u_in", "tau_r_in", "", "", "", "", "", "", "", ""];
+    let mut i = 0;
+    while i < REFERENCE_INPUTS.len() {
+        names[2 + i] = REFERENCE_INPUTS[i];
+        i += 1;
+    }
+    names
+};
+
 /// The inputs an output depends on directly (not through the states): the
-/// thrust outputs on the open-loop thrust (when controller = open_loop),
-/// the velocities relative to the water on the current.
+/// thrust outputs on the open-loop thrust (when controller = open_loop)
+/// and on the external reference (when scenario = external, through the
+/// law), the velocities relative to the water on the current, the
+/// reference's outputs, the law's errors and its margins on the external
+/// reference.
 pub fn direct_inputs(v: &Var) -> &'static [&'static str] {
     match v.name {
-        "tau_u" | "tau_r" | "n_p" | "n_s" | "saturated" => &["tau_u_in", "tau_r_in"],
+        "tau_u" | "tau_r" | "n_p" | "n_s" | "saturated" => &THRUST_INPUTS,
         "u_r" | "v_r" => &["current_speed", "current_direction"],
+        "x_d" | "y_d" | "psi_d" | "ubar_d" | "rbar_d" | "x_e" | "y_e" | "psi_e"
+        | "heading_error" | "pos_error" | "D_r" | "delta_den" => &REFERENCE_INPUTS,
         _ => &[],
     }
 }

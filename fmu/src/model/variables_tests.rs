@@ -62,7 +62,8 @@ fn value_references_are_indices_and_names_unique() {
         vr::EXTENSION_DERIVATIVE as usize + 5,
         vr::REFERENCE_OUTPUT as usize
     );
-    assert_eq!(vr::WAYPOINTS as usize + 1, vr::COUNT);
+    assert_eq!(vr::WAYPOINTS + 1, vr::REFERENCE_INPUT);
+    assert_eq!(vr::REFERENCE_INPUT as usize + 8, vr::COUNT);
 }
 
 /// Hosts connect by value reference: the variables of the first release
@@ -127,7 +128,15 @@ fn the_first_releases_value_references_did_not_move() {
             "cruise_speed",
             "turn_radius",
             "leg",
-            "waypoints"
+            "waypoints",
+            "x_ref",
+            "y_ref",
+            "vx_ref",
+            "vy_ref",
+            "ax_ref",
+            "ay_ref",
+            "jx_ref",
+            "jy_ref"
         ]
     );
 }
@@ -277,7 +286,18 @@ fn named_rows_are_the_cores_parameters() {
     );
     assert_eq!(CONTROLLERS.items[1].0, "open_loop");
     let scenario = &VARIABLES[vr::SCENARIO as usize];
-    assert_eq!((scenario.min, scenario.max), (Some(1.0), Some(8.0)));
+    assert_eq!((scenario.min, scenario.max), (Some(1.0), Some(9.0)));
+    for (v, f) in rows(vr::REFERENCE_INPUT, 8)
+        .iter()
+        .zip(auv_core::PathSample::FIELDS)
+    {
+        assert_eq!((v.name, v.unit), (f.name, Some(f.unit)));
+        assert_eq!(
+            (v.causality, v.variability),
+            (Causality::Input, Variability::Continuous)
+        );
+        assert_eq!(v.start, Some(Value::Real(0.0)));
+    }
     let controller = &VARIABLES[vr::CONTROLLER as usize];
     assert_eq!(
         controller.max,
