@@ -12,6 +12,8 @@ from auvfmu.fmi import FUNCTIONS
 HERE = pathlib.Path(__file__).resolve().parent
 LIB = HERE.parent / "dist" / "fmu" / "binaries" / "linux64" / "AuvTracking.so"
 FUZZ = HERE.parent / "tools" / "fuzz_fmi.py"
+MISSION_LIB = HERE.parent / "dist" / "mission" / "binaries" / "linux64" / "AuvMission.so"
+MISSION_MD = HERE.parent / "modelDescription" / "AuvMission" / "modelDescription.xml"
 
 
 def test_random_call_sequences_neither_crash_nor_hang(fmu_path):
@@ -31,6 +33,31 @@ def test_random_call_sequences_neither_crash_nor_hang(fmu_path):
     # The current and the extension's rates are set both ways and read back.
     accepted, refused = map(int, re.search(r"read back after a set: (\d+) accepted, (\d+) refused", out.stdout).groups())
     assert accepted > 50 and refused > 50, out.stdout
+
+
+def test_the_mission_fmu_neither_crashes_nor_hangs(mission_path):
+    """The same harness on the mission FMU, its variables from its model
+    description: its parameters set and read back, model exchange refused
+    at instantiation."""
+    out = subprocess.run(
+        [sys.executable, str(FUZZ), "--lib", str(MISSION_LIB), "--model-description", str(MISSION_MD), "--seed", "1",
+         "--children", "10", "--calls", "2000", "--timeout", "60", "--verbose"],
+        capture_output=True,
+        text=True,
+    )
+    print(out.stdout)
+    assert out.returncode == 0, out.stdout + out.stderr
+    calls = int(re.search(r"fuzz: (\d+) FMI calls in 10 of 10 children", out.stdout).group(1))
+    assert calls >= 20_000
+    accepted, refused = map(int, re.search(r"read back after a set: (\d+) accepted, (\d+) refused", out.stdout).groups())
+    assert accepted > 20 and refused > 20, out.stdout
+    # Steps are taken and outputs read, not only refused.
+    for name in ["fmi2DoStep", "fmi2GetReal", "fmi2GetInteger", "fmi2GetBoolean", "fmi2ExitInitializationMode"]:
+        ok = int(re.search(rf"{name} +OK +(\d+)", out.stdout).group(1))
+        assert ok > 100, (name, ok)
+    # No instance of model exchange: its functions never succeed.
+    ok = int(re.search(r"fmi2GetDerivatives +OK +(\d+)", out.stdout).group(1))
+    assert ok == 0
 
 
 def test_the_model_exchange_functions_are_reached_and_succeed(fmu_path):

@@ -18,7 +18,10 @@ Exit status 0 when every child finished its calls; otherwise the failing
 seed, the kind of failure and the tail of the call trace are printed. The
 GUID, the variables, their types and the bounds of the Integers come from
 the committed modelDescription/modelDescription.xml (the packaged one is
-checked equal to it by `make fmu`).
+checked equal to it by `make fmu`), or for another FMU of the project from
+the model description given with --model-description (the mission FMU's:
+modelDescription/AuvMission/modelDescription.xml); what that FMU lacks
+(model exchange, a controller, the current) is left out.
 """
 
 import argparse
@@ -30,8 +33,10 @@ import random
 import subprocess
 import sys
 import tempfile
+import xml.etree.ElementTree as ET
 
-from auvfmu.fmi import GUID, LOGGER, SELECTOR_VALUES, VARIABLES, VR, Callbacks, bind
+import fuzz_calls
+from auvfmu.fmi import GUID, LOGGER, SELECTOR_VALUES, VARIABLES, VR, Callbacks, bind, read_model_description
 from fuzz_calls import StateAndExchangeCalls, number
 
 N_VARS = len(VARIABLES)
@@ -48,6 +53,29 @@ COMPENSATED = SELECTOR_VALUES.value("controller", "compensated")
 # an operation of their own.
 CURRENT_AND_RATES = ["current_speed", "current_direction", "K_int", "K_cur"]
 CURRENT = [VR[n] for n in CURRENT_AND_RATES[:2]]
+# Whether fmi2Instantiate accepts fmi2ModelExchange.
+MODEL_EXCHANGE = True
+
+
+def use_model_description(path):
+    """Fuzzes the FMU of the model description at `path` instead of the
+    vehicle's: its GUID and variables; without a controller or a current
+    the Real parameters are the values set and read back on their own, and
+    without <ModelExchange> an instance for it must be refused."""
+    global GUID, VARIABLES, VR, N_VARS, REALS, INTS, BOOLS, SCENARIOS, OPEN_LOOP, COMPENSATED
+    global CURRENT_AND_RATES, CURRENT, MODEL_EXCHANGE
+    GUID, VARIABLES, fuzz_calls.NX = read_model_description(path)
+    VR = {v.name: vr for vr, v in VARIABLES.items()}
+    N_VARS = len(VARIABLES)
+    REALS, INTS, BOOLS = ([vr for vr, v in VARIABLES.items() if v.type == t] for t in ("Real", "Integer", "Boolean"))
+    scenario = VARIABLES[VR["scenario"]]
+    SCENARIOS = list(range(scenario.min, scenario.max + 1))
+    OPEN_LOOP = COMPENSATED = None
+    if not all(n in VR for n in CURRENT_AND_RATES):
+        CURRENT_AND_RATES = [v.name for v in VARIABLES.values() if v.type == "Real" and v.min is not None]
+        CURRENT = []
+    MODEL_EXCHANGE = ET.parse(path).getroot().find("ModelExchange") is not None
+    Child.n_vars, Child.variables, Child.vr = N_VARS, VARIABLES, VR
 
 
 class Child(StateAndExchangeCalls):
@@ -154,7 +182,7 @@ class Child(StateAndExchangeCalls):
         self.note(f"fmi2Instantiate(name={name}, type={kind}, guid={guid}, resources={res}, callbacks={'NULL' if cb is None else 'set'})")
         self.ncalls += 1
         c = self.f["fmi2Instantiate"](name, kind, guid, res, C.byref(cb) if cb is not None else None, 0, self.rng.random() < 0.3)
-        valid = name and guid == GUID and kind in (0, 1) and cb is not None
+        valid = name and guid == GUID and kind in ((0, 1) if MODEL_EXCHANGE else (1,)) and cb is not None
         if bool(c) != bool(valid):
             raise AssertionError(f"fmi2Instantiate returned {c} for valid={valid}")
         if c:
@@ -174,11 +202,11 @@ class Child(StateAndExchangeCalls):
             value = (C.c_int * 1)(self.rng.choice(SCENARIOS))
             self.status("fmi2SetInteger", self.f["fmi2SetInteger"](inst[0], (C.c_uint * 1)(VR["scenario"]), 1, value))
         r = self.rng.random()
-        if r < 0.6:
+        if r < 0.6 and OPEN_LOOP is not None:
             law = OPEN_LOOP if r < 0.3 else COMPENSATED
             controller = (C.c_uint * 1)(VR["controller"])
             self.status("fmi2SetInteger", self.f["fmi2SetInteger"](inst[0], controller, 1, (C.c_int * 1)(law)))
-        if self.rng.random() < 0.5:
+        if CURRENT and self.rng.random() < 0.5:
             current = (C.c_double * 2)(self.rng.uniform(0.0, 0.5), self.rng.uniform(-4.0, 4.0))
             self.status("fmi2SetReal", self.f["fmi2SetReal"](inst[0], (C.c_uint * 2)(*CURRENT), 2, current))
         self.status("fmi2ExitInitializationMode", self.f["fmi2ExitInitializationMode"](inst[0]))
@@ -263,7 +291,7 @@ class Child(StateAndExchangeCalls):
         c = inst[0] if inst else None
         vr = self.rng.choice([self.vr[n] for n in CURRENT_AND_RATES])
         if self.rng.random() < 0.6:
-            x = self.rng.uniform(0.0, 2.0) if vr != self.vr["current_direction"] else self.rng.uniform(-10.0, 10.0)
+            x = self.rng.uniform(0.0, 2.0) if vr != self.vr.get("current_direction") else self.rng.uniform(-10.0, 10.0)
         else:
             x = self.rng.choice([-0.1, -5e-324, 2.0, 2.0000000001, 3.0, 100.0, 1e300, math.nan, math.inf, -math.inf, 0.0])
         va = (C.c_uint * 1)(vr)
@@ -367,6 +395,8 @@ def parent(args, script=__file__):
             seed = args.seed + k
             trace = os.path.join(tmp, f"trace{seed}.txt")
             cmd = [sys.executable, script, "--child", "--lib", args.lib, "--seed", str(seed), "--calls", str(args.calls), "--trace", trace]
+            if args.model_description:
+                cmd += ["--model-description", args.model_description]
             try:
                 p = subprocess.run(cmd, capture_output=True, text=True, timeout=args.timeout)
                 kind = None
@@ -416,7 +446,10 @@ def main(make=Child, script=__file__, doc=__doc__):
     ap.add_argument("--child", action="store_true")
     ap.add_argument("--verbose", action="store_true", help="statuses per function")
     ap.add_argument("--trace")
+    ap.add_argument("--model-description", help="the model description of the FMU whose --lib is fuzzed (default: the vehicle's)")
     args = ap.parse_args()
+    if args.model_description:
+        use_model_description(args.model_description)
     if args.child:
         child(args, make)
         return 0
