@@ -370,10 +370,18 @@ impl Model for MissionModel {
     }
 
     /// Moves the clock to `t + h`; the reference there is computed when
-    /// read. Nothing can fail once the arguments are accepted.
+    /// read. Nothing can fail once the arguments and a finite end are
+    /// accepted.
     fn do_step(&mut self, t: f64, h: f64) -> Result<StepOutcome, FmuError> {
         self.check_step(t, h)?;
-        self.state.clock = self.state.clock.after(h);
+        let clock = self.state.clock.after(h);
+        if !(t + h).is_finite() || !clock.now().is_finite() {
+            return Err(FmuError::refused(format!(
+                "t + h = {} is not a finite time",
+                Num(t + h)
+            )));
+        }
+        self.state.clock = clock;
         self.state.time = t + h;
         Ok(StepOutcome::Completed)
     }

@@ -135,3 +135,13 @@ fn a_serialized_state_comes_back_whole_and_damage_is_refused() {
     assert_eq!(other.get(vr::LEG).unwrap(), m.get(vr::LEG).unwrap());
     assert_eq!(real(&mut other, vr::REFERENCE), real(&mut m, vr::REFERENCE));
 }
+
+#[test]
+fn a_step_to_a_time_that_is_not_finite_is_refused() {
+    let mut m = started(2);
+    m.do_step(0.0, 1e308).unwrap();
+    let e = m.do_step(1e308, 1e308).unwrap_err();
+    assert_eq!(e.message, "t + h = inf is not a finite time");
+    assert!(real(&mut m, vr::REFERENCE).is_finite());
+    assert_eq!(m.last_successful_time(), 1e308);
+}
