@@ -12,6 +12,8 @@ VENV := .venv
 VPY := $(VENV)/bin/python
 DIST := dist
 FMU := $(DIST)/AuvTracking.fmu
+# The same model and library as FMI 3.0 (docs/fmi3.md).
+FMU3 := $(DIST)/AuvTracking-fmi3.fmu
 # The mission FMU (fmu/mission/, docs/mission-fmu.md), packaged beside it.
 MISSION := $(DIST)/AuvMission.fmu
 WASM_TARGET := wasm32-unknown-unknown
@@ -116,6 +118,23 @@ endif
 	rm -f $(MISSION)
 	cd $(DIST)/mission && $(PYTHON) -m zipfile -c ../AuvMission.fmu modelDescription.xml binaries documentation
 	@echo "wrote $(FMU) and $(MISSION) ($(FMU_PLATFORMS))"
+	rm -rf $(DIST)/fmu3 && mkdir -p $(DIST)/fmu3/terminalsAndIcons
+	cargo run -q --release -p auv-fmu --bin auv-fmu-files model-description-fmi3 $(DIST)/fmu3/modelDescription.xml
+	cmp $(DIST)/fmu3/modelDescription.xml modelDescription/fmi3/modelDescription.xml
+	cargo run -q --release -p auv-fmu --bin auv-fmu-files terminals-fmi3 $(DIST)/fmu3/terminalsAndIcons/terminalsAndIcons.xml
+	cmp $(DIST)/fmu3/terminalsAndIcons/terminalsAndIcons.xml modelDescription/fmi3/terminalsAndIcons.xml
+	cp -r $(DIST)/fmu/documentation $(DIST)/fmu3/documentation
+ifneq ($(filter linux64,$(FMU_PLATFORMS)),)
+	mkdir -p $(DIST)/fmu3/binaries/x86_64-linux
+	cp $(DIST)/fmu/binaries/linux64/AuvTracking.so $(DIST)/fmu3/binaries/x86_64-linux/AuvTracking.so
+endif
+ifneq ($(filter win64,$(FMU_PLATFORMS)),)
+	mkdir -p $(DIST)/fmu3/binaries/x86_64-windows
+	cp $(DIST)/fmu/binaries/win64/AuvTracking.dll $(DIST)/fmu3/binaries/x86_64-windows/AuvTracking.dll
+endif
+	rm -f $(FMU3)
+	cd $(DIST)/fmu3 && $(PYTHON) -m zipfile -c ../AuvTracking-fmi3.fmu modelDescription.xml terminalsAndIcons binaries documentation
+	@echo "wrote $(FMU3), the same binaries under FMI 3.0 ($(FMU_PLATFORMS))"
 
 # What the builds need, each installed only when missing: zig and
 # cargo-zigbuild (the ziglang and cargo-zigbuild wheels at the versions

@@ -14,6 +14,7 @@ from fmpy.fmi1 import FMICallException
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 FMU = ROOT / "dist" / "AuvTracking.fmu"
 MISSION = ROOT / "dist" / "AuvMission.fmu"
+FMU3 = ROOT / "dist" / "AuvTracking-fmi3.fmu"
 sys.path.insert(0, str(ROOT / "tools"))
 
 
@@ -23,6 +24,14 @@ def fmu_path():
     if not FMU.exists():
         subprocess.run(["make", "-C", str(ROOT), "fmu"], check=True)
     return str(FMU)
+
+
+@pytest.fixture(scope="session")
+def fmu3_path(fmu_path):
+    """dist/AuvTracking-fmi3.fmu, which `make fmu` writes with the FMI 2.0
+    FMU (docs/fmi3.md)."""
+    assert FMU3.exists(), f"{FMU3} is missing: run `make fmu`"
+    return str(FMU3)
 
 
 @pytest.fixture(scope="session")

@@ -1,5 +1,7 @@
-//! Writes the generated FMU files: `auv-fmu-files model-description PATH`
-//! or `auv-fmu-files documentation PATH`.
+//! Writes the generated FMU files: `auv-fmu-files WHAT PATH`, WHAT being
+//! `model-description` or `documentation` (FMI 2.0), `model-description-fmi3`
+//! or `terminals-fmi3` (FMI 3.0's modelDescription.xml and
+//! terminalsAndIcons.xml).
 
 use std::process::ExitCode;
 
@@ -8,15 +10,23 @@ fn main() -> ExitCode {
     let (what, path) = match args.as_slice() {
         [_, what, path] => (what.as_str(), path.as_str()),
         _ => {
-            eprintln!("usage: auv-fmu-files (model-description|documentation) PATH");
+            eprintln!(
+                "usage: auv-fmu-files \
+                 (model-description|documentation|model-description-fmi3|terminals-fmi3) PATH"
+            );
             return ExitCode::from(2);
         }
     };
     let text = match what {
         "model-description" => auv_fmu::model::xml::model_description(),
         "documentation" => auv_fmu::model::xml::documentation(),
+        "model-description-fmi3" => auv_fmu::model::xml3::model_description(),
+        "terminals-fmi3" => auv_fmu::model::xml3::terminals_and_icons(),
         _ => {
-            eprintln!("unknown file {what:?}: model-description or documentation");
+            eprintln!(
+                "unknown file {what:?}: model-description, documentation, \
+                 model-description-fmi3 or terminals-fmi3"
+            );
             return ExitCode::from(2);
         }
     };

@@ -13,6 +13,7 @@ pub mod units;
 pub mod values;
 pub mod variables;
 pub mod xml;
+pub mod xml3;
 
 use auv_core::fmt::Num;
 use auv_core::{ControlMode, Shape, SimError, Simulation, Taylor};

@@ -61,6 +61,11 @@ pub unsafe fn instantiate<M: Model>(
             let token = unsafe { string(token, format_args!("{function}: instantiationToken")) }?;
             let interface =
                 interface.map_err(|why| FmuError::refused(format!("{function}: {why}")))?;
+            if interface == Interface::ModelExchange && !M::MODEL_EXCHANGE {
+                return Err(FmuError::refused(format!(
+                    "{function}: this FMU provides co-simulation only (its model description has no <ModelExchange>)"
+                )));
+            }
             if token != M::GUID {
                 return Err(FmuError::refused(format!(
                     "{function}: wrong instantiationToken {token:?}; this FMU has {} \

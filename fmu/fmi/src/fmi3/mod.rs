@@ -27,3 +27,4 @@ pub mod capabilities;
 pub mod exports;
 pub mod types;
 pub mod variable;
+pub mod xml;
