@@ -133,31 +133,45 @@ def model_description_beside(fmu, config_dir):
     raise FileNotFoundError(f"{name} is neither next to {fmu} nor in {config_dir}")
 
 
-def system_structure(path):
-    """The OspSystemStructure.xml at `path` (a file, or the folder holding
-    one), FMU paths resolved from its folder."""
+def _config(path):
     path = pathlib.Path(path)
-    if path.is_dir():
-        path = path / "OspSystemStructure.xml"
-    root = ET.parse(path).getroot()
+    return path / "OspSystemStructure.xml" if path.is_dir() else path
+
+
+def simulators(path):
+    """The simulators of the OspSystemStructure.xml at `path` (a file, or
+    the folder holding one): {name: (FMU path resolved from its folder,
+    {variable: initial value})} in the file's order."""
+    path = _config(path)
     ns = f"{{{SYSTEM_NS}}}"
-    simulators = {}
-    for sim in root.iter(f"{ns}Simulator"):
+    out = {}
+    for sim in ET.parse(path).getroot().iter(f"{ns}Simulator"):
         values = {}
         for iv in sim.iter(f"{ns}InitialValue"):
             (typed,) = list(iv)
             values[iv.get("variable")] = _TYPES[typed.tag.removeprefix(ns)](typed.get("value"))
-        simulators[sim.get("name")] = (path.parent / sim.get("source"), values)
+        out[sim.get("name")] = (path.parent / sim.get("source"), values)
+    return out
+
+
+def system_structure(path):
+    """The OspSystemStructure.xml at `path` (a file, or the folder holding
+    one) with its FMUs, which its group connections need."""
+    path = _config(path)
+    root = ET.parse(path).getroot()
+    ns = f"{{{SYSTEM_NS}}}"
+    simulators_ = simulators(path)
     connections = []
     for c in root.iter(f"{ns}VariableConnection"):
         (a, b) = c.findall(f"{ns}Variable")
         connections.append((a.get("simulator"), a.get("name"), b.get("simulator"), b.get("name")))
     for c in root.iter(f"{ns}VariableGroupConnection"):
         (a, b) = c.findall(f"{ns}VariableGroup")
-        ga, gb = (find_group(variable_groups(model_description_beside(simulators[e.get("simulator")][0], path.parent)), e.get("name")) for e in (a, b))
+        ga, gb = (find_group(variable_groups(model_description_beside(simulators_[e.get("simulator")][0], path.parent)), e.get("name"))
+                  for e in (a, b))
         for (ra, _), (rb, _) in pair_groups(ga, gb):
             connections.append((a.get("simulator"), ra, b.get("simulator"), rb))
     step = _text(root, "BaseStepSize")
     if step is None:
         raise ValueError(f"{path}: no BaseStepSize")
-    return SystemStructure(simulators, connections, step, _text(root, "StartTime") or 0.0, _text(root, "EndTime"))
+    return SystemStructure(simulators_, connections, step, _text(root, "StartTime") or 0.0, _text(root, "EndTime"))
