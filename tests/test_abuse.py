@@ -13,11 +13,14 @@ import subprocess
 import threading
 
 import fmpy
+import pytest
 from auvfmu.cases import PAPER_DISTURBANCE
-from auvfmu.fmi import FUNCTIONS, GUID, LOGGER, N_STATES, SELECTOR_VALUES, VR, Callbacks, bind
+from auvfmu.fmi import FUNCTIONS, GUID, LOGGER, N_STATES, SELECTOR_VALUES, VR, Callbacks, bind, read_model_description
+from auvfmu.selectors import parse_choices
 
 HERE = pathlib.Path(__file__).resolve().parent
 LIB = HERE.parent / "dist" / "fmu" / "binaries" / "linux64" / "AuvTracking.so"
+MISSION_LIB = HERE.parent / "dist" / "mission" / "binaries" / "linux64" / "AuvMission.so"
 OUT = [VR[name] for name in ("x", "y", "psi", "u", "v", "r", "tau_u", "tau_r", "delta")]
 DISTURBANCE_VR = [VR[name] for name in PAPER_DISTURBANCE]
 
@@ -238,18 +241,32 @@ HOST_DEFINES = {
 }
 
 
-def test_valgrind_1000_cycles_lose_nothing(fmu_path, tmp_path):
+def _mission_host():
+    """The mission FMU's library, GUID and host -D options (co-simulation
+    only): the survey, a NaN refused for accel, x_ref read after a restore."""
+    guid, variables, _ = read_model_description(HERE.parent / "modelDescription" / "AuvMission" / "modelDescription.xml")
+    vr = {v.name: k for k, v in variables.items()}
+    survey = parse_choices(variables[vr["scenario"]].description, 1, variables[vr["scenario"]].max)["survey"]
+    defines = {"CS_ONLY": 1, "VR_X": vr["x_ref"], "VR_K2": vr["accel"], "VR_SCENARIO": vr["scenario"], "SCENARIO": survey}
+    return MISSION_LIB, guid, defines
+
+
+@pytest.mark.parametrize("model", ["AuvTracking", "AuvMission"])
+def test_valgrind_1000_cycles_lose_nothing(fmu_path, mission_path, tmp_path, model):
     """Co-simulation and model exchange of the compensated law under a
     current that changes between steps (and, in model exchange, in
     continuous-time mode), with the extension's rates tuned and bad values
-    refused, 1000 times under valgrind."""
+    refused, 1000 times under valgrind; the mission FMU's survey in
+    co-simulation, saved, serialized and restored, with its refusals (of
+    model exchange too), as many times."""
     # The disturbance's three value references are consecutive, as the host assumes.
     assert [VR[n] for n in PAPER_DISTURBANCE] == [VR["tau_dis_u"] + i for i in range(3)]
+    lib, guid, host_defines = (LIB, GUID, HOST_DEFINES) if model == "AuvTracking" else _mission_host()
     host = tmp_path / "host"
-    defines = [f"-D{k}={v}" for k, v in HOST_DEFINES.items()]
+    defines = [f"-D{k}={v}" for k, v in host_defines.items()]
     subprocess.run(["gcc", "-O1", "-g", "-Wall", *defines, "-o", str(host), str(HERE / "leak" / "host.c"), "-ldl", "-lm"], check=True)
     p = subprocess.run(
-        ["valgrind", "--leak-check=full", "--show-leak-kinds=definite,indirect", "--errors-for-leak-kinds=definite,indirect", "--error-exitcode=2", str(host), str(LIB), "1000", GUID.decode()],
+        ["valgrind", "--leak-check=full", "--show-leak-kinds=definite,indirect", "--errors-for-leak-kinds=definite,indirect", "--error-exitcode=2", str(host), str(lib), "1000", guid.decode()],
         capture_output=True,
         text=True,
     )

@@ -10,6 +10,12 @@
  * The GUID, the number of states and the value references are the model
  * description's: tests/test_abuse.py passes the latter as -D options, by
  * name from the committed model description.
+ *
+ * An FMU for co-simulation only (the mission FMU) is built with -DCS_ONLY,
+ * -DVR_X (an output read after a restore), -DVR_K2 (a Real parameter a NaN
+ * is refused for), -DVR_SCENARIO and -DSCENARIO (the value set): its cycle
+ * sets the scenario instead of the vehicle's disturbance, controller and
+ * current, and checks that an instance for model exchange is refused.
  */
 #include <dlfcn.h>
 #include <math.h>
@@ -17,7 +23,11 @@
 #include <stdio.h>
 #include <stdlib.h>
 
-#if !defined(NX) || !defined(VR_X) || !defined(VR_K2) || !defined(VR_TAU_DIS_U) || !defined(VR_CONTROLLER) \
+#if defined(CS_ONLY)
+#if !defined(VR_X) || !defined(VR_K2) || !defined(VR_SCENARIO) || !defined(SCENARIO)
+#error "compile with the model description's -DVR_X=... -DVR_K2=... -DVR_SCENARIO=... -DSCENARIO=..."
+#endif
+#elif !defined(NX) || !defined(VR_X) || !defined(VR_K2) || !defined(VR_TAU_DIS_U) || !defined(VR_CONTROLLER) \
     || !defined(COMPENSATED) || !defined(VR_CURRENT_SPEED) || !defined(VR_CURRENT_DIRECTION) \
     || !defined(VR_K_INT) || !defined(VR_K_CUR)
 #error "compile with the model description's -DNX=... -DVR_...=... (see tests/test_abuse.py)"
@@ -87,12 +97,19 @@ int main(int argc, char **argv) {
     LOAD(fmi2GetDerivatives); LOAD(fmi2GetNominalsOfContinuousStates); LOAD(fmi2CompletedIntegratorStep);
     int cycles = atoi(argv[2]);
     Callbacks cb = {logger, NULL, NULL, NULL, NULL};
-    const unsigned vr_k2 = VR_K2, vr_dis[3] = {VR_TAU_DIS_U, VR_TAU_DIS_U + 1, VR_TAU_DIS_U + 2}, vr_x = VR_X;
+    const unsigned vr_k2 = VR_K2, vr_x = VR_X;
+    const double nan_value = NAN;
+#ifdef CS_ONLY
+    const unsigned vr_scenario = VR_SCENARIO;
+    const int scenario = SCENARIO;
+#else
+    const unsigned vr_dis[3] = {VR_TAU_DIS_U, VR_TAU_DIS_U + 1, VR_TAU_DIS_U + 2};
     const unsigned vr_controller = VR_CONTROLLER, vr_current[2] = {VR_CURRENT_SPEED, VR_CURRENT_DIRECTION};
     const unsigned vr_rates[2] = {VR_K_INT, VR_K_CUR};
     const int compensated = COMPENSATED;
-    const double dis[3] = {5.0, 5.0, 2.0}, nan_value = NAN;
+    const double dis[3] = {5.0, 5.0, 2.0};
     const double current[2] = {0.2, 1.0}, turned[2] = {0.3, -2.0}, too_fast = 2.5, rates[2] = {0.03, 0.06};
+#endif
     const char *cats[] = {"logCalls"};
     double x0 = 0.0;
     for (int k = 0; k < cycles; k++) {
@@ -101,20 +118,29 @@ int main(int argc, char **argv) {
         CHECK(fmi2SetDebugLogging(c, k % 3 == 0, 1, cats), 0);
         CHECK(fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), 0);
         CHECK(fmi2EnterInitializationMode(c), 0);
-        CHECK(fmi2SetReal(c, vr_dis, 3, dis), 0);
         CHECK(fmi2SetReal(c, &vr_k2, 1, &nan_value), 3);        /* refused */
+#ifdef CS_ONLY
+        CHECK(fmi2SetInteger(c, &vr_scenario, 1, &scenario), 0);
+#else
+        CHECK(fmi2SetReal(c, vr_dis, 3, dis), 0);
         CHECK(fmi2SetInteger(c, &vr_controller, 1, &compensated), 0);
         CHECK(fmi2SetReal(c, vr_current, 2, current), 0);
         CHECK(fmi2SetReal(c, vr_current, 1, &too_fast), 3);     /* refused */
+#endif
         CHECK(fmi2ExitInitializationMode(c), 0);
         CHECK(fmi2DoStep(c, 0.0, -1.0, 0), 3);                  /* refused */
         double t = 0.0;
         for (int i = 0; i < 3; i++, t += 1.0) CHECK(fmi2DoStep(c, t, 1.0, 0), 0);
+#ifdef CS_ONLY
+        /* Between steps: a fixed parameter refused. */
+        CHECK(fmi2SetReal(c, &vr_k2, 1, &nan_value), 3);
+#else
         /* Between steps: a new current and new rates of the extension
          * (tunable), and a current refused. */
         CHECK(fmi2SetReal(c, vr_current, 2, turned), 0);
         CHECK(fmi2SetReal(c, vr_rates, 2, rates), 0);
         CHECK(fmi2SetReal(c, vr_current + 1, 1, &nan_value), 3); /* refused */
+#endif
         void *s = NULL, *s2 = NULL;
         CHECK(fmi2GetFMUstate(c, &s), 0);
         CHECK(fmi2GetFMUstate(c, &s), 0);                       /* overwrite in place */
@@ -147,6 +173,13 @@ int main(int argc, char **argv) {
         }
         fmi2FreeInstance(c);
 
+#ifdef CS_ONLY
+        /* No model exchange: the instance is refused (and logged). */
+        if (fmi2Instantiate("leak-me", 0, GUID, NULL, &cb, 0, k % 2)) {
+            fprintf(stderr, "cycle %d: an instance for model exchange\n", k);
+            return 1;
+        }
+#else
         /* Model exchange: explicit Euler by the host, a saved state
          * serialized and restored, refusals of bad sizes and values. */
         C m = fmi2Instantiate("leak-me", 0, GUID, NULL, &cb, 0, k % 2);
@@ -192,6 +225,7 @@ int main(int argc, char **argv) {
         if (k % 3 != 2) CHECK(fmi2FreeFMUstate(m, &ms2), 0);       /* else freed with the instance */
         CHECK(fmi2Terminate(m), 0);
         fmi2FreeInstance(m);
+#endif
     }
     dlclose(lib);
     printf("cycles=%d x_after_restore=%.17g log_messages=%lu\n", cycles, x0, messages);
