@@ -8,11 +8,15 @@ describe it and as libcosim, Ecos and FMPy run it.
 - The runs, over the whole survey (900 s at 0.01 s): libcosim from
   dist/osp/ (`from_osp_config_file`), Ecos and libcosim from the SSP,
   and `auvfmu.coupling` (FMPy, libcosim's order of calls) must agree
-  within 1e-6 m (measured: bit for bit); the vehicle's track must equal
-  the vehicle FMU's own survey (its reference computed inside) within
-  1e-5 m. The survey's reference has no jump of its acceleration (its
-  start eases into the cruise speed, its corners are C3), so the bound
-  holds everywhere.
+  within 1e-6 m (measured: 1.6e-13 m, Ecos 1.3e-11 m); the vehicle's
+  track is compared with the vehicle FMU's own survey (its reference
+  computed inside). The survey's reference has no jump of its
+  acceleration (its start eases into the cruise speed, its corners are
+  C3), yet the track is 2.40e-4 m from the vehicle alone in the turns:
+  over each step the vehicle holds the third derivative it was sent,
+  which is first order in the step where the path curves (measured at
+  0.01, 0.05 and 0.1 s). Within 1e-5 m it holds on the straight legs
+  SETTLE s past a turn (2.2e-6 m) and in the start (7.7e-9 m).
 - A connection in the wrong order (x and y swapped in every group)
   loads and runs in libcosim, the vehicle tracks what it is given, and
   only the checks above fail.
@@ -39,7 +43,7 @@ OSP = ROOT / "osp"
 H = 0.01  # s, the OspSystemStructure's BaseStepSize
 STOP = plot_system.STOP  # s, the whole survey (last waypoint at 826.7 s)
 EVERY = 10  # steps between the samples the engines are read at (0.1 s)
-SETTLE = 15.0  # s after a turn, when the straight legs' bound applies
+SETTLE = plot_system.SETTLE  # s after a turn, when the straight legs' bound applies
 # The vehicle's track against the vehicle alone, m: over the whole survey
 # (measured 2.40e-4 m, in the turns) and on the straight legs SETTLE s past
 # a turn (measured 2.2e-6 m); docs/system.md, "The step size".
@@ -215,9 +219,7 @@ def alone(fmu_path):
     SETTLE seconds after the last turn (rbar_d = 0 on the straight legs)."""
     t, values = plot_system.single_run(fmu_path, H)
     t, values = t[EVERY::EVERY], values[EVERY::EVERY]
-    turning = values[:, 6] != 0.0
-    last_turn = np.maximum.accumulate(np.where(turning, t, -np.inf))
-    return np.c_[values[:, [0, 1, 3, 4, 5]], ~turning & (t - last_turn > SETTLE)]
+    return np.c_[values[:, [0, 1, 3, 4, 5]], plot_system.parts(t, values)["settled"]]
 
 
 def survey_checks(vehicle, mission, alone):
@@ -287,3 +289,19 @@ def test_a_connection_in_the_wrong_order_loads_and_runs_but_fails_the_checks(fmu
     track, _, _ = survey_checks(vehicle, mission, alone[: len(vehicle)])
     print(f"swapped x and y: track {track:.1f} m from the vehicle alone")
     assert track > 10.0
+
+
+def test_the_error_grows_with_the_step_size_first_order_in_the_turns(systems, fmu_path):
+    """The system at communication steps of 0.01, 0.05 and 0.1 s against the
+    vehicle alone at 0.01 s (docs/system.md, "The step size"): in the turns
+    the distance grows as the step (measured 2.40e-4, 1.22e-3, 2.50e-3 m),
+    in the start from rest as its square (7.7e-9, 2.0e-7, 8.1e-7 m)."""
+    folder, _ = systems
+    gaps, masks, _ = plot_system.step_study(folder, fmu_path)
+    worst = {part: {h: float(d[m].max()) for h, (_, d) in gaps.items()} for part, m in masks.items()}
+    print(worst)
+    turns, start = worst["turns"], worst["start"]
+    assert turns[0.01] <= TRACK_BOUND
+    assert 4.0 < turns[0.05] / turns[0.01] < 6.5 and 8.0 < turns[0.1] / turns[0.01] < 13.0
+    assert 15.0 < start[0.05] / start[0.01] < 40.0 and 60.0 < start[0.1] / start[0.01] < 160.0
+    assert worst["settled"][0.01] <= SETTLED_BOUND

@@ -6,8 +6,9 @@ docs/system.md) run through FMPy, against the vehicle FMU alone:
 The system is run by `auvfmu.coupling` (libcosim's order of calls) at
 communication steps of 0.01, 0.05 and 0.1 s, the vehicle alone (scenario
 survey, its reference computed inside) at 0.01 s; the largest distance
-between their positions is printed per step size, over the whole run and
-outside the first RAMP_END seconds. Writes docs/figures/system.png: the
+between their positions is printed per step size, over the whole run, in
+the start from rest (before the first turn) and on the straight legs
+SETTLE s past a turn. Writes docs/figures/system.png: the
 vehicle's track over the survey's reference and waypoints, and the
 distance against time at each step size. `make osp` writes dist/osp/."""
 
@@ -32,6 +33,7 @@ ROOT = pathlib.Path(__file__).resolve().parent.parent
 STOP = 900.0  # s: past the survey's last waypoint (826.7 s)
 STEPS = (0.01, 0.05, 0.1)  # s, the communication steps compared
 SAMPLE = 0.1  # s: every run is compared at the multiples of this
+SETTLE = 15.0  # s after a turn, when the straight legs are told apart
 VEHICLE = ["x", "y", "psi", "pos_error", "x_d", "y_d", "rbar_d"]
 MISSION = ["x_ref", "y_ref"]
 
@@ -76,16 +78,28 @@ def distance(a, b):
     return np.hypot(a[:, 0] - b[:, 0], a[:, 1] - b[:, 1])
 
 
+def parts(t, alone):
+    """Masks over the samples `t` of the vehicle alone's run `alone`
+    (VEHICLE): {"start": before the first turn, "settled": on a straight
+    leg SETTLE s past a turn, "turns": the rest}."""
+    turning = alone[:, VEHICLE.index("rbar_d")] != 0.0
+    last_turn = np.maximum.accumulate(np.where(turning, t, -np.inf))
+    start = t < t[np.argmax(turning)]
+    settled = ~turning & (t - last_turn > SETTLE)
+    return {"start": start, "settled": settled, "turns": ~start & ~settled}
+
+
 def step_study(osp, fmu, steps=STEPS, stop=STOP):
     """{h: (sample times, distance from the vehicle alone at 0.01 s)},
-    and the runs at each step ({h: (t, out)})."""
+    the masks of `parts` at the samples, and the runs at each step ({h:
+    (t, out)})."""
     t1, alone = single_run(fmu, 0.01, stop)
-    ref = at_samples(t1, alone)
+    ref, ts = at_samples(t1, alone), at_samples(t1, t1)
     runs, gaps = {}, {}
     for h in steps:
         runs[h] = t, out = system_run(osp, h, stop)
         gaps[h] = (at_samples(t, t), distance(at_samples(t, out["auv"]), ref))
-    return gaps, runs
+    return gaps, parts(ts, ref), runs
 
 
 def figure(out, gaps, runs):
@@ -119,9 +133,11 @@ def main():
     ap.add_argument("--fmu", default=str(ROOT / "dist" / "AuvTracking.fmu"))
     ap.add_argument("--out", default=str(ROOT / "docs" / "figures" / "system.png"))
     args = ap.parse_args()
-    gaps, runs = step_study(pathlib.Path(args.osp), args.fmu)
+    gaps, masks, runs = step_study(pathlib.Path(args.osp), args.fmu)
+    print("largest distance from the vehicle alone, m")
+    print("step (s) | whole run | start | turns | straight legs past the turns")
     for h, (_, d) in sorted(gaps.items()):
-        print(f"step {h:g} s: largest distance from the vehicle alone {d.max():.3e} m")
+        print(f"{h:g} | {d.max():.2e} | " + " | ".join(f"{d[masks[k]].max():.2e}" for k in ("start", "turns", "settled")))
     figure(pathlib.Path(args.out), gaps, runs)
     print(f"wrote {args.out}")
     return 0
