@@ -1,9 +1,10 @@
-"""The platforms the packaged FMU ships: binaries/linux64, linked against
-glibc 2.17 (the manylinux2014 baseline), and binaries/win64, built with
-mingw-w64 and importing only system DLLs. The Windows DLL runs the paper's
-four cases under wine through a small C host (tests/win/host.c) and must
-give the numbers, bit for bit, that the same host built natively gives
-with the Linux library.
+"""The platforms the packaged FMUs (the vehicle's and the mission's) ship:
+binaries/linux64, linked against glibc 2.17 (the manylinux2014 baseline),
+and binaries/win64, built with mingw-w64 and importing only system DLLs.
+The vehicle's Windows DLL runs the paper's four cases under wine through a
+small C host (tests/win/host.c), the mission's three of its scenarios, and
+each must give the numbers, bit for bit, that the same host built natively
+gives with the Linux library.
 
 Needs gcc, Debian's gcc-mingw-w64-x86-64 (`make fmu` installs it) and wine
 (`make wine-deps`). The wine prefix is target/wine, test scaffolding beside
@@ -54,19 +55,35 @@ def _tool(name):
     return path
 
 
-@pytest.fixture(scope="module")
-def unpacked(fmu_path, tmp_path_factory):
-    """The packaged FMU, extracted."""
+def _extract(path, tmp_path_factory):
     out = tmp_path_factory.mktemp("platforms")
-    with zipfile.ZipFile(fmu_path) as z:
+    with zipfile.ZipFile(path) as z:
         z.extractall(out)
     return out
 
 
-def test_fmu_ships_linux64_and_win64(fmu_path):
-    with zipfile.ZipFile(fmu_path) as z:
-        binaries = sorted(n for n in z.namelist() if n.startswith("binaries/") and not n.endswith("/"))
-    assert binaries == ["binaries/linux64/AuvTracking.so", "binaries/win64/AuvTracking.dll"]
+@pytest.fixture(scope="module")
+def unpacked(fmu_path, tmp_path_factory):
+    """The packaged FMU, extracted."""
+    return _extract(fmu_path, tmp_path_factory)
+
+
+@pytest.fixture(scope="module")
+def mission_unpacked(mission_path, tmp_path_factory):
+    """The packaged mission FMU, extracted."""
+    return _extract(mission_path, tmp_path_factory)
+
+
+@pytest.fixture(scope="module", params=["AuvTracking", "AuvMission"])
+def packaged(request, unpacked, mission_unpacked):
+    """Each packaged FMU, extracted: (folder, its modelIdentifier)."""
+    return {"AuvTracking": unpacked, "AuvMission": mission_unpacked}[request.param], request.param
+
+
+def test_fmu_ships_linux64_and_win64(packaged):
+    folder, model = packaged
+    binaries = sorted(str(p.relative_to(folder)) for p in (folder / "binaries").rglob("*") if p.is_file())
+    assert binaries == [f"binaries/linux64/{model}.so", f"binaries/win64/{model}.dll"]
 
 
 def _glibc_versions_needed(lib):
@@ -78,16 +95,18 @@ def _glibc_versions_needed(lib):
     return {tuple(int(p) for p in v.split(".")) for v in re.findall(r"Name: GLIBC_([0-9.]+)", needs[1])}
 
 
-def test_linux_library_needs_glibc_2_17_at_most(unpacked):
-    versions = _glibc_versions_needed(unpacked / "binaries" / "linux64" / "AuvTracking.so")
+def test_linux_library_needs_glibc_2_17_at_most(packaged):
+    folder, model = packaged
+    versions = _glibc_versions_needed(folder / "binaries" / "linux64" / f"{model}.so")
     assert versions, "no GLIBC_ version needs found"
     highest = max(versions)
     print("highest GLIBC version needed:", ".".join(map(str, highest)))
     assert highest <= GLIBC_MAX, f"needs GLIBC_{'.'.join(map(str, highest))}, above 2.17"
 
 
-def test_linux_library_links_only_base_system_libraries(unpacked):
-    lib = unpacked / "binaries" / "linux64" / "AuvTracking.so"
+def test_linux_library_links_only_base_system_libraries(packaged):
+    folder, model = packaged
+    lib = folder / "binaries" / "linux64" / f"{model}.so"
     out = subprocess.run(["readelf", "--dynamic", "--wide", str(lib)], capture_output=True, text=True, check=True).stdout
     needed = set(re.findall(r"\(NEEDED\)\s+Shared library: \[([^\]]+)\]", out))
     assert "libc.so.6" in needed
@@ -98,8 +117,9 @@ def _pe_header(dll):
     return subprocess.run([_tool(MINGW_OBJDUMP), "-p", str(dll)], capture_output=True, text=True, check=True).stdout
 
 
-def test_windows_dll_imports_only_system_dlls(unpacked):
-    out = _pe_header(unpacked / "binaries" / "win64" / "AuvTracking.dll")
+def test_windows_dll_imports_only_system_dlls(packaged):
+    folder, model = packaged
+    out = _pe_header(folder / "binaries" / "win64" / f"{model}.dll")
     assert "file format pei-x86-64" in out
     dlls = re.findall(r"DLL Name: (\S+)", out)
     print("DLLs imported:", " ".join(dlls))
@@ -108,9 +128,12 @@ def test_windows_dll_imports_only_system_dlls(unpacked):
     assert not foreign, f"imports non-system DLLs: {foreign}"
 
 
-def test_windows_dll_exports_every_fmi_function_and_nothing_else(unpacked):
-    """Both interfaces' functions (auvfmu.fmi.FUNCTIONS), no other symbol."""
-    out = _pe_header(unpacked / "binaries" / "win64" / "AuvTracking.dll")
+def test_windows_dll_exports_every_fmi_function_and_nothing_else(packaged):
+    """Both interfaces' functions (auvfmu.fmi.FUNCTIONS), no other symbol
+    (an FMU of co-simulation only exports them all too, and refuses model
+    exchange when instantiated)."""
+    folder, model = packaged
+    out = _pe_header(folder / "binaries" / "win64" / f"{model}.dll")
     table = out.split("[Ordinal/Name Pointer] Table", 1)[1].split("\n\n", 1)[0]
     exports = re.findall(r"\[\s*\d+\]\s+(\S+)", table)
     assert sorted(exports) == sorted(FUNCTIONS)
@@ -146,7 +169,7 @@ def wine_env():
     subprocess.run(["wineserver", "-w"], env=env, timeout=120, check=False)
 
 
-def _host_arguments(md):
+def _host_arguments(md, cases=PAPER_CASES, stop=STOP):
     """GUID, stop, step and the cases as host arguments, with the value
     references, types and the selectors' Integers taken from the model
     description."""
@@ -155,8 +178,8 @@ def _host_arguments(md):
     setter = {"Real": "r", "Integer": "i", "Enumeration": "i", "Boolean": "b"}
     getter = {"Real": "R", "Integer": "I", "Enumeration": "I", "Boolean": "B"}
     outputs = [v for v in md.modelVariables if v.causality == "output"]
-    args = [md.guid, repr(STOP), repr(STEP)]
-    for values in PAPER_CASES.values():
+    args = [md.guid, repr(stop), repr(STEP)]
+    for values in cases.values():
         args.append("case")
         for name, value in selectors.resolve(values).items():
             v = variables[name]
@@ -166,35 +189,39 @@ def _host_arguments(md):
     return args, {f"{getter[v.type]}{v.valueReference}": v.name for v in outputs}
 
 
-def _parse(stdout, names):
+def _parse(stdout, names, cases=PAPER_CASES):
     """{case name: {output name: (text, bits)}} from the host's output."""
     result, current = {}, None
     for line in stdout.splitlines():
         if line.startswith("case "):
-            current = result.setdefault(list(PAPER_CASES)[int(line.split()[1]) - 1], {})
+            current = result.setdefault(list(cases)[int(line.split()[1]) - 1], {})
         elif line.strip():
             key, text, bits = line.split()
             current[names[key]] = (text, bits)
     return result
 
 
-def test_windows_build_gives_the_linux_numbers_bit_for_bit(unpacked, hosts, wine_env):
-    md = read_model_description(str(unpacked / "modelDescription.xml"))
-    args, names = _host_arguments(md)
+def _linux_and_windows(folder, hosts, wine_env, cases=PAPER_CASES, stop=STOP):
+    """The cases run by the native host with the FMU's Linux library and by
+    the Windows host under wine with its DLL: the Linux outputs, after
+    checking that the Windows ones are the same bit for bit."""
+    md = read_model_description(str(folder / "modelDescription.xml"))
+    model = md.coSimulation.modelIdentifier
+    args, names = _host_arguments(md, cases, stop)
 
-    so = unpacked / "binaries" / "linux64" / "AuvTracking.so"
+    so = folder / "binaries" / "linux64" / f"{model}.so"
     linux = subprocess.run([str(hosts / "host"), str(so), *args], capture_output=True, text=True, timeout=300)
     assert linux.returncode == 0, linux.stderr
 
-    dll = "Z:" + str(unpacked / "binaries" / "win64" / "AuvTracking.dll").replace("/", "\\")
+    dll = "Z:" + str(folder / "binaries" / "win64" / f"{model}.dll").replace("/", "\\")
     windows = subprocess.run(
         ["wine", str(hosts / "win" / "host.exe"), dll, *args],
         capture_output=True, text=True, timeout=600, env=wine_env, stdin=subprocess.DEVNULL,
     )
     assert windows.returncode == 0, windows.stdout + windows.stderr
 
-    lin, win = _parse(linux.stdout, names), _parse(windows.stdout, names)
-    assert list(lin) == list(PAPER_CASES)
+    lin, win = _parse(linux.stdout, names, cases), _parse(windows.stdout, names, cases)
+    assert list(lin) == list(cases)
     assert all(len(values) == len(names) for values in lin.values())
     differ = [
         (case, name, value[0], win.get(case, {}).get(name))
@@ -203,6 +230,27 @@ def test_windows_build_gives_the_linux_numbers_bit_for_bit(unpacked, hosts, wine
         if win.get(case, {}).get(name) != value
     ]
     assert not differ, f"{len(differ)} outputs differ (case, output, linux, windows): {differ[:10]}"
+    return lin
+
+
+# The mission FMU's cases, run to 900 s: past the survey's end (826.7 s)
+# and the zigzag's.
+MISSION_CASES = {"survey": {"scenario": "survey"}, "zigzag": {"scenario": "zigzag"}, "circle": {"scenario": "circle"}}
+
+
+def test_windows_build_of_the_mission_gives_the_linux_numbers_bit_for_bit(mission_unpacked, hosts, wine_env):
+    lin = _linux_and_windows(mission_unpacked, hosts, wine_env, MISSION_CASES, stop=900.0)
+    # The host did run the cases it was given: the missions are over at
+    # 900 s on their last legs (the survey's 11th, the zigzag's 6th), the
+    # circle is not.
+    done = {case: int(values["done"][0]) for case, values in lin.items()}
+    leg = {case: int(values["leg"][0]) for case, values in lin.items()}
+    assert done == {"survey": 1, "zigzag": 1, "circle": 0}, done
+    assert leg == {"survey": 11, "zigzag": 6, "circle": 0}, leg
+
+
+def test_windows_build_gives_the_linux_numbers_bit_for_bit(unpacked, hosts, wine_env):
+    lin = _linux_and_windows(unpacked, hosts, wine_env)
 
     # The host did run the cases it was given: the runs converge without
     # the disturbance, stay about a metre off with it, and the two
