@@ -17,6 +17,10 @@ describe it and as libcosim, Ecos and FMPy run it.
   which is first order in the step where the path curves (measured at
   0.01, 0.05 and 0.1 s). Within 1e-5 m it holds on the straight legs
   SETTLE s past a turn (2.2e-6 m) and in the start (7.7e-9 m).
+- The paper's circle and sinusoid from the mission, whose acceleration
+  jumps at 50 s: within 1e-3 m in the 11 s after the jump, then 1e-5 m on
+  the circle. A sequential (Gauss-Seidel) coupling sends the reference a
+  step late: 0.01 m.
 - A connection in the wrong order (x and y swapped in every group)
   loads and runs in libcosim, the vehicle tracks what it is given, and
   only the checks above fail.
@@ -37,6 +41,7 @@ from fmpy import read_model_description
 import make_osp
 import plot_system
 from auvfmu.osp import find_group, pair_groups, system_structure, variable_groups
+from auvfmu.session import selectors
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 OSP = ROOT / "osp"
@@ -305,3 +310,36 @@ def test_the_error_grows_with_the_step_size_first_order_in_the_turns(systems, fm
     assert 4.0 < turns[0.05] / turns[0.01] < 6.5 and 8.0 < turns[0.1] / turns[0.01] < 13.0
     assert 15.0 < start[0.05] / start[0.01] < 40.0 and 60.0 < start[0.1] / start[0.01] < 160.0
     assert worst["settled"][0.01] <= SETTLED_BOUND
+
+
+@pytest.mark.parametrize("scenario,settled_bound", [("circle", 1e-5), ("sinusoid", 3e-5)])
+def test_after_the_paper_references_acceleration_jump(systems, fmu_path, mission_path, scenario, settled_bound):
+    """The paper's circle and sinusoid (500 s) from the mission FMU: their
+    acceleration jumps at 50 s, the end of the acceleration phase, which
+    the vehicle learns at the next communication point. Before 50 s the
+    track is the vehicle alone's to 1e-15 m; from 50 to 61 s within 1e-3 m
+    (measured 9.0e-5 m on the circle, 4.5e-4 m on the sinusoid), from 61 s
+    on within 1e-5 m on the circle (7.2e-6 m) and 3e-5 m on the sinusoid
+    (2.2e-5 m)."""
+    folder, _ = systems
+    number = selectors(mission_path).value("scenario", scenario)
+    t, out = plot_system.system_run(folder, H, 500.0, mission={"scenario": number})
+    _, alone = plot_system.single_run(fmu_path, H, 500.0, scenario=scenario)
+    d = plot_system.distance(out["auv"], alone)
+    parts = {"before": d[t < 50.0].max(), "jump": d[(t >= 50.0) & (t < 61.0)].max(), "after": d[t >= 61.0].max()}
+    print(scenario, {k: f"{v:.2e}" for k, v in parts.items()})
+    assert parts["before"] <= 1e-15 and parts["jump"] <= 1e-3 and parts["after"] <= settled_bound
+
+
+def test_a_sequential_coupling_sends_the_reference_a_step_late(systems, fmu_path, alone):
+    """Gauss-Seidel, the mission stepped first and its outputs passed on
+    at once, sends the vehicle stepping from t the reference at t + h: on
+    the first line, at 1 m/s, the track is a step's 0.01 m ahead of the
+    vehicle alone's; libcosim's and Ecos's order (Jacobi) keeps it within
+    the bounds above."""
+    folder, _ = systems
+    t, out = plot_system.system_run(folder, H, 150.0, sequential=True)
+    track = plot_system.distance(out["auv"][EVERY::EVERY], alone[: len(t) // EVERY])
+    line = (t[EVERY::EVERY] > 70.0) & (t[EVERY::EVERY] < 150.0)
+    print(f"sequential: {track[line].min():.4e} to {track[line].max():.4e} m on the first line")
+    assert track[line] == pytest.approx(0.01, abs=1e-5)

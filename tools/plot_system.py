@@ -38,26 +38,30 @@ VEHICLE = ["x", "y", "psi", "pos_error", "x_d", "y_d", "rbar_d"]
 MISSION = ["x_ref", "y_ref"]
 
 
-def system_run(osp, h, stop=STOP):
+def system_run(osp, h, stop=STOP, mission=None, sequential=False):
     """The system of the folder `osp` through FMPy at step `h` (s) to
     `stop`: (times, {instance: array}), the vehicle ("auv") with VEHICLE,
-    the mission with MISSION, a row before the first step and after each."""
+    the mission with MISSION, a row before the first step and after each.
+    `mission`: the mission's initial values instead of the system's;
+    `sequential`: see `Coupling.run`."""
     c = Coupling.from_osp(osp)
+    if mission is not None:
+        c.start_values["mission"] = mission
     try:
         c.initialize()
         n = round(stop / h)
-        out = c.run(n, h, {"auv": VEHICLE, "mission": MISSION})
+        out = c.run(n, h, {"auv": VEHICLE, "mission": MISSION}, sequential)
     finally:
         c.close()
     return np.arange(n + 1) * h, out
 
 
-def single_run(fmu, h=0.01, stop=STOP):
-    """The vehicle FMU alone on the survey at step `h` (s): (times, array
+def single_run(fmu, h=0.01, stop=STOP, scenario="survey"):
+    """The vehicle FMU alone on `scenario` at step `h` (s): (times, array
     of VEHICLE)."""
     s = Session(str(fmu), name="alone")
     try:
-        s.start({"scenario": "survey"})
+        s.start({"scenario": scenario})
         n = round(stop / h)
         values, done = record(s, VEHICLE, n, h)
     finally:

@@ -131,12 +131,15 @@ class Coupling:
         for name in self.sessions:
             self._get_outputs(name)
 
-    def run(self, n, h, record):
+    def run(self, n, h, record, sequential=False):
         """Takes `n` steps of `h` (s) and reads the Reals `record`
         ({instance: [names]}) before the first and after each: {instance:
         array of n + 1 rows}. A step or a call worse than fmi2Warning
         raises a RuntimeError naming the instance, the step and what its
-        FMU logged."""
+        FMU logged. `sequential`: instead of libcosim's order, each
+        instance in turn (in the order given) has its inputs set, steps
+        and has its outputs transferred at once (Gauss-Seidel: an instance
+        after its source gets the source's output at t + h)."""
         ns = round(h * 1e9)
         if self.step_ns not in (None, ns):
             raise ValueError(f"step {h} s after steps of {self.step_ns} ns: keep one step size")
@@ -155,12 +158,18 @@ class Coupling:
         read(0)
         for i in range(n):
             t = (k0 + i) * ns / 1e9
-            for name in self.sessions:
-                self._set_inputs(name)
-            for name, s in self.sessions.items():
-                self._check(name, "fmi2DoStep", self._fn[name][0](s.fmu.component, t, h, 1))
-            for name in self.sessions:
-                self._get_outputs(name)
+            if sequential:
+                for name, s in self.sessions.items():
+                    self._set_inputs(name)
+                    self._check(name, "fmi2DoStep", self._fn[name][0](s.fmu.component, t, h, 1))
+                    self._get_outputs(name)
+            else:
+                for name in self.sessions:
+                    self._set_inputs(name)
+                for name, s in self.sessions.items():
+                    self._check(name, "fmi2DoStep", self._fn[name][0](s.fmu.component, t, h, 1))
+                for name in self.sessions:
+                    self._get_outputs(name)
             self.steps += 1
             read(i + 1)
         return {name: out for name, (_, _, out) in reads.items()}
