@@ -578,35 +578,35 @@
     </ScalarVariable>
     <!-- index 117 -->
     <ScalarVariable name="x_ref" valueReference="116" description="reference position x_d, earth frame" causality="input" variability="continuous">
-      <Real unit="m" start="0.0"/>
+      <Real unit="m" min="-10000000.0" max="10000000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 118 -->
     <ScalarVariable name="y_ref" valueReference="117" description="reference position y_d, earth frame" causality="input" variability="continuous">
-      <Real unit="m" start="0.0"/>
+      <Real unit="m" min="-10000000.0" max="10000000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 119 -->
     <ScalarVariable name="vx_ref" valueReference="118" description="first time derivative of x_d" causality="input" variability="continuous">
-      <Real unit="m/s" start="0.0"/>
+      <Real unit="m/s" min="-100.0" max="100.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 120 -->
     <ScalarVariable name="vy_ref" valueReference="119" description="first time derivative of y_d" causality="input" variability="continuous">
-      <Real unit="m/s" start="0.0"/>
+      <Real unit="m/s" min="-100.0" max="100.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 121 -->
     <ScalarVariable name="ax_ref" valueReference="120" description="second time derivative of x_d" causality="input" variability="continuous">
-      <Real unit="m/s2" start="0.0"/>
+      <Real unit="m/s2" min="-1000.0" max="1000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 122 -->
     <ScalarVariable name="ay_ref" valueReference="121" description="second time derivative of y_d" causality="input" variability="continuous">
-      <Real unit="m/s2" start="0.0"/>
+      <Real unit="m/s2" min="-1000.0" max="1000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 123 -->
     <ScalarVariable name="jx_ref" valueReference="122" description="third time derivative of x_d" causality="input" variability="continuous">
-      <Real unit="m/s3" start="0.0"/>
+      <Real unit="m/s3" min="-10000.0" max="10000.0" start="0.0"/>
     </ScalarVariable>
     <!-- index 124 -->
     <ScalarVariable name="jy_ref" valueReference="123" description="third time derivative of y_d" causality="input" variability="continuous">
-      <Real unit="m/s3" start="0.0"/>
+      <Real unit="m/s3" min="-10000.0" max="10000.0" start="0.0"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

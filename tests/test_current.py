@@ -249,6 +249,6 @@ def test_a_state_saved_in_a_current_replays_bit_for_bit_in_a_second_instance(fmu
     old[8:12] = (2).to_bytes(4, "little")
     c = Session(fmu_path, name="current_c")
     c.start()
-    expect_error(c, lambda: c.fmu.deSerializeFMUstate(bytes(old)), "format version 2, this FMU reads version 5")
+    expect_error(c, lambda: c.fmu.deSerializeFMUstate(bytes(old)), "format version 2, this FMU reads version 6")
     for s in (a, b, c):
         s.close()

@@ -139,8 +139,8 @@ def test_model_description_metadata_units_and_selectors(fmu_path):
     assert all(v.type in ("Real", "Integer", "Boolean", "String") for v in md.modelVariables)
     assert [v.name for v in md.modelVariables if v.type == "String"] == ["waypoints"]
     scenario, controller = vars_["scenario"], vars_["controller"]
-    assert (scenario.type, scenario.min, scenario.max, scenario.start) == ("Integer", "1", "8", "1")
-    assert scenario.description.endswith("1 circle, 2 sinusoid, 3 circle_as_printed, 4 sinusoid_as_printed, 5 straight, 6 survey, 7 zigzag, 8 waypoints")
+    assert (scenario.type, scenario.min, scenario.max, scenario.start) == ("Integer", "1", "9", "1")
+    assert scenario.description.endswith("1 circle, 2 sinusoid, 3 circle_as_printed, 4 sinusoid_as_printed, 5 straight, 6 survey, 7 zigzag, 8 waypoints, 9 external")
     assert (controller.type, controller.min, controller.start) == ("Integer", "1", "1")
     assert "1 backstepping, 2 open_loop" in controller.description
     assert len(re.findall(r"\d+ \w+", controller.description.split(":")[1])) == int(controller.max)
@@ -171,7 +171,7 @@ def test_selectors_by_name_are_the_integers_the_descriptions_list(fmu_path):
     sel = selectors(fmu_path)
     assert sel.table == {
         "scenario": {"circle": 1, "sinusoid": 2, "circle_as_printed": 3, "sinusoid_as_printed": 4, "straight": 5,
-                     "survey": 6, "zigzag": 7, "waypoints": 8},
+                     "survey": 6, "zigzag": 7, "waypoints": 8, "external": 9},
         "controller": {"backstepping": 1, "open_loop": 2, "compensated": 3},
     }
     # Names become Integers; Integers and every other value pass as they are.
@@ -329,7 +329,7 @@ def test_fixed_parameters_are_checked_before_initialization(fmu_path, expect_err
                       # lever arm made the thruster speeds infinite
                       ("k_thrust", 5e-324), ("lever", 5e-324)]:
         expect_error(s, lambda: s.set(name, bad), name)
-    expect_error(s, lambda: s.set("scenario", 9), "scenario")
+    expect_error(s, lambda: s.set("scenario", 10), "scenario")
     expect_error(s, lambda: s.set("controller", -2147483648), "controller")
     expect_error(s, lambda: s.fmu.setReal([9999], [1.0]), "unknown value reference 9999")
     expect_error(s, lambda: s.fmu.setReal([s.vr["x"]], [1.0]), "output")

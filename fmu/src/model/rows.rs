@@ -309,15 +309,18 @@ pub(super) const fn current(i: usize) -> Var {
 }
 
 /// Input `i` of the external reference, `PathSample::FIELDS[i]`
-/// (scenario = external).
+/// (scenario = external), bounded as the initial state is: 1e7 m, 100 m/s,
+/// and 1e3 m/s2, 1e4 m/s3.
 pub(super) const fn reference_input(i: usize) -> Var {
     let f = PathSample::FIELDS[i];
-    input(
+    let bound = [1e7, 100.0, 1e3, 1e4][i / 2];
+    let v = input(
         f.name,
         vr::REFERENCE_INPUT + i as u32,
         f.unit,
         f.description,
-    )
+    );
+    within(v, -bound, bound)
 }
 
 pub(super) const TH: Thrusters = Thrusters::JUBILEE;
