@@ -12,9 +12,11 @@ every pointer and array is passed as `void *`, so a host may pass NULL or
 any ctypes array."""
 
 import ctypes as C
+import math
 import pathlib
 import re
 import xml.etree.ElementTree as ET
+import zipfile
 
 import fmpy
 
@@ -134,3 +136,149 @@ if MODEL_DESCRIPTION.exists():
         name: parse_choices(VARIABLES[VR[name]].description, VARIABLES[VR[name]].min, VARIABLES[VR[name]].max)
         for name in SELECTORS
     })
+
+
+def function_of(verb, typ):
+    """fmi3Get or fmi3Set (`verb`) of a variable type: an Enumeration
+    through the Int64 functions, as the standard has it."""
+    return f"fmi3{verb}{'Int64' if typ == 'Enumeration' else typ}"
+
+
+# Parameters that name one or more variables by value reference.
+_REFERENCES = {"valueReferences", "valueReference", "unknowns", "knowns", "dependent", "clockReference",
+               "requiredIntermediateVariables"}
+
+
+def harmless_arguments(name, instance, vr):
+    """Arguments for any function `name` of the standard that no correct
+    FMU can misread: `instance` for the instance, the value reference `vr`
+    wherever variables are named, counts of 1, zeros, and for every other
+    pointer a zeroed buffer of 256 bytes (more than one element of any
+    type). Returns the arguments; the buffers live as long as the list."""
+    _, types, names = SIGNATURES[name]
+    args = []
+    for typ, arg in zip(types, names):
+        if arg == "instance":
+            args.append(instance)
+        elif arg in _REFERENCES:
+            args.append(vr if typ is C.c_uint32 else (C.c_uint32 * 1)(vr))
+        elif typ is C.c_void_p:
+            args.append(C.create_string_buffer(256))
+        elif typ is C.c_size_t:
+            args.append(1)
+        elif typ is C.c_char_p:
+            args.append(b"x")
+        else:
+            args.append(typ(0).value)
+    return args
+
+
+class Host:
+    """The FMI 3.0 functions of the library at `path`, loaded privately,
+    and a logger that records every message as (status, category, text)
+    in `messages`. Values are got and set by variable name with the
+    function of the variable's type."""
+
+    def __init__(self, path, token=None):
+        self.lib = C.CDLL(str(path))
+        self.f = bind(self.lib)
+        self.token = token if token is not None else TOKEN
+        self.messages = []
+        self.log = LOG_MESSAGE(self._log)
+
+    def _log(self, env, status, category, message):
+        self.messages.append((status, category and category.decode(), message and message.decode()))
+
+    def errors_since(self, n):
+        """The text of the messages logged at fmi3Error or worse after the
+        first `n`, joined."""
+        return " ".join(m for s, _, m in self.messages[n:] if s >= ERROR)
+
+    def cs(self, name=b"host", logging=False, event_mode=False):
+        """A co-simulation instance (asserted not NULL)."""
+        c = self.f["fmi3InstantiateCoSimulation"](name, self.token, None, False, logging, event_mode, False, None, 0, None, self.log, None)
+        assert c, self.messages[-3:]
+        return c
+
+    def me(self, name=b"host", logging=False):
+        """A model-exchange instance (asserted not NULL)."""
+        c = self.f["fmi3InstantiateModelExchange"](name, self.token, None, False, logging, None, self.log)
+        assert c, self.messages[-3:]
+        return c
+
+    def set(self, c, name, *values):
+        """Sets the variables `name` (one name, or a list of names of one
+        type) to `values`; returns the status."""
+        names = [name] if isinstance(name, str) else name
+        typ = VARIABLES[VR[names[0]]].type
+        n = len(names)
+        vrs = (C.c_uint32 * n)(*(VR[x] for x in names))
+        if typ == "String":
+            values = [v.encode() for v in values]
+        return self.f[function_of("Set", typ)](c, vrs, n, (CTYPES[typ] * n)(*values), n)
+
+    def get(self, c, names):
+        """The values of the variables `names` (asserting fmi3OK), each
+        read with the function of its type."""
+        out = []
+        for name in names:
+            typ = VARIABLES[VR[name]].type
+            value = (CTYPES[typ] * 1)()
+            status = self.f[function_of("Get", typ)](c, (C.c_uint32 * 1)(VR[name]), 1, value, 1)
+            assert status == OK, (name, self.messages[-3:])
+            out.append(value[0])
+        return out
+
+    def initialize(self, c, start=None):
+        """Enters and exits initialization mode, setting `start` ({name:
+        value}, a selector's choice by name) in between; asserts each
+        status."""
+        assert self.f["fmi3EnterInitializationMode"](c, False, 0.0, 0.0, False, 0.0) == OK, self.messages[-3:]
+        for name, value in SELECTOR_VALUES.resolve(start).items():
+            assert self.set(c, name, value) == OK, (name, value, self.messages[-3:])
+        assert self.f["fmi3ExitInitializationMode"](c) == OK, self.messages[-3:]
+
+    def step(self, c, t, h):
+        """fmi3DoStep(t, h): (status, eventHandlingNeeded,
+        terminateSimulation, earlyReturn, lastSuccessfulTime)."""
+        flags = [C.c_bool(), C.c_bool(), C.c_bool()]
+        last = C.c_double(math.nan)
+        s = self.f["fmi3DoStep"](c, t, h, True, *(C.byref(x) for x in flags), C.byref(last))
+        return (s, *(x.value for x in flags), last.value)
+
+
+def never_supported(path=MODEL_DESCRIPTION):
+    """The functions an instance of the model described at `path` refuses
+    in every state, from what the description declares: the clocks,
+    Scheduled Execution's and configuration's (no clock, no structural
+    parameter), the directional and adjoint derivatives and the output
+    derivatives unless provided, and Get/Set of every type no variable
+    has."""
+    root = ET.parse(path).getroot()
+    declared = {**root.find("CoSimulation").attrib, **root.find("ModelExchange").attrib}
+    assert not list(root.iter("Clock")), "the model has clocks"
+    names = [n for n in FUNCTIONS if re.search(r"Clock|Interval|Shift|ModelPartition|ConfigurationMode", n)]
+    if declared.get("providesDirectionalDerivatives") != "true":
+        names.append("fmi3GetDirectionalDerivative")
+    if declared.get("providesAdjointDerivatives") != "true":
+        names.append("fmi3GetAdjointDerivative")
+    if int(declared.get("maxOutputDerivativeOrder") or 0) == 0:
+        names.append("fmi3GetOutputDerivatives")
+    _, variables, _, _ = read_model_description(path)
+    present = {"Int64" if v.type == "Enumeration" else v.type for v in variables.values()}
+    names += [function_of(verb, t) for t in ACCESS_TYPES if t not in present for verb in ("Get", "Set")]
+    return sorted(set(names))
+
+
+FMU = MODEL_DESCRIPTION.parents[2] / "dist" / "AuvTracking-fmi3.fmu"
+
+
+def extract(fmu, dest):
+    """Extracts the FMI 3.0 FMU `fmu` into `dest`, checking that it ships
+    the committed model description; the path of its x86_64-linux
+    library."""
+    dest = pathlib.Path(dest)
+    with zipfile.ZipFile(fmu) as z:
+        z.extractall(dest)
+        assert z.read("modelDescription.xml") == MODEL_DESCRIPTION.read_bytes(), f"{fmu} ships another model description"
+    return dest / "binaries" / "x86_64-linux" / "AuvTracking.so"
