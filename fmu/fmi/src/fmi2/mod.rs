@@ -13,8 +13,8 @@
 
 pub mod api;
 pub mod cabi;
-pub mod check;
 pub mod capabilities;
+pub mod check;
 pub mod component;
 pub mod error;
 pub mod exports;
