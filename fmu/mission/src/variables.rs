@@ -32,7 +32,7 @@ pub enum Kind {
         /// Bounds (parameters).
         bounds: Option<(f64, f64)>,
     },
-    /// fmi2Integer selecting a scenario of [`SCENARIOS`], from 1.
+    /// fmi2Integer selecting a scenario of [`scenarios`], from 1.
     Scenario,
     /// fmi2String, the waypoints' text, starting at the survey's.
     Text,

@@ -5,9 +5,7 @@
 //! `Outputs`), bounds and the FMU's own wording from here.
 
 use auv_core::thruster::Thrusters;
-use auv_core::{
-    Current, Gains, ObserverGains, Outputs, PathSample, Shape, Trajectory, VehicleParams,
-};
+use auv_core::{Current, Gains, ObserverGains, Outputs, PathSample, Trajectory, VehicleParams};
 
 use super::choices::Choices;
 use super::variables::{vr, Kind, Var};
@@ -323,20 +321,17 @@ pub(super) const fn reference_input(i: usize) -> Var {
     within(v, -bound, bound)
 }
 
+/// Trajectory parameter `i` of [`Trajectory::PARAMS`] (name, unit, start,
+/// bounds and description from the core, as the mission FMU has them) at
+/// value reference `vr`, fixed.
+pub(super) const fn trajectory(i: usize, vr: u32) -> Var {
+    let p = Trajectory::PARAMS[i];
+    let d = p.spec.description;
+    within(
+        fixed(p.spec.name, vr, p.spec.unit, p.start, d),
+        p.min,
+        p.max,
+    )
+}
+
 pub(super) const TH: Thrusters = Thrusters::JUBILEE;
-pub(super) const TR: Trajectory = Trajectory::CIRCLE;
-pub(super) const CIRCLE: (f64, f64, f64) = match Trajectory::CIRCLE.shape {
-    Shape::Circle {
-        radius,
-        rate,
-        y_offset,
-    } => (radius, rate, y_offset),
-    _ => (0.0, 0.0, 0.0),
-};
-pub(super) const SINUSOID: (f64, f64) = match Trajectory::SINUSOID.shape {
-    Shape::Sinusoid {
-        amplitude,
-        wavenumber,
-    } => (amplitude, wavenumber),
-    _ => (0.0, 0.0),
-};

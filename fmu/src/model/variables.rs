@@ -13,9 +13,7 @@ use std::borrow::Cow;
 
 use auv_core::current::MAX_CURRENT_SPEED;
 use auv_core::thruster::Thrusters;
-use auv_core::waypoints::{
-    DEFAULT_CRUISE_SPEED, MAX_CRUISE_SPEED, MAX_TURN_RADIUS, MAX_WAYPOINTS, MIN_CRUISE_SPEED,
-};
+use auv_core::waypoints::MAX_WAYPOINTS;
 use auv_core::{Outputs, PathSample};
 
 pub use super::choices::{Choices, Item, CONTROLLERS, SCENARIOS};
@@ -355,13 +353,13 @@ pub static VARIABLES: [Var; vr::COUNT] = [
     vehicle(15),
     vehicle(16),
     vehicle(17),
-    within(fixed("accel", vr::ACCEL, "m/s2", TR.accel, "acceleration of the start phase, x_d = accel s^2 / 2"), 0.0, 100.0),
-    within(fixed("accel_time", vr::ACCEL_TIME, "s", TR.accel_time, "length of the acceleration phase"), 0.0, 1e6),
-    within(fixed("radius", vr::RADIUS, "m", CIRCLE.0, "circle radius R (scenario = circle)"), 0.0, 1e6),
-    shown_in(within(fixed("rate", vr::RATE, "rad/s", CIRCLE.1, "circle angular rate w (scenario = circle); positive turns towards -y"), -100.0, 100.0), "deg/s"),
-    within(fixed("y_offset", vr::Y_OFFSET, "m", CIRCLE.2, "offset subtracted from y_d of the circle (scenario = circle); R keeps it continuous"), -1e6, 1e6),
-    within(fixed("amplitude", vr::AMPLITUDE, "m", SINUSOID.0, "sinusoid amplitude A (scenario = sinusoid)"), -1e6, 1e6),
-    within(fixed("wavenumber", vr::WAVENUMBER, "rad/s", SINUSOID.1, "sinusoid phase rate k in q = s - accel_time (scenario = sinusoid)"), -100.0, 100.0),
+    trajectory(0, vr::ACCEL),
+    trajectory(1, vr::ACCEL_TIME),
+    trajectory(2, vr::RADIUS),
+    shown_in(trajectory(3, vr::RATE), "deg/s"),
+    trajectory(4, vr::Y_OFFSET),
+    trajectory(5, vr::AMPLITUDE),
+    trajectory(6, vr::WAVENUMBER),
     thruster(0, "m", TH.lever, (0.001, 100.0), Thrusters::FIELDS[0].description),
     shown_in(thruster(1, THRUST_COEFFICIENT, k_from_core(TH.k), K_THRUST_BOUNDS, "thrust coefficient k of T = k n|n| with n in rad/s, N/(rad/s)^2 (default: 2.9 kgf at 1500 rpm = 50 pi rad/s)"), "N/rpm2"),
     thruster(2, "N", TH.max_thrust, (0.0, 1e6), Thrusters::FIELDS[2].description),
@@ -441,8 +439,8 @@ pub static VARIABLES: [Var; vr::COUNT] = [
     local("der_c_y", vr::EXTENSION_DERIVATIVE + 4, "m/s2", "time derivative of c_y"),
     output("ubar_d", "reference speed ubar_d = |p'| (eq. 8)"),
     shown_in(output("rbar_d", "reference yaw rate rbar_d (eq. 8): the reference's speed times its signed curvature"), "deg/s"),
-    within(fixed("cruise_speed", vr::CRUISE_SPEED, "m/s", DEFAULT_CRUISE_SPEED, "cruise speed of a waypoint mission (scenario = survey, zigzag, waypoints)"), MIN_CRUISE_SPEED, MAX_CRUISE_SPEED),
-    within(fixed("turn_radius", vr::TURN_RADIUS, "m", 0.0, "turn radius of a waypoint mission, the bound 1/R on its curvature (scenario = survey, zigzag, waypoints); 0: the model's default, the smallest radius whose steady turn at the cruise speed keeps within 80 % of the thrust rating (5.74 m at 1 m/s)"), 0.0, MAX_TURN_RADIUS),
+    trajectory(7, vr::CRUISE_SPEED),
+    trajectory(8, vr::TURN_RADIUS),
     count("leg", vr::LEG, MAX_WAYPOINTS as i32 - 1, "the waypoint leg tracked, 1-based (leg i joins waypoints i - 1 and i; a turn counts as the leg it leads into); 0 where the scenario has no waypoints"),
     text("waypoints", vr::WAYPOINTS, SURVEY_TEXT, "the waypoints of scenario = waypoints, in m: \"x1, y1; x2, y2; ...\", 2 to 64 points (default: the survey's)"),
     reference_input(0),
