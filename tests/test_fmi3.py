@@ -180,6 +180,7 @@ def _instance(fmu_path, tmp_path, kind=FMU3Slave, **instantiate):
 @pytest.mark.parametrize("start_time,accel_time", [(0.0, 50.0), (10.0, 30.0)])
 def test_the_time_event_is_reported_by_update_discrete_states(fmu3_path, tmp_path, start_time, accel_time):
     fmu, vr, _ = _instance(fmu3_path, tmp_path, FMU3Model)
+    assert (fmu.getNumberOfContinuousStates(), fmu.getNumberOfEventIndicators()) == (15, 0)
     fmu.enterInitializationMode(startTime=start_time)
     fmu.setFloat64([vr["accel_time"]], [accel_time])
     fmu.exitInitializationMode()
@@ -276,6 +277,7 @@ def test_refusals_name_the_function_the_variable_and_the_value(fmu3_path, tmp_pa
     _refused(lambda: fmu.setFloat64([9999], [1.0]), "unknown value reference 9999")
     _refused(lambda: fmu.setString([vr["waypoints"]], ["0, 0; 1, x"]), "fmi3SetString", "waypoints")
     _refused(lambda: fmu.getFloat32([vr["m"]]), "fmi3GetFloat32", "m", "Float64", "no Float32 variables")
+    _refused(lambda: fmu.getInt32([vr["m"]]), "fmi3GetInt32: value reference 8 (m) is a Float64, not a Int32")
     # Refused capabilities, each with its flag.
     _refused(lambda: fmu.enterStepMode(), "fmi3EnterStepMode", "hasEventMode = false")
     _refused(lambda: fmu.getClock([0]), "fmi3GetClock", "no Clock variables")
@@ -284,6 +286,7 @@ def test_refusals_name_the_function_the_variable_and_the_value(fmu3_path, tmp_pa
     _refused(lambda: fmu.getDirectionalDerivative([vr["x"]], [vr["m"]], [1.0]), "providesDirectionalDerivatives = false")
     # The instance is unharmed by any of them.
     fmu.exitInitializationMode()
+    _refused(lambda: fmu.enterEventMode(), "fmi3EnterEventMode: Illegal call sequence (instance is in state StepMode")
     fmu.doStep(0.0, 1.0)
     m = next(v for v in read_model_description(fmu3_path).modelVariables if v.name == "m")
     assert fmu.getFloat64([vr["m"]]) == [float(m.start)]

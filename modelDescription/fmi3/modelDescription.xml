@@ -236,14 +236,14 @@
     <String name="waypoints" valueReference="115" description="the waypoints of scenario = waypoints, in m: &quot;x1, y1; x2, y2; ...&quot;, 2 to 64 points (default: the survey's)" causality="parameter" variability="fixed" initial="exact">
       <Start value="-34.8, 0; 109.42876039924323, 0; 109.42876039924323, 20; -9.428760399243224, 20; -9.428760399243224, 40; 109.42876039924323, 40; 109.42876039924323, 60; -9.428760399243224, 60; -9.428760399243224, 80; 109.42876039924323, 80; 109.42876039924323, 100; 0, 100"/>
     </String>
-    <Float64 name="x_ref" valueReference="116" description="reference position x_d, earth frame" causality="input" variability="continuous" unit="m" start="0.0"/>
-    <Float64 name="y_ref" valueReference="117" description="reference position y_d, earth frame" causality="input" variability="continuous" unit="m" start="0.0"/>
-    <Float64 name="vx_ref" valueReference="118" description="first time derivative of x_d" causality="input" variability="continuous" unit="m/s" start="0.0"/>
-    <Float64 name="vy_ref" valueReference="119" description="first time derivative of y_d" causality="input" variability="continuous" unit="m/s" start="0.0"/>
-    <Float64 name="ax_ref" valueReference="120" description="second time derivative of x_d" causality="input" variability="continuous" unit="m/s2" start="0.0"/>
-    <Float64 name="ay_ref" valueReference="121" description="second time derivative of y_d" causality="input" variability="continuous" unit="m/s2" start="0.0"/>
-    <Float64 name="jx_ref" valueReference="122" description="third time derivative of x_d" causality="input" variability="continuous" unit="m/s3" start="0.0"/>
-    <Float64 name="jy_ref" valueReference="123" description="third time derivative of y_d" causality="input" variability="continuous" unit="m/s3" start="0.0"/>
+    <Float64 name="x_ref" valueReference="116" description="reference position x_d, earth frame" causality="input" variability="continuous" unit="m" min="-10000000.0" max="10000000.0" start="0.0"/>
+    <Float64 name="y_ref" valueReference="117" description="reference position y_d, earth frame" causality="input" variability="continuous" unit="m" min="-10000000.0" max="10000000.0" start="0.0"/>
+    <Float64 name="vx_ref" valueReference="118" description="first time derivative of x_d" causality="input" variability="continuous" unit="m/s" min="-100.0" max="100.0" start="0.0"/>
+    <Float64 name="vy_ref" valueReference="119" description="first time derivative of y_d" causality="input" variability="continuous" unit="m/s" min="-100.0" max="100.0" start="0.0"/>
+    <Float64 name="ax_ref" valueReference="120" description="second time derivative of x_d" causality="input" variability="continuous" unit="m/s2" min="-1000.0" max="1000.0" start="0.0"/>
+    <Float64 name="ay_ref" valueReference="121" description="second time derivative of y_d" causality="input" variability="continuous" unit="m/s2" min="-1000.0" max="1000.0" start="0.0"/>
+    <Float64 name="jx_ref" valueReference="122" description="third time derivative of x_d" causality="input" variability="continuous" unit="m/s3" min="-10000.0" max="10000.0" start="0.0"/>
+    <Float64 name="jy_ref" valueReference="123" description="third time derivative of y_d" causality="input" variability="continuous" unit="m/s3" min="-10000.0" max="10000.0" start="0.0"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="53" dependencies=""/>

@@ -215,11 +215,19 @@ fn variable_of<M: Model>(
     let var = M::access(vr)
         .ok_or_else(|| FmuError::refused(format!("{function}: unknown value reference {vr}")))?;
     if var.scalar_type != ty {
+        // The types as the standard of `function` names them.
+        let name = |t: ScalarType| {
+            if function.starts_with("fmi3") {
+                crate::fmi3::variable::type_name(t)
+            } else {
+                t.name()
+            }
+        };
         return Err(FmuError::refused(format!(
             "{function}: value reference {vr} ({}) is a {}, not a {}",
             var.name,
-            var.scalar_type.name(),
-            ty.name()
+            name(var.scalar_type),
+            name(ty)
         )));
     }
     Ok(var)

@@ -102,13 +102,17 @@ impl<M: Model> Component<M> {
     /// Refuses `call` unless it is legal in the current state.
     pub fn check(&self, call: Call, function: &str) -> Result<(), FmuError> {
         if call.allowed_in(self.interface, self.state) {
-            Ok(())
-        } else {
-            Err(FmuError::refused(format!(
-                "{function}: Illegal call sequence (instance is in state {:?} of {:?}).",
-                self.state, self.interface
-            )))
+            return Ok(());
         }
+        // FMI 3.0 names FMI 2.0's StepComplete step mode.
+        let state = match self.state {
+            ModelState::StepComplete if self.logger.is_fmi3() => "StepMode".to_owned(),
+            s => format!("{s:?}"),
+        };
+        Err(FmuError::refused(format!(
+            "{function}: Illegal call sequence (instance is in state {state} of {:?}).",
+            self.interface
+        )))
     }
 
     /// Logs a failed call and moves the state as its severity says.

@@ -55,6 +55,7 @@ enum Callback {
 /// The host's logger and which categories are on.
 pub struct Logger {
     callback: Option<Callback>,
+    fmi3: bool,
     env: *mut c_void,
     enabled: [bool; LOG_CATEGORIES.len()],
 }
@@ -70,6 +71,7 @@ impl Logger {
     pub unsafe fn new(callback: Option<LoggerFn>, env: *mut c_void, debug_on: bool) -> Self {
         Self {
             callback: callback.map(Callback::Fmi2),
+            fmi3: false,
             env,
             enabled: [true, true, true, debug_on],
         }
@@ -83,6 +85,7 @@ impl Logger {
     pub unsafe fn fmi3(callback: Option<LogMessageFn>, env: *mut c_void, debug_on: bool) -> Self {
         Self {
             callback: callback.map(Callback::Fmi3),
+            fmi3: true,
             env,
             enabled: [true, true, true, debug_on],
         }
@@ -92,9 +95,17 @@ impl Logger {
     pub fn none() -> Self {
         Self {
             callback: None,
+            fmi3: false,
             env: std::ptr::null_mut(),
             enabled: [true, true, true, false],
         }
+    }
+
+    /// Whether the logger is an FMI 3.0 instance's (made by
+    /// [`Logger::fmi3`], with or without a callback): messages then use FMI
+    /// 3.0's names.
+    pub fn is_fmi3(&self) -> bool {
+        self.fmi3
     }
 
     /// Whether `category` is on.
