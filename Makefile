@@ -197,14 +197,15 @@ report: fmu venv
 ssp: fmu venv
 	$(VPY) tools/make_ssp.py --fmu $(FMU) --out $(DIST)/AuvTracking.ssp
 
-# dist/osp/ and dist/AuvSystem.ssp: the two-FMU system of osp/ (the
-# mission FMU's survey reference into the vehicle FMU) as libcosim runs it
-# (the OspSystemStructure.xml beside the FMUs and their
-# <modelName>_OspModelDescription.xml) and as an SSP for Ecos
-# (tools/make_osp.py; docs/system.md).
+# dist/osp/, dist/AuvSystem.ssp and dist/AuvSystem.fmu: the two-FMU system
+# of osp/ (the mission FMU's survey reference into the vehicle FMU) as
+# libcosim runs it (the OspSystemStructure.xml beside the FMUs and their
+# <modelName>_OspModelDescription.xml), as an SSP for Ecos, and joined
+# into one FMU by fmucontainer (tools/make_osp.py; docs/system.md).
 .PHONY: osp
 osp: fmu venv
-	$(VPY) tools/make_osp.py --fmus $(DIST)/AuvMission.fmu $(FMU) --out $(DIST)/osp --ssp $(DIST)/AuvSystem.ssp
+	$(VPY) tools/make_osp.py --fmus $(DIST)/AuvMission.fmu $(FMU) --out $(DIST)/osp --ssp $(DIST)/AuvSystem.ssp \
+	  --container $(DIST)/AuvSystem.fmu
 
 pytest: apt-deps wine-deps fmu venv
 	$(VPY) -m pytest -q tests

@@ -40,8 +40,10 @@ from fmpy import read_model_description
 
 import make_osp
 import plot_system
+from auvfmu.coupling import Coupling
 from auvfmu.osp import find_group, pair_groups, system_structure, variable_groups
-from auvfmu.session import selectors
+from auvfmu.session import Session, selectors
+from auvfmu.stepping import record
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 OSP = ROOT / "osp"
@@ -63,10 +65,12 @@ SCHEMA_ORDER = ["Variable", "Generic", "Force", "Torque", "LinearVelocity", "Ang
 
 @pytest.fixture(scope="module")
 def systems(fmu_path, mission_path, tmp_path_factory):
-    """`make osp`'s outputs: the OSP folder and the SSP archive."""
+    """`make osp`'s outputs: the OSP folder and the SSP archive (and the
+    container FMU beside them)."""
     out = tmp_path_factory.mktemp("osp")
     subprocess.run([sys.executable, str(ROOT / "tools" / "make_osp.py"), "--fmus", str(mission_path), fmu_path,
-                    "--out", str(out / "osp"), "--ssp", str(out / "AuvSystem.ssp")], check=True, cwd=ROOT / "tools")
+                    "--out", str(out / "osp"), "--ssp", str(out / "AuvSystem.ssp"), "--container", str(out / "AuvSystem.fmu")],
+                   check=True, cwd=ROOT / "tools")
     return out / "osp", out / "AuvSystem.ssp"
 
 
@@ -343,3 +347,49 @@ def test_a_sequential_coupling_sends_the_reference_a_step_late(systems, fmu_path
     line = (t[EVERY::EVERY] > 70.0) & (t[EVERY::EVERY] < 150.0)
     print(f"sequential: {track[line].min():.4e} to {track[line].max():.4e} m on the first line")
     assert track[line] == pytest.approx(0.01, abs=1e-5)
+
+
+def test_fmucontainer_joins_the_system_into_one_fmu_that_fmpy_runs(systems, coupling):
+    """dist/AuvSystem.fmu (fmucontainer, parallel mode): one FMU whose
+    outputs are the groups' (`auv.x`, `mission.x_ref`, ...) and whose inputs
+    the vehicle's unconnected groups (`auv.tau_dis_u`, ...). Through FMPy
+    over the whole survey it is the coupling's run within 1e-6 m (measured:
+    bit for bit), and a disturbance set on its input `auv.tau_dis_v` moves
+    the vehicle as the same disturbance set on the vehicle in the
+    coupling does."""
+    folder, _ = systems
+    box = folder.parent / "AuvSystem.fmu"
+    names = ["auv.x", "auv.y", "mission.x_ref", "mission.y_ref"]
+    md = read_model_description(str(box))
+    causality = {v.name: v.causality for v in md.modelVariables}
+    assert {n: causality[n] for n in names + ["auv.tau_dis_v", "auv.current_speed"]} == {
+        **dict.fromkeys(names, "output"), "auv.tau_dis_v": "input", "auv.current_speed": "input"}
+
+    def run(start, stop):
+        s = Session(str(box), name="box")
+        try:
+            s.start(start)
+            values, done = record(s, names, round(stop / H), H)
+        finally:
+            s.close()
+        assert done == round(stop / H)
+        return values[EVERY::EVERY]
+
+    got = run({}, STOP)
+    gap = float(np.max(np.abs(got - np.c_[coupling[0][:, :2], coupling[1]])))
+    print(f"container: {gap:.3e} from the coupling")
+    assert gap <= 1e-6
+    stop = 200.0
+    pushed = run({"auv.tau_dis_v": 5.0}, stop)
+    c = Coupling.from_osp(folder)
+    c.start_values["auv"] = {**c.start_values["auv"], "tau_dis_v": 5.0}
+    try:
+        c.initialize()
+        ref = c.run(round(stop / H), H, {"auv": ["x", "y"]})["auv"][EVERY::EVERY]
+    finally:
+        c.close()
+    moved = float(np.max(np.hypot(*(pushed[:, :2] - got[: len(pushed), :2]).T)))
+    print(f"container with tau_dis_v = 5 N: {moved:.3f} m from without, "
+          f"{np.max(np.abs(pushed[:, :2] - ref)):.3e} from the coupling with it")
+    assert moved > 0.01
+    assert np.max(np.abs(pushed[:, :2] - ref)) <= 1e-6

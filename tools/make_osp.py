@@ -8,6 +8,12 @@ libcosim runs, and the same system as an SSP archive for Ecos.
   their `<modelName>_OspModelDescription.xml` side by side, where libcosim
   looks for them (`cosim run dist/osp`, libcosimpy's
   `CosimExecution.from_osp_config_file`).
+- `--container` (dist/AuvSystem.fmu): the system joined into one FMI 2.0
+  co-simulation FMU by the FMU Manipulation Toolbox's `fmucontainer`,
+  which FMPy runs as one FMU: the same connections and initial values at
+  the base step, the variables of the output groups as its outputs and
+  those of the unconnected input groups as its inputs, named
+  `<instance>.<variable>` (`auv.x`, `auv.tau_dis_u`).
 - `--ssp` (dist/AuvSystem.ssp, SSP 1.0): the system written from the same
   files: a component per simulator (resources/<FMU>), a connector for each
   variable of its variable groups and each initial value, the group
@@ -19,9 +25,12 @@ libcosim runs, and the same system as an SSP archive for Ecos.
 """
 
 import argparse
+import json
 import pathlib
 import shutil
+import subprocess
 import sys
+import tempfile
 import xml.etree.ElementTree as ET
 import zipfile
 
@@ -134,16 +143,64 @@ def write_ssp(structure, folder, out):
                 z.writestr(f"resources/{name}.ssv", ssv_text(fmu, initial))
 
 
+def container_description(structure, folder):
+    """fmucontainer's JSON description of the system in `structure` (read
+    from `folder`): the FMUs by file name, the connections as links, the
+    initial values as start values, the variables of the output groups as
+    outputs and those of the input groups left unconnected as inputs."""
+    fmu = {name: source.name for name, (source, _) in structure.simulators.items()}
+    links, connected = [], set()
+    for a, va, b, vb in structure.connections:
+        outputs = {v.name for v in read_model_description(str(structure.simulators[a][0])).modelVariables if v.causality == "output"}
+        if va not in outputs:
+            a, va, b, vb = b, vb, a, va
+        links.append([fmu[a], va, fmu[b], vb])
+        connected.add((b, vb))
+    inputs, outputs = [], []
+    for name, (source, _) in structure.simulators.items():
+        causality = {v.name: v.causality for v in read_model_description(str(source)).modelVariables}
+        for group in variable_groups(model_description_beside(source, folder)).values():
+            for ref, _ in group.flat():
+                if causality[ref] == "output":
+                    outputs.append([fmu[name], ref, f"{name}.{ref}"])
+                elif causality[ref] == "input" and (name, ref) not in connected:
+                    inputs.append([f"{name}.{ref}", fmu[name], ref])
+    start = [[fmu[name], variable, value] for name, (_, values) in structure.simulators.items() for variable, value in values.items()]
+    return {"name": "AuvSystem.fmu", "step_size": structure.step, "auto_link": False, "auto_input": False,
+            "auto_output": False, "fmu": list(fmu.values()), "link": links, "input": inputs, "output": outputs,
+            "start": start}
+
+
+def write_container(structure, folder, out):
+    """The container FMU of the system, built by fmucontainer (the
+    virtualenv's, beside this Python) in a scratch folder."""
+    tool = pathlib.Path(sys.executable).parent / "fmucontainer"
+    with tempfile.TemporaryDirectory() as scratch:
+        scratch = pathlib.Path(scratch)
+        for source, _ in structure.simulators.values():
+            shutil.copy(source, scratch)
+        (scratch / "AuvSystem.json").write_text(json.dumps(container_description(structure, folder), indent=1))
+        run = subprocess.run([str(tool), "-container", "AuvSystem.json", "-fmu-directory", str(scratch)],
+                             cwd=scratch, capture_output=True, text=True)
+        built = scratch / "AuvSystem.fmu"
+        if run.returncode != 0 or not built.exists():
+            raise SystemExit(f"fmucontainer failed ({run.returncode}):\n{run.stdout}{run.stderr}")
+        out.parent.mkdir(parents=True, exist_ok=True)
+        shutil.copy(built, out)
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--fmus", nargs="+", default=[str(ROOT / "dist" / "AuvMission.fmu"), str(ROOT / "dist" / "AuvTracking.fmu")])
     ap.add_argument("--out", default=str(ROOT / "dist" / "osp"))
     ap.add_argument("--ssp", default=str(ROOT / "dist" / "AuvSystem.ssp"))
+    ap.add_argument("--container", default=str(ROOT / "dist" / "AuvSystem.fmu"))
     args = ap.parse_args()
     out = pathlib.Path(args.out)
     structure = write_folder(args.fmus, out)
     write_ssp(structure, out, pathlib.Path(args.ssp))
-    print(f"wrote {out}/ ({', '.join(sorted(p.name for p in out.iterdir()))}) and {args.ssp}: "
+    write_container(structure, out, pathlib.Path(args.container))
+    print(f"wrote {out}/ ({', '.join(sorted(p.name for p in out.iterdir()))}), {args.ssp} and {args.container}: "
           f"{len(structure.simulators)} FMUs, {len(structure.connections)} connections")
     return 0
 
