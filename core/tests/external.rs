@@ -147,3 +147,26 @@ fn each_order_left_out_costs_more() {
     assert!(quadratic > 10.0 * cubic, "{quadratic} vs {cubic}");
     assert!(first > 10.0 * quadratic, "{first} vs {quadratic}");
 }
+
+/// The start on the reference as given: the transformed point of eq. (10)
+/// on its position, heading along its velocity, at rest.
+#[test]
+fn the_start_is_on_the_reference_as_given() {
+    let at = PathSample {
+        p: [10.0, 5.0],
+        d1: [0.0, 1.0],
+        ..PathSample::default()
+    };
+    let sim = Simulation::new(Scenario {
+        trajectory: Trajectory::external(Taylor::new(0.0, at)),
+        ..Scenario::circle()
+    })
+    .unwrap();
+    let eps = sim.plant().coefficients().eps();
+    let x = sim.state();
+    assert_eq!([x[0], x[1]], [10.0, 5.0 - eps]);
+    assert_eq!(x[2], core::f64::consts::FRAC_PI_2);
+    assert!(x.iter().skip(3).all(|&v| v == 0.0));
+    let o = sim.outputs().unwrap();
+    assert_eq!((o.x_d, o.y_d, o.x_e, o.y_e), (10.0, 5.0, 0.0, 0.0));
+}
