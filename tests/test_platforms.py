@@ -4,7 +4,11 @@ and binaries/win64, built with mingw-w64 and importing only system DLLs.
 The vehicle's Windows DLL runs the paper's four cases under wine through a
 small C host (tests/win/host.c), the mission's three of its scenarios, and
 each must give the numbers, bit for bit, that the same host built natively
-gives with the Linux library.
+gives with the Linux library. The vehicle's FMI 3.0 FMU
+(dist/AuvTracking-fmi3.fmu) ships the same libraries as
+binaries/x86_64-linux and binaries/x86_64-windows; the host built for FMI
+3.0 (-DFMI3) runs the paper's cases through it, under wine and natively,
+and must give those numbers too.
 
 Needs gcc, Debian's gcc-mingw-w64-x86-64 (`make fmu` installs it) and wine
 (`make wine-deps`). The wine prefix is target/wine, test scaffolding beside
@@ -21,6 +25,7 @@ import zipfile
 import pytest
 from fmpy import read_model_description
 
+from auvfmu import fmi3
 from auvfmu.cases import PAPER_CASES
 from auvfmu.fmi import FUNCTIONS
 from auvfmu.selectors import Selectors
@@ -131,24 +136,27 @@ def test_windows_dll_imports_only_system_dlls(packaged):
 def test_windows_dll_exports_every_fmi_function_and_nothing_else(packaged):
     """Both interfaces' functions (auvfmu.fmi.FUNCTIONS), no other symbol
     (an FMU of co-simulation only exports them all too, and refuses model
-    exchange when instantiated)."""
+    exchange when instantiated); the vehicle's, which its FMI 3.0 FMU
+    ships too, the 75 of fmi3Functions.h besides."""
     folder, model = packaged
     out = _pe_header(folder / "binaries" / "win64" / f"{model}.dll")
     table = out.split("[Ordinal/Name Pointer] Table", 1)[1].split("\n\n", 1)[0]
     exports = re.findall(r"\[\s*\d+\]\s+(\S+)", table)
-    assert sorted(exports) == sorted(FUNCTIONS)
+    assert sorted(exports) == sorted(FUNCTIONS + (fmi3.FUNCTIONS if model == "AuvTracking" else []))
 
 
 @pytest.fixture(scope="module")
 def hosts(tmp_path_factory):
     """tests/win/host.c built natively (host) and for Windows (win/host.exe),
-    with the test-only bcryptprimitives.dll stand-in beside host.exe."""
+    and for FMI 3.0 (host3, win/host3.exe), with the test-only
+    bcryptprimitives.dll stand-in beside the .exe files."""
     out = tmp_path_factory.mktemp("hosts")
     (out / "win").mkdir()
     flags = ["-O2", "-Wall", "-Wextra", "-Werror"]
-    subprocess.run(["gcc", *flags, "-o", str(out / "host"), str(HERE / "win" / "host.c"), "-ldl"], check=True)
     mingw = _tool(MINGW_GCC)
-    subprocess.run([mingw, *flags, "-o", str(out / "win" / "host.exe"), str(HERE / "win" / "host.c")], check=True)
+    for name, interface in [("host", []), ("host3", ["-DFMI3"])]:
+        subprocess.run(["gcc", *flags, *interface, "-o", str(out / name), str(HERE / "win" / "host.c"), "-ldl"], check=True)
+        subprocess.run([mingw, *flags, *interface, "-o", str(out / "win" / f"{name}.exe"), str(HERE / "win" / "host.c")], check=True)
     subprocess.run(
         [mingw, *flags, "-shared", "-o", str(out / "win" / "bcryptprimitives.dll"), str(HERE / "win" / "bcryptprimitives.c"), "-ladvapi32"],
         check=True,
@@ -170,20 +178,21 @@ def wine_env():
 
 
 def _host_arguments(md, cases=PAPER_CASES, stop=STOP):
-    """GUID, stop, step and the cases as host arguments, with the value
-    references, types and the selectors' Integers taken from the model
-    description."""
+    """GUID (FMI 3.0: instantiation token), stop, step and the cases as host
+    arguments, with the value references, types and the selectors'
+    Integers taken from the model description (FMI 2.0 or 3.0)."""
     variables = {v.name: v for v in md.modelVariables}
     selectors = Selectors.from_model_description(md)
-    setter = {"Real": "r", "Integer": "i", "Enumeration": "i", "Boolean": "b"}
-    getter = {"Real": "R", "Integer": "I", "Enumeration": "I", "Boolean": "B"}
+    enumeration = "e" if md.fmiVersion == "3.0" else "i"  # fmi3SetInt64
+    setter = {"Real": "r", "Float64": "r", "Integer": "i", "Int32": "i", "Enumeration": enumeration, "Boolean": "b"}
+    getter = {"Real": "R", "Float64": "R", "Integer": "I", "Int32": "I", "Enumeration": "I", "Boolean": "B"}
     outputs = [v for v in md.modelVariables if v.causality == "output"]
     args = [md.guid, repr(stop), repr(STEP)]
     for values in cases.values():
         args.append("case")
         for name, value in selectors.resolve(values).items():
             v = variables[name]
-            text = repr(float(value)) if v.type == "Real" else str(int(value))
+            text = repr(float(value)) if v.type in ("Real", "Float64") else str(int(value))
             args.append(f"{setter[v.type]}{v.valueReference}={text}")
         args += [f"{getter[v.type]}{v.valueReference}" for v in outputs]
     return args, {f"{getter[v.type]}{v.valueReference}": v.name for v in outputs}
@@ -204,18 +213,20 @@ def _parse(stdout, names, cases=PAPER_CASES):
 def _linux_and_windows(folder, hosts, wine_env, cases=PAPER_CASES, stop=STOP):
     """The cases run by the native host with the FMU's Linux library and by
     the Windows host under wine with its DLL: the Linux outputs, after
-    checking that the Windows ones are the same bit for bit."""
+    checking that the Windows ones are the same bit for bit. An FMI 3.0
+    FMU is run by the FMI 3.0 host from its own platform folders."""
     md = read_model_description(str(folder / "modelDescription.xml"))
     model = md.coSimulation.modelIdentifier
     args, names = _host_arguments(md, cases, stop)
+    host, linux64, win64 = ("host3", "x86_64-linux", "x86_64-windows") if md.fmiVersion == "3.0" else ("host", "linux64", "win64")
 
-    so = folder / "binaries" / "linux64" / f"{model}.so"
-    linux = subprocess.run([str(hosts / "host"), str(so), *args], capture_output=True, text=True, timeout=300)
+    so = folder / "binaries" / linux64 / f"{model}.so"
+    linux = subprocess.run([str(hosts / host), str(so), *args], capture_output=True, text=True, timeout=300)
     assert linux.returncode == 0, linux.stderr
 
-    dll = "Z:" + str(folder / "binaries" / "win64" / f"{model}.dll").replace("/", "\\")
+    dll = "Z:" + str(folder / "binaries" / win64 / f"{model}.dll").replace("/", "\\")
     windows = subprocess.run(
-        ["wine", str(hosts / "win" / "host.exe"), dll, *args],
+        ["wine", str(hosts / "win" / f"{host}.exe"), dll, *args],
         capture_output=True, text=True, timeout=600, env=wine_env, stdin=subprocess.DEVNULL,
     )
     assert windows.returncode == 0, windows.stdout + windows.stderr
@@ -259,3 +270,40 @@ def test_windows_build_gives_the_linux_numbers_bit_for_bit(unpacked, hosts, wine
     assert pos["circle"] < 1e-6 and pos["sinusoid"] < 1e-6, pos
     assert 0.1 < pos["circle_disturbed"] < 10 and 0.1 < pos["sinusoid_disturbed"] < 10, pos
     assert lin["circle"]["y_d"] != lin["sinusoid"]["y_d"]
+
+
+@pytest.fixture(scope="module")
+def unpacked3(fmu_path, tmp_path_factory):
+    """The packaged FMI 3.0 FMU, extracted."""
+    assert fmi3.FMU.exists(), f"{fmi3.FMU} is missing: run `make fmu`"
+    out = tmp_path_factory.mktemp("platforms3")
+    fmi3.extract(fmi3.FMU, out)
+    return out
+
+
+def test_fmi3_fmu_ships_the_fmi2_fmus_libraries(fmu_path, unpacked3):
+    """binaries/x86_64-linux and binaries/x86_64-windows hold the FMI 2.0
+    FMU's linux64 and win64 libraries, byte for byte: one build serves
+    both interfaces (so the checks above hold for it too)."""
+    binaries = sorted(str(p.relative_to(unpacked3)) for p in (unpacked3 / "binaries").rglob("*") if p.is_file())
+    assert binaries == ["binaries/x86_64-linux/AuvTracking.so", "binaries/x86_64-windows/AuvTracking.dll"]
+    with zipfile.ZipFile(fmu_path) as z:
+        assert (unpacked3 / binaries[0]).read_bytes() == z.read("binaries/linux64/AuvTracking.so")
+        assert (unpacked3 / binaries[1]).read_bytes() == z.read("binaries/win64/AuvTracking.dll")
+
+
+def test_windows_build_through_fmi3_gives_the_linux_and_fmi2_numbers_bit_for_bit(unpacked, unpacked3, hosts, wine_env):
+    """The paper's cases through FMI 3.0: the x86_64-windows DLL under wine
+    and the x86_64-linux library natively give the same outputs bit for
+    bit, and they are the FMI 2.0 FMU's through FMI 2.0."""
+    lin = _linux_and_windows(unpacked3, hosts, wine_env)
+    md2 = read_model_description(str(unpacked / "modelDescription.xml"))
+    args2, names2 = _host_arguments(md2)
+    two = subprocess.run([str(hosts / "host"), str(unpacked / "binaries" / "linux64" / "AuvTracking.so"), *args2],
+                         capture_output=True, text=True, timeout=300)
+    assert two.returncode == 0, two.stderr
+    fmi2 = _parse(two.stdout, names2)
+    assert all(len(values) >= 30 for values in lin.values())
+    assert {case: {n: fmi2[case][n] for n in values} for case, values in lin.items()} == lin
+    pos = {case: float(lin[case]["pos_error"][0]) for case in lin}
+    assert pos["circle"] < 1e-6 and 0.1 < pos["circle_disturbed"] < 10, pos
