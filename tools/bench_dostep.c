@@ -7,7 +7,13 @@
  * and runs it beside the core's own step rate.
  *
  *   cc -O2 -o bench_dostep tools/bench_dostep.c -ldl
- *   ./bench_dostep dist/fmu/binaries/linux64/AuvTracking.so '{guid}' ['{token}']
+ *   ./bench_dostep dist/fmu/binaries/linux64/AuvTracking.so '{guid}' ['{token}' [RUNS]]
+ *
+ * RUNS (default 15) of 1 suits callgrind, whose instruction counts per
+ * call do not depend on the load of the machine:
+ *
+ *   valgrind --tool=callgrind ./bench_dostep LIB '{guid}' '{token}' 1
+ *   callgrind_annotate --inclusive=yes callgrind.out.* | grep DoStep
  */
 #include <dlfcn.h>
 #include <stdarg.h>
@@ -48,7 +54,7 @@ static double now(void)
     return ts.tv_sec + 1e-9 * ts.tv_nsec;
 }
 
-enum { N = 50000, RUNS = 15 };
+enum { N = 50000 };
 static const double H = 0.01;
 
 /* FMI 2.0: one run of N steps, its wall time (s). */
@@ -108,20 +114,22 @@ static double run3(void *lib, const char *token)
 
 int main(int argc, char **argv)
 {
-    if (argc != 3 && argc != 4) { fprintf(stderr, "usage: %s LIBRARY GUID [TOKEN]\n", argv[0]); return 2; }
+    if (argc < 3 || argc > 5) { fprintf(stderr, "usage: %s LIBRARY GUID [TOKEN [RUNS]]\n", argv[0]); return 2; }
+    int runs = argc == 5 ? atoi(argv[4]) : 15;
+    if (runs < 1) { fprintf(stderr, "RUNS must be at least 1\n"); return 2; }
     void *lib = dlopen(argv[1], RTLD_NOW | RTLD_LOCAL);
     if (!lib) { fprintf(stderr, "%s\n", dlerror()); return 2; }
     double best2 = 1e300, best3 = 1e300;
-    for (int run = 0; run < RUNS; run++) {
+    for (int run = 0; run < runs; run++) {
         double w = run2(lib, argv[2]);
         if (w < best2) best2 = w;
-        if (argc == 4) {
+        if (argc >= 4) {
             w = run3(lib, argv[3]);
             if (w < best3) best3 = w;
         }
     }
     printf("dostep_ns=%.1f", best2 / N * 1e9);
-    if (argc == 4) printf(" dostep3_ns=%.1f ratio=%.3f", best3 / N * 1e9, best3 / best2);
+    if (argc >= 4) printf(" dostep3_ns=%.1f ratio=%.3f", best3 / N * 1e9, best3 / best2);
     printf("\n");
     return 0;
 }
