@@ -1,6 +1,6 @@
 //! The capability flags of FMI 3.0's `<ModelExchange>` and
 //! `<CoSimulation>`, written from the same
-//! [`Capabilities`](crate::fmi2::Capabilities) value as FMI 2.0's, with
+//! [`Capabilities`] value as FMI 2.0's, with
 //! what FMI 3.0 adds fixed at what this layer does: no adjoint
 //! derivatives, no per-element dependencies, no `fmi3EvaluateDiscreteStates`,
 //! no event mode in co-simulation, no intermediate update and no early
