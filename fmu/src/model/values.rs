@@ -5,14 +5,14 @@ use auv_core::fmt::Num;
 use auv_core::thruster::Thrusters;
 use auv_core::{
     ControlMode, Current, Gains, ObserverGains, ParamError, PathSample, Preset, Scenario, Shape,
-    Taylor, Trajectory, VehicleParams, Waypoints,
+    Taylor, Trajectory, VehicleParams,
 };
 
 use super::choices::{EXTERNAL_SCENARIO, WAYPOINTS_SCENARIO};
 use super::mission;
 use super::units::k_to_core;
 use super::variables::{vr, Kind, Var, SCENARIOS, VARIABLES};
-use fmi_layer::fmi2::{FmuError, Value};
+use fmi_layer::fmi2::{check, FmuError, Value};
 
 /// One value per variable, indexed by value reference, each of its
 /// variable's type; the one String variable's text apart.
@@ -22,6 +22,20 @@ pub struct Values {
     /// The text of `waypoints`, checked by [`mission::parse`].
     text: String,
 }
+
+/// The value references of the trajectory's parameters, in the order of
+/// [`Trajectory::PARAMS`].
+const TRAJECTORY: [u32; Trajectory::PARAMS.len()] = [
+    vr::ACCEL,
+    vr::ACCEL_TIME,
+    vr::RADIUS,
+    vr::RATE,
+    vr::Y_OFFSET,
+    vr::AMPLITUDE,
+    vr::WAVENUMBER,
+    vr::CRUISE_SPEED,
+    vr::TURN_RADIUS,
+];
 
 /// The placeholder of a variable without a start value (outputs).
 const fn zero(kind: Kind) -> Value {
@@ -240,59 +254,25 @@ impl Values {
         None
     }
 
-    /// The waypoint mission of `shape` at `cruise_speed` on `turn_radius`
-    /// (0: the core's default radius at that speed), checked by the core.
-    fn mission(&self, shape: &Shape) -> Result<Shape, FmuError> {
-        let Some(base) = shape.waypoints() else {
-            return Ok(*shape);
-        };
-        Waypoints::new(base.points(), self.real(vr::CRUISE_SPEED), self.radius())
-            .map(Shape::Waypoints)
-            .map_err(|e| param_error(&e))
-    }
-
-    /// The scenario these values describe, validated by the core.
+    /// The scenario these values describe, validated by the core: the
+    /// trajectory of the preset (or of the mission of `waypoints`, its
+    /// refusal naming the waypoint, 0-based) with the trajectory's
+    /// parameters, built by the core as the mission FMU builds it
+    /// ([`Trajectory::of_params`]).
     pub fn scenario(&self) -> Result<Scenario, FmuError> {
-        let r = |k: u32| self.real(k);
         if self.external() {
             // The inputs as given at the start, the path parameter's 0.
             return self.finish(Shape::External(Taylor::new(0.0, self.reference())));
         }
-        let Some(preset) = self.preset()? else {
-            return self.finish(Shape::Waypoints(self.custom_mission()?));
+        let preset = self.preset()?;
+        let points = match preset {
+            None => mission::parse(&self.text).map_err(FmuError::refused)?,
+            Some(_) => Vec::new(),
         };
-        let shape = match preset.trajectory.shape {
-            _ if !preset.adjustable => preset.trajectory.shape,
-            Shape::Circle { .. } => Shape::Circle {
-                radius: r(vr::RADIUS),
-                rate: r(vr::RATE),
-                y_offset: r(vr::Y_OFFSET),
-            },
-            Shape::Sinusoid { .. } => Shape::Sinusoid {
-                amplitude: r(vr::AMPLITUDE),
-                wavenumber: r(vr::WAVENUMBER),
-            },
-            Shape::Straight => Shape::Straight,
-            Shape::Waypoints(_) | Shape::Survey | Shape::Zigzag | Shape::External(_) => {
-                self.mission(&preset.trajectory.shape)?
-            }
-        };
-        self.finish(shape)
-    }
-
-    /// The mission of the String parameter `waypoints` at `cruise_speed`
-    /// on `turn_radius`, checked by the core (its refusal names the
-    /// waypoint, 0-based).
-    fn custom_mission(&self) -> Result<Waypoints, FmuError> {
-        let points = mission::parse(&self.text).map_err(FmuError::refused)?;
-        Waypoints::new(&points, self.real(vr::CRUISE_SPEED), self.radius())
-            .map_err(|e| param_error(&e))
-    }
-
-    /// `turn_radius`, `None` for 0 (the core's default).
-    fn radius(&self) -> Option<f64> {
-        let radius = self.real(vr::TURN_RADIUS);
-        (radius != 0.0).then_some(radius)
+        let values = TRAJECTORY.map(|v| self.real(v));
+        let trajectory =
+            Trajectory::of_params(preset, &values, &points).map_err(|e| param_error(&e))?;
+        self.finish(trajectory.shape)
     }
 
     /// The scenario of these values with the trajectory's `shape`,
@@ -361,24 +341,9 @@ pub fn shown(value: Value) -> String {
 fn refused_choice(vr: u32, k: i32) -> FmuError {
     let var = &VARIABLES[vr as usize];
     match var.kind {
-        Kind::Choice(c) => FmuError::refused(format!(
-            "{} = {k} refused: not one of 1..{} ({})",
-            var.name,
-            c.max(),
-            c.listing()
-        )),
+        Kind::Choice(c) => check::choice_refused(var.name, k, c.max(), &c.listing()),
         _ => FmuError::fatal(format!("{} is not a selector (internal error)", var.name)),
     }
-}
-
-/// The refusal of `x` for `var`, `which` (below its minimum, above its
-/// maximum) `bound`. Where `x` would show as the bound's digits, it is
-/// shown in full, so that the message never reads `1000 refused: above its
-/// maximum 1000`.
-fn out_of_bounds(var: &Var, x: f64, which: &str, bound: f64) -> FmuError {
-    let (value, bound) = (Num(x).to_string(), Num(bound).to_string());
-    let value = if value == bound { x.to_string() } else { value };
-    FmuError::refused(format!("{} = {value} refused: {which} {bound}", var.name))
 }
 
 /// Refuses a value of `var` that is not of its type, a Real that is not
@@ -386,22 +351,14 @@ fn out_of_bounds(var: &Var, x: f64, which: &str, bound: f64) -> FmuError {
 /// is not one of its choices.
 pub fn check(var: &Var, value: Value) -> Result<(), FmuError> {
     let why = match (var.kind, value) {
-        (Kind::Real, Value::Real(x)) if !x.is_finite() => "must be a finite number".to_owned(),
-        (Kind::Real, Value::Real(x)) if var.min.is_some_and(|m| x < m) => {
-            let min = var.min.unwrap_or_default();
-            return Err(out_of_bounds(var, x, "below its minimum", min));
-        }
-        (Kind::Real, Value::Real(x)) if var.max.is_some_and(|m| x > m) => {
-            let max = var.max.unwrap_or_default();
-            return Err(out_of_bounds(var, x, "above its maximum", max));
-        }
+        (Kind::Real, Value::Real(x)) => return check::real(var.name, x, var.min, var.max),
         (Kind::Choice(c), Value::Integer(k)) => {
             if c.item(k).is_some() {
                 return Ok(());
             }
             return Err(refused_choice(var.vr, k));
         }
-        (Kind::Real, Value::Real(_)) | (Kind::Boolean, Value::Boolean(_)) => return Ok(()),
+        (Kind::Boolean, Value::Boolean(_)) => return Ok(()),
         (_, v) => format!("{v:?} is not of the variable's type"),
     };
     Err(FmuError::refused(format!(
@@ -409,4 +366,16 @@ pub fn check(var: &Var, value: Value) -> Result<(), FmuError> {
         var.name,
         shown(value)
     )))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_trajectory_rows_are_those_of_the_cores_parameters() {
+        for (v, p) in TRAJECTORY.iter().zip(&Trajectory::PARAMS) {
+            assert_eq!(VARIABLES[*v as usize].name, p.spec.name);
+        }
+    }
 }
