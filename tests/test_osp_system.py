@@ -7,8 +7,8 @@ describe it and as libcosim, Ecos and FMPy run it.
   the two FMUs' own model descriptions.
 - The runs, over the whole survey (900 s at 0.01 s): libcosim from
   dist/osp/ (`from_osp_config_file`), Ecos and libcosim from the SSP,
-  and `auvfmu.coupling` (FMPy, libcosim's order of calls) must agree
-  within 1e-6 m (measured: 1.6e-13 m, Ecos 1.3e-11 m); the vehicle's
+  and `auvfmu.coupling` (FMPy, libcosim's order of calls and clock) must
+  agree within 1e-6 m (measured: libcosim bit for bit, Ecos 1.3e-11 m); the vehicle's
   track is compared with the vehicle FMU's own survey (its reference
   computed inside). The survey's reference has no jump of its
   acceleration (its start eases into the cruise speed, its corners are
@@ -241,15 +241,17 @@ def survey_checks(vehicle, mission, alone):
 
 
 def test_the_fmpy_coupling_flies_the_survey_as_the_vehicle_alone(coupling, alone):
-    """The mission's reference is the vehicle's own survey reference bit
-    for bit; the vehicle follows it, its track the vehicle's alone within
+    """The mission's reference is the vehicle's own survey reference to
+    1e-9 m (measured 1.3e-13 m: the mission keeps the clock of libcosim's
+    nanoseconds, the vehicle alone that of FMPy's 0.01 s steps); the
+    vehicle follows it, its track the vehicle's alone within
     TRACK_BOUND, within SETTLED_BOUND on the straight legs past the turns,
     its position error as small."""
     vehicle, mission = coupling
     track, settled, reference = survey_checks(vehicle, mission, alone)
     print(f"coupling vs the vehicle alone: track {track:.3e} m, {settled:.3e} m settled, reference {reference:.3e} m, "
           f"pos_error {vehicle[:, 2].max():.3e} m")
-    assert reference == 0.0
+    assert reference <= 1e-9
     assert track <= TRACK_BOUND and settled <= SETTLED_BOUND
     assert vehicle[:, 2].max() <= TRACK_BOUND
     # The six lines of the survey, y = 0 to 100 m, x from 0 to 100 m.
@@ -260,8 +262,9 @@ def test_the_fmpy_coupling_flies_the_survey_as_the_vehicle_alone(coupling, alone
 @pytest.mark.parametrize("engine", ["libcosim, OSP", "libcosim, SSP", "Ecos, SSP"])
 def test_the_engines_run_the_system_as_the_fmpy_coupling(systems, coupling, alone, engine):
     """libcosim from the OSP folder and from the SSP, and Ecos from the
-    SSP, against the FMPy coupling (within 1e-6 m) and the vehicle alone
-    (as the coupling), over the whole survey."""
+    SSP, against the FMPy coupling (libcosim bit for bit, Ecos within
+    1e-6 m) and the vehicle alone (as the coupling), over the whole
+    survey."""
     folder, ssp = systems
     run = {"libcosim, OSP": lambda: libcosim_run(folder), "libcosim, SSP": lambda: libcosim_run(ssp),
            "Ecos, SSP": lambda: ecos_run(ssp)}[engine]
@@ -269,7 +272,8 @@ def test_the_engines_run_the_system_as_the_fmpy_coupling(systems, coupling, alon
     gap = float(np.max(np.abs(np.c_[vehicle, mission] - np.c_[coupling[0], coupling[1]])))
     track, settled, reference = survey_checks(vehicle, mission, alone)
     print(f"{engine}: from the coupling {gap:.3e}, from the vehicle alone {track:.3e} m ({settled:.3e} m settled)")
-    assert gap <= 1e-6
+    # libcosim: bit for bit (the coupling keeps its order and its clock).
+    assert gap == 0.0 if engine.startswith("libcosim") else gap <= 1e-6
     assert track <= TRACK_BOUND and settled <= SETTLED_BOUND and reference <= 1e-9
 
 
@@ -321,7 +325,7 @@ def test_after_the_paper_references_acceleration_jump(systems, fmu_path, mission
     """The paper's circle and sinusoid (500 s) from the mission FMU: their
     acceleration jumps at 50 s, the end of the acceleration phase, which
     the vehicle learns at the next communication point. Before 50 s the
-    track is the vehicle alone's to 1e-15 m; from 50 to 61 s within 1e-3 m
+    track is the vehicle alone's to 1e-13 m; from 50 to 61 s within 1e-3 m
     (measured 9.0e-5 m on the circle, 4.5e-4 m on the sinusoid), from 61 s
     on within 1e-5 m on the circle (7.2e-6 m) and 3e-5 m on the sinusoid
     (2.2e-5 m)."""
@@ -332,7 +336,7 @@ def test_after_the_paper_references_acceleration_jump(systems, fmu_path, mission
     d = plot_system.distance(out["auv"], alone)
     parts = {"before": d[t < 50.0].max(), "jump": d[(t >= 50.0) & (t < 61.0)].max(), "after": d[t >= 61.0].max()}
     print(scenario, {k: f"{v:.2e}" for k, v in parts.items()})
-    assert parts["before"] <= 1e-15 and parts["jump"] <= 1e-3 and parts["after"] <= settled_bound
+    assert parts["before"] <= 1e-13 and parts["jump"] <= 1e-3 and parts["after"] <= settled_bound
 
 
 def test_a_sequential_coupling_sends_the_reference_a_step_late(systems, fmu_path, alone):
@@ -353,8 +357,9 @@ def test_fmucontainer_joins_the_system_into_one_fmu_that_fmpy_runs(systems, coup
     """dist/AuvSystem.fmu (fmucontainer, parallel mode): one FMU whose
     outputs are the groups' (`auv.x`, `mission.x_ref`, ...) and whose inputs
     the vehicle's unconnected groups (`auv.tau_dis_u`, ...). Through FMPy
-    over the whole survey it is the coupling's run within 1e-6 m (measured:
-    bit for bit), and a disturbance set on its input `auv.tau_dis_v` moves
+    over the whole survey it is the coupling's run within 1e-6 m (measured
+    1.6e-13 m: FMPy steps it by 0.01 s where the coupling counts libcosim's
+    nanoseconds), and a disturbance set on its input `auv.tau_dis_v` moves
     the vehicle as the same disturbance set on the vehicle in the
     coupling does."""
     folder, _ = systems

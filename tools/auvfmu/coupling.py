@@ -15,8 +15,10 @@ here and in those engines gives the same numbers:
   stepped are the connections transferred (a Jacobi scheme: an input over
   the step from t is its source's output at t).
 
-The communication point of step k is k h computed as libcosim does, from
-integer nanoseconds (k * round(h * 1e9) / 1e9). Connections are between
+Time is counted as libcosim counts it, in integer nanoseconds: step k
+goes from t_k = k n / 1e9 (n = round(h * 1e9)) by t_{k+1} - t_k, both
+differences of doubles (libcosim's to_double_duration), so that an FMU
+that keeps its own clock sees the same numbers. Connections are between
 Real variables; each is given in either direction, the output being the
 source. Each fmi2DoStep, fmi2GetReal and fmi2SetReal of the stepping loop
 is one ctypes call (as in `auvfmu.stepping`)."""
@@ -157,17 +159,17 @@ class Coupling:
 
         read(0)
         for i in range(n):
-            t = (k0 + i) * ns / 1e9
+            t, dt = (k0 + i) * ns / 1e9, (k0 + i + 1) * ns / 1e9 - (k0 + i) * ns / 1e9
             if sequential:
                 for name, s in self.sessions.items():
                     self._set_inputs(name)
-                    self._check(name, "fmi2DoStep", self._fn[name][0](s.fmu.component, t, h, 1))
+                    self._check(name, "fmi2DoStep", self._fn[name][0](s.fmu.component, t, dt, 1))
                     self._get_outputs(name)
             else:
                 for name in self.sessions:
                     self._set_inputs(name)
                 for name, s in self.sessions.items():
-                    self._check(name, "fmi2DoStep", self._fn[name][0](s.fmu.component, t, h, 1))
+                    self._check(name, "fmi2DoStep", self._fn[name][0](s.fmu.component, t, dt, 1))
                 for name in self.sessions:
                     self._get_outputs(name)
             self.steps += 1
