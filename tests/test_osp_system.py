@@ -398,3 +398,14 @@ def test_fmucontainer_joins_the_system_into_one_fmu_that_fmpy_runs(systems, coup
           f"{np.max(np.abs(pushed[:, :2] - ref)):.3e} from the coupling with it")
     assert moved > 0.01
     assert np.max(np.abs(pushed[:, :2] - ref)) <= 1e-6
+
+
+def test_the_fmi3_terminals_hold_the_variables_of_the_groups_of_the_same_names():
+    """The FMI 3.0 FMU's terminals (modelDescription/fmi3/terminalsAndIcons.xml)
+    are the vehicle's OSP variable groups under FMI 3.0: the same names,
+    each holding the same variables (a terminal matches its members by
+    name, so their order is free)."""
+    terminals = ET.parse(ROOT / "modelDescription" / "fmi3" / "terminalsAndIcons.xml").getroot()
+    members = {t.get("name"): {m.get("variableName") for m in t.iter("TerminalMemberVariable")} for t in terminals.iter("Terminal")}
+    groups = variable_groups(OSP / "AuvTracking_OspModelDescription.xml")
+    assert members == {name: {ref for ref, _ in g.flat()} for name, g in groups.items()}
