@@ -27,11 +27,15 @@ class StateAndExchangeCalls:
         inst = self.comp()
         null = self.rng.random() < 0.05
         reuse = self.states and self.rng.random() < 0.3
-        box = C.c_void_p(self.rng.choice(self.states)[0] if reuse else None)
+        entry = self.rng.choice(self.states) if reuse else None
+        box = C.c_void_p(entry[0] if reuse else None)
         self.note(f"fmi2GetFMUstate({'NULL' if inst is None else hex(inst[0])}, {'NULL' if null else ('reuse' if reuse else 'new')})")
         s = self.status("fmi2GetFMUstate", self.f["fmi2GetFMUstate"](inst[0] if inst else None, None if null else C.byref(box)))
+        # A state is [pointer, owning instance, the time it was saved at].
         if s == 0 and not reuse and box.value:
-            self.states.append([box.value, inst[0]])
+            self.states.append([box.value, inst[0], inst[1]])
+        elif s == 0 and reuse:
+            entry[2] = inst[1]
 
     def set_state(self):
         inst = self.comp()
@@ -103,7 +107,7 @@ class StateAndExchangeCalls:
         if s == 0:
             if how != "intact":
                 raise AssertionError(f"modified state accepted ({how})")
-            self.states.append([box.value, inst[0]])
+            self.states.append([box.value, inst[0], math.nan])
 
     def logging(self):
         inst = self.comp()
