@@ -189,6 +189,7 @@ def test_the_time_event_is_reported_by_update_discrete_states(fmu3_path, tmp_pat
     assert info[:5] == (False, False, False, False, True) and info[5] == start_time + accel_time
     fmu.enterContinuousTimeMode()
     fmu.setTime(start_time + accel_time)
+    assert fmu.getFloat64([vr["time"]]) == [start_time + accel_time]  # the independent variable
     fmu.enterEventMode()
     assert fmu.updateDiscreteStates()[4] is False  # passed: no further event
     fmu.terminate()
@@ -218,6 +219,7 @@ def test_a_mission_by_string_and_int32_scenario_is_the_fmi2_fmu_bit_for_bit(fmu_
         fmu.doStep(t, 1.0)
         t += 1.0
     assert fmu.getInt32([vr["leg"]]) == [int(b["leg"][b["time"] == 100.0][0])]
+    assert fmu.getFloat64([vr["time"], vr["x"]])[0] == 100.0
     assert fmu.getFloat64([vr["x"]]) == [b["x"][b["time"] == 100.0][0]]
     assert fmu.getBoolean([vr["saturated"]]) == [bool(b["saturated"][b["time"] == 100.0][0])]
     fmu.terminate()

@@ -228,6 +228,7 @@ impl Model for AuvModel {
     type State = AuvState;
     const NX: usize = exchange::NX;
     const NZ: usize = 0;
+    const TIME_VALUE_REFERENCE: Option<u32> = Some(xml3::TIME_VR);
 
     fn new() -> Self {
         Self {

@@ -16,7 +16,7 @@ use fmi_layer::fmi3::xml::{self, Terminal, Variable};
 
 /// Value reference of the independent variable `time` (FMI 3.0 declares
 /// it; FMI 2.0 does not): far above the table's, which grows at its end.
-/// `fmi3GetFloat64` refuses it as an unknown value reference.
+/// `fmi3GetFloat64` reads it (the model's time, s); it cannot be set.
 pub const TIME_VR: u32 = 10_000;
 
 /// The complete FMI 3.0 `modelDescription.xml`.

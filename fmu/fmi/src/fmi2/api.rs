@@ -23,7 +23,7 @@ use super::logger::{Category, Logger};
 use super::machine::{Call, Interface};
 use super::model::{Model, StepOutcome, Warnings};
 use super::types::*;
-use super::variable::{Causality, Scalar, ScalarType, Variability};
+use super::variable::{Causality, Scalar, ScalarType, Value, Variability};
 
 fn ok(r: Result<(), FmuError>) -> Result<Status, FmuError> {
     r.map(|()| Status::Ok)
@@ -270,7 +270,7 @@ pub unsafe fn get<M: Model, T: Scalar>(
     value: *mut T,
 ) -> Fmi2Status {
     // SAFETY: forwarded contract.
-    unsafe { get_n(c, function, vr, nvr, value, nvr) }
+    unsafe { get_n(c, function, vr, nvr, value, nvr, None) }
 }
 
 /// Refuses a number of values other than the number of value references
@@ -285,7 +285,9 @@ fn check_values(function: &str, nvr: usize, n_values: usize) -> Result<(), FmuEr
     )))
 }
 
-/// [`get`] with FMI 3.0's `nValues`, which must equal `nvr`.
+/// [`get`] with FMI 3.0's `nValues`, which must equal `nvr`, and FMI
+/// 3.0's independent variable: `time_vr`, if any, reads
+/// [`Model::last_successful_time`] (s).
 ///
 /// # Safety
 /// See the module documentation.
@@ -296,6 +298,7 @@ pub unsafe fn get_n<M: Model, T: Scalar>(
     nvr: usize,
     value: *mut T,
     n_values: usize,
+    time_vr: Option<u32>,
 ) -> Fmi2Status {
     let body = |comp: &mut Component<M>| {
         check_values(function, nvr, n_values)?;
@@ -303,11 +306,16 @@ pub unsafe fn get_n<M: Model, T: Scalar>(
         let vrs = unsafe { slice(vr, nvr, format_args!("{function}: vr")) }?;
         // SAFETY: as above; `value` is writable and not aliased.
         let out = unsafe { slice_mut(value, nvr, format_args!("{function}: value")) }?;
-        for &v in vrs {
+        let is_time = |v: u32| time_vr == Some(v);
+        for &v in vrs.iter().filter(|&&v| !is_time(v)) {
             variable::<M, T>(v, function)?;
         }
         for (o, &v) in out.iter_mut().zip(vrs) {
-            let got = comp.model.get(v).map_err(|e| e.context(function))?;
+            let got = if is_time(v) {
+                Value::Real(comp.model.last_successful_time())
+            } else {
+                comp.model.get(v).map_err(|e| e.context(function))?
+            };
             *o = T::from_value(got).ok_or_else(|| {
                 FmuError::fatal(format!("{function}: value reference {v} holds {got:?}"))
             })?;
@@ -468,6 +476,12 @@ pub unsafe fn set_string_n<M: Model>(
             // SAFETY: NULL or NUL-terminated by contract.
             let text = unsafe { string(p, format_args!("{function}: the value of {}", var.name)) }?;
             changes.push((v, text));
+        }
+        if changes.is_empty() {
+            // A request of no variables changes nothing in any state; it
+            // never reaches the model, which may refuse any change of its
+            // strings after initialization.
+            return Ok(Status::Ok);
         }
         let state = comp.state;
         ok(comp

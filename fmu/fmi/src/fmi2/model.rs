@@ -64,6 +64,11 @@ pub trait Model: Sized {
     /// has a `<ModelExchange>`); without it `fmi2Instantiate` refuses
     /// `fmi2ModelExchange`. Every FMU of this layer provides co-simulation.
     const MODEL_EXCHANGE: bool = true;
+    /// FMI 3.0: the value reference of the independent variable `time`
+    /// (its model description declares it; FMI 2.0's does not), which
+    /// `fmi3GetFloat64` reads as [`Model::last_successful_time`]. None: the
+    /// FMI 3.0 getters know no such value reference.
+    const TIME_VALUE_REFERENCE: Option<u32> = None;
     /// Number of continuous states (model exchange, `nx`).
     const NX: usize;
     /// Number of event indicators (`numberOfEventIndicators`, `ni`).

@@ -199,7 +199,8 @@ macro_rules! fmi3_exports {
 
             /// `fmi3GetFloat64`.
             fn fmi3GetFloat64(c: I, vr: Vrs, nvr: usize, v: *mut f64, n: usize) -> Fmi3Status {
-                api2::get_n::<M, f64>(Handle::from_raw(c), "fmi3GetFloat64", vr, nvr, v, n)
+                let (f, time) = ("fmi3GetFloat64", <M as $crate::fmi2::Model>::TIME_VALUE_REFERENCE);
+                api2::get_n::<M, f64>(Handle::from_raw(c), f, vr, nvr, v, n, time)
             }
 
             /// `fmi3GetInt8`: no Int8 variables.
@@ -225,7 +226,7 @@ macro_rules! fmi3_exports {
             /// `fmi3GetInt32`.
             fn fmi3GetInt32(c: I, vr: Vrs, nvr: usize, v: *mut i32, n: usize) -> Fmi3Status {
                 let v = v.cast::<Integer>();
-                api2::get_n::<M, Integer>(Handle::from_raw(c), "fmi3GetInt32", vr, nvr, v, n)
+                api2::get_n::<M, Integer>(Handle::from_raw(c), "fmi3GetInt32", vr, nvr, v, n, None)
             }
 
             /// `fmi3GetUInt32`: no UInt32 variables.
@@ -246,7 +247,7 @@ macro_rules! fmi3_exports {
             /// `fmi3GetBoolean`.
             fn fmi3GetBoolean(c: I, vr: Vrs, nvr: usize, v: *mut Fmi3Boolean, n: usize) -> Fmi3Status {
                 let v = v.cast::<Bool>();
-                api2::get_n::<M, Bool>(Handle::from_raw(c), "fmi3GetBoolean", vr, nvr, v, n)
+                api2::get_n::<M, Bool>(Handle::from_raw(c), "fmi3GetBoolean", vr, nvr, v, n, None)
             }
 
             /// `fmi3GetString`: the strings stay valid until the next
