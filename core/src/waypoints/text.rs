@@ -4,6 +4,26 @@
 //! (the text and the points are allocated).
 
 use super::MAX_WAYPOINTS;
+use crate::reference::PRESETS;
+
+/// The FMUs' values of `scenario` that every FMU of the project has, as
+/// (name, value, description): the presets ([`PRESETS`]) numbered from 1,
+/// then `waypoints`, the mission of the String parameter `waypoints`.
+pub const SCENARIO_ITEMS: [(&str, i32, &str); PRESETS.len() + 1] = {
+    let mut items = [("", 0, ""); PRESETS.len() + 1];
+    let mut i = 0;
+    while i < PRESETS.len() {
+        items[i] = (PRESETS[i].name, i as i32 + 1, PRESETS[i].description);
+        i += 1;
+    }
+    items[i] = (
+        "waypoints",
+        i as i32 + 1,
+        "waypoint mission through the points of the String parameter waypoints, \
+         at cruise_speed on turn_radius",
+    );
+    items
+};
 
 /// Longest text accepted, bytes (64 points of two 17-digit numbers fit
 /// three times over); an FMU's serialized state reserves this much.

@@ -13,7 +13,7 @@ use fmi_layer::fmi2::{
     StepOutcome, Value, Warnings,
 };
 
-use crate::variables::{self, listing, vr, Kind, GUID, VARIABLES, WAYPOINTS_SCENARIO};
+use crate::variables::{self, vr, Kind, GUID, SCENARIOS, VARIABLES, WAYPOINTS_SCENARIO};
 
 /// The capability flags of co-simulation, from which the model description
 /// writes its `<CoSimulation>`; there is no `<ModelExchange>`
@@ -125,13 +125,7 @@ fn check_value(vr: u32, value: Value) -> Result<(), FmuError> {
         (Kind::Real { bounds, .. }, Value::Real(x)) => {
             check::real(var.name, x, bounds.map(|b| b.0), bounds.map(|b| b.1))
         }
-        (Kind::Scenario, Value::Integer(k)) if (1..=WAYPOINTS_SCENARIO).contains(&k) => Ok(()),
-        (Kind::Scenario, Value::Integer(k)) => Err(check::choice_refused(
-            var.name,
-            k,
-            WAYPOINTS_SCENARIO,
-            &listing(),
-        )),
+        (Kind::Scenario, Value::Integer(k)) => SCENARIOS.check(var.name, k),
         (_, v) => Err(FmuError::fatal(format!(
             "{} = {v:?} is not of the variable's type (internal error)",
             var.name
@@ -159,10 +153,9 @@ impl MissionState {
         let preset = if self.scenario == WAYPOINTS_SCENARIO {
             None
         } else {
+            SCENARIOS.check("scenario", self.scenario)?;
             let p = Preset::by_index(self.scenario);
-            Some(p.ok_or_else(|| {
-                check::choice_refused("scenario", self.scenario, WAYPOINTS_SCENARIO, &listing())
-            })?)
+            Some(p.ok_or_else(|| FmuError::fatal("no preset (internal error)"))?)
         };
         let points = match preset {
             None => text::parse(&self.text).map_err(FmuError::refused)?,

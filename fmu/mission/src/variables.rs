@@ -5,9 +5,10 @@
 //! [`PRESETS`]. `modelDescription.xml` and `documentation/index.html` are
 //! generated from this table ([`super::xml`]).
 
-use auv_core::waypoints::text::SURVEY_TEXT;
+use auv_core::waypoints::text::{SCENARIO_ITEMS, SURVEY_TEXT};
 use auv_core::waypoints::MAX_WAYPOINTS;
 use auv_core::{PathSample, Trajectory, PRESETS};
+pub use fmi_layer::fmi2::choices::Choices;
 use fmi_layer::fmi2::{Access, Causality, ScalarType, Variability};
 
 /// `modelIdentifier` and base name of the shared library.
@@ -32,7 +33,7 @@ pub enum Kind {
         /// Bounds (parameters).
         bounds: Option<(f64, f64)>,
     },
-    /// fmi2Integer selecting a scenario of [`scenarios`], from 1.
+    /// fmi2Integer selecting a scenario of [`SCENARIOS`], from 1.
     Scenario,
     /// fmi2String, the waypoints' text, starting at the survey's.
     Text,
@@ -55,8 +56,8 @@ pub struct Var {
     pub causality: Causality,
     /// Variability.
     pub variability: Variability,
-    /// Description (for `scenario`, followed by its values in the model
-    /// description).
+    /// Description (for `scenario`, what it chooses; the model
+    /// description follows it with the values).
     pub description: &'static str,
 }
 
@@ -85,7 +86,7 @@ impl Var {
     /// followed by its values.
     pub fn full_description(&self) -> String {
         match self.kind {
-            Kind::Scenario => format!("{}: {}", self.description, listing()),
+            Kind::Scenario => SCENARIOS.description(),
             _ => self.description.to_owned(),
         }
     }
@@ -113,30 +114,13 @@ pub mod vr {
 /// of the String parameter `waypoints`.
 pub const WAYPOINTS_SCENARIO: i32 = PRESETS.len() as i32 + 1;
 
-/// What `waypoints` (the scenario) is, as the vehicle FMU describes it.
-pub const WAYPOINTS_DESCRIPTION: &str =
-    "waypoint mission through the points of the String parameter waypoints, \
-     at cruise_speed on turn_radius";
-
-/// The values of `scenario`: (name, value, description), the core's
-/// presets numbered from 1, then [`WAYPOINTS_SCENARIO`].
-pub fn scenarios() -> impl Iterator<Item = (&'static str, i32, &'static str)> {
-    PRESETS
-        .iter()
-        .zip(1..)
-        .map(|(p, k)| (p.name, k, p.description))
-        .chain(std::iter::once((
-            "waypoints",
-            WAYPOINTS_SCENARIO,
-            WAYPOINTS_DESCRIPTION,
-        )))
-}
-
-/// The values of `scenario` with their names: `1 circle, 2 sinusoid, ...`.
-pub fn listing() -> String {
-    let items: Vec<String> = scenarios().map(|(n, k, _)| format!("{k} {n}")).collect();
-    items.join(", ")
-}
+/// The values of `scenario`: those every FMU of the project has, the
+/// core's presets and the mission of `waypoints`, as the vehicle numbers
+/// them ([`SCENARIO_ITEMS`]).
+pub const SCENARIOS: Choices = Choices {
+    what: "reference trajectory",
+    items: &SCENARIO_ITEMS,
+};
 
 /// The units of the model description: those of the parameters and the
 /// outputs.
@@ -206,7 +190,7 @@ pub static VARIABLES: [Var; vr::COUNT] = [
         kind: Kind::Scenario,
         causality: Causality::Parameter,
         variability: Variability::Fixed,
-        description: "reference trajectory",
+        description: SCENARIOS.what,
     },
     Var {
         name: "waypoints",

@@ -9,7 +9,7 @@ use fmi_layer::fmi2::Causality;
 
 use crate::model::CAPABILITIES;
 use crate::variables::{
-    scenarios, Kind, Var, GUID, MODEL_IDENTIFIER, UNITS, VARIABLES, WAYPOINTS_START,
+    Kind, Var, GUID, MODEL_IDENTIFIER, SCENARIOS, UNITS, VARIABLES, WAYPOINTS_START,
 };
 
 /// The FMU's version, the crate's (`version` in the model description).
@@ -51,9 +51,8 @@ fn row<'a>(v: &'a Var, description: &'a str) -> ScalarVariable<'a> {
             "Real"
         }
         Kind::Scenario => {
-            let max = scenarios().count();
             a.push(("min", "1".to_owned()));
-            a.push(("max", max.to_string()));
+            a.push(("max", SCENARIOS.max().to_string()));
             a.push(("start", "1".to_owned()));
             "Integer"
         }
@@ -154,7 +153,7 @@ pub fn documentation() -> String {
          the <code>binaries/</code> folder of this FMU holds the ones it was built with.</p>"
     );
     out.push_str("<h2>Scenario</h2>\n<p><code>scenario</code> (reference trajectory):</p>\n<ul>\n");
-    for (name, value, d) in scenarios() {
+    for (name, value, d) in SCENARIOS.items {
         let _ = writeln!(out, "<li>{value} <code>{name}</code>: {}</li>", escape(d));
     }
     out.push_str("</ul>\n<h2>Variables</h2>\n<table>\n<tr><th>name</th><th>vr</th><th>causality</th><th>variability</th><th>unit</th><th>start</th><th>min</th><th>max</th><th>description</th></tr>\n");
@@ -171,7 +170,7 @@ pub fn documentation() -> String {
                 bounds.map(|b| format!("{}", b.0)).unwrap_or_default(),
                 bounds.map(|b| format!("{}", b.1)).unwrap_or_default(),
             ),
-            Kind::Scenario => ("", "1".into(), "1".into(), scenarios().count().to_string()),
+            Kind::Scenario => ("", "1".into(), "1".into(), SCENARIOS.max().to_string()),
             Kind::Count(max) => ("", String::new(), "0".into(), max.to_string()),
             Kind::Text => (
                 "",

@@ -2,52 +2,15 @@
 //! whose values number the core's trajectory presets ([`PRESETS`]) and
 //! control modes ([`ControlMode::ALL`]) from 1, in the core's order.
 //!
-//! They are declared as FMI Integers with `min` and `max`, not as
-//! Enumerations: libcosim and Ecos ignore Enumeration variables, so a
-//! scenario set through them would be silently dropped. The values and
-//! their names are listed in each variable's description, generated from
-//! the core's lists, so adding a preset or a mode there adds it here.
+//! They are the layer's selectors ([`Choices`]): FMI Integers with `min`
+//! and `max`, not Enumerations, which libcosim and Ecos ignore. The values
+//! and their names are listed in each variable's description, generated
+//! from the core's lists, so adding a preset or a mode there adds it here.
 
+use auv_core::waypoints::text::SCENARIO_ITEMS as COMMON_SCENARIOS;
 use auv_core::{ControlMode, PRESETS};
 
-/// One value of a selector: (name, value, description).
-pub type Item = (&'static str, i32, &'static str);
-
-/// The values a selector variable takes, numbered from 1.
-#[derive(Debug, PartialEq, Eq)]
-pub struct Choices {
-    /// What the values choose, as the variable's description begins.
-    pub what: &'static str,
-    /// Items, numbered from 1.
-    pub items: &'static [Item],
-}
-
-impl Choices {
-    /// Largest value (the smallest is 1).
-    pub const fn max(&self) -> i32 {
-        self.items.len() as i32
-    }
-
-    /// The item with value `k`, if any.
-    pub fn item(&self, k: i32) -> Option<&'static Item> {
-        self.items.iter().find(|&&(_, value, _)| value == k)
-    }
-
-    /// The values with their names: `1 circle, 2 sinusoid, ...`.
-    pub fn listing(&self) -> String {
-        let items: Vec<String> = self
-            .items
-            .iter()
-            .map(|(name, value, _)| format!("{value} {name}"))
-            .collect();
-        items.join(", ")
-    }
-
-    /// The variable's description: what it chooses, then the values.
-    pub fn description(&self) -> String {
-        format!("{}: {}", self.what, self.listing())
-    }
-}
+pub use fmi_layer::fmi2::choices::{Choices, Item};
 
 /// The values of `scenario`: the core's presets.
 pub const SCENARIOS: Choices = Choices {
@@ -70,21 +33,16 @@ pub const WAYPOINTS_SCENARIO: i32 = PRESETS.len() as i32 + 1;
 pub const EXTERNAL_SCENARIO: i32 = WAYPOINTS_SCENARIO + 1;
 
 /// Items of [`SCENARIOS`]: the core's presets, numbered from 1, then
-/// [`WAYPOINTS_SCENARIO`] and [`EXTERNAL_SCENARIO`].
+/// [`WAYPOINTS_SCENARIO`] (the core's list of the scenarios every FMU of the
+/// project has), and [`EXTERNAL_SCENARIO`].
 pub const SCENARIO_ITEMS: [Item; PRESETS.len() + 2] = {
     let mut items = [("", 0, ""); PRESETS.len() + 2];
     let mut i = 0;
-    while i < PRESETS.len() {
-        items[i] = (PRESETS[i].name, i as i32 + 1, PRESETS[i].description);
+    while i < COMMON_SCENARIOS.len() {
+        items[i] = COMMON_SCENARIOS[i];
         i += 1;
     }
     items[i] = (
-        "waypoints",
-        WAYPOINTS_SCENARIO,
-        "waypoint mission through the points of the String parameter waypoints, \
-         at cruise_speed on turn_radius",
-    );
-    items[i + 1] = (
         "external",
         EXTERNAL_SCENARIO,
         "the reference of the inputs x_ref, y_ref and their first three time \
@@ -92,6 +50,9 @@ pub const SCENARIO_ITEMS: [Item; PRESETS.len() + 2] = {
     );
     items
 };
+
+// The core's waypoints scenario is this one's.
+const _: () = assert!(COMMON_SCENARIOS[PRESETS.len()].1 == WAYPOINTS_SCENARIO);
 
 /// Items of [`CONTROLLERS`]: the core's control modes, numbered from 1.
 pub const CONTROLLER_ITEMS: [Item; ControlMode::ALL.len()] = {

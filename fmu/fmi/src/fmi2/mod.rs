@@ -15,6 +15,7 @@ pub mod api;
 pub mod cabi;
 pub mod capabilities;
 pub mod check;
+pub mod choices;
 pub mod component;
 pub mod error;
 pub mod exports;
