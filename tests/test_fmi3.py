@@ -228,7 +228,8 @@ def test_a_mission_by_string_and_int32_scenario_is_the_fmi2_fmu_bit_for_bit(fmu_
 
 def test_fmu_state_round_trips_through_its_serialization(fmu3_path, tmp_path):
     """Saved at 20 s, serialized, deserialized into a second instance and
-    resumed: the 20 s after are those of the first instance, bit for bit."""
+    resumed: the 20 s after are those of the first instance, bit for bit;
+    and so are 40 s after fmi3Reset."""
     a, vr, _ = _instance(fmu3_path, tmp_path)
     a.enterInitializationMode()
     a.exitInitializationMode()
@@ -250,6 +251,13 @@ def test_fmu_state_round_trips_through_its_serialization(fmu3_path, tmp_path):
     assert b.getFloat64([vr[n] for n in names]) == expected
     a.setFMUState(state)
     a.freeFMUState(state)
+    # fmi3Reset: start values again, and the same 40 s.
+    a.reset()
+    a.enterInitializationMode()
+    a.exitInitializationMode()
+    for k in range(40):
+        a.doStep(float(k), 1.0)
+    assert a.getFloat64([vr[n] for n in names]) == expected
     for fmu in (a, b):
         fmu.terminate()
         fmu.freeInstance()
