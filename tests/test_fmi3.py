@@ -14,8 +14,10 @@ import sys
 import xml.etree.ElementTree as ET
 import zipfile
 
+import fmpy
 import numpy as np
 import pytest
+from lxml import etree
 from fmpy import extract, read_model_description
 from fmpy.fmi1 import FMICallException
 from fmpy.fmi3 import FMU3Model, FMU3Slave, fmi3LogMessageCallback
@@ -99,8 +101,12 @@ def test_same_variables_units_and_binaries_as_the_fmi2_fmu(fmu_path, fmu3_path):
 
 
 def test_terminals_are_the_osp_groups(fmu3_path):
+    """The terminals valid against the standard's schema (FMPy ships it),
+    named and grouped as the OSP model description's groups."""
     with zipfile.ZipFile(fmu3_path) as z:
         text = z.read("terminalsAndIcons/terminalsAndIcons.xml").decode()
+    schema = etree.XMLSchema(etree.parse(str(pathlib.Path(fmpy.__file__).parent / "schema" / "fmi3" / "fmi3TerminalsAndIcons.xsd")))
+    assert schema.validate(etree.fromstring(text.encode())), schema.error_log
     md = read_model_description(fmu3_path)
     names = {v.name for v in md.modelVariables}
     terminals = {t.get("name"): [m.get("variableName") for m in t.findall("TerminalMemberVariable")]
