@@ -61,7 +61,9 @@ pub fn model_description() -> String {
         },
     );
     for v in &VARIABLES {
-        xml::variable(&mut out, &row(v, &v.full_description()));
+        // A description that names a function names FMI 3.0's of that name.
+        let description = v.full_description().replace("fmi2", "fmi3");
+        xml::variable(&mut out, &row(v, &description));
     }
     out.push_str("  </ModelVariables>\n");
     let vr_of = |name: &str| VARIABLES.iter().find(|v| v.name == name).unwrap().vr;
