@@ -279,6 +279,40 @@ def test_wrong_sizes_and_references_are_refused(host):
     host.f["fmi3FreeInstance"](m)
 
 
+def test_requests_of_no_variables_change_nothing(host):
+    """Regression (found by tools/fuzz_fmi3.py): fmi3SetString of no
+    variables after initialization, like fmi2SetString, returned Fatal ("a
+    String changed after initialization") and lost the instance. A Set of
+    no variables is OK in every mode and changes nothing; with nValues
+    above 0 it is refused."""
+    empty, buf = (C.c_uint32 * 1)(), (C.c_char * 64)()
+    c = host.cs()
+    host.initialize(c)
+    run(host, c, 0.0, 2.0)
+    n = len(host.messages)
+    for typ in ("Float64", "Int32", "Boolean", "String"):
+        name = f"fmi3Set{typ}"
+        assert host.f[name](c, empty, 0, buf, 0) == OK, (name, host.messages[n:])
+        refused(host, name, c, empty, 0, buf, 1, words=["nValues"])
+    assert run(host, c, 2.0, 5.0) == reference(host, 5.0)
+    host.f["fmi3FreeInstance"](c)
+    m = host.me()
+    host.initialize(m)  # event mode
+    assert host.f["fmi3SetString"](m, empty, 0, buf, 0) == OK
+    assert host.f["fmi3EnterContinuousTimeMode"](m) == OK
+    host.f["fmi3FreeInstance"](m)
+
+    f2 = fmi2.bind(host.lib)
+    seen = []
+    cb = fmi2.Callbacks(fmi2.LOGGER(lambda env, name, status, cat, msg: seen.append((status, msg))), None, None, None, None)
+    a = f2["fmi2Instantiate"](b"two", 1, fmi2.GUID, None, C.byref(cb), 0, 0)
+    assert f2["fmi2SetupExperiment"](a, 0, 0.0, 0.0, 0, 0.0) == 0
+    assert f2["fmi2EnterInitializationMode"](a) == 0 and f2["fmi2ExitInitializationMode"](a) == 0
+    assert f2["fmi2SetString"](a, empty, 0, buf) == 0
+    assert f2["fmi2DoStep"](a, 0.0, 1.0, 1) == 0 and not seen, seen
+    f2["fmi2FreeInstance"](a)
+
+
 def _serialized(host, c):
     """The serialized bytes of `c`'s state now."""
     st = C.c_void_p()

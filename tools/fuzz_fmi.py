@@ -115,6 +115,10 @@ class Child(StateAndExchangeCalls):
     def status(self, name, s):
         if not (0 <= s <= 4):
             raise AssertionError(f"{name} returned status {s}")
+        if s == 4:
+            # Fatal is for the FMU's own faults (an internal error, a
+            # panic caught): no argument of a host's may lead to it.
+            raise AssertionError(f"{name} returned Fatal")
         self.ncalls += 1
         self.statuses[s] = self.statuses.get(s, 0) + 1
         per = self.per_fn.setdefault(name, [0, 0, 0, 0, 0])
