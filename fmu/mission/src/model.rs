@@ -196,35 +196,6 @@ impl MissionModel {
         };
         Ok(value)
     }
-
-    /// Checks the arguments of `fmi2DoStep` against the clock and the stop
-    /// time.
-    fn check_step(&self, t: f64, h: f64) -> Result<(), FmuError> {
-        let now = self.state.time;
-        if !t.is_finite() || (t - now).abs() > 1e-9 * now.abs().max(1.0) {
-            return Err(FmuError::refused(format!(
-                "currentCommunicationPoint = {} does not match the FMU's time {}",
-                Num(t),
-                Num(now)
-            )));
-        }
-        if !(h.is_finite() && h > 0.0) {
-            return Err(FmuError::refused(format!(
-                "communicationStepSize = {} must be positive and finite",
-                Num(h)
-            )));
-        }
-        if let Some(stop) = self.state.stop_time {
-            if t + h > stop + 1e-9 * stop.abs().max(1.0) {
-                return Err(FmuError::refused(format!(
-                    "t + h = {} passes the stop time {}",
-                    Num(t + h),
-                    Num(stop)
-                )));
-            }
-        }
-        Ok(())
-    }
 }
 
 /// Model exchange is not provided: the layer refuses `fmi2ModelExchange`
@@ -258,21 +229,7 @@ impl Model for MissionModel {
     }
 
     fn setup_experiment(&mut self, start: f64, stop: Option<f64>) -> Result<(), FmuError> {
-        if !start.is_finite() {
-            return Err(FmuError::refused(format!(
-                "startTime = {} is not finite",
-                Num(start)
-            )));
-        }
-        if let Some(stop) = stop {
-            if !(stop.is_finite() && stop >= start) {
-                return Err(FmuError::refused(format!(
-                    "stopTime = {} must be finite and not before startTime = {}",
-                    Num(stop),
-                    Num(start)
-                )));
-            }
-        }
+        check::experiment(start, stop)?;
         self.state.start_time = start;
         self.state.stop_time = stop;
         self.state.time = start;
@@ -366,7 +323,7 @@ impl Model for MissionModel {
     /// read. Nothing can fail once the arguments and a finite end are
     /// accepted.
     fn do_step(&mut self, t: f64, h: f64) -> Result<StepOutcome, FmuError> {
-        self.check_step(t, h)?;
+        check::communication_step(self.state.time, t, h, self.state.stop_time)?;
         let clock = self.state.clock.after(h);
         if !(t + h).is_finite() || !clock.now().is_finite() {
             return Err(FmuError::refused(format!(

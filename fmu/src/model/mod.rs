@@ -19,7 +19,7 @@ use auv_core::fmt::Num;
 use auv_core::{ControlMode, Shape, SimError, Simulation, Taylor};
 
 use fmi_layer::fmi2::{
-    Access, Capabilities, Causality, CompletedStep, EventInfo, FmuError, Model, ModelState,
+    check, Access, Capabilities, Causality, CompletedStep, EventInfo, FmuError, Model, ModelState,
     StepOutcome, Value, Warnings,
 };
 pub use state::AuvState;
@@ -184,29 +184,7 @@ impl AuvModel {
     /// Checks the arguments of `fmi2DoStep` against the clock, the stop
     /// time and the substep limit.
     fn check_step(&self, t: f64, h: f64) -> Result<(), FmuError> {
-        let tol = 1e-9 * self.time.abs().max(1.0);
-        if !t.is_finite() || (t - self.time).abs() > tol {
-            return Err(FmuError::refused(format!(
-                "currentCommunicationPoint = {} does not match the FMU's time {}",
-                Num(t),
-                Num(self.time)
-            )));
-        }
-        if !(h.is_finite() && h > 0.0) {
-            return Err(FmuError::refused(format!(
-                "communicationStepSize = {} must be positive and finite",
-                Num(h)
-            )));
-        }
-        if let Some(stop) = self.stop_time {
-            if t + h > stop + 1e-9 * stop.abs().max(1.0) {
-                return Err(FmuError::refused(format!(
-                    "t + h = {} passes the stop time {}",
-                    Num(t + h),
-                    Num(stop)
-                )));
-            }
-        }
+        check::communication_step(self.time, t, h, self.stop_time)?;
         let step = self.values.real(vr::STEP);
         if h / step > MAX_SUBSTEPS {
             return Err(FmuError::refused(format!(
@@ -248,21 +226,7 @@ impl Model for AuvModel {
     }
 
     fn setup_experiment(&mut self, start: f64, stop: Option<f64>) -> Result<(), FmuError> {
-        if !start.is_finite() {
-            return Err(FmuError::refused(format!(
-                "startTime = {} is not finite",
-                Num(start)
-            )));
-        }
-        if let Some(stop) = stop {
-            if !(stop.is_finite() && stop >= start) {
-                return Err(FmuError::refused(format!(
-                    "stopTime = {} must be finite and not before startTime = {}",
-                    Num(stop),
-                    Num(start)
-                )));
-            }
-        }
+        check::experiment(start, stop)?;
         self.time = start;
         self.start_time = start;
         self.stop_time = stop;
