@@ -18,11 +18,11 @@ pub const VERSION: &str = env!("CARGO_PKG_VERSION");
 /// The FMU's license, the workspace's SPDX expression.
 pub const LICENSE: &str = env!("CARGO_PKG_LICENSE");
 
-/// `author` in the model description.
-pub const AUTHOR: &str = "the auv-tracking contributors";
+/// `author` in the model description: the workspace's authors.
+pub const AUTHOR: &str = env!("CARGO_PKG_AUTHORS");
 
 /// `copyright` in the model description.
-pub const COPYRIGHT: &str = "Copyright 2026 the auv-tracking contributors";
+pub const COPYRIGHT: &str = concat!("Copyright 2026 ", env!("CARGO_PKG_AUTHORS"));
 
 /// One line on the model (`description` in the model description).
 pub const DESCRIPTION: &str =
