@@ -377,13 +377,40 @@ def _run_cs(host, scenario, disturbed, steps=100, h=1.0):
     return rows
 
 
-def test_eight_threads_of_co_simulation_match_one_thread(host):
+def _run_me(host, scenario, disturbed, steps=1400, h=0.05):
+    """One model-exchange instance integrated by explicit Euler from
+    instantiate to free, to 70 s (the shapes differ after 50 s); the states
+    every 100 steps."""
+    m = host.me(b"t")
+    host.initialize(m, {"scenario": scenario, **(PAPER_DISTURBANCE if disturbed else {})})
+    flags = [C.c_bool() for _ in range(5)]
+    assert host.f["fmi3UpdateDiscreteStates"](m, *(C.byref(x) for x in flags), C.byref(C.c_double())) == OK
+    assert host.f["fmi3EnterContinuousTimeMode"](m) == OK
+    x, dx = (C.c_double * N_STATES)(), (C.c_double * N_STATES)()
+    enter, stop = C.c_bool(), C.c_bool()
+    assert host.f["fmi3GetContinuousStates"](m, x, N_STATES) == OK
+    rows = []
+    for i in range(steps):
+        assert host.f["fmi3GetContinuousStateDerivatives"](m, dx, N_STATES) == OK
+        for k in range(N_STATES):
+            x[k] += h * dx[k]
+        assert host.f["fmi3SetTime"](m, (i + 1) * h) == OK
+        assert host.f["fmi3SetContinuousStates"](m, x, N_STATES) == OK
+        assert host.f["fmi3CompletedIntegratorStep"](m, True, C.byref(enter), C.byref(stop)) == OK
+        if i % 100 == 99:
+            rows.append(tuple(x))
+    host.f["fmi3FreeInstance"](m)
+    return rows
+
+
+@pytest.mark.parametrize("run_one", [_run_cs, _run_me], ids=["co-simulation", "model exchange"])
+def test_eight_threads_match_one_thread(host, run_one):
     configs = [(("circle", "sinusoid")[k % 2], k % 4 >= 2) for k in range(8)]
-    serial = [_run_cs(host, *cfg) for cfg in configs]
+    serial = [run_one(host, *cfg) for cfg in configs]
     results = [None] * 8
 
     def worker(k):
-        results[k] = _run_cs(host, *configs[k])
+        results[k] = run_one(host, *configs[k])
 
     threads = [threading.Thread(target=worker, args=(k,)) for k in range(8)]
     for t in threads:
