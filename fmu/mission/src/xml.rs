@@ -121,11 +121,12 @@ pub fn model_description() -> String {
 /// its variables. It refers to nothing outside the FMU.
 pub fn documentation() -> String {
     let mut out = String::new();
+    xml::html_start(
+        &mut out,
+        "AuvMission FMU",
+        "AuvMission: the reference trajectory of the JUBILEE AUV",
+    );
     out.push_str(concat!(
-        "<!DOCTYPE html>\n<html lang=\"en\">\n<head><meta charset=\"utf-8\">",
-        "<title>AuvMission FMU</title>\n<style>body{font-family:sans-serif;max-width:70em;margin:2em auto}",
-        "table{border-collapse:collapse}td,th{border:1px solid #ccc;padding:0.2em 0.5em;text-align:left}</style>",
-        "</head>\n<body>\n<h1>AuvMission: the reference trajectory of the JUBILEE AUV</h1>\n",
         "<p>An FMI 2.0 co-simulation FMU (no model exchange) whose outputs are a planar reference trajectory ",
         "and its first three time derivatives, <code>x_ref</code> .. <code>jy_ref</code>, named as the reference ",
         "inputs of the AuvTracking vehicle FMU: connected to them (with the vehicle's <code>scenario = external</code>) ",
@@ -152,12 +153,10 @@ pub fn documentation() -> String {
          <code>linux64</code> (x86-64 Linux with glibc 2.17 or later), <code>win64</code> (64-bit Windows 10 or later); \
          the <code>binaries/</code> folder of this FMU holds the ones it was built with.</p>"
     );
-    out.push_str("<h2>Scenario</h2>\n<p><code>scenario</code> (reference trajectory):</p>\n<ul>\n");
-    for (name, value, d) in SCENARIOS.items {
-        let _ = writeln!(out, "<li>{value} <code>{name}</code>: {}</li>", escape(d));
-    }
-    out.push_str("</ul>\n<h2>Variables</h2>\n<table>\n<tr><th>name</th><th>vr</th><th>causality</th><th>variability</th><th>unit</th><th>start</th><th>min</th><th>max</th><th>description</th></tr>\n");
-    for v in &VARIABLES {
+    out.push_str("<h2>Scenario</h2>\n");
+    SCENARIOS.html(&mut out, "scenario");
+    out.push_str("<h2>Variables</h2>\n");
+    let rows = VARIABLES.iter().map(|v| {
         let (unit, start, min, max) = match v.kind {
             Kind::Real {
                 unit,
@@ -180,18 +179,31 @@ pub fn documentation() -> String {
             ),
             Kind::Boolean => ("", String::new(), String::new(), String::new()),
         };
-        let _ = writeln!(
-            out,
-            "<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{unit}</td><td>{}</td><td>{min}</td><td>{max}</td><td>{}</td></tr>",
-            v.name,
-            v.vr,
-            xml::causality(v.causality),
-            xml::variability(v.variability),
+        vec![
+            v.name.to_owned(),
+            v.vr.to_string(),
+            xml::causality(v.causality).to_owned(),
+            xml::variability(v.variability).to_owned(),
+            unit.to_owned(),
             escape(&start),
-            escape(&v.full_description())
-        );
-    }
-    out.push_str("</table>\n</body>\n</html>\n");
+            min,
+            max,
+            escape(&v.full_description()),
+        ]
+    });
+    let header = [
+        "name",
+        "vr",
+        "causality",
+        "variability",
+        "unit",
+        "start",
+        "min",
+        "max",
+        "description",
+    ];
+    xml::html_table(&mut out, &header, rows);
+    out.push_str(xml::HTML_END);
     out
 }
 
@@ -210,5 +222,7 @@ mod tests {
             assert!(!html.contains(outside), "{outside}");
         }
         assert!(html.contains(VERSION) && html.contains(GUID));
+        assert!(html.contains("<li>6 <code>survey</code>: waypoint mission"));
+        assert!(html.contains("<tr><td>done</td><td>21</td><td>output</td>"));
     }
 }

@@ -3,7 +3,6 @@
 
 use std::fmt::Write;
 
-use super::choices::Choices;
 use super::exchange::NOMINALS;
 use super::variables::{
     direct_inputs, vr, Kind, Var, CONTROLLERS, GUID, MODEL_IDENTIFIER, SCENARIOS, UNITS, VARIABLES,
@@ -165,26 +164,16 @@ fn derivative_of(v: &Var) -> Option<usize> {
     vr::DERIVATIVES.iter().position(|&d| d == v.vr)
 }
 
-/// The values of a selector as an HTML list.
-fn choice_list(out: &mut String, var: &str, c: &Choices) {
-    let _ = writeln!(out, "<p><code>{var}</code> ({}):</p>\n<ul>", esc(c.what));
-    for (name, value, d) in c.items {
-        let _ = writeln!(out, "<li>{value} <code>{name}</code>: {}</li>", esc(d));
-    }
-    out.push_str("</ul>\n");
-}
-
 /// `documentation/index.html`: the model, how it reads the paper, its
 /// units, selectors, messages and variables. It refers to nothing outside
 /// the FMU.
 pub fn documentation() -> String {
     let mut out = String::new();
-    out.push_str(concat!(
-        "<!DOCTYPE html>\n<html lang=\"en\">\n<head><meta charset=\"utf-8\">",
-        "<title>AuvTracking FMU</title>\n<style>body{font-family:sans-serif;max-width:70em;margin:2em auto}",
-        "table{border-collapse:collapse}td,th{border:1px solid #ccc;padding:0.2em 0.5em;text-align:left}</style>",
-        "</head>\n<body>\n<h1>AuvTracking: JUBILEE AUV with backstepping tracking control</h1>\n",
-    ));
+    xml::html_start(
+        &mut out,
+        "AuvTracking FMU",
+        "AuvTracking: JUBILEE AUV with backstepping tracking control",
+    );
     out.push_str(concat!(
         "<p>An FMI 2.0 FMU for co-simulation and model exchange of an underactuated autonomous underwater vehicle in the ",
         "horizontal plane (surge, sway, yaw; eqs. 1-2 of the paper) with the backstepping trajectory-tracking ",
@@ -237,8 +226,8 @@ pub fn documentation() -> String {
         "<h2>Scenario and controller</h2>\n<p>Both are Integer parameters (not Enumerations, which several ",
         "co-simulation engines ignore) with <code>min</code> and <code>max</code>; their descriptions list the values.</p>\n",
     ));
-    choice_list(&mut out, "scenario", &SCENARIOS);
-    choice_list(&mut out, "controller", &CONTROLLERS);
+    SCENARIOS.html(&mut out, "scenario");
+    CONTROLLERS.html(&mut out, "controller");
     out.push_str(concat!(
         "<p>Every output is a finite number in every mode. When no control law runs (<code>controller</code> = ",
         "open_loop), <code>D_r</code> and <code>delta_den</code> are 0: the law is not running. <code>D_r</code> = 0 ",
@@ -291,29 +280,40 @@ pub fn documentation() -> String {
         "to another instance. At most 10<sup>6</sup> internal steps are taken per ",
         "<code>fmi2DoStep</code>.</p>\n",
     ));
-    out.push_str("<h2>Variables</h2>\n<table>\n<tr><th>name</th><th>vr</th><th>causality</th><th>variability</th><th>unit</th><th>display unit</th><th>start</th><th>min</th><th>max</th><th>description</th></tr>\n");
+    out.push_str("<h2>Variables</h2>\n");
     let bound = |b: Option<f64>| b.map(|x| format!("{x}")).unwrap_or_default();
-    for v in &VARIABLES {
+    let rows = VARIABLES.iter().map(|v| {
         let start = match v.kind {
             Kind::Text(text) => format!("{text:?}"),
             _ => v.start.map(shown).unwrap_or_default(),
         };
-        let _ = writeln!(
-            out,
-            "<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>",
-            v.name,
-            v.vr,
-            causality(v),
-            variability(v),
-            v.unit.unwrap_or(""),
-            v.display_unit.unwrap_or(""),
+        vec![
+            v.name.to_owned(),
+            v.vr.to_string(),
+            causality(v).to_owned(),
+            variability(v).to_owned(),
+            v.unit.unwrap_or("").to_owned(),
+            v.display_unit.unwrap_or("").to_owned(),
             start,
             bound(v.min),
             bound(v.max),
-            esc(&v.full_description())
-        );
-    }
-    out.push_str("</table>\n</body>\n</html>\n");
+            esc(&v.full_description()),
+        ]
+    });
+    let header = [
+        "name",
+        "vr",
+        "causality",
+        "variability",
+        "unit",
+        "display unit",
+        "start",
+        "min",
+        "max",
+        "description",
+    ];
+    xml::html_table(&mut out, &header, rows);
+    out.push_str(xml::HTML_END);
     out
 }
 

@@ -7,8 +7,11 @@
 //! Enumerations: libcosim and Ecos ignore Enumeration variables, so a value
 //! set through them would be silently dropped.
 
+use std::fmt::Write;
+
 use super::check;
 use super::error::FmuError;
+use super::xml::escape;
 
 /// One value of a selector: (name, value, description).
 pub type Item = (&'static str, i32, &'static str);
@@ -46,6 +49,20 @@ impl Choices {
     /// The variable's description: what it chooses, then the values.
     pub fn description(&self) -> String {
         format!("{}: {}", self.what, self.listing())
+    }
+
+    /// The values of the selector `var` as an HTML list, for an FMU's
+    /// documentation.
+    pub fn html(&self, out: &mut String, var: &str) {
+        let _ = writeln!(
+            out,
+            "<p><code>{var}</code> ({}):</p>\n<ul>",
+            escape(self.what)
+        );
+        for (name, value, d) in self.items {
+            let _ = writeln!(out, "<li>{value} <code>{name}</code>: {}</li>", escape(d));
+        }
+        out.push_str("</ul>\n");
     }
 
     /// `k` for the selector `name` if it is one of the values, else its

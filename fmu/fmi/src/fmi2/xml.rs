@@ -288,6 +288,41 @@ pub fn model_structure(
 /// The end of the model description, after [`model_structure`].
 pub const END: &str = "</fmiModelDescription>\n";
 
+/// The start of an FMU's `documentation/index.html`: the head with
+/// `title` and the style, the body's `<h1>` `heading` (both escaped).
+pub fn html_start(out: &mut String, title: &str, heading: &str) {
+    let _ = writeln!(
+        out,
+        "<!DOCTYPE html>\n<html lang=\"en\">\n<head><meta charset=\"utf-8\"><title>{}</title>\n\
+         <style>body{{font-family:sans-serif;max-width:70em;margin:2em auto}}\
+         table{{border-collapse:collapse}}td,th{{border:1px solid #ccc;padding:0.2em 0.5em;text-align:left}}</style>\
+         </head>\n<body>\n<h1>{}</h1>",
+        escape(title),
+        escape(heading)
+    );
+}
+
+/// An HTML table of the `header` cells and the `rows`, each cell written
+/// as given (escape text with [`escape`]).
+pub fn html_table(out: &mut String, header: &[&str], rows: impl IntoIterator<Item = Vec<String>>) {
+    out.push_str("<table>\n<tr>");
+    for h in header {
+        let _ = write!(out, "<th>{h}</th>");
+    }
+    out.push_str("</tr>\n");
+    for row in rows {
+        out.push_str("<tr>");
+        for cell in row {
+            let _ = write!(out, "<td>{cell}</td>");
+        }
+        out.push_str("</tr>\n");
+    }
+    out.push_str("</table>\n");
+}
+
+/// The end of `documentation/index.html`.
+pub const HTML_END: &str = "</body>\n</html>\n";
+
 #[cfg(test)]
 mod tests {
     use super::*;
