@@ -291,6 +291,7 @@ def test_refusals_name_the_function_the_variable_and_the_value(fmu3_path, tmp_pa
     _refused(lambda: fmu.setInt32([vr["scenario"]], [99]), "fmi3SetInt32", "scenario")
     _refused(lambda: fmu.setFloat64([vr["x"]], [1.0]), "fmi3SetFloat64", "x", "output")
     _refused(lambda: fmu.setFloat64([9999], [1.0]), "unknown value reference 9999")
+    _refused(lambda: fmu.setFloat64([vr["time"]], [1.0]), "fmi3SetFloat64: value reference 10000 is the independent variable time")
     _refused(lambda: fmu.setString([vr["waypoints"]], ["0, 0; 1, x"]), "fmi3SetString", "waypoints")
     _refused(lambda: fmu.getFloat32([vr["m"]]), "fmi3GetFloat32", "m", "Float64", "no Float32 variables")
     _refused(lambda: fmu.getInt32([vr["m"]]), "fmi3GetInt32: value reference 8 (m) is a Float64, not a Int32")

@@ -212,8 +212,16 @@ fn variable_of<M: Model>(
     function: &str,
     ty: ScalarType,
 ) -> Result<super::Access, FmuError> {
-    let var = M::access(vr)
-        .ok_or_else(|| FmuError::refused(format!("{function}: unknown value reference {vr}")))?;
+    let var = M::access(vr).ok_or_else(|| {
+        if M::TIME_VALUE_REFERENCE == Some(vr) && function.starts_with("fmi3") {
+            FmuError::refused(format!(
+                "{function}: value reference {vr} is the independent variable time, \
+                 which fmi3GetFloat64 reads and nothing sets"
+            ))
+        } else {
+            FmuError::refused(format!("{function}: unknown value reference {vr}"))
+        }
+    })?;
     if var.scalar_type != ty {
         // The types as the standard of `function` names them.
         let name = |t: ScalarType| {
