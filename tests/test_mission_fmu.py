@@ -48,6 +48,17 @@ def test_co_simulation_only_with_the_reference_outputs(mission_path):
     ]
 
 
+def test_the_reference_outputs_are_the_vehicles_inputs_of_the_same_names_and_units(fmu_path, mission_path):
+    vehicle = {v.name: v for v in read_model_description(fmu_path).modelVariables}
+    mission = [v for v in read_model_description(mission_path).modelVariables if v.name.endswith("_ref")]
+    assert len(mission) == 8
+    for v in mission:
+        assert vehicle[v.name].causality == "input" and vehicle[v.name].unit == v.unit, v.name
+    # And the scenarios are the vehicle's, numbered alike, but external.
+    listing = {v.name: v.description for v in read_model_description(mission_path).modelVariables}["scenario"]
+    assert vehicle["scenario"].description.startswith(listing + ", 9 external"), listing
+
+
 def _run(path, start, n, names, flags):
     """Steps a started session of `path` n times by STEP; the Reals `names`
     and the Integer/Boolean `flags` before the first step and after each."""
