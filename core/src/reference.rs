@@ -12,7 +12,10 @@ use crate::math;
 use crate::waypoints::Waypoints;
 
 /// Position of a planar reference and its first three derivatives with
-/// respect to the path parameter `s` (= time), earth frame.
+/// respect to the path parameter `s` (= time), earth frame: what the law
+/// reads. The fourth derivative, which only the external reference's
+/// extension uses, is apart ([`Reference::snap`], [`PathSample::SNAP_FIELDS`]),
+/// so that the law's per-stage work does not carry it.
 #[derive(Clone, Copy, Debug, PartialEq, Default)]
 pub struct PathSample {
     /// `(x_d, y_d)`, m.
@@ -41,6 +44,15 @@ impl PathSample {
         ParamSpec::new("jy_ref", "m/s3", "third time derivative of y_d"),
     ];
 
+    /// Public name, unit and meaning of the fourth derivative `[x, y]`
+    /// ([`Reference::snap`]), which a system passes after
+    /// [`PathSample::FIELDS`] (the mission FMU's outputs and the vehicle
+    /// FMU's inputs of the same names).
+    pub const SNAP_FIELDS: [ParamSpec; 2] = [
+        ParamSpec::new("sx_ref", "m/s4", "fourth time derivative of x_d (snap)"),
+        ParamSpec::new("sy_ref", "m/s4", "fourth time derivative of y_d (snap)"),
+    ];
+
     /// The values in the order of [`PathSample::FIELDS`]: `x, y`, then
     /// the first, second and third derivatives of each.
     pub const fn to_array(&self) -> [f64; 8] {
@@ -62,33 +74,57 @@ impl PathSample {
 }
 
 /// A reference given from outside at one instant, extended in time by
-/// its cubic Taylor polynomial (docs/external-reference.md): at
-/// `s = t0 + tau`, `p = p0 + v0 tau + a0 tau²/2 + j0 tau³/6`, whose
-/// derivatives are `v0 + a0 tau + j0 tau²/2`, `a0 + j0 tau` and `j0`. It
-/// assumes that `at` holds the reference and its first three derivatives
-/// at `t0`, consistent with each other; the extension is exact for a
-/// cubic and leaves `O(tau⁴)` otherwise.
+/// its quartic Taylor polynomial (docs/external-reference.md): at
+/// `s = t0 + tau`, `p = p0 + v0 tau + a0 tau²/2 + j0 tau³/6 + s0 tau⁴/24`,
+/// whose derivatives are `v0 + a0 tau + j0 tau²/2 + s0 tau³/6`,
+/// `a0 + j0 tau + s0 tau²/2`, `j0 + s0 tau` and the constant snap `s0`.
+/// It assumes that `at` and `snap` hold the reference and its first four
+/// derivatives at `t0`, consistent with each other; the extension is
+/// exact for a quartic and leaves `O(tau⁵)` otherwise. With `snap` zero
+/// it is the cubic Taylor polynomial, computed as it always was, bit for
+/// bit.
 #[derive(Clone, Copy, Debug, PartialEq, Default)]
 pub struct Taylor {
     /// Path parameter (= time) at which `at` was given, s.
     pub t0: f64,
     /// The reference and its first three derivatives at `t0`.
     pub at: PathSample,
+    /// The fourth derivative at `t0`, `[x, y]`, m/s⁴ (held over the
+    /// segment).
+    pub snap: [f64; 2],
 }
 
 impl Taylor {
-    /// The segment of `at` given at `t0` (s).
+    /// The cubic segment of `at` given at `t0` (s): snap zero.
     pub const fn new(t0: f64, at: PathSample) -> Self {
-        Self { t0, at }
+        Self {
+            t0,
+            at,
+            snap: [0.0; 2],
+        }
+    }
+
+    /// The same segment with the fourth derivative `snap` `[x, y]`
+    /// (m/s⁴) at `t0`: the quartic.
+    pub const fn with_snap(self, snap: [f64; 2]) -> Self {
+        Self { snap, ..self }
+    }
+
+    /// The quartic segment of `reference` at `t0` (s): its sample and its
+    /// snap there.
+    pub fn of(reference: &impl Reference, t0: f64) -> Self {
+        Self::new(t0, reference.sample(t0)).with_snap(reference.snap(t0))
     }
 
     /// Refuses a number that is not finite, under its public name
-    /// ([`PathSample::FIELDS`], or `time` for `t0`).
+    /// ([`PathSample::FIELDS`], [`PathSample::SNAP_FIELDS`], or `time` for
+    /// `t0`).
     pub fn validate(&self) -> Result<(), ParamError> {
         if !self.t0.is_finite() {
             return Err(ParamError::new("time", self.t0, "must be a finite number"));
         }
-        for (f, v) in PathSample::FIELDS.iter().zip(self.at.to_array()) {
+        let fields = PathSample::FIELDS.iter().chain(&PathSample::SNAP_FIELDS);
+        for (f, v) in fields.zip(self.at.to_array().into_iter().chain(self.snap)) {
             if !v.is_finite() {
                 return Err(ParamError::new(f.name, v, "must be a finite number"));
             }
@@ -102,20 +138,42 @@ impl Reference for Taylor {
         let tau = s - self.t0;
         let PathSample { p, d1, d2, d3 } = self.at;
         let (h2, h3) = (0.5 * tau * tau, tau * tau * tau / 6.0);
-        PathSample {
-            p: core::array::from_fn(|i| p[i] + d1[i] * tau + d2[i] * h2 + d3[i] * h3),
-            d1: core::array::from_fn(|i| d1[i] + d2[i] * tau + d3[i] * h2),
-            d2: core::array::from_fn(|i| d2[i] + d3[i] * tau),
-            d3,
+        if self.snap == [0.0; 2] {
+            // The cubic, as it always was: a host that sends no snap gets
+            // the same bits (a term 0 tau⁴ could turn a -0 into a +0).
+            return PathSample {
+                p: core::array::from_fn(|i| p[i] + d1[i] * tau + d2[i] * h2 + d3[i] * h3),
+                d1: core::array::from_fn(|i| d1[i] + d2[i] * tau + d3[i] * h2),
+                d2: core::array::from_fn(|i| d2[i] + d3[i] * tau),
+                d3,
+            };
         }
+        let (s0, h4) = (self.snap, tau * tau * tau * tau / 24.0);
+        PathSample {
+            p: core::array::from_fn(|i| p[i] + d1[i] * tau + d2[i] * h2 + d3[i] * h3 + s0[i] * h4),
+            d1: core::array::from_fn(|i| d1[i] + d2[i] * tau + d3[i] * h2 + s0[i] * h3),
+            d2: core::array::from_fn(|i| d2[i] + d3[i] * tau + s0[i] * h2),
+            d3: core::array::from_fn(|i| d3[i] + s0[i] * tau),
+        }
+    }
+
+    fn snap(&self, _s: f64) -> [f64; 2] {
+        self.snap
     }
 }
 
 /// A planar reference trajectory, smooth enough to give derivatives up to
-/// third order (the law needs `r_d_dot`, which needs the third derivative).
+/// third order (the law needs `r_d_dot`, which needs the third derivative),
+/// and the fourth, which the external reference's extension takes.
 pub trait Reference {
     /// Position and derivatives at path parameter `s`, s.
     fn sample(&self, s: f64) -> PathSample;
+
+    /// The fourth derivative `[x, y]` at path parameter `s` (s), m/s⁴;
+    /// apart from [`Reference::sample`], so that what the law samples at
+    /// every stage costs what it did. Where the snap jumps (a joint of
+    /// pieces), that of the piece that begins there.
+    fn snap(&self, s: f64) -> [f64; 2];
 }
 
 /// Path quantities derived from a [`PathSample`]: eqs. (8) and (14).
@@ -552,6 +610,42 @@ impl Reference for Trajectory {
             },
         }
     }
+
+    /// The fourth derivative at `s`, as [`Trajectory::sample`] places its
+    /// pieces (a named mission is built at every call).
+    fn snap(&self, s: f64) -> [f64; 2] {
+        match &self.shape {
+            Shape::Waypoints(w) => return w.snap(s),
+            Shape::External(seg) => return seg.snap(s),
+            Shape::Survey | Shape::Zigzag => return self.resolved().snap(s),
+            _ => {}
+        }
+        let s0 = self.accel_time;
+        if s < s0 {
+            // The acceleration phase is a quadratic.
+            return [0.0; 2];
+        }
+        let q = s - s0;
+        match self.shape {
+            Shape::Circle { radius, rate, .. } => {
+                let (sn, cs) = libm::sincos(rate * q);
+                let rw4 = radius * rate * rate * rate * rate;
+                [rw4 * sn, rw4 * cs]
+            }
+            Shape::Sinusoid {
+                amplitude,
+                wavenumber: k,
+            } => {
+                let (sn, _) = libm::sincos(k * q);
+                [0.0, amplitude * k * k * k * k * sn]
+            }
+            Shape::Straight
+            | Shape::Waypoints(_)
+            | Shape::Survey
+            | Shape::Zigzag
+            | Shape::External(_) => [0.0; 2],
+        }
+    }
 }
 
 #[cfg(test)]
@@ -573,7 +667,7 @@ mod tests {
         assert_eq!(names[6], "jx_ref");
     }
 
-    fn fd_check(traj: &Trajectory, s: f64) {
+    fn fd_check(traj: &impl Reference, s: f64) {
         let h = 1e-5;
         let a = traj.sample(s - h);
         let b = traj.sample(s + h);
@@ -597,13 +691,91 @@ mod tests {
         assert!((fm.tangent[0] - cs).abs() < 1e-15 && (fm.tangent[1] - sn).abs() < 1e-15);
     }
 
+    /// The snap at `s` against the finite differences of the third
+    /// derivative (m/s⁴), away from a joint where it jumps.
+    fn fd_snap(traj: &impl Reference, s: f64) {
+        let h = 1e-5;
+        let (a, b, snap) = (traj.sample(s - h), traj.sample(s + h), traj.snap(s));
+        for (i, want) in snap.into_iter().enumerate() {
+            let d4 = (b.d3[i] - a.d3[i]) / (2.0 * h);
+            assert!((d4 - want).abs() < 1e-9, "d4 at {s}: {d4} vs {want}");
+        }
+    }
+
     #[test]
     fn derivatives_match_finite_differences() {
         for traj in PRESETS.map(|p| p.trajectory) {
             for s in [10.0, 49.0, 60.0, 123.4, 333.3] {
                 fd_check(&traj, s);
             }
+            // 60 s is where the missions' start ends and their snap jumps.
+            for s in [10.0, 49.0, 60.5, 123.4, 333.3] {
+                fd_snap(&traj, s);
+            }
         }
+    }
+
+    /// The snap, the fourth derivative, across the survey's start (its
+    /// ease), across its first corner (the septic's, which is where it is
+    /// largest) and on the straight after it; and on the circle and the
+    /// sinusoid, where it is nowhere zero. Each is checked against the
+    /// finite differences of the third derivative.
+    #[test]
+    fn the_snap_matches_finite_differences_across_a_corner() {
+        let survey = Waypoints::survey();
+        let (t0, t1) = survey.turn_times(1).unwrap();
+        let mut largest = 0.0f64;
+        for j in 0..=40 {
+            // From 1 s before the turn to 1 s after, never on a joint.
+            let s = t0 - 1.0 + (t1 - t0 + 2.0) * (j as f64 + 0.5) / 41.0;
+            fd_snap(&survey, s);
+            largest = largest.max(libm::hypot(survey.snap(s)[0], survey.snap(s)[1]));
+        }
+        assert!(largest > 1e-4, "{largest}");
+        assert_eq!(survey.snap(t1 + 0.5), [0.0; 2]);
+        // The ease from 40 s to 60 s: 6 a (2 tau - 1) / Tb², Tb = 20 s.
+        let [sx, sy] = survey.snap(45.0);
+        assert!((libm::hypot(sx, sy) - 0.5 * 6.0 * 0.02 / 400.0).abs() < 1e-18);
+        for s in (0..30).map(|j| 0.7 + j as f64 * 2.1) {
+            fd_snap(&survey, s);
+        }
+        for traj in [Trajectory::CIRCLE, Trajectory::SINUSOID_AS_PRINTED] {
+            for s in [50.5, 77.7, 200.0] {
+                fd_snap(&traj, s);
+                assert_ne!(traj.snap(s), [0.0; 2]);
+            }
+        }
+    }
+
+    /// The quartic segment: its snap is the one given, its derivatives
+    /// are those of its position, and with snap 0 it is the cubic.
+    #[test]
+    fn the_quartic_segment_holds_its_snap() {
+        let seg = Taylor::of(&Trajectory::CIRCLE, 120.0);
+        assert_eq!(seg.snap(130.0), Trajectory::CIRCLE.snap(120.0));
+        for s in [120.0, 120.37, 125.0] {
+            fd_check(&seg, s);
+            fd_snap(&seg, s);
+        }
+        assert_eq!(seg.sample(120.0), Trajectory::CIRCLE.sample(120.0));
+        // A second on, the quartic misses the circle by R w⁵ / 120 =
+        // 2.1e-8 m at most, the cubic by about R w⁴ / 24 = 2.7e-6 m.
+        let cubic = Taylor::new(120.0, seg.at);
+        let at = Trajectory::CIRCLE.sample(121.0).p;
+        let miss = |t: &Taylor| {
+            let p = t.sample(121.0).p;
+            libm::hypot(p[0] - at[0], p[1] - at[1])
+        };
+        assert!(miss(&seg) < 2.2e-8, "{}", miss(&seg));
+        assert!(miss(&cubic) > 2.5e-6, "{}", miss(&cubic));
+        let (c, q) = (cubic.sample(121.0), seg.sample(121.0));
+        for i in 0..2 {
+            assert!((q.p[i] - c.p[i] - seg.snap[i] / 24.0).abs() < 1e-12);
+            assert!((q.d3[i] - c.d3[i] - seg.snap[i]).abs() < 1e-18);
+        }
+        // A snap that is not finite is refused under its name.
+        let e = seg.with_snap([0.0, f64::NAN]).validate().unwrap_err();
+        assert_eq!(e.name, "sy_ref");
     }
 
     #[test]
@@ -661,6 +833,9 @@ mod tests {
                     d2: [0.02, 0.001 * s],
                     d3: [0.0, 0.001],
                 }
+            }
+            fn snap(&self, _s: f64) -> [f64; 2] {
+                [0.0; 2]
             }
         }
         let at_rest = PathFrame::from_sample(&Curved.sample(0.0));

@@ -3,8 +3,13 @@
 //! own samples every 0.01 s through it follows the run with the circle
 //! inside, to within 1e-5 m but in the eleven seconds after the
 //! acceleration phase ends (its jump in acceleration), where within
-//! 1e-3 m; extended to lower orders it is far worse. Run with
-//! `--nocapture` for the measured numbers (docs/external-reference.md).
+//! 1e-3 m; extended to lower orders it is far worse. On the survey, whose
+//! jerk changes over each step in the turns, it takes the snap (the
+//! quartic) to follow the mission inside to within 1e-5 m; the cubic
+//! misses it by more than 1e-4 m. Run with `--nocapture` for the measured
+//! numbers (docs/external-reference.md).
+
+use core::ops::Range;
 
 use auv_core::{PathSample, Reference, Scenario, Simulation, Taylor, Trajectory};
 
@@ -12,10 +17,14 @@ use auv_core::{PathSample, Reference, Scenario, Simulation, Taylor, Trajectory};
 /// where the cubic extension of the step before it misses the circle
 /// (measured: 8.96e-5 m at most, 1.06e-5 m at 60.0 s, below 1e-5 m from
 /// 60.2 s on).
-const JUMP: core::ops::Range<f64> = 50.0..61.0;
+const JUMP: Range<f64> = 50.0..61.0;
 
-/// End of the runs, s.
+/// End of the circle's runs, s.
 const END: f64 = 200.0;
+
+/// End of the survey's runs, s: past its last turn (at 807 s), on the
+/// straight after its last waypoint.
+const SURVEY_END: f64 = 850.0;
 
 /// The cubic `c0 + c1 s + c2 s² + c3 s³` in each coordinate, with its
 /// derivatives.
@@ -88,45 +97,63 @@ fn a_number_that_is_not_finite_is_refused_under_its_name() {
     assert_eq!(e.name, "scenario");
 }
 
-/// The largest distance between the positions of the circle run with the
-/// preset inside and that fed its samples at every step (0.01 s) through
-/// a segment whose derivatives above `order` are zero: outside [`JUMP`]
-/// and within.
-fn fed_against_inside(order: usize) -> (f64, f64) {
-    let circle = Trajectory::CIRCLE;
+/// The largest distance between the positions of the run of `reference`
+/// inside and that fed its samples at every step (0.01 s) through a
+/// segment whose derivatives above `order` are zero (4: the snap too),
+/// up to `end` (s): outside `jump` and within.
+fn fed(reference: Trajectory, order: usize, end: f64, jump: Range<f64>) -> (f64, f64) {
     let given = |t: f64| {
-        let mut a = circle.sample(t).to_array();
-        a[2 * (order + 1)..].fill(0.0);
-        PathSample::from_array(a)
+        let mut a = reference.sample(t).to_array();
+        a[2 * (order.min(3) + 1)..].fill(0.0);
+        let snap = if order == 4 {
+            reference.snap(t)
+        } else {
+            [0.0; 2]
+        };
+        Taylor::new(t, PathSample::from_array(a)).with_snap(snap)
     };
-    let mut inside = Simulation::new(Scenario::circle()).unwrap();
-    let mut fed = Simulation::new(Scenario {
-        trajectory: Trajectory::external(Taylor::new(0.0, given(0.0))),
+    let scenario = Scenario {
+        trajectory: reference,
         ..Scenario::circle()
+    };
+    let mut inside = Simulation::new(scenario).unwrap();
+    let mut fed = Simulation::new(Scenario {
+        trajectory: Trajectory::external(given(0.0)),
+        ..scenario
     })
     .unwrap();
     assert_eq!(fed.state(), inside.state(), "the start on the reference");
     let (mut outside, mut within) = (0.0f64, 0.0f64);
-    while inside.time() < END - 1e-9 {
+    while inside.time() < end - 1e-9 {
         let t = fed.time();
-        fed.set_reference(Taylor::new(t, given(t))).unwrap();
+        fed.set_reference(given(t)).unwrap();
         fed.step().unwrap();
         inside.step().unwrap();
         let (a, b) = (fed.state(), inside.state());
         let d = (a[0] - b[0]).hypot(a[1] - b[1]);
         let t = inside.time();
-        if JUMP.contains(&t) {
+        if jump.contains(&t) {
             within = within.max(d);
         } else {
             outside = outside.max(d);
         }
     }
-    let names = ["", "first order", "quadratic", "cubic"];
+    let names = ["", "first order", "quadratic", "cubic", "quartic"];
     eprintln!(
-        "{}: max |p - p_inside| {outside:.3e} m outside [50, 61) s, {within:.3e} m within",
-        names[order]
+        "{}: max |p - p_inside| {outside:.3e} m outside [{}, {}) s, {within:.3e} m within",
+        names[order], jump.start, jump.end
     );
     (outside, within)
+}
+
+/// [`fed`] on the circle to [`END`], outside and within [`JUMP`].
+fn fed_against_inside(order: usize) -> (f64, f64) {
+    fed(Trajectory::CIRCLE, order, END, JUMP)
+}
+
+/// [`fed`] on the survey, the whole of it (no jump of its acceleration).
+fn survey_fed(order: usize) -> f64 {
+    fed(Trajectory::SURVEY.resolved(), order, SURVEY_END, 0.0..0.0).0
 }
 
 #[test]
@@ -137,6 +164,27 @@ fn the_cubic_extension_follows_the_circle_inside() {
     // The path's position and velocity alone leave far more.
     let (outside, _) = fed_against_inside(1);
     assert!(outside > 1e-4, "{outside}");
+}
+
+/// The quartic on the circle: as close as the cubic outside the jump
+/// (where the circle's snap, R w⁴ = 6.4e-5 m/s⁴, adds next to nothing
+/// over a step), and closer within it.
+#[test]
+fn the_quartic_extension_follows_the_circle_inside() {
+    let (outside, within) = fed_against_inside(4);
+    assert!(outside < 1e-5, "{outside}");
+    assert!(within < 1e-3, "{within}");
+}
+
+/// The survey fed from its own samples, with the snap, follows the
+/// survey inside to within 1e-5 m over the whole mission; without it the
+/// jerk held over each step in the turns leaves more than 1e-4 m.
+#[test]
+fn the_snap_makes_the_survey_follow_the_mission_inside() {
+    let quartic = survey_fed(4);
+    assert!(quartic < 1e-5, "{quartic}");
+    let cubic = survey_fed(3);
+    assert!(cubic > 1e-4, "{cubic}");
 }
 
 #[test]

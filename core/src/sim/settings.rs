@@ -101,8 +101,10 @@ impl Simulation {
 
     /// Replaces the segment of an external reference
     /// ([`Shape::External`]), at once: the reference from `seg.t0` on is
-    /// its cubic Taylor polynomial. Refuses a number that is not finite
-    /// under its public name ([`PathSample::FIELDS`](crate::PathSample::FIELDS)),
+    /// its quartic Taylor polynomial (the cubic with snap 0). Refuses a
+    /// number that is not finite under its public name
+    /// ([`PathSample::FIELDS`](crate::PathSample::FIELDS),
+    /// [`PathSample::SNAP_FIELDS`](crate::PathSample::SNAP_FIELDS)),
     /// and any segment when the trajectory is not external (as
     /// `scenario`).
     pub fn set_reference(&mut self, seg: Taylor) -> Result<(), ParamError> {
@@ -165,7 +167,9 @@ impl Setting for ObserverGains {
 /// A segment compares by the bits of its time and numbers.
 impl Setting for Taylor {
     fn same(&self, old: &Self) -> bool {
-        self.t0.to_bits() == old.t0.to_bits() && self.at.to_array().same(&old.at.to_array())
+        self.t0.to_bits() == old.t0.to_bits()
+            && self.at.to_array().same(&old.at.to_array())
+            && self.snap.same(&old.snap)
     }
 }
 

@@ -172,6 +172,26 @@ impl Timed {
             scale(tau, horner(15, 18)),
         ]
     }
+
+    /// The fourth time derivative (m/s⁴) at `tau` in `[0, 1]` of a blend
+    /// lasting `1 / rate` s: the derivative of the third's
+    /// `k15 tau + k16 tau² + k17 tau³ + k18 tau⁴` (`[24 c4, 60 c5,
+    /// 120 c6, 210 c7] / T³`), times `rate`, i.e. `(24 c4 + 120 c5 tau +
+    /// 360 c6 tau² + 840 c7 tau³) / T⁴`. From the same coefficients, apart
+    /// from [`Timed::eval`], which the law's every stage calls.
+    pub fn snap(&self, tau: f64, rate: f64) -> [f64; 2] {
+        let k = &self.c;
+        let q = mad(
+            k[15],
+            tau,
+            mad(
+                scale(2.0, k[16]),
+                tau,
+                mad(scale(3.0, k[17]), tau, scale(4.0, k[18])),
+            ),
+        );
+        scale(rate, q)
+    }
 }
 
 /// What the dense check finds on the blend shape of one turn angle, for
@@ -271,6 +291,34 @@ mod tests {
                     let scaled = a[k][i] * libm::pow(rate, k as f64);
                     assert!((scaled - b[k][i]).abs() < 1e-13, "{k} {tau}");
                 }
+            }
+        }
+    }
+
+    /// The fourth derivative is the third's rate of change, and that of
+    /// the polynomial in `tau` scaled by `1/T⁴`: `24 c4 + 120 c5 tau +
+    /// 360 c6 tau² + 840 c7 tau³`.
+    #[test]
+    fn the_snap_is_the_derivative_of_the_jerk() {
+        let p = Septic::new([1.0, 2.0], [4.0, 7.0], [1.0, 0.0], [0.6, 0.8], 3.0);
+        let rate = 0.25;
+        let timed = p.timed(rate);
+        for tau in [0.0, 0.3, 0.77, 1.0] {
+            let got = timed.snap(tau, rate);
+            let h = 1e-6;
+            let (a, b) = (timed.eval(tau - h)[3], timed.eval(tau + h)[3]);
+            for i in 0..2 {
+                let [_, _, c4, c5, c6, c7] = p.c[i];
+                let exact = (24.0 * c4
+                    + tau * (120.0 * c5 + tau * (360.0 * c6 + tau * 840.0 * c7)))
+                    * libm::pow(rate, 4.0);
+                assert!(
+                    (got[i] - exact).abs() < 1e-12,
+                    "{tau}: {} vs {exact}",
+                    got[i]
+                );
+                let fd = (b[i] - a[i]) / (2.0 * h) * rate;
+                assert!((got[i] - fd).abs() < 1e-8, "{tau}: {} vs {fd}", got[i]);
             }
         }
     }

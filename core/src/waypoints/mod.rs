@@ -440,6 +440,19 @@ impl Waypoints {
             a * 6.0 * tau * (tau - 1.0) / tb,
         ]
     }
+
+    /// The start's snap along the first leg at `t` (s), m/s⁴: 0 in the
+    /// constant acceleration, `6 a (2 tau - 1) / Tb²` in the ease (the
+    /// derivative of its jerk, [`Waypoints::start`]).
+    fn start_snap(&self, t: f64) -> f64 {
+        let (a, u) = (ACCEL, self.speed);
+        let (t1, tb) = (RAMP * u / a, EASE * u / a);
+        if t < t1 {
+            return 0.0;
+        }
+        let tau = (t - t1) / tb;
+        a * 6.0 * (2.0 * tau - 1.0) / (tb * tb)
+    }
 }
 
 impl Reference for Waypoints {
@@ -471,6 +484,24 @@ impl Reference for Waypoints {
         let k = i / 2;
         let [p, d1, d2, d3] = self.corner[k].eval((t - self.corner_t[k]) * self.corner_rate[k]);
         PathSample { p, d1, d2, d3 }
+    }
+
+    /// The fourth derivative: of the start's ease, 0 on the lines, of the
+    /// corner's septic ([`Timed::snap`]); the pieces found as
+    /// [`Reference::sample`] finds them.
+    fn snap(&self, t: f64) -> [f64; 2] {
+        let j = self.piece(t);
+        if j == 0 {
+            let (s, d) = (self.start_snap(t), self.dirs[0]);
+            return [s * d[0], s * d[1]];
+        }
+        let i = j - 1;
+        if i % 2 == 0 {
+            return [0.0; 2];
+        }
+        let k = i / 2;
+        let rate = self.corner_rate[k];
+        self.corner[k].snap((t - self.corner_t[k]) * rate, rate)
     }
 }
 
