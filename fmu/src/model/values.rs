@@ -106,7 +106,7 @@ impl Values {
     }
 
     /// Sets variable `vr` after checking the value on its own (see
-    /// [`check`]); on error nothing changes.
+    /// [`check()`]); on error nothing changes.
     pub fn set(&mut self, vr: u32, value: Value) -> Result<(), FmuError> {
         let var = &VARIABLES[vr as usize];
         check(var, value)?;
