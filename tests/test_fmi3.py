@@ -198,6 +198,7 @@ def test_the_time_event_is_reported_by_update_discrete_states(fmu3_path, tmp_pat
     assert fmu.getFloat64([vr["time"]]) == [start_time + accel_time]  # the independent variable
     fmu.enterEventMode()
     assert fmu.updateDiscreteStates()[4] is False  # passed: no further event
+    _refused(fmu.enterEventMode, "fmi3EnterEventMode: Illegal call sequence (instance is in state EventMode")
     fmu.terminate()
     fmu.freeInstance()
 

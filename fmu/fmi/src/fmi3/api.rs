@@ -23,7 +23,7 @@ use crate::fmi2::cabi::{put, string};
 use crate::fmi2::component::{guarded, Component, Handle};
 use crate::fmi2::error::FmuError;
 use crate::fmi2::logger::Logger;
-use crate::fmi2::machine::{Call, Interface};
+use crate::fmi2::machine::{Call, Interface, ModelState};
 use crate::fmi2::model::{Model, StepOutcome};
 use crate::fmi2::types::Status;
 
@@ -116,6 +116,24 @@ pub fn enter_initialization_mode<M: Model>(
         Ok(Status::Ok)
     };
     guarded(c, Call::EnterInitializationMode, f, args, body)
+}
+
+/// `fmi3EnterEventMode` (model exchange): from continuous-time mode only,
+/// FMI 3.0's machine having no transition from event mode to itself (FMI
+/// 2.0's allows the call in both).
+pub fn enter_event_mode<M: Model>(c: Handle<'_, M>) -> Fmi3Status {
+    let f = "fmi3EnterEventMode";
+    let body = |comp: &mut Component<M>| {
+        if comp.state == ModelState::ContinuousTimeMode {
+            return Ok(Status::Ok);
+        }
+        Err(FmuError::refused(format!(
+            "{f}: Illegal call sequence (instance is in state {:?} of {:?}; \
+             FMI 3.0 enters event mode from ContinuousTimeMode).",
+            comp.state, comp.interface
+        )))
+    };
+    guarded(c, Call::EnterEventMode, f, format_args!(""), body)
 }
 
 /// Refuses a NULL out-pointer of `function` named `what`.

@@ -178,8 +178,7 @@ macro_rules! fmi3_exports {
 
             /// `fmi3EnterEventMode` (model exchange).
             fn fmi3EnterEventMode(c: I) -> Fmi3Status {
-                let f = "fmi3EnterEventMode";
-                me_api::mode_call_as::<M>(Handle::from_raw(c), Call::EnterEventMode, f)
+                api::enter_event_mode::<M>(Handle::from_raw(c))
             }
 
             /// `fmi3Terminate`.
