@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="AuvTracking"
-  guid="{94bfe234-db70-4aee-bf45-f776dce1b9a1}"
+  guid="{2ababdd8-081d-4e6b-b541-e25a84df0680}"
   description="JUBILEE AUV in the horizontal plane with a backstepping trajectory-tracking controller"
   author="the auv-tracking contributors"
   version="0.1.0"
@@ -51,6 +51,9 @@
     </Unit>
     <Unit name="m/s3">
       <BaseUnit m="1" s="-3"/>
+    </Unit>
+    <Unit name="m/s4">
+      <BaseUnit m="1" s="-4"/>
     </Unit>
     <Unit name="rad/s">
       <BaseUnit s="-1" rad="1"/>
@@ -607,6 +610,14 @@
     <!-- index 124 -->
     <ScalarVariable name="jy_ref" valueReference="123" description="third time derivative of y_d" causality="input" variability="continuous">
       <Real unit="m/s3" min="-10000.0" max="10000.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 125 -->
+    <ScalarVariable name="sx_ref" valueReference="124" description="fourth time derivative of x_d (snap)" causality="input" variability="continuous">
+      <Real unit="m/s4" min="-100000.0" max="100000.0" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 126 -->
+    <ScalarVariable name="sy_ref" valueReference="125" description="fourth time derivative of y_d (snap)" causality="input" variability="continuous">
+      <Real unit="m/s4" min="-100000.0" max="100000.0" start="0.0"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="3.0"
   modelName="AuvTracking"
-  instantiationToken="{94bfe234-db70-4aee-bf45-f776dce1b9a1}"
+  instantiationToken="{2ababdd8-081d-4e6b-b541-e25a84df0680}"
   description="JUBILEE AUV in the horizontal plane with a backstepping trajectory-tracking controller"
   author="the auv-tracking contributors"
   version="0.1.0"
@@ -56,6 +56,9 @@
     </Unit>
     <Unit name="m/s3">
       <BaseUnit m="1" s="-3"/>
+    </Unit>
+    <Unit name="m/s4">
+      <BaseUnit m="1" s="-4"/>
     </Unit>
     <Unit name="rad/s">
       <BaseUnit s="-1" rad="1"/>
@@ -244,6 +247,8 @@
     <Float64 name="ay_ref" valueReference="121" description="second time derivative of y_d" causality="input" variability="continuous" unit="m/s2" min="-1000.0" max="1000.0" start="0.0"/>
     <Float64 name="jx_ref" valueReference="122" description="third time derivative of x_d" causality="input" variability="continuous" unit="m/s3" min="-10000.0" max="10000.0" start="0.0"/>
     <Float64 name="jy_ref" valueReference="123" description="third time derivative of y_d" causality="input" variability="continuous" unit="m/s3" min="-10000.0" max="10000.0" start="0.0"/>
+    <Float64 name="sx_ref" valueReference="124" description="fourth time derivative of x_d (snap)" causality="input" variability="continuous" unit="m/s4" min="-100000.0" max="100000.0" start="0.0"/>
+    <Float64 name="sy_ref" valueReference="125" description="fourth time derivative of y_d (snap)" causality="input" variability="continuous" unit="m/s4" min="-100000.0" max="100000.0" start="0.0"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="53" dependencies=""/>

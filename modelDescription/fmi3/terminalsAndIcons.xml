@@ -1,7 +1,7 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <fmiTerminalsAndIcons fmiVersion="3.0">
   <Terminals>
-    <Terminal name="reference" terminalKind="reference" matchingRule="plug" description="the reference the law tracks, from another FMU (position, velocity, acceleration, jerk; the law needs them all)">
+    <Terminal name="reference" terminalKind="reference" matchingRule="plug" description="the reference the law tracks, from another FMU (position, velocity, acceleration, jerk, which the law needs, and snap, with which a step extends them)">
       <TerminalMemberVariable variableName="x_ref" memberName="x_ref" variableKind="signal"/>
       <TerminalMemberVariable variableName="y_ref" memberName="y_ref" variableKind="signal"/>
       <TerminalMemberVariable variableName="vx_ref" memberName="vx_ref" variableKind="signal"/>
@@ -10,6 +10,8 @@
       <TerminalMemberVariable variableName="ay_ref" memberName="ay_ref" variableKind="signal"/>
       <TerminalMemberVariable variableName="jx_ref" memberName="jx_ref" variableKind="signal"/>
       <TerminalMemberVariable variableName="jy_ref" memberName="jy_ref" variableKind="signal"/>
+      <TerminalMemberVariable variableName="sx_ref" memberName="sx_ref" variableKind="signal"/>
+      <TerminalMemberVariable variableName="sy_ref" memberName="sy_ref" variableKind="signal"/>
     </Terminal>
     <Terminal name="position_3dof" terminalKind="position_3dof" matchingRule="bus" description="the vehicle's position and heading in the earth frame">
       <TerminalMemberVariable variableName="x" memberName="x" variableKind="signal"/>

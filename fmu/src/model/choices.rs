@@ -29,7 +29,8 @@ pub const CONTROLLERS: Choices = Choices {
 pub const WAYPOINTS_SCENARIO: i32 = PRESETS.len() as i32 + 1;
 
 /// The value of `scenario` after [`WAYPOINTS_SCENARIO`]: the reference
-/// given by the inputs x_ref .. jy_ref (docs/external-reference.md).
+/// given by the inputs x_ref .. jy_ref, sx_ref, sy_ref
+/// (docs/external-reference.md).
 pub const EXTERNAL_SCENARIO: i32 = WAYPOINTS_SCENARIO + 1;
 
 /// Items of [`SCENARIOS`]: the core's presets, numbered from 1, then
@@ -45,8 +46,9 @@ pub const SCENARIO_ITEMS: [Item; PRESETS.len() + 2] = {
     items[i] = (
         "external",
         EXTERNAL_SCENARIO,
-        "the reference of the inputs x_ref, y_ref and their first three time \
-         derivatives, extended within a communication step by its cubic Taylor polynomial",
+        "the reference of the inputs x_ref, y_ref and their first four time \
+         derivatives, extended within a communication step by its quartic Taylor polynomial \
+         (the cubic with sx_ref, sy_ref at 0)",
     );
     items
 };

@@ -16,7 +16,7 @@ pub mod xml;
 pub mod xml3;
 
 use auv_core::fmt::Num;
-use auv_core::{ControlMode, Shape, SimError, Simulation, Taylor};
+use auv_core::{ControlMode, Shape, SimError, Simulation};
 
 use fmi_layer::fmi2::{
     check, Access, Capabilities, Causality, CompletedStep, EventInfo, FmuError, Model, ModelState,
@@ -96,11 +96,11 @@ impl AuvModel {
 
     /// Gives the simulation the external reference's inputs as they are,
     /// as the reference and its derivatives at its current time: the
-    /// segment that extends them by their cubic Taylor polynomial
+    /// segment that extends them by their quartic Taylor polynomial
     /// (scenario = external; nothing otherwise).
     fn anchor_reference(sim: &mut Simulation, values: &Values) -> Result<(), FmuError> {
         if values.external() {
-            sim.set_reference(Taylor::new(sim.time(), values.reference()))
+            sim.set_reference(values.segment(sim.time()))
                 .map_err(|e| param_error(&e))?;
         }
         Ok(())
@@ -410,7 +410,7 @@ impl Model for AuvModel {
                 let mut sim = Self::simulation(&s.values)?;
                 sim.restore(snap).map_err(|e| param_error(&e))?;
                 if s.values.external() {
-                    sim.set_reference(Taylor::new(s.reference_start, s.values.reference()))
+                    sim.set_reference(s.values.segment(s.reference_start))
                         .map_err(|e| param_error(&e))?;
                 }
                 Some(sim)

@@ -321,6 +321,15 @@ pub(super) const fn reference_input(i: usize) -> Var {
     within(v, -bound, bound)
 }
 
+/// Input `i` of the external reference's snap, `PathSample::SNAP_FIELDS[i]`
+/// (value reference [`vr::SNAP_INPUT`] + `i`), bounded by 1e5 m/s4, ten
+/// times the jerk's bound as the jerk's is the acceleration's.
+pub(super) const fn snap_input(i: usize) -> Var {
+    let f = PathSample::SNAP_FIELDS[i];
+    let v = input(f.name, vr::SNAP_INPUT + i as u32, f.unit, f.description);
+    within(v, -1e5, 1e5)
+}
+
 /// Trajectory parameter `i` of [`Trajectory::PARAMS`] (name, unit, start,
 /// bounds and description from the core, as the mission FMU has them) at
 /// value reference `vr`, fixed.

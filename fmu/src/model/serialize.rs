@@ -39,8 +39,9 @@ use fmi_layer::fmi2::{ModelState, Value};
 /// 3 has the 15 states, the current's inputs, K_int and K_cur and a
 /// 128-bit mask; 5 also the waypoint missions' `cruise_speed` and
 /// `turn_radius` and the String `waypoints`; 6 also the external
-/// reference's inputs (among the values) and its segment's time.
-pub const FORMAT: u32 = 6;
+/// reference's inputs (among the values) and its segment's time; 7 also
+/// its snap inputs sx_ref, sy_ref (among the values).
+pub const FORMAT: u32 = 7;
 
 /// Bytes of one variable's value, 0 for outputs (not saved).
 const fn value_size(i: usize) -> usize {
@@ -444,8 +445,8 @@ mod tests {
                 Box::new(f64_at(value_at(vr::observer(3)), -0.5)),
             ),
             (
-                "format version 5, this FMU reads version 6",
-                Box::new(|b| b[VERSION_AT] = 5),
+                "format version 6, this FMU reads version 7",
+                Box::new(|b| b[VERSION_AT] = 6),
             ),
             (
                 "x_ref = inf refused: must be a finite number",

@@ -27,7 +27,7 @@ const fn unit(name: &'static str, base: [i32; 4]) -> Unit {
 pub const THRUST_COEFFICIENT: &str = "N.s2/rad2";
 
 /// Units of the model description.
-pub const UNITS: [Unit; 22] = [
+pub const UNITS: [Unit; 23] = [
     unit("m", [0, 1, 0, 0]),
     Unit {
         display: &[("deg", DEG_PER_RAD)],
@@ -37,6 +37,7 @@ pub const UNITS: [Unit; 22] = [
     unit("m/s", [0, 1, -1, 0]),
     unit("m/s2", [0, 1, -2, 0]),
     unit("m/s3", [0, 1, -3, 0]),
+    unit("m/s4", [0, 1, -4, 0]),
     Unit {
         display: &[("deg/s", DEG_PER_RAD), ("rpm", 1.0 / RAD_S_PER_RPM)],
         ..unit("rad/s", [0, 0, -1, 1])

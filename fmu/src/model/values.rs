@@ -150,11 +150,15 @@ impl Values {
         Current::new(self.real(vr::CURRENT), self.real(vr::CURRENT + 1))
     }
 
-    /// The external reference's inputs x_ref .. jy_ref, as a sample.
-    pub fn reference(&self) -> PathSample {
-        PathSample::from_array(core::array::from_fn(|i| {
+    /// The external reference's inputs x_ref .. jy_ref and sx_ref,
+    /// sy_ref as given at the path parameter `t0` (s): the segment of
+    /// their quartic Taylor polynomial from there.
+    pub fn segment(&self, t0: f64) -> Taylor {
+        let at = PathSample::from_array(core::array::from_fn(|i| {
             self.real(vr::REFERENCE_INPUT + i as u32)
-        }))
+        }));
+        let snap = core::array::from_fn(|i| self.real(vr::SNAP_INPUT + i as u32));
+        Taylor::new(t0, at).with_snap(snap)
     }
 
     /// Whether `scenario` is [`EXTERNAL_SCENARIO`], the reference of the
@@ -197,7 +201,8 @@ impl Values {
     /// an adjustable circle preset and `amplitude`, `wavenumber` only for an
     /// adjustable sinusoid; the gains and `exact_rates` only when a control
     /// law runs (not in open loop); the observer's parameters only for
-    /// the compensated law; x_ref .. jy_ref only when scenario = external.
+    /// the compensated law; x_ref .. jy_ref, sx_ref and sy_ref only when
+    /// scenario = external.
     pub fn unused_because(&self, vr: u32) -> Option<String> {
         let initial = vr::INITIAL..vr::INITIAL + 6;
         let circle = [vr::RADIUS, vr::RATE, vr::Y_OFFSET];
@@ -205,7 +210,8 @@ impl Values {
         let law = vr::GAINS..vr::GAINS + Gains::FIELDS.len() as u32;
         let mut observer = (0..ObserverGains::FIELDS.len()).map(vr::observer);
         let reference = vr::REFERENCE_INPUT..vr::REFERENCE_INPUT + 8;
-        if reference.contains(&vr) {
+        let snap = vr::SNAP_INPUT..vr::SNAP_INPUT + 2;
+        if reference.contains(&vr) || snap.contains(&vr) {
             return (!self.external()).then(|| self.scenario_shown());
         }
         if initial.contains(&vr) {
@@ -262,7 +268,7 @@ impl Values {
     pub fn scenario(&self) -> Result<Scenario, FmuError> {
         if self.external() {
             // The inputs as given at the start, the path parameter's 0.
-            return self.finish(Shape::External(Taylor::new(0.0, self.reference())));
+            return self.finish(Shape::External(self.segment(0.0)));
         }
         let preset = self.preset()?;
         let points = match preset {

@@ -107,7 +107,7 @@ impl Var {
 pub const MODEL_IDENTIFIER: &str = "AuvTracking";
 
 /// The GUID of this model interface; changes whenever the variables change.
-pub const GUID: &str = "{94bfe234-db70-4aee-bf45-f776dce1b9a1}";
+pub const GUID: &str = "{2ababdd8-081d-4e6b-b541-e25a84df0680}";
 
 /// Value references, by name. Those of the first release (0 to 90) never
 /// move, since hosts connect by them: variables added since take new value
@@ -199,6 +199,9 @@ pub mod vr {
     /// First of the external reference's inputs x_ref .. jy_ref, in the
     /// order of `PathSample::FIELDS` (scenario = external).
     pub const REFERENCE_INPUT: u32 = 116;
+    /// First of the external reference's snap inputs sx_ref, sy_ref, in
+    /// the order of `PathSample::SNAP_FIELDS` (scenario = external).
+    pub const SNAP_INPUT: u32 = 124;
     /// The continuous states of model exchange, in the order of the core's
     /// `State`: x, y, psi, u, v, r, delta, z_u, z_v, z_r, b_u, b_v, b_r,
     /// c_x, c_y.
@@ -234,7 +237,7 @@ pub mod vr {
         d
     };
     /// Number of variables.
-    pub const COUNT: usize = 124;
+    pub const COUNT: usize = 126;
 
     /// Value references of the core's Real outputs, in the order of
     /// [`super::OUTPUT_NAMES`].
@@ -451,6 +454,8 @@ pub static VARIABLES: [Var; vr::COUNT] = [
     reference_input(5),
     reference_input(6),
     reference_input(7),
+    snap_input(0),
+    snap_input(1),
 ];
 
 /// The names of the external reference's inputs, `PathSample::FIELDS`.
@@ -480,7 +485,9 @@ const THRUST_INPUTS: [&str; 10] = {
 /// and on the external reference (when scenario = external, through the
 /// law), the velocities relative to the water on the current, the
 /// reference's outputs, the law's errors and its margins on the external
-/// reference.
+/// reference. Not on the snap (sx_ref, sy_ref): the segment at its own
+/// time is the inputs x_ref .. jy_ref themselves, and the snap acts only
+/// over a co-simulation step, through the states.
 pub fn direct_inputs(v: &Var) -> &'static [&'static str] {
     match v.name {
         "tau_u" | "tau_r" | "n_p" | "n_s" | "saturated" => &THRUST_INPUTS,

@@ -63,7 +63,8 @@ fn value_references_are_indices_and_names_unique() {
         vr::REFERENCE_OUTPUT as usize
     );
     assert_eq!(vr::WAYPOINTS + 1, vr::REFERENCE_INPUT);
-    assert_eq!(vr::REFERENCE_INPUT as usize + 8, vr::COUNT);
+    assert_eq!(vr::REFERENCE_INPUT + 8, vr::SNAP_INPUT);
+    assert_eq!(vr::SNAP_INPUT as usize + 2, vr::COUNT);
 }
 
 /// Hosts connect by value reference: the variables of the first release
@@ -136,7 +137,9 @@ fn the_first_releases_value_references_did_not_move() {
             "ax_ref",
             "ay_ref",
             "jx_ref",
-            "jy_ref"
+            "jy_ref",
+            "sx_ref",
+            "sy_ref"
         ]
     );
 }
@@ -287,9 +290,10 @@ fn named_rows_are_the_cores_parameters() {
     assert_eq!(CONTROLLERS.items[1].0, "open_loop");
     let scenario = &VARIABLES[vr::SCENARIO as usize];
     assert_eq!((scenario.min, scenario.max), (Some(1.0), Some(9.0)));
-    for (v, f) in rows(vr::REFERENCE_INPUT, 8)
+    let reference = auv_core::PathSample::FIELDS.iter();
+    for (v, f) in rows(vr::REFERENCE_INPUT, 10)
         .iter()
-        .zip(auv_core::PathSample::FIELDS)
+        .zip(reference.chain(&auv_core::PathSample::SNAP_FIELDS))
     {
         assert_eq!((v.name, v.unit), (f.name, Some(f.unit)));
         assert_eq!(

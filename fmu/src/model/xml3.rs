@@ -133,8 +133,11 @@ const TERMINALS: [(&str, &str, &str, &[&str]); 5] = [
     (
         "reference",
         "plug",
-        "the reference the law tracks, from another FMU (position, velocity, acceleration, jerk; the law needs them all)",
-        &["x_ref", "y_ref", "vx_ref", "vy_ref", "ax_ref", "ay_ref", "jx_ref", "jy_ref"],
+        "the reference the law tracks, from another FMU (position, velocity, acceleration, jerk, which the law needs, and snap, with which a step extends them)",
+        &[
+            "x_ref", "y_ref", "vx_ref", "vy_ref", "ax_ref", "ay_ref", "jx_ref", "jy_ref", "sx_ref",
+            "sy_ref",
+        ],
     ),
     (
         "position_3dof",
