@@ -45,14 +45,16 @@ def test_co_simulation_only_with_the_reference_outputs(mission_path):
         ("x_ref", "m", "Real"), ("y_ref", "m", "Real"), ("vx_ref", "m/s", "Real"), ("vy_ref", "m/s", "Real"),
         ("ax_ref", "m/s2", "Real"), ("ay_ref", "m/s2", "Real"), ("jx_ref", "m/s3", "Real"), ("jy_ref", "m/s3", "Real"),
         ("psi_d", "rad", "Real"), ("leg", None, "Integer"), ("done", None, "Boolean"),
+        ("sx_ref", "m/s4", "Real"), ("sy_ref", "m/s4", "Real"),
     ]
 
 
 def test_the_reference_outputs_are_the_vehicles_inputs_of_the_same_names_and_units(fmu_path, mission_path):
     vehicle = {v.name: v for v in read_model_description(fmu_path).modelVariables}
     mission = [v for v in read_model_description(mission_path).modelVariables if v.name.endswith("_ref")]
-    assert len(mission) == 8
-    for v in mission:
+    assert len(mission) == 10
+    # x_ref .. jy_ref, and the snap where the vehicle takes it.
+    for v in mission[:8] + [v for v in mission[8:] if v.name in vehicle]:
         assert vehicle[v.name].causality == "input" and vehicle[v.name].unit == v.unit, v.name
     # And the scenarios are the vehicle's, numbered alike, but external.
     listing = {v.name: v.description for v in read_model_description(mission_path).modelVariables}["scenario"]
@@ -111,6 +113,25 @@ def test_outputs_are_the_vehicles_reference_bit_for_bit_and_done_at_the_end(fmu_
     assert beyond[first] >= -1e-9 and beyond[first - 1] < 0, (beyond[first - 1], beyond[first])
     assert flags[-1, 0] == flags[:, 0].max() == (12 - 1 if case == "survey" else 2)
     print(f"{case}: done from t = {first * STEP:.2f} s, {beyond[first]:.4f} m past the last waypoint")
+
+
+@pytest.mark.parametrize("scenario", ["survey", "circle"])
+def test_the_snap_is_the_jerks_derivative_but_at_the_joints(mission_path, scenario):
+    """sx_ref, sy_ref against the central difference of jx_ref, jy_ref at
+    0.01 s over 900 s: equal within 1e-6 m/s4 at all points but those next
+    to a joint of the reference's pieces, where the snap jumps: two points
+    at each of the survey's 22 joints (two in its start, two at each of its
+    10 turns), the circle's one (the end of the acceleration)."""
+    s = Session(mission_path, name="snap")
+    s.start({"scenario": scenario}, stop=900.0)
+    v, taken = record(s, ["jx_ref", "jy_ref", "sx_ref", "sy_ref"], 90_000, STEP)
+    s.close()
+    assert taken == 90_000
+    difference = (v[2:, :2] - v[:-2, :2]) / (2 * STEP)
+    off = np.abs(difference - v[1:-1, 2:]).max(axis=1) > 1e-6
+    print(f"{scenario}: {off.sum()} of {len(off)} points off, max |snap| {np.abs(v[:, 2:]).max():.3g} m/s4")
+    assert np.abs(v[:, 2:]).max() > 1e-5
+    assert off.sum() <= 2 * (22 if scenario == "survey" else 1)
 
 
 def test_bad_waypoints_are_refused_with_the_cores_message(mission_path, expect_error):

@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="AuvMission"
-  guid="{5b0e3c1e-8a4f-4d39-9c57-2f6a1d7e4b90}"
+  guid="{2c6f8e4a-93d1-4b7e-a5f0-7d18c3e9b642}"
   description="Reference trajectory of the JUBILEE AUV (a preset or a waypoint mission) as the vehicle FMU's reference inputs"
   author="the auv-tracking contributors"
   version="0.1.0"
@@ -42,6 +42,9 @@
     </Unit>
     <Unit name="m/s3">
       <BaseUnit m="1" s="-3"/>
+    </Unit>
+    <Unit name="m/s4">
+      <BaseUnit m="1" s="-4"/>
     </Unit>
     <Unit name="rad/s">
       <BaseUnit s="-1" rad="1"/>
@@ -144,6 +147,14 @@
     <ScalarVariable name="done" valueReference="21" description="the mission is over: the reference has passed the last waypoint (scenario = survey, zigzag, waypoints); always false for the endless trajectories" causality="output" variability="discrete">
       <Boolean/>
     </ScalarVariable>
+    <!-- index 23 -->
+    <ScalarVariable name="sx_ref" valueReference="22" description="fourth time derivative of x_d (snap)" causality="output" variability="continuous">
+      <Real unit="m/s4"/>
+    </ScalarVariable>
+    <!-- index 24 -->
+    <ScalarVariable name="sy_ref" valueReference="23" description="fourth time derivative of y_d (snap)" causality="output" variability="continuous">
+      <Real unit="m/s4"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -158,6 +169,8 @@
       <Unknown index="20" dependencies=""/>
       <Unknown index="21" dependencies=""/>
       <Unknown index="22" dependencies=""/>
+      <Unknown index="23" dependencies=""/>
+      <Unknown index="24" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="12"/>
@@ -171,6 +184,8 @@
       <Unknown index="20"/>
       <Unknown index="21"/>
       <Unknown index="22"/>
+      <Unknown index="23"/>
+      <Unknown index="24"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

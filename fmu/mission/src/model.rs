@@ -192,6 +192,7 @@ impl MissionModel {
             // At most 63 legs.
             vr::LEG => Value::Integer(mission.map_or(0, |m| m.leg_at(s)) as i32),
             vr::DONE => Value::Boolean(mission.is_some_and(|m| s >= m.arrival_time())),
+            v if v >= vr::SNAP => Value::Real(trajectory.snap(s)[(v - vr::SNAP) as usize]),
             _ => Value::Real(sample.to_array()[(vr - vr::REFERENCE) as usize]),
         };
         Ok(value)

@@ -44,6 +44,10 @@ fn outputs_are_the_cores_reference_on_the_vehicles_grid() {
                 x.to_bits()
             );
         }
+        let snap = survey.snap(s);
+        for (i, x) in snap.iter().enumerate() {
+            assert_eq!(real(&mut m, vr::SNAP + i as u32).to_bits(), x.to_bits());
+        }
         let psi_d = PathFrame::from_sample(&survey.sample(s)).psi_d;
         assert_eq!(real(&mut m, vr::PSI_D).to_bits(), psi_d.to_bits());
         let leg = mission.leg_at(s) as i32;

@@ -12,10 +12,15 @@ pub use fmi_layer::fmi2::choices::Choices;
 use fmi_layer::fmi2::{Access, Causality, ScalarType, Variability};
 
 /// `modelIdentifier` and base name of the shared library.
+///
+/// The outputs after [`vr::DONE`] are the reference's fourth derivative
+/// (`sx_ref`, `sy_ref`, [`PathSample::SNAP_FIELDS`]), with which the
+/// vehicle extends the reference within a step by its quartic Taylor
+/// polynomial instead of the cubic.
 pub const MODEL_IDENTIFIER: &str = "AuvMission";
 
 /// The GUID of this model interface; changes whenever the variables change.
-pub const GUID: &str = "{5b0e3c1e-8a4f-4d39-9c57-2f6a1d7e4b90}";
+pub const GUID: &str = "{2c6f8e4a-93d1-4b7e-a5f0-7d18c3e9b642}";
 
 /// Declared type of a variable, with what the model description says of
 /// it beyond its name.
@@ -106,8 +111,11 @@ pub mod vr {
     pub const PSI_D: u32 = 19;
     pub const LEG: u32 = 20;
     pub const DONE: u32 = 21;
+    /// First of the snap outputs sx_ref, sy_ref, in the order of
+    /// `PathSample::SNAP_FIELDS`.
+    pub const SNAP: u32 = 22;
     /// Number of variables.
-    pub const COUNT: usize = 22;
+    pub const COUNT: usize = 24;
 }
 
 /// The value of `scenario` after the core's presets: the waypoint mission
@@ -124,7 +132,7 @@ pub const SCENARIOS: Choices = Choices {
 
 /// The units of the model description: those of the parameters and the
 /// outputs.
-pub const UNITS: [fmi_layer::fmi2::xml::Unit; 7] = {
+pub const UNITS: [fmi_layer::fmi2::xml::Unit; 8] = {
     use fmi_layer::fmi2::xml::Unit;
     [
         Unit::si("m", [0, 1, 0, 0]),
@@ -136,6 +144,7 @@ pub const UNITS: [fmi_layer::fmi2::xml::Unit; 7] = {
         Unit::si("m/s", [0, 1, -1, 0]),
         Unit::si("m/s2", [0, 1, -2, 0]),
         Unit::si("m/s3", [0, 1, -3, 0]),
+        Unit::si("m/s4", [0, 1, -4, 0]),
         Unit {
             display: &[("deg/s", 180.0 / core::f64::consts::PI)],
             ..Unit::si("rad/s", [0, 0, -1, 1])
@@ -164,12 +173,18 @@ const fn param(i: usize) -> Var {
     }
 }
 
-/// Reference output `i` of [`PathSample::FIELDS`].
+/// Reference output `i` of [`PathSample::FIELDS`] then
+/// [`PathSample::SNAP_FIELDS`] (from 8).
 const fn reference(i: usize) -> Var {
-    let f = PathSample::FIELDS[i];
+    let (f, vr) = if i < PathSample::FIELDS.len() {
+        (PathSample::FIELDS[i], vr::REFERENCE + i as u32)
+    } else {
+        let k = i - PathSample::FIELDS.len();
+        (PathSample::SNAP_FIELDS[k], vr::SNAP + k as u32)
+    };
     Var {
         name: f.name,
-        vr: vr::REFERENCE + i as u32,
+        vr,
         kind: Kind::Real {
             unit: f.unit,
             display: None,
@@ -246,6 +261,8 @@ pub static VARIABLES: [Var; vr::COUNT] = [
         variability: Variability::Discrete,
         description: "the mission is over: the reference has passed the last waypoint (scenario = survey, zigzag, waypoints); always false for the endless trajectories",
     },
+    reference(8),
+    reference(9),
 ];
 
 /// The variable with value reference `vr`, if any.
@@ -267,6 +284,9 @@ mod tests {
         }
         for (i, f) in PathSample::FIELDS.iter().enumerate() {
             assert_eq!(VARIABLES[vr::REFERENCE as usize + i].name, f.name);
+        }
+        for (i, f) in PathSample::SNAP_FIELDS.iter().enumerate() {
+            assert_eq!(VARIABLES[vr::SNAP as usize + i].name, f.name);
         }
         for (i, p) in Trajectory::PARAMS.iter().enumerate() {
             assert_eq!(VARIABLES[vr::PARAMS as usize + i].name, p.spec.name);
