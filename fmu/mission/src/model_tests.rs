@@ -149,3 +149,24 @@ fn a_step_to_a_time_that_is_not_finite_is_refused() {
     assert!(real(&mut m, vr::REFERENCE).is_finite());
     assert_eq!(m.last_successful_time(), 1e308);
 }
+
+#[test]
+fn the_path_parameter_starts_at_the_start_time() {
+    let mut m = MissionModel::new();
+    m.setup_experiment(100.0, Some(1000.0)).unwrap();
+    m.set(
+        ModelState::Instantiated,
+        &[(vr::SCENARIO, Value::Integer(6))],
+    )
+    .unwrap();
+    m.exit_initialization_mode().unwrap();
+    let survey = Trajectory::SURVEY.resolved();
+    assert_eq!(real(&mut m, vr::REFERENCE), survey.sample(0.0).p[0]);
+    m.do_step(100.0, 826.0).unwrap();
+    assert_eq!(real(&mut m, vr::REFERENCE), survey.sample(826.0).p[0]);
+    assert_eq!(m.get(vr::DONE).unwrap(), Value::Boolean(false));
+    m.do_step(926.0, 1.0).unwrap();
+    assert_eq!(m.get(vr::DONE).unwrap(), Value::Boolean(true));
+    let e = m.do_step(927.0, 100.0).unwrap_err();
+    assert_eq!(e.message, "t + h = 1027 passes the stop time 1000");
+}
