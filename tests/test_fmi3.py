@@ -116,7 +116,8 @@ def test_terminals_are_the_osp_groups(fmu3_path):
     assert terminals["disturbance_3dof"] == ["tau_dis_u", "tau_dis_v", "tau_dis_r"]
     assert terminals["current"] == ["current_speed", "current_direction"]
     if "x_ref" in names:
-        assert terminals["reference"] == ["x_ref", "y_ref", "vx_ref", "vy_ref", "ax_ref", "ay_ref", "jx_ref", "jy_ref"]
+        assert terminals["reference"][:8] == ["x_ref", "y_ref", "vx_ref", "vy_ref", "ax_ref", "ay_ref", "jx_ref", "jy_ref"]
+        assert terminals["reference"][8:] == [n for n in ("sx_ref", "sy_ref") if n in names]
     for members in terminals.values():
         assert set(members) <= names
 
