@@ -12,11 +12,15 @@
 <OspModelDescription xmlns="https://open-simulation-platform.com/OspModelDescription/1.0.1" version="1.0">
   <VariableGroups>
     <!-- Inputs, read when scenario = external: the reference p = (x_d, y_d)
-         and its first three time derivatives at the communication point. -->
+         and its first four time derivatives at the communication point. -->
     <Generic name="reference">
       <Generic name="reference_jerk">
         <Variable ref="jx_ref" unit="m/s3" axis="x"/>
         <Variable ref="jy_ref" unit="m/s3" axis="y"/>
+      </Generic>
+      <Generic name="reference_snap">
+        <Variable ref="sx_ref" unit="m/s4" axis="x"/>
+        <Variable ref="sy_ref" unit="m/s4" axis="y"/>
       </Generic>
       <LinearVelocity name="reference_velocity">
         <Variable ref="vx_ref" unit="m/s" axis="x"/>

@@ -12,15 +12,18 @@ describe it and as libcosim, Ecos and FMPy run it.
   track is compared with the vehicle FMU's own survey (its reference
   computed inside). The survey's reference has no jump of its
   acceleration (its start eases into the cruise speed, its corners are
-  C3), yet the track is 2.40e-4 m from the vehicle alone in the turns:
-  over each step the vehicle holds the third derivative it was sent,
-  which is first order in the step where the path curves (measured at
-  0.01, 0.05 and 0.1 s). Within 1e-5 m it holds on the straight legs
-  SETTLE s past a turn (2.2e-6 m) and in the start (7.7e-9 m).
-- The paper's circle and sinusoid from the mission, whose acceleration
-  jumps at 50 s: within 1e-3 m in the 11 s after the jump, then 1e-5 m on
-  the circle. A sequential (Gauss-Seidel) coupling sends the reference a
-  step late: 0.01 m.
+  C3), and with its snap the vehicle extends it over each step by the
+  quartic: the track is within 1e-5 m of the vehicle alone over the
+  whole survey (measured 1.21e-6 m, in the turns; the cubic, the snap
+  left out, 2.40e-4 m), 7.0e-9 m on the straight legs SETTLE s past a
+  turn. The distance grows as the square of the step in the turns
+  (measured at 0.01, 0.05 and 0.1 s: the jerk within a step is then
+  second order in it).
+- The paper's circle and sinusoid from the mission, which jump at 50 s
+  (the circle's acceleration, the sinusoid's velocity): within 1e-3 m in
+  the seconds after the jump, then 1e-5 m (from 61 s on the circle, 63 s
+  on the sinusoid). A sequential (Gauss-Seidel) coupling sends the
+  reference a step late: 0.01 m.
 - A connection in the wrong order (x and y swapped in every group)
   loads and runs in libcosim, the vehicle tracks what it is given, and
   only the checks above fail.
@@ -52,11 +55,12 @@ STOP = plot_system.STOP  # s, the whole survey (last waypoint at 826.7 s)
 EVERY = 10  # steps between the samples the engines are read at (0.1 s)
 SETTLE = plot_system.SETTLE  # s after a turn, when the straight legs' bound applies
 # The vehicle's track against the vehicle alone, m: over the whole survey
-# (measured 2.40e-4 m, in the turns) and on the straight legs SETTLE s past
-# a turn (measured 2.2e-6 m); docs/system.md, "The step size".
-TRACK_BOUND = 3e-4
-SETTLED_BOUND = 1e-5
-REFERENCE = ["x_ref", "y_ref", "vx_ref", "vy_ref", "ax_ref", "ay_ref", "jx_ref", "jy_ref"]
+# the requirement (measured 1.21e-6 m, in the turns) and on the straight
+# legs SETTLE s past a turn (measured 7.0e-9 m); docs/system.md, "The step
+# size".
+TRACK_BOUND = 1e-5
+SETTLED_BOUND = 1e-7
+REFERENCE = ["x_ref", "y_ref", "vx_ref", "vy_ref", "ax_ref", "ay_ref", "jx_ref", "jy_ref", "sx_ref", "sy_ref"]
 # The order of the child elements of a Generic group in the OSP-IS 1.0.1
 # schema (a sequence), for the group types these files use.
 SCHEMA_ORDER = ["Variable", "Generic", "Force", "Torque", "LinearVelocity", "AngularVelocity",
@@ -99,9 +103,9 @@ def pairing_errors(groups_a, fmu_a, groups_b, fmu_b, name):
 
 
 def test_the_reference_groups_pair_the_same_names_and_units_from_output_to_input(fmu_path, mission_path):
-    """The mission's group reference into the vehicle's: the core's eight
-    names (PathSample::FIELDS, as the vehicle's model description has
-    them) in the same order, each with its FMU's unit on both sides, a
+    """The mission's group reference into the vehicle's: the core's ten
+    names (PathSample::FIELDS and SNAP_FIELDS, as the vehicle's model
+    description has them) in the same order, each with its FMU's unit on both sides, a
     Real output into a Real input; the nested groups of the same types."""
     mission = variable_groups(OSP / "AuvMission_OspModelDescription.xml")
     auv = variable_groups(OSP / "AuvTracking_OspModelDescription.xml")
@@ -110,7 +114,7 @@ def test_the_reference_groups_pair_the_same_names_and_units_from_output_to_input
     assert sorted(r for (r, _), _ in pairs) == sorted(REFERENCE)
     assert [g.kind for g in mission["reference"].groups] == [g.kind for g in auv["reference"].groups]
     vehicle = model_variables(fmu_path)
-    assert {n: vehicle[n].unit for n in REFERENCE} == dict(zip(REFERENCE, ["m", "m", "m/s", "m/s", "m/s2", "m/s2", "m/s3", "m/s3"]))
+    assert {n: vehicle[n].unit for n in REFERENCE} == dict(zip(REFERENCE, ["m", "m", "m/s", "m/s", "m/s2", "m/s2", "m/s3", "m/s3", "m/s4", "m/s4"]))
 
 
 @pytest.mark.parametrize("model", ["AuvTracking", "AuvMission"])
@@ -288,7 +292,7 @@ def test_a_connection_in_the_wrong_order_loads_and_runs_but_fails_the_checks(fmu
     shutil.copytree(folder, wrong)
     path = wrong / "AuvMission_OspModelDescription.xml"
     text = path.read_text()
-    for a, b in (("x_ref", "y_ref"), ("vx_ref", "vy_ref"), ("ax_ref", "ay_ref"), ("jx_ref", "jy_ref")):
+    for a, b in (("x_ref", "y_ref"), ("vx_ref", "vy_ref"), ("ax_ref", "ay_ref"), ("jx_ref", "jy_ref"), ("sx_ref", "sy_ref")):
         text = text.replace(f'ref="{a}"', 'ref="@"').replace(f'ref="{b}"', f'ref="{a}"').replace('ref="@"', f'ref="{b}"')
     path.write_text(text)
     stop = 200.0
@@ -297,46 +301,53 @@ def test_a_connection_in_the_wrong_order_loads_and_runs_but_fails_the_checks(fmu
     errors = pairing_errors(variable_groups(path), mission_path, variable_groups(wrong / "AuvTracking_OspModelDescription.xml"),
                             fmu_path, "reference")
     assert errors == [f"{a} -> {b}: names differ" for a, b in
-                      (("jy_ref", "jx_ref"), ("jx_ref", "jy_ref"), ("vy_ref", "vx_ref"), ("vx_ref", "vy_ref"),
+                      (("jy_ref", "jx_ref"), ("jx_ref", "jy_ref"), ("sy_ref", "sx_ref"), ("sx_ref", "sy_ref"),
+                       ("vy_ref", "vx_ref"), ("vx_ref", "vy_ref"),
                        ("y_ref", "x_ref"), ("x_ref", "y_ref"), ("ay_ref", "ax_ref"), ("ax_ref", "ay_ref"))]
     track, _, _ = survey_checks(vehicle, mission, alone[: len(vehicle)])
     print(f"swapped x and y: track {track:.1f} m from the vehicle alone")
     assert track > 10.0
 
 
-def test_the_error_grows_with_the_step_size_first_order_in_the_turns(systems, fmu_path):
+def test_the_error_grows_with_the_step_size_second_order_in_the_turns(systems, fmu_path):
     """The system at communication steps of 0.01, 0.05 and 0.1 s against the
     vehicle alone at 0.01 s (docs/system.md, "The step size"): in the turns
-    the distance grows as the step (measured 2.40e-4, 1.22e-3, 2.50e-3 m),
-    in the start from rest as its square (7.7e-9, 2.0e-7, 8.1e-7 m)."""
+    the distance grows as the square of the step (measured 1.21e-6,
+    2.72e-5, 1.23e-4 m; the cubic's grew as the step, 2.40e-4, 1.22e-3,
+    2.50e-3 m), in the start from rest as its cube (1.7e-11, 2.1e-9,
+    1.7e-8 m)."""
     folder, _ = systems
     gaps, masks, _ = plot_system.step_study(folder, fmu_path)
     worst = {part: {h: float(d[m].max()) for h, (_, d) in gaps.items()} for part, m in masks.items()}
     print(worst)
     turns, start = worst["turns"], worst["start"]
     assert turns[0.01] <= TRACK_BOUND
-    assert 4.0 < turns[0.05] / turns[0.01] < 6.5 and 8.0 < turns[0.1] / turns[0.01] < 13.0
-    assert 15.0 < start[0.05] / start[0.01] < 40.0 and 60.0 < start[0.1] / start[0.01] < 160.0
+    assert 18.0 < turns[0.05] / turns[0.01] < 32.0 and 70.0 < turns[0.1] / turns[0.01] < 130.0
+    assert 80.0 < start[0.05] / start[0.01] < 200.0 and 500.0 < start[0.1] / start[0.01] < 2000.0
     assert worst["settled"][0.01] <= SETTLED_BOUND
 
 
-@pytest.mark.parametrize("scenario,settled_bound", [("circle", 1e-5), ("sinusoid", 3e-5)])
-def test_after_the_paper_references_acceleration_jump(systems, fmu_path, mission_path, scenario, settled_bound):
-    """The paper's circle and sinusoid (500 s) from the mission FMU: their
-    acceleration jumps at 50 s, the end of the acceleration phase, which
-    the vehicle learns at the next communication point. Before 50 s the
-    track is the vehicle alone's to 1e-13 m; from 50 to 61 s within 1e-3 m
-    (measured 9.0e-5 m on the circle, 4.5e-4 m on the sinusoid), from 61 s
-    on within 1e-5 m on the circle (7.2e-6 m) and 3e-5 m on the sinusoid
-    (2.2e-5 m)."""
+@pytest.mark.parametrize("scenario,settled", [("circle", 61.0), ("sinusoid", 63.0)])
+def test_after_the_paper_references_jump(systems, fmu_path, mission_path, scenario, settled):
+    """The paper's circle and sinusoid (500 s) from the mission FMU: at 50
+    s, the end of the acceleration phase, the circle's acceleration jumps
+    and the sinusoid's velocity (its heading, by 17.7 deg), which the
+    vehicle learns at the next communication point. Before 50 s the track
+    is the vehicle alone's to 1e-13 m; from 50 s to `settled` within 1e-3
+    m (measured 9.0e-5 m on the circle, 4.5e-4 m on the sinusoid), then
+    within 1e-5 m (8.4e-6 m on the circle from 61 s, below 1e-5 m on the
+    sinusoid from 62.5 s; the snap changes neither: these are the jump's
+    transients, 1.0e-7 m and 3.0e-8 m from 100 s on)."""
     folder, _ = systems
     number = selectors(mission_path).value("scenario", scenario)
     t, out = plot_system.system_run(folder, H, 500.0, mission={"scenario": number})
     _, alone = plot_system.single_run(fmu_path, H, 500.0, scenario=scenario)
     d = plot_system.distance(out["auv"], alone)
-    parts = {"before": d[t < 50.0].max(), "jump": d[(t >= 50.0) & (t < 61.0)].max(), "after": d[t >= 61.0].max()}
+    parts = {"before": d[t < 50.0].max(), "jump": d[(t >= 50.0) & (t < settled)].max(), "after": d[t >= settled].max(),
+             "late": d[t >= 100.0].max()}
     print(scenario, {k: f"{v:.2e}" for k, v in parts.items()})
-    assert parts["before"] <= 1e-13 and parts["jump"] <= 1e-3 and parts["after"] <= settled_bound
+    assert parts["before"] <= 1e-13 and parts["jump"] <= 1e-3 and parts["after"] <= 1e-5
+    assert parts["late"] <= 1e-6
 
 
 def test_a_sequential_coupling_sends_the_reference_a_step_late(systems, fmu_path, alone):
