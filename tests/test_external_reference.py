@@ -2,7 +2,8 @@
 driven every 0.01 s by the circle preset's closed form computed in Python
 (docs/examples/external_reference.py, run here as the docs show it), the
 FMU makes the run it makes with the circle inside to within 1e-5 m but in
-the seconds after the acceleration phase ends, where within 1e-3 m; inputs
+the seconds after the acceleration phase ends, where within 1e-3 m; the
+snap inputs left at 0, the cubic's run; inputs
 that are not numbers are refused by name; a reference that comes to rest on
 a curve stops with the margin message; model exchange takes the inputs as
 continuous inputs, at the time of each evaluation."""
@@ -55,9 +56,10 @@ def circle_fed(fmu_path):
 
 
 def test_the_circle_fed_from_python_is_the_circle_inside(circle_inside, circle_fed):
-    """Measured: 7.17e-6 m outside [50, 61) s, 8.96e-5 m within (a
-    quadratic extension leaves 2.1e-4 m, the core's test). The reference
-    outputs x_d, y_d are the cubic extension at each step's end: the
+    """Measured: 8.35e-6 m outside [50, 61) s (at 61 s: the transient of
+    the jump), 9.01e-5 m within (a quadratic extension leaves 2.1e-4 m,
+    the core's test). The reference outputs x_d, y_d are the quartic
+    extension at each step's end: the
     circle to rounding (measured 4.5e-14 m; the jump at 50 s is in the
     acceleration, not in the position)."""
     assert np.array_equal(circle_fed[:, 0], circle_inside[:, 0])
@@ -69,6 +71,19 @@ def test_the_circle_fed_from_python_is_the_circle_inside(circle_inside, circle_f
     assert d[t < 50.0].max() < 1e-12, "the acceleration phase is a quadratic: exact to rounding"
     ref = np.hypot(*(circle_fed[:, 3:5] - circle_inside[:, 3:5]).T)
     assert ref.max() < 1e-9
+
+
+def test_the_snap_left_at_zero_is_the_cubic(fmu_path, circle_inside, circle_fed):
+    """A host that sends no snap (sx_ref, sy_ref at their start, 0) gets
+    the cubic extension: on the circle from 100 s on 1.6e-6 m from the
+    circle inside, where the quartic is 1.0e-7 m (the core's test gives
+    the same numbers)."""
+    cubic = np.array(example.run(fmu_path, t_end=120.0, h=H, reference=lambda t: example.guidance(t)[:8] + [0.0, 0.0]))
+    late = circle_inside[:, 0] >= 100.0
+    d = {name: np.hypot(*(run[late, 1:3] - circle_inside[late, 1:3]).T).max()
+         for name, run in (("cubic", cubic), ("quartic", circle_fed))}
+    print({k: f"{v:.3e}" for k, v in d.items()})
+    assert d["cubic"] > 1e-6 and d["quartic"] < 2e-7
 
 
 def test_the_example_runs_as_the_docs_show_it(fmu_path, tmp_path):
@@ -99,7 +114,12 @@ def test_an_input_that_is_not_a_number_is_refused_by_name(fmu_path, expect_error
 
 def _slowing(t):
     """The circle, slowed along its arc from 1 m/s at 100 s to rest at 110 s,
-    then held there: a reference at rest on a curve."""
+    then held there: a reference at rest on a curve, with its first three
+    derivatives and the snap at 0 from 100 s on. (With the slowing's own
+    snap, r (sin om^4 - 6 cos om^2 al - 3 sin al^2) in x, the run gets
+    past 110 s, and the step from 110.02 s, the reference at rest with no
+    acceleration, ends with "control torque is not finite" instead of the
+    margin's message.)"""
     if t < 100.0:
         return example.guidance(t)
     tau = min(t - 100.0, 10.0)
@@ -108,7 +128,7 @@ def _slowing(t):
     sn, cs = math.sin(th), math.cos(th)
     return [r * sn + 25.0, r * cs - 25.0, r * cs * om, -r * sn * om,
             r * (cs * al - sn * om * om), -r * (sn * al + cs * om * om),
-            -r * (cs * om**3 + 3 * sn * om * al), r * (sn * om**3 - 3 * cs * om * al)]
+            -r * (cs * om**3 + 3 * sn * om * al), r * (sn * om**3 - 3 * cs * om * al), 0.0, 0.0]
 
 
 def test_a_reference_that_comes_to_rest_on_a_curve_stops_with_the_margin_message(fmu_path, expect_error):
@@ -182,7 +202,7 @@ def test_model_exchange_takes_the_inputs_at_each_evaluation(fmu_path, tmp_path, 
     """RK4 over the derivatives with the inputs set at each stage's time is
     the circle inside, to rounding (measured 1.0e-14 m over 120 s), and so
     as far from co-simulation fed every 0.01 s as the circle inside is
-    (7.17e-6 m, 8.96e-5 m after 50 s); inputs held over each step instead
+    (8.35e-6 m, 9.01e-5 m after 50 s); inputs held over each step instead
     leave 5.0e-3 m."""
     me = _model_exchange(fmu_path, tmp_path, 120.0)
     t = circle_inside[:, 0]

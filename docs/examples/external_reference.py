@@ -1,9 +1,9 @@
 """Drives the vehicle FMU's external reference from Python, one
 communication step at a time: scenario = external, and before each
-fmi2DoStep the inputs x_ref, y_ref and their first three time derivatives
+fmi2DoStep the inputs x_ref, y_ref and their first four time derivatives
 at the step's start, here from a guidance of our own (accelerate from rest
 along x, then turn onto a circle). The FMU extends them over the step by
-their cubic Taylor polynomial (docs/external-reference.md).
+their quartic Taylor polynomial (docs/external-reference.md).
 
     python docs/examples/external_reference.py dist/AuvTracking.fmu [out.csv]
 
@@ -19,21 +19,21 @@ from fmpy import extract, read_model_description
 from fmpy.fmi2 import FMU2Slave
 
 # The inputs, in the order guidance() returns them.
-INPUTS = ["x_ref", "y_ref", "vx_ref", "vy_ref", "ax_ref", "ay_ref", "jx_ref", "jy_ref"]
+INPUTS = ["x_ref", "y_ref", "vx_ref", "vy_ref", "ax_ref", "ay_ref", "jx_ref", "jy_ref", "sx_ref", "sy_ref"]
 EXTERNAL = 9  # the value of `scenario` that reads the reference from INPUTS
 
 
 def guidance(t, accel=0.02, accel_time=50.0, radius=25.0, rate=0.04):
-    """The reference at time t (s) and its first three derivatives, in the
-    order of INPUTS (m, m/s, m/s2, m/s3): x = accel t^2 / 2 until
+    """The reference at time t (s) and its first four derivatives, in the
+    order of INPUTS (m, m/s, m/s2, m/s3, m/s4): x = accel t^2 / 2 until
     accel_time, then a circle of `radius` turned at `rate` (rad/s,
     positive towards -y) at the speed reached, accel * accel_time."""
     if t < accel_time:
-        return [0.5 * accel * t * t, 0.0, accel * t, 0.0, accel, 0.0, 0.0, 0.0]
+        return [0.5 * accel * t * t, 0.0, accel * t, 0.0, accel, 0.0, 0.0, 0.0, 0.0, 0.0]
     s, c = math.sin(rate * (t - accel_time)), math.cos(rate * (t - accel_time))
     x0 = 0.5 * accel * accel_time**2
-    r1, r2, r3 = radius * rate, radius * rate**2, radius * rate**3
-    return [radius * s + x0, radius * c - radius, r1 * c, -r1 * s, -r2 * s, -r2 * c, -r3 * c, r3 * s]
+    r1, r2, r3, r4 = radius * rate, radius * rate**2, radius * rate**3, radius * rate**4
+    return [radius * s + x0, radius * c - radius, r1 * c, -r1 * s, -r2 * s, -r2 * c, -r3 * c, r3 * s, r4 * s, r4 * c]
 
 
 def run(fmu_path, t_end=200.0, h=0.01, reference=guidance):
