@@ -218,3 +218,125 @@ fn the_start_is_on_the_reference_as_given() {
     let o = sim.outputs().unwrap();
     assert_eq!((o.x_d, o.y_d, o.x_e, o.y_e), (10.0, 5.0, 0.0, 0.0));
 }
+
+/// How the reference within a communication step is made.
+#[derive(Clone, Copy, PartialEq)]
+enum Within {
+    /// The inputs held: every RK4 stage reads the sample of the step's
+    /// start (what a host that holds inputs gives model exchange).
+    Hold,
+    /// The cubic Taylor segment, the snap left at 0.
+    Cubic,
+    /// The quartic Taylor segment.
+    Quartic,
+    /// Every RK4 stage reads the reference at its own time, as [`Within::Hold`]
+    /// is integrated: the check of that integration.
+    Exact,
+}
+
+/// The largest distance (m) from `from` (s) to `end` between the run of
+/// `reference` inside and that given its sample every `every` internal
+/// steps of 0.01 s, the communication step of `every` × 0.01 s, extended
+/// `within` it. The held inputs are integrated by the core's RK4 over
+/// [`Simulation::rhs`], a segment at each stage's time holding them
+/// (and [`Within::Exact`] so).
+fn given_every(reference: Trajectory, within: Within, every: usize, from: f64, end: f64) -> f64 {
+    let scenario = Scenario {
+        trajectory: reference,
+        ..Scenario::circle()
+    };
+    let mut inside = Simulation::new(scenario).unwrap();
+    let mut fed = Simulation::new(Scenario {
+        trajectory: Trajectory::external(Taylor::of(&reference, 0.0)),
+        ..scenario
+    })
+    .unwrap();
+    let h = scenario.step;
+    let (mut x, mut given, mut worst) = (*fed.state(), 0.0, 0.0f64);
+    for k in 0..(end / h).round() as usize {
+        let t = k as f64 * h;
+        if k % every == 0 {
+            given = t;
+            let seg = Taylor::of(&reference, t);
+            let seg = if within == Within::Cubic {
+                seg.with_snap([0.0; 2])
+            } else {
+                seg
+            };
+            fed.set_reference(seg).unwrap();
+        }
+        if within == Within::Hold || within == Within::Exact {
+            let mut f = |s: f64, xs: &auv_core::sim::State| {
+                let at = if within == Within::Hold { given } else { s };
+                fed.set_reference(Taylor::new(s, reference.sample(at)))
+                    .unwrap();
+                fed.rhs(s, xs).unwrap()
+            };
+            let k1 = f(t, &x);
+            let k2 = f(t + h / 2.0, &(x + k1 * (h / 2.0)));
+            let k3 = f(t + h / 2.0, &(x + k2 * (h / 2.0)));
+            let k4 = f(t + h, &(x + k3 * h));
+            x += (k1 + k2 * 2.0 + k3 * 2.0 + k4) * (h / 6.0);
+        } else {
+            fed.step().unwrap();
+            x = *fed.state();
+        }
+        inside.step().unwrap();
+        let b = inside.state();
+        if inside.time() >= from {
+            worst = worst.max((x[0] - b[0]).hypot(x[1] - b[1]));
+        }
+    }
+    worst
+}
+
+/// Held inputs, the cubic and the quartic at communication steps of
+/// 0.01, 0.05 and 0.1 s (the table of docs/external-reference.md), on the
+/// survey (all of it) and on the circle from 100 s on (past the jump's
+/// transient): held inputs cost first order in the step everywhere; the
+/// cubic too where the jerk changes; the quartic second order in the
+/// survey's turns, and on the circle, whose snap hardly changes, it adds
+/// nothing to the jump's residual 1.0e-7 m at any of the three steps.
+#[test]
+fn the_orders_at_larger_communication_steps() {
+    let survey = Trajectory::SURVEY.resolved();
+    let study = |reference: Trajectory, from: f64, end: f64| {
+        [Within::Hold, Within::Cubic, Within::Quartic]
+            .map(|w| [1, 5, 10].map(|every| given_every(reference, w, every, from, end)))
+    };
+    let names = ["held", "cubic", "quartic"];
+    let [s, c] = [
+        (survey, 0.0, SURVEY_END),
+        (Trajectory::CIRCLE, 100.0, 300.0),
+    ]
+    .map(|(r, from, end)| study(r, from, end));
+    for (i, name) in names.iter().enumerate() {
+        eprintln!(
+            "{name}: survey {:.2e} {:.2e} {:.2e} m, circle from 100 s {:.2e} {:.2e} {:.2e} m",
+            s[i][0], s[i][1], s[i][2], c[i][0], c[i][1], c[i][2]
+        );
+    }
+    let first =
+        |d: [f64; 3]| (4.0..6.5).contains(&(d[1] / d[0])) && (8.0..13.0).contains(&(d[2] / d[0]));
+    let second = |d: [f64; 3]| {
+        (18.0..32.0).contains(&(d[1] / d[0])) && (70.0..130.0).contains(&(d[2] / d[0]))
+    };
+    assert!(
+        first(s[0]) && first(c[0]) && s[0][0] > 1e-3,
+        "{:?} {:?}",
+        s[0],
+        c[0]
+    );
+    assert!(
+        first(s[1]) && first(c[1]) && s[1][0] > 1e-4,
+        "{:?} {:?}",
+        s[1],
+        c[1]
+    );
+    assert!(second(s[2]) && s[2][0] < 1e-5, "{:?}", s[2]);
+    assert!(c[2].iter().all(|&d| d < 2e-7), "{:?}", c[2]);
+    // The held inputs' integration, given the reference at each stage.
+    let exact = given_every(survey, Within::Exact, 1, 0.0, SURVEY_END);
+    eprintln!("each stage's own reference: survey {exact:.2e} m");
+    assert!(exact < 1e-12, "{exact}");
+}
