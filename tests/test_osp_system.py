@@ -8,7 +8,7 @@ describe it and as libcosim, Ecos and FMPy run it.
 - The runs, over the whole survey (900 s at 0.01 s): libcosim from
   dist/osp/ (`from_osp_config_file`), Ecos and libcosim from the SSP,
   and `auvfmu.coupling` (FMPy, libcosim's order of calls and clock) must
-  agree within 1e-6 m (measured: libcosim bit for bit, Ecos 1.3e-11 m); the vehicle's
+  agree within 1e-6 m (measured: libcosim bit for bit, Ecos 3.8e-13 m); the vehicle's
   track is compared with the vehicle FMU's own survey (its reference
   computed inside). The survey's reference has no jump of its
   acceleration (its start eases into the cruise speed, its corners are
