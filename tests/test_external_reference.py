@@ -60,7 +60,7 @@ def test_the_circle_fed_from_python_is_the_circle_inside(circle_inside, circle_f
     the jump), 9.01e-5 m within (a quadratic extension leaves 2.1e-4 m,
     the core's test). The reference outputs x_d, y_d are the quartic
     extension at each step's end: the
-    circle to rounding (measured 4.5e-14 m; the jump at 50 s is in the
+    circle to rounding (measured 2.6e-14 m; the jump at 50 s is in the
     acceleration, not in the position)."""
     assert np.array_equal(circle_fed[:, 0], circle_inside[:, 0])
     t = circle_fed[:, 0]
