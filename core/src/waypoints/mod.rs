@@ -487,7 +487,7 @@ impl Reference for Waypoints {
     }
 
     /// The fourth derivative: of the start's ease, 0 on the lines, of the
-    /// corner's septic ([`Timed::snap`]); the pieces found as
+    /// corner's septic (`Timed::snap`); the pieces found as
     /// [`Reference::sample`] finds them.
     fn snap(&self, t: f64) -> [f64; 2] {
         let j = self.piece(t);
