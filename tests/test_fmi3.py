@@ -326,3 +326,27 @@ def test_event_mode_in_cosimulation_is_refused_at_instantiation(fmu3_path, tmp_p
     assert fmu.doStep(0.0, 0.5) == (False, False, False, 0.5)
     fmu.terminate()
     fmu.freeInstance()
+
+
+def test_start_values_read_before_initialization_and_nothing_set_after_termination(fmu3_path, tmp_path):
+    """FMI 3.0's masks: the start values can be read in Instantiated (FMI 2.0
+    refuses it) and are the model description's; after fmi3Terminate a set
+    is refused as a call sequence and the results stay readable."""
+    md = read_model_description(fmu3_path)
+    fmu, vr, _ = _instance(fmu3_path, tmp_path)
+    starts = {v.name: float(v.start) for v in md.modelVariables
+              if v.type == "Float64" and v.start is not None and v.causality in ("parameter", "input")}
+    assert len(starts) > 40
+    assert fmu.getFloat64([vr[n] for n in starts]) == list(starts.values())
+    fmu.enterInitializationMode()
+    fmu.exitInitializationMode()
+    fmu.doStep(0.0, 2.0)
+    x = fmu.getFloat64([vr["x"]])
+    fmu.terminate()
+    _refused(lambda: fmu.setFloat64([vr["tau_dis_u"]], [3.0]), "fmi3SetFloat64: Illegal call sequence", "Terminated")
+    assert fmu.getFloat64([vr["x"]]) == x != [starts.get("x", 0.0)]
+    fmu.freeInstance()
+    me, _, _ = _instance(fmu3_path, tmp_path, FMU3Model)
+    nominals = (fmpy.fmi3.fmi3Float64 * 15)()
+    _refused(lambda: me.getNominalsOfContinuousStates(nominals, 15), "fmi3GetNominalsOfContinuousStates", "Illegal call sequence", "Instantiated")
+    me.freeInstance()

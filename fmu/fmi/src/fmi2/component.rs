@@ -101,7 +101,12 @@ impl<M: Model> Component<M> {
 
     /// Refuses `call` unless it is legal in the current state.
     pub fn check(&self, call: Call, function: &str) -> Result<(), FmuError> {
-        if call.allowed_in(self.interface, self.state) {
+        let legal = if self.logger.is_fmi3() {
+            call.allowed_in_fmi3(self.interface, self.state)
+        } else {
+            call.allowed_in(self.interface, self.state)
+        };
+        if legal {
             return Ok(());
         }
         // FMI 3.0 names FMI 2.0's StepComplete step mode.

@@ -138,6 +138,10 @@ pub enum Call {
     GetContinuous,
     /// `fmi2GetNominalsOfContinuousStates`.
     GetNominals,
+    /// FMI 3.0's `fmi3GetNumberOfContinuousStates` and
+    /// `fmi3GetNumberOfEventIndicators` (model exchange): constants of the
+    /// model, read in any state but `Fatal`.
+    GetNumber,
 }
 
 impl Call {
@@ -170,6 +174,7 @@ impl Call {
             Call::SetContinuousStates => "fmi2SetContinuousStates",
             Call::GetContinuous => "fmi2GetDerivatives",
             Call::GetNominals => "fmi2GetNominalsOfContinuousStates",
+            Call::GetNumber => "fmi3GetNumberOf*",
         }
     }
 
@@ -187,7 +192,8 @@ impl Call {
             | SetTime
             | SetContinuousStates
             | GetContinuous
-            | GetNominals => interface == Interface::ModelExchange,
+            | GetNominals
+            | GetNumber => interface == Interface::ModelExchange,
             _ => true,
         }
     }
@@ -203,7 +209,11 @@ impl Call {
         let bits = |states: &[ModelState]| states.iter().fold(0, |m, s| m | s.bit());
         let running = [StepComplete, EventMode, ContinuousTimeMode];
         let mask = match self {
-            Call::SetDebugLogging | Call::Reset | Call::FmuState | Call::SerializeFmuState => {
+            Call::SetDebugLogging
+            | Call::Reset
+            | Call::FmuState
+            | Call::SerializeFmuState
+            | Call::GetNumber => {
                 bits(&[Instantiated, InitializationMode, Terminated, Error]) | bits(&running)
             }
             Call::FreeFmuState => bits(&ModelState::ALL),
@@ -229,6 +239,25 @@ impl Call {
             }
         };
         mask & state.bit() != 0
+    }
+
+    /// Whether the call is legal in `state` under FMI 3.0's machines, which
+    /// the FMI 3.0 layer shares with FMI 2.0's apart from two masks (the
+    /// Reference FMUs' `MASK_fmi3*`): values may be read in `Instantiated`
+    /// (the start values), and the nominals are not read before
+    /// initialization. `fmi3EnterEventMode` in event mode is refused by the
+    /// FMI 3.0 layer itself. One mask stays FMI 2.0's on purpose: a value
+    /// set in `Terminated` would have no run left to act on, and a model
+    /// may rebuild its run from the values set (the AUV does), which would
+    /// lose the results the host is reading; it is refused as an illegal
+    /// call sequence.
+    pub fn allowed_in_fmi3(self, interface: Interface, state: ModelState) -> bool {
+        use ModelState::*;
+        match (self, state) {
+            (Call::GetReal | Call::Get, Instantiated) => true,
+            (Call::GetNominals, Instantiated) => false,
+            _ => self.allowed_in(interface, state),
+        }
     }
 
     /// The state a successful call leads to in an instance of `interface`,
@@ -272,7 +301,7 @@ mod tests {
     use Interface::*;
     use ModelState::*;
 
-    const CALLS: [Call; 26] = [
+    const CALLS: [Call; 27] = [
         Call::SetDebugLogging,
         Call::SetupExperiment,
         Call::EnterInitializationMode,
@@ -299,7 +328,35 @@ mod tests {
         Call::SetContinuousStates,
         Call::GetContinuous,
         Call::GetNominals,
+        Call::GetNumber,
     ];
+
+    #[test]
+    fn fmi3_reads_start_values_but_no_nominals_before_initialization() {
+        for i in [ModelExchange, CoSimulation] {
+            assert!(Call::GetReal.allowed_in_fmi3(i, Instantiated));
+            assert!(!Call::GetReal.allowed_in(i, Instantiated));
+            assert!(Call::Get.allowed_in_fmi3(i, Instantiated));
+            assert!(!Call::Set.allowed_in_fmi3(i, Terminated));
+        }
+        assert!(Call::GetNominals.allowed_in(ModelExchange, Instantiated));
+        assert!(!Call::GetNominals.allowed_in_fmi3(ModelExchange, Instantiated));
+        assert!(Call::GetNominals.allowed_in_fmi3(ModelExchange, InitializationMode));
+        // Everything else as FMI 2.0.
+        for c in CALLS {
+            for s in ModelState::ALL {
+                for i in [ModelExchange, CoSimulation] {
+                    let differs = matches!(
+                        (c, s),
+                        (Call::GetReal | Call::Get | Call::GetNominals, Instantiated)
+                    );
+                    if !differs {
+                        assert_eq!(c.allowed_in_fmi3(i, s), c.allowed_in(i, s), "{c:?} {s:?}");
+                    }
+                }
+            }
+        }
+    }
 
     /// Follows the calls from `Instantiated`, checking each is legal.
     fn walk(interface: Interface, calls: &[Call]) -> ModelState {

@@ -301,7 +301,8 @@ pub enum Count {
 }
 
 /// `fmi3GetNumberOfContinuousStates` and `fmi3GetNumberOfEventIndicators`
-/// (model exchange, in the states where the nominals may be read).
+/// (model exchange, in any state but `Fatal`, as the Reference FMUs'
+/// masks have them).
 ///
 /// # Safety
 /// See the module documentation.
@@ -312,7 +313,7 @@ pub unsafe fn get_number<M: Model>(c: Handle<'_, M>, which: Count, n: *mut usize
     };
     // SAFETY: a non-NULL `n` is writable by contract.
     let body = |_: &mut Component<M>| unsafe { put(n, value, f) }.map(|()| Status::Ok);
-    guarded(c, Call::GetNominals, f, format_args!(""), body)
+    guarded(c, Call::GetNumber, f, format_args!(""), body)
 }
 
 /// A function this FMU does not provide, refused in every state but
