@@ -53,8 +53,8 @@ def test_the_reference_outputs_are_the_vehicles_inputs_of_the_same_names_and_uni
     vehicle = {v.name: v for v in read_model_description(fmu_path).modelVariables}
     mission = [v for v in read_model_description(mission_path).modelVariables if v.name.endswith("_ref")]
     assert len(mission) == 10
-    # x_ref .. jy_ref, and the snap where the vehicle takes it.
-    for v in mission[:8] + [v for v in mission[8:] if v.name in vehicle]:
+    # x_ref .. jy_ref and the snap sx_ref, sy_ref.
+    for v in mission:
         assert vehicle[v.name].causality == "input" and vehicle[v.name].unit == v.unit, v.name
     # And the scenarios are the vehicle's, numbered alike, but external.
     listing = {v.name: v.description for v in read_model_description(mission_path).modelVariables}["scenario"]
