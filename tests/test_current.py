@@ -246,9 +246,11 @@ def test_a_state_saved_in_a_current_replays_bit_for_bit_in_a_second_instance(fmu
     # The envelope's format version (bytes 8..12) is the layout's: an older
     # one is refused, saying so.
     old = bytearray(blob)
+    version = int.from_bytes(blob[8:12], "little")
+    assert version > 2
     old[8:12] = (2).to_bytes(4, "little")
     c = Session(fmu_path, name="current_c")
     c.start()
-    expect_error(c, lambda: c.fmu.deSerializeFMUstate(bytes(old)), "format version 2, this FMU reads version 6")
+    expect_error(c, lambda: c.fmu.deSerializeFMUstate(bytes(old)), f"format version 2, this FMU reads version {version}")
     for s in (a, b, c):
         s.close()
