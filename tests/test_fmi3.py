@@ -350,3 +350,25 @@ def test_start_values_read_before_initialization_and_nothing_set_after_terminati
     nominals = (fmpy.fmi3.fmi3Float64 * 15)()
     _refused(lambda: me.getNominalsOfContinuousStates(nominals, 15), "fmi3GetNominalsOfContinuousStates", "Illegal call sequence", "Instantiated")
     me.freeInstance()
+
+
+def test_a_type_without_variables_counts_its_values_too(fmu3_path, tmp_path):
+    """fmi3GetUInt64 and the other getters and setters of types the FMU has
+    no variables of accept none, but refuse nValues other than
+    nValueReferences like those of its own types."""
+    import ctypes as C
+
+    from auvfmu.fmi3 import ERROR, Host
+
+    lib = pathlib.Path(extract(fmu3_path, str(tmp_path / "absent"))) / "binaries" / "x86_64-linux" / "AuvTracking.so"
+    host = Host(lib)
+    c = host.cs()
+    values = (C.c_uint64 * 2)()
+    assert host.f["fmi3GetUInt64"](c, None, 0, values, 0) == 0
+    assert host.f["fmi3GetUInt64"](c, None, 0, values, 1) == ERROR
+    assert "fmi3GetUInt64: nValues = 1 differs from nValueReferences = 0" in host.errors_since(0)
+    assert host.f["fmi3SetFloat32"](c, None, 0, (C.c_float * 1)(), 1) == ERROR
+    # Nothing else changed: the instance initializes and steps.
+    host.initialize(c)
+    assert host.step(c, 0.0, 0.5)[0] == 0
+    host.f["fmi3FreeInstance"](c)

@@ -283,7 +283,7 @@ pub unsafe fn get<M: Model, T: Scalar>(
 
 /// Refuses a number of values other than the number of value references
 /// (FMI 3.0's `nValues`: every variable of these models is a scalar).
-fn check_values(function: &str, nvr: usize, n_values: usize) -> Result<(), FmuError> {
+pub(crate) fn check_values(function: &str, nvr: usize, n_values: usize) -> Result<(), FmuError> {
     if n_values == nvr {
         return Ok(());
     }

@@ -326,8 +326,9 @@ pub fn refused<M: Model>(c: Handle<'_, M>, function: &'static str, why: &str) ->
 
 /// The getters and setters of a variable type no model of this layer has
 /// (`Float32`, `Int8` ... `UInt64` but `Int32`, `Binary`), named
-/// `function` for type `type_name`: nothing to do for no value reference,
-/// otherwise refused, naming the first value reference and what it is.
+/// `function` for type `type_name`: nothing to do for no value reference
+/// and as many values (`n_values`), otherwise refused, naming the first
+/// value reference and what it is, or the numbers that differ.
 ///
 /// # Safety
 /// A non-NULL `vr` holds `nvr` value references.
@@ -338,8 +339,10 @@ pub unsafe fn absent_type<M: Model>(
     setter: bool,
     vr: *const Fmi3ValueReference,
     nvr: usize,
+    n_values: usize,
 ) -> Fmi3Status {
     let body = |_: &mut Component<M>| {
+        crate::fmi2::api::check_values(function, nvr, n_values)?;
         // SAFETY: `vr` holds nvr elements by contract.
         let vrs = unsafe { crate::fmi2::cabi::slice(vr, nvr, format_args!("{function}: vr")) }?;
         let Some(&v) = vrs.first() else {

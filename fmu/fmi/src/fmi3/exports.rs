@@ -192,8 +192,8 @@ macro_rules! fmi3_exports {
             }
 
             /// `fmi3GetFloat32`: no Float32 variables.
-            fn fmi3GetFloat32(c: I, vr: Vrs, nvr: usize, _v: *mut f32, _n: usize) -> Fmi3Status {
-                api::absent_type::<M>(Handle::from_raw(c), "fmi3GetFloat32", "Float32", false, vr, nvr)
+            fn fmi3GetFloat32(c: I, vr: Vrs, nvr: usize, _v: *mut f32, n: usize) -> Fmi3Status {
+                api::absent_type::<M>(Handle::from_raw(c), "fmi3GetFloat32", "Float32", false, vr, nvr, n)
             }
 
             /// `fmi3GetFloat64`.
@@ -203,23 +203,23 @@ macro_rules! fmi3_exports {
             }
 
             /// `fmi3GetInt8`: no Int8 variables.
-            fn fmi3GetInt8(c: I, vr: Vrs, nvr: usize, _v: *mut i8, _n: usize) -> Fmi3Status {
-                api::absent_type::<M>(Handle::from_raw(c), "fmi3GetInt8", "Int8", false, vr, nvr)
+            fn fmi3GetInt8(c: I, vr: Vrs, nvr: usize, _v: *mut i8, n: usize) -> Fmi3Status {
+                api::absent_type::<M>(Handle::from_raw(c), "fmi3GetInt8", "Int8", false, vr, nvr, n)
             }
 
             /// `fmi3GetUInt8`: no UInt8 variables.
-            fn fmi3GetUInt8(c: I, vr: Vrs, nvr: usize, _v: *mut u8, _n: usize) -> Fmi3Status {
-                api::absent_type::<M>(Handle::from_raw(c), "fmi3GetUInt8", "UInt8", false, vr, nvr)
+            fn fmi3GetUInt8(c: I, vr: Vrs, nvr: usize, _v: *mut u8, n: usize) -> Fmi3Status {
+                api::absent_type::<M>(Handle::from_raw(c), "fmi3GetUInt8", "UInt8", false, vr, nvr, n)
             }
 
             /// `fmi3GetInt16`: no Int16 variables.
-            fn fmi3GetInt16(c: I, vr: Vrs, nvr: usize, _v: *mut i16, _n: usize) -> Fmi3Status {
-                api::absent_type::<M>(Handle::from_raw(c), "fmi3GetInt16", "Int16", false, vr, nvr)
+            fn fmi3GetInt16(c: I, vr: Vrs, nvr: usize, _v: *mut i16, n: usize) -> Fmi3Status {
+                api::absent_type::<M>(Handle::from_raw(c), "fmi3GetInt16", "Int16", false, vr, nvr, n)
             }
 
             /// `fmi3GetUInt16`: no UInt16 variables.
-            fn fmi3GetUInt16(c: I, vr: Vrs, nvr: usize, _v: *mut u16, _n: usize) -> Fmi3Status {
-                api::absent_type::<M>(Handle::from_raw(c), "fmi3GetUInt16", "UInt16", false, vr, nvr)
+            fn fmi3GetUInt16(c: I, vr: Vrs, nvr: usize, _v: *mut u16, n: usize) -> Fmi3Status {
+                api::absent_type::<M>(Handle::from_raw(c), "fmi3GetUInt16", "UInt16", false, vr, nvr, n)
             }
 
             /// `fmi3GetInt32`.
@@ -229,18 +229,18 @@ macro_rules! fmi3_exports {
             }
 
             /// `fmi3GetUInt32`: no UInt32 variables.
-            fn fmi3GetUInt32(c: I, vr: Vrs, nvr: usize, _v: *mut u32, _n: usize) -> Fmi3Status {
-                api::absent_type::<M>(Handle::from_raw(c), "fmi3GetUInt32", "UInt32", false, vr, nvr)
+            fn fmi3GetUInt32(c: I, vr: Vrs, nvr: usize, _v: *mut u32, n: usize) -> Fmi3Status {
+                api::absent_type::<M>(Handle::from_raw(c), "fmi3GetUInt32", "UInt32", false, vr, nvr, n)
             }
 
             /// `fmi3GetInt64`: no Int64 variables.
-            fn fmi3GetInt64(c: I, vr: Vrs, nvr: usize, _v: *mut i64, _n: usize) -> Fmi3Status {
-                api::absent_type::<M>(Handle::from_raw(c), "fmi3GetInt64", "Int64", false, vr, nvr)
+            fn fmi3GetInt64(c: I, vr: Vrs, nvr: usize, _v: *mut i64, n: usize) -> Fmi3Status {
+                api::absent_type::<M>(Handle::from_raw(c), "fmi3GetInt64", "Int64", false, vr, nvr, n)
             }
 
             /// `fmi3GetUInt64`: no UInt64 variables.
-            fn fmi3GetUInt64(c: I, vr: Vrs, nvr: usize, _v: *mut u64, _n: usize) -> Fmi3Status {
-                api::absent_type::<M>(Handle::from_raw(c), "fmi3GetUInt64", "UInt64", false, vr, nvr)
+            fn fmi3GetUInt64(c: I, vr: Vrs, nvr: usize, _v: *mut u64, n: usize) -> Fmi3Status {
+                api::absent_type::<M>(Handle::from_raw(c), "fmi3GetUInt64", "UInt64", false, vr, nvr, n)
             }
 
             /// `fmi3GetBoolean`.
@@ -262,9 +262,9 @@ macro_rules! fmi3_exports {
                 nvr: usize,
                 _sizes: *mut usize,
                 _v: *mut Fmi3Binary,
-                _n: usize,
+                n: usize,
             ) -> Fmi3Status {
-                api::absent_type::<M>(Handle::from_raw(c), "fmi3GetBinary", "Binary", false, vr, nvr)
+                api::absent_type::<M>(Handle::from_raw(c), "fmi3GetBinary", "Binary", false, vr, nvr, n)
             }
 
             /// `fmi3GetClock`: no clocks.
@@ -273,8 +273,8 @@ macro_rules! fmi3_exports {
             }
 
             /// `fmi3SetFloat32`: no Float32 variables.
-            fn fmi3SetFloat32(c: I, vr: Vrs, nvr: usize, _v: *const f32, _n: usize) -> Fmi3Status {
-                api::absent_type::<M>(Handle::from_raw(c), "fmi3SetFloat32", "Float32", true, vr, nvr)
+            fn fmi3SetFloat32(c: I, vr: Vrs, nvr: usize, _v: *const f32, n: usize) -> Fmi3Status {
+                api::absent_type::<M>(Handle::from_raw(c), "fmi3SetFloat32", "Float32", true, vr, nvr, n)
             }
 
             /// `fmi3SetFloat64`.
@@ -283,23 +283,23 @@ macro_rules! fmi3_exports {
             }
 
             /// `fmi3SetInt8`: no Int8 variables.
-            fn fmi3SetInt8(c: I, vr: Vrs, nvr: usize, _v: *const i8, _n: usize) -> Fmi3Status {
-                api::absent_type::<M>(Handle::from_raw(c), "fmi3SetInt8", "Int8", true, vr, nvr)
+            fn fmi3SetInt8(c: I, vr: Vrs, nvr: usize, _v: *const i8, n: usize) -> Fmi3Status {
+                api::absent_type::<M>(Handle::from_raw(c), "fmi3SetInt8", "Int8", true, vr, nvr, n)
             }
 
             /// `fmi3SetUInt8`: no UInt8 variables.
-            fn fmi3SetUInt8(c: I, vr: Vrs, nvr: usize, _v: *const u8, _n: usize) -> Fmi3Status {
-                api::absent_type::<M>(Handle::from_raw(c), "fmi3SetUInt8", "UInt8", true, vr, nvr)
+            fn fmi3SetUInt8(c: I, vr: Vrs, nvr: usize, _v: *const u8, n: usize) -> Fmi3Status {
+                api::absent_type::<M>(Handle::from_raw(c), "fmi3SetUInt8", "UInt8", true, vr, nvr, n)
             }
 
             /// `fmi3SetInt16`: no Int16 variables.
-            fn fmi3SetInt16(c: I, vr: Vrs, nvr: usize, _v: *const i16, _n: usize) -> Fmi3Status {
-                api::absent_type::<M>(Handle::from_raw(c), "fmi3SetInt16", "Int16", true, vr, nvr)
+            fn fmi3SetInt16(c: I, vr: Vrs, nvr: usize, _v: *const i16, n: usize) -> Fmi3Status {
+                api::absent_type::<M>(Handle::from_raw(c), "fmi3SetInt16", "Int16", true, vr, nvr, n)
             }
 
             /// `fmi3SetUInt16`: no UInt16 variables.
-            fn fmi3SetUInt16(c: I, vr: Vrs, nvr: usize, _v: *const u16, _n: usize) -> Fmi3Status {
-                api::absent_type::<M>(Handle::from_raw(c), "fmi3SetUInt16", "UInt16", true, vr, nvr)
+            fn fmi3SetUInt16(c: I, vr: Vrs, nvr: usize, _v: *const u16, n: usize) -> Fmi3Status {
+                api::absent_type::<M>(Handle::from_raw(c), "fmi3SetUInt16", "UInt16", true, vr, nvr, n)
             }
 
             /// `fmi3SetInt32`.
@@ -309,18 +309,18 @@ macro_rules! fmi3_exports {
             }
 
             /// `fmi3SetUInt32`: no UInt32 variables.
-            fn fmi3SetUInt32(c: I, vr: Vrs, nvr: usize, _v: *const u32, _n: usize) -> Fmi3Status {
-                api::absent_type::<M>(Handle::from_raw(c), "fmi3SetUInt32", "UInt32", true, vr, nvr)
+            fn fmi3SetUInt32(c: I, vr: Vrs, nvr: usize, _v: *const u32, n: usize) -> Fmi3Status {
+                api::absent_type::<M>(Handle::from_raw(c), "fmi3SetUInt32", "UInt32", true, vr, nvr, n)
             }
 
             /// `fmi3SetInt64`: no Int64 variables.
-            fn fmi3SetInt64(c: I, vr: Vrs, nvr: usize, _v: *const i64, _n: usize) -> Fmi3Status {
-                api::absent_type::<M>(Handle::from_raw(c), "fmi3SetInt64", "Int64", true, vr, nvr)
+            fn fmi3SetInt64(c: I, vr: Vrs, nvr: usize, _v: *const i64, n: usize) -> Fmi3Status {
+                api::absent_type::<M>(Handle::from_raw(c), "fmi3SetInt64", "Int64", true, vr, nvr, n)
             }
 
             /// `fmi3SetUInt64`: no UInt64 variables.
-            fn fmi3SetUInt64(c: I, vr: Vrs, nvr: usize, _v: *const u64, _n: usize) -> Fmi3Status {
-                api::absent_type::<M>(Handle::from_raw(c), "fmi3SetUInt64", "UInt64", true, vr, nvr)
+            fn fmi3SetUInt64(c: I, vr: Vrs, nvr: usize, _v: *const u64, n: usize) -> Fmi3Status {
+                api::absent_type::<M>(Handle::from_raw(c), "fmi3SetUInt64", "UInt64", true, vr, nvr, n)
             }
 
             /// `fmi3SetBoolean`: a byte other than 0 and 1 is refused.
@@ -341,9 +341,9 @@ macro_rules! fmi3_exports {
                 nvr: usize,
                 _sizes: *const usize,
                 _v: *const Fmi3Binary,
-                _n: usize,
+                n: usize,
             ) -> Fmi3Status {
-                api::absent_type::<M>(Handle::from_raw(c), "fmi3SetBinary", "Binary", true, vr, nvr)
+                api::absent_type::<M>(Handle::from_raw(c), "fmi3SetBinary", "Binary", true, vr, nvr, n)
             }
 
             /// `fmi3SetClock`: no clocks.
