@@ -83,6 +83,28 @@ def test_null_resource_location_and_memory_callbacks(fmu_path, start_x):
     assert _run(f, silent, "sinusoid", False, steps=10)[-1][0] > start_x
 
 
+def test_a_blank_instance_name_is_refused_with_its_reason(fmu_path):
+    """Both standards require an instance name with a character other than
+    white space: fmi2Instantiate and fmi3InstantiateCoSimulation return
+    NULL for "" and "  ", saying why, and accept " a "."""
+    from auvfmu.fmi3 import Host, TOKEN
+
+    f = bind(C.CDLL(str(LIB)))
+    seen = []
+    cb = Callbacks(LOGGER(lambda env, name, status, cat, msg: seen.append(msg.decode())), None, None, None, None)
+    host = Host(LIB)
+    for name in (b"", b"  "):
+        assert not f["fmi2Instantiate"](name, 1, GUID, None, C.byref(cb), 0, 0)
+        assert f"fmi2Instantiate: instanceName {name.decode()!r}".replace("'", '"') in seen[-1], seen[-1:]
+        assert "white space" in seen[-1]
+        assert not host.f["fmi3InstantiateCoSimulation"](name, TOKEN, None, False, False, False, False, None, 0, None, host.log, None)
+        assert "fmi3InstantiateCoSimulation: instanceName" in host.errors_since(0) and "white space" in host.errors_since(0)
+    c = f["fmi2Instantiate"](b" a ", 1, GUID, None, C.byref(cb), 0, 0)
+    assert c
+    f["fmi2FreeInstance"](c)
+    host.f["fmi3FreeInstance"](host.cs(name=b" a "))
+
+
 def _eight_threads_match_one_thread(run):
     """`run(f, cb, scenario, disturbed)` in 8 instances in 8 threads gives
     what it gives serially; the four configurations really differ."""

@@ -84,9 +84,21 @@ pub unsafe fn set_debug_logging_as<M: Model>(
     guarded(c, Call::SetDebugLogging, f, args, body)
 }
 
+/// Refuses an instance name that is empty or white space only: both
+/// standards require of `instanceName` at least one other character (it
+/// names the instance in its messages).
+pub(crate) fn nonblank_name(name: String, function: &str) -> Result<String, FmuError> {
+    if name.trim().is_empty() {
+        return Err(FmuError::refused(format!(
+            "{function}: instanceName {name:?} refused: it must hold a character other than white space"
+        )));
+    }
+    Ok(name)
+}
+
 /// `fmi2Instantiate`: NULL, with a logged reason where a logger was given,
-/// for a wrong GUID, an interface this model does not have, or a NULL name,
-/// GUID or callback structure.
+/// for a wrong GUID, an interface this model does not have, a NULL or
+/// blank name, or a NULL GUID or callback structure.
 ///
 /// # Safety
 /// Non-NULL strings are NUL-terminated; a non-NULL `functions` points to a
@@ -107,6 +119,7 @@ pub unsafe fn instantiate<M: Model>(
         // SAFETY: NUL-terminated by contract.
         let name = unsafe { string(instance_name, "fmi2Instantiate: instanceName") };
         let shown = name.clone().unwrap_or_default();
+        let name = name.and_then(|name| nonblank_name(name, "fmi2Instantiate"));
         let checked = name.and_then(|name| {
             // SAFETY: NUL-terminated by contract.
             let guid = unsafe { string(guid, "fmi2Instantiate: fmuGUID") }?;

@@ -56,6 +56,7 @@ pub unsafe fn instantiate<M: Model>(
         // SAFETY: NUL-terminated by contract.
         let name = unsafe { string(instance_name, format_args!("{function}: instanceName")) };
         let shown = name.clone().unwrap_or_default();
+        let name = name.and_then(|name| crate::fmi2::api::nonblank_name(name, function));
         let checked = name.and_then(|name| {
             // SAFETY: NUL-terminated by contract.
             let token = unsafe { string(token, format_args!("{function}: instantiationToken")) }?;
