@@ -319,6 +319,12 @@ def test_event_mode_in_cosimulation_is_refused_at_instantiation(fmu3_path, tmp_p
         _instance(fmu3_path, tmp_path, eventModeUsed=True)
     text = " ".join(m[2] for m in _MESSAGES[before:])
     assert "fmi3InstantiateCoSimulation: eventModeUsed = true" in text and "hasEventMode = false" in text, text
+    # Nor can variables be required for an intermediate update it does not have.
+    before = len(_MESSAGES)
+    with pytest.raises(Exception, match="Failed to instantiate"):
+        _instance(fmu3_path, tmp_path, requiredIntermediateVariables=[0])
+    text = " ".join(m[2] for m in _MESSAGES[before:])
+    assert "requiredIntermediateVariables names variables" in text and "providesIntermediateUpdate = false" in text, text
     # An early return allowed is not taken, and nothing else changes.
     fmu, vr, _ = _instance(fmu3_path, tmp_path, earlyReturnAllowed=True)
     fmu.enterInitializationMode()

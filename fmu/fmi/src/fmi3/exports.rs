@@ -111,17 +111,21 @@ macro_rules! fmi3_exports {
                 event_mode_used: Fmi3Boolean,
                 _early_return_allowed: Fmi3Boolean,
                 _required_intermediate_variables: Vrs,
-                _n_required_intermediate_variables: usize,
+                n_required_intermediate_variables: usize,
                 env: Fmi3InstanceEnvironment,
                 log: Option<LogMessageFn>,
                 _intermediate_update: Option<IntermediateUpdateFn>,
             ) -> I {
                 let f = "fmi3InstantiateCoSimulation";
-                let i = if event_mode_used == FMI3_FALSE {
-                    Ok(Interface::CoSimulation)
-                } else {
+                let i = if event_mode_used != FMI3_FALSE {
                     Err("eventModeUsed = true, but this FMU has no event mode in co-simulation \
                          (hasEventMode = false)")
+                } else if n_required_intermediate_variables != 0 {
+                    Err("requiredIntermediateVariables names variables, but this FMU has no \
+                         intermediate update (providesIntermediateUpdate = false: no variable \
+                         can be set or got during a step)")
+                } else {
+                    Ok(Interface::CoSimulation)
                 };
                 api::instantiate::<M>(f, instance_name, token, logging_on, env, log, i)
             }
