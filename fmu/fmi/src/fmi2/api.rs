@@ -118,42 +118,86 @@ pub unsafe fn instantiate<M: Model>(
         let logger = unsafe { Logger::new(cb.logger, cb.component_environment, logging_on != 0) };
         // SAFETY: NUL-terminated by contract.
         let name = unsafe { string(instance_name, "fmi2Instantiate: instanceName") };
-        let shown = name.clone().unwrap_or_default();
-        let name = name.and_then(|name| nonblank_name(name, "fmi2Instantiate"));
-        let checked = name.and_then(|name| {
-            // SAFETY: NUL-terminated by contract.
-            let guid = unsafe { string(guid, "fmi2Instantiate: fmuGUID") }?;
-            let interface = match fmu_type {
-                FMI2_MODEL_EXCHANGE => Interface::ModelExchange,
-                FMI2_COSIMULATION => Interface::CoSimulation,
-                _ => {
-                    return Err(FmuError::refused(format!(
-                        "fmi2Instantiate: fmuType = {fmu_type} is neither fmi2ModelExchange ({FMI2_MODEL_EXCHANGE}) nor fmi2CoSimulation ({FMI2_COSIMULATION})"
-                    )))
-                }
-            };
+        // SAFETY: NUL-terminated by contract.
+        let guid = unsafe { string(guid, "fmi2Instantiate: fmuGUID") };
+        let interface = match fmu_type {
+            FMI2_MODEL_EXCHANGE => Ok(Interface::ModelExchange),
+            FMI2_COSIMULATION => Ok(Interface::CoSimulation),
+            _ => Err(FmuError::refused(format!(
+                "fmi2Instantiate: fmuType = {fmu_type} is neither fmi2ModelExchange ({FMI2_MODEL_EXCHANGE}) nor fmi2CoSimulation ({FMI2_COSIMULATION})"
+            ))),
+        };
+        let request = Request {
+            function: "fmi2Instantiate",
+            name,
+            token: guid,
+            token_name: "GUID",
+            interface,
+            exchange_refused: "fmuType = fmi2ModelExchange refused: ",
+        };
+        Some(new_instance::<M>(logger, request))
+    }));
+    made.ok().flatten().unwrap_or(std::ptr::null_mut())
+}
+
+/// What an instantiation function of either standard was asked, read from
+/// the host's arguments (each `Err` the reason it cannot be read).
+pub(crate) struct Request<'a> {
+    /// The function, for messages.
+    pub function: &'a str,
+    /// `instanceName`.
+    pub name: Result<String, FmuError>,
+    /// The model description's `guid` (FMI 2.0) or `instantiationToken`
+    /// (FMI 3.0) the host passed.
+    pub token: Result<String, FmuError>,
+    /// What the standard calls the token, for messages.
+    pub token_name: &'a str,
+    /// The interface asked for, or why it is refused.
+    pub interface: Result<Interface, FmuError>,
+    /// Said before "this FMU provides co-simulation only" when model
+    /// exchange is asked of an FMU without it.
+    pub exchange_refused: &'a str,
+}
+
+/// The instance `request` asks for, checked in this order: a non-blank
+/// name, a token, an interface the model has, the model's token; or NULL,
+/// the first reason logged through `logger` (both standards' instantiation
+/// functions).
+pub(crate) fn new_instance<M: Model>(logger: Logger, request: Request<'_>) -> Fmi2Component {
+    let Request {
+        function,
+        name,
+        token,
+        token_name,
+        interface,
+        exchange_refused,
+    } = request;
+    let shown = name.clone().unwrap_or_default();
+    let checked = name
+        .and_then(|name| nonblank_name(name, function))
+        .and_then(|name| {
+            let token = token?;
+            let interface = interface?;
             if interface == Interface::ModelExchange && !M::MODEL_EXCHANGE {
-                return Err(FmuError::refused(
-                    "fmi2Instantiate: fmuType = fmi2ModelExchange refused: this FMU provides co-simulation only (its model description has no <ModelExchange>)",
-                ));
-            }
-            if guid != M::GUID {
                 return Err(FmuError::refused(format!(
-                    "fmi2Instantiate: wrong GUID {guid:?}; this FMU has {} (modelDescription.xml from another version?)",
+                    "{function}: {exchange_refused}this FMU provides co-simulation only (its model description has no <ModelExchange>)"
+                )));
+            }
+            if token != M::GUID {
+                return Err(FmuError::refused(format!(
+                    "{function}: wrong {token_name} {token:?}; this FMU has {} (modelDescription.xml from another version?)",
                     M::GUID
                 )));
             }
             Ok((name, interface))
         });
-        match checked {
-            Ok((name, interface)) => Some(Component::<M>::new(name, logger, interface).into_raw()),
-            Err(e) => {
-                logger.error(&shown, &e);
-                None
-            }
+    match checked {
+        Ok((name, interface)) => Component::<M>::new(name, logger, interface).into_raw(),
+        Err(e) => {
+            logger.error(&shown, &e);
+            std::ptr::null_mut()
         }
-    }));
-    made.ok().flatten().unwrap_or(std::ptr::null_mut())
+    }
 }
 
 /// `fmi2FreeInstance`: frees the instance and its FMU states; NULL is

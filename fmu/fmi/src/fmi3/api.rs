@@ -18,7 +18,7 @@ use std::panic::{catch_unwind, AssertUnwindSafe};
 use auv_core::fmt::Num;
 
 use super::types::*;
-use crate::fmi2::api::warn;
+use crate::fmi2::api::{new_instance, warn, Request};
 use crate::fmi2::cabi::{put, string};
 use crate::fmi2::component::{guarded, Component, Handle};
 use crate::fmi2::error::FmuError;
@@ -55,34 +55,17 @@ pub unsafe fn instantiate<M: Model>(
         let logger = unsafe { Logger::fmi3(log, env, logging_on != 0) };
         // SAFETY: NUL-terminated by contract.
         let name = unsafe { string(instance_name, format_args!("{function}: instanceName")) };
-        let shown = name.clone().unwrap_or_default();
-        let name = name.and_then(|name| crate::fmi2::api::nonblank_name(name, function));
-        let checked = name.and_then(|name| {
-            // SAFETY: NUL-terminated by contract.
-            let token = unsafe { string(token, format_args!("{function}: instantiationToken")) }?;
-            let interface =
-                interface.map_err(|why| FmuError::refused(format!("{function}: {why}")))?;
-            if interface == Interface::ModelExchange && !M::MODEL_EXCHANGE {
-                return Err(FmuError::refused(format!(
-                    "{function}: this FMU provides co-simulation only (its model description has no <ModelExchange>)"
-                )));
-            }
-            if token != M::GUID {
-                return Err(FmuError::refused(format!(
-                    "{function}: wrong instantiationToken {token:?}; this FMU has {} \
-                     (modelDescription.xml from another version?)",
-                    M::GUID
-                )));
-            }
-            Ok((name, interface))
-        });
-        match checked {
-            Ok((name, interface)) => Some(Component::<M>::new(name, logger, interface).into_raw()),
-            Err(e) => {
-                logger.error(&shown, &e);
-                None
-            }
-        }
+        // SAFETY: NUL-terminated by contract.
+        let token = unsafe { string(token, format_args!("{function}: instantiationToken")) };
+        let request = Request {
+            function,
+            name,
+            token,
+            token_name: "instantiationToken",
+            interface: interface.map_err(|why| FmuError::refused(format!("{function}: {why}"))),
+            exchange_refused: "",
+        };
+        Some(new_instance::<M>(logger, request))
     }));
     made.ok().flatten().unwrap_or(std::ptr::null_mut())
 }
