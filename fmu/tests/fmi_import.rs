@@ -9,25 +9,12 @@ use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common};
 use fmi::traits::FmiImport;
 
-fn fmu() -> Fmi2Import {
-    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../dist/AuvTracking.fmu");
-    assert!(
-        path.exists(),
-        "{} is missing: run `make fmu` first",
-        path.display()
-    );
-    fmi::import::from_path(&path).expect("import the FMU")
-}
+#[path = "common/fmi2_import.rs"]
+mod common;
+use common::vr;
 
-fn vr(import: &Fmi2Import, name: &str) -> u32 {
-    import
-        .model_description()
-        .model_variables
-        .variables
-        .iter()
-        .find(|v| v.name == name)
-        .unwrap_or_else(|| panic!("no variable {name}"))
-        .value_reference
+fn fmu() -> Fmi2Import {
+    common::import(&Path::new(env!("CARGO_MANIFEST_DIR")).join("../dist/AuvTracking.fmu"))
 }
 
 #[test]
