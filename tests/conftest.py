@@ -83,3 +83,58 @@ def expect_error():
     """`expect_error(session, call, *words)`: `call` fails with fmi2Error
     and the session's logger names each word; returns the logged text."""
     return _expect_error
+
+
+@pytest.fixture(scope="session")
+def vehicle_leak_defines():
+    """The vehicle's number of states and the value references the leak
+    hosts (tests/leak/host.c, host3.c) are compiled with as -D options, by
+    name from the committed model description."""
+    from auvfmu.fmi import N_STATES, SELECTOR_VALUES, VR
+
+    return {
+        "NX": N_STATES,
+        "VR_X": VR["x"],
+        "VR_K2": VR["K2"],
+        "VR_TAU_DIS_U": VR["tau_dis_u"],
+        "VR_CONTROLLER": VR["controller"],
+        "COMPENSATED": SELECTOR_VALUES.value("controller", "compensated"),
+        "VR_CURRENT_SPEED": VR["current_speed"],
+        "VR_CURRENT_DIRECTION": VR["current_direction"],
+        "VR_K_INT": VR["K_int"],
+        "VR_K_CUR": VR["K_cur"],
+    }
+
+
+@pytest.fixture
+def valgrind_cycles(tmp_path):
+    """`run(source, defines, lib, token, cflags=())`: compiles
+    tests/leak/`source` with the -D options `defines`, runs its 1000
+    cycles of the library `lib` (instantiated with `token`) under
+    valgrind, asserts that valgrind found no error and nothing was lost,
+    and returns the host's output."""
+    import re
+
+    def run(source, defines, lib, token, cflags=()):
+        exe = tmp_path / pathlib.Path(source).stem
+        options = [f"-D{k}={v}" for k, v in defines.items()]
+        source_path = ROOT / "tests" / "leak" / source
+        subprocess.run(["gcc", "-O1", "-g", "-Wall", *cflags, *options, "-o", str(exe), str(source_path), "-ldl", "-lm"], check=True)
+        p = subprocess.run(
+            ["valgrind", "--leak-check=full", "--show-leak-kinds=definite,indirect", "--errors-for-leak-kinds=definite,indirect",
+             "--error-exitcode=2", str(exe), str(lib), "1000", token],
+            capture_output=True,
+            text=True,
+        )
+        report = p.stderr
+        print(p.stdout, report)
+        assert p.returncode == 0, report
+        assert "cycles=1000" in p.stdout
+        assert "ERROR SUMMARY: 0 errors" in report, report
+        for kind in ("definitely", "indirectly"):
+            m = re.search(kind + r" lost: ([\d,]+) bytes", report)
+            assert m is None or m.group(1) == "0", report
+        assert "All heap blocks were freed" in report or re.search(r"definitely lost: 0 bytes", report), report
+        return p.stdout
+
+    return run

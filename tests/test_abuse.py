@@ -9,7 +9,6 @@ import pathlib
 import random
 import re
 import shutil
-import subprocess
 import threading
 
 import fmpy
@@ -247,22 +246,6 @@ def test_library_unloaded_and_reloaded_50_times(fmu_path, tmp_path):
     assert unloaded == 50
 
 
-# The host's number of states and value references, by name from the
-# committed model description (compiled in as -D options).
-HOST_DEFINES = {
-    "NX": N_STATES,
-    "VR_X": VR["x"],
-    "VR_K2": VR["K2"],
-    "VR_TAU_DIS_U": VR["tau_dis_u"],
-    "VR_CONTROLLER": VR["controller"],
-    "COMPENSATED": SELECTOR_VALUES.value("controller", "compensated"),
-    "VR_CURRENT_SPEED": VR["current_speed"],
-    "VR_CURRENT_DIRECTION": VR["current_direction"],
-    "VR_K_INT": VR["K_int"],
-    "VR_K_CUR": VR["K_cur"],
-}
-
-
 def _mission_host():
     """The mission FMU's library, GUID and host -D options (co-simulation
     only): the survey, a NaN refused for accel, x_ref read after a restore."""
@@ -274,7 +257,7 @@ def _mission_host():
 
 
 @pytest.mark.parametrize("model", ["AuvTracking", "AuvMission"])
-def test_valgrind_1000_cycles_lose_nothing(fmu_path, mission_path, tmp_path, model):
+def test_valgrind_1000_cycles_lose_nothing(fmu_path, mission_path, model, vehicle_leak_defines, valgrind_cycles):
     """Co-simulation and model exchange of the compensated law under a
     current that changes between steps (and, in model exchange, in
     continuous-time mode), with the extension's rates tuned and bad values
@@ -283,21 +266,5 @@ def test_valgrind_1000_cycles_lose_nothing(fmu_path, mission_path, tmp_path, mod
     model exchange too), as many times."""
     # The disturbance's three value references are consecutive, as the host assumes.
     assert [VR[n] for n in PAPER_DISTURBANCE] == [VR["tau_dis_u"] + i for i in range(3)]
-    lib, guid, host_defines = (LIB, GUID, HOST_DEFINES) if model == "AuvTracking" else _mission_host()
-    host = tmp_path / "host"
-    defines = [f"-D{k}={v}" for k, v in host_defines.items()]
-    subprocess.run(["gcc", "-O1", "-g", "-Wall", *defines, "-o", str(host), str(HERE / "leak" / "host.c"), "-ldl", "-lm"], check=True)
-    p = subprocess.run(
-        ["valgrind", "--leak-check=full", "--show-leak-kinds=definite,indirect", "--errors-for-leak-kinds=definite,indirect", "--error-exitcode=2", str(host), str(lib), "1000", guid.decode()],
-        capture_output=True,
-        text=True,
-    )
-    report = p.stderr
-    print(p.stdout, report)
-    assert p.returncode == 0, report
-    assert "cycles=1000" in p.stdout
-    assert "ERROR SUMMARY: 0 errors" in report, report
-    for kind in ("definitely", "indirectly"):
-        m = re.search(kind + r" lost: ([\d,]+) bytes", report)
-        assert m is None or m.group(1) == "0", report
-    assert "All heap blocks were freed" in report or re.search(r"definitely lost: 0 bytes", report), report
+    lib, guid, host_defines = (LIB, GUID, vehicle_leak_defines) if model == "AuvTracking" else _mission_host()
+    valgrind_cycles("host.c", host_defines, lib, guid.decode())

@@ -8,9 +8,6 @@ library side by side, and a valgrind leak check over 1000 full cycles
 
 import ctypes as C
 import math
-import pathlib
-import re
-import subprocess
 import threading
 import xml.etree.ElementTree as ET
 
@@ -19,11 +16,10 @@ import pytest
 from auvfmu import fmi as fmi2
 from auvfmu.cases import PAPER_DISTURBANCE
 from auvfmu.fmi3 import (
-    CAUSALITY, ERROR, FMU, FUNCTIONS, MODEL_DESCRIPTION, N_STATES, OK, SELECTOR_VALUES, SIGNATURES, TOKEN, VARIABLES,
+    CAUSALITY, ERROR, FMU, FUNCTIONS, MODEL_DESCRIPTION, N_STATES, OK, SIGNATURES, TOKEN, VARIABLES,
     VR, Host, extract, harmless_arguments, never_supported,
 )
 
-HERE = pathlib.Path(__file__).resolve().parent
 OUT = ["x", "y", "psi", "u", "v", "r", "tau_u", "tau_r", "delta"]
 
 
@@ -446,21 +442,7 @@ def test_fmi2_and_fmi3_instances_of_one_library_side_by_side(host, lib3):
     host.f["fmi3FreeInstance"](b)
 
 
-HOST_DEFINES = {
-    "NX": N_STATES,
-    "VR_X": VR["x"],
-    "VR_K2": VR["K2"],
-    "VR_TAU_DIS_U": VR["tau_dis_u"],
-    "VR_CONTROLLER": VR["controller"],
-    "COMPENSATED": SELECTOR_VALUES.value("controller", "compensated"),
-    "VR_CURRENT_SPEED": VR["current_speed"],
-    "VR_CURRENT_DIRECTION": VR["current_direction"],
-    "VR_K_INT": VR["K_int"],
-    "VR_K_CUR": VR["K_cur"],
-}
-
-
-def test_valgrind_1000_cycles_lose_nothing(lib3, tmp_path):
+def test_valgrind_1000_cycles_lose_nothing(lib3, vehicle_leak_defines, valgrind_cycles):
     """tests/leak/host3.c: co-simulation and model exchange of the
     compensated law under a current that changes between steps, states
     saved, serialized, corrupted and restored, bad values refused, 1000
@@ -468,20 +450,4 @@ def test_valgrind_1000_cycles_lose_nothing(lib3, tmp_path):
     assert [VR[n] for n in PAPER_DISTURBANCE] == [VR["tau_dis_u"] + i for i in range(3)]
     assert VARIABLES[VR["controller"]].type == "Int32"  # set by fmi3SetInt32
     assert CAUSALITY[VR["x"]] == "output"
-    exe = tmp_path / "host3"
-    defines = [f"-D{k}={v}" for k, v in HOST_DEFINES.items()]
-    subprocess.run(["gcc", "-O1", "-g", "-Wall", "-Wextra", "-Werror", *defines, "-o", str(exe), str(HERE / "leak" / "host3.c"), "-ldl", "-lm"], check=True)
-    p = subprocess.run(
-        ["valgrind", "--leak-check=full", "--show-leak-kinds=definite,indirect", "--errors-for-leak-kinds=definite,indirect",
-         "--error-exitcode=2", str(exe), str(lib3), "1000", TOKEN.decode()],
-        capture_output=True,
-        text=True,
-    )
-    report = p.stderr
-    print(p.stdout, report)
-    assert p.returncode == 0, report
-    assert "cycles=1000" in p.stdout
-    assert "ERROR SUMMARY: 0 errors" in report, report
-    for kind in ("definitely", "indirectly"):
-        m = re.search(kind + r" lost: ([\d,]+) bytes", report)
-        assert m is None or m.group(1) == "0", report
+    valgrind_cycles("host3.c", vehicle_leak_defines, lib3, TOKEN.decode(), cflags=("-Wextra", "-Werror"))
