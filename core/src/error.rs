@@ -109,6 +109,10 @@ pub enum ControlError {
         k2_bound: f64,
         /// The K2 in use.
         k2: f64,
+        /// For [`Margin::DeltaDenominator`], the rate `|delta_dot|` that
+        /// eq. (6) would give, rad/s (infinite for a zero denominator); 0
+        /// for [`Margin::DR`].
+        delta_rate: f64,
     },
     /// A computed quantity was NaN or infinite (the state diverged or an
     /// input was not finite).
@@ -131,6 +135,7 @@ impl fmt::Display for ControlError {
                 u_d,
                 k2_bound,
                 k2,
+                ..
             } => write!(
                 f,
                 "controller margin D_r = {value:.4} fell below {} at t = {t:.3} s \
@@ -146,13 +151,16 @@ impl fmt::Display for ControlError {
                 threshold,
                 t,
                 u_d,
+                delta_rate,
                 ..
             } => write!(
                 f,
                 "denominator of eq. (6), u_d*cos(delta)*(1 - alpha) + gamma = {value:.3e} m/s, \
                  fell below {} m/s in magnitude at t = {t:.3} s (u_d = {u_d:.3} m/s) \
-                 on a curved reference: the reference is too slow for this vehicle",
+                 where (6) turns delta at {delta_rate:.3e} rad/s, above {} rad/s: \
+                 the reference is too slow for this vehicle",
                 Num(threshold),
+                Num(crate::controller::DELTA_RATE_MAX),
             ),
             ControlError::NonFinite { quantity, t } => {
                 write!(f, "{quantity} is not finite at t = {t:.3} s")
@@ -227,6 +235,7 @@ mod tests {
             u_d: 1.0,
             k2_bound: 2.5,
             k2: 0.1 + 0.2,
+            delta_rate: 0.0,
         };
         let text = e.to_string();
         assert!(

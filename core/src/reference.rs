@@ -202,6 +202,30 @@ fn cross(a: [f64; 2], b: [f64; 2]) -> f64 {
     a[0] * b[1] - a[1] * b[0]
 }
 
+/// Relative size, against `|a| |b|`, below which [`cross_exact_zero`] takes
+/// a cross product for that of parallel vectors: `4 eps`. Two vectors
+/// along one direction `d`, `a = v d` and `b = w d` with every component
+/// rounded once, have a computed cross product of at most about
+/// `3.5 u |a| |b|` (u = eps/2, the unit roundoff) where the exact one is 0;
+/// the bound is twice that. A curved path reaches it only at a curvature
+/// below `4 eps |p''| / U²` (2e-14 1/m at the paper's 0.02 m/s² start,
+/// 0.02 m/s), a radius of 5e13 m.
+const PARALLEL: f64 = 4.0 * f64::EPSILON;
+
+/// The cross product `a × b`, exactly 0 when it is of the size that
+/// rounding leaves for parallel vectors ([`PARALLEL`]): a straight piece
+/// at any angle (a leg of a mission starting from rest, a straight line
+/// sent as an external reference) then has a yaw rate of exactly 0, as
+/// along an axis, and eq. (6) leaves `delta` at 0 there.
+fn cross_exact_zero(a: [f64; 2], b: [f64; 2]) -> f64 {
+    let c = cross(a, b);
+    if c * c <= PARALLEL * PARALLEL * dot(a, a) * dot(b, b) {
+        0.0
+    } else {
+        c
+    }
+}
+
 fn dot(a: [f64; 2], b: [f64; 2]) -> f64 {
     a[0] * b[0] + a[1] * b[1]
 }
@@ -225,8 +249,8 @@ impl PathFrame {
             let (inv_speed, inv_u2) = (1.0 / speed, 1.0 / u2);
             let speed_dot = dot(d1, d2) * inv_speed;
             let speed_ddot = (dot(d2, d2) + dot(d1, d3) - speed_dot * speed_dot) * inv_speed;
-            let rbar = cross(d1, d2) * inv_u2;
-            let rbar_dot = cross(d1, d3) * inv_u2 - 2.0 * rbar * speed_dot * inv_speed;
+            let rbar = cross_exact_zero(d1, d2) * inv_u2;
+            let rbar_dot = cross_exact_zero(d1, d3) * inv_u2 - 2.0 * rbar * speed_dot * inv_speed;
             Self {
                 p,
                 psi_d: libm::atan2(d1[1], d1[0]),
@@ -244,7 +268,7 @@ impl PathFrame {
             let (speed_ddot, rbar, tangent) = if a2 > 0.0 {
                 (
                     dot(d2, d3) / a,
-                    cross(d2, d3) / (2.0 * a2),
+                    cross_exact_zero(d2, d3) / (2.0 * a2),
                     [d2[0] / a, d2[1] / a],
                 )
             } else {

@@ -12,6 +12,19 @@ use super::transform::Transformed;
 /// [`DELTA_DEN_MIN`](super::DELTA_DEN_MIN) is not applied.
 pub const STRAIGHT_DELTA: f64 = 1e-12;
 
+/// Largest `|delta_dot|` (rad/s) that eq. (6) may give where its
+/// denominator is below [`DELTA_DEN_MIN`](super::DELTA_DEN_MIN) in
+/// magnitude: half the fastest steady yaw rate JUBILEE's thrusters can
+/// hold (0.197 rad/s, from `d33 r + dn33 r² = 2 T_max l`). There the
+/// division of (6) is near-singular, and what is singular is the rate it
+/// gives, not the size of the denominator alone: a numerator of rounding
+/// size over a small denominator (a nearly straight reference while it is
+/// still slow) gives a rate of rounding size, and the law goes on; a rate
+/// above this bound, which `r_d = rbar_d - delta_dot` would ask of a
+/// vehicle moving at centimetres per second, stops it (docs/paper-notes.md
+/// section 3).
+pub const DELTA_RATE_MAX: f64 = 0.1;
+
 /// What eq. (6) makes of the reference: `delta_dot` and the desired
 /// velocities, with which `v_d` obeys eq. (17).
 #[derive(Clone, Copy, Debug)]
@@ -37,9 +50,10 @@ pub(super) struct Desired {
 }
 
 /// The delta dynamics (6) and the desired velocities `u_d`, `v_d`,
-/// `r_d`; with them `v_d` satisfies (17). Refuses a vanishing
-/// denominator of (6) on a curved reference, or on a straight one with
-/// `|delta|` above [`STRAIGHT_DELTA`].
+/// `r_d`; with them `v_d` satisfies (17). Where the denominator of (6) is
+/// below its bound, refuses a rate above [`DELTA_RATE_MAX`] (or a zero
+/// denominator), unless the reference is straight with `|delta|` of
+/// rounding size ([`STRAIGHT_DELTA`]).
 #[inline(always)]
 pub(super) fn desired(cx: &Context<'_>, tr: &Transformed) -> Result<Desired, ControlError> {
     let k = cx.k;
@@ -63,7 +77,12 @@ pub(super) fn desired(cx: &Context<'_>, tr: &Transformed) -> Result<Desired, Con
     // gives it a rate of at most about 1e-12 / 1e-3 of `beta U`.
     let exempt = straight_ref && libm::fabs(delta) <= STRAIGHT_DELTA;
     let straight = straight_ref && (delta == 0.0 || (exempt && small_den));
-    if small_den && !exempt {
+    // Below the bound, (6) is evaluated as written while the rate it gives
+    // stays within DELTA_RATE_MAX; `!(a <= b)` also refuses a NaN.
+    if small_den
+        && !exempt
+        && !(libm::fabs(num) <= DELTA_RATE_MAX * libm::fabs(delta_den) && delta_den != 0.0)
+    {
         return Err(ControlError::MarginViolated {
             margin: Margin::DeltaDenominator,
             value: delta_den,
@@ -72,6 +91,7 @@ pub(super) fn desired(cx: &Context<'_>, tr: &Transformed) -> Result<Desired, Con
             u_d: f.speed * cd,
             k2_bound: f64::NAN,
             k2: cx.gains.k2,
+            delta_rate: libm::fabs(num / delta_den),
         });
     }
     let inv_den = 1.0 / delta_den;

@@ -30,7 +30,7 @@ mod virtual_controls;
 
 pub use angle::wrap_angle;
 use desired::eq6_trig;
-pub use desired::STRAIGHT_DELTA;
+pub use desired::{DELTA_RATE_MAX, STRAIGHT_DELTA};
 pub use gains::Gains;
 pub use input::Compensation;
 use input::Context;

@@ -84,6 +84,7 @@ pub(super) fn virtual_controls(
             u_d: d.u_d,
             k2_bound: beta / (w * slope),
             k2,
+            delta_rate: 0.0,
         });
     }
 
