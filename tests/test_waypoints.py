@@ -247,3 +247,68 @@ def test_fmi2_string_calls_refuse_null_wrong_types_and_fixed_changes(fmu_path, e
     s.fmu.exitInitializationMode()
     expect_error(s, lambda: s.fmu.setString([wp], ["0,0; 100,0"]), "waypoints is a fixed parameter")
     s.close()
+
+
+def _drawn_missions(count, seed=26):
+    """`count` random missions as the page's editor or a script makes
+    them (docs/waypoints.md, "Every drawn mission runs"): 2 to 12 points,
+    a first leg at any angle, turns of up to 140 deg either way, cruise
+    speeds 0.3-1.5 m/s (default radius at most 6.9 m), half on the default
+    radius and half on an explicit 8-15 m, every leg long enough for its
+    turns and the first for the start; with each, its text, the time to
+    run (past its last waypoint) and a current direction."""
+    rng = np.random.default_rng(seed)
+    missions = []
+    for _ in range(count):
+        n = int(rng.integers(2, 13))
+        speed = float(rng.uniform(0.3, 1.5))
+        radius = float(rng.uniform(8.0, 15.0)) if rng.uniform() < 0.5 else 0.0
+        r = radius or 7.0
+        headings = np.cumsum(np.concatenate([[rng.uniform(-np.pi, np.pi)],
+                                             rng.uniform(-np.radians(140), np.radians(140), n - 2)]))
+        turns = np.abs(np.diff(headings))
+        points = [np.array([rng.uniform(-200, 200), rng.uniform(-200, 200)])]
+        for i, h in enumerate(headings):
+            need = sum(2.0 * r * np.tan(0.5 * t) + 2.0 * r for t in turns[max(i - 1, 0):i + 1][-2:])
+            length = need * rng.uniform(1.0, 1.5) + (0.7 * speed**2 / 0.02 + 10.0 if i == 0 else 5.0)
+            points.append(points[-1] + length * np.array([np.cos(h), np.sin(h)]))
+        text = "; ".join(f"{float(p[0])!r}, {float(p[1])!r}" for p in points)
+        length = sum(np.linalg.norm(b - a) for a, b in zip(points, points[1:]))
+        missions.append((text, speed, radius, length / speed + 1.2 * speed / 0.02 + 30.0,
+                         float(rng.uniform(-np.pi, np.pi))))
+    return missions
+
+
+@pytest.mark.parametrize("controller", ["backstepping", "compensated"])
+def test_drawn_missions_complete_through_the_fmu(fmu_path, controller):
+    """A sample of drawn missions (the core's test runs 1 000): each runs
+    through co-simulation past its last waypoint in still water and in a
+    0.2 m/s current from a random direction, with either law; tracked to
+    1e-6 m in still water. Before, a first leg off the axes and diagonals
+    stopped every one at 1.02 s."""
+    worst = 0.0
+    for text, speed, radius, stop, direction in _drawn_missions(8):
+        for current in (0.0, 0.2):
+            res = simulate(fmu_path, stop_time=round(stop), output_interval=1.0,
+                           start_values={"scenario": "waypoints", "waypoints": text, "cruise_speed": speed,
+                                         "turn_radius": radius, "controller": controller,
+                                         "current_speed": current, "current_direction": direction},
+                           output=["pos_error"])
+            assert res["time"][-1] == round(stop), text
+            assert np.all(np.isfinite(res["pos_error"]))
+            if current == 0.0:
+                worst = max(worst, float(res["pos_error"].max()))
+    print(f"{controller}: largest position error in still water {worst:.3e} m")
+    assert worst <= 1e-6
+
+
+def test_the_first_leg_at_a_generic_angle_runs(fmu_path):
+    """"0, 0; 100, 10" (a first leg at 5.7 deg) stopped in fmi2DoStep at
+    1.02 s with the denominator of eq. (6); it runs to its end, its yaw
+    rate on the straight start exactly 0."""
+    res = simulate(fmu_path, stop_time=160.0, output_interval=0.1,
+                   start_values={"scenario": "waypoints", "waypoints": "0, 0; 100, 10"},
+                   output=["pos_error", "rbar_d", "delta"])
+    assert res["time"][-1] == 160.0
+    assert np.all(res["rbar_d"] == 0.0) and np.all(res["delta"] == 0.0)
+    assert res["pos_error"].max() <= 1e-6
