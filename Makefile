@@ -207,8 +207,17 @@ osp: fmu venv
 	$(VPY) tools/make_osp.py --fmus $(DIST)/AuvMission.fmu $(FMU) --out $(DIST)/osp --ssp $(DIST)/AuvSystem.ssp \
 	  --container $(DIST)/AuvSystem.fmu
 
-pytest: apt-deps wine-deps fmu venv
+pytest: apt-deps wine-deps fmu venv python-package
 	$(VPY) -m pytest -q tests
+
+# The Python package auvtrack (python/, docs/python.md): its wheel built by
+# maturin into target/wheels/ (an abi3 wheel, for CPython 3.9 and later)
+# and installed into $(VENV).
+.PHONY: python-package
+python-package: $(VENV)/.build-installed venv
+	rm -f target/wheels/auvtrack-*.whl
+	cd python && $(CURDIR)/$(VPY) -m maturin build --release -q -i $(CURDIR)/$(VPY)
+	$(VPY) -m pip install -q --disable-pip-version-check --force-reinstall --no-deps target/wheels/auvtrack-*.whl
 
 bench: fmu venv web-bench
 	cargo bench -p auv-core --bench closed_loop

@@ -220,6 +220,43 @@ impl VehicleParams {
         ),
     ];
 
+    /// Public names of the plant-only parameters
+    /// ([`Scenario::plant`](crate::Scenario::plant)), in the order of
+    /// [`VehicleParams::FIELDS`]: each `plant_` and the name of the
+    /// coefficient it overrides in the plant alone, in the same unit.
+    pub const PLANT_NAMES: [&'static str; 18] = [
+        "plant_m",
+        "plant_Iz",
+        "plant_xg",
+        "plant_X_udot",
+        "plant_Y_vdot",
+        "plant_Y_rdot",
+        "plant_N_vdot",
+        "plant_N_rdot",
+        "plant_X_u",
+        "plant_X_uu",
+        "plant_Y_v",
+        "plant_Y_r",
+        "plant_Y_vv",
+        "plant_Y_rr",
+        "plant_N_v",
+        "plant_N_r",
+        "plant_N_vv",
+        "plant_N_rr",
+    ];
+
+    /// [`VehicleParams::validate`] for the coefficients of a plant that
+    /// differs from the law's model: the same checks, the refusal naming
+    /// the parameter by its plant-only name ([`VehicleParams::PLANT_NAMES`]).
+    pub fn validate_as_plant(&self) -> Result<Coefficients, ParamError> {
+        self.validate().map_err(|mut e| {
+            if let Some(i) = Self::FIELDS.iter().position(|f| f.name == e.name) {
+                e.name = Self::PLANT_NAMES[i];
+            }
+            e
+        })
+    }
+
     /// The values in the order of [`VehicleParams::FIELDS`].
     pub const fn to_array(&self) -> [f64; 18] {
         [

@@ -17,11 +17,13 @@ use crate::reference::{PathFrame, PathSample, Reference, Shape};
 use crate::thruster::Allocation;
 use crate::waypoints::Waypoints;
 
+mod metrics;
 mod outputs;
 mod scenario;
 mod settings;
 mod stepping;
 
+pub use metrics::{run_metrics, RunMetrics, StopReason};
 pub use outputs::Outputs;
 pub use scenario::{ControlMode, Scenario, MAX_STEP, MIN_STEP, PAPER_DISTURBANCE};
 pub use settings::Snapshot;
@@ -53,6 +55,9 @@ pub const MAX_STEPS: f64 = 1e8;
 #[repr(C)]
 pub struct Simulation {
     plant: Plant,
+    /// The plant's own dynamics where they differ from the law's model
+    /// ([`Scenario::plant`]); otherwise a copy of `plant`.
+    water: Plant,
     controller: Controller,
     x: State,
     steps: u64,
@@ -130,11 +135,16 @@ impl Simulation {
         scenario.validate()?;
         scenario.trajectory = scenario.trajectory.resolved();
         let plant = Plant::new(&scenario.vehicle)?;
+        let water = match &scenario.plant {
+            Some(p) => Plant::new(p)?,
+            None => plant,
+        };
         let mut controller = Controller::new(*plant.coefficients(), scenario.gains)?;
         controller.exact_rates = scenario.exact_rates;
         let mut sim = Self {
             scenario,
             plant,
+            water,
             controller,
             x: State::zeros(),
             steps: 0,
@@ -203,9 +213,15 @@ impl Simulation {
         self.scenario.trajectory.sample(t)
     }
 
-    /// The plant.
+    /// The law's model of the plant (that of [`Scenario::vehicle`]).
     pub fn plant(&self) -> &Plant {
         &self.plant
+    }
+
+    /// The plant that moves in the water: that of [`Scenario::plant`] if
+    /// set, otherwise the same as [`Simulation::plant`].
+    pub fn water_plant(&self) -> &Plant {
+        &self.water
     }
 
     /// The controller.
@@ -351,12 +367,14 @@ impl Simulation {
         };
         let tau = Vector3::new(delivered.0, 0.0, delivered.1);
         let dis = Vector3::from(self.scenario.disturbance);
+        // The plant's own dynamics (eq. 2); the law and the observer use
+        // the model, which they equal unless the scenario sets a plant.
         let nu_dot = if self.scenario.current.is_none() {
-            self.plant.nu_dot(&nu, &tau, &dis)
+            self.water.nu_dot(&nu, &tau, &dis)
         } else {
             // (K1)-(K4), docs/current.md.
             let nu_c = crate::current::body(self.current_earth, sp, cp);
-            self.plant.nu_dot_in_current(&nu, nu_c, &tau, &dis)
+            self.water.nu_dot_in_current(&nu, nu_c, &tau, &dis)
         };
         // Eq. (1), eta_dot = J(psi) nu (as Plant::eta_dot), with the sine
         // and cosine of psi the law used.

@@ -62,8 +62,13 @@ impl ControlMode {
 /// Everything that defines a run.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Scenario {
-    /// Vehicle (Table II, SNAME form).
+    /// Vehicle (Table II, SNAME form): the model the law and the observer
+    /// use, and the plant unless [`Scenario::plant`] says otherwise.
     pub vehicle: VehicleParams,
+    /// The plant's own coefficients where they differ from the law's
+    /// model (a vehicle whose Table II is known only to 20 %, say);
+    /// `None`: the plant is [`Scenario::vehicle`], as in the paper.
+    pub plant: Option<VehicleParams>,
     /// Control gains.
     pub gains: Gains,
     /// Thrusters.
@@ -112,6 +117,7 @@ impl Scenario {
     pub fn circle() -> Self {
         Self {
             vehicle: VehicleParams::JUBILEE,
+            plant: None,
             gains: Gains::DEFAULT,
             trajectory: Trajectory::CIRCLE,
             thrusters: Thrusters::JUBILEE,
@@ -144,6 +150,9 @@ impl Scenario {
     /// Checks every number of the scenario; the error names the first bad one.
     pub fn validate(&self) -> Result<(), ParamError> {
         self.vehicle.validate()?;
+        if let Some(plant) = &self.plant {
+            plant.validate_as_plant()?;
+        }
         self.gains.validate()?;
         self.trajectory.validate()?;
         self.thrusters.validate()?;

@@ -306,6 +306,7 @@ impl Values {
         };
         let scenario = Scenario {
             vehicle,
+            plant: None,
             gains,
             trajectory,
             thrusters: Thrusters {

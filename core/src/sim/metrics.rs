@@ -1,0 +1,198 @@
+//! What a study keeps of a run: its metrics computed step by step as the
+//! run goes, so that no trajectory is stored ([`run_metrics`]).
+
+use crate::error::{ControlError, SimError};
+use crate::thruster::RATED_THRUST;
+
+use super::Simulation;
+
+/// How a run ended.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum StopReason {
+    /// It reached the stop time.
+    Completed,
+    /// The law stopped at a margin (`D_r` or the denominator of eq. 6).
+    Margin,
+    /// Anything else: a value that is not finite, a diverged state.
+    Error,
+    /// The caller cancelled it ([`run_metrics`]'s `keep_going`).
+    Cancelled,
+}
+
+impl StopReason {
+    /// Public name: `completed`, `margin`, `error` or `cancelled`.
+    pub const fn name(self) -> &'static str {
+        match self {
+            Self::Completed => "completed",
+            Self::Margin => "margin",
+            Self::Error => "error",
+            Self::Cancelled => "cancelled",
+        }
+    }
+
+    /// The reason of the error `e`.
+    pub fn of(e: &SimError) -> Self {
+        match e {
+            SimError::Control(ControlError::MarginViolated { .. }) => Self::Margin,
+            _ => Self::Error,
+        }
+    }
+}
+
+/// The metrics of one run, over every internal step from its start.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct RunMetrics {
+    /// How it ended.
+    pub stop_reason: StopReason,
+    /// The time of the step that could not be taken, s (NaN if completed).
+    pub stop_time: f64,
+    /// The error that stopped it, if one did.
+    pub error: Option<SimError>,
+    /// Largest position error in the steady window, m (NaN if the run
+    /// stopped before the window).
+    pub steady_pos_error_max: f64,
+    /// Largest `|psi - psi_d|` in the steady window, deg.
+    pub steady_heading_error_max: f64,
+    /// Largest position error of the whole run, m.
+    pub peak_pos_error: f64,
+    /// Largest thrust of either thruster, `|k n |n||`, N.
+    pub peak_thrust: f64,
+    /// Largest shaft speed of either thruster, rpm.
+    pub peak_shaft_speed: f64,
+    /// Time either thruster's thrust is above [`RATED_THRUST`], s (the
+    /// steps above it, each counted for its length).
+    pub time_over_rating: f64,
+    /// Smallest margin `D_r` (eq. 20); NaN in open loop.
+    pub min_d_r: f64,
+    /// The leg tracked at the end (waypoint missions, from 1; 0 otherwise).
+    pub final_leg: usize,
+}
+
+/// Runs `sim` from its current time to `stop_time` (s) and gives its
+/// metrics, the steady maxima over `steady` (s, from, to; inclusive).
+/// `keep_going` is asked every 1 024 steps; when it says no, the run
+/// stops there with [`StopReason::Cancelled`].
+pub fn run_metrics(
+    sim: &mut Simulation,
+    stop_time: f64,
+    steady: (f64, f64),
+    mut keep_going: impl FnMut() -> bool,
+) -> RunMetrics {
+    let th = sim.scenario().thrusters;
+    let h = sim.scenario().step;
+    let mut m = RunMetrics {
+        stop_reason: StopReason::Completed,
+        stop_time: f64::NAN,
+        error: None,
+        steady_pos_error_max: f64::NAN,
+        steady_heading_error_max: f64::NAN,
+        peak_pos_error: 0.0,
+        peak_thrust: 0.0,
+        peak_shaft_speed: 0.0,
+        time_over_rating: 0.0,
+        min_d_r: f64::NAN,
+        final_leg: sim.leg(),
+    };
+    let stop = |m: &mut RunMetrics, sim: &Simulation, e: SimError| {
+        m.stop_reason = StopReason::of(&e);
+        m.stop_time = sim.time();
+        m.error = Some(e);
+    };
+    let n = libm::round((stop_time - sim.time()) / h).max(0.0) as u64;
+    let mut i = 0u64;
+    loop {
+        let o = match sim.outputs() {
+            Ok(o) => o,
+            Err(e) => {
+                stop(&mut m, sim, e);
+                break;
+            }
+        };
+        let thrust = libm::fmax(libm::fabs(th.thrust(o.n_p)), libm::fabs(th.thrust(o.n_s)));
+        m.peak_thrust = libm::fmax(m.peak_thrust, thrust);
+        m.peak_shaft_speed = libm::fmax(
+            m.peak_shaft_speed,
+            libm::fmax(libm::fabs(o.n_p), libm::fabs(o.n_s)),
+        );
+        m.peak_pos_error = libm::fmax(m.peak_pos_error, o.pos_error);
+        m.min_d_r = libm::fmin(m.min_d_r, o.d_r);
+        if o.t >= steady.0 && o.t <= steady.1 {
+            m.steady_pos_error_max = libm::fmax(m.steady_pos_error_max, o.pos_error);
+            m.steady_heading_error_max = libm::fmax(
+                m.steady_heading_error_max,
+                libm::fabs(o.heading_error).to_degrees(),
+            );
+        }
+        if i == n {
+            break;
+        }
+        if thrust > RATED_THRUST {
+            m.time_over_rating += h;
+        }
+        if i % 1024 == 1023 && !keep_going() {
+            m.stop_reason = StopReason::Cancelled;
+            m.stop_time = sim.time();
+            break;
+        }
+        if let Err(e) = sim.step() {
+            stop(&mut m, sim, e);
+            break;
+        }
+        i += 1;
+    }
+    m.final_leg = sim.leg();
+    m
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::{Gains, Scenario};
+
+    /// The metrics are those of the outputs at every step: the circle's
+    /// steady error, the printed gains' stop at the margin with its time.
+    #[test]
+    fn metrics_of_a_completed_run_and_of_a_margin_stop() {
+        let mut sim = Simulation::new(Scenario::circle().with_paper_disturbance()).unwrap();
+        let m = run_metrics(&mut sim, 500.0, (300.0, 500.0), || true);
+        assert_eq!((m.stop_reason, m.error), (StopReason::Completed, None));
+        assert!(m.stop_time.is_nan() && sim.time() == 500.0);
+        let mut again = Simulation::new(Scenario::circle().with_paper_disturbance()).unwrap();
+        let (mut steady, mut peak) = (0.0f64, 0.0f64);
+        again
+            .run_until(500.0, |o| {
+                peak = peak.max(o.pos_error);
+                if o.t >= 300.0 {
+                    steady = steady.max(o.pos_error);
+                }
+            })
+            .unwrap();
+        assert_eq!((m.steady_pos_error_max, m.peak_pos_error), (steady, peak));
+        assert!(m.min_d_r > 0.1 && m.peak_thrust > 0.0 && m.time_over_rating == 0.0);
+        let printed = Scenario {
+            gains: Gains::AS_PRINTED,
+            ..Scenario::circle()
+        };
+        let m = run_metrics(
+            &mut Simulation::new(printed).unwrap(),
+            500.0,
+            (300.0, 500.0),
+            || true,
+        );
+        assert_eq!(m.stop_reason, StopReason::Margin);
+        assert!((m.stop_time - 34.0).abs() < 0.5, "{}", m.stop_time);
+        assert!(m.steady_pos_error_max.is_nan());
+        let mut calls = 0;
+        let m = run_metrics(
+            &mut Simulation::new(Scenario::circle()).unwrap(),
+            500.0,
+            (0.0, 1.0),
+            || {
+                calls += 1;
+                calls < 3
+            },
+        );
+        assert_eq!(m.stop_reason, StopReason::Cancelled);
+        assert!((m.stop_time - 30.71).abs() < 1e-9, "{}", m.stop_time);
+    }
+}
