@@ -186,7 +186,7 @@ $(VENV)/.installed: tests/requirements.txt
 # stop, results.csv and results.md, simulated through the FMU (500 s); the
 # figures are copied to docs/figures/, which docs/reproduction.md embeds.
 REPORT := $(DIST)/report
-report: fmu venv
+report: fmu venv python-package
 	rm -rf $(REPORT)
 	$(VPY) tools/report.py --fmu $(FMU) --out $(REPORT)
 	mkdir -p docs/figures && cp $(REPORT)/*.png docs/figures/

@@ -623,3 +623,30 @@ def test_survey_numbers(report):
         assert math.isclose(float(cells[6]), float(r["time_over_rating_s"]), abs_tol=0.006), k
     doc = (ROOT / "docs" / "reproduction.md").read_text()
     assert table_rows(doc, "survey") == md
+
+
+def test_the_current_study_is_the_same_through_auvtrack_and_the_fmu(fmu_path, tmp_path):
+    """The report's current study runs through auvtrack.run_batch by
+    default; a sample of its cases (both laws, both paths, with and without
+    the disturbance, in still water and in currents) over 100 s gives the
+    measures of the FMU path to 1e-12 relative, the drawn samples bit for
+    bit, and the same table rows."""
+    import report_current as rc
+    from fmpy import extract
+
+    sample = [c for c in rc.cases() if c.speed in (0.0, 0.3) and c.direction_deg in (0, 135)][::3]
+    sample += [c for c in rc.cases() if (c.shape, c.disturbed, c.speed, c.direction_deg) == rc.PATH_CASE]
+    batch = rc.study_batch(fmu_path, sample, 100.0, keep=sample[-2:])
+    unzipdir = extract(fmu_path, unzipdir=str(tmp_path / "fmu"))
+    assert len(sample) >= 10
+    for c in sample:
+        one = rc.simulate_current(fmu_path, unzipdir, c, 100.0, rc.FMU_STEP, keep=c in sample[-2:])
+        assert (batch[c].controller, batch[c].scenario) == (one.controller, one.scenario)
+        for key, want in one.m.items():
+            got = batch[c].m[key]
+            if isinstance(want, float):
+                assert got == pytest.approx(want, rel=1e-12, abs=1e-300), (c.name, key)
+            else:
+                assert got == want, (c.name, key)
+        for key, want in one.kept.items():
+            assert np.array_equal(batch[c].kept[key], want), (c.name, key)

@@ -96,6 +96,8 @@ def main(argv=None):
     p.add_argument("--out", default=str(ROOT / "dist" / "report"), help="output directory (default: dist/report)")
     p.add_argument("--stop-time", type=float, default=500.0, help="simulated time T in s (default 500)")
     p.add_argument("--interval", type=float, default=0.01, help="communication step in s (default 0.01)")
+    p.add_argument("--engine", choices=("auvtrack", "fmu"), default="auvtrack",
+                   help="the current study's runs through auvtrack.run_batch (default) or the FMU one by one")
     args = p.parse_args(argv)
     if not (args.stop_time > 0 and args.interval > 0 and args.interval <= args.stop_time):
         p.error("need 0 < interval <= stop-time")
@@ -114,7 +116,7 @@ def main(argv=None):
             print(f"{label:<36} {status}")
         ref_name, ref_start = REFERENCE_ONLY
         reference = simulate(args.fmu, unzipdir, ref_name, ref_start, min(args.stop_time, 100.0), args.interval)
-        current = run_study(args.fmu, unzipdir, args.stop_time, args.interval)
+        current = run_study(args.fmu, unzipdir, args.stop_time, args.interval, args.engine)
         survey = run_survey(args.fmu, unzipdir, args.interval)
     T = args.stop_time
     write_tables(out, runs, T, args.interval)

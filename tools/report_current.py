@@ -140,13 +140,65 @@ def simulate_current(fmu, unzipdir, case, stop_time, interval, keep=False):
     return CurrentRun(case, int(controller), int(scenario), m, kept)
 
 
-def run_study(fmu, unzipdir, stop_time, interval):
-    """Every case of cases(), one after the other; {Case: CurrentRun}."""
+def run_study(fmu, unzipdir, stop_time, interval, engine="auvtrack"):
+    """Every case of cases(); {Case: CurrentRun}. With engine "auvtrack"
+    (at the FMU's own step, interval = 0.01 s) the runs go through
+    auvtrack.run_batch on all cores and the drawn cases through
+    auvtrack.simulate; with "fmu", or at another interval, through the FMU
+    one after the other (the same measures: tests/test_report.py)."""
     wall = time.perf_counter()
     path = [c for c in cases() if (c.shape, c.disturbed, c.speed, c.direction_deg) == PATH_CASE]
-    runs = {c: simulate_current(fmu, unzipdir, c, stop_time, interval, keep=c in path) for c in cases()}
+    if engine == "auvtrack" and interval == FMU_STEP:
+        runs = study_batch(fmu, cases(), stop_time, keep=path)
+    else:
+        engine = "fmu"
+        runs = {c: simulate_current(fmu, unzipdir, c, stop_time, interval, keep=c in path) for c in cases()}
     stopped = sum(not r.m["completed"] for r in runs.values())
-    print(f"current study: {len(runs)} runs of {stop_time:g} s in {time.perf_counter() - wall:.1f} s, {stopped} stopped")
+    print(f"current study: {len(runs)} runs of {stop_time:g} s in {time.perf_counter() - wall:.1f} s "
+          f"({engine}), {stopped} stopped")
+    return runs
+
+
+FMU_STEP = 0.01  # s, the FMU's internal step (its parameter `step`)
+
+
+def study_batch(fmu, study, stop_time, keep=()):
+    """The runs of `study` through auvtrack.run_batch, their measures as
+    simulate_current takes them from the FMU at every step; the runs in
+    `keep` also through auvtrack.simulate for their samples."""
+    import auvtrack
+    from auvfmu.session import selectors
+
+    starts = [c.start() for c in study]
+    specs = {k: [s.get(k, 0.0) for s in starts] for k in {k for s in starts for k in s}}
+    t_from = (1.0 - STEADY_FRACTION) * stop_time
+    b = auvtrack.run_batch(specs, stop_time=stop_time, steady_window=(t_from, stop_time))
+    sel = selectors(fmu)
+    rated = next(v["start"] for v in auvtrack.variables() if v["name"] == "max_thrust")
+    runs = {}
+    for i, c in enumerate(study):
+        done = bool(b["completed"][i])
+
+        def at(key, i=i, done=done):
+            v = float(b[key][i])
+            return None if not done or math.isnan(v) else v
+
+        m = {
+            "completed": done, "end_time_s": float(stop_time if done else b["stop_time"][i]),
+            "rated_thrust_N": float(rated), "peak_pos_error_m": float(b["peak_pos_error"][i]),
+            "peak_thrust_N": float(b["peak_thrust"][i]), "steady_pos_error_max_m": at("steady_pos_error_max"),
+            "t_enter_pos_s": at("enter_time"), "steady_heading_error_max_deg": at("steady_heading_error_max"),
+            "steady_thrust_max_N": at("steady_thrust_max"),
+            "steady_current_estimate_error_max_mps": at("steady_current_estimate_error_max") if c.law == COMPENSATED else None,
+            "message": b["message"][i],
+        }
+        kept = {}
+        if c in keep:
+            r = auvtrack.simulate(stop_time=stop_time, output_interval=FMU_STEP, **c.start())
+            every = max(1, int(round(FIGURE_STEP / FMU_STEP)))
+            kept = {"t": r["time"][::every].copy(), **{name: r[name][::every].copy() for name in KEPT}}
+        resolved = sel.resolve({"scenario": c.shape, "controller": c.law})
+        runs[c] = CurrentRun(c, int(resolved["controller"]), int(resolved["scenario"]), m, kept)
     return runs
 
 

@@ -143,8 +143,12 @@ fn simulate<'py>(
 /// over `steady_window`, s), `steady_heading_error_max` (deg),
 /// `peak_pos_error` (m), `peak_thrust` (N, either thruster),
 /// `peak_shaft_speed` (rpm), `time_over_rating` (s above the 28.44 N
-/// rating), `min_D_r` (the margin of eq. 20), `final_leg` (int); and
-/// `message`, a list of str ("" for a completed run).
+/// rating), `min_D_r` (the margin of eq. 20), `final_leg` (int),
+/// `steady_thrust_max` (N), `enter_time` (s from which the position error
+/// stays within Table I's 0.5 m; NaN if outside at the end),
+/// `steady_current_estimate_error_max` (m/s, the compensated law's
+/// |c_hat - c|; NaN otherwise); and `message`, a list of str ("" for a
+/// completed run).
 ///
 /// The GIL is released while the batch runs; Ctrl-C stops it within a
 /// tenth of a second (KeyboardInterrupt). `progress`, if given, is called
@@ -273,6 +277,12 @@ fn metrics_dict<'py>(
     out.set_item("peak_thrust", f(|m| m.peak_thrust))?;
     out.set_item("peak_shaft_speed", f(|m| m.peak_shaft_speed))?;
     out.set_item("time_over_rating", f(|m| m.time_over_rating))?;
+    out.set_item("steady_thrust_max", f(|m| m.steady_thrust_max))?;
+    out.set_item("enter_time", f(|m| m.enter_time))?;
+    out.set_item(
+        "steady_current_estimate_error_max",
+        f(|m| m.steady_current_estimate_error_max),
+    )?;
     out.set_item("min_D_r", f(|m| m.min_d_r))?;
     let legs: Vec<i64> = results.iter().map(|(m, _)| m.final_leg as i64).collect();
     out.set_item("final_leg", legs.into_pyarray(py))?;

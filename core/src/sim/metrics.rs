@@ -4,7 +4,11 @@
 use crate::error::{ControlError, SimError};
 use crate::thruster::RATED_THRUST;
 
-use super::Simulation;
+use super::{ControlMode, Simulation};
+
+/// Table I's allowable error in linear displacements, m: the bound of
+/// [`RunMetrics::enter_time`].
+pub const POS_LIMIT: f64 = 0.5;
 
 /// How a run ended.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -59,6 +63,14 @@ pub struct RunMetrics {
     pub peak_thrust: f64,
     /// Largest shaft speed of either thruster, rpm.
     pub peak_shaft_speed: f64,
+    /// Largest thrust of either thruster in the steady window, N.
+    pub steady_thrust_max: f64,
+    /// The time from which the position error stays within [`POS_LIMIT`]
+    /// to the end of the run, s (NaN if it is outside at the end).
+    pub enter_time: f64,
+    /// Largest error of the compensated law's estimate of the current in
+    /// the steady window, `|c_hat - c|`, m/s (NaN for the other laws).
+    pub steady_current_estimate_error_max: f64,
     /// Time either thruster's thrust is above [`RATED_THRUST`], s (the
     /// steps above it, each counted for its length).
     pub time_over_rating: f64,
@@ -69,7 +81,9 @@ pub struct RunMetrics {
 }
 
 /// Runs `sim` from its current time to `stop_time` (s) and gives its
-/// metrics, the steady maxima over `steady` (s, from, to; inclusive).
+/// metrics, the steady maxima over `steady` (s, from, to; inclusive, to
+/// 1e-9 relative, so that a step's time that rounds below the window's
+/// start is in it).
 /// `keep_going` is asked every 1 024 steps; when it says no, the run
 /// stops there with [`StopReason::Cancelled`].
 pub fn run_metrics(
@@ -89,6 +103,9 @@ pub fn run_metrics(
         peak_pos_error: 0.0,
         peak_thrust: 0.0,
         peak_shaft_speed: 0.0,
+        steady_thrust_max: f64::NAN,
+        enter_time: f64::NAN,
+        steady_current_estimate_error_max: f64::NAN,
         time_over_rating: 0.0,
         min_d_r: f64::NAN,
         final_leg: sim.leg(),
@@ -98,6 +115,10 @@ pub fn run_metrics(
         m.stop_time = sim.time();
         m.error = Some(e);
     };
+    let compensated = sim.scenario().mode == ControlMode::Compensated;
+    let current = sim.scenario().current.earth();
+    let from = steady.0 - 1e-9 * libm::fmax(1.0, libm::fabs(steady.0));
+    let to = steady.1 + 1e-9 * libm::fmax(1.0, libm::fabs(steady.1));
     let n = libm::round((stop_time - sim.time()) / h).max(0.0) as u64;
     let mut i = 0u64;
     loop {
@@ -116,12 +137,23 @@ pub fn run_metrics(
         );
         m.peak_pos_error = libm::fmax(m.peak_pos_error, o.pos_error);
         m.min_d_r = libm::fmin(m.min_d_r, o.d_r);
-        if o.t >= steady.0 && o.t <= steady.1 {
+        if o.pos_error > POS_LIMIT {
+            m.enter_time = f64::NAN;
+        } else if m.enter_time.is_nan() {
+            m.enter_time = o.t;
+        }
+        if o.t >= from && o.t <= to {
             m.steady_pos_error_max = libm::fmax(m.steady_pos_error_max, o.pos_error);
             m.steady_heading_error_max = libm::fmax(
                 m.steady_heading_error_max,
                 libm::fabs(o.heading_error).to_degrees(),
             );
+            m.steady_thrust_max = libm::fmax(m.steady_thrust_max, thrust);
+            if compensated {
+                let e = libm::hypot(o.current_hat[0] - current[0], o.current_hat[1] - current[1]);
+                m.steady_current_estimate_error_max =
+                    libm::fmax(m.steady_current_estimate_error_max, e);
+            }
         }
         if i == n {
             break;
