@@ -1130,6 +1130,34 @@ test('a mission made by clicking, dragging and removing: planned path drawn, tra
   await page.close();
 });
 
+test('a five-point mission clicked at generic angles runs to its end with either law (it stopped at 1.01 s)', async () => {
+  const { page, errors } = await openPage();
+  await page.selectOption('#scenario', 'waypoints');
+  await drawn(page);
+  // No leg along an axis or a diagonal.
+  for (const [x, y] of [
+    [3, 7],
+    [97, 21],
+    [128, 83],
+    [61, 118],
+    [12, 70],
+  ])
+    await clickTrack(page, x, y);
+  assert.equal((await waypoints(page)).length, 5);
+  for (const law of ['backstepping', 'compensated']) {
+    await page.selectOption('#controller', law);
+    await page.click('#reset');
+    const duration = await page.evaluate(() => window.auvApp.sim.duration);
+    await runToEnd(page);
+    assert.equal(await message(page), null, law);
+    const r = await readouts(page);
+    assert.equal(r.t, duration, law);
+    assert.ok(r.pos_error < 1e-4, `${law}: position error ${r.pos_error} m at the end`);
+  }
+  assert.deepEqual(errors, []);
+  await page.close();
+});
+
 test('a link with a mission restores it; survey and zigzag start from the core; a refused mission is marked at its waypoint', async () => {
   const page = await browser.context.newPage();
   const errors = [];
