@@ -24,6 +24,8 @@ CASES = {
     "mission at 5.7 deg, compensated": {"scenario": "waypoints", "waypoints": "0, 0; 100, 10; 140, 60",
                                         "controller": "compensated", "tau_dis_v": 5.0},
     "survey, saturated": {"scenario": "survey", "saturate": True, "K2": 0.4},
+    "circle, a plant of its own": {"scenario": "circle", "controller": "compensated", "plant_own": True,
+                                   "plant_X_u": -2.12 * 1.2, "plant_N_r": -31.25 * 0.8, "plant_m": 42.0},
 }
 
 
@@ -161,3 +163,28 @@ def test_the_wheel_installs_and_runs_in_a_fresh_virtualenv(tmp_path):
             "print([str(r) for r in m['stop_reason']])")
     out = subprocess.run([str(py), "-c", code], check=True, capture_output=True, text=True, cwd=tmp_path)
     assert out.stdout.strip() == "['completed', 'completed', 'completed', 'completed']"
+
+
+def test_the_fmus_plant_of_its_own_is_the_cores(fmu_path):
+    """plant_own = true with every plant_* at its start (Table II) is the
+    run without it, bit for bit; plant_* set while plant_own = false is not
+    used, and exitInitializationMode says so; the FMU's plant 20 % off
+    gives what auvtrack's plant_* give."""
+    from auvfmu.session import Session
+
+    base = simulate_fmu(fmu_path, stop_time=100.0, output_interval=1.0, output=["x", "y", "pos_error"])
+    own = simulate_fmu(fmu_path, stop_time=100.0, output_interval=1.0, start_values={"plant_own": True},
+                       output=["x", "y", "pos_error"])
+    assert np.array_equal(base["x"], own["x"]) and np.array_equal(base["pos_error"], own["pos_error"])
+    s = Session(fmu_path)
+    s.fmu.setupExperiment(startTime=0.0)
+    s.fmu.enterInitializationMode()
+    s.set("plant_X_u", -3.0)
+    assert s.fmu.exitInitializationMode() == 1
+    assert s.messages == [(1, "logStatusWarning", "plant_X_u = -3 is ignored because plant_own = false")]
+    s.close()
+    fmu = simulate_fmu(fmu_path, stop_time=200.0, output_interval=0.5,
+                       start_values={"plant_own": True, "plant_X_u": -2.544}, output=["pos_error"])
+    ours = auvtrack.simulate(stop_time=200.0, output_interval=0.5, plant_X_u=-2.544)
+    assert np.array_equal(ours["pos_error"], fmu["pos_error"])
+    assert fmu["pos_error"][-1] > 1e-6  # the mismatch moves the paper's law off the circle

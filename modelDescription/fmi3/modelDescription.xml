@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="3.0"
   modelName="AuvTracking"
-  instantiationToken="{2ababdd8-081d-4e6b-b541-e25a84df0680}"
+  instantiationToken="{77ab9f63-bc63-4fd5-9e23-f8fb13f96e63}"
   description="JUBILEE AUV in the horizontal plane with a backstepping trajectory-tracking controller"
   author="the auv-tracking contributors"
   version="0.1.0"
@@ -249,6 +249,25 @@
     <Float64 name="jy_ref" valueReference="123" description="third time derivative of y_d" causality="input" variability="continuous" unit="m/s3" min="-10000.0" max="10000.0" start="0.0"/>
     <Float64 name="sx_ref" valueReference="124" description="fourth time derivative of x_d (snap)" causality="input" variability="continuous" unit="m/s4" min="-100000.0" max="100000.0" start="0.0"/>
     <Float64 name="sy_ref" valueReference="125" description="fourth time derivative of y_d (snap)" causality="input" variability="continuous" unit="m/s4" min="-100000.0" max="100000.0" start="0.0"/>
+    <Boolean name="plant_own" valueReference="126" description="the plant moves with coefficients of its own, plant_m .. plant_N_rr, while the law and its observer keep m .. N_rr as their model (a model error); false: the plant is the law's model and plant_m .. plant_N_rr are not used" causality="parameter" variability="fixed" initial="exact" start="false"/>
+    <Float64 name="plant_m" valueReference="127" description="mass of the plant alone (plant_own = true); m is the law's model" causality="parameter" variability="fixed" initial="exact" unit="kg" min="0.0" max="1000000.0" start="39.0"/>
+    <Float64 name="plant_Iz" valueReference="128" description="yaw moment of inertia of the plant alone (plant_own = true); Iz is the law's model" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" min="0.0" max="1000000.0" start="3.7"/>
+    <Float64 name="plant_xg" valueReference="129" description="centre of gravity of the plant alone (plant_own = true); xg is the law's model" causality="parameter" variability="fixed" initial="exact" unit="m" min="-100.0" max="100.0" start="0.0"/>
+    <Float64 name="plant_X_udot" valueReference="130" description="added mass in surge of the plant alone (plant_own = true); X_udot is the law's model" causality="parameter" variability="fixed" initial="exact" unit="kg" min="-1000000.0" max="1000000.0" start="-1.17"/>
+    <Float64 name="plant_Y_vdot" valueReference="131" description="added mass in sway of the plant alone (plant_own = true); Y_vdot is the law's model" causality="parameter" variability="fixed" initial="exact" unit="kg" min="-1000000.0" max="1000000.0" start="-34.84"/>
+    <Float64 name="plant_Y_rdot" valueReference="132" description="added mass of the plant alone (plant_own = true); Y_rdot is the law's model" causality="parameter" variability="fixed" initial="exact" unit="kg.m" min="-1000000.0" max="1000000.0" start="1.04"/>
+    <Float64 name="plant_N_vdot" valueReference="133" description="added inertia of the plant alone (plant_own = true); N_vdot is the law's model" causality="parameter" variability="fixed" initial="exact" unit="kg.m" min="-1000000.0" max="1000000.0" start="-1.04"/>
+    <Float64 name="plant_N_rdot" valueReference="134" description="added inertia in yaw of the plant alone (plant_own = true); N_rdot is the law's model" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" min="-1000000.0" max="1000000.0" start="-2.66"/>
+    <Float64 name="plant_X_u" valueReference="135" description="surge linear drag of the plant alone (plant_own = true); X_u is the law's model" causality="parameter" variability="fixed" initial="exact" unit="kg/s" min="-1000000.0" max="1000000.0" start="-2.12"/>
+    <Float64 name="plant_X_uu" valueReference="136" description="surge quadratic drag of the plant alone (plant_own = true); X_uu is the law's model" causality="parameter" variability="fixed" initial="exact" unit="kg/m" min="-1000000.0" max="1000000.0" start="-7.41"/>
+    <Float64 name="plant_Y_v" valueReference="137" description="sway linear drag of the plant alone (plant_own = true); Y_v is the law's model" causality="parameter" variability="fixed" initial="exact" unit="kg/s" min="-1000000.0" max="1000000.0" start="-62.45"/>
+    <Float64 name="plant_Y_r" valueReference="138" description="sway force from yaw rate of the plant alone (plant_own = true); Y_r is the law's model" causality="parameter" variability="fixed" initial="exact" unit="kg.m/s" min="-1000000.0" max="1000000.0" start="0.12"/>
+    <Float64 name="plant_Y_vv" valueReference="139" description="sway quadratic drag of the plant alone (plant_own = true); Y_vv is the law's model" causality="parameter" variability="fixed" initial="exact" unit="kg/m" min="-1000000.0" max="1000000.0" start="-112.21"/>
+    <Float64 name="plant_Y_rr" valueReference="140" description="sway quadratic force of the plant alone (plant_own = true); Y_rr is the law's model" causality="parameter" variability="fixed" initial="exact" unit="kg.m" min="-1000000.0" max="1000000.0" start="0.25"/>
+    <Float64 name="plant_N_v" valueReference="141" description="yaw moment from sway velocity of the plant alone (plant_own = true); N_v is the law's model" causality="parameter" variability="fixed" initial="exact" unit="kg.m/s" min="-1000000.0" max="1000000.0" start="12.0"/>
+    <Float64 name="plant_N_r" valueReference="142" description="yaw linear drag of the plant alone (plant_own = true); N_r is the law's model" causality="parameter" variability="fixed" initial="exact" unit="kg.m2/s" min="-1000000.0" max="1000000.0" start="-31.25"/>
+    <Float64 name="plant_N_vv" valueReference="143" description="yaw quadratic moment of the plant alone (plant_own = true); N_vv is the law's model" causality="parameter" variability="fixed" initial="exact" unit="kg" min="-1000000.0" max="1000000.0" start="2.24"/>
+    <Float64 name="plant_N_rr" valueReference="144" description="yaw quadratic drag of the plant alone (plant_own = true); N_rr is the law's model" causality="parameter" variability="fixed" initial="exact" unit="kg.m2" min="-1000000.0" max="1000000.0" start="-59.75"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="53" dependencies=""/>

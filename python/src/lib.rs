@@ -8,7 +8,7 @@ use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 use std::time::{Duration, Instant};
 
 use auv_core::sim::{run_metrics, RunMetrics, StopReason};
-use auv_core::{ControlMode, VehicleParams};
+use auv_core::ControlMode;
 use auv_fmu::model::units::RAD_S_PER_RPM;
 use auv_fmu::model::variables::{vr, Kind, VARIABLES};
 use fmi_layer::fmi2::{Causality, Value};
@@ -298,9 +298,9 @@ fn metrics_dict<'py>(
 /// dicts: `name`, `causality` (parameter, input, output), `type` (Real,
 /// Integer, Boolean, String), `unit` (SI; None for a number), `start`,
 /// `min`, `max` (None where the FMU has none), `description` (a
-/// selector's with its items: `1 circle, 2 sinusoid, ...`). The FMU's
-/// variables, from the core's vocabulary, then the plant-only
-/// coefficients `plant_<name>` (start None: the law's model).
+/// selector's with its items: `1 circle, 2 sinusoid, ...`): the FMU's
+/// variables, from the core's vocabulary, the plant-only coefficients
+/// `plant_own`, `plant_m` .. `plant_N_rr` among them.
 #[pyfunction]
 fn variables(py: Python<'_>) -> PyResult<Bound<'_, PyList>> {
     let list = PyList::empty(py);
@@ -331,24 +331,6 @@ fn variables(py: Python<'_>) -> PyResult<Bound<'_, PyList>> {
         d.set_item("min", v.min)?;
         d.set_item("max", v.max)?;
         d.set_item("description", v.full_description().as_ref())?;
-        list.append(d)?;
-    }
-    for (i, f) in VehicleParams::FIELDS.iter().enumerate() {
-        let d = PyDict::new(py);
-        d.set_item("name", VehicleParams::PLANT_NAMES[i])?;
-        d.set_item("causality", "parameter")?;
-        d.set_item("type", "Real")?;
-        d.set_item("unit", f.unit)?;
-        d.set_item("start", py.None())?;
-        d.set_item("min", py.None())?;
-        d.set_item("max", py.None())?;
-        d.set_item(
-            "description",
-            format!(
-                "{} of the plant alone (default: {}, the law's model)",
-                f.description, f.name
-            ),
-        )?;
         list.append(d)?;
     }
     Ok(list)

@@ -4,7 +4,7 @@
 
 use auv_core::{Scenario, Simulation, VehicleParams};
 use auv_fmu::model::values::{param_error, Values};
-use auv_fmu::model::variables::{Kind, Var, VARIABLES};
+use auv_fmu::model::variables::{vr, Kind, Var, VARIABLES};
 use fmi_layer::fmi2::{Causality, FmuError, Value};
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
@@ -21,44 +21,30 @@ pub enum Given {
     Text(String),
 }
 
-/// Where a spec's name leads.
-#[derive(Clone, Copy, Debug)]
-enum Target {
-    /// An FMU variable (a parameter or an input).
-    Var(&'static Var),
-    /// A plant-only coefficient, by its index in `VehicleParams::FIELDS`.
-    Plant(usize),
-}
-
-/// A spec's name, its target, and its value for one run or for each.
+/// A spec's name, its variable, and its value for one run or for each.
 #[derive(Debug)]
 struct Column {
-    name: String,
-    target: Target,
+    var: &'static Var,
     values: Vec<Given>,
     per_run: bool,
 }
 
-/// Every run of a study, checked: its FMU values and its plant.
+/// Every run of a study, checked: its FMU values.
 pub struct Runs {
-    /// The FMU's values of each run, and the plant's coefficients where
-    /// the run sets any.
-    pub runs: Vec<(Values, Option<VehicleParams>)>,
+    /// The FMU's values of each run.
+    pub runs: Vec<Values>,
 }
 
 fn value_error(msg: impl Into<String>) -> PyErr {
     PyValueError::new_err(msg.into())
 }
 
-/// The variable or plant coefficient called `name`, if a spec may set it.
-fn target(name: &str) -> Option<Target> {
-    if let Some(i) = VehicleParams::PLANT_NAMES.iter().position(|&n| n == name) {
-        return Some(Target::Plant(i));
-    }
+/// The variable called `name`, if a spec may set it (a parameter or an
+/// input).
+fn target(name: &str) -> Option<&'static Var> {
     VARIABLES
         .iter()
         .find(|v| v.name == name && matches!(v.causality, Causality::Parameter | Causality::Input))
-        .map(Target::Var)
 }
 
 /// A Python scalar as a [`Given`].
@@ -81,7 +67,7 @@ fn given(name: &str, v: &Bound<'_, PyAny>) -> PyResult<Given> {
 /// The column of spec `name` = `v`: a scalar for every run, or a 1-D
 /// sequence (list, tuple, numpy array) with one value per run.
 fn column(name: &str, v: &Bound<'_, PyAny>) -> PyResult<Column> {
-    let target = target(name).ok_or_else(|| {
+    let var = target(name).ok_or_else(|| {
         value_error(format!(
             "{name}: no such parameter or input (auvtrack.variables() lists them)"
         ))
@@ -101,8 +87,7 @@ fn column(name: &str, v: &Bound<'_, PyAny>) -> PyResult<Column> {
         (values, true)
     };
     Ok(Column {
-        name: name.to_owned(),
-        target,
+        var,
         values,
         per_run,
     })
@@ -138,7 +123,10 @@ fn fmu_value(var: &Var, given: &Given) -> Result<Value, String> {
 impl Runs {
     /// The runs of `specs`, every one checked (the FMU's checks of each
     /// value, the core's of the scenario they make); the first refusal
-    /// names the variable and the run. Nothing is run.
+    /// names the variable and the run. Nothing is run. A plant
+    /// coefficient `plant_<name>` given without `plant_own` gives the
+    /// plant coefficients of its own: `plant_own` is set, and those not
+    /// given take the law's values of the run.
     pub fn from_specs(specs: Option<&Bound<'_, PyDict>>) -> PyResult<Self> {
         let mut columns = Vec::new();
         if let Some(specs) = specs {
@@ -152,11 +140,11 @@ impl Runs {
         let mut n: Option<(usize, &str)> = None;
         for c in columns.iter().filter(|c| c.per_run) {
             match n {
-                None => n = Some((c.values.len(), &c.name)),
+                None => n = Some((c.values.len(), c.var.name)),
                 Some((len, first)) if len != c.values.len() => {
                     return Err(value_error(format!(
                         "{} has {} values but {first} has {len}: every per-run spec needs the same length",
-                        c.name,
+                        c.var.name,
                         c.values.len()
                     )))
                 }
@@ -167,74 +155,62 @@ impl Runs {
         if count == 0 {
             return Err(value_error("the per-run specs are empty: no run to make"));
         }
+        let plant = vr::PLANT..vr::PLANT + VehicleParams::FIELDS.len() as u32;
+        let given = |v: u32| columns.iter().any(|c| c.var.vr == v);
+        let own_plant = plant.clone().any(given) && !given(vr::PLANT_OWN);
         let mut runs = Vec::with_capacity(count);
         for i in 0..count {
+            let refused = |msg: String| value_error(format!("run {i}: {msg}"));
             let mut values = Values::start();
-            let mut plant: Option<VehicleParams> = None;
-            let mut plant_set = Vec::new();
             for c in &columns {
                 let g = &c.values[if c.per_run { i } else { 0 }];
-                let refused = |msg: String| value_error(format!("run {i}: {msg}"));
-                match c.target {
-                    Target::Var(var) => match (var.kind, g) {
-                        (Kind::Text(_), Given::Text(t)) => {
-                            values.set_text(t).map_err(|e| refused(e.message))?
-                        }
-                        (Kind::Text(_), g) => {
-                            return Err(refused(format!("{} = {g:?}: expected a str", var.name)))
-                        }
-                        _ => {
-                            let v = fmu_value(var, g).map_err(&refused)?;
-                            values.set(var.vr, v).map_err(|e| refused(e.message))?
-                        }
-                    },
-                    Target::Plant(k) => match g {
-                        Given::Number(x) => plant_set.push((k, *x)),
-                        g => return Err(refused(format!("{} = {g:?}: expected a number", c.name))),
-                    },
+                let var = c.var;
+                match (var.kind, g) {
+                    (Kind::Text(_), Given::Text(t)) => {
+                        values.set_text(t).map_err(|e| refused(e.message))?
+                    }
+                    (Kind::Text(_), g) => {
+                        return Err(refused(format!("{} = {g:?}: expected a str", var.name)))
+                    }
+                    _ => {
+                        let v = fmu_value(var, g).map_err(&refused)?;
+                        values.set(var.vr, v).map_err(|e| refused(e.message))?
+                    }
                 }
             }
-            if !plant_set.is_empty() {
-                // The plant starts from the law's model of this run.
-                let base = values
-                    .scenario()
-                    .map_err(|e| value_error(format!("run {i}: {}", e.message)))?
-                    .vehicle;
-                let mut p = base;
-                for (k, x) in plant_set {
-                    p.set(VehicleParams::FIELDS[k].name, x).expect("a field");
+            if own_plant {
+                values
+                    .set(vr::PLANT_OWN, Value::Boolean(true))
+                    .map_err(|e| refused(e.message))?;
+                for (k, p) in plant.clone().enumerate() {
+                    if !given(p) {
+                        let law = values.get(vr::VEHICLE + k as u32);
+                        values.set(p, law).map_err(|e| refused(e.message))?;
+                    }
                 }
-                plant = Some(p);
             }
-            let run = (values, plant);
-            scenario_of(&run).map_err(|e| value_error(format!("run {i}: {}", e.message)))?;
-            runs.push(run);
+            scenario_of(&values).map_err(|e| refused(e.message))?;
+            runs.push(values);
         }
         Ok(Self { runs })
     }
 }
 
 /// The checked scenario of a run.
-pub fn scenario_of(run: &(Values, Option<VehicleParams>)) -> Result<Scenario, FmuError> {
-    let (values, plant) = run;
+pub fn scenario_of(values: &Values) -> Result<Scenario, FmuError> {
     if values.external() {
         return Err(FmuError::refused(
             "scenario = external takes its reference as inputs over time; \
              run it through the FMU",
         ));
     }
-    let scenario = Scenario {
-        plant: *plant,
-        ..values.scenario()?
-    };
-    scenario.validate().map_err(|e| param_error(&e))?;
-    Ok(scenario)
+    values.scenario()
 }
 
 /// The simulation of a run at its start, as the FMU builds it.
-pub fn simulation(run: &(Values, Option<VehicleParams>)) -> Result<Simulation, FmuError> {
-    let mut sim = Simulation::new(scenario_of(run)?).map_err(|e| param_error(&e))?;
-    let (tau_u, tau_r) = run.0.open_loop();
+pub fn simulation(values: &Values) -> Result<Simulation, FmuError> {
+    let mut sim = Simulation::new(scenario_of(values)?).map_err(|e| param_error(&e))?;
+    let (tau_u, tau_r) = values.open_loop();
     sim.set_open_loop(tau_u, tau_r)
         .map_err(|e| param_error(&e))?;
     Ok(sim)

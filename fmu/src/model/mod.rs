@@ -23,6 +23,7 @@ use fmi_layer::fmi2::{
     StepOutcome, Value, Warnings,
 };
 pub use state::AuvState;
+use state::VarSet;
 use units::RAD_S_PER_RPM;
 use values::{param_error, Values};
 pub use variables::GUID;
@@ -67,13 +68,10 @@ pub struct AuvModel {
     /// Whether a thruster was at its limit at the current communication
     /// point (for the warning when one reaches it).
     saturated: bool,
-    /// The variables the host set before initialization ended, bit `vr`
-    /// (for the warning about values that are not used).
-    set_by_host: u128,
+    /// The variables the host set before initialization ended (for the
+    /// warning about values that are not used).
+    set_by_host: VarSet,
 }
-
-// Every variable has a bit in `AuvModel::set_by_host`.
-const _: () = assert!(vr::COUNT <= u128::BITS as usize);
 
 /// Index in the core's `Outputs::to_array` of the Real output `vr`.
 const fn output_index(vr: u32) -> usize {
@@ -217,7 +215,7 @@ impl Model for AuvModel {
             stop_time: None,
             outputs_fresh: false,
             saturated: false,
-            set_by_host: 0,
+            set_by_host: VarSet::EMPTY,
         }
     }
 
@@ -246,7 +244,7 @@ impl Model for AuvModel {
         self.sim = Some(sim);
         self.outputs_fresh = false;
         let warnings = (0..vr::COUNT as u32)
-            .filter(|&v| self.set_by_host & (1 << v) != 0)
+            .filter(|&v| self.set_by_host.contains(v))
             .filter_map(|v| {
                 let why = self.values.unused_because(v)?;
                 let name = VARIABLES[v as usize].name;
@@ -296,7 +294,7 @@ impl Model for AuvModel {
         } else {
             self.sim = None;
             for &(v, _) in changes {
-                self.set_by_host |= 1 << v;
+                self.set_by_host.insert(v);
             }
         }
         self.values = values;
@@ -339,7 +337,7 @@ impl Model for AuvModel {
         }
         self.sim = None;
         for (v, _) in changes {
-            self.set_by_host |= 1 << v;
+            self.set_by_host.insert(*v);
         }
         self.values = values;
         self.outputs_fresh = false;

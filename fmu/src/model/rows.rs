@@ -261,6 +261,40 @@ pub(super) const fn vehicle(i: usize) -> Var {
     }
 }
 
+/// Plant-only coefficient `i` ([`VehicleParams::PLANT_NAMES`]): the unit,
+/// start value and bounds of vehicle parameter `i`, used by the plant
+/// alone when `plant_own` is true.
+pub(super) const fn plant(i: usize) -> Var {
+    let mut v = vehicle(i);
+    v.name = VehicleParams::PLANT_NAMES[i];
+    v.vr = vr::PLANT + i as u32;
+    v.description = PLANT_DESCRIPTIONS[i];
+    v
+}
+
+/// The descriptions of the plant-only coefficients, in the order of
+/// [`VehicleParams::FIELDS`].
+const PLANT_DESCRIPTIONS: [&str; 18] = [
+    "mass of the plant alone (plant_own = true); m is the law's model",
+    "yaw moment of inertia of the plant alone (plant_own = true); Iz is the law's model",
+    "centre of gravity of the plant alone (plant_own = true); xg is the law's model",
+    "added mass in surge of the plant alone (plant_own = true); X_udot is the law's model",
+    "added mass in sway of the plant alone (plant_own = true); Y_vdot is the law's model",
+    "added mass of the plant alone (plant_own = true); Y_rdot is the law's model",
+    "added inertia of the plant alone (plant_own = true); N_vdot is the law's model",
+    "added inertia in yaw of the plant alone (plant_own = true); N_rdot is the law's model",
+    "surge linear drag of the plant alone (plant_own = true); X_u is the law's model",
+    "surge quadratic drag of the plant alone (plant_own = true); X_uu is the law's model",
+    "sway linear drag of the plant alone (plant_own = true); Y_v is the law's model",
+    "sway force from yaw rate of the plant alone (plant_own = true); Y_r is the law's model",
+    "sway quadratic drag of the plant alone (plant_own = true); Y_vv is the law's model",
+    "sway quadratic force of the plant alone (plant_own = true); Y_rr is the law's model",
+    "yaw moment from sway velocity of the plant alone (plant_own = true); N_v is the law's model",
+    "yaw linear drag of the plant alone (plant_own = true); N_r is the law's model",
+    "yaw quadratic moment of the plant alone (plant_own = true); N_vv is the law's model",
+    "yaw quadratic drag of the plant alone (plant_own = true); N_rr is the law's model",
+];
+
 /// Thruster parameter `i` of `Thrusters::FIELDS`, with its unit, start
 /// value, bounds and description as given (`k_thrust` is in SI units
 /// here, N/(rad/s)², not in the core's N/rpm²).

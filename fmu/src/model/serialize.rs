@@ -6,8 +6,8 @@
 //! every variable that is not computed (output or local) in value-reference order
 //!   (Real: f64, Integer: i32, Boolean: u8),
 //! u8 simulation flag, f64 t_offset, u64 steps, STATE_LEN x f64 state (0 if none),
-//! u8 saturated flag, u128 mask of the variables set by the host before
-//!   initialization ended (bit = value reference),
+//! u8 saturated flag, VAR_WORDS x u64 mask of the variables set by the host
+//!   before initialization ended (value reference v: word v / 64, bit v % 64),
 //! f64 the path parameter at which the external reference's segment was
 //!   given (0 without one),
 //! u32 length of the text of `waypoints` in bytes, then MAX_TEXT bytes: the
@@ -28,7 +28,7 @@ use auv_core::sim::{State, STATE_LEN};
 use auv_core::Snapshot;
 
 use super::mission::MAX_TEXT;
-use super::state::AuvState;
+use super::state::{AuvState, VarSet, VAR_WORDS};
 use super::values::Values;
 use super::variables::{vr, Kind, VARIABLES};
 use fmi_layer::fmi2::serial::Reader;
@@ -40,8 +40,10 @@ use fmi_layer::fmi2::{ModelState, Value};
 /// 128-bit mask; 5 also the waypoint missions' `cruise_speed` and
 /// `turn_radius` and the String `waypoints`; 6 also the external
 /// reference's inputs (among the values) and its segment's time; 7 also
-/// its snap inputs sx_ref, sy_ref (among the values).
-pub const FORMAT: u32 = 7;
+/// its snap inputs sx_ref, sy_ref (among the values); 8 also the plant's
+/// own coefficients plant_own, plant_m .. plant_N_rr (among the values)
+/// and a mask of three 64-bit words.
+pub const FORMAT: u32 = 8;
 
 /// Bytes of one variable's value, 0 for outputs (not saved).
 const fn value_size(i: usize) -> usize {
@@ -93,12 +95,12 @@ pub mod at {
     pub const STATE: usize = STEPS + 8;
     /// `u8` saturated flag.
     pub const SATURATED: usize = STATE + STATE_LEN * 8;
-    /// `u128` mask of the variables set by the host before
+    /// `VAR_WORDS` x `u64` mask of the variables set by the host before
     /// initialization ended.
     pub const SET_BY_HOST: usize = SATURATED + 1;
     /// `f64` the path parameter at which the external reference's
     /// segment was given.
-    pub const REFERENCE_START: usize = SET_BY_HOST + 16;
+    pub const REFERENCE_START: usize = SET_BY_HOST + 8 * super::VAR_WORDS;
     /// `u32` length of the text of `waypoints`, bytes.
     pub const TEXT_LEN: usize = REFERENCE_START + 8;
     /// The text, [`MAX_TEXT`](super::MAX_TEXT) bytes, zero after it.
@@ -109,12 +111,12 @@ pub mod at {
 pub const SIZE: usize = at::TEXT + MAX_TEXT;
 
 /// The bits of the variables a host can set (those that are not computed).
-const SETTABLE: u128 = {
-    let mut mask = 0;
+const SETTABLE: VarSet = {
+    let mut mask = VarSet::EMPTY;
     let mut i = 0;
     while i < VARIABLES.len() {
         if !VARIABLES[i].causality.computed() {
-            mask |= 1 << i;
+            mask = mask.with(i as u32);
         }
         i += 1;
     }
@@ -149,7 +151,10 @@ pub fn write(s: &AuvState, out: &mut Vec<u8>) {
     out.extend(snap.steps.to_le_bytes());
     snap.x.iter().for_each(|x| out.extend(x.to_le_bytes()));
     out.push(u8::from(s.saturated));
-    out.extend(s.set_by_host.to_le_bytes());
+    s.set_by_host
+        .0
+        .iter()
+        .for_each(|w| out.extend(w.to_le_bytes()));
     out.extend(s.reference_start.to_le_bytes());
     let text = s.values.text().as_bytes();
     out.extend((text.len() as u32).to_le_bytes());
@@ -187,7 +192,7 @@ pub fn read(bytes: &[u8], state: ModelState) -> Result<AuvState, String> {
     let steps = r.u64();
     let x = State::from_fn(|_, _| r.f64());
     let saturated = r.flag("saturated")?;
-    let set_by_host = r.u128();
+    let set_by_host = VarSet(core::array::from_fn(|_| r.u64()));
     let reference_start = r.f64();
     let text_len = r.u32() as usize;
     let text = &bytes[at::TEXT..];
@@ -199,9 +204,9 @@ pub fn read(bytes: &[u8], state: ModelState) -> Result<AuvState, String> {
     let text = std::str::from_utf8(&text[..text_len])
         .map_err(|_| "text of waypoints is not UTF-8".to_owned())?;
     values.set_text(text).map_err(|e| e.message)?;
-    if set_by_host & !SETTABLE != 0 {
+    if let Some(v) = set_by_host.first_not_in(&SETTABLE) {
         return Err(format!(
-            "mask of values set {set_by_host:#x} names an output or a local"
+            "mask of values set names an output or a local (value reference {v})"
         ));
     }
     check_machine(state, has_sim)?;
@@ -344,14 +349,21 @@ mod tests {
         let mut s = stepped().save();
         s.stop_time = Some(500.0);
         // A bit past the first 64: the mask has one for every variable.
-        let mask = 1 << vr::SATURATE | 1 << (vr::CURRENT + 1);
+        let mask = VarSet::EMPTY
+            .with(vr::SATURATE)
+            .with(vr::CURRENT + 1)
+            .with(vr::PLANT + 17);
         s.set_by_host = mask;
         s.values.set(vr::CURRENT, Value::Real(0.25)).unwrap();
         s.values.set(vr::CURRENT + 1, Value::Real(-2.0)).unwrap();
         let bytes = sealed(&s, ModelState::StepComplete);
         let f64_at = |at: usize| f64::from_le_bytes(bytes[at..at + 8].try_into().unwrap());
         let u64_at = |at: usize| u64::from_le_bytes(bytes[at..at + 8].try_into().unwrap());
-        let u128_at = |at: usize| u128::from_le_bytes(bytes[at..at + 16].try_into().unwrap());
+        let mask_at = |at: usize| {
+            VarSet(core::array::from_fn(|i| {
+                u64::from_le_bytes(bytes[at + 8 * i..at + 8 * i + 8].try_into().unwrap())
+            }))
+        };
         let snap = s.sim.unwrap();
         assert_eq!(f64_at(field(at::TIME)), 1.0);
         assert_eq!(f64_at(field(at::START_TIME)), 0.0);
@@ -369,7 +381,7 @@ mod tests {
         assert_eq!(f64_at(field(at::STATE) + 8 * 3), snap.x[3]);
         assert_eq!(f64_at(field(at::STATE) + 8 * 14), snap.x[14]);
         assert_eq!(bytes[field(at::SATURATED)], 0);
-        assert_eq!(u128_at(field(at::SET_BY_HOST)), mask);
+        assert_eq!(mask_at(field(at::SET_BY_HOST)), mask);
         let text = s.values.text().as_bytes();
         let len = u32::from_le_bytes(bytes[field(at::TEXT_LEN)..][..4].try_into().unwrap());
         assert_eq!(len as usize, text.len());
@@ -422,14 +434,16 @@ mod tests {
                 "names an output",
                 Box::new(|b| {
                     let mask = field(at::SET_BY_HOST);
-                    b[mask..mask + 16].copy_from_slice(&(1u128 << vr::FIRST_OUTPUT).to_le_bytes());
+                    let v = vr::FIRST_OUTPUT as usize;
+                    b[mask + 8 * (v / 64) + (v % 64) / 8] |= 1 << (v % 8);
                 }),
             ),
             (
                 "names an output or a local",
                 Box::new(|b| {
                     let mask = field(at::SET_BY_HOST);
-                    b[mask..mask + 16].copy_from_slice(&(1u128 << vr::EXTENSION).to_le_bytes());
+                    let v = vr::EXTENSION as usize;
+                    b[mask + 8 * (v / 64) + (v % 64) / 8] |= 1 << (v % 8);
                 }),
             ),
             (
@@ -445,7 +459,7 @@ mod tests {
                 Box::new(f64_at(value_at(vr::observer(3)), -0.5)),
             ),
             (
-                "format version 6, this FMU reads version 7",
+                "format version 6, this FMU reads version 8",
                 Box::new(|b| b[VERSION_AT] = 6),
             ),
             (

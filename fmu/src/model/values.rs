@@ -219,6 +219,9 @@ impl Values {
                 .boolean(vr::START_ON_REFERENCE)
                 .then(|| "start_on_reference = true".to_owned());
         }
+        if (vr::PLANT..vr::PLANT + VehicleParams::FIELDS.len() as u32).contains(&vr) {
+            return (!self.boolean(vr::PLANT_OWN)).then(|| "plant_own = false".to_owned());
+        }
         if circle.contains(&vr) || sinusoid.contains(&vr) {
             let preset = self.preset().ok()?;
             let used = preset.is_some_and(|preset| {
@@ -289,6 +292,14 @@ impl Values {
         for (i, f) in VehicleParams::FIELDS.iter().enumerate() {
             vehicle.set(f.name, r(vr::VEHICLE + i as u32));
         }
+        // The plant's own coefficients, when it has them (plant_own).
+        let plant = self.boolean(vr::PLANT_OWN).then(|| {
+            let mut p = VehicleParams::JUBILEE;
+            for (i, f) in VehicleParams::FIELDS.iter().enumerate() {
+                p.set(f.name, r(vr::PLANT + i as u32));
+            }
+            p
+        });
         let mut gains = Gains::DEFAULT;
         for (i, f) in Gains::FIELDS.iter().enumerate() {
             gains.set(f.name, r(vr::GAINS + i as u32));
@@ -306,7 +317,7 @@ impl Values {
         };
         let scenario = Scenario {
             vehicle,
-            plant: None,
+            plant,
             gains,
             trajectory,
             thrusters: Thrusters {

@@ -107,7 +107,7 @@ impl Var {
 pub const MODEL_IDENTIFIER: &str = "AuvTracking";
 
 /// The GUID of this model interface; changes whenever the variables change.
-pub const GUID: &str = "{2ababdd8-081d-4e6b-b541-e25a84df0680}";
+pub const GUID: &str = "{77ab9f63-bc63-4fd5-9e23-f8fb13f96e63}";
 
 /// Value references, by name. Those of the first release (0 to 90) never
 /// move, since hosts connect by them: variables added since take new value
@@ -236,8 +236,13 @@ pub mod vr {
         }
         d
     };
+    /// Whether the plant has coefficients of its own (Boolean parameter).
+    pub const PLANT_OWN: u32 = 126;
+    /// First of the 18 plant-only coefficients plant_m .. plant_N_rr, in
+    /// the order of `VehicleParams::FIELDS`.
+    pub const PLANT: u32 = 127;
     /// Number of variables.
-    pub const COUNT: usize = 126;
+    pub const COUNT: usize = 145;
 
     /// Value references of the core's Real outputs, in the order of
     /// [`super::OUTPUT_NAMES`].
@@ -456,6 +461,25 @@ pub static VARIABLES: [Var; vr::COUNT] = [
     reference_input(7),
     snap_input(0),
     snap_input(1),
+    boolean("plant_own", vr::PLANT_OWN, Parameter, Fixed, Some(Value::Boolean(false)), "the plant moves with coefficients of its own, plant_m .. plant_N_rr, while the law and its observer keep m .. N_rr as their model (a model error); false: the plant is the law's model and plant_m .. plant_N_rr are not used"),
+    plant(0),
+    plant(1),
+    plant(2),
+    plant(3),
+    plant(4),
+    plant(5),
+    plant(6),
+    plant(7),
+    plant(8),
+    plant(9),
+    plant(10),
+    plant(11),
+    plant(12),
+    plant(13),
+    plant(14),
+    plant(15),
+    plant(16),
+    plant(17),
 ];
 
 /// The names of the external reference's inputs, `PathSample::FIELDS`.

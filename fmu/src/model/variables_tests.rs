@@ -64,7 +64,12 @@ fn value_references_are_indices_and_names_unique() {
     );
     assert_eq!(vr::WAYPOINTS + 1, vr::REFERENCE_INPUT);
     assert_eq!(vr::REFERENCE_INPUT + 8, vr::SNAP_INPUT);
-    assert_eq!(vr::SNAP_INPUT as usize + 2, vr::COUNT);
+    assert_eq!(vr::SNAP_INPUT + 2, vr::PLANT_OWN);
+    assert_eq!(vr::PLANT_OWN + 1, vr::PLANT);
+    assert_eq!(
+        vr::PLANT as usize + auv_core::VehicleParams::FIELDS.len(),
+        vr::COUNT
+    );
 }
 
 /// Hosts connect by value reference: the variables of the first release
@@ -139,7 +144,26 @@ fn the_first_releases_value_references_did_not_move() {
             "jx_ref",
             "jy_ref",
             "sx_ref",
-            "sy_ref"
+            "sy_ref",
+            "plant_own",
+            "plant_m",
+            "plant_Iz",
+            "plant_xg",
+            "plant_X_udot",
+            "plant_Y_vdot",
+            "plant_Y_rdot",
+            "plant_N_vdot",
+            "plant_N_rdot",
+            "plant_X_u",
+            "plant_X_uu",
+            "plant_Y_v",
+            "plant_Y_r",
+            "plant_Y_vv",
+            "plant_Y_rr",
+            "plant_N_v",
+            "plant_N_r",
+            "plant_N_vv",
+            "plant_N_rr"
         ]
     );
 }
