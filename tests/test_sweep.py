@@ -21,6 +21,7 @@ import pytest
 pytest.importorskip("dask.distributed")
 
 import sweep  # noqa: E402  (tools/ is on the path: tests/conftest.py)
+import sweep_batch  # noqa: E402
 import sweep_run  # noqa: E402
 import sweep_studies  # noqa: E402
 from dask.distributed import Client  # noqa: E402
@@ -82,6 +83,36 @@ def test_study_covers_stops_and_all_kinds(serial):
     assert all(r["current_speed_mps"] == 0 for r in mc if r["group"] == "nominal")
 
 
+def assert_agreeing_rows(a, b):
+    """The same rows, as the two engines give them: every field equal, the
+    floats to 1e-12 relative (the shaft-speed peaks differ in their last
+    bit: the FMU engine converts the FMU's rad/s back to rpm)."""
+    assert len(a) == len(b)
+    for ra, rb in zip(a, b):
+        assert list(ra) == list(rb)
+        assert sweep_batch.agree(ra, rb), f"run {ra['run_id']}: " + ", ".join(
+            f"{k} {ra[k]!r} vs {rb[k]!r}" for k in ra if not sweep_batch.agree({k: ra[k]}, {k: rb[k]}))
+
+
+def test_the_engines_give_the_same_rows(info):
+    """About 200 specs of both studies (gain maps with their margin stops;
+    Monte Carlo draws in both modes, the plant-only errors among them, with
+    all three kinds of disturbance, the slowly varying one set at every
+    communication point, and currents): auvtrack.run_batch gives the rows
+    the FMU gives run by run."""
+    g_specs, _ = sweep_studies.gains_study(info, 120)
+    m_specs, _ = sweep_studies.montecarlo_study(info, 96, seed=11)
+    specs = g_specs[::2] + m_specs
+    assert len(specs) >= 150
+    assert any(s["plant_delta"] for s in specs) and any(s["disturbance"] and any(s["disturbance"]["amp"]) for s in specs)
+    fmu = [sweep_run.run(s, info.data) for s in specs]
+    ours = sweep_batch.run_chunk(specs, info.data, threads=2)
+    stops = [r["stop_reason"] for r in fmu]
+    assert "margin" in stops and "completed" in stops
+    for s, a, b in zip(specs, ours, fmu):
+        assert sweep_batch.agree(a, b), (s["run_id"], a, b)
+
+
 def test_distributed_rows_equal_serial_rows(study, serial, info, tmp_path):
     specs, rows = study
     with sweep.local_cluster(2) as cluster, Client(cluster) as client:
@@ -90,9 +121,11 @@ def test_distributed_rows_equal_serial_rows(study, serial, info, tmp_path):
         assert len(set(pids.values())) == 2 and os.getpid() not in pids.values()
         results = sweep.run_dask(client, specs, info.data, show_progress=False)
         batched = sweep.run_dask(client, specs, info.data, show_progress=False, batch=3)
+        chunked = sweep.run_dask(client, specs, info.data, show_progress=False, batch=5, engine="auvtrack")
     distributed = sweep.merge(rows, specs, results)
     assert_same_rows(distributed, serial)
     assert_same_rows(sweep.merge(rows, specs, batched), serial)
+    assert_agreeing_rows(sweep.merge(rows, specs, chunked), serial)
 
     # The tables read back to the same values; a row runs again from its spec.
     for name in ("gains", "montecarlo"):
@@ -114,14 +147,17 @@ def test_distributed_rows_equal_serial_rows(study, serial, info, tmp_path):
         assert (start["current_speed"], start["current_direction"]) == (row["current_speed_mps"], row["current_direction_rad"])
     for row in (stopped, slow_plant, in_current):
         table = tmp_path / f"{row['study']}.parquet"
-        assert sweep.main(["--rerun", str(table), "--run-id", str(row["run_id"]), "--fmu", info.path]) == 0
+        assert sweep.main(["--rerun", str(table), "--run-id", str(row["run_id"]), "--fmu", info.path,
+                           "--engine", "fmu"]) == 0
 
 
-def test_killed_worker_loses_no_row(study, serial, info):
-    """Three copies of the study (48 tasks); once four are done, the worker
-    process running a task is killed with SIGKILL. Its nanny starts a new
-    one, the scheduler runs the lost tasks again, and every row comes back
-    equal to the serial one."""
+@pytest.mark.parametrize("engine", sweep.ENGINES)
+def test_killed_worker_loses_no_row(study, serial, info, engine):
+    """Three copies of the study (48 tasks through the FMU, 12 chunks of 4
+    through auvtrack); once four are done, the worker process running a
+    task is killed with SIGKILL. Its nanny starts a new one, the scheduler
+    runs the lost tasks again, and every row comes back equal to the
+    serial one."""
     specs, rows = study
     n = len(specs)
     copies = [dict(s, run_id=s["run_id"] + k * n) for k in range(3) for s in specs]
@@ -142,7 +178,8 @@ def test_killed_worker_loses_no_row(study, serial, info):
     with sweep.local_cluster(2) as cluster, Client(cluster) as client:
         sweep.prepare_client(client)
         pids = client.run(os.getpid)
-        results = sweep.run_dask(client, copies, info.data, show_progress=False, on_submitted=kill_one)
+        results = sweep.run_dask(client, copies, info.data, show_progress=False, on_submitted=kill_one,
+                                 engine=engine, batch=4 if engine == "auvtrack" else 1)
         after = client.run(os.getpid)
     assert seen["done_at_kill"] < len(copies), "the study ended before the kill"
     assert seen["pid"] not in after.values()
@@ -150,18 +187,20 @@ def test_killed_worker_loses_no_row(study, serial, info):
     assert not [r for r in results if r["stop_reason"] == "task_failed"]
     for k in range(3):
         got = sweep.merge(rows, specs, results[k * n:(k + 1) * n])
-        assert_same_rows(got, serial)
+        if engine == "fmu":
+            assert_same_rows(got, serial)
+        else:
+            assert_agreeing_rows(got, serial)
 
 
 @pytest.mark.parametrize("current", [{}, {"current_speed": 0.3, "current_direction": 1.0}], ids=["still", "current"])
 def test_plant_only_damping_force_matches_perturbed_fmu(info, current):
     """In open loop (fixed thrust) the plant with its Table II damping
-    derivatives changed by +-20 % (set as FMU parameters) and the nominal
-    plant driven by the equivalent force through tau_dis_* (updated every
-    0.01 s RK4 step) follow the same path to a small fraction of the change
-    the coefficients make; in a current too, where the force is that of the
-    velocity relative to the water (from u and v instead, it is off by
-    twice the change)."""
+    derivatives changed by +-20 % (set as FMU parameters) and the plant-only
+    error of plant_delta (the FMU's plant_own and plant_<name>) follow the
+    same path to a small fraction of the change the coefficients make, in
+    still water and in a current; a zero error is the nominal run bit for
+    bit."""
     open_loop = info.laws["open_loop"]
     thrust = {"scenario": info.circle, "controller": open_loop, "tau_u_in": 10.0, "tau_r_in": 0.4, **current}
     factors = dict(zip(info.damping, [1.2, 0.8, 1.2, 0.8, 0.8, 1.2, 0.8, 1.2, 1.2, 0.8]))

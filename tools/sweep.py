@@ -2,14 +2,19 @@
 
     .venv/bin/python tools/sweep.py [--study gains|montecarlo|all] [--runs N] [--out DIR]
         [--scheduler tcp://HOST:PORT | --workers N] [--fmu FMU] [--fmu-on-workers PATH]
-        [--seed S] [--max-current V] [--batch B] [--no-progress]
+        [--seed S] [--max-current V] [--engine auvtrack|fmu] [--batch B] [--no-progress]
     .venv/bin/python tools/sweep.py --rerun DIR/montecarlo.parquet --run-id K
 
 Without --scheduler it starts a LocalCluster on 127.0.0.1 (one single-threaded
-worker process per core, or --workers N) and stops it at the end. Every run
-is one FMU simulation (tools/sweep_run.py, shipped to the workers with
-Client.upload_file); the FMU goes to the workers as the bytes of the .fmu
-file, or as a path valid on every worker with --fmu-on-workers. The studies
+worker process per core, or --workers N) and stops it at the end. With
+--engine auvtrack (the default) a Dask task is a chunk of runs (--batch,
+default a few thousand or the study split over the workers) through the
+Python package auvtrack's run_batch (tools/sweep_batch.py; a worker needs
+the wheel); with --engine fmu every run is one FMU simulation
+(tools/sweep_run.py). Both modules go to the workers with
+Client.upload_file; the FMU goes to the workers as the bytes of the .fmu
+file, or as a path valid on every worker with --fmu-on-workers. Both
+engines give the same rows for the same specs. The studies
 (docs/sweeps.md):
 
 - gains: three maps on the default circle, backstepping law: K2 x C3 at
@@ -24,7 +29,8 @@ file, or as a path valid on every worker with --fmu-on-workers. The studies
   when the model description lists it, compensated) and in two ways of
   applying the errors: "shared" (set as FMU parameters: plant and controller
   change together) and "plant" (the ten damping derivatives change in the
-  plant only; the controller keeps the nominal ones).
+  plant only, the FMU's plant_own and plant_<name>; the controller keeps
+  the nominal ones).
 
 tools/sweep_studies.py builds the studies' runs, sweep_summary.py the
 summary and sweep_plots.py the figures. Output in DIR: gains.parquet /
@@ -36,6 +42,7 @@ figures, summary.md and summary.json.
 import argparse
 import csv
 import json
+import math
 import os
 import pathlib
 import sys
@@ -47,6 +54,7 @@ import numpy as np
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT / "tools"))
 
+import sweep_batch  # noqa: E402
 import sweep_run  # noqa: E402
 from sweep_studies import DEFAULT_RUNS, MAX_CURRENT, MODES, FmuInfo, build, montecarlo_laws  # noqa: E402
 from sweep_summary import gains_summary, montecarlo_summary  # noqa: E402
@@ -74,8 +82,24 @@ def local_cluster(workers=None, **kwargs):
 
 
 def prepare_client(client):
-    """Ships tools/sweep_run.py to every worker, present and future."""
+    """Ships tools/sweep_run.py and tools/sweep_batch.py to every worker,
+    present and future."""
     client.upload_file(str(ROOT / "tools" / "sweep_run.py"))
+    client.upload_file(str(ROOT / "tools" / "sweep_batch.py"))
+
+
+ENGINES = ("auvtrack", "fmu")
+# Runs per task of the auvtrack engine: at most this many, and the study
+# split so that each worker has a few tasks (the engine's cost is per task).
+CHUNK = 2000
+
+
+def chunk_size(n, workers, engine):
+    """Runs per Dask task: 1 for the FMU engine; for auvtrack the study in
+    about 4 tasks per worker, at most CHUNK each."""
+    if engine == "fmu":
+        return 1
+    return max(1, min(CHUNK, math.ceil(n / (4 * max(1, workers)))))
 
 
 def failed_result(exc):
@@ -85,8 +109,10 @@ def failed_result(exc):
     return r
 
 
-def run_dask(client, specs, fmu, show_progress=True, batch=1, on_submitted=None):
-    """Runs the specs as Dask tasks and returns their results in spec order.
+def run_dask(client, specs, fmu, show_progress=True, batch=1, on_submitted=None, engine="fmu"):
+    """Runs the specs as Dask tasks and returns their results in spec order,
+    `batch` runs a task, through the FMU one by one (engine "fmu") or
+    through auvtrack.run_batch (engine "auvtrack", a chunk a task).
     `fmu`: bytes (scattered once to every worker) or a path valid on the
     workers. A task whose worker dies is run again elsewhere by the
     scheduler; one that still fails (after distributed's allowed failures)
@@ -97,7 +123,12 @@ def run_dask(client, specs, fmu, show_progress=True, batch=1, on_submitted=None)
 
     fmu_arg = client.scatter(fmu, broadcast=True, hash=False) if isinstance(fmu, (bytes, bytearray)) else str(fmu)
     token = uuid.uuid4().hex[:8]
-    if batch <= 1:
+    if engine == "auvtrack":
+        chunks = [specs[i:i + batch] for i in range(0, len(specs), max(1, batch))]
+        futures = client.map(sweep_batch.run_chunk, chunks, fmu=fmu_arg,
+                             key=[f"auv-chunk-{token}-{i}" for i in range(len(chunks))], pure=False)
+        batch = max(2, batch)  # results come as lists
+    elif batch <= 1:
         futures = client.map(sweep_run.run, specs, fmu=fmu_arg, key=[f"auv-run-{token}-{s['run_id']}" for s in specs], pure=False)
         chunks = [[s] for s in specs]
     else:
@@ -199,7 +230,8 @@ def execute(study, info, args, client):
         print(f"montecarlo: laws {', '.join(laws)}" + ("" if "compensated" in laws else
               f" alone: this FMU offers no compensated controller (controller: {info.laws})"))
     t0 = time.perf_counter()
-    results = run_dask(client, specs, fmu, show_progress=not args.no_progress, batch=args.batch)
+    batch = args.batch if args.batch is not None else chunk_size(len(specs), args.workers_n, args.engine)
+    results = run_dask(client, specs, fmu, show_progress=not args.no_progress, batch=batch, engine=args.engine)
     wall = time.perf_counter() - t0
     return merge(rows, specs, results), wall
 
@@ -217,7 +249,10 @@ def rerun(args):
         return 2
     row = match[0]
     spec = json.loads(row["spec"])
-    res = sweep_run.run(spec, pathlib.Path(args.fmu).read_bytes())
+    if args.engine == "auvtrack":
+        res = sweep_batch.run_chunk([spec], pathlib.Path(args.fmu).read_bytes())[0]
+    else:
+        res = sweep_run.run(spec, pathlib.Path(args.fmu).read_bytes())
     differ = []
     for k, v in res.items():
         stored = row[k]
@@ -249,7 +284,10 @@ def main(argv=None):
     p.add_argument("--scheduler", default=None, help="address of a running Dask scheduler, tcp://HOST:PORT (default: a LocalCluster)")
     p.add_argument("--workers", type=int, default=None, help="LocalCluster worker processes (default: one per core)")
     p.add_argument("--fmu-on-workers", default=None, help="path of the FMU valid on every worker (default: send its bytes)")
-    p.add_argument("--batch", type=int, default=1, help="runs per Dask task (default 1)")
+    p.add_argument("--engine", choices=ENGINES, default="auvtrack",
+                   help="auvtrack.run_batch, a chunk of runs a task (default), or the FMU, a run a task")
+    p.add_argument("--batch", type=int, default=None,
+                   help=f"runs per Dask task (default: fmu 1; auvtrack the study in 4 tasks a worker, at most {CHUNK})")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
     p.add_argument("--rerun", default=None, help="a table written by this tool: run --run-id again and compare")
     p.add_argument("--run-id", type=int, default=None)
@@ -278,6 +316,7 @@ def main(argv=None):
     text = ["# Sweep results", ""]
     try:
         workers = len(client.scheduler_info(n_workers=-1)["workers"]) if args.scheduler else len(cluster.workers)
+        args.workers_n = workers
         print(f"Dask: {client.scheduler.address}, {workers} workers; FMU {args.fmu} (sha256 {info.sha256[:12]})")
         prepare_client(client)
         import sweep_plots
@@ -285,11 +324,12 @@ def main(argv=None):
         for study in studies:
             rows, wall = execute(study, info, args, client)
             meta = {"study": study, "runs": len(rows), "seed": args.seed, "max_current_mps": args.max_current,
-                    "fmu_sha256": info.sha256,
+                    "fmu_sha256": info.sha256, "engine": args.engine,
                     "controller_laws": info.laws, "n_unit_in_fmu": info.n_unit, "speeds_in": "rpm"}
             write_table(rows, out / study, meta)
             counts = {k: sum(r["stop_reason"] == k for r in rows) for k in sorted({r["stop_reason"] for r in rows})}
-            summary["studies"][study] = {"runs": len(rows), "wall_s": wall, "runs_per_s": len(rows) / wall,
+            summary["studies"][study] = {"runs": len(rows), "engine": args.engine, "wall_s": wall,
+                                         "runs_per_s": len(rows) / wall,
                                          "workers": workers, "stop_reasons": counts}
             print(f"{study}: {len(rows)} runs in {wall:.1f} s ({len(rows) / wall:.1f} runs/s on {workers} workers); {counts}")
             if study == "gains":

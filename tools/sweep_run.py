@@ -21,7 +21,10 @@ A run is described by a plain, JSON-serializable dict (a "spec"):
                    every fmi2DoStep and held over the step (the FMU cannot
                    interpolate inputs); amp = 0 is a constant disturbance
     plant_delta    {Table II damping derivative: plant value - controller value}
-                   (SNAME sign): the plant-only coefficient error, applied as
+                   (SNAME sign): the plant-only coefficient error; set as the
+                   FMU's plant_own and plant_<name> (the controller's value
+                   of each, from `start` or the model description, plus the
+                   difference) where the FMU has them, otherwise applied as
                    the equivalent body-frame force through the same inputs,
                    evaluated from the velocity relative to the water u_r,
                    v_r, r at the start of every step (the force the extra
@@ -249,6 +252,23 @@ def _set_start(slave, m, name, value):
         slave.setInteger(vr, [int(value)])
 
 
+def plant_start(start, delta, defaults):
+    """The start values that give the plant its own damping: plant_own and
+    plant_<name> = the controller's value of <name> (from `start`, else
+    `defaults`) + delta[name], for every Table II name of `defaults`."""
+    out = {"plant_own": True}
+    for name in defaults:
+        law = float(start.get(name, defaults[name]))
+        out[f"plant_{name}"] = law + float(delta.get(name, 0.0))
+    return out
+
+
+def stop_reason(message):
+    """"margin" when the FMU's message names a controller margin (D_r, or
+    the denominator of eq. 6), "error" otherwise."""
+    return "margin" if "D_r" in message or "denominator of eq. (6)" in message else "error"
+
+
 def run(spec, fmu):
     """Runs one spec through the FMU's FMI 2.0 co-simulation interface and
     returns its results (see RESULT_FIELDS):
@@ -264,6 +284,13 @@ def run(spec, fmu):
     """
     m = model(fmu)
     delta = spec.get("plant_delta") or {}
+    start = dict(spec["start"])
+    if delta and "plant_own" in m.variables:
+        # The FMU's own plant coefficients: nothing to emulate per step.
+        table2 = [v.name[len("plant_"):] for v in m.md.modelVariables if v.name.startswith("plant_")
+                  and v.name != "plant_own"]
+        start.update(plant_start(start, delta, {n: float(m.variables[n].start) for n in table2}))
+        delta = {}
     dis = spec.get("disturbance")
     varying = bool(delta) or (dis is not None and any(dis["amp"]))
     names = SAMPLED + (m.velocities if delta else [])
@@ -290,7 +317,7 @@ def run(spec, fmu):
         try:
             slave.setupExperiment(startTime=0.0, stopTime=float(spec["stop_time"]))
             slave.enterInitializationMode()
-            for name, value in spec["start"].items():
+            for name, value in start.items():
                 _set_start(slave, m, name, value)
             if dis is not None:
                 for name, value in zip(DISTURBANCE_INPUTS, disturbance_at(dis, 0.0)):
@@ -356,7 +383,7 @@ def summarize(spec, m, out, steps, stopped, message):
     nan = float("nan")
     res = {
         "completed": not stopped,
-        "stop_reason": "completed" if not stopped else ("margin" if "D_r" in message else "error"),
+        "stop_reason": "completed" if not stopped else stop_reason(message),
         "stop_time_s": steps * h if stopped else nan,
         "end_time_s": steps * h,
         "steps": steps,

@@ -7,8 +7,10 @@
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 use std::time::{Duration, Instant};
 
-use auv_core::sim::{run_metrics, RunMetrics, StopReason};
+use auv_core::fmt::Num;
+use auv_core::sim::{run_metrics, RunMetrics, Sampling, StopReason};
 use auv_core::ControlMode;
+use auv_core::{SimError, Simulation};
 use auv_fmu::model::units::RAD_S_PER_RPM;
 use auv_fmu::model::variables::{vr, Kind, VARIABLES};
 use fmi_layer::fmi2::{Causality, Value};
@@ -18,7 +20,47 @@ use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
 
 mod spec;
-use spec::Runs;
+use spec::{Run, Runs};
+
+/// The message of a run stopped by `e` in its step from `t` (s) by `h`
+/// (s), as the FMU's `fmi2DoStep` words it.
+fn stop_message(e: &SimError, t: f64, h: f64) -> String {
+    let clock = match e {
+        SimError::Control(_) => "scenario time; ",
+        _ => "",
+    };
+    format!(
+        "{e} ({clock}the step from t = {} by h = {} was not taken)",
+        Num(t),
+        Num(h)
+    )
+}
+
+/// Sets the disturbance inputs of `run` at time `t` (s) on `sim`: the
+/// constant `tau_dis_*` plus its sine, `mean + amp sin(2 pi / period t +
+/// phase)`, evaluated as a Python host evaluates it (`math.sin` is the
+/// platform's `sin`, as `f64::sin`), held over the step. Nothing for a
+/// run without a sine.
+fn drive_disturbance(
+    sim: &mut Simulation,
+    run: &Run,
+    mean: [f64; 3],
+    t: f64,
+) -> Result<(), SimError> {
+    if !run.varies() {
+        return Ok(());
+    }
+    let d: [f64; 3] = core::array::from_fn(|j| {
+        let [amp, period, phase] = run.wave[j];
+        if amp == 0.0 {
+            mean[j]
+        } else {
+            let w = 2.0 * std::f64::consts::PI / period;
+            mean[j] + amp * (w * t + phase).sin()
+        }
+    });
+    sim.set_disturbance(d).map_err(SimError::from)
+}
 
 /// The FMU's outputs, by name, in the order of its variable table: the
 /// core's outputs (the thruster speeds in rad/s, as the FMU gives them),
@@ -96,11 +138,14 @@ fn simulate<'py>(
     let names = output_names();
     let (time, rows) = py
         .detach(|| -> Result<(Vec<f64>, Vec<Vec<f64>>), String> {
-            let mut sim = spec::simulation(&run).map_err(|e| e.message)?;
+            let mut sim = spec::simulation(&run.values).map_err(|e| e.message)?;
+            let mean = sim.scenario().disturbance;
             let n = (stop_time / output_interval).round() as u64;
             let mut time = vec![0.0];
             let mut rows = vec![outputs_row(&sim)?];
             for k in 1..=n {
+                let t = (k - 1) as f64 * output_interval;
+                drive_disturbance(&mut sim, &run, mean, t).map_err(|e| e.to_string())?;
                 sim.advance(output_interval).map_err(|e| {
                     format!(
                         "{e} (the step from t = {} by h = {output_interval} was not taken)",
@@ -137,12 +182,21 @@ fn simulate<'py>(
 /// checked before any runs: a bad name, value, length or mission raises
 /// ValueError naming the variable and the run index.
 ///
+/// Besides the FMU's names, `tau_dis_u_amp`, `tau_dis_u_period`,
+/// `tau_dis_u_phase` (and `_v_`, `_r_`) put a sine on a disturbance
+/// input: `tau_dis_u + amp sin(2 pi t / period + phase)` (N or N m, s,
+/// rad) at each communication point `t`, held over the step, as a host
+/// sets the FMU's inputs. `output_interval` (s, default the internal
+/// step) is that communication step: each run advances by it as the
+/// FMU's `fmi2DoStep` does, and the metrics are taken at each point.
+///
 /// Returns a dict of numpy arrays of length N:
 /// `completed` (bool), `stop_time` (s, NaN if completed), `stop_reason`
 /// (str: `completed`, `margin` or `error`), `steady_pos_error_max` (m,
 /// over `steady_window`, s), `steady_heading_error_max` (deg),
 /// `peak_pos_error` (m), `peak_thrust` (N, either thruster),
-/// `peak_shaft_speed` (rpm), `time_over_rating` (s above the 28.44 N
+/// `peak_shaft_speed` (rpm, either thruster; `peak_n_p`, `peak_n_s` each),
+/// `time_over_rating` (s above the 28.44 N
 /// rating), `min_D_r` (the margin of eq. 20), `final_leg` (int),
 /// `steady_thrust_max` (N), `enter_time` (s from which the position error
 /// stays within Table I's 0.5 m; NaN if outside at the end),
@@ -154,7 +208,7 @@ fn simulate<'py>(
 /// tenth of a second (KeyboardInterrupt). `progress`, if given, is called
 /// as `progress(done, total)` about every quarter second.
 #[pyfunction]
-#[pyo3(signature = (specs, stop_time=500.0, steady_window=(300.0, 500.0), threads=None, progress=None))]
+#[pyo3(signature = (specs, stop_time=500.0, steady_window=(300.0, 500.0), threads=None, progress=None, output_interval=None))]
 fn run_batch<'py>(
     py: Python<'py>,
     specs: &Bound<'py, PyDict>,
@@ -162,7 +216,20 @@ fn run_batch<'py>(
     steady_window: (f64, f64),
     threads: Option<usize>,
     progress: Option<Bound<'py, PyAny>>,
+    output_interval: Option<f64>,
 ) -> PyResult<Bound<'py, PyDict>> {
+    if let Some(h) = output_interval {
+        if !(h.is_finite() && h > 0.0) {
+            return Err(PyValueError::new_err(format!(
+                "output_interval = {h}: must be a positive number of seconds"
+            )));
+        }
+    }
+    let sampling = Sampling {
+        stop_time,
+        steady: steady_window,
+        interval: output_interval.unwrap_or(0.0),
+    };
     if !(stop_time.is_finite() && stop_time >= 0.0) {
         return Err(PyValueError::new_err(format!(
             "stop_time = {stop_time}: must be a number of seconds >= 0"
@@ -190,12 +257,17 @@ fn run_batch<'py>(
                         if cancel.load(Ordering::Relaxed) {
                             return None;
                         }
-                        let mut sim = spec::simulation(run).ok()?;
-                        let m = run_metrics(&mut sim, stop_time, steady_window, || {
-                            !cancel.load(Ordering::Relaxed)
+                        let mut sim = spec::simulation(&run.values).ok()?;
+                        let mean = sim.scenario().disturbance;
+                        let m = run_metrics(&mut sim, &sampling, |sim, t| {
+                            drive_disturbance(sim, run, mean, t)?;
+                            Ok(!cancel.load(Ordering::Relaxed))
                         });
                         done.fetch_add(1, Ordering::Relaxed);
-                        let msg = m.error.map_or(String::new(), |e| e.to_string());
+                        let h = output_interval.unwrap_or(sim.scenario().step);
+                        let msg = m
+                            .error
+                            .map_or(String::new(), |e| stop_message(&e, m.stop_time, h));
                         Some((m, msg))
                     })
                     .collect()
@@ -276,6 +348,8 @@ fn metrics_dict<'py>(
     out.set_item("peak_pos_error", f(|m| m.peak_pos_error))?;
     out.set_item("peak_thrust", f(|m| m.peak_thrust))?;
     out.set_item("peak_shaft_speed", f(|m| m.peak_shaft_speed))?;
+    out.set_item("peak_n_p", f(|m| m.peak_n[0]))?;
+    out.set_item("peak_n_s", f(|m| m.peak_n[1]))?;
     out.set_item("time_over_rating", f(|m| m.time_over_rating))?;
     out.set_item("steady_thrust_max", f(|m| m.steady_thrust_max))?;
     out.set_item("enter_time", f(|m| m.enter_time))?;

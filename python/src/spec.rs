@@ -21,30 +21,73 @@ pub enum Given {
     Text(String),
 }
 
-/// A spec's name, its variable, and its value for one run or for each.
+/// What a spec's name sets.
+#[derive(Clone, Copy, Debug)]
+enum Target {
+    /// An FMU variable (a parameter or an input).
+    Var(&'static Var),
+    /// A part of a sine on the disturbance input of `axis` (0 surge, 1
+    /// sway, 2 yaw): 0 its amplitude, 1 its period, 2 its phase.
+    Wave { axis: usize, part: usize },
+}
+
+/// The names of the disturbance's sine parts, by axis and part.
+pub const WAVE_NAMES: [[&str; 3]; 3] = [
+    ["tau_dis_u_amp", "tau_dis_u_period", "tau_dis_u_phase"],
+    ["tau_dis_v_amp", "tau_dis_v_period", "tau_dis_v_phase"],
+    ["tau_dis_r_amp", "tau_dis_r_period", "tau_dis_r_phase"],
+];
+
+/// A spec's name, what it sets, and its value for one run or for each.
 #[derive(Debug)]
 struct Column {
-    var: &'static Var,
+    name: &'static str,
+    target: Target,
     values: Vec<Given>,
     per_run: bool,
 }
 
-/// Every run of a study, checked: its FMU values.
+/// One run of a study, checked.
+#[derive(Clone, Debug)]
+pub struct Run {
+    /// The FMU's values of the run.
+    pub values: Values,
+    /// A sine on each disturbance input, `[amplitude (N or N m), period
+    /// (s), phase (rad)]`: the input is `tau_dis_* + amplitude sin(2 pi t
+    /// / period + phase)` at each communication point `t`, held over the
+    /// step; amplitude 0: constant.
+    pub wave: [[f64; 3]; 3],
+}
+
+impl Run {
+    /// Whether a disturbance input varies over the run.
+    pub fn varies(&self) -> bool {
+        self.wave.iter().any(|w| w[0] != 0.0)
+    }
+}
+
+/// Every run of a study, checked.
 pub struct Runs {
-    /// The FMU's values of each run.
-    pub runs: Vec<Values>,
+    /// The runs.
+    pub runs: Vec<Run>,
 }
 
 fn value_error(msg: impl Into<String>) -> PyErr {
     PyValueError::new_err(msg.into())
 }
 
-/// The variable called `name`, if a spec may set it (a parameter or an
-/// input).
-fn target(name: &str) -> Option<&'static Var> {
+/// What `name` sets, with its name, if a spec may set it: a parameter or
+/// an input of the FMU, or a part of a disturbance sine.
+fn target(name: &str) -> Option<(&'static str, Target)> {
+    for (axis, parts) in WAVE_NAMES.iter().enumerate() {
+        if let Some(part) = parts.iter().position(|&n| n == name) {
+            return Some((parts[part], Target::Wave { axis, part }));
+        }
+    }
     VARIABLES
         .iter()
         .find(|v| v.name == name && matches!(v.causality, Causality::Parameter | Causality::Input))
+        .map(|v| (v.name, Target::Var(v)))
 }
 
 /// A Python scalar as a [`Given`].
@@ -67,7 +110,7 @@ fn given(name: &str, v: &Bound<'_, PyAny>) -> PyResult<Given> {
 /// The column of spec `name` = `v`: a scalar for every run, or a 1-D
 /// sequence (list, tuple, numpy array) with one value per run.
 fn column(name: &str, v: &Bound<'_, PyAny>) -> PyResult<Column> {
-    let var = target(name).ok_or_else(|| {
+    let (name, target) = target(name).ok_or_else(|| {
         value_error(format!(
             "{name}: no such parameter or input (auvtrack.variables() lists them)"
         ))
@@ -87,7 +130,8 @@ fn column(name: &str, v: &Bound<'_, PyAny>) -> PyResult<Column> {
         (values, true)
     };
     Ok(Column {
-        var,
+        name,
+        target,
         values,
         per_run,
     })
@@ -140,11 +184,11 @@ impl Runs {
         let mut n: Option<(usize, &str)> = None;
         for c in columns.iter().filter(|c| c.per_run) {
             match n {
-                None => n = Some((c.values.len(), c.var.name)),
+                None => n = Some((c.values.len(), c.name)),
                 Some((len, first)) if len != c.values.len() => {
                     return Err(value_error(format!(
                         "{} has {} values but {first} has {len}: every per-run spec needs the same length",
-                        c.var.name,
+                        c.name,
                         c.values.len()
                     )))
                 }
@@ -156,15 +200,34 @@ impl Runs {
             return Err(value_error("the per-run specs are empty: no run to make"));
         }
         let plant = vr::PLANT..vr::PLANT + VehicleParams::FIELDS.len() as u32;
-        let given = |v: u32| columns.iter().any(|c| c.var.vr == v);
+        let given = |v: u32| {
+            columns
+                .iter()
+                .any(|c| matches!(c.target, Target::Var(var) if var.vr == v))
+        };
         let own_plant = plant.clone().any(given) && !given(vr::PLANT_OWN);
         let mut runs = Vec::with_capacity(count);
         for i in 0..count {
             let refused = |msg: String| value_error(format!("run {i}: {msg}"));
             let mut values = Values::start();
+            let mut wave = [[0.0, f64::NAN, 0.0]; 3];
             for c in &columns {
                 let g = &c.values[if c.per_run { i } else { 0 }];
-                let var = c.var;
+                let var = match c.target {
+                    Target::Var(var) => var,
+                    Target::Wave { axis, part } => {
+                        wave[axis][part] = match g {
+                            Given::Number(x) if x.is_finite() => *x,
+                            g => {
+                                return Err(refused(format!(
+                                    "{} = {g:?}: must be a finite number",
+                                    c.name
+                                )))
+                            }
+                        };
+                        continue;
+                    }
+                };
                 match (var.kind, g) {
                     (Kind::Text(_), Given::Text(t)) => {
                         values.set_text(t).map_err(|e| refused(e.message))?
@@ -189,8 +252,17 @@ impl Runs {
                     }
                 }
             }
+            for (axis, w) in wave.iter().enumerate() {
+                let [amp, period, _] = *w;
+                if amp != 0.0 && (period.is_nan() || period <= 0.0) {
+                    return Err(refused(format!(
+                        "{} = {period}: a disturbance sine of amplitude {amp} needs a period > 0 s",
+                        WAVE_NAMES[axis][1]
+                    )));
+                }
+            }
             scenario_of(&values).map_err(|e| refused(e.message))?;
-            runs.push(values);
+            runs.push(Run { values, wave });
         }
         Ok(Self { runs })
     }

@@ -63,6 +63,8 @@ pub struct RunMetrics {
     pub peak_thrust: f64,
     /// Largest shaft speed of either thruster, rpm.
     pub peak_shaft_speed: f64,
+    /// Largest shaft speed of the port and of the starboard thruster, rpm.
+    pub peak_n: [f64; 2],
     /// Largest thrust of either thruster in the steady window, N.
     pub steady_thrust_max: f64,
     /// The time from which the position error stays within [`POS_LIMIT`]
@@ -80,20 +82,40 @@ pub struct RunMetrics {
     pub final_leg: usize,
 }
 
-/// Runs `sim` from its current time to `stop_time` (s) and gives its
-/// metrics, the steady maxima over `steady` (s, from, to; inclusive, to
-/// 1e-9 relative, so that a step's time that rounds below the window's
-/// start is in it).
-/// `keep_going` is asked every 1 024 steps; when it says no, the run
-/// stops there with [`StopReason::Cancelled`].
+/// How a study samples a run: to `stop_time` (s), the steady maxima over
+/// `steady` (s, from, to; inclusive to 1e-9 relative, so that a sample
+/// whose time rounds just below the window's start is in it), and a
+/// sample at every communication point, `interval` (s) apart.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Sampling {
+    /// End of the run, s.
+    pub stop_time: f64,
+    /// The steady window, s.
+    pub steady: (f64, f64),
+    /// The communication step, s: the run advances by it as an FMU's
+    /// `fmi2DoStep` does ([`Simulation::advance`]), in internal steps of
+    /// the scenario's `step`; the metrics are taken at every
+    /// communication point. 0: the scenario's internal step.
+    pub interval: f64,
+}
+
+/// Runs `sim` from its current time as `sampling` says and gives its
+/// metrics over the communication points `k * interval` (the first at
+/// the current time). `drive(sim, t)` is called at each point before its
+/// step (a driver sets inputs there, held over the step, as an FMU host
+/// does); it returns `Ok(false)` to cancel the run there
+/// ([`StopReason::Cancelled`]) and an error to stop it with that error.
 pub fn run_metrics(
     sim: &mut Simulation,
-    stop_time: f64,
-    steady: (f64, f64),
-    mut keep_going: impl FnMut() -> bool,
+    sampling: &Sampling,
+    mut drive: impl FnMut(&mut Simulation, f64) -> Result<bool, SimError>,
 ) -> RunMetrics {
     let th = sim.scenario().thrusters;
-    let h = sim.scenario().step;
+    let h = if sampling.interval > 0.0 {
+        sampling.interval
+    } else {
+        sim.scenario().step
+    };
     let mut m = RunMetrics {
         stop_reason: StopReason::Completed,
         stop_time: f64::NAN,
@@ -103,6 +125,7 @@ pub fn run_metrics(
         peak_pos_error: 0.0,
         peak_thrust: 0.0,
         peak_shaft_speed: 0.0,
+        peak_n: [0.0; 2],
         steady_thrust_max: f64::NAN,
         enter_time: f64::NAN,
         steady_current_estimate_error_max: f64::NAN,
@@ -110,39 +133,42 @@ pub fn run_metrics(
         min_d_r: f64::NAN,
         final_leg: sim.leg(),
     };
-    let stop = |m: &mut RunMetrics, sim: &Simulation, e: SimError| {
+    let t0 = sim.time();
+    let stop = |m: &mut RunMetrics, t: f64, e: SimError| {
         m.stop_reason = StopReason::of(&e);
-        m.stop_time = sim.time();
+        m.stop_time = t;
         m.error = Some(e);
     };
     let compensated = sim.scenario().mode == ControlMode::Compensated;
     let current = sim.scenario().current.earth();
-    let from = steady.0 - 1e-9 * libm::fmax(1.0, libm::fabs(steady.0));
-    let to = steady.1 + 1e-9 * libm::fmax(1.0, libm::fabs(steady.1));
-    let n = libm::round((stop_time - sim.time()) / h).max(0.0) as u64;
+    let (steady_from, steady_to) = sampling.steady;
+    let from = steady_from - 1e-9 * libm::fmax(1.0, libm::fabs(steady_from));
+    let to = steady_to + 1e-9 * libm::fmax(1.0, libm::fabs(steady_to));
+    let n = libm::round((sampling.stop_time - t0) / h).max(0.0) as u64;
     let mut i = 0u64;
     loop {
+        // The communication point's time as a host counts it.
+        let t = t0 + i as f64 * h;
         let o = match sim.outputs() {
             Ok(o) => o,
             Err(e) => {
-                stop(&mut m, sim, e);
+                stop(&mut m, t, e);
                 break;
             }
         };
+        let (n_p, n_s) = (libm::fabs(o.n_p), libm::fabs(o.n_s));
         let thrust = libm::fmax(libm::fabs(th.thrust(o.n_p)), libm::fabs(th.thrust(o.n_s)));
         m.peak_thrust = libm::fmax(m.peak_thrust, thrust);
-        m.peak_shaft_speed = libm::fmax(
-            m.peak_shaft_speed,
-            libm::fmax(libm::fabs(o.n_p), libm::fabs(o.n_s)),
-        );
+        m.peak_n = [libm::fmax(m.peak_n[0], n_p), libm::fmax(m.peak_n[1], n_s)];
+        m.peak_shaft_speed = libm::fmax(m.peak_n[0], m.peak_n[1]);
         m.peak_pos_error = libm::fmax(m.peak_pos_error, o.pos_error);
         m.min_d_r = libm::fmin(m.min_d_r, o.d_r);
         if o.pos_error > POS_LIMIT {
             m.enter_time = f64::NAN;
         } else if m.enter_time.is_nan() {
-            m.enter_time = o.t;
+            m.enter_time = t;
         }
-        if o.t >= from && o.t <= to {
+        if t >= from && t <= to {
             m.steady_pos_error_max = libm::fmax(m.steady_pos_error_max, o.pos_error);
             m.steady_heading_error_max = libm::fmax(
                 m.steady_heading_error_max,
@@ -161,13 +187,25 @@ pub fn run_metrics(
         if thrust > RATED_THRUST {
             m.time_over_rating += h;
         }
-        if i % 1024 == 1023 && !keep_going() {
-            m.stop_reason = StopReason::Cancelled;
-            m.stop_time = sim.time();
-            break;
+        match drive(sim, t) {
+            Ok(true) => {}
+            Ok(false) => {
+                m.stop_reason = StopReason::Cancelled;
+                m.stop_time = t;
+                break;
+            }
+            Err(e) => {
+                stop(&mut m, t, e);
+                break;
+            }
         }
-        if let Err(e) = sim.step() {
-            stop(&mut m, sim, e);
+        let taken = if sampling.interval > 0.0 {
+            sim.advance(h)
+        } else {
+            sim.step()
+        };
+        if let Err(e) = taken {
+            stop(&mut m, t, e);
             break;
         }
         i += 1;
@@ -186,7 +224,12 @@ mod tests {
     #[test]
     fn metrics_of_a_completed_run_and_of_a_margin_stop() {
         let mut sim = Simulation::new(Scenario::circle().with_paper_disturbance()).unwrap();
-        let m = run_metrics(&mut sim, 500.0, (300.0, 500.0), || true);
+        let every = Sampling {
+            stop_time: 500.0,
+            steady: (300.0, 500.0),
+            interval: 0.0,
+        };
+        let m = run_metrics(&mut sim, &every, |_, _| Ok(true));
         assert_eq!((m.stop_reason, m.error), (StopReason::Completed, None));
         assert!(m.stop_time.is_nan() && sim.time() == 500.0);
         let mut again = Simulation::new(Scenario::circle().with_paper_disturbance()).unwrap();
@@ -205,26 +248,31 @@ mod tests {
             gains: Gains::AS_PRINTED,
             ..Scenario::circle()
         };
-        let m = run_metrics(
-            &mut Simulation::new(printed).unwrap(),
-            500.0,
-            (300.0, 500.0),
-            || true,
-        );
+        let m = run_metrics(&mut Simulation::new(printed).unwrap(), &every, |_, _| {
+            Ok(true)
+        });
         assert_eq!(m.stop_reason, StopReason::Margin);
         assert!((m.stop_time - 34.0).abs() < 0.5, "{}", m.stop_time);
         assert!(m.steady_pos_error_max.is_nan());
-        let mut calls = 0;
         let m = run_metrics(
             &mut Simulation::new(Scenario::circle()).unwrap(),
-            500.0,
-            (0.0, 1.0),
-            || {
-                calls += 1;
-                calls < 3
-            },
+            &every,
+            |_, t| Ok(t < 30.7),
         );
         assert_eq!(m.stop_reason, StopReason::Cancelled);
-        assert!((m.stop_time - 30.71).abs() < 1e-9, "{}", m.stop_time);
+        assert!((m.stop_time - 30.7).abs() < 1e-9, "{}", m.stop_time);
+        // Sampled every 0.1 s, advanced as fmi2DoStep advances: the same
+        // run, its maxima over fewer samples.
+        let coarse = Sampling {
+            interval: 0.1,
+            ..every
+        };
+        let c = run_metrics(
+            &mut Simulation::new(Scenario::circle().with_paper_disturbance()).unwrap(),
+            &coarse,
+            |_, _| Ok(true),
+        );
+        assert_eq!(c.stop_reason, StopReason::Completed);
+        assert!(c.steady_pos_error_max <= steady && c.steady_pos_error_max > 0.99 * steady);
     }
 }

@@ -23,7 +23,7 @@ mod scenario;
 mod settings;
 mod stepping;
 
-pub use metrics::{run_metrics, RunMetrics, StopReason, POS_LIMIT};
+pub use metrics::{run_metrics, RunMetrics, Sampling, StopReason, POS_LIMIT};
 pub use outputs::Outputs;
 pub use scenario::{ControlMode, Scenario, MAX_STEP, MIN_STEP, PAPER_DISTURBANCE};
 pub use settings::Snapshot;
