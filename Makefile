@@ -228,7 +228,7 @@ bench: fmu venv web-bench
 # tables and figures, on a LocalCluster of one worker per core with a
 # progress bar (docs/sweeps.md).
 .PHONY: sweep
-sweep: fmu venv
+sweep: fmu venv python-package
 	rm -rf $(DIST)/sweep
 	$(VPY) tools/sweep.py --fmu $(FMU) --out $(DIST)/sweep
 
