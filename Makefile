@@ -219,10 +219,11 @@ python-package: $(VENV)/.build-installed venv
 	cd python && $(CURDIR)/$(VPY) -m maturin build --release -q -i $(CURDIR)/$(VPY)
 	$(VPY) -m pip install -q --disable-pip-version-check --force-reinstall --no-deps target/wheels/auvtrack-*.whl
 
-bench: fmu venv web-bench
+bench: fmu venv python-package web-bench
 	cargo bench -p auv-core --bench closed_loop
 	$(VPY) tools/bench_fmu.py $(FMU)
 	$(VPY) tools/bench_sweep.py $(FMU)
+	$(VPY) tools/bench_batch.py --fmu $(FMU)
 
 # dist/sweep/: the gain maps and the Monte Carlo study of tools/sweep.py,
 # tables and figures, on a LocalCluster of one worker per core with a
