@@ -312,3 +312,31 @@ def test_a_pruned_unpacked_fmu_is_unpacked_again(fmu_path, tmp_path, monkeypatch
     shutil.rmtree(first.unzipdir)
     again = sweep_run.model(data)
     assert os.path.isfile(os.path.join(again.unzipdir, "modelDescription.xml"))
+
+
+def test_the_robustness_study_on_three_paths(info):
+    """Draws of the plant's own coefficients, a disturbance, a current and a
+    start off the path, on the circle, the sinusoid and the survey with both
+    laws: the specs start off the path as their rows say, a sample runs to
+    the same rows through both engines, and the summary gives each path's
+    failure rate with its Wilson interval."""
+    import sweep_summary
+
+    specs, rows = sweep_studies.robustness_study(info, 24, seed=3)
+    assert {r["path"] for r in rows} == set(sweep_studies.PATHS)
+    assert all(s["start"]["start_on_reference"] is False and s["plant_delta"] for s in specs)
+    for s, r in zip(specs, rows):
+        assert s["start"]["y0"] == r["start_offset_m"] and abs(r["start_offset_m"]) <= 1.0
+    ours = sweep_batch.run_chunk(specs, info.data, threads=2)
+    for k in (0, 5, 10, 15, 20):
+        assert sweep_batch.agree(ours[k], sweep_run.run(specs[k], info.data)), specs[k]["run_id"]
+    merged = sweep.merge(rows, specs, ours)
+    table = "\n".join(sweep_summary.robustness_summary(merged, info))
+    for path in sweep_studies.PATHS:
+        assert f"| {path} | compensated |" in table and f"| {path} | backstepping |" in table
+    comp = [r for r in merged if r["law"] == "compensated"]
+    assert not any(sweep_summary.failed(r) for r in comp), "the compensated law holds 0.5 m on every draw"
+    lo, hi = sweep_summary.wilson(0, 10)
+    assert lo == 0.0 and abs(hi - 0.2775) < 1e-3
+    lo, hi = sweep_summary.wilson(5, 10)
+    assert abs(lo - 0.2366) < 1e-3 and abs(hi - 0.7634) < 1e-3

@@ -1,6 +1,6 @@
 """Gain and Monte Carlo sweeps of the packaged FMU on Dask (dask.distributed).
 
-    .venv/bin/python tools/sweep.py [--study gains|montecarlo|all] [--runs N] [--out DIR]
+    .venv/bin/python tools/sweep.py [--study gains|montecarlo|robustness|all] [--runs N] [--out DIR]
         [--scheduler tcp://HOST:PORT | --workers N] [--fmu FMU] [--fmu-on-workers PATH]
         [--seed S] [--max-current V] [--engine auvtrack|fmu] [--batch B] [--no-progress]
     .venv/bin/python tools/sweep.py --rerun DIR/montecarlo.parquet --run-id K
@@ -32,6 +32,12 @@ engines give the same rows for the same specs. The studies
   plant only, the FMU's plant_own and plant_<name>; the controller keeps
   the nominal ones).
 
+- robustness: each draw has the plant's own Table II coefficients (+-20 %,
+  the plant alone), one of the three disturbances, a current and a start
+  off the path, and runs on the circle, the sinusoid and the survey with
+  each law; its summary gives the failure rate (stopped, or outside 0.5 m
+  in the steady window) with its 95 % Wilson interval.
+
 tools/sweep_studies.py builds the studies' runs, sweep_summary.py the
 summary and sweep_plots.py the figures. Output in DIR: gains.parquet /
 montecarlo.parquet (and .csv) with one row per run (inputs, seed,
@@ -57,7 +63,7 @@ sys.path.insert(0, str(ROOT / "tools"))
 import sweep_batch  # noqa: E402
 import sweep_run  # noqa: E402
 from sweep_studies import DEFAULT_RUNS, MAX_CURRENT, MODES, FmuInfo, build, montecarlo_laws  # noqa: E402
-from sweep_summary import gains_summary, montecarlo_summary  # noqa: E402
+from sweep_summary import gains_summary, montecarlo_summary, robustness_summary  # noqa: E402
 
 RESULT_FIELDS = sweep_run.RESULT_FIELDS
 
@@ -276,8 +282,9 @@ def main(argv=None):
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--fmu", default=str(ROOT / "dist" / "AuvTracking.fmu"), help="the FMU (default: dist/AuvTracking.fmu)")
     p.add_argument("--out", default=str(ROOT / "dist" / "sweep"), help="output directory (default: dist/sweep)")
-    p.add_argument("--study", choices=["gains", "montecarlo", "all"], default="all")
-    p.add_argument("--runs", type=int, default=None, help="runs per study (default: gains 600, montecarlo 600)")
+    p.add_argument("--study", choices=["gains", "montecarlo", "robustness", "all"], default="all")
+    p.add_argument("--runs", type=int, default=None,
+                   help="runs per study (default: gains 600, montecarlo 600, robustness 1200)")
     p.add_argument("--seed", type=int, default=1, help="Monte Carlo seed; draw j uses seed * 1000000 + j (default 1)")
     p.add_argument("--max-current", type=float, default=MAX_CURRENT,
                    help=f"Monte Carlo: largest current speed in m/s (default {MAX_CURRENT:g}; 0: still water)")
@@ -304,7 +311,7 @@ def main(argv=None):
     info = FmuInfo(args.fmu)
     out = pathlib.Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
-    studies = ["gains", "montecarlo"] if args.study == "all" else [args.study]
+    studies = ["gains", "montecarlo", "robustness"] if args.study == "all" else [args.study]
     cluster = None
     if args.scheduler:
         client = Client(args.scheduler)
@@ -335,6 +342,9 @@ def main(argv=None):
             if study == "gains":
                 figs = sweep_plots.gain_maps(rows, info, out)
                 text += gains_summary(rows, info)
+            elif study == "robustness":
+                figs = sweep_plots.robustness_figure(rows, out)
+                text += robustness_summary(rows, info)
             else:
                 figs = sweep_plots.montecarlo_figures(rows, info, out)
                 text += montecarlo_summary(rows, info)

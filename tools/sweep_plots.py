@@ -292,3 +292,28 @@ def current_figure(draws, laws, out, note=""):
     fig.savefig(out / "montecarlo_current.png", dpi=DPI)
     plt.close(fig)
     return "montecarlo_current.png"
+
+
+def robustness_figure(rows, out):
+    """The distribution of the steady position error over the draws, one
+    panel a path, a curve a law (stopped runs count as above every value)."""
+    paths = list(dict.fromkeys(r["path"] for r in rows))
+    laws = [law for law in ("backstepping", "compensated") if any(r["law"] == law for r in rows)]
+    fig, axes = plt.subplots(1, len(paths), figsize=(5.6 * len(paths), 4.6), constrained_layout=True, sharey=True)
+    axes = np.atleast_1d(axes)
+    colors = {"backstepping": "tab:red", "compensated": "tab:green"}
+    for ax, path in zip(axes, paths):
+        for law in laws:
+            sub = [r for r in rows if r["path"] == path and r["law"] == law]
+            _cdf(ax, [r["steady_pos_error_max_m"] for r in sub], len(sub), color=colors[law], label=law)
+        ax.axvline(0.5, color="0.3", ls="--", lw=1)
+        ax.set_xscale("log")
+        ax.set_title(path)
+        ax.set_xlabel("max pos_error over 300-500 s [m]")
+        ax.grid(True, which="both", alpha=0.3)
+    axes[0].set_ylabel("share of the draws")
+    axes[0].legend(loc="lower right")
+    fig.suptitle("Robustness: plant +-20 %, disturbance, current, start off the path (dashed: Table I's 0.5 m)")
+    fig.savefig(out / "robustness_pos_error.png", dpi=DPI)
+    plt.close(fig)
+    return ["robustness_pos_error.png"]

@@ -23,7 +23,13 @@ MAX_CURRENT = 0.3  # m/s: a draw's current speed is uniform in [0, MAX_CURRENT],
 CURRENT_INPUTS = ("current_speed", "current_direction")  # m/s, rad (docs/current.md)
 DISTURBANCE_KINDS = ("paper", "constant", "slow")
 MODES = ("shared", "plant")
-DEFAULT_RUNS = {"gains": 600, "montecarlo": 600}
+DEFAULT_RUNS = {"gains": 600, "montecarlo": 600, "robustness": 1200}
+PATHS = ("circle", "sinusoid", "survey")  # the robustness study's paths
+START_OFFSET = (1.0, 10.0)  # m across the path, deg of heading: a draw's start, uniform within +-
+# Where each path's start is, before the transformed point's offset eps
+# along the heading: the circle and the sinusoid at the origin, the survey
+# at its first waypoint (docs/waypoints.md), all heading along x.
+PATH_START = {"circle": 0.0, "sinusoid": 0.0, "survey": -34.8}
 
 # ---------------------------------------------------------------- the FMU
 
@@ -237,7 +243,53 @@ def montecarlo_study(info, runs, seed, max_current=MAX_CURRENT):
     return specs, rows
 
 
+def robustness_study(info, runs, seed, max_current=MAX_CURRENT):
+    """Specs and rows of the robustness study: each draw has the plant's
+    own Table II coefficients (+-REL_ERROR uniform, the plant alone: the
+    laws keep the nominal model), one of the three disturbances, a current
+    (speed uniform in [0, max_current], any direction) and a start off the
+    path (across it within +-START_OFFSET[0] m, heading within
+    +-START_OFFSET[1] deg, at rest), and runs on each of PATHS with each
+    law. The draws' seeds are seed * 1000000 + 500000 + j, apart from the
+    Monte Carlo study's."""
+    laws = montecarlo_laws(info)
+    paths = [(p, info.selectors.value("scenario", p)) for p in PATHS]
+    per_draw = len(paths) * len(laws)
+    n_draws = max(len(DISTURBANCE_KINDS), int(math.ceil(runs / per_draw)))
+    has_current = all(name in info.vars for name in CURRENT_INPUTS)
+    s0 = info.start
+    eps = (s0["m"] * s0.get("xg", 0.0) - s0["Y_rdot"]) / (s0["m"] - s0["Y_vdot"])
+    specs, rows = [], []
+    for j in range(n_draws):
+        seed_j = int(seed) * 1_000_000 + 500_000 + j
+        errs, kind, dis, current = draw(info, seed_j, j, max_current=max_current if has_current else 0.0)
+        rng = np.random.default_rng([seed_j, 1])
+        dy, dpsi = rng.uniform(-1.0, 1.0, size=2) * np.asarray(START_OFFSET)
+        delta = {n: info.start[n] * errs[n] for n in info.table2}
+        for path, scenario in paths:
+            for law, value in laws:
+                run_id = len(specs)
+                start = {"scenario": scenario, "controller": value, "start_on_reference": False,
+                         "x0": PATH_START[path] - eps, "y0": float(dy), "psi0": math.radians(float(dpsi))}
+                if has_current:
+                    start.update(zip(CURRENT_INPUTS, current))
+                specs.append(_spec(run_id, start, dis, delta, MISMATCH_INTERVAL))
+                row = {"run_id": run_id, "study": "robustness", "path": path, "law": law, "controller": value,
+                       "seed": seed_j, "draw": j, "scenario": scenario, "dis_kind": kind,
+                       "start_offset_m": float(dy), "start_heading_deg": float(dpsi)}
+                for key in ("mean", "amp", "period", "phase"):
+                    for axis, x in zip("uvr", dis[key]):
+                        row[f"dis_{key}_{axis}"] = x
+                row["current_speed_mps"], row["current_direction_rad"] = current
+                row.update({f"err_{n}": errs[n] for n in info.table2})
+                row["interval_s"] = MISMATCH_INTERVAL
+                rows.append(row)
+    return specs, rows
+
+
 def build(info, study, runs, seed, max_current=MAX_CURRENT):
     if study == "gains":
         return gains_study(info, runs)
+    if study == "robustness":
+        return robustness_study(info, runs, seed, max_current)
     return montecarlo_study(info, runs, seed, max_current)

@@ -123,3 +123,49 @@ def current_summary(draws, laws):
                      f"{r['stop_time_s']:.2f} s in a current of {r['current_speed_mps']:.3f} m/s towards "
                      f"{math.degrees(r['current_direction_rad']):.0f} deg: {r['message'][:160]}")
     return lines
+
+
+POS_LIMIT = 0.5  # m, Table I's allowable error in linear displacements
+
+
+def wilson(k, n, z=1.959963984540054):
+    """The 95 % Wilson score interval of a rate of k in n, (low, high)."""
+    if n == 0:
+        return float("nan"), float("nan")
+    p = k / n
+    centre = (p + z * z / (2 * n)) / (1 + z * z / n)
+    half = z / (1 + z * z / n) * math.sqrt(p * (1 - p) / n + z * z / (4 * n * n))
+    return max(0.0, centre - half), min(1.0, centre + half)
+
+
+def failed(r):
+    """A run fails when it stops or leaves Table I's 0.5 m in the steady window."""
+    return not r["completed"] or not (r["steady_pos_error_max_m"] <= POS_LIMIT)
+
+
+def robustness_summary(rows, info):
+    laws = [law for law in ("backstepping", "compensated") if any(r["law"] == law for r in rows)]
+    paths = list(dict.fromkeys(r["path"] for r in rows))
+    n = len({r["draw"] for r in rows})
+    top = max((r.get("current_speed_mps", 0.0) for r in rows), default=0.0)
+    lines = ["## Robustness", "",
+             f"{n} draws, each on {', '.join(paths)} with every law: the plant's own Table II coefficients "
+             f"(+-{REL_ERROR:.0%}, the plant alone), one of the three disturbances, a current of up to {top:.3g} m/s "
+             "in any direction, a start off the path (+-1 m across, +-10 deg of heading, at rest); steady maxima "
+             f"over {STEADY_FROM:g}-{STOP_TIME:g} s. A run fails when it stops or its steady position error is above "
+             f"Table I's {POS_LIMIT:g} m; the failure rate's interval is the 95 % Wilson interval.", "",
+             "| path | law | runs | stopped | failure rate | 95 % interval | pos. error median [m] | 95 % [m] | max [m] |",
+             "|---|---|---|---|---|---|---|---|---|"]
+    for path in paths:
+        for law in laws:
+            sub = [r for r in rows if r["path"] == path and r["law"] == law]
+            if not sub:
+                continue
+            k = sum(failed(r) for r in sub)
+            lo, hi = wilson(k, len(sub))
+            pos = [r["steady_pos_error_max_m"] for r in sub]
+            top_pos = np.nanmax(pos) if not all(np.isnan(pos)) else float("nan")
+            lines.append(f"| {path} | {law} | {len(sub)} | {sum(not r['completed'] for r in sub)} | "
+                         f"{k / len(sub):.1%} | {lo:.1%} - {hi:.1%} | {_nanq(pos, 0.5):.3g} | {_nanq(pos, 0.95):.3g} | "
+                         f"{top_pos:.3g} |")
+    return lines
