@@ -249,10 +249,18 @@ CHROMIUM := /usr/bin/chromium
 PORT ?= 8000
 SERVE_SECONDS ?= 120
 
-web: wasm-bindgen-cli wasm-target
+# The module is shrunk by binaryen's wasm-opt (-Oz, from web/package-lock.json;
+# the features are those the Rust target emits): 471 799 to 233 770 bytes raw,
+# 112 466 to 98 345 gzipped (node's zlib, level 9), the page's numbers bit for
+# bit those of the native build (web/tests/wasm_native.test.mjs, which also
+# checks the size).
+WASM_OPT_FEATURES := --enable-bulk-memory --enable-nontrapping-float-to-int --enable-sign-ext \
+	--enable-mutable-globals --enable-reference-types --enable-multivalue
+web: wasm-bindgen-cli wasm-target web/node_modules/.installed
 	cargo build -q -p auv-web --profile wasm-release --target $(WASM_TARGET)
 	rm -rf $(WEB_DIST) && mkdir -p $(WEB_DIST)/js
 	wasm-bindgen --target web --no-typescript --out-dir $(WEB_DIST)/pkg $(WEB_WASM)
+	web/node_modules/.bin/wasm-opt -Oz $(WASM_OPT_FEATURES) $(WEB_DIST)/pkg/auv_web_bg.wasm -o $(WEB_DIST)/pkg/auv_web_bg.wasm
 	cp web/index.html web/style.css $(WEB_DIST)/
 	cp web/js/*.js $(WEB_DIST)/js/
 	@echo "wrote $(WEB_DIST)/ (wasm $$(stat -c %s $(WEB_DIST)/pkg/auv_web_bg.wasm) bytes; make web-bench reports the gzipped size)"

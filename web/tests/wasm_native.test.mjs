@@ -11,9 +11,12 @@
 // needed.
 
 import assert from 'node:assert/strict';
+import { readFileSync } from 'node:fs';
+import { join } from 'node:path';
 import { test } from 'node:test';
+import { gzipSync } from 'node:zlib';
 
-import { loadWasm, nativeRun } from './helpers.mjs';
+import { DIST, loadWasm, nativeRun } from './helpers.mjs';
 
 const TOL = 1e-12;
 const wasm = await loadWasm();
@@ -565,4 +568,11 @@ test('a refusal carries its fields: kind, and for a number its public name, valu
   assert.deepEqual(fields(stops[1]), fields(stops[0]));
   assert.equal(sim.errorKind, 'margin');
   sim.free();
+});
+
+test('the page module is within 100 kB gzipped', () => {
+  // wasm-opt -Oz (make web) took it from 112 466 to 98 345 bytes.
+  const bytes = readFileSync(join(DIST, 'pkg', 'auv_web_bg.wasm'));
+  const gzipped = gzipSync(bytes, { level: 9 }).length;
+  assert.ok(gzipped <= 100_000, `auv_web_bg.wasm: ${bytes.length} bytes, ${gzipped} gzipped`);
 });
