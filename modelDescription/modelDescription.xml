@@ -408,7 +408,7 @@
       <Real/>
     </ScalarVariable>
     <!-- index 74 -->
-    <ScalarVariable name="delta_den" valueReference="73" description="denominator of eq. (6); the step fails (model exchange: the derivatives are discarded) when |delta_den| &lt; 1e-3 m/s where eq. (6) would turn delta faster than 0.1 rad/s (a straight path with |delta| &lt;= 1e-12 rad excepted); 0 when the law is not running (controller = open_loop)" causality="output" variability="continuous">
+    <ScalarVariable name="delta_den" valueReference="73" description="denominator of eq. (6); the step fails (model exchange: the derivatives are discarded) when |delta_den| &lt; 1e-3 m/s unless eq. (6) is the 0/0 of a straight path (numerator within 1e-12 m/s2, |delta| within 1e-12 rad); 0 when the law is not running (controller = open_loop)" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 75 -->

@@ -109,10 +109,12 @@ pub enum ControlError {
         k2_bound: f64,
         /// The K2 in use.
         k2: f64,
-        /// For [`Margin::DeltaDenominator`], the rate `|delta_dot|` that
-        /// eq. (6) would give, rad/s (infinite for a zero denominator); 0
-        /// for [`Margin::DR`].
-        delta_rate: f64,
+        /// For [`Margin::DeltaDenominator`], the numerator of eq. (6),
+        /// m/s²; 0 for [`Margin::DR`].
+        numerator: f64,
+        /// The controller state `delta` (eq. 6) at the failing
+        /// evaluation, rad.
+        delta: f64,
     },
     /// A computed quantity was NaN or infinite (the state diverged or an
     /// input was not finite).
@@ -151,16 +153,18 @@ impl fmt::Display for ControlError {
                 threshold,
                 t,
                 u_d,
-                delta_rate,
+                numerator,
+                delta,
                 ..
             } => write!(
                 f,
                 "denominator of eq. (6), u_d*cos(delta)*(1 - alpha) + gamma = {value:.3e} m/s, \
                  fell below {} m/s in magnitude at t = {t:.3} s (u_d = {u_d:.3} m/s) \
-                 where (6) turns delta at {delta_rate:.3e} rad/s, above {} rad/s: \
-                 the reference is too slow for this vehicle",
+                 with its numerator at {numerator:.3e} m/s^2 and delta = {delta:.3e} rad, \
+                 where a straight reference has both within {:e}: the reference is too \
+                 slow for this vehicle",
                 Num(threshold),
-                Num(crate::controller::DELTA_RATE_MAX),
+                crate::controller::DELTA_NUM_ROUNDING,
             ),
             ControlError::NonFinite { quantity, t } => {
                 write!(f, "{quantity} is not finite at t = {t:.3} s")
@@ -235,7 +239,8 @@ mod tests {
             u_d: 1.0,
             k2_bound: 2.5,
             k2: 0.1 + 0.2,
-            delta_rate: 0.0,
+            numerator: 0.0,
+            delta: 0.0,
         };
         let text = e.to_string();
         assert!(

@@ -47,10 +47,10 @@ pub struct MarginFields {
     pub k2_bound: f64,
     /// The K2 in use, 1/m.
     pub k2: f64,
-    /// For eq. (6), the rate `|delta_dot|` it would give, rad/s; 0 for
-    /// `D_r`.
-    #[serde(rename = "deltaRate")]
-    pub delta_rate: f64,
+    /// For eq. (6), its numerator, m/s²; 0 for `D_r`.
+    pub numerator: f64,
+    /// The controller state `delta` (eq. 6), rad.
+    pub delta: f64,
 }
 
 /// What the page learns about a [`WebError`] besides its text. Serialized
@@ -147,7 +147,8 @@ fn control_fields(e: ControlError) -> ErrorFields {
             u_d,
             k2_bound,
             k2,
-            delta_rate,
+            numerator,
+            delta,
         } => {
             let fields = MarginFields {
                 value,
@@ -156,7 +157,8 @@ fn control_fields(e: ControlError) -> ErrorFields {
                 u_d,
                 k2_bound,
                 k2,
-                delta_rate,
+                numerator,
+                delta,
             };
             match margin {
                 Margin::DR => ErrorFields::Margin(fields),
@@ -218,7 +220,8 @@ mod tests {
             u_d: 0.77,
             k2_bound: 1.95,
             k2: 2.0,
-            delta_rate: 0.0,
+            numerator: 0.0,
+            delta: 0.0,
         }))
     }
 
@@ -287,7 +290,7 @@ mod tests {
             serde_json::to_value(margin(Margin::DR).fields()).unwrap(),
             serde_json::json!({
                 "kind": "margin", "value": 0.0999, "threshold": 0.1, "t": 34.035,
-                "u_d": 0.77, "k2Bound": 1.95, "k2": 2.0, "deltaRate": 0.0
+                "u_d": 0.77, "k2Bound": 1.95, "k2": 2.0, "numerator": 0.0, "delta": 0.0
             })
         );
         let e = WebError::Sim(SimError::Diverged { t: 2.5 });

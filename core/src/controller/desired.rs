@@ -7,23 +7,27 @@ use crate::reference::PathFrame;
 use super::input::{Context, Input};
 use super::transform::Transformed;
 
-/// Largest `|delta|` (rad) on a straight reference that is taken as the
-/// straight start's `delta = 0` up to rounding, for which the bound
-/// [`DELTA_DEN_MIN`](super::DELTA_DEN_MIN) is not applied.
+/// Largest `|delta|` (rad) taken, where the denominator of eq. (6) is
+/// below [`DELTA_DEN_MIN`](super::DELTA_DEN_MIN), as the straight start's
+/// `delta = 0` (a variable-step solver's corrector leaves about 1e-24 rad
+/// where the exact solution has 0). A larger `delta` there stops the law
+/// whatever the numerator: (6) is then 0/0 away from its equilibrium (a
+/// reference that came to rest on a curve), or a real rate over nothing.
 pub const STRAIGHT_DELTA: f64 = 1e-12;
 
-/// Largest `|delta_dot|` (rad/s) that eq. (6) may give where its
-/// denominator is below [`DELTA_DEN_MIN`](super::DELTA_DEN_MIN) in
-/// magnitude: half the fastest steady yaw rate JUBILEE's thrusters can
-/// hold (0.197 rad/s, from `d33 r + dn33 r² = 2 T_max l`). There the
-/// division of (6) is near-singular, and what is singular is the rate it
-/// gives, not the size of the denominator alone: a numerator of rounding
-/// size over a small denominator (a nearly straight reference while it is
-/// still slow) gives a rate of rounding size, and the law goes on; a rate
-/// above this bound, which `r_d = rbar_d - delta_dot` would ask of a
-/// vehicle moving at centimetres per second, stops it (docs/paper-notes.md
-/// section 3).
-pub const DELTA_RATE_MAX: f64 = 0.1;
+/// Largest numerator of eq. (6) in magnitude, m/s² (times rad), taken as
+/// the 0 of a straight reference where the denominator is below
+/// [`DELTA_DEN_MIN`](super::DELTA_DEN_MIN): there (6) is 0/0 and `delta`
+/// keeps its value. What is singular is the numerator over a vanishing
+/// denominator, so the test is on the numerator's size, not on whether the
+/// reference's `rbar_d` is exactly 0. A straight reference at any angle
+/// leaves about 1e-19 (the `rbar_d` of -2e-17 rad/s that rounding gave a
+/// leg at 5.7 deg, times `gamma`); a variable-step solver's `delta` of
+/// 1e-24 rad, about 1e-26; a real curve at the speed where the denominator
+/// vanishes (0.023 m/s), the smallest radius of 1000 m, about 1e-6. Above
+/// it the law stops with the denominator's margin (docs/paper-notes.md
+/// section 2).
+pub const DELTA_NUM_ROUNDING: f64 = 1e-12;
 
 /// What eq. (6) makes of the reference: `delta_dot` and the desired
 /// velocities, with which `v_d` obeys eq. (17).
@@ -51,9 +55,10 @@ pub(super) struct Desired {
 
 /// The delta dynamics (6) and the desired velocities `u_d`, `v_d`,
 /// `r_d`; with them `v_d` satisfies (17). Where the denominator of (6) is
-/// below its bound, refuses a rate above [`DELTA_RATE_MAX`] (or a zero
-/// denominator), unless the reference is straight with `|delta|` of
-/// rounding size ([`STRAIGHT_DELTA`]).
+/// below its bound, a numerator of rounding size
+/// ([`DELTA_NUM_ROUNDING`]) with `delta` of rounding size
+/// ([`STRAIGHT_DELTA`]) is the straight start's 0/0 (rate 0), and
+/// anything else refused.
 #[inline(always)]
 pub(super) fn desired(cx: &Context<'_>, tr: &Transformed) -> Result<Desired, ControlError> {
     let k = cx.k;
@@ -67,22 +72,15 @@ pub(super) fn desired(cx: &Context<'_>, tr: &Transformed) -> Result<Desired, Con
     if comp.is_some() {
         num += sway;
     }
-    let straight_ref = f.rbar == 0.0 && f.rbar_dot == 0.0 && sway == 0.0;
     let small_den = delta_den.is_nan() || libm::fabs(delta_den) < cx.delta_den_min;
-    // On a straight reference a `delta` of rounding size (a variable-
-    // step solver's corrector leaves about 1e-24 rad where the exact
-    // solution has 0) is the straight start's `delta = 0`: with a
-    // small denominator it is taken as exactly that (rate 0, where (6)
-    // would divide it by almost nothing); otherwise (6) applies, and
-    // gives it a rate of at most about 1e-12 / 1e-3 of `beta U`.
-    let exempt = straight_ref && libm::fabs(delta) <= STRAIGHT_DELTA;
-    let straight = straight_ref && (delta == 0.0 || (exempt && small_den));
-    // Below the bound, (6) is evaluated as written while the rate it gives
-    // stays within DELTA_RATE_MAX; `!(a <= b)` also refuses a NaN.
-    if small_den
-        && !exempt
-        && !(libm::fabs(num) <= DELTA_RATE_MAX * libm::fabs(delta_den) && delta_den != 0.0)
-    {
+    // The straight start's 0/0: on a straight reference with `delta` of
+    // rounding size (a variable-step solver's corrector leaves about
+    // 1e-24 rad where the exact solution has 0), the numerator is of
+    // rounding size too, and (6) would divide it by almost nothing.
+    let rounding = libm::fabs(num) <= DELTA_NUM_ROUNDING
+        && libm::fabs(delta) <= STRAIGHT_DELTA
+        && !delta_den.is_nan();
+    if small_den && !rounding {
         return Err(ControlError::MarginViolated {
             margin: Margin::DeltaDenominator,
             value: delta_den,
@@ -91,9 +89,12 @@ pub(super) fn desired(cx: &Context<'_>, tr: &Transformed) -> Result<Desired, Con
             u_d: f.speed * cd,
             k2_bound: f64::NAN,
             k2: cx.gains.k2,
-            delta_rate: libm::fabs(num / delta_den),
+            numerator: num,
+            delta,
         });
     }
+    let straight = (small_den && rounding)
+        || (f.rbar == 0.0 && f.rbar_dot == 0.0 && sway == 0.0 && delta == 0.0);
     let inv_den = 1.0 / delta_den;
     let delta_dot = if straight { 0.0 } else { num * inv_den };
     let big_u = f.speed;

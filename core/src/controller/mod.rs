@@ -30,7 +30,7 @@ mod virtual_controls;
 
 pub use angle::wrap_angle;
 use desired::eq6_trig;
-pub use desired::{DELTA_RATE_MAX, STRAIGHT_DELTA};
+pub use desired::{DELTA_NUM_ROUNDING, STRAIGHT_DELTA};
 pub use gains::Gains;
 pub use input::Compensation;
 use input::Context;
@@ -121,9 +121,10 @@ impl Controller {
     /// On a straight reference with `delta = 0` the numerator of (6)
     /// vanishes identically and `delta` stays 0 whatever the denominator;
     /// this is the case in the paper's acceleration phase, where the
-    /// denominator passes through zero at about 0.02 m/s. Only a vanishing
-    /// denominator on a curved reference, or with `|delta|` above
-    /// [`STRAIGHT_DELTA`] (rounding size), is an error.
+    /// denominator passes through zero at about 0.02 m/s. A denominator
+    /// below [`DELTA_DEN_MIN`] is an error unless the numerator and
+    /// `delta` are of rounding size ([`DELTA_NUM_ROUNDING`],
+    /// [`STRAIGHT_DELTA`]).
     pub fn evaluate(
         &self,
         t: f64,

@@ -84,7 +84,8 @@ pub(super) fn virtual_controls(
             u_d: d.u_d,
             k2_bound: beta / (w * slope),
             k2,
-            delta_rate: 0.0,
+            numerator: 0.0,
+            delta: cx.input.delta,
         });
     }
 

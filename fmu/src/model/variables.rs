@@ -408,7 +408,7 @@ pub static VARIABLES: [Var; vr::COUNT] = [
     shown_in(output("n_s", "starboard thruster speed"), "rpm"),
     shown_in(output("delta", "controller state delta (eq. 6)"), "deg"),
     output("D_r", "controller margin D_r (eq. 20); the step fails below 0.1; 0 when the law is not running (controller = open_loop)"),
-    output("delta_den", "denominator of eq. (6); the step fails (model exchange: the derivatives are discarded) when |delta_den| < 1e-3 m/s where eq. (6) would turn delta faster than 0.1 rad/s (a straight path with |delta| <= 1e-12 rad excepted); 0 when the law is not running (controller = open_loop)"),
+    output("delta_den", "denominator of eq. (6); the step fails (model exchange: the derivatives are discarded) when |delta_den| < 1e-3 m/s unless eq. (6) is the 0/0 of a straight path (numerator within 1e-12 m/s2, |delta| within 1e-12 rad); 0 when the law is not running (controller = open_loop)"),
     output("tau_dis_u_hat", "the compensated law's estimate of tau_dis_u (its disturbance observer); 0 for the other controllers"),
     output("tau_dis_v_hat", "the compensated law's estimate of tau_dis_v; 0 for the other controllers"),
     output("tau_dis_r_hat", "the compensated law's estimate of tau_dis_r; 0 for the other controllers"),
