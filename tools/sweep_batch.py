@@ -80,28 +80,34 @@ def run_chunk(specs, fmu=None, threads=1):
     """The results of `specs` (sweep_run.run's fields), in order, through
     auvtrack.run_batch on `threads` threads (1: a Dask worker is one
     core). `fmu` (bytes or a path) runs a spec that auvtrack refuses."""
-    import auvtrack
-
     results = [None] * len(specs)
     groups = {}
     for k, spec in enumerate(specs):
         key = (float(spec["stop_time"]), float(spec["steady_from"]), float(spec["interval"]))
         groups.setdefault(key, []).append(k)
-    for (stop, steady_from, interval), ks in groups.items():
-        starts = [batch_start(specs[k]) for k in ks]
-        names = list(dict.fromkeys(n for s in starts for n in s))
-        table = {n: [s.get(n, _default(n)) for s in starts] for n in names}
+    for ks in groups.values():
         try:
-            m = auvtrack.run_batch(table, stop_time=stop, steady_window=(steady_from, stop), threads=threads,
-                                   output_interval=interval)
-        except ValueError:
-            m = None
-        for j, k in enumerate(ks):
-            if m is not None:
-                results[k] = row(m, j, specs[k])
-            else:
+            m = _batch([specs[k] for k in ks], threads)
+        except ValueError:  # one spec refused: each alone, to name it
+            for k in ks:
                 results[k] = _one(specs[k], fmu, threads)
+            continue
+        for j, k in enumerate(ks):
+            results[k] = row(m, j, specs[k])
     return results
+
+
+def _batch(specs, threads):
+    """auvtrack.run_batch's metrics of `specs`, which share their stop time,
+    steady window and communication step; ValueError if it refuses one."""
+    import auvtrack
+
+    starts = [batch_start(s) for s in specs]
+    names = list(dict.fromkeys(n for s in starts for n in s))
+    table = {n: [s.get(n, _default(n)) for s in starts] for n in names}
+    stop = float(specs[0]["stop_time"])
+    return auvtrack.run_batch(table, stop_time=stop, steady_window=(float(specs[0]["steady_from"]), stop),
+                              threads=threads, output_interval=float(specs[0]["interval"]))
 
 
 def _default(name):
@@ -118,14 +124,8 @@ def _default(name):
 def _one(spec, fmu, threads):
     """One spec: through auvtrack if it takes it alone, otherwise (it
     refuses a start value) through the FMU, whose row names the refusal."""
-    import auvtrack
-
     try:
-        m = auvtrack.run_batch({n: [v] for n, v in batch_start(spec).items()},
-                               stop_time=float(spec["stop_time"]),
-                               steady_window=(float(spec["steady_from"]), float(spec["stop_time"])),
-                               threads=threads, output_interval=float(spec["interval"]))
-        return row(m, 0, spec)
+        return row(_batch([spec], threads), 0, spec)
     except ValueError as e:
         if fmu is None:
             nan = float("nan")

@@ -7,12 +7,10 @@
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 use std::time::{Duration, Instant};
 
-use auv_core::fmt::Num;
 use auv_core::sim::{run_metrics, RunMetrics, Sampling, StopReason};
-use auv_core::ControlMode;
 use auv_core::{SimError, Simulation};
-use auv_fmu::model::units::RAD_S_PER_RPM;
 use auv_fmu::model::variables::{vr, Kind, VARIABLES};
+use auv_fmu::model::{real_outputs, step_not_taken};
 use fmi_layer::fmi2::{Causality, Value};
 use numpy::{IntoPyArray, PyArray1};
 use pyo3::exceptions::{PyRuntimeError, PyValueError};
@@ -21,20 +19,6 @@ use pyo3::types::{PyDict, PyList};
 
 mod spec;
 use spec::{Run, Runs};
-
-/// The message of a run stopped by `e` in its step from `t` (s) by `h`
-/// (s), as the FMU's `fmi2DoStep` words it.
-fn stop_message(e: &SimError, t: f64, h: f64) -> String {
-    let clock = match e {
-        SimError::Control(_) => "scenario time; ",
-        _ => "",
-    };
-    format!(
-        "{e} ({clock}the step from t = {} by h = {} was not taken)",
-        Num(t),
-        Num(h)
-    )
-}
 
 /// Sets the disturbance inputs of `run` at time `t` (s) on `sim`: the
 /// constant `tau_dis_*` plus its sine, `mean + amp sin(2 pi / period t +
@@ -77,19 +61,9 @@ fn output_names() -> Vec<&'static str> {
 
 /// The outputs of `sim` now, in the order of [`output_names`], as the FMU
 /// reports them.
-fn outputs_row(sim: &auv_core::Simulation) -> Result<Vec<f64>, String> {
+fn outputs_row(sim: &Simulation) -> Result<Vec<f64>, String> {
     let o = sim.outputs().map_err(|e| e.to_string())?;
-    let mut all = o.to_array();
-    // The FMU's SI thruster speeds and its 0 for no running law.
-    for (i, &v) in vr::OUTPUTS.iter().enumerate() {
-        if v == vr::N_P || v == vr::N_S {
-            all[i + 1] *= RAD_S_PER_RPM;
-        }
-        if sim.scenario().mode == ControlMode::OpenLoop && (v == vr::D_R || v == vr::DELTA_DEN) {
-            all[i + 1] = 0.0;
-        }
-    }
-    let mut row = all[1..=vr::OUTPUTS.len()].to_vec();
+    let mut row = real_outputs(sim, &o).to_vec();
     row.push(if o.saturated { 1.0 } else { 0.0 });
     row.push(sim.leg() as f64);
     Ok(row)
@@ -146,12 +120,8 @@ fn simulate<'py>(
             for k in 1..=n {
                 let t = (k - 1) as f64 * output_interval;
                 drive_disturbance(&mut sim, &run, mean, t).map_err(|e| e.to_string())?;
-                sim.advance(output_interval).map_err(|e| {
-                    format!(
-                        "{e} (the step from t = {} by h = {output_interval} was not taken)",
-                        (k - 1) as f64 * output_interval
-                    )
-                })?;
+                sim.advance(output_interval)
+                    .map_err(|e| step_not_taken(&e, t, output_interval))?;
                 time.push(k as f64 * output_interval);
                 rows.push(outputs_row(&sim)?);
             }
@@ -267,7 +237,7 @@ fn run_batch<'py>(
                         let h = output_interval.unwrap_or(sim.scenario().step);
                         let msg = m
                             .error
-                            .map_or(String::new(), |e| stop_message(&e, m.stop_time, h));
+                            .map_or(String::new(), |e| step_not_taken(&e, m.stop_time, h));
                         Some((m, msg))
                     })
                     .collect()
@@ -347,7 +317,7 @@ fn metrics_dict<'py>(
     )?;
     out.set_item("peak_pos_error", f(|m| m.peak_pos_error))?;
     out.set_item("peak_thrust", f(|m| m.peak_thrust))?;
-    out.set_item("peak_shaft_speed", f(|m| m.peak_shaft_speed))?;
+    out.set_item("peak_shaft_speed", f(|m| m.peak_shaft_speed()))?;
     out.set_item("peak_n_p", f(|m| m.peak_n[0]))?;
     out.set_item("peak_n_s", f(|m| m.peak_n[1]))?;
     out.set_item("time_over_rating", f(|m| m.time_over_rating))?;

@@ -3,8 +3,9 @@
 //! checked as the FMU checks them, into the scenario of every run.
 
 use auv_core::{Scenario, Simulation, VehicleParams};
-use auv_fmu::model::values::{param_error, Values};
+use auv_fmu::model::values::Values;
 use auv_fmu::model::variables::{vr, Kind, Var, VARIABLES};
+use auv_fmu::model::AuvModel;
 use fmi_layer::fmi2::{Causality, FmuError, Value};
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
@@ -268,22 +269,26 @@ impl Runs {
     }
 }
 
-/// The checked scenario of a run.
-pub fn scenario_of(values: &Values) -> Result<Scenario, FmuError> {
+/// Refuses a run of `scenario = external`, whose reference comes as
+/// inputs over time, which a spec cannot give.
+fn refuse_external(values: &Values) -> Result<(), FmuError> {
     if values.external() {
         return Err(FmuError::refused(
             "scenario = external takes its reference as inputs over time; \
              run it through the FMU",
         ));
     }
+    Ok(())
+}
+
+/// The checked scenario of a run.
+pub fn scenario_of(values: &Values) -> Result<Scenario, FmuError> {
+    refuse_external(values)?;
     values.scenario()
 }
 
 /// The simulation of a run at its start, as the FMU builds it.
 pub fn simulation(values: &Values) -> Result<Simulation, FmuError> {
-    let mut sim = Simulation::new(scenario_of(values)?).map_err(|e| param_error(&e))?;
-    let (tau_u, tau_r) = values.open_loop();
-    sim.set_open_loop(tau_u, tau_r)
-        .map_err(|e| param_error(&e))?;
-    Ok(sim)
+    refuse_external(values)?;
+    AuvModel::simulation(values)
 }

@@ -19,7 +19,7 @@ pub enum StopReason {
     Margin,
     /// Anything else: a value that is not finite, a diverged state.
     Error,
-    /// The caller cancelled it ([`run_metrics`]'s `keep_going`).
+    /// The caller cancelled it ([`run_metrics`]'s `drive`).
     Cancelled,
 }
 
@@ -43,7 +43,8 @@ impl StopReason {
     }
 }
 
-/// The metrics of one run, over every internal step from its start.
+/// The metrics of one run, over its communication points from its start
+/// ([`Sampling`]).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct RunMetrics {
     /// How it ended.
@@ -61,8 +62,6 @@ pub struct RunMetrics {
     pub peak_pos_error: f64,
     /// Largest thrust of either thruster, `|k n |n||`, N.
     pub peak_thrust: f64,
-    /// Largest shaft speed of either thruster, rpm.
-    pub peak_shaft_speed: f64,
     /// Largest shaft speed of the port and of the starboard thruster, rpm.
     pub peak_n: [f64; 2],
     /// Largest thrust of either thruster in the steady window, N.
@@ -80,6 +79,13 @@ pub struct RunMetrics {
     pub min_d_r: f64,
     /// The leg tracked at the end (waypoint missions, from 1; 0 otherwise).
     pub final_leg: usize,
+}
+
+impl RunMetrics {
+    /// Largest shaft speed of either thruster, rpm.
+    pub fn peak_shaft_speed(&self) -> f64 {
+        libm::fmax(self.peak_n[0], self.peak_n[1])
+    }
 }
 
 /// How a study samples a run: to `stop_time` (s), the steady maxima over
@@ -124,7 +130,6 @@ pub fn run_metrics(
         steady_heading_error_max: f64::NAN,
         peak_pos_error: 0.0,
         peak_thrust: 0.0,
-        peak_shaft_speed: 0.0,
         peak_n: [0.0; 2],
         steady_thrust_max: f64::NAN,
         enter_time: f64::NAN,
@@ -160,7 +165,6 @@ pub fn run_metrics(
         let thrust = libm::fmax(libm::fabs(th.thrust(o.n_p)), libm::fabs(th.thrust(o.n_s)));
         m.peak_thrust = libm::fmax(m.peak_thrust, thrust);
         m.peak_n = [libm::fmax(m.peak_n[0], n_p), libm::fmax(m.peak_n[1], n_s)];
-        m.peak_shaft_speed = libm::fmax(m.peak_n[0], m.peak_n[1]);
         m.peak_pos_error = libm::fmax(m.peak_pos_error, o.pos_error);
         m.min_d_r = libm::fmin(m.min_d_r, o.d_r);
         if o.pos_error > POS_LIMIT {

@@ -16,7 +16,7 @@ pub mod xml;
 pub mod xml3;
 
 use auv_core::fmt::Num;
-use auv_core::{ControlMode, Shape, SimError, Simulation};
+use auv_core::{ControlMode, Outputs, Shape, SimError, Simulation};
 
 use fmi_layer::fmi2::{
     check, Access, Capabilities, Causality, CompletedStep, EventInfo, FmuError, Model, ModelState,
@@ -27,7 +27,7 @@ use state::VarSet;
 use units::RAD_S_PER_RPM;
 use values::{param_error, Values};
 pub use variables::GUID;
-use variables::{vr, VARIABLES};
+use variables::{vr, OUTPUT_NAMES, VARIABLES};
 
 /// Most internal RK4 substeps one `fmi2DoStep` may take. A communication
 /// step that needs more is refused, so that every call returns promptly
@@ -82,9 +82,42 @@ const fn output_index(vr: u32) -> usize {
     i + 1
 }
 
+/// The FMU's Real outputs of `sim`, whose outputs are `o`, in the order of
+/// [`vr::OUTPUTS`]: the core's, with the thruster speeds in SI (the core
+/// gives rpm) and, when no law runs, 0 for the margin and the denominator
+/// (the core has NaN; D_r = 0 is no running law's margin, which stops
+/// below 0.1).
+pub fn real_outputs(sim: &Simulation, o: &Outputs) -> [f64; OUTPUT_NAMES.len()] {
+    let mut all = o.to_array();
+    for i in [vr::N_P, vr::N_S] {
+        all[output_index(i)] *= RAD_S_PER_RPM;
+    }
+    if sim.scenario().mode == ControlMode::OpenLoop {
+        for i in [vr::D_R, vr::DELTA_DEN] {
+            all[output_index(i)] = 0.0;
+        }
+    }
+    core::array::from_fn(|i| all[i + 1])
+}
+
+/// The reason `fmi2DoStep` gives for a step from `t` by `h` (s) that the
+/// simulation refused with `e` (a control error is in scenario time).
+pub fn step_not_taken(e: &SimError, t: f64, h: f64) -> String {
+    let clock = match e {
+        SimError::Control(_) => "scenario time; ",
+        _ => "",
+    };
+    format!(
+        "{e} ({clock}the step from t = {} by h = {} was not taken)",
+        Num(t),
+        Num(h)
+    )
+}
+
 impl AuvModel {
-    /// A simulation of the current values at their start.
-    fn simulation(values: &Values) -> Result<Simulation, FmuError> {
+    /// A simulation of `values` at their start, as the FMU builds it when
+    /// initialization ends.
+    pub fn simulation(values: &Values) -> Result<Simulation, FmuError> {
         let mut sim = Simulation::new(values.scenario()?).map_err(|e| param_error(&e))?;
         let (tau_u, tau_r) = values.open_loop();
         sim.set_open_loop(tau_u, tau_r)
@@ -154,20 +187,9 @@ impl AuvModel {
         let o = sim
             .outputs()
             .map_err(|e| FmuError::discard(format!("outputs at t = {}: {e}", Num(self.time))))?;
-        let mut all = o.to_array();
-        // SI at the boundary: the core's thruster speeds are in rpm.
-        for i in [vr::N_P, vr::N_S] {
-            all[output_index(i)] *= RAD_S_PER_RPM;
-        }
-        // When no law runs, the core has no margin or denominator (NaN); the
-        // FMU reports 0, a number every tool can store. D_r = 0 is no running
-        // law's margin (it stops below 0.1).
-        if sim.scenario().mode == ControlMode::OpenLoop {
-            for i in [vr::D_R, vr::DELTA_DEN] {
-                all[output_index(i)] = 0.0;
-            }
-        }
-        for (&v, &x) in vr::OUTPUTS.iter().zip(&all[1..]) {
+        // SI at the boundary, and numbers every tool can store.
+        let all = real_outputs(sim, &o);
+        for (&v, &x) in vr::OUTPUTS.iter().zip(&all) {
             self.values.put_output(v, Value::Real(x));
         }
         self.values
@@ -363,15 +385,7 @@ impl Model for AuvModel {
         if let Err(e) = sim.advance(h) {
             sim.restore(&before)
                 .map_err(|e| FmuError::fatal(e.to_string()))?;
-            let clock = match e {
-                SimError::Control(_) => "scenario time; ",
-                _ => "",
-            };
-            return Err(FmuError::failed(format!(
-                "{e} ({clock}the step from t = {} by h = {} was not taken)",
-                Num(t),
-                Num(h)
-            )));
+            return Err(FmuError::failed(step_not_taken(&e, t, h)));
         }
         self.time = t + h;
         // The step was taken: outputs that cannot be computed at its end

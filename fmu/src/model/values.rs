@@ -288,18 +288,17 @@ impl Values {
     /// validated by the core.
     fn finish(&self, shape: Shape) -> Result<Scenario, FmuError> {
         let r = |k: u32| self.real(k);
-        let mut vehicle = VehicleParams::JUBILEE;
-        for (i, f) in VehicleParams::FIELDS.iter().enumerate() {
-            vehicle.set(f.name, r(vr::VEHICLE + i as u32));
-        }
-        // The plant's own coefficients, when it has them (plant_own).
-        let plant = self.boolean(vr::PLANT_OWN).then(|| {
+        // The coefficients of Table II from value reference `first` on.
+        let params = |first: u32| {
             let mut p = VehicleParams::JUBILEE;
             for (i, f) in VehicleParams::FIELDS.iter().enumerate() {
-                p.set(f.name, r(vr::PLANT + i as u32));
+                p.set(f.name, r(first + i as u32));
             }
             p
-        });
+        };
+        let vehicle = params(vr::VEHICLE);
+        // The plant's own coefficients, when it has them (plant_own).
+        let plant = self.boolean(vr::PLANT_OWN).then(|| params(vr::PLANT));
         let mut gains = Gains::DEFAULT;
         for (i, f) in Gains::FIELDS.iter().enumerate() {
             gains.set(f.name, r(vr::GAINS + i as u32));
