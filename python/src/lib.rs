@@ -4,6 +4,8 @@
 //! all cores with their metrics computed as they go (`run_batch`).
 //! docs/python.md is the guide.
 
+#![forbid(unsafe_code)]
+
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 use std::time::{Duration, Instant};
 
