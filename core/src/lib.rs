@@ -6,6 +6,7 @@ pub mod controller;
 pub mod current;
 pub mod error;
 pub mod fmt;
+pub mod guidance;
 pub mod integrator;
 mod math;
 pub mod observer;
