@@ -1,8 +1,11 @@
 #![doc = include_str!("../README.md")]
+#![forbid(unsafe_code)]
 
 pub mod config;
 pub mod error;
+pub mod frame;
 pub mod names;
+pub mod plan;
 pub mod runner;
 
 use auv_core::current::MAX_CURRENT_SPEED;
@@ -13,8 +16,10 @@ use wasm_bindgen::prelude::*;
 
 pub use config::{Config, Mission};
 pub use error::{ErrorFields, MarginFields, WebError};
+pub use frame::{Frame, FRAME_FIELDS, FRAME_LEN};
 pub use names::{CONTROLLERS, CONTROLLER_NAMES, PRESET_NAMES};
-pub use runner::{plan, Frame, Plan, Runner, FRAME_FIELDS, FRAME_LEN};
+pub use plan::{plan, Plan};
+pub use runner::Runner;
 
 /// What a call throws: a JS `Error` whose message is the text of `e` and
 /// whose own properties are its [`ErrorFields`] (`kind`, then the fields of
