@@ -9,6 +9,7 @@ pub mod fmt;
 pub mod guidance;
 pub mod integrator;
 mod math;
+pub mod nav;
 pub mod observer;
 pub mod params;
 pub mod plant;
