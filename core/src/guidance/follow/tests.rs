@@ -88,7 +88,10 @@ fn axpy(x: &X, h: f64, d: &X) -> X {
 }
 
 fn run(law: LosLaw, leg_angle: f64, current: [f64; 2], offset: f64, seconds: f64) -> Run {
-    let f = follower(law);
+    run_with(follower(law), leg_angle, current, offset, seconds)
+}
+
+fn run_with(f: PathFollower, leg_angle: f64, current: [f64; 2], offset: f64, seconds: f64) -> Run {
     let plant = Plant::new(&VehicleParams::JUBILEE).unwrap();
     let (s, c) = libm::sincos(leg_angle);
     let leg = Leg::new([0.0, 0.0], [3000.0 * c, 3000.0 * s]).unwrap();
@@ -184,24 +187,7 @@ fn plain_los_would_leave_an_offset_in_a_cross_current() {
     // gamma = 0 is plain LOS, which settles off the line.
     let mut f = follower(LosLaw::Alos);
     f.los.gamma = 0.0;
-    let plant = Plant::new(&VehicleParams::JUBILEE).unwrap();
-    let leg = Leg::new([0.0, 0.0], [3000.0, 0.0]).unwrap();
-    let nu0 = Vector3::zeros();
-    let mut x = X {
-        eta: [0.0, 0.0, 0.0],
-        nu: nu0,
-        s: f.initial_state(0.0, &nu0),
-    };
-    for _ in 0..(600.0 / DT) as usize {
-        let (k1, _) = rates(&f, &plant, &leg, [0.0, 0.2], &x);
-        let (k2, _) = rates(&f, &plant, &leg, [0.0, 0.2], &axpy(&x, DT / 2.0, &k1));
-        let (k3, _) = rates(&f, &plant, &leg, [0.0, 0.2], &axpy(&x, DT / 2.0, &k2));
-        let (k4, _) = rates(&f, &plant, &leg, [0.0, 0.2], &axpy(&x, DT, &k3));
-        let mut n = axpy(&x, DT / 6.0, &k1);
-        n = axpy(&n, DT / 3.0, &k2);
-        n = axpy(&n, DT / 3.0, &k3);
-        x = axpy(&n, DT / 6.0, &k4);
-    }
-    let y_e = leg.errors([x.eta[0], x.eta[1]]).cross;
+    let r = run_with(f, 0.0, [0.0, 0.2], 0.0, 600.0);
+    let y_e = *r.y_e.last().unwrap();
     assert!(y_e > 1.0, "plain LOS offset {y_e} m");
 }
