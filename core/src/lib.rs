@@ -15,6 +15,7 @@ pub mod params;
 pub mod plant;
 pub mod reference;
 mod reference_params;
+pub mod shaft;
 pub mod sim;
 pub mod thruster;
 pub mod waypoints;
