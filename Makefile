@@ -41,7 +41,7 @@ endef
 demo: venv web node-deps
 	$(MAKE) --no-print-directory fmu report FMU_PLATFORMS=linux64
 	cargo run --release -q -p auv-core --example paper_scenarios
-	$(VPY) tools/demo.py $(FMU)
+	$(VPY) -m auvtools.demo $(FMU)
 	@if [ "$(SERVE_SECONDS)" -gt 0 ]; then \
 	  echo "Browser demo: serving $(WEB_DIST)/ for $(SERVE_SECONDS) s (make serve: until Ctrl-C)"; \
 	  node web/serve.mjs $(WEB_DIST) --port $(PORT) --seconds $(SERVE_SECONDS); \
@@ -169,15 +169,17 @@ wine-deps:
 	    { grep -v '^debconf: delaying package configuration, since apt-utils is not installed' >&2 || true; }; \
 	fi
 
-# Python virtualenv with the pinned packages of tests/requirements.txt;
+# Python virtualenv with the pinned packages of tests/requirements.txt and
+# the project's tools (tools/, the package auvtools) installed editable;
 # rebuilt only when the requirements change. Debian's python3 needs
 # python3-venv (ensurepip) for it; a .venv without a working pip (left by a
 # failed attempt) is made anew.
 venv: $(VENV)/.installed
-$(VENV)/.installed: tests/requirements.txt
+$(VENV)/.installed: tests/requirements.txt tools/pyproject.toml
 	@$(PYTHON) -c 'import ensurepip' 2>/dev/null || $(call apt_install,python3-venv)
 	@$(VPY) -m pip --version >/dev/null 2>&1 || { rm -rf $(VENV) && $(PYTHON) -m venv $(VENV); }
 	$(VPY) -m pip install -q --disable-pip-version-check -r tests/requirements.txt
+	$(VPY) -m pip install -q --disable-pip-version-check -e tools
 	@# ecospy's wheel ships its ecos and proxyfmu programs without the run bit.
 	chmod +x $(VENV)/lib/python3*/site-packages/ecospy/binaries/{ecos,proxyfmu}
 	touch $@
@@ -188,23 +190,23 @@ $(VENV)/.installed: tests/requirements.txt
 REPORT := $(DIST)/report
 report: fmu venv python-package
 	rm -rf $(REPORT)
-	$(VPY) tools/report.py --fmu $(FMU) --out $(REPORT)
+	$(VPY) -m auvtools.report --fmu $(FMU) --out $(REPORT)
 	mkdir -p docs/figures && cp $(REPORT)/*.png docs/figures/
 
 # dist/AuvTracking.ssp: the SSP example of ssp/ packaged with the FMU, for
-# libcosim and Ecos (tools/make_ssp.py; README, "The FMU in OSP engines").
+# libcosim and Ecos (auvtools.osp.make_ssp; README, "The FMU in OSP engines").
 .PHONY: ssp
 ssp: fmu venv
-	$(VPY) tools/make_ssp.py --fmu $(FMU) --out $(DIST)/AuvTracking.ssp
+	$(VPY) -m auvtools.osp.make_ssp --fmu $(FMU) --out $(DIST)/AuvTracking.ssp
 
 # dist/osp/, dist/AuvSystem.ssp and dist/AuvSystem.fmu: the two-FMU system
 # of osp/ (the mission FMU's survey reference into the vehicle FMU) as
 # libcosim runs it (the OspSystemStructure.xml beside the FMUs and their
 # <modelName>_OspModelDescription.xml), as an SSP for Ecos, and joined
-# into one FMU by fmucontainer (tools/make_osp.py; docs/system.md).
+# into one FMU by fmucontainer (auvtools.osp.make_osp; docs/system.md).
 .PHONY: osp
 osp: fmu venv
-	$(VPY) tools/make_osp.py --fmus $(DIST)/AuvMission.fmu $(FMU) --out $(DIST)/osp --ssp $(DIST)/AuvSystem.ssp \
+	$(VPY) -m auvtools.osp.make_osp --fmus $(DIST)/AuvMission.fmu $(FMU) --out $(DIST)/osp --ssp $(DIST)/AuvSystem.ssp \
 	  --container $(DIST)/AuvSystem.fmu
 
 pytest: apt-deps wine-deps fmu venv python-package
@@ -221,17 +223,17 @@ python-package: $(VENV)/.build-installed venv
 
 bench: fmu venv python-package web-bench
 	cargo bench -p auv-core --bench closed_loop
-	$(VPY) tools/bench_fmu.py $(FMU)
-	$(VPY) tools/bench_sweep.py $(FMU)
-	$(VPY) tools/bench_batch.py --fmu $(FMU)
+	$(VPY) -m auvtools.bench.fmu $(FMU)
+	$(VPY) -m auvtools.bench.sweep $(FMU)
+	$(VPY) -m auvtools.bench.batch --fmu $(FMU)
 
-# dist/sweep/: the gain maps and the Monte Carlo study of tools/sweep.py,
+# dist/sweep/: the gain maps and the Monte Carlo study of auvtools.sweeps,
 # tables and figures, on a LocalCluster of one worker per core with a
 # progress bar (docs/sweeps.md).
 .PHONY: sweep
 sweep: fmu venv python-package
 	rm -rf $(DIST)/sweep
-	$(VPY) tools/sweep.py --fmu $(FMU) --out $(DIST)/sweep
+	$(VPY) -m auvtools.sweeps --fmu $(FMU) --out $(DIST)/sweep
 
 # ---- The browser page (web/) -------------------------------------------
 # dist/web/: index.html, style.css, js/ and pkg/ (the wasm-bindgen

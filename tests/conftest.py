@@ -1,10 +1,7 @@
-"""Session fixtures: the packaged FMU and the core's own reference runs.
-Puts tools/ on the import path, for the support package `auvfmu` and the
-tools under test."""
+"""Session fixtures: the packaged FMU and the core's own reference runs."""
 
 import pathlib
 import subprocess
-import sys
 
 import numpy as np
 import pytest
@@ -15,7 +12,6 @@ ROOT = pathlib.Path(__file__).resolve().parent.parent
 FMU = ROOT / "dist" / "AuvTracking.fmu"
 MISSION = ROOT / "dist" / "AuvMission.fmu"
 FMU3 = ROOT / "dist" / "AuvTracking-fmi3.fmu"
-sys.path.insert(0, str(ROOT / "tools"))
 
 
 @pytest.fixture(scope="session")
@@ -90,7 +86,7 @@ def vehicle_leak_defines():
     """The vehicle's number of states and the value references the leak
     hosts (tests/leak/host.c, host3.c) are compiled with as -D options, by
     name from the committed model description."""
-    from auvfmu.fmi import N_STATES, SELECTOR_VALUES, VR
+    from auvtools.fmi.fmi2 import N_STATES, SELECTOR_VALUES, VR
 
     return {
         "NX": N_STATES,

@@ -3,8 +3,8 @@ instantiation with NULL resource location and NULL memory callbacks,
 8 threads at once, instances freed in any order, the library unloaded and
 reloaded 50 times, and a valgrind leak check over 1000 full cycles."""
 
-import ctypes as C
 import _ctypes
+import ctypes as C
 import pathlib
 import random
 import re
@@ -13,9 +13,20 @@ import threading
 
 import fmpy
 import pytest
-from auvfmu.cases import PAPER_DISTURBANCE
-from auvfmu.fmi import FUNCTIONS, GUID, LOGGER, N_STATES, SELECTOR_VALUES, VR, Callbacks, bind, read_model_description
-from auvfmu.selectors import parse_choices
+
+from auvtools.fmi.cases import PAPER_DISTURBANCE
+from auvtools.fmi.fmi2 import (
+    FUNCTIONS,
+    GUID,
+    LOGGER,
+    N_STATES,
+    SELECTOR_VALUES,
+    VR,
+    Callbacks,
+    bind,
+    read_model_description,
+)
+from auvtools.fmi.selectors import parse_choices
 
 HERE = pathlib.Path(__file__).resolve().parent
 LIB = HERE.parent / "dist" / "fmu" / "binaries" / "linux64" / "AuvTracking.so"
@@ -86,7 +97,7 @@ def test_a_blank_instance_name_is_refused_with_its_reason(fmu_path):
     """Both standards require an instance name with a character other than
     white space: fmi2Instantiate and fmi3InstantiateCoSimulation return
     NULL for "" and "  ", saying why, and accept " a "."""
-    from auvfmu.fmi3 import Host, TOKEN
+    from auvtools.fmi.fmi3 import TOKEN, Host
 
     f = bind(C.CDLL(str(LIB)))
     seen = []
@@ -231,7 +242,7 @@ def test_library_unloaded_and_reloaded_50_times(fmu_path, tmp_path):
     shutil.copy(LIB, path)
     first = None
     unloaded = 0
-    for k in range(50):
+    for _k in range(50):
         lib = C.CDLL(str(path))
         f = bind(lib)
         cb = Callbacks(LOGGER(lambda *a: None), None, None, None, None)

@@ -7,12 +7,12 @@ import pathlib
 import subprocess
 import sys
 
+import auvtrack
 import numpy as np
 import pytest
 from fmpy import simulate_fmu
 
-import auvtrack
-from auvfmu.session import selectors
+from auvtools.fmi.session import selectors
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 RATED_THRUST = 2.9 * 9.80665  # N, one thruster
@@ -170,7 +170,7 @@ def test_the_fmus_plant_of_its_own_is_the_cores(fmu_path):
     run without it, bit for bit; plant_* set while plant_own = false is not
     used, and exitInitializationMode says so; the FMU's plant 20 % off
     gives what auvtrack's plant_* give."""
-    from auvfmu.session import Session
+    from auvtools.fmi.session import Session
 
     base = simulate_fmu(fmu_path, stop_time=100.0, output_interval=1.0, output=["x", "y", "pos_error"])
     own = simulate_fmu(fmu_path, stop_time=100.0, output_interval=1.0, start_values={"plant_own": True},

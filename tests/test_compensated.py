@@ -12,8 +12,8 @@ import math
 import numpy as np
 import pytest
 
-from auvfmu.cases import PAPER_DISTURBANCE
-from auvfmu.session import Session, simulate
+from auvtools.fmi.cases import PAPER_DISTURBANCE
+from auvtools.fmi.session import Session, simulate
 
 RATED_THRUST = 2.9 * 9.80665  # N, one thruster
 OUT = ["pos_error", "heading_error", "tau_u", "tau_r", "tau_dis_u_hat", "tau_dis_v_hat", "tau_dis_r_hat"]

@@ -11,8 +11,8 @@ import pytest
 from fmpy import read_model_description
 from scipy.integrate import solve_ivp
 
-from auvfmu.cases import PAPER_DISTURBANCE
-from auvfmu.session import Session, simulate
+from auvtools.fmi.cases import PAPER_DISTURBANCE
+from auvtools.fmi.session import Session, simulate
 
 STATES = ["x", "y", "psi", "u", "v", "r"]
 RATED_THRUST = 2.9 * 9.80665  # N, one thruster
@@ -125,7 +125,8 @@ def test_cvode_matches_cosimulation_in_a_current(fmu_path, k, disturbed):
     me = simulate(fmu_path, fmi_type="ModelExchange", solver="CVode", relative_tolerance=1e-8, stop_time=500.0,
                   output_interval=1.0, start_values=start, output=out)
     cs = simulate(fmu_path, stop_time=500.0, output_interval=1.0, start_values=start, output=out)
-    last = lambda res: res["time"] >= 400.0
+    def last(res):
+        return res["time"] >= 400.0
     me_pos, cs_pos = np.median(me["pos_error"][last(me)]), np.median(cs["pos_error"][last(cs)])
     me_head, cs_head = np.median(np.abs(me["heading_error"][last(me)])), np.median(np.abs(cs["heading_error"][last(cs)]))
     gap = max(np.abs(np.interp(cs["time"], me["time"], me[c]) - cs[c]).max() for c in ("x", "y"))

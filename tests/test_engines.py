@@ -13,8 +13,8 @@ import numpy as np
 import pytest
 from fmpy import read_model_description
 
-from auvfmu.cases import PAPER_CASES
-from auvfmu.session import Session, selectors
+from auvtools.fmi.cases import PAPER_CASES
+from auvtools.fmi.session import Session, selectors
 
 H = 0.1  # s, communication step of every host
 STOP = 500.0
@@ -51,9 +51,9 @@ def libcosim_run(fmu_path, start, outputs):
     through cosim_execution_{integer,real}_initial_value, outputs read back
     after every step from a last-value observer."""
     from libcosimpy.CosimExecution import CosimExecution
+    from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
     from libcosimpy.CosimObserver import CosimObserver
     from libcosimpy.CosimSlave import CosimLocalSlave
-    from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
 
     # libcosim logs every FMI call by default.
     log_output_level(CosimLogLevel.WARNING)

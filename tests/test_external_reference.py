@@ -20,7 +20,7 @@ import pytest
 from fmpy import extract, read_model_description
 from fmpy.fmi2 import FMU2Model
 
-from auvfmu.session import Session
+from auvtools.fmi.session import Session
 
 EXAMPLE = pathlib.Path(__file__).resolve().parent.parent / "docs" / "examples" / "external_reference.py"
 _spec = importlib.util.spec_from_file_location("external_reference", EXAMPLE)

@@ -17,15 +17,15 @@ import zipfile
 import fmpy
 import numpy as np
 import pytest
-from lxml import etree
 from fmpy import extract, read_model_description
 from fmpy.fmi1 import FMICallException
 from fmpy.fmi3 import FMU3Model, FMU3Slave, fmi3LogMessageCallback
 from fmpy.validation import validate_fmu
+from lxml import etree
 
-from auvfmu.cases import PAPER_CASES, PAPER_DISTURBANCE
-from auvfmu.selectors import Selectors
-from auvfmu.session import simulate
+from auvtools.fmi.cases import PAPER_CASES, PAPER_DISTURBANCE
+from auvtools.fmi.selectors import Selectors
+from auvtools.fmi.session import simulate
 
 STOP = 500.0
 # The paper's four cases and the compensated law on both, undisturbed and disturbed.
@@ -364,7 +364,7 @@ def test_a_type_without_variables_counts_its_values_too(fmu3_path, tmp_path):
     nValueReferences like those of its own types."""
     import ctypes as C
 
-    from auvfmu.fmi3 import ERROR, Host
+    from auvtools.fmi.fmi3 import ERROR, Host
 
     lib = pathlib.Path(extract(fmu3_path, str(tmp_path / "absent"))) / "binaries" / "x86_64-linux" / "AuvTracking.so"
     host = Host(lib)

@@ -13,11 +13,24 @@ import xml.etree.ElementTree as ET
 
 import pytest
 
-from auvfmu import fmi as fmi2
-from auvfmu.cases import PAPER_DISTURBANCE
-from auvfmu.fmi3 import (
-    CAUSALITY, ERROR, FMU, FUNCTIONS, MODEL_DESCRIPTION, N_STATES, OK, SIGNATURES, TOKEN, VARIABLES,
-    VR, Host, extract, harmless_arguments, never_supported,
+from auvtools.fmi import fmi2
+from auvtools.fmi.cases import PAPER_DISTURBANCE
+from auvtools.fmi.fmi3 import (
+    CAUSALITY,
+    ERROR,
+    FMU,
+    FUNCTIONS,
+    MODEL_DESCRIPTION,
+    N_STATES,
+    OK,
+    SIGNATURES,
+    TOKEN,
+    VARIABLES,
+    VR,
+    Host,
+    extract,
+    harmless_arguments,
+    never_supported,
 )
 
 OUT = ["x", "y", "psi", "u", "v", "r", "tau_u", "tau_r", "delta"]
@@ -118,7 +131,8 @@ def test_calls_in_the_wrong_state_are_refused(host):
     """Each refused with a message naming the function; the instance then
     runs as a fresh one."""
     c = host.cs()
-    args = lambda name: harmless_arguments(name, c, VR["x"])
+    def args(name):
+        return harmless_arguments(name, c, VR["x"])
     for name in ["fmi3DoStep", "fmi3ExitInitializationMode", "fmi3EnterStepMode"]:  # instantiated
         refused(host, name, *args(name))
     assert host.f["fmi3EnterInitializationMode"](c, False, 0.0, 0.0, False, 0.0) == OK
@@ -276,7 +290,7 @@ def test_wrong_sizes_and_references_are_refused(host):
 
 
 def test_requests_of_no_variables_change_nothing(host):
-    """Regression (found by tools/fuzz_fmi3.py): fmi3SetString of no
+    """Regression (found by auvtools.fuzz.fmi3): fmi3SetString of no
     variables after initialization, like fmi2SetString, returned Fatal ("a
     String changed after initialization") and lost the instance. A Set of
     no variables is OK in every mode and changes nothing; with nValues

@@ -16,8 +16,8 @@ from fmpy import read_model_description
 from fmpy.fmi1 import FMICallException
 from fmpy.validation import validate_fmu
 
-from auvfmu.cases import PAPER_CASES
-from auvfmu.session import Session, display_unit, selectors, simulate
+from auvtools.fmi.cases import PAPER_CASES
+from auvtools.fmi.session import Session, display_unit, selectors, simulate
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 # The FMU's thruster speeds are in rad/s, the core's in rpm.
@@ -166,7 +166,7 @@ def test_model_description_metadata_units_and_selectors(fmu_path):
 
 def test_selectors_by_name_are_the_integers_the_descriptions_list(fmu_path):
     """The hosts' names for the selectors' values come from the model
-    description (auvfmu.selectors), in the order of the core's lists; an
+    description (auvtools.fmi.selectors), in the order of the core's lists; an
     unknown name is refused with the valid ones."""
     sel = selectors(fmu_path)
     assert sel.table == {

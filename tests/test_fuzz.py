@@ -1,4 +1,4 @@
-"""The random-call fuzz harness (tools/fuzz_fmi.py) on a short budget: at
+"""The random-call fuzz harness (auvtools.fuzz.fmi2) on a short budget: at
 least 20,000 FMI calls with fixed seeds, no crash, no hang, no broken
 invariant. Run it for longer with more children or calls by hand."""
 
@@ -7,18 +7,18 @@ import re
 import subprocess
 import sys
 
-from auvfmu.fmi import FUNCTIONS
+from auvtools.fmi.fmi2 import FUNCTIONS
 
 HERE = pathlib.Path(__file__).resolve().parent
 LIB = HERE.parent / "dist" / "fmu" / "binaries" / "linux64" / "AuvTracking.so"
-FUZZ = HERE.parent / "tools" / "fuzz_fmi.py"
+FUZZ = ["-m", "auvtools.fuzz.fmi2"]
 MISSION_LIB = HERE.parent / "dist" / "mission" / "binaries" / "linux64" / "AuvMission.so"
 MISSION_MD = HERE.parent / "modelDescription" / "AuvMission" / "modelDescription.xml"
 
 
 def test_random_call_sequences_neither_crash_nor_hang(fmu_path):
     out = subprocess.run(
-        [sys.executable, str(FUZZ), "--lib", str(LIB), "--seed", "1", "--children", "10", "--calls", "2000", "--timeout", "60"],
+        [sys.executable, *FUZZ, "--lib", str(LIB), "--seed", "1", "--children", "10", "--calls", "2000", "--timeout", "60"],
         capture_output=True,
         text=True,
     )
@@ -40,7 +40,7 @@ def test_the_mission_fmu_neither_crashes_nor_hangs(mission_path):
     description: its parameters set and read back, model exchange refused
     at instantiation."""
     out = subprocess.run(
-        [sys.executable, str(FUZZ), "--lib", str(MISSION_LIB), "--model-description", str(MISSION_MD), "--seed", "1",
+        [sys.executable, *FUZZ, "--lib", str(MISSION_LIB), "--model-description", str(MISSION_MD), "--seed", "1",
          "--children", "10", "--calls", "2000", "--timeout", "60", "--verbose"],
         capture_output=True,
         text=True,
@@ -64,7 +64,7 @@ def test_the_model_exchange_functions_are_reached_and_succeed(fmu_path):
     """Model-exchange instances reach continuous-time mode: states are set
     and derivatives computed, not only refused."""
     out = subprocess.run(
-        [sys.executable, str(FUZZ), "--lib", str(LIB), "--seed", "1", "--children", "10", "--calls", "2000", "--verbose"],
+        [sys.executable, *FUZZ, "--lib", str(LIB), "--seed", "1", "--children", "10", "--calls", "2000", "--verbose"],
         capture_output=True,
         text=True,
     )
@@ -91,7 +91,7 @@ def test_the_harness_detects_a_crash(tmp_path):
     lib = tmp_path / "libcrash.so"
     subprocess.run(["gcc", "-shared", "-fPIC", "-o", str(lib), str(src)], check=True)
     out = subprocess.run(
-        [sys.executable, str(FUZZ), "--lib", str(lib), "--seed", "7", "--children", "1", "--calls", "50"],
+        [sys.executable, *FUZZ, "--lib", str(lib), "--seed", "7", "--children", "1", "--calls", "50"],
         capture_output=True,
         text=True,
     )

@@ -1,4 +1,4 @@
-"""The FMI 3.0 fuzz harness (tools/fuzz_fmi3.py) on a short budget: at
+"""The FMI 3.0 fuzz harness (auvtools.fuzz.fmi3) on a short budget: at
 least 20,000 FMI 3.0 calls with fixed seeds, no crash, no hang, no broken
 invariant, deep states reached; and a library that crashes is reported as
 a crash."""
@@ -10,10 +10,10 @@ import sys
 
 import pytest
 
-from auvfmu.fmi3 import FMU, FUNCTIONS, extract
+from auvtools.fmi.fmi3 import FMU, FUNCTIONS, extract
 
 HERE = pathlib.Path(__file__).resolve().parent
-FUZZ = HERE.parent / "tools" / "fuzz_fmi3.py"
+FUZZ = ["-m", "auvtools.fuzz.fmi3"]
 
 
 @pytest.fixture(scope="module")
@@ -25,7 +25,7 @@ def lib3(fmu_path, tmp_path_factory):
 
 def _fuzz(lib, *extra):
     return subprocess.run(
-        [sys.executable, str(FUZZ), "--lib", str(lib), "--seed", "1", "--children", "10", "--calls", "2000", "--timeout", "60", *extra],
+        [sys.executable, *FUZZ, "--lib", str(lib), "--seed", "1", "--children", "10", "--calls", "2000", "--timeout", "60", *extra],
         capture_output=True,
         text=True,
     )
@@ -67,7 +67,7 @@ def test_the_fmi3_harness_detects_a_crash(tmp_path):
     lib = tmp_path / "libcrash.so"
     subprocess.run(["gcc", "-shared", "-fPIC", "-o", str(lib), str(src)], check=True)
     out = subprocess.run(
-        [sys.executable, str(FUZZ), "--lib", str(lib), "--seed", "7", "--children", "1", "--calls", "50"],
+        [sys.executable, *FUZZ, "--lib", str(lib), "--seed", "7", "--children", "1", "--calls", "50"],
         capture_output=True,
         text=True,
     )

@@ -13,8 +13,8 @@ import pytest
 from fmpy import read_model_description
 from fmpy.validation import validate_fmu
 
-from auvfmu.session import Session
-from auvfmu.stepping import record
+from auvtools.fmi.session import Session
+from auvtools.fmi.stepping import record
 
 STEP = 0.01
 # A mission of three waypoints: east 60 m, then north 40 m.
@@ -156,6 +156,6 @@ def test_model_exchange_is_refused_at_instantiation(mission_path):
 
     s = Session(mission_path, name="me", instantiate=False)
     model = FMU2Model(guid=s.md.guid, unzipDirectory=s.unzipdir, modelIdentifier="AuvMission", instanceName="me")
-    with pytest.raises(Exception):
+    with pytest.raises(Exception, match="Failed to instantiate model"):  # FMPy's, when fmi2Instantiate gives NULL
         model.instantiate(callbacks=s.callbacks)
     assert any("provides co-simulation only" in m[2] for m in s.messages), s.messages

@@ -14,8 +14,8 @@ from fmpy.fmi1 import FMICallException
 from fmpy.fmi2 import FMU2Model, FMU2Slave, fmi2CallbackFunctions, fmi2CallbackLoggerTYPE
 from fmpy.validation import validate_fmu
 
-from auvfmu.cases import PAPER_DISTURBANCE as DISTURBANCE
-from auvfmu.session import simulate
+from auvtools.fmi.cases import PAPER_DISTURBANCE as DISTURBANCE
+from auvtools.fmi.session import simulate
 
 STOP = 500.0
 CASES = [
@@ -153,7 +153,7 @@ def test_the_end_of_the_acceleration_phase_is_a_time_event(fmu_path, tmp_path, s
 
 # A logger that lives as long as this module, passed without FMPy's logger
 # proxy (whose single process-wide target would dangle once a callback made
-# for one run is freed; see tools/auvfmu/session.py): the FMU passes its text
+# for one run is freed; see auvtools.fmi.session): the FMU passes its text
 # as the format, with every % doubled and no argument.
 _MESSAGES = []
 _LOGGER = fmi2CallbackLoggerTYPE(lambda env, name, status, cat, msg: _MESSAGES.append((status, cat.decode(), msg.decode())))
@@ -221,7 +221,8 @@ def test_a_violated_margin_stops_model_exchange_with_the_message_of_cosimulation
     assert (me_status, me_category) == (2, "logStatusDiscard")
     assert cs.startswith("fmi2DoStep: controller margin D_r")
     assert me.startswith("fmi2GetDerivatives: controller margin D_r")
-    reason = lambda m: re.sub(r"-?[\d.]+", "#", m.split(": controller margin", 1)[1].split(" (scenario time;")[0])
+    def reason(m):
+        return re.sub(r"-?[\d.]+", "#", m.split(": controller margin", 1)[1].split(" (scenario time;")[0])
     assert reason(cs) == reason(me)
     assert "(scenario time; the derivatives at t = " in me
 

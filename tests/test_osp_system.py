@@ -7,7 +7,7 @@ describe it and as libcosim, Ecos and FMPy run it.
   the two FMUs' own model descriptions.
 - The runs, over the whole survey (900 s at 0.01 s): libcosim from
   dist/osp/ (`from_osp_config_file`), Ecos and libcosim from the SSP,
-  and `auvfmu.coupling` (FMPy, libcosim's order of calls and clock) must
+  and `auvtools.osp.coupling` (FMPy, libcosim's order of calls and clock) must
   agree within 1e-6 m (measured: libcosim bit for bit, Ecos 3.8e-13 m); the vehicle's
   track is compared with the vehicle FMU's own survey (its reference
   computed inside). The survey's reference has no jump of its
@@ -34,19 +34,18 @@ import re
 import shutil
 import subprocess
 import sys
-import zipfile
 import xml.etree.ElementTree as ET
+import zipfile
 
 import numpy as np
 import pytest
 from fmpy import read_model_description
 
-import make_osp
-import plot_system
-from auvfmu.coupling import Coupling
-from auvfmu.osp import find_group, pair_groups, system_structure, variable_groups
-from auvfmu.session import Session, selectors
-from auvfmu.stepping import record
+from auvtools.fmi.session import Session, selectors
+from auvtools.fmi.stepping import record
+from auvtools.osp import make_osp, plot_system
+from auvtools.osp.coupling import Coupling
+from auvtools.osp.structure import find_group, pair_groups, system_structure, variable_groups
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 OSP = ROOT / "osp"
@@ -72,9 +71,9 @@ def systems(fmu_path, mission_path, tmp_path_factory):
     """`make osp`'s outputs: the OSP folder and the SSP archive (and the
     container FMU beside them)."""
     out = tmp_path_factory.mktemp("osp")
-    subprocess.run([sys.executable, str(ROOT / "tools" / "make_osp.py"), "--fmus", str(mission_path), fmu_path,
+    subprocess.run([sys.executable, "-m", "auvtools.osp.make_osp", "--fmus", str(mission_path), fmu_path,
                     "--out", str(out / "osp"), "--ssp", str(out / "AuvSystem.ssp"), "--container", str(out / "AuvSystem.fmu")],
-                   check=True, cwd=ROOT / "tools")
+                   check=True, cwd=ROOT)
     return out / "osp", out / "AuvSystem.ssp"
 
 
@@ -218,7 +217,7 @@ def ecos_run(ssp, stop=STOP):
 
 @pytest.fixture(scope="module")
 def coupling(systems):
-    """The system through FMPy (auvfmu.coupling) at the base step, at the
+    """The system through FMPy (auvtools.osp.coupling) at the base step, at the
     engines' samples: (vehicle x, y, pos_error), (mission x_ref, y_ref)."""
     folder, _ = systems
     t, out = plot_system.system_run(folder, H)

@@ -25,10 +25,10 @@ import zipfile
 import pytest
 from fmpy import read_model_description
 
-from auvfmu import fmi3
-from auvfmu.cases import PAPER_CASES
-from auvfmu.fmi import FUNCTIONS
-from auvfmu.selectors import Selectors
+from auvtools.fmi import fmi3
+from auvtools.fmi.cases import PAPER_CASES
+from auvtools.fmi.fmi2 import FUNCTIONS
+from auvtools.fmi.selectors import Selectors
 
 HERE = pathlib.Path(__file__).resolve().parent
 ROOT = HERE.parent
@@ -134,7 +134,7 @@ def test_windows_dll_imports_only_system_dlls(packaged):
 
 
 def test_windows_dll_exports_every_fmi_function_and_nothing_else(packaged):
-    """Both interfaces' functions (auvfmu.fmi.FUNCTIONS), no other symbol
+    """Both interfaces' functions (auvtools.fmi.fmi2.FUNCTIONS), no other symbol
     (an FMU of co-simulation only exports them all too, and refuses model
     exchange when instantiated); the vehicle's, which its FMI 3.0 FMU
     ships too, the 75 of fmi3Functions.h besides."""

@@ -1,4 +1,4 @@
-"""The report (tools/report.py) on a short horizon: every figure and table is
+"""The report (auvtools.report) on a short horizon: every figure and table is
 written, and the table's numbers are those of separate FMPy runs of the same
 cases; the table in docs/reproduction.md is that of a full 500 s run."""
 
@@ -17,9 +17,9 @@ from fmpy import read_model_description
 from fmpy.fmi1 import FMICallException
 from PIL import Image
 
-from auvfmu.cases import PAPER_CASES
-from auvfmu.cases import PAPER_DISTURBANCE as DISTURBANCE
-from auvfmu.session import selectors, simulate
+from auvtools.fmi.cases import PAPER_CASES
+from auvtools.fmi.cases import PAPER_DISTURBANCE as DISTURBANCE
+from auvtools.fmi.session import selectors, simulate
 
 HERE = pathlib.Path(__file__).resolve().parent
 ROOT = HERE.parent
@@ -109,7 +109,7 @@ def fmpy_run(fmu_path, case, stop):
 
 def run_report(fmu_path, out, stop):
     return subprocess.run(
-        [sys.executable, str(ROOT / "tools" / "report.py"), "--fmu", fmu_path, "--out", str(out), "--stop-time", str(stop)],
+        [sys.executable, "-m", "auvtools.report", "--fmu", fmu_path, "--out", str(out), "--stop-time", str(stop)],
         check=True,
         capture_output=True,
         text=True,
@@ -631,8 +631,9 @@ def test_the_current_study_is_the_same_through_auvtrack_and_the_fmu(fmu_path, tm
     the disturbance, in still water and in currents) over 100 s gives the
     measures of the FMU path to 1e-12 relative, the drawn samples bit for
     bit, and the same table rows."""
-    import report_current as rc
     from fmpy import extract
+
+    from auvtools.report import current as rc
 
     sample = [c for c in rc.cases() if c.speed in (0.0, 0.3) and c.direction_deg in (0, 135)][::3]
     sample += [c for c in rc.cases() if (c.shape, c.disturbed, c.speed, c.direction_deg) == rc.PATH_CASE]

@@ -1,4 +1,4 @@
-"""The SSP example (ssp/, packaged by tools/make_ssp.py): the archive's
+"""The SSP example (ssp/, packaged by auvtools.osp.make_ssp): the archive's
 layout, its parameter sets against the paper's four cases written out here,
 and the four cases run from the archive in libcosim (libcosimpy) and Ecos
 (ecospy, and its `ecos simulate` command), against FMPy.
@@ -18,8 +18,8 @@ import zipfile
 import numpy as np
 import pytest
 
-from auvfmu.cases import PAPER_CASES, PAPER_DISTURBANCE
-from auvfmu.session import Session, selectors
+from auvtools.fmi.cases import PAPER_CASES, PAPER_DISTURBANCE
+from auvtools.fmi.session import Session, selectors
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 H = 0.01  # s, the SSD's osp:FixedStepAlgorithm baseStepSize
@@ -35,7 +35,7 @@ def ssp(fmu_path, tmp_path_factory):
     unpacked beside it."""
     out = tmp_path_factory.mktemp("ssp")
     archive = out / "AuvTracking.ssp"
-    subprocess.run([sys.executable, str(ROOT / "tools" / "make_ssp.py"), "--fmu", fmu_path, "--out", str(archive)], check=True)
+    subprocess.run([sys.executable, "-m", "auvtools.osp.make_ssp", "--fmu", fmu_path, "--out", str(archive)], check=True)
     unpacked = out / "unpacked"
     with zipfile.ZipFile(archive) as z:
         z.extractall(unpacked)
@@ -92,8 +92,8 @@ def libcosim_run(path):
     unpacked archive) at the SSD's own base step: the default parameter
     set is the first binding."""
     from libcosimpy.CosimExecution import CosimExecution
-    from libcosimpy.CosimObserver import CosimObserver
     from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
+    from libcosimpy.CosimObserver import CosimObserver
 
     # libcosim logs every FMI call by default.
     log_output_level(CosimLogLevel.WARNING)

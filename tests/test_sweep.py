@@ -1,4 +1,4 @@
-"""The sweeps of tools/sweep.py (its studies: tools/sweep_studies.py): a
+"""The sweeps of auvtools.sweeps (its studies: auvtools.sweeps.studies): a
 small study on a LocalCluster of two single-threaded worker processes
 gives the same rows, bit for bit, as the same runs done one after the
 other in this process; a study during which a worker is killed still
@@ -18,13 +18,12 @@ import time
 
 import pytest
 
-pytest.importorskip("dask.distributed")
+from auvtools.sweeps import batch as sweep_batch
+from auvtools.sweeps import cli as sweep
+from auvtools.sweeps import run as sweep_run
+from auvtools.sweeps import studies as sweep_studies
 
-import sweep  # noqa: E402  (tools/ is on the path: tests/conftest.py)
-import sweep_batch  # noqa: E402
-import sweep_run  # noqa: E402
-import sweep_studies  # noqa: E402
-from dask.distributed import Client  # noqa: E402
+Client = pytest.importorskip("dask.distributed").Client
 
 
 @pytest.fixture(scope="module")
@@ -320,7 +319,7 @@ def test_the_robustness_study_on_three_paths(info):
     laws: the specs start off the path as their rows say, a sample runs to
     the same rows through both engines, and the summary gives each path's
     failure rate with its Wilson interval."""
-    import sweep_summary
+    from auvtools.sweeps import summary as sweep_summary
 
     specs, rows = sweep_studies.robustness_study(info, 24, seed=3)
     assert {r["path"] for r in rows} == set(sweep_studies.PATHS)

@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 from fmpy import read_model_description
 
-from auvfmu.session import Session, simulate
+from auvtools.fmi.session import Session, simulate
 
 RATED_THRUST = 2.9 * 9.80665  # N, one thruster
 SURVEY_END = 900.0  # s, past the survey's last waypoint (about 800 s)
