@@ -56,12 +56,15 @@ apt-deps:
 	@$(call apt_install,$(APT_PACKAGES))
 
 # The page's JavaScript is linted and its format checked by Biome
-# (web/biome.json), installed from web/package-lock.json as web-deps does.
-check: apt-deps web/node_modules/.installed
+# (web/biome.json), installed from web/package-lock.json as web-deps does;
+# the Python of tools/ and tests/ by ruff (tools/pyproject.toml).
+check: apt-deps web/node_modules/.installed venv
 	cargo fmt --all --check
 	cargo clippy --workspace --all-targets -- -D warnings
 	RUSTDOCFLAGS="-D warnings" cargo doc --workspace --no-deps -q
 	cd web && node_modules/.bin/biome ci --colors=off js tests *.mjs
+	$(VENV)/bin/ruff check tools tests
+	$(VENV)/bin/ruff format --check tools tests
 
 # Needs dist/AuvTracking.fmu for fmu/tests/fmi_import.rs.
 rust-test: fmu

@@ -44,7 +44,11 @@ def start_x(fmu_path):
     parameters: the transformed point on the reference, x = -eps = -m23 / m22
     (eq. 10) with m23 = m xg - Y_rdot and m22 = m - Y_vdot (eq. 2), from the
     model description's start values (1.04 / 73.84 = 1/71 m)."""
-    start = {v.name: float(v.start) for v in read_model_description(fmu_path).modelVariables if v.name in ("m", "xg", "Y_rdot", "Y_vdot")}
+    start = {
+        v.name: float(v.start)
+        for v in read_model_description(fmu_path).modelVariables
+        if v.name in ("m", "xg", "Y_rdot", "Y_vdot")
+    }
     return -((start["m"] * start["xg"] - start["Y_rdot"]) / (start["m"] - start["Y_vdot"]))
 
 
@@ -115,10 +119,22 @@ def valgrind_cycles(tmp_path):
         exe = tmp_path / pathlib.Path(source).stem
         options = [f"-D{k}={v}" for k, v in defines.items()]
         source_path = ROOT / "tests" / "leak" / source
-        subprocess.run(["gcc", "-O1", "-g", "-Wall", *cflags, *options, "-o", str(exe), str(source_path), "-ldl", "-lm"], check=True)
+        subprocess.run(
+            ["gcc", "-O1", "-g", "-Wall", *cflags, *options, "-o", str(exe), str(source_path), "-ldl", "-lm"],
+            check=True,
+        )
         p = subprocess.run(
-            ["valgrind", "--leak-check=full", "--show-leak-kinds=definite,indirect", "--errors-for-leak-kinds=definite,indirect",
-             "--error-exitcode=2", str(exe), str(lib), "1000", token],
+            [
+                "valgrind",
+                "--leak-check=full",
+                "--show-leak-kinds=definite,indirect",
+                "--errors-for-leak-kinds=definite,indirect",
+                "--error-exitcode=2",
+                str(exe),
+                str(lib),
+                "1000",
+                token,
+            ],
             capture_output=True,
             text=True,
         )

@@ -107,8 +107,12 @@ def test_a_blank_instance_name_is_refused_with_its_reason(fmu_path):
         assert not f["fmi2Instantiate"](name, 1, GUID, None, C.byref(cb), 0, 0)
         assert f"fmi2Instantiate: instanceName {name.decode()!r}".replace("'", '"') in seen[-1], seen[-1:]
         assert "white space" in seen[-1]
-        assert not host.f["fmi3InstantiateCoSimulation"](name, TOKEN, None, False, False, False, False, None, 0, None, host.log, None)
-        assert "fmi3InstantiateCoSimulation: instanceName" in host.errors_since(0) and "white space" in host.errors_since(0)
+        assert not host.f["fmi3InstantiateCoSimulation"](
+            name, TOKEN, None, False, False, False, False, None, 0, None, host.log, None
+        )
+        assert "fmi3InstantiateCoSimulation: instanceName" in host.errors_since(
+            0
+        ) and "white space" in host.errors_since(0)
     c = f["fmi2Instantiate"](b" a ", 1, GUID, None, C.byref(cb), 0, 0)
     assert c
     f["fmi2FreeInstance"](c)
@@ -173,7 +177,9 @@ def test_eight_threads_of_model_exchange_match_one_thread(fmu_path):
 def test_instances_freed_in_any_order(fmu_path, start_x):
     f = bind(C.CDLL(str(LIB)))
     seen = []
-    cb = Callbacks(LOGGER(lambda env, name, status, cat, msg: seen.append((status, msg.decode()))), None, None, None, None)
+    cb = Callbacks(
+        LOGGER(lambda env, name, status, cat, msg: seen.append((status, msg.decode()))), None, None, None, None
+    )
     rng = random.Random(3)
     vrs = (C.c_uint * len(OUT))(*OUT)
 
@@ -223,7 +229,9 @@ def test_instances_freed_in_any_order(fmu_path, start_x):
                     n = len(seen)
                     assert f["fmi2SetFMUstate"](c, other) == 3  # fmi2Error
                     assert len(seen) == n + 1 and seen[-1][0] == 3, seen[n:]
-                    assert "fmi2SetFMUstate" in seen[-1][1] and "not made by this instance or was freed" in seen[-1][1], seen[-1]
+                    assert (
+                        "fmi2SetFMUstate" in seen[-1][1] and "not made by this instance or was freed" in seen[-1][1]
+                    ), seen[-1]
                     assert time(c) == 2.0 and outputs(c) == at2
                     refused += 1
                 # ...and restores its own state bit for bit.
@@ -260,10 +268,18 @@ def test_library_unloaded_and_reloaded_50_times(fmu_path, tmp_path):
 def _mission_host():
     """The mission FMU's library, GUID and host -D options (co-simulation
     only): the survey, a NaN refused for accel, x_ref read after a restore."""
-    guid, variables, _ = read_model_description(HERE.parent / "modelDescription" / "AuvMission" / "modelDescription.xml")
+    guid, variables, _ = read_model_description(
+        HERE.parent / "modelDescription" / "AuvMission" / "modelDescription.xml"
+    )
     vr = {v.name: k for k, v in variables.items()}
     survey = parse_choices(variables[vr["scenario"]].description, 1, variables[vr["scenario"]].max)["survey"]
-    defines = {"CS_ONLY": 1, "VR_X": vr["x_ref"], "VR_K2": vr["accel"], "VR_SCENARIO": vr["scenario"], "SCENARIO": survey}
+    defines = {
+        "CS_ONLY": 1,
+        "VR_X": vr["x_ref"],
+        "VR_K2": vr["accel"],
+        "VR_SCENARIO": vr["scenario"],
+        "SCENARIO": survey,
+    }
     return MISSION_LIB, guid, defines
 
 

@@ -24,7 +24,12 @@ PREVIOUS = {"L_obs": 1.0, "K_int": 0.0, "K_cur": 0.0}
 
 def run(fmu_path, start, inputs=None):
     res = simulate(
-        fmu_path, stop_time=500.0, output_interval=0.1, start_values=start, output=OUT, input=inputs,
+        fmu_path,
+        stop_time=500.0,
+        output_interval=0.1,
+        start_values=start,
+        output=OUT,
+        input=inputs,
     )
     t = res["time"]
     steady = t >= 300.0
@@ -106,17 +111,34 @@ def test_without_its_extension_the_estimate_follows_a_varying_force_with_its_lag
     inputs["time"] = t
     inputs["tau_dis_v"] = 5.0 + 2.0 * np.sin(2.0 * math.pi * t / 100.0)
     start = {"controller": "compensated", "tau_dis_u": 5.0, "tau_dis_r": 2.0, **PREVIOUS}
-    res = simulate(fmu_path, stop_time=500.0, output_interval=0.01, start_values=start, input=inputs,
-                   output=["tau_dis_v", "tau_dis_u_hat", "tau_dis_v_hat", "tau_dis_r_hat"])
+    res = simulate(
+        fmu_path,
+        stop_time=500.0,
+        output_interval=0.01,
+        start_values=start,
+        input=inputs,
+        output=["tau_dis_v", "tau_dis_u_hat", "tau_dis_v_hat", "tau_dis_r_hat"],
+    )
     steady = res["time"] >= 300.0
-    errors = [float(np.max(np.abs(res[f"tau_dis_{k}_hat"][steady] - want[steady]))) for k, want in
-              [("u", np.full(len(steady), 5.0)), ("v", res["tau_dis_v"]), ("r", np.full(len(steady), 2.0))]]
+    errors = [
+        float(np.max(np.abs(res[f"tau_dis_{k}_hat"][steady] - want[steady])))
+        for k, want in [("u", np.full(len(steady), 5.0)), ("v", res["tau_dis_v"]), ("r", np.full(len(steady), 2.0))]
+    ]
     print(errors)
     assert errors[0] < 1e-9 and errors[2] < 1e-9, errors
     assert 0.1 < errors[1] < 0.13, errors
 
 
-TRACED = ["x", "y", "psi", "delta", "tau_u", "tau_dis_u_hat", "tau_dis_v_hat", "tau_dis_r_hat"]  # the outputs the replay tests compare
+TRACED = [
+    "x",
+    "y",
+    "psi",
+    "delta",
+    "tau_u",
+    "tau_dis_u_hat",
+    "tau_dis_v_hat",
+    "tau_dis_r_hat",
+]  # the outputs the replay tests compare
 
 
 def test_the_estimates_are_fmu_state_replayed_bit_for_bit_and_cleared_by_reset(fmu_path):

@@ -26,14 +26,28 @@ def _body(speed, direction, psi):
     return math.cos(psi) * cx + math.sin(psi) * cy, -math.sin(psi) * cx + math.cos(psi) * cy
 
 
-@pytest.mark.parametrize("speed,direction,psi", [(0.3, 0.7, 0.0), (0.2, -2.0, 1.2), (1.5, 3.0, -2.5), (2.0, math.pi / 2, math.pi)])
+@pytest.mark.parametrize(
+    "speed,direction,psi", [(0.3, 0.7, 0.0), (0.2, -2.0, 1.2), (1.5, 3.0, -2.5), (2.0, math.pi / 2, math.pi)]
+)
 def test_at_rest_in_the_water_it_drifts_with_the_current(fmu_path, speed, direction, psi):
     """With no thrust and nu = nu_c nothing acts on the vehicle: it drifts,
     x = x0 + V cos(b) t, y = y0 + V sin(b) t, its heading fixed."""
     u_c, v_c = _body(speed, direction, psi)
-    start = {"controller": "open_loop", "start_on_reference": False, "x0": 3.0, "y0": -4.0, "psi0": psi,
-             "u0": u_c, "v0": v_c, "r0": 0.0, "current_speed": speed, "current_direction": direction}
-    res = simulate(fmu_path, stop_time=100.0, output_interval=1.0, start_values=start, output=["x", "y", "psi", "r", "u_r", "v_r"])
+    start = {
+        "controller": "open_loop",
+        "start_on_reference": False,
+        "x0": 3.0,
+        "y0": -4.0,
+        "psi0": psi,
+        "u0": u_c,
+        "v0": v_c,
+        "r0": 0.0,
+        "current_speed": speed,
+        "current_direction": direction,
+    }
+    res = simulate(
+        fmu_path, stop_time=100.0, output_interval=1.0, start_values=start, output=["x", "y", "psi", "r", "u_r", "v_r"]
+    )
     t = res["time"]
     assert t[-1] == 100.0
     assert np.max(np.abs(res["x"] - (3.0 + speed * math.cos(direction) * t))) <= 1e-9
@@ -82,22 +96,42 @@ def plant(fmu_path):
     return Plant({v.name: float(v.start) for v in md.modelVariables if v.causality == "parameter" and v.type == "Real"})
 
 
-@pytest.mark.parametrize("speed,direction,tau_u,tau_r", [(0.2, 0.7, 9.53, 0.5), (0.5, -2.0, 5.0, -0.3), (1.0, 3.0, 20.0, 1.0)])
-def test_the_open_loop_in_a_current_is_an_independent_integration_of_the_model(fmu_path, plant, speed, direction, tau_u, tau_r):
+@pytest.mark.parametrize(
+    "speed,direction,tau_u,tau_r", [(0.2, 0.7, 9.53, 0.5), (0.5, -2.0, 5.0, -0.3), (1.0, 3.0, 20.0, 1.0)]
+)
+def test_the_open_loop_in_a_current_is_an_independent_integration_of_the_model(
+    fmu_path, plant, speed, direction, tau_u, tau_r
+):
     """From rest over the ground under constant thrust in a current: the
     FMU's RK4 (step 1 ms) against scipy's DOP853 at rtol = atol = 1e-13, at
     every communication point over 100 s. Measured at most 1.0e-10 m and
     4.5e-12 m/s (at the default 10 ms step, 1.5e-8 m: RK4's own error)."""
-    start = {"controller": "open_loop", "tau_u_in": tau_u, "tau_r_in": tau_r, "current_speed": speed,
-             "current_direction": direction, "step": 0.001}
-    res = simulate(fmu_path, stop_time=100.0, output_interval=1.0, start_values=start, output=STATES + ["tau_u", "tau_r"])
+    start = {
+        "controller": "open_loop",
+        "tau_u_in": tau_u,
+        "tau_r_in": tau_r,
+        "current_speed": speed,
+        "current_direction": direction,
+        "step": 0.001,
+    }
+    res = simulate(
+        fmu_path, stop_time=100.0, output_interval=1.0, start_values=start, output=STATES + ["tau_u", "tau_r"]
+    )
     # The thrusters deliver what is commanded (no saturation).
     assert np.max(np.abs(res["tau_u"] - tau_u)) <= 1e-12 * tau_u and np.max(np.abs(res["tau_r"] - tau_r)) <= 1e-12
     current = (speed * math.cos(direction), speed * math.sin(direction))
     x0 = [float(res[k][0]) for k in STATES]
     assert x0[1:] == [0.0] * 5
-    sol = solve_ivp(plant.rhs, (0.0, 100.0), x0, method="DOP853", rtol=1e-13, atol=1e-13, t_eval=res["time"],
-                    args=(np.array([tau_u, 0.0, tau_r]), current))
+    sol = solve_ivp(
+        plant.rhs,
+        (0.0, 100.0),
+        x0,
+        method="DOP853",
+        rtol=1e-13,
+        atol=1e-13,
+        t_eval=res["time"],
+        args=(np.array([tau_u, 0.0, tau_r]), current),
+    )
     assert sol.success
     errors = {k: float(np.max(np.abs(sol.y[i] - res[k]))) for i, k in enumerate(STATES)}
     print(errors)
@@ -108,8 +142,13 @@ def test_the_open_loop_in_a_current_is_an_independent_integration_of_the_model(f
 
 
 def _compensated(scenario, direction, disturbed, speed=0.2):
-    return {"scenario": scenario, "controller": "compensated", "current_speed": speed, "current_direction": direction,
-            **(PAPER_DISTURBANCE if disturbed else {})}
+    return {
+        "scenario": scenario,
+        "controller": "compensated",
+        "current_speed": speed,
+        "current_direction": direction,
+        **(PAPER_DISTURBANCE if disturbed else {}),
+    }
 
 
 @pytest.mark.parametrize("disturbed", [False, True], ids=["still", "disturbed"])
@@ -122,15 +161,30 @@ def test_cvode_matches_cosimulation_in_a_current(fmu_path, k, disturbed):
     |x, y| within 9e-5 m."""
     start = _compensated("circle", k * math.pi / 4, disturbed)
     out = ["x", "y", "pos_error", "heading_error"]
-    me = simulate(fmu_path, fmi_type="ModelExchange", solver="CVode", relative_tolerance=1e-8, stop_time=500.0,
-                  output_interval=1.0, start_values=start, output=out)
+    me = simulate(
+        fmu_path,
+        fmi_type="ModelExchange",
+        solver="CVode",
+        relative_tolerance=1e-8,
+        stop_time=500.0,
+        output_interval=1.0,
+        start_values=start,
+        output=out,
+    )
     cs = simulate(fmu_path, stop_time=500.0, output_interval=1.0, start_values=start, output=out)
+
     def last(res):
         return res["time"] >= 400.0
+
     me_pos, cs_pos = np.median(me["pos_error"][last(me)]), np.median(cs["pos_error"][last(cs)])
-    me_head, cs_head = np.median(np.abs(me["heading_error"][last(me)])), np.median(np.abs(cs["heading_error"][last(cs)]))
+    me_head, cs_head = (
+        np.median(np.abs(me["heading_error"][last(me)])),
+        np.median(np.abs(cs["heading_error"][last(cs)])),
+    )
     gap = max(np.abs(np.interp(cs["time"], me["time"], me[c]) - cs[c]).max() for c in ("x", "y"))
-    print(f"steady pos_error ME {me_pos:.4e}, CS {cs_pos:.4e} m; heading ME {me_head:.4e}, CS {cs_head:.4e} rad; gap {gap:.2e} m")
+    print(
+        f"steady pos_error ME {me_pos:.4e}, CS {cs_pos:.4e} m; heading ME {me_head:.4e}, CS {cs_head:.4e} rad; gap {gap:.2e} m"
+    )
     assert me["time"][-1] == 500.0
     # Under a current the steady error is not zero: it is the law's, not
     # the solver's.
@@ -154,8 +208,13 @@ def test_the_compensated_law_holds_the_track_in_a_current(fmu_path, scenario, di
     worst = 0.0
     for k in range(8):
         direction = k * math.pi / 4
-        res = simulate(fmu_path, stop_time=500.0, output_interval=0.1, start_values=_compensated(scenario, direction, disturbed),
-                       output=["pos_error", "tau_u", "tau_r", "current_x_hat", "current_y_hat"])
+        res = simulate(
+            fmu_path,
+            stop_time=500.0,
+            output_interval=0.1,
+            start_values=_compensated(scenario, direction, disturbed),
+            output=["pos_error", "tau_u", "tau_r", "current_x_hat", "current_y_hat"],
+        )
         t = res["time"]
         steady = t >= 300.0
         pos = float(np.max(res["pos_error"][steady]))
@@ -163,9 +222,13 @@ def test_the_compensated_law_holds_the_track_in_a_current(fmu_path, scenario, di
         t_p = 0.5 * (res["tau_u"] + res["tau_r"] / LEVER)
         t_s = 0.5 * (res["tau_u"] - res["tau_r"] / LEVER)
         thrust = max(np.max(np.abs(t_p[steady])), np.max(np.abs(t_s[steady])))
-        miss = math.hypot(res["current_x_hat"][-1] - 0.2 * math.cos(direction), res["current_y_hat"][-1] - 0.2 * math.sin(direction))
-        print(f"{scenario} {k * 45} deg: steady {pos:.3e} m, within 0.5 m from {outside[-1] if len(outside) else 0.0:.1f} s, "
-              f"thrust {thrust:.2f} N, estimate off by {miss:.1e} m/s")
+        miss = math.hypot(
+            res["current_x_hat"][-1] - 0.2 * math.cos(direction), res["current_y_hat"][-1] - 0.2 * math.sin(direction)
+        )
+        print(
+            f"{scenario} {k * 45} deg: steady {pos:.3e} m, within 0.5 m from {outside[-1] if len(outside) else 0.0:.1f} s, "
+            f"thrust {thrust:.2f} N, estimate off by {miss:.1e} m/s"
+        )
         assert pos <= 0.01, (k, pos)
         assert len(outside) == 0 or outside[-1] <= 60.0, (k, outside[-1])
         assert thrust <= RATED_THRUST, (k, thrust)
@@ -220,7 +283,17 @@ def test_bad_currents_are_refused_naming_the_variable_and_change_nothing(fmu_pat
     reference.close()
 
 
-TRACED = ["x", "y", "psi", "u_r", "v_r", "crab_angle", "current_x_hat", "current_y_hat", "tau_dis_u_hat"]  # the outputs the replay tests compare
+TRACED = [
+    "x",
+    "y",
+    "psi",
+    "u_r",
+    "v_r",
+    "crab_angle",
+    "current_x_hat",
+    "current_y_hat",
+    "tau_dis_u_hat",
+]  # the outputs the replay tests compare
 
 
 def test_a_state_saved_in_a_current_replays_bit_for_bit_in_a_second_instance(fmu_path, expect_error):
@@ -252,6 +325,8 @@ def test_a_state_saved_in_a_current_replays_bit_for_bit_in_a_second_instance(fmu
     old[8:12] = (2).to_bytes(4, "little")
     c = Session(fmu_path, name="current_c")
     c.start()
-    expect_error(c, lambda: c.fmu.deSerializeFMUstate(bytes(old)), f"format version 2, this FMU reads version {version}")
+    expect_error(
+        c, lambda: c.fmu.deSerializeFMUstate(bytes(old)), f"format version 2, this FMU reads version {version}"
+    )
     for s in (a, b, c):
         s.close()

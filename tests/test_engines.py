@@ -28,7 +28,9 @@ CASES = {
 @pytest.fixture(scope="module")
 def outputs(fmu_path):
     """The Real outputs, in model-description order."""
-    return [v.name for v in read_model_description(fmu_path).modelVariables if v.causality == "output" and v.type == "Real"]
+    return [
+        v.name for v in read_model_description(fmu_path).modelVariables if v.causality == "output" and v.type == "Real"
+    ]
 
 
 def steps():
@@ -73,7 +75,9 @@ def libcosim_run(fmu_path, start, outputs):
     for _ in range(steps()):
         assert ex.step()
         rows.append(observer.last_real_values(slave, refs))
-    selectors = observer.last_integer_values(slave, [variables["scenario"].reference, variables["controller"].reference])
+    selectors = observer.last_integer_values(
+        slave, [variables["scenario"].reference, variables["controller"].reference]
+    )
     assert selectors == [start["scenario"], start["controller"]]
     assert ex.status().current_time == round(STOP * 1e9)
     return np.array(rows)
@@ -90,7 +94,10 @@ def ecos_run(fmu_path, start, outputs):
     for name, value in start.items():
         (sim.set_integer if isinstance(value, int) else sim.set_real)(f"auv::{name}", value)
     assert sim.init()
-    assert [sim.get_integer("auv::scenario"), sim.get_integer("auv::controller")] == [start["scenario"], start["controller"]]
+    assert [sim.get_integer("auv::scenario"), sim.get_integer("auv::controller")] == [
+        start["scenario"],
+        start["controller"],
+    ]
     rows = []
     for _ in range(steps()):
         sim.step()
@@ -104,7 +111,11 @@ def ecos_run(fmu_path, start, outputs):
 
 def mismatch(a, b, outputs):
     """Outputs whose values differ anywhere, with the largest difference."""
-    return {n: float(np.max(np.abs(a[:, j] - b[:, j]))) for j, n in enumerate(outputs) if not np.array_equal(a[:, j], b[:, j])}
+    return {
+        n: float(np.max(np.abs(a[:, j] - b[:, j])))
+        for j, n in enumerate(outputs)
+        if not np.array_equal(a[:, j], b[:, j])
+    }
 
 
 @pytest.mark.parametrize("case", CASES)
@@ -119,7 +130,7 @@ def test_libcosim_and_ecos_give_fmpys_numbers(fmu_path, outputs, case):
         assert mismatch(got, ref, outputs) == {}, engine
     # The selectors took effect: the disturbed cases keep an error of about
     # a metre, the undisturbed converge, the open loop does not track.
-    pos = ref[:, outputs.index("pos_error")][round(300.0 / H):]
+    pos = ref[:, outputs.index("pos_error")][round(300.0 / H) :]
     if case == "open_loop":
         assert pos.max() > 10.0
         assert np.all(ref[:, outputs.index("D_r")] == 0.0)

@@ -80,16 +80,19 @@ def test_the_snap_left_at_zero_is_the_cubic(fmu_path, circle_inside, circle_fed)
     the same numbers)."""
     cubic = np.array(example.run(fmu_path, t_end=120.0, h=H, reference=lambda t: example.guidance(t)[:8] + [0.0, 0.0]))
     late = circle_inside[:, 0] >= 100.0
-    d = {name: np.hypot(*(run[late, 1:3] - circle_inside[late, 1:3]).T).max()
-         for name, run in (("cubic", cubic), ("quartic", circle_fed))}
+    d = {
+        name: np.hypot(*(run[late, 1:3] - circle_inside[late, 1:3]).T).max()
+        for name, run in (("cubic", cubic), ("quartic", circle_fed))
+    }
     print({k: f"{v:.3e}" for k, v in d.items()})
     assert d["cubic"] > 1e-6 and d["quartic"] < 2e-7
 
 
 def test_the_example_runs_as_the_docs_show_it(fmu_path, tmp_path):
     out = tmp_path / "run.csv"
-    done = subprocess.run([sys.executable, str(EXAMPLE), fmu_path, str(out)],
-                          check=True, capture_output=True, text=True)
+    done = subprocess.run(
+        [sys.executable, str(EXAMPLE), fmu_path, str(out)], check=True, capture_output=True, text=True
+    )
     worst = float(done.stdout.split(": ")[1].split()[0])
     rows = np.genfromtxt(out, delimiter=",", names=True)
     assert len(rows) == 20000 and rows["t"][-1] == 200.0
@@ -126,9 +129,18 @@ def _slowing(t):
     speed, accel = 1.0 - tau / 10.0, -0.1 if t < 110.0 else 0.0
     th, om, al, r = 2.0 + (tau - tau * tau / 20.0) / 25.0, speed / 25.0, accel / 25.0, 25.0
     sn, cs = math.sin(th), math.cos(th)
-    return [r * sn + 25.0, r * cs - 25.0, r * cs * om, -r * sn * om,
-            r * (cs * al - sn * om * om), -r * (sn * al + cs * om * om),
-            -r * (cs * om**3 + 3 * sn * om * al), r * (sn * om**3 - 3 * cs * om * al), 0.0, 0.0]
+    return [
+        r * sn + 25.0,
+        r * cs - 25.0,
+        r * cs * om,
+        -r * sn * om,
+        r * (cs * al - sn * om * om),
+        -r * (sn * al + cs * om * om),
+        -r * (cs * om**3 + 3 * sn * om * al),
+        r * (sn * om**3 - 3 * cs * om * al),
+        0.0,
+        0.0,
+    ]
 
 
 def test_a_reference_that_comes_to_rest_on_a_curve_stops_with_the_margin_message(fmu_path, expect_error):
@@ -154,8 +166,12 @@ def _model_exchange(fmu_path, tmp_path, t_end, at_stages=True):
     with at_stages false, only at each step's start: held); x, y after each
     step."""
     md = read_model_description(fmu_path)
-    fmu = FMU2Model(guid=md.guid, unzipDirectory=extract(fmu_path, str(tmp_path / "me")),
-                    modelIdentifier="AuvTracking", instanceName="me")
+    fmu = FMU2Model(
+        guid=md.guid,
+        unzipDirectory=extract(fmu_path, str(tmp_path / "me")),
+        modelIdentifier="AuvTracking",
+        instanceName="me",
+    )
     fmu.instantiate()
     vr = {v.name: v.valueReference for v in md.modelVariables}
     inputs = [vr[n] for n in example.INPUTS]
@@ -209,8 +225,10 @@ def test_model_exchange_takes_the_inputs_at_each_evaluation(fmu_path, tmp_path, 
     to_inside = np.hypot(*(me - circle_inside[:, 1:3]).T).max()
     to_fed = _worst(t, np.hypot(*(me - circle_fed[:, 1:3]).T))
     held = np.hypot(*(_model_exchange(fmu_path, tmp_path, 120.0, at_stages=False) - circle_inside[:, 1:3]).T)
-    print(f"model exchange: {to_inside:.3e} m from the circle inside, {to_fed[0]:.3e} m / {to_fed[1]:.3e} m "
-          f"from co-simulation fed; held inputs {held.max():.3e} m")
+    print(
+        f"model exchange: {to_inside:.3e} m from the circle inside, {to_fed[0]:.3e} m / {to_fed[1]:.3e} m "
+        f"from co-simulation fed; held inputs {held.max():.3e} m"
+    )
     assert to_inside < 1e-9
     assert to_fed[0] < 1e-5 and to_fed[1] < 1e-3
     assert held.max() > 1e-3

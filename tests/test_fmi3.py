@@ -29,11 +29,18 @@ from auvtools.fmi.session import simulate
 
 STOP = 500.0
 # The paper's four cases and the compensated law on both, undisturbed and disturbed.
-CASES = {**PAPER_CASES, **{
-    f"{shape}{'_disturbed' if dis else ''}_compensated":
-        {"scenario": shape, "controller": "compensated", **(PAPER_DISTURBANCE if dis else {})}
-    for shape in ("circle", "sinusoid") for dis in (False, True)
-}}
+CASES = {
+    **PAPER_CASES,
+    **{
+        f"{shape}{'_disturbed' if dis else ''}_compensated": {
+            "scenario": shape,
+            "controller": "compensated",
+            **(PAPER_DISTURBANCE if dis else {}),
+        }
+        for shape in ("circle", "sinusoid")
+        for dis in (False, True)
+    },
+}
 TRACKED = ["x", "y", "pos_error", "heading_error"]
 
 # The FMU's messages, (status, category, text), through FMI 3.0's callback:
@@ -87,12 +94,18 @@ def test_same_variables_units_and_binaries_as_the_fmi2_fmu(fmu_path, fmu3_path):
     types = {"Real": "Float64", "Integer": "Int32", "Boolean": "Boolean", "String": "String"}
     for name, a in fmi2.items():
         b = fmi3[name]
-        assert (b.valueReference, b.causality, b.variability, b.type) == \
-            (a.valueReference, a.causality, a.variability, types[a.type]), name
+        assert (b.valueReference, b.causality, b.variability, b.type) == (
+            a.valueReference,
+            a.causality,
+            a.variability,
+            types[a.type],
+        ), name
         assert (b.unit, b.displayUnit, b.start) == (a.unit, a.displayUnit, a.start), name
     with zipfile.ZipFile(fmu_path) as z2, zipfile.ZipFile(fmu3_path) as z3:
-        pairs = [("binaries/linux64/AuvTracking.so", "binaries/x86_64-linux/AuvTracking.so"),
-                 ("binaries/win64/AuvTracking.dll", "binaries/x86_64-windows/AuvTracking.dll")]
+        pairs = [
+            ("binaries/linux64/AuvTracking.so", "binaries/x86_64-linux/AuvTracking.so"),
+            ("binaries/win64/AuvTracking.dll", "binaries/x86_64-windows/AuvTracking.dll"),
+        ]
         shipped = [(a, b) for a, b in pairs if a in z2.namelist()]
         assert shipped, z2.namelist()
         for a, b in shipped:
@@ -105,18 +118,31 @@ def test_terminals_are_the_osp_groups(fmu3_path):
     named and grouped as the OSP model description's groups."""
     with zipfile.ZipFile(fmu3_path) as z:
         text = z.read("terminalsAndIcons/terminalsAndIcons.xml").decode()
-    schema = etree.XMLSchema(etree.parse(str(pathlib.Path(fmpy.__file__).parent / "schema" / "fmi3" / "fmi3TerminalsAndIcons.xsd")))
+    schema = etree.XMLSchema(
+        etree.parse(str(pathlib.Path(fmpy.__file__).parent / "schema" / "fmi3" / "fmi3TerminalsAndIcons.xsd"))
+    )
     assert schema.validate(etree.fromstring(text.encode())), schema.error_log
     md = read_model_description(fmu3_path)
     names = {v.name for v in md.modelVariables}
-    terminals = {t.get("name"): [m.get("variableName") for m in t.findall("TerminalMemberVariable")]
-                 for t in ET.fromstring(text).find("Terminals")}
+    terminals = {
+        t.get("name"): [m.get("variableName") for m in t.findall("TerminalMemberVariable")]
+        for t in ET.fromstring(text).find("Terminals")
+    }
     assert terminals["position_3dof"] == ["x", "y", "psi"]
     assert terminals["velocity_3dof"] == ["u", "v", "r"]
     assert terminals["disturbance_3dof"] == ["tau_dis_u", "tau_dis_v", "tau_dis_r"]
     assert terminals["current"] == ["current_speed", "current_direction"]
     if "x_ref" in names:
-        assert terminals["reference"][:8] == ["x_ref", "y_ref", "vx_ref", "vy_ref", "ax_ref", "ay_ref", "jx_ref", "jy_ref"]
+        assert terminals["reference"][:8] == [
+            "x_ref",
+            "y_ref",
+            "vx_ref",
+            "vy_ref",
+            "ax_ref",
+            "ay_ref",
+            "jx_ref",
+            "jy_ref",
+        ]
         assert terminals["reference"][8:] == [n for n in ("sx_ref", "sy_ref") if n in names]
     for members in terminals.values():
         assert set(members) <= names
@@ -146,14 +172,32 @@ def test_model_exchange_follows_cosimulation(fmu3_path, name):
     the acceleration phase (50 s) gives CVode's results two samples there."""
     start = CASES[name]
     cs = simulate(fmu3_path, stop_time=STOP, output_interval=1.0, start_values=start, output=TRACKED)
-    cv = simulate(fmu3_path, fmi_type="ModelExchange", solver="CVode", relative_tolerance=1e-8,
-                  stop_time=STOP, output_interval=1.0, start_values=start, output=TRACKED)
-    eu = simulate(fmu3_path, fmi_type="ModelExchange", solver="Euler", step_size=0.01,
-                  stop_time=STOP, output_interval=0.01, start_values=start, output=TRACKED)
+    cv = simulate(
+        fmu3_path,
+        fmi_type="ModelExchange",
+        solver="CVode",
+        relative_tolerance=1e-8,
+        stop_time=STOP,
+        output_interval=1.0,
+        start_values=start,
+        output=TRACKED,
+    )
+    eu = simulate(
+        fmu3_path,
+        fmi_type="ModelExchange",
+        solver="Euler",
+        step_size=0.01,
+        stop_time=STOP,
+        output_interval=0.01,
+        start_values=start,
+        output=TRACKED,
+    )
     (cs_pos, cs_head), (cv_pos, cv_head), (eu_pos, _) = _steady(cs), _steady(cv), _steady(eu)
     gap = max(np.abs(np.interp(cs["time"], cv["time"], cv[k]) - cs[k]).max() for k in ("x", "y"))
-    print(f"{name}: steady pos_error CS {cs_pos:.3e} m, CVode {cv_pos:.3e} m, Euler {eu_pos:.3e} m; "
-          f"CVode's largest |x, y| gap {gap:.3e} m")
+    print(
+        f"{name}: steady pos_error CS {cs_pos:.3e} m, CVode {cv_pos:.3e} m, Euler {eu_pos:.3e} m; "
+        f"CVode's largest |x, y| gap {gap:.3e} m"
+    )
     assert np.count_nonzero(cv["time"] == 50.0) == 2
     assert gap < 1e-3
     assert abs(cv_head - cs_head) <= 0.01 * cs_head
@@ -293,7 +337,10 @@ def test_refusals_name_the_function_the_variable_and_the_value(fmu3_path, tmp_pa
     _refused(lambda: fmu.setInt32([vr["scenario"]], [99]), "fmi3SetInt32", "scenario")
     _refused(lambda: fmu.setFloat64([vr["x"]], [1.0]), "fmi3SetFloat64", "x", "output")
     _refused(lambda: fmu.setFloat64([9999], [1.0]), "unknown value reference 9999")
-    _refused(lambda: fmu.setFloat64([vr["time"]], [1.0]), "fmi3SetFloat64: value reference 10000 is the independent variable time")
+    _refused(
+        lambda: fmu.setFloat64([vr["time"]], [1.0]),
+        "fmi3SetFloat64: value reference 10000 is the independent variable time",
+    )
     _refused(lambda: fmu.setString([vr["waypoints"]], ["0, 0; 1, x"]), "fmi3SetString", "waypoints")
     _refused(lambda: fmu.getFloat32([vr["m"]]), "fmi3GetFloat32", "m", "Float64", "no Float32 variables")
     _refused(lambda: fmu.getInt32([vr["m"]]), "fmi3GetInt32: value reference 8 (m) is a Float64, not a Int32")
@@ -302,7 +349,9 @@ def test_refusals_name_the_function_the_variable_and_the_value(fmu3_path, tmp_pa
     _refused(lambda: fmu.getClock([0]), "fmi3GetClock", "no Clock variables")
     _refused(lambda: fmu.enterConfigurationMode(), "fmi3EnterConfigurationMode", "structural parameters")
     _refused(lambda: fmu.getOutputDerivatives([vr["x"]], [1]), "maxOutputDerivativeOrder = 0")
-    _refused(lambda: fmu.getDirectionalDerivative([vr["x"]], [vr["m"]], [1.0]), "providesDirectionalDerivatives = false")
+    _refused(
+        lambda: fmu.getDirectionalDerivative([vr["x"]], [vr["m"]], [1.0]), "providesDirectionalDerivatives = false"
+    )
     # The instance is unharmed by any of them.
     fmu.exitInitializationMode()
     _refused(lambda: fmu.enterEventMode(), "fmi3EnterEventMode: Illegal call sequence (instance is in state StepMode")
@@ -324,7 +373,9 @@ def test_event_mode_in_cosimulation_is_refused_at_instantiation(fmu3_path, tmp_p
     with pytest.raises(Exception, match="Failed to instantiate"):
         _instance(fmu3_path, tmp_path, requiredIntermediateVariables=[0])
     text = " ".join(m[2] for m in _MESSAGES[before:])
-    assert "requiredIntermediateVariables names variables" in text and "providesIntermediateUpdate = false" in text, text
+    assert "requiredIntermediateVariables names variables" in text and "providesIntermediateUpdate = false" in text, (
+        text
+    )
     # An early return allowed is not taken, and nothing else changes.
     fmu, vr, _ = _instance(fmu3_path, tmp_path, earlyReturnAllowed=True)
     fmu.enterInitializationMode()
@@ -340,8 +391,11 @@ def test_start_values_read_before_initialization_and_nothing_set_after_terminati
     is refused as a call sequence and the results stay readable."""
     md = read_model_description(fmu3_path)
     fmu, vr, _ = _instance(fmu3_path, tmp_path)
-    starts = {v.name: float(v.start) for v in md.modelVariables
-              if v.type == "Float64" and v.start is not None and v.causality in ("parameter", "input")}
+    starts = {
+        v.name: float(v.start)
+        for v in md.modelVariables
+        if v.type == "Float64" and v.start is not None and v.causality in ("parameter", "input")
+    }
     assert len(starts) > 40
     assert fmu.getFloat64([vr[n] for n in starts]) == list(starts.values())
     fmu.enterInitializationMode()
@@ -354,7 +408,12 @@ def test_start_values_read_before_initialization_and_nothing_set_after_terminati
     fmu.freeInstance()
     me, _, _ = _instance(fmu3_path, tmp_path, FMU3Model)
     nominals = (fmpy.fmi3.fmi3Float64 * 15)()
-    _refused(lambda: me.getNominalsOfContinuousStates(nominals, 15), "fmi3GetNominalsOfContinuousStates", "Illegal call sequence", "Instantiated")
+    _refused(
+        lambda: me.getNominalsOfContinuousStates(nominals, 15),
+        "fmi3GetNominalsOfContinuousStates",
+        "Illegal call sequence",
+        "Instantiated",
+    )
     me.freeInstance()
 
 

@@ -51,7 +51,7 @@ def host(lib3):
 def expect_error(host, status, *words):
     """`status` is fmi3Error and the messages logged since the call began
     (the host's `mark`) name each word; returns their text."""
-    assert status == ERROR, (status, host.messages[host.mark:])
+    assert status == ERROR, (status, host.messages[host.mark :])
     text = host.errors_since(host.mark)
     for w in words:
         assert w in text, (w, text)
@@ -102,9 +102,17 @@ def unsupported_in_step_mode():
     cs = ET.parse(MODEL_DESCRIPTION).getroot().find("CoSimulation")
     assert cs.get("hasEventMode") in (None, "false")
     return never_supported() + [
-        "fmi3EvaluateDiscreteStates", "fmi3UpdateDiscreteStates", "fmi3EnterEventMode", "fmi3EnterStepMode",
-        "fmi3EnterContinuousTimeMode", "fmi3CompletedIntegratorStep", "fmi3SetTime", "fmi3SetContinuousStates",
-        "fmi3GetContinuousStateDerivatives", "fmi3GetEventIndicators", "fmi3GetContinuousStates",
+        "fmi3EvaluateDiscreteStates",
+        "fmi3UpdateDiscreteStates",
+        "fmi3EnterEventMode",
+        "fmi3EnterStepMode",
+        "fmi3EnterContinuousTimeMode",
+        "fmi3CompletedIntegratorStep",
+        "fmi3SetTime",
+        "fmi3SetContinuousStates",
+        "fmi3GetContinuousStateDerivatives",
+        "fmi3GetEventIndicators",
+        "fmi3GetContinuousStates",
         "fmi3GetNominalsOfContinuousStates",
     ]
 
@@ -131,8 +139,10 @@ def test_calls_in_the_wrong_state_are_refused(host):
     """Each refused with a message naming the function; the instance then
     runs as a fresh one."""
     c = host.cs()
+
     def args(name):
         return harmless_arguments(name, c, VR["x"])
+
     for name in ["fmi3DoStep", "fmi3ExitInitializationMode", "fmi3EnterStepMode"]:  # instantiated
         refused(host, name, *args(name))
     assert host.f["fmi3EnterInitializationMode"](c, False, 0.0, 0.0, False, 0.0) == OK
@@ -239,8 +249,17 @@ def test_nan_and_infinite_values_are_refused_naming_the_variable(host):
             expect_error(host, host.set(c, name, bad), name)
             assert host.get(c, [name]) == before
     for h in (math.nan, math.inf, -1.0, 0.0):
-        refused(host, "fmi3DoStep", c, 2.0, h, True,
-                *(C.byref(C.c_bool()) for _ in range(3)), C.byref(C.c_double()), words=["communicationStepSize"])
+        refused(
+            host,
+            "fmi3DoStep",
+            c,
+            2.0,
+            h,
+            True,
+            *(C.byref(C.c_bool()) for _ in range(3)),
+            C.byref(C.c_double()),
+            words=["communicationStepSize"],
+        )
     assert run(host, c, 2.0, 5.0) == reference(host, 5.0)
     host.f["fmi3FreeInstance"](c)
 
@@ -282,8 +301,12 @@ def test_wrong_sizes_and_references_are_refused(host):
     n = C.c_size_t()
     assert host.f["fmi3GetNumberOfContinuousStates"](m, C.byref(n)) == OK and n.value == N_STATES
     big = (C.c_double * (N_STATES + 1))()
-    for name in ["fmi3GetContinuousStates", "fmi3GetContinuousStateDerivatives", "fmi3GetNominalsOfContinuousStates",
-                 "fmi3SetContinuousStates"]:
+    for name in [
+        "fmi3GetContinuousStates",
+        "fmi3GetContinuousStateDerivatives",
+        "fmi3GetNominalsOfContinuousStates",
+        "fmi3SetContinuousStates",
+    ]:
         for k in (N_STATES - 1, N_STATES + 1, 0):
             refused(host, name, m, big, k, words=[str(k)])
     host.f["fmi3FreeInstance"](m)
@@ -314,7 +337,9 @@ def test_requests_of_no_variables_change_nothing(host):
 
     f2 = fmi2.bind(host.lib)
     seen = []
-    cb = fmi2.Callbacks(fmi2.LOGGER(lambda env, name, status, cat, msg: seen.append((status, msg))), None, None, None, None)
+    cb = fmi2.Callbacks(
+        fmi2.LOGGER(lambda env, name, status, cat, msg: seen.append((status, msg))), None, None, None, None
+    )
     a = f2["fmi2Instantiate"](b"two", 1, fmi2.GUID, None, C.byref(cb), 0, 0)
     assert f2["fmi2SetupExperiment"](a, 0, 0.0, 0.0, 0, 0.0) == 0
     assert f2["fmi2EnterInitializationMode"](a) == 0 and f2["fmi2ExitInitializationMode"](a) == 0
@@ -354,7 +379,7 @@ def test_corrupted_and_truncated_serialized_states_are_refused(host):
         return host.f["fmi3DeserializeFMUState"](c, buf, len(data), C.byref(box))
 
     changed = [blob[:k] for k in range(0, len(blob), 7)] + [blob[:-1], blob + b"\0", blob + bytes(64)]
-    changed += [blob[:i] + bytes([blob[i] ^ (1 << (i % 8))]) + blob[i + 1:] for i in range(len(blob))]
+    changed += [blob[:i] + bytes([blob[i] ^ (1 << (i % 8))]) + blob[i + 1 :] for i in range(len(blob))]
     for data in changed:
         host.mark = len(host.messages)
         expect_error(host, deserialize(data), "fmi3DeserializeFMUState")
@@ -437,7 +462,9 @@ def test_fmi2_and_fmi3_instances_of_one_library_side_by_side(host, lib3):
     nothing."""
     f2 = fmi2.bind(host.lib)
     seen = []
-    cb = fmi2.Callbacks(fmi2.LOGGER(lambda env, name, status, cat, msg: seen.append((status, msg.decode()))), None, None, None, None)
+    cb = fmi2.Callbacks(
+        fmi2.LOGGER(lambda env, name, status, cat, msg: seen.append((status, msg.decode()))), None, None, None, None
+    )
     a = f2["fmi2Instantiate"](b"two", 1, fmi2.GUID, None, C.byref(cb), 0, 0)
     assert a
     assert f2["fmi2SetupExperiment"](a, 0, 0.0, 0.0, 0, 0.0) == 0

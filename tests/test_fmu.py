@@ -23,7 +23,24 @@ ROOT = pathlib.Path(__file__).resolve().parent.parent
 # The FMU's thruster speeds are in rad/s, the core's in rpm.
 RAD_S_PER_RPM = math.pi / 30.0
 
-COLUMNS = ["x", "y", "psi", "u", "v", "r", "x_e", "y_e", "psi_e", "pos_error", "tau_u", "tau_r", "n_p", "n_s", "delta", "D_r"]
+COLUMNS = [
+    "x",
+    "y",
+    "psi",
+    "u",
+    "v",
+    "r",
+    "x_e",
+    "y_e",
+    "psi_e",
+    "pos_error",
+    "tau_u",
+    "tau_r",
+    "n_p",
+    "n_s",
+    "delta",
+    "D_r",
+]
 
 
 def test_validate_fmu_reports_no_problem(fmu_path):
@@ -89,9 +106,16 @@ def test_open_loop_matches_the_core_plant(fmu_path, core_reference):
 def test_every_output_is_finite_in_open_loop_and_the_margins_read_zero(fmu_path):
     """No law runs in open loop: D_r and delta_den are 0, not NaN, and
     every other output is a number too."""
-    outputs = [v.name for v in read_model_description(fmu_path).modelVariables if v.causality == "output" and v.type == "Real"]
-    res = simulate(fmu_path, stop_time=60.0, output_interval=1.0, start_values={"controller": "open_loop", "tau_u_in": 5.0},
-                   output=outputs)
+    outputs = [
+        v.name for v in read_model_description(fmu_path).modelVariables if v.causality == "output" and v.type == "Real"
+    ]
+    res = simulate(
+        fmu_path,
+        stop_time=60.0,
+        output_interval=1.0,
+        start_values={"controller": "open_loop", "tau_u_in": 5.0},
+        output=outputs,
+    )
     for name in outputs:
         assert np.all(np.isfinite(res[name])), name
     assert np.all(res["D_r"] == 0.0) and np.all(res["delta_den"] == 0.0)
@@ -140,7 +164,9 @@ def test_model_description_metadata_units_and_selectors(fmu_path):
     assert [v.name for v in md.modelVariables if v.type == "String"] == ["waypoints"]
     scenario, controller = vars_["scenario"], vars_["controller"]
     assert (scenario.type, scenario.min, scenario.max, scenario.start) == ("Integer", "1", "9", "1")
-    assert scenario.description.endswith("1 circle, 2 sinusoid, 3 circle_as_printed, 4 sinusoid_as_printed, 5 straight, 6 survey, 7 zigzag, 8 waypoints, 9 external")
+    assert scenario.description.endswith(
+        "1 circle, 2 sinusoid, 3 circle_as_printed, 4 sinusoid_as_printed, 5 straight, 6 survey, 7 zigzag, 8 waypoints, 9 external"
+    )
     assert (controller.type, controller.min, controller.start) == ("Integer", "1", "1")
     assert "1 backstepping, 2 open_loop" in controller.description
     assert len(re.findall(r"\d+ \w+", controller.description.split(":")[1])) == int(controller.max)
@@ -170,8 +196,17 @@ def test_selectors_by_name_are_the_integers_the_descriptions_list(fmu_path):
     unknown name is refused with the valid ones."""
     sel = selectors(fmu_path)
     assert sel.table == {
-        "scenario": {"circle": 1, "sinusoid": 2, "circle_as_printed": 3, "sinusoid_as_printed": 4, "straight": 5,
-                     "survey": 6, "zigzag": 7, "waypoints": 8, "external": 9},
+        "scenario": {
+            "circle": 1,
+            "sinusoid": 2,
+            "circle_as_printed": 3,
+            "sinusoid_as_printed": 4,
+            "straight": 5,
+            "survey": 6,
+            "zigzag": 7,
+            "waypoints": 8,
+            "external": 9,
+        },
         "controller": {"backstepping": 1, "open_loop": 2, "compensated": 3},
     }
     # Names become Integers; Integers and every other value pass as they are.
@@ -179,8 +214,10 @@ def test_selectors_by_name_are_the_integers_the_descriptions_list(fmu_path):
     assert sel.resolve(start) == {"scenario": 2, "controller": 3, "K2": 0.5}
     with pytest.raises(ValueError) as info:
         sel.resolve({"controller": "compensate"})
-    assert str(info.value) == ("controller = 'compensate' is not one of the model description's choices: "
-                               "backstepping (1), open_loop (2), compensated (3)")
+    assert str(info.value) == (
+        "controller = 'compensate' is not one of the model description's choices: "
+        "backstepping (1), open_loop (2), compensated (3)"
+    )
     with pytest.raises(ValueError, match="'K2' is not a selector; the selectors are scenario, controller"):
         sel.value("K2", "high")
     # A String variable's text is not a selector's name.
@@ -324,10 +361,16 @@ def test_fixed_parameters_are_checked_before_initialization(fmu_path, expect_err
     for name in fixed_reals:
         for bad in (math.nan, math.inf, 1e300, -1e300):
             expect_error(s, lambda: s.set(name, bad), name)
-    for name, bad in [("m", -39.0), ("step", 0.0), ("step", 2.0), ("radius", -1.0),
-                      # found by the fuzz harness: a subnormal thrust coefficient or
-                      # lever arm made the thruster speeds infinite
-                      ("k_thrust", 5e-324), ("lever", 5e-324)]:
+    for name, bad in [
+        ("m", -39.0),
+        ("step", 0.0),
+        ("step", 2.0),
+        ("radius", -1.0),
+        # found by the fuzz harness: a subnormal thrust coefficient or
+        # lever arm made the thruster speeds infinite
+        ("k_thrust", 5e-324),
+        ("lever", 5e-324),
+    ]:
         expect_error(s, lambda: s.set(name, bad), name)
     expect_error(s, lambda: s.set("scenario", 10), "scenario")
     expect_error(s, lambda: s.set("controller", -2147483648), "controller")

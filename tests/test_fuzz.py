@@ -18,7 +18,20 @@ MISSION_MD = HERE.parent / "modelDescription" / "AuvMission" / "modelDescription
 
 def test_random_call_sequences_neither_crash_nor_hang(fmu_path):
     out = subprocess.run(
-        [sys.executable, *FUZZ, "--lib", str(LIB), "--seed", "1", "--children", "10", "--calls", "2000", "--timeout", "60"],
+        [
+            sys.executable,
+            *FUZZ,
+            "--lib",
+            str(LIB),
+            "--seed",
+            "1",
+            "--children",
+            "10",
+            "--calls",
+            "2000",
+            "--timeout",
+            "60",
+        ],
         capture_output=True,
         text=True,
     )
@@ -31,7 +44,9 @@ def test_random_call_sequences_neither_crash_nor_hang(fmu_path):
     err = int(re.search(r"Error (\d+)", out.stdout).group(1))
     assert ok > 5000 and err > 5000, out.stdout
     # The current and the extension's rates are set both ways and read back.
-    accepted, refused = map(int, re.search(r"read back after a set: (\d+) accepted, (\d+) refused", out.stdout).groups())
+    accepted, refused = map(
+        int, re.search(r"read back after a set: (\d+) accepted, (\d+) refused", out.stdout).groups()
+    )
     assert accepted > 50 and refused > 50, out.stdout
 
 
@@ -40,8 +55,23 @@ def test_the_mission_fmu_neither_crashes_nor_hangs(mission_path):
     description: its parameters set and read back, model exchange refused
     at instantiation."""
     out = subprocess.run(
-        [sys.executable, *FUZZ, "--lib", str(MISSION_LIB), "--model-description", str(MISSION_MD), "--seed", "1",
-         "--children", "10", "--calls", "2000", "--timeout", "60", "--verbose"],
+        [
+            sys.executable,
+            *FUZZ,
+            "--lib",
+            str(MISSION_LIB),
+            "--model-description",
+            str(MISSION_MD),
+            "--seed",
+            "1",
+            "--children",
+            "10",
+            "--calls",
+            "2000",
+            "--timeout",
+            "60",
+            "--verbose",
+        ],
         capture_output=True,
         text=True,
     )
@@ -49,7 +79,9 @@ def test_the_mission_fmu_neither_crashes_nor_hangs(mission_path):
     assert out.returncode == 0, out.stdout + out.stderr
     calls = int(re.search(r"fuzz: (\d+) FMI calls in 10 of 10 children", out.stdout).group(1))
     assert calls >= 20_000
-    accepted, refused = map(int, re.search(r"read back after a set: (\d+) accepted, (\d+) refused", out.stdout).groups())
+    accepted, refused = map(
+        int, re.search(r"read back after a set: (\d+) accepted, (\d+) refused", out.stdout).groups()
+    )
     assert accepted > 20 and refused > 20, out.stdout
     # Steps are taken and outputs read, not only refused.
     for name in ["fmi2DoStep", "fmi2GetReal", "fmi2GetInteger", "fmi2GetBoolean", "fmi2ExitInitializationMode"]:
@@ -69,8 +101,14 @@ def test_the_model_exchange_functions_are_reached_and_succeed(fmu_path):
         text=True,
     )
     assert out.returncode == 0, out.stdout + out.stderr
-    for name in ["fmi2SetContinuousStates", "fmi2GetDerivatives", "fmi2SetTime", "fmi2CompletedIntegratorStep",
-                 "fmi2NewDiscreteStates", "fmi2GetNominalsOfContinuousStates"]:
+    for name in [
+        "fmi2SetContinuousStates",
+        "fmi2GetDerivatives",
+        "fmi2SetTime",
+        "fmi2CompletedIntegratorStep",
+        "fmi2NewDiscreteStates",
+        "fmi2GetNominalsOfContinuousStates",
+    ]:
         ok, err = map(int, re.search(rf"{name} +OK +(\d+) +Discard +\d+ +Error +(\d+)", out.stdout).groups())
         assert ok > 0 and err > 0, (name, ok, err)
 
@@ -80,13 +118,9 @@ def test_the_harness_detects_a_crash(tmp_path):
     seed and the trace: the harness can fail."""
     src = tmp_path / "crash.c"
     src.write_text(
-        '#include <signal.h>\n'
+        "#include <signal.h>\n"
         'const char* fmi2GetVersion(void) { raise(SIGSEGV); return "2.0"; }\n'
-        + "".join(
-            f"int {n}(void) {{ raise(SIGSEGV); return 0; }}\n"
-            for n in FUNCTIONS
-            if n != "fmi2GetVersion"
-        )
+        + "".join(f"int {n}(void) {{ raise(SIGSEGV); return 0; }}\n" for n in FUNCTIONS if n != "fmi2GetVersion")
     )
     lib = tmp_path / "libcrash.so"
     subprocess.run(["gcc", "-shared", "-fPIC", "-o", str(lib), str(src)], check=True)
@@ -97,4 +131,3 @@ def test_the_harness_detects_a_crash(tmp_path):
     )
     assert out.returncode == 1
     assert "FAILED seed 7: crash (signal 11)" in out.stdout, out.stdout
-

@@ -25,7 +25,21 @@ def lib3(fmu_path, tmp_path_factory):
 
 def _fuzz(lib, *extra):
     return subprocess.run(
-        [sys.executable, *FUZZ, "--lib", str(lib), "--seed", "1", "--children", "10", "--calls", "2000", "--timeout", "60", *extra],
+        [
+            sys.executable,
+            *FUZZ,
+            "--lib",
+            str(lib),
+            "--seed",
+            "1",
+            "--children",
+            "10",
+            "--calls",
+            "2000",
+            "--timeout",
+            "60",
+            *extra,
+        ],
         capture_output=True,
         text=True,
     )
@@ -40,15 +54,31 @@ def test_random_fmi3_call_sequences_neither_crash_nor_hang(lib3):
     ok = int(re.search(r"OK (\d+)", out.stdout).group(1))
     err = int(re.search(r"Error (\d+)", out.stdout).group(1))
     assert ok > 5000 and err > 5000, out.stdout
-    accepted, refused = map(int, re.search(r"read back after a set: (\d+) accepted, (\d+) refused", out.stdout).groups())
+    accepted, refused = map(
+        int, re.search(r"read back after a set: (\d+) accepted, (\d+) refused", out.stdout).groups()
+    )
     assert accepted > 50 and refused > 50, out.stdout
     # Both interfaces reach their deep states: each of these succeeds and
     # is refused, and only FMI 3.0 functions are called.
-    per_fn = {m[0]: (int(m[1]), int(m[2])) for m in re.findall(r"(fmi\w+) +OK +(\d+) +Discard +\d+ +Error +(\d+)", out.stdout)}
+    per_fn = {
+        m[0]: (int(m[1]), int(m[2])) for m in re.findall(r"(fmi\w+) +OK +(\d+) +Discard +\d+ +Error +(\d+)", out.stdout)
+    }
     assert set(per_fn) <= set(FUNCTIONS), set(per_fn) - set(FUNCTIONS)
-    for name in ["fmi3DoStep", "fmi3SetFloat64", "fmi3GetFloat64", "fmi3SetInt32", "fmi3GetFMUState", "fmi3SetFMUState",
-                 "fmi3DeserializeFMUState", "fmi3SetContinuousStates", "fmi3GetContinuousStateDerivatives", "fmi3SetTime",
-                 "fmi3CompletedIntegratorStep", "fmi3UpdateDiscreteStates", "fmi3EnterContinuousTimeMode"]:
+    for name in [
+        "fmi3DoStep",
+        "fmi3SetFloat64",
+        "fmi3GetFloat64",
+        "fmi3SetInt32",
+        "fmi3GetFMUState",
+        "fmi3SetFMUState",
+        "fmi3DeserializeFMUState",
+        "fmi3SetContinuousStates",
+        "fmi3GetContinuousStateDerivatives",
+        "fmi3SetTime",
+        "fmi3CompletedIntegratorStep",
+        "fmi3UpdateDiscreteStates",
+        "fmi3EnterContinuousTimeMode",
+    ]:
         ok, err = per_fn[name]
         assert ok > 0 and err > 0, (name, ok, err)
     # The functions the model never supports were called and never succeeded.
@@ -61,8 +91,7 @@ def test_the_fmi3_harness_detects_a_crash(tmp_path):
     with the seed: the harness can fail."""
     src = tmp_path / "crash.c"
     src.write_text(
-        "#include <signal.h>\n"
-        + "".join(f"int {n}(void) {{ raise(SIGSEGV); return 0; }}\n" for n in FUNCTIONS)
+        "#include <signal.h>\n" + "".join(f"int {n}(void) {{ raise(SIGSEGV); return 0; }}\n" for n in FUNCTIONS)
     )
     lib = tmp_path / "libcrash.so"
     subprocess.run(["gcc", "-shared", "-fPIC", "-o", str(lib), str(src)], check=True)

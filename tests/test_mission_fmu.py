@@ -28,7 +28,9 @@ def test_validate_fmu_reports_no_problem(mission_path):
 def test_fmutool_check_passes(mission_path):
     out = subprocess.run(
         [str(pathlib.Path(sys.executable).parent / "fmutool"), "-input", mission_path, "-check"],
-        capture_output=True, text=True, timeout=120,
+        capture_output=True,
+        text=True,
+        timeout=120,
     )
     text = out.stdout + out.stderr
     assert out.returncode == 0, text
@@ -42,10 +44,19 @@ def test_co_simulation_only_with_the_reference_outputs(mission_path):
     assert md.modelExchange is None and md.coSimulation.modelIdentifier == "AuvMission"
     outputs = [(v.name, v.unit, v.type) for v in md.modelVariables if v.causality == "output"]
     assert outputs == [
-        ("x_ref", "m", "Real"), ("y_ref", "m", "Real"), ("vx_ref", "m/s", "Real"), ("vy_ref", "m/s", "Real"),
-        ("ax_ref", "m/s2", "Real"), ("ay_ref", "m/s2", "Real"), ("jx_ref", "m/s3", "Real"), ("jy_ref", "m/s3", "Real"),
-        ("psi_d", "rad", "Real"), ("leg", None, "Integer"), ("done", None, "Boolean"),
-        ("sx_ref", "m/s4", "Real"), ("sy_ref", "m/s4", "Real"),
+        ("x_ref", "m", "Real"),
+        ("y_ref", "m", "Real"),
+        ("vx_ref", "m/s", "Real"),
+        ("vy_ref", "m/s", "Real"),
+        ("ax_ref", "m/s2", "Real"),
+        ("ay_ref", "m/s2", "Real"),
+        ("jx_ref", "m/s3", "Real"),
+        ("jy_ref", "m/s3", "Real"),
+        ("psi_d", "rad", "Real"),
+        ("leg", None, "Integer"),
+        ("done", None, "Boolean"),
+        ("sx_ref", "m/s4", "Real"),
+        ("sy_ref", "m/s4", "Real"),
     ]
 
 
@@ -85,8 +96,13 @@ def _run(path, start, n, names, flags):
 CASES = {
     "survey": ({"scenario": "survey"}, {"scenario": "survey"}, 83_000, (0.0, 100.0), (-1.0, 0.0)),
     "circle": ({"scenario": "circle"}, {"scenario": "circle"}, 20_000, None, None),
-    "waypoints": ({"scenario": "waypoints", "waypoints": L_MISSION}, {"scenario": "waypoints", "waypoints": L_MISSION},
-                  20_000, (60.0, 40.0), (0.0, 1.0)),
+    "waypoints": (
+        {"scenario": "waypoints", "waypoints": L_MISSION},
+        {"scenario": "waypoints", "waypoints": L_MISSION},
+        20_000,
+        (60.0, 40.0),
+        (0.0, 1.0),
+    ),
 }
 
 
@@ -138,8 +154,11 @@ def test_bad_waypoints_are_refused_with_the_cores_message(mission_path, expect_e
     s = Session(mission_path, name="bad")
     s.fmu.setupExperiment(startTime=0.0)
     s.fmu.enterInitializationMode()
-    expect_error(s, lambda: s.set("waypoints", "0,0; 100,abc"),
-                 'waypoints refused at character 9 (point 2): "abc" is not a number')
+    expect_error(
+        s,
+        lambda: s.set("waypoints", "0,0; 100,abc"),
+        'waypoints refused at character 9 (point 2): "abc" is not a number',
+    )
     expect_error(s, lambda: s.set("scenario", 9), "scenario = 9 refused: not one of 1..8")
     expect_error(s, lambda: s.set("cruise_speed", 5.0), "cruise_speed = 5 refused: above its maximum 2")
     # Text that parses but a mission the core refuses: at the end of

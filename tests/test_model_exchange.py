@@ -19,7 +19,10 @@ from auvtools.fmi.session import simulate
 
 STOP = 500.0
 CASES = [
-    (f"{shape}{', disturbed' if dis else ''}, {law}", {"scenario": shape, "controller": law, **(DISTURBANCE if dis else {})})
+    (
+        f"{shape}{', disturbed' if dis else ''}, {law}",
+        {"scenario": shape, "controller": law, **(DISTURBANCE if dis else {})},
+    )
     for law in ("backstepping", "compensated")
     for shape in ("circle", "sinusoid")
     for dis in (False, True)
@@ -35,8 +38,13 @@ def _steady(res):
 
 
 def _cosimulation(fmu_path, start):
-    return simulate(fmu_path, stop_time=STOP, output_interval=1.0, start_values=start,
-                    output=["x", "y", "pos_error", "heading_error"])
+    return simulate(
+        fmu_path,
+        stop_time=STOP,
+        output_interval=1.0,
+        start_values=start,
+        output=["x", "y", "pos_error", "heading_error"],
+    )
 
 
 def _undisturbed(start):
@@ -65,15 +73,24 @@ def test_model_description_declares_both_interfaces_and_fifteen_states(fmu_path)
 
 @pytest.mark.parametrize("name,start", CASES, ids=[c[0] for c in CASES])
 def test_cvode_matches_cosimulation(fmu_path, name, start):
-    me = simulate(fmu_path, fmi_type="ModelExchange", solver="CVode", relative_tolerance=1e-8,
-                  stop_time=STOP, output_interval=1.0, start_values=start,
-                  output=["x", "y", "pos_error", "heading_error"])
+    me = simulate(
+        fmu_path,
+        fmi_type="ModelExchange",
+        solver="CVode",
+        relative_tolerance=1e-8,
+        stop_time=STOP,
+        output_interval=1.0,
+        start_values=start,
+        output=["x", "y", "pos_error", "heading_error"],
+    )
     cs = _cosimulation(fmu_path, start)
     (me_pos, me_head), (cs_pos, cs_head) = _steady(me), _steady(cs)
     # The event at the end of the acceleration phase adds a sample at 50 s.
     gap = max(np.abs(np.interp(cs["time"], me["time"], me[k]) - cs[k]).max() for k in ("x", "y"))
-    print(f"{name}: steady pos_error ME {me_pos:.3e} m, CS {cs_pos:.3e} m; heading ME {me_head:.3e}, "
-          f"CS {cs_head:.3e} rad; largest |x, y| difference {gap:.3e} m")
+    print(
+        f"{name}: steady pos_error ME {me_pos:.3e} m, CS {cs_pos:.3e} m; heading ME {me_head:.3e}, "
+        f"CS {cs_head:.3e} rad; largest |x, y| difference {gap:.3e} m"
+    )
     assert np.count_nonzero(me["time"] == 50.0) == 2  # before and after the event
     if _undisturbed(start):
         assert me_pos <= 1e-6
@@ -91,9 +108,16 @@ def test_cvode_at_a_tight_tolerance_runs_through_the_straight_start(fmu_path, na
     through zero; the law takes that for the exact 0 it is (it stopped the
     disturbed cases with the compensated law at t = 1.1 s before), and the
     steady errors are those of co-simulation."""
-    me = simulate(fmu_path, fmi_type="ModelExchange", solver="CVode", relative_tolerance=1e-10,
-                  stop_time=STOP, output_interval=1.0, start_values=start,
-                  output=["x", "y", "pos_error", "heading_error"])
+    me = simulate(
+        fmu_path,
+        fmi_type="ModelExchange",
+        solver="CVode",
+        relative_tolerance=1e-10,
+        stop_time=STOP,
+        output_interval=1.0,
+        start_values=start,
+        output=["x", "y", "pos_error", "heading_error"],
+    )
     assert me["time"][-1] == STOP
     me_pos, _ = _steady(me)
     print(f"{name}: steady pos_error ME (rtol 1e-10) {me_pos:.3e} m")
@@ -107,9 +131,16 @@ def test_cvode_at_a_tight_tolerance_runs_through_the_straight_start(fmu_path, na
 @pytest.mark.parametrize("name,start", CASES, ids=[c[0] for c in CASES])
 def test_fixed_step_euler_follows_cosimulation(fmu_path, name, start):
     """FMPy's Euler takes one step per output interval: 0.01 s, co-simulation's own step."""
-    me = simulate(fmu_path, fmi_type="ModelExchange", solver="Euler", step_size=0.01,
-                  stop_time=STOP, output_interval=0.01, start_values=start,
-                  output=["x", "y", "pos_error", "heading_error"])
+    me = simulate(
+        fmu_path,
+        fmi_type="ModelExchange",
+        solver="Euler",
+        step_size=0.01,
+        stop_time=STOP,
+        output_interval=0.01,
+        start_values=start,
+        output=["x", "y", "pos_error", "heading_error"],
+    )
     cs = _cosimulation(fmu_path, start)
     (me_pos, me_head), (cs_pos, _) = _steady(me), _steady(cs)
     print(f"{name}: Euler steady pos_error {me_pos:.3e} m (CS {cs_pos:.3e} m), heading {me_head:.3e} rad")
@@ -156,7 +187,9 @@ def test_the_end_of_the_acceleration_phase_is_a_time_event(fmu_path, tmp_path, s
 # for one run is freed; see auvtools.fmi.session): the FMU passes its text
 # as the format, with every % doubled and no argument.
 _MESSAGES = []
-_LOGGER = fmi2CallbackLoggerTYPE(lambda env, name, status, cat, msg: _MESSAGES.append((status, cat.decode(), msg.decode())))
+_LOGGER = fmi2CallbackLoggerTYPE(
+    lambda env, name, status, cat, msg: _MESSAGES.append((status, cat.decode(), msg.decode()))
+)
 _CALLBACKS = fmi2CallbackFunctions()
 _CALLBACKS.logger = _LOGGER
 
@@ -221,8 +254,10 @@ def test_a_violated_margin_stops_model_exchange_with_the_message_of_cosimulation
     assert (me_status, me_category) == (2, "logStatusDiscard")
     assert cs.startswith("fmi2DoStep: controller margin D_r")
     assert me.startswith("fmi2GetDerivatives: controller margin D_r")
+
     def reason(m):
         return re.sub(r"-?[\d.]+", "#", m.split(": controller margin", 1)[1].split(" (scenario time;")[0])
+
     assert reason(cs) == reason(me)
     assert "(scenario time; the derivatives at t = " in me
 
@@ -236,8 +271,15 @@ def test_a_thruster_at_its_limit_is_a_warning_in_both_interfaces(fmu_path, capfd
     start = {"scenario": "sinusoid", "saturate": True, **DISTURBANCE}
     found = {}
     for kind in ("CoSimulation", "ModelExchange"):
-        res = simulate(fmu_path, fmi_type=kind, relative_tolerance=1e-8, stop_time=60.0, output_interval=0.01,
-                       start_values=start, output=["saturated"])
+        res = simulate(
+            fmu_path,
+            fmi_type=kind,
+            relative_tolerance=1e-8,
+            stop_time=60.0,
+            output_interval=0.01,
+            start_values=start,
+            output=["saturated"],
+        )
         out = capfd.readouterr().out
         found[kind] = [float(t) for t in re.findall(r"a thruster reached max_thrust at t = ([\d.]+)", out)]
         first = res["time"][res["saturated"]][0]

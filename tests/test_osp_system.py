@@ -62,8 +62,17 @@ SETTLED_BOUND = 1e-7
 REFERENCE = ["x_ref", "y_ref", "vx_ref", "vy_ref", "ax_ref", "ay_ref", "jx_ref", "jy_ref", "sx_ref", "sy_ref"]
 # The order of the child elements of a Generic group in the OSP-IS 1.0.1
 # schema (a sequence), for the group types these files use.
-SCHEMA_ORDER = ["Variable", "Generic", "Force", "Torque", "LinearVelocity", "AngularVelocity",
-                "LinearDisplacement", "AngularDisplacement", "LinearAcceleration"]
+SCHEMA_ORDER = [
+    "Variable",
+    "Generic",
+    "Force",
+    "Torque",
+    "LinearVelocity",
+    "AngularVelocity",
+    "LinearDisplacement",
+    "AngularDisplacement",
+    "LinearAcceleration",
+]
 
 
 @pytest.fixture(scope="module")
@@ -71,9 +80,24 @@ def systems(fmu_path, mission_path, tmp_path_factory):
     """`make osp`'s outputs: the OSP folder and the SSP archive (and the
     container FMU beside them)."""
     out = tmp_path_factory.mktemp("osp")
-    subprocess.run([sys.executable, "-m", "auvtools.osp.make_osp", "--fmus", str(mission_path), fmu_path,
-                    "--out", str(out / "osp"), "--ssp", str(out / "AuvSystem.ssp"), "--container", str(out / "AuvSystem.fmu")],
-                   check=True, cwd=ROOT)
+    subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "auvtools.osp.make_osp",
+            "--fmus",
+            str(mission_path),
+            fmu_path,
+            "--out",
+            str(out / "osp"),
+            "--ssp",
+            str(out / "AuvSystem.ssp"),
+            "--container",
+            str(out / "AuvSystem.fmu"),
+        ],
+        check=True,
+        cwd=ROOT,
+    )
     return out / "osp", out / "AuvSystem.ssp"
 
 
@@ -113,7 +137,9 @@ def test_the_reference_groups_pair_the_same_names_and_units_from_output_to_input
     assert sorted(r for (r, _), _ in pairs) == sorted(REFERENCE)
     assert [g.kind for g in mission["reference"].groups] == [g.kind for g in auv["reference"].groups]
     vehicle = model_variables(fmu_path)
-    assert {n: vehicle[n].unit for n in REFERENCE} == dict(zip(REFERENCE, ["m", "m", "m/s", "m/s", "m/s2", "m/s2", "m/s3", "m/s3", "m/s4", "m/s4"]))
+    assert {n: vehicle[n].unit for n in REFERENCE} == dict(
+        zip(REFERENCE, ["m", "m", "m/s", "m/s", "m/s2", "m/s2", "m/s3", "m/s3", "m/s4", "m/s4"])
+    )
 
 
 @pytest.mark.parametrize("model", ["AuvTracking", "AuvMission"])
@@ -133,9 +159,16 @@ def test_every_group_names_variables_of_its_fmu_with_their_units_and_one_causali
             assert ref in variables, (name, ref)
             assert unit == variables[ref].unit, (name, ref, unit, variables[ref].unit)
         (causalities[name],) = {variables[ref].causality for ref, _ in refs}
-    expected = {"AuvTracking": {"reference": "input", "position_3dof": "output", "velocity_3dof": "output",
-                                "disturbance_3dof": "input", "current": "input"},
-                "AuvMission": {"reference": "output", "mission_status": "output"}}[model]
+    expected = {
+        "AuvTracking": {
+            "reference": "input",
+            "position_3dof": "output",
+            "velocity_3dof": "output",
+            "disturbance_3dof": "input",
+            "current": "input",
+        },
+        "AuvMission": {"reference": "output", "mission_status": "output"},
+    }[model]
     assert causalities == expected
     root = ET.parse(OSP / f"{model}_OspModelDescription.xml").getroot()
     for group in list(root)[0].iter():
@@ -146,8 +179,14 @@ def test_every_group_names_variables_of_its_fmu_with_their_units_and_one_causali
 def test_make_osp_writes_the_folder_and_the_archive_of_the_same_system(fmu_path, mission_path, systems):
     folder, ssp = systems
     assert sorted(p.name for p in folder.iterdir()) == sorted(
-        ["OspSystemStructure.xml", "AuvTracking.fmu", "AuvMission.fmu",
-         "AuvTracking_OspModelDescription.xml", "AuvMission_OspModelDescription.xml"])
+        [
+            "OspSystemStructure.xml",
+            "AuvTracking.fmu",
+            "AuvMission.fmu",
+            "AuvTracking_OspModelDescription.xml",
+            "AuvMission_OspModelDescription.xml",
+        ]
+    )
     assert (folder / "AuvTracking.fmu").read_bytes() == pathlib.Path(fmu_path).read_bytes()
     structure = system_structure(folder)
     assert structure.step == H and structure.end == STOP
@@ -155,13 +194,22 @@ def test_make_osp_writes_the_folder_and_the_archive_of_the_same_system(fmu_path,
     # The eight connections of the reference, name to name.
     assert sorted(structure.connections) == sorted(("mission", n, "auv", n) for n in REFERENCE)
     with zipfile.ZipFile(ssp) as z:
-        assert sorted(z.namelist()) == sorted(["SystemStructure.ssd", "resources/AuvMission.fmu", "resources/AuvTracking.fmu",
-                                               "resources/mission.ssv", "resources/auv.ssv"])
+        assert sorted(z.namelist()) == sorted(
+            [
+                "SystemStructure.ssd",
+                "resources/AuvMission.fmu",
+                "resources/AuvTracking.fmu",
+                "resources/mission.ssv",
+                "resources/auv.ssv",
+            ]
+        )
         ssd = ET.fromstring(z.read("SystemStructure.ssd"))
         ssv = {n: ET.fromstring(z.read(f"resources/{n}.ssv")) for n in ("mission", "auv")}
     ns = make_osp.NAMESPACES
-    pairs = sorted((c.get("startElement"), c.get("startConnector"), c.get("endElement"), c.get("endConnector"))
-                   for c in ssd.iter(f"{{{ns['ssd']}}}Connection"))
+    pairs = sorted(
+        (c.get("startElement"), c.get("startConnector"), c.get("endElement"), c.get("endConnector"))
+        for c in ssd.iter(f"{{{ns['ssd']}}}Connection")
+    )
     assert pairs == sorted(structure.connections)
     for name, root in ssv.items():
         assert root.get("name") == make_osp.PARAMETER_SET
@@ -181,7 +229,11 @@ def libcosim_run(path, stop=STOP):
 
     log_output_level(CosimLogLevel.WARNING)
     path = pathlib.Path(path)
-    ex = CosimExecution.from_ssp_file(str(path)) if path.suffix == ".ssp" else CosimExecution.from_osp_config_file(str(path))
+    ex = (
+        CosimExecution.from_ssp_file(str(path))
+        if path.suffix == ".ssp"
+        else CosimExecution.from_osp_config_file(str(path))
+    )
     index = {n: ex.slave_index_from_instance_name(n) for n in ("auv", "mission")}
     refs = {n: {v.name.decode(): v.reference for v in ex.slave_variables(i)} for n, i in index.items()}
     observer = CosimObserver.create_last_value()
@@ -207,7 +259,10 @@ def ecos_run(ssp, stop=STOP):
     rows = []
     for _ in range(round(stop / H) // EVERY):
         sim.step(EVERY)
-        rows.append([sim.get_real(f"auv::{n}") for n in ("x", "y", "pos_error")] + [sim.get_real(f"mission::{n}") for n in ("x_ref", "y_ref")])
+        rows.append(
+            [sim.get_real(f"auv::{n}") for n in ("x", "y", "pos_error")]
+            + [sim.get_real(f"mission::{n}") for n in ("x_ref", "y_ref")]
+        )
     assert sim.get_time() == pytest.approx(stop, abs=1e-9)
     sim.terminate()
     sim.free()
@@ -252,13 +307,17 @@ def test_the_fmpy_coupling_flies_the_survey_as_the_vehicle_alone(coupling, alone
     its position error as small."""
     vehicle, mission = coupling
     track, settled, reference = survey_checks(vehicle, mission, alone)
-    print(f"coupling vs the vehicle alone: track {track:.3e} m, {settled:.3e} m settled, reference {reference:.3e} m, "
-          f"pos_error {vehicle[:, 2].max():.3e} m")
+    print(
+        f"coupling vs the vehicle alone: track {track:.3e} m, {settled:.3e} m settled, reference {reference:.3e} m, "
+        f"pos_error {vehicle[:, 2].max():.3e} m"
+    )
     assert reference <= 1e-9
     assert track <= TRACK_BOUND and settled <= SETTLED_BOUND
     assert vehicle[:, 2].max() <= TRACK_BOUND
     # The six lines of the survey, y = 0 to 100 m, x from 0 to 100 m.
-    assert np.min(vehicle[:, 1]) == pytest.approx(0.0, abs=1e-3) and np.max(vehicle[:, 1]) == pytest.approx(100.0, abs=1e-3)
+    assert np.min(vehicle[:, 1]) == pytest.approx(0.0, abs=1e-3) and np.max(vehicle[:, 1]) == pytest.approx(
+        100.0, abs=1e-3
+    )
     assert np.max(vehicle[:, 0]) > 100.0 and np.min(vehicle[:, 0]) < 0.0
 
 
@@ -269,8 +328,11 @@ def test_the_engines_run_the_system_as_the_fmpy_coupling(systems, coupling, alon
     1e-6 m) and the vehicle alone (as the coupling), over the whole
     survey."""
     folder, ssp = systems
-    run = {"libcosim, OSP": lambda: libcosim_run(folder), "libcosim, SSP": lambda: libcosim_run(ssp),
-           "Ecos, SSP": lambda: ecos_run(ssp)}[engine]
+    run = {
+        "libcosim, OSP": lambda: libcosim_run(folder),
+        "libcosim, SSP": lambda: libcosim_run(ssp),
+        "Ecos, SSP": lambda: ecos_run(ssp),
+    }[engine]
     vehicle, mission = run()
     gap = float(np.max(np.abs(np.c_[vehicle, mission] - np.c_[coupling[0], coupling[1]])))
     track, settled, reference = survey_checks(vehicle, mission, alone)
@@ -280,7 +342,9 @@ def test_the_engines_run_the_system_as_the_fmpy_coupling(systems, coupling, alon
     assert track <= TRACK_BOUND and settled <= SETTLED_BOUND and reference <= 1e-9
 
 
-def test_a_connection_in_the_wrong_order_loads_and_runs_but_fails_the_checks(fmu_path, mission_path, systems, tmp_path, alone):
+def test_a_connection_in_the_wrong_order_loads_and_runs_but_fails_the_checks(
+    fmu_path, mission_path, systems, tmp_path, alone
+):
     """x and y swapped in every nested group of the mission's reference:
     the same units, the same counts, so libcosim loads the system and runs
     it, and the vehicle tracks the mirrored survey it is given (its
@@ -291,18 +355,42 @@ def test_a_connection_in_the_wrong_order_loads_and_runs_but_fails_the_checks(fmu
     shutil.copytree(folder, wrong)
     path = wrong / "AuvMission_OspModelDescription.xml"
     text = path.read_text()
-    for a, b in (("x_ref", "y_ref"), ("vx_ref", "vy_ref"), ("ax_ref", "ay_ref"), ("jx_ref", "jy_ref"), ("sx_ref", "sy_ref")):
-        text = text.replace(f'ref="{a}"', 'ref="@"').replace(f'ref="{b}"', f'ref="{a}"').replace('ref="@"', f'ref="{b}"')
+    for a, b in (
+        ("x_ref", "y_ref"),
+        ("vx_ref", "vy_ref"),
+        ("ax_ref", "ay_ref"),
+        ("jx_ref", "jy_ref"),
+        ("sx_ref", "sy_ref"),
+    ):
+        text = (
+            text.replace(f'ref="{a}"', 'ref="@"').replace(f'ref="{b}"', f'ref="{a}"').replace('ref="@"', f'ref="{b}"')
+        )
     path.write_text(text)
     stop = 200.0
     vehicle, mission = libcosim_run(wrong, stop)
     assert vehicle[:, 2].max() <= TRACK_BOUND
-    errors = pairing_errors(variable_groups(path), mission_path, variable_groups(wrong / "AuvTracking_OspModelDescription.xml"),
-                            fmu_path, "reference")
-    assert errors == [f"{a} -> {b}: names differ" for a, b in
-                      (("jy_ref", "jx_ref"), ("jx_ref", "jy_ref"), ("sy_ref", "sx_ref"), ("sx_ref", "sy_ref"),
-                       ("vy_ref", "vx_ref"), ("vx_ref", "vy_ref"),
-                       ("y_ref", "x_ref"), ("x_ref", "y_ref"), ("ay_ref", "ax_ref"), ("ax_ref", "ay_ref"))]
+    errors = pairing_errors(
+        variable_groups(path),
+        mission_path,
+        variable_groups(wrong / "AuvTracking_OspModelDescription.xml"),
+        fmu_path,
+        "reference",
+    )
+    assert errors == [
+        f"{a} -> {b}: names differ"
+        for a, b in (
+            ("jy_ref", "jx_ref"),
+            ("jx_ref", "jy_ref"),
+            ("sy_ref", "sx_ref"),
+            ("sx_ref", "sy_ref"),
+            ("vy_ref", "vx_ref"),
+            ("vx_ref", "vy_ref"),
+            ("y_ref", "x_ref"),
+            ("x_ref", "y_ref"),
+            ("ay_ref", "ax_ref"),
+            ("ax_ref", "ay_ref"),
+        )
+    ]
     track, _, _ = survey_checks(vehicle, mission, alone[: len(vehicle)])
     print(f"swapped x and y: track {track:.1f} m from the vehicle alone")
     assert track > 10.0
@@ -342,8 +430,12 @@ def test_after_the_paper_references_jump(systems, fmu_path, mission_path, scenar
     t, out = plot_system.system_run(folder, H, 500.0, mission={"scenario": number})
     _, alone = plot_system.single_run(fmu_path, H, 500.0, scenario=scenario)
     d = plot_system.distance(out["auv"], alone)
-    parts = {"before": d[t < 50.0].max(), "jump": d[(t >= 50.0) & (t < settled)].max(), "after": d[t >= settled].max(),
-             "late": d[t >= 100.0].max()}
+    parts = {
+        "before": d[t < 50.0].max(),
+        "jump": d[(t >= 50.0) & (t < settled)].max(),
+        "after": d[t >= settled].max(),
+        "late": d[t >= 100.0].max(),
+    }
     print(scenario, {k: f"{v:.2e}" for k, v in parts.items()})
     assert parts["before"] <= 1e-13 and parts["jump"] <= 1e-3 and parts["after"] <= 1e-5
     assert parts["late"] <= 1e-6
@@ -378,7 +470,10 @@ def test_fmucontainer_joins_the_system_into_one_fmu_that_fmpy_runs(systems, coup
     md = read_model_description(str(box))
     causality = {v.name: v.causality for v in md.modelVariables}
     assert {n: causality[n] for n in names + ["auv.tau_dis_v", "auv.current_speed"]} == {
-        **dict.fromkeys(names, "output"), "auv.tau_dis_v": "input", "auv.current_speed": "input"}
+        **dict.fromkeys(names, "output"),
+        "auv.tau_dis_v": "input",
+        "auv.current_speed": "input",
+    }
 
     def run(start, stop):
         s = Session(str(box), name="box")
@@ -404,8 +499,10 @@ def test_fmucontainer_joins_the_system_into_one_fmu_that_fmpy_runs(systems, coup
     finally:
         c.close()
     moved = float(np.max(np.hypot(*(pushed[:, :2] - got[: len(pushed), :2]).T)))
-    print(f"container with tau_dis_v = 5 N: {moved:.3f} m from without, "
-          f"{np.max(np.abs(pushed[:, :2] - ref)):.3e} from the coupling with it")
+    print(
+        f"container with tau_dis_v = 5 N: {moved:.3f} m from without, "
+        f"{np.max(np.abs(pushed[:, :2] - ref)):.3e} from the coupling with it"
+    )
     assert moved > 0.01
     assert np.max(np.abs(pushed[:, :2] - ref)) <= 1e-6
 
@@ -416,6 +513,9 @@ def test_the_fmi3_terminals_hold_the_variables_of_the_groups_of_the_same_names()
     each holding the same variables (a terminal matches its members by
     name, so their order is free)."""
     terminals = ET.parse(ROOT / "modelDescription" / "fmi3" / "terminalsAndIcons.xml").getroot()
-    members = {t.get("name"): {m.get("variableName") for m in t.iter("TerminalMemberVariable")} for t in terminals.iter("Terminal")}
+    members = {
+        t.get("name"): {m.get("variableName") for m in t.iter("TerminalMemberVariable")}
+        for t in terminals.iter("Terminal")
+    }
     groups = variable_groups(OSP / "AuvTracking_OspModelDescription.xml")
     assert members == {name: {ref for ref, _ in g.flat()} for name, g in groups.items()}

@@ -39,14 +39,27 @@ MINGW_OBJDUMP = "x86_64-w64-mingw32-objdump"
 GLIBC_MAX = (2, 17)
 # The libraries every glibc system has (a subset of manylinux2014's list).
 LINUX_BASE_LIBRARIES = {
-    "libc.so.6", "libm.so.6", "libdl.so.2", "libpthread.so.0", "librt.so.1", "libgcc_s.so.1",
+    "libc.so.6",
+    "libm.so.6",
+    "libdl.so.2",
+    "libpthread.so.0",
+    "librt.so.1",
+    "libgcc_s.so.1",
     "ld-linux-x86-64.so.2",
 }
 # DLLs of Windows itself (api-ms-win-* API sets too); no compiler runtime
 # such as libgcc_s_seh-1.dll or libwinpthread-1.dll.
 WINDOWS_SYSTEM_DLLS = {
-    "kernel32.dll", "ntdll.dll", "msvcrt.dll", "ucrtbase.dll", "advapi32.dll", "bcrypt.dll",
-    "bcryptprimitives.dll", "userenv.dll", "ws2_32.dll", "synchronization.dll",
+    "kernel32.dll",
+    "ntdll.dll",
+    "msvcrt.dll",
+    "ucrtbase.dll",
+    "advapi32.dll",
+    "bcrypt.dll",
+    "bcryptprimitives.dll",
+    "userenv.dll",
+    "ws2_32.dll",
+    "synchronization.dll",
 }
 
 # The paper's cases, each run to STOP with communication step STEP.
@@ -94,7 +107,9 @@ def test_fmu_ships_linux64_and_win64(packaged):
 def _glibc_versions_needed(lib):
     """The GLIBC_x.y versions in the library's version needs (.gnu.version_r),
     as tuples."""
-    out = subprocess.run(["readelf", "--version-info", "--wide", str(lib)], capture_output=True, text=True, check=True).stdout
+    out = subprocess.run(
+        ["readelf", "--version-info", "--wide", str(lib)], capture_output=True, text=True, check=True
+    ).stdout
     needs = out.split("Version needs section", 1)
     assert len(needs) == 2, out
     return {tuple(int(p) for p in v.split(".")) for v in re.findall(r"Name: GLIBC_([0-9.]+)", needs[1])}
@@ -112,7 +127,9 @@ def test_linux_library_needs_glibc_2_17_at_most(packaged):
 def test_linux_library_links_only_base_system_libraries(packaged):
     folder, model = packaged
     lib = folder / "binaries" / "linux64" / f"{model}.so"
-    out = subprocess.run(["readelf", "--dynamic", "--wide", str(lib)], capture_output=True, text=True, check=True).stdout
+    out = subprocess.run(
+        ["readelf", "--dynamic", "--wide", str(lib)], capture_output=True, text=True, check=True
+    ).stdout
     needed = set(re.findall(r"\(NEEDED\)\s+Shared library: \[([^\]]+)\]", out))
     assert "libc.so.6" in needed
     assert needed <= LINUX_BASE_LIBRARIES, needed - LINUX_BASE_LIBRARIES
@@ -155,10 +172,23 @@ def hosts(tmp_path_factory):
     flags = ["-O2", "-Wall", "-Wextra", "-Werror"]
     mingw = _tool(MINGW_GCC)
     for name, interface in [("host", []), ("host3", ["-DFMI3"])]:
-        subprocess.run(["gcc", *flags, *interface, "-o", str(out / name), str(HERE / "win" / "host.c"), "-ldl"], check=True)
-        subprocess.run([mingw, *flags, *interface, "-o", str(out / "win" / f"{name}.exe"), str(HERE / "win" / "host.c")], check=True)
+        subprocess.run(
+            ["gcc", *flags, *interface, "-o", str(out / name), str(HERE / "win" / "host.c"), "-ldl"], check=True
+        )
+        subprocess.run(
+            [mingw, *flags, *interface, "-o", str(out / "win" / f"{name}.exe"), str(HERE / "win" / "host.c")],
+            check=True,
+        )
     subprocess.run(
-        [mingw, *flags, "-shared", "-o", str(out / "win" / "bcryptprimitives.dll"), str(HERE / "win" / "bcryptprimitives.c"), "-ladvapi32"],
+        [
+            mingw,
+            *flags,
+            "-shared",
+            "-o",
+            str(out / "win" / "bcryptprimitives.dll"),
+            str(HERE / "win" / "bcryptprimitives.c"),
+            "-ladvapi32",
+        ],
         check=True,
     )
     return out
@@ -218,7 +248,9 @@ def _linux_and_windows(folder, hosts, wine_env, cases=PAPER_CASES, stop=STOP):
     md = read_model_description(str(folder / "modelDescription.xml"))
     model = md.coSimulation.modelIdentifier
     args, names = _host_arguments(md, cases, stop)
-    host, linux64, win64 = ("host3", "x86_64-linux", "x86_64-windows") if md.fmiVersion == "3.0" else ("host", "linux64", "win64")
+    host, linux64, win64 = (
+        ("host3", "x86_64-linux", "x86_64-windows") if md.fmiVersion == "3.0" else ("host", "linux64", "win64")
+    )
 
     so = folder / "binaries" / linux64 / f"{model}.so"
     linux = subprocess.run([str(hosts / host), str(so), *args], capture_output=True, text=True, timeout=300)
@@ -227,7 +259,11 @@ def _linux_and_windows(folder, hosts, wine_env, cases=PAPER_CASES, stop=STOP):
     dll = "Z:" + str(folder / "binaries" / win64 / f"{model}.dll").replace("/", "\\")
     windows = subprocess.run(
         ["wine", str(hosts / "win" / f"{host}.exe"), dll, *args],
-        capture_output=True, text=True, timeout=600, env=wine_env, stdin=subprocess.DEVNULL,
+        capture_output=True,
+        text=True,
+        timeout=600,
+        env=wine_env,
+        stdin=subprocess.DEVNULL,
     )
     assert windows.returncode == 0, windows.stdout + windows.stderr
 
@@ -299,8 +335,12 @@ def test_windows_build_through_fmi3_gives_the_linux_and_fmi2_numbers_bit_for_bit
     lin = _linux_and_windows(unpacked3, hosts, wine_env)
     md2 = read_model_description(str(unpacked / "modelDescription.xml"))
     args2, names2 = _host_arguments(md2)
-    two = subprocess.run([str(hosts / "host"), str(unpacked / "binaries" / "linux64" / "AuvTracking.so"), *args2],
-                         capture_output=True, text=True, timeout=300)
+    two = subprocess.run(
+        [str(hosts / "host"), str(unpacked / "binaries" / "linux64" / "AuvTracking.so"), *args2],
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
     assert two.returncode == 0, two.stderr
     fmi2 = _parse(two.stdout, names2)
     assert all(len(values) >= 30 for values in lin.values())

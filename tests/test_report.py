@@ -61,16 +61,22 @@ COMPLETED = {
 PAPER_LAW_RUNS, COMPENSATED_RUNS = set(), set()
 for _shape in ("circle", "sinusoid"):
     _base = PAPER_CASES[f"{_shape}_disturbed"]
-    COMPLETED.update({
-        f"{_shape}_disturbed_paper_law": _base,
-        f"{_shape}_disturbed_compensated": {**_base, "controller": "compensated"},
-        f"{_shape}_varying": _base,
-        f"{_shape}_varying_compensated": {**_base, "controller": "compensated"},
-    })
+    COMPLETED.update(
+        {
+            f"{_shape}_disturbed_paper_law": _base,
+            f"{_shape}_disturbed_compensated": {**_base, "controller": "compensated"},
+            f"{_shape}_varying": _base,
+            f"{_shape}_varying_compensated": {**_base, "controller": "compensated"},
+        }
+    )
     PAPER_LAW_RUNS |= {f"{_shape}_disturbed", f"{_shape}_disturbed_paper_law", f"{_shape}_varying"}
     COMPENSATED_RUNS |= {f"{_shape}_disturbed_compensated", f"{_shape}_varying_compensated"}
 VARYING = {c for c in COMPLETED if "_varying" in c}
-ESTIMATES = {"u": "steady_dis_u_hat_error_max_N", "v": "steady_dis_v_hat_error_max_N", "r": "steady_dis_r_hat_error_max_Nm"}
+ESTIMATES = {
+    "u": "steady_dis_u_hat_error_max_N",
+    "v": "steady_dis_v_hat_error_max_N",
+    "r": "steady_dis_r_hat_error_max_Nm",
+}
 # Cases the FMU stops, with the stop time the FMU's own tests establish.
 STOPPED = {
     "circle_K2_2": ({"scenario": "circle", "K2": 2.0}, 34.03),
@@ -80,8 +86,22 @@ STOPPED = {
     "sinusoid_as_printed_disturbed": ({"scenario": "sinusoid_as_printed", **DISTURBANCE}, None),
 }
 OUTPUT = [
-    "pos_error", "heading_error", "x_e", "y_e", "psi_e", "tau_u", "tau_r", "n_p", "n_s", "D_r",
-    "tau_dis_u", "tau_dis_v", "tau_dis_r", "tau_dis_u_hat", "tau_dis_v_hat", "tau_dis_r_hat",
+    "pos_error",
+    "heading_error",
+    "x_e",
+    "y_e",
+    "psi_e",
+    "tau_u",
+    "tau_r",
+    "n_p",
+    "n_s",
+    "D_r",
+    "tau_dis_u",
+    "tau_dis_v",
+    "tau_dis_r",
+    "tau_dis_u_hat",
+    "tau_dis_v_hat",
+    "tau_dis_r_hat",
 ]
 
 # Both runs take the same 0.01 s communication points, so they see the same
@@ -103,8 +123,11 @@ def sway_input(stop):
 def fmpy_run(fmu_path, case, stop):
     """FMPy's simulate_fmu of a completed case, thruster speeds in rpm."""
     extra = {"input": sway_input(stop)} if case in VARYING else {}
-    return in_rpm(simulate(fmu_path, stop_time=stop, output_interval=INTERVAL, start_values=COMPLETED[case],
-                           output=OUTPUT, **extra))
+    return in_rpm(
+        simulate(
+            fmu_path, stop_time=stop, output_interval=INTERVAL, start_values=COMPLETED[case], output=OUTPUT, **extra
+        )
+    )
 
 
 def run_report(fmu_path, out, stop):
@@ -140,7 +163,11 @@ RPM_PER_RAD_S = 30.0 / math.pi
 
 def rated_rpm(fmu_path):
     """k_thrust is in N/(rad/s)^2: the root is in rad/s."""
-    start = {v.name: float(v.start) for v in read_model_description(fmu_path).modelVariables if v.name in ("k_thrust", "max_thrust")}
+    start = {
+        v.name: float(v.start)
+        for v in read_model_description(fmu_path).modelVariables
+        if v.name in ("k_thrust", "max_thrust")
+    }
     return math.sqrt(start["max_thrust"] / start["k_thrust"]) * RPM_PER_RAD_S
 
 
@@ -309,7 +336,15 @@ def test_stopped_cases_end_where_the_fmu_stops(fmu_path, report, case):
     # FMPy alone: the same case runs up to the last sample of the report ...
     res = in_rpm(simulate(fmu_path, stop_time=end, output_interval=INTERVAL, start_values=start, output=OUTPUT))
     want = expected(res, STOP, rated_rpm(fmu_path))
-    for key in ("peak_tau_u_N", "peak_tau_r_Nm", "peak_n_p_rpm", "peak_n_s_rpm", "min_D_r", "peak_pos_error_m", "time_over_rating_s"):
+    for key in (
+        "peak_tau_u_N",
+        "peak_tau_r_Nm",
+        "peak_n_p_rpm",
+        "peak_n_s_rpm",
+        "min_D_r",
+        "peak_pos_error_m",
+        "time_over_rating_s",
+    ):
         assert close(number(row[key]), want[key]), (key, row[key], want[key])
     # ... and fails on the next step.
     with pytest.raises(FMICallException):
@@ -329,8 +364,16 @@ def test_markdown_table_shows_the_csv_numbers(report):
     assert len(md) == len(rows)
     order = list(rows.values())
     columns = [
-        "steady_pos_error_max_m", "steady_heading_error_max_deg", "peak_tau_u_N", "peak_tau_r_Nm",
-        "peak_rpm", "peak_thrust_N", "time_over_rating_s", "t_enter_pos_s", "t_enter_heading_s", "t_enter_limits_s",
+        "steady_pos_error_max_m",
+        "steady_heading_error_max_deg",
+        "peak_tau_u_N",
+        "peak_tau_r_Nm",
+        "peak_rpm",
+        "peak_thrust_N",
+        "time_over_rating_s",
+        "t_enter_pos_s",
+        "t_enter_heading_s",
+        "t_enter_limits_s",
     ]
     for cells, row in zip(md, order):
         assert len(cells) == 12, cells
@@ -359,9 +402,18 @@ def test_markdown_table_shows_the_csv_numbers(report):
     for cells, row in zip(laws, beyond):
         assert len(cells) == 10, cells
         assert cells[1] == ("compensated" if row["case"] in COMPENSATED_RUNS else "paper's law"), (cells, row["case"])
-        for text, key in zip(cells[3:], ["steady_pos_error_max_m", "t_enter_pos_s", "steady_heading_error_max_deg",
-                                         "peak_thrust_N", "steady_thrust_max_N", "time_over_rating_s",
-                                         "steady_dis_v_hat_error_max_N"]):
+        for text, key in zip(
+            cells[3:],
+            [
+                "steady_pos_error_max_m",
+                "t_enter_pos_s",
+                "steady_heading_error_max_deg",
+                "peak_thrust_N",
+                "steady_thrust_max_N",
+                "time_over_rating_s",
+                "steady_dis_v_hat_error_max_N",
+            ],
+        ):
             v = number(row[key])
             if v is None:
                 assert text == row[key], (key, text, row[key])
@@ -408,7 +460,10 @@ def test_compensated_law_meets_its_targets_over_500_s(full_report):
         assert (4.0 if case.endswith("disturbed_compensated") else 5.0) < heading < 7.0, (case, heading)
     for case in PAPER_LAW_RUNS:
         row = rows[case]
-        assert row["completed"] == "yes" and float(row["steady_pos_error_max_m"]) > 1.0, (case, row["steady_pos_error_max_m"])
+        assert row["completed"] == "yes" and float(row["steady_pos_error_max_m"]) > 1.0, (
+            case,
+            row["steady_pos_error_max_m"],
+        )
         assert row["t_enter_pos_s"] == "never", case
     # The rows of the paper's law under the constant disturbance repeat the paper cases'.
     for shape in ("circle", "sinusoid"):
@@ -423,8 +478,14 @@ def test_varying_disturbance_reaches_the_fmu_as_an_input(fmu_path, report):
     the value in effect over the step that ends at a sample is the force at
     that step's start."""
     _, rows, _ = report
-    res = simulate(fmu_path, stop_time=1.0, output_interval=INTERVAL,
-                   start_values=COMPLETED["circle_varying"], output=["tau_dis_v"], input=sway_input(1.0))
+    res = simulate(
+        fmu_path,
+        stop_time=1.0,
+        output_interval=INTERVAL,
+        start_values=COMPLETED["circle_varying"],
+        output=["tau_dis_v"],
+        input=sway_input(1.0),
+    )
     t = res["time"][1:] - INTERVAL
     assert np.array_equal(res["tau_dis_v"][1:], 5.0 + 2.0 * np.sin(2.0 * np.pi * t / 100.0))
     assert "circle_varying" in rows
@@ -440,36 +501,74 @@ def current_rows(out):
 
 
 def current_start(law, path, disturbed, speed, direction_deg):
-    return {"scenario": path, "controller": law, **(DISTURBANCE if disturbed else {}),
-            "current_speed": speed, "current_direction": math.radians(direction_deg)}
+    return {
+        "scenario": path,
+        "controller": law,
+        **(DISTURBANCE if disturbed else {}),
+        "current_speed": speed,
+        "current_direction": math.radians(direction_deg),
+    }
 
 
 def test_current_study_has_every_case(report):
     out, _, _ = report
     rows = current_rows(out)
-    keys = [(r["law"], r["path"], r["disturbance"], float(r["current_speed_mps"]), int(r["current_direction_deg"])) for r in rows]
-    want = [(law, path, dis, v, d) for law in ("backstepping", "compensated") for path in ("circle", "sinusoid")
-            for dis in ("none", "paper") for v, d in [(0.0, 0), *((v, d) for v in CURRENT_SPEEDS for d in CURRENT_DIRECTIONS)]]
+    keys = [
+        (r["law"], r["path"], r["disturbance"], float(r["current_speed_mps"]), int(r["current_direction_deg"]))
+        for r in rows
+    ]
+    want = [
+        (law, path, dis, v, d)
+        for law in ("backstepping", "compensated")
+        for path in ("circle", "sinusoid")
+        for dis in ("none", "paper")
+        for v, d in [(0.0, 0), *((v, d) for v in CURRENT_SPEEDS for d in CURRENT_DIRECTIONS)]
+    ]
     assert keys == want
     # The direction as the FMU takes it, to the CSV's 12 digits.
-    assert all(math.isclose(float(r["current_direction_rad"]), math.radians(int(r["current_direction_deg"])), rel_tol=1e-11)
-               for r in rows)
+    assert all(
+        math.isclose(float(r["current_direction_rad"]), math.radians(int(r["current_direction_deg"])), rel_tol=1e-11)
+        for r in rows
+    )
 
 
-@pytest.mark.parametrize("case", [("compensated", "circle", True, 0.2, 90), ("backstepping", "circle", True, 0.2, 90),
-                                  ("compensated", "sinusoid", False, 0.3, 0)])
+@pytest.mark.parametrize(
+    "case",
+    [
+        ("compensated", "circle", True, 0.2, 90),
+        ("backstepping", "circle", True, 0.2, 90),
+        ("compensated", "sinusoid", False, 0.3, 0),
+    ],
+)
 def test_current_study_matches_a_separate_fmpy_run(fmu_path, report, case):
     """A run of the current study against FMPy's simulate_fmu of the same
     case, the current set as a start value of the inputs."""
     out, _, _ = report
     law, path, disturbed, speed, direction = case
-    row = next(r for r in current_rows(out) if (r["law"], r["path"], r["disturbance"], float(r["current_speed_mps"]),
-                                                 int(r["current_direction_deg"])) == (law, path, "paper" if disturbed else "none", speed, direction))
-    res = in_rpm(simulate(fmu_path, stop_time=STOP, output_interval=INTERVAL, start_values=current_start(*case),
-                          output=OUTPUT + ["current_x_hat", "current_y_hat"]))
+    row = next(
+        r
+        for r in current_rows(out)
+        if (r["law"], r["path"], r["disturbance"], float(r["current_speed_mps"]), int(r["current_direction_deg"]))
+        == (law, path, "paper" if disturbed else "none", speed, direction)
+    )
+    res = in_rpm(
+        simulate(
+            fmu_path,
+            stop_time=STOP,
+            output_interval=INTERVAL,
+            start_values=current_start(*case),
+            output=OUTPUT + ["current_x_hat", "current_y_hat"],
+        )
+    )
     want = expected(res, STOP, rated_rpm(fmu_path), start_value(fmu_path, "k_thrust"))
-    for key in ("steady_pos_error_max_m", "steady_heading_error_max_deg", "peak_pos_error_m", "t_enter_pos_s",
-                "peak_thrust_N", "steady_thrust_max_N"):
+    for key in (
+        "steady_pos_error_max_m",
+        "steady_heading_error_max_deg",
+        "peak_pos_error_m",
+        "t_enter_pos_s",
+        "peak_thrust_N",
+        "steady_thrust_max_N",
+    ):
         assert close(number(row[key]), want[key]), (key, row[key], want[key])
     steady = res["time"] >= 0.6 * STOP - 1e-6
     c = (speed * math.cos(math.radians(direction)), speed * math.sin(math.radians(direction)))
@@ -492,15 +591,25 @@ def test_current_table_over_500_s(full_report):
         if r["law"] == "compensated":
             if speed > 0:
                 assert pos <= (0.01 if speed <= 0.2 or r["path"] == "circle" else 0.016), (r["case"], pos)
-                assert r["t_enter_pos_s"] != "never" and float(r["t_enter_pos_s"]) <= 60.0, (r["case"], r["t_enter_pos_s"])
+                assert r["t_enter_pos_s"] != "never" and float(r["t_enter_pos_s"]) <= 60.0, (
+                    r["case"],
+                    r["t_enter_pos_s"],
+                )
                 if r["path"] == "circle":  # it turns: the estimate finds the current (docs/compensated.md section 9)
                     assert float(r["steady_current_estimate_error_max_mps"]) < 0.05, r["case"]
             assert float(r["steady_thrust_max_N"]) <= float(r["rated_thrust_N"]), (r["case"], r["steady_thrust_max_N"])
-    for law, path, dis in [(law, path, dis) for law in ("backstepping", "compensated") for path in ("circle", "sinusoid")
-                           for dis in ("none", "paper")]:
+    for law, path, dis in [
+        (law, path, dis)
+        for law in ("backstepping", "compensated")
+        for path in ("circle", "sinusoid")
+        for dis in ("none", "paper")
+    ]:
         for speed in CURRENT_SPEEDS:
-            group = [float(r["steady_pos_error_max_m"]) for r in rows
-                     if (r["law"], r["path"], r["disturbance"], float(r["current_speed_mps"])) == (law, path, dis, speed)]
+            group = [
+                float(r["steady_pos_error_max_m"])
+                for r in rows
+                if (r["law"], r["path"], r["disturbance"], float(r["current_speed_mps"])) == (law, path, dis, speed)
+            ]
             assert len(group) == 8
             if law == "backstepping":
                 assert max(group) > 0.5, (law, path, dis, speed, max(group))
@@ -521,19 +630,31 @@ def test_current_study_agrees_with_the_core(full_report):
     out, _ = full_report
     native = subprocess.run(
         ["cargo", "run", "-q", "--release", "-p", "auv-core", "--example", "current_study", "--", "csv"],
-        check=True, capture_output=True, text=True, cwd=ROOT, env={**os.environ, "SPEEDS": "0.2"},
+        check=True,
+        capture_output=True,
+        text=True,
+        cwd=ROOT,
+        env={**os.environ, "SPEEDS": "0.2"},
     ).stdout
-    core = {(r["law"], r["path"], r["disturbance"] == "true", int(float(r["direction_deg"]))): r for r in csv.DictReader(native.splitlines())}
+    core = {
+        (r["law"], r["path"], r["disturbance"] == "true", int(float(r["direction_deg"]))): r
+        for r in csv.DictReader(native.splitlines())
+    }
     rows = [r for r in current_rows(out) if float(r["current_speed_mps"]) == 0.2]
     assert len(core) == len(rows) == 64
     for r in rows:
         c = core[(r["law"], r["path"], r["disturbance"] == "paper", int(r["current_direction_deg"]))]
-        assert math.isclose(float(r["steady_pos_error_max_m"]), float(c["steady_m"]), rel_tol=1e-11), (r["case"], c["steady_m"])
+        assert math.isclose(float(r["steady_pos_error_max_m"]), float(c["steady_m"]), rel_tol=1e-11), (
+            r["case"],
+            c["steady_m"],
+        )
         assert abs(float(r["steady_thrust_max_N"]) - float(c["steady_thrust_n"])) <= 5e-4 + 1e-9, r["case"]
         # The core gives the last time outside 0.5 m (0 if never; inf if outside after 499 s).
         last_out = float(c["within_0_5_m_from_s"])
         if r["t_enter_pos_s"] == "never" or last_out == math.inf:
-            assert last_out == math.inf and (r["t_enter_pos_s"] == "never" or float(r["t_enter_pos_s"]) > 499), r["case"]
+            assert last_out == math.inf and (r["t_enter_pos_s"] == "never" or float(r["t_enter_pos_s"]) > 499), r[
+                "case"
+            ]
         else:
             assert abs(float(r["t_enter_pos_s"]) - (last_out + INTERVAL if last_out > 0 else 0.0)) < 1e-9, r["case"]
 
@@ -573,17 +694,27 @@ def test_survey_matches_a_separate_fmpy_run(fmu_path, report, case):
     out, _, _ = report
     law, condition = case
     row = survey_rows(out)[case]
-    res = in_rpm(simulate(fmu_path, stop_time=SURVEY_STOP, output_interval=INTERVAL,
-                          start_values={"scenario": "survey", "controller": law, **SURVEY_CONDITIONS[condition]},
-                          output=["pos_error", "heading_error", "n_p", "n_s"]))
+    res = in_rpm(
+        simulate(
+            fmu_path,
+            stop_time=SURVEY_STOP,
+            output_interval=INTERVAL,
+            start_values={"scenario": "survey", "controller": law, **SURVEY_CONDITIONS[condition]},
+            output=["pos_error", "heading_error", "n_p", "n_s"],
+        )
+    )
     t = res["time"]
     steady = t >= SURVEY_STEADY_FROM - 1e-6
-    thrust = start_value(fmu_path, "k_thrust") * (np.maximum(np.abs(res["n_p"]), np.abs(res["n_s"])) / RPM_PER_RAD_S) ** 2
+    thrust = (
+        start_value(fmu_path, "k_thrust") * (np.maximum(np.abs(res["n_p"]), np.abs(res["n_s"])) / RPM_PER_RAD_S) ** 2
+    )
     rated = start_value(fmu_path, "max_thrust")
     want = {
-        "steady_pos_error_max_m": res["pos_error"][steady].max(), "peak_pos_error_m": res["pos_error"].max(),
+        "steady_pos_error_max_m": res["pos_error"][steady].max(),
+        "peak_pos_error_m": res["pos_error"].max(),
         "steady_heading_error_max_deg": np.degrees(np.abs(res["heading_error"][steady])).max(),
-        "peak_thrust_N": thrust.max(), "steady_thrust_max_N": thrust[steady].max(),
+        "peak_thrust_N": thrust.max(),
+        "steady_thrust_max_N": thrust[steady].max(),
         "time_over_rating_s": INTERVAL * np.count_nonzero(thrust[1:] > rated),
     }
     for key, value in want.items():
@@ -615,8 +746,11 @@ def test_survey_numbers(report):
         else:
             assert over == 0 and float(r["peak_thrust_N"]) <= float(r["rated_thrust_N"]), k
     md = table_rows((out / "results.md").read_text(), "survey")
-    assert [c[:2] for c in md] == [[law, condition] for law in ("paper's law", "compensated")
-                                   for condition in ("none", "paper's disturbance", "current 0.2 m/s towards 90 deg")]
+    assert [c[:2] for c in md] == [
+        [law, condition]
+        for law in ("paper's law", "compensated")
+        for condition in ("none", "paper's disturbance", "current 0.2 m/s towards 90 deg")
+    ]
     for (k, r), cells in zip(rows.items(), md):
         for key, cell in (("steady_pos_error_max_m", cells[2]), ("peak_thrust_N", cells[5])):
             assert math.isclose(float(cell), float(r[key]), rel_tol=6e-3), (k, key, cell, r[key])

@@ -25,7 +25,24 @@ ROOT = pathlib.Path(__file__).resolve().parent.parent
 H = 0.01  # s, the SSD's osp:FixedStepAlgorithm baseStepSize
 EVERY = 100  # steps between compared samples (1 s)
 STOP = 500.0
-OUTPUTS = ["x", "y", "psi", "u", "v", "r", "x_d", "y_d", "pos_error", "heading_error", "tau_u", "tau_r", "n_p", "n_s", "delta", "D_r"]
+OUTPUTS = [
+    "x",
+    "y",
+    "psi",
+    "u",
+    "v",
+    "r",
+    "x_d",
+    "y_d",
+    "pos_error",
+    "heading_error",
+    "tau_u",
+    "tau_r",
+    "n_p",
+    "n_s",
+    "delta",
+    "D_r",
+]
 SSV = "{http://ssp-standard.org/SSP1/SystemStructureParameterValues}"
 
 
@@ -35,7 +52,9 @@ def ssp(fmu_path, tmp_path_factory):
     unpacked beside it."""
     out = tmp_path_factory.mktemp("ssp")
     archive = out / "AuvTracking.ssp"
-    subprocess.run([sys.executable, "-m", "auvtools.osp.make_ssp", "--fmu", fmu_path, "--out", str(archive)], check=True)
+    subprocess.run(
+        [sys.executable, "-m", "auvtools.osp.make_ssp", "--fmu", fmu_path, "--out", str(archive)], check=True
+    )
     unpacked = out / "unpacked"
     with zipfile.ZipFile(archive) as z:
         z.extractall(unpacked)
@@ -74,7 +93,9 @@ def test_archive_layout_and_parameter_sets(fmu_path, ssp):
     with zipfile.ZipFile(archive) as z:
         names = set(z.namelist())
         assert z.read("resources/AuvTracking.fmu") == pathlib.Path(fmu_path).read_bytes()
-    assert names == {"SystemStructure.ssd", "resources/AuvTracking.fmu"} | {f"resources/{c}.ssv" for c in PAPER_CASES} | {f"{c}.ssd" for c in PAPER_CASES}
+    assert names == {"SystemStructure.ssd", "resources/AuvTracking.fmu"} | {
+        f"resources/{c}.ssv" for c in PAPER_CASES
+    } | {f"{c}.ssd" for c in PAPER_CASES}
     for case, start in PAPER_CASES.items():
         ssv = ET.parse(unpacked / "resources" / f"{case}.ssv").getroot()
         assert ssv.get("name") == case
@@ -84,7 +105,9 @@ def test_archive_layout_and_parameter_sets(fmu_path, ssp):
         variant = (unpacked / f"{case}.ssd").read_text()
         assert variant.count("<ssd:ParameterBinding ") == 1 and f'source="resources/{case}.ssv"' in variant
     default = (unpacked / "SystemStructure.ssd").read_text()
-    assert default.index("resources/circle.ssv") < min(default.index(f"resources/{c}.ssv") for c in PAPER_CASES if c != "circle")
+    assert default.index("resources/circle.ssv") < min(
+        default.index(f"resources/{c}.ssv") for c in PAPER_CASES if c != "circle"
+    )
 
 
 def libcosim_run(path):
@@ -108,7 +131,12 @@ def libcosim_run(path):
         assert ex.step(EVERY)
         rows.append(observer.last_real_values(slave, [refs[n] for n in OUTPUTS]))
     assert ex.status().current_time == round(STOP * 1e9)
-    applied = {n: v for n, v in zip(("scenario", "controller"), observer.last_integer_values(slave, [refs["scenario"], refs["controller"]]))}
+    applied = {
+        n: v
+        for n, v in zip(
+            ("scenario", "controller"), observer.last_integer_values(slave, [refs["scenario"], refs["controller"]])
+        )
+    }
     applied.update(zip(PAPER_DISTURBANCE, observer.last_real_values(slave, [refs[n] for n in PAPER_DISTURBANCE])))
     return np.array(rows), applied
 
@@ -146,7 +174,11 @@ def test_each_case_runs_from_the_archive_in_libcosim_and_ecos(fmu_path, ssp, fmp
         runs["libcosim, archive"] = libcosim_run(archive)
     for engine, (got, applied) in runs.items():
         assert applied == expected_applied(fmu_path, case), engine
-        diff = {n: float(np.max(np.abs(got[:, j] - ref[:, j]))) for j, n in enumerate(OUTPUTS) if not np.array_equal(got[:, j], ref[:, j])}
+        diff = {
+            n: float(np.max(np.abs(got[:, j] - ref[:, j])))
+            for j, n in enumerate(OUTPUTS)
+            if not np.array_equal(got[:, j], ref[:, j])
+        }
         assert diff == {}, engine
 
 
@@ -160,9 +192,24 @@ def test_ecos_command_runs_a_parameter_set_of_the_archive(fmu_path, ssp, fmpy_re
     archive, _ = ssp
     stop = 60.0
     subprocess.run(
-        [str(ecos), "simulate", "--path", str(archive), "--stepSize", str(H), "--stopTime", str(stop),
-         "--parameterSet", "sinusoid_disturbed", "--logLevel", "warn"],
-        check=True, cwd=tmp_path, capture_output=True, text=True,
+        [
+            str(ecos),
+            "simulate",
+            "--path",
+            str(archive),
+            "--stepSize",
+            str(H),
+            "--stopTime",
+            str(stop),
+            "--parameterSet",
+            "sinusoid_disturbed",
+            "--logLevel",
+            "warn",
+        ],
+        check=True,
+        cwd=tmp_path,
+        capture_output=True,
+        text=True,
     )
     with open(tmp_path / "AuvTracking.csv", newline="") as f:
         rows = list(csv.DictReader(f, skipinitialspace=True))

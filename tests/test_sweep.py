@@ -90,7 +90,8 @@ def assert_agreeing_rows(a, b):
     for ra, rb in zip(a, b):
         assert list(ra) == list(rb)
         assert sweep_batch.agree(ra, rb), f"run {ra['run_id']}: " + ", ".join(
-            f"{k} {ra[k]!r} vs {rb[k]!r}" for k in ra if not sweep_batch.agree({k: ra[k]}, {k: rb[k]}))
+            f"{k} {ra[k]!r} vs {rb[k]!r}" for k in ra if not sweep_batch.agree({k: ra[k]}, {k: rb[k]})
+        )
 
 
 def test_the_engines_give_the_same_rows(info):
@@ -103,7 +104,9 @@ def test_the_engines_give_the_same_rows(info):
     m_specs, _ = sweep_studies.montecarlo_study(info, 96, seed=11)
     specs = g_specs[::2] + m_specs
     assert len(specs) >= 150
-    assert any(s["plant_delta"] for s in specs) and any(s["disturbance"] and any(s["disturbance"]["amp"]) for s in specs)
+    assert any(s["plant_delta"] for s in specs) and any(
+        s["disturbance"] and any(s["disturbance"]["amp"]) for s in specs
+    )
     fmu = [sweep_run.run(s, info.data) for s in specs]
     ours = sweep_batch.run_chunk(specs, info.data, threads=2)
     stops = [r["stop_reason"] for r in fmu]
@@ -143,11 +146,16 @@ def test_distributed_rows_equal_serial_rows(study, serial, info, tmp_path):
     in_current = next(r for r in serial if r.get("mode") == "shared" and r.get("current_speed_mps", 0) > 0.05)
     for row in (slow_plant, in_current):
         start = json.loads(row["spec"])["start"]
-        assert (start["current_speed"], start["current_direction"]) == (row["current_speed_mps"], row["current_direction_rad"])
+        assert (start["current_speed"], start["current_direction"]) == (
+            row["current_speed_mps"],
+            row["current_direction_rad"],
+        )
     for row in (stopped, slow_plant, in_current):
         table = tmp_path / f"{row['study']}.parquet"
-        assert sweep.main(["--rerun", str(table), "--run-id", str(row["run_id"]), "--fmu", info.path,
-                           "--engine", "fmu"]) == 0
+        assert (
+            sweep.main(["--rerun", str(table), "--run-id", str(row["run_id"]), "--fmu", info.path, "--engine", "fmu"])
+            == 0
+        )
 
 
 @pytest.mark.parametrize("engine", sweep.ENGINES)
@@ -177,15 +185,22 @@ def test_killed_worker_loses_no_row(study, serial, info, engine):
     with sweep.local_cluster(2) as cluster, Client(cluster) as client:
         sweep.prepare_client(client)
         pids = client.run(os.getpid)
-        results = sweep.run_dask(client, copies, info.data, show_progress=False, on_submitted=kill_one,
-                                 engine=engine, batch=4 if engine == "auvtrack" else 1)
+        results = sweep.run_dask(
+            client,
+            copies,
+            info.data,
+            show_progress=False,
+            on_submitted=kill_one,
+            engine=engine,
+            batch=4 if engine == "auvtrack" else 1,
+        )
         after = client.run(os.getpid)
     assert seen["done_at_kill"] < len(copies), "the study ended before the kill"
     assert seen["pid"] not in after.values()
     assert len(results) == len(copies)
     assert not [r for r in results if r["stop_reason"] == "task_failed"]
     for k in range(3):
-        got = sweep.merge(rows, specs, results[k * n:(k + 1) * n])
+        got = sweep.merge(rows, specs, results[k * n : (k + 1) * n])
         if engine == "fmu":
             assert_same_rows(got, serial)
         else:
@@ -206,8 +221,15 @@ def test_plant_only_damping_force_matches_perturbed_fmu(info, current):
     plant = {n: info.start[n] * f for n, f in factors.items()}
 
     def spec(start, delta):
-        return {"run_id": 0, "start": start, "disturbance": None, "plant_delta": delta,
-                "stop_time": 60.0, "interval": sweep_studies.MISMATCH_INTERVAL, "steady_from": 30.0}
+        return {
+            "run_id": 0,
+            "start": start,
+            "disturbance": None,
+            "plant_delta": delta,
+            "stop_time": 60.0,
+            "interval": sweep_studies.MISMATCH_INTERVAL,
+            "steady_from": 30.0,
+        }
 
     nominal = sweep_run.run(spec(thrust, {}), info.data)
     perturbed = sweep_run.run(spec({**thrust, **plant}, {}), info.data)
@@ -240,14 +262,20 @@ def test_laws_from_a_description_or_an_enumeration():
     its max) or as enumeration items."""
     from types import SimpleNamespace as NS
 
-    integer = NS(declaredType=None, min="1", max="3",
-                 description="who sets tau_u and tau_r: 1 backstepping, 2 open_loop, 3 compensated")
+    integer = NS(
+        declaredType=None,
+        min="1",
+        max="3",
+        description="who sets tau_u and tau_r: 1 backstepping, 2 open_loop, 3 compensated",
+    )
     assert sweep_studies.controller_laws(integer) == {"backstepping": 1, "open_loop": 2, "compensated": 3}
     assert "compensated" not in sweep_studies.controller_laws(NS(**{**vars(integer), "max": "2"}))
     items = [NS(name="backstepping", value="1"), NS(name="open_loop", value="2"), NS(name="compensated", value="3")]
     enum = NS(declaredType=NS(items=items), min=None, max=None, description="who sets tau_u and tau_r")
     assert sweep_studies.controller_laws(enum)["compensated"] == 3
-    fake = NS(laws={"backstepping": 1, "compensated": 3}, law=lambda name: {"backstepping": 1, "compensated": 3}.get(name))
+    fake = NS(
+        laws={"backstepping": 1, "compensated": 3}, law=lambda name: {"backstepping": 1, "compensated": 3}.get(name)
+    )
     assert sweep_studies.montecarlo_laws(fake) == [("backstepping", 1), ("compensated", 3)]
 
 

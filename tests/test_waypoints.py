@@ -21,9 +21,13 @@ TURN_RADIUS = 5.7408  # m, the model's default at 1 m/s (docs/waypoints.md)
 @pytest.fixture(scope="module")
 def survey(fmu_path):
     """The survey through co-simulation with the paper's law, every 0.1 s."""
-    return simulate(fmu_path, stop_time=SURVEY_END, output_interval=0.1,
-                    start_values={"scenario": "survey"},
-                    output=["x", "y", "x_d", "y_d", "pos_error", "n_p", "n_s", "ubar_d", "rbar_d", "r", "psi_d", "leg"])
+    return simulate(
+        fmu_path,
+        stop_time=SURVEY_END,
+        output_interval=0.1,
+        start_values={"scenario": "survey"},
+        output=["x", "y", "x_d", "y_d", "pos_error", "n_p", "n_s", "ubar_d", "rbar_d", "r", "psi_d", "leg"],
+    )
 
 
 def test_the_paper_law_tracks_the_survey_within_the_rating(fmu_path, survey):
@@ -82,9 +86,16 @@ def test_model_exchange_with_cvode_follows_cosimulation_through_the_survey_turns
     across the jump of the law's exact rates there and left r at 0: 1.3 m
     off by 167 s at rtol 1e-6, and at 1e-8 its error test failed at 165 s.
     Measured over the whole mission: 1.4e-4 m at 1e-6, 2.7e-6 m at 1e-8."""
-    me = simulate(fmu_path, fmi_type="ModelExchange", solver="CVode", relative_tolerance=rtol,
-                  stop_time=SURVEY_END, output_interval=1.0, start_values={"scenario": "survey"},
-                  output=["x", "y", "pos_error"])
+    me = simulate(
+        fmu_path,
+        fmi_type="ModelExchange",
+        solver="CVode",
+        relative_tolerance=rtol,
+        stop_time=SURVEY_END,
+        output_interval=1.0,
+        start_values={"scenario": "survey"},
+        output=["x", "y", "pos_error"],
+    )
     assert me["time"][-1] == SURVEY_END
     events = me["time"][1:][np.diff(me["time"]) == 0.0]
     assert 50.0 not in events
@@ -95,8 +106,10 @@ def test_model_exchange_with_cvode_follows_cosimulation_through_the_survey_turns
     i = np.round(10.0 * t[whole]).astype(int)
     assert np.allclose(survey["time"][i], t[whole], rtol=0, atol=1e-9)
     gap = max(np.abs(me[k][whole] - survey[k][i]).max() for k in ("x", "y"))
-    print(f"rtol {rtol:g}: largest |x, y| difference from co-simulation {gap:.3e} m, "
-          f"largest pos_error {np.max(me['pos_error']):.3e} m")
+    print(
+        f"rtol {rtol:g}: largest |x, y| difference from co-simulation {gap:.3e} m, "
+        f"largest pos_error {np.max(me['pos_error']):.3e} m"
+    )
     assert gap < bound
     assert np.max(me["pos_error"]) < bound
 
@@ -143,7 +156,7 @@ def _waypoints_session(fmu_path, text, name="w", **start):
 
 
 def test_a_custom_mission_string_is_tracked(fmu_path):
-    """"10, 5; 10, 105; 60, 105" (spaces allowed): the vehicle starts on
+    """ "10, 5; 10, 105; 60, 105" (spaces allowed): the vehicle starts on
     the first waypoint heading north, tracks the mission to 1e-6 m, turns
     east, and fmi2GetString gives the text back as set."""
     text = "10, 5;10,105 ;  60, 105"
@@ -172,20 +185,27 @@ def test_the_default_text_is_the_survey(fmu_path):
     md = read_model_description(fmu_path)
     start = next(v.start for v in md.modelVariables if v.name == "waypoints")
     assert start.startswith("-34.8, 0; 109.42876039924323, 0;") and start.endswith("0, 100")
-    a = simulate(fmu_path, stop_time=300.0, output_interval=1.0, start_values={"scenario": "waypoints"}, output=["x", "y", "leg"])
-    b = simulate(fmu_path, stop_time=300.0, output_interval=1.0, start_values={"scenario": "survey"}, output=["x", "y", "leg"])
+    a = simulate(
+        fmu_path, stop_time=300.0, output_interval=1.0, start_values={"scenario": "waypoints"}, output=["x", "y", "leg"]
+    )
+    b = simulate(
+        fmu_path, stop_time=300.0, output_interval=1.0, start_values={"scenario": "survey"}, output=["x", "y", "leg"]
+    )
     assert np.array_equal(a["x"], b["x"]) and np.array_equal(a["y"], b["y"]) and np.array_equal(a["leg"], b["leg"])
 
 
 many = "; ".join(f"{10 * i}, 0" for i in range(65))
 
 
-@pytest.mark.parametrize("text,words", [
-    ("0,0; 100 0", ["waypoints refused at character 5 (point 2)", "no comma"]),
-    ("0,0; 100,abc", ["waypoints refused at character 9 (point 2)", '"abc" is not a number']),
-    ("0,0; NaN,100", ["waypoints refused at character 5 (point 2)", '"NaN" is not a finite number']),
-    (many, [f"waypoints refused at character {len(many) - len('640, 0')} (point 65)", "more than 64 waypoints"]),
-])
+@pytest.mark.parametrize(
+    "text,words",
+    [
+        ("0,0; 100 0", ["waypoints refused at character 5 (point 2)", "no comma"]),
+        ("0,0; 100,abc", ["waypoints refused at character 9 (point 2)", '"abc" is not a number']),
+        ("0,0; NaN,100", ["waypoints refused at character 5 (point 2)", '"NaN" is not a finite number']),
+        (many, [f"waypoints refused at character {len(many) - len('640, 0')} (point 65)", "more than 64 waypoints"]),
+    ],
+)
 def test_malformed_text_is_refused_naming_the_position(fmu_path, expect_error, text, words):
     """fmi2SetString refuses malformed text with fmi2Error, the message
     naming the character (from 0) and the point (from 1); the text before
@@ -196,11 +216,14 @@ def test_malformed_text_is_refused_naming_the_position(fmu_path, expect_error, t
     s.close()
 
 
-@pytest.mark.parametrize("text,words", [
-    ("0, 0", ["invalid waypoints = 1", "a mission needs 2 to 64 waypoints"]),
-    ("0,0; 20,0; 20,100", ["invalid waypoints[1] = 20", "too close (m) to the waypoint before"]),
-    ("0,0; 100,0; 0,5", ["invalid waypoints[1]", "sharper than 150 deg"]),
-])
+@pytest.mark.parametrize(
+    "text,words",
+    [
+        ("0, 0", ["invalid waypoints = 1", "a mission needs 2 to 64 waypoints"]),
+        ("0,0; 20,0; 20,100", ["invalid waypoints[1] = 20", "too close (m) to the waypoint before"]),
+        ("0,0; 100,0; 0,5", ["invalid waypoints[1]", "sharper than 150 deg"]),
+    ],
+)
 def test_a_mission_the_core_refuses_is_refused_naming_the_waypoint(fmu_path, expect_error, text, words):
     """Text that parses but makes no mission (one point, a pair too close
     for the start, a reversal) is refused at fmi2ExitInitializationMode
@@ -264,18 +287,20 @@ def _drawn_missions(count, seed=26):
         speed = float(rng.uniform(0.3, 1.5))
         radius = float(rng.uniform(8.0, 15.0)) if rng.uniform() < 0.5 else 0.0
         r = radius or 7.0
-        headings = np.cumsum(np.concatenate([[rng.uniform(-np.pi, np.pi)],
-                                             rng.uniform(-np.radians(140), np.radians(140), n - 2)]))
+        headings = np.cumsum(
+            np.concatenate([[rng.uniform(-np.pi, np.pi)], rng.uniform(-np.radians(140), np.radians(140), n - 2)])
+        )
         turns = np.abs(np.diff(headings))
         points = [np.array([rng.uniform(-200, 200), rng.uniform(-200, 200)])]
         for i, h in enumerate(headings):
-            need = sum(2.0 * r * np.tan(0.5 * t) + 2.0 * r for t in turns[max(i - 1, 0):i + 1][-2:])
+            need = sum(2.0 * r * np.tan(0.5 * t) + 2.0 * r for t in turns[max(i - 1, 0) : i + 1][-2:])
             length = need * rng.uniform(1.0, 1.5) + (0.7 * speed**2 / 0.02 + 10.0 if i == 0 else 5.0)
             points.append(points[-1] + length * np.array([np.cos(h), np.sin(h)]))
         text = "; ".join(f"{float(p[0])!r}, {float(p[1])!r}" for p in points)
         length = sum(np.linalg.norm(b - a) for a, b in zip(points, points[1:]))
-        missions.append((text, speed, radius, length / speed + 1.2 * speed / 0.02 + 30.0,
-                         float(rng.uniform(-np.pi, np.pi))))
+        missions.append(
+            (text, speed, radius, length / speed + 1.2 * speed / 0.02 + 30.0, float(rng.uniform(-np.pi, np.pi)))
+        )
     return missions
 
 
@@ -289,11 +314,21 @@ def test_drawn_missions_complete_through_the_fmu(fmu_path, controller):
     worst = 0.0
     for text, speed, radius, stop, direction in _drawn_missions(8):
         for current in (0.0, 0.2):
-            res = simulate(fmu_path, stop_time=round(stop), output_interval=1.0,
-                           start_values={"scenario": "waypoints", "waypoints": text, "cruise_speed": speed,
-                                         "turn_radius": radius, "controller": controller,
-                                         "current_speed": current, "current_direction": direction},
-                           output=["pos_error"])
+            res = simulate(
+                fmu_path,
+                stop_time=round(stop),
+                output_interval=1.0,
+                start_values={
+                    "scenario": "waypoints",
+                    "waypoints": text,
+                    "cruise_speed": speed,
+                    "turn_radius": radius,
+                    "controller": controller,
+                    "current_speed": current,
+                    "current_direction": direction,
+                },
+                output=["pos_error"],
+            )
             assert res["time"][-1] == round(stop), text
             assert np.all(np.isfinite(res["pos_error"]))
             if current == 0.0:
@@ -303,12 +338,16 @@ def test_drawn_missions_complete_through_the_fmu(fmu_path, controller):
 
 
 def test_the_first_leg_at_a_generic_angle_runs(fmu_path):
-    """"0, 0; 100, 10" (a first leg at 5.7 deg) stopped in fmi2DoStep at
+    """ "0, 0; 100, 10" (a first leg at 5.7 deg) stopped in fmi2DoStep at
     1.02 s with the denominator of eq. (6); it runs to its end, its yaw
     rate on the straight start exactly 0."""
-    res = simulate(fmu_path, stop_time=160.0, output_interval=0.1,
-                   start_values={"scenario": "waypoints", "waypoints": "0, 0; 100, 10"},
-                   output=["pos_error", "rbar_d", "delta"])
+    res = simulate(
+        fmu_path,
+        stop_time=160.0,
+        output_interval=0.1,
+        start_values={"scenario": "waypoints", "waypoints": "0, 0; 100, 10"},
+        output=["pos_error", "rbar_d", "delta"],
+    )
     assert res["time"][-1] == 160.0
     assert np.all(res["rbar_d"] == 0.0) and np.all(res["delta"] == 0.0)
     assert res["pos_error"].max() <= 1e-6

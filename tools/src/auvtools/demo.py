@@ -51,7 +51,9 @@ def widths():
 def header():
     """Two lines: each measure over its pair of columns, then the laws."""
     first = " " * CASE_WIDTH + "".join(f"{f'{name} [{unit}]':>{w}}" for (name, unit, _), w in zip(COLUMNS, widths()))
-    second = f"{'case':<{CASE_WIDTH}}" + "".join(f"{'paper':>{w - VALUE_WIDTH}}{'compensated':>{VALUE_WIDTH}}" for w in widths())
+    second = f"{'case':<{CASE_WIDTH}}" + "".join(
+        f"{'paper':>{w - VALUE_WIDTH}}{'compensated':>{VALUE_WIDTH}}" for w in widths()
+    )
     return first + "\n" + second
 
 
@@ -60,13 +62,17 @@ def main(fmu):
     unit, rpm_per_speed_unit = display_unit(md, "n_p")
     assert unit == "rpm", unit
     values = {law: selectors(fmu).value("controller", law) for law in LAWS}
-    print(f"the paper's law (controller = {values['backstepping']}) beside the compensated law "
-          f"(controller = {values['compensated']}); {STOP:g} s, steady window {STEADY_FROM:g}-{STOP:g} s")
+    print(
+        f"the paper's law (controller = {values['backstepping']}) beside the compensated law "
+        f"(controller = {values['compensated']}); {STOP:g} s, steady window {STEADY_FROM:g}-{STOP:g} s"
+    )
     print(header())
     for case, start in PAPER_CASES.items():
         row = {}
         for law in LAWS:
-            res = simulate(fmu, stop_time=STOP, output_interval=0.1, start_values={**start, "controller": law}, output=OUTPUTS)
+            res = simulate(
+                fmu, stop_time=STOP, output_interval=0.1, start_values={**start, "controller": law}, output=OUTPUTS
+            )
             row[law] = measures(res, rpm_per_speed_unit)
         cells = "".join(
             f"{fmt.format(row[LAWS[0]][j]):>{w - VALUE_WIDTH}}{fmt.format(row[LAWS[1]][j]):>{VALUE_WIDTH}}"
@@ -82,8 +88,11 @@ def main(fmu):
 
 def cli(argv=None):
     """The command line: the FMU's path, default dist/AuvTracking.fmu."""
-    p = argparse.ArgumentParser(description=__doc__.splitlines()[0], formatter_class=argparse.RawDescriptionHelpFormatter,
-                                epilog=__doc__.split("\n\n", 1)[1])
+    p = argparse.ArgumentParser(
+        description=__doc__.splitlines()[0],
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+        epilog=__doc__.split("\n\n", 1)[1],
+    )
     p.add_argument("fmu", nargs="?", default="dist/AuvTracking.fmu", help="the FMU (default: dist/AuvTracking.fmu)")
     main(p.parse_args(argv).fmu)
     return 0

@@ -32,9 +32,15 @@ def draws(n, seed=1):
     """The specs of `n` Monte Carlo draws."""
     rng = np.random.default_rng(seed)
     start = {v["name"]: v["start"] for v in auvtrack.variables()}
-    specs = {"scenario": "circle", "controller": "compensated", "tau_dis_u": 5.0, "tau_dis_v": 5.0,
-             "tau_dis_r": 2.0, "current_speed": rng.uniform(0.0, 0.3, n),
-             "current_direction": rng.uniform(0.0, 2 * np.pi, n)}
+    specs = {
+        "scenario": "circle",
+        "controller": "compensated",
+        "tau_dis_u": 5.0,
+        "tau_dis_v": 5.0,
+        "tau_dis_r": 2.0,
+        "current_speed": rng.uniform(0.0, 0.3, n),
+        "current_direction": rng.uniform(0.0, 2 * np.pi, n),
+    }
     for name in DAMPING:
         specs[f"plant_{name}"] = start[name] * rng.uniform(0.8, 1.2, n)
     return specs
@@ -43,8 +49,13 @@ def draws(n, seed=1):
 def core_step_ns():
     """The core's scalar step on the still-water circle (core_rate's
     step_ns), ns."""
-    out = subprocess.run(["cargo", "run", "-q", "--release", "-p", "auv-core", "--example", "core_rate"],
-                         cwd=ROOT, check=True, capture_output=True, text=True).stdout
+    out = subprocess.run(
+        ["cargo", "run", "-q", "--release", "-p", "auv-core", "--example", "core_rate"],
+        cwd=ROOT,
+        check=True,
+        capture_output=True,
+        text=True,
+    ).stdout
     return float(out.split("step_ns=")[1].split()[0])
 
 
@@ -55,8 +66,9 @@ def main(argv=None):
     args = p.parse_args(argv)
     print(f"load average before: {os.getloadavg()[0]:.2f}")
     specs = draws(args.runs)
-    auvtrack.run_batch({k: v[:4] if isinstance(v, np.ndarray) else v for k, v in specs.items()},
-                       stop_time=50.0)  # warm-up
+    auvtrack.run_batch(
+        {k: v[:4] if isinstance(v, np.ndarray) else v for k, v in specs.items()}, stop_time=50.0
+    )  # warm-up
     rates = {}
     for threads in (1, 2):
         t0 = time.perf_counter()
@@ -64,9 +76,11 @@ def main(argv=None):
         wall = time.perf_counter() - t0
         rates[threads] = args.runs / wall
         per_thread = args.runs * STEPS / wall / threads
-        print(f"run_batch, {threads} thread(s): {args.runs} runs of 500 s in {wall:.2f} s = {rates[threads]:.1f} runs/s; "
-              f"{per_thread / 1e6:.2f} M vehicle-steps/s per thread ({1e9 / per_thread:.0f} ns a vehicle-step); "
-              f"{int(m['completed'].sum())} completed")
+        print(
+            f"run_batch, {threads} thread(s): {args.runs} runs of 500 s in {wall:.2f} s = {rates[threads]:.1f} runs/s; "
+            f"{per_thread / 1e6:.2f} M vehicle-steps/s per thread ({1e9 / per_thread:.0f} ns a vehicle-step); "
+            f"{int(m['completed'].sum())} completed"
+        )
     print(f"scaling 1 -> 2 threads: {rates[2] / rates[1]:.2f}")
     print(f"10 000 such runs at the 2-thread rate: {10_000 / rates[2]:.0f} s")
     step = core_step_ns()
@@ -79,8 +93,10 @@ def main(argv=None):
     t0 = time.perf_counter()
     simulate_fmu(args.fmu, stop_time=500.0, output_interval=0.1, output=["x", "y", "pos_error"])
     fmpy = time.perf_counter() - t0
-    print(f"simulate, 500 s at 0.1 s: {ours * 1e3:.1f} ms; FMPy co-simulation of the FMU: {fmpy * 1e3:.1f} ms "
-          f"({fmpy / ours:.2f}x); the core's run: {step * STEPS / 1e6:.1f} ms ({ours / (step * STEPS * 1e-9):.2f}x)")
+    print(
+        f"simulate, 500 s at 0.1 s: {ours * 1e3:.1f} ms; FMPy co-simulation of the FMU: {fmpy * 1e3:.1f} ms "
+        f"({fmpy / ours:.2f}x); the core's run: {step * STEPS / 1e6:.1f} ms ({ours / (step * STEPS * 1e-9):.2f}x)"
+    )
     print(f"load average after: {os.getloadavg()[0]:.2f}")
     return 0
 

@@ -26,7 +26,10 @@ def core_rate():
     """The core's own figures: `step_ns`, `run_ms`, `steps_per_second`."""
     out = subprocess.run(
         ["cargo", "run", "-q", "--release", "-p", "auv-core", "--example", "core_rate"],
-        cwd=ROOT, check=True, capture_output=True, text=True,
+        cwd=ROOT,
+        check=True,
+        capture_output=True,
+        text=True,
     ).stdout
     return {k: float(v) for k, v in (kv.split("=") for kv in out.split())}
 
@@ -48,7 +51,9 @@ def c_host_dostep_ns(fmu, fmu3=None):
         ids.append(xml3.split('instantiationToken="', 1)[1].split('"', 1)[0])
     exe = ROOT / "target" / "bench_dostep"  # a build product, not for dist/
     exe.parent.mkdir(exist_ok=True)
-    subprocess.run(["cc", "-O2", "-o", str(exe), str(pathlib.Path(__file__).with_name("bench_dostep.c")), "-ldl"], check=True)
+    subprocess.run(
+        ["cc", "-O2", "-o", str(exe), str(pathlib.Path(__file__).with_name("bench_dostep.c")), "-ldl"], check=True
+    )
     out = subprocess.run([str(exe), str(lib), *ids], check=True, capture_output=True, text=True).stdout
     return {k: float(v) for k, v in (kv.split("=") for kv in out.split())}
 
@@ -59,7 +64,10 @@ def me_rates():
     from fmu/examples/me_rate.rs."""
     out = subprocess.run(
         ["cargo", "run", "-q", "--release", "-p", "auv-fmu", "--example", "me_rate"],
-        cwd=ROOT, check=True, capture_output=True, text=True,
+        cwd=ROOT,
+        check=True,
+        capture_output=True,
+        text=True,
     ).stdout
     return {k: float(v) for k, v in (kv.split("=") for kv in out.split())}
 
@@ -75,7 +83,9 @@ def fmpy_derivative_rate(fmu, n=200_000):
 
     md = read_model_description(fmu)
     unzipdir = extract(fmu)
-    m = FMU2Model(guid=md.guid, unzipDirectory=unzipdir, modelIdentifier=md.modelExchange.modelIdentifier, instanceName="rate")
+    m = FMU2Model(
+        guid=md.guid, unzipDirectory=unzipdir, modelIdentifier=md.modelExchange.modelIdentifier, instanceName="rate"
+    )
     m.instantiate(loggingOn=False)
     m.setupExperiment(startTime=0.0)
     m.enterInitializationMode()
@@ -155,7 +165,11 @@ def main(fmu):
             f"({1e9 / c_host['dostep3_ns']:.3e} steps/s against {1e9 / dostep:.3e} for fmi2DoStep), "
             f"fmi3/fmi2 time ratio {c_host['ratio']:.3f}"
         )
-    for h, outputs in [(0.01, []), (0.01, ["x", "y", "pos_error", "n_p", "n_s"]), (0.1, ["x", "y", "pos_error", "n_p", "n_s"])]:
+    for h, outputs in [
+        (0.01, []),
+        (0.01, ["x", "y", "pos_error", "n_p", "n_s"]),
+        (0.1, ["x", "y", "pos_error", "n_p", "n_s"]),
+    ]:
         wall, n = fmu_run(fmu, h, outputs)
         steps_per_s = 500.0 / 0.01 / wall
         print(
@@ -184,10 +198,14 @@ def main(fmu):
 
 def cli(argv=None):
     """The command line: the FMU's path, default dist/AuvTracking.fmu."""
-    p = argparse.ArgumentParser(description=__doc__.splitlines()[0], formatter_class=argparse.RawDescriptionHelpFormatter,
-                                epilog=__doc__.split("\n\n", 1)[1])
-    p.add_argument("fmu", nargs="?", default=str(ROOT / "dist" / "AuvTracking.fmu"),
-                   help="the FMU (default: dist/AuvTracking.fmu)")
+    p = argparse.ArgumentParser(
+        description=__doc__.splitlines()[0],
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+        epilog=__doc__.split("\n\n", 1)[1],
+    )
+    p.add_argument(
+        "fmu", nargs="?", default=str(ROOT / "dist" / "AuvTracking.fmu"), help="the FMU (default: dist/AuvTracking.fmu)"
+    )
     main(p.parse_args(argv).fmu)
     return 0
 

@@ -130,7 +130,9 @@ def read_model_description(path):
 GUID, VARIABLES, N_STATES = read_model_description(MODEL_DESCRIPTION)
 # Value references by name.
 VR = {v.name: vr for vr, v in VARIABLES.items()}
-SELECTOR_VALUES = Selectors({
-    name: parse_choices(VARIABLES[VR[name]].description, VARIABLES[VR[name]].min, VARIABLES[VR[name]].max)
-    for name in SELECTORS
-})
+SELECTOR_VALUES = Selectors(
+    {
+        name: parse_choices(VARIABLES[VR[name]].description, VARIABLES[VR[name]].min, VARIABLES[VR[name]].max)
+        for name in SELECTORS
+    }
+)

@@ -102,12 +102,36 @@ def bind(lib):
 # ctypes element type of each FMI 3.0 variable type the model may declare
 # (an Enumeration is read and set through fmi3GetInt64/fmi3SetInt64).
 CTYPES = {
-    "Float32": C.c_float, "Float64": C.c_double, "Int8": C.c_int8, "UInt8": C.c_uint8, "Int16": C.c_int16,
-    "UInt16": C.c_uint16, "Int32": C.c_int32, "UInt32": C.c_uint32, "Int64": C.c_int64, "UInt64": C.c_uint64,
-    "Boolean": C.c_bool, "String": C.c_char_p, "Enumeration": C.c_int64,
+    "Float32": C.c_float,
+    "Float64": C.c_double,
+    "Int8": C.c_int8,
+    "UInt8": C.c_uint8,
+    "Int16": C.c_int16,
+    "UInt16": C.c_uint16,
+    "Int32": C.c_int32,
+    "UInt32": C.c_uint32,
+    "Int64": C.c_int64,
+    "UInt64": C.c_uint64,
+    "Boolean": C.c_bool,
+    "String": C.c_char_p,
+    "Enumeration": C.c_int64,
 }
 # The Get/Set functions of each variable type.
-ACCESS_TYPES = ["Float32", "Float64", "Int8", "UInt8", "Int16", "UInt16", "Int32", "UInt32", "Int64", "UInt64", "Boolean", "String", "Binary"]
+ACCESS_TYPES = [
+    "Float32",
+    "Float64",
+    "Int8",
+    "UInt8",
+    "Int16",
+    "UInt16",
+    "Int32",
+    "UInt32",
+    "Int64",
+    "UInt64",
+    "Boolean",
+    "String",
+    "Binary",
+]
 
 
 def read_model_description(path):
@@ -133,10 +157,12 @@ if MODEL_DESCRIPTION.exists():
     TOKEN, VARIABLES, CAUSALITY, N_STATES = read_model_description(MODEL_DESCRIPTION)
     # Value references by name.
     VR = {v.name: vr for vr, v in VARIABLES.items()}
-    SELECTOR_VALUES = Selectors({
-        name: parse_choices(VARIABLES[VR[name]].description, VARIABLES[VR[name]].min, VARIABLES[VR[name]].max)
-        for name in SELECTORS
-    })
+    SELECTOR_VALUES = Selectors(
+        {
+            name: parse_choices(VARIABLES[VR[name]].description, VARIABLES[VR[name]].min, VARIABLES[VR[name]].max)
+            for name in SELECTORS
+        }
+    )
 
 
 def function_of(verb, typ):
@@ -146,8 +172,15 @@ def function_of(verb, typ):
 
 
 # Parameters that name one or more variables by value reference.
-_REFERENCES = {"valueReferences", "valueReference", "unknowns", "knowns", "dependent", "clockReference",
-               "requiredIntermediateVariables"}
+_REFERENCES = {
+    "valueReferences",
+    "valueReference",
+    "unknowns",
+    "knowns",
+    "dependent",
+    "clockReference",
+    "requiredIntermediateVariables",
+}
 
 
 def harmless_arguments(name, instance, vr):
@@ -197,7 +230,9 @@ class Host:
 
     def cs(self, name=b"host", logging=False, event_mode=False):
         """A co-simulation instance (asserted not NULL)."""
-        c = self.f["fmi3InstantiateCoSimulation"](name, self.token, None, False, logging, event_mode, False, None, 0, None, self.log, None)
+        c = self.f["fmi3InstantiateCoSimulation"](
+            name, self.token, None, False, logging, event_mode, False, None, 0, None, self.log, None
+        )
         assert c, self.messages[-3:]
         return c
 
@@ -281,5 +316,7 @@ def extract(fmu, dest):
     dest = pathlib.Path(dest)
     with zipfile.ZipFile(fmu) as z:
         z.extractall(dest)
-        assert z.read("modelDescription.xml") == MODEL_DESCRIPTION.read_bytes(), f"{fmu} ships another model description"
+        assert z.read("modelDescription.xml") == MODEL_DESCRIPTION.read_bytes(), (
+            f"{fmu} ships another model description"
+        )
     return dest / "binaries" / "x86_64-linux" / "AuvTracking.so"

@@ -29,8 +29,12 @@ class StateAndExchangeCalls:
         reuse = self.states and self.rng.random() < 0.3
         entry = self.rng.choice(self.states) if reuse else None
         box = C.c_void_p(entry[0] if reuse else None)
-        self.note(f"fmi2GetFMUstate({'NULL' if inst is None else hex(inst[0])}, {'NULL' if null else ('reuse' if reuse else 'new')})")
-        s = self.status("fmi2GetFMUstate", self.f["fmi2GetFMUstate"](inst[0] if inst else None, None if null else C.byref(box)))
+        self.note(
+            f"fmi2GetFMUstate({'NULL' if inst is None else hex(inst[0])}, {'NULL' if null else ('reuse' if reuse else 'new')})"
+        )
+        s = self.status(
+            "fmi2GetFMUstate", self.f["fmi2GetFMUstate"](inst[0] if inst else None, None if null else C.byref(box))
+        )
         # A state is [pointer, owning instance, the time it was saved at].
         if s == 0 and not reuse and box.value:
             self.states.append([box.value, inst[0], inst[1]])
@@ -69,13 +73,21 @@ class StateAndExchangeCalls:
         st = self.rng.choice(self.states)[0] if self.states and self.rng.random() < 0.9 else None
         size = C.c_size_t()
         self.note(f"fmi2SerializedFMUstateSize({'NULL' if inst is None else hex(inst[0])}, {st})")
-        s = self.status("fmi2SerializedFMUstateSize", self.f["fmi2SerializedFMUstateSize"](inst[0] if inst else None, st, C.byref(size)))
+        s = self.status(
+            "fmi2SerializedFMUstateSize",
+            self.f["fmi2SerializedFMUstateSize"](inst[0] if inst else None, st, C.byref(size)),
+        )
         n = size.value if s == 0 else 64
         n = self.rng.choice([n, n, n - 1, 0, n + 10])
         buf = C.create_string_buffer(max(n, 1))
         null = self.rng.random() < 0.05
-        self.note(f"fmi2SerializeFMUstate({'NULL' if inst is None else hex(inst[0])}, {st}, buffer={'NULL' if null else n})")
-        s = self.status("fmi2SerializeFMUstate", self.f["fmi2SerializeFMUstate"](inst[0] if inst else None, st, None if null else buf, n))
+        self.note(
+            f"fmi2SerializeFMUstate({'NULL' if inst is None else hex(inst[0])}, {st}, buffer={'NULL' if null else n})"
+        )
+        s = self.status(
+            "fmi2SerializeFMUstate",
+            self.f["fmi2SerializeFMUstate"](inst[0] if inst else None, st, None if null else buf, n),
+        )
         if s == 0:
             self.blobs.append(buf.raw[: size.value])
             self.blobs = self.blobs[-5:]
@@ -102,8 +114,13 @@ class StateAndExchangeCalls:
         null = self.rng.random() < 0.05
         buf = None if null else (C.c_char * max(len(blob), 1)).from_buffer_copy(bytes(blob) or b"\0")
         box = C.c_void_p()
-        self.note(f"fmi2DeSerializeFMUstate({'NULL' if inst is None else hex(inst[0])}, {how}, {len(blob)} bytes{', NULL' if null else ''})")
-        s = self.status("fmi2DeSerializeFMUstate", self.f["fmi2DeSerializeFMUstate"](inst[0] if inst else None, buf, len(blob), C.byref(box)))
+        self.note(
+            f"fmi2DeSerializeFMUstate({'NULL' if inst is None else hex(inst[0])}, {how}, {len(blob)} bytes{', NULL' if null else ''})"
+        )
+        s = self.status(
+            "fmi2DeSerializeFMUstate",
+            self.f["fmi2DeSerializeFMUstate"](inst[0] if inst else None, buf, len(blob), C.byref(box)),
+        )
         if s == 0:
             if how != "intact":
                 raise AssertionError(f"modified state accepted ({how})")
@@ -115,7 +132,12 @@ class StateAndExchangeCalls:
         arr = (C.c_char_p * max(len(cats), 1))(*cats)
         null = cats and self.rng.random() < 0.1
         self.note(f"fmi2SetDebugLogging({'NULL' if inst is None else hex(inst[0])}, {cats}{', NULL' if null else ''})")
-        self.status("fmi2SetDebugLogging", self.f["fmi2SetDebugLogging"](inst[0] if inst else None, self.rng.random() < 0.5, len(cats), None if null else arr))
+        self.status(
+            "fmi2SetDebugLogging",
+            self.f["fmi2SetDebugLogging"](
+                inst[0] if inst else None, self.rng.random() < 0.5, len(cats), None if null else arr
+            ),
+        )
 
     def unsupported(self):
         inst = self.comp()
@@ -123,7 +145,14 @@ class StateAndExchangeCalls:
         vr = (C.c_uint * 2)(60, 61)
         val = (C.c_double * 2)()
         order = (C.c_int * 2)(1, 1)
-        name = self.rng.choice(["fmi2GetDirectionalDerivative", "fmi2SetRealInputDerivatives", "fmi2GetRealOutputDerivatives", "fmi2CancelStep"])
+        name = self.rng.choice(
+            [
+                "fmi2GetDirectionalDerivative",
+                "fmi2SetRealInputDerivatives",
+                "fmi2GetRealOutputDerivatives",
+                "fmi2CancelStep",
+            ]
+        )
         self.note(f"{name}({'NULL' if c is None else hex(c)})")
         if name == "fmi2GetDirectionalDerivative":
             s = self.f[name](c, vr, 2, vr, 2, val, val)
@@ -136,7 +165,15 @@ class StateAndExchangeCalls:
 
     def statuses_call(self):
         inst = self.comp()
-        name = self.rng.choice(["fmi2GetStatus", "fmi2GetRealStatus", "fmi2GetIntegerStatus", "fmi2GetBooleanStatus", "fmi2GetStringStatus"])
+        name = self.rng.choice(
+            [
+                "fmi2GetStatus",
+                "fmi2GetRealStatus",
+                "fmi2GetIntegerStatus",
+                "fmi2GetBooleanStatus",
+                "fmi2GetStringStatus",
+            ]
+        )
         kind = self.rng.choice([0, 1, 2, 3, -1, 99])
         out = (C.c_double * 1)() if name == "fmi2GetRealStatus" else (C.c_int * 2)()
         null = self.rng.random() < 0.1
@@ -173,10 +210,16 @@ class StateAndExchangeCalls:
             return
         enter = None if self.rng.random() < 0.1 else C.c_int(7)
         stop = None if self.rng.random() < 0.1 else C.c_int(7)
-        self.note(f"fmi2CompletedIntegratorStep({shown}, enter={'NULL' if enter is None else 'p'}, stop={'NULL' if stop is None else 'p'})")
+        self.note(
+            f"fmi2CompletedIntegratorStep({shown}, enter={'NULL' if enter is None else 'p'}, stop={'NULL' if stop is None else 'p'})"
+        )
+
         def ref(p):
             return None if p is None else C.byref(p)
-        s = self.status("fmi2CompletedIntegratorStep", self.f["fmi2CompletedIntegratorStep"](c, 1, ref(enter), ref(stop)))
+
+        s = self.status(
+            "fmi2CompletedIntegratorStep", self.f["fmi2CompletedIntegratorStep"](c, 1, ref(enter), ref(stop))
+        )
         if s in (0, 1) and (enter.value, stop.value) != (0, 0):
             raise AssertionError(f"fmi2CompletedIntegratorStep: {enter.value}, {stop.value}")
 
@@ -192,10 +235,17 @@ class StateAndExchangeCalls:
     def me_array(self):
         """The array functions with sizes right and wrong, NULL, and states
         from the FMU itself, perturbed, or hostile."""
-        name = self.rng.choice([
-            "fmi2SetContinuousStates", "fmi2SetContinuousStates", "fmi2GetDerivatives", "fmi2GetDerivatives",
-            "fmi2GetContinuousStates", "fmi2GetNominalsOfContinuousStates", "fmi2GetEventIndicators",
-        ])
+        name = self.rng.choice(
+            [
+                "fmi2SetContinuousStates",
+                "fmi2SetContinuousStates",
+                "fmi2GetDerivatives",
+                "fmi2GetDerivatives",
+                "fmi2GetContinuousStates",
+                "fmi2GetNominalsOfContinuousStates",
+                "fmi2GetEventIndicators",
+            ]
+        )
         inst = self.comp()
         c = inst[0] if inst else None
         right = 0 if name == "fmi2GetEventIndicators" else NX

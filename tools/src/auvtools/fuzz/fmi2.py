@@ -163,11 +163,35 @@ class Child(StateAndExchangeCalls):
     def call(self):
         op = self.rng.choices(
             [
-                self.boot, self.instantiate, self.free, self.setup, self.enter, self.exit, self.terminate,
-                self.reset, self.set_real, self.get_real, self.set_int, self.get_int, self.set_bool,
-                self.get_bool, self.strings, self.do_step, self.get_state, self.set_state,
-                self.free_state, self.serialize, self.deserialize, self.logging, self.unsupported,
-                self.statuses_call, self.version, self.me_mode, self.me_array, self.me_time, self.current,
+                self.boot,
+                self.instantiate,
+                self.free,
+                self.setup,
+                self.enter,
+                self.exit,
+                self.terminate,
+                self.reset,
+                self.set_real,
+                self.get_real,
+                self.set_int,
+                self.get_int,
+                self.set_bool,
+                self.get_bool,
+                self.strings,
+                self.do_step,
+                self.get_state,
+                self.set_state,
+                self.free_state,
+                self.serialize,
+                self.deserialize,
+                self.logging,
+                self.unsupported,
+                self.statuses_call,
+                self.version,
+                self.me_mode,
+                self.me_array,
+                self.me_time,
+                self.current,
             ],
             weights=[6, 4, 2, 4, 5, 5, 2, 2, 10, 10, 3, 3, 3, 3, 2, 14, 3, 3, 2, 3, 4, 2, 2, 2, 1, 4, 10, 4, 5],
         )[0]
@@ -183,9 +207,13 @@ class Child(StateAndExchangeCalls):
         kind = 7 if 0.15 <= r < 0.2 else (0 if self.rng.random() < 0.35 else 1)
         cb = None if 0.2 <= r < 0.25 else (self.cb_nolog if 0.25 <= r < 0.3 else self.cb)
         res = None if self.rng.random() < 0.5 else b"file:///nonexistent"
-        self.note(f"fmi2Instantiate(name={name}, type={kind}, guid={guid}, resources={res}, callbacks={'NULL' if cb is None else 'set'})")
+        self.note(
+            f"fmi2Instantiate(name={name}, type={kind}, guid={guid}, resources={res}, callbacks={'NULL' if cb is None else 'set'})"
+        )
         self.ncalls += 1
-        c = self.f["fmi2Instantiate"](name, kind, guid, res, C.byref(cb) if cb is not None else None, 0, self.rng.random() < 0.3)
+        c = self.f["fmi2Instantiate"](
+            name, kind, guid, res, C.byref(cb) if cb is not None else None, 0, self.rng.random() < 0.3
+        )
         valid = name and guid == GUID and kind in ((0, 1) if MODEL_EXCHANGE else (1,)) and cb is not None
         if bool(c) != bool(valid):
             raise AssertionError(f"fmi2Instantiate returned {c} for valid={valid}")
@@ -197,7 +225,9 @@ class Child(StateAndExchangeCalls):
         if not self.instances:
             return self.instantiate()
         inst = self.rng.choice(self.instances)
-        self.note(f"boot {inst[0]:#x}: fmi2Reset, fmi2SetupExperiment, fmi2EnterInitializationMode, [set], fmi2ExitInitializationMode")
+        self.note(
+            f"boot {inst[0]:#x}: fmi2Reset, fmi2SetupExperiment, fmi2EnterInitializationMode, [set], fmi2ExitInitializationMode"
+        )
         for name in ["fmi2Reset"]:
             self.status(name, self.f[name](inst[0]))
         self.status("fmi2SetupExperiment", self.f["fmi2SetupExperiment"](inst[0], 0, 0.0, 0.0, 0, 0.0))
@@ -247,8 +277,13 @@ class Child(StateAndExchangeCalls):
         start = self.rng.choice([0.0, 0.0, 10.0, math.nan, -1.0, 1e300])
         stop_def = self.rng.random() < 0.5
         stop = self.rng.choice([500.0, 1.0, math.nan, -5.0, math.inf])
-        self.note(f"fmi2SetupExperiment({'NULL' if inst is None else hex(inst[0])}, start={number(start)}, stop={number(stop) if stop_def else 'undefined'})")
-        s = self.status("fmi2SetupExperiment", self.f["fmi2SetupExperiment"](inst[0] if inst else None, 0, 0.0, start, stop_def, stop))
+        self.note(
+            f"fmi2SetupExperiment({'NULL' if inst is None else hex(inst[0])}, start={number(start)}, stop={number(stop) if stop_def else 'undefined'})"
+        )
+        s = self.status(
+            "fmi2SetupExperiment",
+            self.f["fmi2SetupExperiment"](inst[0] if inst else None, 0, 0.0, start, stop_def, stop),
+        )
         if inst and s == 0:
             inst[1] = start
 
@@ -278,7 +313,9 @@ class Child(StateAndExchangeCalls):
         vrs = self.vrs(pool)
         va, vs = self.array(C.c_uint, vrs)
         out, os_ = self.array(ctype, [0] * len(vrs))
-        self.note(f"{name}({'NULL' if inst is None else hex(inst[0])}, vr={vs}, value={'NULL' if out is None else 'buf'})")
+        self.note(
+            f"{name}({'NULL' if inst is None else hex(inst[0])}, vr={vs}, value={'NULL' if out is None else 'buf'})"
+        )
         s = self.status(name, self.f[name](inst[0] if inst else None, va, len(vrs), out))
         if s == 0 and out is not None:
             for v, x in zip(vrs, out):
@@ -297,19 +334,27 @@ class Child(StateAndExchangeCalls):
         if self.rng.random() < 0.6:
             x = self.rng.uniform(0.0, 2.0) if vr != self.vr.get("current_direction") else self.rng.uniform(-10.0, 10.0)
         else:
-            x = self.rng.choice([-0.1, -5e-324, 2.0, 2.0000000001, 3.0, 100.0, 1e300, math.nan, math.inf, -math.inf, 0.0])
+            x = self.rng.choice(
+                [-0.1, -5e-324, 2.0, 2.0000000001, 3.0, 100.0, 1e300, math.nan, math.inf, -math.inf, 0.0]
+            )
         va = (C.c_uint * 1)(vr)
         before, after = (C.c_double * 1)(), (C.c_double * 1)()
+
         def read(out):
             return c is not None and self.get_reals(c, va, 1, out) == 0
+
         had = read(before)
-        self.note(f"{self.SET_REAL}({'NULL' if c is None else hex(c)}, vr=[{vr}] ({self.variables[vr].name}), value=[{number(x)}])")
+        self.note(
+            f"{self.SET_REAL}({'NULL' if c is None else hex(c)}, vr=[{vr}] ({self.variables[vr].name}), value=[{number(x)}])"
+        )
         s = self.status(self.SET_REAL, self.set_reals(c, va, 1, (C.c_double * 1)(x)))
         if had and read(after):
             self.current_sets[0 if s == 0 else 1] += 1
             want = x if s == 0 else before[0]
             if not (after[0] == want or (math.isnan(want) and math.isnan(after[0]))):
-                raise AssertionError(f"{self.variables[vr].name}: set {x} (status {s}), was {before[0]}, reads {after[0]}")
+                raise AssertionError(
+                    f"{self.variables[vr].name}: set {x} (status {s}), was {before[0]}, reads {after[0]}"
+                )
             if s == 0 and not math.isfinite(x):
                 raise AssertionError(f"{self.variables[vr].name} = {x} accepted")
 
@@ -332,6 +377,7 @@ class Child(StateAndExchangeCalls):
             # Every Real, outputs included, is a finite number in every mode.
             if not math.isfinite(x):
                 raise AssertionError(f"fmi2GetReal: vr {v} = {x}")
+
         self._get("fmi2GetReal", REALS, C.c_double, check)
 
     def set_int(self):
@@ -342,6 +388,7 @@ class Child(StateAndExchangeCalls):
             lo, hi = VARIABLES[v].min, VARIABLES[v].max
             if not (lo <= x <= hi):
                 raise AssertionError(f"fmi2GetInteger: vr {v} = {x} outside [{lo}, {hi}]")
+
         self._get("fmi2GetInteger", INTS, C.c_int, check)
 
     def set_bool(self):
@@ -351,6 +398,7 @@ class Child(StateAndExchangeCalls):
         def check(v, x):
             if x not in (0, 1):
                 raise AssertionError(f"fmi2GetBoolean: vr {v} = {x}")
+
         self._get("fmi2GetBoolean", BOOLS, C.c_int, check)
 
     def strings(self):
@@ -387,8 +435,17 @@ def child(args, make=Child):
         for _ in range(args.calls):
             ch.call()
         ch.finish()
-    print(json.dumps({"calls": ch.ncalls, "statuses": ch.statuses, "messages": ch.messages, "per_fn": ch.per_fn,
-                      "current_sets": ch.current_sets}))
+    print(
+        json.dumps(
+            {
+                "calls": ch.ncalls,
+                "statuses": ch.statuses,
+                "messages": ch.messages,
+                "per_fn": ch.per_fn,
+                "current_sets": ch.current_sets,
+            }
+        )
+    )
 
 
 def parent(args, module=__spec__.name):
@@ -399,7 +456,20 @@ def parent(args, module=__spec__.name):
         for k in range(args.children):
             seed = args.seed + k
             trace = os.path.join(tmp, f"trace{seed}.txt")
-            cmd = [sys.executable, "-m", module, "--child", "--lib", args.lib, "--seed", str(seed), "--calls", str(args.calls), "--trace", trace]
+            cmd = [
+                sys.executable,
+                "-m",
+                module,
+                "--child",
+                "--lib",
+                args.lib,
+                "--seed",
+                str(seed),
+                "--calls",
+                str(args.calls),
+                "--trace",
+                trace,
+            ]
             if args.model_description:
                 cmd += ["--model-description", args.model_description]
             try:
@@ -428,8 +498,12 @@ def parent(args, module=__spec__.name):
                 for i, n in enumerate(counts):
                     acc[i] += n
     names = {"0": "OK", "1": "Warning", "2": "Discard", "3": "Error", "4": "Fatal"}
-    print(f"fuzz: {total} FMI calls in {args.children - len(failures)} of {args.children} children, seeds {args.seed}..{args.seed + args.children - 1}")
-    print("statuses: " + ", ".join(f"{names[s]} {n}" for s, n in sorted(statuses.items())) + f"; {messages} log messages")
+    print(
+        f"fuzz: {total} FMI calls in {args.children - len(failures)} of {args.children} children, seeds {args.seed}..{args.seed + args.children - 1}"
+    )
+    print(
+        "statuses: " + ", ".join(f"{names[s]} {n}" for s, n in sorted(statuses.items())) + f"; {messages} log messages"
+    )
     print(f"current and extension rates read back after a set: {current_sets[0]} accepted, {current_sets[1]} refused")
     if args.verbose:
         for name, c in sorted(per_fn.items()):
@@ -446,12 +520,16 @@ def main(make=Child, module=__spec__.name, doc=__doc__):
     ap.add_argument("--lib", required=True)
     ap.add_argument("--seed", type=int, default=1)
     ap.add_argument("--children", type=int, default=10)
-    ap.add_argument("--calls", type=int, default=2000, help="random operations per child (an operation is one or more FMI calls)")
+    ap.add_argument(
+        "--calls", type=int, default=2000, help="random operations per child (an operation is one or more FMI calls)"
+    )
     ap.add_argument("--timeout", type=float, default=60.0)
     ap.add_argument("--child", action="store_true")
     ap.add_argument("--verbose", action="store_true", help="statuses per function")
     ap.add_argument("--trace")
-    ap.add_argument("--model-description", help="the model description of the FMU whose --lib is fuzzed (default: the vehicle's)")
+    ap.add_argument(
+        "--model-description", help="the model description of the FMU whose --lib is fuzzed (default: the vehicle's)"
+    )
     args = ap.parse_args()
     if args.model_description:
         use_model_description(args.model_description)

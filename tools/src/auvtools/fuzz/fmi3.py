@@ -126,10 +126,28 @@ class Child(fuzz_fmi.Child):
     def call(self):
         op = self.rng.choices(
             [
-                self.boot, self.instantiate, self.free, self.enter, self.exit, self.terminate, self.reset,
-                self.set_values, self.get_values, self.do_step, self.get_state, self.set_state, self.free_state,
-                self.serialize, self.deserialize, self.logging, self.unsupported, self.version, self.me_mode,
-                self.me_array, self.me_time, self.current,
+                self.boot,
+                self.instantiate,
+                self.free,
+                self.enter,
+                self.exit,
+                self.terminate,
+                self.reset,
+                self.set_values,
+                self.get_values,
+                self.do_step,
+                self.get_state,
+                self.set_state,
+                self.free_state,
+                self.serialize,
+                self.deserialize,
+                self.logging,
+                self.unsupported,
+                self.version,
+                self.me_mode,
+                self.me_array,
+                self.me_time,
+                self.current,
             ],
             weights=[6, 4, 2, 5, 5, 2, 2, 14, 12, 14, 3, 3, 2, 3, 4, 2, 4, 1, 4, 10, 4, 5],
         )[0]
@@ -143,16 +161,24 @@ class Child(fuzz_fmi.Child):
         token = None if 0.05 <= r < 0.1 else (b"{wrong}" if 0.1 <= r < 0.15 else TOKEN)
         log = None if 0.2 <= r < 0.25 else self.log3
         logging = self.rng.random() < 0.3
-        kind = self.rng.choice(["ModelExchange", "CoSimulation", "CoSimulation", "ScheduledExecution"] if r >= 0.15 else ["CoSimulation"])
+        kind = self.rng.choice(
+            ["ModelExchange", "CoSimulation", "CoSimulation", "ScheduledExecution"] if r >= 0.15 else ["CoSimulation"]
+        )
         event_mode = kind == "CoSimulation" and self.rng.random() < 0.05
-        self.note(f"fmi3Instantiate{kind}(name={name}, token={token}, logMessage={'NULL' if log is None else 'set'}, eventModeUsed={event_mode})")
+        self.note(
+            f"fmi3Instantiate{kind}(name={name}, token={token}, logMessage={'NULL' if log is None else 'set'}, eventModeUsed={event_mode})"
+        )
         self.ncalls += 1
         if kind == "ModelExchange":
             c = self.f["fmi3InstantiateModelExchange"](name, token, None, False, logging, None, log)
         elif kind == "CoSimulation":
-            c = self.f["fmi3InstantiateCoSimulation"](name, token, None, False, logging, event_mode, False, None, 0, None, log, None)
+            c = self.f["fmi3InstantiateCoSimulation"](
+                name, token, None, False, logging, event_mode, False, None, 0, None, log, None
+            )
         else:
-            c = self.f["fmi3InstantiateScheduledExecution"](name, token, None, False, logging, None, log, None, None, None)
+            c = self.f["fmi3InstantiateScheduledExecution"](
+                name, token, None, False, logging, None, log, None, None, None
+            )
         valid = name and token == TOKEN and kind != "ScheduledExecution"
         if c and not valid:
             raise AssertionError(f"fmi3Instantiate{kind} returned an instance for name={name}, token={token}")
@@ -164,9 +190,14 @@ class Child(fuzz_fmi.Child):
     def _enter(self, c, start, stop_defined, stop):
         tol_defined = self.rng.random() < 0.3
         tol = self.rng.choice([1e-6, 0.0, -1.0, math.nan])
-        self.note(f"fmi3EnterInitializationMode({'NULL' if c is None else hex(c)}, tolerance={number(tol) if tol_defined else 'undefined'}, "
-                  f"start={number(start)}, stop={number(stop) if stop_defined else 'undefined'})")
-        return self.status("fmi3EnterInitializationMode", self.f["fmi3EnterInitializationMode"](c, tol_defined, tol, start, stop_defined, stop))
+        self.note(
+            f"fmi3EnterInitializationMode({'NULL' if c is None else hex(c)}, tolerance={number(tol) if tol_defined else 'undefined'}, "
+            f"start={number(start)}, stop={number(stop) if stop_defined else 'undefined'})"
+        )
+        return self.status(
+            "fmi3EnterInitializationMode",
+            self.f["fmi3EnterInitializationMode"](c, tol_defined, tol, start, stop_defined, stop),
+        )
 
     def boot(self):
         """The regular start-up sequence, so that deep states are reached."""
@@ -177,10 +208,15 @@ class Child(fuzz_fmi.Child):
         self.note(f"boot {c:#x}: fmi3Reset, fmi3EnterInitializationMode, [set], fmi3ExitInitializationMode")
         self.status("fmi3Reset", self.f["fmi3Reset"](c))
         self._enter(c, 0.0, False, 0.0)
+
         def one(vr):
             return (C.c_uint32 * 1)(vr)
+
         if self.rng.random() < 0.5:
-            self.status("fmi3SetInt32", self.f["fmi3SetInt32"](c, one(VR["scenario"]), 1, (C.c_int32 * 1)(self.rng.choice(SCENARIOS)), 1))
+            self.status(
+                "fmi3SetInt32",
+                self.f["fmi3SetInt32"](c, one(VR["scenario"]), 1, (C.c_int32 * 1)(self.rng.choice(SCENARIOS)), 1),
+            )
         r = self.rng.random()
         if r < 0.6:
             law = OPEN_LOOP if r < 0.3 else COMPENSATED
@@ -254,7 +290,9 @@ class Child(fuzz_fmi.Child):
         va, vs = self.array(C.c_uint32, vrs)
         ctype = C.c_void_p if typ == "Binary" else CTYPES[typ]
         out = None if vrs and self.rng.random() < 0.05 else (ctype * max(nv, len(vrs), 1))()
-        self.note(f"{name}({'NULL' if inst is None else hex(inst[0])}, vr={vs}, nValues={nv}, values={'NULL' if out is None else 'buf'})")
+        self.note(
+            f"{name}({'NULL' if inst is None else hex(inst[0])}, vr={vs}, nValues={nv}, values={'NULL' if out is None else 'buf'})"
+        )
         if typ == "Binary":
             s = self.f[name](inst[0] if inst else None, va, len(vrs), (C.c_size_t * max(nv, 1))(), out, nv)
         else:
@@ -281,14 +319,18 @@ class Child(fuzz_fmi.Child):
         nulls = [k for k in range(4) if self.rng.random() < 0.03]
         for k in nulls:
             outs[k] = None
-        self.note(f"fmi3DoStep({'NULL' if c is None else hex(c)}, t={number(t)}, h={number(h)}{', NULL at ' + str(nulls) if nulls else ''})")
+        self.note(
+            f"fmi3DoStep({'NULL' if c is None else hex(c)}, t={number(t)}, h={number(h)}{', NULL at ' + str(nulls) if nulls else ''})"
+        )
         s = self.status("fmi3DoStep", self.f["fmi3DoStep"](c, t, h, self.rng.random() < 0.5, *outs))
         if s in (0, 1):
             if nulls:
                 raise AssertionError(f"fmi3DoStep with NULL out-pointers {nulls} returned {s}")
             event, terminate, early = (x.value for x in flags)
             if (event, early) != (0, 0) or terminate not in (0, 1) or last.value != t + h:
-                raise AssertionError(f"fmi3DoStep: event {event}, terminate {terminate}, early {early}, last {last.value} after {t} + {h}")
+                raise AssertionError(
+                    f"fmi3DoStep: event {event}, terminate {terminate}, early {early}, last {last.value} after {t} + {h}"
+                )
             inst[1] = t + h
 
     def _update(self, inst):
@@ -323,10 +365,16 @@ class Child(fuzz_fmi.Child):
         c = inst[0] if inst else None
         enter = None if self.rng.random() < 0.1 else C.c_uint8(7)
         stop = None if self.rng.random() < 0.1 else C.c_uint8(7)
-        self.note(f"fmi3CompletedIntegratorStep({'NULL' if c is None else hex(c)}, enter={'NULL' if enter is None else 'p'}, stop={'NULL' if stop is None else 'p'})")
+        self.note(
+            f"fmi3CompletedIntegratorStep({'NULL' if c is None else hex(c)}, enter={'NULL' if enter is None else 'p'}, stop={'NULL' if stop is None else 'p'})"
+        )
+
         def ref(p):
             return None if p is None else C.byref(p)
-        s = self.status("fmi3CompletedIntegratorStep", self.f["fmi3CompletedIntegratorStep"](c, True, ref(enter), ref(stop)))
+
+        s = self.status(
+            "fmi3CompletedIntegratorStep", self.f["fmi3CompletedIntegratorStep"](c, True, ref(enter), ref(stop))
+        )
         if s in (0, 1) and (enter is None or stop is None or (enter.value, stop.value) != (0, 0)):
             raise AssertionError(f"fmi3CompletedIntegratorStep: {s}, {enter}, {stop}")
 
@@ -351,6 +399,7 @@ class Child(fuzz_fmi.Child):
 
 
 assert set(ALIASES.values()) <= set(FUNCTIONS)
+
 
 def main():
     """The command line: the FMI 2.0 harness's, with this module's children."""

@@ -72,13 +72,19 @@ class Coupling:
                 var = next((x for x in s.md.modelVariables if x.name == v), None)
                 if var is None or var.causality != side or var.type != "Real":
                     got = "missing" if var is None else f"a {var.causality} {var.type}"
-                    raise ValueError(f"connection {a}.{va} -> {b}.{vb}: {s.fmu.instanceName}.{v} should be a Real {side}, it is {got}")
+                    raise ValueError(
+                        f"connection {a}.{va} -> {b}.{vb}: {s.fmu.instanceName}.{v} should be a Real {side}, it is {got}"
+                    )
             by_pair.setdefault((a, b), []).append((va, vb))
         self.links = [_Link(self.sessions[a], self.sessions[b], pairs) for (a, b), pairs in by_pair.items()]
         self._fn = {}
         for name, s in self.sessions.items():
             dll = s.fmu.dll
-            self._fn[name] = (_DO_STEP(_address(dll.fmi2DoStep)), _GET_REAL(_address(dll.fmi2GetReal)), _SET_REAL(_address(dll.fmi2SetReal)))
+            self._fn[name] = (
+                _DO_STEP(_address(dll.fmi2DoStep)),
+                _GET_REAL(_address(dll.fmi2GetReal)),
+                _SET_REAL(_address(dll.fmi2SetReal)),
+            )
         self.steps = 0
         self.step_ns = None
 
@@ -88,21 +94,27 @@ class Coupling:
         with its group connections expanded as libcosim pairs them; its
         base step is `structure.step`."""
         structure = system_structure(path)
-        coupling = cls({n: fmu for n, (fmu, _) in structure.simulators.items()},
-                       {n: values for n, (_, values) in structure.simulators.items()},
-                       structure.connections)
+        coupling = cls(
+            {n: fmu for n, (fmu, _) in structure.simulators.items()},
+            {n: values for n, (_, values) in structure.simulators.items()},
+            structure.connections,
+        )
         coupling.structure = structure
         return coupling
 
     def _set_inputs(self, name):
         for link in self.links:
             if link.target is self.sessions[name]:
-                self._check(name, "fmi2SetReal", self._fn[name][2](link.target.fmu.component, link.into, link.n, link.values))
+                self._check(
+                    name, "fmi2SetReal", self._fn[name][2](link.target.fmu.component, link.into, link.n, link.values)
+                )
 
     def _get_outputs(self, name):
         for link in self.links:
             if link.source is self.sessions[name]:
-                self._check(name, "fmi2GetReal", self._fn[name][1](link.source.fmu.component, link.out, link.n, link.values))
+                self._check(
+                    name, "fmi2GetReal", self._fn[name][1](link.source.fmu.component, link.out, link.n, link.values)
+                )
 
     def _check(self, name, call, status):
         if status > _FMI_WARNING:
@@ -155,7 +167,11 @@ class Coupling:
 
         def read(i):
             for name, (vrs, m, out) in reads.items():
-                self._check(name, "fmi2GetReal", self._fn[name][1](self.sessions[name].fmu.component, vrs, m, out.ctypes.data + 8 * m * i))
+                self._check(
+                    name,
+                    "fmi2GetReal",
+                    self._fn[name][1](self.sessions[name].fmu.component, vrs, m, out.ctypes.data + 8 * m * i),
+                )
 
         read(0)
         for i in range(n):

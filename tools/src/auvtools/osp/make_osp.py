@@ -64,7 +64,10 @@ def write_folder(fmus, out):
 def _typed(parent, ns, kind, value=None):
     e = ET.SubElement(parent, f"{ns}{kind}")
     if value is not None:
-        e.set("value", str(value).lower() if isinstance(value, bool) else repr(value) if isinstance(value, float) else str(value))
+        e.set(
+            "value",
+            str(value).lower() if isinstance(value, bool) else repr(value) if isinstance(value, float) else str(value),
+        )
     return e
 
 
@@ -87,10 +90,21 @@ def _connectors(fmu, groups, initial):
 def ssd_text(structure, folder):
     """The SSD of the system in `structure`, FMUs as resources/<file>."""
     root = ET.Element(f"{SSD}SystemStructureDescription", {"name": "AuvSystem", "version": "1.0"})
-    system = ET.SubElement(root, f"{SSD}System", {"name": "AuvSystem", "description": "the survey mission flown by the vehicle: the mission FMU's reference into the vehicle FMU"})
+    system = ET.SubElement(
+        root,
+        f"{SSD}System",
+        {
+            "name": "AuvSystem",
+            "description": "the survey mission flown by the vehicle: the mission FMU's reference into the vehicle FMU",
+        },
+    )
     elements = ET.SubElement(system, f"{SSD}Elements")
     for name, (fmu, initial) in structure.simulators.items():
-        component = ET.SubElement(elements, f"{SSD}Component", {"name": name, "source": f"resources/{fmu.name}", "type": "application/x-fmu-sharedlibrary"})
+        component = ET.SubElement(
+            elements,
+            f"{SSD}Component",
+            {"name": name, "source": f"resources/{fmu.name}", "type": "application/x-fmu-sharedlibrary"},
+        )
         connectors = ET.SubElement(component, f"{SSD}Connectors")
         groups = variable_groups(model_description_beside(fmu, folder))
         for cname, kind, vtype in _connectors(fmu, groups, initial):
@@ -101,10 +115,18 @@ def ssd_text(structure, folder):
             ET.SubElement(bindings, f"{SSD}ParameterBinding", {"source": f"resources/{name}.ssv"})
     connections = ET.SubElement(system, f"{SSD}Connections")
     for a, va, b, vb in structure.connections:
-        outputs = {v.name for v in read_model_description(str(structure.simulators[a][0])).modelVariables if v.causality == "output"}
+        outputs = {
+            v.name
+            for v in read_model_description(str(structure.simulators[a][0])).modelVariables
+            if v.causality == "output"
+        }
         if va not in outputs:
             a, va, b, vb = b, vb, a, va
-        ET.SubElement(connections, f"{SSD}Connection", {"startElement": a, "startConnector": va, "endElement": b, "endConnector": vb})
+        ET.SubElement(
+            connections,
+            f"{SSD}Connection",
+            {"startElement": a, "startConnector": va, "endElement": b, "endConnector": vb},
+        )
     experiment = ET.SubElement(root, f"{SSD}DefaultExperiment", {"startTime": repr(structure.start)})
     if structure.end is not None:
         experiment.set("stopTime", repr(structure.end))
@@ -151,7 +173,11 @@ def container_description(structure, folder):
     fmu = {name: source.name for name, (source, _) in structure.simulators.items()}
     links, connected = [], set()
     for a, va, b, vb in structure.connections:
-        outputs = {v.name for v in read_model_description(str(structure.simulators[a][0])).modelVariables if v.causality == "output"}
+        outputs = {
+            v.name
+            for v in read_model_description(str(structure.simulators[a][0])).modelVariables
+            if v.causality == "output"
+        }
         if va not in outputs:
             a, va, b, vb = b, vb, a, va
         links.append([fmu[a], va, fmu[b], vb])
@@ -165,10 +191,23 @@ def container_description(structure, folder):
                     outputs.append([fmu[name], ref, f"{name}.{ref}"])
                 elif causality[ref] == "input" and (name, ref) not in connected:
                     inputs.append([f"{name}.{ref}", fmu[name], ref])
-    start = [[fmu[name], variable, value] for name, (_, values) in structure.simulators.items() for variable, value in values.items()]
-    return {"name": "AuvSystem.fmu", "step_size": structure.step, "auto_link": False, "auto_input": False,
-            "auto_output": False, "fmu": list(fmu.values()), "link": links, "input": inputs, "output": outputs,
-            "start": start}
+    start = [
+        [fmu[name], variable, value]
+        for name, (_, values) in structure.simulators.items()
+        for variable, value in values.items()
+    ]
+    return {
+        "name": "AuvSystem.fmu",
+        "step_size": structure.step,
+        "auto_link": False,
+        "auto_input": False,
+        "auto_output": False,
+        "fmu": list(fmu.values()),
+        "link": links,
+        "input": inputs,
+        "output": outputs,
+        "start": start,
+    }
 
 
 def write_container(structure, folder, out):
@@ -180,8 +219,12 @@ def write_container(structure, folder, out):
         for source, _ in structure.simulators.values():
             shutil.copy(source, scratch)
         (scratch / "AuvSystem.json").write_text(json.dumps(container_description(structure, folder), indent=1))
-        run = subprocess.run([str(tool), "-container", "AuvSystem.json", "-fmu-directory", str(scratch)],
-                             cwd=scratch, capture_output=True, text=True)
+        run = subprocess.run(
+            [str(tool), "-container", "AuvSystem.json", "-fmu-directory", str(scratch)],
+            cwd=scratch,
+            capture_output=True,
+            text=True,
+        )
         built = scratch / "AuvSystem.fmu"
         if run.returncode != 0 or not built.exists():
             raise SystemExit(f"fmucontainer failed ({run.returncode}):\n{run.stdout}{run.stderr}")
@@ -191,7 +234,9 @@ def write_container(structure, folder, out):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--fmus", nargs="+", default=[str(ROOT / "dist" / "AuvMission.fmu"), str(ROOT / "dist" / "AuvTracking.fmu")])
+    ap.add_argument(
+        "--fmus", nargs="+", default=[str(ROOT / "dist" / "AuvMission.fmu"), str(ROOT / "dist" / "AuvTracking.fmu")]
+    )
     ap.add_argument("--out", default=str(ROOT / "dist" / "osp"))
     ap.add_argument("--ssp", default=str(ROOT / "dist" / "AuvSystem.ssp"))
     ap.add_argument("--container", default=str(ROOT / "dist" / "AuvSystem.fmu"))
@@ -200,8 +245,10 @@ def main():
     structure = write_folder(args.fmus, out)
     write_ssp(structure, out, pathlib.Path(args.ssp))
     write_container(structure, out, pathlib.Path(args.container))
-    print(f"wrote {out}/ ({', '.join(sorted(p.name for p in out.iterdir()))}), {args.ssp} and {args.container}: "
-          f"{len(structure.simulators)} FMUs, {len(structure.connections)} connections")
+    print(
+        f"wrote {out}/ ({', '.join(sorted(p.name for p in out.iterdir()))}), {args.ssp} and {args.container}: "
+        f"{len(structure.simulators)} FMUs, {len(structure.connections)} connections"
+    )
     return 0
 
 

@@ -140,7 +140,9 @@ def main():
     print("largest distance from the vehicle alone, m")
     print("step (s) | whole run | start | turns | straight legs past the turns")
     for h, (_, d) in sorted(gaps.items()):
-        print(f"{h:g} | {d.max():.2e} | " + " | ".join(f"{d[masks[k]].max():.2e}" for k in ("start", "turns", "settled")))
+        print(
+            f"{h:g} | {d.max():.2e} | " + " | ".join(f"{d[masks[k]].max():.2e}" for k in ("start", "turns", "settled"))
+        )
     figure(pathlib.Path(args.out), gaps, runs)
     print(f"wrote {args.out}")
     return 0

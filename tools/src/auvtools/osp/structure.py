@@ -167,8 +167,13 @@ def system_structure(path):
         connections.append((a.get("simulator"), a.get("name"), b.get("simulator"), b.get("name")))
     for c in root.iter(f"{ns}VariableGroupConnection"):
         (a, b) = c.findall(f"{ns}VariableGroup")
-        ga, gb = (find_group(variable_groups(model_description_beside(simulators_[e.get("simulator")][0], path.parent)), e.get("name"))
-                  for e in (a, b))
+        ga, gb = (
+            find_group(
+                variable_groups(model_description_beside(simulators_[e.get("simulator")][0], path.parent)),
+                e.get("name"),
+            )
+            for e in (a, b)
+        )
         for (ra, _), (rb, _) in pair_groups(ga, gb):
             connections.append((a.get("simulator"), ra, b.get("simulator"), rb))
     step = _text(root, "BaseStepSize")

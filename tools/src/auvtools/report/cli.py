@@ -65,7 +65,8 @@ from fmpy import extract
 from auvtools.paths import ROOT
 from auvtools.report.compensated import fig_compensated_errors, fig_compensated_paths, fig_observer
 from auvtools.report.current import FIGURES as CURRENT_FIGURES
-from auvtools.report.current import fig_current_errors, fig_current_paths, fig_current_thrust, run_study, write_current
+from auvtools.report.current import run_study, write_current
+from auvtools.report.current_figures import fig_current_errors, fig_current_paths, fig_current_thrust
 from auvtools.report.figures import (
     fig_errors,
     fig_limits,
@@ -82,22 +83,37 @@ from auvtools.report.tables import write_tables
 
 # The figures, in the order they are drawn.
 FIGURES = [
-    "fig4_circle_paths.png", "fig5_circle_errors.png", "fig6_circle_thrusters.png",
-    "fig7_sinusoid_paths.png", "fig8_sinusoid_errors.png", "fig9_sinusoid_thrusters.png",
-    "allowable_limits.png", "printed_gain.png", "printed_trajectories.png",
-    "compensated_paths.png", "compensated_errors.png", "compensated_observer.png",
-    *CURRENT_FIGURES, *SURVEY_FIGURES,
+    "fig4_circle_paths.png",
+    "fig5_circle_errors.png",
+    "fig6_circle_thrusters.png",
+    "fig7_sinusoid_paths.png",
+    "fig8_sinusoid_errors.png",
+    "fig9_sinusoid_thrusters.png",
+    "allowable_limits.png",
+    "printed_gain.png",
+    "printed_trajectories.png",
+    "compensated_paths.png",
+    "compensated_errors.png",
+    "compensated_observer.png",
+    *CURRENT_FIGURES,
+    *SURVEY_FIGURES,
 ]
 
 
 def main(argv=None):
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    p.add_argument("--fmu", default=str(ROOT / "dist" / "AuvTracking.fmu"), help="the FMU (default: dist/AuvTracking.fmu)")
+    p.add_argument(
+        "--fmu", default=str(ROOT / "dist" / "AuvTracking.fmu"), help="the FMU (default: dist/AuvTracking.fmu)"
+    )
     p.add_argument("--out", default=str(ROOT / "dist" / "report"), help="output directory (default: dist/report)")
     p.add_argument("--stop-time", type=float, default=500.0, help="simulated time T in s (default 500)")
     p.add_argument("--interval", type=float, default=0.01, help="communication step in s (default 0.01)")
-    p.add_argument("--engine", choices=("auvtrack", "fmu"), default="auvtrack",
-                   help="the current study's runs through auvtrack.run_batch (default) or the FMU one by one")
+    p.add_argument(
+        "--engine",
+        choices=("auvtrack", "fmu"),
+        default="auvtrack",
+        help="the current study's runs through auvtrack.run_batch (default) or the FMU one by one",
+    )
     args = p.parse_args(argv)
     if not (args.stop_time > 0 and args.interval > 0 and args.interval <= args.stop_time):
         p.error("need 0 < interval <= stop-time")
@@ -125,12 +141,54 @@ def main(argv=None):
     with open(out / "results.md", "a") as f:
         f.write("\n".join(current_lines) + "\n")
         f.write("\n".join(survey_lines) + "\n")
-    fig_paths_circle(out, runs["circle"], runs["circle_disturbed"], T, FIGURES[0], "Fig. 4 analogue: circular tracking, reference and actual paths")
-    fig_errors(out, runs["circle"], runs["circle_disturbed"], T, FIGURES[1], "Fig. 5 analogue: tracking errors, circular tracking")
-    fig_thrusters(out, runs["circle"], runs["circle_disturbed"], T, FIGURES[2], "Fig. 6 analogue: port and starboard thruster rotations, circular tracking")
-    fig_paths_sinusoid(out, runs["sinusoid"], runs["sinusoid_disturbed"], T, FIGURES[3], "Fig. 7 analogue: sinusoidal tracking, reference and actual paths")
-    fig_errors(out, runs["sinusoid"], runs["sinusoid_disturbed"], T, FIGURES[4], "Fig. 8 analogue: tracking errors, sinusoidal tracking")
-    fig_thrusters(out, runs["sinusoid"], runs["sinusoid_disturbed"], T, FIGURES[5], "Fig. 9 analogue: port and starboard thruster rotations, sinusoidal tracking")
+    fig_paths_circle(
+        out,
+        runs["circle"],
+        runs["circle_disturbed"],
+        T,
+        FIGURES[0],
+        "Fig. 4 analogue: circular tracking, reference and actual paths",
+    )
+    fig_errors(
+        out,
+        runs["circle"],
+        runs["circle_disturbed"],
+        T,
+        FIGURES[1],
+        "Fig. 5 analogue: tracking errors, circular tracking",
+    )
+    fig_thrusters(
+        out,
+        runs["circle"],
+        runs["circle_disturbed"],
+        T,
+        FIGURES[2],
+        "Fig. 6 analogue: port and starboard thruster rotations, circular tracking",
+    )
+    fig_paths_sinusoid(
+        out,
+        runs["sinusoid"],
+        runs["sinusoid_disturbed"],
+        T,
+        FIGURES[3],
+        "Fig. 7 analogue: sinusoidal tracking, reference and actual paths",
+    )
+    fig_errors(
+        out,
+        runs["sinusoid"],
+        runs["sinusoid_disturbed"],
+        T,
+        FIGURES[4],
+        "Fig. 8 analogue: tracking errors, sinusoidal tracking",
+    )
+    fig_thrusters(
+        out,
+        runs["sinusoid"],
+        runs["sinusoid_disturbed"],
+        T,
+        FIGURES[5],
+        "Fig. 9 analogue: port and starboard thruster rotations, sinusoidal tracking",
+    )
     fig_limits(out, runs, T)
     fig_printed_gain(out, runs, T)
     fig_printed_trajectories(out, runs, reference, T)
@@ -146,7 +204,9 @@ def main(argv=None):
     text = (out / "results.md").read_text()
     for marker in ("results", "current", "survey"):
         print(text.split(f"<!-- {marker}:begin -->\n")[1].split(f"\n<!-- {marker}:end -->")[0])
-    print(f"wrote {len(FIGURES)} figures, results.csv, results_current.csv, results_survey.csv and results.md to {out} in {time.perf_counter() - wall:.1f} s")
+    print(
+        f"wrote {len(FIGURES)} figures, results.csv, results_current.csv, results_survey.csv and results.md to {out} in {time.perf_counter() - wall:.1f} s"
+    )
     return 0
 
 

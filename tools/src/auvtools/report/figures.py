@@ -83,7 +83,11 @@ def mark_instant(ax, ref, k, marked, text, fontsize, half_w, half_h):
         ax.plot(run.d["x"][k], run.d["y"][k], "o", color=style["color"], ms=ms, alpha=0.8)
     ax.plot(cx, cy, "ks", ms=5, zorder=6)
     ax.annotate(
-        text, xy=(0.02, 0.97), xycoords="axes fraction", va="top", fontsize=fontsize,
+        text,
+        xy=(0.02, 0.97),
+        xycoords="axes fraction",
+        va="top",
+        fontsize=fontsize,
         bbox=dict(boxstyle="round", fc="white", ec="0.7"),
     )
     ax.set_xlim(cx - half_w, cx + half_w)
@@ -94,8 +98,10 @@ def mark_instant(ax, ref, k, marked, text, fontsize, half_w, half_h):
 
 def draw_zoom(ax, a, b, k, half_w, half_h):
     draw_paths(ax, a, b)
-    text = (f"t = {a.t[k]:.1f} s: reference point (square) and\nvehicle positions (dots) at the same time;\n"
-            f"position error with disturbance {b.d['pos_error'][k]:.2f} m")
+    text = (
+        f"t = {a.t[k]:.1f} s: reference point (square) and\nvehicle positions (dots) at the same time;\n"
+        f"position error with disturbance {b.d['pos_error'][k]:.2f} m"
+    )
     return mark_instant(ax, a, k, ((a, NO_DIST, 11), (b, DIST, 7)), text, 8.5, half_w, half_h)
 
 
@@ -107,7 +113,9 @@ def fig_paths_circle(out, a, b, stop_time, fname, title):
     w = max(2.5, 2.5 * float(b.d["pos_error"][k]))
     cx, cy = draw_zoom(az, a, b, k, w, w)
     ax.add_patch(Rectangle((cx - w, cy - w), 2 * w, 2 * w, fill=False, ec="tab:green", lw=1.4, zorder=7))
-    ax.annotate("enlarged (right)", (cx + w, cy + w), xytext=(6, 6), textcoords="offset points", color="tab:green", fontsize=9)
+    ax.annotate(
+        "enlarged (right)", (cx + w, cy + w), xytext=(6, 6), textcoords="offset points", color="tab:green", fontsize=9
+    )
     ax.set_title("reference and actual paths")
     az.set_title(f"enlarged view ({2 * w:.1f} m x {2 * w:.1f} m)")
     ax.legend(loc="best", fontsize=8.5)
@@ -124,7 +132,15 @@ def fig_paths_sinusoid(out, a, b, stop_time, fname, title):
     hw = 3.2 * hh
     cx, cy = draw_zoom(az, a, b, k, hw, hh)
     ax.add_patch(Rectangle((cx - hw, cy - hh), 2 * hw, 2 * hh, fill=False, ec="tab:green", lw=1.4, zorder=7))
-    ax.annotate("enlarged (below)", (cx - hw, cy + hh), xytext=(-4, 2), textcoords="offset points", ha="right", color="tab:green", fontsize=9)
+    ax.annotate(
+        "enlarged (below)",
+        (cx - hw, cy + hh),
+        xytext=(-4, 2),
+        textcoords="offset points",
+        ha="right",
+        color="tab:green",
+        fontsize=9,
+    )
     ax.set_title("reference and actual paths (axes not to scale)")
     az.set_title(f"enlarged view ({2 * hw:.1f} m x {2 * hh:.1f} m, to scale)")
     ax.legend(loc="lower left", fontsize=8.5, ncol=4)
@@ -158,8 +174,9 @@ def fig_errors(out, a, b, stop_time, fname, title):
         mark_curve_start(zx, a)
         zx.set_xlim(*zoom)
         zx.grid(True, lw=0.4)
-    axes[0, 0].set_title("tangential (x_e), cross-track (y_e) and heading (psi_e, eq. 16) errors of the transformed point",
-                         fontsize=10)
+    axes[0, 0].set_title(
+        "tangential (x_e), cross-track (y_e) and heading (psi_e, eq. 16) errors of the transformed point", fontsize=10
+    )
     axes[0, 1].set_title(f"without disturbance, enlarged: {zoom[0]:g}-{zoom[1]:g} s", fontsize=10)
     axes[0, 0].legend(loc="upper right", fontsize=8.5)
     axes[-1, 0].set_xlabel("time [s]  (dotted: the path starts to curve; shaded: steady window)")
@@ -180,8 +197,13 @@ def fig_thrusters(out, a, b, stop_time, fname, title):
             ax.plot(a.t, a.d[key], **NO_DIST)
             ax.plot(b.t, b.d[key], **DIST)
             for sgn in (1, -1):
-                ax.axhline(sgn * rated, color="tab:purple", lw=1.0, ls="--",
-                           label=f"2.9 kgf rating ({rated:.0f} rpm)" if sgn > 0 else None)
+                ax.axhline(
+                    sgn * rated,
+                    color="tab:purple",
+                    lw=1.0,
+                    ls="--",
+                    label=f"2.9 kgf rating ({rated:.0f} rpm)" if sgn > 0 else None,
+                )
             mark_curve_start(ax, a)
             ax.grid(True, lw=0.4)
             if col == 0:
@@ -201,8 +223,12 @@ def fig_thrusters(out, a, b, stop_time, fname, title):
 
 def fig_limits(out, runs, stop_time):
     fig, axes = plt.subplots(2, 2, figsize=(12, 7), sharex=True)
-    for col, (a, b, name) in enumerate(((runs["circle"], runs["circle_disturbed"], "circle"),
-                                        (runs["sinusoid"], runs["sinusoid_disturbed"], "sinusoid"))):
+    for col, (a, b, name) in enumerate(
+        (
+            (runs["circle"], runs["circle_disturbed"], "circle"),
+            (runs["sinusoid"], runs["sinusoid_disturbed"], "sinusoid"),
+        )
+    ):
         ax_p, ax_h = axes[0, col], axes[1, col]
         for run, style in ((a, NO_DIST), (b, DIST)):
             m = metrics(run, stop_time)
@@ -249,7 +275,9 @@ def fig_printed_gain(out, runs, stop_time):
     fig, axes = plt.subplots(3, 1, figsize=(11, 10), sharex=True)
     ref = runs["circle"]
     cut = ref.t <= t_max + 1e-9
-    axes[1].plot(ref.t[cut], path_speed(ref)[cut], color="black", lw=1.0, ls=":", label="path speed U = |p'| (from x_d, y_d)")
+    axes[1].plot(
+        ref.t[cut], path_speed(ref)[cut], color="black", lw=1.0, ls=":", label="path speed U = |p'| (from x_d, y_d)"
+    )
     for name, label, color, ls in shown:
         run = runs[name]
         sel = run.t <= t_max + 1e-9
@@ -280,13 +308,20 @@ def fig_printed_gain(out, runs, stop_time):
     axes[2].set_xlim(0, t_max)
     for ax in axes:
         ax.grid(True, lw=0.4)
-    msgs = [f"{label}: \"{runs[name].message}\"" for name, label, _, _ in shown if not runs[name].completed]
+    msgs = [f'{label}: "{runs[name].message}"' for name, label, _, _ in shown if not runs[name].completed]
     note = "\n".join(textwrap.fill(m, 150) for m in msgs) if msgs else "no run stopped within this horizon"
     fig.suptitle("The printed gain K2 = 2: where and why the controller stops")
     # Room at the bottom for the messages: about 0.125 in per line of 7.6 pt text.
     bottom = (0.15 + 0.125 * (note.count("\n") + 2)) / fig.get_figheight()
     fig.tight_layout(rect=(0, bottom, 1, 1))
-    fig.text(0.01, 0.01, "FMU messages (fmi2DoStep returned fmi2Error):\n" + note, fontsize=7.6, va="bottom", family="monospace")
+    fig.text(
+        0.01,
+        0.01,
+        "FMU messages (fmi2DoStep returned fmi2Error):\n" + note,
+        fontsize=7.6,
+        va="bottom",
+        family="monospace",
+    )
     save(fig, out, "printed_gain.png")
 
 
@@ -299,9 +334,15 @@ def fig_printed_trajectories(out, runs, reference, stop_time):
     steps = np.hypot(np.diff(a.d["x_d"]), np.diff(a.d["y_d"]))
     j = int(np.argmax(steps)) + 1
     if steps[j - 1] > JUMP:
-        ax.annotate(f"reference jumps {steps[j - 1]:.0f} m\nat t = {a.t[j]:g} s",
-                    (a.d["x_d"][j], a.d["y_d"][j]), xytext=(0.02, 0.97), textcoords="axes fraction",
-                    arrowprops=dict(arrowstyle="->"), fontsize=9, va="top")
+        ax.annotate(
+            f"reference jumps {steps[j - 1]:.0f} m\nat t = {a.t[j]:g} s",
+            (a.d["x_d"][j], a.d["y_d"][j]),
+            xytext=(0.02, 0.97),
+            textcoords="axes fraction",
+            arrowprops=dict(arrowstyle="->"),
+            fontsize=9,
+            va="top",
+        )
     ax.set_title("circle as printed: paths (default gains)")
     ax.legend(loc="lower center", bbox_to_anchor=(0.45, 0.12), fontsize=8)
 
@@ -322,7 +363,14 @@ def fig_printed_trajectories(out, runs, reference, stop_time):
     t_max = min(stop_time, 100.0)
     sel = reference.t <= t_max + 1e-9
     ax = axes[1, 0]
-    ax.plot(reference.d["x_d"][sel], reference.d["y_d"][sel], color="black", lw=1.0, ls="--", label=f"reference to t = {t_max:g} s")
+    ax.plot(
+        reference.d["x_d"][sel],
+        reference.d["y_d"][sel],
+        color="black",
+        lw=1.0,
+        ls="--",
+        label=f"reference to t = {t_max:g} s",
+    )
     for run, style in ((c, NO_DIST), (e, DIST)):
         ax.plot(run.d["x"], run.d["y"], **style)
         if not run.completed:
@@ -338,11 +386,21 @@ def fig_printed_trajectories(out, runs, reference, stop_time):
     ax.plot(reference.t[sel], path_speed(reference)[sel], color="black", lw=1.2, label="printed sinusoid: path speed U")
     default = runs["sinusoid"]
     dsel = default.t <= t_max + 1e-9
-    ax.plot(default.t[dsel], path_speed(default)[dsel], color="0.5", lw=1.2, ls="-.", label="default sinusoid: path speed U")
-    ax.axhline(JUBILEE_SPEED, color="tab:purple", lw=1.0, ls="--", label=f"JUBILEE's speed, {JUBILEE_SPEED:g} m/s (Table I)")
+    ax.plot(
+        default.t[dsel], path_speed(default)[dsel], color="0.5", lw=1.2, ls="-.", label="default sinusoid: path speed U"
+    )
+    ax.axhline(
+        JUBILEE_SPEED, color="tab:purple", lw=1.0, ls="--", label=f"JUBILEE's speed, {JUBILEE_SPEED:g} m/s (Table I)"
+    )
     for run, style in ((c, NO_DIST), (e, DIST)):
         if not run.completed:
-            ax.axvline(run.t[-1], color=style["color"], lw=1.0, ls=":", label=f"{style['label'].split(' (')[0]}: {stop_label(run)}")
+            ax.axvline(
+                run.t[-1],
+                color=style["color"],
+                lw=1.0,
+                ls=":",
+                label=f"{style['label'].split(' (')[0]}: {stop_label(run)}",
+            )
     ax.set_xlim(0, t_max)
     ax.set_ylim(0, 4.8)
     ax.set_xlabel("time [s]")

@@ -22,11 +22,35 @@ COMPENSATED = "compensated"  # the law beyond the paper (docs/compensated.md)
 SWAY_MEAN, SWAY_AMPLITUDE, SWAY_PERIOD = 5.0, 2.0, 100.0
 
 OUTPUTS = [
-    "x", "y", "psi", "u", "v", "r", "x_d", "y_d", "psi_d", "x_e", "y_e", "psi_e",
-    "heading_error", "pos_error", "tau_u", "tau_r", "n_p", "n_s", "delta", "D_r",
-    "tau_dis_u_hat", "tau_dis_v_hat", "tau_dis_r_hat", "current_x_hat", "current_y_hat",
+    "x",
+    "y",
+    "psi",
+    "u",
+    "v",
+    "r",
+    "x_d",
+    "y_d",
+    "psi_d",
+    "x_e",
+    "y_e",
+    "psi_e",
+    "heading_error",
+    "pos_error",
+    "tau_u",
+    "tau_r",
+    "n_p",
+    "n_s",
+    "delta",
+    "D_r",
+    "tau_dis_u_hat",
+    "tau_dis_v_hat",
+    "tau_dis_r_hat",
+    "current_x_hat",
+    "current_y_hat",
     # The inputs: the disturbance in effect over the step that ends at the sample.
-    "tau_dis_u", "tau_dis_v", "tau_dis_r",
+    "tau_dis_u",
+    "tau_dis_v",
+    "tau_dis_r",
 ]
 ESTIMATES = [("tau_dis_u", "tau_dis_u_hat"), ("tau_dis_v", "tau_dis_v_hat"), ("tau_dis_r", "tau_dis_r_hat")]
 
@@ -41,29 +65,53 @@ CASES = [(name, PAPER_LABELS[name], "paper cases", start) for name, start in PAP
 for _shape in ("circle", "sinusoid"):
     CASES += [
         (f"{_shape}_K2_2", f"{_shape}, K2 = 2", "printed gain", _start(_shape, **PRINTED_K2)),
-        (f"{_shape}_disturbed_K2_2", f"{_shape} + disturbance, K2 = 2", "printed gain",
-         _start(_shape, **PAPER_DISTURBANCE, **PRINTED_K2)),
+        (
+            f"{_shape}_disturbed_K2_2",
+            f"{_shape} + disturbance, K2 = 2",
+            "printed gain",
+            _start(_shape, **PAPER_DISTURBANCE, **PRINTED_K2),
+        ),
     ]
 for _shape in ("circle", "sinusoid"):
     _printed = f"{_shape}_as_printed"
     CASES += [
         (_printed, f"{_shape} as printed", "printed trajectories", _start(_printed)),
-        (f"{_printed}_disturbed", f"{_shape} as printed + disturbance", "printed trajectories",
-         _start(_printed, **PAPER_DISTURBANCE)),
+        (
+            f"{_printed}_disturbed",
+            f"{_shape} as printed + disturbance",
+            "printed trajectories",
+            _start(_printed, **PAPER_DISTURBANCE),
+        ),
     ]
 # The group beyond the paper; the tables and figures add the compensated
 # law's value of `controller`, as the FMU reports it.
 BEYOND = "beyond the paper: the compensated law"
 for _shape in ("circle", "sinusoid"):
     CASES += [
-        (f"{_shape}_disturbed_paper_law", f"{_shape} + disturbance, paper's law", BEYOND,
-         _start(_shape, **PAPER_DISTURBANCE)),
-        (f"{_shape}_disturbed_compensated", f"{_shape} + disturbance, compensated", BEYOND,
-         _start(_shape, COMPENSATED, **PAPER_DISTURBANCE)),
-        (f"{_shape}_varying", f"{_shape} + varying disturbance, paper's law", BEYOND,
-         _start(_shape, **PAPER_DISTURBANCE)),
-        (f"{_shape}_varying_compensated", f"{_shape} + varying disturbance, compensated", BEYOND,
-         _start(_shape, COMPENSATED, **PAPER_DISTURBANCE)),
+        (
+            f"{_shape}_disturbed_paper_law",
+            f"{_shape} + disturbance, paper's law",
+            BEYOND,
+            _start(_shape, **PAPER_DISTURBANCE),
+        ),
+        (
+            f"{_shape}_disturbed_compensated",
+            f"{_shape} + disturbance, compensated",
+            BEYOND,
+            _start(_shape, COMPENSATED, **PAPER_DISTURBANCE),
+        ),
+        (
+            f"{_shape}_varying",
+            f"{_shape} + varying disturbance, paper's law",
+            BEYOND,
+            _start(_shape, **PAPER_DISTURBANCE),
+        ),
+        (
+            f"{_shape}_varying_compensated",
+            f"{_shape} + varying disturbance, compensated",
+            BEYOND,
+            _start(_shape, COMPENSATED, **PAPER_DISTURBANCE),
+        ),
     ]
 # Cases whose sway force varies (the input tau_dis_v is driven), and cases
 # that repeat another's run: the group beyond the paper shows the paper's
@@ -220,9 +268,9 @@ def metrics(run, stop_time):
             steady_thrust_max_N=float(thrust(run, np.max(n_max[steady]))),
         )
         if run.start["controller"] == COMPENSATED:
-            for (true, est), key in zip(ESTIMATES, ("steady_dis_u_hat_error_max_N", "steady_dis_v_hat_error_max_N",
-                                                    "steady_dis_r_hat_error_max_Nm")):
+            for (true, est), key in zip(
+                ESTIMATES,
+                ("steady_dis_u_hat_error_max_N", "steady_dis_v_hat_error_max_N", "steady_dis_r_hat_error_max_Nm"),
+            ):
                 m[key] = float(np.max(np.abs(d[est][steady] - d[true][steady])))
     return m
-
-

@@ -51,10 +51,29 @@ FIGURES = ["survey_paths.png", "survey_errors.png", "survey_thrust.png"]
 OUTPUTS = ["pos_error", "heading_error", "n_p", "n_s", "x", "y", "x_d", "y_d"]
 KEPT = ["pos_error", "x", "y", "x_d", "y_d", "thrust"]
 CSV_COLUMNS = [
-    "case", "law", "controller", "scenario", "condition", "tau_dis_u", "tau_dis_v", "tau_dis_r",
-    "current_speed_mps", "current_direction_deg", "stop_time_s", "steady_from_s", "completed", "end_time_s",
-    "last_leg", "steady_pos_error_max_m", "peak_pos_error_m", "steady_heading_error_max_deg", "peak_thrust_N",
-    "steady_thrust_max_N", "rated_thrust_N", "time_over_rating_s", "message",
+    "case",
+    "law",
+    "controller",
+    "scenario",
+    "condition",
+    "tau_dis_u",
+    "tau_dis_v",
+    "tau_dis_r",
+    "current_speed_mps",
+    "current_direction_deg",
+    "stop_time_s",
+    "steady_from_s",
+    "completed",
+    "end_time_s",
+    "last_leg",
+    "steady_pos_error_max_m",
+    "peak_pos_error_m",
+    "steady_heading_error_max_deg",
+    "peak_thrust_N",
+    "steady_thrust_max_N",
+    "rated_thrust_N",
+    "time_over_rating_s",
+    "message",
 ]
 
 
@@ -116,11 +135,16 @@ def simulate_survey(fmu, unzipdir, case, interval, stop_time=STOP_TIME):
     d["thrust"] = k_thrust * np.maximum(np.abs(d["n_p"]), np.abs(d["n_s"])) ** 2
     steady = t >= STEADY_FROM - 1e-9
     m = {
-        "completed": completed, "end_time_s": float(t[-1]), "rated_thrust_N": float(max_thrust),
-        "last_leg": int(legs[last // every]), "peak_pos_error_m": float(np.max(d["pos_error"])),
+        "completed": completed,
+        "end_time_s": float(t[-1]),
+        "rated_thrust_N": float(max_thrust),
+        "last_leg": int(legs[last // every]),
+        "peak_pos_error_m": float(np.max(d["pos_error"])),
         "peak_thrust_N": float(np.max(d["thrust"])),
         "time_over_rating_s": interval * int(np.count_nonzero(d["thrust"][1:] > max_thrust)),
-        "steady_pos_error_max_m": None, "steady_heading_error_max_deg": None, "steady_thrust_max_N": None,
+        "steady_pos_error_max_m": None,
+        "steady_heading_error_max_deg": None,
+        "steady_thrust_max_N": None,
         "message": message,
     }
     if completed:
@@ -129,8 +153,11 @@ def simulate_survey(fmu, unzipdir, case, interval, stop_time=STOP_TIME):
             steady_heading_error_max_deg=float(np.degrees(np.max(np.abs(d["heading_error"][steady])))),
             steady_thrust_max_N=float(np.max(d["thrust"][steady])),
         )
-    kept = {"t": t[::every].copy(), "leg": legs[: len(t[::every])].copy(),
-            **{name: d[name][::every].copy() for name in KEPT}}
+    kept = {
+        "t": t[::every].copy(),
+        "leg": legs[: len(t[::every])].copy(),
+        **{name: d[name][::every].copy() for name in KEPT},
+    }
     return SurveyRun(case, int(controller), int(scenario), m, kept)
 
 
@@ -155,14 +182,30 @@ SURVEY_HEADER = (
 def survey_table(runs):
     lines = [SURVEY_HEADER, "|" + "---|" * (SURVEY_HEADER.count(" | ") + 1)]
     labels = dict(LAWS)
-    short = {"none": "none", "paper": "paper's disturbance", "current": f"current {CURRENT[0]:g} m/s towards {CURRENT[1]} deg"}
+    short = {
+        "none": "none",
+        "paper": "paper's disturbance",
+        "current": f"current {CURRENT[0]:g} m/s towards {CURRENT[1]} deg",
+    }
     for c, r in runs.items():
         m = r.m
-        lines.append("| " + " | ".join([
-            labels[c.law], short[c.condition], md_number(m["steady_pos_error_max_m"]), md_number(m["peak_pos_error_m"]),
-            md_number(m["steady_heading_error_max_deg"]), md_number(m["peak_thrust_N"]),
-            f"{m['time_over_rating_s']:.2f}", str(m["last_leg"]), "yes" if m["completed"] else "no",
-        ]) + " |")
+        lines.append(
+            "| "
+            + " | ".join(
+                [
+                    labels[c.law],
+                    short[c.condition],
+                    md_number(m["steady_pos_error_max_m"]),
+                    md_number(m["peak_pos_error_m"]),
+                    md_number(m["steady_heading_error_max_deg"]),
+                    md_number(m["peak_thrust_N"]),
+                    f"{m['time_over_rating_s']:.2f}",
+                    str(m["last_leg"]),
+                    "yes" if m["completed"] else "no",
+                ]
+            )
+            + " |"
+        )
     return "\n".join(lines)
 
 
@@ -175,9 +218,17 @@ def write_survey(out, runs):
             dis = PAPER_DISTURBANCE if c.condition == "paper" else dict.fromkeys(PAPER_DISTURBANCE, 0.0)
             speed, direction = CURRENT if c.condition == "current" else (0.0, 0)
             rec = {
-                "case": c.name, "law": c.law, "controller": r.controller, "scenario": r.scenario,
-                "condition": c.condition, **dis, "current_speed_mps": float(speed), "current_direction_deg": direction,
-                "stop_time_s": STOP_TIME, "steady_from_s": STEADY_FROM, **r.m,
+                "case": c.name,
+                "law": c.law,
+                "controller": r.controller,
+                "scenario": r.scenario,
+                "condition": c.condition,
+                **dis,
+                "current_speed_mps": float(speed),
+                "current_direction_deg": direction,
+                "stop_time_s": STOP_TIME,
+                "steady_from_s": STEADY_FROM,
+                **r.m,
             }
             w.writerow([csv_value(key, rec[key]) for key in CSV_COLUMNS])
     r0 = next(iter(runs.values()))
@@ -206,9 +257,26 @@ def write_survey(out, runs):
 
 def _styles(runs, condition):
     paper, comp = (runs[Case(law, condition)] for law, _ in LAWS)
-    return paper, comp, (
-        (paper, dict(color=LAW_COLOR["backstepping"], lw=1.3, label=f"the paper's law (controller = {paper.controller})")),
-        (comp, dict(color=LAW_COLOR[COMPENSATED], lw=3.0, alpha=0.5, label=f"compensated law (controller = {comp.controller})")),
+    return (
+        paper,
+        comp,
+        (
+            (
+                paper,
+                dict(
+                    color=LAW_COLOR["backstepping"], lw=1.3, label=f"the paper's law (controller = {paper.controller})"
+                ),
+            ),
+            (
+                comp,
+                dict(
+                    color=LAW_COLOR[COMPENSATED],
+                    lw=3.0,
+                    alpha=0.5,
+                    label=f"compensated law (controller = {comp.controller})",
+                ),
+            ),
+        ),
     )
 
 
@@ -221,8 +289,16 @@ def _shade_legs(ax, kept):
         if leg[a] % 2 == 0:
             ax.axvspan(t[a], t[b], color="0.9", zorder=0)
         if t[b] - t[a] > 12:
-            ax.text(0.5 * (t[a] + t[b]), 0.985, str(leg[a]), transform=ax.get_xaxis_transform(), ha="center",
-                    va="top", fontsize=7, color="0.35")
+            ax.text(
+                0.5 * (t[a] + t[b]),
+                0.985,
+                str(leg[a]),
+                transform=ax.get_xaxis_transform(),
+                ha="center",
+                va="top",
+                fontsize=7,
+                color="0.35",
+            )
 
 
 def fig_survey_paths(out, runs):
@@ -235,8 +311,17 @@ def fig_survey_paths(out, runs):
             ax.plot(run.kept["x"], run.kept["y"], **style)
         ref = paper.kept
         ax.plot(ref["x_d"], ref["y_d"], color="black", lw=0.9, ls="--", label="reference", zorder=5)
-        ax.plot(WAYPOINTS[:, 0], WAYPOINTS[:, 1], "D", color="tab:orange", ms=5, mfc="none", mew=1.4,
-                label="waypoints", zorder=6)
+        ax.plot(
+            WAYPOINTS[:, 0],
+            WAYPOINTS[:, 1],
+            "D",
+            color="tab:orange",
+            ms=5,
+            mfc="none",
+            mew=1.4,
+            label="waypoints",
+            zorder=6,
+        )
         if condition == "current":
             ax.annotate("", xy=(-55, 28), xytext=(-55, 8), arrowprops=dict(arrowstyle="-|>", color="tab:blue", lw=2.2))
             ax.text(-52, 18, f"current\n{CURRENT[0]:g} m/s", color="tab:blue", fontsize=9, va="center")
@@ -245,8 +330,11 @@ def fig_survey_paths(out, runs):
         ax.set_ylabel("y [m]")
         ax.grid(True, lw=0.4)
         e = paper.m["steady_pos_error_max_m"]
-        ax.set_title(f"{title}\nsteady error: paper's law {md_number(e)} m, "
-                     f"compensated {md_number(comp.m['steady_pos_error_max_m'])} m", fontsize=9.5)
+        ax.set_title(
+            f"{title}\nsteady error: paper's law {md_number(e)} m, "
+            f"compensated {md_number(comp.m['steady_pos_error_max_m'])} m",
+            fontsize=9.5,
+        )
         steady = np.flatnonzero(paper.kept["t"] >= STEADY_FROM)
         j = int(steady[np.argmax(paper.kept["pos_error"][steady])])
         if paper.kept["pos_error"][j] > 0.05:
@@ -264,8 +352,9 @@ def fig_survey_paths(out, runs):
             inset.tick_params(labelsize=7)
             inset.set_title(f"enlarged at t = {paper.kept['t'][j]:.0f} s", fontsize=7.5)
     axes[0].legend(loc="lower left", fontsize=8, framealpha=0.9)
-    fig.suptitle("Beyond the paper: the survey mission through the FMU, the paper's law and the compensated law",
-                 fontsize=12)
+    fig.suptitle(
+        "Beyond the paper: the survey mission through the FMU, the paper's law and the compensated law", fontsize=12
+    )
     fig.tight_layout()
     save(fig, out, "survey_paths.png")
 
@@ -303,11 +392,15 @@ def fig_survey_thrust(out, runs):
         ax.set_xlim(0, STOP_TIME)
         ax.set_ylim(0, max(rated, paper.m["peak_thrust_N"], comp.m["peak_thrust_N"]) * 1.12)
         ax.set_ylabel("thrust of the busier thruster [N]")
-        over = ", ".join(f"{lbl} {r.m['time_over_rating_s']:.1f} s" for (r, _), lbl in zip(styles, ("paper's law", "compensated")))
+        over = ", ".join(
+            f"{lbl} {r.m['time_over_rating_s']:.1f} s" for (r, _), lbl in zip(styles, ("paper's law", "compensated"))
+        )
         ax.set_title(f"{title}; time over the rating: {over}", fontsize=10)
         ax.grid(True, lw=0.4, alpha=0.6)
     axes[0].legend(loc="lower right", fontsize=8, ncol=3, framealpha=0.9)
     axes[-1].set_xlabel("time [s]  (shaded: every other leg; the numbers: the leg)")
-    fig.suptitle("Beyond the paper: thrust along the survey mission, T = k_thrust n^2 of the busier thruster", fontsize=12)
+    fig.suptitle(
+        "Beyond the paper: thrust along the survey mission, T = k_thrust n^2 of the busier thruster", fontsize=12
+    )
     fig.tight_layout()
     save(fig, out, "survey_thrust.png")

@@ -19,16 +19,46 @@ from auvtools.report.runs import (
 )
 
 CSV_COLUMNS = [
-    "case", "group", "scenario", "controller", "K2", "tau_dis_u", "tau_dis_v", "tau_dis_r",
-    "tau_dis_v_amplitude", "tau_dis_v_period_s",
-    "stop_time_s", "completed", "end_time_s", "steady_from_s", "steady_to_s",
-    "steady_pos_error_max_m", "steady_heading_error_max_deg",
-    "steady_x_e_max_m", "steady_y_e_max_m", "steady_psi_e_max_deg",
-    "peak_pos_error_m", "peak_heading_error_deg", "min_D_r",
-    "peak_tau_u_N", "peak_tau_r_Nm", "peak_n_p_rpm", "peak_n_s_rpm", "peak_rpm",
-    "rated_rpm", "time_over_rating_s", "peak_thrust_N", "steady_thrust_max_N", "rated_thrust_N",
-    "steady_dis_u_hat_error_max_N", "steady_dis_v_hat_error_max_N", "steady_dis_r_hat_error_max_Nm",
-    "t_enter_pos_s", "t_enter_heading_s", "t_enter_limits_s", "message",
+    "case",
+    "group",
+    "scenario",
+    "controller",
+    "K2",
+    "tau_dis_u",
+    "tau_dis_v",
+    "tau_dis_r",
+    "tau_dis_v_amplitude",
+    "tau_dis_v_period_s",
+    "stop_time_s",
+    "completed",
+    "end_time_s",
+    "steady_from_s",
+    "steady_to_s",
+    "steady_pos_error_max_m",
+    "steady_heading_error_max_deg",
+    "steady_x_e_max_m",
+    "steady_y_e_max_m",
+    "steady_psi_e_max_deg",
+    "peak_pos_error_m",
+    "peak_heading_error_deg",
+    "min_D_r",
+    "peak_tau_u_N",
+    "peak_tau_r_Nm",
+    "peak_n_p_rpm",
+    "peak_n_s_rpm",
+    "peak_rpm",
+    "rated_rpm",
+    "time_over_rating_s",
+    "peak_thrust_N",
+    "steady_thrust_max_N",
+    "rated_thrust_N",
+    "steady_dis_u_hat_error_max_N",
+    "steady_dis_v_hat_error_max_N",
+    "steady_dis_r_hat_error_max_Nm",
+    "t_enter_pos_s",
+    "t_enter_heading_s",
+    "t_enter_limits_s",
+    "message",
 ]
 
 
@@ -82,20 +112,24 @@ def results_table(rows, stop_time):
             group = grp
             lines.append(f"| *{grp}* |" + " |" * MD_HEADER.count(" | "))
         lines.append(
-            "| " + " | ".join([
-                label,
-                md_run(m, stop_time),
-                md_number(m["steady_pos_error_max_m"]),
-                md_number(m["steady_heading_error_max_deg"]),
-                md_number(m["peak_tau_u_N"]),
-                md_number(m["peak_tau_r_Nm"]),
-                md_number(m["peak_rpm"]),
-                md_number(m["peak_thrust_N"]),
-                md_number(m["time_over_rating_s"]),
-                md_time(m, "t_enter_pos_s"),
-                md_time(m, "t_enter_heading_s"),
-                md_time(m, "t_enter_limits_s"),
-            ]) + " |"
+            "| "
+            + " | ".join(
+                [
+                    label,
+                    md_run(m, stop_time),
+                    md_number(m["steady_pos_error_max_m"]),
+                    md_number(m["steady_heading_error_max_deg"]),
+                    md_number(m["peak_tau_u_N"]),
+                    md_number(m["peak_tau_r_Nm"]),
+                    md_number(m["peak_rpm"]),
+                    md_number(m["peak_thrust_N"]),
+                    md_number(m["time_over_rating_s"]),
+                    md_time(m, "t_enter_pos_s"),
+                    md_time(m, "t_enter_heading_s"),
+                    md_time(m, "t_enter_limits_s"),
+                ]
+            )
+            + " |"
         )
     return "\n".join(lines)
 
@@ -112,16 +146,24 @@ def laws_table(rows, stop_time):
     lines = [LAWS_HEADER, "|" + "---|" * (LAWS_HEADER.count(" | ") + 1)]
     for _name, label, m in rows:
         case, law = label.rsplit(", ", 1)
-        lines.append("| " + " | ".join([
-            case, law, md_run(m, stop_time),
-            md_number(m["steady_pos_error_max_m"]),
-            md_time(m, "t_enter_pos_s"),
-            md_number(m["steady_heading_error_max_deg"]),
-            md_number(m["peak_thrust_N"]),
-            md_number(m["steady_thrust_max_N"]),
-            md_number(m["time_over_rating_s"]),
-            md_number(m["steady_dis_v_hat_error_max_N"]),
-        ]) + " |")
+        lines.append(
+            "| "
+            + " | ".join(
+                [
+                    case,
+                    law,
+                    md_run(m, stop_time),
+                    md_number(m["steady_pos_error_max_m"]),
+                    md_time(m, "t_enter_pos_s"),
+                    md_number(m["steady_heading_error_max_deg"]),
+                    md_number(m["peak_thrust_N"]),
+                    md_number(m["steady_thrust_max_N"]),
+                    md_number(m["time_over_rating_s"]),
+                    md_number(m["steady_dis_v_hat_error_max_N"]),
+                ]
+            )
+            + " |"
+        )
     return "\n".join(lines)
 
 
@@ -179,12 +221,12 @@ def write_tables(out, runs, stop_time, interval):
         "the speed at which the FMU's thruster model (`k_thrust`) gives `max_thrust`.",
         "- Within ... from: the first sample time after which the error stays within the limit "
         f"(`pos_error` <= {POS_LIMIT} m, |`heading_error`| <= {HEADING_LIMIT:g} deg, JUBILEE's "
-        "allowable errors, Table I) up to the end of the run; \"never\" if it is outside at the end "
+        'allowable errors, Table I) up to the end of the run; "never" if it is outside at the end '
         "or the run stopped.",
         f"- Peak thrust: T = k_thrust n^2 of the faster thruster at its peak; the rating is "
         f"{runs['circle'].params['max_thrust']:.2f} N (2.9 kgf).",
         "- The disturbance is the paper's: 5 N in surge, 5 N in sway, 2 N m in yaw, constant, body frame.",
-        f"- {beyond_title[0].upper() + beyond_title[1:]}, docs/compensated.md: not in the paper. \"varying\": the sway "
+        f'- {beyond_title[0].upper() + beyond_title[1:]}, docs/compensated.md: not in the paper. "varying": the sway '
         f"force is {SWAY_MEAN:g} N +- {SWAY_AMPLITUDE:g} N, a sinusoid of period {SWAY_PERIOD:g} s "
         "(the input `tau_dis_v`, set before every step); surge and yaw as in the paper. The rows of the paper's "
         "law under the constant disturbance repeat those of the paper cases.",

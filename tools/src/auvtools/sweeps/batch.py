@@ -27,8 +27,11 @@ def _defaults():
     if _DEFAULTS is None:
         import auvtrack
 
-        _DEFAULTS = {v["name"]: v["start"] for v in auvtrack.variables()
-                     if v["causality"] in ("parameter", "input") and v["type"] != "String"}
+        _DEFAULTS = {
+            v["name"]: v["start"]
+            for v in auvtrack.variables()
+            if v["causality"] in ("parameter", "input") and v["type"] != "String"
+        }
     return _DEFAULTS
 
 
@@ -39,7 +42,7 @@ def batch_start(spec):
     start = dict(spec["start"])
     delta = spec.get("plant_delta") or {}
     if delta:
-        table2 = {n[len("plant_"):]: v for n, v in _defaults().items() if n.startswith("plant_") and n != "plant_own"}
+        table2 = {n[len("plant_") :]: v for n, v in _defaults().items() if n.startswith("plant_") and n != "plant_own"}
         start.update(plant_start(start, delta, {n: _defaults()[n] for n in table2}))
     dis = spec.get("disturbance")
     if dis is not None:
@@ -106,8 +109,13 @@ def _batch(specs, threads):
     names = list(dict.fromkeys(n for s in starts for n in s))
     table = {n: [s.get(n, _default(n)) for s in starts] for n in names}
     stop = float(specs[0]["stop_time"])
-    return auvtrack.run_batch(table, stop_time=stop, steady_window=(float(specs[0]["steady_from"]), stop),
-                              threads=threads, output_interval=float(specs[0]["interval"]))
+    return auvtrack.run_batch(
+        table,
+        stop_time=stop,
+        steady_window=(float(specs[0]["steady_from"]), stop),
+        threads=threads,
+        output_interval=float(specs[0]["interval"]),
+    )
 
 
 def _default(name):
@@ -129,10 +137,20 @@ def _one(spec, fmu, threads):
     except ValueError as e:
         if fmu is None:
             nan = float("nan")
-            return {"completed": False, "stop_reason": "error", "stop_time_s": 0.0, "end_time_s": 0.0,
-                    "steps": 0, "message": str(e), "steady_pos_error_max_m": nan,
-                    "steady_heading_error_max_deg": nan, "peak_pos_error_m": nan, "peak_n_p_rpm": nan,
-                    "peak_n_s_rpm": nan, "min_D_r": nan}
+            return {
+                "completed": False,
+                "stop_reason": "error",
+                "stop_time_s": 0.0,
+                "end_time_s": 0.0,
+                "steps": 0,
+                "message": str(e),
+                "steady_pos_error_max_m": nan,
+                "steady_heading_error_max_deg": nan,
+                "peak_pos_error_m": nan,
+                "peak_n_p_rpm": nan,
+                "peak_n_s_rpm": nan,
+                "min_D_r": nan,
+            }
         from auvtools.sweeps import run as sweep_run
 
         return sweep_run.run(spec, fmu)
@@ -149,4 +167,3 @@ def agree(a, b, rel=1e-12):
         elif x != y:
             return False
     return True
-

@@ -82,8 +82,12 @@ def local_cluster(workers=None, **kwargs):
     from dask.distributed import LocalCluster
 
     return LocalCluster(
-        n_workers=workers or os.cpu_count() or 1, threads_per_worker=1, processes=True,
-        host="127.0.0.1", dashboard_address=None, **kwargs,
+        n_workers=workers or os.cpu_count() or 1,
+        threads_per_worker=1,
+        processes=True,
+        host="127.0.0.1",
+        dashboard_address=None,
+        **kwargs,
     )
 
 
@@ -121,8 +125,13 @@ def chunk_size(n, workers, engine):
 
 def failed_result(exc):
     r = {k: float("nan") for k in RESULT_FIELDS}
-    r.update(completed=False, stop_reason="task_failed", end_time_s=float("nan"), steps=0,
-             message=f"{type(exc).__name__}: {exc}")
+    r.update(
+        completed=False,
+        stop_reason="task_failed",
+        end_time_s=float("nan"),
+        steps=0,
+        message=f"{type(exc).__name__}: {exc}",
+    )
     return r
 
 
@@ -141,16 +150,29 @@ def run_dask(client, specs, fmu, show_progress=True, batch=1, on_submitted=None,
     fmu_arg = client.scatter(fmu, broadcast=True, hash=False) if isinstance(fmu, (bytes, bytearray)) else str(fmu)
     token = uuid.uuid4().hex[:8]
     if engine == "auvtrack":
-        chunks = [specs[i:i + batch] for i in range(0, len(specs), max(1, batch))]
-        futures = client.map(sweep_batch.run_chunk, chunks, fmu=fmu_arg,
-                             key=[f"auv-chunk-{token}-{i}" for i in range(len(chunks))], pure=False)
+        chunks = [specs[i : i + batch] for i in range(0, len(specs), max(1, batch))]
+        futures = client.map(
+            sweep_batch.run_chunk,
+            chunks,
+            fmu=fmu_arg,
+            key=[f"auv-chunk-{token}-{i}" for i in range(len(chunks))],
+            pure=False,
+        )
         batch = max(2, batch)  # results come as lists
     elif batch <= 1:
-        futures = client.map(sweep_run.run, specs, fmu=fmu_arg, key=[f"auv-run-{token}-{s['run_id']}" for s in specs], pure=False)
+        futures = client.map(
+            sweep_run.run, specs, fmu=fmu_arg, key=[f"auv-run-{token}-{s['run_id']}" for s in specs], pure=False
+        )
         chunks = [[s] for s in specs]
     else:
-        chunks = [specs[i:i + batch] for i in range(0, len(specs), batch)]
-        futures = client.map(sweep_run.run_batch, chunks, fmu=fmu_arg, key=[f"auv-batch-{token}-{i}" for i in range(len(chunks))], pure=False)
+        chunks = [specs[i : i + batch] for i in range(0, len(specs), batch)]
+        futures = client.map(
+            sweep_run.run_batch,
+            chunks,
+            fmu=fmu_arg,
+            key=[f"auv-batch-{token}-{i}" for i in range(len(chunks))],
+            pure=False,
+        )
     if on_submitted is not None:
         on_submitted(futures)
     if show_progress:
@@ -199,7 +221,9 @@ def write_table(rows, path_stem, metadata):
         w = csv.writer(f)
         w.writerow(columns)
         for r in rows:
-            w.writerow([repr(v) if isinstance(v, float) else ("" if v is None else v) for v in (r.get(c) for c in columns)])
+            w.writerow(
+                [repr(v) if isinstance(v, float) else ("" if v is None else v) for v in (r.get(c) for c in columns)]
+            )
 
 
 def _schema(rows, columns):
@@ -244,8 +268,14 @@ def execute(study, info, args, client):
     print(f"{study}: {len(specs)} runs")
     if study == "montecarlo":
         laws = [name for name, _ in montecarlo_laws(info)]
-        print(f"montecarlo: laws {', '.join(laws)}" + ("" if "compensated" in laws else
-              f" alone: this FMU offers no compensated controller (controller: {info.laws})"))
+        print(
+            f"montecarlo: laws {', '.join(laws)}"
+            + (
+                ""
+                if "compensated" in laws
+                else f" alone: this FMU offers no compensated controller (controller: {info.laws})"
+            )
+        )
     t0 = time.perf_counter()
     batch = args.batch if args.batch is not None else chunk_size(len(specs), args.workers_n, args.engine)
     results = run_dask(client, specs, fmu, show_progress=not args.no_progress, batch=batch, engine=args.engine)
@@ -291,21 +321,42 @@ def rerun(args):
 
 def main(argv=None):
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    p.add_argument("--fmu", default=str(ROOT / "dist" / "AuvTracking.fmu"), help="the FMU (default: dist/AuvTracking.fmu)")
+    p.add_argument(
+        "--fmu", default=str(ROOT / "dist" / "AuvTracking.fmu"), help="the FMU (default: dist/AuvTracking.fmu)"
+    )
     p.add_argument("--out", default=str(ROOT / "dist" / "sweep"), help="output directory (default: dist/sweep)")
     p.add_argument("--study", choices=["gains", "montecarlo", "robustness", "all"], default="all")
-    p.add_argument("--runs", type=int, default=None,
-                   help="runs per study (default: gains 600, montecarlo 600, robustness 1200)")
+    p.add_argument(
+        "--runs", type=int, default=None, help="runs per study (default: gains 600, montecarlo 600, robustness 1200)"
+    )
     p.add_argument("--seed", type=int, default=1, help="Monte Carlo seed; draw j uses seed * 1000000 + j (default 1)")
-    p.add_argument("--max-current", type=float, default=MAX_CURRENT,
-                   help=f"Monte Carlo: largest current speed in m/s (default {MAX_CURRENT:g}; 0: still water)")
-    p.add_argument("--scheduler", default=None, help="address of a running Dask scheduler, tcp://HOST:PORT (default: a LocalCluster)")
+    p.add_argument(
+        "--max-current",
+        type=float,
+        default=MAX_CURRENT,
+        help=f"Monte Carlo: largest current speed in m/s (default {MAX_CURRENT:g}; 0: still water)",
+    )
+    p.add_argument(
+        "--scheduler",
+        default=None,
+        help="address of a running Dask scheduler, tcp://HOST:PORT (default: a LocalCluster)",
+    )
     p.add_argument("--workers", type=int, default=None, help="LocalCluster worker processes (default: one per core)")
-    p.add_argument("--fmu-on-workers", default=None, help="path of the FMU valid on every worker (default: send its bytes)")
-    p.add_argument("--engine", choices=ENGINES, default="auvtrack",
-                   help="auvtrack.run_batch, a chunk of runs a task (default), or the FMU, a run a task")
-    p.add_argument("--batch", type=int, default=None,
-                   help=f"runs per Dask task (default: fmu 1; auvtrack the study in 4 tasks a worker, at most {CHUNK})")
+    p.add_argument(
+        "--fmu-on-workers", default=None, help="path of the FMU valid on every worker (default: send its bytes)"
+    )
+    p.add_argument(
+        "--engine",
+        choices=ENGINES,
+        default="auvtrack",
+        help="auvtrack.run_batch, a chunk of runs a task (default), or the FMU, a run a task",
+    )
+    p.add_argument(
+        "--batch",
+        type=int,
+        default=None,
+        help=f"runs per Dask task (default: fmu 1; auvtrack the study in 4 tasks a worker, at most {CHUNK})",
+    )
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
     p.add_argument("--rerun", default=None, help="a table written by this tool: run --run-id again and compare")
     p.add_argument("--run-id", type=int, default=None)
@@ -329,8 +380,13 @@ def main(argv=None):
     else:
         cluster = local_cluster(args.workers)
         client = Client(cluster)
-    summary = {"fmu": args.fmu, "fmu_sha256": info.sha256, "controller_laws": info.laws,
-               "n_unit_in_fmu": info.n_unit, "studies": {}}
+    summary = {
+        "fmu": args.fmu,
+        "fmu_sha256": info.sha256,
+        "controller_laws": info.laws,
+        "n_unit_in_fmu": info.n_unit,
+        "studies": {},
+    }
     text = ["# Sweep results", ""]
     try:
         workers = len(client.scheduler_info(n_workers=-1)["workers"]) if args.scheduler else len(cluster.workers)
@@ -341,15 +397,30 @@ def main(argv=None):
 
         for study in studies:
             rows, wall = execute(study, info, args, client)
-            meta = {"study": study, "runs": len(rows), "seed": args.seed, "max_current_mps": args.max_current,
-                    "fmu_sha256": info.sha256, "engine": args.engine,
-                    "controller_laws": info.laws, "n_unit_in_fmu": info.n_unit, "speeds_in": "rpm"}
+            meta = {
+                "study": study,
+                "runs": len(rows),
+                "seed": args.seed,
+                "max_current_mps": args.max_current,
+                "fmu_sha256": info.sha256,
+                "engine": args.engine,
+                "controller_laws": info.laws,
+                "n_unit_in_fmu": info.n_unit,
+                "speeds_in": "rpm",
+            }
             write_table(rows, out / study, meta)
             counts = {k: sum(r["stop_reason"] == k for r in rows) for k in sorted({r["stop_reason"] for r in rows})}
-            summary["studies"][study] = {"runs": len(rows), "engine": args.engine, "wall_s": wall,
-                                         "runs_per_s": len(rows) / wall,
-                                         "workers": workers, "stop_reasons": counts}
-            print(f"{study}: {len(rows)} runs in {wall:.1f} s ({len(rows) / wall:.1f} runs/s on {workers} workers); {counts}")
+            summary["studies"][study] = {
+                "runs": len(rows),
+                "engine": args.engine,
+                "wall_s": wall,
+                "runs_per_s": len(rows) / wall,
+                "workers": workers,
+                "stop_reasons": counts,
+            }
+            print(
+                f"{study}: {len(rows)} runs in {wall:.1f} s ({len(rows) / wall:.1f} runs/s on {workers} workers); {counts}"
+            )
             if study == "gains":
                 figs = sweep_plots.gain_maps(rows, info, out)
                 text += gains_summary(rows, info)
@@ -363,8 +434,10 @@ def main(argv=None):
                     for law, _ in montecarlo_laws(info):
                         sens = sweep_plots.sensitivity(rows, info, mode, law)
                         top = sorted(sens.items(), key=lambda kv: -abs(kv[1]))[:4]
-                        text.append(f"- rank correlation of the steady position error with the coefficient errors "
-                                    f"({mode}, {law}, paper disturbance): " + ", ".join(f"{n} {c:+.2f}" for n, c in top))
+                        text.append(
+                            f"- rank correlation of the steady position error with the coefficient errors "
+                            f"({mode}, {law}, paper disturbance): " + ", ".join(f"{n} {c:+.2f}" for n, c in top)
+                        )
             text += [""] + [f"![{f}]({f})" for f in figs] + [""]
             print("wrote " + ", ".join([f"{study}.parquet", f"{study}.csv"] + figs))
     finally:

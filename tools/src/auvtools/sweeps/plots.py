@@ -58,15 +58,30 @@ def _grid(rows, ykey, value):
 
 def _hatch_stops(ax, xe, ye, stopped):
     for i, j in zip(*np.nonzero(stopped)):
-        ax.add_patch(Rectangle((xe[j], ye[i]), xe[j + 1] - xe[j], ye[i + 1] - ye[i],
-                               facecolor="0.82", edgecolor="0.45", hatch="xx", lw=0.0))
+        ax.add_patch(
+            Rectangle(
+                (xe[j], ye[i]),
+                xe[j + 1] - xe[j],
+                ye[i + 1] - ye[i],
+                facecolor="0.82",
+                edgecolor="0.45",
+                hatch="xx",
+                lw=0.0,
+            )
+        )
 
 
 def _bound_curves(ax, info, speeds, vertical_at=None):
     if vertical_at is not None:
         b = float(info.bound(vertical_at))
         ax.axvline(b, color="black", lw=1.8, label=f"D_r = 0: K2 = {b:.2f} (Delta = 1)")
-        ax.axvline((1 - D_R_MIN) * b, color="black", lw=1.4, ls="--", label=f"FMU stop, D_r = {D_R_MIN}: K2 = {(1 - D_R_MIN) * b:.2f}")
+        ax.axvline(
+            (1 - D_R_MIN) * b,
+            color="black",
+            lw=1.4,
+            ls="--",
+            label=f"FMU stop, D_r = {D_R_MIN}: K2 = {(1 - D_R_MIN) * b:.2f}",
+        )
         return
     u = np.linspace(min(speeds) * 0.8, max(speeds) * 1.05, 200)
     b = info.bound(u)
@@ -89,8 +104,15 @@ def _colorbar(fig, pc, ax, label):
 def _legend_below(ax, *extra):
     """The legend under the axes, where it hides no cell."""
     h, lab = ax.get_legend_handles_labels()
-    ax.legend(h + list(extra), lab + [e.get_label() for e in extra], loc="upper center",
-              bbox_to_anchor=(0.5, -0.11), ncol=2, fontsize=8, frameon=False)
+    ax.legend(
+        h + list(extra),
+        lab + [e.get_label() for e in extra],
+        loc="upper center",
+        bbox_to_anchor=(0.5, -0.11),
+        ncol=2,
+        fontsize=8,
+        frameon=False,
+    )
 
 
 def gain_maps(rows, info, out):
@@ -109,8 +131,26 @@ def gain_maps(rows, info, out):
     _hatch_stops(ax, xe, ye, stopped)
     ax.set_yscale("log")
     _bound_curves(ax, info, None, vertical_at=1.0)
-    ax.plot([0.5], [info.start["C3"]], marker="*", ms=13, color="white", mec="black", ls="none", label="default (K2 0.5, C3 1.5)")
-    ax.plot([2.0], [info.start["C3"]], marker="^", ms=9, color="white", mec="black", ls="none", label="printed (K2 2, C3 1.5)")
+    ax.plot(
+        [0.5],
+        [info.start["C3"]],
+        marker="*",
+        ms=13,
+        color="white",
+        mec="black",
+        ls="none",
+        label="default (K2 0.5, C3 1.5)",
+    )
+    ax.plot(
+        [2.0],
+        [info.start["C3"]],
+        marker="^",
+        ms=9,
+        color="white",
+        mec="black",
+        ls="none",
+        label="printed (K2 2, C3 1.5)",
+    )
     ax.set(xlabel="K2 [1/m]", ylabel="C3 [1/s]", title="steady position error at 1 m/s, paper's disturbance")
     _colorbar(fig, pc, ax, "max pos_error over 300-500 s [m]")
     _legend_below(ax, stop_patch)
@@ -140,8 +180,10 @@ def gain_maps(rows, info, out):
         _colorbar(fig, pc, ax, cb_label)
         _legend_below(ax, stop_patch)
     axes[0].set_xlim(_edges(sorted({r["K2"] for r in maps["K2xC3"]}), False)[[0, -1]])
-    fig.suptitle("Where the margin D_r stays positive: circle of 25 m radius, backstepping law, 500 s runs; "
-                 "bound from Table II at v = r = 0 (docs/paper-notes.md section 3)")
+    fig.suptitle(
+        "Where the margin D_r stays positive: circle of 25 m radius, backstepping law, 500 s runs; "
+        "bound from Table II at v = r = 0 (docs/paper-notes.md section 3)"
+    )
     fig.savefig(out / "gain_map.png", dpi=DPI)
     plt.close(fig)
     return ["gain_map.png"]
@@ -161,8 +203,11 @@ def sensitivity(rows, info, mode, law, kind="paper"):
     """Spearman rank correlation of the steady position error with each
     coefficient's relative error, over the draws with the paper's
     disturbance (where only the coefficients vary)."""
-    sub = [r for r in rows if r["group"] == "draw" and r["mode"] == mode and r["law"] == law
-           and r["dis_kind"] == kind and r["completed"]]
+    sub = [
+        r
+        for r in rows
+        if r["group"] == "draw" and r["mode"] == mode and r["law"] == law and r["dis_kind"] == kind and r["completed"]
+    ]
     if len(sub) < 3:
         return {}
     y = np.array([r["steady_pos_error_max_m"] for r in sub])
@@ -192,8 +237,20 @@ def montecarlo_figures(rows, info, out):
     water = f", a current of up to {top:.2g} m/s" if top > 0 else ""
     written = []
     for key, fname, xlabel, title, limit in [
-        ("steady_pos_error_max_m", "montecarlo_pos_error.png", "max pos_error over 300-500 s [m]", "steady position error", 0.5),
-        ("steady_heading_error_max_deg", "montecarlo_heading_error.png", "max |psi - psi_d| over 300-500 s [deg]", "steady heading error", 2.0),
+        (
+            "steady_pos_error_max_m",
+            "montecarlo_pos_error.png",
+            "max pos_error over 300-500 s [m]",
+            "steady position error",
+            0.5,
+        ),
+        (
+            "steady_heading_error_max_deg",
+            "montecarlo_heading_error.png",
+            "max |psi - psi_d| over 300-500 s [deg]",
+            "steady heading error",
+            2.0,
+        ),
     ]:
         fig, axes = plt.subplots(2, 3, figsize=(17, 8.6), constrained_layout=True, sharey=True)
         for i, mode in enumerate(("shared", "plant")):
@@ -210,8 +267,13 @@ def montecarlo_figures(rows, info, out):
                     _cdf(ax, [r[key] for r in sub], len(sub), **style)
                     values += [r[key] for r in sub if r["completed"]]
                     if kind == "paper" and (mode, law) in nominal and nominal[(mode, law)]["completed"]:
-                        ax.axvline(nominal[(mode, law)][key], color=LAW_STYLE[law]["color"], lw=1.0, ls=":",
-                                   label="nominal coefficients")
+                        ax.axvline(
+                            nominal[(mode, law)][key],
+                            color=LAW_STYLE[law]["color"],
+                            lw=1.0,
+                            ls=":",
+                            label="nominal coefficients",
+                        )
                 ax.axvline(limit, color="0.3", lw=1.2, ls="--", label=f"Table I limit, {limit:g}")
                 values = [v for v in values if v > 0] + [limit]
                 if max(values) / min(values) > 4:  # log scale only where the values span a wide range
@@ -272,13 +334,27 @@ def current_figure(draws, laws, out, note=""):
             for kind in KIND_TITLE:
                 sub = [r for r in draws if r["mode"] == mode and r["law"] == law and r["dis_kind"] == kind]
                 done = [r for r in sub if r["completed"]]
-                ax.semilogy([r["current_speed_mps"] for r in done], [max(r["steady_pos_error_max_m"], 1e-6) for r in done],
-                            KIND_MARKER[kind], color=color, ms=5, alpha=0.75, mfc="none" if kind != "paper" else color,
-                            label=f"{LAW_STYLE[law]['label']}, {KIND_TITLE[kind]}")
+                ax.semilogy(
+                    [r["current_speed_mps"] for r in done],
+                    [max(r["steady_pos_error_max_m"], 1e-6) for r in done],
+                    KIND_MARKER[kind],
+                    color=color,
+                    ms=5,
+                    alpha=0.75,
+                    mfc="none" if kind != "paper" else color,
+                    label=f"{LAW_STYLE[law]['label']}, {KIND_TITLE[kind]}",
+                )
                 stopped = [r for r in sub if not r["completed"]]
                 if stopped:
-                    ax.plot([r["current_speed_mps"] for r in stopped], [top] * len(stopped), "x", color=color, ms=9, mew=2,
-                            label=f"{LAW_STYLE[law]['label']}: stopped ({len(stopped)})")
+                    ax.plot(
+                        [r["current_speed_mps"] for r in stopped],
+                        [top] * len(stopped),
+                        "x",
+                        color=color,
+                        ms=9,
+                        mew=2,
+                        label=f"{LAW_STYLE[law]['label']}: stopped ({len(stopped)})",
+                    )
         ax.axhline(0.5, color="0.3", lw=1.2, ls="--", label="Table I limit, 0.5 m")
         ax.set_ylim(1e-4, 2 * top)
         ax.set_xlabel("speed of the current [m/s] (direction uniform in 0-360 deg)")
@@ -286,8 +362,10 @@ def current_figure(draws, laws, out, note=""):
         ax.grid(True, which="both", alpha=0.3)
     axes[0].set_ylabel("max pos_error over 300-500 s [m] (log)")
     axes[1].legend(fontsize=7.5, loc="center right")
-    fig.suptitle("Monte Carlo: the steady position error against the speed of the earth-fixed current, "
-                 "+-20 % errors on Table II's coefficients, circle, 500 s" + note)
+    fig.suptitle(
+        "Monte Carlo: the steady position error against the speed of the earth-fixed current, "
+        "+-20 % errors on Table II's coefficients, circle, 500 s" + note
+    )
     fig.savefig(out / "montecarlo_current.png", dpi=DPI)
     plt.close(fig)
     return "montecarlo_current.png"

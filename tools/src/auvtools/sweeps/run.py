@@ -78,9 +78,18 @@ DISTURBANCE_INPUTS = ["tau_dis_u", "tau_dis_v", "tau_dis_r"]
 DAMPING = ["X_u", "X_uu", "Y_v", "Y_r", "Y_vv", "Y_rr", "N_v", "N_r", "N_vv", "N_rr"]
 
 RESULT_FIELDS = [
-    "completed", "stop_reason", "stop_time_s", "end_time_s", "steps", "message",
-    "steady_pos_error_max_m", "steady_heading_error_max_deg", "peak_pos_error_m",
-    "peak_n_p_rpm", "peak_n_s_rpm", "min_D_r",
+    "completed",
+    "stop_reason",
+    "stop_time_s",
+    "end_time_s",
+    "steps",
+    "message",
+    "steady_pos_error_max_m",
+    "steady_heading_error_max_deg",
+    "peak_pos_error_m",
+    "peak_n_p_rpm",
+    "peak_n_s_rpm",
+    "min_D_r",
 ]
 
 _FMI_OK, _FMI_WARNING, _FMI_DISCARD = 0, 1, 2
@@ -264,7 +273,7 @@ def plant_start(start, delta, defaults):
 
 
 def stop_reason(message):
-    """"margin" when the FMU's message names a controller margin (D_r, or
+    """ "margin" when the FMU's message names a controller margin (D_r, or
     the denominator of eq. 6), "error" otherwise."""
     return "margin" if "D_r" in message or "denominator of eq. (6)" in message else "error"
 
@@ -287,8 +296,11 @@ def run(spec, fmu):
     start = dict(spec["start"])
     if delta and "plant_own" in m.variables:
         # The FMU's own plant coefficients: nothing to emulate per step.
-        table2 = [v.name[len("plant_"):] for v in m.md.modelVariables if v.name.startswith("plant_")
-                  and v.name != "plant_own"]
+        table2 = [
+            v.name[len("plant_") :]
+            for v in m.md.modelVariables
+            if v.name.startswith("plant_") and v.name != "plant_own"
+        ]
         start.update(plant_start(start, delta, {n: float(m.variables[n].start) for n in table2}))
         delta = {}
     dis = spec.get("disturbance")
@@ -308,8 +320,10 @@ def run(spec, fmu):
     callbacks.freeMemory = _FREE
     addLoggerProxy(ctypes.byref(callbacks))
     slave = FMU2Slave(
-        guid=m.md.guid, unzipDirectory=m.unzipdir,
-        modelIdentifier=m.md.coSimulation.modelIdentifier, instanceName=f"sweep{spec['run_id']}",
+        guid=m.md.guid,
+        unzipDirectory=m.unzipdir,
+        modelIdentifier=m.md.coSimulation.modelIdentifier,
+        instanceName=f"sweep{spec['run_id']}",
     )
     steps, refused, error, message = 0, False, None, ""
     try:
@@ -375,7 +389,9 @@ def run(spec, fmu):
         message = " ".join(messages)
     if error is not None and not message:
         message = f"{type(error).__name__}: {error}"
-    return summarize(spec, m, out[: steps + 1] if error is None else out[:0], steps, refused or error is not None, message)
+    return summarize(
+        spec, m, out[: steps + 1] if error is None else out[:0], steps, refused or error is not None, message
+    )
 
 
 def summarize(spec, m, out, steps, stopped, message):

@@ -48,7 +48,9 @@ class FmuInfo:
         self.vars = {v.name: v for v in self.md.modelVariables}
         self.start = {n: _start_value(v) for n, v in self.vars.items() if v.start is not None}
         # The coefficients of Table II, in the model description's order.
-        self.table2 = [v.name for v in self.md.modelVariables if v.causality == "parameter" and "Table II" in (v.description or "")]
+        self.table2 = [
+            v.name for v in self.md.modelVariables if v.causality == "parameter" and "Table II" in (v.description or "")
+        ]
         self.damping = [n for n in DAMPING if n in self.table2]
         self.selectors = Selectors.from_model_description(self.md)
         self.laws = controller_laws(self.vars["controller"])
@@ -99,14 +101,23 @@ def controller_laws(var):
 
 
 def _disturbance(mean, amp=(0.0, 0.0, 0.0), period=(0.0, 0.0, 0.0), phase=(0.0, 0.0, 0.0)):
-    return {"mean": [float(x) for x in mean], "amp": [float(x) for x in amp],
-            "period": [float(x) for x in period], "phase": [float(x) for x in phase]}
+    return {
+        "mean": [float(x) for x in mean],
+        "amp": [float(x) for x in amp],
+        "period": [float(x) for x in period],
+        "phase": [float(x) for x in phase],
+    }
 
 
 def _spec(run_id, start, disturbance, plant_delta, interval):
     return {
-        "run_id": int(run_id), "start": start, "disturbance": disturbance, "plant_delta": plant_delta,
-        "stop_time": STOP_TIME, "interval": float(interval), "steady_from": STEADY_FROM,
+        "run_id": int(run_id),
+        "start": start,
+        "disturbance": disturbance,
+        "plant_delta": plant_delta,
+        "stop_time": STOP_TIME,
+        "interval": float(interval),
+        "steady_from": STEADY_FROM,
     }
 
 
@@ -138,23 +149,40 @@ def gains_study(info, runs):
         for k2, c3, u in cells:
             run_id = len(specs)
             start = {
-                "scenario": info.circle, "controller": backstepping, "K2": float(k2), "C3": float(c3),
+                "scenario": info.circle,
+                "controller": backstepping,
+                "K2": float(k2),
+                "C3": float(c3),
                 # speed u: the acceleration phase ends at u, the circle of the same radius turns at u / R
-                "accel": float(u) / accel_time, "rate": math.copysign(float(u) / radius, rate0),
+                "accel": float(u) / accel_time,
+                "rate": math.copysign(float(u) / radius, rate0),
             }
             dis = _disturbance(PAPER_DISTURBANCE) if disturbed else None
             spec = _spec(run_id, start, dis, {}, GAINS_INTERVAL)
             specs.append(spec)
             mean = dis["mean"] if dis else [0.0, 0.0, 0.0]
-            rows.append({
-                "run_id": run_id, "study": "gains", "map": name, "law": "backstepping",
-                "controller": backstepping, "seed": -1, "scenario": info.circle,
-                "K2": float(k2), "C3": float(c3), "speed_mps": float(u),
-                "accel": start["accel"], "rate": start["rate"],
-                "tau_dis_u": mean[0], "tau_dis_v": mean[1], "tau_dis_r": mean[2],
-                "k2_bound": float(info.bound(u)), "k2_stop": float((1.0 - D_R_MIN) * info.bound(u)),
-                "interval_s": GAINS_INTERVAL,
-            })
+            rows.append(
+                {
+                    "run_id": run_id,
+                    "study": "gains",
+                    "map": name,
+                    "law": "backstepping",
+                    "controller": backstepping,
+                    "seed": -1,
+                    "scenario": info.circle,
+                    "K2": float(k2),
+                    "C3": float(c3),
+                    "speed_mps": float(u),
+                    "accel": start["accel"],
+                    "rate": start["rate"],
+                    "tau_dis_u": mean[0],
+                    "tau_dis_v": mean[1],
+                    "tau_dis_r": mean[2],
+                    "k2_bound": float(info.bound(u)),
+                    "k2_stop": float((1.0 - D_R_MIN) * info.bound(u)),
+                    "interval_s": GAINS_INTERVAL,
+                }
+            )
     return specs, rows
 
 
@@ -229,8 +257,16 @@ def montecarlo_study(info, runs, seed, max_current=MAX_CURRENT):
                 spec = _spec(run_id, start, dis, delta, interval)
                 specs.append(spec)
                 row = {
-                    "run_id": run_id, "study": "montecarlo", "group": group, "mode": mode, "law": law,
-                    "controller": value, "seed": run_seed, "draw": j, "scenario": info.circle, "dis_kind": kind,
+                    "run_id": run_id,
+                    "study": "montecarlo",
+                    "group": group,
+                    "mode": mode,
+                    "law": law,
+                    "controller": value,
+                    "seed": run_seed,
+                    "draw": j,
+                    "scenario": info.circle,
+                    "dis_kind": kind,
                 }
                 for key in ("mean", "amp", "period", "phase"):
                     for axis, x in zip("uvr", dis[key]):
@@ -269,14 +305,30 @@ def robustness_study(info, runs, seed, max_current=MAX_CURRENT):
         for path, scenario in paths:
             for law, value in laws:
                 run_id = len(specs)
-                start = {"scenario": scenario, "controller": value, "start_on_reference": False,
-                         "x0": PATH_START[path] - eps, "y0": float(dy), "psi0": math.radians(float(dpsi))}
+                start = {
+                    "scenario": scenario,
+                    "controller": value,
+                    "start_on_reference": False,
+                    "x0": PATH_START[path] - eps,
+                    "y0": float(dy),
+                    "psi0": math.radians(float(dpsi)),
+                }
                 if has_current:
                     start.update(zip(CURRENT_INPUTS, current))
                 specs.append(_spec(run_id, start, dis, delta, MISMATCH_INTERVAL))
-                row = {"run_id": run_id, "study": "robustness", "path": path, "law": law, "controller": value,
-                       "seed": seed_j, "draw": j, "scenario": scenario, "dis_kind": kind,
-                       "start_offset_m": float(dy), "start_heading_deg": float(dpsi)}
+                row = {
+                    "run_id": run_id,
+                    "study": "robustness",
+                    "path": path,
+                    "law": law,
+                    "controller": value,
+                    "seed": seed_j,
+                    "draw": j,
+                    "scenario": scenario,
+                    "dis_kind": kind,
+                    "start_offset_m": float(dy),
+                    "start_heading_deg": float(dpsi),
+                }
                 for key in ("mean", "amp", "period", "phase"):
                     for axis, x in zip("uvr", dis[key]):
                         row[f"dis_{key}_{axis}"] = x
