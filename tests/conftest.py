@@ -1,10 +1,7 @@
-"""Session fixtures: the packaged FMU and the core's own reference runs.
-Puts tools/ on the import path, for the support package `auvfmu` and the
-tools under test."""
+"""Session fixtures: the packaged FMU and the core's own reference runs."""
 
 import pathlib
 import subprocess
-import sys
 
 import numpy as np
 import pytest
@@ -15,7 +12,6 @@ ROOT = pathlib.Path(__file__).resolve().parent.parent
 FMU = ROOT / "dist" / "AuvTracking.fmu"
 MISSION = ROOT / "dist" / "AuvMission.fmu"
 FMU3 = ROOT / "dist" / "AuvTracking-fmi3.fmu"
-sys.path.insert(0, str(ROOT / "tools"))
 
 
 @pytest.fixture(scope="session")
@@ -48,7 +44,11 @@ def start_x(fmu_path):
     parameters: the transformed point on the reference, x = -eps = -m23 / m22
     (eq. 10) with m23 = m xg - Y_rdot and m22 = m - Y_vdot (eq. 2), from the
     model description's start values (1.04 / 73.84 = 1/71 m)."""
-    start = {v.name: float(v.start) for v in read_model_description(fmu_path).modelVariables if v.name in ("m", "xg", "Y_rdot", "Y_vdot")}
+    start = {
+        v.name: float(v.start)
+        for v in read_model_description(fmu_path).modelVariables
+        if v.name in ("m", "xg", "Y_rdot", "Y_vdot")
+    }
     return -((start["m"] * start["xg"] - start["Y_rdot"]) / (start["m"] - start["Y_vdot"]))
 
 
@@ -90,7 +90,7 @@ def vehicle_leak_defines():
     """The vehicle's number of states and the value references the leak
     hosts (tests/leak/host.c, host3.c) are compiled with as -D options, by
     name from the committed model description."""
-    from auvfmu.fmi import N_STATES, SELECTOR_VALUES, VR
+    from auvtools.fmi.fmi2 import N_STATES, SELECTOR_VALUES, VR
 
     return {
         "NX": N_STATES,
@@ -119,10 +119,22 @@ def valgrind_cycles(tmp_path):
         exe = tmp_path / pathlib.Path(source).stem
         options = [f"-D{k}={v}" for k, v in defines.items()]
         source_path = ROOT / "tests" / "leak" / source
-        subprocess.run(["gcc", "-O1", "-g", "-Wall", *cflags, *options, "-o", str(exe), str(source_path), "-ldl", "-lm"], check=True)
+        subprocess.run(
+            ["gcc", "-O1", "-g", "-Wall", *cflags, *options, "-o", str(exe), str(source_path), "-ldl", "-lm"],
+            check=True,
+        )
         p = subprocess.run(
-            ["valgrind", "--leak-check=full", "--show-leak-kinds=definite,indirect", "--errors-for-leak-kinds=definite,indirect",
-             "--error-exitcode=2", str(exe), str(lib), "1000", token],
+            [
+                "valgrind",
+                "--leak-check=full",
+                "--show-leak-kinds=definite,indirect",
+                "--errors-for-leak-kinds=definite,indirect",
+                "--error-exitcode=2",
+                str(exe),
+                str(lib),
+                "1000",
+                token,
+            ],
             capture_output=True,
             text=True,
         )
