@@ -65,6 +65,7 @@ check: apt-deps web/node_modules/.installed venv
 	cd web && node_modules/.bin/biome ci --colors=off js tests *.mjs
 	$(VENV)/bin/ruff check tools tests
 	$(VENV)/bin/ruff format --check tools tests
+	$(VPY) -m auvtools.guard .
 
 # Needs dist/AuvTracking.fmu for fmu/tests/fmi_import.rs.
 rust-test: fmu

@@ -23,7 +23,9 @@ from auvtools.paths import ROOT
 
 
 def core_rate():
-    """The core's own figures: `step_ns`, `run_ms`, `steps_per_second`."""
+    """The core's own figures: `step_ns`, `run_ms`, `steps_per_second`, ...;
+    a line that starts with a bare name (`sample_ns circle=21.7 ...`) gives
+    keys prefixed with it (`sample_ns_circle`)."""
     out = subprocess.run(
         ["cargo", "run", "-q", "--release", "-p", "auv-core", "--example", "core_rate"],
         cwd=ROOT,
@@ -31,7 +33,14 @@ def core_rate():
         capture_output=True,
         text=True,
     ).stdout
-    return {k: float(v) for k, v in (kv.split("=") for kv in out.split())}
+    figures = {}
+    for line in out.splitlines():
+        words = line.split()
+        prefix = f"{words.pop(0)}_" if words and "=" not in words[0] else ""
+        for kv in words:
+            k, v = kv.split("=")
+            figures[prefix + k] = float(v)
+    return figures
 
 
 def c_host_dostep_ns(fmu, fmu3=None):
@@ -55,7 +64,14 @@ def c_host_dostep_ns(fmu, fmu3=None):
         ["cc", "-O2", "-o", str(exe), str(pathlib.Path(__file__).with_name("bench_dostep.c")), "-ldl"], check=True
     )
     out = subprocess.run([str(exe), str(lib), *ids], check=True, capture_output=True, text=True).stdout
-    return {k: float(v) for k, v in (kv.split("=") for kv in out.split())}
+    figures = {}
+    for line in out.splitlines():
+        words = line.split()
+        prefix = f"{words.pop(0)}_" if words and "=" not in words[0] else ""
+        for kv in words:
+            k, v = kv.split("=")
+            figures[prefix + k] = float(v)
+    return figures
 
 
 def me_rates():
@@ -69,7 +85,14 @@ def me_rates():
         capture_output=True,
         text=True,
     ).stdout
-    return {k: float(v) for k, v in (kv.split("=") for kv in out.split())}
+    figures = {}
+    for line in out.splitlines():
+        words = line.split()
+        prefix = f"{words.pop(0)}_" if words and "=" not in words[0] else ""
+        for kv in words:
+            k, v = kv.split("=")
+            figures[prefix + k] = float(v)
+    return figures
 
 
 def fmpy_derivative_rate(fmu, n=200_000):
