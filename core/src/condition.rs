@@ -11,7 +11,8 @@
 use crate::controller::eq6;
 use crate::error::ParamError;
 use crate::params::Coefficients;
-use crate::reference::{PathFrame, Reference};
+use crate::reference::frame::PathFrame;
+use crate::reference::sample::Reference;
 
 /// The strictly positive constants `eps1..eps4` of Condition 1.
 #[derive(Clone, Copy, Debug, PartialEq)]

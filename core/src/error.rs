@@ -164,7 +164,7 @@ impl fmt::Display for ControlError {
                  where a straight reference has both within {:e}: the reference is too \
                  slow for this vehicle",
                 Num(threshold),
-                crate::controller::DELTA_NUM_ROUNDING,
+                crate::controller::rounding::DELTA_NUM_ROUNDING,
             ),
             ControlError::NonFinite { quantity, t } => {
                 write!(f, "{quantity} is not finite at t = {t:.3} s")

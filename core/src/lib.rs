@@ -12,10 +12,8 @@ pub mod observer;
 pub mod params;
 pub mod plant;
 pub mod reference;
-mod reference_params;
 pub mod sim;
 pub mod thruster;
-pub mod waypoints;
 
 pub use controller::{ControlTerms, Controller, Gains};
 pub use current::Current;
@@ -23,8 +21,14 @@ pub use error::{ControlError, Margin, ParamError, ParamSpec, SimError};
 pub use observer::ObserverGains;
 pub use params::{Coefficients, VehicleParams};
 pub use plant::Plant;
-pub use reference::{PathFrame, PathSample, Preset, Reference, Shape, Taylor, Trajectory, PRESETS};
-pub use reference_params::TrajectoryParam;
+pub use reference::frame::PathFrame;
+pub use reference::params::TrajectoryParam;
+pub use reference::presets::{Preset, PRESETS};
+pub use reference::sample::{PathSample, Reference};
+pub use reference::taylor::Taylor;
+pub use reference::trajectory::{Shape, Trajectory};
+/// The waypoint missions, at their old path (`auv_core::waypoints`).
+pub use reference::waypoints;
+pub use reference::waypoints::mission::Waypoints;
 pub use sim::{ControlMode, Outputs, Scenario, Simulation, Snapshot};
 pub use thruster::Thrusters;
-pub use waypoints::Waypoints;

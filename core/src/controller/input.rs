@@ -5,7 +5,7 @@
 
 use nalgebra::Vector3;
 
-use crate::reference::PathFrame;
+use crate::reference::frame::PathFrame;
 
 use super::gains::Gains;
 use super::vehicle::VehicleConstants;

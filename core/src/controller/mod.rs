@@ -13,7 +13,7 @@ use nalgebra::Vector3;
 
 use crate::error::{ControlError, ParamError};
 use crate::params::Coefficients;
-use crate::reference::PathFrame;
+use crate::reference::frame::PathFrame;
 
 mod affine;
 mod angle;
@@ -23,6 +23,7 @@ mod gains;
 mod input;
 mod law;
 mod rates;
+pub(crate) mod rounding;
 mod terms;
 mod transform;
 mod vehicle;
@@ -30,12 +31,12 @@ mod virtual_controls;
 
 pub use angle::wrap_angle;
 use desired::eq6_trig;
-pub use desired::{DELTA_NUM_ROUNDING, STRAIGHT_DELTA};
 pub use gains::Gains;
 pub use input::Compensation;
 use input::Context;
 pub(crate) use input::Input;
 use law::law;
+pub use rounding::{DELTA_NUM_ROUNDING, STRAIGHT_DELTA};
 pub use terms::ControlTerms;
 use transform::path_errors_trig;
 use vehicle::VehicleConstants;
@@ -211,13 +212,14 @@ pub fn primary_controls(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::reference::Reference;
+    use crate::reference::sample::Reference;
+    use crate::reference::trajectory::Trajectory;
 
     /// Coefficients changed after `new` are used as they are.
     #[test]
     fn changed_coefficients_take_effect() {
         let c = crate::VehicleParams::JUBILEE.validate().unwrap();
-        let f = PathFrame::from_sample(&crate::Trajectory::SINUSOID.sample(80.0));
+        let f = PathFrame::from_sample(&Trajectory::SINUSOID.sample(80.0));
         let (eta, nu) = (Vector3::new(60.0, 1.0, 0.2), Vector3::new(0.9, 0.05, -0.01));
         let mut ctrl = Controller::new(c, Gains::DEFAULT).unwrap();
         let light = Coefficients {

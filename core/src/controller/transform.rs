@@ -2,7 +2,7 @@
 //! eqs. (9)-(11), and the path-frame errors of the transformed point
 //! (eq. 13).
 
-use crate::reference::PathFrame;
+use crate::reference::frame::PathFrame;
 
 use super::angle::wrap_angle;
 use super::input::{Context, Input};

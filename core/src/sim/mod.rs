@@ -13,9 +13,11 @@ pub use crate::error::SimError;
 use crate::error::{ControlError, ParamError};
 use crate::observer::{sway_fade, water_fade};
 use crate::plant::Plant;
-use crate::reference::{PathFrame, PathSample, Reference, Shape};
+use crate::reference::frame::PathFrame;
+use crate::reference::sample::{PathSample, Reference};
+use crate::reference::trajectory::{Shape, Trajectory};
+use crate::reference::waypoints::mission::Waypoints;
 use crate::thruster::Allocation;
-use crate::waypoints::Waypoints;
 
 mod metrics;
 mod outputs;
@@ -120,13 +122,13 @@ impl Simulation {
 
     /// A simulation of `scenario` tracking the waypoint `mission` instead
     /// of `scenario.trajectory` (docs/waypoints.md): that of
-    /// `scenario` with the trajectory [`Trajectory::waypoints`](crate::Trajectory::waypoints).
+    /// `scenario` with the trajectory [`Trajectory::waypoints`].
     /// Without `scenario.initial` the vehicle starts at rest on the first
     /// leg, heading along it, with the transformed point of eq. (10) on the
     /// first waypoint (so does any scenario whose shape is a mission).
     pub fn with_waypoints(scenario: Scenario, mission: Waypoints) -> Result<Self, ParamError> {
         Self::build(Scenario {
-            trajectory: crate::Trajectory::waypoints(mission),
+            trajectory: Trajectory::waypoints(mission),
             ..scenario
         })
     }

@@ -6,7 +6,7 @@ use crate::current::Current;
 use crate::error::ParamError;
 use crate::observer::ObserverGains;
 use crate::params::VehicleParams;
-use crate::reference::Trajectory;
+use crate::reference::trajectory::Trajectory;
 use crate::thruster::Thrusters;
 
 /// Who sets the thrust.

@@ -6,7 +6,8 @@ use crate::controller::Gains;
 use crate::current::Current as OceanCurrent;
 use crate::error::ParamError;
 use crate::observer::ObserverGains;
-use crate::reference::{Shape, Taylor};
+use crate::reference::taylor::Taylor;
+use crate::reference::trajectory::Shape;
 use crate::thruster::Thrusters;
 
 use super::scenario::{all_finite, finite, DISTURBANCE_NAMES};

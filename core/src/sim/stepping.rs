@@ -3,7 +3,7 @@
 
 use crate::error::{ControlError, ParamError, SimError};
 use crate::integrator::{rk4_from_first_stage, Rhs};
-use crate::reference::PathFrame;
+use crate::reference::frame::PathFrame;
 
 use super::scenario::finite;
 use super::{Kept, Outputs, Simulation, State, MAX_STEPS, STATE_LEN};

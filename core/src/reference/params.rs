@@ -3,8 +3,10 @@
 //! list for the vehicle's FMU and the mission's.
 
 use crate::error::{ParamError, ParamSpec};
-use crate::reference::{Preset, Shape, Trajectory};
-use crate::waypoints::{
+
+use super::presets::Preset;
+use super::trajectory::{Shape, Trajectory};
+use super::waypoints::mission::{
     Waypoints, DEFAULT_CRUISE_SPEED, MAX_CRUISE_SPEED, MAX_TURN_RADIUS, MIN_CRUISE_SPEED,
 };
 
@@ -129,7 +131,6 @@ impl Trajectory {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::waypoints::Waypoints;
 
     #[test]
     fn start_values_are_the_defaults_and_within_their_bounds() {

@@ -1,7 +1,9 @@
 //! Missions to become presets: a lawnmower survey and a zigzag
 //! (docs/waypoints.md, "Missions").
 
-use super::{blend, Waypoints, DEFAULT_CRUISE_SPEED};
+use super::blend;
+use super::mission::{Waypoints, CUT_MARGIN, DEFAULT_CRUISE_SPEED};
+use super::turn::default_turn_radius;
 
 /// Length of each survey line at the cruise speed, m.
 pub const SURVEY_LINE: f64 = 100.0;
@@ -21,9 +23,8 @@ impl Waypoints {
     /// cut-back (9.43 m: the 20 m between the lines hold two). After the
     /// last line it goes on west.
     pub fn survey() -> Self {
-        let radius = super::default_turn_radius(DEFAULT_CRUISE_SPEED).expect("1 m/s is in range");
-        let c =
-            radius * blend::shape(core::f64::consts::FRAC_PI_2).kappa * (1.0 + super::CUT_MARGIN);
+        let radius = default_turn_radius(DEFAULT_CRUISE_SPEED).expect("1 m/s is in range");
+        let c = radius * blend::shape(core::f64::consts::FRAC_PI_2).kappa * (1.0 + CUT_MARGIN);
         let (west, east) = (-c, SURVEY_LINE + c);
         let mut points = [[0.0; 2]; 2 * SURVEY_LINES];
         for i in 0..SURVEY_LINES {

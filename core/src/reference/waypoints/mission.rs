@@ -1,6 +1,6 @@
-//! Waypoint missions: 2 to 64 waypoints in the plane turned into a
-//! reference that is C3 in time, straight between the turns
-//! (docs/waypoints.md).
+//! A waypoint mission, [`Waypoints`]: its limits, its construction from
+//! the points (legs, corners, the timeline of its pieces) and its
+//! sampling as a [`Reference`] that is C3 in time (docs/waypoints.md).
 //!
 //! The reference starts from rest at the first waypoint with the paper's
 //! acceleration (0.02 m/s²), eased into the cruise speed so that the jerk
@@ -10,19 +10,14 @@
 //! curvature never exceeds `1/R` (docs/waypoints.md). After the last waypoint it
 //! goes on straight along the last leg at `U`.
 
-mod blend;
-mod presets;
-#[cfg(feature = "std")]
-pub mod text;
-mod turn;
-
-pub use presets::{SURVEY_LINE, SURVEY_LINES, SURVEY_SPACING};
-
-pub use turn::{default_turn_radius, smallest_radius, SteadyTurn, TURN_THRUST_SHARE};
-
 use crate::error::ParamError;
-use crate::reference::{PathFrame, PathSample, Reference};
-use blend::{Septic, Timed};
+use crate::params::VehicleParams;
+use crate::reference::frame::PathFrame;
+use crate::reference::sample::{PathSample, Reference};
+use crate::thruster::Thrusters;
+
+use super::blend::{self, Septic, Timed};
+use super::turn::{default_turn_radius, smallest_radius};
 
 /// Most waypoints a mission takes.
 pub const MAX_WAYPOINTS: usize = 64;
@@ -61,7 +56,7 @@ const EASE: f64 = 0.4;
 /// that of a 90 deg turn instead of growing as the blend shortens.
 const MIN_CUT: f64 = 0.5;
 /// The cut-back is made this much larger than the curvature bound needs.
-const CUT_MARGIN: f64 = 1e-6;
+pub(super) const CUT_MARGIN: f64 = 1e-6;
 
 /// A waypoint mission as a time-parametrized [`Reference`]. `Copy`, no
 /// allocation: fixed arrays sized for [`MAX_WAYPOINTS`].
@@ -145,8 +140,8 @@ impl Waypoints {
                 if !(MIN_TURN_RADIUS..=MAX_TURN_RADIUS).contains(&r) {
                     return Err(ParamError::new("turn_radius", r, "must be in [1, 1000] m"));
                 }
-                let vehicle = crate::params::VehicleParams::JUBILEE;
-                let th = crate::thruster::Thrusters::JUBILEE;
+                let vehicle = VehicleParams::JUBILEE;
+                let th = Thrusters::JUBILEE;
                 if r < smallest_radius(&vehicle, &th, speed, 1.0)? {
                     return Err(ParamError::new(
                         "turn_radius",
@@ -279,7 +274,7 @@ impl Waypoints {
 
     /// Distance the start from rest takes to reach `speed` (m/s), m:
     /// `0.696 U² / a` (34.8 m at 1 m/s).
-    fn start_distance_at(speed: f64) -> f64 {
+    pub(super) fn start_distance_at(speed: f64) -> f64 {
         let (t1, tb) = (RAMP * speed / ACCEL, EASE * speed / ACCEL);
         0.5 * ACCEL * t1 * t1 + ACCEL * t1 * tb + 0.35 * ACCEL * tb * tb
     }

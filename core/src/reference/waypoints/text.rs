@@ -3,41 +3,27 @@
 //! position of the first thing wrong named in the refusal. Needs `std`
 //! (the text and the points are allocated).
 
-use super::MAX_WAYPOINTS;
-use crate::reference::PRESETS;
+use super::mission::MAX_WAYPOINTS;
 
-/// The FMUs' values of `scenario` that every FMU of the project has, as
-/// (name, value, description): the presets ([`PRESETS`]) numbered from 1,
-/// then `waypoints`, the mission of the String parameter `waypoints`.
-pub const SCENARIO_ITEMS: [(&str, i32, &str); PRESETS.len() + 1] = {
-    let mut items = [("", 0, ""); PRESETS.len() + 1];
-    let mut i = 0;
-    while i < PRESETS.len() {
-        items[i] = (PRESETS[i].name, i as i32 + 1, PRESETS[i].description);
-        i += 1;
-    }
-    items[i] = (
-        "waypoints",
-        i as i32 + 1,
-        "waypoint mission through the points of the String parameter waypoints, \
-         at cruise_speed on turn_radius",
-    );
-    items
-};
+/// The numbering of the FMUs' `scenario`, kept at this path for the FMUs;
+/// it is defined with the presets it numbers.
+pub use crate::reference::presets::SCENARIO_ITEMS;
 
 /// Longest text accepted, bytes (64 points of two 17-digit numbers fit
 /// three times over); an FMU's serialized state reserves this much.
 pub const MAX_TEXT: usize = 8192;
 
-/// The start value: the survey's waypoints ([`crate::Waypoints::survey`],
-/// its numbers in full; a test checks that they are the core's).
+/// The start value: the survey's waypoints
+/// ([`Waypoints::survey`](super::mission::Waypoints::survey), its numbers
+/// in full; a test checks that they are the core's).
 pub const SURVEY_TEXT: &str = "-34.8, 0; 109.42876039924323, 0; 109.42876039924323, 20; \
     -9.428760399243224, 20; -9.428760399243224, 40; 109.42876039924323, 40; \
     109.42876039924323, 60; -9.428760399243224, 60; -9.428760399243224, 80; \
     109.42876039924323, 80; 109.42876039924323, 100; 0, 100";
 
 /// The points of `text`, at most [`MAX_WAYPOINTS`] (whether there are at
-/// least two is the core's check, [`crate::Waypoints::new`]), or why not:
+/// least two is the core's check,
+/// [`Waypoints::new`](super::mission::Waypoints::new)), or why not:
 /// `"waypoints refused at character 9 (point 2): \"x\" is not a number"`
 /// (characters counted from 0). Points are separated by `;`, the two
 /// coordinates of a point by `,`; spaces around either are allowed, and a
@@ -118,7 +104,10 @@ mod tests {
     #[test]
     fn the_start_value_is_the_cores_survey() {
         let points = parse(SURVEY_TEXT).unwrap();
-        assert_eq!(points, crate::Waypoints::survey().points());
+        assert_eq!(
+            points,
+            crate::reference::waypoints::mission::Waypoints::survey().points()
+        );
     }
 
     #[test]
