@@ -4,7 +4,8 @@
 use crate::error::{ControlError, SimError};
 use crate::thruster::RATED_THRUST;
 
-use super::{ControlMode, Simulation};
+use super::scenario::ControlMode;
+use super::simulation::Simulation;
 
 /// Table I's allowable error in linear displacements, m: the bound of
 /// [`RunMetrics::enter_time`].

@@ -1,4 +1,11 @@
-//! The outputs of a simulation at one instant, as the paper plots them.
+//! The outputs of a simulation at one instant, as the paper plots them:
+//! [`Outputs`], their public names ([`Outputs::FIELDS`]), and
+//! [`Simulation::outputs`], which reads them off the closed loop.
+
+use crate::error::SimError;
+
+use super::scenario::ControlMode;
+use super::simulation::Simulation;
 
 /// Every quantity the paper plots, at one instant.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -147,5 +154,65 @@ impl Outputs {
             self.rbar_d,
             if self.saturated { 1.0 } else { 0.0 },
         ]
+    }
+}
+
+impl Simulation {
+    /// The outputs at the current time and state.
+    pub fn outputs(&self) -> Result<Outputs, SimError> {
+        let t = self.time();
+        let x = &self.x;
+        let fresh;
+        let e = match self.kept_at(t) {
+            Some(kept) => kept.as_ref().map_err(|e| *e)?,
+            None => {
+                fresh = self.eval(t, &self.frame(t), x)?;
+                &fresh
+            }
+        };
+        let [x_e, y_e, heading_error, psi_e] = e.errors;
+        let [d_r, delta_den] = e.margins;
+        let (sp, cp) = libm::sincos(x[2]);
+        let nu_c = crate::current::body(self.current_earth, sp, cp);
+        Ok(Outputs {
+            t,
+            x: x[0],
+            y: x[1],
+            psi: x[2],
+            u: x[3],
+            v: x[4],
+            r: x[5],
+            x_d: e.reference[0],
+            y_d: e.reference[1],
+            psi_d: e.reference[2],
+            ubar_d: e.reference[3],
+            rbar_d: e.reference[4],
+            x_e,
+            y_e,
+            psi_e,
+            heading_error,
+            pos_error: libm::hypot(x_e, y_e),
+            tau_u: e.alloc.tau_u,
+            tau_r: e.alloc.tau_r,
+            n_p: e.alloc.n_p,
+            n_s: e.alloc.n_s,
+            saturated: e.alloc.saturated,
+            delta: x[6],
+            d_r,
+            delta_den,
+            tau_dis_hat: e.tau_hat,
+            u_r: x[3] - nu_c[0],
+            v_r: x[4] - nu_c[1],
+            crab_angle: if x[3] == 0.0 && x[4] == 0.0 {
+                0.0
+            } else {
+                libm::atan2(x[4], x[3])
+            },
+            current_hat: if self.scenario.mode == ControlMode::Compensated {
+                crate::current::clamped([x[13], x[14]])
+            } else {
+                [0.0; 2]
+            },
+        })
     }
 }

@@ -10,8 +10,10 @@ use crate::reference::taylor::Taylor;
 use crate::reference::trajectory::Shape;
 use crate::thruster::Thrusters;
 
+use super::evaluation::Kept;
 use super::scenario::{all_finite, finite, DISTURBANCE_NAMES};
-use super::{Kept, Simulation, State, STATE_NAMES};
+use super::simulation::Simulation;
+use super::state::{State, STATE_NAMES};
 
 /// The clock and state of a [`Simulation`]: time is
 /// `t_offset + steps * step`.
@@ -124,7 +126,7 @@ impl Simulation {
     }
 
     /// Sets the open-loop surge force (N) and yaw moment (N m) used in
-    /// [`ControlMode::OpenLoop`](super::ControlMode::OpenLoop).
+    /// [`ControlMode::OpenLoop`](super::scenario::ControlMode::OpenLoop).
     pub fn set_open_loop(&mut self, tau_u: f64, tau_r: f64) -> Result<(), ParamError> {
         let open_loop = [tau_u, tau_r];
         all_finite(["tau_u_in", "tau_r_in"], open_loop)?;

@@ -5,8 +5,15 @@ use crate::error::{ControlError, ParamError, SimError};
 use crate::integrator::{rk4_from_first_stage, Rhs};
 use crate::reference::frame::PathFrame;
 
+use super::evaluation::Kept;
+use super::outputs::Outputs;
 use super::scenario::finite;
-use super::{Kept, Outputs, Simulation, State, MAX_STEPS, STATE_LEN};
+use super::simulation::Simulation;
+use super::state::{State, STATE_LEN};
+
+/// Most RK4 steps one call of [`Simulation::advance`] or one scenario may
+/// take (10⁸, about a minute of computing); more is refused, not run.
+pub const MAX_STEPS: f64 = 1e8;
 
 /// The closed loop as the right-hand side of the RK4 stages after the
 /// first, with the reference sampled at their times.
