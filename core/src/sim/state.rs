@@ -6,10 +6,15 @@ use nalgebra::SVector;
 /// Number of closed-loop states.
 pub const STATE_LEN: usize = 15;
 
-/// Closed-loop state `[x, y, psi, u, v, r, delta, z_u, z_v, z_r]` (m, m,
-/// rad, m/s, m/s, rad/s, rad, N, N, N m): the plant, the law's `delta`
-/// (eq. 6) and the disturbance observer of the compensated law (C2; zero
-/// and constant for the other modes).
+/// Closed-loop state, all 15 entries ([`STATE_NAMES`]):
+/// `[x, y, psi, u, v, r, delta, z_u, z_v, z_r, b_u, b_v, b_r, c_x, c_y]`
+/// (m, m, rad, m/s, m/s, rad/s, rad, N, N, N m, N, N, N m, m/s, m/s): the
+/// plant's pose and velocity (eqs. 1-2), the law's `delta` (eq. 6), the
+/// disturbance observer of the compensated law (C2), and its extension
+/// (C10-C11): the integral part `b` of the estimate and the estimated
+/// earth-fixed current `c_hat`. The observer's entries are zero and
+/// constant for the other modes, its extension's also while the extension
+/// is off.
 pub type State = SVector<f64, STATE_LEN>;
 
 /// Names of the entries of [`State`].

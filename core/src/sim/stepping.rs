@@ -37,7 +37,7 @@ impl Rhs<STATE_LEN> for Stages<'_> {
             fresh = self.sim.frame(t);
             &fresh
         };
-        self.sim.closed_loop(t, frame, x, false).map(|l| l.x_dot)
+        self.sim.stage(t, frame, x)
     }
 }
 
