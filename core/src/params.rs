@@ -348,6 +348,15 @@ impl VehicleParams {
             return Err(ParamError::new("Iz", self.iz, "inertia must be positive"));
         }
         let c = self.coefficients_unchecked();
+        self.check_inertia(&c)?;
+        self.check_drag()?;
+        Ok(c)
+    }
+
+    /// The inertia part of [`VehicleParams::validate`]: `m11`, `m22`,
+    /// `m33` of the derived coefficients `c` positive and the sway-yaw
+    /// block not singular.
+    fn check_inertia(&self, c: &Coefficients) -> Result<(), ParamError> {
         let positive = [
             (
                 "X_udot",
@@ -380,6 +389,12 @@ impl VehicleParams {
                 "sway-yaw inertia m22 m33 - m23 m32 must be positive (M singular or indefinite)",
             ));
         }
+        Ok(())
+    }
+
+    /// The drag part of [`VehicleParams::validate`]: every drag
+    /// coefficient dissipative (SNAME signs).
+    fn check_drag(&self) -> Result<(), ParamError> {
         let dissipative = [
             (
                 "X_u",
@@ -423,7 +438,7 @@ impl VehicleParams {
                 return Err(ParamError::new(name, value, reason));
             }
         }
-        Ok(c)
+        Ok(())
     }
 
     /// Derived coefficients (eq. 2, docs/paper-notes.md section 1) without

@@ -2,8 +2,9 @@
 //! run goes, so that no trajectory is stored ([`run_metrics`]).
 
 use crate::error::{ControlError, SimError};
-use crate::thruster::RATED_THRUST;
+use crate::thruster::{Thrusters, RATED_THRUST};
 
+use super::outputs::Outputs;
 use super::scenario::ControlMode;
 use super::simulation::Simulation;
 
@@ -123,33 +124,11 @@ pub fn run_metrics(
     } else {
         sim.scenario().step
     };
-    let mut m = RunMetrics {
-        stop_reason: StopReason::Completed,
-        stop_time: f64::NAN,
-        error: None,
-        steady_pos_error_max: f64::NAN,
-        steady_heading_error_max: f64::NAN,
-        peak_pos_error: 0.0,
-        peak_thrust: 0.0,
-        peak_n: [0.0; 2],
-        steady_thrust_max: f64::NAN,
-        enter_time: f64::NAN,
-        steady_current_estimate_error_max: f64::NAN,
-        time_over_rating: 0.0,
-        min_d_r: f64::NAN,
-        final_leg: sim.leg(),
-    };
+    let mut m = RunMetrics::before(sim.leg());
     let t0 = sim.time();
-    let stop = |m: &mut RunMetrics, t: f64, e: SimError| {
-        m.stop_reason = StopReason::of(&e);
-        m.stop_time = t;
-        m.error = Some(e);
-    };
     let compensated = sim.scenario().mode == ControlMode::Compensated;
-    let current = sim.scenario().current.earth();
-    let (steady_from, steady_to) = sampling.steady;
-    let from = steady_from - 1e-9 * libm::fmax(1.0, libm::fabs(steady_from));
-    let to = steady_to + 1e-9 * libm::fmax(1.0, libm::fabs(steady_to));
+    let current = compensated.then(|| sim.scenario().current.earth());
+    let window = Window::new(sampling.steady, current);
     let n = libm::round((sampling.stop_time - t0) / h).max(0.0) as u64;
     let mut i = 0u64;
     loop {
@@ -158,34 +137,11 @@ pub fn run_metrics(
         let o = match sim.outputs() {
             Ok(o) => o,
             Err(e) => {
-                stop(&mut m, t, e);
+                m.stop(t, e);
                 break;
             }
         };
-        let (n_p, n_s) = (libm::fabs(o.n_p), libm::fabs(o.n_s));
-        let thrust = libm::fmax(libm::fabs(th.thrust(o.n_p)), libm::fabs(th.thrust(o.n_s)));
-        m.peak_thrust = libm::fmax(m.peak_thrust, thrust);
-        m.peak_n = [libm::fmax(m.peak_n[0], n_p), libm::fmax(m.peak_n[1], n_s)];
-        m.peak_pos_error = libm::fmax(m.peak_pos_error, o.pos_error);
-        m.min_d_r = libm::fmin(m.min_d_r, o.d_r);
-        if o.pos_error > POS_LIMIT {
-            m.enter_time = f64::NAN;
-        } else if m.enter_time.is_nan() {
-            m.enter_time = t;
-        }
-        if t >= from && t <= to {
-            m.steady_pos_error_max = libm::fmax(m.steady_pos_error_max, o.pos_error);
-            m.steady_heading_error_max = libm::fmax(
-                m.steady_heading_error_max,
-                libm::fabs(o.heading_error).to_degrees(),
-            );
-            m.steady_thrust_max = libm::fmax(m.steady_thrust_max, thrust);
-            if compensated {
-                let e = libm::hypot(o.current_hat[0] - current[0], o.current_hat[1] - current[1]);
-                m.steady_current_estimate_error_max =
-                    libm::fmax(m.steady_current_estimate_error_max, e);
-            }
-        }
+        let thrust = m.take(&o, t, &th, &window);
         if i == n {
             break;
         }
@@ -200,7 +156,7 @@ pub fn run_metrics(
                 break;
             }
             Err(e) => {
-                stop(&mut m, t, e);
+                m.stop(t, e);
                 break;
             }
         }
@@ -210,13 +166,94 @@ pub fn run_metrics(
             sim.step()
         };
         if let Err(e) = taken {
-            stop(&mut m, t, e);
+            m.stop(t, e);
             break;
         }
         i += 1;
     }
     m.final_leg = sim.leg();
     m
+}
+
+/// The steady window of a run as the metrics test it, s, and the true
+/// current (m/s, earth frame) when the compensated law estimates it.
+struct Window {
+    from: f64,
+    to: f64,
+    current: Option<[f64; 2]>,
+}
+
+impl Window {
+    /// The window `(from, to)` (s), widened by a relative 1e-9 so that a
+    /// communication point on its edge is inside, with the `current`.
+    fn new((steady_from, steady_to): (f64, f64), current: Option<[f64; 2]>) -> Self {
+        Self {
+            from: steady_from - 1e-9 * libm::fmax(1.0, libm::fabs(steady_from)),
+            to: steady_to + 1e-9 * libm::fmax(1.0, libm::fabs(steady_to)),
+            current,
+        }
+    }
+}
+
+impl RunMetrics {
+    /// The metrics before the first communication point, on waypoint leg
+    /// `leg`.
+    fn before(leg: usize) -> Self {
+        Self {
+            stop_reason: StopReason::Completed,
+            stop_time: f64::NAN,
+            error: None,
+            steady_pos_error_max: f64::NAN,
+            steady_heading_error_max: f64::NAN,
+            peak_pos_error: 0.0,
+            peak_thrust: 0.0,
+            peak_n: [0.0; 2],
+            steady_thrust_max: f64::NAN,
+            enter_time: f64::NAN,
+            steady_current_estimate_error_max: f64::NAN,
+            time_over_rating: 0.0,
+            min_d_r: f64::NAN,
+            final_leg: leg,
+        }
+    }
+
+    /// The run stopped at `t` (s) with `e`.
+    fn stop(&mut self, t: f64, e: SimError) {
+        self.stop_reason = StopReason::of(&e);
+        self.stop_time = t;
+        self.error = Some(e);
+    }
+
+    /// Takes in the outputs `o` at the communication point `t` (s), with
+    /// the thrusters `th`; gives the larger of the two thrusts there, N.
+    fn take(&mut self, o: &Outputs, t: f64, th: &Thrusters, window: &Window) -> f64 {
+        let m = self;
+        let (n_p, n_s) = (libm::fabs(o.n_p), libm::fabs(o.n_s));
+        let thrust = libm::fmax(libm::fabs(th.thrust(o.n_p)), libm::fabs(th.thrust(o.n_s)));
+        m.peak_thrust = libm::fmax(m.peak_thrust, thrust);
+        m.peak_n = [libm::fmax(m.peak_n[0], n_p), libm::fmax(m.peak_n[1], n_s)];
+        m.peak_pos_error = libm::fmax(m.peak_pos_error, o.pos_error);
+        m.min_d_r = libm::fmin(m.min_d_r, o.d_r);
+        if o.pos_error > POS_LIMIT {
+            m.enter_time = f64::NAN;
+        } else if m.enter_time.is_nan() {
+            m.enter_time = t;
+        }
+        if t >= window.from && t <= window.to {
+            m.steady_pos_error_max = libm::fmax(m.steady_pos_error_max, o.pos_error);
+            m.steady_heading_error_max = libm::fmax(
+                m.steady_heading_error_max,
+                libm::fabs(o.heading_error).to_degrees(),
+            );
+            m.steady_thrust_max = libm::fmax(m.steady_thrust_max, thrust);
+            if let Some(current) = window.current {
+                let e = libm::hypot(o.current_hat[0] - current[0], o.current_hat[1] - current[1]);
+                m.steady_current_estimate_error_max =
+                    libm::fmax(m.steady_current_estimate_error_max, e);
+            }
+        }
+        thrust
+    }
 }
 
 #[cfg(test)]

@@ -135,7 +135,27 @@ impl Waypoints {
                 "must be in [0.2, 2] m/s",
             ));
         }
-        let radius = match turn_radius {
+        let radius = Self::checked_radius(turn_radius, speed)?;
+        for (i, p) in points.iter().enumerate() {
+            for v in *p {
+                if !v.is_finite() {
+                    return Err(bad_point(i, v, "coordinates must be finite numbers"));
+                }
+            }
+        }
+        let mut w = Self::empty(points, speed, radius);
+        let lengths = w.legs(points)?;
+        let times = w.corners()?;
+        w.check_lengths(&lengths)?;
+        w.timeline(&lengths, &times);
+        w.fill_grid();
+        Ok(w)
+    }
+
+    /// The turn radius asked for, checked (m), or the default one at
+    /// `speed` (m/s).
+    fn checked_radius(turn_radius: Option<f64>, speed: f64) -> Result<f64, ParamError> {
+        match turn_radius {
             Some(r) => {
                 if !(MIN_TURN_RADIUS..=MAX_TURN_RADIUS).contains(&r) {
                     return Err(ParamError::new("turn_radius", r, "must be in [1, 1000] m"));
@@ -149,17 +169,16 @@ impl Waypoints {
                         "its steady turn at the cruise speed needs more than the thrusters' rating",
                     ));
                 }
-                r
+                Ok(r)
             }
-            None => default_turn_radius(speed)?,
-        };
-        for (i, p) in points.iter().enumerate() {
-            for v in *p {
-                if !v.is_finite() {
-                    return Err(bad_point(i, v, "coordinates must be finite numbers"));
-                }
-            }
+            None => default_turn_radius(speed),
         }
+    }
+
+    /// The mission through `points` at `speed` (m/s) on `radius` (m)
+    /// before its legs, corners and timeline are worked out.
+    fn empty(points: &[[f64; 2]], speed: f64, radius: f64) -> Self {
+        let n = points.len();
         let mut w = Self {
             n,
             points: [[0.0; 2]; MAX_WAYPOINTS],
@@ -180,6 +199,13 @@ impl Waypoints {
             grid_rate: 0.0,
         };
         w.points[..n].copy_from_slice(points);
+        w
+    }
+
+    /// The direction of each leg; gives the legs' lengths (m). Refuses a
+    /// waypoint that repeats the one before.
+    fn legs(&mut self, points: &[[f64; 2]]) -> Result<[f64; MAX_LEGS], ParamError> {
+        let n = self.n;
         let mut lengths = [0.0; MAX_LEGS];
         for i in 0..n - 1 {
             let (a, b) = (points[i], points[i + 1]);
@@ -188,11 +214,19 @@ impl Waypoints {
                 return Err(bad_point(i + 1, 0.0, "a waypoint repeats the one before"));
             }
             lengths[i] = len;
-            w.dirs[i] = [(b[0] - a[0]) / len, (b[1] - a[1]) / len];
+            self.dirs[i] = [(b[0] - a[0]) / len, (b[1] - a[1]) / len];
         }
+        Ok(lengths)
+    }
+
+    /// The cut-back, pass distance and curvature of each corner, and the
+    /// smallest speed; gives each corner's duration (s). Refuses a turn
+    /// sharper than [`MAX_TURN`].
+    fn corners(&mut self) -> Result<[f64; MAX_CORNERS], ParamError> {
+        let (n, speed, radius) = (self.n, self.speed, self.radius);
         let mut times = [0.0; MAX_CORNERS];
         for (k, time) in times.iter_mut().enumerate().take(n.saturating_sub(2)) {
-            let (di, dout) = (w.dirs[k], w.dirs[k + 1]);
+            let (di, dout) = (self.dirs[k], self.dirs[k + 1]);
             let cross = di[0] * dout[1] - di[1] * dout[0];
             let theta = libm::fabs(libm::atan2(cross, di[0] * dout[0] + di[1] * dout[1]));
             if theta > MAX_TURN {
@@ -204,23 +238,30 @@ impl Waypoints {
             }
             let shape = blend::shape(theta);
             let c = radius * shape.kappa.max(MIN_CUT) * (1.0 + CUT_MARGIN);
-            w.cut[k] = c;
-            w.pass[k] = c * shape.pass;
-            w.kappa[k] = shape.kappa / c;
-            w.min_speed = w.min_speed.min(speed * shape.min_speed);
+            self.cut[k] = c;
+            self.pass[k] = c * shape.pass;
+            self.kappa[k] = shape.kappa / c;
+            self.min_speed = self.min_speed.min(speed * shape.min_speed);
             *time = blend::time_ratio(theta) * c / speed;
         }
-        // The cut-back at each waypoint (none at the ends).
-        let cut_at = |j: usize| {
-            if j == 0 || j == n - 1 {
-                0.0
-            } else {
-                w.cut[j - 1]
-            }
-        };
-        let start = Self::start_distance_at(speed);
-        for (i, &len) in lengths.iter().enumerate().take(n - 1) {
-            let need = cut_at(i) + cut_at(i + 1) + if i == 0 { start } else { 0.0 };
+        Ok(times)
+    }
+
+    /// The cut-back at waypoint `j` (m; none at the ends).
+    fn cut_at(&self, j: usize) -> f64 {
+        if j == 0 || j == self.n - 1 {
+            0.0
+        } else {
+            self.cut[j - 1]
+        }
+    }
+
+    /// Refuses a leg (of length `lengths`, m) shorter than the turns at
+    /// its ends need, on the first leg with the start from rest.
+    fn check_lengths(&self, lengths: &[f64; MAX_LEGS]) -> Result<(), ParamError> {
+        let start = Self::start_distance_at(self.speed);
+        for (i, &len) in lengths.iter().enumerate().take(self.n - 1) {
+            let need = self.cut_at(i) + self.cut_at(i + 1) + if i == 0 { start } else { 0.0 };
             if len < need {
                 return Err(bad_point(
                     i + 1,
@@ -230,40 +271,54 @@ impl Waypoints {
                 ));
             }
         }
-        // The timeline.
+        Ok(())
+    }
+
+    /// The timeline: where and when each straight begins, each corner's
+    /// polynomial, and the knots, from the legs' `lengths` (m) and the
+    /// corners' durations `times` (s).
+    fn timeline(&mut self, lengths: &[f64; MAX_LEGS], times: &[f64; MAX_CORNERS]) {
+        let (n, speed) = (self.n, self.speed);
+        let start = Self::start_distance_at(speed);
+        let points = self.points;
         let p0 = points[0];
-        let d0 = w.dirs[0];
-        w.line_p[0] = [p0[0] + start * d0[0], p0[1] + start * d0[1]];
-        w.line_t[0] = (RAMP + EASE) * speed / ACCEL;
+        let d0 = self.dirs[0];
+        self.line_p[0] = [p0[0] + start * d0[0], p0[1] + start * d0[1]];
+        self.line_t[0] = (RAMP + EASE) * speed / ACCEL;
         for k in 0..n.saturating_sub(2) {
             let straight =
-                lengths[k] - cut_at(k) - cut_at(k + 1) - if k == 0 { start } else { 0.0 };
-            let (c, corner, di, dout) = (w.cut[k], points[k + 1], w.dirs[k], w.dirs[k + 1]);
+                lengths[k] - self.cut_at(k) - self.cut_at(k + 1) - if k == 0 { start } else { 0.0 };
+            let (c, corner, di, dout) =
+                (self.cut[k], points[k + 1], self.dirs[k], self.dirs[k + 1]);
             let a = [corner[0] - c * di[0], corner[1] - c * di[1]];
             let b = [corner[0] + c * dout[0], corner[1] + c * dout[1]];
-            w.corner_t[k] = w.line_t[k] + straight / speed;
-            w.corner_rate[k] = 1.0 / times[k];
-            w.corner[k] = Septic::new(a, b, di, dout, speed * times[k]).timed(w.corner_rate[k]);
-            w.line_t[k + 1] = w.corner_t[k] + times[k];
-            w.line_p[k + 1] = b;
+            self.corner_t[k] = self.line_t[k] + straight / speed;
+            self.corner_rate[k] = 1.0 / times[k];
+            self.corner[k] =
+                Septic::new(a, b, di, dout, speed * times[k]).timed(self.corner_rate[k]);
+            self.line_t[k + 1] = self.corner_t[k] + times[k];
+            self.line_p[k + 1] = b;
         }
         for k in 0..2 * n - 3 {
-            w.knots[k] = if k % 2 == 0 {
-                w.line_t[k / 2]
+            self.knots[k] = if k % 2 == 0 {
+                self.line_t[k / 2]
             } else {
-                w.corner_t[k / 2]
+                self.corner_t[k / 2]
             };
         }
-        let m = 2 * n - 3;
-        let span = w.knots[m - 1] - w.knots[0];
+    }
+
+    /// The lookup grid over the knots' times ([`GRID`] intervals).
+    fn fill_grid(&mut self) {
+        let m = 2 * self.n - 3;
+        let span = self.knots[m - 1] - self.knots[0];
         if span > 0.0 {
-            w.grid_rate = GRID as f64 / span;
-            for (b, g) in w.grid.iter_mut().enumerate() {
-                let t = w.knots[0] + b as f64 / w.grid_rate;
-                *g = w.knots[..m].partition_point(|&k| k <= t) as u8;
+            self.grid_rate = GRID as f64 / span;
+            for (b, g) in self.grid.iter_mut().enumerate() {
+                let t = self.knots[0] + b as f64 / self.grid_rate;
+                *g = self.knots[..m].partition_point(|&k| k <= t) as u8;
             }
         }
-        Ok(w)
     }
 
     /// A mission through `points` at the paper's 1 m/s on the default
