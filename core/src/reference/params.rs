@@ -6,9 +6,10 @@ use crate::error::{ParamError, ParamSpec};
 
 use super::presets::Preset;
 use super::trajectory::{Shape, Trajectory};
-use super::waypoints::mission::{
-    Waypoints, DEFAULT_CRUISE_SPEED, MAX_CRUISE_SPEED, MAX_TURN_RADIUS, MIN_CRUISE_SPEED,
+use super::waypoints::limits::{
+    DEFAULT_CRUISE_SPEED, MAX_CRUISE_SPEED, MAX_TURN_RADIUS, MIN_CRUISE_SPEED,
 };
+use super::waypoints::mission::Waypoints;
 
 /// One parameter of a trajectory.
 #[derive(Clone, Copy, Debug, PartialEq)]

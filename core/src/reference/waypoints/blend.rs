@@ -34,7 +34,7 @@ const SAMPLES: usize = 1024;
 /// Ratio `U T / c` of a blend of turn angle `theta` (rad): `1 + cos(theta/2)`,
 /// 2 (the time the corner takes straight through) for a vanishing turn,
 /// `1 + 1/sqrt(2)` at 90 deg. It keeps the blend's speed between 0.59 U and
-/// 1.005 U for turns up to [`super::mission::MAX_TURN`] (0.97 U to 1.0003 U at
+/// 1.005 U for turns up to [`super::limits::MAX_TURN`] (0.97 U to 1.0003 U at
 /// 90 deg).
 pub fn time_ratio(theta: f64) -> f64 {
     1.0 + libm::cos(0.5 * theta)

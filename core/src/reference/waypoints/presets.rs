@@ -2,7 +2,8 @@
 //! (docs/waypoints.md, "Missions").
 
 use super::blend;
-use super::mission::{Waypoints, CUT_MARGIN, DEFAULT_CRUISE_SPEED};
+use super::limits::{CUT_MARGIN, DEFAULT_CRUISE_SPEED};
+use super::mission::Waypoints;
 use super::turn::default_turn_radius;
 
 /// Length of each survey line at the cruise speed, m.

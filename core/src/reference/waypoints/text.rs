@@ -3,7 +3,7 @@
 //! position of the first thing wrong named in the refusal. Needs `std`
 //! (the text and the points are allocated).
 
-use super::mission::MAX_WAYPOINTS;
+use super::limits::MAX_WAYPOINTS;
 
 /// The numbering of the FMUs' `scenario`, kept at this path for the FMUs;
 /// it is defined with the presets it numbers.
