@@ -8,7 +8,9 @@
 
 use nalgebra::Vector3;
 
-use crate::controller::{path_errors, Compensation, ControlTerms, Input};
+use crate::controller::input::{Compensation, Input};
+use crate::controller::path_errors;
+use crate::controller::terms::ControlTerms;
 use crate::error::ControlError;
 use crate::observer::{sway_fade, water_fade};
 use crate::reference::frame::PathFrame;
@@ -393,7 +395,7 @@ impl Simulation {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::controller::Gains;
+    use crate::controller::gains::Gains;
     use crate::integrator::rk4;
     use crate::sim::scenario::{Scenario, PAPER_DISTURBANCE};
     use crate::sim::state::STATE_LEN;

@@ -1,7 +1,7 @@
 //! What a simulation runs: the control mode and the scenario (vehicle,
 //! gains, thrusters, trajectory, disturbance, step).
 
-use crate::controller::Gains;
+use crate::controller::gains::Gains;
 use crate::current::Current;
 use crate::error::ParamError;
 use crate::observer::ObserverGains;

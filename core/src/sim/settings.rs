@@ -2,7 +2,7 @@
 //! (restored from a save) and its settings (gains, disturbance, current,
 //! thrusters, observer, open-loop controls).
 
-use crate::controller::Gains;
+use crate::controller::gains::Gains;
 use crate::current::Current as OceanCurrent;
 use crate::error::ParamError;
 use crate::observer::ObserverGains;
@@ -197,7 +197,7 @@ fn change<T: Setting>(kept: &mut Option<Kept>, slot: &mut T, new: T) {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::sim::Scenario;
+    use crate::sim::scenario::Scenario;
 
     /// A zero of the other sign is another setting; equal values are the
     /// same one.
