@@ -1,6 +1,8 @@
-//! The parameters of a trajectory as the FMUs set them: names, units,
-//! descriptions, start values and the bounds a value must keep to, one
-//! list for the vehicle's FMU and the mission's.
+//! The parameters of a trajectory as the FMUs set them
+//! ([`TrajectoryParam`]: name, unit, description, start value and the
+//! bounds a value must keep to), one list for the vehicle's FMU and the
+//! mission's ([`Trajectory::PARAMS`]), and the trajectory of their values
+//! ([`Trajectory::of_params`]).
 
 use crate::error::{ParamError, ParamSpec};
 

@@ -1,5 +1,7 @@
-//! What a study keeps of a run: its metrics computed step by step as the
-//! run goes, so that no trajectory is stored ([`run_metrics`]).
+//! What a study keeps of a run: its [`RunMetrics`] computed step by step
+//! as the run goes, so that no trajectory is stored ([`run_metrics`], at
+//! the communication points of a [`Sampling`]), why it ended
+//! ([`StopReason`]), and Table I's bound [`POS_LIMIT`].
 
 use crate::error::{ControlError, SimError};
 use crate::thruster::{Thrusters, RATED_THRUST};

@@ -1,6 +1,6 @@
 //! Closed-loop simulation: plant + controller + thrusters + reference,
 //! integrated with fixed-step RK4 over the [`State`] (the plant's, the
-//! law's `delta` and the disturbance observer's).
+//! law's `delta`, the disturbance observer's and its extension's).
 //!
 //! `state.rs` holds the [`State`] and its names, `scenario.rs` what a run
 //! is made of, `simulation.rs` the [`Simulation`] and how it is built,

@@ -1,5 +1,8 @@
-//! What a simulation runs: the control mode and the scenario (vehicle,
-//! gains, thrusters, trajectory, disturbance, step).
+//! What a simulation runs: the [`ControlMode`] and the [`Scenario`]
+//! (vehicle and plant, gains, thrusters, disturbance, current, step,
+//! initial state, mode, exact rates, observer, trajectory), the bounds of
+//! the step ([`MIN_STEP`], [`MAX_STEP`]), the paper's disturbance, and the
+//! checks of finite numbers the settings share.
 
 use crate::controller::gains::Gains;
 use crate::current::Current;

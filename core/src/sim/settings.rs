@@ -1,6 +1,8 @@
 //! What changes a running simulation from outside: its clock and state
-//! (restored from a save) and its settings (gains, disturbance, current,
-//! thrusters, observer, open-loop controls).
+//! (restored from a save, [`Snapshot`]) and its settings (gains,
+//! disturbance, current, thrusters, observer, the external reference's
+//! segment, open-loop controls), each dropping the kept evaluation only
+//! when it changes what the closed loop computes.
 
 use crate::controller::gains::Gains;
 use crate::current::Current as OceanCurrent;

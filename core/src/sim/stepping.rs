@@ -1,5 +1,6 @@
 //! How a simulation advances in time: RK4 steps of the closed loop, on the
-//! step grid or in equal substeps, and runs to an end time.
+//! step grid or in equal substeps, and runs to an end time, at most
+//! [`MAX_STEPS`] steps at a time.
 
 use crate::error::{ControlError, ParamError, SimError};
 use crate::integrator::{rk4_from_first_stage, Rhs};

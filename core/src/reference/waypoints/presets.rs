@@ -1,4 +1,6 @@
-//! Missions to become presets: a lawnmower survey and a zigzag
+//! The missions of the presets: a lawnmower survey
+//! ([`Waypoints::survey`], its lines [`SURVEY_LINE`] long and
+//! [`SURVEY_SPACING`] apart) and a zigzag ([`Waypoints::zigzag`])
 //! (docs/waypoints.md, "Missions").
 
 use super::blend;

@@ -1,7 +1,8 @@
 //! A mission's waypoints as text, `"x1, y1; x2, y2; ..."` (m): the syntax
 //! of the FMUs' String parameter `waypoints`, parsed into points with the
-//! position of the first thing wrong named in the refusal. Needs `std`
-//! (the text and the points are allocated).
+//! position of the first thing wrong named in the refusal, the survey's
+//! text, and (at the path the FMUs use) the numbering of `scenario`.
+//! Needs `std` (the text and the points are allocated).
 
 use super::limits::MAX_WAYPOINTS;
 
