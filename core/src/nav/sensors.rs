@@ -212,9 +212,9 @@ fn check(name: &'static str, value: f64, ok: bool, reason: &'static str) -> Resu
 }
 
 impl SensorSettings {
-    /// Checks every setting for a simulation step `step` (s) and returns
-    /// the sample periods in steps, or the first setting at fault.
-    fn periods(&self, step: f64) -> Result<Periods, ParamError> {
+    /// Checks the noise levels, the dropout, the bias time, the
+    /// transponder and the outages, in that order.
+    fn check_levels(&self) -> Result<(), ParamError> {
         let (d, h, u) = (&self.dvl, &self.heading, &self.usbl);
         let noise = "must be finite and >= 0";
         check(
@@ -290,6 +290,14 @@ impl SensorSettings {
                 ))
                 .map_err(|e| e.at(k))?;
         }
+        Ok(())
+    }
+
+    /// Checks every setting for a simulation step `step` (s) and returns
+    /// the sample periods in steps, or the first setting at fault.
+    fn periods(&self, step: f64) -> Result<Periods, ParamError> {
+        self.check_levels()?;
+        let (d, h, u) = (&self.dvl, &self.heading, &self.usbl);
         let rate = "must be finite, > 0 and a whole number of steps per sample";
         let gyro = check("gyro_rate", h.gyro_rate, h.gyro_rate > 0.0, rate).and_then(|()| {
             whole(1.0 / h.gyro_rate, step).ok_or(ParamError::new("gyro_rate", h.gyro_rate, rate))

@@ -1,16 +1,21 @@
 //! What changes a running simulation from outside: its clock and state
-//! (restored from a save) and its settings (gains, disturbance, current,
-//! thrusters, observer, open-loop controls).
+//! (restored from a save, [`Snapshot`]) and its settings (gains,
+//! disturbance, current, thrusters, observer, the external reference's
+//! segment, open-loop controls), each dropping the kept evaluation only
+//! when it changes what the closed loop computes.
 
-use crate::controller::Gains;
+use crate::controller::gains::Gains;
 use crate::current::Current as OceanCurrent;
 use crate::error::ParamError;
 use crate::observer::ObserverGains;
-use crate::reference::{Shape, Taylor};
+use crate::reference::taylor::Taylor;
+use crate::reference::trajectory::Shape;
 use crate::thruster::Thrusters;
 
+use super::evaluation::Kept;
 use super::scenario::{all_finite, finite, DISTURBANCE_NAMES};
-use super::{Kept, Simulation, State, STATE_NAMES};
+use super::simulation::Simulation;
+use super::state::{State, STATE_NAMES};
 
 /// The clock and state of a [`Simulation`]: time is
 /// `t_offset + steps * step`.
@@ -123,7 +128,7 @@ impl Simulation {
     }
 
     /// Sets the open-loop surge force (N) and yaw moment (N m) used in
-    /// [`ControlMode::OpenLoop`](super::ControlMode::OpenLoop).
+    /// [`ControlMode::OpenLoop`](super::scenario::ControlMode::OpenLoop).
     pub fn set_open_loop(&mut self, tau_u: f64, tau_r: f64) -> Result<(), ParamError> {
         let open_loop = [tau_u, tau_r];
         all_finite(["tau_u_in", "tau_r_in"], open_loop)?;
@@ -194,7 +199,7 @@ fn change<T: Setting>(kept: &mut Option<Kept>, slot: &mut T, new: T) {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::sim::Scenario;
+    use crate::sim::scenario::Scenario;
 
     /// A zero of the other sign is another setting; equal values are the
     /// same one.

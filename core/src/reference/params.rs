@@ -1,12 +1,17 @@
-//! The parameters of a trajectory as the FMUs set them: names, units,
-//! descriptions, start values and the bounds a value must keep to, one
-//! list for the vehicle's FMU and the mission's.
+//! The parameters of a trajectory as the FMUs set them
+//! ([`TrajectoryParam`]: name, unit, description, start value and the
+//! bounds a value must keep to), one list for the vehicle's FMU and the
+//! mission's ([`Trajectory::PARAMS`]), and the trajectory of their values
+//! ([`Trajectory::of_params`]).
 
 use crate::error::{ParamError, ParamSpec};
-use crate::reference::{Preset, Shape, Trajectory};
-use crate::waypoints::{
-    Waypoints, DEFAULT_CRUISE_SPEED, MAX_CRUISE_SPEED, MAX_TURN_RADIUS, MIN_CRUISE_SPEED,
+
+use super::presets::Preset;
+use super::trajectory::{Shape, Trajectory};
+use super::waypoints::limits::{
+    DEFAULT_CRUISE_SPEED, MAX_CRUISE_SPEED, MAX_TURN_RADIUS, MIN_CRUISE_SPEED,
 };
+use super::waypoints::mission::Waypoints;
 
 /// One parameter of a trajectory.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -129,7 +134,6 @@ impl Trajectory {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::waypoints::Waypoints;
 
     #[test]
     fn start_values_are_the_defaults_and_within_their_bounds() {

@@ -1,6 +1,6 @@
-//! Waypoint missions: 2 to 64 waypoints in the plane turned into a
-//! reference that is C3 in time, straight between the turns
-//! (docs/waypoints.md).
+//! A waypoint mission, [`Waypoints`]: its construction from
+//! the points (legs, corners, the timeline of its pieces) and its
+//! sampling as a [`Reference`] that is C3 in time (docs/waypoints.md).
 //!
 //! The reference starts from rest at the first waypoint with the paper's
 //! acceleration (0.02 m/s²), eased into the cruise speed so that the jerk
@@ -10,58 +10,19 @@
 //! curvature never exceeds `1/R` (docs/waypoints.md). After the last waypoint it
 //! goes on straight along the last leg at `U`.
 
-mod blend;
-mod presets;
-#[cfg(feature = "std")]
-pub mod text;
-mod turn;
-
-pub use presets::{SURVEY_LINE, SURVEY_LINES, SURVEY_SPACING};
-
-pub use turn::{default_turn_radius, smallest_radius, SteadyTurn, TURN_THRUST_SHARE};
-
 use crate::error::ParamError;
-use crate::reference::{PathFrame, PathSample, Reference};
-use blend::{Septic, Timed};
+use crate::params::VehicleParams;
+use crate::reference::frame::PathFrame;
+use crate::reference::sample::{PathSample, Reference};
+use crate::thruster::Thrusters;
 
-/// Most waypoints a mission takes.
-pub const MAX_WAYPOINTS: usize = 64;
-const MAX_LEGS: usize = MAX_WAYPOINTS - 1;
-const MAX_CORNERS: usize = MAX_WAYPOINTS - 2;
-const MAX_KNOTS: usize = 2 * MAX_CORNERS + 1;
-
-/// Acceleration of the start from rest, m/s² (the paper's 0.02).
-pub const ACCEL: f64 = 0.02;
-/// Cruise speed when none is given, m/s (the paper's).
-pub const DEFAULT_CRUISE_SPEED: f64 = 1.0;
-/// Smallest cruise speed accepted, m/s.
-pub const MIN_CRUISE_SPEED: f64 = 0.2;
-/// Largest cruise speed accepted, m/s (the speed rating, docs/paper-notes.md
-/// section 4).
-pub const MAX_CRUISE_SPEED: f64 = 2.0;
-/// Smallest turn radius accepted, m (a radius whose steady turn needs more
-/// than the full thrust rating is refused too).
-pub const MIN_TURN_RADIUS: f64 = 1.0;
-/// Largest turn radius accepted, m.
-pub const MAX_TURN_RADIUS: f64 = 1000.0;
-/// Sharpest turn accepted at a corner, rad (150 deg).
-pub const MAX_TURN: f64 = 5.0 * core::f64::consts::PI / 6.0;
-/// Share of the cruise speed the reference never falls below after the
-/// start (eq. 6's denominator needs the speed clear of zero wherever the
-/// path curves; at 0.2 m/s cruise this is 0.1 m/s, four times the
-/// 0.023 m/s where the denominator vanishes).
-pub const SPEED_FLOOR: f64 = 0.5;
-/// Constant acceleration of the start lasts `RAMP U / a`, s.
-const RAMP: f64 = 0.8;
-/// The ease from the acceleration into the cruise lasts `EASE U / a`, s.
-const EASE: f64 = 0.4;
-/// Smallest cut-back, as a share of the turn radius. A gentle corner
-/// (below about 17 deg) needs less for its curvature; with half the radius
-/// its blend lasts at least `R / U`, which keeps its yaw acceleration near
-/// that of a 90 deg turn instead of growing as the blend shortens.
-const MIN_CUT: f64 = 0.5;
-/// The cut-back is made this much larger than the curvature bound needs.
-const CUT_MARGIN: f64 = 1e-6;
+use super::blend::{self, Septic, Timed};
+use super::limits::{
+    ACCEL, CUT_MARGIN, DEFAULT_CRUISE_SPEED, EASE, MAX_CORNERS, MAX_CRUISE_SPEED, MAX_KNOTS,
+    MAX_LEGS, MAX_TURN, MAX_TURN_RADIUS, MAX_WAYPOINTS, MIN_CRUISE_SPEED, MIN_CUT, MIN_TURN_RADIUS,
+    RAMP,
+};
+use super::turn::{default_turn_radius, smallest_radius};
 
 /// A waypoint mission as a time-parametrized [`Reference`]. `Copy`, no
 /// allocation: fixed arrays sized for [`MAX_WAYPOINTS`].
@@ -140,24 +101,7 @@ impl Waypoints {
                 "must be in [0.2, 2] m/s",
             ));
         }
-        let radius = match turn_radius {
-            Some(r) => {
-                if !(MIN_TURN_RADIUS..=MAX_TURN_RADIUS).contains(&r) {
-                    return Err(ParamError::new("turn_radius", r, "must be in [1, 1000] m"));
-                }
-                let vehicle = crate::params::VehicleParams::JUBILEE;
-                let th = crate::thruster::Thrusters::JUBILEE;
-                if r < smallest_radius(&vehicle, &th, speed, 1.0)? {
-                    return Err(ParamError::new(
-                        "turn_radius",
-                        r,
-                        "its steady turn at the cruise speed needs more than the thrusters' rating",
-                    ));
-                }
-                r
-            }
-            None => default_turn_radius(speed)?,
-        };
+        let radius = Self::checked_radius(turn_radius, speed)?;
         for (i, p) in points.iter().enumerate() {
             for v in *p {
                 if !v.is_finite() {
@@ -165,6 +109,42 @@ impl Waypoints {
                 }
             }
         }
+        let mut w = Self::empty(points, speed, radius);
+        let lengths = w.legs(points)?;
+        let times = w.corners()?;
+        w.check_lengths(&lengths)?;
+        w.timeline(&lengths, &times);
+        w.fill_grid();
+        Ok(w)
+    }
+
+    /// The turn radius asked for, checked (m), or the default one at
+    /// `speed` (m/s).
+    fn checked_radius(turn_radius: Option<f64>, speed: f64) -> Result<f64, ParamError> {
+        match turn_radius {
+            Some(r) => {
+                if !(MIN_TURN_RADIUS..=MAX_TURN_RADIUS).contains(&r) {
+                    return Err(ParamError::new("turn_radius", r, "must be in [1, 1000] m"));
+                }
+                let vehicle = VehicleParams::JUBILEE;
+                let th = Thrusters::JUBILEE;
+                if r < smallest_radius(&vehicle, &th, speed, 1.0)? {
+                    return Err(ParamError::new(
+                        "turn_radius",
+                        r,
+                        "its steady turn at the cruise speed needs more than the thrusters' rating",
+                    ));
+                }
+                Ok(r)
+            }
+            None => default_turn_radius(speed),
+        }
+    }
+
+    /// The mission through `points` at `speed` (m/s) on `radius` (m)
+    /// before its legs, corners and timeline are worked out.
+    fn empty(points: &[[f64; 2]], speed: f64, radius: f64) -> Self {
+        let n = points.len();
         let mut w = Self {
             n,
             points: [[0.0; 2]; MAX_WAYPOINTS],
@@ -185,6 +165,13 @@ impl Waypoints {
             grid_rate: 0.0,
         };
         w.points[..n].copy_from_slice(points);
+        w
+    }
+
+    /// The direction of each leg; gives the legs' lengths (m). Refuses a
+    /// waypoint that repeats the one before.
+    fn legs(&mut self, points: &[[f64; 2]]) -> Result<[f64; MAX_LEGS], ParamError> {
+        let n = self.n;
         let mut lengths = [0.0; MAX_LEGS];
         for i in 0..n - 1 {
             let (a, b) = (points[i], points[i + 1]);
@@ -193,11 +180,19 @@ impl Waypoints {
                 return Err(bad_point(i + 1, 0.0, "a waypoint repeats the one before"));
             }
             lengths[i] = len;
-            w.dirs[i] = [(b[0] - a[0]) / len, (b[1] - a[1]) / len];
+            self.dirs[i] = [(b[0] - a[0]) / len, (b[1] - a[1]) / len];
         }
+        Ok(lengths)
+    }
+
+    /// The cut-back, pass distance and curvature of each corner, and the
+    /// smallest speed; gives each corner's duration (s). Refuses a turn
+    /// sharper than [`MAX_TURN`].
+    fn corners(&mut self) -> Result<[f64; MAX_CORNERS], ParamError> {
+        let (n, speed, radius) = (self.n, self.speed, self.radius);
         let mut times = [0.0; MAX_CORNERS];
         for (k, time) in times.iter_mut().enumerate().take(n.saturating_sub(2)) {
-            let (di, dout) = (w.dirs[k], w.dirs[k + 1]);
+            let (di, dout) = (self.dirs[k], self.dirs[k + 1]);
             let cross = di[0] * dout[1] - di[1] * dout[0];
             let theta = libm::fabs(libm::atan2(cross, di[0] * dout[0] + di[1] * dout[1]));
             if theta > MAX_TURN {
@@ -209,23 +204,30 @@ impl Waypoints {
             }
             let shape = blend::shape(theta);
             let c = radius * shape.kappa.max(MIN_CUT) * (1.0 + CUT_MARGIN);
-            w.cut[k] = c;
-            w.pass[k] = c * shape.pass;
-            w.kappa[k] = shape.kappa / c;
-            w.min_speed = w.min_speed.min(speed * shape.min_speed);
+            self.cut[k] = c;
+            self.pass[k] = c * shape.pass;
+            self.kappa[k] = shape.kappa / c;
+            self.min_speed = self.min_speed.min(speed * shape.min_speed);
             *time = blend::time_ratio(theta) * c / speed;
         }
-        // The cut-back at each waypoint (none at the ends).
-        let cut_at = |j: usize| {
-            if j == 0 || j == n - 1 {
-                0.0
-            } else {
-                w.cut[j - 1]
-            }
-        };
-        let start = Self::start_distance_at(speed);
-        for (i, &len) in lengths.iter().enumerate().take(n - 1) {
-            let need = cut_at(i) + cut_at(i + 1) + if i == 0 { start } else { 0.0 };
+        Ok(times)
+    }
+
+    /// The cut-back at waypoint `j` (m; none at the ends).
+    fn cut_at(&self, j: usize) -> f64 {
+        if j == 0 || j == self.n - 1 {
+            0.0
+        } else {
+            self.cut[j - 1]
+        }
+    }
+
+    /// Refuses a leg (of length `lengths`, m) shorter than the turns at
+    /// its ends need, on the first leg with the start from rest.
+    fn check_lengths(&self, lengths: &[f64; MAX_LEGS]) -> Result<(), ParamError> {
+        let start = Self::start_distance_at(self.speed);
+        for (i, &len) in lengths.iter().enumerate().take(self.n - 1) {
+            let need = self.cut_at(i) + self.cut_at(i + 1) + if i == 0 { start } else { 0.0 };
             if len < need {
                 return Err(bad_point(
                     i + 1,
@@ -235,40 +237,54 @@ impl Waypoints {
                 ));
             }
         }
-        // The timeline.
+        Ok(())
+    }
+
+    /// The timeline: where and when each straight begins, each corner's
+    /// polynomial, and the knots, from the legs' `lengths` (m) and the
+    /// corners' durations `times` (s).
+    fn timeline(&mut self, lengths: &[f64; MAX_LEGS], times: &[f64; MAX_CORNERS]) {
+        let (n, speed) = (self.n, self.speed);
+        let start = Self::start_distance_at(speed);
+        let points = self.points;
         let p0 = points[0];
-        let d0 = w.dirs[0];
-        w.line_p[0] = [p0[0] + start * d0[0], p0[1] + start * d0[1]];
-        w.line_t[0] = (RAMP + EASE) * speed / ACCEL;
+        let d0 = self.dirs[0];
+        self.line_p[0] = [p0[0] + start * d0[0], p0[1] + start * d0[1]];
+        self.line_t[0] = (RAMP + EASE) * speed / ACCEL;
         for k in 0..n.saturating_sub(2) {
             let straight =
-                lengths[k] - cut_at(k) - cut_at(k + 1) - if k == 0 { start } else { 0.0 };
-            let (c, corner, di, dout) = (w.cut[k], points[k + 1], w.dirs[k], w.dirs[k + 1]);
+                lengths[k] - self.cut_at(k) - self.cut_at(k + 1) - if k == 0 { start } else { 0.0 };
+            let (c, corner, di, dout) =
+                (self.cut[k], points[k + 1], self.dirs[k], self.dirs[k + 1]);
             let a = [corner[0] - c * di[0], corner[1] - c * di[1]];
             let b = [corner[0] + c * dout[0], corner[1] + c * dout[1]];
-            w.corner_t[k] = w.line_t[k] + straight / speed;
-            w.corner_rate[k] = 1.0 / times[k];
-            w.corner[k] = Septic::new(a, b, di, dout, speed * times[k]).timed(w.corner_rate[k]);
-            w.line_t[k + 1] = w.corner_t[k] + times[k];
-            w.line_p[k + 1] = b;
+            self.corner_t[k] = self.line_t[k] + straight / speed;
+            self.corner_rate[k] = 1.0 / times[k];
+            self.corner[k] =
+                Septic::new(a, b, di, dout, speed * times[k]).timed(self.corner_rate[k]);
+            self.line_t[k + 1] = self.corner_t[k] + times[k];
+            self.line_p[k + 1] = b;
         }
         for k in 0..2 * n - 3 {
-            w.knots[k] = if k % 2 == 0 {
-                w.line_t[k / 2]
+            self.knots[k] = if k % 2 == 0 {
+                self.line_t[k / 2]
             } else {
-                w.corner_t[k / 2]
+                self.corner_t[k / 2]
             };
         }
-        let m = 2 * n - 3;
-        let span = w.knots[m - 1] - w.knots[0];
+    }
+
+    /// The lookup grid over the knots' times ([`GRID`] intervals).
+    fn fill_grid(&mut self) {
+        let m = 2 * self.n - 3;
+        let span = self.knots[m - 1] - self.knots[0];
         if span > 0.0 {
-            w.grid_rate = GRID as f64 / span;
-            for (b, g) in w.grid.iter_mut().enumerate() {
-                let t = w.knots[0] + b as f64 / w.grid_rate;
-                *g = w.knots[..m].partition_point(|&k| k <= t) as u8;
+            self.grid_rate = GRID as f64 / span;
+            for (b, g) in self.grid.iter_mut().enumerate() {
+                let t = self.knots[0] + b as f64 / self.grid_rate;
+                *g = self.knots[..m].partition_point(|&k| k <= t) as u8;
             }
         }
-        Ok(w)
     }
 
     /// A mission through `points` at the paper's 1 m/s on the default
@@ -279,7 +295,7 @@ impl Waypoints {
 
     /// Distance the start from rest takes to reach `speed` (m/s), m:
     /// `0.696 U² / a` (34.8 m at 1 m/s).
-    fn start_distance_at(speed: f64) -> f64 {
+    pub(super) fn start_distance_at(speed: f64) -> f64 {
         let (t1, tb) = (RAMP * speed / ACCEL, EASE * speed / ACCEL);
         0.5 * ACCEL * t1 * t1 + ACCEL * t1 * tb + 0.35 * ACCEL * tb * tb
     }
@@ -351,7 +367,7 @@ impl Waypoints {
     }
 
     /// The smallest speed of the reference after the start, m/s: at least
-    /// [`SPEED_FLOOR`] times the cruise speed.
+    /// [`SPEED_FLOOR`](super::limits::SPEED_FLOOR) times the cruise speed.
     pub fn min_speed(&self) -> f64 {
         self.min_speed
     }

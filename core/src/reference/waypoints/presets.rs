@@ -1,7 +1,12 @@
-//! Missions to become presets: a lawnmower survey and a zigzag
+//! The missions of the presets: a lawnmower survey
+//! ([`Waypoints::survey`], its lines [`SURVEY_LINE`] long and
+//! [`SURVEY_SPACING`] apart) and a zigzag ([`Waypoints::zigzag`])
 //! (docs/waypoints.md, "Missions").
 
-use super::{blend, Waypoints, DEFAULT_CRUISE_SPEED};
+use super::blend;
+use super::limits::{CUT_MARGIN, DEFAULT_CRUISE_SPEED};
+use super::mission::Waypoints;
+use super::turn::default_turn_radius;
 
 /// Length of each survey line at the cruise speed, m.
 pub const SURVEY_LINE: f64 = 100.0;
@@ -21,9 +26,8 @@ impl Waypoints {
     /// cut-back (9.43 m: the 20 m between the lines hold two). After the
     /// last line it goes on west.
     pub fn survey() -> Self {
-        let radius = super::default_turn_radius(DEFAULT_CRUISE_SPEED).expect("1 m/s is in range");
-        let c =
-            radius * blend::shape(core::f64::consts::FRAC_PI_2).kappa * (1.0 + super::CUT_MARGIN);
+        let radius = default_turn_radius(DEFAULT_CRUISE_SPEED).expect("1 m/s is in range");
+        let c = radius * blend::shape(core::f64::consts::FRAC_PI_2).kappa * (1.0 + CUT_MARGIN);
         let (west, east) = (-c, SURVEY_LINE + c);
         let mut points = [[0.0; 2]; 2 * SURVEY_LINES];
         for i in 0..SURVEY_LINES {
