@@ -5,6 +5,8 @@
 //! docs/python.md is the guide.
 
 #![forbid(unsafe_code)]
+// No function longer than the workspace's clippy.toml allows (80 lines).
+#![warn(clippy::too_many_lines)]
 
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 use std::time::{Duration, Instant};
@@ -190,6 +192,53 @@ fn run_batch<'py>(
     progress: Option<Bound<'py, PyAny>>,
     output_interval: Option<f64>,
 ) -> PyResult<Bound<'py, PyDict>> {
+    check_batch_args(stop_time, threads, output_interval)?;
+    let sampling = Sampling {
+        stop_time,
+        steady: steady_window,
+        interval: output_interval.unwrap_or(0.0),
+    };
+    let runs = Runs::from_specs(Some(specs))?.runs;
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(threads.unwrap_or(0))
+        .build()
+        .map_err(|e| PyRuntimeError::new_err(e.to_string()))?;
+    let batch = Batch {
+        runs: &runs,
+        sampling,
+        output_interval,
+        cancel: AtomicBool::new(false),
+        done: AtomicUsize::new(0),
+        finished: AtomicBool::new(false),
+    };
+    let results = std::thread::scope(|s| -> PyResult<Vec<Option<(RunMetrics, String)>>> {
+        let worker = s.spawn(|| {
+            let out = pool.install(|| batch.run_all());
+            batch.finished.store(true, Ordering::Release);
+            out
+        });
+        if let Err(e) = batch.watch(py, progress.as_ref()) {
+            batch.cancel.store(true, Ordering::Relaxed);
+            let _ = py.detach(|| worker.join());
+            return Err(e);
+        }
+        py.detach(|| worker.join())
+            .map_err(|_| PyRuntimeError::new_err("a run panicked (internal error)"))
+    })?;
+    let results: Vec<(RunMetrics, String)> = results
+        .into_iter()
+        .enumerate()
+        .map(|(i, r)| r.ok_or_else(|| PyRuntimeError::new_err(format!("run {i} was not run"))))
+        .collect::<PyResult<_>>()?;
+    metrics_dict(py, &results)
+}
+
+/// `run_batch`'s own arguments, checked before any run.
+fn check_batch_args(
+    stop_time: f64,
+    threads: Option<usize>,
+    output_interval: Option<f64>,
+) -> PyResult<()> {
     if let Some(h) = output_interval {
         if !(h.is_finite() && h > 0.0) {
             return Err(PyValueError::new_err(format!(
@@ -197,11 +246,6 @@ fn run_batch<'py>(
             )));
         }
     }
-    let sampling = Sampling {
-        stop_time,
-        steady: steady_window,
-        interval: output_interval.unwrap_or(0.0),
-    };
     if !(stop_time.is_finite() && stop_time >= 0.0) {
         return Err(PyValueError::new_err(format!(
             "stop_time = {stop_time}: must be a number of seconds >= 0"
@@ -210,84 +254,78 @@ fn run_batch<'py>(
     if threads == Some(0) {
         return Err(PyValueError::new_err("threads = 0: must be at least 1"));
     }
-    let runs = Runs::from_specs(Some(specs))?.runs;
-    let total = runs.len();
-    let pool = rayon::ThreadPoolBuilder::new()
-        .num_threads(threads.unwrap_or(0))
-        .build()
-        .map_err(|e| PyRuntimeError::new_err(e.to_string()))?;
-    let cancel = AtomicBool::new(false);
-    let done = AtomicUsize::new(0);
-    let finished = AtomicBool::new(false);
-    let mut results: Vec<Option<(RunMetrics, String)>> = Vec::new();
-    let outcome = std::thread::scope(|s| -> PyResult<()> {
-        let worker = s.spawn(|| {
-            use rayon::prelude::*;
-            let out: Vec<Option<(RunMetrics, String)>> = pool.install(|| {
-                runs.par_iter()
-                    .map(|run| {
-                        if cancel.load(Ordering::Relaxed) {
-                            return None;
-                        }
-                        let mut sim = spec::simulation(&run.values).ok()?;
-                        let mean = sim.scenario().disturbance;
-                        let m = run_metrics(&mut sim, &sampling, |sim, t| {
-                            drive_disturbance(sim, run, mean, t)?;
-                            Ok(!cancel.load(Ordering::Relaxed))
-                        });
-                        done.fetch_add(1, Ordering::Relaxed);
-                        let h = output_interval.unwrap_or(sim.scenario().step);
-                        let msg = m
-                            .error
-                            .map_or(String::new(), |e| step_not_taken(&e, m.stop_time, h));
-                        Some((m, msg))
-                    })
-                    .collect()
-            });
-            finished.store(true, Ordering::Release);
-            out
+    Ok(())
+}
+
+/// A batch in flight: its runs, how they are sampled, and the flags the
+/// workers and the watching thread share.
+struct Batch<'a> {
+    runs: &'a [spec::Run],
+    sampling: Sampling,
+    output_interval: Option<f64>,
+    /// Set to stop every run at its next communication point.
+    cancel: AtomicBool,
+    /// Runs finished.
+    done: AtomicUsize,
+    /// Set when every run has finished.
+    finished: AtomicBool,
+}
+
+impl Batch<'_> {
+    /// Every run on the current rayon pool, in order; `None` for a run
+    /// not started (cancelled) or refused.
+    fn run_all(&self) -> Vec<Option<(RunMetrics, String)>> {
+        use rayon::prelude::*;
+        self.runs.par_iter().map(|run| self.run_one(run)).collect()
+    }
+
+    /// One run's metrics and its message ("" if completed).
+    fn run_one(&self, run: &spec::Run) -> Option<(RunMetrics, String)> {
+        if self.cancel.load(Ordering::Relaxed) {
+            return None;
+        }
+        let mut sim = spec::simulation(&run.values).ok()?;
+        let mean = sim.scenario().disturbance;
+        let m = run_metrics(&mut sim, &self.sampling, |sim, t| {
+            drive_disturbance(sim, run, mean, t)?;
+            Ok(!self.cancel.load(Ordering::Relaxed))
         });
+        self.done.fetch_add(1, Ordering::Relaxed);
+        let h = self.output_interval.unwrap_or(sim.scenario().step);
+        let msg = m
+            .error
+            .map_or(String::new(), |e| step_not_taken(&e, m.stop_time, h));
+        Some((m, msg))
+    }
+
+    /// Waits for the workers with the GIL released, waking every 0.1 s for
+    /// Ctrl-C and every 0.25 s (and at the end) for `progress(done,
+    /// total)`; an error of either is returned.
+    fn watch(&self, py: Python<'_>, progress: Option<&Bound<'_, PyAny>>) -> PyResult<()> {
+        let total = self.runs.len();
         let mut last = Instant::now();
         loop {
             let over = py.detach(|| {
                 let t0 = Instant::now();
-                while !finished.load(Ordering::Acquire) && t0.elapsed() < Duration::from_millis(100)
+                while !self.finished.load(Ordering::Acquire)
+                    && t0.elapsed() < Duration::from_millis(100)
                 {
                     std::thread::sleep(Duration::from_millis(2));
                 }
-                finished.load(Ordering::Acquire)
+                self.finished.load(Ordering::Acquire)
             });
-            if let Err(e) = py.check_signals() {
-                cancel.store(true, Ordering::Relaxed);
-                let _ = py.detach(|| worker.join());
-                return Err(e);
-            }
-            if let Some(p) = &progress {
+            py.check_signals()?;
+            if let Some(p) = progress {
                 if over || last.elapsed() >= Duration::from_millis(250) {
                     last = Instant::now();
-                    if let Err(e) = p.call1((done.load(Ordering::Relaxed), total)) {
-                        cancel.store(true, Ordering::Relaxed);
-                        let _ = py.detach(|| worker.join());
-                        return Err(e);
-                    }
+                    p.call1((self.done.load(Ordering::Relaxed), total))?;
                 }
             }
             if over {
-                break;
+                return Ok(());
             }
         }
-        results = py
-            .detach(|| worker.join())
-            .map_err(|_| PyRuntimeError::new_err("a run panicked (internal error)"))?;
-        Ok(())
-    });
-    outcome?;
-    let results: Vec<(RunMetrics, String)> = results
-        .into_iter()
-        .enumerate()
-        .map(|(i, r)| r.ok_or_else(|| PyRuntimeError::new_err(format!("run {i} was not run"))))
-        .collect::<PyResult<_>>()?;
-    metrics_dict(py, &results)
+    }
 }
 
 /// The metrics of `results` as the dict of `run_batch`.

@@ -182,24 +182,7 @@ impl Runs {
                 columns.push(column(&name, &v)?);
             }
         }
-        let mut n: Option<(usize, &str)> = None;
-        for c in columns.iter().filter(|c| c.per_run) {
-            match n {
-                None => n = Some((c.values.len(), c.name)),
-                Some((len, first)) if len != c.values.len() => {
-                    return Err(value_error(format!(
-                        "{} has {} values but {first} has {len}: every per-run spec needs the same length",
-                        c.name,
-                        c.values.len()
-                    )))
-                }
-                _ => {}
-            }
-        }
-        let count = n.map_or(1, |(len, _)| len);
-        if count == 0 {
-            return Err(value_error("the per-run specs are empty: no run to make"));
-        }
+        let count = run_count(&columns)?;
         let plant = vr::PLANT..vr::PLANT + VehicleParams::FIELDS.len() as u32;
         let given = |v: u32| {
             columns
@@ -210,38 +193,7 @@ impl Runs {
         let mut runs = Vec::with_capacity(count);
         for i in 0..count {
             let refused = |msg: String| value_error(format!("run {i}: {msg}"));
-            let mut values = Values::start();
-            let mut wave = [[0.0, f64::NAN, 0.0]; 3];
-            for c in &columns {
-                let g = &c.values[if c.per_run { i } else { 0 }];
-                let var = match c.target {
-                    Target::Var(var) => var,
-                    Target::Wave { axis, part } => {
-                        wave[axis][part] = match g {
-                            Given::Number(x) if x.is_finite() => *x,
-                            g => {
-                                return Err(refused(format!(
-                                    "{} = {g:?}: must be a finite number",
-                                    c.name
-                                )))
-                            }
-                        };
-                        continue;
-                    }
-                };
-                match (var.kind, g) {
-                    (Kind::Text(_), Given::Text(t)) => {
-                        values.set_text(t).map_err(|e| refused(e.message))?
-                    }
-                    (Kind::Text(_), g) => {
-                        return Err(refused(format!("{} = {g:?}: expected a str", var.name)))
-                    }
-                    _ => {
-                        let v = fmu_value(var, g).map_err(&refused)?;
-                        values.set(var.vr, v).map_err(|e| refused(e.message))?
-                    }
-                }
-            }
+            let (mut values, wave) = run_values(&columns, i).map_err(&refused)?;
             if own_plant {
                 values
                     .set(vr::PLANT_OWN, Value::Boolean(true))
@@ -253,20 +205,77 @@ impl Runs {
                     }
                 }
             }
-            for (axis, w) in wave.iter().enumerate() {
-                let [amp, period, _] = *w;
-                if amp != 0.0 && (period.is_nan() || period <= 0.0) {
-                    return Err(refused(format!(
-                        "{} = {period}: a disturbance sine of amplitude {amp} needs a period > 0 s",
-                        WAVE_NAMES[axis][1]
-                    )));
-                }
-            }
+            check_waves(&wave).map_err(&refused)?;
             scenario_of(&values).map_err(|e| refused(e.message))?;
             runs.push(Run { values, wave });
         }
         Ok(Self { runs })
     }
+}
+
+/// The number of runs: the common length of the per-run columns (1 if
+/// there is none); a refusal names two columns of different lengths.
+fn run_count(columns: &[Column]) -> PyResult<usize> {
+    let mut n: Option<(usize, &str)> = None;
+    for c in columns.iter().filter(|c| c.per_run) {
+        match n {
+            None => n = Some((c.values.len(), c.name)),
+            Some((len, first)) if len != c.values.len() => return Err(value_error(format!(
+                "{} has {} values but {first} has {len}: every per-run spec needs the same length",
+                c.name,
+                c.values.len()
+            ))),
+            _ => {}
+        }
+    }
+    let count = n.map_or(1, |(len, _)| len);
+    if count == 0 {
+        return Err(value_error("the per-run specs are empty: no run to make"));
+    }
+    Ok(count)
+}
+
+/// Run `i`'s values and disturbance sines from the columns, each value
+/// checked as the FMU checks it; the refusal's text without the run.
+fn run_values(columns: &[Column], i: usize) -> Result<(Values, [[f64; 3]; 3]), String> {
+    let mut values = Values::start();
+    let mut wave = [[0.0, f64::NAN, 0.0]; 3];
+    for c in columns {
+        let g = &c.values[if c.per_run { i } else { 0 }];
+        let var = match c.target {
+            Target::Var(var) => var,
+            Target::Wave { axis, part } => {
+                wave[axis][part] = match g {
+                    Given::Number(x) if x.is_finite() => *x,
+                    g => return Err(format!("{} = {g:?}: must be a finite number", c.name)),
+                };
+                continue;
+            }
+        };
+        match (var.kind, g) {
+            (Kind::Text(_), Given::Text(t)) => values.set_text(t).map_err(|e| e.message)?,
+            (Kind::Text(_), g) => return Err(format!("{} = {g:?}: expected a str", var.name)),
+            _ => {
+                let v = fmu_value(var, g)?;
+                values.set(var.vr, v).map_err(|e| e.message)?
+            }
+        }
+    }
+    Ok((values, wave))
+}
+
+/// Refuses a disturbance sine with an amplitude but no period > 0.
+fn check_waves(wave: &[[f64; 3]; 3]) -> Result<(), String> {
+    for (axis, w) in wave.iter().enumerate() {
+        let [amp, period, _] = *w;
+        if amp != 0.0 && (period.is_nan() || period <= 0.0) {
+            return Err(format!(
+                "{} = {period}: a disturbance sine of amplitude {amp} needs a period > 0 s",
+                WAVE_NAMES[axis][1]
+            ));
+        }
+    }
+    Ok(())
 }
 
 /// Refuses a run of `scenario = external`, whose reference comes as
