@@ -5,7 +5,7 @@
   reference, the variable group `reference`, to auv (AuvTracking.fmu,
   scenario 9: external), which tracks it with the paper's law. Both step
   at the base step, 0.01 s, the vehicle's internal RK4 step.
-  `make osp` (tools/make_osp.py) writes dist/osp/: this file, the two
+  `make osp` (python -m auvtools.osp.make_osp) writes dist/osp/: this file, the two
   FMUs and their <modelName>_OspModelDescription.xml side by side. Run it
   with cosim-cli (`cosim run dist/osp`) or libcosimpy
   (`CosimExecution.from_osp_config_file("dist/osp")`); osp/README.md.

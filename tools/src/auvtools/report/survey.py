@@ -41,7 +41,7 @@ CONDITIONS = (
     ("current", f"current {CURRENT[0]:g} m/s towards {CURRENT[1]} deg"),
 )
 FIGURE_STEP = 0.1  # s between the samples kept for the figures
-# The survey preset's waypoints (core/src/waypoints/presets.rs): the lines
+# The survey preset's waypoints (core/src/reference/waypoints/presets.rs): the lines
 # at y = 0, 20, ..., 100 m, the corners cut back c = 9.43 m outside
 # [0, 100] m, the start at x = -34.8 m, the end at x = 0 on the last line.
 _C = 9.428760399243224
