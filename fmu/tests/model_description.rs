@@ -3,7 +3,7 @@
 //! internal solver step's start value.
 
 use auv_fmu::model::variables::{vr, VARIABLES};
-use fmi_layer::fmi2::Value;
+use fmi_layer::base::variable::Value;
 
 #[test]
 fn committed_model_description_matches_the_variable_table() {

@@ -11,7 +11,7 @@ use auv_core::sim::{run_metrics, RunMetrics, Sampling, StopReason};
 use auv_core::{SimError, Simulation};
 use auv_fmu::model::variables::{vr, Kind, VARIABLES};
 use auv_fmu::model::{real_outputs, step_not_taken};
-use fmi_layer::fmi2::{Causality, Value};
+use fmi_layer::base::variable::{Causality, Value};
 use numpy::{IntoPyArray, PyArray1};
 use pyo3::exceptions::{PyRuntimeError, PyValueError};
 use pyo3::prelude::*;

@@ -2,15 +2,19 @@
 //! they describe (built by the core, [`Trajectory::of_params`]) and its
 //! reference at the communication time. The FMI rules (state machine,
 //! access, logging, C types, saved states' envelope) are the generic
-//! layer's, in [`fmi_layer::fmi2`]. Co-simulation only.
+//! layer's, in [`fmi_layer::base`]. Co-simulation only.
 
 use auv_core::fmt::Num;
 use auv_core::waypoints::text::{self, MAX_TEXT};
 use auv_core::{PathFrame, Preset, Reference, Shape, Trajectory};
-use fmi_layer::fmi2::serial::Reader;
-use fmi_layer::fmi2::{
-    check, Access, Capabilities, CompletedStep, EventInfo, FmuError, Model, ModelState,
-    StepOutcome, Value, Warnings,
+use fmi_layer::base::serial::Reader;
+use fmi_layer::base::{
+    capabilities::Capabilities,
+    check,
+    error::FmuError,
+    machine::ModelState,
+    model::{CompletedStep, EventInfo, Model, StepOutcome, Warnings},
+    variable::{Access, Value},
 };
 
 use crate::variables::{self, vr, Kind, GUID, SCENARIOS, VARIABLES, WAYPOINTS_SCENARIO};

@@ -8,8 +8,8 @@
 use auv_core::waypoints::text::{SCENARIO_ITEMS, SURVEY_TEXT};
 use auv_core::waypoints::MAX_WAYPOINTS;
 use auv_core::{PathSample, Trajectory, PRESETS};
-pub use fmi_layer::fmi2::choices::Choices;
-use fmi_layer::fmi2::{Access, Causality, ScalarType, Variability};
+pub use fmi_layer::base::choices::Choices;
+use fmi_layer::base::variable::{Access, Causality, ScalarType, Variability};
 
 /// `modelIdentifier` and base name of the shared library.
 ///
@@ -132,8 +132,8 @@ pub const SCENARIOS: Choices = Choices {
 
 /// The units of the model description: those of the parameters and the
 /// outputs.
-pub const UNITS: [fmi_layer::fmi2::xml::Unit; 8] = {
-    use fmi_layer::fmi2::xml::Unit;
+pub const UNITS: [fmi_layer::base::xml::Unit; 8] = {
+    use fmi_layer::base::xml::Unit;
     [
         Unit::si("m", [0, 1, 0, 0]),
         Unit {

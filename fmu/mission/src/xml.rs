@@ -1,11 +1,12 @@
 //! Generation of `modelDescription.xml` and `documentation/index.html` from
 //! the variable table, through the generic layer's writer
-//! ([`fmi_layer::fmi2::xml`]).
+//! ([`fmi_layer::base::xml`], [`fmi_layer::fmi2::xml`]).
 
 use std::fmt::Write;
 
-use fmi_layer::fmi2::xml::{self, escape, real, ScalarVariable};
-use fmi_layer::fmi2::Causality;
+use fmi_layer::base::variable::Causality;
+use fmi_layer::base::xml::{self as shared, escape, real};
+use fmi_layer::fmi2::xml::{self, ScalarVariable};
 
 use crate::model::CAPABILITIES;
 use crate::variables::{
@@ -97,10 +98,10 @@ pub fn model_description() -> String {
         },
     );
     let cs = CAPABILITIES.co_simulation();
-    xml::interface(&mut out, "CoSimulation", MODEL_IDENTIFIER, &cs);
-    xml::unit_definitions(&mut out, &UNITS);
-    xml::log_categories(&mut out);
-    xml::default_experiment(&mut out, 0.0, STOP_TIME, 0.01);
+    shared::interface(&mut out, "CoSimulation", MODEL_IDENTIFIER, &cs);
+    shared::unit_definitions(&mut out, &UNITS);
+    shared::log_categories(&mut out);
+    shared::default_experiment(&mut out, 0.0, STOP_TIME, 0.01);
     out.push_str("  <ModelVariables>\n");
     for (i, v) in VARIABLES.iter().enumerate() {
         xml::scalar_variable(&mut out, i + 1, &row(v, &v.full_description()));
@@ -121,7 +122,7 @@ pub fn model_description() -> String {
 /// its variables. It refers to nothing outside the FMU.
 pub fn documentation() -> String {
     let mut out = String::new();
-    xml::html_start(
+    shared::html_start(
         &mut out,
         "AuvMission FMU",
         "AuvMission: the reference trajectory of the JUBILEE AUV",
@@ -182,8 +183,8 @@ pub fn documentation() -> String {
         vec![
             v.name.to_owned(),
             v.vr.to_string(),
-            xml::causality(v.causality).to_owned(),
-            xml::variability(v.variability).to_owned(),
+            shared::causality(v.causality).to_owned(),
+            shared::variability(v.variability).to_owned(),
             unit.to_owned(),
             escape(&start),
             min,
@@ -202,8 +203,8 @@ pub fn documentation() -> String {
         "max",
         "description",
     ];
-    xml::html_table(&mut out, &header, rows);
-    out.push_str(xml::HTML_END);
+    shared::html_table(&mut out, &header, rows);
+    out.push_str(shared::HTML_END);
     out
 }
 

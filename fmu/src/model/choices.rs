@@ -10,7 +10,7 @@
 use auv_core::waypoints::text::SCENARIO_ITEMS as COMMON_SCENARIOS;
 use auv_core::{ControlMode, PRESETS};
 
-pub use fmi_layer::fmi2::choices::{Choices, Item};
+pub use fmi_layer::base::choices::{Choices, Item};
 
 /// The values of `scenario`: the core's presets.
 pub const SCENARIOS: Choices = Choices {

@@ -49,7 +49,10 @@ use auv_core::{SimError, Simulation};
 use super::values::param_error;
 use super::variables::vr;
 use super::AuvModel;
-use fmi_layer::fmi2::{CompletedStep, EventInfo, FmuError, Severity};
+use fmi_layer::base::{
+    error::{FmuError, Severity},
+    model::{CompletedStep, EventInfo},
+};
 
 /// Number of continuous states.
 pub const NX: usize = STATE_LEN;

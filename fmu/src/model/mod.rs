@@ -1,7 +1,7 @@
 //! The AUV model behind the FMI layer: variable values to and from a core
 //! [`auv_core::Simulation`], stepping, outputs and saved states. The FMI
 //! rules (state machine, access, logging, C types) are the generic
-//! layer's, in [`fmi_layer::fmi2`].
+//! layer's, in [`fmi_layer::base`].
 
 pub mod choices;
 pub mod exchange;
@@ -18,9 +18,13 @@ pub mod xml3;
 use auv_core::fmt::Num;
 use auv_core::{ControlMode, Outputs, Shape, SimError, Simulation};
 
-use fmi_layer::fmi2::{
-    check, Access, Capabilities, Causality, CompletedStep, EventInfo, FmuError, Model, ModelState,
-    StepOutcome, Value, Warnings,
+use fmi_layer::base::{
+    capabilities::Capabilities,
+    check,
+    error::FmuError,
+    machine::ModelState,
+    model::{CompletedStep, EventInfo, Model, StepOutcome, Warnings},
+    variable::{Access, Causality, Value},
 };
 pub use state::AuvState;
 use state::VarSet;

@@ -9,7 +9,7 @@ use auv_core::{Current, Gains, ObserverGains, Outputs, PathSample, Trajectory, V
 
 use super::choices::Choices;
 use super::variables::{vr, Kind, Var};
-use fmi_layer::fmi2::{Causality, Value, Variability};
+use fmi_layer::base::variable::{Causality, Value, Variability};
 
 /// Whether `a` and `b` are the same text (`==` in a constant).
 pub(super) const fn same(a: &str, b: &str) -> bool {

@@ -1,5 +1,5 @@
 //! The model's part of a serialized FMU state (after the FMI layer's
-//! envelope, [`fmi_layer::fmi2::serial`]), all numbers little-endian:
+//! envelope, [`fmi_layer::base::serial`]), all numbers little-endian:
 //!
 //! ```text
 //! f64 time, f64 start time, u8 stop-time flag, f64 stop time (0 if none),
@@ -31,8 +31,8 @@ use super::mission::MAX_TEXT;
 use super::state::{AuvState, VarSet, VAR_WORDS};
 use super::values::Values;
 use super::variables::{vr, Kind, VARIABLES};
-use fmi_layer::fmi2::serial::Reader;
-use fmi_layer::fmi2::{ModelState, Value};
+use fmi_layer::base::serial::Reader;
+use fmi_layer::base::{machine::ModelState, variable::Value};
 
 /// Format version of the serialized state (the envelope's and this
 /// layout's): 2 had the ten states of the first release and a 64-bit mask;
@@ -279,10 +279,10 @@ fn check_machine(state: ModelState, has_sim: bool) -> Result<(), String> {
 mod tests {
     use super::*;
     use crate::model::{AuvModel, GUID};
-    use fmi_layer::fmi2::serial::{
+    use fmi_layer::base::serial::{
         self, fnv1a, CHECKSUM_AT, HEADER, MODEL_AT, STATE_AT, VERSION_AT,
     };
-    use fmi_layer::fmi2::{Model, Severity};
+    use fmi_layer::base::{error::Severity, model::Model};
 
     fn stepped() -> AuvModel {
         let mut m = AuvModel::new();

@@ -17,7 +17,7 @@ pub const RAD_S_PER_RPM: f64 = PI / 30.0;
 /// Degrees in one radian (display factor of `deg` and `deg/s`).
 pub const DEG_PER_RAD: f64 = 180.0 / PI;
 
-pub use fmi_layer::fmi2::xml::Unit;
+pub use fmi_layer::base::xml::Unit;
 
 const fn unit(name: &'static str, base: [i32; 4]) -> Unit {
     Unit::si(name, base)

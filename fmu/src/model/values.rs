@@ -12,7 +12,7 @@ use super::choices::{EXTERNAL_SCENARIO, WAYPOINTS_SCENARIO};
 use super::mission;
 use super::units::k_to_core;
 use super::variables::{vr, Kind, Var, SCENARIOS, VARIABLES};
-use fmi_layer::fmi2::{check, FmuError, Value};
+use fmi_layer::base::{check, error::FmuError, variable::Value};
 
 /// One value per variable, indexed by value reference, each of its
 /// variable's type; the one String variable's text apart.

@@ -22,7 +22,7 @@ use super::rows::{self, *};
 use super::units::{k_from_core, THRUST_COEFFICIENT};
 pub use super::units::{Unit, UNITS};
 
-use fmi_layer::fmi2::{Access, Causality, ScalarType, Value, Variability};
+use fmi_layer::base::variable::{Access, Causality, ScalarType, Value, Variability};
 
 /// Declared type of a variable.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

@@ -8,8 +8,9 @@ use super::variables::{
     direct_inputs, vr, Kind, Var, CONTROLLERS, GUID, MODEL_IDENTIFIER, SCENARIOS, UNITS, VARIABLES,
 };
 use super::CAPABILITIES;
-use fmi_layer::fmi2::xml::{self, escape as esc, real, value as shown, ScalarVariable};
-use fmi_layer::fmi2::Causality;
+use fmi_layer::base::variable::Causality;
+use fmi_layer::base::xml::{self as shared, escape as esc, real, value as shown};
+use fmi_layer::fmi2::xml::{self, ScalarVariable};
 
 /// The FMU's version, the crate's (`version` in the model description).
 pub const VERSION: &str = env!("CARGO_PKG_VERSION");
@@ -35,11 +36,11 @@ pub const PLATFORMS: [(&str, &str); 2] = [
 ];
 
 fn causality(v: &Var) -> &'static str {
-    xml::causality(v.causality)
+    shared::causality(v.causality)
 }
 
 fn variability(v: &Var) -> &'static str {
-    xml::variability(v.variability)
+    shared::variability(v.variability)
 }
 
 /// The complete `modelDescription.xml`.
@@ -63,12 +64,12 @@ pub fn model_description() -> String {
     // The schema's order: the FMI Library (libcosim, OMSimulator, PyFMI)
     // skips a <ModelExchange> that follows <CoSimulation>.
     let me = CAPABILITIES.model_exchange();
-    xml::interface(&mut out, "ModelExchange", MODEL_IDENTIFIER, &me);
+    shared::interface(&mut out, "ModelExchange", MODEL_IDENTIFIER, &me);
     let cs = CAPABILITIES.co_simulation();
-    xml::interface(&mut out, "CoSimulation", MODEL_IDENTIFIER, &cs);
-    xml::unit_definitions(&mut out, &UNITS);
-    xml::log_categories(&mut out);
-    xml::default_experiment(&mut out, 0.0, 500.0, 0.01);
+    shared::interface(&mut out, "CoSimulation", MODEL_IDENTIFIER, &cs);
+    shared::unit_definitions(&mut out, &UNITS);
+    shared::log_categories(&mut out);
+    shared::default_experiment(&mut out, 0.0, 500.0, 0.01);
     out.push_str("  <ModelVariables>\n");
     for (i, v) in VARIABLES.iter().enumerate() {
         xml::scalar_variable(&mut out, i + 1, &row(v, &v.full_description()));
@@ -169,7 +170,7 @@ fn derivative_of(v: &Var) -> Option<usize> {
 /// the FMU.
 pub fn documentation() -> String {
     let mut out = String::new();
-    xml::html_start(
+    shared::html_start(
         &mut out,
         "AuvTracking FMU",
         "AuvTracking: JUBILEE AUV with backstepping tracking control",
@@ -312,8 +313,8 @@ pub fn documentation() -> String {
         "max",
         "description",
     ];
-    xml::html_table(&mut out, &header, rows);
-    out.push_str(xml::HTML_END);
+    shared::html_table(&mut out, &header, rows);
+    out.push_str(shared::HTML_END);
     out
 }
 

@@ -9,8 +9,8 @@ use super::exchange::NOMINALS;
 use super::variables::{direct_inputs, vr, Kind, Var, GUID, MODEL_IDENTIFIER, UNITS, VARIABLES};
 use super::xml::{AUTHOR, COPYRIGHT, DESCRIPTION, LICENSE, VERSION};
 use super::CAPABILITIES;
-use fmi_layer::fmi2::xml::{self as xml2, real, value};
-use fmi_layer::fmi2::{Causality, Variability};
+use fmi_layer::base::variable::{Causality, Variability};
+use fmi_layer::base::xml::{self as shared, real, value};
 use fmi_layer::fmi3::capabilities;
 use fmi_layer::fmi3::xml::{self, Terminal, Variable};
 
@@ -37,15 +37,15 @@ pub fn model_description() -> String {
         },
     );
     let me = capabilities::model_exchange(&CAPABILITIES);
-    xml2::interface(&mut out, "ModelExchange", MODEL_IDENTIFIER, &me);
+    shared::interface(&mut out, "ModelExchange", MODEL_IDENTIFIER, &me);
     let cs = capabilities::co_simulation(&CAPABILITIES);
-    xml2::interface(&mut out, "CoSimulation", MODEL_IDENTIFIER, &cs);
-    xml2::unit_definitions(&mut out, &UNITS);
+    shared::interface(&mut out, "CoSimulation", MODEL_IDENTIFIER, &cs);
+    shared::unit_definitions(&mut out, &UNITS);
     // The categories are FMI 2.0's, switched by fmi3SetDebugLogging.
     let mut categories = String::new();
-    xml2::log_categories(&mut categories);
+    shared::log_categories(&mut categories);
     out.push_str(&categories.replace("fmi2", "fmi3"));
-    xml2::default_experiment(&mut out, 0.0, 500.0, 0.01);
+    shared::default_experiment(&mut out, 0.0, 500.0, 0.01);
     out.push_str("  <ModelVariables>\n");
     xml::variable(
         &mut out,
@@ -53,7 +53,7 @@ pub fn model_description() -> String {
             name: "time",
             vr: TIME_VR,
             description: "simulation time",
-            scalar_type: fmi_layer::fmi2::ScalarType::Real,
+            scalar_type: fmi_layer::base::variable::ScalarType::Real,
             causality: None,
             variability: Variability::Continuous,
             attributes: vec![("unit", "s".to_owned())],

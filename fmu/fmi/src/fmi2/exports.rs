@@ -1,8 +1,8 @@
 //! The exported C symbols of FMI 2.0, both interfaces, written once for any
-//! [`Model`](super::Model) by [`fmi2_exports!`](crate::fmi2_exports): each
-//! binds one generic function of [`api`](super::api),
-//! [`state_api`](super::state_api) or [`me_api`](super::me_api) to the
-//! model. No logic lives here.
+//! [`Model`](crate::base::model::Model) by [`fmi2_exports!`](crate::fmi2_exports):
+//! each binds one generic function of [`crate::base`] (named as FMI 2.0
+//! names it) or of this standard's [`api`](super::api) and
+//! [`me_api`](super::me_api) to the model. No logic lives here.
 //!
 //! An FMU crate (a `cdylib`) invokes the macro once, in a module of its
 //! own, with a `crate::`-rooted path to its model:
@@ -22,43 +22,9 @@
 //! been freed and is not used by another thread during the call, and every
 //! other pointer is NULL or valid for what the standard passes through it.
 //! That is the whole contract of what each body calls (one generic
-//! function, and [`Handle::from_raw`](super::component::Handle::from_raw)
+//! function, and [`Handle::from_raw`](crate::base::component::Handle::from_raw)
 //! for the instance), so the functions are written by one macro, which
 //! states the argument once.
-
-/// Defines exported functions of the standard, each a
-/// `#[unsafe(no_mangle)] pub unsafe extern "C" fn` whose body, one call of
-/// the generic layer, runs in one `unsafe` block; every function gets a
-/// `# Safety` section naming the contract of this module (or, after
-/// `standard = "3.0", module = "..."`, of that standard's exports module).
-#[doc(hidden)]
-#[macro_export]
-macro_rules! __fmi2_export {
-    (standard = $std:literal, module = $module:literal; $(
-        $(#[doc = $doc:literal])+
-        fn $name:ident($($arg:ident: $ty:ty),* $(,)?) $(-> $ret:ty)? { $($body:tt)* }
-    )+) => {$(
-        $(#[doc = $doc])+
-        ///
-        /// # Safety
-        #[doc = concat!(
-            "The contract the FMI ", $std, " standard gives the function (module documentation of `",
-            $module, "`)."
-        )]
-        #[unsafe(no_mangle)]
-        pub unsafe extern "C" fn $name($($arg: $ty),*) $(-> $ret)? {
-            // SAFETY: the caller keeps the standard's contract for this
-            // function, which is the whole contract of what the body calls:
-            // one generic function with the host's pointers, and
-            // `Handle::from_raw` for the instance (module documentation of
-            // the standard's exports module, named in the doc comment).
-            unsafe { $($body)* }
-        }
-    )+};
-    ($($t:tt)+) => {
-        $crate::__fmi2_export! { standard = "2.0", module = "fmi_layer::fmi2::exports"; $($t)+ }
-    };
-}
 
 /// Writes the 44 exported `fmi2*` functions of co-simulation and model
 /// exchange for the model `$model` (a `crate::`-rooted path), at the place
@@ -70,13 +36,16 @@ macro_rules! fmi2_exports {
     ($model:ty) => {
         use std::ffi::{c_char, c_int};
 
-        use $crate::fmi2::api::{self, StatusValue};
-        use $crate::fmi2::component::Handle;
-        use $crate::fmi2::me_api::{self, Array};
-        use $crate::fmi2::state_api;
+        use $crate::base::api as shared;
+        use $crate::base::component::Handle;
+        use $crate::base::machine::Call;
+        use $crate::base::me_api::{self as shared_me, Array};
+        use $crate::base::state_api;
+        use $crate::base::variable::Integer;
+        use $crate::fmi2::api::{self, Fmi2, StatusValue};
+        use $crate::fmi2::me_api;
         use $crate::fmi2::types::*;
-        use $crate::fmi2::variable::{Boolean, Integer};
-        use $crate::fmi2::Call;
+        use $crate::fmi2::variable::Boolean;
 
         /// The model the functions are bound to.
         type M = $model;
@@ -97,7 +66,7 @@ macro_rules! fmi2_exports {
             c"2.0".as_ptr()
         }
 
-        $crate::__fmi2_export! {
+        $crate::__fmi_export! { standard = "2.0", module = "fmi_layer::fmi2::exports";
             /// `fmi2SetDebugLogging`.
             fn fmi2SetDebugLogging(
                 c: Fmi2Component,
@@ -105,7 +74,7 @@ macro_rules! fmi2_exports {
                 n: usize,
                 categories: *const Fmi2String,
             ) -> Fmi2Status {
-                api::set_debug_logging::<M>(Handle::from_raw(c), logging_on, n, categories)
+                shared::set_debug_logging::<M>(Handle::from_raw(c), "fmi2SetDebugLogging", logging_on, n, categories)
             }
 
             /// `fmi2Instantiate`: NULL, with a logged reason, for a wrong GUID or
@@ -124,7 +93,7 @@ macro_rules! fmi2_exports {
 
             /// `fmi2FreeInstance`.
             fn fmi2FreeInstance(c: Fmi2Component) {
-                api::free_instance::<M>(c)
+                shared::free_instance::<M>(c)
             }
 
             /// `fmi2SetupExperiment`.
@@ -148,32 +117,32 @@ macro_rules! fmi2_exports {
 
             /// `fmi2EnterInitializationMode`.
             fn fmi2EnterInitializationMode(c: Fmi2Component) -> Fmi2Status {
-                api::plain_call::<M>(Handle::from_raw(c), Call::EnterInitializationMode)
+                shared::plain_call::<M>(Handle::from_raw(c), Call::EnterInitializationMode, "fmi2EnterInitializationMode")
             }
 
             /// `fmi2ExitInitializationMode`.
             fn fmi2ExitInitializationMode(c: Fmi2Component) -> Fmi2Status {
-                api::plain_call::<M>(Handle::from_raw(c), Call::ExitInitializationMode)
+                shared::plain_call::<M>(Handle::from_raw(c), Call::ExitInitializationMode, "fmi2ExitInitializationMode")
             }
 
             /// `fmi2Terminate`.
             fn fmi2Terminate(c: Fmi2Component) -> Fmi2Status {
-                api::plain_call::<M>(Handle::from_raw(c), Call::Terminate)
+                shared::plain_call::<M>(Handle::from_raw(c), Call::Terminate, "fmi2Terminate")
             }
 
             /// `fmi2Reset`.
             fn fmi2Reset(c: Fmi2Component) -> Fmi2Status {
-                api::plain_call::<M>(Handle::from_raw(c), Call::Reset)
+                shared::plain_call::<M>(Handle::from_raw(c), Call::Reset, "fmi2Reset")
             }
 
             /// `fmi2GetReal`.
             fn fmi2GetReal(c: Fmi2Component, vr: Vrs, nvr: usize, value: *mut f64) -> Fmi2Status {
-                api::get::<M, f64>(Handle::from_raw(c), "fmi2GetReal", vr, nvr, value)
+                shared::get::<M, f64, Fmi2>(Handle::from_raw(c), "fmi2GetReal", vr, nvr, value)
             }
 
             /// `fmi2GetInteger`.
             fn fmi2GetInteger(c: Fmi2Component, vr: Vrs, nvr: usize, value: *mut c_int) -> Fmi2Status {
-                api::get::<M, Integer>(Handle::from_raw(c), "fmi2GetInteger", vr, nvr, value.cast())
+                shared::get::<M, Integer, Fmi2>(Handle::from_raw(c), "fmi2GetInteger", vr, nvr, value.cast())
             }
 
             /// `fmi2GetBoolean`.
@@ -183,22 +152,22 @@ macro_rules! fmi2_exports {
                 nvr: usize,
                 value: *mut Fmi2Boolean,
             ) -> Fmi2Status {
-                api::get::<M, Boolean>(Handle::from_raw(c), "fmi2GetBoolean", vr, nvr, value.cast())
+                shared::get::<M, Boolean, Fmi2>(Handle::from_raw(c), "fmi2GetBoolean", vr, nvr, value.cast())
             }
 
             /// `fmi2GetString`.
             fn fmi2GetString(c: Fmi2Component, vr: Vrs, nvr: usize, value: *mut Fmi2String) -> Fmi2Status {
-                api::get_string::<M>(Handle::from_raw(c), vr, nvr, value)
+                shared::get_string::<M, Fmi2>(Handle::from_raw(c), "fmi2GetString", vr, nvr, value)
             }
 
             /// `fmi2SetReal`.
             fn fmi2SetReal(c: Fmi2Component, vr: Vrs, nvr: usize, value: *const f64) -> Fmi2Status {
-                api::set::<M, f64>(Handle::from_raw(c), "fmi2SetReal", vr, nvr, value)
+                shared::set::<M, f64, Fmi2>(Handle::from_raw(c), "fmi2SetReal", vr, nvr, value)
             }
 
             /// `fmi2SetInteger`.
             fn fmi2SetInteger(c: Fmi2Component, vr: Vrs, nvr: usize, value: *const c_int) -> Fmi2Status {
-                api::set::<M, Integer>(Handle::from_raw(c), "fmi2SetInteger", vr, nvr, value.cast())
+                shared::set::<M, Integer, Fmi2>(Handle::from_raw(c), "fmi2SetInteger", vr, nvr, value.cast())
             }
 
             /// `fmi2SetBoolean`.
@@ -208,7 +177,7 @@ macro_rules! fmi2_exports {
                 nvr: usize,
                 value: *const Fmi2Boolean,
             ) -> Fmi2Status {
-                api::set::<M, Boolean>(Handle::from_raw(c), "fmi2SetBoolean", vr, nvr, value.cast())
+                shared::set::<M, Boolean, Fmi2>(Handle::from_raw(c), "fmi2SetBoolean", vr, nvr, value.cast())
             }
 
             /// `fmi2SetString`.
@@ -218,22 +187,22 @@ macro_rules! fmi2_exports {
                 nvr: usize,
                 value: *const Fmi2String,
             ) -> Fmi2Status {
-                api::set_string::<M>(Handle::from_raw(c), vr, nvr, value)
+                shared::set_string::<M, Fmi2>(Handle::from_raw(c), "fmi2SetString", vr, nvr, value)
             }
 
             /// `fmi2GetFMUstate`.
             fn fmi2GetFMUstate(c: Fmi2Component, state: *mut Fmi2FmuState) -> Fmi2Status {
-                state_api::get_fmu_state::<M>(Handle::from_raw(c), state)
+                state_api::get_fmu_state::<M>(Handle::from_raw(c), "fmi2GetFMUstate", state)
             }
 
             /// `fmi2SetFMUstate`.
             fn fmi2SetFMUstate(c: Fmi2Component, state: Fmi2FmuState) -> Fmi2Status {
-                state_api::set_fmu_state::<M>(Handle::from_raw(c), state)
+                state_api::set_fmu_state::<M>(Handle::from_raw(c), "fmi2SetFMUstate", state)
             }
 
             /// `fmi2FreeFMUstate`.
             fn fmi2FreeFMUstate(c: Fmi2Component, state: *mut Fmi2FmuState) -> Fmi2Status {
-                state_api::free_fmu_state::<M>(Handle::from_raw(c), state)
+                state_api::free_fmu_state::<M>(Handle::from_raw(c), "fmi2FreeFMUstate", state)
             }
 
             /// `fmi2SerializedFMUstateSize`.
@@ -242,7 +211,7 @@ macro_rules! fmi2_exports {
                 state: Fmi2FmuState,
                 size: *mut usize,
             ) -> Fmi2Status {
-                state_api::serialized_size::<M>(Handle::from_raw(c), state, size)
+                state_api::serialized_size::<M>(Handle::from_raw(c), "fmi2SerializedFMUstateSize", state, size)
             }
 
             /// `fmi2SerializeFMUstate`.
@@ -252,7 +221,7 @@ macro_rules! fmi2_exports {
                 buffer: *mut c_char,
                 size: usize,
             ) -> Fmi2Status {
-                state_api::serialize::<M>(Handle::from_raw(c), state, buffer, size)
+                state_api::serialize::<M>(Handle::from_raw(c), "fmi2SerializeFMUstate", state, buffer, size)
             }
 
             /// `fmi2DeSerializeFMUstate`.
@@ -262,7 +231,7 @@ macro_rules! fmi2_exports {
                 size: usize,
                 state: *mut Fmi2FmuState,
             ) -> Fmi2Status {
-                state_api::deserialize::<M>(Handle::from_raw(c), buffer, size, state)
+                state_api::deserialize::<M>(Handle::from_raw(c), "fmi2DeSerializeFMUstate", buffer, size, state)
             }
 
             /// `fmi2GetDirectionalDerivative`: not provided.
@@ -360,7 +329,7 @@ macro_rules! fmi2_exports {
 
             /// `fmi2EnterEventMode`.
             fn fmi2EnterEventMode(c: Fmi2Component) -> Fmi2Status {
-                me_api::mode_call::<M>(Handle::from_raw(c), Call::EnterEventMode)
+                shared_me::mode_call::<M>(Handle::from_raw(c), Call::EnterEventMode, "fmi2EnterEventMode")
             }
 
             /// `fmi2NewDiscreteStates`.
@@ -370,7 +339,7 @@ macro_rules! fmi2_exports {
 
             /// `fmi2EnterContinuousTimeMode`.
             fn fmi2EnterContinuousTimeMode(c: Fmi2Component) -> Fmi2Status {
-                me_api::mode_call::<M>(Handle::from_raw(c), Call::EnterContinuousTimeMode)
+                shared_me::mode_call::<M>(Handle::from_raw(c), Call::EnterContinuousTimeMode, "fmi2EnterContinuousTimeMode")
             }
 
             /// `fmi2CompletedIntegratorStep`.
@@ -387,27 +356,27 @@ macro_rules! fmi2_exports {
 
             /// `fmi2SetTime`.
             fn fmi2SetTime(c: Fmi2Component, time: f64) -> Fmi2Status {
-                me_api::set_time::<M>(Handle::from_raw(c), time)
+                shared_me::set_time::<M>(Handle::from_raw(c), "fmi2SetTime", time)
             }
 
             /// `fmi2SetContinuousStates`.
             fn fmi2SetContinuousStates(c: Fmi2Component, x: *const f64, nx: usize) -> Fmi2Status {
-                me_api::set_continuous_states::<M>(Handle::from_raw(c), x, nx)
+                shared_me::set_continuous_states::<M>(Handle::from_raw(c), "fmi2SetContinuousStates", x, nx)
             }
 
             /// `fmi2GetDerivatives`.
             fn fmi2GetDerivatives(c: Fmi2Component, derivatives: *mut f64, nx: usize) -> Fmi2Status {
-                me_api::get_array::<M>(Handle::from_raw(c), Array::Derivatives, derivatives, nx)
+                shared_me::get_array::<M>(Handle::from_raw(c), Array::Derivatives, "fmi2GetDerivatives", derivatives, nx)
             }
 
             /// `fmi2GetEventIndicators`: the model has none (`ni` must be 0).
             fn fmi2GetEventIndicators(c: Fmi2Component, indicators: *mut f64, ni: usize) -> Fmi2Status {
-                me_api::get_array::<M>(Handle::from_raw(c), Array::EventIndicators, indicators, ni)
+                shared_me::get_array::<M>(Handle::from_raw(c), Array::EventIndicators, "fmi2GetEventIndicators", indicators, ni)
             }
 
             /// `fmi2GetContinuousStates`.
             fn fmi2GetContinuousStates(c: Fmi2Component, x: *mut f64, nx: usize) -> Fmi2Status {
-                me_api::get_array::<M>(Handle::from_raw(c), Array::States, x, nx)
+                shared_me::get_array::<M>(Handle::from_raw(c), Array::States, "fmi2GetContinuousStates", x, nx)
             }
 
             /// `fmi2GetNominalsOfContinuousStates`.
@@ -416,7 +385,7 @@ macro_rules! fmi2_exports {
                 x_nominal: *mut f64,
                 nx: usize,
             ) -> Fmi2Status {
-                me_api::get_array::<M>(Handle::from_raw(c), Array::Nominals, x_nominal, nx)
+                shared_me::get_array::<M>(Handle::from_raw(c), Array::Nominals, "fmi2GetNominalsOfContinuousStates", x_nominal, nx)
             }
         }
     };

@@ -1,39 +1,19 @@
-//! A generic FMI 2.0 layer for co-simulation and model exchange: everything the standard asks of
-//! every FMU, over any [`Model`]. It knows nothing of the AUV.
+//! The FMI 2.0 layer for co-simulation and model exchange, over any
+//! [`Model`](crate::base::model::Model) of [`crate::base`]: what is FMI
+//! 2.0's own. It knows nothing of the AUV, and nothing of FMI 3.0.
 //!
-//! From the bottom up: the C types and status codes ([`types`]); errors
-//! ([`error`]); the logger and its categories ([`logger`]); the state
-//! machine ([`machine`]); variable access rules and typed values
-//! ([`variable`]); the capability flags ([`capabilities`]); the [`Model`]
-//! trait; saved FMU states ([`store`]) and their byte envelope
-//! ([`serial`]); C array and string views ([`cabi`]);
-//! the instance and the guard each call runs through ([`component`]); and
-//! the functions of the standard written once over a model ([`api`],
-//! [`state_api`] for the FMU states and [`me_api`] for model exchange).
+//! The C types and constants of its headers ([`types`]); its `int`
+//! Boolean ([`variable`]); the functions whose form is its own ([`api`]:
+//! `fmi2Instantiate`, `fmi2SetupExperiment`, `fmi2DoStep`, the status
+//! inquiries; [`me_api`]: `fmi2NewDiscreteStates`,
+//! `fmi2CompletedIntegratorStep`); its model description's own parts
+//! ([`xml`]); and the macro writing every exported function ([`exports`]),
+//! which binds the shared functions of [`crate::base`] under FMI 2.0's
+//! names.
 
 pub mod api;
-pub mod cabi;
-pub mod capabilities;
-pub mod check;
-pub mod choices;
-pub mod component;
-pub mod error;
 pub mod exports;
-pub mod logger;
-pub mod machine;
 pub mod me_api;
-pub mod model;
-pub mod serial;
-pub mod state_api;
-pub mod store;
 pub mod types;
 pub mod variable;
 pub mod xml;
-
-pub use capabilities::Capabilities;
-pub use error::{FmuError, Severity};
-pub use logger::{Category, Logger, LOG_CATEGORIES};
-pub use machine::{Call, Interface, ModelState};
-pub use model::{CompletedStep, EventInfo, Model, StepOutcome, Warnings};
-pub use types::Status;
-pub use variable::{Access, Causality, ScalarType, Value, Variability};

@@ -1,33 +1,13 @@
 //! The C types and constants of the FMI 2.0 headers (`fmi2TypesPlatform.h`,
 //! `fmi2FunctionTypes.h`) that the exported functions take and return.
 
-use std::ffi::{c_char, c_int, c_uint, c_void};
+use std::ffi::{c_int, c_void};
+
+use crate::base::types::{FmuState, Instance, StatusCode, Text, ValueReference};
+pub use crate::base::types::{LoggerFn, Status};
 
 /// `fmi2Status` as C passes it.
-pub type Fmi2Status = c_int;
-
-/// `fmi2Status`.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
-#[repr(i32)]
-pub enum Status {
-    /// `fmi2OK`.
-    Ok = 0,
-    /// `fmi2Warning`.
-    Warning = 1,
-    /// `fmi2Discard`.
-    Discard = 2,
-    /// `fmi2Error`.
-    Error = 3,
-    /// `fmi2Fatal`.
-    Fatal = 4,
-}
-
-impl Status {
-    /// The C value.
-    pub const fn code(self) -> Fmi2Status {
-        self as Fmi2Status
-    }
-}
+pub type Fmi2Status = StatusCode;
 
 /// `fmi2Type`.
 pub type Fmi2Type = c_int;
@@ -54,26 +34,13 @@ pub const FMI2_TRUE: Fmi2Boolean = 1;
 /// `fmi2False`.
 pub const FMI2_FALSE: Fmi2Boolean = 0;
 /// `fmi2ValueReference`.
-pub type Fmi2ValueReference = c_uint;
+pub type Fmi2ValueReference = ValueReference;
 /// `fmi2Component`.
-pub type Fmi2Component = *mut c_void;
+pub type Fmi2Component = Instance;
 /// `fmi2FMUstate`.
-pub type Fmi2FmuState = *mut c_void;
+pub type Fmi2FmuState = FmuState;
 /// `fmi2String`.
-pub type Fmi2String = *const c_char;
-
-/// `fmi2CallbackLogger`: C-variadic, the message being a printf format. The
-/// FMU passes its text as the format with every `%` doubled and no further
-/// argument, so that hosts that format and hosts that print the string as
-/// it is show the same text.
-pub type LoggerFn = unsafe extern "C" fn(
-    env: *mut c_void,
-    instance_name: *const c_char,
-    status: Fmi2Status,
-    category: *const c_char,
-    message: *const c_char,
-    ...
-);
+pub type Fmi2String = Text;
 
 /// `fmi2CallbackFunctions`.
 #[repr(C)]

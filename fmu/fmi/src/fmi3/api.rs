@@ -4,12 +4,15 @@
 //! the sizes of model exchange, and the refusals of what this layer does
 //! not provide (clocks, scheduled execution, configuration mode, event mode
 //! in co-simulation, derivatives, the variable types no model of it has).
-//! Each runs through FMI 2.0's [`guarded`] as the [`Call`] whose legality
-//! is the same. The functions that differ from FMI 2.0's only in their name
-//! are FMI 2.0's (`*_as`, `*_n`), bound by [`super::exports`].
+//! Each runs through the shared [`guarded`] as the [`Call`] whose legality
+//! is FMI 2.0's. The getters and setters are the shared bodies of
+//! [`crate::base::api`] with FMI 3.0's `nValues` checked first and its
+//! independent variable time read by `fmi3GetFloat64` ([`Fmi3`]); the
+//! other functions both standards share are [`crate::base`]'s, named by
+//! [`super::exports`].
 //!
 //! # Safety
-//! As in [`crate::fmi2::api`]: the functions that take pointers other than
+//! As in [`crate::base::api`]: the functions that take pointers other than
 //! the instance are `unsafe` with the contract of the FMI 3.0 function they
 //! implement.
 
@@ -18,14 +21,140 @@ use std::panic::{catch_unwind, AssertUnwindSafe};
 use auv_core::fmt::Num;
 
 use super::types::*;
-use crate::fmi2::api::{new_instance, warn, Request};
-use crate::fmi2::cabi::{put, string};
-use crate::fmi2::component::{guarded, Component, Handle};
-use crate::fmi2::error::FmuError;
-use crate::fmi2::logger::Logger;
-use crate::fmi2::machine::{Call, Interface, ModelState};
-use crate::fmi2::model::{Model, StepOutcome};
-use crate::fmi2::types::Status;
+use super::variable::type_name;
+use crate::base::api::{self as shared, new_instance, warn, Request, Standard};
+use crate::base::cabi::{put, slice, string};
+use crate::base::component::{guarded, Component, Handle};
+use crate::base::error::FmuError;
+use crate::base::logger::Logger;
+use crate::base::machine::{Call, Interface, ModelState};
+use crate::base::model::{Model, StepOutcome};
+use crate::base::variable::{Scalar, ScalarType};
+
+/// FMI 3.0's names of the variable types (`Float64`, `Int32`, ...) in the
+/// messages of the shared getters and setters, and its independent
+/// variable: the model's [`Model::TIME_VALUE_REFERENCE`], which
+/// `fmi3GetFloat64` reads (the last successful time, s) and nothing sets.
+pub struct Fmi3;
+
+impl Standard for Fmi3 {
+    fn type_name(t: ScalarType) -> &'static str {
+        type_name(t)
+    }
+
+    fn unknown<M: Model>(function: &str, vr: u32) -> FmuError {
+        if M::TIME_VALUE_REFERENCE == Some(vr) {
+            FmuError::refused(format!(
+                "{function}: value reference {vr} is the independent variable time, \
+                 which fmi3GetFloat64 reads and nothing sets"
+            ))
+        } else {
+            FmuError::refused(format!("{function}: unknown value reference {vr}"))
+        }
+    }
+
+    fn reads_time<M: Model>(vr: u32, ty: ScalarType) -> bool {
+        ty == ScalarType::Real && M::TIME_VALUE_REFERENCE == Some(vr)
+    }
+}
+
+/// Refuses a number of values other than the number of value references
+/// (`nValues`: every variable of these models is a scalar).
+fn check_values(function: &str, nvr: usize, n_values: usize) -> Result<(), FmuError> {
+    if n_values == nvr {
+        return Ok(());
+    }
+    Err(FmuError::refused(format!(
+        "{function}: nValues = {n_values} differs from nValueReferences = {nvr} \
+         (every variable of this FMU is a scalar)"
+    )))
+}
+
+/// `fmi3GetFloat64`, `fmi3GetInt32`, `fmi3GetBoolean` (named `function`):
+/// `n_values` must equal `nvr`; `fmi3GetFloat64` reads the independent
+/// variable time at [`Model::TIME_VALUE_REFERENCE`].
+///
+/// # Safety
+/// See the module documentation.
+pub unsafe fn get<M: Model, T: Scalar>(
+    c: Handle<'_, M>,
+    function: &'static str,
+    vr: *const Fmi3ValueReference,
+    nvr: usize,
+    value: *mut T,
+    n_values: usize,
+) -> Fmi3Status {
+    let body = |comp: &mut Component<M>| {
+        check_values(function, nvr, n_values)?;
+        // SAFETY: forwarded contract.
+        unsafe { shared::read::<M, T, Fmi3>(comp, function, vr, nvr, value) }
+    };
+    let call = shared::get_call::<T>();
+    guarded(c, call, function, format_args!("nvr = {nvr}"), body)
+}
+
+/// `fmi3SetFloat64`, `fmi3SetInt32`, `fmi3SetBoolean` (named `function`):
+/// `n_values` must equal `nvr`; then as [`shared::write`].
+///
+/// # Safety
+/// See the module documentation.
+pub unsafe fn set<M: Model, T: Scalar>(
+    c: Handle<'_, M>,
+    function: &'static str,
+    vr: *const Fmi3ValueReference,
+    nvr: usize,
+    value: *const T,
+    n_values: usize,
+) -> Fmi3Status {
+    let body = |comp: &mut Component<M>| {
+        check_values(function, nvr, n_values)?;
+        // SAFETY: forwarded contract.
+        unsafe { shared::write::<M, T, Fmi3>(comp, function, vr, nvr, value) }
+    };
+    guarded(c, Call::Set, function, format_args!("nvr = {nvr}"), body)
+}
+
+/// `fmi3GetString`: `n_values` must equal `nvr`; then as
+/// [`shared::read_strings`].
+///
+/// # Safety
+/// See the module documentation.
+pub unsafe fn get_string<M: Model>(
+    c: Handle<'_, M>,
+    vr: *const Fmi3ValueReference,
+    nvr: usize,
+    value: *mut Fmi3String,
+    n_values: usize,
+) -> Fmi3Status {
+    let function = "fmi3GetString";
+    let body = |comp: &mut Component<M>| {
+        check_values(function, nvr, n_values)?;
+        // SAFETY: forwarded contract.
+        unsafe { shared::read_strings::<M, Fmi3>(comp, function, vr, nvr, value) }
+    };
+    guarded(c, Call::Get, function, format_args!("nvr = {nvr}"), body)
+}
+
+/// `fmi3SetString`: `n_values` must equal `nvr`; then as
+/// [`shared::write_strings`].
+///
+/// # Safety
+/// See the module documentation; each non-NULL string is NUL-terminated.
+pub unsafe fn set_string<M: Model>(
+    c: Handle<'_, M>,
+    vr: *const Fmi3ValueReference,
+    nvr: usize,
+    value: *const Fmi3String,
+    n_values: usize,
+) -> Fmi3Status {
+    let function = "fmi3SetString";
+    let body = |comp: &mut Component<M>| {
+        check_values(function, nvr, n_values)?;
+        // SAFETY: forwarded contract.
+        unsafe { shared::write_strings::<M, Fmi3>(comp, function, vr, nvr, value) }
+    };
+    guarded(c, Call::Set, function, format_args!("nvr = {nvr}"), body)
+}
 
 /// How an instantiation function asks for its interface: the interface, or
 /// why this FMU cannot be instantiated so (`fmi3InstantiateCoSimulation`
@@ -326,9 +455,9 @@ pub unsafe fn absent_type<M: Model>(
     n_values: usize,
 ) -> Fmi3Status {
     let body = |_: &mut Component<M>| {
-        crate::fmi2::api::check_values(function, nvr, n_values)?;
+        check_values(function, nvr, n_values)?;
         // SAFETY: `vr` holds nvr elements by contract.
-        let vrs = unsafe { crate::fmi2::cabi::slice(vr, nvr, format_args!("{function}: vr")) }?;
+        let vrs = unsafe { slice(vr, nvr, format_args!("{function}: vr")) }?;
         let Some(&v) = vrs.first() else {
             return Ok(Status::Ok);
         };
@@ -337,7 +466,7 @@ pub unsafe fn absent_type<M: Model>(
         Err(FmuError::refused(format!(
             "{function}: value reference {v} ({}) is a {}, and this FMU has no {type_name} variables",
             var.name,
-            super::variable::type_name(var.scalar_type)
+            Fmi3::type_name(var.scalar_type)
         )))
     };
     let call = if setter { Call::Set } else { Call::Get };

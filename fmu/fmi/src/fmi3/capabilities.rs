@@ -7,7 +7,7 @@
 //! return (the functions that need them are refused with a message,
 //! [`super::api`]).
 
-use crate::fmi2::Capabilities;
+use crate::base::capabilities::Capabilities;
 
 /// The attributes both interfaces share, after `modelIdentifier`, in the
 /// order of the schema (`fmi3InterfaceType`).

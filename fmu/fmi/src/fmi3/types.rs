@@ -1,9 +1,11 @@
 //! The C types and constants of the FMI 3.0 headers
 //! (`fmi3PlatformTypes.h`, `fmi3FunctionTypes.h`) that the exported
 //! functions take and return. `fmi3Status` has FMI 2.0's values
-//! ([`crate::fmi2::Status`]).
+//! ([`Status`], of [`crate::base::types`], like the logger callback).
 
 use std::ffi::{c_char, c_int, c_void};
+
+pub use crate::base::types::{LogMessageFn, Status};
 
 /// `fmi3Instance`.
 pub type Fmi3Instance = *mut c_void;
@@ -35,15 +37,6 @@ pub type Fmi3DependencyKind = c_int;
 pub const FMI3_TRUE: Fmi3Boolean = 1;
 /// `fmi3False`.
 pub const FMI3_FALSE: Fmi3Boolean = 0;
-
-/// `fmi3LogMessageCallback`: not variadic; no instance name, the message
-/// passed as it is.
-pub type LogMessageFn = unsafe extern "C" fn(
-    env: Fmi3InstanceEnvironment,
-    status: Fmi3Status,
-    category: Fmi3String,
-    message: Fmi3String,
-);
 
 /// `fmi3IntermediateUpdateCallback` (not called: no intermediate update).
 pub type IntermediateUpdateFn = unsafe extern "C" fn(

@@ -1,9 +1,9 @@
 //! FMI 3.0's names of the variable types and its `bool` Boolean, moved by
-//! the FMI 2.0 layer's generic get and set ([`crate::fmi2::variable::Scalar`]).
+//! the FMI 2.0 layer's generic get and set ([`crate::base::variable::Scalar`]).
 
 use super::types::{Fmi3Boolean, FMI3_FALSE, FMI3_TRUE};
-use crate::fmi2::error::FmuError;
-use crate::fmi2::variable::{Scalar, ScalarType, Value};
+use crate::base::error::FmuError;
+use crate::base::variable::{Scalar, ScalarType, Value};
 
 /// The FMI 3.0 type of the variables of a [`ScalarType`]: a Real is a
 /// `Float64`, an Integer an `Int32`.

@@ -3,12 +3,12 @@
 //! element, one variable element, the model structure by value reference,
 //! and the terminals. What FMI 3.0 writes as FMI 2.0 does (escaping,
 //! numbers, the interface elements, units, log categories, the default
-//! experiment) is [`crate::fmi2::xml`]'s.
+//! experiment) is [`crate::base::xml`]'s.
 
 use std::fmt::Write;
 
-use crate::fmi2::variable::{Causality, ScalarType, Variability};
-use crate::fmi2::xml::escape;
+use crate::base::variable::{Causality, ScalarType, Variability};
+use crate::base::xml::escape;
 
 /// The attributes of FMI 3.0's `<fmiModelDescription>` a model chooses.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -94,7 +94,7 @@ pub struct Variable<'a> {
 pub fn variable(out: &mut String, v: &Variable) {
     let causality = match v.causality {
         None => "independent",
-        Some(c) => crate::fmi2::xml::causality(c),
+        Some(c) => crate::base::xml::causality(c),
     };
     let _ = write!(
         out,
@@ -103,7 +103,7 @@ pub fn variable(out: &mut String, v: &Variable) {
         v.name,
         v.vr,
         escape(v.description),
-        crate::fmi2::xml::variability(v.variability)
+        crate::base::xml::variability(v.variability)
     );
     if v.causality == Some(Causality::Parameter) {
         out.push_str(" initial=\"exact\"");

@@ -14,7 +14,7 @@ use super::logger::{Category, Logger};
 use super::machine::{Call, Interface, ModelState};
 use super::model::Model;
 use super::store::StateStore;
-use super::types::{Fmi2Component, Fmi2Status, Status};
+use super::types::{Instance, Status, StatusCode};
 
 const COMPONENT_MAGIC: u64 = 0x464d_4932_434f_4d50; // "FMI2COMP"
 
@@ -67,8 +67,8 @@ impl<M: Model> Component<M> {
     }
 
     /// Hands the instance to the host.
-    pub fn into_raw(self) -> Fmi2Component {
-        Box::into_raw(Box::new(self)) as Fmi2Component
+    pub fn into_raw(self) -> Instance {
+        Box::into_raw(Box::new(self)) as Instance
     }
 
     /// The instance behind `c`, or `None` for NULL or a pointer without the
@@ -78,7 +78,7 @@ impl<M: Model> Component<M> {
     /// `c` must be NULL or a pointer from [`Component::into_raw`] of this
     /// model that has not been freed, not used by another thread at the
     /// same time (the standard's rule for one instance).
-    pub unsafe fn from_raw<'a>(c: Fmi2Component) -> Option<&'a mut Self> {
+    pub unsafe fn from_raw<'a>(c: Instance) -> Option<&'a mut Self> {
         // SAFETY: by the caller's contract a non-NULL `c` points to a live
         // `Component<M>` that nothing else reaches during the call.
         let comp = unsafe { (c as *mut Self).as_mut()? };
@@ -90,7 +90,7 @@ impl<M: Model> Component<M> {
     ///
     /// # Safety
     /// As for [`Component::from_raw`]; `c` is not used afterwards.
-    pub unsafe fn free(c: Fmi2Component) {
+    pub unsafe fn free(c: Instance) {
         // SAFETY: forwarded contract.
         if let Some(comp) = unsafe { Self::from_raw(c) } {
             comp.magic = 0;
@@ -142,7 +142,7 @@ impl<'a, M: Model> Handle<'a, M> {
     ///
     /// # Safety
     /// As for [`Component::from_raw`], for as long as the handle lives.
-    pub unsafe fn from_raw(c: Fmi2Component) -> Self {
+    pub unsafe fn from_raw(c: Instance) -> Self {
         // SAFETY: forwarded contract.
         Self(unsafe { Component::from_raw(c) })
     }
@@ -158,7 +158,7 @@ pub fn guarded<M: Model>(
     function: &'static str,
     args: fmt::Arguments<'_>,
     body: impl FnOnce(&mut Component<M>) -> Result<Status, FmuError>,
-) -> Fmi2Status {
+) -> StatusCode {
     // The flags this layer cannot honour fail the build.
     const { M::CAPABILITIES.check() };
     let Some(comp) = handle.0 else {

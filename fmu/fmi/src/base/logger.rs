@@ -5,8 +5,7 @@
 use std::ffi::{c_void, CString};
 
 use super::error::{FmuError, Severity};
-use super::types::{LoggerFn, Status};
-use crate::fmi3::types::LogMessageFn;
+use super::types::{LogMessageFn, LoggerFn, Status};
 
 /// The log categories of the model description: (name, description).
 pub const LOG_CATEGORIES: [(&str, &str); 4] = [

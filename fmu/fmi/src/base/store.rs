@@ -5,7 +5,7 @@
 
 use std::ffi::c_void;
 
-use super::types::Fmi2FmuState;
+use super::types::FmuState;
 
 /// The FMU states of one instance.
 pub struct StateStore<S> {
@@ -18,36 +18,36 @@ impl<S> Default for StateStore<S> {
     }
 }
 
-fn address<S>(b: &S) -> Fmi2FmuState {
+fn address<S>(b: &S) -> FmuState {
     b as *const S as *mut c_void
 }
 
 impl<S> StateStore<S> {
     /// Keeps `state` and returns the handle the host gets for it.
-    pub fn insert(&mut self, state: S) -> Fmi2FmuState {
+    pub fn insert(&mut self, state: S) -> FmuState {
         let b = Box::new(state);
         let handle = address(&*b);
         self.states.push(b);
         handle
     }
 
-    fn index(&self, handle: Fmi2FmuState) -> Option<usize> {
+    fn index(&self, handle: FmuState) -> Option<usize> {
         self.states.iter().position(|b| address(&**b) == handle)
     }
 
     /// The state behind `handle`, if this store holds it.
-    pub fn get(&self, handle: Fmi2FmuState) -> Option<&S> {
+    pub fn get(&self, handle: FmuState) -> Option<&S> {
         self.index(handle).map(|i| &*self.states[i])
     }
 
     /// The state behind `handle`, if this store holds it, to overwrite.
-    pub fn get_mut(&mut self, handle: Fmi2FmuState) -> Option<&mut S> {
+    pub fn get_mut(&mut self, handle: FmuState) -> Option<&mut S> {
         self.index(handle).map(|i| &mut *self.states[i])
     }
 
     /// Frees the state behind `handle`; false if this store does not hold
     /// it.
-    pub fn remove(&mut self, handle: Fmi2FmuState) -> bool {
+    pub fn remove(&mut self, handle: FmuState) -> bool {
         match self.index(handle) {
             Some(i) => {
                 self.states.swap_remove(i);
@@ -81,7 +81,7 @@ mod tests {
         assert_eq!(store.get(a), Some(&1));
         *store.get_mut(b).unwrap() = 3;
         assert_eq!(store.get(b), Some(&3));
-        let foreign = 0x1000 as Fmi2FmuState;
+        let foreign = 0x1000 as FmuState;
         assert_eq!(store.get(foreign), None);
         assert!(store.remove(a));
         assert!(!store.remove(a), "freed twice");

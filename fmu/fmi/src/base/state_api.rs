@@ -13,13 +13,13 @@ use super::error::FmuError;
 use super::machine::Call;
 use super::model::Model;
 use super::serial;
-use super::types::{Fmi2FmuState, Fmi2Status, Status};
+use super::types::{FmuState, Status, StatusCode};
 
 /// The saved state behind `s`, which must be one this instance made and has
 /// not freed.
 fn owned<'a, M: Model>(
     comp: &'a Component<M>,
-    s: Fmi2FmuState,
+    s: FmuState,
     function: &str,
 ) -> Result<&'a Saved<M::State>, FmuError> {
     if s.is_null() {
@@ -43,7 +43,7 @@ fn not_owned(function: &str) -> FmuError {
 /// `out` is NULL or valid for reading and writing one pointer.
 unsafe fn store<M: Model>(
     comp: &mut Component<M>,
-    out: *mut Fmi2FmuState,
+    out: *mut FmuState,
     saved: Saved<M::State>,
     function: &str,
 ) -> Result<(), FmuError> {
@@ -64,22 +64,15 @@ unsafe fn store<M: Model>(
 /// `fmi2GetFMUstate`: saves the complete state; a non-NULL `*state` is
 /// overwritten.
 ///
-/// # Safety
-/// See the module documentation.
-pub unsafe fn get_fmu_state<M: Model>(c: Handle<'_, M>, state: *mut Fmi2FmuState) -> Fmi2Status {
-    // SAFETY: forwarded contract.
-    unsafe { get_fmu_state_as(c, "fmi2GetFMUstate", state) }
-}
-
-/// [`get_fmu_state`] as `f` (FMI 3.0's name of the function).
+/// The caller names the function (`f`): its standard's name.
 ///
 /// # Safety
 /// See the module documentation.
-pub unsafe fn get_fmu_state_as<M: Model>(
+pub unsafe fn get_fmu_state<M: Model>(
     c: Handle<'_, M>,
     f: &'static str,
-    state: *mut Fmi2FmuState,
-) -> Fmi2Status {
+    state: *mut FmuState,
+) -> StatusCode {
     let body = |comp: &mut Component<M>| {
         let saved = Saved {
             state: comp.state,
@@ -93,16 +86,9 @@ pub unsafe fn get_fmu_state_as<M: Model>(
 }
 
 /// `fmi2SetFMUstate`: resumes from a saved state, bit for bit.
-pub fn set_fmu_state<M: Model>(c: Handle<'_, M>, state: Fmi2FmuState) -> Fmi2Status {
-    set_fmu_state_as(c, "fmi2SetFMUstate", state)
-}
-
-/// [`set_fmu_state`] as `f` (FMI 3.0's name of the function).
-pub fn set_fmu_state_as<M: Model>(
-    c: Handle<'_, M>,
-    f: &'static str,
-    state: Fmi2FmuState,
-) -> Fmi2Status {
+///
+/// The caller names the function (`f`): its standard's name.
+pub fn set_fmu_state<M: Model>(c: Handle<'_, M>, f: &'static str, state: FmuState) -> StatusCode {
     let body = |comp: &mut Component<M>| {
         let saved = owned(comp, state, f)?.clone();
         if !saved.state.belongs_to(comp.interface) {
@@ -121,22 +107,15 @@ pub fn set_fmu_state_as<M: Model>(
 /// `fmi2FreeFMUstate`: frees `*state` and sets it to NULL; a NULL `*state`
 /// is ignored.
 ///
-/// # Safety
-/// See the module documentation.
-pub unsafe fn free_fmu_state<M: Model>(c: Handle<'_, M>, state: *mut Fmi2FmuState) -> Fmi2Status {
-    // SAFETY: forwarded contract.
-    unsafe { free_fmu_state_as(c, "fmi2FreeFMUstate", state) }
-}
-
-/// [`free_fmu_state`] as `f` (FMI 3.0's name of the function).
+/// The caller names the function (`f`): its standard's name.
 ///
 /// # Safety
 /// See the module documentation.
-pub unsafe fn free_fmu_state_as<M: Model>(
+pub unsafe fn free_fmu_state<M: Model>(
     c: Handle<'_, M>,
     f: &'static str,
-    state: *mut Fmi2FmuState,
-) -> Fmi2Status {
+    state: *mut FmuState,
+) -> StatusCode {
     let body = |comp: &mut Component<M>| {
         // SAFETY: a non-NULL `state` is readable and writable by contract.
         let slot = unsafe { state.as_mut() }
@@ -157,27 +136,16 @@ pub unsafe fn free_fmu_state_as<M: Model>(
 
 /// `fmi2SerializedFMUstateSize`.
 ///
+/// The caller names the function (`f`): its standard's name.
+///
 /// # Safety
 /// See the module documentation.
 pub unsafe fn serialized_size<M: Model>(
     c: Handle<'_, M>,
-    state: Fmi2FmuState,
-    size: *mut usize,
-) -> Fmi2Status {
-    // SAFETY: forwarded contract.
-    unsafe { serialized_size_as(c, "fmi2SerializedFMUstateSize", state, size) }
-}
-
-/// [`serialized_size`] as `f` (FMI 3.0's name of the function).
-///
-/// # Safety
-/// See the module documentation.
-pub unsafe fn serialized_size_as<M: Model>(
-    c: Handle<'_, M>,
     f: &'static str,
-    state: Fmi2FmuState,
+    state: FmuState,
     size: *mut usize,
-) -> Fmi2Status {
+) -> StatusCode {
     let body = |comp: &mut Component<M>| {
         owned(comp, state, f)?;
         // SAFETY: `size` is NULL or writable by contract.
@@ -190,29 +158,17 @@ pub unsafe fn serialized_size_as<M: Model>(
 /// `fmi2SerializeFMUstate`: writes the state into `buffer` of `size` bytes
 /// (at least what `fmi2SerializedFMUstateSize` said).
 ///
+/// The caller names the function (`f`): its standard's name.
+///
 /// # Safety
 /// See the module documentation.
 pub unsafe fn serialize<M: Model>(
     c: Handle<'_, M>,
-    state: Fmi2FmuState,
-    buffer: *mut c_char,
-    size: usize,
-) -> Fmi2Status {
-    // SAFETY: forwarded contract.
-    unsafe { serialize_as(c, "fmi2SerializeFMUstate", state, buffer, size) }
-}
-
-/// [`serialize`] as `f` (FMI 3.0's name of the function).
-///
-/// # Safety
-/// See the module documentation.
-pub unsafe fn serialize_as<M: Model>(
-    c: Handle<'_, M>,
     f: &'static str,
-    state: Fmi2FmuState,
+    state: FmuState,
     buffer: *mut c_char,
     size: usize,
-) -> Fmi2Status {
+) -> StatusCode {
     let body = |comp: &mut Component<M>| {
         let saved = owned(comp, state, f)?;
         let need = serial::size(M::SERIALIZED_SIZE);
@@ -236,29 +192,17 @@ pub unsafe fn serialize_as<M: Model>(
 /// `fmi2DeSerializeFMUstate`: checks and loads a serialized state into
 /// `*state` (new, or overwriting a non-NULL one).
 ///
+/// The caller names the function (`f`): its standard's name.
+///
 /// # Safety
 /// See the module documentation.
 pub unsafe fn deserialize<M: Model>(
     c: Handle<'_, M>,
-    buffer: *const c_char,
-    size: usize,
-    state: *mut Fmi2FmuState,
-) -> Fmi2Status {
-    // SAFETY: forwarded contract.
-    unsafe { deserialize_as(c, "fmi2DeSerializeFMUstate", buffer, size, state) }
-}
-
-/// [`deserialize`] as `f` (FMI 3.0's name of the function).
-///
-/// # Safety
-/// See the module documentation.
-pub unsafe fn deserialize_as<M: Model>(
-    c: Handle<'_, M>,
     f: &'static str,
     buffer: *const c_char,
     size: usize,
-    state: *mut Fmi2FmuState,
-) -> Fmi2Status {
+    state: *mut FmuState,
+) -> StatusCode {
     let body = |comp: &mut Component<M>| {
         if buffer.is_null() {
             return Err(FmuError::refused(format!("{f}: buffer is NULL")));
