@@ -56,7 +56,7 @@ def c_host_dostep_ns(fmu, fmu3=None):
 def me_rates():
     """The core's `rhs_ns` and the FMU's `fmi_eval_ns` (time, states and
     derivatives set and got through the exported functions, from Rust)
-    from fmu/examples/me_rate.rs."""
+    from fmu/vehicle/examples/me_rate.rs."""
     out = subprocess.run(
         ["cargo", "run", "-q", "--release", "-p", "auv-fmu", "--example", "me_rate"],
         cwd=ROOT, check=True, capture_output=True, text=True,

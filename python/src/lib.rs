@@ -9,8 +9,10 @@ use std::time::{Duration, Instant};
 
 use auv_core::sim::{run_metrics, RunMetrics, Sampling, StopReason};
 use auv_core::{SimError, Simulation};
-use auv_fmu::model::variables::{vr, Kind, VARIABLES};
 use auv_fmu::model::{real_outputs, step_not_taken};
+use auv_fmu::table::var::Kind;
+use auv_fmu::table::variables::VARIABLES;
+use auv_fmu::table::vr;
 use fmi_layer::base::variable::{Causality, Value};
 use numpy::{IntoPyArray, PyArray1};
 use pyo3::exceptions::{PyRuntimeError, PyValueError};

@@ -2,19 +2,15 @@
 //! independent FMI 2.0 importer) and checks its outputs against the
 //! core's reference. Build the FMU first: `make fmu`.
 
-use std::path::Path;
-
 use auv_core::{PathSample, Reference, Trajectory};
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common};
 use fmi::traits::FmiImport;
 
-#[path = "../../tests/common/fmi2_import.rs"]
-mod common;
-use common::vr;
+use fmu_testkit::vr;
 
 fn fmu() -> Fmi2Import {
-    common::import(&Path::new(env!("CARGO_MANIFEST_DIR")).join("../../dist/AuvMission.fmu"))
+    fmu_testkit::import("AuvMission.fmu")
 }
 
 /// The survey (scenario 6) stepped at 0.01 s for 200 s, through its start

@@ -2,19 +2,15 @@
 //! independent FMI 2.0 importer) and checks it against the core
 //! simulation. Build the FMU first: `make fmu`.
 
-use std::path::Path;
-
 use auv_core::{Gains, Scenario, Simulation};
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common};
 use fmi::traits::FmiImport;
 
-#[path = "common/fmi2_import.rs"]
-mod common;
-use common::vr;
+use fmu_testkit::vr;
 
 fn fmu() -> Fmi2Import {
-    common::import(&Path::new(env!("CARGO_MANIFEST_DIR")).join("../dist/AuvTracking.fmu"))
+    fmu_testkit::import("AuvTracking.fmu")
 }
 
 #[test]

@@ -3,21 +3,18 @@
 //! rules (state machine, access, logging, C types) are the generic
 //! layer's, in [`fmi_layer::base`].
 
-pub mod choices;
 pub mod exchange;
-pub mod mission;
-mod rows;
 pub mod serialize;
 pub mod state;
-pub mod units;
 pub mod values;
-pub mod variables;
-pub mod xml;
-pub mod xml3;
 
 use auv_core::fmt::Num;
 use auv_core::{ControlMode, Outputs, Shape, SimError, Simulation};
 
+use crate::table::states::{NOMINALS, NX};
+use crate::table::units::RAD_S_PER_RPM;
+use crate::table::variables::{variable, GUID, VARIABLES};
+use crate::table::vr::{self, OUTPUT_NAMES};
 use fmi_layer::base::{
     capabilities::Capabilities,
     check,
@@ -28,10 +25,7 @@ use fmi_layer::base::{
 };
 pub use state::AuvState;
 use state::VarSet;
-use units::RAD_S_PER_RPM;
 use values::{param_error, Values};
-pub use variables::GUID;
-use variables::{vr, OUTPUT_NAMES, VARIABLES};
 
 /// Most internal RK4 substeps one `fmi2DoStep` may take. A communication
 /// step that needs more is refused, so that every call returns promptly
@@ -228,9 +222,9 @@ impl Model for AuvModel {
     const SERIALIZED_SIZE: usize = serialize::SIZE;
     const SERIAL_VERSION: u32 = serialize::FORMAT;
     type State = AuvState;
-    const NX: usize = exchange::NX;
+    const NX: usize = NX;
     const NZ: usize = 0;
-    const TIME_VALUE_REFERENCE: Option<u32> = Some(xml3::TIME_VR);
+    const TIME_VALUE_REFERENCE: Option<u32> = Some(vr::TIME);
 
     fn new() -> Self {
         Self {
@@ -246,7 +240,7 @@ impl Model for AuvModel {
     }
 
     fn access(vr: u32) -> Option<Access> {
-        variables::variable(vr).map(|v| v.access())
+        variable(vr).map(|v| v.access())
     }
 
     fn setup_experiment(&mut self, start: f64, stop: Option<f64>) -> Result<(), FmuError> {
@@ -469,7 +463,7 @@ impl Model for AuvModel {
     }
 
     fn nominals(&self, x: &mut [f64]) {
-        x.copy_from_slice(&exchange::NOMINALS);
+        x.copy_from_slice(&NOMINALS);
     }
 
     fn event_indicators(&mut self, _z: &mut [f64]) -> Result<(), FmuError> {

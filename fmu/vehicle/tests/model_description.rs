@@ -2,17 +2,18 @@
 //! variable table generates, and its DefaultExperiment step equals the
 //! internal solver step's start value.
 
-use auv_fmu::model::variables::{vr, VARIABLES};
+use auv_fmu::table::variables::VARIABLES;
+use auv_fmu::table::vr;
 use fmi_layer::base::variable::Value;
 
 #[test]
 fn committed_model_description_matches_the_variable_table() {
     let path = concat!(
         env!("CARGO_MANIFEST_DIR"),
-        "/../modelDescription/modelDescription.xml"
+        "/../../modelDescription/modelDescription.xml"
     );
     let committed = std::fs::read_to_string(path).expect("modelDescription.xml");
-    let generated = auv_fmu::model::xml::model_description();
+    let generated = auv_fmu::describe::fmi2::model_description();
     assert!(
         committed == generated,
         "modelDescription/modelDescription.xml is out of date: run \
@@ -22,7 +23,7 @@ fn committed_model_description_matches_the_variable_table() {
 
 #[test]
 fn default_experiment_step_is_the_solver_step() {
-    let xml = auv_fmu::model::xml::model_description();
+    let xml = auv_fmu::describe::fmi2::model_description();
     let Some(Value::Real(step)) = VARIABLES[vr::STEP as usize].start else {
         panic!("step has no Real start");
     };
@@ -37,7 +38,7 @@ fn default_experiment_step_is_the_solver_step() {
 
 #[test]
 fn metadata_comes_from_cargo_and_selectors_are_integers() {
-    let xml = auv_fmu::model::xml::model_description();
+    let xml = auv_fmu::describe::fmi2::model_description();
     for (attr, value) in [
         ("version", env!("CARGO_PKG_VERSION")),
         ("license", env!("CARGO_PKG_LICENSE")),

@@ -27,10 +27,12 @@ use auv_core::fmt::Num;
 use auv_core::sim::{State, STATE_LEN};
 use auv_core::Snapshot;
 
-use super::mission::MAX_TEXT;
 use super::state::{AuvState, VarSet, VAR_WORDS};
 use super::values::Values;
-use super::variables::{vr, Kind, VARIABLES};
+use crate::table::mission::MAX_TEXT;
+use crate::table::var::Kind;
+use crate::table::variables::VARIABLES;
+use crate::table::vr;
 use fmi_layer::base::serial::Reader;
 use fmi_layer::base::{machine::ModelState, variable::Value};
 

@@ -3,6 +3,7 @@
 use auv_core::{ControlMode, Current, Scenario, PRESETS};
 
 use super::*;
+use crate::table::mission;
 
 /// A model initialized with `changes` set in initialization mode, and
 /// the warnings of `fmi2ExitInitializationMode`.

@@ -18,10 +18,10 @@ fn main() -> ExitCode {
         }
     };
     let text = match what {
-        "model-description" => auv_fmu::model::xml::model_description(),
-        "documentation" => auv_fmu::model::xml::documentation(),
-        "model-description-fmi3" => auv_fmu::model::xml3::model_description(),
-        "terminals-fmi3" => auv_fmu::model::xml3::terminals_and_icons(),
+        "model-description" => auv_fmu::describe::fmi2::model_description(),
+        "documentation" => auv_fmu::describe::fmi2::documentation(),
+        "model-description-fmi3" => auv_fmu::describe::fmi3::model_description(),
+        "terminals-fmi3" => auv_fmu::describe::fmi3::terminals_and_icons(),
         _ => {
             eprintln!(
                 "unknown file {what:?}: model-description, documentation, \

@@ -1,7 +1,9 @@
 #![doc = include_str!("../README.md")]
 
+pub mod describe;
 pub mod exports;
 pub mod exports3;
 pub mod model;
+pub mod table;
 
-pub use model::variables::{GUID, MODEL_IDENTIFIER};
+pub use table::variables::{GUID, MODEL_IDENTIFIER};

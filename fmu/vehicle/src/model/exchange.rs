@@ -43,26 +43,16 @@
 //! every later evaluation is discarded the same way.
 
 use auv_core::fmt::Num;
-use auv_core::sim::{State, STATE_LEN, STATE_NAMES};
+use auv_core::sim::{State, STATE_NAMES};
 use auv_core::{SimError, Simulation};
 
 use super::values::param_error;
-use super::variables::vr;
 use super::AuvModel;
+use crate::table::vr;
 use fmi_layer::base::{
     error::{FmuError, Severity},
     model::{CompletedStep, EventInfo},
 };
-
-/// Number of continuous states.
-pub const NX: usize = STATE_LEN;
-
-/// Nominal values of the states (m, m, rad, m/s, m/s, rad/s, rad, N, N,
-/// N m, N, N, N m, m/s, m/s): the size of a typical value, for the
-/// solver's absolute tolerance.
-pub const NOMINALS: [f64; NX] = [
-    10.0, 10.0, 1.0, 1.0, 1.0, 1.0, 1.0, 10.0, 10.0, 10.0, 10.0, 10.0, 10.0, 1.0, 1.0,
-];
 
 impl AuvModel {
     /// The simulation, built from the values set so far before

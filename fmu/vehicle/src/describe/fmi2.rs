@@ -3,11 +3,13 @@
 
 use std::fmt::Write;
 
-use super::exchange::NOMINALS;
-use super::variables::{
-    direct_inputs, vr, Kind, Var, CONTROLLERS, GUID, MODEL_IDENTIFIER, SCENARIOS, UNITS, VARIABLES,
-};
-use super::CAPABILITIES;
+use crate::model::CAPABILITIES;
+use crate::table::choices::{CONTROLLERS, SCENARIOS};
+use crate::table::states::NOMINALS;
+use crate::table::units::UNITS;
+use crate::table::var::{Kind, Var};
+use crate::table::variables::{direct_inputs, GUID, MODEL_IDENTIFIER, VARIABLES};
+use crate::table::vr;
 use fmi_layer::base::variable::Causality;
 use fmi_layer::base::xml::{self as shared, escape as esc, real, value as shown};
 use fmi_layer::fmi2::xml::{self, ScalarVariable};
@@ -366,7 +368,7 @@ mod tests {
 
     #[test]
     fn the_documented_thrust_coefficient_is_the_start_value() {
-        use super::super::units::k_from_core;
+        use crate::table::units::k_from_core;
         let k = k_from_core(auv_core::thruster::Thrusters::JUBILEE.k);
         assert_eq!(format!("{k:.4e}"), "1.1526e-3");
         assert!(documentation().contains("1.1526e-3 N/(rad/s)"));

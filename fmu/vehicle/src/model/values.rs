@@ -8,10 +8,13 @@ use auv_core::{
     Taylor, Trajectory, VehicleParams,
 };
 
-use super::choices::{EXTERNAL_SCENARIO, WAYPOINTS_SCENARIO};
-use super::mission;
-use super::units::k_to_core;
-use super::variables::{vr, Kind, Var, SCENARIOS, VARIABLES};
+use crate::table::choices::SCENARIOS;
+use crate::table::choices::{EXTERNAL_SCENARIO, WAYPOINTS_SCENARIO};
+use crate::table::mission;
+use crate::table::units::k_to_core;
+use crate::table::var::{Kind, Var};
+use crate::table::variables::VARIABLES;
+use crate::table::vr;
 use fmi_layer::base::{check, error::FmuError, variable::Value};
 
 /// One value per variable, indexed by value reference, each of its

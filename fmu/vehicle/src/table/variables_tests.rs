@@ -1,6 +1,8 @@
 //! Tests of the variable table.
 
-use super::super::units::{k_to_core, RAD_S_PER_RPM};
+use super::super::units::{k_to_core, RAD_S_PER_RPM, UNITS};
+use super::super::var::Kind;
+use super::super::vr::OUTPUT_NAMES;
 use super::*;
 use auv_core::{Gains, VehicleParams};
 

@@ -5,19 +5,17 @@
 //! `Boolean` and `String`, with FMI 3.0's independent variable `time` and
 //! its model structure by value reference.
 
-use super::exchange::NOMINALS;
-use super::variables::{direct_inputs, vr, Kind, Var, GUID, MODEL_IDENTIFIER, UNITS, VARIABLES};
-use super::xml::{AUTHOR, COPYRIGHT, DESCRIPTION, LICENSE, VERSION};
-use super::CAPABILITIES;
+use super::fmi2::{AUTHOR, COPYRIGHT, DESCRIPTION, LICENSE, VERSION};
+use crate::model::CAPABILITIES;
+use crate::table::states::NOMINALS;
+use crate::table::units::UNITS;
+use crate::table::var::{Kind, Var};
+use crate::table::variables::{direct_inputs, GUID, MODEL_IDENTIFIER, VARIABLES};
+use crate::table::vr;
 use fmi_layer::base::variable::{Causality, Variability};
 use fmi_layer::base::xml::{self as shared, real, value};
 use fmi_layer::fmi3::capabilities;
 use fmi_layer::fmi3::xml::{self, Terminal, Variable};
-
-/// Value reference of the independent variable `time` (FMI 3.0 declares
-/// it; FMI 2.0 does not): far above the table's, which grows at its end.
-/// `fmi3GetFloat64` reads it (the model's time, s); it cannot be set.
-pub const TIME_VR: u32 = 10_000;
 
 /// The complete FMI 3.0 `modelDescription.xml`.
 pub fn model_description() -> String {
@@ -51,7 +49,7 @@ pub fn model_description() -> String {
         &mut out,
         &Variable {
             name: "time",
-            vr: TIME_VR,
+            vr: vr::TIME,
             description: "simulation time",
             scalar_type: fmi_layer::base::variable::ScalarType::Real,
             causality: None,
@@ -189,9 +187,9 @@ mod tests {
     use super::*;
 
     /// The committed files, as `make fmu` packages them.
-    const COMMITTED: &str = include_str!("../../../modelDescription/fmi3/modelDescription.xml");
+    const COMMITTED: &str = include_str!("../../../../modelDescription/fmi3/modelDescription.xml");
     const COMMITTED_TERMINALS: &str =
-        include_str!("../../../modelDescription/fmi3/terminalsAndIcons.xml");
+        include_str!("../../../../modelDescription/fmi3/terminalsAndIcons.xml");
 
     #[test]
     fn the_committed_fmi3_files_are_the_generated_ones() {

@@ -8,24 +8,10 @@ use auv_core::thruster::Thrusters;
 use auv_core::{Current, Gains, ObserverGains, Outputs, PathSample, Trajectory, VehicleParams};
 
 use super::choices::Choices;
-use super::variables::{vr, Kind, Var};
+use super::text::same;
+use super::var::{Kind, Var};
+use super::vr;
 use fmi_layer::base::variable::{Causality, Value, Variability};
-
-/// Whether `a` and `b` are the same text (`==` in a constant).
-pub(super) const fn same(a: &str, b: &str) -> bool {
-    let (a, b) = (a.as_bytes(), b.as_bytes());
-    if a.len() != b.len() {
-        return false;
-    }
-    let mut i = 0;
-    while i < a.len() {
-        if a[i] != b[i] {
-            return false;
-        }
-        i += 1;
-    }
-    true
-}
 
 /// The model description's unit of a core output given in `core_unit`
 /// (as [`Outputs::FIELDS`] writes it): none for a number (`1`), the FMI

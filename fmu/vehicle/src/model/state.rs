@@ -3,7 +3,7 @@
 use auv_core::Snapshot;
 
 use super::values::Values;
-use super::variables::vr;
+use crate::table::vr;
 
 /// Words of a [`VarSet`]: one bit for each of the [`vr::COUNT`] variables.
 pub const VAR_WORDS: usize = vr::COUNT.div_ceil(64);

@@ -10,7 +10,7 @@ use std::ptr::{null, null_mut};
 use auv_core::sim::{State, STATE_LEN};
 use auv_core::{ControlMode, Current, Scenario, Simulation, Waypoints};
 use auv_fmu::exports::*;
-use auv_fmu::model::variables::vr;
+use auv_fmu::table::vr;
 use auv_fmu::GUID;
 use fmi_layer::fmi2::types::*;
 
