@@ -5,10 +5,10 @@
 use auv_core::{Scenario, Simulation, VehicleParams};
 use auv_fmu::model::values::Values;
 use auv_fmu::model::AuvModel;
-use auv_fmu::table::var::{Kind, Var};
 use auv_fmu::table::variables::VARIABLES;
 use auv_fmu::table::vr;
 use fmi_layer::base::error::FmuError;
+use fmi_layer::base::table::{Kind, Var};
 use fmi_layer::base::variable::{Causality, Value};
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;

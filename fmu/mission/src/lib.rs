@@ -1,8 +1,9 @@
 #![doc = include_str!("../README.md")]
 
+pub mod describe;
 pub mod exports;
+pub mod exports3;
 pub mod model;
-pub mod variables;
-pub mod xml;
+pub mod table;
 
-pub use variables::{GUID, MODEL_IDENTIFIER};
+pub use table::variables::{GUID, MODEL_IDENTIFIER};

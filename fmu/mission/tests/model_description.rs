@@ -1,7 +1,7 @@
 //! The committed `modelDescription/AuvMission/modelDescription.xml` is
 //! exactly what the variable table generates.
 
-use auv_mission::variables::VARIABLES;
+use auv_mission::table::variables::VARIABLES;
 
 #[test]
 fn committed_model_description_matches_the_variable_table() {
@@ -10,7 +10,7 @@ fn committed_model_description_matches_the_variable_table() {
         "/../../modelDescription/AuvMission/modelDescription.xml"
     );
     let committed = std::fs::read_to_string(path).expect("modelDescription.xml");
-    let generated = auv_mission::xml::model_description();
+    let generated = auv_mission::describe::fmi2::model_description();
     assert!(
         committed == generated,
         "modelDescription/AuvMission/modelDescription.xml is out of date: run \
@@ -21,7 +21,7 @@ fn committed_model_description_matches_the_variable_table() {
 
 #[test]
 fn every_variable_once_with_its_value_reference() {
-    let xml = auv_mission::xml::model_description();
+    let xml = auv_mission::describe::fmi2::model_description();
     for v in &VARIABLES {
         let needle = format!("name=\"{}\" valueReference=\"{}\"", v.name, v.vr);
         assert_eq!(xml.matches(&needle).count(), 1, "{}", v.name);

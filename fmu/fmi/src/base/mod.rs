@@ -30,6 +30,7 @@ pub mod model;
 pub mod serial;
 pub mod state_api;
 pub mod store;
+pub mod table;
 pub mod types;
 pub mod variable;
 pub mod xml;

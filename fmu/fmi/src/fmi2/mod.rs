@@ -12,6 +12,7 @@
 //! names.
 
 pub mod api;
+pub mod describe;
 pub mod exports;
 pub mod me_api;
 pub mod types;

@@ -26,6 +26,7 @@
 
 pub mod api;
 pub mod capabilities;
+pub mod describe;
 pub mod exports;
 pub mod refusals;
 pub mod types;

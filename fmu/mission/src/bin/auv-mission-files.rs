@@ -1,5 +1,6 @@
 //! Writes the generated FMU files: `auv-mission-files model-description
-//! PATH` or `auv-mission-files documentation PATH`.
+//! PATH`, `auv-mission-files documentation PATH` or `auv-mission-files
+//! model-description-fmi3 PATH` (FMI 3.0's modelDescription.xml).
 
 use std::process::ExitCode;
 
@@ -8,15 +9,20 @@ fn main() -> ExitCode {
     let (what, path) = match args.as_slice() {
         [_, what, path] => (what.as_str(), path.as_str()),
         _ => {
-            eprintln!("usage: auv-mission-files (model-description|documentation) PATH");
+            eprintln!(
+                "usage: auv-mission-files (model-description|documentation|model-description-fmi3) PATH"
+            );
             return ExitCode::from(2);
         }
     };
     let text = match what {
-        "model-description" => auv_mission::xml::model_description(),
-        "documentation" => auv_mission::xml::documentation(),
+        "model-description" => auv_mission::describe::fmi2::model_description(),
+        "documentation" => auv_mission::describe::fmi2::documentation(),
+        "model-description-fmi3" => auv_mission::describe::fmi3::model_description(),
         _ => {
-            eprintln!("unknown file {what:?}: model-description or documentation");
+            eprintln!(
+                "unknown file {what:?}: model-description, documentation or model-description-fmi3"
+            );
             return ExitCode::from(2);
         }
     };

@@ -1,34 +1,13 @@
-//! Generation of `modelDescription.xml` and `documentation/index.html` from
-//! the variable table.
+//! FMI 2.0's `modelDescription.xml`, by the layer's writer over the
+//! variable table ([`super::description`]), and `documentation/index.html`.
 
 use std::fmt::Write;
 
-use crate::model::CAPABILITIES;
 use crate::table::choices::{CONTROLLERS, SCENARIOS};
-use crate::table::states::NOMINALS;
-use crate::table::units::UNITS;
-use crate::table::var::{Kind, Var};
-use crate::table::variables::{direct_inputs, GUID, MODEL_IDENTIFIER, VARIABLES};
-use crate::table::vr;
-use fmi_layer::base::variable::Causality;
-use fmi_layer::base::xml::{self as shared, escape as esc, real, value as shown};
-use fmi_layer::fmi2::xml::{self, ScalarVariable};
-
-/// The FMU's version, the crate's (`version` in the model description).
-pub const VERSION: &str = env!("CARGO_PKG_VERSION");
-
-/// The FMU's license, the workspace's SPDX expression.
-pub const LICENSE: &str = env!("CARGO_PKG_LICENSE");
-
-/// `author` in the model description: the workspace's authors.
-pub const AUTHOR: &str = env!("CARGO_PKG_AUTHORS");
-
-/// `copyright` in the model description.
-pub const COPYRIGHT: &str = concat!("Copyright 2026 ", env!("CARGO_PKG_AUTHORS"));
-
-/// One line on the model (`description` in the model description).
-pub const DESCRIPTION: &str =
-    "JUBILEE AUV in the horizontal plane with a backstepping trajectory-tracking controller";
+use crate::table::variables::{GUID, VARIABLES};
+use fmi_layer::base::table::{Kind, Var, COPYRIGHT, LICENSE, VERSION};
+use fmi_layer::base::xml::{self as shared, escape as esc, value as shown};
+use fmi_layer::fmi2;
 
 /// The platforms the FMU is built for (`binaries/<platform>`), as `make
 /// fmu` packages them.
@@ -45,126 +24,10 @@ fn variability(v: &Var) -> &'static str {
     shared::variability(v.variability)
 }
 
-/// The complete `modelDescription.xml`.
+/// The complete `modelDescription.xml`, by the layer's FMI 2.0 writer.
 pub fn model_description() -> String {
-    let mut out = String::new();
-    let tool = format!("auv-fmu {VERSION}");
-    xml::header(
-        &mut out,
-        &xml::Header {
-            model_identifier: MODEL_IDENTIFIER,
-            guid: GUID,
-            description: DESCRIPTION,
-            author: AUTHOR,
-            version: VERSION,
-            copyright: COPYRIGHT,
-            license: LICENSE,
-            generation_tool: &tool,
-            event_indicators: 0,
-        },
-    );
-    // The schema's order: the FMI Library (libcosim, OMSimulator, PyFMI)
-    // skips a <ModelExchange> that follows <CoSimulation>.
-    let me = CAPABILITIES.model_exchange();
-    shared::interface(&mut out, "ModelExchange", MODEL_IDENTIFIER, &me);
-    let cs = CAPABILITIES.co_simulation();
-    shared::interface(&mut out, "CoSimulation", MODEL_IDENTIFIER, &cs);
-    shared::unit_definitions(&mut out, &UNITS);
-    shared::log_categories(&mut out);
-    shared::default_experiment(&mut out, 0.0, 500.0, 0.01);
-    out.push_str("  <ModelVariables>\n");
-    for (i, v) in VARIABLES.iter().enumerate() {
-        xml::scalar_variable(&mut out, i + 1, &row(v, &v.full_description()));
-    }
-    out.push_str("  </ModelVariables>\n");
-    let index_of = |name: &str| VARIABLES.iter().position(|v| v.name == name).unwrap() + 1;
-    let outputs: Vec<(usize, Vec<usize>)> = VARIABLES
-        .iter()
-        .enumerate()
-        .filter(|(_, v)| v.causality == Causality::Output)
-        .map(|(i, v)| {
-            (
-                i + 1,
-                direct_inputs(v).iter().map(|n| index_of(n)).collect(),
-            )
-        })
-        .collect();
-    let derivatives: Vec<usize> = vr::DERIVATIVES.iter().map(|&d| d as usize + 1).collect();
-    // Outputs, then the states that are not outputs and the derivatives,
-    // all calculated: in index order.
-    let initial: Vec<usize> = (0..VARIABLES.len())
-        .filter(|&i| VARIABLES[i].causality.computed())
-        .map(|i| i + 1)
-        .collect();
-    xml::model_structure(&mut out, &outputs, &derivatives, &initial);
-    out.push_str(xml::END);
-    out
-}
-
-/// The row of `v` as the model description writes it: its type element's
-/// attributes from its kind, unit, bounds, nominal, derivative and start,
-/// with its `description`.
-fn row<'a>(v: &'a Var, description: &'a str) -> ScalarVariable<'a> {
-    let mut a: Vec<(&'static str, String)> = Vec::new();
-    let start = v.start.map(shown);
-    let type_name = match v.kind {
-        Kind::Real => {
-            if let Some(u) = v.unit {
-                a.push(("unit", u.to_owned()));
-            }
-            if let Some(d) = v.display_unit {
-                a.push(("displayUnit", d.to_owned()));
-            }
-            if let Some(m) = v.min {
-                a.push(("min", real(m)));
-            }
-            if let Some(m) = v.max {
-                a.push(("max", real(m)));
-            }
-            if let Some(k) = vr::STATES.iter().position(|&s| s == v.vr) {
-                a.push(("nominal", real(NOMINALS[k])));
-            }
-            if let Some(k) = derivative_of(v) {
-                a.push(("derivative", (vr::STATES[k] + 1).to_string()));
-            }
-            a.extend(start.map(|s| ("start", s)));
-            "Real"
-        }
-        Kind::Choice(c) => {
-            a.push(("min", "1".to_owned()));
-            a.push(("max", c.max().to_string()));
-            a.extend(start.map(|s| ("start", s)));
-            "Integer"
-        }
-        Kind::Boolean => {
-            a.extend(start.map(|s| ("start", s)));
-            "Boolean"
-        }
-        Kind::Count => {
-            let (lo, hi) = (v.min.unwrap_or_default(), v.max.unwrap_or_default());
-            a.push(("min", lo.to_string()));
-            a.push(("max", hi.to_string()));
-            "Integer"
-        }
-        Kind::Text(text) => {
-            a.push(("start", esc(text)));
-            "String"
-        }
-    };
-    ScalarVariable {
-        name: v.name,
-        vr: v.vr,
-        description,
-        causality: v.causality,
-        variability: v.variability,
-        type_name,
-        attributes: a,
-    }
-}
-
-/// The state whose derivative `v` is (its index in [`vr::STATES`]), if any.
-fn derivative_of(v: &Var) -> Option<usize> {
-    vr::DERIVATIVES.iter().position(|&d| d == v.vr)
+    let tool = super::generation_tool();
+    fmi2::describe::model_description(&super::description(&tool))
 }
 
 /// `documentation/index.html`: the model, how it reads the paper, its
@@ -323,6 +186,7 @@ pub fn documentation() -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::model::CAPABILITIES;
 
     #[test]
     fn documentation_refers_to_nothing_outside_the_fmu() {

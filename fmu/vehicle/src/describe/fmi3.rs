@@ -1,127 +1,16 @@
-//! Generation of FMI 3.0's `modelDescription.xml` and
-//! `terminalsAndIcons.xml` from the same variable table as FMI 2.0's
-//! ([`super::xml`]): the same variables, value references, units, display
-//! units, bounds, start values and dependencies, as `Float64`, `Int32`,
-//! `Boolean` and `String`, with FMI 3.0's independent variable `time` and
-//! its model structure by value reference.
+//! FMI 3.0's `modelDescription.xml`, by the layer's writer over the same
+//! table as FMI 2.0's ([`super::description`]), and
+//! `terminalsAndIcons.xml`.
 
-use super::fmi2::{AUTHOR, COPYRIGHT, DESCRIPTION, LICENSE, VERSION};
-use crate::model::CAPABILITIES;
-use crate::table::states::NOMINALS;
-use crate::table::units::UNITS;
-use crate::table::var::{Kind, Var};
-use crate::table::variables::{direct_inputs, GUID, MODEL_IDENTIFIER, VARIABLES};
-use crate::table::vr;
-use fmi_layer::base::variable::{Causality, Variability};
-use fmi_layer::base::xml::{self as shared, real, value};
-use fmi_layer::fmi3::capabilities;
-use fmi_layer::fmi3::xml::{self, Terminal, Variable};
+use crate::table::variables::VARIABLES;
+use fmi_layer::fmi3;
+use fmi_layer::fmi3::xml::Terminal;
 
-/// The complete FMI 3.0 `modelDescription.xml`.
+/// The complete FMI 3.0 `modelDescription.xml`, by the layer's FMI 3.0
+/// writer.
 pub fn model_description() -> String {
-    let mut out = String::new();
-    let tool = format!("auv-fmu {VERSION}");
-    xml::header(
-        &mut out,
-        &xml::Header {
-            model_identifier: MODEL_IDENTIFIER,
-            instantiation_token: GUID,
-            description: DESCRIPTION,
-            author: AUTHOR,
-            version: VERSION,
-            copyright: COPYRIGHT,
-            license: LICENSE,
-            generation_tool: &tool,
-        },
-    );
-    let me = capabilities::model_exchange(&CAPABILITIES);
-    shared::interface(&mut out, "ModelExchange", MODEL_IDENTIFIER, &me);
-    let cs = capabilities::co_simulation(&CAPABILITIES);
-    shared::interface(&mut out, "CoSimulation", MODEL_IDENTIFIER, &cs);
-    shared::unit_definitions(&mut out, &UNITS);
-    // The categories are FMI 2.0's, switched by fmi3SetDebugLogging.
-    let mut categories = String::new();
-    shared::log_categories(&mut categories);
-    out.push_str(&categories.replace("fmi2", "fmi3"));
-    shared::default_experiment(&mut out, 0.0, 500.0, 0.01);
-    out.push_str("  <ModelVariables>\n");
-    xml::variable(
-        &mut out,
-        &Variable {
-            name: "time",
-            vr: vr::TIME,
-            description: "simulation time",
-            scalar_type: fmi_layer::base::variable::ScalarType::Real,
-            causality: None,
-            variability: Variability::Continuous,
-            attributes: vec![("unit", "s".to_owned())],
-            string: None,
-        },
-    );
-    for v in &VARIABLES {
-        // A description that names a function names FMI 3.0's of that name.
-        let description = v.full_description().replace("fmi2", "fmi3");
-        xml::variable(&mut out, &row(v, &description));
-    }
-    out.push_str("  </ModelVariables>\n");
-    let vr_of = |name: &str| VARIABLES.iter().find(|v| v.name == name).unwrap().vr;
-    let outputs: Vec<(u32, Vec<u32>)> = VARIABLES
-        .iter()
-        .filter(|v| v.causality == Causality::Output)
-        .map(|v| (v.vr, direct_inputs(v).iter().map(|n| vr_of(n)).collect()))
-        .collect();
-    // Outputs, then the states that are not outputs and the derivatives,
-    // all calculated, in the table's order.
-    let initial: Vec<u32> = VARIABLES
-        .iter()
-        .filter(|v| v.causality.computed())
-        .map(|v| v.vr)
-        .collect();
-    xml::model_structure(&mut out, &outputs, &vr::DERIVATIVES, &initial);
-    out.push_str(xml::END);
-    out
-}
-
-/// The row of `v` as FMI 3.0 writes it, with its `description`.
-fn row<'a>(v: &'a Var, description: &'a str) -> Variable<'a> {
-    let mut a: Vec<(&'static str, String)> = Vec::new();
-    let mut string = None;
-    match v.kind {
-        Kind::Real => {
-            a.extend(v.unit.map(|u| ("unit", u.to_owned())));
-            a.extend(v.display_unit.map(|d| ("displayUnit", d.to_owned())));
-            a.extend(v.min.map(|m| ("min", real(m))));
-            a.extend(v.max.map(|m| ("max", real(m))));
-            if let Some(k) = vr::STATES.iter().position(|&s| s == v.vr) {
-                a.push(("nominal", real(NOMINALS[k])));
-            }
-            if let Some(k) = vr::DERIVATIVES.iter().position(|&d| d == v.vr) {
-                a.push(("derivative", vr::STATES[k].to_string()));
-            }
-        }
-        Kind::Choice(c) => {
-            a.push(("min", "1".to_owned()));
-            a.push(("max", c.max().to_string()));
-        }
-        Kind::Boolean => {}
-        Kind::Count => {
-            let (lo, hi) = (v.min.unwrap_or_default(), v.max.unwrap_or_default());
-            a.push(("min", lo.to_string()));
-            a.push(("max", hi.to_string()));
-        }
-        Kind::Text(text) => string = Some(text),
-    }
-    a.extend(v.start.map(|s| ("start", value(s))));
-    Variable {
-        name: v.name,
-        vr: v.vr,
-        description,
-        scalar_type: v.kind.scalar_type(),
-        causality: Some(v.causality),
-        variability: v.variability,
-        attributes: a,
-        string,
-    }
+    let tool = super::generation_tool();
+    fmi3::describe::model_description(&super::description(&tool))
 }
 
 /// The terminals: the groups of the OSP model description, by the same
@@ -179,12 +68,14 @@ pub fn terminals_and_icons() -> String {
                 .collect(),
         })
         .collect();
-    xml::terminals_and_icons(&terminals)
+    fmi3::xml::terminals_and_icons(&terminals)
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::table::vr;
+    use fmi_layer::fmi3::xml;
 
     /// The committed files, as `make fmu` packages them.
     const COMMITTED: &str = include_str!("../../../../modelDescription/fmi3/modelDescription.xml");

@@ -30,10 +30,10 @@ use auv_core::Snapshot;
 use super::state::{AuvState, VarSet, VAR_WORDS};
 use super::values::Values;
 use crate::table::mission::MAX_TEXT;
-use crate::table::var::Kind;
 use crate::table::variables::VARIABLES;
 use crate::table::vr;
 use fmi_layer::base::serial::Reader;
+use fmi_layer::base::table::Kind;
 use fmi_layer::base::{machine::ModelState, variable::Value};
 
 /// Format version of the serialized state (the envelope's and this

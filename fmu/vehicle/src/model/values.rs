@@ -12,9 +12,9 @@ use crate::table::choices::SCENARIOS;
 use crate::table::choices::{EXTERNAL_SCENARIO, WAYPOINTS_SCENARIO};
 use crate::table::mission;
 use crate::table::units::k_to_core;
-use crate::table::var::{Kind, Var};
 use crate::table::variables::VARIABLES;
 use crate::table::vr;
+use fmi_layer::base::table::{Kind, Var};
 use fmi_layer::base::{check, error::FmuError, variable::Value};
 
 /// One value per variable, indexed by value reference, each of its

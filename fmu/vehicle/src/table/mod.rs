@@ -1,9 +1,9 @@
-//! The AUV model's variable table and what it is built from: the row type
-//! ([`var`]), the values of the selectors ([`choices`]), the units
-//! ([`units`]), the waypoint text ([`mission`]), the row constructors
-//! ([`rows`]), the value references ([`vr`]), the table itself
-//! ([`variables`])
-//! and the continuous states ([`states`]). Below the model and the
+//! The AUV model's variable table, rows of the layer's
+//! [`Var`](fmi_layer::base::table::Var), and what it is built from: the
+//! values of the selectors ([`choices`]), the units ([`units`]), the
+//! waypoint text ([`mission`]), the row constructors ([`rows`]), the value
+//! references ([`vr`]), the table itself ([`variables`]) and the
+//! continuous states ([`states`]). Below the model and the
 //! model descriptions, which both read it; it reads neither.
 
 pub mod choices;
@@ -12,6 +12,5 @@ mod rows;
 pub mod states;
 mod text;
 pub mod units;
-pub mod var;
 pub mod variables;
 pub mod vr;

@@ -9,8 +9,8 @@ use auv_core::{Current, Gains, ObserverGains, Outputs, PathSample, Trajectory, V
 
 use super::choices::Choices;
 use super::text::same;
-use super::var::{Kind, Var};
 use super::vr;
+use fmi_layer::base::table::{Kind, Var};
 use fmi_layer::base::variable::{Causality, Value, Variability};
 
 /// The model description's unit of a core output given in `core_unit`

@@ -19,8 +19,8 @@ use super::mission::SURVEY_TEXT;
 use super::rows::*;
 use super::units::{k_from_core, THRUST_COEFFICIENT};
 
-use super::var::Var;
 use super::vr;
+use fmi_layer::base::table::Var;
 use fmi_layer::base::variable::{Causality, Value, Variability};
 
 /// `modelIdentifier` and base name of the shared library.

@@ -1,10 +1,10 @@
 //! Tests of the variable table.
 
 use super::super::units::{k_to_core, RAD_S_PER_RPM, UNITS};
-use super::super::var::Kind;
 use super::super::vr::OUTPUT_NAMES;
 use super::*;
 use auv_core::{Gains, VehicleParams};
+use fmi_layer::base::table::Kind;
 
 #[test]
 fn value_references_are_indices_and_names_unique() {

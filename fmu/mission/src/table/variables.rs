@@ -2,14 +2,16 @@
 //! indexed by value reference. The names, units and descriptions come from
 //! the core: the trajectory's parameters from [`Trajectory::PARAMS`], the
 //! reference outputs from [`PathSample::FIELDS`], the scenarios from
-//! [`PRESETS`]. `modelDescription.xml` and `documentation/index.html` are
-//! generated from this table ([`super::xml`]).
+//! [`PRESETS`]. Its rows are the layer's [`Var`]; both model descriptions
+//! and `documentation/index.html` are generated from it
+//! ([`crate::describe`]).
 
 use auv_core::waypoints::text::{SCENARIO_ITEMS, SURVEY_TEXT};
 use auv_core::waypoints::MAX_WAYPOINTS;
 use auv_core::{PathSample, Trajectory, PRESETS};
 pub use fmi_layer::base::choices::Choices;
-use fmi_layer::base::variable::{Access, Causality, ScalarType, Variability};
+use fmi_layer::base::table::{Kind, Var};
+use fmi_layer::base::variable::{Causality, Value, Variability};
 
 /// `modelIdentifier` and base name of the shared library.
 ///
@@ -21,81 +23,6 @@ pub const MODEL_IDENTIFIER: &str = "AuvMission";
 
 /// The GUID of this model interface; changes whenever the variables change.
 pub const GUID: &str = "{2c6f8e4a-93d1-4b7e-a5f0-7d18c3e9b642}";
-
-/// Declared type of a variable, with what the model description says of
-/// it beyond its name.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub enum Kind {
-    /// fmi2Real in `unit` (shown in `display`, if any), within `[min, max]`
-    /// when a parameter, starting at `start` (outputs have none).
-    Real {
-        /// Unit, as [`UNITS`] names it.
-        unit: &'static str,
-        /// Display unit of `unit`, if any.
-        display: Option<&'static str>,
-        /// Start value (parameters).
-        start: Option<f64>,
-        /// Bounds (parameters).
-        bounds: Option<(f64, f64)>,
-    },
-    /// fmi2Integer selecting a scenario of [`SCENARIOS`], from 1.
-    Scenario,
-    /// fmi2String, the waypoints' text, starting at the survey's.
-    Text,
-    /// fmi2Integer counting from 0 to `max` (an output).
-    Count(i32),
-    /// fmi2Boolean (an output).
-    Boolean,
-}
-
-/// One model variable.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Var {
-    /// Name in the model description.
-    pub name: &'static str,
-    /// Value reference (the row's index in [`VARIABLES`]).
-    pub vr: u32,
-    /// Declared type.
-    pub kind: Kind,
-    /// Causality: parameter or output.
-    pub causality: Causality,
-    /// Variability.
-    pub variability: Variability,
-    /// Description (for `scenario`, what it chooses; the model
-    /// description follows it with the values).
-    pub description: &'static str,
-}
-
-impl Var {
-    /// The `fmi2Get*`/`fmi2Set*` type that reaches the variable.
-    pub const fn scalar_type(&self) -> ScalarType {
-        match self.kind {
-            Kind::Real { .. } => ScalarType::Real,
-            Kind::Scenario | Kind::Count(_) => ScalarType::Integer,
-            Kind::Text => ScalarType::String,
-            Kind::Boolean => ScalarType::Boolean,
-        }
-    }
-
-    /// What the FMI layer checks access against.
-    pub const fn access(&self) -> Access {
-        Access {
-            name: self.name,
-            scalar_type: self.scalar_type(),
-            causality: self.causality,
-            variability: self.variability,
-        }
-    }
-
-    /// The description as the model description gives it: `scenario`'s
-    /// followed by its values.
-    pub fn full_description(&self) -> String {
-        match self.kind {
-            Kind::Scenario => SCENARIOS.description(),
-            _ => self.description.to_owned(),
-        }
-    }
-}
 
 /// Value references, by name.
 #[allow(missing_docs)]
@@ -116,6 +43,10 @@ pub mod vr {
     pub const SNAP: u32 = 22;
     /// Number of variables.
     pub const COUNT: usize = 24;
+    /// Value reference of FMI 3.0's independent variable `time` (FMI 2.0
+    /// has none): far above the table's. `fmi3GetFloat64` reads it (the
+    /// model's time, s); it cannot be set.
+    pub const TIME: u32 = 10_000;
 }
 
 /// The value of `scenario` after the core's presets: the waypoint mission
@@ -152,6 +83,34 @@ pub const UNITS: [fmi_layer::base::xml::Unit; 8] = {
     ]
 };
 
+/// A fixed parameter of `kind` without unit, start, bounds or
+/// description (the row fills in what it has).
+const fn parameter(name: &'static str, vr: u32, kind: Kind) -> Var {
+    Var {
+        name,
+        vr,
+        kind,
+        causality: Causality::Parameter,
+        variability: Variability::Fixed,
+        unit: None,
+        display_unit: None,
+        start: None,
+        min: None,
+        max: None,
+        description: "",
+    }
+}
+
+/// An output of `kind` and `variability`, without unit, bounds or
+/// description (the row fills in what it has).
+const fn output(name: &'static str, vr: u32, kind: Kind, variability: Variability) -> Var {
+    Var {
+        causality: Causality::Output,
+        variability,
+        ..parameter(name, vr, kind)
+    }
+}
+
 /// Trajectory parameter `i` of [`Trajectory::PARAMS`]: fixed.
 const fn param(i: usize) -> Var {
     let p = Trajectory::PARAMS[i];
@@ -161,14 +120,14 @@ const fn param(i: usize) -> Var {
     Var {
         name: p.spec.name,
         vr: vr::PARAMS + i as u32,
-        kind: Kind::Real {
-            unit: p.spec.unit,
-            display,
-            start: Some(p.start),
-            bounds: Some((p.min, p.max)),
-        },
+        kind: Kind::Real,
         causality: Causality::Parameter,
         variability: Variability::Fixed,
+        unit: Some(p.spec.unit),
+        display_unit: display,
+        start: Some(Value::Real(p.start)),
+        min: Some(p.min),
+        max: Some(p.max),
         description: p.spec.description,
     }
 }
@@ -183,37 +142,22 @@ const fn reference(i: usize) -> Var {
         (PathSample::SNAP_FIELDS[k], vr::SNAP + k as u32)
     };
     Var {
-        name: f.name,
-        vr,
-        kind: Kind::Real {
-            unit: f.unit,
-            display: None,
-            start: None,
-            bounds: None,
-        },
-        causality: Causality::Output,
-        variability: Variability::Continuous,
+        unit: Some(f.unit),
         description: f.description,
+        ..output(f.name, vr, Kind::Real, Variability::Continuous)
     }
 }
 
 /// Every variable, indexed by value reference.
 pub static VARIABLES: [Var; vr::COUNT] = [
     Var {
-        name: "scenario",
-        vr: vr::SCENARIO,
-        kind: Kind::Scenario,
-        causality: Causality::Parameter,
-        variability: Variability::Fixed,
+        start: Some(Value::Integer(1)),
         description: SCENARIOS.what,
+        ..parameter("scenario", vr::SCENARIO, Kind::Choice(&SCENARIOS))
     },
     Var {
-        name: "waypoints",
-        vr: vr::WAYPOINTS,
-        kind: Kind::Text,
-        causality: Causality::Parameter,
-        variability: Variability::Fixed,
         description: "the waypoints of scenario = waypoints, in m: \"x1, y1; x2, y2; ...\", 2 to 64 points (default: the survey's)",
+        ..parameter("waypoints", vr::WAYPOINTS, Kind::Text(WAYPOINTS_START))
     },
     param(0),
     param(1),
@@ -233,33 +177,20 @@ pub static VARIABLES: [Var; vr::COUNT] = [
     reference(6),
     reference(7),
     Var {
-        name: "psi_d",
-        vr: vr::PSI_D,
-        kind: Kind::Real {
-            unit: "rad",
-            display: Some("deg"),
-            start: None,
-            bounds: None,
-        },
-        causality: Causality::Output,
-        variability: Variability::Continuous,
+        unit: Some("rad"),
+        display_unit: Some("deg"),
         description: "path heading psi_d (eq. 14), atan2 of the reference's velocity, as the vehicle FMU's output psi_d",
+        ..output("psi_d", vr::PSI_D, Kind::Real, Variability::Continuous)
     },
     Var {
-        name: "leg",
-        vr: vr::LEG,
-        kind: Kind::Count(MAX_WAYPOINTS as i32 - 1),
-        causality: Causality::Output,
-        variability: Variability::Discrete,
+        min: Some(0.0),
+        max: Some((MAX_WAYPOINTS - 1) as f64),
         description: "the waypoint leg of the reference, 1-based (leg i joins waypoints i - 1 and i; a turn counts as the leg it leads into), as the vehicle FMU's output leg; 0 where the scenario has no waypoints",
+        ..output("leg", vr::LEG, Kind::Count, Variability::Discrete)
     },
     Var {
-        name: "done",
-        vr: vr::DONE,
-        kind: Kind::Boolean,
-        causality: Causality::Output,
-        variability: Variability::Discrete,
         description: "the mission is over: the reference has passed the last waypoint (scenario = survey, zigzag, waypoints); always false for the endless trajectories",
+        ..output("done", vr::DONE, Kind::Boolean, Variability::Discrete)
     },
     reference(8),
     reference(9),
@@ -295,16 +226,10 @@ mod tests {
         assert_eq!(VARIABLES[vr::DONE as usize].name, "done");
         let rate = VARIABLES[vr::PARAMS as usize + 3];
         assert_eq!(rate.name, "rate");
-        assert!(matches!(
-            rate.kind,
-            Kind::Real {
-                display: Some("deg/s"),
-                ..
-            }
-        ));
+        assert!(rate.kind == Kind::Real && rate.display_unit == Some("deg/s"));
         // Every unit used is defined.
         for v in &VARIABLES {
-            if let Kind::Real { unit, .. } = v.kind {
+            if let Some(unit) = v.unit {
                 assert!(UNITS.iter().any(|u| u.name == unit), "{unit}");
             }
         }

@@ -17,7 +17,8 @@ use fmi_layer::base::{
     variable::{Access, Value},
 };
 
-use crate::variables::{self, vr, Kind, GUID, SCENARIOS, VARIABLES, WAYPOINTS_SCENARIO};
+use crate::table::variables::{self, vr, GUID, SCENARIOS, VARIABLES, WAYPOINTS_SCENARIO};
+use fmi_layer::base::table::Kind;
 
 /// The capability flags of co-simulation, from which the model description
 /// writes its `<CoSimulation>`; there is no `<ModelExchange>`
@@ -126,10 +127,8 @@ fn param_error(e: &auv_core::ParamError) -> FmuError {
 fn check_value(vr: u32, value: Value) -> Result<(), FmuError> {
     let var = &VARIABLES[vr as usize];
     match (var.kind, value) {
-        (Kind::Real { bounds, .. }, Value::Real(x)) => {
-            check::real(var.name, x, bounds.map(|b| b.0), bounds.map(|b| b.1))
-        }
-        (Kind::Scenario, Value::Integer(k)) => SCENARIOS.check(var.name, k),
+        (Kind::Real, Value::Real(x)) => check::real(var.name, x, var.min, var.max),
+        (Kind::Choice(_), Value::Integer(k)) => SCENARIOS.check(var.name, k),
         (_, v) => Err(FmuError::fatal(format!(
             "{} = {v:?} is not of the variable's type (internal error)",
             var.name
@@ -221,6 +220,7 @@ impl Model for MissionModel {
     const MODEL_EXCHANGE: bool = false;
     const NX: usize = 0;
     const NZ: usize = 0;
+    const TIME_VALUE_REFERENCE: Option<u32> = Some(vr::TIME);
 
     fn new() -> Self {
         Self {
@@ -492,5 +492,4 @@ impl Model for MissionModel {
 }
 
 #[cfg(test)]
-#[path = "model_tests.rs"]
 mod tests;
