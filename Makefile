@@ -14,8 +14,10 @@ DIST := dist
 FMU := $(DIST)/AuvTracking.fmu
 # The same model and library as FMI 3.0 (docs/fmi3.md).
 FMU3 := $(DIST)/AuvTracking-fmi3.fmu
-# The mission FMU (fmu/mission/, docs/mission-fmu.md), packaged beside it.
+# The mission FMU (fmu/mission/, docs/mission-fmu.md), packaged beside it,
+# and its FMI 3.0 twin.
 MISSION := $(DIST)/AuvMission.fmu
+MISSION3 := $(DIST)/AuvMission-fmi3.fmu
 WASM_TARGET := wasm32-unknown-unknown
 
 .PHONY: demo test check fmu venv report bench wasm-core rust-test pytest apt-deps clean \
@@ -82,59 +84,64 @@ wasm-core: wasm-target
 #   binaries/win64/AuvTracking.dll    target $(WIN_TARGET), linked by Debian's
 #                                     mingw-w64; imports only system DLLs
 # dist/AuvMission.fmu, the mission FMU, is built beside it the same way
-# (AuvMission.so, AuvMission.dll; its committed model description in
-# modelDescription/AuvMission/).
+# (AuvMission.so, AuvMission.dll). Each library exports both standards'
+# symbols, so dist/AuvTracking-fmi3.fmu and dist/AuvMission-fmi3.fmu ship
+# the same binaries under FMI 3.0 (binaries/x86_64-linux,
+# binaries/x86_64-windows; docs/fmi3.md). Every FMU is packaged by the one
+# rule package_fmu; each generated model description (and FMI 3.0
+# terminalsAndIcons.xml) is compared with its committed copy under
+# modelDescription/.
 # `make demo` packages linux64 alone (FMU_PLATFORMS=linux64), which spares a
 # first run the Windows toolchain; `make fmu` and `make test` package both.
-# The host build (target/release) runs auv-fmu-files and the Rust tests.
+# The host build (target/release) runs the files programs and the Rust tests.
 LINUX_TARGET := x86_64-unknown-linux-gnu
 LINUX_GLIBC := 2.17
 WIN_TARGET := x86_64-pc-windows-gnu
 FMU_PLATFORMS ?= linux64 win64
+FMU_CRATES := -p auv-fmu -p auv-mission
+# The binaries folder of a platform under each standard, and the library a
+# crate (its name with _) builds for it.
+PLATFORM_DIR_2_linux64 := linux64
+PLATFORM_DIR_2_win64 := win64
+PLATFORM_DIR_3_linux64 := x86_64-linux
+PLATFORM_DIR_3_win64 := x86_64-windows
+LIBRARY_linux64 = target/$(LINUX_TARGET)/release/lib$(1).so
+LIBRARY_win64 = target/$(WIN_TARGET)/release/$(1).dll
+LIBRARY_EXT_linux64 := so
+LIBRARY_EXT_win64 := dll
+
+# package_fmu: one FMU, $(DIST)/$(2).fmu, staged in $(DIST)/$(1): its
+# crate $(3) (library $(4), files program $(5)), under FMI $(6) (2 or 3),
+# its committed files in modelDescription/$(7), and $(8) "terminals" for a
+# terminalsAndIcons.xml.
+define package_fmu
+rm -rf $(DIST)/$(1) && mkdir -p $(DIST)/$(1)/documentation
+cargo run -q --release -p $(3) --bin $(5) model-description$(if $(filter 3,$(6)),-fmi3) $(DIST)/$(1)/modelDescription.xml
+cmp $(DIST)/$(1)/modelDescription.xml modelDescription/$(7)modelDescription.xml
+cargo run -q --release -p $(3) --bin $(5) documentation $(DIST)/$(1)/documentation/index.html
+$(if $(8),mkdir -p $(DIST)/$(1)/terminalsAndIcons && \
+  cargo run -q --release -p $(3) --bin $(5) terminals-fmi3 $(DIST)/$(1)/terminalsAndIcons/terminalsAndIcons.xml && \
+  cmp $(DIST)/$(1)/terminalsAndIcons/terminalsAndIcons.xml modelDescription/$(7)terminalsAndIcons.xml)
+$(foreach p,$(FMU_PLATFORMS),mkdir -p $(DIST)/$(1)/binaries/$(PLATFORM_DIR_$(6)_$(p)) && \
+  cp $(call LIBRARY_$(p),$(4)) $(DIST)/$(1)/binaries/$(PLATFORM_DIR_$(6)_$(p))/$(2:-fmi3=).$(LIBRARY_EXT_$(p)) &&) true
+rm -f $(DIST)/$(2).fmu
+cd $(DIST)/$(1) && $(PYTHON) -m zipfile -c ../$(2).fmu modelDescription.xml $(if $(8),terminalsAndIcons) binaries documentation
+@echo "wrote $(DIST)/$(2).fmu (FMI $(6).0, $(FMU_PLATFORMS))"
+endef
+
 fmu: fmu-deps
-	cargo build -q --release -p auv-fmu -p auv-mission
-	rm -rf $(DIST)/fmu $(DIST)/mission && mkdir -p $(DIST)/fmu/documentation $(DIST)/mission/documentation
-	cargo run -q --release -p auv-fmu --bin auv-fmu-files model-description $(DIST)/fmu/modelDescription.xml
-	cmp $(DIST)/fmu/modelDescription.xml modelDescription/modelDescription.xml
-	cargo run -q --release -p auv-fmu --bin auv-fmu-files documentation $(DIST)/fmu/documentation/index.html
-	cargo run -q --release -p auv-mission --bin auv-mission-files model-description $(DIST)/mission/modelDescription.xml
-	cmp $(DIST)/mission/modelDescription.xml modelDescription/AuvMission/modelDescription.xml
-	cargo run -q --release -p auv-mission --bin auv-mission-files documentation $(DIST)/mission/documentation/index.html
+	cargo build -q --release $(FMU_CRATES)
 ifneq ($(filter linux64,$(FMU_PLATFORMS)),)
-	CARGO_ZIGBUILD_PYTHON_PATH=$(CURDIR)/$(VPY) $(VENV)/bin/cargo-zigbuild zigbuild -q --release -p auv-fmu -p auv-mission --lib \
+	CARGO_ZIGBUILD_PYTHON_PATH=$(CURDIR)/$(VPY) $(VENV)/bin/cargo-zigbuild zigbuild -q --release $(FMU_CRATES) --lib \
 	  --target $(LINUX_TARGET).$(LINUX_GLIBC)
-	mkdir -p $(DIST)/fmu/binaries/linux64 $(DIST)/mission/binaries/linux64
-	cp target/$(LINUX_TARGET)/release/libauv_fmu.so $(DIST)/fmu/binaries/linux64/AuvTracking.so
-	cp target/$(LINUX_TARGET)/release/libauv_mission.so $(DIST)/mission/binaries/linux64/AuvMission.so
 endif
 ifneq ($(filter win64,$(FMU_PLATFORMS)),)
-	cargo build -q --release -p auv-fmu -p auv-mission --lib --target $(WIN_TARGET)
-	mkdir -p $(DIST)/fmu/binaries/win64 $(DIST)/mission/binaries/win64
-	cp target/$(WIN_TARGET)/release/auv_fmu.dll $(DIST)/fmu/binaries/win64/AuvTracking.dll
-	cp target/$(WIN_TARGET)/release/auv_mission.dll $(DIST)/mission/binaries/win64/AuvMission.dll
+	cargo build -q --release $(FMU_CRATES) --lib --target $(WIN_TARGET)
 endif
-	rm -f $(FMU)
-	cd $(DIST)/fmu && $(PYTHON) -m zipfile -c ../AuvTracking.fmu modelDescription.xml binaries documentation
-	rm -f $(MISSION)
-	cd $(DIST)/mission && $(PYTHON) -m zipfile -c ../AuvMission.fmu modelDescription.xml binaries documentation
-	@echo "wrote $(FMU) and $(MISSION) ($(FMU_PLATFORMS))"
-	rm -rf $(DIST)/fmu3 && mkdir -p $(DIST)/fmu3/terminalsAndIcons
-	cargo run -q --release -p auv-fmu --bin auv-fmu-files model-description-fmi3 $(DIST)/fmu3/modelDescription.xml
-	cmp $(DIST)/fmu3/modelDescription.xml modelDescription/fmi3/modelDescription.xml
-	cargo run -q --release -p auv-fmu --bin auv-fmu-files terminals-fmi3 $(DIST)/fmu3/terminalsAndIcons/terminalsAndIcons.xml
-	cmp $(DIST)/fmu3/terminalsAndIcons/terminalsAndIcons.xml modelDescription/fmi3/terminalsAndIcons.xml
-	cp -r $(DIST)/fmu/documentation $(DIST)/fmu3/documentation
-ifneq ($(filter linux64,$(FMU_PLATFORMS)),)
-	mkdir -p $(DIST)/fmu3/binaries/x86_64-linux
-	cp $(DIST)/fmu/binaries/linux64/AuvTracking.so $(DIST)/fmu3/binaries/x86_64-linux/AuvTracking.so
-endif
-ifneq ($(filter win64,$(FMU_PLATFORMS)),)
-	mkdir -p $(DIST)/fmu3/binaries/x86_64-windows
-	cp $(DIST)/fmu/binaries/win64/AuvTracking.dll $(DIST)/fmu3/binaries/x86_64-windows/AuvTracking.dll
-endif
-	rm -f $(FMU3)
-	cd $(DIST)/fmu3 && $(PYTHON) -m zipfile -c ../AuvTracking-fmi3.fmu modelDescription.xml terminalsAndIcons binaries documentation
-	@echo "wrote $(FMU3), the same binaries under FMI 3.0 ($(FMU_PLATFORMS))"
+	$(call package_fmu,fmu,AuvTracking,auv-fmu,auv_fmu,auv-fmu-files,2,)
+	$(call package_fmu,mission,AuvMission,auv-mission,auv_mission,auv-mission-files,2,AuvMission/)
+	$(call package_fmu,fmu3,AuvTracking-fmi3,auv-fmu,auv_fmu,auv-fmu-files,3,fmi3/,terminals)
+	$(call package_fmu,mission3,AuvMission-fmi3,auv-mission,auv_mission,auv-mission-files,3,AuvMission/fmi3/)
 
 # What the builds need, each installed only when missing: zig and
 # cargo-zigbuild (the ziglang and cargo-zigbuild wheels at the versions
