@@ -5,7 +5,7 @@
 //! standard says differently of them (how it names a variable type, what
 //! it reads at a value reference no variable has) it says through
 //! [`Standard`]; what only one standard has (FMI 3.0's `nValues`, its time
-//! variable) its own module adds around the bodies ([`read`], [`write`],
+//! variable) its own module adds around the bodies ([`read`], [`write()`],
 //! [`read_strings`], [`write_strings`]).
 //!
 //! # Safety
@@ -332,7 +332,7 @@ pub unsafe fn write<M: Model, T: Scalar, S: Standard>(
 
 /// `fmi2SetReal`, `fmi2SetInteger`, `fmi2SetBoolean` and the setters of
 /// other standards without more arguments (named `function`), as
-/// [`write`].
+/// [`write()`].
 ///
 /// # Safety
 /// See the module documentation.
@@ -404,7 +404,7 @@ pub unsafe fn get_string<M: Model, S: Standard>(
 
 /// The body of a string setter named `function` of standard `S`, run
 /// inside the guard: all values are set or none, under the rules of
-/// [`write`]; a NULL string is refused.
+/// [`write()`]; a NULL string is refused.
 ///
 /// # Safety
 /// See the module documentation; each non-NULL string is NUL-terminated.

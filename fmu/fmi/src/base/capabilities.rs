@@ -1,6 +1,6 @@
 //! The capability flags of the model description's `<ModelExchange>` and
 //! `<CoSimulation>` elements, as one value of the model
-//! ([`super::Model::CAPABILITIES`]): the model description is written from
+//! ([`super::model::Model::CAPABILITIES`]): the model description is written from
 //! it, and the functions of the standard read it, so that what the FMU
 //! declares and what it does cannot drift apart.
 

@@ -2,7 +2,7 @@
 //! through: the instance is looked up where the host's pointer enters (a
 //! [`Handle`]), then the call logged (`logCalls`), its legality checked in
 //! the current state and against the model's
-//! [`Capabilities`](super::Capabilities), the body run inside
+//! [`Capabilities`](super::capabilities::Capabilities), the body run inside
 //! `catch_unwind`, an error logged and the state moved as the error's
 //! severity says. No panic crosses the C boundary.
 

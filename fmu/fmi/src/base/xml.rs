@@ -57,7 +57,7 @@ pub const fn variability(v: Variability) -> &'static str {
 
 /// The element of one interface, `name` (`ModelExchange`, `CoSimulation`),
 /// with `modelIdentifier` and the capability flags `attributes`
-/// ([`super::Capabilities::co_simulation`] and its kin), one to a line.
+/// ([`super::capabilities::Capabilities::co_simulation`] and its kin), one to a line.
 /// A model with both writes `ModelExchange` first: the FMI Library
 /// (libcosim, OMSimulator, PyFMI) skips one that follows `CoSimulation`.
 pub fn interface(

@@ -1,5 +1,5 @@
 //! FMI 2.0's `modelDescription.xml` of a model's
-//! [`Description`](crate::base::table::Description): the one writer every
+//! [`Description`]: the one writer every
 //! FMU of the layer uses, over its variable table.
 
 use crate::base::table::{Description, Kind, States, Var, AUTHOR, COPYRIGHT, LICENSE, VERSION};

@@ -1,5 +1,5 @@
 //! FMI 3.0's `modelDescription.xml` of a model's
-//! [`Description`](crate::base::table::Description), from the same table
+//! [`Description`], from the same table
 //! as FMI 2.0's: the same variables, value references, units, display
 //! units, bounds, start values and dependencies, as `Float64`, `Int32`,
 //! `Boolean` and `String`, with FMI 3.0's independent variable `time` and

@@ -203,8 +203,8 @@ const _: () = assert!(
 const N_REAL_OUTPUTS: usize = Outputs::FIELDS.len() - 2;
 
 /// The core's Real outputs ([`Outputs::FIELDS`] after `t`, up to
-/// `saturated`, which is the FMU's one Boolean output [`vr::SATURATED`]),
-/// in the core's order; their value references are [`vr::OUTPUTS`].
+/// `saturated`, which is the FMU's one Boolean output [`SATURATED`]),
+/// in the core's order; their value references are [`OUTPUTS`].
 pub const OUTPUT_NAMES: [&str; N_REAL_OUTPUTS] = {
     assert!(same(Outputs::FIELDS[0].0, "t"));
     assert!(same(Outputs::FIELDS[N_REAL_OUTPUTS + 1].0, "saturated"));
