@@ -4,9 +4,12 @@
 
 use auv_core::{Scenario, Simulation, VehicleParams};
 use auv_fmu::model::values::Values;
-use auv_fmu::model::variables::{vr, Kind, Var, VARIABLES};
 use auv_fmu::model::AuvModel;
-use fmi_layer::fmi2::{Causality, FmuError, Value};
+use auv_fmu::table::variables::VARIABLES;
+use auv_fmu::table::vr;
+use fmi_layer::base::error::FmuError;
+use fmi_layer::base::table::{Kind, Var};
+use fmi_layer::base::variable::{Causality, Value};
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use pyo3::types::{PyBool, PyDict, PyString};
