@@ -1,10 +1,6 @@
 #![doc = include_str!("../README.md")]
 #![cfg_attr(not(feature = "std"), no_std)]
 #![forbid(unsafe_code)]
-// No function longer than the workspace's clippy.toml allows
-// (too-many-lines-threshold = 80 lines of code): the closed loop, the
-// law and the references read as named steps.
-#![warn(clippy::too_many_lines)]
 
 pub mod condition;
 pub mod controller;

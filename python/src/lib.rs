@@ -5,8 +5,6 @@
 //! docs/python.md is the guide.
 
 #![forbid(unsafe_code)]
-// No function longer than the workspace's clippy.toml allows (80 lines).
-#![warn(clippy::too_many_lines)]
 
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 use std::time::{Duration, Instant};

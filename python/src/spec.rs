@@ -223,11 +223,13 @@ fn run_count(columns: &[Column]) -> PyResult<usize> {
     for c in columns.iter().filter(|c| c.per_run) {
         match n {
             None => n = Some((c.values.len(), c.name)),
-            Some((len, first)) if len != c.values.len() => return Err(value_error(format!(
+            Some((len, first)) if len != c.values.len() => {
+                return Err(value_error(format!(
                 "{} has {} values but {first} has {len}: every per-run spec needs the same length",
                 c.name,
                 c.values.len()
-            ))),
+            )))
+            }
             _ => {}
         }
     }

@@ -55,6 +55,13 @@ pub fn documentation() -> String {
     );
     out.push_str("<h2>Scenario</h2>\n");
     SCENARIOS.html(&mut out, "scenario");
+    variables_table(&mut out);
+    out.push_str(shared::HTML_END);
+    out
+}
+
+/// The table of every variable, from the variable table.
+fn variables_table(out: &mut String) {
     out.push_str("<h2>Variables</h2>\n");
     let rows = VARIABLES.iter().map(|v| {
         let shown = |x: Option<f64>| x.map(|x| format!("{x}")).unwrap_or_default();
@@ -99,9 +106,7 @@ pub fn documentation() -> String {
         "max",
         "description",
     ];
-    shared::html_table(&mut out, &header, rows);
-    out.push_str(shared::HTML_END);
-    out
+    shared::html_table(out, &header, rows);
 }
 
 #[cfg(test)]

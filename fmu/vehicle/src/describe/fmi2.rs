@@ -40,15 +40,7 @@ pub fn documentation() -> String {
         "AuvTracking FMU",
         "AuvTracking: JUBILEE AUV with backstepping tracking control",
     );
-    out.push_str(concat!(
-        "<p>An FMI 2.0 FMU for co-simulation and model exchange of an underactuated autonomous underwater vehicle in the ",
-        "horizontal plane (surge, sway, yaw; eqs. 1-2 of the paper) with the backstepping trajectory-tracking ",
-        "controller of eqs. (6)-(20), after <em>Planar Tracking Control of an Underactuated Autonomous ",
-        "Underwater Vehicle</em> (JUBILEE AUV, after Do and Pan). Parameters default to Table II of the paper. ",
-        "Each <code>fmi2DoStep</code> integrates the closed loop with fixed-step RK4 in ",
-        "<code>ceil(h / step)</code> equal substeps; a communication step that is a whole number of ",
-        "<code>step</code>s follows the same grid whatever its size.</p>\n",
-    ));
+    out.push_str(ABOUT);
     let _ = writeln!(
         out,
         "<p>Version {VERSION}, GUID <code>{GUID}</code>. License: {LICENSE} ({COPYRIGHT}).</p>"
@@ -62,7 +54,65 @@ pub fn documentation() -> String {
         "<p>Platforms: {}. The <code>binaries/</code> folder of this FMU holds the ones it was built with.</p>",
         platforms.join(", ")
     );
-    out.push_str(concat!(
+    out.push_str(READING);
+    SCENARIOS.html(&mut out, "scenario");
+    CONTROLLERS.html(&mut out, "controller");
+    out.push_str(BEHAVIOUR);
+    variables_table(&mut out);
+    out.push_str(shared::HTML_END);
+    out
+}
+
+/// The table of every variable, from the variable table.
+fn variables_table(out: &mut String) {
+    out.push_str("<h2>Variables</h2>\n");
+    let bound = |b: Option<f64>| b.map(|x| format!("{x}")).unwrap_or_default();
+    let rows = VARIABLES.iter().map(|v| {
+        let start = match v.kind {
+            Kind::Text(text) => format!("{text:?}"),
+            _ => v.start.map(shown).unwrap_or_default(),
+        };
+        vec![
+            v.name.to_owned(),
+            v.vr.to_string(),
+            causality(v).to_owned(),
+            variability(v).to_owned(),
+            v.unit.unwrap_or("").to_owned(),
+            v.display_unit.unwrap_or("").to_owned(),
+            start,
+            bound(v.min),
+            bound(v.max),
+            esc(&v.full_description()),
+        ]
+    });
+    let header = [
+        "name",
+        "vr",
+        "causality",
+        "variability",
+        "unit",
+        "display unit",
+        "start",
+        "min",
+        "max",
+        "description",
+    ];
+    shared::html_table(out, &header, rows);
+}
+
+/// The documentation's opening: what the FMU is and how it steps.
+const ABOUT: &str = concat!(
+        "<p>An FMI 2.0 FMU for co-simulation and model exchange of an underactuated autonomous underwater vehicle in the ",
+        "horizontal plane (surge, sway, yaw; eqs. 1-2 of the paper) with the backstepping trajectory-tracking ",
+        "controller of eqs. (6)-(20), after <em>Planar Tracking Control of an Underactuated Autonomous ",
+        "Underwater Vehicle</em> (JUBILEE AUV, after Do and Pan). Parameters default to Table II of the paper. ",
+        "Each <code>fmi2DoStep</code> integrates the closed loop with fixed-step RK4 in ",
+        "<code>ceil(h / step)</code> equal substeps; a communication step that is a whole number of ",
+        "<code>step</code>s follows the same grid whatever its size.</p>\n",
+);
+
+/// How the model reads the paper, its units, and its two selectors.
+const READING: &str = concat!(
         "<h2>How the model reads the paper</h2>\n<ul>\n",
         "<li>The hydrodynamic derivatives are entered as Table II prints them, in SNAME form (dissipative ",
         "derivatives negative, e.g. <code>X_u = -2.12</code>); the control law uses the positive damping ",
@@ -91,10 +141,10 @@ pub fn documentation() -> String {
         "and <code>n_s</code>: the default 1.1526e-3 N/(rad/s)<sup>2</sup> is 1.264e-5 N/rpm<sup>2</sup>.</p>\n",
         "<h2>Scenario and controller</h2>\n<p>Both are Integer parameters (not Enumerations, which several ",
         "co-simulation engines ignore) with <code>min</code> and <code>max</code>; their descriptions list the values.</p>\n",
-    ));
-    SCENARIOS.html(&mut out, "scenario");
-    CONTROLLERS.html(&mut out, "controller");
-    out.push_str(concat!(
+);
+
+/// Outputs, messages, the current, model exchange, time and initialization.
+const BEHAVIOUR: &str = concat!(
         "<p>Every output is a finite number in every mode. When no control law runs (<code>controller</code> = ",
         "open_loop), <code>D_r</code> and <code>delta_den</code> are 0: the law is not running. <code>D_r</code> = 0 ",
         "is the sign of it: a running law stops below <code>D_r</code> = 0.1. (A running law's <code>delta_den</code> ",
@@ -145,43 +195,7 @@ pub fn documentation() -> String {
         "belong to the instance that made them and are freed with it; serialize a state to move it ",
         "to another instance. At most 10<sup>6</sup> internal steps are taken per ",
         "<code>fmi2DoStep</code>.</p>\n",
-    ));
-    out.push_str("<h2>Variables</h2>\n");
-    let bound = |b: Option<f64>| b.map(|x| format!("{x}")).unwrap_or_default();
-    let rows = VARIABLES.iter().map(|v| {
-        let start = match v.kind {
-            Kind::Text(text) => format!("{text:?}"),
-            _ => v.start.map(shown).unwrap_or_default(),
-        };
-        vec![
-            v.name.to_owned(),
-            v.vr.to_string(),
-            causality(v).to_owned(),
-            variability(v).to_owned(),
-            v.unit.unwrap_or("").to_owned(),
-            v.display_unit.unwrap_or("").to_owned(),
-            start,
-            bound(v.min),
-            bound(v.max),
-            esc(&v.full_description()),
-        ]
-    });
-    let header = [
-        "name",
-        "vr",
-        "causality",
-        "variability",
-        "unit",
-        "display unit",
-        "start",
-        "min",
-        "max",
-        "description",
-    ];
-    shared::html_table(&mut out, &header, rows);
-    out.push_str(shared::HTML_END);
-    out
-}
+);
 
 #[cfg(test)]
 mod tests {

@@ -212,27 +212,65 @@ pub fn read(bytes: &[u8], state: ModelState) -> Result<AuvState, String> {
         ));
     }
     check_machine(state, has_sim)?;
-    if !(time.is_finite() && start_time.is_finite()) {
-        return Err("time is not finite".into());
-    }
-    if has_stop {
-        if !(stop.is_finite() && stop >= start_time) {
-            return Err(format!(
-                "stop time {} before start time {}",
-                Num(stop),
-                Num(start_time)
-            ));
-        }
-    } else if stop.to_bits() != 0 {
-        return Err("unused stop-time field is not zero".into());
-    }
+    check_times(time, start_time, has_stop.then_some(stop), stop)?;
     if !reference_start.is_finite() || (!(has_sim && values.external()) && reference_start != 0.0) {
         return Err(format!(
             "time of the external reference {} is not finite, or not 0 without one",
             Num(reference_start)
         ));
     }
-    let sim = if has_sim {
+    let sim = read_snapshot(
+        &values,
+        has_sim.then_some((time, start_time)),
+        t_offset,
+        steps,
+        x,
+    )?;
+    Ok(AuvState {
+        values,
+        time,
+        start_time,
+        stop_time: has_stop.then_some(stop),
+        sim,
+        reference_start,
+        saturated,
+        set_by_host,
+    })
+}
+
+/// The times: finite, and a stop time (if any, `stop`) not before the
+/// start; without one its field (`stop_field`) is zero.
+fn check_times(
+    time: f64,
+    start_time: f64,
+    stop: Option<f64>,
+    stop_field: f64,
+) -> Result<(), String> {
+    if !(time.is_finite() && start_time.is_finite()) {
+        return Err("time is not finite".into());
+    }
+    match stop {
+        Some(stop) if !(stop.is_finite() && stop >= start_time) => Err(format!(
+            "stop time {} before start time {}",
+            Num(stop),
+            Num(start_time)
+        )),
+        None if stop_field.to_bits() != 0 => Err("unused stop-time field is not zero".into()),
+        _ => Ok(()),
+    }
+}
+
+/// The simulation's snapshot, checked against the values and the clock
+/// (`Some((time, start_time))` when there is a simulation); without one,
+/// its fields must be zero.
+fn read_snapshot(
+    values: &Values,
+    clock: Option<(f64, f64)>,
+    t_offset: f64,
+    steps: u64,
+    x: State,
+) -> Result<Option<Snapshot>, String> {
+    if let Some((time, start_time)) = clock {
         values.scenario().map_err(|e| e.message)?;
         if !t_offset.is_finite() || x.iter().any(|v| !v.is_finite()) {
             return Err("simulation state is not finite".into());
@@ -246,23 +284,13 @@ pub fn read(bytes: &[u8], state: ModelState) -> Result<AuvState, String> {
                 Num(t)
             ));
         }
-        Some(Snapshot { t_offset, steps, x })
+        Ok(Some(Snapshot { t_offset, steps, x }))
     } else {
         if t_offset.to_bits() != 0 || steps != 0 || x.iter().any(|v| v.to_bits() != 0) {
             return Err("unused simulation fields are not zero".into());
         }
-        None
-    };
-    Ok(AuvState {
-        values,
-        time,
-        start_time,
-        stop_time: has_stop.then_some(stop),
-        sim,
-        reference_start,
-        saturated,
-        set_by_host,
-    })
+        Ok(None)
+    }
 }
 
 /// A simulation exists after initialization and never before it.
@@ -396,6 +424,8 @@ mod tests {
     }
 
     #[test]
+    // One case per check of `read`, in its order: a table, not a procedure.
+    #[allow(clippy::too_many_lines)]
     fn sealed_but_invalid_payloads_are_refused_by_the_check_that_applies() {
         let s = stepped().save();
         let base = sealed(&s, ModelState::StepComplete);

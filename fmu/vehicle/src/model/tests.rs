@@ -170,6 +170,8 @@ fn messages_show_numbers_to_twelve_significant_digits() {
 /// outputs of the current and of its estimate are the core's. A bad current
 /// is refused with a message naming the variable, and nothing changes.
 #[test]
+// Two runs side by side, compared value by value at each of their steps.
+#[allow(clippy::too_many_lines)]
 fn a_current_set_between_steps_applies_from_the_next_step() {
     let (mut m, w) = initialized(&[
         (vr::CONTROLLER, Value::Integer(3)),

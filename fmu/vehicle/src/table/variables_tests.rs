@@ -78,6 +78,8 @@ fn value_references_are_indices_and_names_unique() {
 /// keep theirs (0 to 90, as in its model description), and those added
 /// since come after them.
 #[test]
+// The released value references, one line each: a table, not a procedure.
+#[allow(clippy::too_many_lines)]
 fn the_first_releases_value_references_did_not_move() {
     let at = |vr: u32| VARIABLES[vr as usize].name;
     assert_eq!(
