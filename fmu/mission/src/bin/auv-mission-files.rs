@@ -2,6 +2,8 @@
 //! PATH`, `auv-mission-files documentation PATH` or `auv-mission-files
 //! model-description-fmi3 PATH` (FMI 3.0's modelDescription.xml).
 
+#![forbid(unsafe_code)]
+
 use std::process::ExitCode;
 
 fn main() -> ExitCode {

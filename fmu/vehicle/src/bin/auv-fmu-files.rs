@@ -3,6 +3,8 @@
 //! or `terminals-fmi3` (FMI 3.0's modelDescription.xml and
 //! terminalsAndIcons.xml).
 
+#![forbid(unsafe_code)]
+
 use std::process::ExitCode;
 
 fn main() -> ExitCode {
