@@ -69,7 +69,7 @@ check: apt-deps web/node_modules/.installed venv
 	$(VENV)/bin/ruff format --check tools tests
 	$(VPY) -m auvtools.guard .
 
-# Needs dist/AuvTracking.fmu for fmu/tests/fmi_import.rs.
+# Needs the FMUs in dist/ for fmu/vehicle/tests/fmi_import.rs and fmu/mission/tests/fmi_import.rs.
 rust-test: fmu
 	cargo test --workspace --release
 
