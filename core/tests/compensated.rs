@@ -78,8 +78,10 @@ fn meets_the_specification_under_the_papers_disturbance() {
     for base in [Scenario::circle(), Scenario::sinusoid()] {
         let paper = run(base.with_paper_disturbance(), |_| None);
         let comp = run(without_extension(base.with_paper_disturbance()), |_| None);
-        // The paper's law: about 1.1 m (docs/reproduction.md).
+        // The paper's law: about 1.1 m (docs/reproduction.md); it has no
+        // observer, and reports a zero estimate.
         assert!(paper.steady > 1.0, "paper's law {}", paper.steady);
+        assert_eq!(paper.estimate, [0.0; 3]);
         // Measured: 7.4e-13 m (circle), 1.5e-12 m (sinusoid).
         assert!(comp.steady <= 1e-9, "steady {}", comp.steady);
         // Within Table I's 0.5 m over the whole run, the start from rest

@@ -1,8 +1,9 @@
-//! An ocean current through the [`Runner`]: what its frames show of it (the
-//! crab angle, the velocity through the water, the compensated law's
-//! estimate of the current). The core's own tests (core/tests/current.rs)
-//! check the tracking errors on the circle and the sinusoid, not these
-//! values, so they are checked here.
+//! An ocean current and the paper's disturbance through the [`Runner`]:
+//! what its frames show of them (the crab angle, the velocity through the
+//! water, the compensated law's estimates of the current and of the
+//! disturbance). The core's own tests (core/tests/current.rs,
+//! core/tests/compensated.rs) check the tracking errors on the circle and
+//! the sinusoid, not these frame values, so they are checked here.
 
 use auv_core::{ControlMode, Current};
 use auv_web::config::preset;
@@ -77,4 +78,26 @@ fn the_compensated_law_estimates_the_current_on_the_circle() {
         at("current_y_hat")
     );
     assert!(at("pos_error") < 1e-3, "{}", at("pos_error"));
+}
+
+#[test]
+fn the_frames_carry_the_compensated_laws_estimate_of_the_disturbance() {
+    let disturbed = Config::default().with_paper_disturbance();
+    let comp = run_to_end(Config {
+        controller: ControlMode::Compensated,
+        ..disturbed
+    });
+    let hat = |n: &str| comp.current()[field(n)];
+    assert!(hat("pos_error") < 0.01, "compensated: {}", hat("pos_error"));
+    // The surge and yaw estimates have found the disturbance.
+    assert!(
+        (hat("tau_dis_u_hat") - 5.0).abs() < 0.05,
+        "{}",
+        hat("tau_dis_u_hat")
+    );
+    assert!(
+        (hat("tau_dis_r_hat") - 2.0).abs() < 0.05,
+        "{}",
+        hat("tau_dis_r_hat")
+    );
 }
