@@ -7,6 +7,7 @@ use nalgebra::Vector3;
 use super::autopilot::{autopilot, AutopilotGains, Setpoint};
 use super::leg::{Leg, LegErrors};
 use super::los::{filter_acceleration, LosGains, LosLaw};
+use crate::error::ParamError;
 use crate::plant::Plant;
 
 /// Time constant with which the surge setpoint settles on the cruise
@@ -64,6 +65,57 @@ pub struct FollowerOutput {
 }
 
 impl PathFollower {
+    /// Checks the settings, naming the first at fault:
+    /// - `lookahead` `Delta > 0`, finite;
+    /// - `cruise_speed` `U` and `accel` `> 0`, finite;
+    /// - `gamma_alos` in `[0, U / (4 Delta^2)]` and `kappa_ilos` in
+    ///   `(0, U / 4]`: the bounds at which the cross-track error's
+    ///   linearization, `y_e'' + (U / Delta) y_e' + U gamma y_e = 0` for
+    ///   ALOS and `y_e'' + (U / Delta) y_e' + (U kappa / Delta^2) y_e = 0`
+    ///   for ILOS, is critically damped; beyond them it rings, and with the
+    ///   heading loop's lag it goes unstable;
+    /// - `beta_max` in `(0, pi/2)`, the filter's and the autopilot's
+    ///   bandwidths `> 0`, finite.
+    pub fn validate(&self) -> Result<(), ParamError> {
+        let g = &self.los;
+        let positive = "must be finite and > 0";
+        for (name, v) in [
+            ("lookahead", g.lookahead),
+            ("cruise_speed", self.cruise_speed),
+            ("accel", self.accel),
+            ("los_filter_omega", g.filter_omega),
+            ("omega_u", self.autopilot.omega_u),
+            ("omega_psi", self.autopilot.omega_psi),
+        ] {
+            if !(v.is_finite() && v > 0.0) {
+                return Err(ParamError::new(name, v, positive));
+            }
+        }
+        let (u, d) = (self.cruise_speed, g.lookahead);
+        if !(g.gamma >= 0.0 && g.gamma <= u / (4.0 * d * d)) {
+            return Err(ParamError::new(
+                "gamma_alos",
+                g.gamma,
+                "must be in [0, U / (4 Delta^2)] (cruise speed U, lookahead Delta)",
+            ));
+        }
+        if self.law == LosLaw::Ilos && !(g.kappa > 0.0 && g.kappa <= u / 4.0) {
+            return Err(ParamError::new(
+                "kappa_ilos",
+                g.kappa,
+                "must be in (0, U / 4] (cruise speed U in m/s)",
+            ));
+        }
+        if !(g.beta_max > 0.0 && g.beta_max < core::f64::consts::FRAC_PI_2) {
+            return Err(ParamError::new(
+                "beta_max",
+                g.beta_max,
+                "must be in (0, pi/2) rad",
+            ));
+        }
+        Ok(())
+    }
+
     /// The law's states at the start: the filter at the vehicle's heading
     /// and yaw rate, the surge setpoint at its speed through the water
     /// (`nu`, m/s, m/s, rad/s), the rest zero.

@@ -18,7 +18,7 @@ fn follower(law: LosLaw) -> PathFollower {
         los: LosGains {
             lookahead: 10.0,
             gamma: 0.002,
-            kappa: 0.5,
+            kappa: 0.25,
             beta_max: 0.6,
             filter_omega: 0.2,
         },
@@ -190,4 +190,83 @@ fn plain_los_would_leave_an_offset_in_a_cross_current() {
     let r = run_with(f, 0.0, [0.0, 0.2], 0.0, 600.0);
     let y_e = *r.y_e.last().unwrap();
     assert!(y_e > 1.0, "plain LOS offset {y_e} m");
+}
+
+#[test]
+fn settings_outside_the_stable_bounds_are_refused_by_name() {
+    let ok = follower(LosLaw::Ilos);
+    assert!(ok.validate().is_ok());
+    let cases: [(&str, PathFollower); 6] = [
+        (
+            "lookahead",
+            PathFollower {
+                los: LosGains {
+                    lookahead: 0.0,
+                    ..ok.los
+                },
+                ..ok
+            },
+        ),
+        (
+            "lookahead",
+            PathFollower {
+                los: LosGains {
+                    lookahead: f64::NAN,
+                    ..ok.los
+                },
+                ..ok
+            },
+        ),
+        // U / (4 Delta^2) = 0.0025 1/s at 1 m/s and 10 m.
+        (
+            "gamma_alos",
+            PathFollower {
+                los: LosGains {
+                    gamma: 0.003,
+                    ..ok.los
+                },
+                ..ok
+            },
+        ),
+        (
+            "kappa_ilos",
+            PathFollower {
+                los: LosGains {
+                    kappa: 0.3,
+                    ..ok.los
+                },
+                ..ok
+            },
+        ),
+        (
+            "kappa_ilos",
+            PathFollower {
+                los: LosGains {
+                    kappa: 0.0,
+                    ..ok.los
+                },
+                ..ok
+            },
+        ),
+        (
+            "cruise_speed",
+            PathFollower {
+                cruise_speed: -1.0,
+                ..ok
+            },
+        ),
+    ];
+    for (name, f) in cases {
+        assert_eq!(f.validate().unwrap_err().name, name);
+    }
+    // ALOS does not read kappa.
+    let alos = PathFollower {
+        law: LosLaw::Alos,
+        los: LosGains {
+            kappa: 0.0,
+            ..ok.los
+        },
+        ..ok
+    };
+    assert!(alos.validate().is_ok());
 }
