@@ -74,8 +74,9 @@ impl PathFollower {
     ///   ALOS and `y_e'' + (U / Delta) y_e' + (U kappa / Delta^2) y_e = 0`
     ///   for ILOS, is critically damped; beyond them it rings, and with the
     ///   heading loop's lag it goes unstable;
-    /// - `beta_max` in `(0, pi/2)`, the filter's and the autopilot's
-    ///   bandwidths `> 0`, finite.
+    /// - the filter's rate bound `> 0` (infinite allowed), `beta_max` in
+    ///   `(0, pi/2)`, the filter's and the autopilot's bandwidths `> 0`,
+    ///   finite.
     pub fn validate(&self) -> Result<(), ParamError> {
         let g = &self.los;
         let positive = "must be finite and > 0";
@@ -104,6 +105,13 @@ impl PathFollower {
                 "kappa_ilos",
                 g.kappa,
                 "must be in (0, U / 4] (cruise speed U in m/s)",
+            ));
+        }
+        if g.filter_rate_max.is_nan() || g.filter_rate_max <= 0.0 {
+            return Err(ParamError::new(
+                "los_filter_rate_max",
+                g.filter_rate_max,
+                "must be > 0 (infinite: no bound)",
             ));
         }
         if !(g.beta_max > 0.0 && g.beta_max < core::f64::consts::FRAC_PI_2) {
@@ -144,7 +152,13 @@ impl PathFollower {
         let cmd = self
             .law
             .command(&self.los, leg.angle(), errors.cross, s.los);
-        let r_d_dot = filter_acceleration(self.los.filter_omega, cmd.psi_ref, s.psi_d, s.r_d);
+        let r_d_dot = filter_acceleration(
+            self.los.filter_omega,
+            self.los.filter_rate_max,
+            cmd.psi_ref,
+            s.psi_d,
+            s.r_d,
+        );
         let u_d_dot = ((self.cruise_speed - s.u_d) / SPEED_SETTLE).clamp(-self.accel, self.accel);
         let sp = Setpoint {
             u_d: s.u_d,

@@ -41,6 +41,9 @@ pub struct LosGains {
     pub beta_max: f64,
     /// Natural frequency of the reference filter, rad/s.
     pub filter_omega: f64,
+    /// Largest yaw rate of the reference filter, rad/s (infinite: none):
+    /// the turn rate the vehicle can hold, `U / R` on its turn radius.
+    pub filter_rate_max: f64,
 }
 
 /// The heading reference of (L1) or (L3) and the rate of the law's own
@@ -104,9 +107,16 @@ impl LosLaw {
 /// It turns the step `psi_ref` takes at a leg switch into a smooth turn
 /// whose rate and acceleration the autopilot can follow; its value,
 /// rate and acceleration are the autopilot's `psi_d`, `r_d` and `r_d_dot`.
-/// Returns `r_d_dot`, rad/s².
-pub fn filter_acceleration(omega: f64, psi_ref: f64, psi_d: f64, r_d: f64) -> f64 {
-    omega * omega * wrap_angle(psi_ref - psi_d) - 2.0 * omega * r_d
+/// At `|r_d| = rate_max` the acceleration that would pass the bound is cut,
+/// so a large step becomes a turn at the vehicle's rate. Returns
+/// `r_d_dot`, rad/s².
+pub fn filter_acceleration(omega: f64, rate_max: f64, psi_ref: f64, psi_d: f64, r_d: f64) -> f64 {
+    let a = omega * omega * wrap_angle(psi_ref - psi_d) - 2.0 * omega * r_d;
+    if (r_d >= rate_max && a > 0.0) || (r_d <= -rate_max && a < 0.0) {
+        0.0
+    } else {
+        a
+    }
 }
 
 #[cfg(test)]
@@ -119,6 +129,7 @@ mod tests {
         kappa: 0.5,
         beta_max: 0.5,
         filter_omega: 0.2,
+        filter_rate_max: f64::INFINITY,
     };
 
     #[test]
@@ -146,6 +157,9 @@ mod tests {
     #[test]
     fn the_filter_takes_the_short_way_round() {
         // From 3 rad to -3 rad is 0.28 rad the short way, positive.
-        assert!(filter_acceleration(0.2, -3.0, 3.0, 0.0) > 0.0);
+        assert!(filter_acceleration(0.2, f64::INFINITY, -3.0, 3.0, 0.0) > 0.0);
+        // At the rate bound it stops accelerating, and may slow down.
+        assert_eq!(filter_acceleration(0.2, 0.1, 1.0, 0.0, 0.1), 0.0);
+        assert!(filter_acceleration(0.2, 0.1, -1.0, 0.0, 0.1) < 0.0);
     }
 }

@@ -21,6 +21,7 @@ fn follower(law: LosLaw) -> PathFollower {
             kappa: 0.25,
             beta_max: 0.6,
             filter_omega: 0.2,
+            filter_rate_max: f64::INFINITY,
         },
         autopilot: AutopilotGains {
             omega_u: 0.2,
