@@ -153,13 +153,13 @@ def test_windows_dll_imports_only_system_dlls(packaged):
 def test_windows_dll_exports_every_fmi_function_and_nothing_else(packaged):
     """Both interfaces' functions (auvtools.fmi.fmi2.FUNCTIONS), no other symbol
     (an FMU of co-simulation only exports them all too, and refuses model
-    exchange when instantiated); the vehicle's, which its FMI 3.0 FMU
-    ships too, the 75 of fmi3Functions.h besides."""
+    exchange when instantiated), and the 75 of fmi3Functions.h besides:
+    each library is also its FMI 3.0 FMU's."""
     folder, model = packaged
     out = _pe_header(folder / "binaries" / "win64" / f"{model}.dll")
     table = out.split("[Ordinal/Name Pointer] Table", 1)[1].split("\n\n", 1)[0]
     exports = re.findall(r"\[\s*\d+\]\s+(\S+)", table)
-    assert sorted(exports) == sorted(FUNCTIONS + (fmi3.FUNCTIONS if model == "AuvTracking" else []))
+    assert sorted(exports) == sorted(FUNCTIONS + fmi3.FUNCTIONS)
 
 
 @pytest.fixture(scope="module")
