@@ -16,12 +16,12 @@ machine changes the numbers.
 
 import argparse
 import os
-import subprocess
 import time
 
 import auvtrack
 import numpy as np
 
+from auvtools.bench.fmu import core_rate
 from auvtools.paths import ROOT
 
 DAMPING = ["X_u", "X_uu", "Y_v", "Y_r", "Y_vv", "Y_rr", "N_v", "N_r", "N_vv", "N_rr"]
@@ -49,14 +49,7 @@ def draws(n, seed=1):
 def core_step_ns():
     """The core's scalar step on the still-water circle (core_rate's
     step_ns), ns."""
-    out = subprocess.run(
-        ["cargo", "run", "-q", "--release", "-p", "auv-core", "--example", "core_rate"],
-        cwd=ROOT,
-        check=True,
-        capture_output=True,
-        text=True,
-    ).stdout
-    return float(out.split("step_ns=")[1].split()[0])
+    return core_rate()["step_ns"]
 
 
 def main(argv=None):

@@ -22,17 +22,22 @@ from auvtools.fmi.session import Session
 from auvtools.paths import ROOT
 
 
-def core_rate():
-    """The core's own figures: `step_ns`, `run_ms`, `steps_per_second`, ...;
-    a line that starts with a bare name (`sample_ns circle=21.7 ...`) gives
-    keys prefixed with it (`sample_ns_circle`)."""
-    out = subprocess.run(
-        ["cargo", "run", "-q", "--release", "-p", "auv-core", "--example", "core_rate"],
+def _example(package, name):
+    """The standard output of the release build of example `name` of
+    `package`."""
+    return subprocess.run(
+        ["cargo", "run", "-q", "--release", "-p", package, "--example", name],
         cwd=ROOT,
         check=True,
         capture_output=True,
         text=True,
     ).stdout
+
+
+def _figures(out):
+    """The `key=value` figures of a benchmark's output, as floats; a line
+    that starts with a bare name (`sample_ns circle=21.7 ...`) gives keys
+    prefixed with it (`sample_ns_circle`)."""
     figures = {}
     for line in out.splitlines():
         words = line.split()
@@ -41,6 +46,11 @@ def core_rate():
             k, v = kv.split("=")
             figures[prefix + k] = float(v)
     return figures
+
+
+def core_rate():
+    """The core's own figures: `step_ns`, `run_ms`, `steps_per_second`, ..."""
+    return _figures(_example("auv-core", "core_rate"))
 
 
 def c_host_dostep_ns(fmu, fmu3=None):
@@ -64,35 +74,14 @@ def c_host_dostep_ns(fmu, fmu3=None):
         ["cc", "-O2", "-o", str(exe), str(pathlib.Path(__file__).with_name("bench_dostep.c")), "-ldl"], check=True
     )
     out = subprocess.run([str(exe), str(lib), *ids], check=True, capture_output=True, text=True).stdout
-    figures = {}
-    for line in out.splitlines():
-        words = line.split()
-        prefix = f"{words.pop(0)}_" if words and "=" not in words[0] else ""
-        for kv in words:
-            k, v = kv.split("=")
-            figures[prefix + k] = float(v)
-    return figures
+    return _figures(out)
 
 
 def me_rates():
     """The core's `rhs_ns` and the FMU's `fmi_eval_ns` (time, states and
     derivatives set and got through the exported functions, from Rust)
     from fmu/vehicle/examples/me_rate.rs."""
-    out = subprocess.run(
-        ["cargo", "run", "-q", "--release", "-p", "auv-fmu", "--example", "me_rate"],
-        cwd=ROOT,
-        check=True,
-        capture_output=True,
-        text=True,
-    ).stdout
-    figures = {}
-    for line in out.splitlines():
-        words = line.split()
-        prefix = f"{words.pop(0)}_" if words and "=" not in words[0] else ""
-        for kv in words:
-            k, v = kv.split("=")
-            figures[prefix + k] = float(v)
-    return figures
+    return _figures(_example("auv-fmu", "me_rate"))
 
 
 def fmpy_derivative_rate(fmu, n=200_000):
