@@ -125,11 +125,10 @@ fn run_with(f: PathFollower, leg_angle: f64, current: [f64; 2], offset: f64, sec
     }
 }
 
-/// The course over ground at `x` in `current`, rad.
-fn course(x: &X, current: [f64; 2]) -> f64 {
+/// The course over ground at `x`, rad (`nu` is the velocity over ground).
+fn course(x: &X) -> f64 {
     let (s, c) = libm::sincos(x.eta[2]);
     let (u, v) = (x.nu[0], x.nu[1]);
-    let _ = current; // nu is the velocity over ground already
     libm::atan2(u * s + v * c, u * c - v * s)
 }
 
@@ -144,7 +143,7 @@ fn alos_holds_the_line_in_a_current_from_eight_directions() {
         let worst = steady.iter().fold(0.0f64, |m, e| m.max(e.abs()));
         assert!(worst <= 0.05, "current towards {k}*45 deg: |y_e| {worst} m");
         // The estimate is the crab angle: the course is the leg's.
-        let chi = course(&r.last, current);
+        let chi = course(&r.last);
         let crab = wrap_angle(chi - r.last.eta[2]);
         assert!(wrap_angle(chi - leg_angle).abs() < 1e-3, "course {chi}");
         assert!(
@@ -172,7 +171,7 @@ fn ilos_holds_the_line_in_a_cross_current() {
     let steady = &r.y_e[(1200.0 / DT) as usize..];
     let worst = steady.iter().fold(0.0f64, |m, e| m.max(e.abs()));
     assert!(worst <= 0.05, "|y_e| {worst} m");
-    let chi = course(&r.last, current);
+    let chi = course(&r.last);
     assert!(wrap_angle(chi).abs() < 1e-3, "course {chi}");
     let crab = wrap_angle(chi - r.last.eta[2]);
     assert!(
